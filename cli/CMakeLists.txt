@@ -1,0 +1,13 @@
+# The `fsg` executable. Subcommands live in cmd_*.cpp; fsg_cli holds them so
+# tests can link the same code.
+add_library(fsg_cli STATIC
+  args.cpp
+  common.cpp
+  cmd_init_import.cpp
+  cmd_export.cpp
+  cmd_inspect.cpp
+)
+target_link_libraries(fsg_cli PUBLIC fsg_storage nlohmann_json::nlohmann_json PRIVATE fsg_warnings)
+
+add_executable(fsg main.cpp)
+target_link_libraries(fsg PRIVATE fsg_cli fsg_warnings)

@@ -1,0 +1,24 @@
+// One fsg subcommand: its spec (for parsing and --help) and its action.
+#pragma once
+
+#include "cli/args.h"
+
+#include <functional>
+#include <vector>
+
+namespace fsg::cli {
+
+struct Command {
+  CommandSpec spec;
+  std::function<int(const Args&)> run;
+};
+
+// Each cmd_*.cpp defines one of these.
+Command init_command();
+Command import_command();
+Command export_command();
+Command scenes_command();
+Command stats_command();
+Command show_command();
+
+}  // namespace fsg::cli

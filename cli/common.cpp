@@ -1,0 +1,65 @@
+#include "cli/common.h"
+
+#include <iostream>
+
+namespace fsg::cli {
+
+Store open_store_for_reading(const std::string& path) {
+  OpenOptions o;
+  o.mode = OpenOptions::Mode::ReadOnly;
+  try {
+    return Store::open(path, o);
+  } catch (const StoreError& e) {
+    // An older schema cannot be migrated read-only; open read-write once.
+    if (e.kind() != StoreError::Kind::ReadOnly) throw;
+    o.mode = OpenOptions::Mode::ReadWrite;
+    return Store::open(path, o);
+  }
+}
+
+Store open_store_for_writing(const std::string& path) {
+  OpenOptions o;
+  o.mode = OpenOptions::Mode::ReadWrite;
+  return Store::open(path, o);
+}
+
+Scene resolve_scene(const Store& store, const std::optional<std::string>& ref) {
+  if (ref) {
+    if (auto s = store.find_scene(*ref)) return *s;
+    if (!ref->empty() && ref->find_first_not_of("0123456789") == std::string::npos)
+      if (auto s = store.find_scene(static_cast<SceneId>(std::stoll(*ref)))) return *s;
+    return store.get_scene(*ref);  // throws with the list of scenes
+  }
+  const auto all = store.scenes();
+  if (all.size() == 1) return all.front();
+  if (all.empty()) throw StoreError(StoreError::Kind::NotFound, "'" + store.path() + "' has no scenes");
+  std::string names;
+  for (const Scene& s : all) names += (names.empty() ? "" : ", ") + s.name;
+  throw UsageError("'" + store.path() + "' has " + std::to_string(all.size()) + " scenes; pick one with --scene (" +
+                   names + ")");
+}
+
+Node resolve_node(const Store& store, const std::string& ref, const std::optional<Scene>& scene) {
+  if (!ref.empty() && ref.size() < 19 && ref.find_first_not_of("0123456789") == std::string::npos) {
+    if (auto n = store.find_node(std::stoll(ref)))
+      if (!scene || n->scene_id == scene->id) return *n;
+  }
+  std::vector<Node> found;
+  for (const Scene& s : store.scenes()) {
+    if (scene && s.id != scene->id) continue;
+    if (auto n = store.find_node_by_external_id(s.id, ref)) found.push_back(*n);
+  }
+  if (found.size() == 1) return found.front();
+  if (found.empty())
+    throw StoreError(StoreError::Kind::NotFound,
+                     "no node '" + ref + "'" + (scene ? " in scene '" + scene->name + "'" : std::string()) +
+                         " (use a numeric id or an external id)");
+  throw UsageError("node '" + ref + "' is ambiguous: it is an external id in " + std::to_string(found.size()) +
+                   " scenes; pick one with --scene");
+}
+
+nlohmann::json vec_json(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << "\n"; }
+
+}  // namespace fsg::cli

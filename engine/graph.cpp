@@ -1,0 +1,117 @@
+#include "engine/graph.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace fsg {
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+}  // namespace
+
+const char* to_string(Role r) {
+  switch (r) {
+    case Role::Object: return "object";
+    case Role::Carrier: return "carrier";
+    case Role::Unit: return "unit";
+  }
+  return "?";
+}
+const char* to_string(EdgeKind k) { return k == EdgeKind::Part ? "part" : "remote"; }
+const char* to_string(EdgeStatus s) { return s == EdgeStatus::Confirmed ? "confirmed" : "provisional"; }
+const char* to_string(NodeStatus s) { return s == NodeStatus::Active ? "active" : "retired"; }
+
+std::optional<Role> parse_role(const std::string& text) {
+  const std::string s = lower(text);
+  if (s == "object" || s == "o") return Role::Object;
+  if (s == "carrier" || s == "c") return Role::Carrier;
+  if (s == "unit" || s == "u") return Role::Unit;
+  return std::nullopt;
+}
+std::optional<EdgeKind> parse_edge_kind(const std::string& text) {
+  const std::string s = lower(text);
+  if (s == "part") return EdgeKind::Part;
+  if (s == "remote") return EdgeKind::Remote;
+  return std::nullopt;
+}
+std::optional<EdgeStatus> parse_edge_status(const std::string& text) {
+  const std::string s = lower(text);
+  if (s == "confirmed") return EdgeStatus::Confirmed;
+  if (s == "provisional") return EdgeStatus::Provisional;
+  return std::nullopt;
+}
+std::optional<NodeStatus> parse_node_status(const std::string& text) {
+  const std::string s = lower(text);
+  if (s == "active") return NodeStatus::Active;
+  if (s == "retired") return NodeStatus::Retired;
+  return std::nullopt;
+}
+
+std::string level_pair(Role parent, Role child) {
+  auto letter = [](Role r) { return r == Role::Object ? 'O' : r == Role::Carrier ? 'C' : 'U'; };
+  return std::string{letter(parent), '-', letter(child)};
+}
+
+double Box3::volume() const {
+  const Eigen::Vector3d e = extent();
+  return e.x() * e.y() * e.z();
+}
+
+void Box3::extend(const Eigen::Vector3d& p) {
+  if (is_empty()) {
+    min = max = p;
+    return;
+  }
+  min = min.cwiseMin(p);
+  max = max.cwiseMax(p);
+}
+
+void Box3::extend(const Box3& b) {
+  if (b.is_empty()) return;
+  extend(b.min);
+  extend(b.max);
+}
+
+bool Box3::contains(const Eigen::Vector3d& p) const {
+  return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
+}
+
+bool boxes_overlap(const Box3& a, const Box3& b) {
+  if (a.is_empty() || b.is_empty()) return false;
+  return (a.min.array() <= b.max.array()).all() && (b.min.array() <= a.max.array()).all();
+}
+
+Box3 intersection(const Box3& a, const Box3& b) { return {a.min.cwiseMax(b.min), a.max.cwiseMin(b.max)}; }
+
+double iou(const Box3& a, const Box3& b) {
+  const Box3 i = intersection(a, b);
+  if (i.is_empty()) return 0.0;
+  const double vi = i.volume();
+  const double vu = a.volume() + b.volume() - vi;
+  return vu > 0.0 ? vi / vu : 0.0;
+}
+
+double box_gap(const Box3& a, const Box3& b) {
+  const Eigen::Vector3d gap =
+      (a.min - b.max).cwiseMax(b.min - a.max).cwiseMax(Eigen::Vector3d::Zero());
+  return gap.norm();
+}
+
+Eigen::Vector3d ReferenceView::view_direction() const {
+  if (kind == Kind::Direction) return direction.normalized();
+  // OpenCV camera axes: the camera looks along its +z.
+  return camera_to_world.block<3, 1>(0, 2).normalized();
+}
+
+const Node* SceneGraph::find_node(NodeId id) const {
+  for (const Node& n : nodes)
+    if (n.id == id) return &n;
+  return nullptr;
+}
+
+}  // namespace fsg

@@ -1,0 +1,89 @@
+#include "storage/interchange/exporters.h"
+
+#include <map>
+#include <sstream>
+
+namespace fsg {
+namespace {
+
+// DOT string literal: escape quotes and backslashes, keep it on one line.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n' || c == '\r') {
+      out += ' ';
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::array<std::uint8_t, 3> role_colour(Role r) {
+  switch (r) {
+    case Role::Object: return {40, 90, 220};
+    case Role::Carrier: return {40, 170, 70};
+    case Role::Unit: return {220, 50, 40};
+  }
+  return {128, 128, 128};
+}
+
+}  // namespace
+
+std::string export_dot(const SceneGraph& g) {
+  std::ostringstream out;
+  out << "digraph " << quoted(g.scene.name) << " {\n"
+      << "  rankdir=TB;\n  node [fontname=\"Helvetica\", fontsize=10];\n  edge [fontname=\"Helvetica\", fontsize=8];\n";
+  for (const Node& n : g.nodes) {
+    const char* shape = n.role == Role::Object ? "box" : n.role == Role::Carrier ? "box, style=rounded" : "ellipse";
+    const char* colour = n.role == Role::Object ? "#285ADC" : n.role == Role::Carrier ? "#28AA46" : "#DC3228";
+    // Two lines: the label, then role and id (\n is DOT's line break, kept unescaped).
+    const std::string first = quoted(n.label), second = quoted(std::string(to_string(n.role)) + " #" + std::to_string(n.id));
+    out << "  n" << n.id << " [label=" << first.substr(0, first.size() - 1) << "\\n" << second.substr(1)
+        << ", shape=" << shape << ", color=\"" << colour << "\"];\n";
+  }
+  for (const Edge& e : g.edges) {
+    std::ostringstream label;
+    label.precision(2);
+    label << e.relation << (e.relation.empty() ? "" : " ") << "p=" << std::fixed << e.posterior;
+    out << "  n" << e.parent_id << " -> n" << e.child_id << " [label=" << quoted(label.str());
+    if (e.kind == EdgeKind::Remote) out << ", style=dashed";
+    if (e.status == EdgeStatus::Provisional) out << ", color=gray";
+    out << "];\n";
+  }
+  out << "}\n";
+  return out.str();
+}
+
+std::string export_ply(const SceneGraph& g) {
+  std::map<NodeId, const PointCloud*> clouds;
+  for (const auto& [id, cloud] : g.geometry) clouds[id] = &cloud;
+  std::ostringstream body;
+  body.precision(9);
+  std::size_t count = 0;
+  for (const Node& n : g.nodes) {
+    const auto c = role_colour(n.role);
+    auto emit = [&](double x, double y, double z) {
+      body << x << ' ' << y << ' ' << z << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2]) << ' ' << n.id
+           << '\n';
+      ++count;
+    };
+    auto it = clouds.find(n.id);
+    if (it != clouds.end() && !it->second->xyz.empty()) {
+      for (const auto& p : it->second->xyz) emit(p.x(), p.y(), p.z());
+    } else {
+      for (int corner = 0; corner < 8; ++corner)
+        emit(corner & 1 ? n.box.max.x() : n.box.min.x(), corner & 2 ? n.box.max.y() : n.box.min.y(),
+             corner & 4 ? n.box.max.z() : n.box.min.z());
+    }
+  }
+  std::ostringstream out;
+  out << "ply\nformat ascii 1.0\ncomment fsg scene " << g.scene.name << " (objects blue, carriers green, units red)\n"
+      << "element vertex " << count << "\nproperty double x\nproperty double y\nproperty double z\n"
+      << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int node\nend_header\n"
+      << body.str();
+  return out.str();
+}
+
+}  // namespace fsg

@@ -1,0 +1,20 @@
+// Exports for looking at a graph in common tools: Graphviz DOT (hierarchy) and
+// PLY (node points coloured by role).
+#pragma once
+
+#include "engine/graph.h"
+
+#include <string>
+
+namespace fsg {
+
+// A left-to-right picture: objects, carriers and units as differently shaped
+// boxes; part edges solid, remote edges dashed; provisional edges grey. Edges
+// are drawn parent -> child so the hierarchy reads top-down.
+std::string export_dot(const SceneGraph& graph);
+
+// ASCII PLY of every node's points (or, for nodes without points, its box
+// corners), coloured by role: objects blue, carriers green, units red.
+std::string export_ply(const SceneGraph& graph);
+
+}  // namespace fsg

@@ -1,0 +1,72 @@
+#include "storage/internal/point_codec.h"
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace fsg::point_codec {
+namespace {
+
+constexpr std::uint8_t kMagic[4] = {'F', 'S', 'G', 'P'};
+constexpr std::size_t kHeaderBytes = 12;
+static_assert(sizeof(float) == 4, "float32 expected");
+
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+}
+std::uint32_t get_u32(const std::uint8_t* p) {
+  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode(const PointCloud& cloud) {
+  if (!cloud.rgb.empty() && cloud.rgb.size() != cloud.xyz.size())
+    throw std::invalid_argument("point cloud has " + std::to_string(cloud.xyz.size()) + " points but " +
+                                std::to_string(cloud.rgb.size()) + " colours");
+  if (cloud.xyz.size() > 0xffffffffu) throw std::invalid_argument("point cloud too large");
+  const bool coloured = !cloud.rgb.empty();
+  std::vector<std::uint8_t> out;
+  out.reserve(kHeaderBytes + cloud.xyz.size() * (coloured ? 15 : 12));
+  out.insert(out.end(), kMagic, kMagic + 4);
+  out.push_back(1);
+  out.push_back(coloured ? 1 : 0);
+  out.push_back(0);
+  out.push_back(0);
+  put_u32(out, static_cast<std::uint32_t>(cloud.xyz.size()));
+  for (const Eigen::Vector3f& p : cloud.xyz)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t bits;
+      std::memcpy(&bits, &p[k], 4);
+      put_u32(out, bits);
+    }
+  for (const auto& c : cloud.rgb) out.insert(out.end(), c.begin(), c.end());
+  return out;
+}
+
+PointCloud decode(const std::vector<std::uint8_t>& blob) {
+  if (blob.size() < kHeaderBytes || std::memcmp(blob.data(), kMagic, 4) != 0)
+    throw std::runtime_error("point blob has no FSGP header");
+  if (blob[4] != 1) throw std::runtime_error("point blob version " + std::to_string(blob[4]) + " is unknown");
+  const bool coloured = (blob[5] & 1) != 0;
+  const std::uint64_t count = get_u32(blob.data() + 8);
+  const std::uint64_t expected = kHeaderBytes + count * (coloured ? 15 : 12);
+  if (blob.size() != expected)
+    throw std::runtime_error("point blob of " + std::to_string(blob.size()) + " bytes does not hold " +
+                             std::to_string(count) + " points (" + std::to_string(expected) + " bytes)");
+  PointCloud cloud;
+  cloud.xyz.resize(count);
+  const std::uint8_t* p = blob.data() + kHeaderBytes;
+  for (std::uint64_t i = 0; i < count; ++i)
+    for (int k = 0; k < 3; ++k, p += 4) {
+      const std::uint32_t bits = get_u32(p);
+      std::memcpy(&cloud.xyz[i][k], &bits, 4);
+    }
+  if (coloured) {
+    cloud.rgb.resize(count);
+    for (std::uint64_t i = 0; i < count; ++i, p += 3) cloud.rgb[i] = {p[0], p[1], p[2]};
+  }
+  return cloud;
+}
+
+}  // namespace fsg::point_codec

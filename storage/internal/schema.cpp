@@ -1,0 +1,148 @@
+#include "storage/internal/schema.h"
+
+#include <string>
+#include <vector>
+
+namespace fsg::schema {
+namespace {
+
+struct Migration {
+  int version;
+  const char* description;
+  const char* sql;
+};
+
+// Append only: never edit a migration that has shipped; add a new one.
+const std::vector<Migration>& migrations() {
+  static const std::vector<Migration> list = {
+      {1, "scenes, nodes, R*Tree on node boxes, edges, candidates, geometry, observations", R"sql(
+CREATE TABLE scenes(
+  id          INTEGER PRIMARY KEY,
+  name        TEXT NOT NULL UNIQUE,
+  up_x REAL NOT NULL, up_y REAL NOT NULL, up_z REAL NOT NULL,
+  ref_view    TEXT,                       -- JSON ReferenceView, NULL when none
+  source      TEXT NOT NULL DEFAULT '',
+  config_json TEXT NOT NULL DEFAULT ''
+);
+CREATE TABLE nodes(
+  id          INTEGER PRIMARY KEY,
+  scene_id    INTEGER NOT NULL REFERENCES scenes(id) ON DELETE CASCADE,
+  external_id TEXT NOT NULL DEFAULT '',
+  role        INTEGER NOT NULL CHECK (role IN (0, 1, 2)),   -- object, carrier, unit
+  label       TEXT NOT NULL,
+  score       REAL NOT NULL,
+  cx REAL NOT NULL, cy REAL NOT NULL, cz REAL NOT NULL,
+  min_x REAL NOT NULL, min_y REAL NOT NULL, min_z REAL NOT NULL,
+  max_x REAL NOT NULL, max_y REAL NOT NULL, max_z REAL NOT NULL,
+  obb         BLOB,                       -- 10 little-endian doubles, NULL when none
+  point_count       INTEGER NOT NULL DEFAULT 0,
+  observation_count INTEGER NOT NULL DEFAULT 0,
+  first_frame INTEGER NOT NULL DEFAULT -1,
+  last_frame  INTEGER NOT NULL DEFAULT -1,
+  status      INTEGER NOT NULL DEFAULT 0 CHECK (status IN (0, 1))
+);
+CREATE INDEX nodes_by_scene ON nodes(scene_id);
+CREATE UNIQUE INDEX nodes_by_external_id ON nodes(scene_id, external_id) WHERE external_id <> '';
+
+-- float32 boxes, rounded outwards by SQLite: a conservative prefilter only;
+-- exact tests run on the doubles in nodes. Kept in step by triggers.
+CREATE VIRTUAL TABLE node_boxes USING rtree(id, min_x, max_x, min_y, max_y, min_z, max_z, +scene_id);
+CREATE TRIGGER nodes_box_insert AFTER INSERT ON nodes BEGIN
+  INSERT INTO node_boxes VALUES (new.id, new.min_x, new.max_x, new.min_y, new.max_y, new.min_z, new.max_z, new.scene_id);
+END;
+CREATE TRIGGER nodes_box_update AFTER UPDATE OF min_x, max_x, min_y, max_y, min_z, max_z ON nodes BEGIN
+  UPDATE node_boxes SET min_x = new.min_x, max_x = new.max_x, min_y = new.min_y, max_y = new.max_y,
+                        min_z = new.min_z, max_z = new.max_z WHERE id = new.id;
+END;
+CREATE TRIGGER nodes_box_delete AFTER DELETE ON nodes BEGIN
+  DELETE FROM node_boxes WHERE id = old.id;
+END;
+
+CREATE TABLE edges(
+  id        INTEGER PRIMARY KEY,
+  scene_id  INTEGER NOT NULL REFERENCES scenes(id) ON DELETE CASCADE,
+  child_id  INTEGER NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  parent_id INTEGER NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  kind      INTEGER NOT NULL CHECK (kind IN (0, 1)),       -- part, remote
+  level     TEXT NOT NULL,                                 -- O-C, O-U, C-U, ...
+  relation  TEXT NOT NULL DEFAULT '',
+  posterior REAL NOT NULL,
+  log_odds  REAL NOT NULL,
+  decision  REAL NOT NULL,
+  status    INTEGER NOT NULL CHECK (status IN (0, 1)),     -- provisional, confirmed
+  CHECK (child_id <> parent_id),
+  UNIQUE (child_id, parent_id, kind)
+);
+CREATE INDEX edges_by_parent ON edges(parent_id);
+CREATE INDEX edges_by_scene ON edges(scene_id);
+
+-- The full candidate-parent distribution of each child; parent_id NULL is the null parent.
+CREATE TABLE candidates(
+  child_id     INTEGER NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  parent_id    INTEGER REFERENCES nodes(id) ON DELETE CASCADE,
+  probability  REAL NOT NULL,
+  log_odds     REAL NOT NULL,
+  observations INTEGER NOT NULL,
+  decision     REAL NOT NULL
+);
+CREATE UNIQUE INDEX candidates_by_child ON candidates(child_id, ifnull(parent_id, 0));
+CREATE TABLE candidate_history(
+  child_id    INTEGER NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  frame       INTEGER NOT NULL,
+  parent_id   INTEGER REFERENCES nodes(id) ON DELETE CASCADE,
+  probability REAL NOT NULL,
+  log_odds    REAL NOT NULL
+);
+CREATE INDEX candidate_history_by_child ON candidate_history(child_id, frame);
+
+-- Points as one blob per node (see storage/internal/point_codec.h).
+CREATE TABLE node_geometry(
+  node_id     INTEGER PRIMARY KEY REFERENCES nodes(id) ON DELETE CASCADE,
+  point_count INTEGER NOT NULL,
+  points      BLOB NOT NULL
+);
+CREATE TABLE observations(
+  node_id INTEGER NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  frame   INTEGER NOT NULL,
+  x0 REAL NOT NULL, y0 REAL NOT NULL, x1 REAL NOT NULL, y1 REAL NOT NULL,
+  score   REAL NOT NULL,
+  cam_x REAL NOT NULL, cam_y REAL NOT NULL, cam_z REAL NOT NULL,
+  dir_x REAL NOT NULL, dir_y REAL NOT NULL, dir_z REAL NOT NULL,
+  PRIMARY KEY (node_id, frame)
+) WITHOUT ROWID;
+)sql"},
+      {2, "ingest progress for --resume", R"sql(
+CREATE TABLE ingest_runs(
+  scene_id             INTEGER PRIMARY KEY REFERENCES scenes(id) ON DELETE CASCADE,
+  sequence_path        TEXT NOT NULL,
+  config_json          TEXT NOT NULL,
+  last_committed_frame INTEGER NOT NULL,
+  engine_state         BLOB NOT NULL
+);
+)sql"},
+  };
+  return list;
+}
+
+}  // namespace
+
+int latest_version() { return migrations().back().version; }
+
+void migrate(sql::Database& db, int from, int to) {
+  if (from >= to) return;
+  sql::Transaction tx(db);
+  if (from == 0) db.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
+  for (const Migration& m : migrations()) {
+    if (m.version <= from || m.version > to) continue;
+    try {
+      db.exec(m.sql);
+    } catch (const sql::Error& e) {
+      throw sql::Error(e.code(), "migration " + std::to_string(m.version) + " (" + m.description +
+                                     ") failed: " + e.what());
+    }
+    db.exec("PRAGMA user_version = " + std::to_string(m.version));
+  }
+  tx.commit();
+}
+
+}  // namespace fsg::schema

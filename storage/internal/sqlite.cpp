@@ -1,0 +1,172 @@
+#include "storage/internal/sqlite.h"
+
+#include <sqlite3.h>
+
+#include <limits>
+
+namespace fsg::sql {
+
+bool Error::is_corruption() const {
+  const int primary = code_ & 0xff;
+  return primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB;
+}
+
+bool Error::is_busy() const {
+  const int primary = code_ & 0xff;
+  return primary == SQLITE_BUSY || primary == SQLITE_LOCKED;
+}
+
+// ---- Database ---------------------------------------------------------------
+
+Database::Database(const std::string& path, Mode mode) : path_(path) {
+  int flags = SQLITE_OPEN_NOMUTEX;
+  switch (mode) {
+    case Mode::ReadOnly: flags |= SQLITE_OPEN_READONLY; break;
+    case Mode::ReadWrite: flags |= SQLITE_OPEN_READWRITE; break;
+    case Mode::ReadWriteCreate: flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE; break;
+  }
+  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
+  if (rc != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
+    sqlite3_close_v2(db_);
+    db_ = nullptr;
+    throw Error(rc, "cannot open database '" + path + "': " + msg);
+  }
+  sqlite3_extended_result_codes(db_, 1);
+}
+
+Database::~Database() { sqlite3_close_v2(db_); }
+
+void Database::fail(int rc, std::string_view context) const {
+  std::string msg = "database '" + path_ + "': ";
+  msg += context;
+  msg += ": ";
+  msg += db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
+  throw Error(rc, msg);
+}
+
+void Database::exec(std::string_view sql) {
+  char* err = nullptr;
+  const std::string text(sql);
+  const int rc = sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &err);
+  if (rc != SQLITE_OK) {
+    const std::string msg = err ? err : sqlite3_errstr(rc);
+    sqlite3_free(err);
+    throw Error(rc, "database '" + path_ + "': " + msg);
+  }
+}
+
+std::int64_t Database::query_int64(std::string_view sql) {
+  Statement st(*this, sql);
+  if (!st.step()) return 0;
+  return st.column_int64(0);
+}
+
+std::int64_t Database::last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
+int Database::changes() const { return sqlite3_changes(db_); }
+void Database::set_busy_timeout(int ms) { sqlite3_busy_timeout(db_, ms); }
+
+// ---- Statement --------------------------------------------------------------
+
+Statement::Statement(Database& db, std::string_view sql) : db_(&db) {
+  if (sql.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) db.fail(SQLITE_TOOBIG, "prepare");
+  const int rc = sqlite3_prepare_v3(db.handle(), sql.data(), static_cast<int>(sql.size()),
+                                    SQLITE_PREPARE_PERSISTENT, &stmt_, nullptr);
+  if (rc != SQLITE_OK) db.fail(rc, "prepare '" + std::string(sql.substr(0, 60)) + "'");
+}
+
+Statement::~Statement() { sqlite3_finalize(stmt_); }
+
+Statement::Statement(Statement&& o) noexcept : db_(o.db_), stmt_(o.stmt_) { o.stmt_ = nullptr; }
+
+Statement& Statement::operator=(Statement&& o) noexcept {
+  if (this != &o) {
+    sqlite3_finalize(stmt_);
+    db_ = o.db_;
+    stmt_ = o.stmt_;
+    o.stmt_ = nullptr;
+  }
+  return *this;
+}
+
+#define FSG_BIND_CHECK(call)                     \
+  do {                                           \
+    const int rc_ = (call);                      \
+    if (rc_ != SQLITE_OK) db_->fail(rc_, "bind"); \
+  } while (0)
+
+Statement& Statement::bind(int index, std::int64_t v) {
+  FSG_BIND_CHECK(sqlite3_bind_int64(stmt_, index, v));
+  return *this;
+}
+Statement& Statement::bind(int index, double v) {
+  FSG_BIND_CHECK(sqlite3_bind_double(stmt_, index, v));
+  return *this;
+}
+Statement& Statement::bind(int index, std::string_view v) {
+  FSG_BIND_CHECK(sqlite3_bind_text64(stmt_, index, v.data(), v.size(), SQLITE_TRANSIENT, SQLITE_UTF8));
+  return *this;
+}
+Statement& Statement::bind_blob(int index, const void* data, std::size_t bytes) {
+  FSG_BIND_CHECK(sqlite3_bind_blob64(stmt_, index, bytes ? data : "", bytes, SQLITE_TRANSIENT));
+  return *this;
+}
+Statement& Statement::bind_null(int index) {
+  FSG_BIND_CHECK(sqlite3_bind_null(stmt_, index));
+  return *this;
+}
+#undef FSG_BIND_CHECK
+
+bool Statement::step() {
+  const int rc = sqlite3_step(stmt_);
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  const std::string sql = sqlite3_sql(stmt_) ? sqlite3_sql(stmt_) : "";
+  sqlite3_reset(stmt_);
+  db_->fail(rc, "step '" + sql.substr(0, 60) + "'");
+}
+
+void Statement::run() {
+  while (step()) {
+  }
+  reset();
+}
+
+void Statement::reset() {
+  sqlite3_reset(stmt_);
+  sqlite3_clear_bindings(stmt_);
+}
+
+std::int64_t Statement::column_int64(int i) const { return sqlite3_column_int64(stmt_, i); }
+double Statement::column_double(int i) const { return sqlite3_column_double(stmt_, i); }
+std::string Statement::column_text(int i) const {
+  const auto* p = sqlite3_column_text(stmt_, i);
+  const int n = sqlite3_column_bytes(stmt_, i);
+  return p ? std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(n)) : std::string();
+}
+std::vector<std::uint8_t> Statement::column_blob(int i) const {
+  const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(stmt_, i));
+  const int n = sqlite3_column_bytes(stmt_, i);
+  return p ? std::vector<std::uint8_t>(p, p + n) : std::vector<std::uint8_t>();
+}
+bool Statement::column_is_null(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
+
+// ---- Transaction ------------------------------------------------------------
+
+Transaction::Transaction(Database& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }
+
+Transaction::~Transaction() {
+  if (!active_) return;
+  try {
+    db_.exec("ROLLBACK");
+  } catch (...) {
+    // Destructors must not throw; SQLite has already rolled back on most errors.
+  }
+}
+
+void Transaction::commit() {
+  db_.exec("COMMIT");
+  active_ = false;
+}
+
+}  // namespace fsg::sql

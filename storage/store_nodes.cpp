@@ -1,0 +1,212 @@
+// Scenes and nodes.
+#include "storage/internal/store_impl.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace fsg {
+namespace {
+
+using K = StoreError::Kind;
+
+void validate_node(const Node& n) {
+  if (!n.centroid.allFinite() || !n.box.min.allFinite() || !n.box.max.allFinite() || !std::isfinite(n.score))
+    throw StoreError(K::Invalid, "node '" + n.label + "' has a non-finite centroid, box or score");
+  if (n.box.is_empty())
+    throw StoreError(K::Invalid, "node '" + n.label + "' has an empty box (min > max on some axis)");
+}
+
+void bind_node_fields(sql::Statement& st, const Node& n) {
+  st.bind(1, n.scene_id).bind(2, n.external_id).bind(3, static_cast<int>(n.role)).bind(4, n.label);
+  st.bind(5, n.score);
+  for (int k = 0; k < 3; ++k) st.bind(6 + k, n.centroid[k]);
+  for (int k = 0; k < 3; ++k) st.bind(9 + k, n.box.min[k]);
+  for (int k = 0; k < 3; ++k) st.bind(12 + k, n.box.max[k]);
+  if (n.oriented_box) {
+    const OrientedBox& b = *n.oriented_box;
+    const double v[10] = {b.center.x(),       b.center.y(),       b.center.z(),   b.half_extents.x(),
+                          b.half_extents.y(), b.half_extents.z(), b.rotation.w(), b.rotation.x(),
+                          b.rotation.y(),     b.rotation.z()};
+    st.bind_blob(15, v, sizeof v);
+  } else {
+    st.bind_null(15);
+  }
+  st.bind(16, n.point_count).bind(17, n.observation_count).bind(18, n.first_frame).bind(19, n.last_frame);
+  st.bind(20, static_cast<int>(n.status));
+}
+
+Scene read_scene_row(const sql::Statement& st) {
+  Scene s;
+  s.id = st.column_int64(0);
+  s.name = st.column_text(1);
+  s.up = {st.column_double(2), st.column_double(3), st.column_double(4)};
+  if (!st.column_is_null(5)) s.reference_view = reference_view_from_json(st.column_text(5));
+  s.source = st.column_text(6);
+  s.config_json = st.column_text(7);
+  return s;
+}
+
+constexpr const char* kSceneColumns = "id, name, up_x, up_y, up_z, ref_view, source, config_json";
+
+void bind_scene_fields(sql::Statement& st, const Scene& s) {
+  st.bind(1, s.name).bind(2, s.up.x()).bind(3, s.up.y()).bind(4, s.up.z());
+  if (s.reference_view)
+    st.bind(5, reference_view_to_json(*s.reference_view));
+  else
+    st.bind_null(5);
+  st.bind(6, s.source).bind(7, s.config_json);
+}
+
+void validate_scene(const Scene& s) {
+  if (s.name.empty()) throw StoreError(K::Invalid, "a scene needs a non-empty name");
+  if (!s.up.allFinite() || s.up.norm() < 1e-9)
+    throw StoreError(K::Invalid, "scene '" + s.name + "' has an invalid up axis");
+}
+
+}  // namespace
+
+// ---- scenes ---------------------------------------------------------------------
+
+SceneId Store::add_scene(const Scene& scene) {
+  validate_scene(scene);
+  return guarded(*impl_, [&] {
+    if (find_scene(scene.name)) throw StoreError(K::Invalid, "scene '" + scene.name + "' already exists");
+    sql::Statement st = impl_->db.prepare(
+        "INSERT INTO scenes(name, up_x, up_y, up_z, ref_view, source, config_json) VALUES (?,?,?,?,?,?,?)");
+    bind_scene_fields(st, scene);
+    st.run();
+    return impl_->db.last_insert_rowid();
+  });
+}
+
+void Store::update_scene(const Scene& scene) {
+  validate_scene(scene);
+  guarded(*impl_, [&] {
+    sql::Statement st = impl_->db.prepare(
+        "UPDATE scenes SET name=?, up_x=?, up_y=?, up_z=?, ref_view=?, source=?, config_json=? WHERE id=?");
+    bind_scene_fields(st, scene);
+    st.bind(8, scene.id);
+    st.run();
+    if (impl_->db.changes() == 0) throw StoreError(K::NotFound, "no scene with id " + std::to_string(scene.id));
+  });
+}
+
+void Store::delete_scene(SceneId id) {
+  guarded(*impl_, [&] {
+    impl_->db.prepare("DELETE FROM scenes WHERE id = ?").bind(1, id).run();
+    impl_->touched();
+  });
+}
+
+std::vector<Scene> Store::scenes() const {
+  return guarded(*impl_, [&] {
+    std::vector<Scene> out;
+    sql::Statement st = impl_->db.prepare(std::string("SELECT ") + kSceneColumns + " FROM scenes ORDER BY id");
+    while (st.step()) out.push_back(read_scene_row(st));
+    return out;
+  });
+}
+
+std::optional<Scene> Store::find_scene(const std::string& name) const {
+  return guarded(*impl_, [&]() -> std::optional<Scene> {
+    sql::Statement st = impl_->db.prepare(std::string("SELECT ") + kSceneColumns + " FROM scenes WHERE name = ?");
+    st.bind(1, name);
+    if (!st.step()) return std::nullopt;
+    return read_scene_row(st);
+  });
+}
+
+std::optional<Scene> Store::find_scene(SceneId id) const {
+  return guarded(*impl_, [&]() -> std::optional<Scene> {
+    sql::Statement st = impl_->db.prepare(std::string("SELECT ") + kSceneColumns + " FROM scenes WHERE id = ?");
+    st.bind(1, id);
+    if (!st.step()) return std::nullopt;
+    return read_scene_row(st);
+  });
+}
+
+Scene Store::get_scene(const std::string& name) const {
+  auto s = find_scene(name);
+  if (!s) {
+    std::string known;
+    for (const Scene& sc : scenes()) known += (known.empty() ? "" : ", ") + sc.name;
+    throw StoreError(K::NotFound, "no scene named '" + name + "' in '" + path() + "'" +
+                                      (known.empty() ? " (it has no scenes)" : " (scenes: " + known + ")"));
+  }
+  return *s;
+}
+
+// ---- nodes ------------------------------------------------------------------------
+
+NodeId Store::add_node(const Node& node) {
+  validate_node(node);
+  return guarded(*impl_, [&] {
+    bool keep_id = node.id > 0 &&
+                   impl_->db.prepare("SELECT 1 FROM nodes WHERE id = ?").bind(1, node.id).step() == false;
+    sql::Statement st = impl_->db.prepare(
+        "INSERT INTO nodes(scene_id, external_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, "
+        "max_x, max_y, max_z, obb, point_count, observation_count, first_frame, last_frame, status, id) "
+        "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    bind_node_fields(st, node);
+    if (keep_id)
+      st.bind(21, node.id);
+    else
+      st.bind_null(21);
+    st.run();
+    impl_->touched();
+    return impl_->db.last_insert_rowid();
+  });
+}
+
+void Store::update_node(const Node& node) {
+  validate_node(node);
+  guarded(*impl_, [&] {
+    sql::Statement st = impl_->db.prepare(
+        "UPDATE nodes SET scene_id=?, external_id=?, role=?, label=?, score=?, cx=?, cy=?, cz=?, min_x=?, "
+        "min_y=?, min_z=?, max_x=?, max_y=?, max_z=?, obb=?, point_count=?, observation_count=?, "
+        "first_frame=?, last_frame=?, status=? WHERE id=?");
+    bind_node_fields(st, node);
+    st.bind(21, node.id);
+    st.run();
+    if (impl_->db.changes() == 0) throw StoreError(K::NotFound, "no node with id " + std::to_string(node.id));
+    impl_->touched();
+  });
+}
+
+std::optional<Node> Store::find_node(NodeId id) const {
+  return guarded(*impl_, [&]() -> std::optional<Node> {
+    sql::Statement st = impl_->db.prepare(std::string("SELECT ") + kNodeColumns + " FROM nodes WHERE id = ?");
+    st.bind(1, id);
+    if (!st.step()) return std::nullopt;
+    return read_node_row(st);
+  });
+}
+
+std::optional<Node> Store::find_node_by_external_id(SceneId scene, const std::string& external_id) const {
+  return guarded(*impl_, [&]() -> std::optional<Node> {
+    sql::Statement st = impl_->db.prepare(std::string("SELECT ") + kNodeColumns +
+                                          " FROM nodes WHERE scene_id = ? AND external_id = ?");
+    st.bind(1, scene).bind(2, external_id);
+    if (!st.step()) return std::nullopt;
+    return read_node_row(st);
+  });
+}
+
+Node Store::get_node(NodeId id) const {
+  auto n = find_node(id);
+  if (!n) throw StoreError(K::NotFound, "no node with id " + std::to_string(id) + " in '" + path() + "'");
+  return *n;
+}
+
+std::vector<Node> Store::nodes(SceneId scene) const {
+  return guarded(*impl_, [&] {
+    std::vector<Node> out;
+    sql::Statement st =
+        impl_->db.prepare(std::string("SELECT ") + kNodeColumns + " FROM nodes WHERE scene_id = ? ORDER BY id");
+    st.bind(1, scene);
+    while (st.step()) out.push_back(read_node_row(st));
+    return out;
+  });
+}
+
+}  // namespace fsg

@@ -1,0 +1,205 @@
+// Reading and writing every kind of record; transactions; validation.
+#include "storage/store.h"
+#include "tests/test_support.h"
+
+using namespace fsg;
+using fsg::test::TempDir;
+
+namespace {
+
+class StoreCrud : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    OpenOptions o;
+    o.mode = OpenOptions::Mode::Create;
+    store = std::make_unique<Store>(Store::open(tmp.path("crud.fsg"), o));
+    Scene s;
+    s.name = "kitchen";
+    s.up = {0, 0, 1};
+    ReferenceView v;
+    v.kind = ReferenceView::Kind::CameraPose;
+    v.camera_to_world(0, 3) = 1.5;
+    s.reference_view = v;
+    scene = store->add_scene(s);
+  }
+  NodeId add(const std::string& label, Role role, double x) {
+    Node n;
+    n.scene_id = scene;
+    n.label = label;
+    n.role = role;
+    n.box = {{x, 0, 0}, {x + 0.1, 0.1, 0.1}};
+    n.centroid = n.box.center();
+    return store->add_node(n);
+  }
+  TempDir tmp;
+  std::unique_ptr<Store> store;
+  SceneId scene{0};
+};
+
+}  // namespace
+
+TEST_F(StoreCrud, SceneRoundTripIncludingReferencePose) {
+  const Scene s = store->get_scene("kitchen");
+  EXPECT_EQ(s.id, scene);
+  ASSERT_TRUE(s.reference_view);
+  EXPECT_EQ(s.reference_view->kind, ReferenceView::Kind::CameraPose);
+  EXPECT_EQ(s.reference_view->camera_to_world(0, 3), 1.5);
+  try {
+    store->get_scene("garage");
+    FAIL();
+  } catch (const StoreError& e) {
+    EXPECT_EQ(e.kind(), StoreError::Kind::NotFound);
+    EXPECT_NE(std::string(e.what()).find("no scene named 'garage'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("(scenes: kitchen)"), std::string::npos);
+  }
+  EXPECT_THROW(store->add_scene(s), StoreError);  // duplicate name
+}
+
+TEST_F(StoreCrud, NodeRoundTripKeepsEveryField) {
+  Node n;
+  n.scene_id = scene;
+  n.external_id = "uuid-1";
+  n.role = Role::Carrier;
+  n.label = "drawer";
+  n.score = 0.123456789012345;
+  n.box = {{0.1, 0.2, 0.3}, {0.4, 0.5, 0.6}};
+  n.centroid = {0.25, 0.35, 0.45};
+  OrientedBox ob;
+  ob.center = {1, 2, 3};
+  ob.half_extents = {0.1, 0.2, 0.3};
+  ob.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  n.oriented_box = ob;
+  n.point_count = 42;
+  n.observation_count = 7;
+  n.first_frame = 3;
+  n.last_frame = 90;
+  n.status = NodeStatus::Retired;
+  n.id = store->add_node(n);
+  EXPECT_EQ(store->get_node(n.id), n);
+  EXPECT_EQ(*store->find_node_by_external_id(scene, "uuid-1"), n);
+  n.label = "drawer front";
+  store->update_node(n);
+  EXPECT_EQ(store->get_node(n.id).label, "drawer front");
+}
+
+TEST_F(StoreCrud, RejectsInvalidNodes) {
+  Node n;
+  n.scene_id = scene;
+  n.label = "bad";
+  n.box = {{1, 0, 0}, {0, 1, 1}};  // min > max
+  EXPECT_THROW(store->add_node(n), StoreError);
+  n.box = {{0, 0, 0}, {1, 1, 1}};
+  n.centroid.x() = std::nan("");
+  try {
+    store->add_node(n);
+    FAIL();
+  } catch (const StoreError& e) {
+    EXPECT_EQ(std::string(e.what()), "node 'bad' has a non-finite centroid, box or score");
+  }
+}
+
+TEST_F(StoreCrud, EdgesCandidatesAndHistory) {
+  const NodeId cab = add("cabinet", Role::Object, 0), drawer = add("drawer", Role::Carrier, 1),
+               handle = add("handle", Role::Unit, 2);
+  Edge e;
+  e.child_id = handle;
+  e.parent_id = drawer;
+  e.relation = "pull to open";
+  e.posterior = 0.8;
+  e.log_odds = 2.5;
+  e.decision = 2.27;
+  e.status = EdgeStatus::Provisional;
+  e.id = store->add_edge(e);
+  e.scene_id = scene;
+  EXPECT_EQ(store->parent_edges(handle), std::vector<Edge>{e});
+  EXPECT_EQ(store->child_edges(drawer), std::vector<Edge>{e});
+  EXPECT_THROW(store->add_edge(e), StoreError);  // same child, parent and kind
+
+  std::vector<Candidate> cands = {{handle, drawer, 0.7, 2.5, 4, 2.14},
+                                  {handle, cab, 0.2, 0.5, 2, -1.1},
+                                  {handle, kNoNode, 0.1, 0.0, 0, -2.3}};
+  store->set_candidates(handle, cands);
+  EXPECT_EQ(store->candidates(handle), cands);  // ordered by probability
+  store->set_candidates(handle, {cands[0]});    // replaces
+  EXPECT_EQ(store->candidates(handle).size(), 1u);
+
+  std::vector<CandidateSnapshot> hist = {{handle, 1, drawer, 0.5, 0.9}, {handle, 1, kNoNode, 0.5, 0.0},
+                                         {handle, 2, drawer, 0.6, 1.8}};
+  store->add_candidate_history(hist);
+  EXPECT_EQ(store->candidate_history(handle), hist);
+  EXPECT_EQ(store->scene_candidate_history(scene), hist);
+}
+
+TEST_F(StoreCrud, EdgeBetweenScenesIsRefused) {
+  const NodeId a = add("cabinet", Role::Object, 0);
+  Scene other;
+  other.name = "bedroom";
+  const SceneId s2 = store->add_scene(other);
+  Node n;
+  n.scene_id = s2;
+  n.label = "knob";
+  n.box = {{0, 0, 0}, {1, 1, 1}};
+  const NodeId b = store->add_node(n);
+  Edge e;
+  e.child_id = b;
+  e.parent_id = a;
+  try {
+    store->add_edge(e);
+    FAIL();
+  } catch (const StoreError& err) {
+    EXPECT_NE(std::string(err.what()).find("joins nodes of different scenes"), std::string::npos);
+  }
+}
+
+TEST_F(StoreCrud, GeometryAndObservationsRoundTrip) {
+  const NodeId n = add("kettle", Role::Object, 0);
+  PointCloud pc;
+  for (int i = 0; i < 100; ++i) {
+    pc.xyz.emplace_back(0.001f * i, 1.0f / (i + 1), -3.25f);
+    pc.rgb.push_back({static_cast<std::uint8_t>(i), 200, 3});
+  }
+  store->set_geometry(n, pc);
+  EXPECT_EQ(*store->geometry(n), pc);
+  Observation o;
+  o.node_id = n;
+  o.frame = 12;
+  o.box2d = {10, 20, 110.5, 220};
+  o.score = 0.66;
+  o.camera_position = {1, 2, 3};
+  o.view_direction = {0, 0.6, 0.8};
+  store->add_observation(o);
+  EXPECT_EQ(store->observations(n), std::vector<Observation>{o});
+  const StoreStats st = store->stats(scene);
+  ASSERT_EQ(st.scenes.size(), 1u);
+  EXPECT_EQ(st.scenes[0].points, 100);
+  EXPECT_EQ(st.scenes[0].observations, 1);
+}
+
+TEST_F(StoreCrud, UncommittedTransactionRollsBack) {
+  {
+    Store::Transaction tx(*store);
+    add("ghost", Role::Object, 5);
+    // no commit
+  }
+  EXPECT_TRUE(store->nodes(scene).empty());
+  {
+    Store::Transaction tx(*store);
+    add("real", Role::Object, 5);
+    tx.commit();
+  }
+  EXPECT_EQ(store->nodes(scene).size(), 1u);
+}
+
+TEST_F(StoreCrud, DeletingASceneCascadesAndCleansTheRtree) {
+  const NodeId a = add("cabinet", Role::Object, 0), b = add("knob", Role::Unit, 0.05);
+  Edge e;
+  e.child_id = b;
+  e.parent_id = a;
+  store->add_edge(e);
+  store->set_candidates(b, {{b, a, 1.0, 1.0, 1, 1.0}});
+  store->delete_scene(scene);
+  EXPECT_FALSE(store->find_node(a));
+  EXPECT_TRUE(store->candidates(b).empty());
+  EXPECT_TRUE(store->nodes_overlapping(scene, {{-10, -10, -10}, {10, 10, 10}}).empty());
+  EXPECT_EQ(store->check_integrity(), "ok");
+}

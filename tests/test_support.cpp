@@ -1,0 +1,56 @@
+#include "tests/test_support.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace fsg::test {
+
+TempDir::TempDir() {
+  std::random_device rd;
+  dir_ = std::filesystem::temp_directory_path() /
+         ("fsg-test-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
+  std::filesystem::create_directories(dir_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(dir_, ec);
+}
+
+std::string shared_data(const std::string& sub) {
+  const std::filesystem::path p = std::filesystem::path(FSG_SHARED_DIR) / "data" / sub;
+  return std::filesystem::exists(p) ? p.string() : std::string();
+}
+
+std::string source_path(const std::string& rel) { return (std::filesystem::path(FSG_SOURCE_DIR) / rel).string(); }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+CommandResult run_fsg(const std::string& args, const std::string& stdin_text) {
+  TempDir tmp;
+  const std::string in = tmp.path("stdin"), out = tmp.path("stdout"), err = tmp.path("stderr");
+  write_text(in, stdin_text);
+  const std::string cmd = std::string("'") + FSG_BINARY + "' " + args + " <'" + in + "' >'" + out + "' 2>'" + err + "'";
+  const int status = std::system(cmd.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+}  // namespace fsg::test

@@ -1,0 +1,284 @@
+#include "engine/labels/label_similarity.h"
+
+#include "engine/labels/label_embeddings.h"
+#include "engine/labels/label_files.h"
+#include "engine/labels/label_phrase.h"
+#include "engine/labels/label_text.h"
+#include "engine/labels/wordnet.h"
+#include "engine/labels/wordnet_relatedness.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <mutex>
+#include <shared_mutex>
+#include <unordered_map>
+
+namespace fsg {
+namespace {
+
+using namespace label_constants;
+
+std::string fmt(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", x);
+  return buf;
+}
+
+std::string join_words(const std::vector<std::string>& w) {
+  std::string out;
+  for (const auto& s : w) out += (out.empty() ? "" : " ") + s;
+  return out;
+}
+
+bool contains(const std::vector<std::string>& sorted, const std::string& x) {
+  return std::binary_search(sorted.begin(), sorted.end(), x);
+}
+
+// Keeps caches from growing without bound on endless free text.
+constexpr std::size_t kMaxCachedPairs = 1u << 20;
+constexpr std::size_t kMaxCachedLabels = 1u << 16;
+
+}  // namespace
+
+struct LabelSimilarity::Impl {
+  std::shared_ptr<const WordNetNouns> wn;
+  std::shared_ptr<const LabelEmbeddings> emb;
+  std::string warning;
+
+  mutable std::shared_mutex phrases_mu;
+  mutable std::unordered_map<std::string, std::shared_ptr<const std::vector<LabelPhrase>>> phrases;
+  mutable std::shared_mutex pairs_mu;
+  mutable std::unordered_map<std::string, double> pairs;
+
+  std::shared_ptr<const std::vector<LabelPhrase>> analyse(std::string_view label) const {
+    const std::string key(label);
+    {
+      std::shared_lock<std::shared_mutex> lock(phrases_mu);
+      if (auto it = phrases.find(key); it != phrases.end()) return it->second;
+    }
+    auto alts = std::make_shared<std::vector<LabelPhrase>>();
+    for (const std::string& alt : labels::split_alternatives(label)) {
+      try {
+        alts->push_back(analyse_phrase(alt, wn.get()));
+      } catch (const std::exception&) {
+        alts->push_back(analyse_phrase(alt, nullptr));  // a corrupt WordNet entry: judge this one lexically
+      }
+    }
+    std::unique_lock<std::shared_mutex> lock(phrases_mu);
+    if (phrases.size() >= kMaxCachedLabels) phrases.clear();
+    return phrases.emplace(key, std::move(alts)).first->second;
+  }
+
+  // Two single alternatives, without embeddings.
+  LabelExplanation phrase_pair(const LabelPhrase& p, const LabelPhrase& q) const {
+    if (p.text == q.text) return {1.0, "identical", "'" + p.text + "'"};
+    if (p.head == q.head && p.modifiers == q.modifiers)
+      return {1.0, "identical", "same head '" + p.head + "' and modifiers after normalisation"};
+    // Modifier agreement: equal 1, one side narrowing kNarrowing, else kOtherModifiers;
+    // the score is head relation x modifier agreement (so exactly these for the same head).
+    const bool p_in_q = std::includes(q.modifiers.begin(), q.modifiers.end(), p.modifiers.begin(), p.modifiers.end());
+    const bool q_in_p = std::includes(p.modifiers.begin(), p.modifiers.end(), q.modifiers.begin(), q.modifiers.end());
+    const double cap = (p_in_q && q_in_p) ? 1.0 : (p_in_q || q_in_p) ? kNarrowing : kOtherModifiers;
+    const std::string mods_text = (p_in_q || q_in_p)
+                                      ? "'" + join_words(p_in_q ? q.modifiers : p.modifiers) + "' narrows"
+                                      : "different modifiers '" + join_words(p.modifiers) + "' / '" +
+                                            join_words(q.modifiers) + "'";
+    if (p.head == q.head) return {cap, "head noun", "same head '" + p.head + "'; " + mods_text};
+    LabelExplanation head;
+    if (wn && !p.concept.empty() && !q.concept.empty()) {
+      try {
+        const ConceptScore c = concept_similarity(*wn, p.concept, q.concept);
+        head = {c.score, "wordnet", c.detail};
+      } catch (const std::exception& e) {
+        head = {kFallbackScale * labels::trigram_dice(p.head, q.head), "lexical fallback",
+                std::string("WordNet entry unreadable (") + e.what() + "); trigram dice of the heads"};
+      }
+    } else {
+      const double d = labels::trigram_dice(p.head, q.head);
+      head = {kFallbackScale * d, "lexical fallback",
+              "trigram dice of heads '" + p.head + "' and '" + q.head + "' " + fmt(d) + " x " + fmt(kFallbackScale) +
+                  (wn ? " (not in WordNet)" : "")};
+    }
+    if (cap < 1.0) {
+      head.detail += "; x " + fmt(cap) + " for modifiers: " + mods_text;
+      head.score *= cap;
+    }
+    return head;
+  }
+
+  // Two alternatives, embeddings first.
+  LabelExplanation alt_pair(const LabelPhrase& p, const LabelPhrase& q) const {
+    if (emb && p.text != q.text)
+      if (const auto c = emb->cosine(p.text, q.text))
+        return {*c, "embedding", "cosine of '" + p.text + "' and '" + q.text + "' in " + emb->source()};
+    return phrase_pair(p, q);
+  }
+
+  LabelExplanation explain(std::string_view a, std::string_view b) const {
+    const std::string na = normalize_label(a), nb = normalize_label(b);
+    if (na.empty() || nb.empty()) return {0.0, "identical", "an empty label matches nothing"};
+    if (na == nb) return {1.0, "identical", "'" + na + "'"};
+    if (emb)
+      if (const auto c = emb->cosine(a, b))
+        return {*c, "embedding", "cosine of '" + na + "' and '" + nb + "' in " + emb->source()};
+    const auto pa = analyse(a), pb = analyse(b);
+    const bool several = pa->size() > 1 || pb->size() > 1;
+    LabelExplanation best{-1.0, "", ""};
+    for (const LabelPhrase& p : *pa)
+      for (const LabelPhrase& q : *pb) {
+        LabelExplanation e = alt_pair(p, q);
+        // On a tie an identical alternative is the better reason to give.
+        const bool better = e.score > best.score ||
+                            (e.score == best.score && e.rule == "identical" && best.rule != "alternative");
+        if (!better) continue;
+        if (several) {
+          if (e.rule == "identical") e.rule = "alternative";
+          e.detail = "alternative '" + p.text + "' vs '" + q.text + "': " + e.detail;
+        }
+        best = std::move(e);
+      }
+    return best;
+  }
+
+  double similarity(std::string_view a, std::string_view b) const {
+    if (b < a) std::swap(a, b);
+    // One reused buffer per thread: a cached call allocates nothing.
+    thread_local std::string key;
+    key.assign(a);
+    key += '\x1f';
+    key.append(b);
+    {
+      std::shared_lock<std::shared_mutex> lock(pairs_mu);
+      if (auto it = pairs.find(key); it != pairs.end()) return it->second;
+    }
+    const double s = std::clamp(explain(a, b).score, 0.0, 1.0);
+    std::unique_lock<std::shared_mutex> lock(pairs_mu);
+    if (pairs.size() >= kMaxCachedPairs) pairs.clear();
+    pairs.emplace(key, s);
+    return s;
+  }
+};
+
+LabelSettings LabelSettings::from_environment() {
+  LabelSettings s;
+  if (const char* e = std::getenv("FSG_WORDNET_DIR"); e && *e) s.wordnet_dir = e;
+  if (const char* e = std::getenv("FSG_LABEL_EMBEDDINGS"); e && *e) s.embeddings_file = e;
+  if (const char* e = std::getenv("FSG_NO_WORDNET"); e && std::string(e) == "1") s.use_wordnet = false;
+  return s;
+}
+
+LabelSimilarity::LabelSimilarity(std::shared_ptr<const WordNetNouns> wordnet,
+                                 std::shared_ptr<const LabelEmbeddings> embeddings, std::string wordnet_warning)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->wn = std::move(wordnet);
+  impl_->emb = std::move(embeddings);
+  impl_->warning = std::move(wordnet_warning);
+}
+
+LabelSimilarity::~LabelSimilarity() = default;
+
+std::unique_ptr<LabelSimilarity> LabelSimilarity::create(const LabelSettings& settings, std::ostream* warnings) {
+  std::shared_ptr<const WordNetNouns> wn;
+  std::string warning;
+  if (settings.use_wordnet) {
+    const std::string dir = settings.wordnet_dir.empty() ? default_wordnet_dir() : settings.wordnet_dir;
+    try {
+      wn = load_wordnet(dir);
+    } catch (const std::exception& e) {
+      warning = std::string("fsg: warning: WordNet not loaded (") + e.what() +
+                "); label similarity uses the lexical fallback (docs/labels.md)";
+      if (warnings) *warnings << warning << "\n";
+    }
+  }
+  std::shared_ptr<const LabelEmbeddings> emb;
+  if (!settings.embeddings_file.empty()) emb = load_label_embeddings(settings.embeddings_file);
+  return std::make_unique<LabelSimilarity>(std::move(wn), std::move(emb), std::move(warning));
+}
+
+std::unique_ptr<LabelSimilarity> LabelSimilarity::lexical_fallback() {
+  return std::make_unique<LabelSimilarity>(nullptr, nullptr);
+}
+
+const LabelSimilarity& LabelSimilarity::shared() {
+  static const std::unique_ptr<LabelSimilarity> instance = [] {
+    LabelSettings s = LabelSettings::from_environment();
+    try {
+      return create(s, &std::cerr);
+    } catch (const std::exception& e) {
+      std::cerr << "fsg: warning: label embeddings not loaded (" << e.what() << "); using WordNet only\n";
+      s.embeddings_file.clear();
+      return create(s, &std::cerr);
+    }
+  }();
+  return *instance;
+}
+
+double LabelSimilarity::similarity(std::string_view a, std::string_view b) const { return impl_->similarity(a, b); }
+
+LabelExplanation LabelSimilarity::explain(std::string_view a, std::string_view b) const {
+  LabelExplanation e = impl_->explain(a, b);
+  e.score = std::clamp(e.score, 0.0, 1.0);
+  return e;
+}
+
+bool LabelSimilarity::matches(std::string_view term, std::string_view label) const {
+  const auto ts = impl_->analyse(term), ls = impl_->analyse(label);
+  for (const LabelPhrase& t : *ts)
+    for (const LabelPhrase& l : *ls) {
+      if (t.head == l.head &&
+          std::includes(l.modifiers.begin(), l.modifiers.end(), t.modifiers.begin(), t.modifiers.end()))
+        return true;  // "handle" matches "drawer handle": a modifier narrows
+      // "switch" vs "switch panel", "door" vs "door handle": the head decides.
+      // A phrase WordNet knows whole ("remote control") has no free modifiers.
+      const bool names_a_modifier = contains(l.modifiers, t.head) || contains(l.modifiers, t.surface_head) ||
+                                    contains(l.modifiers, t.text);
+      if (t.head != l.head && names_a_modifier && !l.lexicalised) continue;
+      if (std::clamp(impl_->alt_pair(t, l).score, 0.0, 1.0) >= kMatchThreshold) return true;
+    }
+  return false;
+}
+
+std::vector<std::pair<std::string, double>> LabelSimilarity::top_k(std::string_view label,
+                                                                   const std::vector<std::string>& vocabulary,
+                                                                   std::size_t k) const {
+  struct Row {
+    std::size_t index;
+    double score;
+    bool exact;
+  };
+  std::vector<Row> rows;
+  rows.reserve(vocabulary.size());
+  for (std::size_t i = 0; i < vocabulary.size(); ++i)
+    rows.push_back({i, similarity(label, vocabulary[i]), vocabulary[i] == label});
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) {
+    if (x.score != y.score) return x.score > y.score;
+    return x.exact && !y.exact;
+  });
+  std::vector<std::pair<std::string, double>> out;
+  for (std::size_t i = 0; i < rows.size() && i < k; ++i) out.emplace_back(vocabulary[rows[i].index], rows[i].score);
+  return out;
+}
+
+bool LabelSimilarity::in_top_k(std::string_view label, std::string_view target,
+                               const std::vector<std::string>& vocabulary, std::size_t k) const {
+  if (k == 0) return false;
+  const double t = similarity(label, target);
+  std::size_t higher = 0;
+  for (const std::string& v : vocabulary)
+    if (similarity(label, v) > t) ++higher;
+  return higher < k;
+}
+
+std::string LabelSimilarity::name() const {
+  std::string base = impl_->wn ? "wordnet-3.0 wu-palmer + head noun" : "lexical fallback (trigram dice) + head noun";
+  if (impl_->emb) return "embeddings:" + impl_->emb->source() + " (cosine; uncovered labels: " + base + ")";
+  return base;
+}
+
+bool LabelSimilarity::has_wordnet() const { return impl_->wn != nullptr; }
+bool LabelSimilarity::has_embeddings() const { return impl_->emb != nullptr; }
+const std::string& LabelSimilarity::wordnet_warning() const { return impl_->warning; }
+
+}  // namespace fsg

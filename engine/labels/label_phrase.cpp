@@ -85,9 +85,13 @@ LabelPhrase analyse_phrase(std::string_view alternative, const WordNetNouns* wor
   for (std::size_t i = 0; i < n; ++i)
     if (i != h && p.tokens[i] != "of") mods.push_back(p.tokens[i]);
 
+  std::vector<std::string> absorbed;  // modifiers that are part of the WordNet lemma
   auto finish = [&]() {
     std::sort(mods.begin(), mods.end());
     mods.erase(std::unique(mods.begin(), mods.end()), mods.end());
+    std::sort(absorbed.begin(), absorbed.end());
+    std::set_difference(mods.begin(), mods.end(), absorbed.begin(), absorbed.end(),
+                        std::back_inserter(p.free_modifiers));
     p.modifiers = std::move(mods);
     return p;
   };
@@ -116,11 +120,12 @@ LabelPhrase analyse_phrase(std::string_view alternative, const WordNetNouns* wor
     if (multiword && confirms_head(wn, lemma, word_head)) {
       p.head = word_head;
       for (std::size_t j = i; j < n; ++j)
-        if (j != h && p.tokens[j] != "of") mods.push_back(p.tokens[j]);
+        if (j != h && p.tokens[j] != "of") mods.push_back(p.tokens[j]), absorbed.push_back(p.tokens[j]);
     } else if (!multiword && split_compound(wn, p.tokens[h], split) && !split.head.empty() &&
                confirms_head(wn, lemma, split.head)) {
       p.head = split.head;  // "doorknob": head knob, modifier door
       mods.push_back(split.prefix);
+      absorbed.push_back(split.prefix);
     } else {
       p.head = lemma;  // atomic: "remote_control"
     }

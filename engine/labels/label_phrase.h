@@ -16,6 +16,7 @@ struct LabelPhrase {
   std::string surface_head;            // the head word as written ("nightstand", "doors")
   std::string head;                    // the head: a WordNet lemma, a compound's last part, or singularised word
   std::vector<std::string> modifiers;  // the other words (sorted, unique, without "of")
+  std::vector<std::string> free_modifiers;  // those outside `concept` ("trash bin": none, trash_bin has it)
   std::string concept;                 // WordNet lemma the head resolves to ("" when unknown)
   bool lexicalised{false};             // WordNet knows the whole phrase as one lemma
 };

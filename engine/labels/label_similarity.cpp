@@ -78,14 +78,22 @@ struct LabelSimilarity::Impl {
       return {1.0, "identical", "same head '" + p.head + "' and modifiers after normalisation"};
     // Modifier agreement: equal 1, one side narrowing kNarrowing, else kOtherModifiers;
     // the score is head relation x modifier agreement (so exactly these for the same head).
-    const bool p_in_q = std::includes(q.modifiers.begin(), q.modifiers.end(), p.modifiers.begin(), p.modifiers.end());
-    const bool q_in_p = std::includes(p.modifiers.begin(), p.modifiers.end(), q.modifiers.begin(), q.modifiers.end());
+    // Between different heads only modifiers outside the WordNet lemmas count:
+    // trash_bin already means what "trash" adds to "bin".
+    const bool same_head = p.head == q.head;
+    const auto& pm = same_head ? p.modifiers : p.free_modifiers;
+    const auto& qm = same_head ? q.modifiers : q.free_modifiers;
+    const bool p_in_q = std::includes(qm.begin(), qm.end(), pm.begin(), pm.end());
+    const bool q_in_p = std::includes(pm.begin(), pm.end(), qm.begin(), qm.end());
     const double cap = (p_in_q && q_in_p) ? 1.0 : (p_in_q || q_in_p) ? kNarrowing : kOtherModifiers;
-    const std::string mods_text = (p_in_q || q_in_p)
-                                      ? "'" + join_words(p_in_q ? q.modifiers : p.modifiers) + "' narrows"
-                                      : "different modifiers '" + join_words(p.modifiers) + "' / '" +
-                                            join_words(q.modifiers) + "'";
-    if (p.head == q.head) return {cap, "head noun", "same head '" + p.head + "'; " + mods_text};
+    std::vector<std::string> extra;
+    if (p_in_q != q_in_p)
+      std::set_difference((p_in_q ? qm : pm).begin(), (p_in_q ? qm : pm).end(), (p_in_q ? pm : qm).begin(),
+                          (p_in_q ? pm : qm).end(), std::back_inserter(extra));
+    const std::string mods_text = (p_in_q || q_in_p) ? "'" + join_words(extra) + "' narrows"
+                                                     : "different modifiers '" + join_words(pm) + "' / '" +
+                                                           join_words(qm) + "'";
+    if (same_head) return {cap, "head noun", "same head '" + p.head + "'; " + mods_text};
     LabelExplanation head;
     if (wn && !p.concept.empty() && !q.concept.empty()) {
       try {

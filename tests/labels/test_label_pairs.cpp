@@ -99,6 +99,7 @@ const Exact kExact[] = {
     {"faucet", "faucet / knob / handle", 1.0, "alternative"},
     {"Doors", "door", 1.0, "identical"},
     {"trash can", "trashcan", 1.0, "identical"},  // both resolve to trash_can
+    {"trash bin", "trashcan", 1.0, "wordnet"},    // trash_bin and trash_can: one synset; "trash" is inside the lemma
     {"door knob", "doorknob", 1.0, "identical"},  // doorknob is-a knob: head knob, modifier door
     {"remote", "remote control", 1.0, "wordnet"},  // one synset
     {"dresser", "chest of drawers", 1.0, "wordnet"},

@@ -215,7 +215,7 @@ const LabelSimilarity& LabelSimilarity::shared() {
     try {
       return create(s, &std::cerr);
     } catch (const std::exception& e) {
-      std::cerr << "fsg: warning: label embeddings not loaded (" << e.what() << "); using WordNet only\n";
+      std::cerr << "fsg: warning: label embeddings not loaded (" << e.what() << "); ignoring FSG_LABEL_EMBEDDINGS\n";
       s.embeddings_file.clear();
       return create(s, &std::cerr);
     }
@@ -277,6 +277,12 @@ bool LabelSimilarity::in_top_k(std::string_view label, std::string_view target,
   for (const std::string& v : vocabulary)
     if (similarity(label, v) > t) ++higher;
   return higher < k;
+}
+
+bool LabelSimilarity::vocabulary_hit(std::string_view label, std::string_view target,
+                                     const std::vector<std::string>& vocabulary, std::size_t k,
+                                     double threshold) const {
+  return similarity(label, target) > threshold || in_top_k(label, target, vocabulary, k);
 }
 
 std::string LabelSimilarity::name() const {

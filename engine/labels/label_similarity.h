@@ -88,6 +88,12 @@ class LabelSimilarity {
   bool in_top_k(std::string_view label, std::string_view target, const std::vector<std::string>& vocabulary,
                 std::size_t k) const;
 
+  // The evaluation's label hit (method.md): `target` is within the top k of
+  // `vocabulary` for `label` (in_top_k) or similarity(label, target) > threshold.
+  // Nodes: k = 3, threshold 0.75; triplet endpoints: k = 5, threshold 0.70.
+  bool vocabulary_hit(std::string_view label, std::string_view target, const std::vector<std::string>& vocabulary,
+                      std::size_t k, double threshold) const;
+
   // Names the measure; every evaluation report prints it.
   std::string name() const;
   bool has_wordnet() const;

@@ -91,6 +91,45 @@ TEST(LabelCli, MissingWordNetWarnsOnceAndStillAnswers) {
   EXPECT_EQ(r.out.substr(0, 16), "0.900  head noun");
 }
 
+// Environment settings reach LabelSimilarity::shared(), which ingest and the evaluation use.
+TEST(LabelCli, EnvironmentSelectsTheSharedMeasure) {
+  test::TempDir tmp;
+  ::setenv("FSG_NO_WORDNET", "1", 1);
+  auto r = run_fsg("label sim cupboard cabinet --json");
+  ::unsetenv("FSG_NO_WORDNET");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(nlohmann::json::parse(r.out)["measure"], "lexical fallback (trigram dice) + head noun");
+
+  test::write_text(tmp.path("e.txt"), "cupboard\t1 0\ncabinet\t0 1\n");
+  ::setenv("FSG_LABEL_EMBEDDINGS", tmp.path("e.txt").c_str(), 1);
+  r = run_fsg("label sim cupboard cabinet --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["rule"], "embedding");
+  EXPECT_DOUBLE_EQ(j["score"].get<double>(), 0.0);
+  EXPECT_EQ(j["measure"].get<std::string>().rfind("embeddings:" + tmp.path("e.txt") + " (cosine", 0), 0u);
+
+  ::setenv("FSG_LABEL_EMBEDDINGS", tmp.path("none.txt").c_str(), 1);
+  r = run_fsg("label sim cupboard cabinet --no-wordnet");
+  ::unsetenv("FSG_LABEL_EMBEDDINGS");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "fsg label: cannot read embeddings file " + tmp.path("none.txt") + "\n");
+}
+
+TEST(LabelCli, UnreadableEmbeddingsInTheEnvironmentWarnAndAreIgnored) {
+  test::TempDir tmp;
+  ::setenv("FSG_LABEL_EMBEDDINGS", tmp.path("none.txt").c_str(), 1);
+  ::setenv("FSG_NO_WORDNET", "1", 1);
+  const auto r = run_fsg("label sim handle 'drawer handle'");
+  ::unsetenv("FSG_LABEL_EMBEDDINGS");
+  ::unsetenv("FSG_NO_WORDNET");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.err, "fsg: warning: label embeddings not loaded (cannot read embeddings file " + tmp.path("none.txt") +
+                       "); ignoring FSG_LABEL_EMBEDDINGS\n");
+  EXPECT_EQ(r.out.substr(0, 16), "0.900  head noun");
+}
+
 TEST(LabelCli, ErrorsAndExitCodes) {
   test::TempDir tmp;
   auto r = run_fsg("label frob a b");

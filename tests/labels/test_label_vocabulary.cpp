@@ -104,5 +104,20 @@ TEST(LabelVocabulary, TopKOrderTiesAndBounds) {
   EXPECT_FALSE(m->in_top_k("handle", "handle", vocab, 0));
 }
 
+TEST(LabelVocabulary, EvaluationHitIsTopKOrAboveThreshold) {
+  FSG_REQUIRE_WORDNET(m);
+  const std::vector<std::string> vocab = {"handle", "drawer handle", "door handle", "knob"};
+  // Not in the top 1 (handle scores 1.0), but 0.9 > 0.75.
+  EXPECT_FALSE(m->in_top_k("handle", "door handle", vocab, 1));
+  EXPECT_TRUE(m->vocabulary_hit("handle", "door handle", vocab, 1, 0.75));
+  // knob: rank 4 and 0.68.
+  EXPECT_FALSE(m->vocabulary_hit("handle", "knob", vocab, 3, 0.75));
+  EXPECT_TRUE(m->vocabulary_hit("handle", "knob", vocab, 4, 0.75));
+  EXPECT_TRUE(m->vocabulary_hit("handle", "knob", vocab, 1, 0.6));
+  // Strictly greater: a score equal to the threshold is not a hit by threshold.
+  EXPECT_FALSE(m->vocabulary_hit("cupboard", "cabinet", {"cabinet / closet", "cabinet / dresser", "wardrobe",
+                                                          "closet", "cabinet"}, 1, 0.8));
+}
+
 }  // namespace
 }  // namespace fsg

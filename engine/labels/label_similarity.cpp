@@ -254,15 +254,35 @@ std::vector<std::pair<std::string, double>> LabelSimilarity::top_k(std::string_v
   struct Row {
     std::size_t index;
     double score;
-    bool exact;
+    bool exact;         // spelled exactly like `label`
+    bool shares_words;  // has an alternative with the same normalised words
   };
+  const auto alternatives = [](std::string_view l) {
+    std::vector<std::string> out;
+    const std::string n = normalize_label(l);
+    for (std::size_t start = 0; start <= n.size();) {
+      const std::size_t end = std::min(n.find(" / ", start), n.size());
+      out.push_back(n.substr(start, end - start));
+      start = end + 3;
+    }
+    return out;
+  };
+  const auto mine = alternatives(label);
   std::vector<Row> rows;
   rows.reserve(vocabulary.size());
-  for (std::size_t i = 0; i < vocabulary.size(); ++i)
-    rows.push_back({i, similarity(label, vocabulary[i]), vocabulary[i] == label});
+  for (std::size_t i = 0; i < vocabulary.size(); ++i) {
+    const auto theirs = alternatives(vocabulary[i]);
+    const bool shares = std::any_of(theirs.begin(), theirs.end(), [&](const std::string& t) {
+      return std::find(mine.begin(), mine.end(), t) != mine.end();
+    });
+    rows.push_back({i, similarity(label, vocabulary[i]), vocabulary[i] == label, shares});
+  }
+  // Ties: the exact spelling, then a shared alternative (stronger evidence than
+  // a synonym at the same score), then vocabulary order.
   std::stable_sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) {
     if (x.score != y.score) return x.score > y.score;
-    return x.exact && !y.exact;
+    if (x.exact != y.exact) return x.exact;
+    return x.shares_words && !y.shares_words;
   });
   std::vector<std::pair<std::string, double>> out;
   for (std::size_t i = 0; i < rows.size() && i < k; ++i) out.emplace_back(vocabulary[rows[i].index], rows[i].score);

@@ -78,8 +78,9 @@ class LabelSimilarity {
   bool matches(std::string_view term, std::string_view label) const;
   double match_threshold() const { return label_constants::kMatchThreshold; }
 
-  // The k most similar vocabulary entries, best first; ties keep the entry
-  // spelled exactly like `label` first, then vocabulary order.
+  // The k most similar vocabulary entries, best first; ties put the entry
+  // spelled exactly like `label` first, then entries sharing one of its
+  // normalised alternatives, then vocabulary order.
   std::vector<std::pair<std::string, double>> top_k(std::string_view label, const std::vector<std::string>& vocabulary,
                                                     std::size_t k) const;
   // Evaluation helper: is `target` within the top k of `vocabulary` for

@@ -97,6 +97,10 @@ TEST(LabelVocabulary, TopKOrderTiesAndBounds) {
   // The exact spelling wins a tie at 1.0 over a normalised twin.
   const auto twins = m->top_k("doors", {"door", "doors"}, 2);
   EXPECT_EQ(twins[0].first, "doors");
+  // A shared alternative beats a WordNet synonym at the same score.
+  const auto chest = m->top_k("Chest-of-Drawers", {"dresser / nightstand", "chest of drawers / dresser"}, 2);
+  EXPECT_EQ(chest[0], (std::pair<std::string, double>{"chest of drawers / dresser", 1.0}));
+  EXPECT_EQ(chest[1], (std::pair<std::string, double>{"dresser / nightstand", 1.0}));
   // Shared ranks: "door handle" ties "drawer handle" at rank 2, both are in a top 2.
   EXPECT_TRUE(m->in_top_k("handle", "door handle", vocab, 2));
   EXPECT_FALSE(m->in_top_k("handle", "knob", vocab, 3));

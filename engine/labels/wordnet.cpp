@@ -162,7 +162,7 @@ WordNetNouns::WordNetNouns(std::string index_noun, std::string data_noun, std::s
   s_->index_lines = entry_line_starts(s_->index);
   s_->exc_lines = entry_line_starts(s_->exc);
   if (s_->index_lines.empty()) throw std::runtime_error("index.noun: no entries");
-  const auto by_lemma = [this](const std::string* text) {
+  const auto by_lemma = [](const std::string* text) {
     return [text](std::uint32_t a, std::uint32_t b) {
       return first_field(line_at(*text, a)) < first_field(line_at(*text, b));
     };

@@ -3,11 +3,13 @@
 #include "engine/labels/label_files.h"
 #include "engine/labels/wordnet.h"
 #include "engine/labels/wordnet_relatedness.h"
+#include "tests/test_support.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <map>
+#include <sstream>
 
 namespace fsg {
 namespace {
@@ -91,6 +93,36 @@ TEST(WordNetMini, LooksUpSensesInOrder) {
   EXPECT_TRUE(wn.senses("knobs").empty());
   EXPECT_TRUE(wn.senses("").empty());
   EXPECT_TRUE(wn.senses("zzz").empty());
+}
+
+TEST(WordNetMini, UnsortedIndexIsSortedAtLoad) {
+  MiniWordNet m(kMini);
+  // Reverse the entry lines (keep the header first).
+  std::vector<std::string> lines;
+  std::string header, line;
+  std::istringstream in(m.index);
+  std::getline(in, header);
+  while (std::getline(in, line)) lines.insert(lines.begin(), line);
+  std::string reversed = header + "\n";
+  for (const auto& l : lines) reversed += l + "\n";
+  ASSERT_NE(reversed, m.index);
+  const WordNetNouns wn(reversed, m.data, "");
+  EXPECT_EQ(wn.senses("cabinet"), std::vector<std::uint32_t>{m.offset["cabinet"]});
+  EXPECT_EQ(wn.senses("artifact"), std::vector<std::uint32_t>{m.offset["artifact"]});
+  EXPECT_EQ(wn.senses("table"), std::vector<std::uint32_t>{m.offset["table"]});
+}
+
+TEST(WordNetMini, LoaderReadsADirectoryAndNounExcIsOptional) {
+  MiniWordNet m(kMini);
+  test::TempDir dir;
+  test::write_text(dir.path("index.noun"), m.index);
+  test::write_text(dir.path("data.noun"), m.data);
+  auto wn = load_wordnet(dir.dir().string());
+  EXPECT_EQ(wn->morphy("knobs"), "knob");
+  EXPECT_EQ(wn->morphy("mice"), "");  // no noun.exc: rules only
+  test::write_text(dir.path("noun.exc"), "mice mouse\n");
+  wn = load_wordnet(dir.dir().string());
+  EXPECT_EQ(wn->morphy("mice"), "mouse");
 }
 
 TEST(WordNetMini, ParsesSynsets) {

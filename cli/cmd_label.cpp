@@ -102,9 +102,11 @@ int run_top(const Args& a, const LabelSimilarity& m) {
   const auto top = m.top_k(label, vocab, static_cast<std::size_t>(k));
   if (a.has("json")) {
     json rows = json::array();
-    for (std::size_t i = 0; i < top.size(); ++i)
-      rows.push_back({{"rank", i + 1}, {"label", top[i].first}, {"score", top[i].second},
-                      {"rule", m.explain(label, top[i].first).rule}});
+    for (std::size_t i = 0; i < top.size(); ++i) {
+      const LabelExplanation e = m.explain(label, top[i].first);
+      rows.push_back({{"rank", i + 1}, {"label", top[i].first}, {"score", top[i].second}, {"rule", e.rule},
+                      {"detail", e.detail}});
+    }
     print_json({{"label", label}, {"k", k}, {"measure", m.name()}, {"results", rows}});
     return kExitOk;
   }

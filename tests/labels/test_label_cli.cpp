@@ -63,6 +63,7 @@ TEST(LabelCli, TopRanksAVocabularyFile) {
   EXPECT_EQ(j["results"][2]["label"], "knob");
   EXPECT_EQ(j["results"][2]["rank"], 3);
   EXPECT_NEAR(j["results"][2]["score"].get<double>(), 0.68, 1e-12);
+  EXPECT_EQ(j["results"][2]["detail"], "definition: knob.n.02 is defined as a kind of 'handle' x sense weight 0.850");
 }
 
 TEST(LabelCli, FallbackAndEmbeddingsSettings) {

@@ -113,6 +113,9 @@ const Exact kExact[] = {
     {"handle", "knob", 0.8 * 0.85, "wordnet"},  // knob.n.02 "a round handle" is knob's second artifact sense
     {"ceiling light", "lamp", 0.8 * (16.0 / 18.0) * 0.9, "wordnet"},  // light.n.02 ~ lamp.n.01, narrowed
     {"", "cabinet", 0.0, "identical"},
+    // Words WordNet lacks: trigram dice of " qqqxv " and " qqqxw " (3 of 5 + 5) x 0.8.
+    {"qqqxv", "qqqxw", 0.8 * 6.0 / 10.0, "lexical fallback"},
+    {"qqqxv lamp", "lamp", 0.9, "head noun"},
 };
 
 TEST(LabelPairs, ExactScoresAndRules) {

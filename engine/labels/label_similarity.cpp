@@ -71,6 +71,35 @@ struct LabelSimilarity::Impl {
     return phrases.emplace(key, std::move(alts)).first->second;
   }
 
+  // Modifiers m and n agree when equal, or when WordNet puts them in one
+  // synset that is the first domain sense of at least one ("tv" and
+  // "television": television_receiver). Later-sense overlaps do not count.
+  bool modifier_synonyms(const std::string& m, const std::string& n) const {
+    if (!wn) return false;
+    try {
+      const std::string a = wn->morphy(m), b = wn->morphy(n);
+      if (a.empty() || b.empty()) return false;
+      const auto sa = domain_senses(*wn, a), sb = domain_senses(*wn, b);
+      if (sa.empty() || sb.empty()) return false;
+      return std::find(sb.begin(), sb.end(), sa.front()) != sb.end() ||
+             std::find(sa.begin(), sa.end(), sb.front()) != sa.end();
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+
+  // Is every modifier of `a` equal or synonymous to one of `b`? Records the synonym pairs used.
+  bool covered(const std::vector<std::string>& a, const std::vector<std::string>& b,
+               std::vector<std::string>& synonyms) const {
+    for (const std::string& m : a) {
+      if (std::binary_search(b.begin(), b.end(), m)) continue;
+      const auto it = std::find_if(b.begin(), b.end(), [&](const std::string& n) { return modifier_synonyms(m, n); });
+      if (it == b.end()) return false;
+      synonyms.push_back(std::min(m, *it) + " ~ " + std::max(m, *it));
+    }
+    return true;
+  }
+
   // Two single alternatives, without embeddings.
   LabelExplanation phrase_pair(const LabelPhrase& p, const LabelPhrase& q) const {
     if (p.text == q.text) return {1.0, "identical", "'" + p.text + "'"};
@@ -83,16 +112,23 @@ struct LabelSimilarity::Impl {
     const bool same_head = p.head == q.head;
     const auto& pm = same_head ? p.modifiers : p.free_modifiers;
     const auto& qm = same_head ? q.modifiers : q.free_modifiers;
-    const bool p_in_q = std::includes(qm.begin(), qm.end(), pm.begin(), pm.end());
-    const bool q_in_p = std::includes(pm.begin(), pm.end(), qm.begin(), qm.end());
+    std::vector<std::string> synonyms;  // "tv ~ television"
+    const bool p_in_q = covered(pm, qm, synonyms);
+    const bool q_in_p = covered(qm, pm, synonyms);
     const double cap = (p_in_q && q_in_p) ? 1.0 : (p_in_q || q_in_p) ? kNarrowing : kOtherModifiers;
-    std::vector<std::string> extra;
+    std::vector<std::string> extra, unused;
     if (p_in_q != q_in_p)
-      std::set_difference((p_in_q ? qm : pm).begin(), (p_in_q ? qm : pm).end(), (p_in_q ? pm : qm).begin(),
-                          (p_in_q ? pm : qm).end(), std::back_inserter(extra));
-    const std::string mods_text = (p_in_q || q_in_p) ? "'" + join_words(extra) + "' narrows"
-                                                     : "different modifiers '" + join_words(pm) + "' / '" +
-                                                           join_words(qm) + "'";
+      for (const std::string& m : p_in_q ? qm : pm)
+        if (!covered({m}, p_in_q ? pm : qm, unused)) extra.push_back(m);
+    std::string mods_text = (p_in_q && q_in_p)   ? "modifiers agree"
+                            : (p_in_q || q_in_p) ? "'" + join_words(extra) + "' narrows"
+                                                 : "different modifiers '" + join_words(pm) + "' / '" +
+                                                       join_words(qm) + "'";
+    if (!synonyms.empty()) {
+      std::sort(synonyms.begin(), synonyms.end());
+      synonyms.erase(std::unique(synonyms.begin(), synonyms.end()), synonyms.end());
+      mods_text += " (WordNet synonyms: " + join_words(synonyms) + ")";
+    }
     if (same_head) return {cap, "head noun", "same head '" + p.head + "'; " + mods_text};
     LabelExplanation head;
     if (wn && !p.concept.empty() && !q.concept.empty()) {

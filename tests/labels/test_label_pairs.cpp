@@ -107,6 +107,9 @@ const Exact kExact[] = {
     {"kitchen cabinet", "cabinet", 0.9, "head noun"},
     {"kitchen drawers", "drawer", 0.9, "head noun"},  // drawers: the plural of drawer, not the underwear
     {"door handle", "drawer handle", 0.8, "head noun"},
+    {"tv stand", "television stand", 1.0, "head noun"},  // tv, television: one synset (television_receiver)
+    {"small tv stand", "television stand", 0.9, "head noun"},
+    {"fridge door", "refrigerator door", 0.8, "head noun"},  // fridge is a kind of refrigerator, not a synonym
     {"stove", "oven", 0.8 * 22.0 / 24.0, "wordnet"},     // siblings under kitchen_appliance (depth 11)
     {"cupboard", "cabinet", 0.8, "wordnet"},             // cupboard.n.01: "a small room or cabinet ..."
     {"kitchen cabinet", "cupboard", 0.8 * 0.9, "wordnet"},  // definition link x narrowing
@@ -136,6 +139,8 @@ TEST(LabelPairs, ExplanationsNameTheEvidence) {
   EXPECT_EQ(m->explain("cupboard", "cabinet").detail,
             "definition: cupboard.n.01 is defined as a kind of 'cabinet' x sense weight 1.000");
   EXPECT_EQ(m->explain("faucet", "faucet / knob / handle").detail, "alternative 'faucet' vs 'faucet': 'faucet'");
+  EXPECT_EQ(m->explain("small tv stand", "television stand").detail,
+            "same head 'stand'; 'small' narrows (WordNet synonyms: television ~ tv)");
   EXPECT_EQ(m->explain("remote", "remote control").detail,
             "synonyms: both name remote_control.n.01 (sense weight 1.000)");
 }

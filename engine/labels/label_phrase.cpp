@@ -9,10 +9,11 @@
 namespace fsg {
 namespace {
 
+// sep '\0' joins without a separator.
 std::string join(const std::vector<std::string>& toks, std::size_t from, std::size_t to, char sep) {
   std::string out;
   for (std::size_t i = from; i < to; ++i) {
-    if (i > from) out += sep;
+    if (i > from && sep != '\0') out += sep;
     out += toks[i];
   }
   return out;
@@ -105,7 +106,9 @@ LabelPhrase analyse_phrase(std::string_view alternative, const WordNetNouns* wor
   // A phrase WordNet knows as one lemma (from the whole, or from a suffix that
   // contains the head word). Words before the suffix are modifiers.
   for (std::size_t i = 0; i <= h; ++i) {
-    const std::string lemma = lemma_of(wn, join(p.tokens, i, n, '_'));
+    std::string lemma = lemma_of(wn, join(p.tokens, i, n, '_'));
+    // Open and closed spellings of a compound are one word: "bath tub" is bathtub.
+    if (lemma.empty() && n - i > 1) lemma = lemma_of(wn, join(p.tokens, i, n, '\0'));
     if (lemma.empty()) continue;
     // Domain prior: "kitchen cabinet" is WordNet's body of advisers only; a
     // multiword lemma with no artifact sense loses to a head word that has one.

@@ -23,7 +23,7 @@ struct LabelPhrase {
 
 // `alternative` must be one normalised alternative (labels::split_alternatives).
 // With WordNet: the whole phrase is looked up first ("chest_of_drawers",
-// "remote_control"); a lexicalised phrase keeps its own head only when WordNet
+// "remote_control", and closed: "bath tub" -> bathtub); a lexicalised phrase keeps its own head only when WordNet
 // confirms it ("doorknob" is-a knob: head knob; "remote control" is not a
 // control: one atomic head). Otherwise the longest WordNet suffix that contains
 // the head word ("kitchen cabinet" -> cabinet), and closed compounds WordNet

@@ -101,6 +101,8 @@ const Exact kExact[] = {
     {"trash can", "trashcan", 1.0, "identical"},  // both resolve to trash_can
     {"trash bin", "trashcan", 1.0, "wordnet"},    // trash_bin and trash_can: one synset; "trash" is inside the lemma
     {"door knob", "doorknob", 1.0, "identical"},  // doorknob is-a knob: head knob, modifier door
+    {"cup board", "cupboard", 1.0, "identical"},  // the closed spelling is the WordNet lemma
+    {"bath tub", "tub", 1.0, "wordnet"},          // bathtub: one synset with tub
     {"remote", "remote control", 1.0, "wordnet"},  // one synset
     {"dresser", "chest of drawers", 1.0, "wordnet"},
     {"handle", "drawer handle", 0.9, "head noun"},

@@ -83,6 +83,15 @@ LabelEmbeddings LabelEmbeddings::parse(std::istream& in, const std::string& sour
   return e;
 }
 
+LabelEmbeddings LabelEmbeddings::from_pairs(const std::vector<std::pair<std::string, std::vector<float>>>& pairs,
+                                            const std::string& source) {
+  LabelEmbeddings e;
+  e.source_ = source;
+  for (const auto& [label, v] : pairs) e.add(label, v, source);
+  if (e.vectors_.empty()) throw std::runtime_error(source + ": no embeddings");
+  return e;
+}
+
 const std::vector<float>* LabelEmbeddings::find(std::string_view label) const {
   const auto it = vectors_.find(normalize_label(label));
   return it == vectors_.end() ? nullptr : &it->second;

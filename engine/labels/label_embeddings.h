@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace fsg {
@@ -21,6 +22,10 @@ class LabelEmbeddings {
   // non-zero dimension and finite, not all-zero components. Throws
   // std::runtime_error("<source> line N: ...") (or "<source>: ..." for JSON).
   static LabelEmbeddings parse(std::istream& in, const std::string& source);
+  // The same rules for vectors a front end has in memory (for example read
+  // from its detection files); errors read "<source>: label 'x' ...".
+  static LabelEmbeddings from_pairs(const std::vector<std::pair<std::string, std::vector<float>>>& pairs,
+                                    const std::string& source);
 
   const std::string& source() const { return source_; }
   std::size_t dimension() const { return dim_; }

@@ -223,7 +223,8 @@ LabelSimilarity::LabelSimilarity(std::shared_ptr<const WordNetNouns> wordnet,
 
 LabelSimilarity::~LabelSimilarity() = default;
 
-std::unique_ptr<LabelSimilarity> LabelSimilarity::create(const LabelSettings& settings, std::ostream* warnings) {
+std::unique_ptr<LabelSimilarity> LabelSimilarity::create(const LabelSettings& settings, std::ostream* warnings,
+                                                         std::shared_ptr<const LabelEmbeddings> embeddings) {
   std::shared_ptr<const WordNetNouns> wn;
   std::string warning;
   if (settings.use_wordnet) {
@@ -236,8 +237,8 @@ std::unique_ptr<LabelSimilarity> LabelSimilarity::create(const LabelSettings& se
       if (warnings) *warnings << warning << "\n";
     }
   }
-  std::shared_ptr<const LabelEmbeddings> emb;
-  if (!settings.embeddings_file.empty()) emb = load_label_embeddings(settings.embeddings_file);
+  std::shared_ptr<const LabelEmbeddings> emb = std::move(embeddings);
+  if (!emb && !settings.embeddings_file.empty()) emb = load_label_embeddings(settings.embeddings_file);
   return std::make_unique<LabelSimilarity>(std::move(wn), std::move(emb), std::move(warning));
 }
 

@@ -54,7 +54,10 @@ class LabelSimilarity {
   // Builds from settings. A WordNet problem writes one warning line to
   // `warnings` (when not null) and falls back; an embeddings file that cannot
   // be read or parsed throws std::runtime_error naming the file and line.
-  static std::unique_ptr<LabelSimilarity> create(const LabelSettings& settings, std::ostream* warnings);
+  // `embeddings`, when given, is used instead of settings.embeddings_file
+  // (vectors a front end supplies in memory: LabelEmbeddings::from_pairs).
+  static std::unique_ptr<LabelSimilarity> create(const LabelSettings& settings, std::ostream* warnings,
+                                                 std::shared_ptr<const LabelEmbeddings> embeddings = nullptr);
   // The documented lexical fallback (no WordNet, no embeddings).
   static std::unique_ptr<LabelSimilarity> lexical_fallback();
 

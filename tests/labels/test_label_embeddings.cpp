@@ -93,6 +93,24 @@ TEST(LabelEmbeddings, HeadRulesStillDecideMatching) {
   EXPECT_FALSE(m.matches("handle", "knob"));                 // 0.6 < 0.75
 }
 
+TEST(LabelEmbeddings, FromPairsInMemory) {
+  const auto e = std::make_shared<const LabelEmbeddings>(LabelEmbeddings::from_pairs(
+      {{"Drawer Handles", {0, 3, 4}}, {"handle", {0, 0, 2}}}, "detections.json"));
+  EXPECT_EQ(e->size(), 2u);
+  LabelSettings s;
+  s.use_wordnet = false;
+  const auto m = LabelSimilarity::create(s, nullptr, e);
+  EXPECT_NEAR(m->similarity("drawer handle", "handle"), 0.8, 1e-7);
+  EXPECT_EQ(m->name().rfind("embeddings:detections.json (cosine", 0), 0u);
+  try {
+    LabelEmbeddings::from_pairs({{"a", {1, 0}}, {"b", {1}}}, "detections.json");
+    FAIL();
+  } catch (const std::runtime_error& ex) {
+    EXPECT_STREQ(ex.what(), "detections.json: label 'b' has 1 components, expected 2");
+  }
+  EXPECT_THROW(LabelEmbeddings::from_pairs({}, "d"), std::runtime_error);
+}
+
 TEST(LabelEmbeddings, CreateLoadsTheFileOrNamesIt) {
   test::TempDir tmp;
   test::write_text(tmp.path("e.txt"), kText);

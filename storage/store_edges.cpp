@@ -55,7 +55,7 @@ std::int64_t Store::add_edge(const Edge& edge) {
     if (child.scene_id != parent.scene_id)
       throw StoreError(K::Invalid, "edge " + std::to_string(edge.child_id) + " -> " + std::to_string(edge.parent_id) +
                                        " joins nodes of different scenes");
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "INSERT INTO edges(scene_id, child_id, parent_id, kind, level, relation, posterior, log_odds, decision, "
         "status) VALUES (?,?,?,?,?,?,?,?,?,?)");
     st.bind(1, child.scene_id).bind(2, edge.child_id).bind(3, edge.parent_id).bind(4, static_cast<int>(edge.kind));
@@ -68,7 +68,7 @@ std::int64_t Store::add_edge(const Edge& edge) {
 
 void Store::update_edge(const Edge& edge) {
   guarded(*impl_, [&] {
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "UPDATE edges SET kind=?, relation=?, posterior=?, log_odds=?, decision=?, status=? WHERE id=?");
     st.bind(1, static_cast<int>(edge.kind)).bind(2, edge.relation).bind(3, edge.posterior).bind(4, edge.log_odds);
     st.bind(5, edge.decision).bind(6, static_cast<int>(edge.status)).bind(7, edge.id);
@@ -78,14 +78,14 @@ void Store::update_edge(const Edge& edge) {
 }
 
 void Store::delete_edges_of_child(NodeId child) {
-  guarded(*impl_, [&] { impl_->db.prepare("DELETE FROM edges WHERE child_id = ?").bind(1, child).run(); });
+  guarded(*impl_, [&] { impl_->db.cached("DELETE FROM edges WHERE child_id = ?").bind(1, child).run(); });
 }
 
 std::vector<Edge> Store::edges(SceneId scene) const {
   return guarded(*impl_, [&] {
     std::vector<Edge> out;
     sql::Statement st =
-        impl_->db.prepare(std::string("SELECT ") + kEdgeColumns + " FROM edges WHERE scene_id = ? ORDER BY id");
+        impl_->db.cached(std::string("SELECT ") + kEdgeColumns + " FROM edges WHERE scene_id = ? ORDER BY id");
     st.bind(1, scene);
     while (st.step()) out.push_back(read_edge_row(st));
     return out;
@@ -96,7 +96,7 @@ std::vector<Edge> Store::parent_edges(NodeId child) const {
   return guarded(*impl_, [&] {
     std::vector<Edge> out;
     sql::Statement st =
-        impl_->db.prepare(std::string("SELECT ") + kEdgeColumns + " FROM edges WHERE child_id = ? ORDER BY id");
+        impl_->db.cached(std::string("SELECT ") + kEdgeColumns + " FROM edges WHERE child_id = ? ORDER BY id");
     st.bind(1, child);
     while (st.step()) out.push_back(read_edge_row(st));
     return out;
@@ -107,7 +107,7 @@ std::vector<Edge> Store::child_edges(NodeId parent) const {
   return guarded(*impl_, [&] {
     std::vector<Edge> out;
     sql::Statement st =
-        impl_->db.prepare(std::string("SELECT ") + kEdgeColumns + " FROM edges WHERE parent_id = ? ORDER BY id");
+        impl_->db.cached(std::string("SELECT ") + kEdgeColumns + " FROM edges WHERE parent_id = ? ORDER BY id");
     st.bind(1, parent);
     while (st.step()) out.push_back(read_edge_row(st));
     return out;
@@ -121,8 +121,8 @@ void Store::set_candidates(NodeId child, const std::vector<Candidate>& candidate
     require_finite(c.decision, "candidate decision score", child);
   }
   guarded(*impl_, [&] {
-    impl_->db.prepare("DELETE FROM candidates WHERE child_id = ?").bind(1, child).run();
-    sql::Statement st = impl_->db.prepare(
+    impl_->db.cached("DELETE FROM candidates WHERE child_id = ?").bind(1, child).run();
+    sql::Statement st = impl_->db.cached(
         "INSERT INTO candidates(child_id, parent_id, probability, log_odds, observations, decision) "
         "VALUES (?,?,?,?,?,?)");
     for (const Candidate& c : candidates) {
@@ -137,7 +137,7 @@ void Store::set_candidates(NodeId child, const std::vector<Candidate>& candidate
 std::vector<Candidate> Store::candidates(NodeId child) const {
   return guarded(*impl_, [&] {
     std::vector<Candidate> out;
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "SELECT child_id, parent_id, probability, log_odds, observations, decision FROM candidates "
         "WHERE child_id = ? ORDER BY probability DESC, ifnull(parent_id, 0)");
     st.bind(1, child);
@@ -149,7 +149,7 @@ std::vector<Candidate> Store::candidates(NodeId child) const {
 std::vector<Candidate> Store::scene_candidates(SceneId scene) const {
   return guarded(*impl_, [&] {
     std::vector<Candidate> out;
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "SELECT c.child_id, c.parent_id, c.probability, c.log_odds, c.observations, c.decision "
         "FROM candidates c JOIN nodes n ON n.id = c.child_id WHERE n.scene_id = ? "
         "ORDER BY c.child_id, ifnull(c.parent_id, 0)");
@@ -161,7 +161,7 @@ std::vector<Candidate> Store::scene_candidates(SceneId scene) const {
 
 void Store::add_candidate_history(const std::vector<CandidateSnapshot>& snapshots) {
   guarded(*impl_, [&] {
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "INSERT INTO candidate_history(child_id, frame, parent_id, probability, log_odds) VALUES (?,?,?,?,?)");
     for (const CandidateSnapshot& s : snapshots) {
       require_finite(s.probability, "history probability", s.child_id);
@@ -177,7 +177,7 @@ void Store::add_candidate_history(const std::vector<CandidateSnapshot>& snapshot
 std::vector<CandidateSnapshot> Store::candidate_history(NodeId child) const {
   return guarded(*impl_, [&] {
     std::vector<CandidateSnapshot> out;
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "SELECT child_id, frame, parent_id, probability, log_odds FROM candidate_history WHERE child_id = ? "
         "ORDER BY frame, rowid");
     st.bind(1, child);
@@ -189,7 +189,7 @@ std::vector<CandidateSnapshot> Store::candidate_history(NodeId child) const {
 std::vector<CandidateSnapshot> Store::scene_candidate_history(SceneId scene) const {
   return guarded(*impl_, [&] {
     std::vector<CandidateSnapshot> out;
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "SELECT h.child_id, h.frame, h.parent_id, h.probability, h.log_odds FROM candidate_history h "
         "JOIN nodes n ON n.id = h.child_id WHERE n.scene_id = ? ORDER BY h.child_id, h.frame, h.rowid");
     st.bind(1, scene);

@@ -24,7 +24,7 @@ constexpr const char* kObservationColumns =
 void Store::set_geometry(NodeId node, const PointCloud& points) {
   guarded(*impl_, [&] {
     const std::vector<std::uint8_t> blob = point_codec::encode(points);
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "INSERT INTO node_geometry(node_id, point_count, points) VALUES (?,?,?) "
         "ON CONFLICT(node_id) DO UPDATE SET point_count = excluded.point_count, points = excluded.points");
     st.bind(1, node).bind(2, static_cast<std::int64_t>(points.xyz.size())).bind_blob(3, blob.data(), blob.size());
@@ -34,7 +34,7 @@ void Store::set_geometry(NodeId node, const PointCloud& points) {
 
 std::optional<PointCloud> Store::geometry(NodeId node) const {
   return guarded(*impl_, [&]() -> std::optional<PointCloud> {
-    sql::Statement st = impl_->db.prepare("SELECT points FROM node_geometry WHERE node_id = ?");
+    sql::Statement st = impl_->db.cached("SELECT points FROM node_geometry WHERE node_id = ?");
     st.bind(1, node);
     if (!st.step()) return std::nullopt;
     try {
@@ -48,7 +48,7 @@ std::optional<PointCloud> Store::geometry(NodeId node) const {
 
 void Store::add_observation(const Observation& o) {
   guarded(*impl_, [&] {
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "INSERT OR REPLACE INTO observations(node_id, frame, x0, y0, x1, y1, score, cam_x, cam_y, cam_z, "
         "dir_x, dir_y, dir_z) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
     st.bind(1, o.node_id).bind(2, o.frame);
@@ -63,7 +63,7 @@ void Store::add_observation(const Observation& o) {
 std::vector<Observation> Store::observations(NodeId node) const {
   return guarded(*impl_, [&] {
     std::vector<Observation> out;
-    sql::Statement st = impl_->db.prepare(std::string("SELECT ") + kObservationColumns +
+    sql::Statement st = impl_->db.cached(std::string("SELECT ") + kObservationColumns +
                                           " FROM observations o WHERE o.node_id = ? ORDER BY o.frame");
     st.bind(1, node);
     while (st.step()) out.push_back(read_observation(st));
@@ -74,7 +74,7 @@ std::vector<Observation> Store::observations(NodeId node) const {
 std::vector<Observation> Store::scene_observations(SceneId scene) const {
   return guarded(*impl_, [&] {
     std::vector<Observation> out;
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         std::string("SELECT ") + kObservationColumns +
         " FROM observations o JOIN nodes n ON n.id = o.node_id WHERE n.scene_id = ? ORDER BY o.node_id, o.frame");
     st.bind(1, scene);
@@ -85,7 +85,7 @@ std::vector<Observation> Store::scene_observations(SceneId scene) const {
 
 void Store::save_ingest_state(const IngestState& s) {
   guarded(*impl_, [&] {
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "INSERT OR REPLACE INTO ingest_runs(scene_id, sequence_path, config_json, last_committed_frame, "
         "engine_state) VALUES (?,?,?,?,?)");
     st.bind(1, s.scene_id).bind(2, s.sequence_path).bind(3, s.config_json).bind(4, s.last_committed_frame);
@@ -96,7 +96,7 @@ void Store::save_ingest_state(const IngestState& s) {
 
 std::optional<Store::IngestState> Store::ingest_state(SceneId scene) const {
   return guarded(*impl_, [&]() -> std::optional<IngestState> {
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "SELECT scene_id, sequence_path, config_json, last_committed_frame, engine_state FROM ingest_runs "
         "WHERE scene_id = ?");
     st.bind(1, scene);

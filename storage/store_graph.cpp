@@ -100,7 +100,7 @@ StoreStats Store::stats(std::optional<SceneId> only) const {
       SceneStats s;
       s.scene_id = sc.id;
       s.name = sc.name;
-      sql::Statement roles = impl_->db.prepare(
+      sql::Statement roles = impl_->db.cached(
           "SELECT role, count(*), min(min_x), min(min_y), min(min_z), max(max_x), max(max_y), max(max_z) "
           "FROM nodes WHERE scene_id = ? GROUP BY role");
       roles.bind(1, sc.id);
@@ -112,7 +112,7 @@ StoreStats Store::stats(std::optional<SceneId> only) const {
         s.bounds.extend(Box3{{roles.column_double(2), roles.column_double(3), roles.column_double(4)},
                              {roles.column_double(5), roles.column_double(6), roles.column_double(7)}});
       }
-      sql::Statement edges = impl_->db.prepare(
+      sql::Statement edges = impl_->db.cached(
           "SELECT kind, status, count(*) FROM edges WHERE scene_id = ? GROUP BY kind, status");
       edges.bind(1, sc.id);
       while (edges.step()) {
@@ -122,7 +122,7 @@ StoreStats Store::stats(std::optional<SceneId> only) const {
         if (edges.column_int64(1) == 1) s.confirmed_edges += n;
       }
       auto count = [&](const char* sql) {
-        sql::Statement st = impl_->db.prepare(sql);
+        sql::Statement st = impl_->db.cached(sql);
         st.bind(1, sc.id);
         return st.step() ? st.column_int64(0) : 0;
       };

@@ -71,7 +71,7 @@ SceneId Store::add_scene(const Scene& scene) {
   validate_scene(scene);
   return guarded(*impl_, [&] {
     if (find_scene(scene.name)) throw StoreError(K::Invalid, "scene '" + scene.name + "' already exists");
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "INSERT INTO scenes(name, up_x, up_y, up_z, ref_view, source, config_json) VALUES (?,?,?,?,?,?,?)");
     bind_scene_fields(st, scene);
     st.run();
@@ -82,7 +82,7 @@ SceneId Store::add_scene(const Scene& scene) {
 void Store::update_scene(const Scene& scene) {
   validate_scene(scene);
   guarded(*impl_, [&] {
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "UPDATE scenes SET name=?, up_x=?, up_y=?, up_z=?, ref_view=?, source=?, config_json=? WHERE id=?");
     bind_scene_fields(st, scene);
     st.bind(8, scene.id);
@@ -93,7 +93,7 @@ void Store::update_scene(const Scene& scene) {
 
 void Store::delete_scene(SceneId id) {
   guarded(*impl_, [&] {
-    impl_->db.prepare("DELETE FROM scenes WHERE id = ?").bind(1, id).run();
+    impl_->db.cached("DELETE FROM scenes WHERE id = ?").bind(1, id).run();
     impl_->touched();
   });
 }
@@ -101,7 +101,7 @@ void Store::delete_scene(SceneId id) {
 std::vector<Scene> Store::scenes() const {
   return guarded(*impl_, [&] {
     std::vector<Scene> out;
-    sql::Statement st = impl_->db.prepare(std::string("SELECT ") + kSceneColumns + " FROM scenes ORDER BY id");
+    sql::Statement st = impl_->db.cached(std::string("SELECT ") + kSceneColumns + " FROM scenes ORDER BY id");
     while (st.step()) out.push_back(read_scene_row(st));
     return out;
   });
@@ -109,7 +109,7 @@ std::vector<Scene> Store::scenes() const {
 
 std::optional<Scene> Store::find_scene(const std::string& name) const {
   return guarded(*impl_, [&]() -> std::optional<Scene> {
-    sql::Statement st = impl_->db.prepare(std::string("SELECT ") + kSceneColumns + " FROM scenes WHERE name = ?");
+    sql::Statement st = impl_->db.cached(std::string("SELECT ") + kSceneColumns + " FROM scenes WHERE name = ?");
     st.bind(1, name);
     if (!st.step()) return std::nullopt;
     return read_scene_row(st);
@@ -118,7 +118,7 @@ std::optional<Scene> Store::find_scene(const std::string& name) const {
 
 std::optional<Scene> Store::find_scene(SceneId id) const {
   return guarded(*impl_, [&]() -> std::optional<Scene> {
-    sql::Statement st = impl_->db.prepare(std::string("SELECT ") + kSceneColumns + " FROM scenes WHERE id = ?");
+    sql::Statement st = impl_->db.cached(std::string("SELECT ") + kSceneColumns + " FROM scenes WHERE id = ?");
     st.bind(1, id);
     if (!st.step()) return std::nullopt;
     return read_scene_row(st);
@@ -142,8 +142,8 @@ NodeId Store::add_node(const Node& node) {
   validate_node(node);
   return guarded(*impl_, [&] {
     bool keep_id = node.id > 0 &&
-                   impl_->db.prepare("SELECT 1 FROM nodes WHERE id = ?").bind(1, node.id).step() == false;
-    sql::Statement st = impl_->db.prepare(
+                   impl_->db.cached("SELECT 1 FROM nodes WHERE id = ?").bind(1, node.id).step() == false;
+    sql::Statement st = impl_->db.cached(
         "INSERT INTO nodes(scene_id, external_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, "
         "max_x, max_y, max_z, obb, point_count, observation_count, first_frame, last_frame, status, id) "
         "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
@@ -161,7 +161,7 @@ NodeId Store::add_node(const Node& node) {
 void Store::update_node(const Node& node) {
   validate_node(node);
   guarded(*impl_, [&] {
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "UPDATE nodes SET scene_id=?, external_id=?, role=?, label=?, score=?, cx=?, cy=?, cz=?, min_x=?, "
         "min_y=?, min_z=?, max_x=?, max_y=?, max_z=?, obb=?, point_count=?, observation_count=?, "
         "first_frame=?, last_frame=?, status=? WHERE id=?");
@@ -175,7 +175,7 @@ void Store::update_node(const Node& node) {
 
 std::optional<Node> Store::find_node(NodeId id) const {
   return guarded(*impl_, [&]() -> std::optional<Node> {
-    sql::Statement st = impl_->db.prepare(std::string("SELECT ") + kNodeColumns + " FROM nodes WHERE id = ?");
+    sql::Statement st = impl_->db.cached(std::string("SELECT ") + kNodeColumns + " FROM nodes WHERE id = ?");
     st.bind(1, id);
     if (!st.step()) return std::nullopt;
     return read_node_row(st);
@@ -184,7 +184,7 @@ std::optional<Node> Store::find_node(NodeId id) const {
 
 std::optional<Node> Store::find_node_by_external_id(SceneId scene, const std::string& external_id) const {
   return guarded(*impl_, [&]() -> std::optional<Node> {
-    sql::Statement st = impl_->db.prepare(std::string("SELECT ") + kNodeColumns +
+    sql::Statement st = impl_->db.cached(std::string("SELECT ") + kNodeColumns +
                                           " FROM nodes WHERE scene_id = ? AND external_id = ?");
     st.bind(1, scene).bind(2, external_id);
     if (!st.step()) return std::nullopt;
@@ -202,7 +202,7 @@ std::vector<Node> Store::nodes(SceneId scene) const {
   return guarded(*impl_, [&] {
     std::vector<Node> out;
     sql::Statement st =
-        impl_->db.prepare(std::string("SELECT ") + kNodeColumns + " FROM nodes WHERE scene_id = ? ORDER BY id");
+        impl_->db.cached(std::string("SELECT ") + kNodeColumns + " FROM nodes WHERE scene_id = ? ORDER BY id");
     st.bind(1, scene);
     while (st.step()) out.push_back(read_node_row(st));
     return out;

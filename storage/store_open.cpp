@@ -122,7 +122,7 @@ Store Store::open(const std::string& path, const OpenOptions& options) {
 
 std::string Store::check_integrity() const {
   return guarded(*impl_, [&] {
-    sql::Statement st = impl_->db.prepare("PRAGMA integrity_check(20)");
+    sql::Statement st = impl_->db.cached("PRAGMA integrity_check(20)");
     std::string out;
     while (st.step()) out += (out.empty() ? "" : "\n") + st.column_text(0);
     return out;

@@ -13,7 +13,7 @@ const CentroidIndex& Store::Impl::centroid_index(SceneId scene) {
     return *cached.index;
   std::vector<NodeId> ids;
   std::vector<Eigen::Vector3d> centroids;
-  sql::Statement st = db.prepare("SELECT id, cx, cy, cz FROM nodes WHERE scene_id = ? ORDER BY id");
+  sql::Statement st = db.cached("SELECT id, cx, cy, cz FROM nodes WHERE scene_id = ? ORDER BY id");
   st.bind(1, scene);
   while (st.step()) {
     ids.push_back(st.column_int64(0));
@@ -32,7 +32,7 @@ std::vector<NodeId> Store::nodes_overlapping(SceneId scene, const Box3& box) con
     // superset; widen the query by one float ulp too and re-test on doubles.
     auto down = [](double v) { return std::nextafter(static_cast<float>(v), -std::numeric_limits<float>::infinity()); };
     auto up = [](double v) { return std::nextafter(static_cast<float>(v), std::numeric_limits<float>::infinity()); };
-    sql::Statement st = impl_->db.prepare(
+    sql::Statement st = impl_->db.cached(
         "SELECT n.id, n.min_x, n.min_y, n.min_z, n.max_x, n.max_y, n.max_z FROM node_boxes r "
         "JOIN nodes n ON n.id = r.id "
         "WHERE r.max_x >= ? AND r.min_x <= ? AND r.max_y >= ? AND r.min_y <= ? AND r.max_z >= ? AND r.min_z <= ? "

@@ -39,8 +39,9 @@ TEST(SceneFun3D, ImportsAllTwentyScenesWithExactCounts) {
     tx.commit();
   }
   EXPECT_EQ(files, 20);
-  std::int64_t nodes = 0, edges = 0;
+  std::int64_t nodes = 0, edges = 0, remote = 0;
   for (const SceneStats& s : store.stats().scenes) {
+    remote += s.remote_edges;
     ASSERT_TRUE(kExpected.count(s.name)) << s.name;
     EXPECT_EQ(s.nodes, kExpected.at(s.name).first) << s.name;
     EXPECT_EQ(s.edges, kExpected.at(s.name).second) << s.name;
@@ -51,6 +52,7 @@ TEST(SceneFun3D, ImportsAllTwentyScenesWithExactCounts) {
   }
   EXPECT_EQ(nodes, 317);
   EXPECT_EQ(edges, 195);
+  EXPECT_EQ(remote, 34);  // docs/interchange.md, remote rule
 }
 
 TEST(SceneFun3D, KeepsIdsRolesRelationsAndThePlanView) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -55,19 +56,23 @@ json scene_json(const SceneGraph& g, bool with_geometry) {
       j["reference_view"] = {{"kind", "direction"}, {"direction", vec(v.direction)}};
     }
   }
-  json nodes = json::array();
-  for (const Node& n : g.nodes) nodes.push_back(node_json(n));
+  std::map<NodeId, const PointCloud*> clouds;
   if (with_geometry)
-    for (const auto& [id, cloud] : g.geometry)
-      for (json& n : nodes)
-        if (n["id"] == id) {
-          json xyz = json::array(), rgb = json::array();
-          for (const auto& p : cloud.xyz)
-            for (int k = 0; k < 3; ++k) xyz.push_back(p[k]);
-          for (const auto& c : cloud.rgb)
-            for (int k = 0; k < 3; ++k) rgb.push_back(c[static_cast<std::size_t>(k)]);
-          n["points"] = {{"xyz", xyz}, {"rgb", rgb}};
-        }
+    for (const auto& [id, cloud] : g.geometry) clouds[id] = &cloud;
+  json nodes = json::array();
+  for (const Node& n : g.nodes) {
+    json jn = node_json(n);
+    auto it = clouds.find(n.id);
+    if (it != clouds.end()) {
+      json xyz = json::array(), rgb = json::array();
+      for (const auto& p : it->second->xyz)
+        for (int k = 0; k < 3; ++k) xyz.push_back(p[k]);
+      for (const auto& c : it->second->rgb)
+        for (std::size_t k = 0; k < 3; ++k) rgb.push_back(c[k]);
+      jn["points"] = {{"xyz", xyz}, {"rgb", rgb}};
+    }
+    nodes.push_back(std::move(jn));
+  }
   j["nodes"] = nodes;
   json edges = json::array();
   for (const Edge& e : g.edges)

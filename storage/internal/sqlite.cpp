@@ -35,7 +35,23 @@ Database::Database(const std::string& path, Mode mode) : path_(path) {
   sqlite3_extended_result_codes(db_, 1);
 }
 
-Database::~Database() { sqlite3_close_v2(db_); }
+Database::~Database() {
+  for (auto& [sql, entry] : cache_) sqlite3_finalize(entry.stmt);
+  sqlite3_close_v2(db_);
+}
+
+Statement Database::cached(const std::string& sql) {
+  auto it = cache_.find(sql);
+  if (it == cache_.end()) {
+    Statement fresh(*this, sql);
+    CacheEntry entry;
+    std::swap(entry.stmt, fresh.stmt_);
+    it = cache_.emplace(sql, entry).first;
+  }
+  if (it->second.in_use) return Statement(*this, sql);
+  it->second.in_use = true;
+  return Statement(*this, it->second.stmt, &it->second.in_use);
+}
 
 void Database::fail(int rc, std::string_view context) const {
   std::string msg = "database '" + path_ + "': ";
@@ -57,7 +73,7 @@ void Database::exec(std::string_view sql) {
 }
 
 std::int64_t Database::query_int64(std::string_view sql) {
-  Statement st(*this, sql);
+  Statement st = cached(std::string(sql));
   if (!st.step()) return 0;
   return st.column_int64(0);
 }
@@ -75,16 +91,37 @@ Statement::Statement(Database& db, std::string_view sql) : db_(&db) {
   if (rc != SQLITE_OK) db.fail(rc, "prepare '" + std::string(sql.substr(0, 60)) + "'");
 }
 
-Statement::~Statement() { sqlite3_finalize(stmt_); }
+Statement::Statement(Database& db, sqlite3_stmt* borrowed, bool* in_use)
+    : db_(&db), stmt_(borrowed), in_use_(in_use) {}
 
-Statement::Statement(Statement&& o) noexcept : db_(o.db_), stmt_(o.stmt_) { o.stmt_ = nullptr; }
+void Statement::release() {
+  if (!stmt_) return;
+  if (in_use_) {
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+    *in_use_ = false;
+  } else {
+    sqlite3_finalize(stmt_);
+  }
+  stmt_ = nullptr;
+  in_use_ = nullptr;
+}
+
+Statement::~Statement() { release(); }
+
+Statement::Statement(Statement&& o) noexcept : db_(o.db_), stmt_(o.stmt_), in_use_(o.in_use_) {
+  o.stmt_ = nullptr;
+  o.in_use_ = nullptr;
+}
 
 Statement& Statement::operator=(Statement&& o) noexcept {
   if (this != &o) {
-    sqlite3_finalize(stmt_);
+    release();
     db_ = o.db_;
     stmt_ = o.stmt_;
+    in_use_ = o.in_use_;
     o.stmt_ = nullptr;
+    o.in_use_ = nullptr;
   }
   return *this;
 }

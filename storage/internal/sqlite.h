@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -33,6 +34,9 @@ class Statement {
  public:
   Statement() = default;
   Statement(Database& db, std::string_view sql);
+  // A statement borrowed from the database's cache: destruction resets it
+  // (ending its read) and hands it back instead of finalizing it.
+  Statement(Database& db, sqlite3_stmt* borrowed, bool* in_use);
   ~Statement();
   Statement(Statement&& o) noexcept;
   Statement& operator=(Statement&& o) noexcept;
@@ -62,8 +66,11 @@ class Statement {
   bool column_is_null(int i) const;
 
  private:
+  friend class Database;
+  void release();
   Database* db_{nullptr};
   sqlite3_stmt* stmt_{nullptr};
+  bool* in_use_{nullptr};  // non-null: borrowed from the cache
 };
 
 class Database {
@@ -76,6 +83,10 @@ class Database {
 
   void exec(std::string_view sql);
   Statement prepare(std::string_view sql) { return Statement(*this, sql); }
+  // Like prepare(), but reuses one compiled statement per SQL text (compiling
+  // costs more than running most of our queries). If the cached one is
+  // already in use (nested use of the same SQL), a fresh one is prepared.
+  Statement cached(const std::string& sql);
   std::int64_t query_int64(std::string_view sql);
   std::int64_t last_insert_rowid() const;
   int changes() const;
@@ -87,8 +98,13 @@ class Database {
   [[noreturn]] void fail(int rc, std::string_view context) const;
 
  private:
+  struct CacheEntry {
+    sqlite3_stmt* stmt{nullptr};
+    bool in_use{false};
+  };
   std::string path_;
   sqlite3* db_{nullptr};
+  std::map<std::string, CacheEntry, std::less<>> cache_;
 };
 
 // BEGIN IMMEDIATE on construction; ROLLBACK on destruction unless commit()ed.

@@ -1,0 +1,167 @@
+// Store benchmark: insert N nodes with geometry, then box-overlap, radius and
+// k-nearest look-ups through the store's indexes, each against a brute-force
+// scan of the same data in the same run. Prints times, the speed-up ratio and
+// the bytes per node on disk.
+//
+//   bench_store [--max N] [--points P] [--queries Q] [--dir DIR]
+// N runs over 10^3, 10^4, ... up to --max (default 10^6).
+#include "storage/store.h"
+
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace fsg;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Nodes scattered through a 100 m x 100 m x 3 m "building", 5-60 cm in size,
+// about what a large multi-room map holds.
+Node random_node(std::mt19937_64& rng, SceneId scene, std::int64_t i) {
+  std::uniform_real_distribution<double> xy(0.0, 100.0), z(0.0, 3.0), size(0.05, 0.6);
+  Node n;
+  n.scene_id = scene;
+  n.label = i % 3 == 0 ? "cabinet" : i % 3 == 1 ? "drawer" : "handle";
+  n.role = static_cast<Role>(i % 3);
+  const Eigen::Vector3d lo(xy(rng), xy(rng), z(rng));
+  n.box = {lo, lo + Eigen::Vector3d(size(rng), size(rng), size(rng))};
+  n.centroid = n.box.center();
+  return n;
+}
+
+PointCloud random_points(std::mt19937_64& rng, const Box3& b, int count) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PointCloud pc;
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector3d p = b.min + (b.max - b.min).cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    pc.xyz.push_back(p.cast<float>());
+    pc.rgb.push_back({static_cast<std::uint8_t>(i), 128, 64});
+  }
+  return pc;
+}
+
+struct Timing {
+  double indexed{0}, brute{0};
+  std::size_t hits{0};
+  bool agree{true};
+};
+
+void report(const char* what, std::int64_t n, int queries, const Timing& t) {
+  std::printf("  %-18s N=%-8lld %6d queries  indexed %9.1f us/q  brute %10.1f us/q  ratio %7.1fx  %s (%zu hits)\n",
+              what, static_cast<long long>(n), queries, 1e6 * t.indexed / queries, 1e6 * t.brute / queries,
+              t.brute / std::max(t.indexed, 1e-12), t.agree ? "same answers" : "ANSWERS DIFFER", t.hits);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::int64_t max_n = 1000000;
+  int points = 32, queries = 200;
+  std::string dir = std::filesystem::temp_directory_path().string();
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--max")) max_n = std::atoll(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--points")) points = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--queries")) queries = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--dir")) dir = argv[i + 1];
+  }
+  std::printf("bench_store: %d points per node, %d queries per look-up; brute = scan of all nodes in memory\n",
+              points, queries);
+  for (std::int64_t n = 1000; n <= max_n; n *= 10) {
+    const std::string path = dir + "/bench_store_" + std::to_string(n) + ".fsg";
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
+    std::mt19937_64 rng(12345);
+    OpenOptions o;
+    o.mode = OpenOptions::Mode::Create;
+    std::vector<Node> nodes;
+    nodes.reserve(static_cast<std::size_t>(n));
+    double insert_s = 0;
+    SceneId scene = 0;
+    {
+      Store store = Store::open(path, o);
+      scene = store.add_scene(Scene{0, "bench", {0, 0, 1}, std::nullopt, "", ""});
+      const auto t0 = Clock::now();
+      constexpr std::int64_t kBatch = 10000;
+      for (std::int64_t b = 0; b < n; b += kBatch) {
+        Store::Transaction tx(store);
+        for (std::int64_t i = b; i < std::min(n, b + kBatch); ++i) {
+          Node node = random_node(rng, scene, i);
+          node.id = store.add_node(node);
+          if (points > 0) store.set_geometry(node.id, random_points(rng, node.box, points));
+          nodes.push_back(node);
+        }
+        tx.commit();
+      }
+      insert_s = seconds_since(t0);
+    }  // close: checkpoint so the file size is the real size
+    const auto bytes = std::filesystem::file_size(path);
+    std::printf("N=%lld: insert %.2f s (%.0f nodes/s), %.0f bytes/node on disk (%.1f MB)\n",
+                static_cast<long long>(n), insert_s, n / insert_s, double(bytes) / n, bytes / 1e6);
+
+    Store store = Store::open(path);
+    std::uniform_real_distribution<double> xy(0.0, 100.0), z(0.0, 3.0);
+    std::vector<Eigen::Vector3d> probes;
+    for (int q = 0; q < queries; ++q) probes.emplace_back(xy(rng), xy(rng), z(rng));
+    store.nearest_nodes(scene, probes[0], 1);  // build the k-d tree outside the timing
+
+    Timing overlap;
+    for (const auto& p : probes) {
+      const Box3 qbox{p - Eigen::Vector3d::Constant(0.5), p + Eigen::Vector3d::Constant(0.5)};
+      auto t0 = Clock::now();
+      const auto got = store.nodes_overlapping(scene, qbox);
+      overlap.indexed += seconds_since(t0);
+      t0 = Clock::now();
+      std::vector<NodeId> want;
+      for (const Node& node : nodes)
+        if (boxes_overlap(node.box, qbox)) want.push_back(node.id);
+      overlap.brute += seconds_since(t0);
+      overlap.agree = overlap.agree && got == want;
+      overlap.hits += got.size();
+    }
+    report("box overlap (1 m)", n, queries, overlap);
+
+    Timing radius, knn;
+    for (const auto& p : probes) {
+      auto t0 = Clock::now();
+      const auto got = store.nodes_within(scene, p, 1.0);
+      radius.indexed += seconds_since(t0);
+      t0 = Clock::now();
+      std::vector<Neighbor> all;
+      all.reserve(nodes.size());
+      for (const Node& node : nodes) all.push_back({node.id, (node.centroid - p).norm()});
+      auto by = [](const Neighbor& a, const Neighbor& b) {
+        return a.distance < b.distance || (a.distance == b.distance && a.id < b.id);
+      };
+      std::vector<Neighbor> want;
+      for (const Neighbor& nb : all)
+        if (nb.distance <= 1.0) want.push_back(nb);
+      std::sort(want.begin(), want.end(), by);
+      radius.brute += seconds_since(t0);
+      radius.agree = radius.agree && got == want;
+      radius.hits += got.size();
+
+      t0 = Clock::now();
+      const auto got_k = store.nearest_nodes(scene, p, 10);
+      knn.indexed += seconds_since(t0);
+      t0 = Clock::now();
+      std::partial_sort(all.begin(), all.begin() + std::min<std::size_t>(10, all.size()), all.end(), by);
+      all.resize(std::min<std::size_t>(10, all.size()));
+      knn.brute += seconds_since(t0);
+      knn.agree = knn.agree && got_k == all;
+      knn.hits += got_k.size();
+    }
+    report("radius (1 m)", n, queries, radius);
+    report("10-nearest", n, queries, knn);
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
+  }
+  return 0;
+}

@@ -5,5 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
+if [ ! -d ../shared/data ]; then
+  echo "NOTE: ../shared/data is not beside this checkout: tests that read the real"
+  echo "      SceneFun3D / RedKitchen data will be reported as skipped."
+fi
 cd "${FSG_BUILD_DIR:-build}"
 ctest --output-on-failure -j"$(nproc)" "$@"

@@ -20,5 +20,6 @@ Command export_command();
 Command scenes_command();
 Command stats_command();
 Command show_command();
+Command validate_command();
 
 }  // namespace fsg::cli

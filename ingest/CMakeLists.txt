@@ -1,1 +1,26 @@
-# (nothing built here yet)
+# fsg_ingest: readers and writers of input sequences (files -> engine/frame.h).
+# OpenCV (image codecs) is a private dependency: no cv:: type in any header.
+add_library(fsg_ingest STATIC
+  sequence/image_io.cpp
+  sequence/mask_rle.cpp
+  sequence/safe_path.cpp
+  sequence/pose_check.cpp
+  sequence/detections_json.cpp
+  sequence/fsg_sequence_reader.cpp
+  sequence/seven_scenes_reader.cpp
+  sequence/colour_registration.cpp
+  sequence/sequence_reader.cpp
+  sequence/sequence_writer.cpp
+)
+add_library(fsg::ingest ALIAS fsg_ingest)
+target_include_directories(fsg_ingest PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(fsg_ingest
+  PUBLIC fsg_engine
+  PRIVATE fsg_opencv nlohmann_json::nlohmann_json fsg_warnings)
+
+# Other ingest parts bring their own CMakeLists (the simulator, the pipeline).
+foreach(part sim pipeline)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,22 @@
+// The concrete readers behind SequenceReader::open (one per layout).
+#pragma once
+
+#include "ingest/sequence/sequence_reader.h"
+
+#include <memory>
+#include <string>
+
+namespace fsg {
+
+constexpr const char* kSequenceFormatName = "fsg-sequence";
+constexpr int kSequenceFormatVersion = 1;
+constexpr const char* kManifestFile = "manifest.json";
+
+std::unique_ptr<SequenceReader> open_fsg_sequence(const std::string& folder, const ReadOptions& options);
+std::unique_ptr<SequenceReader> open_seven_scenes(const std::string& folder, const ReadOptions& options);
+
+// Fills `depth` (metres, 0 = invalid) from raw units; `invalid` is a second
+// raw value that means "no reading" (65535 in 7-Scenes), or 0 for none.
+DepthImage depth_from_raw(const Image<std::uint16_t>& raw, double depth_scale, std::uint16_t invalid);
+
+}  // namespace fsg

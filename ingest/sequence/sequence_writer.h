@@ -1,0 +1,48 @@
+// Writes an fsg-sequence folder (docs/sequence-format.md): used by the
+// simulator and by `fsg synth project`. Output is deterministic: the same
+// frames give byte-identical files.
+#pragma once
+
+#include "engine/frame.h"
+
+#include <string>
+#include <vector>
+
+namespace fsg {
+
+class SequenceWriter {
+ public:
+  // Creates `folder` (and rgb/, depth/, detections/). Uses info's name,
+  // intrinsics, depth_scale and up; frame_count is counted by write_frame.
+  SequenceWriter(std::string folder, SequenceInfo info);
+
+  // Writes rgb/<id>.png, depth/<id>.png (depth * depth_scale, rounded, 0 =
+  // invalid) and detections/<id>.json. The frame id must be a plain file name
+  // ([A-Za-z0-9_.-]) and unique. Throws std::runtime_error.
+  void write_frame(const Frame& frame);
+
+  // Optional companions, as paths relative to the folder (written by the caller).
+  void set_ground_truth(const std::string& relative_path) { ground_truth_ = relative_path; }
+  void set_interactability(const std::string& relative_path) { interactability_ = relative_path; }
+
+  // Writes manifest.json. Call once, after the last frame.
+  void finish();
+
+  const std::string& folder() const { return folder_; }
+
+ private:
+  struct Written {
+    std::string id;
+    double timestamp;
+    Eigen::Matrix4d pose;
+  };
+  std::string folder_;
+  SequenceInfo info_;
+  std::vector<Written> frames_;
+  std::string ground_truth_, interactability_;
+};
+
+// Depth in metres -> raw 16-bit units (0 for invalid, non-finite or out of range).
+Image<std::uint16_t> depth_to_raw(const DepthImage& depth, double depth_scale);
+
+}  // namespace fsg

@@ -1,0 +1,96 @@
+// SequenceWriter -> SequenceReader round trip of the fsg-sequence layout.
+#include "ingest/sequence/image_io.h"
+#include "ingest/sequence/sequence_reader.h"
+#include "ingest/sequence/sequence_writer.h"
+#include "tests/sequence/sequence_fixture.h"
+#include "tests/test_support.h"
+
+#include <gtest/gtest.h>
+
+namespace fsg::test {
+namespace {
+
+TEST(SequenceRoundTrip, ReadsBackWhatTheWriterWrote) {
+  TempDir tmp;
+  write_tiny_sequence(tmp.path("seq"));
+  const auto reader = SequenceReader::open(tmp.path("seq"));
+  const SequenceInfo& info = reader->info();
+  EXPECT_EQ(info.format, "fsg-sequence");
+  EXPECT_EQ(info.format_version, 1);
+  EXPECT_EQ(info.name, "tiny");
+  EXPECT_EQ(info.intrinsics, tiny_info().intrinsics);
+  EXPECT_EQ(info.depth_scale, 1000.0);
+  EXPECT_EQ(info.up, Eigen::Vector3d(0, 0, 1));
+  ASSERT_EQ(info.frame_count, 3u);
+  EXPECT_TRUE(reader->validate().empty());
+  for (int i = 0; i < 3; ++i) {
+    const Frame expect = tiny_frame(i);
+    const Frame got = reader->read_frame(static_cast<std::size_t>(i));
+    EXPECT_EQ(got.index, i);
+    EXPECT_EQ(got.frame_id, expect.frame_id);
+    EXPECT_EQ(got.timestamp, expect.timestamp);
+    EXPECT_EQ(got.camera_to_world, expect.camera_to_world);
+    EXPECT_EQ(got.rgb, expect.rgb);
+    ASSERT_EQ(got.depth.width, kW);
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x)  // millimetre PNG: exact to 0.5 mm
+        EXPECT_NEAR(got.depth.at(x, y), expect.depth.at(x, y), 0.0005) << x << "," << y;
+    EXPECT_EQ(got.depth.at(0, 2), 0.0f);
+    ASSERT_EQ(got.detections.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) {
+      EXPECT_EQ(got.detections[k].id, expect.detections[k].id);
+      EXPECT_EQ(got.detections[k].label, expect.detections[k].label);
+      EXPECT_EQ(got.detections[k].role, expect.detections[k].role);
+      EXPECT_EQ(got.detections[k].score, expect.detections[k].score);
+      EXPECT_EQ(got.detections[k].box, expect.detections[k].box);
+      EXPECT_EQ(got.detections[k].embedding, expect.detections[k].embedding);
+    }
+    EXPECT_EQ(got.detections[0].mask, expect.detections[0].mask);
+    // The knob's box 3.5..5 x 2..3.25 covers the pixel window [3, 5) x [2, 4).
+    EXPECT_EQ(got.detections[1].mask, (Mask{3, 2, 2, 2, {1, 1, 0, 1}}));
+    ASSERT_EQ(got.edge_scores.size(), 1u);
+    EXPECT_EQ(got.edge_scores[0].parent_id, "d0");
+    EXPECT_EQ(got.edge_scores[0].child_id, "d1");
+    EXPECT_EQ(got.edge_scores[0].score, 0.8);
+  }
+}
+
+TEST(SequenceRoundTrip, WriterIsDeterministic) {
+  TempDir tmp;
+  write_tiny_sequence(tmp.path("a"));
+  write_tiny_sequence(tmp.path("b"));
+  for (const char* f : {"manifest.json", "rgb/f1.png", "depth/f1.png", "detections/f1.json"})
+    EXPECT_EQ(read_text(tmp.path(std::string("a/") + f)), read_text(tmp.path(std::string("b/") + f))) << f;
+}
+
+TEST(SequenceRoundTrip, AcceptsCompressedCountsAndPngMasks) {
+  TempDir tmp;
+  write_tiny_sequence(tmp.path("seq"));
+  auto det = read_json(tmp.path("seq/detections/f0.json"));
+  // Knob mask as COCO's compressed string; the drawer's as a PNG file.
+  // Knob pixels (3,2) (4,2) (4,3), column-major over 8x6: indices 20, 26, 27,
+  // so counts 20 1 5 2 20; compressed (differences from the 4th on): "d0151?".
+  det["detections"][1]["mask"] = {{"size", {kH, kW}}, {"counts", "d0151?"}};
+  Image<std::uint8_t> png(kW, kH, 0);
+  for (int y = 2; y < 5; ++y)
+    for (int x = 2; x < 6; ++x) png.at(x, y) = 255;
+  write_u8_png(tmp.path("seq/drawer-mask.png"), png);
+  det["detections"][0]["mask"] = {{"png", "drawer-mask.png"}};
+  write_json(tmp.path("seq/detections/f0.json"), det);
+  auto reader = SequenceReader::open(tmp.path("seq"));
+  const Frame f = reader->read_frame(0);
+  EXPECT_EQ(f.detections[1].mask, (Mask{3, 2, 2, 2, {1, 1, 0, 1}}));
+  EXPECT_EQ(f.detections[0].mask.area(), 12u);
+  EXPECT_TRUE(f.detections[0].mask.contains(5, 4));
+  EXPECT_FALSE(f.detections[0].mask.contains(1, 1));
+}
+
+TEST(SequenceRoundTrip, DepthToRawRoundsAndMarksInvalid) {
+  DepthImage d(4, 1);
+  d.pixels = {0.0f, 1.2344f, -1.0f, 70.0f};
+  const auto raw = depth_to_raw(d, 1000.0);
+  EXPECT_EQ(raw.pixels, (std::vector<std::uint16_t>{0, 1234, 0, 0}));
+}
+
+}  // namespace
+}  // namespace fsg::test

@@ -10,9 +10,17 @@ namespace {
 using namespace fsg::cli;
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {init_command(),   import_command(), export_command(),
-                                           scenes_command(), stats_command(),  show_command(),
-                                           validate_command()};
+  // One command per line keeps merges of new commands trivial.
+  static const std::vector<Command> all = {
+      init_command(),
+      import_command(),
+      export_command(),
+      scenes_command(),
+      stats_command(),
+      show_command(),
+      validate_command(),
+      label_command(),
+  };
   return all;
 }
 

@@ -20,6 +20,7 @@ Command export_command();
 Command scenes_command();
 Command stats_command();
 Command show_command();
+Command validate_command();
 Command label_command();
 
 }  // namespace fsg::cli

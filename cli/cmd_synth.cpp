@@ -1,0 +1,113 @@
+// `fsg synth OUT --scene KIND --seed N ...`: a simulated sequence with ground truth.
+// `fsg synth project SEQ --annotations BOXES.json --out OUT`: detections for a real
+// 7-Scenes sequence from 3D box annotations.
+#include "cli/command.h"
+#include "ingest/sim/project.h"
+#include "ingest/sim/synth.h"
+
+#include <iostream>
+#include <sstream>
+
+namespace fsg::cli {
+namespace {
+
+sim::DetectorSettings detector_settings(const Args& a) {
+  const std::string noise = a.value_or("noise", "default");
+  sim::DetectorSettings s;
+  if (noise == "clean") s = sim::DetectorSettings::clean();
+  else if (noise != "default") throw UsageError("fsg synth: --noise must be default or clean, not '" + noise + "'");
+  if (auto set = a.value("set")) {
+    std::stringstream ss(*set);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos) throw UsageError("fsg synth: --set wants NAME=VALUE[,NAME=VALUE...], got '" + item + "'");
+      char* end = nullptr;
+      const std::string value = item.substr(eq + 1);
+      const double v = std::strtod(value.c_str(), &end);
+      if (end == value.c_str() || *end != '\0') throw UsageError("fsg synth: --set " + item + ": not a number");
+      try {
+        s.set(item.substr(0, eq), v);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("fsg synth: ") + e.what());
+      }
+    }
+  }
+  return s;
+}
+
+long long bounded(const Args& a, const char* name, long long fallback, long long lo, long long hi) {
+  const long long v = a.int_or(name, fallback);
+  if (v < lo || v > hi)
+    throw UsageError("fsg synth: --" + std::string(name) + " must be between " + std::to_string(lo) + " and " +
+                     std::to_string(hi));
+  return v;
+}
+
+int run_project(const Args& a) {
+  if (a.positionals().size() != 2) throw UsageError("fsg synth project: expects SEQ (a 7-Scenes folder)");
+  const auto ann = a.value("annotations");
+  const auto out = a.value("out");
+  if (!ann || !out) throw UsageError("fsg synth project: --annotations FILE and --out DIR are required");
+  sim::ProjectOptions o;
+  o.detector = detector_settings(a);
+  o.seed = static_cast<std::uint64_t>(bounded(a, "seed", 1, 0, (1LL << 62)));
+  o.every = static_cast<int>(bounded(a, "every", 1, 1, 1000));
+  o.overlay_frame = a.value_or("overlay-frame", "");
+  o.overlay_path = a.value_or("overlay", "");
+  if (o.overlay_path.empty() != o.overlay_frame.empty())
+    throw UsageError("fsg synth project: --overlay PNG and --overlay-frame ID go together");
+  const auto r = sim::project_annotations(a.positional(1), *ann, *out, o);
+  std::cout << "projected " << r.boxes << " annotated boxes into " << r.frames << " frames: " << r.detections
+            << " detections -> " << *out << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command synth_command() {
+  CommandSpec spec{"synth",
+                   "OUT --scene KIND --seed N [--frames F] [--width W --height H] [--noise clean] [--set K=V,...]\n"
+                   "       fsg synth project SEQ --annotations BOXES.json --out OUT [--overlay PNG --overlay-frame ID]",
+                   "Render a procedural indoor scene (kitchen, bedroom, tabletop) into an fsg-sequence\n"
+                   "folder with simulated detections and the ground-truth graph gt.json; or, with\n"
+                   "`project`, make detections for a real 7-Scenes sequence from 3D box annotations.\n"
+                   "Noise model knobs: docs/simulator.md.",
+                   {{"scene", "KIND", "kitchen, bedroom or tabletop"},
+                    {"seed", "N", "random seed (same seed: byte-identical output); default 1"},
+                    {"frames", "F", "number of frames; default 30"},
+                    {"width", "W", "image width; default 320"},
+                    {"height", "H", "image height; default 240"},
+                    {"noise", "MODE", "default or clean (perfect detections and depth)"},
+                    {"set", "K=V,...", "override noise-model knobs"},
+                    {"threads", "T", "rendering threads; default 1"},
+                    {"annotations", "FILE", "project: 3D box annotations (docs/simulator.md)"},
+                    {"out", "DIR", "project: output fsg-sequence folder"},
+                    {"every", "K", "project: use every K-th frame; default 1"},
+                    {"overlay", "PNG", "project: write a mask overlay of one frame"},
+                    {"overlay-frame", "ID", "project: the frame id of the overlay"}},
+                   1,
+                   2};
+  return {spec, [](const Args& a) {
+            if (a.positional(0) == "project") return run_project(a);
+            if (a.positionals().size() != 1) throw UsageError("fsg synth: expects one output folder");
+            sim::SynthOptions o;
+            o.kind = a.value_or("scene", "kitchen");
+            o.seed = static_cast<std::uint64_t>(bounded(a, "seed", 1, 0, (1LL << 62)));
+            o.frames = static_cast<int>(bounded(a, "frames", 30, 1, 100000));
+            o.width = static_cast<int>(bounded(a, "width", 320, 16, 8192));
+            o.height = static_cast<int>(bounded(a, "height", 240, 16, 8192));
+            o.threads = static_cast<int>(bounded(a, "threads", 1, 1, 64));
+            o.detector = detector_settings(a);
+            o.depth.enabled = a.value_or("noise", "default") != "clean";
+            bool known = false;
+            for (const auto& k : {"kitchen", "bedroom", "tabletop"}) known |= o.kind == k;
+            if (!known) throw UsageError("fsg synth: unknown --scene '" + o.kind + "' (expected kitchen, bedroom or tabletop)");
+            const auto r = sim::synthesize(a.positional(0), o);
+            std::cout << "synthesized " << o.kind << " seed " << o.seed << ": " << r.frames << " frames, " << r.instances
+                      << " ground-truth nodes, " << r.detections << " detections -> " << a.positional(0) << "\n";
+            return kExitOk;
+          }};
+}
+
+}  // namespace fsg::cli

@@ -1,0 +1,8 @@
+# The simulator: renderer, scenes and ground truth, detector simulator, projection.
+fsg_test(test_sim
+  sim/test_raycast.cpp
+  sim/test_scenes.cpp
+  sim/test_detector_sim.cpp
+  sim/test_synth_cli.cpp
+  sim/test_project.cpp)
+target_link_libraries(test_sim PRIVATE fsg_sim fsg_ingest)

@@ -22,5 +22,6 @@ Command stats_command();
 Command show_command();
 Command validate_command();
 Command label_command();
+Command synth_command();
 
 }  // namespace fsg::cli

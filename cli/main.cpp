@@ -20,6 +20,7 @@ const std::vector<Command>& commands() {
       show_command(),
       validate_command(),
       label_command(),
+      synth_command(),
   };
   return all;
 }

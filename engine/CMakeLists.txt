@@ -1,12 +1,27 @@
 # fsg_engine: pure algorithms and the graph model (no I/O).
+
+# The default interactability map ships as data/interactability.json and is
+# compiled in, so the engine needs no data files at run time.
+file(READ ${PROJECT_SOURCE_DIR}/data/interactability.json FSG_INTERACTABILITY_JSON)
+configure_file(default_interactability.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_interactability.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/interactability.json)
+
 add_library(fsg_engine STATIC
   graph.cpp
+  config.cpp
+  interactability.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/default_interactability.cpp
+  lifting.cpp
+  edge_candidates.cpp
+  association.cpp
+  simplex_solver.cpp
+  edge_posterior.cpp
 )
 add_library(fsg::engine ALIAS fsg_engine)
 target_include_directories(fsg_engine PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/fsg>)
-target_link_libraries(fsg_engine PUBLIC Eigen3::Eigen PRIVATE fsg_warnings)
+target_link_libraries(fsg_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fsg_warnings)
 
 # Label semantics (WordNet, embeddings) build as their own library.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/labels/CMakeLists.txt)

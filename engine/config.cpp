@@ -1,0 +1,148 @@
+#include "engine/config.h"
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+
+namespace fsg {
+
+const char* to_string(Ablation a) {
+  switch (a) {
+    case Ablation::None: return "none";
+    case Ablation::AssocOpenFG: return "assoc-openfg";
+    case Ablation::NoGoCount: return "no-go-count";
+    case Ablation::Hierarchy2D: return "2d-hierarchy";
+  }
+  return "none";
+}
+
+Ablation parse_ablation(const std::string& s) {
+  for (Ablation a : {Ablation::None, Ablation::AssocOpenFG, Ablation::NoGoCount, Ablation::Hierarchy2D})
+    if (s == to_string(a)) return a;
+  throw std::invalid_argument("unknown ablation '" + s + "' (expected none, assoc-openfg, no-go-count or 2d-hierarchy)");
+}
+
+namespace {
+
+using nlohmann::json;
+
+// One list of every numeric and boolean setting, used by both directions so
+// to_json and from_json cannot drift apart.
+template <class Config, class F>
+void visit(Config& c, F&& f) {
+  f("lifting", "min_depth", c.lifting.min_depth);
+  f("lifting", "max_depth", c.lifting.max_depth);
+  f("lifting", "depth_gap", c.lifting.depth_gap);
+  f("lifting", "centre_fraction", c.lifting.centre_fraction);
+  f("lifting", "min_points", c.lifting.min_points);
+  f("lifting", "max_samples", c.lifting.max_samples);
+  f("lifting", "histogram_bins", c.lifting.histogram_bins);
+  f("candidates", "tau_det", c.candidates.tau_det);
+  f("candidates", "tau_geo", c.candidates.tau_geo);
+  f("candidates", "dilation", c.candidates.dilation);
+  f("candidates", "s2d_min", c.candidates.s2d_min);
+  f("candidates", "s2d_max", c.candidates.s2d_max);
+  f("candidates", "fallback_score", c.candidates.fallback_score);
+  f("candidates", "allow_unknown_objects", c.candidates.allow_unknown_objects);
+  f("association", "w_iou", c.association.w_iou);
+  f("association", "w_geo", c.association.w_geo);
+  f("association", "w_app", c.association.w_app);
+  f("association", "w_sem", c.association.w_sem);
+  f("association", "sigma", c.association.sigma);
+  f("association", "tau_d_max", c.association.tau_d_max);
+  f("association", "tau_d_diag_factor", c.association.tau_d_diag_factor);
+  f("association", "tau_d_floor", c.association.tau_d_floor);
+  f("association", "tau_ass", c.association.tau_ass);
+  f("association", "projection_depth_tolerance", c.association.projection_depth_tolerance);
+  f("association", "projection_low_percentile", c.association.projection_low_percentile);
+  f("association", "projection_high_percentile", c.association.projection_high_percentile);
+  f("association", "projection_min_points", c.association.projection_min_points);
+  f("association", "projection_max_points", c.association.projection_max_points);
+  f("association", "openfg_iou_weight", c.association.openfg_iou_weight);
+  f("fusion", "voxel_size", c.fusion.voxel_size);
+  f("fusion", "max_points", c.fusion.max_points);
+  f("fusion", "histogram_keep", c.fusion.histogram_keep);
+  f("edges", "lambda_h", c.edges.lambda_h);
+  f("edges", "lambda_t", c.edges.lambda_t);
+  f("edges", "kl_floor", c.edges.kl_floor);
+  f("edges", "null_parent", c.edges.null_parent);
+  f("edges", "provisional_margin", c.edges.provisional_margin);
+  f("hierarchy", "w_prior", c.hierarchy.w_prior);
+  f("hierarchy", "w_near", c.hierarchy.w_near);
+  f("hierarchy", "w_support", c.hierarchy.w_support);
+  f("hierarchy", "near_scale", c.hierarchy.near_scale);
+  f("hierarchy", "gate", c.hierarchy.gate);
+  f("hierarchy", "max_points", c.hierarchy.max_points);
+}
+
+template <class T>
+void read_value(const json& v, const std::string& where, T& out) {
+  if constexpr (std::is_same_v<T, bool>) {
+    if (!v.is_boolean()) throw std::invalid_argument("config: " + where + " must be true or false");
+    out = v.get<bool>();
+  } else if constexpr (std::is_integral_v<T>) {
+    if (!v.is_number_integer()) throw std::invalid_argument("config: " + where + " must be an integer");
+    out = v.get<T>();
+  } else {
+    if (!v.is_number()) throw std::invalid_argument("config: " + where + " must be a number");
+    out = v.get<T>();
+  }
+}
+
+}  // namespace
+
+std::string EngineConfig::to_json() const {
+  json j;
+  j["format"] = "fsg-engine-config";
+  j["version"] = 1;
+  j["ablation"] = fsg::to_string(ablation);
+  j["edges"]["solver"] = edges.solver == EdgeSolver::EntropyQuadratic ? "entropy-quadratic" : "kl";
+  EngineConfig copy = *this;
+  visit(copy, [&](const char* section, const char* key, auto& value) { j[section][key] = value; });
+  return j.dump(2);
+}
+
+EngineConfig EngineConfig::from_json(const std::string& text) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(std::string("config: not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw std::invalid_argument("config: expected a JSON object");
+  EngineConfig c;
+  std::size_t known = 0;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    if (k == "format" || k == "version") continue;
+    if (k == "ablation") {
+      if (!it->is_string()) throw std::invalid_argument("config: ablation must be a string");
+      c.ablation = parse_ablation(it->get<std::string>());
+      continue;
+    }
+    if (!it->is_object()) throw std::invalid_argument("config: " + k + " must be an object");
+    for (auto f = it->begin(); f != it->end(); ++f) {
+      const std::string where = k + "." + f.key();
+      if (where == "edges.solver") {
+        const std::string s = f->is_string() ? f->get<std::string>() : "";
+        if (s == "entropy-quadratic") c.edges.solver = EdgeSolver::EntropyQuadratic;
+        else if (s == "kl") c.edges.solver = EdgeSolver::KLClosedForm;
+        else throw std::invalid_argument("config: edges.solver must be \"entropy-quadratic\" or \"kl\"");
+        continue;
+      }
+      bool found = false;
+      visit(c, [&](const char* section, const char* key, auto& value) {
+        if (!found && k == section && f.key() == key) {
+          read_value(*f, where, value);
+          found = true;
+        }
+      });
+      if (!found) throw std::invalid_argument("config: unknown setting '" + where + "'");
+      ++known;
+    }
+  }
+  (void)known;
+  return c;
+}
+
+}  // namespace fsg

@@ -1,0 +1,79 @@
+#include "engine/edge_candidates.h"
+
+#include <algorithm>
+#include <map>
+
+namespace fsg {
+
+double camc(const Mask& fine, const Mask& object, int dilation) {
+  const std::size_t nf = fine.area();
+  if (nf == 0) return 0.0;
+  const int r = std::max(0, dilation / 2);
+  if (fine.x0 + fine.width <= object.x0 - r || object.x0 + object.width + r <= fine.x0 ||
+      fine.y0 + fine.height <= object.y0 - r || object.y0 + object.height + r <= fine.y0)
+    return 0.0;  // windows apart: nothing of M_f can be inside
+  // Dilate the object mask only over the fine mask's window (plus nothing
+  // else is needed): separable max filter, rows then columns.
+  const int W = fine.width, H = fine.height;
+  // Row pass over the window widened by r rows above and below.
+  const int H2 = H + 2 * r;
+  std::vector<std::uint8_t> rows(static_cast<std::size_t>(W) * H2, 0);
+  for (int j = 0; j < H2; ++j) {
+    const int y = fine.y0 - r + j;
+    for (int i = 0; i < W; ++i) {
+      const int x = fine.x0 + i;
+      std::uint8_t v = 0;
+      for (int dx = -r; dx <= r && !v; ++dx) v = object.contains(x + dx, y) ? 1 : 0;
+      rows[static_cast<std::size_t>(j) * W + i] = v;
+    }
+  }
+  std::size_t inside = 0;
+  for (int j = 0; j < H; ++j) {
+    for (int i = 0; i < W; ++i) {
+      if (!fine.bits[static_cast<std::size_t>(j) * W + i]) continue;
+      bool hit = false;
+      for (int dy = 0; dy <= 2 * r && !hit; ++dy) hit = rows[static_cast<std::size_t>(j + dy) * W + i] != 0;
+      inside += hit;
+    }
+  }
+  return double(inside) / double(nf);
+}
+
+std::vector<EdgeCandidate2D> edge_candidates(const Frame& frame, const std::vector<Role>& roles,
+                                             const InteractabilityMap& map, const EdgeCandidateConfig& config) {
+  std::vector<EdgeCandidate2D> out;
+  const auto& dets = frame.detections;
+  std::map<std::pair<std::string, std::string>, double> scores;  // (parent id, child id)
+  for (const EdgeScore& e : frame.edge_scores) scores[{e.parent_id, e.child_id}] = e.score;
+  for (std::size_t o = 0; o < dets.size(); ++o) {
+    if (roles[o] != Role::Object) continue;
+    const bool known = map.knows_object(dets[o].label);
+    for (std::size_t f = 0; f < dets.size(); ++f) {
+      if (f == o || roles[f] == Role::Object) continue;
+      const bool allowed = known ? map.allows(dets[o].label, dets[f].label, roles[f]) : config.allow_unknown_objects;
+      if (!allowed) continue;
+      const double s_det = std::min(dets[o].score, dets[f].score);
+      if (!(s_det > config.tau_det)) continue;
+      const double g = camc(dets[f].mask, dets[o].mask, config.dilation);
+      if (!(g > config.tau_geo)) continue;
+      EdgeCandidate2D c;
+      c.object = o;
+      c.fine = f;
+      c.s_det = s_det;
+      c.g_camc = g;
+      const auto it = scores.find({dets[o].id, dets[f].id});
+      if (it != scores.end()) {
+        c.s2d = std::clamp(it->second, config.s2d_min, config.s2d_max);
+      } else if (config.fallback_score) {
+        c.s2d = std::clamp(g * (known ? 1.0 : 0.5), config.s2d_min, config.s2d_max);
+        c.fallback = true;
+      } else {
+        continue;
+      }
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+}  // namespace fsg

@@ -1,0 +1,35 @@
+// Stage 1: candidate 2D functional edges (o <- f) of one frame.
+// A pair passes when the interactability map allows it, S_det = min(s_o, s_f)
+// > tau_det and G_camc = |M_f ∩ dilate(M_o)| / |M_f| > tau_geo. Its score is
+// the front end's s_2D clipped to [s2d_min, s2d_max]; when the front end gave
+// no score and the fallback is on, s_2D = clip(G_camc * prior) with prior 1
+// for pairs the map lists (0.5 for objects the map does not know), marked
+// `fallback` (the reference skips such pairs).
+#pragma once
+
+#include "engine/config.h"
+#include "engine/frame.h"
+#include "engine/interactability.h"
+
+#include <vector>
+
+namespace fsg {
+
+// |M_f ∩ dilate(M_o)| / |M_f| with a square structuring element of side
+// `dilation` pixels (odd; 5 = the reference's 5x5). 0 for an empty M_f.
+double camc(const Mask& fine, const Mask& object, int dilation);
+
+struct EdgeCandidate2D {
+  std::size_t object{0};  // index into frame.detections
+  std::size_t fine{0};
+  double s_det{0.0};
+  double g_camc{0.0};
+  double s2d{0.0};
+  bool fallback{false};
+};
+
+// `roles[i]` is the role of frame.detections[i].
+std::vector<EdgeCandidate2D> edge_candidates(const Frame& frame, const std::vector<Role>& roles,
+                                             const InteractabilityMap& map, const EdgeCandidateConfig& config);
+
+}  // namespace fsg

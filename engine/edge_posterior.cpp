@@ -1,0 +1,85 @@
+#include "engine/edge_posterior.h"
+
+#include "engine/simplex_solver.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace fsg {
+
+CandidateState* EdgePosterior::find(NodeId parent) {
+  for (auto& c : candidates_)
+    if (c.parent == parent) return &c;
+  return nullptr;
+}
+
+void EdgePosterior::observe(NodeId parent, double s2d) {
+  CandidateState* c = find(parent);
+  if (!c) {
+    CandidateState fresh;
+    fresh.parent = parent;
+    fresh.log_z = -std::numeric_limits<double>::infinity();
+    // Keep the null parent last.
+    auto pos = candidates_.end();
+    if (!candidates_.empty() && candidates_.back().parent == kNoNode) pos = candidates_.end() - 1;
+    c = &*candidates_.insert(pos, fresh);
+  }
+  c->log_odds += logit(s2d);
+  c->observations += 1;
+}
+
+void EdgePosterior::update(const EdgeConfig& config) {
+  if (candidates_.empty()) return;
+  if (config.null_parent && candidates_.back().parent != kNoNode) {
+    CandidateState null;
+    null.parent = kNoNode;
+    candidates_.push_back(null);
+  }
+  std::vector<double> L, p;
+  for (const auto& c : candidates_) {
+    L.push_back(c.log_odds);
+    p.push_back(c.z);
+  }
+  const SimplexSolution s = config.solver == EdgeSolver::KLClosedForm
+                                ? solve_kl(L, p, config.lambda_h, config.lambda_t, config.kl_floor)
+                                : solve_entropy_quadratic(L, p);
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    candidates_[i].z = s.z[i];
+    candidates_[i].log_z = s.log_z[i];
+  }
+}
+
+std::optional<EdgeDecision> EdgePosterior::decide(const EdgeConfig& config, bool by_count) const {
+  const CandidateState* best = nullptr;
+  for (const auto& c : candidates_) {
+    if (c.parent == kNoNode) continue;
+    if (!best) { best = &c; continue; }
+    bool better;
+    if (by_count) {
+      better = c.observations != best->observations ? c.observations > best->observations
+               : c.log_odds != best->log_odds      ? c.log_odds > best->log_odds
+                                                   : c.parent < best->parent;
+    } else {
+      better = c.decision() != best->decision() ? c.decision() > best->decision() : c.parent < best->parent;
+    }
+    if (better) best = &c;
+  }
+  if (!best) return std::nullopt;
+  EdgeDecision d;
+  d.parent = best->parent;
+  d.log_odds = best->log_odds;
+  d.z = best->z;
+  d.decision = best->decision();
+  double runner_up = -std::numeric_limits<double>::infinity();
+  bool null_wins = false;
+  for (const auto& c : candidates_) {
+    if (&c == best) continue;
+    runner_up = std::max(runner_up, c.decision());
+    if (c.parent == kNoNode && c.decision() > best->decision()) null_wins = true;
+  }
+  d.provisional = null_wins || best->log_odds <= 0.0 ||
+                  (!by_count && best->decision() - runner_up < config.provisional_margin);
+  return d;
+}
+
+}  // namespace fsg

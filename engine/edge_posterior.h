@@ -1,0 +1,54 @@
+// Stage 3: one fine node's candidate-parent distribution over time.
+// Evidence L(o <- f) = Σ logit(s_2D) over the frames the pair was observed;
+// z is re-solved over the simplex at each frame the child has evidence;
+// decision Λ = L + log z, edge = argmax Λ over the real parents.
+// The null parent (ref) is candidate kNoNode with L = 0; the edge is
+// provisional when the null wins, L <= 0 or the margin to the runner-up
+// (null included) is below provisional_margin.
+#pragma once
+
+#include "engine/config.h"
+#include "engine/graph.h"
+
+#include <optional>
+#include <vector>
+
+namespace fsg {
+
+struct CandidateState {
+  NodeId parent{kNoNode};
+  double log_odds{0.0};
+  std::int64_t observations{0};
+  double z{0.0};
+  double log_z{0.0};
+  double decision() const { return log_odds + log_z; }
+};
+
+struct EdgeDecision {
+  NodeId parent{kNoNode};
+  double log_odds{0.0};
+  double z{0.0};
+  double decision{0.0};
+  bool provisional{true};
+};
+
+class EdgePosterior {
+ public:
+  // Adds one frame's evidence for parent <- this child (s2d in (0, 1)).
+  void observe(NodeId parent, double s2d);
+  // Solves the distribution with the configured solver (z_prev = the last z).
+  void update(const EdgeConfig& config);
+  // The chosen parent; empty when there is no real candidate. `by_count` is
+  // the No-GO-Count ablation (most observations, ties by larger L, then lower id).
+  std::optional<EdgeDecision> decide(const EdgeConfig& config, bool by_count) const;
+
+  const std::vector<CandidateState>& candidates() const { return candidates_; }
+  std::vector<CandidateState>& mutable_candidates() { return candidates_; }
+  bool empty() const { return candidates_.empty(); }
+
+ private:
+  std::vector<CandidateState> candidates_;  // real parents first in insertion order; null kept last
+  CandidateState* find(NodeId parent);
+};
+
+}  // namespace fsg

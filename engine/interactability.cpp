@@ -1,0 +1,214 @@
+#include "engine/interactability.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+#include <stdexcept>
+
+namespace fsg {
+
+// Generated at build time from data/interactability.json (engine/CMakeLists.txt).
+extern const char* const kDefaultInteractabilityJson;
+
+std::string normalise_label(const std::string& label) {
+  std::string out;
+  bool space = false;
+  for (char ch : label) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (std::isspace(c) || ch == '_') {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out.push_back(' ');
+    space = false;
+    out.push_back(static_cast<char>(std::tolower(c)));
+  }
+  return out;
+}
+
+namespace {
+
+using nlohmann::json;
+
+std::set<std::string> read_names(const json& j, const std::string& where) {
+  std::set<std::string> out;
+  if (!j.is_array()) throw std::invalid_argument(where + " must be an array of labels");
+  for (const auto& v : j) {
+    if (!v.is_string()) throw std::invalid_argument(where + " must contain only strings");
+    out.insert(normalise_label(v.get<std::string>()));
+  }
+  return out;
+}
+
+std::string singular(const std::string& s) {
+  if (s.size() > 3 && s.compare(s.size() - 3, 3, "ies") == 0) return s.substr(0, s.size() - 3) + "y";
+  if (s.size() > 2 && s.back() == 's' && s[s.size() - 2] != 's') return s.substr(0, s.size() - 1);
+  return s;
+}
+
+}  // namespace
+
+std::string InteractabilityMap::lookup(const std::string& label, const std::set<std::string>& keys) const {
+  const std::string n = normalise_label(label);
+  if (n.empty()) return "";
+  if (keys.count(n)) return n;
+  if (keys.count(singular(n))) return singular(n);
+  const auto sp = n.rfind(' ');
+  if (sp != std::string::npos) {
+    const std::string head = n.substr(sp + 1);
+    if (keys.count(head)) return head;
+    if (keys.count(singular(head))) return singular(head);
+  }
+  return "";
+}
+
+void InteractabilityMap::rebuild_keys() {
+  object_keys_.clear();
+  carrier_keys_.clear();
+  unit_keys_.clear();
+  for (const auto& [k, v] : objects_) object_keys_.insert(k);
+  for (const auto& [k, v] : carriers_) carrier_keys_.insert(k);
+  for (const auto& [k, v] : units_) unit_keys_.insert(k);
+  // Parts named only inside an object entry still have their role.
+  for (const auto& [k, v] : objects_) {
+    carrier_keys_.insert(v.carriers.begin(), v.carriers.end());
+    unit_keys_.insert(v.units.begin(), v.units.end());
+  }
+  for (const auto& [k, v] : carriers_) unit_keys_.insert(v.units.begin(), v.units.end());
+}
+
+InteractabilityMap InteractabilityMap::from_json(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(source + ": not valid JSON: " + e.what());
+  }
+  if (!j.is_object()) throw std::invalid_argument(source + ": expected a JSON object");
+  if (j.contains("format") && j["format"] != "fsg-interactability")
+    throw std::invalid_argument(source + ": format must be \"fsg-interactability\"");
+  InteractabilityMap m;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& key = it.key();
+    if (key == "format" || key == "version") continue;
+    if (key != "objects" && key != "carriers" && key != "units")
+      throw std::invalid_argument(source + ": unknown key '" + key + "'");
+    if (!it->is_object()) throw std::invalid_argument(source + ": " + key + " must be an object");
+    for (auto e = it->begin(); e != it->end(); ++e) {
+      const std::string where = source + ": " + key + "." + e.key();
+      const std::string name = normalise_label(e.key());
+      if (name.empty() || !e->is_object()) throw std::invalid_argument(where + " must be an object with a label");
+      if (key == "objects") {
+        ObjectEntry o;
+        if (e->contains("carriers")) o.carriers = read_names((*e)["carriers"], where + ".carriers");
+        if (e->contains("units")) o.units = read_names((*e)["units"], where + ".units");
+        m.objects_[name] = o;
+      } else if (key == "carriers") {
+        CarrierEntry c;
+        if (e->contains("units")) c.units = read_names((*e)["units"], where + ".units");
+        if (e->contains("relation")) {
+          if (!(*e)["relation"].is_string()) throw std::invalid_argument(where + ".relation must be a string");
+          c.relation = (*e)["relation"].get<std::string>();
+        }
+        m.carriers_[name] = c;
+      } else {
+        std::string rel;
+        if (e->contains("relation")) {
+          if (!(*e)["relation"].is_string()) throw std::invalid_argument(where + ".relation must be a string");
+          rel = (*e)["relation"].get<std::string>();
+        }
+        m.units_[name] = rel;
+      }
+    }
+  }
+  m.rebuild_keys();
+  return m;
+}
+
+const InteractabilityMap& InteractabilityMap::default_map() {
+  static const InteractabilityMap m = from_json(kDefaultInteractabilityJson, "data/interactability.json");
+  return m;
+}
+
+void InteractabilityMap::extend(const InteractabilityMap& other) {
+  for (const auto& [k, v] : other.objects_) objects_[k] = v;
+  for (const auto& [k, v] : other.carriers_) carriers_[k] = v;
+  for (const auto& [k, v] : other.units_) units_[k] = v;
+  rebuild_keys();
+}
+
+Role InteractabilityMap::role_of(const std::string& label) const {
+  // An exact (or plural) object name wins over a part read from the last word:
+  // "kitchen cabinet" is an object even though "cabinet" is too, "door handle" is a unit.
+  const std::string n = normalise_label(label);
+  if (object_keys_.count(n) || object_keys_.count(singular(n))) {
+    if (!unit_keys_.count(n) && !carrier_keys_.count(n)) return Role::Object;
+  }
+  if (!lookup(label, unit_keys_).empty()) return Role::Unit;
+  if (!lookup(label, carrier_keys_).empty()) return Role::Carrier;
+  return Role::Object;
+}
+
+bool InteractabilityMap::knows_object(const std::string& object_label) const {
+  return !lookup(object_label, object_keys_).empty();
+}
+
+bool InteractabilityMap::carrier_feasible(const std::string& object_label, const std::string& fine_label) const {
+  const std::string o = lookup(object_label, object_keys_);
+  if (o.empty()) return false;
+  const auto& carriers = objects_.at(o).carriers;
+  return !lookup(fine_label, carriers).empty();
+}
+
+bool InteractabilityMap::unit_feasible(const std::string& object_label, const std::string& fine_label) const {
+  const std::string o = lookup(object_label, object_keys_);
+  if (o.empty()) return false;
+  const auto& units = objects_.at(o).units;
+  return !lookup(fine_label, units).empty();
+}
+
+bool InteractabilityMap::allows(const std::string& object_label, const std::string& fine_label, Role fine_role) const {
+  if (fine_role == Role::Carrier) return carrier_feasible(object_label, fine_label);
+  if (fine_role == Role::Unit) return unit_feasible(object_label, fine_label);
+  return false;
+}
+
+double InteractabilityMap::carrier_unit_prior(const std::string& carrier_label, const std::string& unit_label) const {
+  const std::string c = lookup(carrier_label, carrier_keys_);
+  if (c.empty()) return 0.0;
+  const auto it = carriers_.find(c);
+  if (it == carriers_.end()) return 0.0;
+  return lookup(unit_label, it->second.units).empty() ? 0.0 : 1.0;
+}
+
+std::string InteractabilityMap::relation(const std::string& child_label, Role parent_role) const {
+  (void)parent_role;
+  const std::string u = lookup(child_label, unit_keys_);
+  if (!u.empty()) {
+    const auto it = units_.find(u);
+    if (it != units_.end()) return it->second;
+  }
+  const std::string c = lookup(child_label, carrier_keys_);
+  if (!c.empty()) {
+    const auto it = carriers_.find(c);
+    if (it != carriers_.end()) return it->second.relation;
+  }
+  return "";
+}
+
+std::string InteractabilityMap::to_json() const {
+  json j;
+  j["format"] = "fsg-interactability";
+  j["version"] = 1;
+  j["objects"] = json::object();
+  j["carriers"] = json::object();
+  j["units"] = json::object();
+  for (const auto& [k, v] : objects_) j["objects"][k] = {{"carriers", v.carriers}, {"units", v.units}};
+  for (const auto& [k, v] : carriers_) j["carriers"][k] = {{"units", v.units}, {"relation", v.relation}};
+  for (const auto& [k, v] : units_) j["units"][k] = {{"relation", v}};
+  return j.dump(2);
+}
+
+}  // namespace fsg

@@ -1,0 +1,65 @@
+// The interactability map M: which carriers and units each object type has,
+// which role a label may take, and the relation phrase of each part. A default
+// map for common indoor categories ships as data/interactability.json (built
+// into the library); a sequence's own map replaces or extends it.
+#pragma once
+
+#include "engine/graph.h"
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+
+namespace fsg {
+
+class InteractabilityMap {
+ public:
+  // The built-in default map.
+  static const InteractabilityMap& default_map();
+  // Parses a map (format "fsg-interactability"); throws std::invalid_argument
+  // naming `source` and the offending key.
+  static InteractabilityMap from_json(const std::string& text, const std::string& source);
+  // Adds (and where a key exists, replaces) the entries of `other`.
+  void extend(const InteractabilityMap& other);
+
+  // Role a label takes when the front end gives none (ref: a label that may be
+  // a unit or a carrier is a unit first, then a carrier; anything else is an object).
+  Role role_of(const std::string& label) const;
+  bool knows_object(const std::string& object_label) const;
+  // Semantic constraint of candidate 2D edges: may `fine_label` (role `fine_role`) be a part of `object_label`?
+  bool allows(const std::string& object_label, const std::string& fine_label, Role fine_role) const;
+  // Role feasibility r_f^C(o): the map lists `fine_label` as a carrier of `object_label`.
+  bool carrier_feasible(const std::string& object_label, const std::string& fine_label) const;
+  bool unit_feasible(const std::string& object_label, const std::string& fine_label) const;
+  // C_prior(c, u): 1 when the carrier type lists the unit type, 0 otherwise.
+  double carrier_unit_prior(const std::string& carrier_label, const std::string& unit_label) const;
+  // Relation phrase for the edge parent <- child ("" when the map has none).
+  std::string relation(const std::string& child_label, Role parent_role) const;
+
+  // Canonical key of a label in this map: lower case, single spaces, tried as
+  // is, without a plural "s", then by its last word ("drawer handle" -> "handle").
+  // Empty when nothing matches.
+  std::string lookup(const std::string& label, const std::set<std::string>& keys) const;
+
+  std::string to_json() const;
+
+ private:
+  struct ObjectEntry {
+    std::set<std::string> carriers, units;
+  };
+  struct CarrierEntry {
+    std::set<std::string> units;
+    std::string relation;
+  };
+  std::map<std::string, ObjectEntry> objects_;
+  std::map<std::string, CarrierEntry> carriers_;
+  std::map<std::string, std::string> units_;  // unit -> relation
+  std::set<std::string> object_keys_, carrier_keys_, unit_keys_;
+  void rebuild_keys();
+};
+
+// Lower case, trimmed, runs of white space as one space.
+std::string normalise_label(const std::string& label);
+
+}  // namespace fsg

@@ -1,0 +1,10 @@
+# Engine: pure algorithms, each formula pinned with hand-computed numbers.
+fsg_test(test_engine_formulas
+  engine/test_config.cpp
+  engine/test_lifting.cpp
+  engine/test_edge_candidates.cpp
+  engine/test_association.cpp
+  engine/test_simplex.cpp
+  engine/test_edge_posterior.cpp
+)
+target_link_libraries(test_engine_formulas PRIVATE fsg_engine)

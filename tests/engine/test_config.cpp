@@ -1,0 +1,69 @@
+#include "engine/config.h"
+
+#include <gtest/gtest.h>
+
+namespace fsg {
+namespace {
+
+TEST(EngineConfig, DefaultsAreThePapersConstants) {
+  const EngineConfig c;
+  EXPECT_DOUBLE_EQ(c.association.w_iou, 0.5);
+  EXPECT_DOUBLE_EQ(c.association.w_geo, 0.5 / 3);
+  EXPECT_DOUBLE_EQ(c.association.tau_ass, 0.45);
+  EXPECT_DOUBLE_EQ(c.association.tau_d_max, 0.15);
+  EXPECT_DOUBLE_EQ(c.candidates.tau_det, 0.25);
+  EXPECT_DOUBLE_EQ(c.candidates.tau_geo, 0.90);
+  EXPECT_EQ(c.candidates.dilation, 5);
+  EXPECT_DOUBLE_EQ(c.edges.lambda_h, 0.1);
+  EXPECT_DOUBLE_EQ(c.edges.lambda_t, 0.05);
+  EXPECT_DOUBLE_EQ(c.hierarchy.gate, 0.08);
+}
+
+TEST(EngineConfig, JsonRoundTripKeepsEverySetting) {
+  EngineConfig c;
+  c.ablation = Ablation::NoGoCount;
+  c.edges.solver = EdgeSolver::KLClosedForm;
+  c.association.sigma = 0.123;
+  c.lifting.max_samples = 77;
+  c.candidates.fallback_score = false;
+  const EngineConfig back = EngineConfig::from_json(c.to_json());
+  EXPECT_EQ(back.to_json(), c.to_json());
+  EXPECT_EQ(back.ablation, Ablation::NoGoCount);
+  EXPECT_EQ(back.edges.solver, EdgeSolver::KLClosedForm);
+  EXPECT_DOUBLE_EQ(back.association.sigma, 0.123);
+  EXPECT_EQ(back.lifting.max_samples, 77);
+  EXPECT_FALSE(back.candidates.fallback_score);
+}
+
+TEST(EngineConfig, PartialJsonOverridesDefaults) {
+  const EngineConfig c = EngineConfig::from_json(R"({"association": {"tau_ass": 0.6}})");
+  EXPECT_DOUBLE_EQ(c.association.tau_ass, 0.6);
+  EXPECT_DOUBLE_EQ(c.association.sigma, 0.08);
+}
+
+TEST(EngineConfig, RejectsUnknownAndMistypedSettingsByName) {
+  try {
+    EngineConfig::from_json(R"({"association": {"sigmaa": 1}})");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "config: unknown setting 'association.sigmaa'");
+  }
+  try {
+    EngineConfig::from_json(R"({"lifting": {"min_points": 2.5}})");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "config: lifting.min_points must be an integer");
+  }
+  EXPECT_THROW(EngineConfig::from_json("{"), std::invalid_argument);
+  EXPECT_THROW(EngineConfig::from_json(R"({"ablation": "fancy"})"), std::invalid_argument);
+}
+
+TEST(EngineConfig, AblationNames) {
+  EXPECT_EQ(parse_ablation("assoc-openfg"), Ablation::AssocOpenFG);
+  EXPECT_EQ(parse_ablation("no-go-count"), Ablation::NoGoCount);
+  EXPECT_EQ(parse_ablation("2d-hierarchy"), Ablation::Hierarchy2D);
+  EXPECT_STREQ(to_string(Ablation::Hierarchy2D), "2d-hierarchy");
+}
+
+}  // namespace
+}  // namespace fsg

@@ -1,0 +1,118 @@
+#include "engine/edge_candidates.h"
+
+#include <gtest/gtest.h>
+
+namespace fsg {
+namespace {
+
+Mask block(int x0, int y0, int w, int h) {
+  Mask m;
+  m.x0 = x0;
+  m.y0 = y0;
+  m.width = w;
+  m.height = h;
+  m.bits.assign(static_cast<std::size_t>(w) * h, 1);
+  return m;
+}
+
+TEST(Camc, SmallMaskWithFiveByFiveDilation) {
+  const Mask object = block(10, 10, 3, 3);  // x, y in 10..12
+  Mask fine;
+  fine.x0 = 11;
+  fine.y0 = 11;
+  fine.width = 5;
+  fine.height = 1;
+  fine.bits = {1, 0, 0, 1, 1};  // x = 11 (inside), 14 (2 px away: inside the dilation), 15 (3 px: outside)
+  EXPECT_DOUBLE_EQ(camc(fine, object, 5), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(camc(fine, object, 1), 1.0 / 3.0);  // no dilation
+  EXPECT_DOUBLE_EQ(camc(fine, object, 7), 1.0);
+  // Diagonal neighbours count (a square element): (14, 14) is 2 px off in x and y.
+  Mask corner;
+  corner.x0 = 14;
+  corner.y0 = 14;
+  corner.width = corner.height = 1;
+  corner.bits = {1};
+  EXPECT_DOUBLE_EQ(camc(corner, object, 5), 1.0);
+  EXPECT_DOUBLE_EQ(camc(block(40, 40, 2, 2), object, 5), 0.0);
+  EXPECT_DOUBLE_EQ(camc(Mask{}, object, 5), 0.0);
+}
+
+Detection det(const std::string& id, const std::string& label, double score, const Mask& m) {
+  Detection d;
+  d.id = id;
+  d.label = label;
+  d.score = score;
+  d.mask = m;
+  d.box = Eigen::Vector4d(m.x0, m.y0, m.x0 + m.width, m.y0 + m.height);
+  return d;
+}
+
+TEST(EdgeCandidates, GatesOnMapScoreAndContainment) {
+  Frame f;
+  f.detections = {det("cab", "cabinet", 0.9, block(0, 0, 20, 20)), det("h1", "handle", 0.3, block(5, 5, 3, 3)),
+                  det("h2", "handle", 0.25, block(10, 10, 3, 3)),  // S_det = 0.25 is not > 0.25
+                  det("h3", "handle", 0.8, block(18, 5, 6, 2)),    // partly outside: G = 8/12 after dilation
+                  det("cap", "cap", 0.9, block(2, 2, 2, 2)),       // the map gives cabinets no caps
+                  det("bot", "bottle", 0.9, block(30, 30, 5, 10))};
+  f.edge_scores = {{"cab", "h1", 1.0}};  // clipped to 0.99
+  const std::vector<Role> roles = {Role::Object, Role::Unit, Role::Unit, Role::Unit, Role::Unit, Role::Object};
+  EdgeCandidateConfig c;
+  auto out = edge_candidates(f, roles, InteractabilityMap::default_map(), c);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].object, 0u);
+  EXPECT_EQ(out[0].fine, 1u);
+  EXPECT_DOUBLE_EQ(out[0].s_det, 0.3);
+  EXPECT_DOUBLE_EQ(out[0].g_camc, 1.0);
+  EXPECT_DOUBLE_EQ(out[0].s2d, 0.99);
+  EXPECT_FALSE(out[0].fallback);
+}
+
+TEST(EdgeCandidates, FallbackScoreWhenTheFrontEndGaveNone) {
+  Frame f;
+  f.detections = {det("cab", "cabinet", 0.9, block(0, 0, 20, 20)), det("h", "handle", 0.8, block(5, 5, 3, 3)),
+                  det("thing", "zorble", 0.9, block(30, 0, 20, 20)), det("k", "knob", 0.8, block(35, 5, 2, 2))};
+  const std::vector<Role> roles = {Role::Object, Role::Unit, Role::Object, Role::Unit};
+  EdgeCandidateConfig c;
+  auto out = edge_candidates(f, roles, InteractabilityMap::default_map(), c);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_TRUE(out[0].fallback);
+  EXPECT_DOUBLE_EQ(out[0].s2d, 0.99);  // G = 1 times map prior 1, clipped
+  EXPECT_TRUE(out[1].fallback);
+  EXPECT_DOUBLE_EQ(out[1].s2d, 0.5);   // unknown object: prior 0.5
+  c.fallback_score = false;
+  EXPECT_TRUE(edge_candidates(f, roles, InteractabilityMap::default_map(), c).empty());
+  c.fallback_score = true;
+  c.allow_unknown_objects = false;
+  EXPECT_EQ(edge_candidates(f, roles, InteractabilityMap::default_map(), c).size(), 1u);
+}
+
+TEST(Interactability, RolesAndLookups) {
+  const auto& m = InteractabilityMap::default_map();
+  EXPECT_EQ(m.role_of("Drawer Handle"), Role::Unit);
+  EXPECT_EQ(m.role_of("drawers"), Role::Carrier);
+  EXPECT_EQ(m.role_of("kitchen cabinet"), Role::Object);
+  EXPECT_EQ(m.role_of("door"), Role::Carrier);  // a carrier before an object (ref order)
+  EXPECT_EQ(m.role_of("zorble"), Role::Object);
+  EXPECT_TRUE(m.carrier_feasible("cabinet", "drawer"));
+  EXPECT_FALSE(m.carrier_feasible("bottle", "drawer"));
+  EXPECT_TRUE(m.unit_feasible("Bottle", "cap"));
+  EXPECT_DOUBLE_EQ(m.carrier_unit_prior("drawer", "handle"), 1.0);
+  EXPECT_DOUBLE_EQ(m.carrier_unit_prior("drawer", "cap"), 0.0);
+  EXPECT_EQ(m.relation("handle", Role::Carrier), "pull to open or close");
+}
+
+TEST(Interactability, SequenceMapExtendsTheDefault) {
+  InteractabilityMap m = InteractabilityMap::default_map();
+  m.extend(InteractabilityMap::from_json(R"({"objects": {"zorble": {"units": ["knob"]}}})", "seq/map.json"));
+  EXPECT_TRUE(m.unit_feasible("zorble", "knob"));
+  EXPECT_TRUE(m.unit_feasible("cabinet", "handle"));
+  try {
+    InteractabilityMap::from_json(R"({"objects": {"zorble": {"units": "knob"}}})", "seq/map.json");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "seq/map.json: objects.zorble.units must be an array of labels");
+  }
+}
+
+}  // namespace
+}  // namespace fsg

@@ -1,0 +1,83 @@
+#include "engine/edge_posterior.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace fsg {
+namespace {
+
+TEST(EdgePosterior, LogOddsSums) {
+  EdgePosterior e;
+  for (int i = 0; i < 3; ++i) e.observe(7, 0.9);
+  e.observe(8, 0.2);
+  ASSERT_EQ(e.candidates().size(), 2u);
+  EXPECT_NEAR(e.candidates()[0].log_odds, 3 * std::log(9.0), 1e-12);  // 6.5916737
+  EXPECT_NEAR(e.candidates()[1].log_odds, std::log(0.25), 1e-12);     // -1.3862944
+  EXPECT_EQ(e.candidates()[0].observations, 3);
+}
+
+TEST(EdgePosterior, NullParentAndDecision) {
+  EdgeConfig c;
+  EdgePosterior e;
+  e.observe(7, 0.9);
+  e.update(c);
+  ASSERT_EQ(e.candidates().size(), 2u);  // 7 and the null parent
+  EXPECT_EQ(e.candidates()[1].parent, kNoNode);
+  double total = 0;
+  for (const auto& k : e.candidates()) total += k.z;
+  EXPECT_NEAR(total, 1.0, 1e-14);
+  auto d = e.decide(c, false);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->parent, 7);
+  EXPECT_NEAR(d->decision, std::log(9.0) + e.candidates()[0].log_z, 1e-12);
+  EXPECT_FALSE(d->provisional);
+  // Only negative evidence: the null wins, the edge is provisional.
+  EdgePosterior w;
+  w.observe(7, 0.3);
+  w.update(c);
+  d = w.decide(c, false);
+  ASSERT_TRUE(d);
+  EXPECT_TRUE(d->provisional);
+  EXPECT_GT(w.candidates()[1].z, w.candidates()[0].z);
+}
+
+TEST(EdgePosterior, SmoothedDecisionResistsTheFlipThatCountsMake) {
+  // Three frames of strong evidence for A, then four frames of weak evidence for B.
+  EdgeConfig c;
+  EdgePosterior e;
+  const NodeId A = 1, B = 2;
+  std::vector<NodeId> by_lambda, by_count;
+  for (int t = 0; t < 7; ++t) {
+    e.observe(t < 3 ? A : B, t < 3 ? 0.9 : 0.55);
+    e.update(c);
+    by_lambda.push_back(e.decide(c, false)->parent);
+    by_count.push_back(e.decide(c, true)->parent);
+  }
+  EXPECT_EQ(by_lambda, (std::vector<NodeId>{A, A, A, A, A, A, A}));
+  // Counts: 3-1, 3-2, 3-3 (tie broken by L: A), then B has 4 > 3.
+  EXPECT_EQ(by_count, (std::vector<NodeId>{A, A, A, A, A, A, B}));
+  // L_A = 3 logit(0.9) = 6.59 vs L_B = 4 logit(0.55) = 0.80.
+  EXPECT_NEAR(e.candidates()[1].log_odds, 4 * std::log(0.55 / 0.45), 1e-12);
+}
+
+TEST(EdgePosterior, TemporalSmoothingDampsASuddenSwitch) {
+  // With z_prev concentrated on A, equal evidence for A and B leaves A ahead in z.
+  EdgeConfig c;
+  c.null_parent = false;
+  EdgePosterior e;
+  for (int t = 0; t < 5; ++t) {
+    e.observe(1, 0.8);
+    e.update(c);
+  }
+  e.observe(2, 0.8);
+  for (int t = 0; t < 4; ++t) e.observe(2, 0.8);  // B catches up to the same L
+  e.update(c);
+  EXPECT_NEAR(e.candidates()[0].log_odds, e.candidates()[1].log_odds, 1e-12);
+  EXPECT_GT(e.candidates()[0].z, e.candidates()[1].z);  // the smoothing term keeps A
+  EXPECT_EQ(e.decide(c, false)->parent, 1);
+  EXPECT_TRUE(e.decide(c, false)->provisional == (e.candidates()[0].decision() - e.candidates()[1].decision() < 0.05));
+}
+
+}  // namespace
+}  // namespace fsg

@@ -1,0 +1,114 @@
+#include "engine/lifting.h"
+
+#include <gtest/gtest.h>
+
+namespace fsg {
+namespace {
+
+CameraIntrinsics small_camera() {
+  CameraIntrinsics K;
+  K.width = 10;
+  K.height = 10;
+  K.fx = K.fy = 10;
+  K.cx = K.cy = 5;
+  return K;
+}
+
+Mask block(int x0, int y0, int w, int h) {
+  Mask m;
+  m.x0 = x0;
+  m.y0 = y0;
+  m.width = w;
+  m.height = h;
+  m.bits.assign(static_cast<std::size_t>(w) * h, 1);
+  return m;
+}
+
+TEST(Lifting, DropsInvalidDepthAndTheBackgroundLayer) {
+  Frame f;
+  f.depth = DepthImage(10, 10, 1.0f);
+  for (int y = 3; y <= 6; ++y) f.depth.at(6, y) = 3.0f;  // the mask bleeds onto a wall 2 m behind
+  f.depth.at(3, 3) = 0.0f;                               // invalid
+  const LiftedMask l = lift_mask(block(3, 3, 4, 4), f, small_camera(), LiftingConfig{});
+  ASSERT_TRUE(l.ok) << l.reason;
+  EXPECT_EQ(l.sampled_pixels, 16);
+  EXPECT_EQ(l.valid_pixels, 15);
+  EXPECT_EQ(l.points.size(), 11u);
+  // Per-axis lower medians of the 11 kept pixels: x = (u - 5) / 10 with
+  // u = 3 (3 px), 4 (4 px), 5 (4 px) -> -0.1; y with v = 3 (2 px), 4, 5, 6 (3 px each) -> 0.
+  EXPECT_NEAR(l.centroid.x(), -0.1, 1e-6);
+  EXPECT_NEAR(l.centroid.y(), 0.0, 1e-6);
+  EXPECT_NEAR(l.centroid.z(), 1.0, 1e-6);
+  EXPECT_NEAR(l.box.min.x(), -0.2, 1e-6);
+  EXPECT_NEAR(l.box.max.x(), 0.0, 1e-6);
+}
+
+TEST(Lifting, KeepsTheCentreLayerEvenWhenTheBackgroundIsLarger) {
+  Frame f;
+  f.depth = DepthImage(10, 10, 2.0f);  // mostly background
+  for (int y = 3; y <= 6; ++y)
+    for (int x = 3; x <= 6; ++x) f.depth.at(x, y) = 0.5f;  // 16 px in front, 48 px of wall
+  // The central window (half the 8x8 box: u, v in 3..6) is all foreground.
+  const LiftedMask l = lift_mask(block(1, 1, 8, 8), f, small_camera(), LiftingConfig{});
+  ASSERT_TRUE(l.ok);
+  EXPECT_EQ(l.points.size(), 16u);
+  EXPECT_NEAR(l.centroid.z(), 0.5, 1e-6);
+}
+
+TEST(Lifting, RejectsMasksWithoutValidDepth) {
+  Frame f;
+  f.depth = DepthImage(10, 10, 12.0f);  // beyond max_depth
+  const LiftedMask l = lift_mask(block(3, 3, 2, 2), f, small_camera(), LiftingConfig{});
+  EXPECT_FALSE(l.ok);
+  EXPECT_EQ(l.reason, "too few valid depth pixels (0)");
+}
+
+TEST(Lifting, TinyFarMaskStillLifts) {
+  Frame f;
+  f.depth = DepthImage(10, 10, 8.0f);
+  const LiftedMask l = lift_mask(block(5, 5, 2, 2), f, small_camera(), LiftingConfig{});
+  ASSERT_TRUE(l.ok);
+  EXPECT_EQ(l.points.size(), 4u);
+  EXPECT_EQ(l.stride, 1);
+  // pixel (5,5) at 8 m is the optical axis
+  EXPECT_NEAR(l.box.min.x(), 0.0, 1e-6);
+  EXPECT_NEAR(l.box.max.x(), 0.8, 1e-6);
+}
+
+TEST(Lifting, LargeMasksAreSampledOnAGrid) {
+  Frame f;
+  f.depth = DepthImage(100, 100, 1.0f);
+  CameraIntrinsics K = small_camera();
+  K.width = K.height = 100;
+  LiftingConfig c;
+  c.max_samples = 100;
+  const LiftedMask l = lift_mask(block(0, 0, 100, 100), f, K, c);
+  ASSERT_TRUE(l.ok);
+  EXPECT_EQ(l.stride, 10);  // ceil(sqrt(10000 / 100))
+  EXPECT_EQ(l.points.size(), 100u);
+}
+
+TEST(Lifting, PosesTheCameraPointsIntoTheWorld) {
+  Frame f;
+  f.depth = DepthImage(10, 10, 2.0f);
+  f.camera_to_world(0, 3) = 1.0;  // camera 1 m along +x
+  const LiftedMask l = lift_mask(block(5, 5, 1, 3), f, small_camera(), LiftingConfig{});
+  ASSERT_TRUE(l.ok);
+  EXPECT_NEAR(l.centroid.x(), 1.0, 1e-6);
+  EXPECT_NEAR(l.centroid.y(), 0.2, 1e-6);  // v = 6 -> (6 - 5) * 2 / 10
+}
+
+TEST(Lifting, HsvHistogramOfPureRed) {
+  const auto h = hsv_histogram({Rgb{255, 0, 0}, Rgb{255, 0, 0}}, 12);
+  ASSERT_EQ(h.size(), 1728u);
+  EXPECT_FLOAT_EQ(h[(0 * 12 + 11) * 12 + 11], 1.0f);  // H 0, S 255, V 255
+  // blue: H = 240 deg -> 120 in OpenCV units -> bin 8
+  const auto b = hsv_histogram({Rgb{0, 0, 255}}, 12);
+  EXPECT_FLOAT_EQ(b[(8 * 12 + 11) * 12 + 11], 1.0f);
+  // two different colours, one each: each bin 1 / sqrt(2)
+  const auto two = hsv_histogram({Rgb{255, 0, 0}, Rgb{0, 0, 255}}, 12);
+  EXPECT_NEAR(two[(0 * 12 + 11) * 12 + 11], 0.70710678, 1e-6);
+}
+
+}  // namespace
+}  // namespace fsg

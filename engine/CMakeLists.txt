@@ -16,6 +16,10 @@ add_library(fsg_engine STATIC
   association.cpp
   simplex_solver.cpp
   edge_posterior.cpp
+  node_fusion.cpp
+  hierarchy.cpp
+  state_codec.cpp
+  mapper.cpp
 )
 add_library(fsg::engine ALIAS fsg_engine)
 target_include_directories(fsg_engine PUBLIC

@@ -61,7 +61,7 @@ struct AssociationConfig {
 
 struct FusionConfig {
   double voxel_size{0.005};       // m (ref 4-5 mm)
-  int max_points{20000};          // per node; the voxel doubles until the cloud fits
+  int max_points{8000};           // per node; the voxel doubles until the cloud fits
   double histogram_keep{0.7};     // h <- normalise(keep h + (1 - keep) h_obs)
 };
 

@@ -176,11 +176,11 @@ bool InteractabilityMap::allows(const std::string& object_label, const std::stri
 }
 
 double InteractabilityMap::carrier_unit_prior(const std::string& carrier_label, const std::string& unit_label) const {
-  const std::string c = lookup(carrier_label, carrier_keys_);
-  if (c.empty()) return 0.0;
-  const auto it = carriers_.find(c);
-  if (it == carriers_.end()) return 0.0;
-  return lookup(unit_label, it->second.units).empty() ? 0.0 : 1.0;
+  std::set<std::string> described;
+  for (const auto& [k, v] : carriers_) described.insert(k);
+  const std::string c = lookup(carrier_label, described);
+  if (c.empty()) return 0.5;  // a carrier type the map does not describe
+  return lookup(unit_label, carriers_.at(c).units).empty() ? 0.0 : 1.0;
 }
 
 std::string InteractabilityMap::relation(const std::string& child_label, Role parent_role) const {

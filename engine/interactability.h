@@ -32,7 +32,8 @@ class InteractabilityMap {
   // Role feasibility r_f^C(o): the map lists `fine_label` as a carrier of `object_label`.
   bool carrier_feasible(const std::string& object_label, const std::string& fine_label) const;
   bool unit_feasible(const std::string& object_label, const std::string& fine_label) const;
-  // C_prior(c, u): 1 when the carrier type lists the unit type, 0 otherwise.
+  // C_prior(c, u): 1 when the carrier type lists the unit type, 0 when the map
+  // describes the carrier type without it, 0.5 when the map does not describe the carrier type.
   double carrier_unit_prior(const std::string& carrier_label, const std::string& unit_label) const;
   // Relation phrase for the edge parent <- child ("" when the map has none).
   std::string relation(const std::string& child_label, Role parent_role) const;

@@ -8,3 +8,10 @@ fsg_test(test_engine_formulas
   engine/test_edge_posterior.cpp
 )
 target_link_libraries(test_engine_formulas PRIVATE fsg_engine)
+
+fsg_test(test_engine_pipeline
+  engine/test_fusion_hierarchy.cpp
+  engine/test_mapper.cpp
+  engine/box_scene.cpp
+)
+target_link_libraries(test_engine_pipeline PRIVATE fsg_engine)

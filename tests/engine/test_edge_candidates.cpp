@@ -98,6 +98,7 @@ TEST(Interactability, RolesAndLookups) {
   EXPECT_TRUE(m.unit_feasible("Bottle", "cap"));
   EXPECT_DOUBLE_EQ(m.carrier_unit_prior("drawer", "handle"), 1.0);
   EXPECT_DOUBLE_EQ(m.carrier_unit_prior("drawer", "cap"), 0.0);
+  EXPECT_DOUBLE_EQ(m.carrier_unit_prior("hatch", "handle"), 0.5);  // carrier type not described
   EXPECT_EQ(m.relation("handle", Role::Carrier), "pull to open or close");
 }
 

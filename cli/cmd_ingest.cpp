@@ -1,0 +1,99 @@
+// `fsg ingest`: build a scene graph from a posed RGB-D sequence with detections.
+#include "cli/command.h"
+#include "cli/common.h"
+#include "ingest/pipeline/ingest_run.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace fsg::cli {
+
+namespace {
+
+// One status line: a bar on a terminal (redrawn in place), plain lines otherwise.
+class ProgressPrinter {
+ public:
+  ProgressPrinter() : tty_(isatty(fileno(stderr)) != 0) {}
+  void operator()(const IngestProgress& p) {
+    const bool last = p.frames_done == p.frames_total;
+    std::ostringstream s;
+    s << "frames " << p.frames_done << "/" << p.frames_total << "  nodes " << p.nodes << "  edges " << p.edges
+      << "  " << std::fixed << std::setprecision(1) << p.fps << " fps";
+    if (tty_) {
+      const int width = 30;
+      const int filled = p.frames_total ? static_cast<int>(width * p.frames_done / p.frames_total) : width;
+      std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
+                << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << s.str() << "\x1b[K";
+      if (last) std::cerr << "\n";
+    } else if (last || p.frames_done >= next_) {
+      std::cerr << s.str() << "\n";
+      next_ = p.frames_done + std::max<std::size_t>(1, p.frames_total / 10);
+    }
+    std::cerr.flush();
+  }
+
+ private:
+  bool tty_;
+  std::size_t next_{0};
+};
+
+}  // namespace
+
+Command ingest_command() {
+  CommandSpec spec{"ingest",
+                   "DB SEQ [--scene NAME] [--config FILE] [--stride K] [--ablation A] [--resume]",
+                   "Build a functional scene graph from the sequence folder SEQ (fsg-sequence or\n"
+                   "7-Scenes layout) and store it in DB (created when missing) as a new scene.\n"
+                   "Commits every --batch frames; --resume continues an interrupted ingest.",
+                   {{"scene", "NAME", "scene name (default: the sequence's name)"},
+                    {"config", "FILE", "engine settings (JSON over the defaults; docs/ingest.md)"},
+                    {"stride", "K", "use every K-th frame (default: 1)"},
+                    {"ablation", "A", "assoc-openfg, no-go-count or 2d-hierarchy"},
+                    {"resume", "", "continue the scene's interrupted ingest"},
+                    {"batch", "N", "frames per transaction (default: 20)"},
+                    {"detections", "DIR", "7-Scenes layout: folder of per-frame detection files"},
+                    {"skip-bad-frames", "", "skip unreadable frames with a warning instead of failing"},
+                    {"quiet", "", "no progress output"}},
+                   2,
+                   2};
+  return {spec, [](const Args& a) {
+            IngestRunOptions o;
+            o.sequence = a.positional(1);
+            o.scene = a.value_or("scene", "");
+            o.config_file = a.value_or("config", "");
+            const long long stride = a.int_or("stride", 1);
+            if (stride < 1) throw UsageError("fsg ingest: --stride must be at least 1");
+            o.stride = static_cast<std::size_t>(stride);
+            const long long batch = a.int_or("batch", 20);
+            if (batch < 1) throw UsageError("fsg ingest: --batch must be at least 1");
+            o.batch_frames = static_cast<std::size_t>(batch);
+            if (const auto ab = a.value("ablation")) {
+              try {
+                o.ablation = parse_ablation(*ab);
+              } catch (const std::invalid_argument& e) {
+                throw UsageError(std::string("fsg ingest: ") + e.what());
+              }
+            }
+            o.resume = a.has("resume");
+            o.skip_bad_frames = a.has("skip-bad-frames");
+            o.detections_folder = a.value_or("detections", "");
+            Store store = Store::open(a.positional(0), OpenOptions{OpenOptions::Mode::Create});
+            ProgressPrinter printer;
+            std::function<void(const IngestProgress&)> progress;
+            if (!a.has("quiet")) progress = std::ref(printer);
+            const IngestSummary s = run_ingest(store, o, progress, [](const std::string& w) {
+              std::cerr << "warning: " << w << "\n";
+            });
+            std::cout << "ingested scene '" << s.scene << "': " << s.nodes << " nodes, " << s.edges << " edges, "
+                      << s.frames_processed << " frames" << (o.resume ? " (resumed)" : "");
+            if (s.frames_skipped) std::cout << ", " << s.frames_skipped << " bad frames skipped";
+            std::cout << std::fixed << std::setprecision(1) << " in " << s.seconds << " s\n";
+            return kExitOk;
+          }};
+}
+
+}  // namespace fsg::cli

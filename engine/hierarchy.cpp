@@ -1,0 +1,74 @@
+#include "engine/hierarchy.h"
+
+#include <cmath>
+#include <limits>
+
+namespace fsg {
+
+double nearest_point_distance(const std::vector<Eigen::Vector3f>& a, const std::vector<Eigen::Vector3f>& b,
+                              int max_points) {
+  if (a.empty() || b.empty()) return std::numeric_limits<double>::infinity();
+  const std::size_t sa = std::max<std::size_t>(1, a.size() / std::max(1, max_points));
+  const std::size_t sb = std::max<std::size_t>(1, b.size() / std::max(1, max_points));
+  float best = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < a.size(); i += sa)
+    for (std::size_t j = 0; j < b.size(); j += sb) best = std::min(best, (a[i] - b[j]).squaredNorm());
+  return std::sqrt(double(best));
+}
+
+double hierarchy_score(double prior, double distance, double support, const HierarchyConfig& c) {
+  return c.w_prior * prior + c.w_near * std::exp(-distance / c.near_scale) + c.w_support * support;
+}
+
+double shaping_prior(const InteractabilityMap& map, const std::string& carrier, const std::string& unit) {
+  return map.carrier_unit_prior(carrier, unit);
+}
+
+std::vector<HierarchyChoice> shape_hierarchy(const std::vector<HierarchyInput>& fine,
+                                             const std::map<NodeId, const MapNode*>& objects,
+                                             const std::map<std::pair<NodeId, NodeId>, std::int64_t>& support,
+                                             const InteractabilityMap& map, const HierarchyConfig& config) {
+  std::vector<HierarchyChoice> out;
+  // Group children by their object.
+  std::map<NodeId, std::vector<const MapNode*>> carriers, units;
+  for (const auto& f : fine) {
+    if (!f.node || f.parent == kNoNode) continue;
+    const auto it = objects.find(f.parent);
+    const std::string olabel = it != objects.end() && it->second ? it->second->label : "";
+    const bool known = map.knows_object(olabel);
+    if (f.node->role == Role::Carrier && (!known || map.carrier_feasible(olabel, f.node->label)))
+      carriers[f.parent].push_back(f.node);
+    else if (f.node->role == Role::Unit && (!known || map.unit_feasible(olabel, f.node->label)))
+      units[f.parent].push_back(f.node);
+  }
+  for (const auto& [o, us] : units) {
+    const auto cit = carriers.find(o);
+    if (cit == carriers.end()) continue;
+    for (const MapNode* u : us) {
+      HierarchyChoice best;
+      best.unit = u->id;
+      best.score = -1;
+      for (const MapNode* c : cit->second) {
+        const double prior = shaping_prior(map, c->label, u->label);
+        if (!(prior > 0)) continue;
+        if (box_gap(c->box, u->box) > config.gate) continue;  // cheap bound before the point distance
+        const double d = nearest_point_distance(c->points, u->points, config.max_points);
+        if (!(d <= config.gate)) continue;
+        const auto s = support.find({c->id, u->id});
+        const double sup = s == support.end() || u->observations == 0
+                               ? 0.0
+                               : std::min(1.0, double(s->second) / double(u->observations));
+        const double score = hierarchy_score(prior, d, sup, config);
+        if (score > best.score || (score == best.score && c->id < best.carrier)) {
+          best.score = score;
+          best.carrier = c->id;
+          best.distance = d;
+        }
+      }
+      if (best.carrier != kNoNode) out.push_back(best);
+    }
+  }
+  return out;
+}
+
+}  // namespace fsg

@@ -1,0 +1,48 @@
+// Stage 4: global hierarchy shaping. For each object o with fine children F_o
+// (children whose chosen parent is o), the carriers C_o and units U_o by the
+// map's role feasibility; each unit u takes at most one carrier c, the one
+// maximising
+//   w_prior C_prior(c, u) + w_near G_near(c, u) + w_support support(c, u)
+// among carriers within `gate` (nearest-point distance) and with C_prior > 0,
+// G_near = exp(-d / near_scale), support = fraction of u's frames in which u's
+// mask lay inside c's (G_camc > tau_geo). Chosen: o <- u becomes c <- u.
+#pragma once
+
+#include "engine/config.h"
+#include "engine/interactability.h"
+#include "engine/node_fusion.h"
+
+#include <map>
+#include <optional>
+#include <vector>
+
+namespace fsg {
+
+struct HierarchyInput {
+  const MapNode* node{nullptr};
+  NodeId parent{kNoNode};  // the chosen object (kNoNode: none)
+};
+
+struct HierarchyChoice {
+  NodeId unit{kNoNode};
+  NodeId carrier{kNoNode};
+  double score{0.0};
+  double distance{0.0};
+};
+
+// Nearest-point distance between two clouds (each sampled to at most max_points).
+double nearest_point_distance(const std::vector<Eigen::Vector3f>& a, const std::vector<Eigen::Vector3f>& b,
+                              int max_points);
+
+double hierarchy_score(double prior, double distance, double support, const HierarchyConfig& c);
+
+// `objects` resolves object ids to nodes; `support` counts (carrier, unit) 2D containments.
+std::vector<HierarchyChoice> shape_hierarchy(const std::vector<HierarchyInput>& fine,
+                                             const std::map<NodeId, const MapNode*>& objects,
+                                             const std::map<std::pair<NodeId, NodeId>, std::int64_t>& support,
+                                             const InteractabilityMap& map, const HierarchyConfig& config);
+
+// C_prior used by shaping (InteractabilityMap::carrier_unit_prior).
+double shaping_prior(const InteractabilityMap& map, const std::string& carrier, const std::string& unit);
+
+}  // namespace fsg

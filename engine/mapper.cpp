@@ -1,0 +1,466 @@
+#include "engine/mapper.h"
+
+#include "engine/association.h"
+#include "engine/edge_candidates.h"
+#include "engine/hierarchy.h"
+#include "engine/lifting.h"
+#include "engine/state_codec.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace fsg {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::set<std::string> words(const std::string& label) {
+  std::set<std::string> out;
+  std::istringstream in(normalise_label(label));
+  std::string w;
+  while (in >> w) {
+    if (w.size() > 3 && w.back() == 's') w.pop_back();
+    out.insert(w);
+  }
+  return out;
+}
+
+}  // namespace
+
+double token_label_similarity(const std::string& a, const std::string& b) {
+  if (normalise_label(a) == normalise_label(b)) return 1.0;
+  const auto wa = words(a), wb = words(b);
+  if (wa.empty() || wb.empty()) return 0.0;
+  std::size_t common = 0;
+  for (const auto& w : wa) common += wb.count(w);
+  return double(common) / double(wa.size() + wb.size() - common);
+}
+
+Mapper::Mapper(EngineConfig config, InteractabilityMap map, CameraIntrinsics intrinsics, LabelSimilarityFn J)
+    : config_(std::move(config)), map_(std::move(map)), K_(intrinsics), J_(std::move(J)) {
+  if (!J_) J_ = token_label_similarity;
+}
+
+double Mapper::similarity(const std::string& a, const std::string& b) const {
+  const auto key = a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+  const auto it = j_cache_.find(key);
+  if (it != j_cache_.end()) return it->second;
+  const double s = std::clamp(J_(a, b), 0.0, 1.0);
+  j_cache_.emplace(key, s);
+  return s;
+}
+
+const MapNode* Mapper::node(NodeId id) const {
+  if (id < 1 || id > static_cast<NodeId>(nodes_.size())) return nullptr;
+  return &nodes_[static_cast<std::size_t>(id - 1)];
+}
+
+FrameReport Mapper::process(const Frame& frame) {
+  FrameReport report;
+  report.frame = frame.index;
+  report.detections = static_cast<int>(frame.detections.size());
+  if (frame.depth.width != K_.width || frame.depth.height != K_.height)
+    throw std::invalid_argument("frame " + std::to_string(frame.index) + " (" + frame.frame_id + "): depth is " +
+                                std::to_string(frame.depth.width) + "x" + std::to_string(frame.depth.height) +
+                                ", the intrinsics say " + std::to_string(K_.width) + "x" + std::to_string(K_.height));
+  const auto& dets = frame.detections;
+  const std::size_t n = dets.size();
+
+  // Roles: the front end's, else the map's.
+  std::vector<Role> roles(n);
+  std::vector<std::string> labels(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    labels[i] = normalise_label(dets[i].label);
+    roles[i] = dets[i].role ? *dets[i].role : map_.role_of(labels[i]);
+  }
+
+  // Lifting.
+  auto t0 = Clock::now();
+  std::vector<LiftedMask> lifted(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    lifted[i] = lift_mask(dets[i].mask, frame, K_, config_.lifting);
+    report.lifted += lifted[i].ok;
+  }
+  times_.lifting += seconds_since(t0);
+
+  // Node association, per role.
+  t0 = Clock::now();
+  std::vector<NodeId> node_of(n, kNoNode);
+  const bool openfg = config_.ablation == Ablation::AssocOpenFG;
+  const AssociationConfig& ac = config_.association;
+  for (Role role : {Role::Object, Role::Carrier, Role::Unit}) {
+    std::vector<std::size_t> rows;
+    for (std::size_t i = 0; i < n; ++i)
+      if (roles[i] == role && lifted[i].ok) rows.push_back(i);
+    if (rows.empty()) continue;
+    std::vector<NodeId> cols;
+    std::map<NodeId, int> col_of;
+    std::map<NodeId, std::optional<Eigen::Vector4d>> projected;  // computed lazily, once per frame
+    std::vector<WeightedPair> pairs;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const std::size_t i = rows[r];
+      for (const MapNode& v : nodes_) {
+        if (v.role != role) continue;
+        double score = 0;
+        if (openfg) {
+          const double iou3 = iou(lifted[i].box, v.box);
+          if (!(iou3 > 0)) continue;
+          score = ac.openfg_iou_weight * iou3 + (1.0 - ac.openfg_iou_weight) * similarity(labels[i], v.label);
+          if (!(score >= ac.tau_ass)) continue;
+        } else {
+          ScoreTerms t;
+          t.dist = (lifted[i].centroid - v.centroid).norm();
+          if (!(t.dist < distance_gate(v.box.diagonal(), ac))) continue;
+          auto pit = projected.find(v.id);
+          if (pit == projected.end()) pit = projected.emplace(v.id, projected_box(v.points, frame, K_, ac)).first;
+          if (!pit->second) continue;
+          t.iou = box_iou(dets[i].box, *pit->second);
+          if (!(t.iou > 0)) continue;
+          t.cos = cosine(lifted[i].histogram, v.histogram);
+          t.sem = similarity(labels[i], v.label);
+          score = association_score(t, ac);
+          if (gate(t, score, v.box.diagonal(), ac) != GateResult::Pass) continue;
+        }
+        auto cit = col_of.find(v.id);
+        if (cit == col_of.end()) {
+          cit = col_of.emplace(v.id, static_cast<int>(cols.size())).first;
+          cols.push_back(v.id);
+        }
+        pairs.push_back({static_cast<int>(r), cit->second, score});
+      }
+    }
+    const auto match = max_weight_matching(static_cast<int>(rows.size()), static_cast<int>(cols.size()), pairs);
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const std::size_t i = rows[r];
+      if (match[r] >= 0) {
+        const NodeId id = cols[static_cast<std::size_t>(match[r])];
+        fuse(nodes_[static_cast<std::size_t>(id - 1)], labels[i], dets[i].score, lifted[i], frame.index, config_.fusion);
+        node_of[i] = id;
+        ++report.matched;
+      }
+    }
+    // New nodes after all matches of this role, in detection order.
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      if (match[r] >= 0) continue;
+      const std::size_t i = rows[r];
+      const NodeId id = static_cast<NodeId>(nodes_.size()) + 1;
+      nodes_.push_back(make_node(id, role, labels[i], dets[i].score, lifted[i], frame.index, config_.fusion));
+      node_of[i] = id;
+      ++report.created;
+    }
+  }
+  const Eigen::Vector3d cam = frame.camera_to_world.topRightCorner<3, 1>();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (node_of[i] == kNoNode) continue;
+    delta_.nodes.insert(node_of[i]);
+    Observation o;
+    o.node_id = node_of[i];
+    o.frame = frame.index;
+    o.box2d = dets[i].box;
+    o.score = dets[i].score;
+    o.camera_position = cam;
+    const Eigen::Vector3d d = nodes_[static_cast<std::size_t>(node_of[i] - 1)].centroid - cam;
+    o.view_direction = d.norm() > 0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
+    delta_.observations.push_back(o);
+  }
+  times_.association += seconds_since(t0);
+
+  // 2D edge candidates -> evidence -> re-solved distributions.
+  t0 = Clock::now();
+  const auto cands = edge_candidates(frame, roles, map_, config_.candidates);
+  std::set<NodeId> touched;
+  for (const auto& c : cands) {
+    const NodeId o = node_of[c.object], f = node_of[c.fine];
+    if (o == kNoNode || f == kNoNode) continue;  // not reconstructed in 3D
+    posteriors_[f].observe(o, c.s2d);
+    touched.insert(f);
+    ++report.edge_candidates;
+    report.fallback_scores += c.fallback;
+  }
+  for (NodeId f : touched) {
+    EdgePosterior& p = posteriors_[f];
+    p.update(config_.edges);
+    delta_.children.insert(f);
+    for (const auto& c : p.candidates())
+      delta_.history.push_back({f, frame.index, c.parent, c.z, c.log_odds});
+  }
+  // Carrier <- unit containment in 2D: support for stage 4, and the per-frame
+  // decision of the 2D-Hierarchy ablation.
+  for (std::size_t u = 0; u < n; ++u) {
+    if (roles[u] != Role::Unit || node_of[u] == kNoNode) continue;
+    double best = -1;
+    NodeId best_c = kNoNode;
+    for (std::size_t c = 0; c < n; ++c) {
+      if (roles[c] != Role::Carrier || node_of[c] == kNoNode) continue;
+      if (!(map_.carrier_unit_prior(labels[c], labels[u]) > 0)) continue;
+      if (!(std::min(dets[c].score, dets[u].score) > config_.candidates.tau_det)) continue;
+      const double g = camc(dets[u].mask, dets[c].mask, config_.candidates.dilation);
+      if (!(g > config_.candidates.tau_geo)) continue;
+      support_[{node_of[c], node_of[u]}] += 1;
+      if (g > best) {
+        best = g;
+        best_c = node_of[c];
+      }
+    }
+    if (best_c != kNoNode) carrier_2d_[node_of[u]] = best_c;
+  }
+  times_.edges += seconds_since(t0);
+  ++frames_processed_;
+  return report;
+}
+
+std::vector<Edge> Mapper::edges(bool shaped) const {
+  std::vector<Edge> out;
+  const bool by_count = config_.ablation == Ablation::NoGoCount;
+  std::map<NodeId, std::size_t> edge_of;
+  std::vector<HierarchyInput> fine;
+  std::map<NodeId, const MapNode*> objects;
+  for (const auto& [f, p] : posteriors_) {
+    const auto d = p.decide(config_.edges, by_count);
+    if (!d) continue;
+    const MapNode* child = node(f);
+    Edge e;
+    e.child_id = f;
+    e.parent_id = d->parent;
+    e.kind = EdgeKind::Part;
+    e.relation = map_.relation(child->label, Role::Object);
+    e.posterior = d->z;
+    e.log_odds = d->log_odds;
+    e.decision = d->decision;
+    e.status = d->provisional ? EdgeStatus::Provisional : EdgeStatus::Confirmed;
+    edge_of[f] = out.size();
+    out.push_back(e);
+    fine.push_back({child, d->parent});
+    objects[d->parent] = node(d->parent);
+  }
+  if (!shaped) return out;
+  auto t0 = Clock::now();
+  if (config_.ablation == Ablation::Hierarchy2D) {
+    for (const auto& [u, c] : carrier_2d_) {
+      const auto it = edge_of.find(u);
+      if (it == edge_of.end()) continue;
+      out[it->second].parent_id = c;
+      out[it->second].relation = map_.relation(node(u)->label, Role::Carrier);
+    }
+  } else {
+    for (const auto& ch : shape_hierarchy(fine, objects, support_, map_, config_.hierarchy)) {
+      Edge& e = out[edge_of.at(ch.unit)];
+      e.parent_id = ch.carrier;
+      e.relation = map_.relation(node(ch.unit)->label, Role::Carrier);
+      e.decision = ch.score;
+    }
+  }
+  times_.hierarchy += seconds_since(t0);
+  return out;
+}
+
+std::vector<Candidate> Mapper::candidates(NodeId child) const {
+  std::vector<Candidate> out;
+  const auto it = posteriors_.find(child);
+  if (it == posteriors_.end()) return out;
+  for (const auto& c : it->second.candidates()) {
+    if (!std::isfinite(c.log_z)) continue;  // observed but not yet solved
+    out.push_back({child, c.parent, c.z, c.log_odds, c.observations, c.decision()});
+  }
+  return out;
+}
+
+SceneGraph Mapper::graph(bool with_geometry, bool shaped) const {
+  SceneGraph g;
+  for (const MapNode& v : nodes_) {
+    Node nd;
+    nd.id = v.id;
+    nd.role = v.role;
+    nd.label = v.label;
+    nd.score = v.score();
+    nd.centroid = v.centroid;
+    nd.box = v.box;
+    nd.point_count = static_cast<std::int64_t>(v.points.size());
+    nd.observation_count = v.observations;
+    nd.first_frame = v.first_frame;
+    nd.last_frame = v.last_frame;
+    g.nodes.push_back(nd);
+    if (with_geometry) {
+      PointCloud pc;
+      pc.xyz = v.points;
+      pc.rgb.assign(v.colors.begin(), v.colors.end());
+      g.geometry.emplace_back(v.id, std::move(pc));
+    }
+  }
+  g.edges = edges(shaped);
+  for (const auto& [f, p] : posteriors_) {
+    (void)p;
+    for (const auto& c : candidates(f)) g.candidates.push_back(c);
+  }
+  return g;
+}
+
+MapperDelta Mapper::take_delta() {
+  MapperDelta d;
+  std::swap(d, delta_);
+  return d;
+}
+
+// ---- state snapshot (resume) ----
+
+namespace {
+constexpr std::uint32_t kStateMagic = 0x46534745;  // "FSGE"
+constexpr std::uint32_t kStateVersion = 1;
+}  // namespace
+
+std::vector<std::uint8_t> Mapper::save_state(bool with_points) const {
+  StateWriter w;
+  w.u32(kStateMagic);
+  w.u32(kStateVersion);
+  w.u32(with_points ? 1 : 0);
+  w.i64(frames_processed_);
+  w.u64(nodes_.size());
+  for (const MapNode& v : nodes_) {
+    w.i64(v.id);
+    w.i64(static_cast<std::int64_t>(v.role));
+    w.u64(v.label_votes.size());
+    for (const auto& [l, s] : v.label_votes) {
+      w.str(l);
+      w.f64(s);
+    }
+    w.str(v.label);
+    w.f64(v.score_sum);
+    if (with_points) {
+      w.u64(v.points.size());
+      for (const auto& p : v.points) {
+        w.f32(p.x());
+        w.f32(p.y());
+        w.f32(p.z());
+      }
+      w.u64(v.colors.size());
+      for (const auto& c : v.colors) w.bytes(c.data(), 3);
+    }
+    w.f64(v.voxel);
+    for (int a = 0; a < 3; ++a) w.f64(v.centroid[a]);
+    for (int a = 0; a < 3; ++a) w.f64(v.box.min[a]);
+    for (int a = 0; a < 3; ++a) w.f64(v.box.max[a]);
+    w.u64(v.histogram.size());
+    for (float h : v.histogram) w.f32(h);
+    w.i64(v.observations);
+    w.i64(v.first_frame);
+    w.i64(v.last_frame);
+  }
+  w.u64(posteriors_.size());
+  for (const auto& [f, p] : posteriors_) {
+    w.i64(f);
+    w.u64(p.candidates().size());
+    for (const auto& c : p.candidates()) {
+      w.i64(c.parent);
+      w.f64(c.log_odds);
+      w.i64(c.observations);
+      w.f64(c.z);
+      w.f64(c.log_z);
+    }
+  }
+  w.u64(support_.size());
+  for (const auto& [k, v] : support_) {
+    w.i64(k.first);
+    w.i64(k.second);
+    w.i64(v);
+  }
+  w.u64(carrier_2d_.size());
+  for (const auto& [u, c] : carrier_2d_) {
+    w.i64(u);
+    w.i64(c);
+  }
+  return w.take();
+}
+
+void Mapper::load_state(const std::vector<std::uint8_t>& bytes, const std::function<PointCloud(NodeId)>& points) {
+  StateReader r(bytes, "engine state");
+  if (r.u32() != kStateMagic) throw std::invalid_argument("engine state: not an fsg engine snapshot");
+  if (r.u32() != kStateVersion) throw std::invalid_argument("engine state: unsupported snapshot version");
+  const bool with_points = r.u32() != 0;
+  if (!with_points && !points) throw std::invalid_argument("engine state: snapshot without points needs a point source");
+  Mapper fresh(config_, map_, K_, J_);
+  fresh.frames_processed_ = r.i64();
+  const std::uint64_t nn = r.count(64);
+  for (std::uint64_t i = 0; i < nn; ++i) {
+    MapNode v;
+    v.id = r.i64();
+    if (v.id != static_cast<NodeId>(i + 1)) throw std::invalid_argument("engine state: node ids out of order");
+    const auto role = r.i64();
+    if (role < 0 || role > 2) throw std::invalid_argument("engine state: bad role");
+    v.role = static_cast<Role>(role);
+    const std::uint64_t nv = r.count(16);
+    for (std::uint64_t k = 0; k < nv; ++k) {
+      std::string l = r.str();
+      v.label_votes[l] = r.f64();
+    }
+    v.label = r.str();
+    v.score_sum = r.f64();
+    if (with_points) {
+      const std::uint64_t np = r.count(12);
+      v.points.resize(np);
+      for (auto& p : v.points) {
+        p.x() = r.f32();
+        p.y() = r.f32();
+        p.z() = r.f32();
+      }
+      const std::uint64_t nc = r.count(3);
+      v.colors.resize(nc);
+      for (auto& c : v.colors) r.bytes(c.data(), 3);
+    } else {
+      PointCloud pc = points(v.id);
+      v.points = std::move(pc.xyz);
+      v.colors.assign(pc.rgb.begin(), pc.rgb.end());
+    }
+    v.voxel = r.f64();
+    for (int a = 0; a < 3; ++a) v.centroid[a] = r.f64();
+    for (int a = 0; a < 3; ++a) v.box.min[a] = r.f64();
+    for (int a = 0; a < 3; ++a) v.box.max[a] = r.f64();
+    const std::uint64_t nh = r.count(4);
+    v.histogram.resize(nh);
+    for (float& h : v.histogram) h = r.f32();
+    v.observations = r.i64();
+    v.first_frame = r.i64();
+    v.last_frame = r.i64();
+    v.reindex();
+    fresh.nodes_.push_back(std::move(v));
+  }
+  const std::uint64_t npost = r.count(16);
+  for (std::uint64_t i = 0; i < npost; ++i) {
+    const NodeId f = r.i64();
+    EdgePosterior& p = fresh.posteriors_[f];
+    const std::uint64_t nc = r.count(40);
+    for (std::uint64_t k = 0; k < nc; ++k) {
+      CandidateState c;
+      c.parent = r.i64();
+      c.log_odds = r.f64();
+      c.observations = r.i64();
+      c.z = r.f64();
+      c.log_z = r.f64();
+      p.mutable_candidates().push_back(c);
+    }
+  }
+  const std::uint64_t ns = r.count(24);
+  for (std::uint64_t i = 0; i < ns; ++i) {
+    const NodeId c = r.i64(), u = r.i64();
+    fresh.support_[{c, u}] = r.i64();
+  }
+  const std::uint64_t n2 = r.count(16);
+  for (std::uint64_t i = 0; i < n2; ++i) {
+    const NodeId u = r.i64();
+    fresh.carrier_2d_[u] = r.i64();
+  }
+  r.finish();
+  nodes_ = std::move(fresh.nodes_);
+  posteriors_ = std::move(fresh.posteriors_);
+  support_ = std::move(fresh.support_);
+  carrier_2d_ = std::move(fresh.carrier_2d_);
+  frames_processed_ = fresh.frames_processed_;
+  delta_ = MapperDelta{};
+}
+
+}  // namespace fsg

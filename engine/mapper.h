@@ -1,0 +1,100 @@
+// The per-frame pipeline (stages 1-3) with stage 4 on demand: feed posed
+// frames with their detections one at a time, read the graph at any point.
+// Pure: no I/O. The driver (ingest/pipeline) writes what changed to the store.
+#pragma once
+
+#include "engine/config.h"
+#include "engine/edge_posterior.h"
+#include "engine/frame.h"
+#include "engine/interactability.h"
+#include "engine/node_fusion.h"
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace fsg {
+
+// J(a, b) in [0, 1]. The driver passes fsg::LabelSimilarity; tests pass their own.
+using LabelSimilarityFn = std::function<double(const std::string&, const std::string&)>;
+// Used when none is given: 1 for equal normalised labels, else the Jaccard
+// overlap of their word sets (plural "s" stripped).
+double token_label_similarity(const std::string& a, const std::string& b);
+
+struct StageTimes {
+  double lifting{0}, association{0}, edges{0}, hierarchy{0};  // seconds, summed over calls
+};
+
+struct FrameReport {
+  FrameIndex frame{0};
+  int detections{0};
+  int lifted{0};        // detections with 3D points
+  int matched{0};       // fused into existing nodes
+  int created{0};       // started new nodes
+  int edge_candidates{0};
+  int fallback_scores{0};
+};
+
+// What changed since the last take_delta(): the driver's unit of writing.
+struct MapperDelta {
+  std::set<NodeId> nodes;     // created or fused
+  std::set<NodeId> children;  // candidate distribution re-solved
+  std::vector<Observation> observations;
+  std::vector<CandidateSnapshot> history;
+};
+
+class Mapper {
+ public:
+  Mapper(EngineConfig config, InteractabilityMap map, CameraIntrinsics intrinsics, LabelSimilarityFn J = {});
+
+  // Stages 1-3 for one frame. Throws std::invalid_argument naming the frame
+  // when the depth image does not match the intrinsics.
+  FrameReport process(const Frame& frame);
+
+  // Nodes, edges (stage 4 applied when `shaped`), current candidates, and
+  // optionally geometry; the Scene part is left for the caller. Observations
+  // and candidate history are not kept in memory (see take_delta).
+  SceneGraph graph(bool with_geometry, bool shaped) const;
+  std::vector<Edge> edges(bool shaped) const;
+  std::vector<Candidate> candidates(NodeId child) const;
+  const MapNode* node(NodeId id) const;
+  std::size_t node_count() const { return nodes_.size(); }
+
+  MapperDelta take_delta();
+
+  // Exact snapshot of the engine state (for resume); load into a Mapper built
+  // with the same config. Throws std::invalid_argument on a bad snapshot.
+  // Without points the snapshot stays small; load_state then asks `points`
+  // for each node's fused cloud (the store keeps them as node geometry).
+  std::vector<std::uint8_t> save_state(bool with_points = true) const;
+  void load_state(const std::vector<std::uint8_t>& bytes,
+                  const std::function<PointCloud(NodeId)>& points = {});
+
+  const StageTimes& times() const { return times_; }
+  StageTimes& mutable_times() { return times_; }
+  std::int64_t frames_processed() const { return frames_processed_; }
+  const EngineConfig& config() const { return config_; }
+  const InteractabilityMap& interactability() const { return map_; }
+
+ private:
+  double similarity(const std::string& a, const std::string& b) const;
+
+  EngineConfig config_;
+  InteractabilityMap map_;
+  CameraIntrinsics K_;
+  LabelSimilarityFn J_;
+  mutable std::map<std::pair<std::string, std::string>, double> j_cache_;
+
+  std::vector<MapNode> nodes_;               // nodes_[id - 1]
+  std::map<NodeId, EdgePosterior> posteriors_;  // by child
+  std::map<std::pair<NodeId, NodeId>, std::int64_t> support_;  // (carrier, unit) 2D containments
+  std::map<NodeId, NodeId> carrier_2d_;      // unit -> carrier of its latest frame (2D-Hierarchy ablation)
+  std::int64_t frames_processed_{0};
+  MapperDelta delta_;
+  mutable StageTimes times_;  // edges(shaped) times stage 4
+};
+
+}  // namespace fsg

@@ -1,0 +1,103 @@
+#include "engine/node_fusion.h"
+
+#include <cmath>
+
+namespace fsg {
+
+namespace {
+
+std::uint64_t voxel_key(const Eigen::Vector3f& p, double voxel) {
+  // 21 bits per axis (+-1 048 576 voxels: +-5 km at 5 mm).
+  auto q = [&](float x) {
+    const auto k = static_cast<std::int64_t>(std::floor(double(x) / voxel)) + (1 << 20);
+    return static_cast<std::uint64_t>(k) & 0x1FFFFFu;
+  };
+  return (q(p.x()) << 42) | (q(p.y()) << 21) | q(p.z());
+}
+
+void add_points(MapNode& n, const LiftedMask& l) {
+  const bool colour = !l.colors.empty() && (n.points.empty() || !n.colors.empty());
+  if (!colour) n.colors.clear();
+  for (std::size_t i = 0; i < l.points.size(); ++i) {
+    if (!n.voxel_keys.insert(voxel_key(l.points[i], n.voxel)).second) continue;
+    n.points.push_back(l.points[i]);
+    if (colour) n.colors.push_back(l.colors[i]);
+  }
+}
+
+void cap_points(MapNode& n, const FusionConfig& c) {
+  while (static_cast<int>(n.points.size()) > c.max_points) {
+    n.voxel *= 2.0;
+    std::vector<Eigen::Vector3f> pts;
+    std::vector<Rgb> cols;
+    pts.swap(n.points);
+    cols.swap(n.colors);
+    n.voxel_keys.clear();
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (!n.voxel_keys.insert(voxel_key(pts[i], n.voxel)).second) continue;
+      n.points.push_back(pts[i]);
+      if (!cols.empty()) n.colors.push_back(cols[i]);
+    }
+  }
+}
+
+void refresh_geometry(MapNode& n) {
+  n.centroid = median_point(n.points);
+  n.box = Box3{};
+  for (const auto& p : n.points) n.box.extend(p.cast<double>());
+}
+
+void vote(MapNode& n, const std::string& label, double score) {
+  n.label_votes[label] += score;
+  double best = -1;
+  for (const auto& [l, v] : n.label_votes)
+    if (v > best) {  // map order breaks ties: the alphabetically first label
+      best = v;
+      n.label = l;
+    }
+}
+
+}  // namespace
+
+void MapNode::reindex() {
+  voxel_keys.clear();
+  for (const auto& p : points) voxel_keys.insert(voxel_key(p, voxel));
+}
+
+MapNode make_node(NodeId id, Role role, const std::string& label, double score, const LiftedMask& lifted,
+                  FrameIndex frame, const FusionConfig& config) {
+  MapNode n;
+  n.id = id;
+  n.role = role;
+  n.voxel = config.voxel_size;
+  n.first_frame = frame;
+  fuse(n, label, score, lifted, frame, config);
+  return n;
+}
+
+void fuse(MapNode& n, const std::string& label, double score, const LiftedMask& lifted, FrameIndex frame,
+          const FusionConfig& config) {
+  add_points(n, lifted);
+  cap_points(n, config);
+  refresh_geometry(n);
+  if (!lifted.histogram.empty()) {
+    if (n.histogram.empty()) {
+      n.histogram = lifted.histogram;
+    } else {
+      double n2 = 0;
+      for (std::size_t i = 0; i < n.histogram.size() && i < lifted.histogram.size(); ++i) {
+        n.histogram[i] = static_cast<float>(config.histogram_keep * n.histogram[i] +
+                                            (1.0 - config.histogram_keep) * lifted.histogram[i]);
+        n2 += double(n.histogram[i]) * n.histogram[i];
+      }
+      if (n2 > 0)
+        for (float& x : n.histogram) x = static_cast<float>(x / std::sqrt(n2));
+    }
+  }
+  vote(n, label, score);
+  n.score_sum += score;
+  n.observations += 1;
+  n.last_frame = frame;
+}
+
+}  // namespace fsg

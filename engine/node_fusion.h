@@ -1,0 +1,49 @@
+// A map node under construction and its update from one matched detection:
+// voxel fusion of the points (first point per voxel kept; the voxel doubles
+// when the cloud exceeds max_points), per-axis median centroid, axis-aligned
+// box of the fused points, histogram EMA h <- normalise(keep h + (1-keep) h_obs),
+// and label votes weighted by detection score (the label is the top vote).
+#pragma once
+
+#include "engine/config.h"
+#include "engine/frame.h"
+#include "engine/lifting.h"
+
+#include <map>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+namespace fsg {
+
+struct MapNode {
+  NodeId id{kNoNode};
+  Role role{Role::Object};
+  std::map<std::string, double> label_votes;
+  std::string label;
+  double score_sum{0.0};
+  std::vector<Eigen::Vector3f> points;
+  std::vector<Rgb> colors;  // same length as points, or empty
+  double voxel{0.005};
+  Eigen::Vector3d centroid{Eigen::Vector3d::Zero()};
+  Box3 box;
+  std::vector<float> histogram;
+  std::int64_t observations{0};
+  FrameIndex first_frame{kNoFrame};
+  FrameIndex last_frame{kNoFrame};
+
+  double score() const { return observations > 0 ? score_sum / double(observations) : 0.0; }
+  // Rebuilds the voxel index after loading points (resume).
+  void reindex();
+
+  std::unordered_set<std::uint64_t> voxel_keys;
+};
+
+// Starts a node from a lifted detection.
+MapNode make_node(NodeId id, Role role, const std::string& label, double score, const LiftedMask& lifted,
+                  FrameIndex frame, const FusionConfig& config);
+// Fuses a matched detection into the node.
+void fuse(MapNode& node, const std::string& label, double score, const LiftedMask& lifted, FrameIndex frame,
+          const FusionConfig& config);
+
+}  // namespace fsg

@@ -1,0 +1,117 @@
+#include "ingest/pipeline/ingest_run.h"
+
+#include "ingest/sequence/sequence_reader.h"
+
+#ifdef FSG_HAVE_LABELS
+#include "engine/labels/label_similarity.h"
+#endif
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fsg {
+
+LabelSimilarityFn default_label_similarity() {
+#ifdef FSG_HAVE_LABELS
+  return [](const std::string& a, const std::string& b) { return LabelSimilarity::shared().similarity(a, b); };
+#else
+  return token_label_similarity;
+#endif
+}
+
+namespace {
+
+std::string read_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + what + " '" + path + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
+                         const std::function<void(const IngestProgress&)>& progress,
+                         const std::function<void(const std::string&)>& warn) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  if (o.stride == 0) throw std::runtime_error("ingest: --stride must be at least 1");
+  ReadOptions ro;
+  ro.skip_bad_frames = o.skip_bad_frames;
+  ro.detections_folder = o.detections_folder;
+  if (warn) ro.warn = warn;
+  const auto reader = SequenceReader::open(o.sequence, ro);
+  const SequenceInfo& info = reader->info();
+
+  IngestOptions io;
+  io.scene_name = o.scene.empty() ? info.name : o.scene;
+  io.sequence_path = o.sequence;
+  if (!o.config_file.empty()) {
+    try {
+      io.config = EngineConfig::from_json(read_file(o.config_file, "config file"));
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(o.config_file + ": " + e.what());
+    }
+  }
+  if (o.ablation) io.config.ablation = *o.ablation;
+  if (!reader->interactability_path().empty()) {
+    const std::string& p = reader->interactability_path();
+    try {
+      io.map.extend(InteractabilityMap::from_json(read_file(p, "interactability map"), p));
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(e.what());
+    }
+  }
+  io.similarity = default_label_similarity();
+  io.batch_frames = o.batch_frames;
+  io.resume = o.resume;
+  IngestSession session(store, info, io);
+
+  std::vector<std::size_t> schedule;
+  for (std::size_t i = 0; i < info.frame_count; i += o.stride) schedule.push_back(i);
+  if (o.max_frames > 0 && schedule.size() > o.max_frames) schedule.resize(o.max_frames);
+
+  IngestSummary s;
+  s.scene = io.scene_name;
+  s.scene_id = session.scene_id();
+  IngestProgress p;
+  p.frames_total = schedule.size();
+  for (std::size_t k = 0; k < schedule.size(); ++k) {
+    const std::size_t i = schedule[k];
+    p.frames_done = k + 1;
+    if (static_cast<FrameIndex>(i) <= session.resume_after()) continue;
+    std::optional<Frame> f = reader->read_frame_or_skip(i);
+    if (!f) {
+      ++s.frames_skipped;
+      continue;
+    }
+    f->index = static_cast<FrameIndex>(i);
+    session.feed(*f);
+    ++s.frames_processed;
+    if (progress) {
+      const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
+      p.nodes = session.mapper().node_count();
+      p.edges = session.edge_count();
+      p.fps = secs > 0 ? double(s.frames_processed) / secs : 0;
+      progress(p);
+    }
+  }
+  session.finish();
+  s.nodes = session.mapper().node_count();
+  s.edges = session.edge_count();
+  s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  s.stages = session.mapper().times();
+  s.store_seconds = session.times().store;
+  if (progress) {
+    p.frames_done = p.frames_total;
+    p.nodes = s.nodes;
+    p.edges = s.edges;
+    progress(p);
+  }
+  return s;
+}
+
+}  // namespace fsg

@@ -1,0 +1,220 @@
+#include "ingest/pipeline/ingest_session.h"
+
+#include "engine/state_codec.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <stdexcept>
+
+namespace fsg {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+}  // namespace
+
+std::string ingest_config_json(const EngineConfig& config, const InteractabilityMap& map) {
+  nlohmann::json j;
+  j["engine"] = nlohmann::json::parse(config.to_json());
+  j["interactability"] = nlohmann::json::parse(map.to_json());
+  return j.dump(2);
+}
+
+IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptions options)
+    : store_(store),
+      options_(std::move(options)),
+      mapper_(options_.config, options_.map, info.intrinsics, options_.similarity) {
+  if (options_.scene_name.empty()) throw std::runtime_error("ingest: the scene needs a name");
+  if (options_.batch_frames == 0) options_.batch_frames = 1;
+  const std::string config_json = ingest_config_json(options_.config, options_.map);
+  const auto existing = store_.find_scene(options_.scene_name);
+  if (options_.resume) {
+    if (!existing) throw std::runtime_error("ingest --resume: scene '" + options_.scene_name + "' does not exist");
+    const auto state = store_.ingest_state(existing->id);
+    if (!state) throw std::runtime_error("ingest --resume: scene '" + options_.scene_name + "' has no interrupted ingest");
+    if (state->sequence_path != options_.sequence_path)
+      throw std::runtime_error("ingest --resume: scene '" + options_.scene_name + "' was ingested from '" +
+                               state->sequence_path + "', not '" + options_.sequence_path + "'");
+    if (state->config_json != config_json)
+      throw std::runtime_error("ingest --resume: scene '" + options_.scene_name +
+                               "' was started with another configuration (see `fsg show` for the one stored)");
+    if (state->engine_state.empty())
+      throw std::runtime_error("ingest --resume: the ingest of scene '" + options_.scene_name + "' already finished");
+    scene_id_ = existing->id;
+    // Snapshot: [mapper bytes][id map].
+    StateReader r(state->engine_state, "ingest state of scene '" + options_.scene_name + "'");
+    const std::uint64_t n = r.count(1);
+    std::vector<std::uint8_t> engine(static_cast<std::size_t>(n));
+    r.bytes(engine.data(), engine.size());
+    const std::uint64_t m = r.count(16);
+    for (std::uint64_t i = 0; i < m; ++i) {
+      const NodeId e = r.i64();
+      ids_[e] = r.i64();
+    }
+    edge_count_ = static_cast<std::size_t>(r.u64());
+    r.finish();
+    mapper_.load_state(engine, [&](NodeId id) {
+      const auto it = ids_.find(id);
+      if (it == ids_.end()) throw std::invalid_argument("ingest state: node " + std::to_string(id) + " was never stored");
+      auto pc = store_.geometry(it->second);
+      return pc ? *pc : PointCloud{};
+    });
+    resume_after_ = state->last_committed_frame;
+    last_fed_ = resume_after_;
+    return;
+  }
+  if (existing)
+    throw std::runtime_error("ingest: scene '" + options_.scene_name +
+                             "' already exists (choose another --scene, or --resume an interrupted ingest)");
+  Scene s;
+  s.name = options_.scene_name;
+  s.up = info.up;
+  s.source = "ingest:" + options_.sequence_path;
+  s.config_json = config_json;
+  Store::Transaction tx(store_);
+  scene_id_ = store_.add_scene(s);
+  Store::IngestState st;
+  st.scene_id = scene_id_;
+  st.sequence_path = options_.sequence_path;
+  st.config_json = config_json;
+  st.last_committed_frame = kNoFrame;
+  st.engine_state = snapshot();
+  store_.save_ingest_state(st);
+  tx.commit();
+}
+
+IngestSession::~IngestSession() = default;
+
+NodeId IngestSession::store_id(NodeId engine_id) const {
+  const auto it = ids_.find(engine_id);
+  return it == ids_.end() ? kNoNode : it->second;
+}
+
+std::vector<std::uint8_t> IngestSession::snapshot() const {
+  StateWriter w;
+  const auto engine = mapper_.save_state(false);
+  w.u64(engine.size());
+  w.bytes(engine.data(), engine.size());
+  w.u64(ids_.size());
+  for (const auto& [e, s] : ids_) {
+    w.i64(e);
+    w.i64(s);
+  }
+  w.u64(edge_count_);
+  return w.take();
+}
+
+FrameReport IngestSession::feed(const Frame& frame) {
+  if (finished_) throw std::runtime_error("ingest: frame fed after finish()");
+  if (frame.index <= last_fed_)
+    throw std::runtime_error("ingest: frame " + std::to_string(frame.index) + " comes after frame " +
+                             std::to_string(last_fed_) + " (frames must be fed in increasing order)");
+  FrameReport r = mapper_.process(frame);
+  last_fed_ = frame.index;
+  if (++pending_frames_ >= options_.batch_frames) commit();
+  return r;
+}
+
+// Replaces the stored parent edge of each listed child.
+void IngestSession::write_edges(const std::vector<Edge>& edges) {
+  std::map<NodeId, const Edge*> by_child;
+  for (const Edge& e : edges) by_child[e.child_id] = &e;
+  for (const auto& [child, e] : by_child) {
+    const NodeId c = store_id(child), p = store_id(e->parent_id);
+    if (c == kNoNode || p == kNoNode) continue;
+    store_.delete_edges_of_child(c);
+    Edge s = *e;
+    s.scene_id = scene_id_;
+    s.child_id = c;
+    s.parent_id = p;
+    store_.add_edge(s);
+  }
+}
+
+void IngestSession::commit() {
+  const auto t0 = Clock::now();
+  MapperDelta d = mapper_.take_delta();
+  Store::Transaction tx(store_);
+  for (NodeId id : d.nodes) {
+    const MapNode* v = mapper_.node(id);
+    Node n;
+    n.scene_id = scene_id_;
+    n.role = v->role;
+    n.label = v->label;
+    n.score = v->score();
+    n.centroid = v->centroid;
+    n.box = v->box;
+    n.point_count = static_cast<std::int64_t>(v->points.size());
+    n.observation_count = v->observations;
+    n.first_frame = v->first_frame;
+    n.last_frame = v->last_frame;
+    n.external_id = "engine:" + std::to_string(id);
+    const auto it = ids_.find(id);
+    if (it == ids_.end()) {
+      ids_[id] = store_.add_node(n);
+    } else {
+      n.id = it->second;
+      store_.update_node(n);
+    }
+    PointCloud pc;
+    pc.xyz = v->points;
+    pc.rgb.assign(v->colors.begin(), v->colors.end());
+    store_.set_geometry(ids_[id], pc);
+  }
+  for (Observation o : d.observations) {
+    o.node_id = store_id(o.node_id);
+    store_.add_observation(o);
+  }
+  // Edges and candidate distributions of the children that got evidence.
+  std::vector<Edge> changed;
+  for (const Edge& e : mapper_.edges(false))
+    if (d.children.count(e.child_id)) changed.push_back(e);
+  write_edges(changed);
+  for (NodeId f : d.children) {
+    std::vector<Candidate> cs = mapper_.candidates(f);
+    for (Candidate& c : cs) {
+      c.child_id = store_id(f);
+      c.parent_id = c.parent_id == kNoNode ? kNoNode : store_id(c.parent_id);
+    }
+    store_.set_candidates(store_id(f), cs);
+  }
+  std::vector<CandidateSnapshot> hist = std::move(d.history);
+  for (auto& h : hist) {
+    h.child_id = store_id(h.child_id);
+    h.parent_id = h.parent_id == kNoNode ? kNoNode : store_id(h.parent_id);
+  }
+  store_.add_candidate_history(hist);
+  Store::IngestState st;
+  st.scene_id = scene_id_;
+  st.sequence_path = options_.sequence_path;
+  st.config_json = ingest_config_json(options_.config, options_.map);
+  st.last_committed_frame = last_fed_;
+  edge_count_ = store_.edges(scene_id_).size();
+  st.engine_state = snapshot();
+  store_.save_ingest_state(st);
+  tx.commit();
+  pending_frames_ = 0;
+  times_.store += std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void IngestSession::finish() {
+  if (finished_) return;
+  commit();
+  const auto t0 = Clock::now();
+  const std::vector<Edge> shaped = mapper_.edges(true);
+  Store::Transaction tx(store_);
+  write_edges(shaped);
+  edge_count_ = shaped.size();
+  Store::IngestState st;
+  st.scene_id = scene_id_;
+  st.sequence_path = options_.sequence_path;
+  st.config_json = ingest_config_json(options_.config, options_.map);
+  st.last_committed_frame = last_fed_;
+  // An empty snapshot marks the ingest as finished (nothing to resume).
+  store_.save_ingest_state(st);
+  tx.commit();
+  times_.store += std::chrono::duration<double>(Clock::now() - t0).count();
+  finished_ = true;
+}
+
+}  // namespace fsg

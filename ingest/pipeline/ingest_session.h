@@ -1,0 +1,84 @@
+// Ingest: runs the engine over frames and writes the graph to the store.
+//
+// IngestSession is the C++ API for online use (a robot maps while it works):
+// feed frames one at a time; every `batch_frames` frames what changed (nodes,
+// geometry, observations, edges, candidate distributions and their history)
+// plus an engine snapshot is written in ONE transaction, so the store can be
+// queried between frames and a killed ingest resumes from the last committed
+// frame with exactly the state it had then. finish() applies stage 4 and
+// writes the final edges.
+#pragma once
+
+#include "engine/config.h"
+#include "engine/frame.h"
+#include "engine/interactability.h"
+#include "engine/mapper.h"
+#include "storage/store.h"
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace fsg {
+
+struct IngestOptions {
+  std::string scene_name;          // new scene (or the one to resume)
+  std::string sequence_path;       // recorded for resume and as the scene's source
+  EngineConfig config;
+  InteractabilityMap map{InteractabilityMap::default_map()};
+  LabelSimilarityFn similarity;    // J; empty: token_label_similarity
+  std::size_t batch_frames{20};    // frames per transaction
+  bool resume{false};              // continue the scene's interrupted ingest
+};
+
+struct IngestTimes {
+  double store{0};  // seconds spent writing
+};
+
+class IngestSession {
+ public:
+  // Creates the scene (fails when it exists, unless resuming), or with
+  // options.resume reloads the engine from the last commit. Throws
+  // std::runtime_error naming the scene on a mismatch (other sequence,
+  // other config, nothing to resume, already finished).
+  IngestSession(Store& store, const SequenceInfo& info, IngestOptions options);
+  ~IngestSession();
+  IngestSession(const IngestSession&) = delete;
+  IngestSession& operator=(const IngestSession&) = delete;
+
+  // Frames at or before this index were committed by an earlier run (kNoFrame: none).
+  FrameIndex resume_after() const { return resume_after_; }
+
+  FrameReport feed(const Frame& frame);  // commits when a batch is full
+  void commit();                         // writes what is pending now
+  void finish();                         // stage 4, final edges, commit
+
+  SceneId scene_id() const { return scene_id_; }
+  const Mapper& mapper() const { return mapper_; }
+  const IngestTimes& times() const { return times_; }
+  std::size_t edge_count() const { return edge_count_; }
+  // Maps an engine node id to the store's (kNoNode when not written yet).
+  NodeId store_id(NodeId engine_id) const;
+
+ private:
+  void write_edges(const std::vector<Edge>& edges);
+  std::vector<std::uint8_t> snapshot() const;
+
+  Store& store_;
+  IngestOptions options_;
+  Mapper mapper_;
+  SceneId scene_id_{0};
+  FrameIndex resume_after_{kNoFrame};
+  FrameIndex last_fed_{kNoFrame};
+  std::size_t pending_frames_{0};
+  std::map<NodeId, NodeId> ids_;  // engine -> store
+  std::size_t edge_count_{0};
+  IngestTimes times_;
+  bool finished_{false};
+};
+
+// The config as stored in the scene: the engine config and the map actually used.
+std::string ingest_config_json(const EngineConfig& config, const InteractabilityMap& map);
+
+}  // namespace fsg

@@ -1,0 +1,38 @@
+// A tiny ray-cast renderer of axis-aligned boxes for engine tests and
+// benchmarks: depth, colour and per-node masks (a node's mask includes its
+// descendants, as a segmenter's object mask covers the object's parts), plus
+// the front end's detections and edge scores for the true parent pairs.
+#pragma once
+
+#include "engine/frame.h"
+
+#include <string>
+#include <vector>
+
+namespace fsg::test {
+
+struct SceneBox {
+  std::string label;
+  Role role{Role::Object};
+  int parent{-1};  // index of the parent box, -1 for none
+  Box3 box;
+  Rgb color{128, 128, 128};
+};
+
+struct RenderOptions {
+  double score{0.9};
+  double edge_score{0.9};         // s_2D of every true (object, descendant fine part) pair
+  int min_pixels{4};              // smaller visible masks are not detected
+  bool give_roles{true};
+};
+
+// Camera looking along +y from `position` (world z up), OpenCV axes.
+Eigen::Matrix4d camera_looking_along_y(const Eigen::Vector3d& position);
+
+Frame render(const std::vector<SceneBox>& scene, const CameraIntrinsics& K, const Eigen::Matrix4d& camera_to_world,
+             FrameIndex index, const RenderOptions& options = {});
+
+// The object ancestor of box i (i itself for a root).
+int root_of(const std::vector<SceneBox>& scene, int i);
+
+}  // namespace fsg::test

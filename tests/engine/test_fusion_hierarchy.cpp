@@ -1,0 +1,96 @@
+#include "engine/hierarchy.h"
+#include "engine/node_fusion.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace fsg {
+namespace {
+
+LiftedMask cloud(const std::vector<Eigen::Vector3f>& pts, std::vector<float> hist = {}) {
+  LiftedMask l;
+  l.ok = true;
+  l.points = pts;
+  l.histogram = std::move(hist);
+  return l;
+}
+
+// Points on a grid over the face x in [x0, x1], z in [z0, z1] at depth y.
+std::vector<Eigen::Vector3f> face(double x0, double x1, double z0, double z1, double y, double step = 0.01) {
+  std::vector<Eigen::Vector3f> out;
+  for (double x = x0; x <= x1 + 1e-9; x += step)
+    for (double z = z0; z <= z1 + 1e-9; z += step) out.emplace_back(float(x), float(y), float(z));
+  return out;
+}
+
+TEST(NodeFusion, VoxelFusionCentroidBoxHistogramAndVotes) {
+  FusionConfig c;
+  c.voxel_size = 0.01;
+  MapNode n = make_node(1, Role::Unit, "handle", 0.8, cloud({{0.001f, 0, 0}, {0.002f, 0, 0}, {0.5f, 0, 0}}, {1, 0}), 3, c);
+  EXPECT_EQ(n.points.size(), 2u);  // the first two share a voxel
+  fuse(n, "knob", 0.9, cloud({{0.255f, 0, 0}, {0.5f, 0.001f, 0}}, {0, 1}), 5, c);
+  EXPECT_EQ(n.points.size(), 3u);  // 0.5 repeats a voxel; 0.255 is new
+  EXPECT_NEAR(n.centroid.x(), 0.255, 1e-6);  // median of 0.001, 0.255, 0.5
+  EXPECT_NEAR(n.box.max.x(), 0.5, 1e-6);
+  // EMA: normalise(0.7 (1, 0) + 0.3 (0, 1)) = (0.7, 0.3) / 0.7616
+  EXPECT_NEAR(n.histogram[0], 0.7 / std::sqrt(0.58), 1e-6);
+  EXPECT_NEAR(n.histogram[1], 0.3 / std::sqrt(0.58), 1e-6);
+  EXPECT_EQ(n.label, "knob");  // 0.9 > 0.8
+  fuse(n, "handle", 0.5, cloud({{0.001f, 0, 0}}), 6, c);
+  EXPECT_EQ(n.label, "handle");  // 1.3 > 0.9
+  EXPECT_EQ(n.observations, 3);
+  EXPECT_EQ(n.first_frame, 3);
+  EXPECT_EQ(n.last_frame, 6);
+  EXPECT_NEAR(n.score(), (0.8 + 0.9 + 0.5) / 3, 1e-12);
+}
+
+TEST(NodeFusion, CapDoublesTheVoxel) {
+  FusionConfig c;
+  c.voxel_size = 0.01;
+  c.max_points = 50;
+  const MapNode n = make_node(1, Role::Object, "box", 1, cloud(face(0, 0.1, 0, 0.1, 0)), 0, c);  // 121 points
+  EXPECT_LE(n.points.size(), 50u);
+  EXPECT_DOUBLE_EQ(n.voxel, 0.02);
+}
+
+TEST(Hierarchy, ScoreFormula) {
+  const HierarchyConfig c;
+  // 0.30 * 1 + 0.30 * exp(-0.03 / 0.03) + 0.40 * 0.5
+  EXPECT_NEAR(hierarchy_score(1.0, 0.03, 0.5, c), 0.3 + 0.3 * std::exp(-1.0) + 0.2, 1e-12);
+}
+
+TEST(Hierarchy, CabinetWithTwoDrawersAndTwoHandles) {
+  FusionConfig fc;
+  fc.voxel_size = 0.001;
+  const MapNode cabinet = make_node(1, Role::Object, "cabinet", 0.9, cloud(face(0, 0.8, 0, 0.8, 0.01, 0.02)), 0, fc);
+  const MapNode top = make_node(2, Role::Carrier, "drawer", 0.9, cloud(face(0.05, 0.75, 0.45, 0.75, 0.0)), 0, fc);
+  const MapNode bottom = make_node(3, Role::Carrier, "drawer", 0.9, cloud(face(0.05, 0.75, 0.05, 0.35, 0.0)), 0, fc);
+  MapNode h_top = make_node(4, Role::Unit, "handle", 0.9, cloud(face(0.3, 0.5, 0.58, 0.62, -0.03)), 0, fc);
+  MapNode h_bottom = make_node(5, Role::Unit, "handle", 0.9, cloud(face(0.3, 0.5, 0.18, 0.22, -0.03)), 0, fc);
+  for (int i = 0; i < 3; ++i) fuse(h_top, "handle", 0.9, cloud({}), i + 1, fc);  // 4 observations
+  EXPECT_NEAR(nearest_point_distance(top.points, h_top.points, 800), 0.03, 1e-6);
+  // Every fine node's chosen parent is the cabinet (stage 3's output).
+  const std::vector<HierarchyInput> fine = {{&top, 1}, {&bottom, 1}, {&h_top, 1}, {&h_bottom, 1}};
+  const std::map<NodeId, const MapNode*> objects = {{1, &cabinet}};
+  const std::map<std::pair<NodeId, NodeId>, std::int64_t> support = {{{2, 4}, 2}};  // top drawer held h_top in 2 of 4 frames
+  const auto choices = shape_hierarchy(fine, objects, support, InteractabilityMap::default_map(), HierarchyConfig{});
+  ASSERT_EQ(choices.size(), 2u);
+  EXPECT_EQ(choices[0].unit, 4);
+  EXPECT_EQ(choices[0].carrier, 2);
+  EXPECT_NEAR(choices[0].score, 0.3 + 0.3 * std::exp(-1.0) + 0.4 * 0.5, 1e-6);
+  EXPECT_EQ(choices[1].unit, 5);
+  EXPECT_EQ(choices[1].carrier, 3);
+  EXPECT_NEAR(choices[1].score, 0.3 + 0.3 * std::exp(-1.0), 1e-6);
+  // Moved 10 cm off the drawer, a handle is beyond the 0.08 m gate and stays on the cabinet.
+  const MapNode far = make_node(6, Role::Unit, "handle", 0.9, cloud(face(0.3, 0.5, 0.58, 0.62, -0.13)), 0, fc);
+  EXPECT_TRUE(shape_hierarchy({{&top, 1}, {&far, 1}}, objects, {}, InteractabilityMap::default_map(), HierarchyConfig{}).empty());
+  // A cap is no drawer's unit (C_prior = 0): no carrier for it.
+  const MapNode cap = make_node(7, Role::Unit, "cap", 0.9, cloud(face(0.3, 0.5, 0.58, 0.62, -0.03)), 0, fc);
+  const MapNode jar = make_node(8, Role::Object, "jar", 0.9, cloud(face(0, 0.8, 0, 0.8, 0.01, 0.02)), 0, fc);
+  const MapNode lid = make_node(9, Role::Carrier, "drawer", 0.9, cloud(face(0.05, 0.75, 0.45, 0.75, 0.0)), 0, fc);
+  EXPECT_TRUE(shape_hierarchy({{&lid, 8}, {&cap, 8}}, {{8, &jar}}, {}, InteractabilityMap::default_map(), HierarchyConfig{}).empty());
+}
+
+}  // namespace
+}  // namespace fsg

@@ -1,0 +1,178 @@
+#include "engine/mapper.h"
+#include "tests/engine/box_scene.h"
+
+#include <gtest/gtest.h>
+
+namespace fsg {
+namespace {
+
+using test::SceneBox;
+
+Box3 bx(double x0, double y0, double z0, double x1, double y1, double z1) {
+  return Box3::from_min_max({x0, y0, z0}, {x1, y1, z1});
+}
+
+// A cabinet (front at y = 0) with two drawers and two handles, and a bottle with a cap.
+std::vector<SceneBox> kitchen() {
+  return {
+      {"cabinet", Role::Object, -1, bx(0, 0, 0, 0.8, 0.5, 0.8), {150, 40, 40}},
+      {"drawer", Role::Carrier, 0, bx(0.05, -0.02, 0.45, 0.75, 0, 0.75), {200, 180, 150}},
+      {"drawer", Role::Carrier, 0, bx(0.05, -0.02, 0.05, 0.75, 0, 0.35), {200, 180, 150}},
+      {"handle", Role::Unit, 1, bx(0.3, -0.05, 0.58, 0.5, -0.02, 0.62), {30, 30, 200}},
+      {"handle", Role::Unit, 2, bx(0.3, -0.05, 0.18, 0.5, -0.02, 0.22), {30, 30, 200}},
+      {"bottle", Role::Object, -1, bx(1.0, -0.1, 0, 1.1, 0, 0.25), {40, 160, 40}},
+      {"cap", Role::Unit, 5, bx(1.02, -0.12, 0.25, 1.08, -0.02, 0.29), {220, 220, 40}},
+  };
+}
+
+CameraIntrinsics camera() {
+  CameraIntrinsics K;
+  K.width = 160;
+  K.height = 120;
+  K.fx = K.fy = 110;
+  K.cx = 80;
+  K.cy = 60;
+  return K;
+}
+
+std::vector<Frame> sequence(const std::vector<SceneBox>& scene, int frames) {
+  std::vector<Frame> out;
+  for (int t = 0; t < frames; ++t) {
+    const Eigen::Vector3d pos(0.2 + 0.6 * t / std::max(1, frames - 1), -1.4, 0.45);
+    out.push_back(test::render(scene, camera(), test::camera_looking_along_y(pos), t));
+  }
+  return out;
+}
+
+// For each GT box, the node of its label and role whose centroid lies within
+// 5 cm of the box (only the front faces are seen), nearest to the box centre.
+std::vector<NodeId> match_gt(const Mapper& m, const std::vector<SceneBox>& scene) {
+  std::vector<NodeId> out;
+  const SceneGraph g = m.graph(false, true);
+  for (const auto& b : scene) {
+    NodeId best = kNoNode;
+    double bd = 1e9;
+    for (const Node& n : g.nodes) {
+      if (n.role != b.role || n.label != b.label) continue;
+      if (box_gap(b.box, Box3::from_min_max(n.centroid, n.centroid)) > 0.05) continue;
+      const double d = (n.centroid - b.box.center()).norm();
+      if (d < bd) { bd = d; best = n.id; }
+    }
+    out.push_back(best);
+  }
+  return out;
+}
+
+TEST(Mapper, CleanDetectionsRecoverTheGroundTruthGraph) {
+  const auto scene = kitchen();
+  Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : sequence(scene, 8)) m.process(f);
+  ASSERT_EQ(m.node_count(), scene.size());
+  const auto ids = match_gt(m, scene);
+  for (std::size_t i = 0; i < ids.size(); ++i) EXPECT_NE(ids[i], kNoNode) << "GT box " << i << " " << scene[i].label;
+  const auto edges = m.edges(true);
+  std::map<NodeId, NodeId> parent;
+  for (const Edge& e : edges) parent[e.child_id] = e.parent_id;
+  EXPECT_EQ(edges.size(), 5u);
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    if (scene[i].parent < 0) continue;
+    EXPECT_EQ(parent[ids[i]], ids[static_cast<std::size_t>(scene[i].parent)]) << "child " << i;
+  }
+  // Without stage 4, every fine node hangs from its object.
+  for (const Edge& e : m.edges(false)) EXPECT_EQ(m.node(e.parent_id)->role, Role::Object);
+  // The handle edge carries the map's relation.
+  for (const Edge& e : edges) {
+    if (e.child_id == ids[3]) {
+      EXPECT_EQ(e.relation, "pull to open or close");
+    }
+  }
+}
+
+TEST(Mapper, AblationsRunOnTheSameEngine) {
+  const auto scene = kitchen();
+  for (Ablation a : {Ablation::AssocOpenFG, Ablation::NoGoCount, Ablation::Hierarchy2D}) {
+    EngineConfig c;
+    c.ablation = a;
+    Mapper m(c, InteractabilityMap::default_map(), camera());
+    for (const Frame& f : sequence(scene, 6)) m.process(f);
+    const auto ids = match_gt(m, scene);
+    std::map<NodeId, NodeId> parent;
+    for (const Edge& e : m.edges(true)) parent[e.child_id] = e.parent_id;
+    // On clean input every variant still finds the handle -> drawer edges.
+    EXPECT_EQ(parent[ids[3]], ids[1]) << to_string(a);
+    EXPECT_EQ(parent[ids[6]], ids[5]) << to_string(a);
+  }
+}
+
+TEST(Mapper, SnapshotResumesToTheSameGraph) {
+  const auto scene = kitchen();
+  const auto frames = sequence(scene, 8);
+  Mapper full(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) full.process(f);
+  Mapper first(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  for (int t = 0; t < 4; ++t) first.process(frames[static_cast<std::size_t>(t)]);
+  const auto bytes = first.save_state();
+  Mapper resumed(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  resumed.load_state(bytes);
+  EXPECT_EQ(resumed.save_state(), bytes);
+  for (int t = 4; t < 8; ++t) resumed.process(frames[static_cast<std::size_t>(t)]);
+  EXPECT_EQ(resumed.save_state(), full.save_state());
+  const SceneGraph a = full.graph(true, true), b = resumed.graph(true, true);
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_EQ(a.edges, b.edges);
+  EXPECT_EQ(a.candidates, b.candidates);
+  // A snapshot without points reloads them from elsewhere (the store's geometry).
+  Mapper lean(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  lean.load_state(first.save_state(false), [&](NodeId id) {
+    PointCloud pc;
+    pc.xyz = first.node(id)->points;
+    pc.rgb.assign(first.node(id)->colors.begin(), first.node(id)->colors.end());
+    return pc;
+  });
+  EXPECT_EQ(lean.save_state(), bytes);
+  EXPECT_LT(first.save_state(false).size(), bytes.size() / 4);
+  // Corrupt snapshots are refused, not read past their end.
+  auto cut = bytes;
+  cut.resize(cut.size() / 2);
+  EXPECT_THROW(resumed.load_state(cut), std::invalid_argument);
+  EXPECT_THROW(resumed.load_state({1, 2, 3}), std::invalid_argument);
+}
+
+TEST(Mapper, DeltaListsWhatChanged) {
+  const auto scene = kitchen();
+  Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  const auto frames = sequence(scene, 2);
+  const FrameReport r = m.process(frames[0]);
+  EXPECT_EQ(r.created, static_cast<int>(m.node_count()));
+  const MapperDelta d = m.take_delta();
+  EXPECT_EQ(d.nodes.size(), m.node_count());
+  EXPECT_EQ(d.observations.size(), static_cast<std::size_t>(r.lifted));
+  EXPECT_EQ(d.children.size(), 5u);  // two drawers, two handles and the cap got evidence
+  EXPECT_TRUE(m.take_delta().nodes.empty());
+  const FrameReport r2 = m.process(frames[1]);
+  EXPECT_EQ(r2.created, 0);
+  EXPECT_EQ(r2.matched, r2.lifted);
+}
+
+TEST(Mapper, RejectsDepthOfTheWrongSize) {
+  Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  Frame f;
+  f.index = 3;
+  f.frame_id = "x";
+  f.depth = DepthImage(10, 10, 1.0f);
+  try {
+    m.process(f);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "frame 3 (x): depth is 10x10, the intrinsics say 160x120");
+  }
+}
+
+TEST(Mapper, TokenLabelSimilarity) {
+  EXPECT_DOUBLE_EQ(token_label_similarity("Handle", "handle"), 1.0);
+  EXPECT_DOUBLE_EQ(token_label_similarity("drawer handle", "handle"), 0.5);
+  EXPECT_DOUBLE_EQ(token_label_similarity("knob", "handle"), 0.0);
+}
+
+}  // namespace
+}  // namespace fsg

@@ -7,9 +7,11 @@ add_library(fsg_cli STATIC
   cmd_export.cpp
   cmd_inspect.cpp
   cmd_validate.cpp
+  cmd_ingest.cpp
 )
 target_link_libraries(fsg_cli PUBLIC fsg_storage nlohmann_json::nlohmann_json PRIVATE fsg_warnings)
 target_link_libraries(fsg_cli PRIVATE fsg_ingest)
+target_link_libraries(fsg_cli PRIVATE fsg_pipeline)
 
 add_executable(fsg main.cpp)
 target_link_libraries(fsg PRIVATE fsg_cli fsg_warnings)

@@ -21,5 +21,6 @@ Command scenes_command();
 Command stats_command();
 Command show_command();
 Command validate_command();
+Command ingest_command();
 
 }  // namespace fsg::cli

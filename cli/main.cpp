@@ -12,7 +12,7 @@ using namespace fsg::cli;
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {init_command(),   import_command(), export_command(),
                                            scenes_command(), stats_command(),  show_command(),
-                                           validate_command()};
+                                           validate_command(), ingest_command()};
   return all;
 }
 

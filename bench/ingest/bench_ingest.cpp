@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -95,6 +96,12 @@ Result run(const std::vector<Frame>& distinct, int total, const CameraIntrinsics
   r.stages = session.mapper().times();
   r.store = session.times().store;
   r.nodes = session.mapper().node_count();
+  if (std::getenv("FSG_BENCH_VERBOSE"))
+    for (std::size_t i = 1; i <= r.nodes; ++i) {
+      const MapNode* n = session.mapper().node(static_cast<NodeId>(i));
+      std::fprintf(stderr, "%zu %s obs %lld centroid %.2f %.2f %.2f\n", i, n->label.c_str(),
+                   static_cast<long long>(n->observations), n->centroid.x(), n->centroid.y(), n->centroid.z());
+    }
   r.edges = session.edge_count();
   return r;
 }

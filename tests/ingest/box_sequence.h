@@ -1,0 +1,20 @@
+// Writes a rendered box scene (tests/engine/box_scene.h) as an fsg-sequence
+// folder, for ingest tests that go through the readers and the CLI.
+#pragma once
+
+#include "tests/engine/box_scene.h"
+
+#include <string>
+#include <vector>
+
+namespace fsg::test {
+
+// The cabinet with two drawers and two handles, and a bottle with a cap.
+std::vector<SceneBox> small_kitchen();
+CameraIntrinsics box_camera(int width, int height);
+// Frames sweep the camera along x in front of the scene.
+std::vector<Frame> box_frames(const std::vector<SceneBox>& scene, const CameraIntrinsics& K, int frames);
+void write_box_sequence(const std::string& folder, const std::string& name, const std::vector<SceneBox>& scene,
+                        const CameraIntrinsics& K, int frames);
+
+}  // namespace fsg::test

@@ -1,5 +1,7 @@
 #include "engine/association.h"
 
+#include "engine/lifting.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -46,14 +48,20 @@ double cosine(const std::vector<float>& a, const std::vector<float>& b) {
   return ab / std::sqrt(aa * bb);
 }
 
+bool touches_border(const Eigen::Vector4d& box, const CameraIntrinsics& K, double margin) {
+  return box[0] <= margin || box[1] <= margin || box[2] >= K.width - margin || box[3] >= K.height - margin;
+}
+
 std::optional<Eigen::Vector4d> projected_box(const std::vector<Eigen::Vector3f>& points, const Frame& frame,
-                                             const CameraIntrinsics& K, const AssociationConfig& c) {
+                                             const CameraIntrinsics& K, const AssociationConfig& c,
+                                             Eigen::Vector3d* visible_median) {
   if (points.empty()) return std::nullopt;
   const Eigen::Matrix4d w2c = frame.camera_to_world.inverse();
   const Eigen::Matrix3d R = w2c.topLeftCorner<3, 3>();
   const Eigen::Vector3d t = w2c.topRightCorner<3, 1>();
   const std::size_t step = std::max<std::size_t>(1, points.size() / std::max(1, c.projection_max_points));
   std::vector<double> us, vs;
+  std::vector<Eigen::Vector3f> seen;
   const bool have_depth = !frame.depth.empty();
   for (std::size_t i = 0; i < points.size(); i += step) {
     const Eigen::Vector3d p = R * points[i].cast<double>() + t;
@@ -69,6 +77,7 @@ std::optional<Eigen::Vector4d> projected_box(const std::vector<Eigen::Vector3f>&
     }
     us.push_back(u);
     vs.push_back(v);
+    if (visible_median) seen.push_back(points[i]);
   }
   if (static_cast<int>(us.size()) < c.projection_min_points) return std::nullopt;
   auto pct = [](std::vector<double>& x, double q) {
@@ -76,6 +85,7 @@ std::optional<Eigen::Vector4d> projected_box(const std::vector<Eigen::Vector3f>&
     std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(k), x.end());
     return x[k];
   };
+  if (visible_median) *visible_median = median_point(seen);
   Eigen::Vector4d box(pct(us, c.projection_low_percentile), pct(vs, c.projection_low_percentile),
                       pct(us, c.projection_high_percentile), pct(vs, c.projection_high_percentile));
   return box;

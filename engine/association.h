@@ -35,9 +35,14 @@ double cosine(const std::vector<float>& a, const std::vector<float>& b);  // 0 w
 // or outside the image are dropped, and so are points occluded in the frame's
 // depth (depth valid and more than `tolerance` in front of the point); a pixel
 // without valid depth cannot occlude. Box = low/high percentiles of u and v.
-// Empty when fewer than projection_min_points survive.
+// Empty when fewer than projection_min_points survive. `visible_median`, when
+// given, receives the per-axis median of the surviving points (world).
 std::optional<Eigen::Vector4d> projected_box(const std::vector<Eigen::Vector3f>& points, const Frame& frame,
-                                             const CameraIntrinsics& K, const AssociationConfig& c);
+                                             const CameraIntrinsics& K, const AssociationConfig& c,
+                                             Eigen::Vector3d* visible_median = nullptr);
+
+// True when the box comes within `margin` pixels of the image border (a truncated view).
+bool touches_border(const Eigen::Vector4d& box, const CameraIntrinsics& K, double margin);
 
 struct WeightedPair {
   int row{0};

@@ -59,6 +59,7 @@ void visit(Config& c, F&& f) {
   f("association", "projection_min_points", c.association.projection_min_points);
   f("association", "projection_max_points", c.association.projection_max_points);
   f("association", "openfg_iou_weight", c.association.openfg_iou_weight);
+  f("association", "border_margin", c.association.border_margin);
   f("fusion", "voxel_size", c.fusion.voxel_size);
   f("fusion", "max_points", c.fusion.max_points);
   f("fusion", "histogram_keep", c.fusion.histogram_keep);
@@ -97,6 +98,9 @@ std::string EngineConfig::to_json() const {
   j["version"] = 1;
   j["ablation"] = fsg::to_string(ablation);
   j["edges"]["solver"] = edges.solver == EdgeSolver::EntropyQuadratic ? "entropy-quadratic" : "kl";
+  j["association"]["visible_centroid"] = association.visible_centroid == VisibleCentroid::Never       ? "never"
+                                         : association.visible_centroid == VisibleCentroid::Truncated ? "truncated"
+                                                                                                      : "always";
   EngineConfig copy = *this;
   visit(copy, [&](const char* section, const char* key, auto& value) { j[section][key] = value; });
   return j.dump(2);
@@ -128,6 +132,14 @@ EngineConfig EngineConfig::from_json(const std::string& text) {
         if (s == "entropy-quadratic") c.edges.solver = EdgeSolver::EntropyQuadratic;
         else if (s == "kl") c.edges.solver = EdgeSolver::KLClosedForm;
         else throw std::invalid_argument("config: edges.solver must be \"entropy-quadratic\" or \"kl\"");
+        continue;
+      }
+      if (where == "association.visible_centroid") {
+        const std::string s = f->is_string() ? f->get<std::string>() : "";
+        if (s == "never") c.association.visible_centroid = VisibleCentroid::Never;
+        else if (s == "truncated") c.association.visible_centroid = VisibleCentroid::Truncated;
+        else if (s == "always") c.association.visible_centroid = VisibleCentroid::Always;
+        else throw std::invalid_argument("config: association.visible_centroid must be \"never\", \"truncated\" or \"always\"");
         continue;
       }
       bool found = false;

@@ -19,6 +19,7 @@ const char* to_string(Ablation a);
 Ablation parse_ablation(const std::string& s);
 
 enum class EdgeSolver { EntropyQuadratic, KLClosedForm };
+enum class VisibleCentroid { Never, Truncated, Always };
 
 struct LiftingConfig {
   double min_depth{0.1};          // m; depth outside [min, max] is invalid
@@ -55,6 +56,12 @@ struct AssociationConfig {
   double projection_high_percentile{0.98};
   int projection_min_points{3};
   int projection_max_points{600}; // node points sampled for the projected box
+  // Which node centroid the distance term and gate compare x_n with: the
+  // paper's μ_v (Never), or the median of v's points visible in this frame
+  // (in the image, not occluded) for detections reaching the image border
+  // (Truncated) or for all (Always). See docs/method.md.
+  VisibleCentroid visible_centroid{VisibleCentroid::Never};
+  double border_margin{2.0};
   // Assoc-OpenFG ablation: S = w * IoU3D + (1 - w) * J, gate S >= tau_ass.
   double openfg_iou_weight{0.5};
 };

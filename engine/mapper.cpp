@@ -31,6 +31,11 @@ std::set<std::string> words(const std::string& label) {
   return out;
 }
 
+struct Projection {
+  std::optional<Eigen::Vector4d> box;
+  Eigen::Vector3d visible_median{Eigen::Vector3d::Zero()};
+};
+
 }  // namespace
 
 double token_label_similarity(const std::string& a, const std::string& b) {
@@ -101,7 +106,7 @@ FrameReport Mapper::process(const Frame& frame) {
     if (rows.empty()) continue;
     std::vector<NodeId> cols;
     std::map<NodeId, int> col_of;
-    std::map<NodeId, std::optional<Eigen::Vector4d>> projected;  // computed lazily, once per frame
+    std::map<NodeId, Projection> projected;  // computed lazily, once per frame
     std::vector<WeightedPair> pairs;
     for (std::size_t r = 0; r < rows.size(); ++r) {
       const std::size_t i = rows[r];
@@ -115,12 +120,22 @@ FrameReport Mapper::process(const Frame& frame) {
           if (!(score >= ac.tau_ass)) continue;
         } else {
           ScoreTerms t;
+          const double tau_d = distance_gate(v.box.diagonal(), ac);
           t.dist = (lifted[i].centroid - v.centroid).norm();
-          if (!(t.dist < distance_gate(v.box.diagonal(), ac))) continue;
+          const bool truncated = ac.visible_centroid == VisibleCentroid::Always ||
+                                 (ac.visible_centroid == VisibleCentroid::Truncated &&
+                                  touches_border(dets[i].box, K_, ac.border_margin));
+          // A partial view's centroid can sit up to half the node's size away from μ_v.
+          if (!(t.dist < (truncated ? tau_d + 0.5 * v.box.diagonal() : tau_d))) continue;
           auto pit = projected.find(v.id);
-          if (pit == projected.end()) pit = projected.emplace(v.id, projected_box(v.points, frame, K_, ac)).first;
-          if (!pit->second) continue;
-          t.iou = box_iou(dets[i].box, *pit->second);
+          if (pit == projected.end()) {
+            Projection pr;
+            pr.box = projected_box(v.points, frame, K_, ac, &pr.visible_median);
+            pit = projected.emplace(v.id, pr).first;
+          }
+          if (!pit->second.box) continue;
+          if (truncated) t.dist = (lifted[i].centroid - pit->second.visible_median).norm();
+          t.iou = box_iou(dets[i].box, *pit->second.box);
           if (!(t.iou > 0)) continue;
           t.cos = cosine(lifted[i].histogram, v.histogram);
           t.sem = similarity(labels[i], v.label);
@@ -258,6 +273,19 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
   }
   times_.hierarchy += seconds_since(t0);
   return out;
+}
+
+std::size_t Mapper::edge_count() const {
+  std::size_t n = 0;
+  for (const auto& [f, p] : posteriors_) {
+    (void)f;
+    for (const auto& c : p.candidates())
+      if (c.parent != kNoNode && std::isfinite(c.log_z)) {
+        ++n;
+        break;
+      }
+  }
+  return n;
 }
 
 std::vector<Candidate> Mapper::candidates(NodeId child) const {

@@ -62,6 +62,8 @@ class Mapper {
   std::vector<Candidate> candidates(NodeId child) const;
   const MapNode* node(NodeId id) const;
   std::size_t node_count() const { return nodes_.size(); }
+  // Children that currently have a parent (cheap; stage 4 does not change it).
+  std::size_t edge_count() const;
 
   MapperDelta take_delta();
 

@@ -1,1 +1,2 @@
 # (nothing built here yet)
+add_subdirectory(generator)

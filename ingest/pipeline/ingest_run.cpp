@@ -91,10 +91,10 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
     f->index = static_cast<FrameIndex>(i);
     session.feed(*f);
     ++s.frames_processed;
-    if (progress) {
+    if (progress && p.frames_done < p.frames_total) {  // the last line comes after finish()
       const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
       p.nodes = session.mapper().node_count();
-      p.edges = session.edge_count();
+      p.edges = session.mapper().edge_count();
       p.fps = secs > 0 ? double(s.frames_processed) / secs : 0;
       progress(p);
     }
@@ -109,6 +109,7 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
     p.frames_done = p.frames_total;
     p.nodes = s.nodes;
     p.edges = s.edges;
+    p.fps = s.seconds > 0 ? double(s.frames_processed) / s.seconds : 0;
     progress(p);
   }
   return s;

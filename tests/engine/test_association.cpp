@@ -105,6 +105,13 @@ TEST(Association, ProjectedBoxWithDepthTest) {
   EXPECT_NEAR((*b)[1], 50, 1e-4);
   EXPECT_NEAR((*b)[2], 60, 1e-4);
   EXPECT_NEAR((*b)[3], 60, 1e-4);
+  Eigen::Vector3d vis;
+  ASSERT_TRUE(projected_box(pts, f, K, c, &vis));
+  EXPECT_NEAR(vis.x(), 0.0, 1e-6);  // lower median of {0, 0.1, 0, 0.1}
+  EXPECT_NEAR(vis.z(), 1.0, 1e-6);
+  EXPECT_TRUE(touches_border({0, 10, 20, 20}, K, 2.0));
+  EXPECT_TRUE(touches_border({10, 10, 99, 20}, K, 2.0));
+  EXPECT_FALSE(touches_border({3, 3, 97, 97}, K, 2.0));
   // Depth 0.95 at the points is within the 0.08 m tolerance: still visible.
   f.depth = DepthImage(100, 100, 0.95f);
   EXPECT_TRUE(projected_box(pts, f, K, c));

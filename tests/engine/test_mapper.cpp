@@ -74,6 +74,7 @@ TEST(Mapper, CleanDetectionsRecoverTheGroundTruthGraph) {
   std::map<NodeId, NodeId> parent;
   for (const Edge& e : edges) parent[e.child_id] = e.parent_id;
   EXPECT_EQ(edges.size(), 5u);
+  EXPECT_EQ(m.edge_count(), 5u);
   for (std::size_t i = 0; i < scene.size(); ++i) {
     if (scene[i].parent < 0) continue;
     EXPECT_EQ(parent[ids[i]], ids[static_cast<std::size_t>(scene[i].parent)]) << "child " << i;

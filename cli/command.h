@@ -23,5 +23,6 @@ Command show_command();
 Command validate_command();
 Command label_command();
 Command synth_command();
+Command ingest_command();
 
 }  // namespace fsg::cli

@@ -55,7 +55,8 @@ struct Split {
 // "nightstand" -> night + stand; "trashcan" -> trash_can. Longest known head first.
 bool split_compound(const WordNetNouns& wn, const std::string& word, Split& out) {
   constexpr std::size_t kMinPart = 3;
-  if (word.size() < 2 * kMinPart) return false;
+  constexpr std::size_t kMaxWord = 32;  // longer is not a compound word; keeps splitting cheap
+  if (word.size() < 2 * kMinPart || word.size() > kMaxWord) return false;
   for (std::size_t p = kMinPart; p + kMinPart <= word.size(); ++p) {
     const std::string prefix = word.substr(0, p), suffix = word.substr(p);
     const std::string joined = lemma_of(wn, prefix + "_" + suffix);
@@ -105,7 +106,10 @@ LabelPhrase analyse_phrase(std::string_view alternative, const WordNetNouns* wor
 
   // A phrase WordNet knows as one lemma (from the whole, or from a suffix that
   // contains the head word). Words before the suffix are modifiers.
-  for (std::size_t i = 0; i <= h; ++i) {
+  // WordNet's multiword lemmas are short; looking up at most the last 8 words
+  // keeps a pathological label linear.
+  constexpr std::size_t kMaxLemmaWords = 8;
+  for (std::size_t i = n > kMaxLemmaWords ? n - kMaxLemmaWords : 0; i <= h; ++i) {
     std::string lemma = lemma_of(wn, join(p.tokens, i, n, '_'));
     // Open and closed spellings of a compound are one word: "bath tub" is bathtub.
     if (lemma.empty() && n - i > 1) lemma = lemma_of(wn, join(p.tokens, i, n, '\0'));

@@ -95,6 +95,10 @@ std::string singular_heuristic(std::string_view word) {
 
 double trigram_dice(std::string_view a, std::string_view b) {
   if (a == b) return 1.0;
+  // Words are short; a pathological one is compared by its first kMaxChars.
+  constexpr std::size_t kMaxChars = 64;
+  a = a.substr(0, kMaxChars);
+  b = b.substr(0, kMaxChars);
   auto grams = [](std::string_view s) {
     const std::string padded = " " + std::string(s) + " ";
     std::multiset<std::string> g;

@@ -37,7 +37,8 @@ std::size_t head_index(const std::vector<std::string>& tokens);
 // stay; any other final -s is dropped. ("doors" -> door, "batteries" -> battery).
 std::string singular_heuristic(std::string_view word);
 
-// Dice coefficient of the character trigrams of " a " and " b " (padded), in [0, 1].
+// Dice coefficient of the character trigrams of " a " and " b " (padded), in
+// [0, 1]; words longer than 64 bytes are compared by their first 64.
 double trigram_dice(std::string_view a, std::string_view b);
 
 }  // namespace labels

@@ -76,6 +76,8 @@ TEST(LabelFallback, StrangeInputNeverThrows) {
       m->matches(a, b);
     }
   EXPECT_DOUBLE_EQ(m->similarity("", ""), 0.0);  // an empty label names nothing
+  // One 2 MB "word": compared by its first 64 bytes, not by 2 million trigrams.
+  EXPECT_DOUBLE_EQ(m->similarity(std::string(1 << 21, 'q'), std::string(64, 'q') + "z"), 0.8);
 }
 
 }  // namespace

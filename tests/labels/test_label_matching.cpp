@@ -70,6 +70,18 @@ TEST(LabelMatching, HeadRuleHoldsWithoutWordNetToo) {
   EXPECT_FALSE(m->matches("cupboard", "cabinet"));  // documented: the fallback knows no synonyms
 }
 
+TEST(LabelMatching, HugeLabelsAreJudgedByTheirHead) {
+  FSG_REQUIRE_WORDNET(m);
+  std::string huge;
+  for (int i = 0; i < 20000; ++i) huge += "red ";
+  huge += "drawer handle";
+  EXPECT_DOUBLE_EQ(m->similarity(huge, "handle"), 0.9);
+  EXPECT_TRUE(m->matches("handle", huge));
+  EXPECT_FALSE(m->matches("drawer", huge));
+  // One 1 MB word WordNet lacks: no compound splitting, trigrams of 64 bytes.
+  EXPECT_DOUBLE_EQ(m->similarity(std::string(1 << 20, 'k'), "knob"), 0.0);
+}
+
 TEST(LabelMatching, ConcurrentCallsAgreeWithSerialOnes) {
   FSG_REQUIRE_WORDNET(m);
   const std::vector<std::string> labels = {"handle", "drawer handle", "knob", "cupboard", "cabinet", "oven",

@@ -6,8 +6,16 @@ add_library(fsg_cli STATIC
   cmd_init_import.cpp
   cmd_export.cpp
   cmd_inspect.cpp
+  cmd_query.cpp
+  cmd_repl.cpp
 )
 target_link_libraries(fsg_cli PUBLIC fsg_storage nlohmann_json::nlohmann_json PRIVATE fsg_warnings)
 
 add_executable(fsg main.cpp)
 target_link_libraries(fsg PRIVATE fsg_cli fsg_warnings)
+
+# Query commands (cmd_query.cpp, cmd_repl.cpp): the query library and libedit.
+find_path(FSG_LIBEDIT_INCLUDE_DIR editline/readline.h REQUIRED)
+find_library(FSG_LIBEDIT_LIB edit REQUIRED)
+target_include_directories(fsg_cli SYSTEM PRIVATE ${FSG_LIBEDIT_INCLUDE_DIR})
+target_link_libraries(fsg_cli PUBLIC fsg_query_core PRIVATE ${FSG_LIBEDIT_LIB})

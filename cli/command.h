@@ -20,5 +20,7 @@ Command export_command();
 Command scenes_command();
 Command stats_command();
 Command show_command();
+Command query_command();  // cmd_query.cpp
+Command repl_command();   // cmd_repl.cpp
 
 }  // namespace fsg::cli

@@ -11,7 +11,8 @@ using namespace fsg::cli;
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {init_command(),   import_command(), export_command(),
-                                           scenes_command(), stats_command(),  show_command()};
+                                           scenes_command(), stats_command(),  show_command(),
+                                           query_command(),  repl_command()};
   return all;
 }
 

@@ -1,1 +1,39 @@
-# (nothing built here yet)
+# The query engine: parse (ANTLR tree -> typed AST) -> bind -> plan -> execute.
+# fsg_query_core (static) is what tests, the CLI and the fuzzer link; fsg_query
+# (shared, alias fsg::query) is the installable library a planner links: its
+# only public header is public/fsg/query.h (Eigen types, no third-party others).
+add_library(fsg_query_core STATIC
+  ast.cpp
+  errors.cpp
+  parse.cpp
+  label_matcher.cpp
+  scene_data.cpp
+  positions.cpp
+  spatial.cpp
+  binder.cpp
+  planner.cpp
+  executor.cpp
+  engine.cpp
+  api.cpp
+  format.cpp
+)
+target_include_directories(fsg_query_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/public>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(fsg_query_core PUBLIC fsg_storage Eigen3::Eigen PRIVATE fsg_grammar nlohmann_json::nlohmann_json fsg_warnings)
+
+add_library(fsg_query SHARED api_export.cpp)
+add_library(fsg::query ALIAS fsg_query)
+target_include_directories(fsg_query PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/public>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(fsg_query PUBLIC Eigen3::Eigen PRIVATE $<LINK_LIBRARY:WHOLE_ARCHIVE,fsg_query_core> fsg_warnings)
+set_target_properties(fsg_query PROPERTIES EXPORT_NAME query VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+include(GNUInstallDirs)
+install(TARGETS fsg_query EXPORT fsgQueryTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES public/fsg/query.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fsg)
+install(EXPORT fsgQueryTargets NAMESPACE fsg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fsgQuery)
+install(FILES fsgQueryConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fsgQuery)

@@ -1,0 +1,9 @@
+
+// Generated from FSGQL.g4 by ANTLR 4.7.2
+
+
+#include "FSGQLVisitor.h"
+
+
+using namespace fsgql;
+

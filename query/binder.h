@@ -1,0 +1,71 @@
+// Binder: an AST statement + a scene snapshot -> bound terms: label patterns
+// resolved to per-label scores (the project's label similarity, or exact),
+// node references resolved to nodes, each term's query parent found (for
+// ordinals), and the answer term chosen.
+#pragma once
+
+#include "query/ast.h"
+#include "query/label_matcher.h"
+#include "query/scene_data.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fsg::ql {
+
+struct BoundChain;
+
+struct BoundPredicate {
+  const ast::Predicate* source{nullptr};
+  ast::SpatialOp op{ast::SpatialOp::Near};
+  double distance{0.0};
+  std::unique_ptr<BoundChain> reference;
+};
+
+struct BoundExpr {
+  ast::PredExpr::Kind kind{ast::PredExpr::Kind::Atom};
+  std::unique_ptr<BoundPredicate> atom;
+  std::vector<std::unique_ptr<BoundExpr>> operands;
+  bool set_level{false};  // contains nearest / farthest: needs the term's whole candidate set
+};
+
+struct BoundTerm {
+  const ast::Term* source{nullptr};
+  // Similar/Exact: score per distinct label of the scene (0: no match).
+  // Any / NodeRef: empty.
+  std::vector<double> label_scores;
+  std::size_t label_matches{0};         // nodes whose label matched (the label-index estimate)
+  std::optional<Index> node;            // NodeRef: the node it names
+  bool node_missing{false};             // NodeRef naming no node of the scene
+  std::unique_ptr<BoundExpr> predicate; // null: none
+  int parent_link{-1};                  // the link to this term's query parent (ordinals), -1: none
+  int parent_term{-1};
+};
+
+struct BoundChain {
+  const ast::Chain* source{nullptr};
+  std::vector<BoundTerm> terms;
+  int answer{0};
+};
+
+// Caches label scores per (matcher, pattern) for one scene snapshot.
+class LabelScoreCache {
+ public:
+  const std::vector<double>& scores(const SceneData& scene, const LabelMatcher& matcher, const ast::Pattern& p);
+
+ private:
+  std::map<std::pair<int, std::string>, std::vector<double>> cache_;
+};
+
+// Binds a chain (its answer is its leftmost term unless `answer` names another).
+// Throws QueryError when `answer` names no term (or several) of the chain.
+BoundChain bind_chain(const ast::Chain& chain, const ast::Term* answer, const SceneData& scene,
+                      const LabelMatcher& matcher, LabelScoreCache& cache, const std::string& query_text);
+
+// A node reference (#12, 12, #external-id, "external-id") in a scene.
+std::optional<Index> resolve_node_ref(const SceneData& scene, const std::string& ref);
+
+}  // namespace fsg::ql

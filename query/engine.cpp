@@ -1,0 +1,218 @@
+#include "query/engine.h"
+
+#include "query/binder.h"
+#include "query/errors.h"
+#include "query/parse.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+namespace fsg::ql {
+namespace {
+
+std::string fmt(double v, int prec = 3) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(prec) << v;
+  return o.str();
+}
+std::string fmt(const Eigen::Vector3d& v) { return fmt(v.x()) + " " + fmt(v.y()) + " " + fmt(v.z()); }
+
+std::string node_text(const Node& n) {
+  return "#" + std::to_string(n.id) + (n.external_id.empty() ? "" : " (" + n.external_id + ")") + " " + n.label +
+         " [" + to_string(n.role) + "]";
+}
+
+StatementKind public_kind(ast::StatementKind k) {
+  switch (k) {
+    case ast::StatementKind::Find: return StatementKind::Find;
+    case ast::StatementKind::Count: return StatementKind::Count;
+    case ast::StatementKind::Explain: return StatementKind::Explain;
+    case ast::StatementKind::Show: return StatementKind::Show;
+    case ast::StatementKind::Path: return StatementKind::Path;
+  }
+  return StatementKind::Find;
+}
+
+}  // namespace
+
+Engine::Engine(Store store, const LabelMatcher& matcher) : store_(std::move(store)), matcher_(matcher) {}
+
+std::optional<Scene> Engine::find_scene(const std::string& name_or_id) const {
+  if (auto s = store_.find_scene(name_or_id)) return s;
+  if (!name_or_id.empty() && name_or_id.size() < 19 &&
+      std::all_of(name_or_id.begin(), name_or_id.end(), [](unsigned char c) { return std::isdigit(c); }))
+    return store_.find_scene(static_cast<SceneId>(std::stoll(name_or_id)));
+  return std::nullopt;
+}
+
+std::vector<std::string> Engine::scene_names() const {
+  std::vector<std::string> out;
+  for (const Scene& s : store_.scenes()) out.push_back(s.name);
+  return out;
+}
+
+bool Engine::use_scene(const std::string& name_or_id) {
+  auto s = find_scene(name_or_id);
+  if (!s) return false;
+  current_ = s->name;
+  return true;
+}
+
+SceneContext& Engine::context(const Scene& scene) {
+  auto& slot = contexts_[scene.id];
+  if (!slot) slot = std::make_unique<SceneContext>(SceneContext{SceneData::load(store_, scene), {}, {}});
+  return *slot;
+}
+
+SceneContext* Engine::context(const std::string& name_or_id) {
+  auto s = find_scene(name_or_id);
+  return s ? &context(*s) : nullptr;
+}
+
+SceneContext* Engine::context_of_node(std::int64_t id) {
+  auto n = store_.find_node(id);
+  if (!n) return nullptr;
+  auto s = store_.find_scene(n->scene_id);
+  return s ? &context(*s) : nullptr;
+}
+
+Result Engine::run(const std::string& text, const QueryOptions& options) {
+  const ast::Statement st = parse_statement(text);
+  const ast::StatementKind kind = st.kind == ast::StatementKind::Explain ? st.explained : st.kind;
+  // Scene: the statement's, else the caller's, else the current one, else the only one.
+  std::optional<Scene> scene;
+  std::string wanted = st.scene ? *st.scene : options.scene ? *options.scene : current_;
+  if (!wanted.empty()) {
+    scene = find_scene(wanted);
+    if (!scene) {
+      std::string list;
+      for (const std::string& n : scene_names()) list += (list.empty() ? "" : ", ") + n;
+      return Result(public_kind(st.kind), wanted, {}, 0,
+                    "no scene '" + wanted + "' in the database (scenes: " + (list.empty() ? "none" : list) + ")", "");
+    }
+  } else {
+    const std::vector<Scene> all = store_.scenes();
+    if (all.empty()) return Result(public_kind(st.kind), "", {}, 0, "the database holds no scene", "");
+    if (all.size() > 1) {
+      std::string list;
+      for (const Scene& s : all) list += (list.empty() ? "" : ", ") + s.name;
+      throw QueryError(QueryError::Kind::Scene, "the database holds " + std::to_string(all.size()) + " scenes (" +
+                                                    list + "); choose one with `in scene \"NAME\"` or --scene");
+    }
+    scene = all.front();
+  }
+  SceneContext& ctx = context(*scene);
+  if (st.kind == ast::StatementKind::Show) return show(st, ctx);
+  if (st.kind == ast::StatementKind::Path) return path(st, ctx);
+
+  const BoundChain chain =
+      bind_chain(st.chain, st.answer ? &*st.answer : nullptr, ctx.data, matcher_, ctx.labels, text);
+  ExecutionResult ex = execute_chain(store_, ctx, chain);
+  const std::size_t total = ex.rows.size();
+  std::string note = ex.note;
+  if (kind == ast::StatementKind::Count) ex.rows.clear();
+  if (options.limit > 0 && ex.rows.size() > options.limit) {
+    ex.rows.resize(options.limit);
+    note = "showing " + std::to_string(options.limit) + " of " + std::to_string(total) + " rows";
+  }
+  std::string plan;
+  if (st.kind == ast::StatementKind::Explain) {
+    plan = std::string("plan for ") + ast::to_string(kind) + " " + st.chain.text + " in scene '" + scene->name +
+           "' (label matcher: " + matcher_.name() + ")\n";
+    int k = 0;
+    for (const std::string& line : ex.trace) plan += "  " + std::to_string(++k) + ". " + line + "\n";
+    plan += "  result: " + std::to_string(total) + " row(s)\n";
+  }
+  return Result(public_kind(st.kind), scene->name, std::move(ex.rows), total, note, plan);
+}
+
+Result Engine::show(const ast::Statement& st, SceneContext& ctx) {
+  const SceneData& s = ctx.data;
+  auto idx = resolve_node_ref(s, st.node_ref);
+  if (!idx)
+    return Result(StatementKind::Show, s.scene.name, {}, 0,
+                  "node '" + st.node_ref + "' is not in scene '" + s.scene.name + "'", "");
+  const Node& n = s.nodes[*idx];
+  std::ostringstream o;
+  o << node_text(n) << " in scene '" << s.scene.name << "'\n";
+  o << "  score " << fmt(n.score) << "  seen " << n.observation_count << "  points " << n.point_count << "  status "
+    << to_string(n.status) << "  frames " << n.first_frame << ".." << n.last_frame << "\n";
+  o << "  centroid " << fmt(n.centroid) << "\n  box      " << fmt(n.box.min) << " .. " << fmt(n.box.max) << "\n";
+  auto edge_line = [&](const Edge& e, NodeId other) {
+    const Node* on = s.find(other);
+    return (on ? node_text(*on) : "#" + std::to_string(other)) + "  " + to_string(e.kind) + ", p=" +
+           fmt(e.posterior) + ", " + to_string(e.status) + (e.relation.empty() ? "" : "  \"" + e.relation + "\"");
+  };
+  o << "  parents:" << (s.parent_edges[*idx].empty() ? " (none)" : "") << "\n";
+  for (std::uint32_t e : s.parent_edges[*idx]) o << "    <- " << edge_line(s.edges[e], s.edges[e].parent_id) << "\n";
+  o << "  children:" << (s.child_edges[*idx].empty() ? " (none)" : "") << "\n";
+  for (std::uint32_t e : s.child_edges[*idx]) o << "    -> " << edge_line(s.edges[e], s.edges[e].child_id) << "\n";
+  const std::vector<Candidate> cands = store_.candidates(n.id);
+  o << "  candidate parents:" << (cands.empty() ? " (none)" : "") << "\n";
+  for (const Candidate& c : cands) {
+    const Node* p = s.find(c.parent_id);
+    o << "    " << (c.parent_id == kNoNode ? std::string("(no parent)") : p ? node_text(*p) : "#" + std::to_string(c.parent_id))
+      << "  z=" << fmt(c.probability) << " L=" << fmt(c.log_odds) << " seen " << c.observations << "\n";
+  }
+  const std::vector<Observation> obs = store_.observations(n.id);
+  o << "  observations: " << obs.size() << "\n";
+  for (std::size_t i = 0; i < obs.size() && i < 10; ++i)
+    o << "    frame " << obs[i].frame << "  score " << fmt(obs[i].score) << "  camera " << fmt(obs[i].camera_position)
+      << "\n";
+  if (obs.size() > 10) o << "    ... " << obs.size() - 10 << " more\n";
+  std::vector<Row> rows{make_row(s, *idx)};
+  return Result(StatementKind::Show, s.scene.name, std::move(rows), 1, "", o.str());
+}
+
+Result Engine::path(const ast::Statement& st, SceneContext& ctx) {
+  const SceneData& s = ctx.data;
+  auto idx = resolve_node_ref(s, st.node_ref);
+  if (!idx)
+    return Result(StatementKind::Path, s.scene.name, {}, 0,
+                  "node '" + st.node_ref + "' is not in scene '" + s.scene.name + "'", "");
+  // Follow the most probable parent edge (default rule) up to a root.
+  std::vector<Index> chain{*idx};
+  std::vector<const Edge*> edges;
+  const ast::EdgeFilter defaults;
+  while (chain.size() < 64) {
+    const Edge* best = nullptr;
+    for (std::uint32_t e : s.parent_edges[chain.back()])
+      if (edge_passes(s.edges[e], defaults) && (!best || s.edges[e].posterior > best->posterior)) best = &s.edges[e];
+    if (!best) break;
+    const Index p = s.by_id.at(best->parent_id);
+    if (std::find(chain.begin(), chain.end(), p) != chain.end()) break;  // a cycle: stop
+    chain.push_back(p);
+    edges.push_back(best);
+  }
+  std::vector<PathStep> steps;
+  std::string text;
+  double conf = 1.0;
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    const Node& n = s.nodes[chain[i]];
+    PathStep ps;
+    ps.id = n.id, ps.external_id = n.external_id, ps.label = n.label, ps.role = to_string(n.role);
+    ps.term = static_cast<int>(i);
+    text += (i ? " " : "") + std::string("#") + std::to_string(n.id) + " " + n.label;
+    if (i < edges.size()) {
+      ps.posterior = edges[i]->posterior, ps.edge_kind = to_string(edges[i]->kind), ps.arrow = "<-";
+      text += " <-[" + std::string(to_string(edges[i]->kind)) + " " + fmt(edges[i]->posterior) + "]";
+      conf *= edges[i]->posterior;
+    }
+    steps.push_back(ps);
+  }
+  std::vector<Row> rows;
+  double c = 1.0;
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    Row r = make_row(s, chain[i]);
+    r.confidence = c;
+    r.path = steps;
+    rows.push_back(std::move(r));
+    if (i < edges.size()) c *= edges[i]->posterior;
+  }
+  (void)conf;
+  const std::size_t total = rows.size();
+  return Result(StatementKind::Path, s.scene.name, std::move(rows), total, "", text + "\n");
+}
+
+}  // namespace fsg::ql

@@ -1,0 +1,42 @@
+// The statement engine behind fsg::ql::Connection: scene selection, binding,
+// planning and execution of find / count / explain, and show / path.
+#pragma once
+
+#include "fsg/query.h"
+#include "query/executor.h"
+#include "query/label_matcher.h"
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace fsg::ql {
+
+class Engine {
+ public:
+  explicit Engine(Store store, const LabelMatcher& matcher = default_label_matcher());
+
+  // Throws QueryError (caret messages) and StoreError; Connection turns them into Results.
+  Result run(const std::string& text, const QueryOptions& options);
+
+  bool use_scene(const std::string& name_or_id);
+  const std::string& current_scene() const { return current_; }
+  std::vector<std::string> scene_names() const;
+  SceneContext* context(const std::string& name_or_id);  // nullptr: no such scene
+  SceneContext* context_of_node(std::int64_t id);
+  void refresh() { contexts_.clear(); }
+  const Store& store() const { return store_; }
+
+ private:
+  std::optional<Scene> find_scene(const std::string& name_or_id) const;
+  SceneContext& context(const Scene& scene);
+  Result show(const ast::Statement& st, SceneContext& ctx);
+  Result path(const ast::Statement& st, SceneContext& ctx);
+
+  Store store_;
+  const LabelMatcher& matcher_;
+  std::string current_;
+  std::map<SceneId, std::unique_ptr<SceneContext>> contexts_;
+};
+
+}  // namespace fsg::ql

@@ -1,0 +1,723 @@
+#include "query/executor.h"
+
+#include "query/errors.h"
+#include "query/spatial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <sstream>
+#include <unordered_set>
+
+namespace fsg::ql {
+namespace {
+
+constexpr double kWorkBudget = 2e8;   // box tests / hops per statement before it is refused
+constexpr int kMaxReferenceDepth = 16;
+constexpr double kNearestTie = 1e-3;  // nearest/farthest: gaps within 1 mm are tied
+
+// A hop from an origin node along a link: intermediate nodes and edges are
+// listed from the origin outward.
+struct Hop {
+  Index node;
+  double weight;
+  std::vector<Index> via;
+  std::vector<std::uint32_t> edges;
+};
+
+// A consistent (left term node, right term node) pair of one link, oriented
+// left to right.
+struct Pair {
+  Index left, right;
+  double weight;
+  std::vector<Index> via;
+  std::vector<std::uint32_t> edges;
+};
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+void sort_unique(std::vector<Index>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+class Run {
+ public:
+  Run(const Store& store, SceneContext& ctx, const BoundChain& chain, int depth, std::vector<std::string>& trace,
+      double& work)
+      : store_(store), ctx_(ctx), s_(ctx.data), chain_(chain), depth_(depth), trace_(trace), work_(work),
+        n_(static_cast<int>(chain.terms.size())), terms_(chain.terms.size()), sets_(chain.terms.size()),
+        pairs_(chain.terms.size() > 0 ? chain.terms.size() - 1 : 0), group_cache_(pairs_.size()) {
+    up_ = s_.scene.up.norm() > 1e-9 ? Eigen::Vector3d(s_.scene.up.normalized()) : Eigen::Vector3d(0, 0, 1);
+    for (int i = 0; i < n_; ++i) {
+      const BoundTerm& t = term(i);
+      terms_[static_cast<std::size_t>(i)].materialize =
+          (t.predicate && t.predicate->set_level) || (!t.source->selectors.empty() && t.parent_link < 0);
+    }
+  }
+
+  void execute() {
+    if (depth_ > kMaxReferenceDepth)
+      throw QueryError(QueryError::Kind::Semantic, "predicate references nested more than 16 deep");
+    seed_ = choose_seed(s_, chain_, [this](const BoundPredicate& p) { return refs(p).size(); });
+    const int sd = seed_.term;
+    {
+      std::vector<Index> start;
+      std::size_t scanned = 0;
+      if (state(sd).materialize) {
+        start = materialized(sd);
+        scanned = state(sd).scanned;
+      } else {
+        const std::vector<Index> cand = candidates(sd, seed_.access, seed_.probe);
+        scanned = cand.size();
+        for (Index x : cand)
+          if (accept(sd, x)) start.push_back(x);
+      }
+      if (start.empty())
+        zero_steps_.emplace_back(trace_.size(), "term " + quoted(term(sd).source->text) + " kept none of its " +
+                                                    std::to_string(scanned) + " candidate(s)");
+      sets_[static_cast<std::size_t>(sd)] = std::move(start);
+      log("seed " + describe_term(sd) + " via " + to_string(seed_.access) + probe_text() + ": " +
+          std::to_string(scanned) + " candidate(s), kept " + std::to_string(set(sd).size()));
+    }
+    for (int i = sd - 1; i >= 0; --i) walk(i, /*from_left=*/false);
+    for (int i = sd; i + 1 < n_; ++i) walk(i, /*from_left=*/true);
+    reduce();
+  }
+
+  std::vector<Index> answers() const { return sets_[static_cast<std::size_t>(chain_.answer)]; }
+
+  std::vector<Row> rows() {
+    const int a = chain_.answer;
+    const std::size_t A = static_cast<std::size_t>(a);
+    // Best path products to the left (F, including the answer's own label
+    // score) and to the right (B) of the answer term.
+    std::vector<std::unordered_map<Index, std::pair<double, const Pair*>>> F(sets_.size()), B(sets_.size());
+    for (Index x : sets_[0]) F[0][x] = {label_score(0, x), nullptr};
+    for (int i = 0; i < a; ++i)
+      for (const Pair& p : pairs_[static_cast<std::size_t>(i)]) {
+        auto l = F[static_cast<std::size_t>(i)].find(p.left);
+        if (l == F[static_cast<std::size_t>(i)].end()) continue;
+        const double v = l->second.first * p.weight * label_score(i + 1, p.right);
+        auto& slot = F[static_cast<std::size_t>(i + 1)][p.right];
+        if (!slot.second || v > slot.first) slot = {v, &p};
+      }
+    for (Index x : sets_.back()) B.back()[x] = {1.0, nullptr};
+    for (int i = n_ - 2; i >= a; --i)
+      for (const Pair& p : pairs_[static_cast<std::size_t>(i)]) {
+        auto r = B[static_cast<std::size_t>(i + 1)].find(p.right);
+        if (r == B[static_cast<std::size_t>(i + 1)].end()) continue;
+        const double v = r->second.first * p.weight * label_score(i + 1, p.right);
+        auto& slot = B[static_cast<std::size_t>(i)][p.left];
+        if (!slot.second || v > slot.first) slot = {v, &p};
+      }
+    bool view_dependent = false;
+    for (int i = 0; i < n_; ++i)
+      if (!term(i).source->selectors.empty() && term(i).parent_link < 0) view_dependent = true;
+    std::vector<Row> out;
+    for (Index x : sets_[A]) {
+      auto f = F[A].find(x);
+      auto b = B[A].find(x);
+      if (f == F[A].end() || b == B[A].end()) continue;
+      Row row = make_row(s_, x);
+      row.confidence = f->second.first * b->second.first;
+      row.view_dependent = view_dependent;
+      // The path: walk back to term 0, then forward to the last term.
+      std::vector<const Pair*> left_pairs, right_pairs;
+      Index cur = x;
+      for (int i = a; i > 0; --i) {
+        const Pair* p = F[static_cast<std::size_t>(i)].at(cur).second;
+        left_pairs.push_back(p);
+        cur = p->left;
+      }
+      std::reverse(left_pairs.begin(), left_pairs.end());
+      cur = x;
+      for (int i = a; i + 1 < n_; ++i) {
+        const Pair* p = B[static_cast<std::size_t>(i)].at(cur).second;
+        right_pairs.push_back(p);
+        cur = p->right;
+      }
+      std::vector<const Pair*> all = left_pairs;
+      all.insert(all.end(), right_pairs.begin(), right_pairs.end());
+      const Index first = all.empty() ? x : all.front()->left;
+      row.path.push_back(step(first, 0));
+      for (std::size_t k = 0; k < all.size(); ++k) {
+        const Pair& p = *all[k];
+        std::vector<Index> nodes = p.via;
+        nodes.push_back(p.right);
+        for (std::size_t j = 0; j < nodes.size(); ++j) {
+          const Edge& e = s_.edges[p.edges[j]];
+          PathStep& prev = row.path.back();
+          prev.posterior = e.posterior;
+          prev.edge_kind = to_string(e.kind);
+          prev.arrow = e.child_id == s_.nodes[prev_index(row)].id ? "<-" : "->";
+          row.path.push_back(step(nodes[j], j + 1 == nodes.size() ? static_cast<int>(k) + 1 : -1));
+        }
+      }
+      out.push_back(std::move(row));
+    }
+    std::sort(out.begin(), out.end(), [](const Row& l, const Row& r) {
+      return l.confidence != r.confidence ? l.confidence > r.confidence : l.id < r.id;
+    });
+    return out;
+  }
+
+  // Why nothing came out: the first term or reference that matched nothing.
+  std::string empty_note() const {
+    const std::string scene = quoted(s_.scene.name);
+    for (int i = 0; i < n_; ++i) {
+      const BoundTerm& t = term(i);
+      if (t.node_missing) return "node " + quoted("#" + t.source->pattern.text) + " is not in scene " + scene;
+      if (t.label_matches == 0)
+        return "term " + quoted(t.source->text) + " matched no node in scene " + scene;
+    }
+    for (const std::string& n : reference_notes_) return n;
+    for (const auto& [order, text] : zero_steps_) {
+      (void)order;
+      return text;
+    }
+    return "no node satisfies the whole chain";
+  }
+
+ private:
+  struct TermState {
+    bool materialize{false};
+    bool done{false};
+    std::vector<Index> members;
+    std::size_t scanned{0};
+    std::unordered_map<Index, bool> cache;
+  };
+  struct AtomState {
+    bool evaluated{false};
+    std::vector<Index> refs;
+    bool probe_set{false};
+    std::unordered_set<Index> satisfied;
+  };
+
+  const BoundTerm& term(int i) const { return chain_.terms[static_cast<std::size_t>(i)]; }
+  TermState& state(int i) { return terms_[static_cast<std::size_t>(i)]; }
+  const std::vector<Index>& set(int i) const { return sets_[static_cast<std::size_t>(i)]; }
+  void log(const std::string& line) { trace_.push_back(std::string(static_cast<std::size_t>(2 * depth_), ' ') + line); }
+  void spend(double units) {
+    work_ += units;
+    if (work_ > kWorkBudget)
+      throw QueryError(QueryError::Kind::Semantic, "query too expensive: more than 2e8 tests (narrow a term)");
+  }
+
+  Index prev_index(const Row& row) const { return s_.by_id.at(row.path.back().id); }
+
+  PathStep step(Index x, int term_index) const {
+    const Node& n = s_.nodes[x];
+    PathStep st;
+    st.id = n.id, st.external_id = n.external_id, st.label = n.label, st.role = to_string(n.role);
+    st.term = term_index;
+    return st;
+  }
+
+  std::string describe_term(int i) const {
+    return "term " + std::to_string(i + 1) + " " + quoted(term(i).source->text);
+  }
+  std::string probe_text() const {
+    if (!seed_.probe) return "";
+    return " around " + quoted(seed_.probe->source->text);
+  }
+
+  double label_score(int i, Index x) const {
+    const BoundTerm& t = term(i);
+    if (t.label_scores.empty()) return 1.0;
+    return t.label_scores[s_.label_of[x]];
+  }
+
+  double attr_value(ast::Attr a, Index x) const {
+    const Node& n = s_.nodes[x];
+    switch (a) {
+      case ast::Attr::Posterior: return s_.best_parent_posterior[x];
+      case ast::Attr::Score: return n.score;
+      case ast::Attr::Seen: return static_cast<double>(n.observation_count);
+      case ast::Attr::Points: return static_cast<double>(n.point_count);
+      case ast::Attr::Volume: return n.box.volume();
+      case ast::Attr::Height: {
+        auto [lo, hi] = box_interval(n.box, up_);
+        return n.box.is_empty() ? 0.0 : hi - lo;
+      }
+      case ast::Attr::X: return n.centroid.x();
+      case ast::Attr::Y: return n.centroid.y();
+      case ast::Attr::Z: return n.centroid.z();
+      case ast::Attr::Id: return static_cast<double>(n.id);
+    }
+    return 0;
+  }
+
+  bool base(int i, Index x) {
+    spend(1);
+    const BoundTerm& t = term(i);
+    const Node& n = s_.nodes[x];
+    if (n.status != NodeStatus::Active) return false;
+    if (t.source->role && n.role != *t.source->role) return false;
+    switch (t.source->pattern.kind) {
+      case ast::PatternKind::Any: break;
+      case ast::PatternKind::NodeRef:
+        if (!t.node || *t.node != x) return false;
+        break;
+      default:
+        if (t.label_scores[s_.label_of[x]] <= 0) return false;
+    }
+    for (const ast::AttrFilter& f : t.source->attrs)
+      if (!ast::compare(attr_value(f.attr, x), f.op, f.value)) return false;
+    return true;
+  }
+
+  bool accept(int i, Index x) {
+    TermState& st = state(i);
+    if (st.materialize) {
+      const std::vector<Index>& m = materialized(i);
+      return std::binary_search(m.begin(), m.end(), x);
+    }
+    auto it = st.cache.find(x);
+    if (it != st.cache.end()) return it->second;
+    const BoundTerm& t = term(i);
+    const bool ok = base(i, x) && (!t.predicate || eval_node(*t.predicate, x));
+    st.cache.emplace(x, ok);
+    return ok;
+  }
+
+  std::vector<Index> candidates(int i, Access access, const BoundPredicate* probe) {
+    const BoundTerm& t = term(i);
+    std::vector<Index> out;
+    switch (access) {
+      case Access::NodeRef:
+        if (t.node) out.push_back(*t.node);
+        break;
+      case Access::LabelIndex:
+        for (std::size_t l = 0; l < s_.labels.size(); ++l)
+          if (t.label_scores[l] > 0) out.insert(out.end(), s_.label_nodes[l].begin(), s_.label_nodes[l].end());
+        std::sort(out.begin(), out.end());
+        break;
+      case Access::FullScan:
+        out.resize(s_.nodes.size());
+        for (Index k = 0; k < out.size(); ++k) out[k] = k;
+        break;
+      case Access::RTreeProbe:
+      case Access::KdTreeProbe:
+        for (Index b : refs(*probe)) {
+          for (Index x : probe_around(access, probe->op, probe->distance, b)) out.push_back(x);
+        }
+        sort_unique(out);
+        break;
+    }
+    return out;
+  }
+
+  // Nodes that may satisfy `op` against b (a superset), from the store's indexes.
+  std::vector<Index> probe_around(Access access, ast::SpatialOp op, double d, Index b) {
+    const Node& nb = s_.nodes[b];
+    const double reach = probe_reach(op, d, nb);
+    std::vector<Index> out;
+    if (access == Access::RTreeProbe) {
+      Box3 q = nb.box;
+      q.min.array() -= reach;
+      q.max.array() += reach;
+      for (NodeId id : store_.nodes_overlapping(s_.scene.id, q)) {
+        auto it = s_.by_id.find(id);
+        if (it != s_.by_id.end()) out.push_back(it->second);
+      }
+    } else {
+      const double r = reach + 0.5 * nb.box.diagonal() + s_.max_half_diagonal;
+      for (const Neighbor& nn : store_.nodes_within(s_.scene.id, nb.centroid, r)) {
+        auto it = s_.by_id.find(nn.id);
+        if (it != s_.by_id.end()) out.push_back(it->second);
+      }
+    }
+    spend(static_cast<double>(out.size()));
+    return out;
+  }
+
+  const std::vector<Index>& refs(const BoundPredicate& p) { return atom(p).refs; }
+
+  AtomState& atom(const BoundPredicate& p) {
+    AtomState& st = atoms_[&p];
+    if (st.evaluated) return st;
+    st.evaluated = true;
+    Run sub(store_, ctx_, *p.reference, depth_ + 1, trace_, work_);
+    log("reference of " + quoted(p.source->text) + ":");
+    sub.execute();
+    st.refs = sub.answers();
+    log("reference " + quoted(p.reference->source->text) + " matched " + std::to_string(st.refs.size()) + " node(s)");
+    if (st.refs.empty())
+      reference_notes_.push_back("reference " + quoted(p.reference->source->text) + " of " + quoted(p.source->text) +
+                                 " matched nothing" + (sub.empty_note().empty() ? "" : ": " + sub.empty_note()));
+    const bool unbounded = !std::isfinite(probe_reach(p.op, p.distance, Node{}));
+    const bool set_level = p.op == ast::SpatialOp::Nearest || p.op == ast::SpatialOp::Farthest;
+    if (!set_level && !unbounded && st.refs.size() > kBruteForceRefs) {
+      const Access a = choose_probe_index(s_, p.op, p.distance, st.refs.size());
+      for (Index b : st.refs)
+        for (Index x : probe_around(a, p.op, p.distance, b))
+          if (test(p, x, b)) st.satisfied.insert(x);
+      st.probe_set = true;
+      log("predicate " + quoted(p.source->text) + ": " + std::to_string(st.refs.size()) + " references, " +
+          to_string(a) + " -> " + std::to_string(st.satisfied.size()) + " nodes satisfy it");
+    } else if (!set_level) {
+      log("predicate " + quoted(p.source->text) + ": " + std::to_string(st.refs.size()) +
+          " reference(s), tested box by box");
+    }
+    return st;
+  }
+
+  bool test(const BoundPredicate& p, Index x, Index b) {
+    spend(1);
+    const OrdinalFrame* f = nullptr;
+    if (p.op == ast::SpatialOp::LeftOf || p.op == ast::SpatialOp::RightOf) f = &node_frame(ctx_, b);
+    return spatial_test(p.op, p.distance, s_.nodes[x], s_.nodes[b], up_, f);
+  }
+
+  bool atom_test(const BoundPredicate& p, Index x) {
+    AtomState& st = atom(p);
+    if (st.probe_set) return st.satisfied.count(x) > 0;
+    for (Index b : st.refs)
+      if (test(p, x, b)) return true;
+    return false;
+  }
+
+  bool eval_node(const BoundExpr& e, Index x) {
+    switch (e.kind) {
+      case ast::PredExpr::Kind::Atom: return atom_test(*e.atom, x);
+      case ast::PredExpr::Kind::And:
+        for (const auto& o : e.operands)
+          if (!eval_node(*o, x)) return false;
+        return true;
+      case ast::PredExpr::Kind::Or:
+        for (const auto& o : e.operands)
+          if (eval_node(*o, x)) return true;
+        return false;
+      case ast::PredExpr::Kind::Not: return !eval_node(*e.operands[0], x);
+    }
+    return false;
+  }
+
+  // Set semantics (needed once nearest / farthest appear): `and` filters left
+  // to right, `or` unites, `not` complements within the input set.
+  std::vector<Index> eval_set(const BoundExpr& e, const std::vector<Index>& in) {
+    std::vector<Index> out;
+    switch (e.kind) {
+      case ast::PredExpr::Kind::Atom: {
+        const BoundPredicate& p = *e.atom;
+        if (p.op != ast::SpatialOp::Nearest && p.op != ast::SpatialOp::Farthest) {
+          for (Index x : in)
+            if (atom_test(p, x)) out.push_back(x);
+          return out;
+        }
+        const std::vector<Index>& r = refs(p);
+        std::vector<std::pair<double, Index>> gaps;
+        for (Index x : in) {
+          double g = INFINITY;
+          for (Index b : r) {
+            spend(1);
+            if (b != x) g = std::min(g, box_gap(s_.nodes[x].box, s_.nodes[b].box));
+          }
+          if (std::isfinite(g) && (p.op == ast::SpatialOp::Farthest || g <= p.distance)) gaps.emplace_back(g, x);
+        }
+        if (gaps.empty()) return out;
+        double best = gaps.front().first;
+        for (const auto& [g, x] : gaps) best = p.op == ast::SpatialOp::Nearest ? std::min(best, g) : std::max(best, g);
+        for (const auto& [g, x] : gaps)
+          if (std::abs(g - best) <= kNearestTie) out.push_back(x);
+        return out;
+      }
+      case ast::PredExpr::Kind::And: {
+        out = in;
+        for (const auto& o : e.operands) out = eval_set(*o, out);
+        return out;
+      }
+      case ast::PredExpr::Kind::Or: {
+        for (const auto& o : e.operands) {
+          std::vector<Index> part = eval_set(*o, in);
+          out.insert(out.end(), part.begin(), part.end());
+        }
+        sort_unique(out);
+        return out;
+      }
+      case ast::PredExpr::Kind::Not: {
+        const std::vector<Index> sub = eval_set(*e.operands[0], in);
+        std::set_difference(in.begin(), in.end(), sub.begin(), sub.end(), std::back_inserter(out));
+        return out;
+      }
+    }
+    return out;
+  }
+
+  // The whole candidate set of a term (for set-level predicates and ordinals
+  // of a term with no parent in the query).
+  const std::vector<Index>& materialized(int i) {
+    TermState& st = state(i);
+    if (st.done) return st.members;
+    st.done = true;
+    const BoundTerm& t = term(i);
+    Access access = t.source->pattern.kind == ast::PatternKind::NodeRef ? Access::NodeRef
+                    : t.source->pattern.kind == ast::PatternKind::Any   ? Access::FullScan
+                                                                       : Access::LabelIndex;
+    const BoundPredicate* probe = nullptr;
+    if (seed_.term == i && seed_.probe) access = seed_.access, probe = seed_.probe;
+    const std::vector<Index> cand = candidates(i, access, probe);
+    st.scanned = cand.size();
+    std::vector<Index> kept;
+    for (Index x : cand)
+      if (base(i, x)) kept.push_back(x);
+    if (t.predicate) {
+      if (t.predicate->set_level) {
+        kept = eval_set(*t.predicate, kept);
+      } else {
+        std::vector<Index> k2;
+        for (Index x : kept)
+          if (eval_node(*t.predicate, x)) k2.push_back(x);
+        kept = std::move(k2);
+      }
+    }
+    if (!t.source->selectors.empty() && t.parent_link < 0) {
+      const OrdinalFrame f = reference_frame(s_);
+      const std::size_t before = kept.size();
+      for (const ast::Selector& sel : t.source->selectors) kept = apply_selector(s_, f, std::move(kept), sel);
+      log("positions of " + describe_term(i) + " in the scene's reference view (right = " + vec(f.right) + "): " +
+          std::to_string(before) + " -> " + std::to_string(kept.size()));
+    }
+    st.members = std::move(kept);
+    return st.members;
+  }
+
+  static std::string vec(const Eigen::Vector3d& v) {
+    std::ostringstream o;
+    o.precision(2);
+    o << std::fixed << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+    return o.str();
+  }
+
+  // ---- graph walks ----
+
+  std::vector<Hop> hops(int l, bool from_left, Index x) {
+    const ast::Link& link = chain_.source->links[static_cast<std::size_t>(l)];
+    const ast::Arrow a = link.arrow;
+    const bool left_is_child = a == ast::Arrow::ChildOf || a == ast::Arrow::DescendantOf;
+    const bool up = from_left == left_is_child;  // walking from the child side goes to parents
+    const bool transitive = a == ast::Arrow::DescendantOf || a == ast::Arrow::AncestorOf;
+    std::vector<Hop> out;
+    auto next_edges = [&](Index n) -> const std::vector<std::uint32_t>& {
+      return up ? s_.parent_edges[n] : s_.child_edges[n];
+    };
+    auto other = [&](const Edge& e) { return s_.by_id.at(up ? e.parent_id : e.child_id); };
+    if (!transitive) {
+      for (std::uint32_t e : next_edges(x)) {
+        spend(1);
+        const Edge& edge = s_.edges[e];
+        if (edge_passes(edge, link.filter)) out.push_back({other(edge), edge.posterior, {}, {e}});
+      }
+      return out;
+    }
+    // Best-first over products of posteriors (each <= 1), so the first time a
+    // node is popped its path is the most probable one.
+    struct Item {
+      double w;
+      Index n;
+      bool operator<(const Item& o) const { return w < o.w || (w == o.w && n > o.n); }
+    };
+    std::unordered_map<Index, std::pair<Index, std::uint32_t>> pred;
+    std::unordered_map<Index, double> best;
+    std::priority_queue<Item> q;
+    q.push({1.0, x});
+    best[x] = 1.0;
+    std::unordered_set<Index> done;
+    while (!q.empty()) {
+      const Item it = q.top();
+      q.pop();
+      if (!done.insert(it.n).second) continue;
+      if (it.n != x) {
+        Hop h{it.n, it.w, {}, {}};
+        for (Index c = it.n; c != x;) {
+          const auto& [p, e] = pred.at(c);
+          h.edges.push_back(e);
+          if (p != x) h.via.push_back(p);
+          c = p;
+        }
+        std::reverse(h.via.begin(), h.via.end());
+        std::reverse(h.edges.begin(), h.edges.end());
+        out.push_back(std::move(h));
+      }
+      for (std::uint32_t e : next_edges(it.n)) {
+        spend(1);
+        const Edge& edge = s_.edges[e];
+        if (!edge_passes(edge, link.filter)) continue;
+        const Index o = other(edge);
+        const double w = it.w * edge.posterior;
+        auto b = best.find(o);
+        if (done.count(o) || (b != best.end() && b->second >= w)) continue;
+        best[o] = w;
+        pred[o] = {it.n, e};
+        q.push({w, o});
+      }
+    }
+    std::sort(out.begin(), out.end(), [](const Hop& l, const Hop& r) { return l.node < r.node; });
+    return out;
+  }
+
+  // Ordinals of a term with a query parent: is `child` among the selected
+  // children of `parent` (in the parent's frame)?
+  bool in_group(int l, bool child_is_left, Index child, Index parent) {
+    auto& cache = group_cache_[static_cast<std::size_t>(l)];
+    auto it = cache.find(parent);
+    if (it == cache.end()) {
+      const int ci = child_is_left ? l : l + 1;
+      std::vector<Index> group;
+      for (const Hop& h : hops(l, /*from_left=*/!child_is_left, parent))
+        if (accept(ci, h.node)) group.push_back(h.node);
+      sort_unique(group);
+      const OrdinalFrame& f = node_frame(ctx_, parent);
+      for (const ast::Selector& sel : term(ci).source->selectors) group = apply_selector(s_, f, std::move(group), sel);
+      it = cache.emplace(parent, std::move(group)).first;
+    }
+    return std::binary_search(it->second.begin(), it->second.end(), child);
+  }
+
+  bool ordinal_ok(int l, Index left, Index right) {
+    const BoundTerm& L = term(l);
+    const BoundTerm& R = term(l + 1);
+    if (L.parent_link == l && !L.source->selectors.empty()) return in_group(l, true, left, right);
+    if (R.parent_link == l && !R.source->selectors.empty()) return in_group(l, false, right, left);
+    return true;
+  }
+
+  void walk(int l, bool from_left) {
+    const int from = from_left ? l : l + 1, to = from_left ? l + 1 : l;
+    std::vector<Pair>& pairs = pairs_[static_cast<std::size_t>(l)];
+    std::vector<Index> reached;
+    std::size_t visited = 0;
+    for (Index x : set(from)) {
+      for (Hop& h : hops(l, from_left, x)) {
+        ++visited;
+        if (!accept(to, h.node)) continue;
+        const Index left = from_left ? x : h.node, right = from_left ? h.node : x;
+        if (!ordinal_ok(l, left, right)) continue;
+        if (!from_left) std::reverse(h.via.begin(), h.via.end()), std::reverse(h.edges.begin(), h.edges.end());
+        pairs.push_back({left, right, h.weight, std::move(h.via), std::move(h.edges)});
+        reached.push_back(h.node);
+      }
+    }
+    sort_unique(reached);
+    sets_[static_cast<std::size_t>(to)] = reached;
+    const ast::Link& link = chain_.source->links[static_cast<std::size_t>(l)];
+    std::string filter = link.filter.explicit_filter ? " " + link.filter.text : "";
+    log("walk " + std::string(ast::to_string(link.arrow)) + filter + " from term " + std::to_string(from + 1) +
+        " to " + describe_term(to) + ": " + std::to_string(visited) + " neighbours, kept " +
+        std::to_string(reached.size()));
+    if (reached.empty())
+      zero_steps_.emplace_back(trace_.size(), "no " + quoted(term(to).source->text) + " is linked (" +
+                                                  ast::to_string(link.arrow) + ") to the " +
+                                                  std::to_string(set(from).size()) + " " +
+                                                  quoted(term(from).source->text) + " candidate(s)");
+  }
+
+  // Semi-join reduction along the path, both ways: afterwards every node of
+  // every term lies on at least one complete assignment.
+  void reduce() {
+    if (n_ < 2) return;
+    auto keep = [](std::vector<Pair>& pairs, const std::vector<Index>& valid, bool by_right) {
+      pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
+                                 [&](const Pair& p) {
+                                   return !std::binary_search(valid.begin(), valid.end(), by_right ? p.right : p.left);
+                                 }),
+                  pairs.end());
+    };
+    for (int i = n_ - 2; i >= 0; --i) {
+      std::vector<Pair>& pairs = pairs_[static_cast<std::size_t>(i)];
+      keep(pairs, set(i + 1), true);
+      std::vector<Index> lefts;
+      for (const Pair& p : pairs) lefts.push_back(p.left);
+      sort_unique(lefts);
+      std::vector<Index> both;
+      std::set_intersection(set(i).begin(), set(i).end(), lefts.begin(), lefts.end(), std::back_inserter(both));
+      sets_[static_cast<std::size_t>(i)] = std::move(both);
+    }
+    for (int i = 0; i + 1 < n_; ++i) {
+      std::vector<Pair>& pairs = pairs_[static_cast<std::size_t>(i)];
+      keep(pairs, set(i), false);
+      std::vector<Index> rights;
+      for (const Pair& p : pairs) rights.push_back(p.right);
+      sort_unique(rights);
+      std::vector<Index> both;
+      std::set_intersection(set(i + 1).begin(), set(i + 1).end(), rights.begin(), rights.end(),
+                            std::back_inserter(both));
+      sets_[static_cast<std::size_t>(i + 1)] = std::move(both);
+    }
+    log("consistent chains: " + std::to_string(set(chain_.answer).size()) + " answer node(s) for " +
+        describe_term(chain_.answer));
+  }
+
+  const Store& store_;
+  SceneContext& ctx_;
+  const SceneData& s_;
+  const BoundChain& chain_;
+  int depth_;
+  std::vector<std::string>& trace_;
+  double& work_;
+  int n_;
+  Eigen::Vector3d up_;
+  SeedChoice seed_;
+  std::vector<TermState> terms_;
+  std::vector<std::vector<Index>> sets_;
+  std::vector<std::vector<Pair>> pairs_;
+  std::vector<std::unordered_map<Index, std::vector<Index>>> group_cache_;
+  std::map<const BoundPredicate*, AtomState> atoms_;
+  std::vector<std::string> reference_notes_;
+  std::vector<std::pair<std::size_t, std::string>> zero_steps_;
+};
+
+}  // namespace
+
+bool edge_passes(const Edge& e, const ast::EdgeFilter& f) {
+  if (e.kind == EdgeKind::Part ? !f.part : !f.remote) return false;
+  if (f.status && e.status != *f.status) return false;
+  if (f.any) return true;
+  if (f.posterior) return ast::compare(e.posterior, f.posterior->first, f.posterior->second);
+  if (f.status) return true;
+  return e.status == EdgeStatus::Confirmed || e.posterior >= kDefaultPosteriorThreshold;
+}
+
+const OrdinalFrame& node_frame(SceneContext& ctx, Index node) {
+  auto it = ctx.frames.find(node);
+  if (it != ctx.frames.end()) return it->second;
+  const SceneData& s = ctx.data;
+  std::vector<Index> part_children;
+  const ast::EdgeFilter defaults;
+  for (std::uint32_t e : s.child_edges[node]) {
+    const Edge& edge = s.edges[e];
+    if (edge.kind == EdgeKind::Part && edge_passes(edge, defaults)) part_children.push_back(s.by_id.at(edge.child_id));
+  }
+  auto cams = s.cameras.find(node);
+  static const std::vector<Eigen::Vector3d> none;
+  return ctx.frames.emplace(node, parent_frame(s, node, cams == s.cameras.end() ? none : cams->second, part_children))
+      .first->second;
+}
+
+Row make_row(const SceneData& s, Index x) {
+  const Node& n = s.nodes[x];
+  Row r;
+  r.id = n.id;
+  r.external_id = n.external_id;
+  r.label = n.label;
+  r.role = to_string(n.role);
+  r.centroid = n.centroid;
+  r.box_min = n.box.min;
+  r.box_max = n.box.max;
+  r.score = n.score;
+  r.confidence = 1.0;
+  return r;
+}
+
+ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain) {
+  ExecutionResult out;
+  double work = 0;
+  Run run(store, ctx, chain, 0, out.trace, work);
+  run.execute();
+  out.rows = run.rows();
+  if (out.rows.empty()) out.note = run.empty_note();
+  return out;
+}
+
+}  // namespace fsg::ql

@@ -1,0 +1,22 @@
+// Printing results: the CLI/REPL table, the --json document, and the compact
+// one-line-per-row form the golden tests compare against.
+#pragma once
+
+#include "fsg/query.h"
+
+#include <string>
+
+namespace fsg::ql {
+
+// Table (default CLI output): one line per row, then "(N rows)" and the note.
+std::string format_table(const Result& r);
+// {"scene", "kind", "rows": [{id, external_id, label, role, centroid, box_min,
+// box_max, score, confidence, view_dependent, path: [...]}], "count", "note", "text"}
+std::string format_json(const Result& r);
+// Golden form: "EXT label [role] conf=0.680 path: EXT <-0.85 EXT ..." per row.
+std::string format_compact(const Result& r);
+
+// "ext-id" when present (UUIDs, 32+ characters, cut to 8 in compact form), else "#id".
+std::string node_name(std::int64_t id, const std::string& external_id, bool shorten);
+
+}  // namespace fsg::ql

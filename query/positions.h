@@ -1,0 +1,39 @@
+// Ordinals and positions (`[2]`, `[top]`, `[left column]`, ...): the frame of a
+// parent (up, front, right) and the selection rules of docs/query-language.md.
+#pragma once
+
+#include "query/ast.h"
+#include "query/scene_data.h"
+
+#include <string>
+#include <vector>
+
+namespace fsg::ql {
+
+struct OrdinalFrame {
+  Eigen::Vector3d up{0, 0, 1};
+  Eigen::Vector3d front{0, -1, 0};
+  Eigen::Vector3d right{1, 0, 0};  // up x front: the right hand of a person facing the parent
+  std::string source;              // "cameras", "part children", "scene centroid", "reference view"
+};
+
+// Constants of the position rules (documented in docs/query-language.md).
+constexpr double kTieDistance = 0.01;       // candidates within 1 cm on an axis are tied
+constexpr double kGroupGapMin = 0.02;       // columns/rows: gap allowed is max(0.5 x median extent, 2 cm)
+constexpr double kChildrenOffsetMin = 0.05; // children's mean within 5 cm of P: front toward the scene centroid
+
+// P's frame: from the cameras that observed it (camera_positions), else from
+// its part children's centroids, else toward the scene centroid.
+OrdinalFrame parent_frame(const SceneData& scene, Index parent, const std::vector<Eigen::Vector3d>& camera_positions,
+                          const std::vector<Index>& part_children);
+// The frame of the scene's reference view (for terms with no parent in the query).
+OrdinalFrame reference_frame(const SceneData& scene);
+
+// Applies one selector to `candidates` (order of the result: by id).
+std::vector<Index> apply_selector(const SceneData& scene, const OrdinalFrame& frame, std::vector<Index> candidates,
+                                  const ast::Selector& selector);
+
+// Interval of a box projected onto a unit axis.
+std::pair<double, double> box_interval(const Box3& box, const Eigen::Vector3d& axis);
+
+}  // namespace fsg::ql

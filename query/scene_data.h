@@ -1,0 +1,40 @@
+// An in-memory snapshot of one scene, read once per connection: nodes by id,
+// parent/child adjacency, a label index (distinct labels -> nodes), and the
+// per-scene constants the executor needs. Spatial look-ups go to the store's
+// R*Tree and k-d tree; their answers are re-tested on these boxes.
+#pragma once
+
+#include "storage/store.h"
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace fsg::ql {
+
+using Index = std::uint32_t;  // position of a node in SceneData::nodes
+
+struct SceneData {
+  Scene scene;
+  std::vector<Node> nodes;                 // sorted by id
+  std::unordered_map<NodeId, Index> by_id;
+  std::unordered_map<std::string, Index> by_external_id;
+  std::vector<Edge> edges;
+  std::vector<std::vector<std::uint32_t>> parent_edges;  // per node: indexes into edges (node is the child)
+  std::vector<std::vector<std::uint32_t>> child_edges;   // per node: indexes into edges (node is the parent)
+  std::vector<std::string> labels;                       // distinct labels
+  std::vector<std::vector<Index>> label_nodes;           // per distinct label
+  std::vector<std::uint32_t> label_of;                   // per node: its label's index
+  std::vector<double> best_parent_posterior;             // per node: max posterior of its parent edges (0: none)
+  Eigen::Vector3d centroid_mean{Eigen::Vector3d::Zero()};  // mean of node centroids ("scene centroid")
+  double max_half_diagonal{0.0};
+  Box3 bounds;                                            // union of the node boxes
+  std::unordered_map<Index, std::vector<Eigen::Vector3d>> cameras;  // per node: camera positions that observed it
+
+  static SceneData load(const Store& store, const Scene& scene);
+  const Node* find(NodeId id) const;
+  Index index_of(NodeId id) const { return by_id.at(id); }
+};
+
+}  // namespace fsg::ql

@@ -1,0 +1,88 @@
+// The public library API (fsg/query.h): typed rows, errors as results, frames.
+#include "tests/test_support.h"
+
+#include "fsg/query.h"
+
+namespace {
+
+std::string kitchen_db(const fsg::test::TempDir& tmp) {
+  const std::string db = tmp.path("k.fsg");
+  const auto r = fsg::test::run_fsg("import '" + db + "' '" + fsg::test::source_path("examples/kitchen-graph.json") + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return db;
+}
+
+}  // namespace
+
+TEST(QueryApi, TypedRowsWithEigenGeometryAndPath) {
+  fsg::test::TempDir tmp;
+  const fsg::ql::Database db = fsg::ql::Database::open(kitchen_db(tmp));
+  ASSERT_TRUE(db.ok()) << db.error();
+  fsg::ql::Connection conn = db.connect();
+  const fsg::ql::Result r = conn.execute(R"(handle <- drawer[1 from top] <- ="cabinet" near kettle)");
+  ASSERT_TRUE(r.ok()) << r.error();
+  ASSERT_EQ(r.rows().size(), 2u);
+  const fsg::ql::Row& row = r.rows()[0];
+  EXPECT_EQ(row.external_id, "cab-1-h00");
+  EXPECT_EQ(row.role, "unit");
+  EXPECT_EQ(row.box_min, Eigen::Vector3d(0.22, 1.35, 0.74));
+  EXPECT_EQ(row.box_max, Eigen::Vector3d(0.38, 1.38, 0.76));
+  EXPECT_DOUBLE_EQ(row.confidence, 0.85 * 0.9);  // handle->drawer 0.85, drawer->cabinet 0.90, exact labels
+  ASSERT_EQ(row.path.size(), 3u);
+  EXPECT_EQ(row.path[1].external_id, "cab-1-d00");
+  EXPECT_EQ(row.path[1].term, 1);
+  EXPECT_EQ(*row.path[0].posterior, 0.85);
+  EXPECT_EQ(row.path[0].arrow, "<-");
+  EXPECT_FALSE(row.path[2].posterior.has_value());
+  // The carrier's frame: the cabinet faces south, so the drawer is approached from -y.
+  const auto f = conn.frame(row.path[2].id);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_NEAR(f->front.y(), -1.0, 1e-12);
+  EXPECT_NEAR(f->right.x(), 1.0, 1e-12);
+  EXPECT_EQ(f->source, "part children");
+}
+
+TEST(QueryApi, ErrorsAndNotesComeBackAsResults) {
+  fsg::test::TempDir tmp;
+  fsg::ql::Connection conn = fsg::ql::Database::open(kitchen_db(tmp)).connect();
+  const fsg::ql::Result bad = conn.execute("knob nera lamp");
+  EXPECT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error(), "line 1, column 6: unknown predicate 'nera' (did you mean 'near'?)\n  knob nera lamp\n       ^^^^");
+  const fsg::ql::Result empty = conn.execute("unicorn");
+  EXPECT_TRUE(empty.ok());
+  EXPECT_TRUE(empty.rows().empty());
+  EXPECT_EQ(empty.note(), "term 'unicorn' matched no node in scene 'demo_kitchen'");
+  const fsg::ql::Result count = conn.execute("count knob <- panel");
+  EXPECT_EQ(count.kind(), fsg::ql::StatementKind::Count);
+  EXPECT_EQ(count.count(), 5);
+  fsg::ql::QueryOptions limited;
+  limited.limit = 2;
+  const fsg::ql::Result lim = conn.execute("knob <- panel", limited);
+  EXPECT_EQ(lim.rows().size(), 2u);
+  EXPECT_EQ(lim.total_rows(), 5u);
+  EXPECT_EQ(lim.note(), "showing 2 of 5 rows");
+
+  const fsg::ql::Database missing = fsg::ql::Database::open(tmp.path("nope.fsg"));
+  EXPECT_FALSE(missing.ok());
+  fsg::ql::Connection dead = missing.connect();
+  EXPECT_FALSE(dead.execute("knob").ok());
+  EXPECT_EQ(dead.execute("knob").error(), missing.error());
+}
+
+TEST(QueryApi, ScenesLabelsAndNodeRefsForCompletion) {
+  fsg::test::TempDir tmp;
+  fsg::ql::Connection conn = fsg::ql::Database::open(kitchen_db(tmp)).connect();
+  EXPECT_EQ(conn.scenes(), (std::vector<std::string>{"demo_kitchen"}));
+  EXPECT_FALSE(conn.use_scene("nope"));
+  EXPECT_TRUE(conn.use_scene("demo_kitchen"));
+  EXPECT_EQ(conn.current_scene(), "demo_kitchen");
+  const auto labels = conn.labels("demo_kitchen");
+  EXPECT_EQ(labels.size(), 17u);
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "control panel"), labels.end());
+  const auto refs = conn.node_refs("demo_kitchen");
+  EXPECT_EQ(refs.size(), 76u);  // 38 nodes, each by #id and #external-id
+  EXPECT_NE(std::find(refs.begin(), refs.end(), "#oven-1-k3"), refs.end());
+  const auto& kw = fsg::ql::language_keywords();
+  EXPECT_NE(std::find(kw.begin(), kw.end(), "near"), kw.end());
+  EXPECT_NE(std::find(kw.begin(), kw.end(), "farthest"), kw.end());
+}

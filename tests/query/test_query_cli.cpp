@@ -1,0 +1,101 @@
+// `fsg query` and `fsg repl` end to end: table, JSON, exit codes, scripts on stdin.
+#include "tests/test_support.h"
+
+#include <nlohmann/json.hpp>
+
+using fsg::test::run_fsg;
+
+namespace {
+std::string q(const std::string& s) { return "'" + s + "'"; }
+std::string kitchen_db(const fsg::test::TempDir& tmp) {
+  const std::string db = tmp.path("k.fsg");
+  EXPECT_EQ(run_fsg("import " + q(db) + " " + q(fsg::test::source_path("examples/kitchen-graph.json"))).exit_code, 0);
+  return db;
+}
+}  // namespace
+
+TEST(QueryCli, TableOutput) {
+  fsg::test::TempDir tmp;
+  const std::string db = kitchen_db(tmp);
+  const auto r = run_fsg("query " + q(db) + " 'knob[2 from right] <- \"control panel\"'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "id  external_id  label  role     centroid              conf   path\n"
+            "19  oven-1-k3    knob   unit     1.800 1.365 0.830     0.800  oven-1-k3 <-0.80 oven-1-panel\n"
+            "(1 row)\n");
+}
+
+TEST(QueryCli, JsonOutputHasTheRowFields) {
+  fsg::test::TempDir tmp;
+  const std::string db = kitchen_db(tmp);
+  auto r = run_fsg("query " + q(db) + " 'switch <- \"ceiling light\"' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["rows"].size(), 1u);
+  const auto& row = j["rows"][0];
+  EXPECT_EQ(row["external_id"], "switch-1");
+  EXPECT_EQ(row["label"], "light switch");
+  EXPECT_EQ(row["role"], "unit");
+  EXPECT_EQ(row["centroid"], nlohmann::json({-0.025, 0.25, 1.25}));
+  EXPECT_EQ(row["box_min"], nlohmann::json({-0.05, 0.2, 1.2}));
+  EXPECT_EQ(row["box_max"], nlohmann::json({0.0, 0.3, 1.3}));
+  EXPECT_EQ(row["path"][0]["edge"]["kind"], "remote");
+  EXPECT_EQ(row["path"][1]["external_id"], "light-1");
+  EXPECT_TRUE(j["note"].is_null());
+  EXPECT_TRUE(row.contains("confidence") && row.contains("id"));
+
+  r = run_fsg("query " + q(db) + " unicorn --json");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["note"], "term 'unicorn' matched no node in scene 'demo_kitchen'");
+  r = run_fsg("query " + q(db) + " 'knob <- panel' --json --limit 2");
+  EXPECT_EQ(nlohmann::json::parse(r.out)["rows"].size(), 2u);
+}
+
+TEST(QueryCli, MalformedQueryExitsOneWithCaret) {
+  fsg::test::TempDir tmp;
+  const std::string db = kitchen_db(tmp);
+  const auto r = run_fsg("query " + q(db) + " 'handle <- drawer[0]'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err,
+            "fsg query: line 1, column 18: positions are 1-based: [0] selects nothing (use [1] for the first)\n"
+            "  handle <- drawer[0]\n"
+            "                   ^\n");
+  EXPECT_EQ(run_fsg("query " + q(db)).exit_code, 2);
+  EXPECT_EQ(run_fsg("query " + q(tmp.path("none.fsg")) + " knob").exit_code, 1);
+}
+
+TEST(QueryCli, ReplRunsScriptsFromStdin) {
+  fsg::test::TempDir tmp;
+  const std::string db = kitchen_db(tmp);
+  const std::string script =
+      "-- a comment\n"
+      ".scenes\n"
+      ".use demo_kitchen\n"
+      "count knob <-\n"
+      "  panel\n"
+      "knob[top\n"
+      "  ] <- lid\n"
+      "knob nera lamp\n"
+      ".mode json\n"
+      "count cap\n"
+      ".mode csv\n"
+      ".frobnicate\n"
+      ".quit\n"
+      "count knob\n";
+  const auto r = run_fsg("repl " + q(db), script);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "  demo_kitchen\n"
+            "using scene 'demo_kitchen'\n"
+            "5\n"
+            "id  external_id     label  role     centroid              conf   path\n"
+            "32  kettle-1-lid-k  knob   unit     0.300 0.900 0.985     0.750  kettle-1-lid-k <-0.75 kettle-1-lid\n"
+            "(1 row)\n"
+            "error: line 1, column 6: unknown predicate 'nera' (did you mean 'near'?)\n"
+            "  knob nera lamp\n"
+            "       ^^^^\n"
+            "mode json\n"
+            "{\n  \"count\": 2,\n  \"kind\": \"count\",\n  \"note\": null,\n  \"rows\": [],\n  \"scene\": \"demo_kitchen\"\n}\n"
+            "error: .mode table|json\n"
+            "error: unknown command '.frobnicate' (try .help)\n");
+}

@@ -6,10 +6,12 @@ add_library(fsg_cli STATIC
   cmd_init_import.cpp
   cmd_export.cpp
   cmd_inspect.cpp
+  cmd_validate.cpp
   cmd_query.cpp
   cmd_repl.cpp
 )
 target_link_libraries(fsg_cli PUBLIC fsg_storage nlohmann_json::nlohmann_json PRIVATE fsg_warnings)
+target_link_libraries(fsg_cli PRIVATE fsg_ingest)
 
 add_executable(fsg main.cpp)
 target_link_libraries(fsg PRIVATE fsg_cli fsg_warnings)

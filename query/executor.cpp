@@ -323,10 +323,7 @@ class Run {
       }
     } else {
       const double r = reach + 0.5 * nb.box.diagonal() + s_.max_half_diagonal;
-      for (const Neighbor& nn : store_.nodes_within(s_.scene.id, nb.centroid, r)) {
-        auto it = s_.by_id.find(nn.id);
-        if (it != s_.by_id.end()) out.push_back(it->second);
-      }
+      for (const Neighbor& nn : s_.kd_tree().within(nb.centroid, r)) out.push_back(static_cast<Index>(nn.id));
     }
     spend(static_cast<double>(out.size()));
     return out;

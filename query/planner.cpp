@@ -30,8 +30,8 @@ const char* to_string(Access a) {
     case Access::NodeRef: return "node reference";
     case Access::LabelIndex: return "label index";
     case Access::FullScan: return "full scan";
-    case Access::RTreeProbe: return "R*Tree box probes";
-    case Access::KdTreeProbe: return "k-d tree radius probes";
+    case Access::RTreeProbe: return "R*Tree box probes (SQLite)";
+    case Access::KdTreeProbe: return "k-d tree radius probes (in memory)";
   }
   return "?";
 }

@@ -17,7 +17,7 @@ const char* to_string(Access a);
 
 // Cost model (relative units: one in-memory box test = 1).
 constexpr double kRTreeProbeCost = 60.0;  // one SQLite R*Tree statement
-constexpr double kKdProbeCost = 4.0;      // one in-memory k-d tree radius search
+constexpr double kKdProbeCost = 4.0;      // one radius search in the snapshot's k-d tree
 constexpr std::size_t kBruteForceRefs = 16;  // predicates with at most this many references test them one by one
 
 struct SeedChoice {

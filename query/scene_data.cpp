@@ -45,6 +45,16 @@ SceneData SceneData::load(const Store& store, const Scene& scene) {
   return d;
 }
 
+const CentroidIndex& SceneData::kd_tree() const {
+  if (!kd) {
+    std::vector<NodeId> idx(nodes.size());
+    std::vector<Eigen::Vector3d> c(nodes.size());
+    for (Index i = 0; i < nodes.size(); ++i) idx[i] = static_cast<NodeId>(i), c[i] = nodes[i].centroid;
+    kd = std::make_shared<const CentroidIndex>(std::move(idx), std::move(c));
+  }
+  return *kd;
+}
+
 const Node* SceneData::find(NodeId id) const {
   auto it = by_id.find(id);
   return it == by_id.end() ? nullptr : &nodes[it->second];

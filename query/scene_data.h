@@ -4,7 +4,10 @@
 // R*Tree and k-d tree; their answers are re-tested on these boxes.
 #pragma once
 
+#include "storage/internal/centroid_index.h"
 #include "storage/store.h"
+
+#include <memory>
 
 #include <cstdint>
 #include <string>
@@ -31,6 +34,12 @@ struct SceneData {
   double max_half_diagonal{0.0};
   Box3 bounds;                                            // union of the node boxes
   std::unordered_map<Index, std::vector<Eigen::Vector3d>> cameras;  // per node: camera positions that observed it
+  mutable std::shared_ptr<const CentroidIndex> kd;
+
+  // A k-d tree over this snapshot's centroids (the store's CentroidIndex
+  // class, built once, lazily): radius probes without a round trip to SQLite.
+  // Its "ids" are node positions (Index), not store ids.
+  const CentroidIndex& kd_tree() const;
 
   static SceneData load(const Store& store, const Scene& scene);
   const Node* find(NodeId id) const;

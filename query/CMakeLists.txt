@@ -8,6 +8,7 @@ add_library(fsg_query_core STATIC
   parse.cpp
   label_matcher.cpp
   scene_data.cpp
+  scene_data_load.cpp
   positions.cpp
   spatial.cpp
   binder.cpp

@@ -8,6 +8,7 @@
 #include "antlr4-runtime.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <set>
 
@@ -551,8 +552,31 @@ const std::vector<std::string>& keywords() {
   return k;
 }
 
+// Position of the first byte that is not valid UTF-8 (ANTLR's decoder would throw).
+std::optional<ast::Span> invalid_utf8(const std::string& s) {
+  int line = 1, col = 1;
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return ast::Span{line, col, 1};
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return ast::Span{line, col, 1};
+    if ((n == 2 && c < 0xC2) || (n == 3 && c == 0xE0 && static_cast<unsigned char>(s[i + 1]) < 0xA0) ||
+        (n == 3 && c == 0xED && static_cast<unsigned char>(s[i + 1]) >= 0xA0) ||
+        (n == 4 && (c > 0xF4 || (c == 0xF0 && static_cast<unsigned char>(s[i + 1]) < 0x90) ||
+                    (c == 0xF4 && static_cast<unsigned char>(s[i + 1]) >= 0x90))))
+      return ast::Span{line, col, 1};
+    if (c == '\n') ++line, col = 1;
+    else ++col;
+    i += n;
+  }
+  return std::nullopt;
+}
+
 ast::Statement parse_statement(const std::string& text) {
   if (text.size() > 100000) throw QueryError(QueryError::Kind::Syntax, "query too long (over 100000 bytes)");
+  if (auto bad = invalid_utf8(text))
+    throw QueryError(QueryError::Kind::Lexical, "invalid UTF-8", *bad, text, "queries are UTF-8 text");
   antlr4::ANTLRInputStream input(text);
   FSGQLLexer lexer(&input);
   LexerErrors lexer_errors(text);
@@ -574,9 +598,15 @@ ast::Statement parse_statement(const std::string& text) {
   ParserErrors parser_errors(text, tokens);
   parser.removeErrorListeners();
   parser.addErrorListener(&parser_errors);
-  P::QueryContext* tree = parser.query();
-  Builder builder(text, input);
-  return builder.statement(tree->statement());
+  try {
+    P::QueryContext* tree = parser.query();
+    Builder builder(text, input);
+    return builder.statement(tree->statement());
+  } catch (const QueryError&) {
+    throw;
+  } catch (const std::exception& e) {  // the ANTLR runtime's own exceptions, should any escape
+    throw QueryError(QueryError::Kind::Syntax, std::string("cannot parse the query: ") + e.what());
+  }
 }
 
 }  // namespace fsg::ql

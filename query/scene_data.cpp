@@ -4,12 +4,13 @@
 
 namespace fsg::ql {
 
-SceneData SceneData::load(const Store& store, const Scene& scene) {
+SceneData SceneData::build(const Scene& scene, std::vector<Node> nodes, std::vector<Edge> edges,
+                           const std::vector<Observation>& observations) {
   SceneData d;
   d.scene = scene;
-  d.nodes = store.nodes(scene.id);
+  d.nodes = std::move(nodes);
   std::sort(d.nodes.begin(), d.nodes.end(), [](const Node& a, const Node& b) { return a.id < b.id; });
-  d.edges = store.edges(scene.id);
+  d.edges = std::move(edges);
   const std::size_t n = d.nodes.size();
   d.by_id.reserve(n);
   d.parent_edges.resize(n);
@@ -38,7 +39,7 @@ SceneData SceneData::load(const Store& store, const Scene& scene) {
     d.child_edges[p->second].push_back(e);
     d.best_parent_posterior[c->second] = std::max(d.best_parent_posterior[c->second], edge.posterior);
   }
-  for (const Observation& o : store.scene_observations(scene.id)) {
+  for (const Observation& o : observations) {
     auto it = d.by_id.find(o.node_id);
     if (it != d.by_id.end()) d.cameras[it->second].push_back(o.camera_position);
   }

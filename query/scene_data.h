@@ -41,7 +41,10 @@ struct SceneData {
   // Its "ids" are node positions (Index), not store ids.
   const CentroidIndex& kd_tree() const;
 
-  static SceneData load(const Store& store, const Scene& scene);
+  static SceneData load(const Store& store, const Scene& scene);  // scene_data_load.cpp
+  // The same from parts already in memory (tests, the fuzzer).
+  static SceneData build(const Scene& scene, std::vector<Node> nodes, std::vector<Edge> edges,
+                         const std::vector<Observation>& observations);
   const Node* find(NodeId id) const;
   Index index_of(NodeId id) const { return by_id.at(id); }
 };

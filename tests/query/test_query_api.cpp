@@ -48,6 +48,8 @@ TEST(QueryApi, ErrorsAndNotesComeBackAsResults) {
   const fsg::ql::Result bad = conn.execute("knob nera lamp");
   EXPECT_FALSE(bad.ok());
   EXPECT_EQ(bad.error(), "line 1, column 6: unknown predicate 'nera' (did you mean 'near'?)\n  knob nera lamp\n       ^^^^");
+  const fsg::ql::Result utf8 = conn.execute("knob <- \"dra\x8c\"");
+  EXPECT_EQ(utf8.error(), "line 1, column 13: invalid UTF-8 (queries are UTF-8 text)\n  knob <- \"dra\x8c\"\n              ^");
   const fsg::ql::Result empty = conn.execute("unicorn");
   EXPECT_TRUE(empty.ok());
   EXPECT_TRUE(empty.rows().empty());

@@ -10,6 +10,8 @@ add_library(fsg_cli STATIC
   cmd_label.cpp
   cmd_synth.cpp
   cmd_ingest.cpp
+  cmd_query.cpp
+  cmd_repl.cpp
 )
 target_link_libraries(fsg_cli
   PUBLIC fsg_storage fsg_labels nlohmann_json::nlohmann_json
@@ -17,3 +19,9 @@ target_link_libraries(fsg_cli
 
 add_executable(fsg main.cpp)
 target_link_libraries(fsg PRIVATE fsg_cli fsg_warnings)
+
+# Query commands (cmd_query.cpp, cmd_repl.cpp): the query library and libedit.
+find_path(FSG_LIBEDIT_INCLUDE_DIR editline/readline.h REQUIRED)
+find_library(FSG_LIBEDIT_LIB edit REQUIRED)
+target_include_directories(fsg_cli SYSTEM PRIVATE ${FSG_LIBEDIT_INCLUDE_DIR})
+target_link_libraries(fsg_cli PUBLIC fsg_query_core PRIVATE ${FSG_LIBEDIT_LIB})

@@ -24,5 +24,7 @@ Command validate_command();
 Command label_command();
 Command synth_command();
 Command ingest_command();
+Command query_command();  // cmd_query.cpp
+Command repl_command();   // cmd_repl.cpp
 
 }  // namespace fsg::cli

@@ -22,6 +22,8 @@ const std::vector<Command>& commands() {
       label_command(),
       synth_command(),
       ingest_command(),
+      query_command(),
+      repl_command(),
   };
   return all;
 }

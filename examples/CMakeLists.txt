@@ -1,2 +1,4 @@
-# (nothing built here yet)
+# Example programs and data generators.
 add_subdirectory(generator)
+# examples/planner: a grasp-target program on the public query library.
+add_subdirectory(planner)

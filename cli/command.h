@@ -21,6 +21,7 @@ Command scenes_command();
 Command stats_command();
 Command show_command();
 Command validate_command();
+Command label_command();
 Command ingest_command();
 
 }  // namespace fsg::cli

@@ -60,6 +60,7 @@ void visit(Config& c, F&& f) {
   f("association", "projection_max_points", c.association.projection_max_points);
   f("association", "openfg_iou_weight", c.association.openfg_iou_weight);
   f("association", "border_margin", c.association.border_margin);
+  f("association", "gate_uses_detection_size", c.association.gate_uses_detection_size);
   f("fusion", "voxel_size", c.fusion.voxel_size);
   f("fusion", "max_points", c.fusion.max_points);
   f("fusion", "histogram_keep", c.fusion.histogram_keep);

@@ -62,6 +62,9 @@ struct AssociationConfig {
   // (Truncated) or for all (Always). See docs/method.md.
   VisibleCentroid visible_centroid{VisibleCentroid::Never};
   double border_margin{2.0};
+  // τ_d from max(d_v, d_n) instead of d_v: a node first seen as a fragment
+  // (tiny d_v) can still take later, fuller views (docs/method.md).
+  bool gate_uses_detection_size{false};
   // Assoc-OpenFG ablation: S = w * IoU3D + (1 - w) * J, gate S >= tau_ass.
   double openfg_iou_weight{0.5};
 };

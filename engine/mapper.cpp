@@ -120,7 +120,9 @@ FrameReport Mapper::process(const Frame& frame) {
           if (!(score >= ac.tau_ass)) continue;
         } else {
           ScoreTerms t;
-          const double tau_d = distance_gate(v.box.diagonal(), ac);
+          const double scale = ac.gate_uses_detection_size ? std::max(v.box.diagonal(), lifted[i].box.diagonal())
+                                                           : v.box.diagonal();
+          const double tau_d = distance_gate(scale, ac);
           t.dist = (lifted[i].centroid - v.centroid).norm();
           const bool truncated = ac.visible_centroid == VisibleCentroid::Always ||
                                  (ac.visible_centroid == VisibleCentroid::Truncated &&
@@ -140,7 +142,7 @@ FrameReport Mapper::process(const Frame& frame) {
           t.cos = cosine(lifted[i].histogram, v.histogram);
           t.sem = similarity(labels[i], v.label);
           score = association_score(t, ac);
-          if (gate(t, score, v.box.diagonal(), ac) != GateResult::Pass) continue;
+          if (gate(t, score, scale, ac) != GateResult::Pass) continue;
         }
         auto cit = col_of.find(v.id);
         if (cit == col_of.end()) {

@@ -39,11 +39,11 @@ std::vector<SceneBox> wall_and_table(bool with_table) {
     s.push_back({"handle", Role::Unit, door, bx(x0 + 0.45, -0.05, 0.35, x0 + 0.49, -0.02, 0.55), {30, 30, 200}});
   }
   if (with_table) {
-    for (int b = 0; b < 12; ++b) {
-      const double x0 = 0.3 + 0.26 * b;
+    for (int b = 0; b < 18; ++b) {
+      const double x0 = 0.3 + 0.18 * b;
       const int bottle = static_cast<int>(s.size());
       s.push_back({"bottle", Role::Object, -1, bx(x0, -0.9, 0.9, x0 + 0.08, -0.82, 1.15),
-                   {static_cast<std::uint8_t>(40 + 15 * b), 160, 40}});
+                   {static_cast<std::uint8_t>(40 + 11 * b), 160, 40}});
       s.push_back({"cap", Role::Unit, bottle, bx(x0 + 0.02, -0.92, 1.15, x0 + 0.06, -0.84, 1.19), {220, 220, 40}});
     }
   }

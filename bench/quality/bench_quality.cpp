@@ -32,14 +32,17 @@ int main(int argc, char** argv) {
     const char* name;
     Ablation ablation;
     VisibleCentroid centroid;
+    bool detection_size{false};
   };
-  // The last row is the full method with the project's optional association
-  // variant (distance to the node's visible points, docs/method.md).
+  // The last rows are the full method with the project's optional association
+  // variants (distance to the node's visible points; τ_d from the larger of
+  // node and detection; docs/method.md).
   const Variant variants[] = {{"full", Ablation::None, VisibleCentroid::Never},
                               {"Assoc-OpenFG", Ablation::AssocOpenFG, VisibleCentroid::Never},
                               {"No-GO-Count", Ablation::NoGoCount, VisibleCentroid::Never},
                               {"2D-Hierarchy", Ablation::Hierarchy2D, VisibleCentroid::Never},
-                              {"full+visible", Ablation::None, VisibleCentroid::Always}};
+                              {"full+visible", Ablation::None, VisibleCentroid::Always},
+                              {"full+vis+size", Ablation::None, VisibleCentroid::Always, true}};
   std::printf("\n%-13s | %6s %6s %6s %9s %8s | %6s %9s %8s | %7s\n", "method", "O", "C", "U", "table-top", "overall",
               "hier.", "table-top", "overall", "frames/s");
   std::printf("--------------+--------------------------------------------+----------------------------+---------\n");
@@ -51,6 +54,7 @@ int main(int argc, char** argv) {
     EngineConfig c;
     c.ablation = ablation;
     c.association.visible_centroid = v.centroid;
+    c.association.gate_uses_detection_size = v.detection_size;
     Recall total;
     std::size_t frames_done = 0;
     double seconds = 0;

@@ -58,6 +58,20 @@ TEST(EngineConfig, RejectsUnknownAndMistypedSettingsByName) {
   EXPECT_THROW(EngineConfig::from_json(R"({"ablation": "fancy"})"), std::invalid_argument);
 }
 
+TEST(EngineConfig, AssociationVariants) {
+  const EngineConfig c = EngineConfig::from_json(
+      R"({"association": {"visible_centroid": "truncated", "gate_uses_detection_size": true}})");
+  EXPECT_EQ(c.association.visible_centroid, VisibleCentroid::Truncated);
+  EXPECT_TRUE(c.association.gate_uses_detection_size);
+  EXPECT_EQ(EngineConfig{}.association.visible_centroid, VisibleCentroid::Never);  // the paper's μ_v
+  try {
+    EngineConfig::from_json(R"({"association": {"visible_centroid": "sometimes"}})");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "config: association.visible_centroid must be \"never\", \"truncated\" or \"always\"");
+  }
+}
+
 TEST(EngineConfig, AblationNames) {
   EXPECT_EQ(parse_ablation("assoc-openfg"), Ablation::AssocOpenFG);
   EXPECT_EQ(parse_ablation("no-go-count"), Ablation::NoGoCount);

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <set>
 #include <thread>
 
 namespace fsg {
@@ -101,6 +102,21 @@ TEST(Ingest, CliBuildsTheGroundTruthGraphAndEchoesItsConfig) {
   again = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") + " --quiet --resume");
   EXPECT_EQ(again.exit_code, 1);
   EXPECT_NE(again.err.find("the ingest of scene 'kitchen' already finished"), std::string::npos) << again.err;
+}
+
+TEST(Ingest, StrideAndAblationAreRecorded) {
+  TempDir dir;
+  test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), test::box_camera(160, 120), 8);
+  const auto r = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") +
+                               " --quiet --stride 3 --scene k3 --ablation no-go-count");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("ingested scene 'k3': 7 nodes, 5 edges, 3 frames"), std::string::npos) << r.out;  // 0, 3, 6
+  Store store = Store::open(dir.path("g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
+  const Scene s = store.get_scene("k3");
+  EXPECT_NE(s.config_json.find("\"ablation\": \"no-go-count\""), std::string::npos);
+  std::set<FrameIndex> frames;
+  for (const Observation& o : store.scene_observations(s.id)) frames.insert(o.frame);
+  EXPECT_EQ(frames, (std::set<FrameIndex>{0, 3, 6}));
 }
 
 TEST(Ingest, CliRejectsBadOptions) {

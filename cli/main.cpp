@@ -10,9 +10,18 @@ namespace {
 using namespace fsg::cli;
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {init_command(),   import_command(), export_command(),
-                                           scenes_command(), stats_command(),  show_command(),
-                                           validate_command(), synth_command()};
+  // One command per line keeps merges of new commands trivial.
+  static const std::vector<Command> all = {
+      init_command(),
+      import_command(),
+      export_command(),
+      scenes_command(),
+      stats_command(),
+      show_command(),
+      validate_command(),
+      label_command(),
+      synth_command(),
+  };
   return all;
 }
 

@@ -8,11 +8,12 @@ add_library(fsg_cli STATIC
   cmd_inspect.cpp
   cmd_validate.cpp
   cmd_synth.cpp
+  cmd_eval.cpp
   cmd_label.cpp
 )
 target_link_libraries(fsg_cli
   PUBLIC fsg_storage fsg_labels nlohmann_json::nlohmann_json
-  PRIVATE fsg_ingest fsg_sim fsg_warnings)
+  PRIVATE fsg_ingest fsg_sim fsg_eval fsg_warnings)
 
 add_executable(fsg main.cpp)
 target_link_libraries(fsg PRIVATE fsg_cli fsg_warnings)

@@ -22,6 +22,7 @@ Command stats_command();
 Command show_command();
 Command validate_command();
 Command synth_command();
+Command eval_command();
 Command label_command();
 
 }  // namespace fsg::cli

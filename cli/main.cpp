@@ -21,6 +21,7 @@ const std::vector<Command>& commands() {
       validate_command(),
       label_command(),
       synth_command(),
+      eval_command(),
   };
   return all;
 }

@@ -12,3 +12,8 @@ target_link_libraries(fsg_engine PUBLIC Eigen3::Eigen PRIVATE fsg_warnings)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/labels/CMakeLists.txt)
   add_subdirectory(labels)
 endif()
+
+# The retrieval evaluation (docs/evaluation.md) builds as its own library.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/CMakeLists.txt)
+  add_subdirectory(eval)
+endif()

@@ -4,5 +4,6 @@ fsg_test(test_sim
   sim/test_scenes.cpp
   sim/test_detector_sim.cpp
   sim/test_synth_cli.cpp
-  sim/test_project.cpp)
-target_link_libraries(test_sim PRIVATE fsg_sim fsg_ingest)
+  sim/test_project.cpp
+  sim/test_evaluation.cpp)
+target_link_libraries(test_sim PRIVATE fsg_sim fsg_ingest fsg_eval fsg_labels)

@@ -1,0 +1,6 @@
+# fsg_eval: the paper's retrieval evaluation (pure: two graphs in, recalls out).
+add_library(fsg_eval STATIC
+  hungarian.cpp
+  evaluation.cpp
+)
+target_link_libraries(fsg_eval PUBLIC fsg_engine PRIVATE fsg_labels fsg_warnings)

@@ -84,8 +84,8 @@ Command synth_command() {
                     {"annotations", "FILE", "project: 3D box annotations (docs/simulator.md)"},
                     {"out", "DIR", "project: output fsg-sequence folder"},
                     {"every", "K", "project: use every K-th frame; default 1"},
-                    {"overlay", "PNG", "project: write a mask overlay of one frame"},
-                    {"overlay-frame", "ID", "project: the frame id of the overlay"}},
+                    {"overlay", "PNG", "write a detection overlay (masks, boxes) of one frame"},
+                    {"overlay-frame", "ID", "the frame id of the overlay (e.g. 000003)"}},
                    1,
                    2};
   return {spec, [](const Args& a) {
@@ -100,6 +100,10 @@ Command synth_command() {
             o.threads = static_cast<int>(bounded(a, "threads", 1, 1, 64));
             o.detector = detector_settings(a);
             o.depth.enabled = a.value_or("noise", "default") != "clean";
+            o.overlay_frame = a.value_or("overlay-frame", "");
+            o.overlay_path = a.value_or("overlay", "");
+            if (o.overlay_path.empty() != o.overlay_frame.empty())
+              throw UsageError("fsg synth: --overlay PNG and --overlay-frame ID go together");
             bool known = false;
             for (const auto& k : {"kitchen", "bedroom", "tabletop"}) known |= o.kind == k;
             if (!known) throw UsageError("fsg synth: unknown --scene '" + o.kind + "' (expected kitchen, bedroom or tabletop)");

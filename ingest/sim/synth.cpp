@@ -1,7 +1,9 @@
 #include "ingest/sim/synth.h"
 
 #include "ingest/sequence/sequence_writer.h"
+#include "ingest/sequence/image_io.h"
 #include "ingest/sim/detector_sim.h"
+#include "ingest/sim/project.h"
 #include "ingest/sim/raycast.h"
 #include "ingest/sim/rng.h"
 #include "ingest/sim/scenes.h"
@@ -63,6 +65,7 @@ SynthReport synthesize(const std::string& out, const SynthOptions& o) {
     frame.detections = std::move(sim.detections);
     frame.edge_scores = std::move(sim.edge_scores);
     report.detections += frame.detections.size();
+    if (!o.overlay_path.empty() && frame.frame_id == o.overlay_frame) write_rgb_png(o.overlay_path, detection_overlay(frame));
     writer.write_frame(frame);
   }
   const SceneGraph gt = ground_truth(scene, info.name);

@@ -20,6 +20,8 @@ struct SynthOptions {
   DetectorSettings detector;
   DepthNoiseSettings depth;
   int threads{1};  // rendering threads; the output does not depend on it
+  std::string overlay_frame;  // frame id whose detection overlay is written ...
+  std::string overlay_path;   // ... to this PNG
 };
 
 struct SynthReport {

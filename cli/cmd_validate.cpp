@@ -1,9 +1,8 @@
 // `fsg validate SEQ`: checks a sequence folder against the input contract.
 #include "cli/command.h"
 #include "ingest/sequence/sequence_reader.h"
+#include "storage/interchange/graph_json.h"
 
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 
 namespace fsg::cli {
@@ -12,7 +11,8 @@ Command validate_command() {
   CommandSpec spec{"validate",
                    "SEQ [--detections DIR]",
                    "Check a sequence folder (fsg-sequence or 7-Scenes layout): every frame's images,\n"
-                   "pose and detections. Prints OK, or one problem per bad frame and exits 1.",
+                   "pose and detections, and its ground-truth graph. Prints OK, or one problem per\n"
+                   "bad frame and exits 1.",
                    {{"detections", "DIR", "7-Scenes layout: folder of <frame id>.json detection files"}},
                    1,
                    1};
@@ -28,8 +28,11 @@ Command validate_command() {
             }
             std::vector<std::string> problems = reader->validate();
             if (!reader->ground_truth_path().empty()) {
-              std::ifstream gt(reader->ground_truth_path());
-              if (!gt) problems.push_back(reader->ground_truth_path() + ": ground truth: cannot be read");
+              try {  // the ground truth must be a readable fsg-graph document
+                (void)read_graph_json_file(reader->ground_truth_path());
+              } catch (const std::exception& e) {
+                problems.push_back(std::string("ground truth: ") + e.what());
+              }
             }
             const SequenceInfo& info = reader->info();
             if (problems.empty()) {

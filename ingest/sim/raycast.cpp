@@ -11,24 +11,22 @@ namespace fsg::sim {
 
 namespace {
 
-bool slab(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Vector3d& o, const Eigen::Vector3d& inv,
-          double t_min, double t_max, double& t_enter, int* axis_out = nullptr) {
+// Ray-box slab test. A 0 * inf NaN (ray parallel to and on a face plane)
+// fails every comparison and so leaves the interval unchanged.
+inline bool slab(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Vector3d& o,
+                 const Eigen::Vector3d& inv, double t_min, double t_max, double& t_enter, int* axis_out = nullptr) {
   double t0 = t_min, t1 = t_max;
   int axis = -1;
   for (int a = 0; a < 3; ++a) {
     double ta = (lo[a] - o[a]) * inv[a], tb = (hi[a] - o[a]) * inv[a];
     if (ta > tb) std::swap(ta, tb);
-    if (std::isnan(ta) || std::isnan(tb)) {  // ray parallel to and on a slab plane
-      if (o[a] < lo[a] || o[a] > hi[a]) return false;
-      continue;
-    }
     if (ta > t0) {
       t0 = ta;
       axis = a;
     }
-    t1 = std::min(t1, tb);
-    if (t0 > t1) return false;
+    if (tb < t1) t1 = tb;
   }
+  if (t0 > t1) return false;
   t_enter = t0;
   if (axis_out) *axis_out = axis;
   return true;
@@ -173,8 +171,19 @@ bool Bvh::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t
         found = true;
       }
     } else if (top + 2 <= 64) {
-      stack[top++] = n.left;
-      stack[top++] = n.right;
+      // Nearer child on top of the stack: its hits prune the farther one.
+      const NodeBox& l = nodes_[static_cast<std::size_t>(n.left)];
+      const NodeBox& r = nodes_[static_cast<std::size_t>(n.right)];
+      double tl, tr;
+      const bool hl = slab(l.lo, l.hi, o, inv, t_min, best, tl), hr = slab(r.lo, r.hi, o, inv, t_min, best, tr);
+      if (hl && hr) {
+        stack[top++] = tl <= tr ? n.right : n.left;
+        stack[top++] = tl <= tr ? n.left : n.right;
+      } else if (hl) {
+        stack[top++] = n.left;
+      } else if (hr) {
+        stack[top++] = n.right;
+      }
     }
   }
   return found;

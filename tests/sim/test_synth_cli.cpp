@@ -67,3 +67,19 @@ TEST(SynthCli, BadOptionsAreUsageErrors) {
 
 }  // namespace
 }  // namespace fsg::test
+
+namespace fsg::test {
+namespace {
+
+TEST(SynthCli, ValidateReadsTheGroundTruth) {
+  TempDir tmp;
+  ASSERT_EQ(run_fsg("synth '" + tmp.path("s") + "' --scene tabletop --seed 1 --frames 1 --width 32 --height 24").exit_code, 0);
+  write_text(tmp.path("s/gt.json"), "{\"format\": \"fsg-graph\"");
+  const auto r = run_fsg("validate '" + tmp.path("s") + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out.rfind("ground truth: " + tmp.path("s/gt.json"), 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("1 problem(s) in 1 frames"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace fsg::test

@@ -21,8 +21,8 @@ Command scenes_command();
 Command stats_command();
 Command show_command();
 Command validate_command();
+Command label_command();
 Command synth_command();
 Command eval_command();
-Command label_command();
 
 }  // namespace fsg::cli

@@ -71,6 +71,35 @@ struct LabelSimilarity::Impl {
     return phrases.emplace(key, std::move(alts)).first->second;
   }
 
+  // Modifiers m and n agree when equal, or when WordNet puts them in one
+  // synset that is the first domain sense of at least one ("tv" and
+  // "television": television_receiver). Later-sense overlaps do not count.
+  bool modifier_synonyms(const std::string& m, const std::string& n) const {
+    if (!wn) return false;
+    try {
+      const std::string a = wn->morphy(m), b = wn->morphy(n);
+      if (a.empty() || b.empty()) return false;
+      const auto sa = domain_senses(*wn, a), sb = domain_senses(*wn, b);
+      if (sa.empty() || sb.empty()) return false;
+      return std::find(sb.begin(), sb.end(), sa.front()) != sb.end() ||
+             std::find(sa.begin(), sa.end(), sb.front()) != sa.end();
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+
+  // Is every modifier of `a` equal or synonymous to one of `b`? Records the synonym pairs used.
+  bool covered(const std::vector<std::string>& a, const std::vector<std::string>& b,
+               std::vector<std::string>& synonyms) const {
+    for (const std::string& m : a) {
+      if (std::binary_search(b.begin(), b.end(), m)) continue;
+      const auto it = std::find_if(b.begin(), b.end(), [&](const std::string& n) { return modifier_synonyms(m, n); });
+      if (it == b.end()) return false;
+      synonyms.push_back(std::min(m, *it) + " ~ " + std::max(m, *it));
+    }
+    return true;
+  }
+
   // Two single alternatives, without embeddings.
   LabelExplanation phrase_pair(const LabelPhrase& p, const LabelPhrase& q) const {
     if (p.text == q.text) return {1.0, "identical", "'" + p.text + "'"};
@@ -83,16 +112,23 @@ struct LabelSimilarity::Impl {
     const bool same_head = p.head == q.head;
     const auto& pm = same_head ? p.modifiers : p.free_modifiers;
     const auto& qm = same_head ? q.modifiers : q.free_modifiers;
-    const bool p_in_q = std::includes(qm.begin(), qm.end(), pm.begin(), pm.end());
-    const bool q_in_p = std::includes(pm.begin(), pm.end(), qm.begin(), qm.end());
+    std::vector<std::string> synonyms;  // "tv ~ television"
+    const bool p_in_q = covered(pm, qm, synonyms);
+    const bool q_in_p = covered(qm, pm, synonyms);
     const double cap = (p_in_q && q_in_p) ? 1.0 : (p_in_q || q_in_p) ? kNarrowing : kOtherModifiers;
-    std::vector<std::string> extra;
+    std::vector<std::string> extra, unused;
     if (p_in_q != q_in_p)
-      std::set_difference((p_in_q ? qm : pm).begin(), (p_in_q ? qm : pm).end(), (p_in_q ? pm : qm).begin(),
-                          (p_in_q ? pm : qm).end(), std::back_inserter(extra));
-    const std::string mods_text = (p_in_q || q_in_p) ? "'" + join_words(extra) + "' narrows"
-                                                     : "different modifiers '" + join_words(pm) + "' / '" +
-                                                           join_words(qm) + "'";
+      for (const std::string& m : p_in_q ? qm : pm)
+        if (!covered({m}, p_in_q ? pm : qm, unused)) extra.push_back(m);
+    std::string mods_text = (p_in_q && q_in_p)   ? "modifiers agree"
+                            : (p_in_q || q_in_p) ? "'" + join_words(extra) + "' narrows"
+                                                 : "different modifiers '" + join_words(pm) + "' / '" +
+                                                       join_words(qm) + "'";
+    if (!synonyms.empty()) {
+      std::sort(synonyms.begin(), synonyms.end());
+      synonyms.erase(std::unique(synonyms.begin(), synonyms.end()), synonyms.end());
+      mods_text += " (WordNet synonyms: " + join_words(synonyms) + ")";
+    }
     if (same_head) return {cap, "head noun", "same head '" + p.head + "'; " + mods_text};
     LabelExplanation head;
     if (wn && !p.concept.empty() && !q.concept.empty()) {
@@ -187,7 +223,8 @@ LabelSimilarity::LabelSimilarity(std::shared_ptr<const WordNetNouns> wordnet,
 
 LabelSimilarity::~LabelSimilarity() = default;
 
-std::unique_ptr<LabelSimilarity> LabelSimilarity::create(const LabelSettings& settings, std::ostream* warnings) {
+std::unique_ptr<LabelSimilarity> LabelSimilarity::create(const LabelSettings& settings, std::ostream* warnings,
+                                                         std::shared_ptr<const LabelEmbeddings> embeddings) {
   std::shared_ptr<const WordNetNouns> wn;
   std::string warning;
   if (settings.use_wordnet) {
@@ -200,8 +237,8 @@ std::unique_ptr<LabelSimilarity> LabelSimilarity::create(const LabelSettings& se
       if (warnings) *warnings << warning << "\n";
     }
   }
-  std::shared_ptr<const LabelEmbeddings> emb;
-  if (!settings.embeddings_file.empty()) emb = load_label_embeddings(settings.embeddings_file);
+  std::shared_ptr<const LabelEmbeddings> emb = std::move(embeddings);
+  if (!emb && !settings.embeddings_file.empty()) emb = load_label_embeddings(settings.embeddings_file);
   return std::make_unique<LabelSimilarity>(std::move(wn), std::move(emb), std::move(warning));
 }
 
@@ -254,15 +291,35 @@ std::vector<std::pair<std::string, double>> LabelSimilarity::top_k(std::string_v
   struct Row {
     std::size_t index;
     double score;
-    bool exact;
+    bool exact;         // spelled exactly like `label`
+    bool shares_words;  // has an alternative with the same normalised words
   };
+  const auto alternatives = [](std::string_view l) {
+    std::vector<std::string> out;
+    const std::string n = normalize_label(l);
+    for (std::size_t start = 0; start <= n.size();) {
+      const std::size_t end = std::min(n.find(" / ", start), n.size());
+      out.push_back(n.substr(start, end - start));
+      start = end + 3;
+    }
+    return out;
+  };
+  const auto mine = alternatives(label);
   std::vector<Row> rows;
   rows.reserve(vocabulary.size());
-  for (std::size_t i = 0; i < vocabulary.size(); ++i)
-    rows.push_back({i, similarity(label, vocabulary[i]), vocabulary[i] == label});
+  for (std::size_t i = 0; i < vocabulary.size(); ++i) {
+    const auto theirs = alternatives(vocabulary[i]);
+    const bool shares = std::any_of(theirs.begin(), theirs.end(), [&](const std::string& t) {
+      return std::find(mine.begin(), mine.end(), t) != mine.end();
+    });
+    rows.push_back({i, similarity(label, vocabulary[i]), vocabulary[i] == label, shares});
+  }
+  // Ties: the exact spelling, then a shared alternative (stronger evidence than
+  // a synonym at the same score), then vocabulary order.
   std::stable_sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) {
     if (x.score != y.score) return x.score > y.score;
-    return x.exact && !y.exact;
+    if (x.exact != y.exact) return x.exact;
+    return x.shares_words && !y.shares_words;
   });
   std::vector<std::pair<std::string, double>> out;
   for (std::size_t i = 0; i < rows.size() && i < k; ++i) out.emplace_back(vocabulary[rows[i].index], rows[i].score);

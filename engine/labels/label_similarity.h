@@ -54,7 +54,10 @@ class LabelSimilarity {
   // Builds from settings. A WordNet problem writes one warning line to
   // `warnings` (when not null) and falls back; an embeddings file that cannot
   // be read or parsed throws std::runtime_error naming the file and line.
-  static std::unique_ptr<LabelSimilarity> create(const LabelSettings& settings, std::ostream* warnings);
+  // `embeddings`, when given, is used instead of settings.embeddings_file
+  // (vectors a front end supplies in memory: LabelEmbeddings::from_pairs).
+  static std::unique_ptr<LabelSimilarity> create(const LabelSettings& settings, std::ostream* warnings,
+                                                 std::shared_ptr<const LabelEmbeddings> embeddings = nullptr);
   // The documented lexical fallback (no WordNet, no embeddings).
   static std::unique_ptr<LabelSimilarity> lexical_fallback();
 
@@ -78,8 +81,9 @@ class LabelSimilarity {
   bool matches(std::string_view term, std::string_view label) const;
   double match_threshold() const { return label_constants::kMatchThreshold; }
 
-  // The k most similar vocabulary entries, best first; ties keep the entry
-  // spelled exactly like `label` first, then vocabulary order.
+  // The k most similar vocabulary entries, best first; ties put the entry
+  // spelled exactly like `label` first, then entries sharing one of its
+  // normalised alternatives, then vocabulary order.
   std::vector<std::pair<std::string, double>> top_k(std::string_view label, const std::vector<std::string>& vocabulary,
                                                     std::size_t k) const;
   // Evaluation helper: is `target` within the top k of `vocabulary` for

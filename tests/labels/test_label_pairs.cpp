@@ -101,18 +101,26 @@ const Exact kExact[] = {
     {"trash can", "trashcan", 1.0, "identical"},  // both resolve to trash_can
     {"trash bin", "trashcan", 1.0, "wordnet"},    // trash_bin and trash_can: one synset; "trash" is inside the lemma
     {"door knob", "doorknob", 1.0, "identical"},  // doorknob is-a knob: head knob, modifier door
+    {"cup board", "cupboard", 1.0, "identical"},  // the closed spelling is the WordNet lemma
+    {"bath tub", "tub", 1.0, "wordnet"},          // bathtub: one synset with tub
     {"remote", "remote control", 1.0, "wordnet"},  // one synset
     {"dresser", "chest of drawers", 1.0, "wordnet"},
     {"handle", "drawer handle", 0.9, "head noun"},
     {"kitchen cabinet", "cabinet", 0.9, "head noun"},
     {"kitchen drawers", "drawer", 0.9, "head noun"},  // drawers: the plural of drawer, not the underwear
     {"door handle", "drawer handle", 0.8, "head noun"},
+    {"tv stand", "television stand", 1.0, "head noun"},  // tv, television: one synset (television_receiver)
+    {"small tv stand", "television stand", 0.9, "head noun"},
+    {"fridge door", "refrigerator door", 0.8, "head noun"},  // fridge is a kind of refrigerator, not a synonym
     {"stove", "oven", 0.8 * 22.0 / 24.0, "wordnet"},     // siblings under kitchen_appliance (depth 11)
     {"cupboard", "cabinet", 0.8, "wordnet"},             // cupboard.n.01: "a small room or cabinet ..."
     {"kitchen cabinet", "cupboard", 0.8 * 0.9, "wordnet"},  // definition link x narrowing
     {"handle", "knob", 0.8 * 0.85, "wordnet"},  // knob.n.02 "a round handle" is knob's second artifact sense
     {"ceiling light", "lamp", 0.8 * (16.0 / 18.0) * 0.9, "wordnet"},  // light.n.02 ~ lamp.n.01, narrowed
     {"", "cabinet", 0.0, "identical"},
+    // Words WordNet lacks: trigram dice of " qqqxv " and " qqqxw " (3 of 5 + 5) x 0.8.
+    {"qqqxv", "qqqxw", 0.8 * 6.0 / 10.0, "lexical fallback"},
+    {"qqqxv lamp", "lamp", 0.9, "head noun"},
 };
 
 TEST(LabelPairs, ExactScoresAndRules) {
@@ -133,6 +141,8 @@ TEST(LabelPairs, ExplanationsNameTheEvidence) {
   EXPECT_EQ(m->explain("cupboard", "cabinet").detail,
             "definition: cupboard.n.01 is defined as a kind of 'cabinet' x sense weight 1.000");
   EXPECT_EQ(m->explain("faucet", "faucet / knob / handle").detail, "alternative 'faucet' vs 'faucet': 'faucet'");
+  EXPECT_EQ(m->explain("small tv stand", "television stand").detail,
+            "same head 'stand'; 'small' narrows (WordNet synonyms: television ~ tv)");
   EXPECT_EQ(m->explain("remote", "remote control").detail,
             "synonyms: both name remote_control.n.01 (sense weight 1.000)");
 }

@@ -23,6 +23,7 @@ Command show_command();
 Command validate_command();
 Command label_command();
 Command synth_command();
+Command ingest_command();
 Command eval_command();
 
 }  // namespace fsg::cli

@@ -1,6 +1,7 @@
 #include "engine/eval/evaluation.h"
 
 #include "engine/eval/hungarian.h"
+#include "engine/eval/relation_similarity.h"
 #include "engine/labels/label_similarity.h"
 
 #include <algorithm>
@@ -76,7 +77,7 @@ std::vector<char> tabletop_flags(const SceneGraph& g, double tabletop_extent) {
 EvalReport evaluate(const SceneGraph& pred, const SceneGraph& gt, const LabelSimilarity& labels, const EvalSettings& s) {
   EvalReport rep;
   rep.label_similarity = labels.name();
-  rep.relation_similarity = labels.name() + " (applied to relation texts)";
+  rep.relation_similarity = kRelationSimilarityName;
   rep.predicted_nodes = pred.nodes.size();
   const auto gt_idx = index_of(gt), pred_idx = index_of(pred);
   std::vector<std::string> gt_labels, gt_relations;
@@ -84,7 +85,7 @@ EvalReport evaluate(const SceneGraph& pred, const SceneGraph& gt, const LabelSim
   for (const Edge& e : gt.edges) gt_relations.push_back(e.relation);
   HitCache node_hits(labels, distinct(gt_labels), s.node_top_k, s.node_threshold);
   HitCache end_hits(labels, distinct(gt_labels), s.triplet_top_k, s.triplet_threshold);
-  HitCache rel_hits(labels, distinct(gt_relations), s.triplet_top_k, s.triplet_threshold);
+  const std::vector<std::string> relation_vocab = distinct(gt_relations);
 
   // IoU of every (GT, predicted) pair; most are 0 and skip the label test.
   std::vector<std::vector<double>> iou_gp(gt.nodes.size(), std::vector<double>(pred.nodes.size(), 0.0));
@@ -151,7 +152,7 @@ EvalReport evaluate(const SceneGraph& pred, const SceneGraph& gt, const LabelSim
       if (ic <= 0 || ip <= 0) continue;
       if (!end_hits.hit(pred.nodes[pc].label, gt.nodes[gc->second].label)) continue;
       if (!end_hits.hit(pred.nodes[pp].label, gt.nodes[gp->second].label)) continue;
-      if (!rel_hits.hit(pe.relation, ge.relation)) continue;
+      if (!relation_hit(pe.relation, ge.relation, relation_vocab, s.triplet_top_k, s.triplet_threshold)) continue;
       tw[t][q] = big + 0.5 * (ic + ip);
     }
   }

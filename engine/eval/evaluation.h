@@ -45,7 +45,7 @@ struct EvalReport {
   }
   std::vector<std::pair<NodeId, NodeId>> node_matches;  // (GT node, predicted node)
   std::string label_similarity;     // names the measure used for labels
-  std::string relation_similarity;  // and for relation texts
+  std::string relation_similarity;  // and for relation texts (relation_similarity.h)
 };
 
 // A node is "tabletop" when its part-root (following part edges to the top)

@@ -1,6 +1,7 @@
 // The retrieval evaluation: GT vs GT, empty, and a hand-computed crafted case.
 #include "engine/eval/evaluation.h"
 #include "engine/eval/hungarian.h"
+#include "engine/eval/relation_similarity.h"
 #include "engine/labels/label_similarity.h"
 #include "ingest/sim/scenes.h"
 #include "tests/test_support.h"
@@ -163,6 +164,29 @@ TEST(EvalCli, JsonReportOfGroundTruthAgainstItself) {
   EXPECT_NE(table.out.find("  overall                100.0%"), std::string::npos) << table.out;
   const auto missing = test::run_fsg("eval '" + tmp.path("db") + "'");
   EXPECT_EQ(missing.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace fsg::eval
+
+namespace fsg::eval {
+namespace {
+
+TEST(RelationSimilarity, DiceOfWordSets) {
+  // 5 shared words of 7 and 5: 2 * 5 / 12.
+  EXPECT_NEAR(relation_similarity("pull to open or close a drawer", "pull to open or close"), 10.0 / 12.0, 1e-12);
+  // {control, turn, on, or, off} vs {control}: 2 / 6 ("turn" counts once).
+  EXPECT_NEAR(relation_similarity("control, turn on or turn off", "Control"), 2.0 / 6.0, 1e-12);
+  EXPECT_EQ(relation_similarity("", ""), 1.0);
+  EXPECT_EQ(relation_similarity("provide power", "rotate to flush"), 0.0);
+}
+
+TEST(RelationSimilarity, HitsByThresholdOrTopK) {
+  const std::vector<std::string> vocab{"control, turn on or turn off", "pull to open or close", "provide power"};
+  EXPECT_TRUE(relation_hit("rotate to adjust the setting", "rotate to adjust the temperature", {}, 5, 0.7));  // 0.8
+  EXPECT_TRUE(relation_hit("control", "control, turn on or turn off", vocab, 1, 0.7));  // 0.33, but ranked first
+  EXPECT_FALSE(relation_hit("pull to open or close", "control", {"control", "pull to open or close a drawer"}, 1, 0.7));
+  EXPECT_FALSE(relation_hit("control", "not in the vocabulary", vocab, 5, 0.7));
 }
 
 }  // namespace

@@ -12,10 +12,11 @@ add_library(fsg_cli STATIC
   cmd_ingest.cpp
   cmd_query.cpp
   cmd_repl.cpp
+  cmd_eval.cpp
 )
 target_link_libraries(fsg_cli
   PUBLIC fsg_storage fsg_labels nlohmann_json::nlohmann_json
-  PRIVATE fsg_ingest fsg_warnings fsg_sim fsg_pipeline)
+  PRIVATE fsg_ingest fsg_warnings fsg_sim fsg_pipeline fsg_eval)
 
 add_executable(fsg main.cpp)
 target_link_libraries(fsg PRIVATE fsg_cli fsg_warnings)

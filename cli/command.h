@@ -26,5 +26,6 @@ Command synth_command();
 Command ingest_command();
 Command query_command();  // cmd_query.cpp
 Command repl_command();   // cmd_repl.cpp
+Command eval_command();
 
 }  // namespace fsg::cli

@@ -24,6 +24,7 @@ const std::vector<Command>& commands() {
       ingest_command(),
       query_command(),
       repl_command(),
+      eval_command(),
   };
   return all;
 }

@@ -10,9 +10,19 @@ namespace {
 using namespace fsg::cli;
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {init_command(),   import_command(), export_command(),
-                                           scenes_command(), stats_command(),  show_command(),
-                                           validate_command(), query_command(), repl_command()};
+  // One command per line keeps merges of new commands trivial.
+  static const std::vector<Command> all = {
+      init_command(),
+      import_command(),
+      export_command(),
+      scenes_command(),
+      stats_command(),
+      show_command(),
+      validate_command(),
+      label_command(),
+      query_command(),
+      repl_command(),
+  };
   return all;
 }
 

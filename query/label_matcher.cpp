@@ -1,5 +1,7 @@
 #include "query/label_matcher.h"
 
+#include <algorithm>
+
 #include <cctype>
 #include <string>
 #include <vector>
@@ -34,33 +36,6 @@ std::vector<std::string> alternatives(std::string_view label) {
   return out;
 }
 
-std::string head_noun(const std::string& phrase) {
-  // "chest of drawers" -> "chest": the head precedes "of"; otherwise the last word.
-  const std::size_t of = phrase.find(" of ");
-  const std::string core = of == std::string::npos ? phrase : phrase.substr(0, of);
-  const std::size_t sp = core.rfind(' ');
-  std::string h = sp == std::string::npos ? core : core.substr(sp + 1);
-  if (h.size() > 3 && h.back() == 's' && h[h.size() - 2] != 's') h.pop_back();
-  return h;
-}
-
-// Head-noun matcher: `handle` matches "drawer handle", not "handle bar".
-// The open-vocabulary synonyms come from fsg::LabelSimilarity once linked.
-class HeadNounMatcher final : public LabelMatcher {
- public:
-  double match(std::string_view term, std::string_view label) const override {
-    const std::string t = normalise(term);
-    double best = 0.0;
-    for (const std::string& alt : alternatives(label)) {
-      if (alt == t) return 1.0;
-      if (head_noun(alt) == head_noun(t) && (t.find(' ') == std::string::npos || alt.find(t) != std::string::npos))
-        best = std::max(best, 0.9);
-    }
-    return best;
-  }
-  std::string name() const override { return "head-noun"; }
-};
-
 }  // namespace
 
 bool exact_label_match(std::string_view term, std::string_view label) {
@@ -71,9 +46,5 @@ bool exact_label_match(std::string_view term, std::string_view label) {
   return false;
 }
 
-const LabelMatcher& default_label_matcher() {
-  static const HeadNounMatcher m;
-  return m;
-}
 
 }  // namespace fsg::ql

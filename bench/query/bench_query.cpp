@@ -4,7 +4,7 @@
 // run, on synthetic kitchens of 10^3, 10^5 and 10^6 nodes. Prints p50/p99 and
 // the ratio, and checks both give the same answer set.
 //
-//   bench_query [--max N] [--reps R] [--dir DIR]
+//   bench_query [--max N] [--only N] [--reps R] [--dir DIR]
 #include "fsg/query.h"
 #include "storage/store.h"
 
@@ -133,18 +133,20 @@ Stats time_it(int reps, const std::function<std::size_t()>& f, std::size_t& answ
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::int64_t max_n = 1000000;
+  std::int64_t max_n = 1000000, only = 0;
   int reps = 200;
   std::string dir = std::filesystem::temp_directory_path().string();
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--max")) max_n = std::atoll(argv[i + 1]);
     if (!std::strcmp(argv[i], "--reps")) reps = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--dir")) dir = argv[i + 1];
+    if (!std::strcmp(argv[i], "--only")) only = std::atoll(argv[i + 1]);
   }
   std::printf("%-9s %-44s %7s %10s %10s %12s %12s %8s\n", "nodes", "query", "answers", "p50 ms", "p99 ms",
               "brute p50", "brute p99", "speed-up");
   for (std::int64_t n : {1000LL, 100000LL, 1000000LL}) {
     if (n > max_n) break;
+    if (only && n != only) continue;
     const std::string path = dir + "/fsg_bench_query_" + std::to_string(n) + ".fsg";
     std::filesystem::remove(path);
     const SceneGraph g = synthetic(n);

@@ -54,12 +54,12 @@ TEST(QueryApi, ErrorsAndNotesComeBackAsResults) {
   EXPECT_TRUE(empty.ok());
   EXPECT_TRUE(empty.rows().empty());
   EXPECT_EQ(empty.note(), "term 'unicorn' matched no node in scene 'demo_kitchen'");
-  const fsg::ql::Result count = conn.execute("count knob <- panel");
+  const fsg::ql::Result count = conn.execute("count knob <- \"control panel\"");
   EXPECT_EQ(count.kind(), fsg::ql::StatementKind::Count);
   EXPECT_EQ(count.count(), 5);
   fsg::ql::QueryOptions limited;
   limited.limit = 2;
-  const fsg::ql::Result lim = conn.execute("knob <- panel", limited);
+  const fsg::ql::Result lim = conn.execute("knob <- \"control panel\"", limited);
   EXPECT_EQ(lim.rows().size(), 2u);
   EXPECT_EQ(lim.total_rows(), 5u);
   EXPECT_EQ(lim.note(), "showing 2 of 5 rows");

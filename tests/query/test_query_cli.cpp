@@ -47,7 +47,7 @@ TEST(QueryCli, JsonOutputHasTheRowFields) {
   r = run_fsg("query " + q(db) + " unicorn --json");
   ASSERT_EQ(r.exit_code, 0);
   EXPECT_EQ(nlohmann::json::parse(r.out)["note"], "term 'unicorn' matched no node in scene 'demo_kitchen'");
-  r = run_fsg("query " + q(db) + " 'knob <- panel' --json --limit 2");
+  r = run_fsg("query " + q(db) + " 'knob <- \"control panel\"' --json --limit 2");
   EXPECT_EQ(nlohmann::json::parse(r.out)["rows"].size(), 2u);
 }
 
@@ -72,7 +72,7 @@ TEST(QueryCli, ReplRunsScriptsFromStdin) {
       ".scenes\n"
       ".use demo_kitchen\n"
       "count knob <-\n"
-      "  panel\n"
+      "  \"control panel\"\n"
       "knob[top\n"
       "  ] <- lid\n"
       "knob nera lamp\n"

@@ -51,7 +51,7 @@ Access choose_probe_index(const SceneData& s, ast::SpatialOp op, double d, std::
   // largest half-diagonal of the scene, so one huge node makes it poor.
   const double n = static_cast<double>(s.nodes.size());
   const double density = n / scene_volume(s);
-  const double typical = std::max(0.05, s.max_half_diagonal * 0.25);
+  const double typical = s.median_half_diagonal;
   const double rt_side = 2 * (typical + d);
   const double rt_hits = std::min(n, density * rt_side * rt_side * rt_side);
   const double kd_r = d + typical + s.max_half_diagonal;

@@ -30,7 +30,13 @@ SceneData SceneData::build(const Scene& scene, std::vector<Node> nodes, std::vec
     d.max_half_diagonal = std::max(d.max_half_diagonal, 0.5 * node.box.diagonal());
     if (!node.box.is_empty()) d.bounds.extend(node.box);
   }
-  if (n > 0) d.centroid_mean /= static_cast<double>(n);
+  if (n > 0) {
+    d.centroid_mean /= static_cast<double>(n);
+    std::vector<double> half(n);
+    for (Index i = 0; i < n; ++i) half[i] = 0.5 * d.nodes[i].box.diagonal();
+    std::nth_element(half.begin(), half.begin() + static_cast<long>(n / 2), half.end());
+    d.median_half_diagonal = half[n / 2];
+  }
   for (std::uint32_t e = 0; e < d.edges.size(); ++e) {
     const Edge& edge = d.edges[e];
     auto c = d.by_id.find(edge.child_id), p = d.by_id.find(edge.parent_id);

@@ -5,6 +5,7 @@ fsg_test(test_query
   query/test_positions.cpp
   query/test_query_api.cpp
   query/test_query_cli.cpp
+  query/test_planner.cpp
 )
 target_link_libraries(test_query PRIVATE fsg_query_core)
 

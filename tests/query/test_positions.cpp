@@ -204,3 +204,14 @@ TEST(QueryPositions, ColumnsJoinWhenTheGapIsAtMostMaxOfHalfTheMedianExtentAndTwo
       EXPECT_EQ(first, (std::vector<fsg::NodeId>{2}));
   }
 }
+
+TEST(QueryPositions, StackedChildrenGiveFrontTowardTheirMean) {
+  auto b = dresser(false);
+  const SceneData& d = b->data;
+  // One column of knobs (x = 0.25, y = 1.48): no horizontal spread, so front
+  // points from the dresser's centroid (0.5, 1.75) toward their mean.
+  const auto f = fsg::ql::parent_frame(d, d.index_of(1), {}, {d.index_of(2), d.index_of(3), d.index_of(4)});
+  EXPECT_EQ(f.source, "part children (stacked)");
+  const Eigen::Vector3d expect = Eigen::Vector3d(0.25 - 0.5, 1.48 - 1.75, 0).normalized();
+  EXPECT_NEAR((f.front - expect).norm(), 0.0, 1e-12);
+}

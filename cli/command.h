@@ -22,6 +22,8 @@ Command stats_command();
 Command show_command();
 Command validate_command();
 Command label_command();
+Command synth_command();
+Command ingest_command();
 Command query_command();  // cmd_query.cpp
 Command repl_command();   // cmd_repl.cpp
 

@@ -20,6 +20,8 @@ const std::vector<Command>& commands() {
       show_command(),
       validate_command(),
       label_command(),
+      synth_command(),
+      ingest_command(),
       query_command(),
       repl_command(),
   };

@@ -10,6 +10,13 @@
 
 namespace {
 
+// Exact matching keeps the target free of WordNet (the label library has its own tests).
+class ExactMatcher final : public fsg::ql::LabelMatcher {
+ public:
+  double match(std::string_view t, std::string_view l) const override { return fsg::ql::exact_label_match(t, l) ? 1 : 0; }
+  std::string name() const override { return "exact"; }
+};
+
 // A small scene (cabinet, drawers, handles, a remote switch) to bind against.
 const fsg::ql::SceneData& scene() {
   static const fsg::ql::SceneData data = [] {
@@ -46,9 +53,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const fsg::ql::ast::Statement st = fsg::ql::parse_statement(text);
     if (!st.chain.terms.empty()) {
+      static const ExactMatcher matcher;
       fsg::ql::LabelScoreCache cache;
       const fsg::ql::BoundChain b = fsg::ql::bind_chain(st.chain, st.answer ? &*st.answer : nullptr, scene(),
-                                                        fsg::ql::default_label_matcher(), cache, text);
+                                                        matcher, cache, text);
       (void)b;
     }
   } catch (const fsg::ql::QueryError& e) {

@@ -7,6 +7,7 @@ add_library(fsg_query_core STATIC
   errors.cpp
   parse.cpp
   label_matcher.cpp
+  label_matcher_default.cpp
   scene_data.cpp
   scene_data_load.cpp
   positions.cpp
@@ -21,7 +22,7 @@ add_library(fsg_query_core STATIC
 target_include_directories(fsg_query_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/public>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(fsg_query_core PUBLIC fsg_storage Eigen3::Eigen PRIVATE fsg_grammar nlohmann_json::nlohmann_json fsg_warnings)
+target_link_libraries(fsg_query_core PUBLIC fsg_storage Eigen3::Eigen PRIVATE fsg_grammar fsg_labels nlohmann_json::nlohmann_json fsg_warnings)
 
 add_library(fsg_query SHARED api_export.cpp)
 add_library(fsg::query ALIAS fsg_query)

@@ -20,8 +20,9 @@ class LabelMatcher {
 // with the whole label or one of its " / " alternatives. Score 1.
 bool exact_label_match(std::string_view term, std::string_view label);
 
-// The project's open-vocabulary matcher (fsg::LabelSimilarity: head noun,
-// WordNet synonyms, alternatives); score = similarity when it matches.
+// The project's open-vocabulary matcher (fsg::LabelSimilarity::shared():
+// head noun, WordNet synonyms, alternatives). Score = max(similarity, its
+// match threshold 0.75) when LabelSimilarity::matches(term, label), else 0.
 const LabelMatcher& default_label_matcher();
 
 }  // namespace fsg::ql

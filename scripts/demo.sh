@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# The main job on the bundled example: dependencies, build, then import the
-# hand-made kitchen graph into a fresh database and print what it holds.
+# The main job on bundled data: dependencies, build, then
+#  1. ingest the bundled simulated kitchen sequence (RGB-D frames + front-end
+#     detections) into a fresh database and ask it questions;
+#  2. import the hand-made kitchen graph and ask it the manipulation questions
+#     the query language was made for.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -8,9 +11,16 @@ scripts/build.sh
 FSG=build/cli/fsg
 DB="${FSG_DEMO_DB:-build/demo.fsg}"
 rm -f "$DB" "$DB-wal" "$DB-shm"
-echo "== fsg import $DB examples/kitchen-graph.json"
-"$FSG" import "$DB" examples/kitchen-graph.json
-echo "== fsg stats $DB"
-"$FSG" stats "$DB"
-echo "== fsg show $DB oven-1-panel"
-"$FSG" show "$DB" oven-1-panel
+run() { echo; echo "\$ fsg $*"; "$FSG" "$@"; }
+
+run ingest "$DB" examples/kitchen-sequence --scene kitchen_sim --quiet
+run stats "$DB" --scene kitchen_sim
+run query "$DB" --scene kitchen_sim 'count handle <- drawer <- cabinet'
+run query "$DB" --scene kitchen_sim 'cap <- bottle' --limit 3
+run query "$DB" --scene kitchen_sim 'knob <<- cabinet' --limit 3
+
+run import "$DB" examples/kitchen-graph.json
+run query "$DB" --scene demo_kitchen 'handle <- drawer[top] <- ="cabinet" near kettle'
+run query "$DB" --scene demo_kitchen 'switch <-[remote] "ceiling light"'
+run query "$DB" --scene demo_kitchen 'knob[2 from left] <- "control panel" <- oven'
+run query "$DB" --scene demo_kitchen 'explain handle <- "cabinet door" <- "kitchen cabinet"'

@@ -1,19 +1,12 @@
 #include "engine/edge_candidates.h"
+#include "tests/engine/masks.h"
 
 #include <gtest/gtest.h>
 
 namespace fsg {
 namespace {
 
-Mask block(int x0, int y0, int w, int h) {
-  Mask m;
-  m.x0 = x0;
-  m.y0 = y0;
-  m.width = w;
-  m.height = h;
-  m.bits.assign(static_cast<std::size_t>(w) * h, 1);
-  return m;
-}
+using fsg::test::block;
 
 TEST(Camc, SmallMaskWithFiveByFiveDilation) {
   const Mask object = block(10, 10, 3, 3);  // x, y in 10..12

@@ -1,4 +1,5 @@
 #include "engine/lifting.h"
+#include "tests/engine/masks.h"
 
 #include <gtest/gtest.h>
 
@@ -14,15 +15,7 @@ CameraIntrinsics small_camera() {
   return K;
 }
 
-Mask block(int x0, int y0, int w, int h) {
-  Mask m;
-  m.x0 = x0;
-  m.y0 = y0;
-  m.width = w;
-  m.height = h;
-  m.bits.assign(static_cast<std::size_t>(w) * h, 1);
-  return m;
-}
+using fsg::test::block;
 
 TEST(Lifting, DropsInvalidDepthAndTheBackgroundLayer) {
   Frame f;

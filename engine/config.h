@@ -82,6 +82,11 @@ struct EdgeConfig {
   double kl_floor{1e-6};          // z_prev floor of a new candidate under the KL variant
   bool null_parent{true};         // keep a null parent with L = 0 (ref)
   double provisional_margin{0.05};
+  // Nodes observed in fewer frames are left out of the decided graph: they
+  // get no parent, are no candidate parent, and are stored as retired. 1 =
+  // keep all (the paper is silent; the reference's lineage drops objects seen
+  // fewer than 3 times). docs/ingest.md, "Node support".
+  std::int64_t min_node_observations{1};
 };
 
 struct HierarchyConfig {

@@ -13,19 +13,26 @@ CandidateState* EdgePosterior::find(NodeId parent) {
   return nullptr;
 }
 
-void EdgePosterior::observe(NodeId parent, double s2d) {
-  CandidateState* c = find(parent);
-  if (!c) {
-    CandidateState fresh;
-    fresh.parent = parent;
-    fresh.log_z = -std::numeric_limits<double>::infinity();
-    // Keep the null parent last.
-    auto pos = candidates_.end();
-    if (!candidates_.empty() && candidates_.back().parent == kNoNode) pos = candidates_.end() - 1;
-    c = &*candidates_.insert(pos, fresh);
+CandidateState& EdgePosterior::find_or_add(NodeId parent) {
+  if (CandidateState* c = find(parent)) return *c;
+  CandidateState fresh;
+  fresh.parent = parent;
+  fresh.log_z = -std::numeric_limits<double>::infinity();
+  // Keep the null parent last.
+  auto pos = candidates_.end();
+  if (!candidates_.empty() && candidates_.back().parent == kNoNode) pos = candidates_.end() - 1;
+  return *candidates_.insert(pos, fresh);
+}
+
+void EdgePosterior::observe_frame(const std::vector<std::pair<NodeId, double>>& pairs) {
+  const std::pair<NodeId, double>* best = nullptr;
+  for (const auto& pair : pairs) {
+    CandidateState& c = find_or_add(pair.first);
+    c.log_odds += logit(pair.second);
+    c.observations += 1;
+    if (!best || pair.second > best->second) best = &pair;
   }
-  c->log_odds += logit(s2d);
-  c->observations += 1;
+  if (best) find(best->first)->top1 += 1;
 }
 
 void EdgePosterior::update(const EdgeConfig& config) {
@@ -49,14 +56,15 @@ void EdgePosterior::update(const EdgeConfig& config) {
   }
 }
 
-std::optional<EdgeDecision> EdgePosterior::decide(const EdgeConfig& config, bool by_count) const {
+std::optional<EdgeDecision> EdgePosterior::decide(const EdgeConfig& config, bool by_count,
+                                                  const std::function<bool(NodeId)>& eligible) const {
   const CandidateState* best = nullptr;
   for (const auto& c : candidates_) {
-    if (c.parent == kNoNode) continue;
+    if (c.parent == kNoNode || (eligible && !eligible(c.parent))) continue;
     if (!best) { best = &c; continue; }
     bool better;
     if (by_count) {
-      better = c.observations != best->observations ? c.observations > best->observations
+      better = c.top1 != best->top1             ? c.top1 > best->top1
                : c.log_odds != best->log_odds      ? c.log_odds > best->log_odds
                                                    : c.parent < best->parent;
     } else {

@@ -10,6 +10,7 @@
 #include "engine/config.h"
 #include "engine/graph.h"
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -18,7 +19,8 @@ namespace fsg {
 struct CandidateState {
   NodeId parent{kNoNode};
   double log_odds{0.0};
-  std::int64_t observations{0};
+  std::int64_t observations{0};  // frames the pair was observed in
+  std::int64_t top1{0};          // ... in which it was the child's best-scoring pair (No-GO-Count)
   double z{0.0};
   double log_z{0.0};
   double decision() const { return log_odds + log_z; }
@@ -34,13 +36,19 @@ struct EdgeDecision {
 
 class EdgePosterior {
  public:
-  // Adds one frame's evidence for parent <- this child (s2d in (0, 1)).
-  void observe(NodeId parent, double s2d);
+  // Adds one frame's evidence: every (parent, s2d) pair observed for this
+  // child in the frame (s2d in (0, 1)); the highest s2d (ties: first) is the
+  // frame's top-1 observation.
+  void observe_frame(const std::vector<std::pair<NodeId, double>>& pairs);
+  void observe(NodeId parent, double s2d) { observe_frame({{parent, s2d}}); }
   // Solves the distribution with the configured solver (z_prev = the last z).
   void update(const EdgeConfig& config);
   // The chosen parent; empty when there is no real candidate. `by_count` is
-  // the No-GO-Count ablation (most observations, ties by larger L, then lower id).
-  std::optional<EdgeDecision> decide(const EdgeConfig& config, bool by_count) const;
+  // the No-GO-Count ablation: the paper's "Top-1 2D observation count" (most
+  // frames as the best-scoring pair; ties by larger L, then lower id).
+  // `eligible` (when given) filters the real parents considered.
+  std::optional<EdgeDecision> decide(const EdgeConfig& config, bool by_count,
+                                     const std::function<bool(NodeId)>& eligible = {}) const;
 
   const std::vector<CandidateState>& candidates() const { return candidates_; }
   std::vector<CandidateState>& mutable_candidates() { return candidates_; }
@@ -49,6 +57,7 @@ class EdgePosterior {
  private:
   std::vector<CandidateState> candidates_;  // real parents first in insertion order; null kept last
   CandidateState* find(NodeId parent);
+  CandidateState& find_or_add(NodeId parent);
 };
 
 }  // namespace fsg

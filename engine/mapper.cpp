@@ -191,17 +191,17 @@ FrameReport Mapper::process(const Frame& frame) {
   // 2D edge candidates -> evidence -> re-solved distributions.
   t0 = Clock::now();
   const auto cands = edge_candidates(frame, roles, map_, config_.candidates);
-  std::set<NodeId> touched;
+  std::map<NodeId, std::vector<std::pair<NodeId, double>>> frame_pairs;  // child -> (parent, s2d)
   for (const auto& c : cands) {
     const NodeId o = node_of[c.object], f = node_of[c.fine];
     if (o == kNoNode || f == kNoNode) continue;  // not reconstructed in 3D
-    posteriors_[f].observe(o, c.s2d);
-    touched.insert(f);
+    frame_pairs[f].emplace_back(o, c.s2d);
     ++report.edge_candidates;
     report.fallback_scores += c.fallback;
   }
-  for (NodeId f : touched) {
+  for (const auto& [f, pairs] : frame_pairs) {
     EdgePosterior& p = posteriors_[f];
+    p.observe_frame(pairs);
     p.update(config_.edges);
     delta_.children.insert(f);
     for (const auto& c : p.candidates())
@@ -232,14 +232,30 @@ FrameReport Mapper::process(const Frame& frame) {
   return report;
 }
 
+bool Mapper::established(NodeId id) const {
+  const MapNode* v = node(id);
+  return v && v->observations >= config_.edges.min_node_observations;
+}
+
+std::vector<NodeId> Mapper::fine_nodes() const {
+  std::vector<NodeId> out;
+  for (const auto& [f, p] : posteriors_) {
+    (void)p;
+    out.push_back(f);
+  }
+  return out;
+}
+
 std::vector<Edge> Mapper::edges(bool shaped) const {
   std::vector<Edge> out;
   const bool by_count = config_.ablation == Ablation::NoGoCount;
+  const auto eligible = [this](NodeId id) { return established(id); };
   std::map<NodeId, std::size_t> edge_of;
   std::vector<HierarchyInput> fine;
   std::map<NodeId, const MapNode*> objects;
   for (const auto& [f, p] : posteriors_) {
-    const auto d = p.decide(config_.edges, by_count);
+    if (!established(f)) continue;
+    const auto d = p.decide(config_.edges, by_count, eligible);
     if (!d) continue;
     const MapNode* child = node(f);
     Edge e;
@@ -261,7 +277,7 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
   if (config_.ablation == Ablation::Hierarchy2D) {
     for (const auto& [u, c] : carrier_2d_) {
       const auto it = edge_of.find(u);
-      if (it == edge_of.end()) continue;
+      if (it == edge_of.end() || !established(c)) continue;
       out[it->second].parent_id = c;
       out[it->second].relation = map_.relation(node(u)->label, Role::Carrier);
     }
@@ -315,6 +331,7 @@ SceneGraph Mapper::graph(bool with_geometry, bool shaped) const {
     nd.observation_count = v.observations;
     nd.first_frame = v.first_frame;
     nd.last_frame = v.last_frame;
+    nd.status = established(v.id) ? NodeStatus::Active : NodeStatus::Retired;
     g.nodes.push_back(nd);
     if (with_geometry) {
       PointCloud pc;
@@ -341,7 +358,7 @@ MapperDelta Mapper::take_delta() {
 
 namespace {
 constexpr std::uint32_t kStateMagic = 0x46534745;  // "FSGE"
-constexpr std::uint32_t kStateVersion = 1;
+constexpr std::uint32_t kStateVersion = 2;  // 2: candidates keep their top-1 count
 }  // namespace
 
 std::vector<std::uint8_t> Mapper::save_state(bool with_points) const {
@@ -389,6 +406,7 @@ std::vector<std::uint8_t> Mapper::save_state(bool with_points) const {
       w.i64(c.parent);
       w.f64(c.log_odds);
       w.i64(c.observations);
+      w.i64(c.top1);
       w.f64(c.z);
       w.f64(c.log_z);
     }
@@ -410,7 +428,8 @@ std::vector<std::uint8_t> Mapper::save_state(bool with_points) const {
 void Mapper::load_state(const std::vector<std::uint8_t>& bytes, const std::function<PointCloud(NodeId)>& points) {
   StateReader r(bytes, "engine state");
   if (r.u32() != kStateMagic) throw std::invalid_argument("engine state: not an fsg engine snapshot");
-  if (r.u32() != kStateVersion) throw std::invalid_argument("engine state: unsupported snapshot version");
+  if (r.u32() != kStateVersion)
+    throw std::invalid_argument("engine state: snapshot from another fsg version (ingest again without --resume)");
   const bool with_points = r.u32() != 0;
   if (!with_points && !points) throw std::invalid_argument("engine state: snapshot without points needs a point source");
   Mapper fresh(config_, map_, K_, J_);
@@ -463,12 +482,13 @@ void Mapper::load_state(const std::vector<std::uint8_t>& bytes, const std::funct
   for (std::uint64_t i = 0; i < npost; ++i) {
     const NodeId f = r.i64();
     EdgePosterior& p = fresh.posteriors_[f];
-    const std::uint64_t nc = r.count(40);
+    const std::uint64_t nc = r.count(48);
     for (std::uint64_t k = 0; k < nc; ++k) {
       CandidateState c;
       c.parent = r.i64();
       c.log_odds = r.f64();
       c.observations = r.i64();
+      c.top1 = r.i64();
       c.z = r.f64();
       c.log_z = r.f64();
       p.mutable_candidates().push_back(c);

@@ -59,6 +59,10 @@ class Mapper {
   // and candidate history are not kept in memory (see take_delta).
   SceneGraph graph(bool with_geometry, bool shaped) const;
   std::vector<Edge> edges(bool shaped) const;
+  // Seen in at least edges.min_node_observations frames: part of the decided graph.
+  bool established(NodeId id) const;
+  // Nodes with a candidate-parent distribution (the children edges() decides).
+  std::vector<NodeId> fine_nodes() const;
   std::vector<Candidate> candidates(NodeId child) const;
   const MapNode* node(NodeId id) const;
   std::size_t node_count() const { return nodes_.size(); }

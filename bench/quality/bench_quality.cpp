@@ -1,89 +1,185 @@
-// bench_quality: the full method and its three ablations on a noisy suite,
-// printed as the paper's ablation tables (node recall O/C/U/table-top/overall,
-// triplet recall hierarchical/table-top/overall) plus ingest speed. The
-// baseline of the ratio column is the full method in the same process.
+// bench_quality SUITE_DIR [--misses]: the full method and its three ablations
+// on the simulator's benchmark suite (scripts/make-bench-suite.sh, issue-4
+// suite: kitchen, bedroom, tabletop), printed as the paper's ablation tables:
+// node recall O/C/U/tabletop/overall, triplet recall hierarchical/tabletop/
+// overall, micro-averaged over the sequences, plus ingest speed. The ratio
+// column's baseline is the full method in the same process.
 //
-// The suite is bench/quality/noisy_suite.h (rendered box kitchens with the
-// front-end failure modes the paper targets); label similarity J is the
-// engine's token similarity, label matching in the evaluation is exact.
-#include "bench/quality/evaluate.h"
-#include "engine/mapper.h"
+// Each variant runs exactly what `fsg ingest SEQ [--ablation A]` runs
+// (run_ingest into a fresh store), and each scene is scored exactly as
+// `fsg eval DB --gt SEQ/gt.json` scores it (fsg_eval with the project's label
+// similarity). --misses lists, per variant, the ground-truth edges whose
+// matched child does not hang under the match of its parent.
+#include "engine/eval/evaluation.h"
+#include "engine/labels/label_similarity.h"
+#include "ingest/pipeline/ingest_run.h"
+#include "storage/interchange/graph_json.h"
 
-#include <chrono>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
 
 using namespace fsg;
-using namespace fsg::quality;
+namespace fs = std::filesystem;
+
+struct Sequence {
+  std::string name;
+  std::string dir;
+  SceneGraph truth;
+};
+
+struct Variant {
+  std::string name;
+  EngineConfig config;
+};
+
+std::vector<Sequence> load_suite(const std::string& dir) {
+  std::vector<Sequence> suite;
+  if (!fs::is_directory(dir)) throw std::runtime_error(dir + ": not a folder");
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const fs::path gt = e.path() / "gt.json";
+    if (!e.is_directory() || !fs::exists(gt)) continue;
+    std::vector<SceneGraph> graphs = read_graph_json_file(gt.string());
+    if (graphs.size() != 1) throw std::runtime_error(gt.string() + ": expected one ground-truth scene");
+    suite.push_back({e.path().filename().string(), e.path().string(), std::move(graphs.front())});
+  }
+  std::sort(suite.begin(), suite.end(), [](const Sequence& a, const Sequence& b) { return a.name < b.name; });
+  if (suite.empty())
+    throw std::runtime_error(dir + ": no sequence with a gt.json; make the suite with scripts/make-bench-suite.sh " + dir);
+  return suite;
+}
+
+std::vector<Variant> variants() {
+  std::vector<Variant> v(7);
+  v[0].name = "full";
+  v[1].name = "Assoc-OpenFG";
+  v[1].config.ablation = Ablation::AssocOpenFG;
+  v[2].name = "No-GO-Count";
+  v[2].config.ablation = Ablation::NoGoCount;
+  v[3].name = "2D-Hierarchy";
+  v[3].config.ablation = Ablation::Hierarchy2D;
+  // The project's options (docs/ingest.md): distance to the node's points
+  // visible in the frame; τ_d from the larger of node and detection; node support.
+  v[4].name = "full+visible";
+  v[4].config.association.visible_centroid = VisibleCentroid::Always;
+  v[5].name = "full+vis+size";
+  v[5].config.association.visible_centroid = VisibleCentroid::Always;
+  v[5].config.association.gate_uses_detection_size = true;
+  // Nodes seen in fewer than 3 frames retired (edges.min_node_observations).
+  v[6].name = "full+min-obs-3";
+  v[6].config.edges.min_node_observations = 3;
+  return v;
+}
+
+const Node* find_node(const SceneGraph& g, NodeId id) {
+  for (const Node& n : g.nodes)
+    if (n.id == id) return &n;
+  return nullptr;
+}
+
+// The node-matching view of a missed triplet: the triplet protocol matches
+// triplets on its own, so this is a diagnostic, not the metric.
+void print_misses(const Sequence& s, const SceneGraph& predicted, const eval::EvalReport& r) {
+  std::map<NodeId, NodeId> match(r.node_matches.begin(), r.node_matches.end());
+  std::map<NodeId, std::vector<NodeId>> parents;
+  for (const Edge& e : predicted.edges) parents[e.child_id].push_back(e.parent_id);
+  for (const Edge& e : s.truth.edges) {
+    const Node* child = find_node(s.truth, e.child_id);
+    const Node* parent = find_node(s.truth, e.parent_id);
+    const auto mc = match.find(e.child_id);
+    const auto mp = match.find(e.parent_id);
+    std::string why;
+    if (mc == match.end()) why = "child not matched";
+    else if (mp == match.end()) why = "parent not matched";
+    else {
+      const std::vector<NodeId>& ps = parents[mc->second];
+      if (std::find(ps.begin(), ps.end(), mp->second) != ps.end()) continue;
+      const Node* got = ps.empty() ? nullptr : find_node(predicted, ps.front());
+      why = "predicted parent: " + (got ? got->label + " (" + to_string(got->role) + ")" : std::string("none"));
+    }
+    std::printf("    %-12s %s %lld <- %s %lld (%s): %s\n", s.name.c_str(), parent ? parent->label.c_str() : "?",
+                static_cast<long long>(e.parent_id), child ? child->label.c_str() : "?",
+                static_cast<long long>(e.child_id), to_string(e.kind), why.c_str());
+  }
+}
+
+std::string pct(const eval::Recall& r) {
+  char b[16];
+  if (r.total == 0) return "-";
+  std::snprintf(b, sizeof b, "%.1f", r.percent());
+  return b;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  const int scenes = argc > 1 ? std::max(1, std::atoi(argv[1])) : 6;
-  const int frames = argc > 2 ? std::max(2, std::atoi(argv[2])) : 30;
-  const int seeds = argc > 3 ? std::max(1, std::atoi(argv[3])) : 2;
-  NoiseModel noise;
-  noise.clean = std::getenv("FSG_QUALITY_CLEAN") != nullptr;
-  std::printf("bench_quality: %d scenes x %d seeds, %d frames each at 320x240, %s detections\n", scenes, seeds, frames,
-              noise.clean ? "clean" : "noisy");
-  std::vector<SuiteScene> suite;
-  for (int s = 0; s < seeds; ++s)
-    for (int i = 0; i < scenes; ++i) suite.push_back(make_scene(i, static_cast<std::uint32_t>(s + 1), frames, noise));
-
-  struct Variant {
-    const char* name;
-    Ablation ablation;
-    VisibleCentroid centroid;
-    bool detection_size{false};
-  };
-  // The last rows are the full method with the project's optional association
-  // variants (distance to the node's visible points; τ_d from the larger of
-  // node and detection; docs/method.md).
-  const Variant variants[] = {{"full", Ablation::None, VisibleCentroid::Never},
-                              {"Assoc-OpenFG", Ablation::AssocOpenFG, VisibleCentroid::Never},
-                              {"No-GO-Count", Ablation::NoGoCount, VisibleCentroid::Never},
-                              {"2D-Hierarchy", Ablation::Hierarchy2D, VisibleCentroid::Never},
-                              {"full+visible", Ablation::None, VisibleCentroid::Always},
-                              {"full+vis+size", Ablation::None, VisibleCentroid::Always, true}};
-  std::printf("\n%-13s | %6s %6s %6s %9s %8s | %6s %9s %8s | %7s\n", "method", "O", "C", "U", "table-top", "overall",
-              "hier.", "table-top", "overall", "frames/s");
-  std::printf("--------------+--------------------------------------------+----------------------------+---------\n");
-  double full_fps = 0;
-  for (const Variant& v : variants) {
-    const char* name = v.name;
-    const Ablation ablation = v.ablation;
-    const bool baseline = ablation == Ablation::None && v.centroid == VisibleCentroid::Never;
-    EngineConfig c;
-    c.ablation = ablation;
-    c.association.visible_centroid = v.centroid;
-    c.association.gate_uses_detection_size = v.detection_size;
-    Recall total;
-    std::size_t frames_done = 0;
-    double seconds = 0;
-    for (const SuiteScene& sc : suite) {
-      Mapper m(c, InteractabilityMap::default_map(), suite_camera());
-      const auto t0 = std::chrono::steady_clock::now();
-      for (const Frame& f : sc.frames) m.process(f);
-      const SceneGraph g = m.graph(false, true);
-      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      frames_done += sc.frames.size();
-      total += evaluate(sc, g.nodes, g.edges, m.interactability());
-      if (std::getenv("FSG_QUALITY_VERBOSE") && baseline)
-        for (const Node& n : g.nodes)
-          if (n.role == Role::Carrier)
-            std::fprintf(stderr, "%s node %lld %s obs %lld frames %lld-%lld box x %.2f..%.2f z %.2f..%.2f\n",
-                         sc.name.c_str(), static_cast<long long>(n.id), n.label.c_str(),
-                         static_cast<long long>(n.observation_count), static_cast<long long>(n.first_frame),
-                         static_cast<long long>(n.last_frame), n.box.min.x(), n.box.max.x(), n.box.min.z(),
-                         n.box.max.z());
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
+    std::fprintf(stderr, "usage: bench_quality SUITE_DIR [--misses]\n(make SUITE_DIR with scripts/make-bench-suite.sh)\n");
+    return 2;
+  }
+  const bool misses = argc > 2 && std::strcmp(argv[2], "--misses") == 0;
+  try {
+    const std::vector<Sequence> suite = load_suite(argv[1]);
+    const fs::path tmp = fs::temp_directory_path() / ("fsg-bench-quality-" + std::to_string(::getpid()));
+    fs::create_directories(tmp);
+    const LabelSimilarity& labels = LabelSimilarity::shared();
+    std::printf("bench_quality: %zu sequences from %s; labels: %s\n", suite.size(), argv[1], labels.name().c_str());
+    std::printf("\n%-14s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5s %5s | %s\n", "method", "O", "C", "U", "tabletop",
+                "overall", "hier.", "tabletop", "overall", "false", "w.par", "ingest frames/s (vs full)");
+    std::printf("---------------+-------------------------------------------+--------------------------+-------------+"
+                "--------------------\n");
+    double full_fps = 0;
+    for (const Variant& v : variants()) {
+      const fs::path db = tmp / "quality.db";
+      fs::remove(db);
+      fs::remove(tmp / "quality.db-wal");
+      fs::remove(tmp / "quality.db-shm");
+      Store store = Store::open(db.string(), OpenOptions{OpenOptions::Mode::Create});
+      eval::EvalReport total;
+      std::size_t frames = 0;
+      double seconds = 0;
+      if (misses) std::printf("  %s misses:\n", v.name.c_str());
+      for (const Sequence& s : suite) {
+        IngestRunOptions o;
+        o.sequence = s.dir;
+        o.scene = s.name;
+        o.config = v.config;
+        const IngestSummary sum = run_ingest(store, o);
+        frames += sum.frames_processed;
+        seconds += sum.seconds;
+        const SceneGraph predicted = store.read_scene_graph(sum.scene_id, false);
+        const eval::EvalReport r = eval::evaluate(predicted, s.truth, labels);
+        if (misses) print_misses(s, predicted, r);
+        eval::accumulate(total, r);
+      }
+      const double fps = double(frames) / seconds;
+      if (v.name == "full") full_fps = fps;
+      std::printf("%-14s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5zu %4.0f%% | %6.1f (%.2fx)\n", v.name.c_str(),
+                  pct(total.objects).c_str(), pct(total.carriers).c_str(), pct(total.units).c_str(),
+                  pct(total.tabletop_nodes).c_str(), pct(total.nodes_overall).c_str(), pct(total.hierarchical).c_str(),
+                  pct(total.tabletop_triplets).c_str(), pct(total.triplets_overall).c_str(), total.false_nodes,
+                  100 * total.wrong_parent_rate(), fps, fps / full_fps);
+      if (v.name == "full")
+        std::printf("%-14s | ground truth: %zu nodes, %zu triplets (%zu hierarchical, %zu tabletop); %zu frames\n", "",
+                    total.nodes_overall.total, total.triplets_overall.total, total.hierarchical.total,
+                    total.tabletop_triplets.total, frames);
+      std::fflush(stdout);
     }
-    const double fps = double(frames_done) / seconds;
-    if (baseline) full_fps = fps;
-    std::printf("%-13s | %6.1f %6.1f %6.1f %9.1f %8.1f | %6.1f %9.1f %8.1f | %7.0f (%.2fx)\n", name,
-                total.objects.pct(), total.carriers.pct(), total.units.pct(), total.tabletop_nodes.pct(),
-                total.nodes.pct(), total.hierarchical.pct(), total.tabletop_triplets.pct(), total.triplets.pct(), fps,
-                fps / full_fps);
-    if (baseline)
-      std::printf("%-13s | GT: %d nodes, %d triplets (%d hierarchical, %d table-top)\n", "", total.nodes.total,
-                  total.triplets.total, total.hierarchical.total, total.tabletop_triplets.total);
+    fs::remove_all(tmp);
+    std::printf("\nfalse: predicted nodes matched to no ground-truth node; w.par: matched units under the wrong parent.\n"
+                "Ingest frames/s: whole `fsg ingest` (PNG decoding, engine, store) at the suite's 320x240.\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_quality: %s\n", e.what());
+    return 1;
   }
   return 0;
 }

@@ -74,7 +74,13 @@ std::vector<char> tabletop_flags(const SceneGraph& g, double tabletop_extent) {
   return flags;
 }
 
-EvalReport evaluate(const SceneGraph& pred, const SceneGraph& gt, const LabelSimilarity& labels, const EvalSettings& s) {
+EvalReport evaluate(const SceneGraph& predicted, const SceneGraph& gt, const LabelSimilarity& labels,
+                    const EvalSettings& s) {
+  // Retired nodes are not predictions (queries skip them too); their edges go with them.
+  SceneGraph pred;
+  for (const Node& n : predicted.nodes)
+    if (n.status == NodeStatus::Active) pred.nodes.push_back(n);
+  pred.edges = predicted.edges;
   EvalReport rep;
   rep.label_similarity = labels.name();
   rep.relation_similarity = kRelationSimilarityName;
@@ -175,6 +181,22 @@ EvalReport evaluate(const SceneGraph& pred, const SceneGraph& gt, const LabelSim
     count(rep.triplets_overall, hit);
   }
   return rep;
+}
+
+void accumulate(EvalReport& total, const EvalReport& scene) {
+  for (auto member : {&EvalReport::objects, &EvalReport::carriers, &EvalReport::units, &EvalReport::tabletop_nodes,
+                      &EvalReport::nodes_overall, &EvalReport::hierarchical, &EvalReport::tabletop_triplets,
+                      &EvalReport::triplets_overall}) {
+    (total.*member).hits += (scene.*member).hits;
+    (total.*member).total += (scene.*member).total;
+  }
+  total.predicted_nodes += scene.predicted_nodes;
+  total.false_nodes += scene.false_nodes;
+  total.predicted_triplets += scene.predicted_triplets;
+  total.matched_units += scene.matched_units;
+  total.wrong_parent_units += scene.wrong_parent_units;
+  total.label_similarity = scene.label_similarity;
+  total.relation_similarity = scene.relation_similarity;
 }
 
 }  // namespace fsg::eval

@@ -52,6 +52,11 @@ struct EvalReport {
 // is an object whose box's largest side is at most `tabletop_extent`.
 std::vector<char> tabletop_flags(const SceneGraph& g, double tabletop_extent);
 
+// Micro-average over scenes (the paper's protocol): adds one scene's hits,
+// totals and diagnostics into `total`; node_matches are not kept.
+void accumulate(EvalReport& total, const EvalReport& scene);
+
+// Predicted nodes that are not Active (retired) are left out, with their edges.
 EvalReport evaluate(const SceneGraph& predicted, const SceneGraph& ground_truth, const LabelSimilarity& labels,
                     const EvalSettings& settings = {});
 

@@ -49,6 +49,7 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
   IngestOptions io;
   io.scene_name = o.scene.empty() ? info.name : o.scene;
   io.sequence_path = o.sequence;
+  if (o.config) io.config = *o.config;
   if (!o.config_file.empty()) {
     try {
       io.config = EngineConfig::from_json(read_file(o.config_file, "config file"));

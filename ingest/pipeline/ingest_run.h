@@ -18,6 +18,7 @@ struct IngestRunOptions {
   std::string sequence;            // folder
   std::string scene;               // default: the sequence's name
   std::string config_file;         // JSON over the defaults ("" = defaults)
+  std::optional<EngineConfig> config;  // instead of the defaults, when config_file is empty (embedders, benchmarks)
   std::optional<Ablation> ablation;
   std::size_t stride{1};
   std::size_t batch_frames{20};

@@ -115,10 +115,13 @@ FrameReport IngestSession::feed(const Frame& frame) {
   return r;
 }
 
-// Replaces the stored parent edge of each listed child.
+// Replaces the stored parent edge of every fine node by its edge in `edges`
+// (none when it has none now).
 void IngestSession::write_edges(const std::vector<Edge>& edges) {
   std::map<NodeId, const Edge*> by_child;
   for (const Edge& e : edges) by_child[e.child_id] = &e;
+  for (NodeId f : mapper_.fine_nodes())
+    if (!by_child.count(f) && store_id(f) != kNoNode) store_.delete_edges_of_child(store_id(f));
   for (const auto& [child, e] : by_child) {
     const NodeId c = store_id(child), p = store_id(e->parent_id);
     if (c == kNoNode || p == kNoNode) continue;
@@ -148,6 +151,7 @@ void IngestSession::commit() {
     n.observation_count = v->observations;
     n.first_frame = v->first_frame;
     n.last_frame = v->last_frame;
+    n.status = mapper_.established(id) ? NodeStatus::Active : NodeStatus::Retired;
     n.external_id = "engine:" + std::to_string(id);
     const auto it = ids_.find(id);
     if (it == ids_.end()) {
@@ -165,11 +169,9 @@ void IngestSession::commit() {
     o.node_id = store_id(o.node_id);
     store_.add_observation(o);
   }
-  // Edges and candidate distributions of the children that got evidence.
-  std::vector<Edge> changed;
-  for (const Edge& e : mapper_.edges(false))
-    if (d.children.count(e.child_id)) changed.push_back(e);
-  write_edges(changed);
+  // Every child's edge: a decision changes with the child's evidence and
+  // with its candidates becoming established (edges.min_node_observations).
+  write_edges(mapper_.edges(false));
   for (NodeId f : d.children) {
     std::vector<Candidate> cs = mapper_.candidates(f);
     for (Candidate& c : cs) {

@@ -61,6 +61,28 @@ TEST(EdgePosterior, SmoothedDecisionResistsTheFlipThatCountsMake) {
   EXPECT_NEAR(e.candidates()[1].log_odds, 4 * std::log(0.55 / 0.45), 1e-12);
 }
 
+TEST(EdgePosterior, NoGoCountCountsTopOnePairsNotPairObservations) {
+  // Three frames see both parents, B scoring higher; one frame sees only A.
+  EdgeConfig c;
+  EdgePosterior e;
+  const NodeId A = 1, B = 2;
+  for (int t = 0; t < 3; ++t) {
+    e.observe_frame({{A, 0.6}, {B, 0.9}});
+    e.update(c);
+  }
+  e.observe_frame({{A, 0.55}});
+  e.update(c);
+  const CandidateState& a = e.candidates()[0];
+  const CandidateState& b = e.candidates()[1];
+  EXPECT_EQ(a.observations, 4);
+  EXPECT_EQ(b.observations, 3);
+  EXPECT_EQ(a.top1, 1);  // only the frame without B
+  EXPECT_EQ(b.top1, 3);
+  EXPECT_EQ(e.decide(c, true)->parent, B);   // top-1 count 3 vs 1 (pair counts would pick A, 4 vs 3)
+  EXPECT_EQ(e.decide(c, false)->parent, B);  // L_B = 3 logit(0.9) = 6.59 vs L_A = 3 logit(0.6) + logit(0.55) = 1.42
+  EXPECT_NEAR(a.log_odds, 3 * std::log(0.6 / 0.4) + std::log(0.55 / 0.45), 1e-12);
+}
+
 TEST(EdgePosterior, TemporalSmoothingDampsASuddenSwitch) {
   // With z_prev concentrated on A, equal evidence for A and B leaves A ahead in z.
   EdgeConfig c;

@@ -145,6 +145,30 @@ TEST(Evaluation, GroundTruthAgainstItselfIsPerfectAndEmptyIsZero) {
   }
 }
 
+TEST(Evaluation, AccumulateMicroAveragesOverScenes) {
+  EvalReport a, b, total;
+  a.triplets_overall = {9, 10};
+  a.units = {1, 4};
+  a.false_nodes = 2;
+  a.matched_units = 3;
+  a.wrong_parent_units = 1;
+  b.triplets_overall = {1, 20};
+  b.units = {0, 0};
+  b.false_nodes = 5;
+  b.matched_units = 1;
+  b.wrong_parent_units = 1;
+  b.label_similarity = "wordnet";
+  accumulate(total, a);
+  accumulate(total, b);
+  EXPECT_EQ(total.triplets_overall.hits, 10u);
+  EXPECT_EQ(total.triplets_overall.total, 30u);
+  EXPECT_DOUBLE_EQ(total.triplets_overall.percent(), 100.0 / 3);  // micro; the mean of 90% and 5% would be 47.5%
+  EXPECT_DOUBLE_EQ(total.units.percent(), 25.0);              // micro: 1/4, where a macro mean would skip b
+  EXPECT_EQ(total.false_nodes, 7u);
+  EXPECT_DOUBLE_EQ(total.wrong_parent_rate(), 0.5);
+  EXPECT_EQ(total.label_similarity, "wordnet");
+}
+
 TEST(EvalCli, JsonReportOfGroundTruthAgainstItself) {
   test::TempDir tmp;
   ASSERT_EQ(test::run_fsg("synth '" + tmp.path("s") + "' --scene bedroom --seed 3 --frames 1 --width 32 --height 24").exit_code, 0);

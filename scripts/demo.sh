@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on bundled data: dependencies, build, then
 #  1. ingest the bundled simulated kitchen sequence (RGB-D frames + front-end
-#     detections) into a fresh database and ask it questions;
+#     detections) into a fresh database, score it against the sequence's
+#     ground truth, and ask it questions;
 #  2. import the hand-made kitchen graph and ask it the manipulation questions
 #     the query language was made for.
 set -euo pipefail
@@ -15,7 +16,9 @@ run() { echo; echo "\$ fsg $*"; "$FSG" "$@"; }
 
 run ingest "$DB" examples/kitchen-sequence --scene kitchen_sim --quiet
 run stats "$DB" --scene kitchen_sim
+run eval "$DB" --scene kitchen_sim --gt examples/kitchen-sequence/gt.json
 run query "$DB" --scene kitchen_sim 'count handle <- drawer <- cabinet'
+run query "$DB" --scene kitchen_sim 'handle <- drawer[top] <- cabinet'
 run query "$DB" --scene kitchen_sim 'cap <- bottle' --limit 3
 run query "$DB" --scene kitchen_sim 'knob <<- cabinet' --limit 3
 

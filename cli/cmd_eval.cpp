@@ -79,7 +79,8 @@ Command eval_command() {
                     {"predicted_triplets", r.predicted_triplets},
                     {"matched_units", r.matched_units},
                     {"wrong_parent_units", r.wrong_parent_units},
-                    {"wrong_parent_rate", r.wrong_parent_rate()}}}};
+                    {"wrong_parent_rate", r.wrong_parent_rate()},
+                    {"matched_triplets", recall_json(r.matched_triplets)}}}};
               print_json(j);
               return kExitOk;
             }
@@ -94,7 +95,9 @@ Command eval_command() {
                       << row("overall", r.triplets_overall) << "diagnostics\n"
                       << "  false nodes            " << r.false_nodes << " of " << r.predicted_nodes << " predicted\n"
                       << "  wrong parent (units)   " << r.wrong_parent_units << " of " << r.matched_units
-                      << " matched units\n";
+                      << " matched units\n"
+                      << "  matched triplets       " << r.matched_triplets.hits << " of " << r.matched_triplets.total
+                      << " (matched child under the matched parent)\n";
             return kExitOk;
           }};
 }

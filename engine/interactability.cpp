@@ -53,13 +53,14 @@ std::string singular(const std::string& s) {
 std::string InteractabilityMap::lookup(const std::string& label, const std::set<std::string>& keys) const {
   const std::string n = normalise_label(label);
   if (n.empty()) return "";
-  if (keys.count(n)) return n;
-  if (keys.count(singular(n))) return singular(n);
-  const auto sp = n.rfind(' ');
-  if (sp != std::string::npos) {
-    const std::string head = n.substr(sp + 1);
-    if (keys.count(head)) return head;
-    if (keys.count(singular(head))) return singular(head);
+  // The whole label, then ever shorter word suffixes: "oven control panel"
+  // -> "control panel" -> "panel".
+  for (std::size_t start = 0; start != std::string::npos;) {
+    const std::string tail = n.substr(start);
+    if (keys.count(tail)) return tail;
+    if (keys.count(singular(tail))) return singular(tail);
+    const auto sp = n.find(' ', start);
+    start = sp == std::string::npos ? sp : sp + 1;
   }
   return "";
 }
@@ -149,6 +150,14 @@ Role InteractabilityMap::role_of(const std::string& label) const {
   if (!lookup(label, unit_keys_).empty()) return Role::Unit;
   if (!lookup(label, carrier_keys_).empty()) return Role::Carrier;
   return Role::Object;
+}
+
+bool InteractabilityMap::may_take(const std::string& label, Role role) const {
+  const bool object = !lookup(label, object_keys_).empty();
+  const bool carrier = !lookup(label, carrier_keys_).empty();
+  const bool unit = !lookup(label, unit_keys_).empty();
+  if (!object && !carrier && !unit) return true;  // a label the map does not describe
+  return role == Role::Object ? object : role == Role::Carrier ? carrier : unit;
 }
 
 bool InteractabilityMap::knows_object(const std::string& object_label) const {

@@ -26,6 +26,10 @@ class InteractabilityMap {
   // Role a label takes when the front end gives none (ref: a label that may be
   // a unit or a carrier is a unit first, then a carrier; anything else is an object).
   Role role_of(const std::string& label) const;
+  // May a detection labelled so have this role? True for labels the map does
+  // not describe. The engine overrides a front-end role the map rules out
+  // ("drawer" as an object) with role_of: the map says which roles a label may take.
+  bool may_take(const std::string& label, Role role) const;
   bool knows_object(const std::string& object_label) const;
   // Semantic constraint of candidate 2D edges: may `fine_label` (role `fine_role`) be a part of `object_label`?
   bool allows(const std::string& object_label, const std::string& fine_label, Role fine_role) const;
@@ -39,7 +43,8 @@ class InteractabilityMap {
   std::string relation(const std::string& child_label, Role parent_role) const;
 
   // Canonical key of a label in this map: lower case, single spaces, tried as
-  // is, without a plural "s", then by its last word ("drawer handle" -> "handle").
+  // is, without a plural "s", then by ever shorter word suffixes
+  // ("oven control panel" -> "control panel", "drawer handle" -> "handle").
   // Empty when nothing matches.
   std::string lookup(const std::string& label, const std::set<std::string>& keys) const;
 

@@ -82,7 +82,7 @@ FrameReport Mapper::process(const Frame& frame) {
   std::vector<std::string> labels(n);
   for (std::size_t i = 0; i < n; ++i) {
     labels[i] = normalise_label(dets[i].label);
-    roles[i] = dets[i].role ? *dets[i].role : map_.role_of(labels[i]);
+    roles[i] = dets[i].role && map_.may_take(labels[i], *dets[i].role) ? *dets[i].role : map_.role_of(labels[i]);
   }
 
   // Lifting.

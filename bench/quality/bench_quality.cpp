@@ -133,9 +133,10 @@ int main(int argc, char** argv) {
     fs::create_directories(tmp);
     const LabelSimilarity& labels = LabelSimilarity::shared();
     std::printf("bench_quality: %zu sequences from %s; labels: %s\n", suite.size(), argv[1], labels.name().c_str());
-    std::printf("\n%-14s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5s %5s | %s\n", "method", "O", "C", "U", "tabletop",
-                "overall", "hier.", "tabletop", "overall", "false", "w.par", "ingest frames/s (vs full)");
-    std::printf("---------------+-------------------------------------------+--------------------------+-------------+"
+    std::printf("\n%-14s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5s %5s %7s | %s\n", "method", "O", "C", "U",
+                "tabletop", "overall", "hier.", "tabletop", "overall", "false", "w.par", "matched",
+                "ingest frames/s (vs full)");
+    std::printf("---------------+-------------------------------------------+--------------------------+---------------------+"
                 "--------------------\n");
     double full_fps = 0;
     for (const Variant& v : variants()) {
@@ -163,11 +164,11 @@ int main(int argc, char** argv) {
       }
       const double fps = double(frames) / seconds;
       if (v.name == "full") full_fps = fps;
-      std::printf("%-14s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5zu %4.0f%% | %6.1f (%.2fx)\n", v.name.c_str(),
+      std::printf("%-14s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5zu %4.0f%% %7s | %6.1f (%.2fx)\n", v.name.c_str(),
                   pct(total.objects).c_str(), pct(total.carriers).c_str(), pct(total.units).c_str(),
                   pct(total.tabletop_nodes).c_str(), pct(total.nodes_overall).c_str(), pct(total.hierarchical).c_str(),
                   pct(total.tabletop_triplets).c_str(), pct(total.triplets_overall).c_str(), total.false_nodes,
-                  100 * total.wrong_parent_rate(), fps, fps / full_fps);
+                  100 * total.wrong_parent_rate(), pct(total.matched_triplets).c_str(), fps, fps / full_fps);
       if (v.name == "full")
         std::printf("%-14s | ground truth: %zu nodes, %zu triplets (%zu hierarchical, %zu tabletop); %zu frames\n", "",
                     total.nodes_overall.total, total.triplets_overall.total, total.hierarchical.total,
@@ -175,7 +176,8 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
     fs::remove_all(tmp);
-    std::printf("\nfalse: predicted nodes matched to no ground-truth node; w.par: matched units under the wrong parent.\n"
+    std::printf("\nfalse: predicted nodes matched to no ground-truth node; w.par: matched units under the wrong parent;\n"
+                "matched: %% of GT edges whose matched child hangs under the matched parent (duplicates do not help).\n"
                 "Ingest frames/s: whole `fsg ingest` (PNG decoding, engine, store) at the suite's 320x240.\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_quality: %s\n", e.what());

@@ -135,13 +135,17 @@ EvalReport evaluate(const SceneGraph& predicted, const SceneGraph& gt, const Lab
   for (const auto& [g, p] : rep.node_matches) gt_to_pred[g] = p;
   for (const Edge& e : gt.edges) {
     const auto gc = gt_idx.find(e.child_id);
-    if (gc == gt_idx.end() || gt.nodes[gc->second].role != Role::Unit) continue;
+    if (gc == gt_idx.end() || !gt_idx.count(e.parent_id)) continue;
     const auto pc = gt_to_pred.find(e.child_id);
-    if (pc == gt_to_pred.end()) continue;
-    ++rep.matched_units;
     const auto pp = gt_to_pred.find(e.parent_id);
-    const auto& parents = pred_parents[pc->second];
-    const bool right = pp != gt_to_pred.end() && std::find(parents.begin(), parents.end(), pp->second) != parents.end();
+    bool right = false;
+    if (pc != gt_to_pred.end() && pp != gt_to_pred.end()) {
+      const auto& parents = pred_parents[pc->second];
+      right = std::find(parents.begin(), parents.end(), pp->second) != parents.end();
+    }
+    count(rep.matched_triplets, right);
+    if (gt.nodes[gc->second].role != Role::Unit || pc == gt_to_pred.end()) continue;
+    ++rep.matched_units;
     rep.wrong_parent_units += right ? 0 : 1;
   }
 
@@ -186,7 +190,7 @@ EvalReport evaluate(const SceneGraph& predicted, const SceneGraph& gt, const Lab
 void accumulate(EvalReport& total, const EvalReport& scene) {
   for (auto member : {&EvalReport::objects, &EvalReport::carriers, &EvalReport::units, &EvalReport::tabletop_nodes,
                       &EvalReport::nodes_overall, &EvalReport::hierarchical, &EvalReport::tabletop_triplets,
-                      &EvalReport::triplets_overall}) {
+                      &EvalReport::triplets_overall, &EvalReport::matched_triplets}) {
     (total.*member).hits += (scene.*member).hits;
     (total.*member).total += (scene.*member).total;
   }

@@ -86,6 +86,15 @@ TEST(Interactability, RolesAndLookups) {
   EXPECT_EQ(m.role_of("kitchen cabinet"), Role::Object);
   EXPECT_EQ(m.role_of("door"), Role::Carrier);  // a carrier before an object (ref order)
   EXPECT_EQ(m.role_of("zorble"), Role::Object);
+  EXPECT_EQ(m.role_of("oven control panel"), Role::Carrier);  // by its suffix "control panel"
+  EXPECT_EQ(m.lookup("big oven control panels", {"control panel"}), "control panel");
+  // Roles the map rules out; labels it does not describe take any role.
+  EXPECT_FALSE(m.may_take("drawer", Role::Object));
+  EXPECT_TRUE(m.may_take("drawer", Role::Carrier));
+  EXPECT_TRUE(m.may_take("door", Role::Object));  // a door may be either
+  EXPECT_TRUE(m.may_take("door", Role::Carrier));
+  EXPECT_FALSE(m.may_take("handle", Role::Object));
+  EXPECT_TRUE(m.may_take("zorble", Role::Unit));
   EXPECT_TRUE(m.carrier_feasible("cabinet", "drawer"));
   EXPECT_FALSE(m.carrier_feasible("bottle", "drawer"));
   EXPECT_TRUE(m.unit_feasible("Bottle", "cap"));

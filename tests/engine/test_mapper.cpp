@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+
 namespace fsg {
 namespace {
 
@@ -87,6 +90,57 @@ TEST(Mapper, CleanDetectionsRecoverTheGroundTruthGraph) {
       EXPECT_EQ(e.relation, "pull to open or close");
     }
   }
+}
+
+TEST(Mapper, AFrontEndRoleTheMapRulesOutIsReplacedByTheMapsRole) {
+  // Every other frame the front end calls the upper drawer an object: the map
+  // says a drawer is a carrier, so the detections still fuse into one carrier
+  // node instead of starting an object duplicate that would steal its handle.
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 0; t < frames.size(); t += 2)
+    for (Detection& d : frames[t].detections)
+      if (d.label == "drawer" && d.box[1] < 50) d.role = Role::Object;
+  Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) m.process(f);
+  EXPECT_EQ(m.node_count(), scene.size());
+  for (const Node& n : m.graph(false, true).nodes) {
+    if (n.label == "drawer") {
+      EXPECT_EQ(n.role, Role::Carrier);
+    }
+  }
+}
+
+TEST(Mapper, NodesBelowTheObservationFloorAreRetiredAndLeftOutOfTheEdges) {
+  // The bottle and its cap are seen only in the last two frames.
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 0; t + 2 < frames.size(); ++t) {
+    auto& ds = frames[t].detections;
+    ds.erase(std::remove_if(ds.begin(), ds.end(), [](const Detection& d) { return d.label == "bottle" || d.label == "cap"; }),
+             ds.end());
+  }
+  EngineConfig c;
+  c.edges.min_node_observations = 3;
+  Mapper m(c, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) m.process(f);
+  const SceneGraph g = m.graph(false, true);
+  std::map<NodeId, const Node*> by_id;
+  for (const Node& n : g.nodes) by_id[n.id] = &n;
+  for (const Node& n : g.nodes) {
+    const bool late = n.label == "bottle" || n.label == "cap";
+    EXPECT_EQ(n.observation_count < 3, late) << n.label;
+    EXPECT_EQ(n.status, late ? NodeStatus::Retired : NodeStatus::Active) << n.label;
+  }
+  EXPECT_EQ(g.edges.size(), 4u);  // the cabinet's; the cap <- bottle edge needs both established
+  for (const Edge& e : g.edges) {
+    EXPECT_EQ(by_id.at(e.child_id)->status, NodeStatus::Active);
+    EXPECT_EQ(by_id.at(e.parent_id)->status, NodeStatus::Active);
+  }
+  c.edges.min_node_observations = 1;  // the paper's default keeps them
+  Mapper all(c, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) all.process(f);
+  EXPECT_EQ(all.edges(true).size(), 5u);
 }
 
 TEST(Mapper, AblationsRunOnTheSameEngine) {

@@ -23,9 +23,9 @@ TEST(BundledExample, IngestRecoversEveryGroundTruthNodeAndAnswersTheDemoQueries)
   // Every object, carrier and unit is found (51 of 51) ...
   EXPECT_EQ(j["nodes"]["overall"]["total"], 51);
   EXPECT_EQ(j["nodes"]["overall"]["hits"], 51);
-  // ... and most triplets; the measured value is 30 of 39 (docs/ingest.md).
+  // ... and most triplets; the measured value is 36 of 39 (docs/ingest.md).
   EXPECT_EQ(j["triplets"]["overall"]["total"], 39);
-  EXPECT_GE(j["triplets"]["overall"]["hits"].get<int>(), 27);
+  EXPECT_GE(j["triplets"]["overall"]["hits"].get<int>(), 33);
 
   // The demo's queries (scripts/demo.sh) have answers.
   r = test::run_fsg("query " + db + " --scene kitchen_sim 'count handle <- drawer <- cabinet'");

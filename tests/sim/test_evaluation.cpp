@@ -117,6 +117,8 @@ TEST(Evaluation, CraftedCaseMatchesHandComputedValues) {
   EXPECT_EQ(r.matched_units, 1u);
   EXPECT_EQ(r.wrong_parent_units, 1u);
   EXPECT_EQ(r.wrong_parent_rate(), 1.0);
+  EXPECT_EQ(r.matched_triplets.hits, 1u);  // 102 <- 101 only: 3 is unmatched, 104 hangs on 101
+  EXPECT_EQ(r.matched_triplets.total, 3u);
   EXPECT_EQ(r.label_similarity, labels.name());
 }
 
@@ -133,6 +135,7 @@ TEST(Evaluation, GroundTruthAgainstItselfIsPerfectAndEmptyIsZero) {
     EXPECT_EQ(r.tabletop_nodes.hits, r.tabletop_nodes.total);
     EXPECT_EQ(r.false_nodes, 0u);
     EXPECT_EQ(r.wrong_parent_units, 0u);
+    EXPECT_EQ(r.matched_triplets.hits, gt.edges.size());
     if (kind != "tabletop") {
       EXPECT_GT(r.hierarchical.total, 0u) << kind;
     }
@@ -183,6 +186,7 @@ TEST(EvalCli, JsonReportOfGroundTruthAgainstItself) {
   for (const char* k : {"hierarchical", "tabletop", "overall"}) EXPECT_TRUE(j["triplets"].contains(k)) << k;
   EXPECT_EQ(j["triplets"]["overall"]["recall"], 100.0);
   EXPECT_EQ(j["diagnostics"]["false_nodes"], 0);
+  EXPECT_EQ(j["diagnostics"]["matched_triplets"]["recall"], 100.0);
   EXPECT_EQ(j["label_similarity"], LabelSimilarity::shared().name());
   const auto table = test::run_fsg("eval '" + tmp.path("db") + "' --gt '" + tmp.path("s/gt.json") + "'");
   EXPECT_NE(table.out.find("  overall                100.0%"), std::string::npos) << table.out;

@@ -50,18 +50,25 @@ std::vector<EdgeCandidate2D> edge_candidates(const Frame& frame, const std::vect
     const bool known = map.knows_object(dets[o].label);
     for (std::size_t f = 0; f < dets.size(); ++f) {
       if (f == o || roles[f] == Role::Object) continue;
-      const bool allowed = known ? map.allows(dets[o].label, dets[f].label, roles[f]) : config.allow_unknown_objects;
-      if (!allowed) continue;
       const double s_det = std::min(dets[o].score, dets[f].score);
       if (!(s_det > config.tau_det)) continue;
+      const bool allowed = known ? map.allows(dets[o].label, dets[f].label, roles[f]) : config.allow_unknown_objects;
+      const bool remote = roles[f] == Role::Unit && map.remote_allows(dets[o].label, dets[f].label);
+      if (!allowed && !remote) continue;
       const double g = camc(dets[f].mask, dets[o].mask, config.dilation);
-      if (!(g > config.tau_geo)) continue;
+      const auto it = scores.find({dets[o].id, dets[f].id});
       EdgeCandidate2D c;
       c.object = o;
       c.fine = f;
       c.s_det = s_det;
       c.g_camc = g;
-      const auto it = scores.find({dets[o].id, dets[f].id});
+      if (!(allowed && g > config.tau_geo)) {
+        if (!remote || it == scores.end()) continue;
+        c.kind = EdgeKind::Remote;
+        c.s2d = std::clamp(it->second, config.s2d_min, config.s2d_max);
+        out.push_back(c);
+        continue;
+      }
       if (it != scores.end()) {
         c.s2d = std::clamp(it->second, config.s2d_min, config.s2d_max);
       } else if (config.fallback_score) {

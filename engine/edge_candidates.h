@@ -5,6 +5,9 @@
 // no score and the fallback is on, s_2D = clip(G_camc * prior) with prior 1
 // for pairs the map lists (0.5 for objects the map does not know), marked
 // `fallback` (the reference skips such pairs).
+// Remote pairs (kind Remote: a unit the map says operates the object from
+// afar, "light switch" -> "ceiling light") skip the containment test, which
+// means nothing for them, and need the front end's score (no fallback).
 #pragma once
 
 #include "engine/config.h"
@@ -26,6 +29,7 @@ struct EdgeCandidate2D {
   double g_camc{0.0};
   double s2d{0.0};
   bool fallback{false};
+  EdgeKind kind{EdgeKind::Part};
 };
 
 // `roles[i]` is the role of frame.detections[i].

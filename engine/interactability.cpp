@@ -78,6 +78,13 @@ void InteractabilityMap::rebuild_keys() {
     unit_keys_.insert(v.units.begin(), v.units.end());
   }
   for (const auto& [k, v] : carriers_) unit_keys_.insert(v.units.begin(), v.units.end());
+  // A remote is a unit; what it operates is an object.
+  remote_keys_.clear();
+  for (const auto& [k, v] : remotes_) {
+    remote_keys_.insert(k);
+    unit_keys_.insert(k);
+    object_keys_.insert(v.targets.begin(), v.targets.end());
+  }
 }
 
 InteractabilityMap InteractabilityMap::from_json(const std::string& text, const std::string& source) {
@@ -94,7 +101,7 @@ InteractabilityMap InteractabilityMap::from_json(const std::string& text, const 
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& key = it.key();
     if (key == "format" || key == "version") continue;
-    if (key != "objects" && key != "carriers" && key != "units")
+    if (key != "objects" && key != "carriers" && key != "units" && key != "remotes")
       throw std::invalid_argument(source + ": unknown key '" + key + "'");
     if (!it->is_object()) throw std::invalid_argument(source + ": " + key + " must be an object");
     for (auto e = it->begin(); e != it->end(); ++e) {
@@ -114,6 +121,15 @@ InteractabilityMap InteractabilityMap::from_json(const std::string& text, const 
           c.relation = (*e)["relation"].get<std::string>();
         }
         m.carriers_[name] = c;
+      } else if (key == "remotes") {
+        RemoteEntry r;
+        if (!e->contains("targets")) throw std::invalid_argument(where + ".targets is missing");
+        r.targets = read_names((*e)["targets"], where + ".targets");
+        if (e->contains("relation")) {
+          if (!(*e)["relation"].is_string()) throw std::invalid_argument(where + ".relation must be a string");
+          r.relation = (*e)["relation"].get<std::string>();
+        }
+        m.remotes_[name] = r;
       } else {
         std::string rel;
         if (e->contains("relation")) {
@@ -137,6 +153,7 @@ void InteractabilityMap::extend(const InteractabilityMap& other) {
   for (const auto& [k, v] : other.objects_) objects_[k] = v;
   for (const auto& [k, v] : other.carriers_) carriers_[k] = v;
   for (const auto& [k, v] : other.units_) units_[k] = v;
+  for (const auto& [k, v] : other.remotes_) remotes_[k] = v;
   rebuild_keys();
 }
 
@@ -166,16 +183,14 @@ bool InteractabilityMap::knows_object(const std::string& object_label) const {
 
 bool InteractabilityMap::carrier_feasible(const std::string& object_label, const std::string& fine_label) const {
   const std::string o = lookup(object_label, object_keys_);
-  if (o.empty()) return false;
-  const auto& carriers = objects_.at(o).carriers;
-  return !lookup(fine_label, carriers).empty();
+  const auto it = objects_.find(o);  // remote targets are objects without an entry
+  return it != objects_.end() && !lookup(fine_label, it->second.carriers).empty();
 }
 
 bool InteractabilityMap::unit_feasible(const std::string& object_label, const std::string& fine_label) const {
   const std::string o = lookup(object_label, object_keys_);
-  if (o.empty()) return false;
-  const auto& units = objects_.at(o).units;
-  return !lookup(fine_label, units).empty();
+  const auto it = objects_.find(o);
+  return it != objects_.end() && !lookup(fine_label, it->second.units).empty();
 }
 
 bool InteractabilityMap::allows(const std::string& object_label, const std::string& fine_label, Role fine_role) const {
@@ -207,6 +222,16 @@ std::string InteractabilityMap::relation(const std::string& child_label, Role pa
   return "";
 }
 
+bool InteractabilityMap::remote_allows(const std::string& object_label, const std::string& unit_label) const {
+  const std::string u = lookup(unit_label, remote_keys_);
+  return !u.empty() && !lookup(object_label, remotes_.at(u).targets).empty();
+}
+
+std::string InteractabilityMap::remote_relation(const std::string& unit_label) const {
+  const std::string u = lookup(unit_label, remote_keys_);
+  return u.empty() ? "" : remotes_.at(u).relation;
+}
+
 std::string InteractabilityMap::to_json() const {
   json j;
   j["format"] = "fsg-interactability";
@@ -217,6 +242,8 @@ std::string InteractabilityMap::to_json() const {
   for (const auto& [k, v] : objects_) j["objects"][k] = {{"carriers", v.carriers}, {"units", v.units}};
   for (const auto& [k, v] : carriers_) j["carriers"][k] = {{"units", v.units}, {"relation", v.relation}};
   for (const auto& [k, v] : units_) j["units"][k] = {{"relation", v}};
+  j["remotes"] = json::object();
+  for (const auto& [k, v] : remotes_) j["remotes"][k] = {{"targets", v.targets}, {"relation", v.relation}};
   return j.dump(2);
 }
 

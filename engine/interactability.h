@@ -1,5 +1,6 @@
 // The interactability map M: which carriers and units each object type has,
-// which role a label may take, and the relation phrase of each part. A default
+// which role a label may take, the relation phrase of each part, and which
+// units operate which objects from afar (remote edges: switch -> light). A default
 // map for common indoor categories ships as data/interactability.json (built
 // into the library); a sequence's own map replaces or extends it.
 #pragma once
@@ -41,6 +42,10 @@ class InteractabilityMap {
   double carrier_unit_prior(const std::string& carrier_label, const std::string& unit_label) const;
   // Relation phrase for the edge parent <- child ("" when the map has none).
   std::string relation(const std::string& child_label, Role parent_role) const;
+  // Remote edges: may the unit `unit_label` operate `object_label` from afar
+  // ("light switch" -> "ceiling light", "tv remote" -> "television")?
+  bool remote_allows(const std::string& object_label, const std::string& unit_label) const;
+  std::string remote_relation(const std::string& unit_label) const;
 
   // Canonical key of a label in this map: lower case, single spaces, tried as
   // is, without a plural "s", then by ever shorter word suffixes
@@ -61,7 +66,12 @@ class InteractabilityMap {
   std::map<std::string, ObjectEntry> objects_;
   std::map<std::string, CarrierEntry> carriers_;
   std::map<std::string, std::string> units_;  // unit -> relation
-  std::set<std::string> object_keys_, carrier_keys_, unit_keys_;
+  struct RemoteEntry {
+    std::set<std::string> targets;  // object types it operates
+    std::string relation;
+  };
+  std::map<std::string, RemoteEntry> remotes_;  // remote unit -> targets
+  std::set<std::string> object_keys_, carrier_keys_, unit_keys_, remote_keys_;
   void rebuild_keys();
 };
 

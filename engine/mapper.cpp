@@ -191,13 +191,20 @@ FrameReport Mapper::process(const Frame& frame) {
   // 2D edge candidates -> evidence -> re-solved distributions.
   t0 = Clock::now();
   const auto cands = edge_candidates(frame, roles, map_, config_.candidates);
-  std::map<NodeId, std::vector<std::pair<NodeId, double>>> frame_pairs;  // child -> (parent, s2d)
+  std::map<NodeId, std::vector<std::pair<NodeId, double>>> frame_pairs, remote_pairs;  // child -> (parent, s2d)
   for (const auto& c : cands) {
     const NodeId o = node_of[c.object], f = node_of[c.fine];
     if (o == kNoNode || f == kNoNode) continue;  // not reconstructed in 3D
-    frame_pairs[f].emplace_back(o, c.s2d);
+    (c.kind == EdgeKind::Remote ? remote_pairs : frame_pairs)[f].emplace_back(o, c.s2d);
     ++report.edge_candidates;
     report.fallback_scores += c.fallback;
+  }
+  // Remote edges get the same temporal optimisation, in their own distribution
+  // (a switch has a part parent, the wall plate, and a remote target, the light).
+  for (const auto& [f, pairs] : remote_pairs) {
+    EdgePosterior& p = remote_posteriors_[f];
+    p.observe_frame(pairs);
+    p.update(config_.edges);
   }
   for (const auto& [f, pairs] : frame_pairs) {
     EdgePosterior& p = posteriors_[f];
@@ -243,6 +250,10 @@ std::vector<NodeId> Mapper::fine_nodes() const {
     (void)p;
     out.push_back(f);
   }
+  for (const auto& [f, p] : remote_posteriors_) {
+    (void)p;
+    if (!posteriors_.count(f)) out.push_back(f);
+  }
   return out;
 }
 
@@ -272,7 +283,10 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
     fine.push_back({child, d->parent});
     objects[d->parent] = node(d->parent);
   }
-  if (!shaped) return out;
+  if (!shaped) {
+    append_remote_edges(out);
+    return out;
+  }
   auto t0 = Clock::now();
   if (config_.ablation == Ablation::Hierarchy2D) {
     for (const auto& [u, c] : carrier_2d_) {
@@ -290,7 +304,27 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
     }
   }
   times_.hierarchy += seconds_since(t0);
+  append_remote_edges(out);
   return out;
+}
+
+void Mapper::append_remote_edges(std::vector<Edge>& out) const {
+  const auto eligible = [this](NodeId id) { return established(id); };
+  for (const auto& [f, p] : remote_posteriors_) {
+    if (!established(f)) continue;
+    const auto d = p.decide(config_.edges, config_.ablation == Ablation::NoGoCount, eligible);
+    if (!d) continue;
+    Edge e;
+    e.child_id = f;
+    e.parent_id = d->parent;
+    e.kind = EdgeKind::Remote;
+    e.relation = map_.remote_relation(node(f)->label);
+    e.posterior = d->z;
+    e.log_odds = d->log_odds;
+    e.decision = d->decision;
+    e.status = d->provisional ? EdgeStatus::Provisional : EdgeStatus::Confirmed;
+    out.push_back(e);
+  }
 }
 
 std::size_t Mapper::edge_count() const {
@@ -358,7 +392,43 @@ MapperDelta Mapper::take_delta() {
 
 namespace {
 constexpr std::uint32_t kStateMagic = 0x46534745;  // "FSGE"
-constexpr std::uint32_t kStateVersion = 2;  // 2: candidates keep their top-1 count
+constexpr std::uint32_t kStateVersion = 2;  // 2: top-1 counts, remote posteriors
+
+void write_posteriors(StateWriter& w, const std::map<NodeId, EdgePosterior>& posteriors) {
+  w.u64(posteriors.size());
+  for (const auto& [f, p] : posteriors) {
+    w.i64(f);
+    w.u64(p.candidates().size());
+    for (const auto& c : p.candidates()) {
+      w.i64(c.parent);
+      w.f64(c.log_odds);
+      w.i64(c.observations);
+      w.i64(c.top1);
+      w.f64(c.z);
+      w.f64(c.log_z);
+    }
+  }
+}
+
+std::map<NodeId, EdgePosterior> read_posteriors(StateReader& r) {
+  std::map<NodeId, EdgePosterior> out;
+  const std::uint64_t n = r.count(16);
+  for (std::uint64_t i = 0; i < n; ++i) {
+    EdgePosterior& p = out[r.i64()];
+    const std::uint64_t nc = r.count(48);
+    for (std::uint64_t k = 0; k < nc; ++k) {
+      CandidateState c;
+      c.parent = r.i64();
+      c.log_odds = r.f64();
+      c.observations = r.i64();
+      c.top1 = r.i64();
+      c.z = r.f64();
+      c.log_z = r.f64();
+      p.mutable_candidates().push_back(c);
+    }
+  }
+  return out;
+}
 }  // namespace
 
 std::vector<std::uint8_t> Mapper::save_state(bool with_points) const {
@@ -398,19 +468,8 @@ std::vector<std::uint8_t> Mapper::save_state(bool with_points) const {
     w.i64(v.first_frame);
     w.i64(v.last_frame);
   }
-  w.u64(posteriors_.size());
-  for (const auto& [f, p] : posteriors_) {
-    w.i64(f);
-    w.u64(p.candidates().size());
-    for (const auto& c : p.candidates()) {
-      w.i64(c.parent);
-      w.f64(c.log_odds);
-      w.i64(c.observations);
-      w.i64(c.top1);
-      w.f64(c.z);
-      w.f64(c.log_z);
-    }
-  }
+  write_posteriors(w, posteriors_);
+  write_posteriors(w, remote_posteriors_);
   w.u64(support_.size());
   for (const auto& [k, v] : support_) {
     w.i64(k.first);
@@ -478,22 +537,8 @@ void Mapper::load_state(const std::vector<std::uint8_t>& bytes, const std::funct
     v.reindex();
     fresh.nodes_.push_back(std::move(v));
   }
-  const std::uint64_t npost = r.count(16);
-  for (std::uint64_t i = 0; i < npost; ++i) {
-    const NodeId f = r.i64();
-    EdgePosterior& p = fresh.posteriors_[f];
-    const std::uint64_t nc = r.count(48);
-    for (std::uint64_t k = 0; k < nc; ++k) {
-      CandidateState c;
-      c.parent = r.i64();
-      c.log_odds = r.f64();
-      c.observations = r.i64();
-      c.top1 = r.i64();
-      c.z = r.f64();
-      c.log_z = r.f64();
-      p.mutable_candidates().push_back(c);
-    }
-  }
+  fresh.posteriors_ = read_posteriors(r);
+  fresh.remote_posteriors_ = read_posteriors(r);
   const std::uint64_t ns = r.count(24);
   for (std::uint64_t i = 0; i < ns; ++i) {
     const NodeId c = r.i64(), u = r.i64();
@@ -507,6 +552,7 @@ void Mapper::load_state(const std::vector<std::uint8_t>& bytes, const std::funct
   r.finish();
   nodes_ = std::move(fresh.nodes_);
   posteriors_ = std::move(fresh.posteriors_);
+  remote_posteriors_ = std::move(fresh.remote_posteriors_);
   support_ = std::move(fresh.support_);
   carrier_2d_ = std::move(fresh.carrier_2d_);
   frames_processed_ = fresh.frames_processed_;

@@ -87,6 +87,7 @@ class Mapper {
 
  private:
   double similarity(const std::string& a, const std::string& b) const;
+  void append_remote_edges(std::vector<Edge>& out) const;  // after the part edges
 
   EngineConfig config_;
   InteractabilityMap map_;
@@ -96,6 +97,7 @@ class Mapper {
 
   std::vector<MapNode> nodes_;               // nodes_[id - 1]
   std::map<NodeId, EdgePosterior> posteriors_;  // by child
+  std::map<NodeId, EdgePosterior> remote_posteriors_;  // by remote unit: what it operates
   std::map<std::pair<NodeId, NodeId>, std::int64_t> support_;  // (carrier, unit) 2D containments
   std::map<NodeId, NodeId> carrier_2d_;      // unit -> carrier of its latest frame (2D-Hierarchy ablation)
   std::int64_t frames_processed_{0};

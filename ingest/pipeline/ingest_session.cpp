@@ -115,22 +115,25 @@ FrameReport IngestSession::feed(const Frame& frame) {
   return r;
 }
 
-// Replaces the stored parent edge of every fine node by its edge in `edges`
-// (none when it has none now).
+// Replaces the stored edges of every fine node by its edges in `edges` (none
+// when it has none now).
 void IngestSession::write_edges(const std::vector<Edge>& edges) {
-  std::map<NodeId, const Edge*> by_child;
-  for (const Edge& e : edges) by_child[e.child_id] = &e;
-  for (NodeId f : mapper_.fine_nodes())
-    if (!by_child.count(f) && store_id(f) != kNoNode) store_.delete_edges_of_child(store_id(f));
-  for (const auto& [child, e] : by_child) {
-    const NodeId c = store_id(child), p = store_id(e->parent_id);
-    if (c == kNoNode || p == kNoNode) continue;
+  std::map<NodeId, std::vector<const Edge*>> by_child;  // a part edge and a remote edge at most
+  for (const Edge& e : edges) by_child[e.child_id].push_back(&e);
+  for (NodeId f : mapper_.fine_nodes()) by_child.try_emplace(f);
+  for (const auto& [child, es] : by_child) {
+    const NodeId c = store_id(child);
+    if (c == kNoNode) continue;
     store_.delete_edges_of_child(c);
-    Edge s = *e;
-    s.scene_id = scene_id_;
-    s.child_id = c;
-    s.parent_id = p;
-    store_.add_edge(s);
+    for (const Edge* e : es) {
+      const NodeId p = store_id(e->parent_id);
+      if (p == kNoNode) continue;
+      Edge s = *e;
+      s.scene_id = scene_id_;
+      s.child_id = c;
+      s.parent_id = p;
+      store_.add_edge(s);
+    }
   }
 }
 

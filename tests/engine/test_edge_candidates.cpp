@@ -60,6 +60,32 @@ TEST(EdgeCandidates, GatesOnMapScoreAndContainment) {
   EXPECT_FALSE(out[0].fallback);
 }
 
+TEST(EdgeCandidates, RemotePairsNeedTheMapAndAScoreButNoContainment) {
+  Frame f;
+  f.detections = {det("light", "ceiling light", 0.9, block(0, 0, 20, 5)),
+                  det("sw", "light switch", 0.8, block(40, 30, 2, 3)),     // far from the light's mask
+                  det("tv", "television", 0.9, block(60, 0, 30, 20)),
+                  det("rc", "tv remote", 0.7, block(10, 40, 4, 2)),
+                  det("h", "handle", 0.9, block(45, 30, 2, 2)),            // not a remote
+                  det("sw2", "light switch", 0.2, block(50, 30, 2, 3))};  // S_det 0.2
+  f.edge_scores = {{"light", "sw", 0.9}, {"tv", "rc", 0.8}, {"light", "h", 0.9}, {"light", "sw2", 0.9}};
+  const std::vector<Role> roles = {Role::Object, Role::Unit, Role::Object, Role::Unit, Role::Unit, Role::Unit};
+  EdgeCandidateConfig c;
+  const auto out = edge_candidates(f, roles, InteractabilityMap::default_map(), c);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].kind, EdgeKind::Remote);
+  EXPECT_EQ(out[0].object, 0u);
+  EXPECT_EQ(out[0].fine, 1u);
+  EXPECT_DOUBLE_EQ(out[0].g_camc, 0.0);
+  EXPECT_DOUBLE_EQ(out[0].s2d, 0.9);
+  EXPECT_EQ(out[1].kind, EdgeKind::Remote);
+  EXPECT_EQ(out[1].object, 2u);
+  EXPECT_EQ(out[1].fine, 3u);
+  // Without the front end's score there is no remote pair (no fallback for them).
+  f.edge_scores.clear();
+  EXPECT_TRUE(edge_candidates(f, roles, InteractabilityMap::default_map(), c).empty());
+}
+
 TEST(EdgeCandidates, FallbackScoreWhenTheFrontEndGaveNone) {
   Frame f;
   f.detections = {det("cab", "cabinet", 0.9, block(0, 0, 20, 20)), det("h", "handle", 0.8, block(5, 5, 3, 3)),
@@ -102,6 +128,33 @@ TEST(Interactability, RolesAndLookups) {
   EXPECT_DOUBLE_EQ(m.carrier_unit_prior("drawer", "cap"), 0.0);
   EXPECT_DOUBLE_EQ(m.carrier_unit_prior("hatch", "handle"), 0.5);  // carrier type not described
   EXPECT_EQ(m.relation("handle", Role::Carrier), "pull to open or close");
+}
+
+TEST(Interactability, RemoteSection) {
+  const auto& m = InteractabilityMap::default_map();
+  EXPECT_TRUE(m.remote_allows("ceiling light", "light switch"));
+  EXPECT_TRUE(m.remote_allows("Ceiling Lamp", "wall switch"));
+  EXPECT_TRUE(m.remote_allows("television", "tv remote"));  // by the suffix "remote"
+  EXPECT_FALSE(m.remote_allows("cabinet", "light switch"));
+  EXPECT_FALSE(m.remote_allows("ceiling light", "handle"));
+  EXPECT_EQ(m.remote_relation("light switch"), "turn on or turn off");
+  EXPECT_EQ(m.role_of("light switch"), Role::Unit);
+  EXPECT_EQ(m.role_of("ceiling light"), Role::Object);
+  EXPECT_FALSE(m.allows("ceiling light", "light switch", Role::Unit));  // not a part of it
+  // A sequence's map adds remotes; the JSON round trip keeps them.
+  InteractabilityMap x = m;
+  x.extend(InteractabilityMap::from_json(R"({"remotes": {"doorbell button": {"targets": ["chime"], "relation": "ring"}}})",
+                                         "seq/map.json"));
+  const InteractabilityMap back = InteractabilityMap::from_json(x.to_json(), "round trip");
+  EXPECT_TRUE(back.remote_allows("chime", "doorbell button"));
+  EXPECT_EQ(back.remote_relation("doorbell button"), "ring");
+  EXPECT_TRUE(back.remote_allows("ceiling light", "light switch"));
+  try {
+    InteractabilityMap::from_json(R"({"remotes": {"clicker": {"relation": "x"}}})", "seq/map.json");
+    FAIL() << "accepted a remote without targets";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "seq/map.json: remotes.clicker.targets is missing");
+  }
 }
 
 TEST(Interactability, SequenceMapExtendsTheDefault) {

@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
     }
     fs::remove_all(tmp);
     std::printf("\nfalse: predicted nodes matched to no ground-truth node; w.par: matched units under the wrong parent;\n"
-                "matched: %% of GT edges whose matched child hangs under the matched parent (duplicates do not help).\n"
+                "matched: %% of GT edges whose matched child hangs under the matched parent (a duplicate never helps).\n"
                 "Ingest frames/s: whole `fsg ingest` (PNG decoding, engine, store) at the suite's 320x240.\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_quality: %s\n", e.what());

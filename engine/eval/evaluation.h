@@ -41,7 +41,9 @@ struct EvalReport {
   std::size_t matched_units{0};      // GT units (with a GT parent) matched to a predicted node
   std::size_t wrong_parent_units{0}; // ... whose predicted parent is not the match of the GT parent
   // GT edges whose matched child has the matched parent as a parent: the
-  // node-matching view of triplets, where extra duplicate nodes cannot help.
+  // node-matching view of triplets (one predicted node per GT node, the
+  // Hungarian match), where a duplicate cannot help and costs the edge when
+  // it, not the node carrying the edge, wins the match.
   Recall matched_triplets;
   double wrong_parent_rate() const {
     return matched_units ? static_cast<double>(wrong_parent_units) / static_cast<double>(matched_units) : 0.0;

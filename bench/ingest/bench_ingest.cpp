@@ -21,11 +21,8 @@ namespace {
 using namespace fsg;
 using test::SceneBox;
 
-Box3 bx(double x0, double y0, double z0, double x1, double y1, double z1) {
-  return Box3::from_min_max({x0, y0, z0}, {x1, y1, z1});
-}
-
 std::vector<SceneBox> wall_and_table(bool with_table) {
+  const auto bx = test::box_from;
   std::vector<SceneBox> s;
   for (int c = 0; c < 6; ++c) {
     const double x0 = 0.6 * c;

@@ -35,4 +35,10 @@ Frame render(const std::vector<SceneBox>& scene, const CameraIntrinsics& K, cons
 // The object ancestor of box i (i itself for a root).
 int root_of(const std::vector<SceneBox>& scene, int i);
 
+Box3 box_from(double x0, double y0, double z0, double x1, double y1, double z1);
+// A cabinet (front at y = 0) with two drawers and two handles, and a bottle with a cap.
+std::vector<SceneBox> small_kitchen();
+// A pinhole camera with a 72 degree horizontal field of view, centred.
+CameraIntrinsics box_camera(int width, int height);
+
 }  // namespace fsg::test

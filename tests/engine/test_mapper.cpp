@@ -11,32 +11,9 @@ namespace {
 
 using test::SceneBox;
 
-Box3 bx(double x0, double y0, double z0, double x1, double y1, double z1) {
-  return Box3::from_min_max({x0, y0, z0}, {x1, y1, z1});
-}
+std::vector<SceneBox> kitchen() { return test::small_kitchen(); }
 
-// A cabinet (front at y = 0) with two drawers and two handles, and a bottle with a cap.
-std::vector<SceneBox> kitchen() {
-  return {
-      {"cabinet", Role::Object, -1, bx(0, 0, 0, 0.8, 0.5, 0.8), {150, 40, 40}},
-      {"drawer", Role::Carrier, 0, bx(0.05, -0.02, 0.45, 0.75, 0, 0.75), {200, 180, 150}},
-      {"drawer", Role::Carrier, 0, bx(0.05, -0.02, 0.05, 0.75, 0, 0.35), {200, 180, 150}},
-      {"handle", Role::Unit, 1, bx(0.3, -0.05, 0.58, 0.5, -0.02, 0.62), {30, 30, 200}},
-      {"handle", Role::Unit, 2, bx(0.3, -0.05, 0.18, 0.5, -0.02, 0.22), {30, 30, 200}},
-      {"bottle", Role::Object, -1, bx(1.0, -0.1, 0, 1.1, 0, 0.25), {40, 160, 40}},
-      {"cap", Role::Unit, 5, bx(1.02, -0.12, 0.25, 1.08, -0.02, 0.29), {220, 220, 40}},
-  };
-}
-
-CameraIntrinsics camera() {
-  CameraIntrinsics K;
-  K.width = 160;
-  K.height = 120;
-  K.fx = K.fy = 110;
-  K.cx = 80;
-  K.cy = 60;
-  return K;
-}
+CameraIntrinsics camera() { return test::box_camera(160, 120); }
 
 std::vector<Frame> sequence(const std::vector<SceneBox>& scene, int frames) {
   std::vector<Frame> out;

@@ -9,9 +9,6 @@
 
 namespace fsg::test {
 
-// The cabinet with two drawers and two handles, and a bottle with a cap.
-std::vector<SceneBox> small_kitchen();
-CameraIntrinsics box_camera(int width, int height);
 // Frames sweep the camera along x in front of the scene.
 std::vector<Frame> box_frames(const std::vector<SceneBox>& scene, const CameraIntrinsics& K, int frames);
 void write_box_sequence(const std::string& folder, const std::string& name, const std::vector<SceneBox>& scene,

@@ -75,6 +75,7 @@ void visit(Config& c, F&& f) {
   f("hierarchy", "w_support", c.hierarchy.w_support);
   f("hierarchy", "near_scale", c.hierarchy.near_scale);
   f("hierarchy", "gate", c.hierarchy.gate);
+  f("hierarchy", "min_score", c.hierarchy.min_score);
   f("hierarchy", "max_points", c.hierarchy.max_points);
 }
 

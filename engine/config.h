@@ -95,6 +95,10 @@ struct HierarchyConfig {
   double w_support{0.40};
   double near_scale{0.03};        // m, G_near = exp(-d / near_scale)
   double gate{0.08};              // m, nearest-point distance gate
+  // A unit moves to its best carrier only when the score reaches this (the
+  // paper's "at most one carrier"; 0 = always, the reference). 0.5 needs 2D
+  // support, or a described carrier within 12 mm. docs/method.md, stage 4.
+  double min_score{0.5};
   int max_points{800};            // points per node sampled for the nearest-point distance
 };
 

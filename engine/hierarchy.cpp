@@ -65,7 +65,7 @@ std::vector<HierarchyChoice> shape_hierarchy(const std::vector<HierarchyInput>& 
           best.distance = d;
         }
       }
-      if (best.carrier != kNoNode) out.push_back(best);
+      if (best.carrier != kNoNode && best.score >= config.min_score) out.push_back(best);
     }
   }
   return out;

@@ -190,7 +190,15 @@ bool InteractabilityMap::carrier_feasible(const std::string& object_label, const
 bool InteractabilityMap::unit_feasible(const std::string& object_label, const std::string& fine_label) const {
   const std::string o = lookup(object_label, object_keys_);
   const auto it = objects_.find(o);
-  return it != objects_.end() && !lookup(fine_label, it->second.units).empty();
+  if (it == objects_.end()) return false;
+  if (!lookup(fine_label, it->second.units).empty()) return true;
+  // A unit of one of the object's carriers is a unit of the object too (a
+  // kettle's lid has a knob: kettle <- knob is a candidate, stage 4 moves it).
+  for (const std::string& c : it->second.carriers) {
+    const auto ct = carriers_.find(c);
+    if (ct != carriers_.end() && !lookup(fine_label, ct->second.units).empty()) return true;
+  }
+  return false;
 }
 
 bool InteractabilityMap::allows(const std::string& object_label, const std::string& fine_label, Role fine_role) const {

@@ -34,7 +34,8 @@ class InteractabilityMap {
   bool knows_object(const std::string& object_label) const;
   // Semantic constraint of candidate 2D edges: may `fine_label` (role `fine_role`) be a part of `object_label`?
   bool allows(const std::string& object_label, const std::string& fine_label, Role fine_role) const;
-  // Role feasibility r_f^C(o): the map lists `fine_label` as a carrier of `object_label`.
+  // Role feasibility r_f^C(o): the map lists `fine_label` as a carrier of
+  // `object_label`; a unit is feasible when listed for the object or for one of its carriers.
   bool carrier_feasible(const std::string& object_label, const std::string& fine_label) const;
   bool unit_feasible(const std::string& object_label, const std::string& fine_label) const;
   // C_prior(c, u): 1 when the carrier type lists the unit type, 0 when the map

@@ -1,4 +1,4 @@
-// bench_quality SUITE_DIR [--misses]: the full method and its three ablations
+// bench_quality SUITE_DIR [--config FILE] [--misses]: the full method and its three ablations
 // on the simulator's benchmark suite (scripts/make-bench-suite.sh, issue-4
 // suite: kitchen, bedroom, tabletop), printed as the paper's ablation tables:
 // node recall O/C/U/tabletop/overall, triplet recall hierarchical/tabletop/
@@ -8,7 +8,8 @@
 // Each variant runs exactly what `fsg ingest SEQ [--ablation A]` runs
 // (run_ingest into a fresh store), and each scene is scored exactly as
 // `fsg eval DB --gt SEQ/gt.json` scores it (fsg_eval with the project's label
-// similarity). --misses lists, per variant, the ground-truth edges whose
+// similarity). --config FILE: engine settings (JSON, as `fsg ingest --config`)
+// under every variant. --misses lists, per variant, the ground-truth edges whose
 // matched child does not hang under the match of its parent.
 #include "engine/eval/evaluation.h"
 #include "engine/labels/label_similarity.h"
@@ -21,6 +22,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -58,8 +61,8 @@ std::vector<Sequence> load_suite(const std::string& dir) {
   return suite;
 }
 
-std::vector<Variant> variants() {
-  std::vector<Variant> v(7);
+std::vector<Variant> variants(const EngineConfig& base) {
+  std::vector<Variant> v(7, Variant{"", base});
   v[0].name = "full";
   v[1].name = "Assoc-OpenFG";
   v[1].config.ablation = Ablation::AssocOpenFG;
@@ -123,11 +126,31 @@ std::string pct(const eval::Recall& r) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
-    std::fprintf(stderr, "usage: bench_quality SUITE_DIR [--misses]\n(make SUITE_DIR with scripts/make-bench-suite.sh)\n");
+    std::fprintf(stderr,
+                 "usage: bench_quality SUITE_DIR [--config FILE] [--misses]\n"
+                 "(make SUITE_DIR with scripts/make-bench-suite.sh)\n");
     return 2;
   }
-  const bool misses = argc > 2 && std::strcmp(argv[2], "--misses") == 0;
+  bool misses = false;
+  std::string config_file;
+  for (int i = 2; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--misses") == 0) misses = true;
+    else if (std::strcmp(argv[i], "--config") == 0 && i + 1 < argc) config_file = argv[++i];
+    else {
+      std::fprintf(stderr, "bench_quality: unknown argument '%s'\n", argv[i]);
+      return 2;
+    }
+  }
   try {
+    EngineConfig base;
+    if (!config_file.empty()) {
+      std::ifstream in(config_file);
+      if (!in) throw std::runtime_error("cannot read config file '" + config_file + "'");
+      std::ostringstream text;
+      text << in.rdbuf();
+      base = EngineConfig::from_json(text.str());
+      std::printf("engine settings under every variant: %s\n", config_file.c_str());
+    }
     const std::vector<Sequence> suite = load_suite(argv[1]);
     const fs::path tmp = fs::temp_directory_path() / ("fsg-bench-quality-" + std::to_string(::getpid()));
     fs::create_directories(tmp);
@@ -139,7 +162,7 @@ int main(int argc, char** argv) {
     std::printf("---------------+-------------------------------------------+--------------------------+---------------------+"
                 "--------------------\n");
     double full_fps = 0;
-    for (const Variant& v : variants()) {
+    for (const Variant& v : variants(base)) {
       const fs::path db = tmp / "quality.db";
       fs::remove(db);
       fs::remove(tmp / "quality.db-wal");

@@ -74,7 +74,9 @@ TEST(Hierarchy, CabinetWithTwoDrawersAndTwoHandles) {
   const std::vector<HierarchyInput> fine = {{&top, 1}, {&bottom, 1}, {&h_top, 1}, {&h_bottom, 1}};
   const std::map<NodeId, const MapNode*> objects = {{1, &cabinet}};
   const std::map<std::pair<NodeId, NodeId>, std::int64_t> support = {{{2, 4}, 2}};  // top drawer held h_top in 2 of 4 frames
-  const auto choices = shape_hierarchy(fine, objects, support, InteractabilityMap::default_map(), HierarchyConfig{});
+  HierarchyConfig reference;  // the reference's argmax, no minimum score
+  reference.min_score = 0;
+  const auto choices = shape_hierarchy(fine, objects, support, InteractabilityMap::default_map(), reference);
   ASSERT_EQ(choices.size(), 2u);
   EXPECT_EQ(choices[0].unit, 4);
   EXPECT_EQ(choices[0].carrier, 2);
@@ -82,6 +84,12 @@ TEST(Hierarchy, CabinetWithTwoDrawersAndTwoHandles) {
   EXPECT_EQ(choices[1].unit, 5);
   EXPECT_EQ(choices[1].carrier, 3);
   EXPECT_NEAR(choices[1].score, 0.3 + 0.3 * std::exp(-1.0), 1e-6);
+  // The default minimum score 0.5: the bottom handle, 3 cm off its drawer with
+  // no 2D support (0.41), stays on the cabinet; the top one (0.61) moves.
+  const auto strict = shape_hierarchy(fine, objects, support, InteractabilityMap::default_map(), HierarchyConfig{});
+  ASSERT_EQ(strict.size(), 1u);
+  EXPECT_EQ(strict[0].unit, 4);
+  EXPECT_EQ(strict[0].carrier, 2);
   // Moved 10 cm off the drawer, a handle is beyond the 0.08 m gate and stays on the cabinet.
   const MapNode far = make_node(6, Role::Unit, "handle", 0.9, cloud(face(0.3, 0.5, 0.58, 0.62, -0.13)), 0, fc);
   EXPECT_TRUE(shape_hierarchy({{&top, 1}, {&far, 1}}, objects, {}, InteractabilityMap::default_map(), HierarchyConfig{}).empty());

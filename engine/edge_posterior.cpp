@@ -3,6 +3,7 @@
 #include "engine/simplex_solver.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace fsg {
@@ -68,7 +69,13 @@ std::optional<EdgeDecision> EdgePosterior::decide(const EdgeConfig& config, bool
                : c.log_odds != best->log_odds      ? c.log_odds > best->log_odds
                                                    : c.parent < best->parent;
     } else {
-      better = c.decision() != best->decision() ? c.decision() > best->decision() : c.parent < best->parent;
+      // Ties (all evidence neutral, s_2D = 0.5; equal up to rounding in the
+      // solver) go to the better-observed parent.
+      const double a = c.decision(), b = best->decision();
+      const bool tie = std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a) + std::abs(b));
+      better = !tie                                     ? a > b
+               : c.observations != best->observations ? c.observations > best->observations
+                                                      : c.parent < best->parent;
     }
     if (better) best = &c;
   }

@@ -1,7 +1,8 @@
 // Stage 3: one fine node's candidate-parent distribution over time.
 // Evidence L(o <- f) = Σ logit(s_2D) over the frames the pair was observed;
 // z is re-solved over the simplex at each frame the child has evidence;
-// decision Λ = L + log z, edge = argmax Λ over the real parents.
+// decision Λ = L + log z, edge = argmax Λ over the real parents (ties, up to
+// rounding: more observations, then lower id).
 // The null parent (ref) is candidate kNoNode with L = 0; the edge is
 // provisional when the null wins, L <= 0 or the margin to the runner-up
 // (null included) is below provisional_margin.

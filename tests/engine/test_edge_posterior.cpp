@@ -83,6 +83,21 @@ TEST(EdgePosterior, NoGoCountCountsTopOnePairsNotPairObservations) {
   EXPECT_NEAR(a.log_odds, 3 * std::log(0.6 / 0.4) + std::log(0.55 / 0.45), 1e-12);
 }
 
+TEST(EdgePosterior, ExactTiesGoToTheBetterObservedParent) {
+  // Neutral evidence (s_2D = 0.5, logit 0) for both: L ties, z up to rounding.
+  EdgeConfig c;
+  EdgePosterior e;
+  const NodeId A = 1, B = 2;
+  e.observe_frame({{A, 0.5}, {B, 0.5}});
+  e.update(c);
+  for (int t = 0; t < 2; ++t) {
+    e.observe_frame({{B, 0.5}});
+    e.update(c);
+  }
+  ASSERT_NEAR(e.candidates()[0].decision(), e.candidates()[1].decision(), 1e-12);
+  EXPECT_EQ(e.decide(c, false)->parent, B);  // 3 observations against 1 (the lower id would pick A)
+}
+
 TEST(EdgePosterior, TemporalSmoothingDampsASuddenSwitch) {
   // With z_prev concentrated on A, equal evidence for A and B leaves A ahead in z.
   EdgeConfig c;

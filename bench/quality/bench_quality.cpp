@@ -61,6 +61,19 @@ std::vector<Sequence> load_suite(const std::string& dir) {
   return suite;
 }
 
+// Reads every file of the suite once, so that the first variant does not pay
+// for a cold page cache and the speed ratios compare like with like.
+void warm_page_cache(const std::vector<Sequence>& suite) {
+  std::vector<char> buf(1 << 16);
+  for (const Sequence& s : suite)
+    for (const fs::directory_entry& e : fs::recursive_directory_iterator(s.dir)) {
+      if (!e.is_regular_file()) continue;
+      std::ifstream in(e.path(), std::ios::binary);
+      while (in.read(buf.data(), static_cast<std::streamsize>(buf.size()))) {
+      }
+    }
+}
+
 std::vector<Variant> variants(const EngineConfig& base) {
   std::vector<Variant> v(7, Variant{"", base});
   v[0].name = "full";
@@ -152,6 +165,7 @@ int main(int argc, char** argv) {
       std::printf("engine settings under every variant: %s\n", config_file.c_str());
     }
     const std::vector<Sequence> suite = load_suite(argv[1]);
+    warm_page_cache(suite);
     const fs::path tmp = fs::temp_directory_path() / ("fsg-bench-quality-" + std::to_string(::getpid()));
     fs::create_directories(tmp);
     const LabelSimilarity& labels = LabelSimilarity::shared();

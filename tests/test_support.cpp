@@ -1,5 +1,7 @@
 #include "tests/test_support.h"
 
+#include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -27,6 +29,13 @@ std::string shared_data(const std::string& sub) {
 }
 
 std::string source_path(const std::string& rel) { return (std::filesystem::path(FSG_SOURCE_DIR) / rel).string(); }
+
+std::string fsg_out(const std::string& args) {
+  const CommandResult r = run_fsg(args);
+  if (r.exit_code == 0) return r.out;
+  ADD_FAILURE() << "fsg " << args << " exited " << r.exit_code << ": " << r.err;
+  return "";
+}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -13,13 +13,10 @@ TEST(BundledExample, IngestRecoversEveryGroundTruthNodeAndAnswersTheDemoQueries)
   test::TempDir dir;
   const std::string db = dir.path("demo.fsg");
   const std::string seq = test::source_path("examples/kitchen-sequence");
-  auto r = test::run_fsg("ingest " + db + " " + seq + " --scene kitchen_sim --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("ingested scene 'kitchen_sim'"), std::string::npos) << r.out;
+  const std::string ingested = test::fsg_out("ingest " + db + " " + seq + " --scene kitchen_sim --quiet");
+  EXPECT_NE(ingested.find("ingested scene 'kitchen_sim'"), std::string::npos) << ingested;
 
-  r = test::run_fsg("eval " + db + " --gt " + seq + "/gt.json --json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = nlohmann::json::parse(test::fsg_out("eval " + db + " --gt " + seq + "/gt.json --json"));
   // Every object, carrier and unit is found (51 of 51) ...
   EXPECT_EQ(j["nodes"]["overall"]["total"], 51);
   EXPECT_EQ(j["nodes"]["overall"]["hits"], 51);
@@ -28,15 +25,12 @@ TEST(BundledExample, IngestRecoversEveryGroundTruthNodeAndAnswersTheDemoQueries)
   EXPECT_GE(j["triplets"]["overall"]["hits"].get<int>(), 33);
 
   // The demo's queries (scripts/demo.sh) have answers.
-  r = test::run_fsg("query " + db + " --scene kitchen_sim 'count handle <- drawer <- cabinet'");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_GE(std::stoi(r.out), 2) << r.out;
-  r = test::run_fsg("query " + db + " --scene kitchen_sim 'handle <- drawer[top] <- cabinet'");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("(1 row)"), std::string::npos) << r.out;
-  r = test::run_fsg("query " + db + " --scene kitchen_sim --json 'cap <- bottle'");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_GE(nlohmann::json::parse(r.out)["rows"].size(), 2u) << r.out;
+  const std::string count = test::fsg_out("query " + db + " --scene kitchen_sim 'count handle <- drawer <- cabinet'");
+  EXPECT_GE(std::atoi(count.c_str()), 2) << count;
+  const std::string top = test::fsg_out("query " + db + " --scene kitchen_sim 'handle <- drawer[top] <- cabinet'");
+  EXPECT_NE(top.find("(1 row)"), std::string::npos) << top;
+  const auto caps = nlohmann::json::parse(test::fsg_out("query " + db + " --scene kitchen_sim --json 'cap <- bottle'"));
+  EXPECT_GE(caps["rows"].size(), 2u) << caps.dump();
 }
 
 }  // namespace

@@ -11,13 +11,9 @@ namespace {
 TEST(CleanSimulation, TabletopIsRecoveredExactly) {
   test::TempDir dir;
   const std::string seq = dir.path("tabletop"), db = dir.path("t.fsg");
-  auto r = test::run_fsg("synth " + seq + " --scene tabletop --seed 1 --frames 20 --width 320 --height 240 --noise clean");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = test::run_fsg("ingest " + db + " " + seq + " --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = test::run_fsg("eval " + db + " --gt " + seq + "/gt.json --json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
+  test::fsg_out("synth " + seq + " --scene tabletop --seed 1 --frames 20 --width 320 --height 240 --noise clean");
+  test::fsg_out("ingest " + db + " " + seq + " --quiet");
+  const auto j = nlohmann::json::parse(test::fsg_out("eval " + db + " --gt " + seq + "/gt.json --json"));
   for (const char* k : {"objects", "carriers", "units", "overall"})
     EXPECT_EQ(j["nodes"][k]["hits"], j["nodes"][k]["total"]) << k;
   EXPECT_EQ(j["nodes"]["overall"]["total"], 27);

@@ -17,23 +17,16 @@ namespace {
 TEST(RemoteEdges, TheRemoteControlOperatesTheTelevision) {
   test::TempDir dir;
   const std::string seq = dir.path("bedroom"), db = dir.path("b.fsg");
-  auto r = test::run_fsg("synth " + seq + " --scene bedroom --seed 1 --frames 20 --width 320 --height 240");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = test::run_fsg("ingest " + db + " " + seq + " --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = test::run_fsg("query " + db + " --json 'remote <-[remote] television'");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["rows"].size(), 1u) << r.out;
+  test::fsg_out("synth " + seq + " --scene bedroom --seed 1 --frames 20 --width 320 --height 240");
+  test::fsg_out("ingest " + db + " " + seq + " --quiet");
+  const auto j = nlohmann::json::parse(test::fsg_out("query " + db + " --json 'remote <-[remote] television'"));
+  ASSERT_EQ(j["rows"].size(), 1u) << j.dump();
   EXPECT_EQ(j["rows"][0]["label"], "remote control");
   // The edge is stored as a remote edge with the map's relation, not as a part edge.
-  r = test::run_fsg("query " + db + " --json 'remote <-[part] television'");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["rows"].size(), 0u) << r.out;
-  r = test::run_fsg("export " + db + " --format json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto part = nlohmann::json::parse(test::fsg_out("query " + db + " --json 'remote <-[part] television'"));
+  EXPECT_EQ(part["rows"].size(), 0u) << part.dump();
   int remote_edges = 0;
-  const auto graph = nlohmann::json::parse(r.out);
+  const auto graph = nlohmann::json::parse(test::fsg_out("export " + db + " --format json"));
   for (const auto& e : graph["scenes"][0]["edges"])
     if (e["kind"] == "remote") {
       ++remote_edges;
@@ -58,7 +51,7 @@ std::vector<std::tuple<std::string, std::string, int, double, double>> edges_of(
 TEST(RemoteEdges, ResumeKeepsTheRemoteEvidence) {
   test::TempDir dir;
   const std::string seq = dir.path("bedroom");
-  ASSERT_EQ(test::run_fsg("synth " + seq + " --scene bedroom --seed 1 --frames 20 --width 320 --height 240").exit_code, 0);
+  test::fsg_out("synth " + seq + " --scene bedroom --seed 1 --frames 20 --width 320 --height 240");
   IngestRunOptions o;
   o.sequence = seq;
   o.batch_frames = 5;

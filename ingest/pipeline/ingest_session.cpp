@@ -116,8 +116,10 @@ FrameReport IngestSession::feed(const Frame& frame) {
 }
 
 // Replaces the stored edges of every fine node by its edges in `edges` (none
-// when it has none now).
-void IngestSession::write_edges(const std::vector<Edge>& edges) {
+// when it has none now). Returns how many edges the scene now has: only fine
+// nodes have edges, and all of them were rewritten.
+std::size_t IngestSession::write_edges(const std::vector<Edge>& edges) {
+  std::size_t written = 0;
   std::map<NodeId, std::vector<const Edge*>> by_child;  // a part edge and a remote edge at most
   for (const Edge& e : edges) by_child[e.child_id].push_back(&e);
   for (NodeId f : mapper_.fine_nodes()) by_child.try_emplace(f);
@@ -133,8 +135,10 @@ void IngestSession::write_edges(const std::vector<Edge>& edges) {
       s.child_id = c;
       s.parent_id = p;
       store_.add_edge(s);
+      ++written;
     }
   }
+  return written;
 }
 
 void IngestSession::commit() {
@@ -174,7 +178,7 @@ void IngestSession::commit() {
   }
   // Every child's edge: a decision changes with the child's evidence and
   // with its candidates becoming established (edges.min_node_observations).
-  write_edges(mapper_.edges(false));
+  edge_count_ = write_edges(mapper_.edges(false));
   for (NodeId f : d.children) {
     std::vector<Candidate> cs = mapper_.candidates(f);
     for (Candidate& c : cs) {
@@ -194,7 +198,6 @@ void IngestSession::commit() {
   st.sequence_path = options_.sequence_path;
   st.config_json = ingest_config_json(options_.config, options_.map);
   st.last_committed_frame = last_fed_;
-  edge_count_ = store_.edges(scene_id_).size();
   st.engine_state = snapshot();
   store_.save_ingest_state(st);
   tx.commit();
@@ -208,8 +211,7 @@ void IngestSession::finish() {
   const auto t0 = Clock::now();
   const std::vector<Edge> shaped = mapper_.edges(true);
   Store::Transaction tx(store_);
-  write_edges(shaped);
-  edge_count_ = shaped.size();
+  edge_count_ = write_edges(shaped);
   Store::IngestState st;
   st.scene_id = scene_id_;
   st.sequence_path = options_.sequence_path;

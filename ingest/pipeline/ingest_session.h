@@ -62,7 +62,7 @@ class IngestSession {
   NodeId store_id(NodeId engine_id) const;
 
  private:
-  void write_edges(const std::vector<Edge>& edges);
+  std::size_t write_edges(const std::vector<Edge>& edges);
   std::vector<std::uint8_t> snapshot() const;
 
   Store& store_;

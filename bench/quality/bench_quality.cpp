@@ -23,7 +23,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -96,12 +95,6 @@ std::vector<Variant> variants(const EngineConfig& base) {
   return v;
 }
 
-const Node* find_node(const SceneGraph& g, NodeId id) {
-  for (const Node& n : g.nodes)
-    if (n.id == id) return &n;
-  return nullptr;
-}
-
 // The node-matching view of a missed triplet: the triplet protocol matches
 // triplets on its own, so this is a diagnostic, not the metric.
 void print_misses(const Sequence& s, const SceneGraph& predicted, const eval::EvalReport& r) {
@@ -109,8 +102,8 @@ void print_misses(const Sequence& s, const SceneGraph& predicted, const eval::Ev
   std::map<NodeId, std::vector<NodeId>> parents;
   for (const Edge& e : predicted.edges) parents[e.child_id].push_back(e.parent_id);
   for (const Edge& e : s.truth.edges) {
-    const Node* child = find_node(s.truth, e.child_id);
-    const Node* parent = find_node(s.truth, e.parent_id);
+    const Node* child = s.truth.find_node(e.child_id);
+    const Node* parent = s.truth.find_node(e.parent_id);
     const auto mc = match.find(e.child_id);
     const auto mp = match.find(e.parent_id);
     std::string why;
@@ -119,7 +112,7 @@ void print_misses(const Sequence& s, const SceneGraph& predicted, const eval::Ev
     else {
       const std::vector<NodeId>& ps = parents[mc->second];
       if (std::find(ps.begin(), ps.end(), mp->second) != ps.end()) continue;
-      const Node* got = ps.empty() ? nullptr : find_node(predicted, ps.front());
+      const Node* got = ps.empty() ? nullptr : predicted.find_node(ps.front());
       why = "predicted parent: " + (got ? got->label + " (" + to_string(got->role) + ")" : std::string("none"));
     }
     std::printf("    %-12s %s %lld <- %s %lld (%s): %s\n", s.name.c_str(), parent ? parent->label.c_str() : "?",
@@ -157,11 +150,7 @@ int main(int argc, char** argv) {
   try {
     EngineConfig base;
     if (!config_file.empty()) {
-      std::ifstream in(config_file);
-      if (!in) throw std::runtime_error("cannot read config file '" + config_file + "'");
-      std::ostringstream text;
-      text << in.rdbuf();
-      base = EngineConfig::from_json(text.str());
+      base = read_engine_config(config_file);
       std::printf("engine settings under every variant: %s\n", config_file.c_str());
     }
     const std::vector<Sequence> suite = load_suite(argv[1]);

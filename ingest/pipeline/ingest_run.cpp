@@ -33,6 +33,14 @@ std::string read_file(const std::string& path, const std::string& what) {
 
 }  // namespace
 
+EngineConfig read_engine_config(const std::string& path) {
+  try {
+    return EngineConfig::from_json(read_file(path, "config file"));
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
 IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
                          const std::function<void(const IngestProgress&)>& progress,
                          const std::function<void(const std::string&)>& warn) {
@@ -50,13 +58,7 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
   io.scene_name = o.scene.empty() ? info.name : o.scene;
   io.sequence_path = o.sequence;
   if (o.config) io.config = *o.config;
-  if (!o.config_file.empty()) {
-    try {
-      io.config = EngineConfig::from_json(read_file(o.config_file, "config file"));
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(o.config_file + ": " + e.what());
-    }
-  }
+  if (!o.config_file.empty()) io.config = read_engine_config(o.config_file);
   if (o.ablation) io.config.ablation = *o.ablation;
   if (!reader->interactability_path().empty()) {
     const std::string& p = reader->interactability_path();

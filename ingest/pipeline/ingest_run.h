@@ -53,6 +53,10 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& options,
                          const std::function<void(const IngestProgress&)>& progress = {},
                          const std::function<void(const std::string&)>& warn = {});
 
+// An engine config file (JSON over the defaults, as `fsg ingest --config`);
+// throws std::runtime_error naming the file.
+EngineConfig read_engine_config(const std::string& path);
+
 // J as used by ingest: the project's label similarity when built with it.
 LabelSimilarityFn default_label_similarity();
 

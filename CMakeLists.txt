@@ -13,6 +13,7 @@ endif()
 
 option(FSG_BUILD_TESTS "Build the test suite" ON)
 option(FSG_BUILD_BENCH "Build the benchmarks" ON)
+option(FSG_BUILD_PYTHON "Build the Python module (python/, pybind11)" ON)
 
 # ---- third-party dependencies (Debian packages; see scripts/install-deps.sh) ----
 find_package(SQLite3 REQUIRED)
@@ -47,6 +48,9 @@ add_subdirectory(query)
 add_subdirectory(ingest)
 add_subdirectory(cli)
 add_subdirectory(examples)
+if(FSG_BUILD_PYTHON)
+  add_subdirectory(python)  # the `fsg` Python module over the same libraries
+endif()
 
 if(FSG_BUILD_TESTS)
   enable_testing()

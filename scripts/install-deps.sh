@@ -16,6 +16,9 @@ PACKAGES=(
   wordnet-base                   # label semantics (WordNet 3.0 dictionary files)
   libedit-dev                    # REPL line editing (BSD licence)
   clang libclang-rt-14-dev       # libFuzzer target
+  pybind11-dev python3-dev       # the Python module (python/), for Debian's /usr/bin/python3
+  python3-numpy python3-pytest   # its arrays and its tests
+  python3-open3d                 # fsg.to_open3d (optional at run time; its test uses it)
 )
 
 missing=()

@@ -12,6 +12,7 @@ add_library(fsg_storage STATIC
   store_geometry.cpp
   store_spatial.cpp
   store_graph.cpp
+  store_data_version.cpp
   interchange/graph_json.cpp
   interchange/exporters.cpp
   interchange/scenefun3d.cpp

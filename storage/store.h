@@ -155,6 +155,9 @@ class Store {
   StoreStats stats(std::optional<SceneId> scene = std::nullopt) const;
   // Full integrity check (PRAGMA integrity_check); returns "ok" or the problems.
   std::string check_integrity() const;
+  // Changes whenever ANOTHER connection commits (PRAGMA data_version); a cheap
+  // test for a snapshot going stale (store_data_version.cpp).
+  std::int64_t data_version() const;
 
   struct Impl;  // opaque; defined in storage/internal/store_impl.h
 

@@ -5,6 +5,7 @@
 // the ratio, and checks both give the same answer set.
 //
 //   bench_query [--max N] [--only N] [--reps R] [--dir DIR]
+#include "bench/query/synthetic_kitchens.h"
 #include "fsg/query.h"
 #include "storage/store.h"
 
@@ -24,47 +25,6 @@ using namespace fsg;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-// One 2 m x 2 m cell: a cabinet (4 stacked drawers, each with a handle), a
-// chair and a lamp = 11 nodes; every 200th cell has a kettle 30 cm in front
-// of its cabinet.
-SceneGraph synthetic(std::int64_t target_nodes) {
-  SceneGraph g;
-  g.scene.name = "synthetic";
-  g.scene.reference_view = ReferenceView{};
-  const std::int64_t cells = std::max<std::int64_t>(1, target_nodes / 11);
-  const std::int64_t side = static_cast<std::int64_t>(std::ceil(std::sqrt(static_cast<double>(cells))));
-  NodeId id = 1;
-  auto add = [&](const std::string& label, Role role, Eigen::Vector3d lo, Eigen::Vector3d hi) {
-    Node n;
-    n.id = id++;
-    n.label = label;
-    n.role = role;
-    n.box = Box3::from_min_max(lo, hi);
-    n.centroid = n.box.center();
-    g.nodes.push_back(n);
-    return n.id;
-  };
-  auto edge = [&](NodeId c, NodeId p) {
-    Edge e;
-    e.child_id = c, e.parent_id = p, e.posterior = 0.9;
-    g.edges.push_back(e);
-  };
-  for (std::int64_t c = 0; c < cells; ++c) {
-    const double x = 2.0 * static_cast<double>(c % side), y = 2.0 * static_cast<double>(c / side);
-    const NodeId cab = add("cabinet", Role::Object, {x, y + 1.4, 0}, {x + 1.2, y + 2.0, 0.9});
-    for (int r = 0; r < 4; ++r) {
-      const double z0 = 0.05 + 0.21 * r;
-      const NodeId d = add("drawer", Role::Carrier, {x + 0.02, y + 1.38, z0}, {x + 1.18, y + 1.42, z0 + 0.2});
-      edge(d, cab);
-      edge(add("handle", Role::Unit, {x + 0.5, y + 1.35, z0 + 0.09}, {x + 0.7, y + 1.38, z0 + 0.11}), d);
-    }
-    add("chair", Role::Object, {x + 0.2, y + 0.2, 0}, {x + 0.7, y + 0.7, 1.0});
-    add("lamp", Role::Object, {x + 1.5, y + 0.2, 0}, {x + 1.8, y + 0.5, 1.6});
-    if (c % 200 == 0) add("kettle", Role::Object, {x + 0.3, y + 0.9, 0}, {x + 0.5, y + 1.1, 0.25});
-  }
-  return g;
-}
 
 // The brute force: the same meaning, evaluated by scanning everything.
 struct Brute {
@@ -149,7 +109,7 @@ int main(int argc, char** argv) {
     if (only && n != only) continue;
     const std::string path = dir + "/fsg_bench_query_" + std::to_string(n) + ".fsg";
     std::filesystem::remove(path);
-    const SceneGraph g = synthetic(n);
+    const SceneGraph g = bench::synthetic_kitchens(n);
     {
       OpenOptions o;
       o.mode = OpenOptions::Mode::Create;

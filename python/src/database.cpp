@@ -1,0 +1,214 @@
+#include "python/src/database.h"
+
+#include "python/src/errors.h"
+#include "python/src/model.h"
+#include "query/executor.h"
+#include "storage/interchange/graph_json.h"
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+namespace fsg::py {
+namespace {
+
+namespace pyb = pybind11;
+using pyb::arg;
+
+Store open_store(const std::string& path, OpenOptions::Mode mode) {
+  OpenOptions o;
+  o.mode = mode;
+  return Store::open(path, o);
+}
+
+std::string scene_list(const std::vector<Scene>& scenes) {
+  std::string names;
+  for (const Scene& s : scenes) names += (names.empty() ? "" : ", ") + s.name;
+  return names;
+}
+
+// Iterates a scene's nodes without their geometry (fsg.NodeIterator).
+struct NodeIterator {
+  DatabasePtr db;
+  std::vector<Node> nodes;
+  std::size_t next{0};
+};
+
+}  // namespace
+
+Database::Database(std::string path, bool readonly, bool create) : path_(std::move(path)), readonly_(readonly) {
+  if (!readonly) open_store(path_, create ? OpenOptions::Mode::Create : OpenOptions::Mode::ReadWrite);
+  engine_ = std::make_unique<ql::Engine>(open_store(path_, OpenOptions::Mode::ReadOnly));
+  data_version_ = engine_->store().data_version();
+}
+
+void Database::close() {
+  pyb::gil_scoped_release unlocked;
+  std::lock_guard<std::mutex> lock(mutex_);
+  engine_.reset();
+}
+
+ql::Engine& Database::engine() {
+  if (!engine_) throw StoreError(StoreError::Kind::Io, "database '" + path_ + "' is closed");
+  const std::int64_t v = engine_->store().data_version();
+  if (v != data_version_) {
+    engine_->refresh();  // another connection committed: the scene snapshots are stale
+    data_version_ = v;
+  }
+  return *engine_;
+}
+
+Scene Database::resolve_scene(const Store& store, const std::optional<std::string>& ref) {
+  if (ref) {
+    if (auto s = store.find_scene(*ref)) return *s;
+    if (!ref->empty() && ref->size() < 19 && ref->find_first_not_of("0123456789") == std::string::npos)
+      if (auto s = store.find_scene(static_cast<SceneId>(std::stoll(*ref)))) return *s;
+    return store.get_scene(*ref);  // throws NotFound with the list of scenes
+  }
+  const std::vector<Scene> all = store.scenes();
+  if (all.size() == 1) return all.front();
+  if (all.empty()) throw StoreError(StoreError::Kind::NotFound, "'" + store.path() + "' has no scenes");
+  throw InputError("'" + store.path() + "' has " + std::to_string(all.size()) + " scenes; pick one with scene=... (" +
+                   scene_list(all) + ")");
+}
+
+std::optional<std::string> scene_arg(const pyb::object& scene) {
+  if (scene.is_none()) return std::nullopt;
+  if (pyb::isinstance<pyb::bool_>(scene) || !(pyb::isinstance<pyb::str>(scene) || pyb::isinstance<pyb::int_>(scene)))
+    throw InputError("scene: expected a scene name (str) or id (int), got " +
+                     std::string(pyb::str(pyb::type::handle_of(scene).attr("__name__"))));
+  return pyb::str(scene).cast<std::string>();
+}
+
+void register_database(pyb::module_& m) {
+  pyb::class_<NodeIterator>(m, "NodeIterator", "Iterates a scene's nodes; geometry is read only when asked.")
+      .def("__iter__", [](NodeIterator& it) -> NodeIterator& { return it; })
+      .def("__len__", [](const NodeIterator& it) { return it.nodes.size() - it.next; })
+      .def("__next__", [](NodeIterator& it) {
+        if (it.next >= it.nodes.size()) throw pyb::stop_iteration();
+        return std::make_shared<NodeHandle>(NodeHandle{std::move(it.nodes[it.next++]), it.db, std::nullopt});
+      });
+
+  pyb::class_<ql::NodeFrame>(m, "NodeFrame",
+                             "A node's horizontal frame as ordinals use it; a grasp approaches along -front.")
+      .def_readonly("up", &ql::NodeFrame::up, "(3,) float64.")
+      .def_readonly("front", &ql::NodeFrame::front, "(3,) float64: toward whoever operates the node.")
+      .def_readonly("right", &ql::NodeFrame::right, "(3,) float64: up x front.")
+      .def_readonly("source", &ql::NodeFrame::source,
+                    "How front was found: 'cameras', 'part children', 'scene centroid', 'reference view'.");
+
+  pyb::class_<Database, DatabasePtr>(m, "Database", "An open fsg store (see fsg.open).")
+      .def_property_readonly("path", &Database::path)
+      .def_property_readonly("readonly", &Database::readonly,
+                             "True: no IngestSession may write through this handle.")
+      .def_property_readonly("closed", &Database::closed)
+      .def("close", &Database::close, "Closes the store handle; later calls raise DatabaseError.")
+      .def("__enter__", [](DatabasePtr db) { return db; })
+      .def("__exit__", [](Database& db, const pyb::args&) { db.close(); })
+      .def(
+          "scenes", [](Database& db) { return db.with_store([](const Store& s) { return s.scenes(); }); },
+          "The scenes of the store (list of Scene).")
+      .def(
+          "query",
+          [](Database& db, const std::string& text, const pyb::object& scene, std::optional<std::size_t> limit) {
+            ql::QueryOptions o;
+            o.scene = scene_arg(scene);
+            o.limit = limit.value_or(0);
+            return db.with_engine([&](ql::Engine& e) { return std::make_shared<ql::Result>(e.run(text, o)); });
+          },
+          arg("text"), arg("scene") = pyb::none(), arg("limit") = pyb::none(),
+          "Runs one FSGQL statement (find, count, explain, show, path; docs/query-language.md) and returns a "
+          "Result whose rows have the fields of `fsg query --json`. scene: name or id, used when the "
+          "statement has no `in scene`. limit: at most this many rows (Result.count keeps the total). "
+          "Raises QueryError (with the caret text) or DatabaseError. The GIL is released while it runs.")
+      .def(
+          "node",
+          [](const DatabasePtr& db, NodeId id) {
+            Node n = db->with_store([&](const Store& s) { return s.get_node(id); });
+            return std::make_shared<NodeHandle>(NodeHandle{std::move(n), db, std::nullopt});
+          },
+          arg("id"),
+          "The node with this store id: its row, and on access its points and colours (N x 3 arrays), "
+          "candidate parents with posteriors, history, edges and observations. DatabaseError (kind "
+          "'not_found') when there is none.")
+      .def(
+          "nodes",
+          [](const DatabasePtr& db, const pyb::object& scene) {
+            const auto ref = scene_arg(scene);
+            std::vector<Node> nodes =
+                db->with_store([&](const Store& s) { return s.nodes(Database::resolve_scene(s, ref).id); });
+            return NodeIterator{db, std::move(nodes), 0};
+          },
+          arg("scene") = pyb::none(),
+          "Iterates the nodes of a scene (None: the only scene) without reading their geometry.")
+      .def(
+          "edges",
+          [](Database& db, const pyb::object& scene) {
+            const auto ref = scene_arg(scene);
+            return db.with_store([&](const Store& s) { return s.edges(Database::resolve_scene(s, ref).id); });
+          },
+          arg("scene") = pyb::none(), "The edges of a scene (list of Edge).")
+      .def(
+          "graph",
+          [](const DatabasePtr& db, const pyb::object& scene, bool points) {
+            const auto ref = scene_arg(scene);
+            SceneGraph g = db->with_store(
+                [&](const Store& s) { return s.read_scene_graph(Database::resolve_scene(s, ref).id, points); });
+            Graph out{g.scene, {}, std::move(g.edges), std::move(g.candidates)};
+            std::map<NodeId, PointCloud> clouds;
+            for (auto& [id, pc] : g.geometry) clouds[id] = std::move(pc);
+            for (Node& n : g.nodes) {
+              auto h = std::make_shared<NodeHandle>(NodeHandle{std::move(n), db, std::nullopt});
+              if (points) {
+                auto it = clouds.find(h->node.id);
+                h->cloud = it == clouds.end() ? PointCloud{} : std::move(it->second);
+              }
+              out.nodes.push_back(std::move(h));
+            }
+            return out;
+          },
+          arg("scene") = pyb::none(), arg("points") = false,
+          "A whole scene as Python objects (Graph: scene, nodes, edges, candidates). points=True reads "
+          "every node's points now instead of on first access.")
+      .def(
+          "frame",
+          [](Database& db, NodeId id) -> std::optional<ql::NodeFrame> {
+            return db.with_engine([&](ql::Engine& e) -> std::optional<ql::NodeFrame> {
+              ql::SceneContext* c = e.context_of_node(id);
+              if (!c) return std::nullopt;
+              const ql::OrdinalFrame& f = ql::node_frame(*c, c->data.index_of(id));
+              return ql::NodeFrame{f.up, f.front, f.right, f.source};
+            });
+          },
+          arg("id"),
+          "The frame (up, front, right, source) ordinals use for this node; a gripper approaches along "
+          "-front. None when there is no such node.")
+      .def(
+          "export",
+          [](Database& db, const pyb::object& scene, bool geometry) {
+            const auto ref = scene_arg(scene);
+            return db.with_store([&](const Store& s) {
+              return write_graph_json({s.read_scene_graph(Database::resolve_scene(s, ref).id, geometry)}, geometry);
+            });
+          },
+          arg("scene") = pyb::none(), arg("geometry") = false,
+          "The scene in the fsg-graph JSON interchange format, as `fsg export --format json` writes it "
+          "(geometry=True: with node points, as --geometry).")
+      .def("__repr__", [](const Database& db) {
+        return std::string("<fsg.Database '") + db.path() + "'" + (db.readonly() ? " read-only" : "") +
+               (db.closed() ? " closed" : "") + ">";
+      });
+
+  m.def(
+      "open",
+      [](const std::string& path, bool readonly, bool create) {
+        if (create && readonly) throw InputError("fsg.open: create=True needs readonly=False");
+        pyb::gil_scoped_release unlocked;
+        return std::make_shared<Database>(path, readonly, create);
+      },
+      arg("path"), arg("readonly") = true, arg("create") = false,
+      "Opens an fsg database. readonly=False lets IngestSession write to it (and migrates an older "
+      "schema); create=True (with readonly=False) creates the file when missing. Raises DatabaseError "
+      "with the CLI's message (no such file, not an fsg database, newer schema, truncated, corrupt).");
+}
+
+}  // namespace fsg::py

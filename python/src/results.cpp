@@ -1,0 +1,142 @@
+#include "python/src/results.h"
+
+#include "fsg/query.h"
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+
+namespace fsg::py {
+namespace {
+
+namespace pyb = pybind11;
+using ql::PathStep;
+using ql::Result;
+using ql::Row;
+
+// The edge from a path step to the next one: the JSON's "edge" object.
+struct StepEdge {
+  double posterior{0};
+  std::string kind;
+  std::string arrow;
+};
+
+const char* kind_name(ql::StatementKind k) {
+  switch (k) {
+    case ql::StatementKind::Find: return "find";
+    case ql::StatementKind::Count: return "count";
+    case ql::StatementKind::Explain: return "explain";
+    case ql::StatementKind::Show: return "show";
+    case ql::StatementKind::Path: return "path";
+  }
+  return "find";
+}
+
+pyb::object text_or_none(const std::string& s) { return s.empty() ? pyb::none() : pyb::object(pyb::str(s)); }
+
+const Row& row_at(const Result& r, pyb::ssize_t i) {
+  const auto n = static_cast<pyb::ssize_t>(r.rows().size());
+  if (i < 0) i += n;
+  if (i < 0 || i >= n) throw pyb::index_error("row index out of range");
+  return r.rows()[static_cast<std::size_t>(i)];
+}
+
+// (N, 3) float64 of one vector per row.
+template <class Get>
+pyb::array_t<double> stack(const Result& r, Get get) {
+  pyb::array_t<double> a({static_cast<pyb::ssize_t>(r.rows().size()), pyb::ssize_t{3}});
+  auto v = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < r.rows().size(); ++i) {
+    const Eigen::Vector3d& x = get(r.rows()[i]);
+    for (int k = 0; k < 3; ++k) v(static_cast<pyb::ssize_t>(i), k) = x[k];
+  }
+  return a;
+}
+
+std::string row_repr(const Row& row) {
+  return "<fsg.Row #" + std::to_string(row.id) + (row.external_id.empty() ? "" : " (" + row.external_id + ")") + " '" +
+         row.label + "' " + row.role + " confidence=" + std::to_string(row.confidence) + ">";
+}
+
+}  // namespace
+
+void register_results(pyb::module_& m) {
+  pyb::class_<StepEdge>(m, "StepEdge", "The edge from a path step to the next step.")
+      .def_readonly("posterior", &StepEdge::posterior, "The edge's posterior.")
+      .def_readonly("kind", &StepEdge::kind, "'part' or 'remote'.")
+      .def_readonly("arrow", &StepEdge::arrow, "'<-': this step is the child of the next; '->': its parent.")
+      .def("__repr__", [](const StepEdge& e) { return "<fsg.StepEdge " + e.arrow + " " + e.kind + " " + std::to_string(e.posterior) + ">"; });
+
+  pyb::class_<PathStep>(m, "PathStep", "One node of the path that justified a row, in chain order.")
+      .def_readonly("id", &PathStep::id)
+      .def_readonly("external_id", &PathStep::external_id)
+      .def_readonly("label", &PathStep::label)
+      .def_readonly("role", &PathStep::role, "'object', 'carrier' or 'unit'.")
+      .def_readonly("term", &PathStep::term, "Index of the query term it matched; -1: an intermediate node of `<<-`.")
+      .def_property_readonly(
+          "edge",
+          [](const PathStep& s) -> std::optional<StepEdge> {
+            if (!s.posterior) return std::nullopt;
+            return StepEdge{*s.posterior, s.edge_kind, s.arrow};
+          },
+          "The edge to the next step (StepEdge), None on the last step.")
+      .def("__repr__", [](const PathStep& s) { return "<fsg.PathStep #" + std::to_string(s.id) + " '" + s.label + "'>"; });
+
+  pyb::class_<Row>(m, "Row", "One answer: a node with its geometry, path and confidence.")
+      .def_readonly("id", &Row::id, "Store id.")
+      .def_readonly("external_id", &Row::external_id, "Id in the dataset it came from ('' when none).")
+      .def_readonly("label", &Row::label)
+      .def_readonly("role", &Row::role, "'object', 'carrier' or 'unit'.")
+      .def_readonly("centroid", &Row::centroid, "(3,) float64, world metres (read-only view).")
+      .def_readonly("box_min", &Row::box_min, "(3,) float64.")
+      .def_readonly("box_max", &Row::box_max, "(3,) float64.")
+      .def_readonly("score", &Row::score, "The node's detection score.")
+      .def_readonly("confidence", &Row::confidence, "Product of the path's edge posteriors x the label-match scores.")
+      .def_readonly("view_dependent", &Row::view_dependent, "An ordinal was taken in the scene's reference view.")
+      .def_readonly("path", &Row::path, "list of PathStep, left to right.")
+      .def("__repr__", &row_repr);
+
+  pyb::class_<Result, std::shared_ptr<Result>>(m, "Result",
+                                                "The answer to one statement: a sequence of Row plus the scene, "
+                                                "kind, count, note and text (explain/show/path).")
+      .def("__len__", [](const Result& r) { return r.rows().size(); })
+      .def("__getitem__", &row_at, pyb::return_value_policy::reference_internal)
+      .def(
+          "__iter__", [](const Result& r) { return pyb::make_iterator(r.rows().begin(), r.rows().end()); },
+          pyb::keep_alive<0, 1>())
+      .def_property_readonly(
+          "rows", [](const Result& r) { return &r.rows(); }, pyb::return_value_policy::reference_internal,
+          "list of Row (each a view into this result).")
+      .def_property_readonly("scene", [](const Result& r) { return r.scene(); }, "The scene that answered.")
+      .def_property_readonly("kind", [](const Result& r) { return kind_name(r.kind()); },
+                             "'find', 'count', 'explain', 'show' or 'path'.")
+      .def_property_readonly("count", [](const Result& r) { return r.total_rows(); },
+                             "Rows before the limit (the answer of `count`).")
+      .def_property_readonly("note", [](const Result& r) { return text_or_none(r.note()); },
+                             "Why a result is empty or cut; None otherwise.")
+      .def_property_readonly("text", [](const Result& r) { return text_or_none(r.text()); },
+                             "explain: the plan; show/path: the details; None otherwise.")
+      .def_property_readonly("centroids", [](const Result& r) { return stack(r, [](const Row& x) -> const Eigen::Vector3d& { return x.centroid; }); },
+                             "(N, 3) float64 of the rows' centroids.")
+      .def_property_readonly(
+          "boxes",
+          [](const Result& r) {
+            pyb::array_t<double> a({static_cast<pyb::ssize_t>(r.rows().size()), pyb::ssize_t{2}, pyb::ssize_t{3}});
+            auto v = a.mutable_unchecked<3>();
+            for (std::size_t i = 0; i < r.rows().size(); ++i)
+              for (int k = 0; k < 3; ++k) {
+                v(static_cast<pyb::ssize_t>(i), 0, k) = r.rows()[i].box_min[k];
+                v(static_cast<pyb::ssize_t>(i), 1, k) = r.rows()[i].box_max[k];
+              }
+            return a;
+          },
+          "(N, 2, 3) float64: [i, 0] = box_min, [i, 1] = box_max.")
+      .def("__repr__", [](const Result& r) {
+        return "<fsg.Result " + std::string(kind_name(r.kind())) + " in '" + r.scene() + "': " +
+               std::to_string(r.rows().size()) + " rows>";
+      });
+}
+
+}  // namespace fsg::py

@@ -1,0 +1,19 @@
+// fsg.Result, fsg.Row, fsg.PathStep, fsg.StepEdge: the query library's typed
+// result (fsg/query.h) seen from Python, with the same names as the keys of
+// `fsg query --json` (query/format.cpp), so a row reads like its JSON.
+//
+// Rows are not copied into Python objects up front: a Row is a view of the
+// C++ row inside its Result (kept alive by it); centroids and boxes are
+// read-only (3,) float64 arrays over the C++ vectors.
+//
+// A field added to ql::Row or ql::PathStep is one more def_readonly line in
+// results.cpp (the parity test against `fsg query --json` fails until it is).
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace fsg::py {
+
+void register_results(pybind11::module_& m);
+
+}  // namespace fsg::py

@@ -1,0 +1,257 @@
+"""Errors raise one exception type per kind, with the CLI's messages."""
+import json
+import shutil
+import sqlite3
+import sys
+
+import numpy as np
+import pytest
+
+import fsg
+from conftest import SEQUENCE, SOURCE, cli, cli_error
+
+sys.path.insert(0, str(SOURCE / "examples" / "python"))
+import online_ingest  # noqa: E402  (its frames() reads the bundled sequence)
+
+INTRINSICS = dict(width=256, height=192, fx=210.0, fy=210.0, cx=127.5, cy=95.5)
+
+
+# ---- query errors: the caret text ------------------------------------------------------------
+
+@pytest.mark.parametrize("query", [
+    "handle <- drawer nera kettle",
+    "handle <- drawer[2 from top] <-",
+    "knob{p >= }",
+    'handle <- drawer\n  <- "cabinet" nearr kettle',
+])
+def test_query_error_has_the_cli_caret_text(kitchen_graph_db, query):
+    expected = cli_error("query", kitchen_graph_db, query)
+    with fsg.open(str(kitchen_graph_db)) as db, pytest.raises(fsg.QueryError) as info:
+        db.query(query)
+    e = info.value
+    assert str(e) == expected
+    assert isinstance(e, fsg.Error)
+    assert expected.startswith(f"line {e.line}, column {e.column}: {e.message}")
+    lines = str(e).split("\n")
+    assert len(lines) == 3 and set(lines[2].strip()) == {"^"}  # the query line, then the caret under the token
+    assert lines[2].index("^") == e.column - 1 + 2  # two spaces of indent, 1-based columns
+
+
+def test_query_error_hint(kitchen_graph_db):
+    with fsg.open(str(kitchen_graph_db)) as db, pytest.raises(fsg.QueryError) as info:
+        db.query("handle <- drawer nera kettle")
+    assert info.value.hint == "did you mean 'near'?"
+    assert (info.value.line, info.value.column) == (1, 18)
+
+
+def test_ambiguous_scene_is_a_query_error_without_position(tmp_path):
+    db_path = tmp_path / "two.fsg"
+    cli("import", db_path, SEQUENCE.parent / "kitchen-graph.json")
+    cli("import", db_path, SEQUENCE / "gt.json")
+    expected = cli_error("query", db_path, "*")
+    with fsg.open(str(db_path)) as db, pytest.raises(fsg.QueryError) as info:
+        db.query("*")
+    assert str(info.value) == expected and info.value.line is None and info.value.column is None
+
+
+# ---- database errors ------------------------------------------------------------------------
+
+def test_missing_database(tmp_path):
+    path = tmp_path / "missing.fsg"
+    expected = cli_error("query", path, "*")
+    with pytest.raises(fsg.DatabaseError) as info:
+        fsg.open(str(path))
+    assert str(info.value) == expected and info.value.kind == "not_found"
+
+
+def test_not_an_fsg_database(tmp_path):
+    path = tmp_path / "text.fsg"
+    path.write_text("hello, not a database\n")
+    expected = cli_error("query", path, "*")
+    with pytest.raises(fsg.DatabaseError) as info:
+        fsg.open(str(path))
+    assert str(info.value) == expected and info.value.kind == "not_fsg"
+
+
+def test_newer_schema(tmp_path, kitchen_graph_db):
+    path = tmp_path / "newer.fsg"
+    shutil.copy(kitchen_graph_db, path)
+    con = sqlite3.connect(path)
+    con.execute("PRAGMA user_version = 999")
+    con.commit()
+    con.close()
+    expected = cli_error("query", path, "*")
+    with pytest.raises(fsg.DatabaseError) as info:
+        fsg.open(str(path))
+    assert str(info.value) == expected and info.value.kind == "too_new"
+
+
+def test_truncated_database(tmp_path, kitchen_graph_db):
+    path = tmp_path / "cut.fsg"
+    data = kitchen_graph_db.read_bytes()
+    path.write_bytes(data[: len(data) // 2])
+    expected = cli_error("query", path, "*")
+    with pytest.raises(fsg.DatabaseError) as info:
+        fsg.open(str(path))
+    assert str(info.value) == expected and info.value.kind == "corrupt"
+
+
+def test_missing_node_and_scene(kitchen_graph_db):
+    with fsg.open(str(kitchen_graph_db)) as db:
+        with pytest.raises(fsg.DatabaseError) as info:
+            db.node(999999)
+        assert info.value.kind == "not_found"
+        with pytest.raises(fsg.DatabaseError) as info:
+            db.graph("no such scene")
+        assert info.value.kind == "not_found" and "no such scene" in str(info.value)
+        with pytest.raises(fsg.InputError):
+            db.graph(scene=1.5)
+
+
+def test_closed_database(kitchen_graph_db):
+    db = fsg.open(str(kitchen_graph_db))
+    db.close()
+    with pytest.raises(fsg.DatabaseError, match="is closed"):
+        db.query("*")
+
+
+def test_read_only_handle_refuses_ingest(tmp_path):
+    path = tmp_path / "ro.fsg"
+    fsg.open(str(path), readonly=False, create=True).close()
+    with pytest.raises(fsg.DatabaseError) as info:
+        fsg.IngestSession(fsg.open(str(path)), INTRINSICS, scene="s")
+    assert info.value.kind == "read_only" and "readonly=False" in str(info.value)
+
+
+# ---- input errors: the sequence readers' messages -------------------------------------------
+
+def first_frame():
+    return next(online_ingest.frames(SEQUENCE))
+
+
+def session(tmp_path, name="s"):
+    db = fsg.open(str(tmp_path / "in.fsg"), readonly=False, create=True)
+    return fsg.IngestSession(db, INTRINSICS, scene=name, source=str(SEQUENCE))
+
+
+def score_too_high(d):
+    d["detections"][1]["score"] = 1.5
+
+
+def box_outside(d):
+    d["detections"][0]["box"] = [1.0, 1.0, 300.0, 20.0]
+
+
+def duplicate_id(d):
+    d["detections"][1]["id"] = d["detections"][0]["id"]
+
+
+def unknown_role(d):
+    d["detections"][0]["role"] = "button"
+
+
+def mask_outside_box(d):
+    d["detections"][2]["box"] = [0.0, 0.0, 5.0, 5.0]
+
+
+def edge_to_unknown_detection(d):
+    d["edge_scores"][0]["parent"] = "nobody"
+
+
+def edge_score_of_one(d):
+    d["edge_scores"][0]["score"] = 1.0
+
+
+@pytest.mark.parametrize("corrupt", [score_too_high, box_outside, duplicate_id, unknown_role, mask_outside_box,
+                                     edge_to_unknown_detection, edge_score_of_one])
+def test_bad_detection_has_the_readers_message(tmp_path, corrupt):
+    # The same corruption in a copy of the sequence, as `fsg validate` reports it ...
+    seq = tmp_path / "seq"
+    shutil.copytree(SEQUENCE, seq)
+    det_file = seq / "detections" / "000000.json"
+    doc = json.loads(det_file.read_text())
+    corrupt(doc)
+    det_file.write_text(json.dumps(doc))
+    report = cli("validate", seq, check=False)
+    assert report.returncode == 1
+    line = next(l for l in report.stdout.splitlines() + report.stderr.splitlines() if "frame 000000: " in l)
+    file_message = line.split("frame 000000: ", 1)[1]
+    # ... and from Python: "IngestSession.feed: frame 000000: " then the same field and problem.
+    frame = first_frame()
+    frame["detections"], frame["edge_scores"] = doc["detections"], doc["edge_scores"]
+    with pytest.raises(fsg.InputError) as info:
+        session(tmp_path).feed(**frame)
+    assert str(info.value) == "IngestSession.feed: frame 000000: " + file_message
+    assert isinstance(info.value, ValueError)
+
+
+def test_non_rigid_pose(tmp_path):
+    frame = first_frame()
+    frame["pose"] = np.diag([2.0, 1.0, 1.0, 1.0])
+    with pytest.raises(fsg.InputError, match=r"^IngestSession.feed: frame 000000: pose: is not rigid"):
+        session(tmp_path).feed(**frame)
+
+
+@pytest.mark.parametrize("field,value,message", [
+    ("rgb", np.zeros((192, 256, 3), np.float32), "rgb: dtype float32, expected uint8"),
+    ("rgb", np.zeros((100, 256, 3), np.uint8), "rgb: shape (100, 256, 3), expected H x W x 3 uint8 RGB with H x W = 192 x 256"),
+    ("depth", np.zeros((192, 256), np.int32), "depth: dtype int32, expected uint16 (raw units) or float32 (metres)"),
+    ("depth", [[0]], "depth: expected a numpy array, got list"),
+    ("pose", np.eye(3), "pose: expected a 4 x 4 camera-to-world matrix, got shape (3, 3)"),
+])
+def test_bad_arrays(tmp_path, field, value, message):
+    frame = first_frame()
+    frame[field] = value
+    with pytest.raises(fsg.InputError) as info:
+        session(tmp_path).feed(**frame)
+    assert str(info.value).startswith("IngestSession.feed: frame 000000: " + message), str(info.value)
+
+
+def test_bad_boolean_mask(tmp_path):
+    frame = first_frame()
+    frame["detections"][0]["mask"] = np.ones((10, 10), bool)
+    with pytest.raises(fsg.InputError, match=r"detections\[0\].mask: boolean mask of shape \(10, 10\)"):
+        session(tmp_path).feed(**frame)
+    frame["detections"][0]["mask"] = np.ones((192, 256), np.uint8)
+    with pytest.raises(fsg.InputError, match=r"detections\[0\].mask: array of dtype uint8, expected bool"):
+        session(tmp_path, "s2").feed(**frame)
+
+
+def test_frames_out_of_order(tmp_path):
+    s = session(tmp_path)
+    frame = first_frame()
+    frame["index"] = 5
+    s.feed(**frame)
+    frame["index"] = 3
+    with pytest.raises(fsg.InputError, match=r"^ingest: frame 3 comes after frame 5"):
+        s.feed(**frame)
+
+
+def test_existing_scene_has_the_cli_message(tmp_path):
+    path = tmp_path / "twice.fsg"
+    cli("ingest", path, SEQUENCE)
+    expected = cli_error("ingest", path, SEQUENCE)
+    db = fsg.open(str(path), readonly=False)
+    with pytest.raises(fsg.InputError) as info:
+        fsg.IngestSession(db, INTRINSICS, scene="kitchen-s3", source=str(SEQUENCE))
+    assert str(info.value) == expected
+
+
+def test_bad_config_and_ablation(tmp_path):
+    db = fsg.open(str(tmp_path / "c.fsg"), readonly=False, create=True)
+    with pytest.raises(fsg.InputError, match="association.sigmaa"):
+        fsg.IngestSession(db, INTRINSICS, scene="s", config={"association": {"sigmaa": 1.0}})
+    with pytest.raises(fsg.InputError, match="unknown ablation 'fast'"):
+        fsg.IngestSession(db, INTRINSICS, scene="s", ablation="fast")
+    with pytest.raises(fsg.InputError, match='intrinsics: missing "cx"'):
+        fsg.IngestSession(db, {k: v for k, v in INTRINSICS.items() if k != "cx"}, scene="s")
+    with pytest.raises(fsg.InputError, match="cannot read interactability map"):
+        fsg.IngestSession(db, INTRINSICS, scene="s", interactability=str(tmp_path / "none.json"))
+
+
+def test_image_files(tmp_path):
+    with pytest.raises(fsg.InputError) as info:
+        fsg.read_depth(str(SEQUENCE / "rgb" / "000000.png"))
+    assert "expected 16-bit" in str(info.value) and "000000.png" in str(info.value)
+    with pytest.raises(fsg.InputError, match="cannot be read"):
+        fsg.read_rgb(str(tmp_path / "missing.png"))

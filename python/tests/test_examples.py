@@ -1,0 +1,45 @@
+"""The README's two Python examples run and print what they promise."""
+import os
+import re
+import subprocess
+import sys
+
+from conftest import SEQUENCE, SOURCE, cli
+
+EXAMPLES = SOURCE / "examples" / "python"
+
+
+def run(script, *args):
+    p = subprocess.run([sys.executable, str(EXAMPLES / script), *map(str, args)], capture_output=True, text=True,
+                       env=os.environ, stdin=subprocess.DEVNULL)
+    assert p.returncode == 0, p.stderr
+    return p.stdout
+
+
+def test_planner_prints_the_grasp_target(kitchen_graph_db):
+    out = run("planner.py", kitchen_graph_db)
+    # The same target as the C++ planner example (tests/query.cmake, QueryPlannerExample).
+    assert out == ('query: handle <- drawer[2 from top][leftmost] <- ="cabinet" near kettle\n'
+                   "grasp handle #5 (cab-1-h01)  confidence 0.722\n"
+                   "  centroid 0.300 1.365 0.470\n"
+                   "  approach 0.000 1.000 0.000 (front of the cabinet, from part children)\n")
+
+
+def test_planner_reports_no_target(kitchen_graph_db):
+    out = run("planner.py", kitchen_graph_db, "unicorn <- drawer")
+    assert out.startswith("query: unicorn <- drawer\nno grasp target: ")
+
+
+def test_online_ingest_loop(tmp_path, cli_ingested_db):
+    db = tmp_path / "online.fsg"
+    out = run("online_ingest.py", db, SEQUENCE)
+    progress = re.findall(r"^frame (\d+): (\d+) detections, (\d+) nodes, (\d+) handles stored$", out, re.M)
+    assert [int(p[0]) for p in progress] == [7, 15, 23]
+    stored = [int(p[3]) for p in progress]
+    assert stored[0] > 0 and stored == sorted(stored)  # committed batches are visible while ingesting
+    final = re.search(r"^scene 'kitchen-s3': (\d+) nodes; (\d+) handles on cabinet drawers$", out, re.M)
+    assert final, out
+    expected_nodes = len(cli("query", cli_ingested_db, "*", "--json").stdout.split('"role"')) - 1
+    assert int(final.group(1)) >= expected_nodes
+    # The loop's graph is the CLI's (batches of 4 frames instead of 20 change only when commits happen).
+    assert cli("export", db, "--geometry").stdout == cli("export", cli_ingested_db, "--geometry").stdout

@@ -1,0 +1,125 @@
+"""Python online ingest of the bundled sequence gives the graph `fsg ingest`
+gives (exports compared byte for byte, points included), with COCO RLE masks
+and with boolean mask arrays; a query from another thread runs while feed runs."""
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import fsg
+from conftest import SEQUENCE, SOURCE, cli
+
+sys.path.insert(0, str(SOURCE / "examples" / "python"))
+import online_ingest  # noqa: E402  (the example is the loop under test)
+
+
+def rle_to_bool(rle):
+    """COCO RLE (uncompressed counts, column-major, starting with zeros) -> H x W bool."""
+    h, w = rle["size"]
+    flat = np.repeat(np.arange(len(rle["counts"])) % 2 == 1, rle["counts"])
+    assert flat.size == h * w
+    return flat.reshape(w, h).T
+
+
+def export(db_path):
+    return cli("export", db_path, "--geometry").stdout
+
+
+@pytest.fixture(scope="module")
+def cli_export(cli_ingested_db):
+    return export(cli_ingested_db)
+
+
+def test_example_loop_gives_the_cli_graph(tmp_path, cli_export):
+    path = tmp_path / "py.fsg"
+    db = fsg.open(str(path), readonly=False, create=True)
+    assert online_ingest.ingest(db, SEQUENCE) == "kitchen-s3"
+    assert export(path) == cli_export
+    assert db.export(geometry=True) == cli_export
+    assert db.export() == cli("export", path).stdout
+    assert '"point' in cli_export and cli_export.count('"label"') > 40  # a real graph, with geometry
+
+
+def test_boolean_mask_arrays_give_the_same_graph(tmp_path, cli_export):
+    path = tmp_path / "bool.fsg"
+    db = fsg.open(str(path), readonly=False, create=True)
+    manifest_intrinsics = {"width": 256, "height": 192, "fx": 210.0, "fy": 210.0, "cx": 127.5, "cy": 95.5}
+    session = fsg.IngestSession(db, fsg.Intrinsics(**manifest_intrinsics), np.array([0.0, 0.0, 1.0]),
+                                scene="kitchen-s3", source=str(SEQUENCE))
+    for frame in online_ingest.frames(SEQUENCE):
+        for d in frame["detections"]:
+            d["mask"] = rle_to_bool(d["mask"])
+            d["box"] = np.array(d["box"])
+            d["score"] = np.float64(d["score"])
+        assert frame["detections"][0]["mask"].dtype == np.bool_
+        session.feed(**frame)
+    session.finish()
+    assert export(path) == cli_export
+
+
+def test_float_metres_depth_gives_the_same_graph(tmp_path, cli_export):
+    path = tmp_path / "metres.fsg"
+    db = fsg.open(str(path), readonly=False, create=True)
+    session = fsg.IngestSession(db, dict(width=256, height=192, fx=210.0, fy=210.0, cx=127.5, cy=95.5),
+                                scene="kitchen-s3", source=str(SEQUENCE))
+    for frame in online_ingest.frames(SEQUENCE):
+        frame["depth"] = (frame["depth"] * (1.0 / 1000.0)).astype(np.float32)  # the readers' conversion
+        session.feed(**frame)
+    session.finish()
+    assert export(path) == cli_export
+
+
+def test_query_from_another_thread_while_feed_runs(tmp_path, cli_ingested_db):
+    path = tmp_path / "threads.fsg"
+    db = fsg.open(str(path), readonly=False, create=True)
+    session = fsg.IngestSession(db, dict(width=256, height=192, fx=210.0, fy=210.0, cx=127.5, cy=95.5),
+                                scene="kitchen-s3", source=str(SEQUENCE), batch_frames=1)
+    frames = list(online_ingest.frames(SEQUENCE))
+    feeds = []  # (start, end) of each feed call
+    failure = []
+
+    def feeder():
+        try:
+            for frame in frames:
+                t0 = time.perf_counter()
+                session.feed(**frame)
+                feeds.append((t0, time.perf_counter()))
+            session.finish()
+        except Exception as e:  # reported by the main thread
+            failure.append(e)
+
+    thread = threading.Thread(target=feeder)
+    queries = []  # (start, end, count)
+    thread.start()
+    while thread.is_alive():
+        t0 = time.perf_counter()
+        n = db.query("count *").count
+        queries.append((t0, time.perf_counter(), n))
+    thread.join()
+    assert not failure, failure
+    # A query that started and ended inside one feed call ran while feed held no GIL.
+    inside = [q for q in queries if any(s < q[0] and q[1] < e for s, e in feeds)]
+    assert len(inside) >= 3, f"{len(inside)} of {len(queries)} queries ran inside a feed call"
+    # Each commit (one per frame) became visible to the other thread's queries.
+    assert len({n for _, _, n in queries}) >= 3
+    assert db.query("count *").count == int(cli("query", cli_ingested_db, "count *").stdout.split()[0])
+
+
+def test_resume_continues_to_the_same_graph(tmp_path, cli_export):
+    path = tmp_path / "resume.fsg"
+    db = fsg.open(str(path), readonly=False, create=True)
+    intrinsics = dict(width=256, height=192, fx=210.0, fy=210.0, cx=127.5, cy=95.5)
+    frames = list(online_ingest.frames(SEQUENCE))
+    first = fsg.IngestSession(db, intrinsics, scene="kitchen-s3", source=str(SEQUENCE))
+    for frame in frames[:13]:
+        first.feed(**frame)  # frames 0-12: one batch of 20 is not full, so nothing after the scene is committed
+    first.commit()           # frames 0-12 committed; the session is then dropped unfinished
+    del first
+    again = fsg.IngestSession(db, intrinsics, scene="kitchen-s3", source=str(SEQUENCE), resume=True)
+    assert again.resume_after == 12
+    for frame in frames[13:]:
+        again.feed(**frame)
+    again.finish()
+    assert export(path) == cli_export

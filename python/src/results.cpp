@@ -107,7 +107,13 @@ void register_results(pyb::module_& m) {
           "__iter__", [](const Result& r) { return pyb::make_iterator(r.rows().begin(), r.rows().end()); },
           pyb::keep_alive<0, 1>())
       .def_property_readonly(
-          "rows", [](const Result& r) { return &r.rows(); }, pyb::return_value_policy::reference_internal,
+          "rows",
+          [](const pyb::object& self) {
+            pyb::list out;
+            for (const Row& row : self.cast<const Result&>().rows())
+              out.append(pyb::cast(&row, pyb::return_value_policy::reference_internal, self));
+            return out;
+          },
           "list of Row (each a view into this result).")
       .def_property_readonly("scene", [](const Result& r) { return r.scene(); }, "The scene that answered.")
       .def_property_readonly("kind", [](const Result& r) { return kind_name(r.kind()); },

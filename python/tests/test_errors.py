@@ -253,5 +253,5 @@ def test_image_files(tmp_path):
     with pytest.raises(fsg.InputError) as info:
         fsg.read_depth(str(SEQUENCE / "rgb" / "000000.png"))
     assert "expected 16-bit" in str(info.value) and "000000.png" in str(info.value)
-    with pytest.raises(fsg.InputError, match="cannot be read"):
+    with pytest.raises(fsg.InputError, match=r"missing.png\" is missing$"):
         fsg.read_rgb(str(tmp_path / "missing.png"))

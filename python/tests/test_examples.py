@@ -1,4 +1,5 @@
 """The README's two Python examples run and print what they promise."""
+import json
 import os
 import re
 import subprocess
@@ -39,7 +40,8 @@ def test_online_ingest_loop(tmp_path, cli_ingested_db):
     assert stored[0] > 0 and stored == sorted(stored)  # committed batches are visible while ingesting
     final = re.search(r"^scene 'kitchen-s3': (\d+) nodes; (\d+) handles on cabinet drawers$", out, re.M)
     assert final, out
-    expected_nodes = len(cli("query", cli_ingested_db, "*", "--json").stdout.split('"role"')) - 1
-    assert int(final.group(1)) >= expected_nodes
+    stats = json.loads(cli("stats", cli_ingested_db, "--json").stdout)
+    assert int(final.group(1)) == stats["scenes"][0]["nodes"]["total"]
+    assert int(final.group(2)) == int(cli("query", cli_ingested_db, "count handle <- drawer <- cabinet").stdout)
     # The loop's graph is the CLI's (batches of 4 frames instead of 20 change only when commits happen).
     assert cli("export", db, "--geometry").stdout == cli("export", cli_ingested_db, "--geometry").stdout

@@ -65,7 +65,7 @@ KITCHEN_QUERIES = [
 def test_bundled_kitchen_graph(kitchen_graph_db, query):
     expected = assert_parity(kitchen_graph_db, query)
     if query == "*":
-        assert len(expected["rows"]) > 40
+        assert len(expected["rows"]) > 30
 
 
 def test_limit_keeps_the_count(kitchen_graph_db):

@@ -1,6 +1,7 @@
 """Python online ingest of the bundled sequence gives the graph `fsg ingest`
 gives (exports compared byte for byte, points included), with COCO RLE masks
 and with boolean mask arrays; a query from another thread runs while feed runs."""
+import sqlite3
 import sys
 import threading
 import time
@@ -71,39 +72,67 @@ def test_float_metres_depth_gives_the_same_graph(tmp_path, cli_export):
     assert export(path) == cli_export
 
 
-def test_query_from_another_thread_while_feed_runs(tmp_path, cli_ingested_db):
+def test_query_from_another_thread_while_feed_runs(tmp_path):
+    """Deterministic: the test holds the database's write lock, so feed's commit
+    waits inside C++ until the test lets go; meanwhile this thread must run
+    Python and a query. Were the GIL held in feed, this thread could not run
+    until the commit gave up (busy timeout) and feed raised."""
     path = tmp_path / "threads.fsg"
     db = fsg.open(str(path), readonly=False, create=True)
     session = fsg.IngestSession(db, dict(width=256, height=192, fx=210.0, fy=210.0, cx=127.5, cy=95.5),
                                 scene="kitchen-s3", source=str(SEQUENCE), batch_frames=1)
+    frame = next(online_ingest.frames(SEQUENCE))
+    lock = sqlite3.connect(str(path), isolation_level=None)
+    lock.execute("BEGIN IMMEDIATE")  # the write lock the commit needs
+    entered, returned, failure = threading.Event(), threading.Event(), []
+
+    def feeder():
+        try:
+            entered.set()
+            session.feed(**frame)  # fuses, then waits for the write lock in its commit
+        except Exception as e:
+            failure.append(e)
+        returned.set()
+
+    thread = threading.Thread(target=feeder)
+    thread.start()
+    assert entered.wait(10)
+    time.sleep(0.3)  # feed is now fusing or waiting for the lock, in C++
+    during = db.query("count *").count
+    assert not returned.is_set(), "feed returned although its commit could not take the write lock"
+    lock.execute("ROLLBACK")  # let the commit through
+    thread.join(30)
+    assert returned.is_set() and not failure, failure
+    assert during == 0  # nothing was committed while the query ran
+    after = db.query("count *").count  # the commit is seen by the next query (data_version changed)
+    assert after > 0 and after == len([n for n in db.nodes() if n.status == "active"])
+
+
+def test_queries_follow_the_commits_of_a_feeding_thread(tmp_path, cli_ingested_db):
+    path = tmp_path / "follow.fsg"
+    db = fsg.open(str(path), readonly=False, create=True)
+    session = fsg.IngestSession(db, dict(width=256, height=192, fx=210.0, fy=210.0, cx=127.5, cy=95.5),
+                                scene="kitchen-s3", source=str(SEQUENCE), batch_frames=1)
     frames = list(online_ingest.frames(SEQUENCE))
-    feeds = []  # (start, end) of each feed call
     failure = []
 
     def feeder():
         try:
             for frame in frames:
-                t0 = time.perf_counter()
                 session.feed(**frame)
-                feeds.append((t0, time.perf_counter()))
             session.finish()
         except Exception as e:  # reported by the main thread
             failure.append(e)
 
     thread = threading.Thread(target=feeder)
-    queries = []  # (start, end, count)
+    counts = []
     thread.start()
     while thread.is_alive():
-        t0 = time.perf_counter()
-        n = db.query("count *").count
-        queries.append((t0, time.perf_counter(), n))
+        counts.append(db.query("count *").count)
+        time.sleep(0.002)
     thread.join()
     assert not failure, failure
-    # A query that started and ended inside one feed call ran while feed held no GIL.
-    inside = [q for q in queries if any(s < q[0] and q[1] < e for s, e in feeds)]
-    assert len(inside) >= 3, f"{len(inside)} of {len(queries)} queries ran inside a feed call"
-    # Each commit (one per frame) became visible to the other thread's queries.
-    assert len({n for _, _, n in queries}) >= 3
+    assert len(set(counts)) >= 3  # the commits (one per frame) became visible as they happened
     assert db.query("count *").count == int(cli("query", cli_ingested_db, "count *").stdout.split()[0])
 
 

@@ -88,14 +88,21 @@ int main(int argc, char** argv) {
 
   std::vector<double> cpp, py, py_read;
   std::size_t rows_cpp = 0, rows_py = 0;
-  for (int r = 0; r < reps; ++r) {
+  auto time_cpp = [&] {
     const auto t0 = Clock::now();
-    rows_cpp = conn.execute(query).rows().size();
+    const fsg::ql::Result result = conn.execute(query);
     cpp.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    rows_cpp = result.rows().size();  // destroyed after the clock stops, as the Python result is
+  };
+  auto time_python = [&] {
     auto [t, k] = query_once(query).cast<std::pair<double, std::size_t>>();
     py.push_back(t);
     rows_py = k;
     py_read.push_back(query_and_read_once(query).cast<std::pair<double, std::size_t>>().first);
+  };
+  for (int r = 0; r < reps; ++r) {  // alternate which goes first: neither gets the other's warm caches
+    if (r % 2) time_cpp(), time_python();
+    else time_python(), time_cpp();
   }
   if (rows_cpp != rows_py || rows_cpp != first.rows().size()) {
     std::fprintf(stderr, "MISMATCH: C++ %zu rows, Python %zu rows\n", rows_cpp, rows_py);

@@ -45,3 +45,13 @@ def test_online_ingest_loop(tmp_path, cli_ingested_db):
     assert int(final.group(2)) == int(cli("query", cli_ingested_db, "count handle <- drawer <- cabinet").stdout)
     # The loop's graph is the CLI's (batches of 4 frames instead of 20 change only when commits happen).
     assert cli("export", db, "--geometry").stdout == cli("export", cli_ingested_db, "--geometry").stdout
+
+
+def test_readme_shows_what_the_planner_prints(kitchen_graph_db):
+    readme = (SOURCE / "README.md").read_text()
+    section = readme.split("## Python\n", 1)[1].split("\n## ", 1)[0]
+    command = "$ PYTHONPATH=build/python /usr/bin/python3 examples/python/planner.py kitchen.fsg\n"
+    assert command in section
+    shown = section.split(command, 1)[1].split("```", 1)[0]
+    assert shown == run("planner.py", kitchen_graph_db)
+    assert "examples/python/online_ingest.py live.fsg" in section

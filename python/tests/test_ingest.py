@@ -1,6 +1,7 @@
 """Python online ingest of the bundled sequence gives the graph `fsg ingest`
 gives (exports compared byte for byte, points included), with COCO RLE masks
 and with boolean mask arrays; a query from another thread runs while feed runs."""
+import json
 import sqlite3
 import sys
 import threading
@@ -152,3 +153,39 @@ def test_resume_continues_to_the_same_graph(tmp_path, cli_export):
         again.feed(**frame)
     again.finish()
     assert export(path) == cli_export
+
+
+def test_config_and_ablation_as_the_cli_takes_them(tmp_path):
+    config = {"edges": {"min_node_observations": 2}}
+    config_file = tmp_path / "config.json"
+    config_file.write_text(json.dumps(config))
+    cli_db = tmp_path / "cli.fsg"
+    cli("ingest", cli_db, SEQUENCE, "--config", config_file, "--ablation", "no-go-count")
+    expected = export(cli_db)
+    assert expected != export_default_cached(tmp_path)  # the options change the graph
+    for given in (config, str(config_file)):  # a dict, or the file `fsg ingest --config` reads
+        path = tmp_path / f"py{len(str(given))}.fsg"
+        db = fsg.open(str(path), readonly=False, create=True)
+        online_ingest.ingest(db, SEQUENCE, config=given, ablation="no-go-count")
+        assert export(path) == expected
+
+
+def export_default_cached(tmp_path):
+    path = tmp_path / "default.fsg"
+    if not path.exists():
+        cli("ingest", path, SEQUENCE)
+    return export(path)
+
+
+def test_interactability_as_a_dict_or_a_file(tmp_path):
+    extra = {"format": "fsg-interactability", "version": 1, "units": {"knob": {"relation": "twist it"}}}
+    map_file = tmp_path / "map.json"
+    map_file.write_text(json.dumps(extra))
+    db = fsg.open(str(tmp_path / "maps.fsg"), readonly=False, create=True)
+    intrinsics = dict(width=256, height=192, fx=210.0, fy=210.0, cx=127.5, cy=95.5)
+    fsg.IngestSession(db, intrinsics, scene="from-dict", interactability=extra)
+    fsg.IngestSession(db, intrinsics, scene="from-file", interactability=str(map_file))
+    fsg.IngestSession(db, intrinsics, scene="default")
+    configs = {s.name: json.loads(s.config_json) for s in db.scenes()}
+    assert configs["from-dict"] == configs["from-file"] != configs["default"]
+    assert "twist it" in json.dumps(configs["from-file"]["interactability"])

@@ -39,7 +39,9 @@ const PointCloud& NodeHandle::points() {
   if (!cloud) {
     const NodeId id = node.id;
     std::optional<PointCloud> pc = db->with_store([&](const Store& s) { return s.geometry(id); });
-    cloud = pc ? std::move(*pc) : PointCloud{};
+    // Another thread may have loaded it while the GIL was released: keep the
+    // first cloud, so references handed out earlier stay valid.
+    if (!cloud) cloud = pc ? std::move(*pc) : PointCloud{};
   }
   return *cloud;
 }

@@ -16,5 +16,5 @@ foreach(suite query_parity ingest errors arrays examples stubs install)
             ${PROJECT_SOURCE_DIR}/python/tests/test_${suite}.py
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python)
   set_tests_properties(Python.${suite} PROPERTIES ENVIRONMENT "${FSG_PYTEST_ENV}" TIMEOUT 600
-                       SKIP_REGULAR_EXPRESSION "[0-9]+ skipped, 0 passed|no tests ran")
+                       SKIP_REGULAR_EXPRESSION "\n[0-9]+ skipped in ")  # every test of the suite skipped
 endforeach()

@@ -133,3 +133,26 @@ def test_images(db):
     depth = fsg.read_depth(str(SEQUENCE / "depth" / "000000.png"))
     assert rgb.shape == (192, 256, 3) and rgb.dtype == np.uint8
     assert depth.shape == (192, 256) and depth.dtype == np.uint16 and depth.max() > 500  # millimetres
+
+
+def test_iteration_reads_no_geometry_until_asked(tmp_path, cli_ingested_db):
+    # A broken points blob: iterating the scene and reading rows still works,
+    # because points are read only when asked; asking raises DatabaseError.
+    import shutil
+    import sqlite3
+    path = tmp_path / "broken.fsg"
+    shutil.copy(cli_ingested_db, path)
+    con = sqlite3.connect(path)
+    broken = con.execute("SELECT node_id FROM node_geometry ORDER BY node_id LIMIT 1").fetchone()[0]
+    con.execute("UPDATE node_geometry SET points = x'0102' WHERE node_id = ?", (broken,))
+    con.commit()
+    con.close()
+    with fsg.open(str(path)) as db:
+        nodes = list(db.nodes())
+        assert len(nodes) > 40 and all(n.label for n in nodes)
+        assert len(db.graph().nodes) == len(nodes)
+        node = next(n for n in nodes if n.id == broken)
+        with pytest.raises(fsg.DatabaseError) as info:
+            node.points
+        assert info.value.kind == "corrupt"
+        assert [n for n in nodes if n.id != broken][0].points.shape[0] > 0

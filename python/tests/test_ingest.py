@@ -3,6 +3,7 @@ gives (exports compared byte for byte, points included), with COCO RLE masks
 and with boolean mask arrays; a query from another thread runs while feed runs."""
 import json
 import sqlite3
+import subprocess
 import sys
 import threading
 import time
@@ -189,3 +190,24 @@ def test_interactability_as_a_dict_or_a_file(tmp_path):
     configs = {s.name: json.loads(s.config_json) for s in db.scenes()}
     assert configs["from-dict"] == configs["from-file"] != configs["default"]
     assert "twist it" in json.dumps(configs["from-file"]["interactability"])
+
+
+def test_queries_see_commits_of_another_process(tmp_path, cli_export):
+    path = tmp_path / "shared.fsg"
+    script = (
+        "import sys; sys.path.insert(0, {examples!r}); import fsg, online_ingest, pathlib\n"
+        "seq = pathlib.Path({seq!r}); frames = list(online_ingest.frames(seq))\n"
+        "db = fsg.open({path!r}, readonly=False, create=True)\n"
+        "s = fsg.IngestSession(db, dict(width=256, height=192, fx=210.0, fy=210.0, cx=127.5, cy=95.5),\n"
+        "                      scene='kitchen-s3', source=str(seq), resume={resume})\n"
+        "for f in frames[s.resume_after + 1:][:{count}]: s.feed(**f)\n"
+        "s.commit() if {count} < 24 else s.finish()\n").format
+    common = dict(examples=str(SOURCE / "examples" / "python"), seq=str(SEQUENCE), path=str(path))
+    subprocess.run([sys.executable, "-c", script(resume=False, count=10, **common)], check=True)
+    db = fsg.open(str(path))
+    partial = db.query("count *").count
+    subprocess.run([sys.executable, "-c", script(resume=True, count=24, **common)], check=True)
+    final = db.query("count *").count  # the same handle: its snapshot was refreshed
+    assert 0 < partial != final
+    assert final == fsg.open(str(path)).query("count *").count
+    assert export(path) == cli_export

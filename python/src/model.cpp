@@ -28,6 +28,12 @@ pyb::array_t<std::uint8_t> colors_array(const PointCloud& pc) {
   return a;
 }
 
+// A property that reads one per-node list from the store on access.
+template <class T>
+auto node_read(std::vector<T> (Store::*read)(NodeId) const) {
+  return [read](NodeHandle& n) { return n.db->with_store([&](const Store& s) { return (s.*read)(n.node.id); }); };
+}
+
 std::string node_repr(const Node& n) {
   return "<fsg.Node #" + std::to_string(n.id) + (n.external_id.empty() ? "" : " (" + n.external_id + ")") + " '" +
          n.label + "' " + to_string(n.role) + ">";
@@ -121,25 +127,15 @@ void register_model(pyb::module_& m) {
                              "Fused points, (N, 3) float32, world metres (a copy; loaded once).")
       .def_property_readonly("colors", [](NodeHandle& n) { return colors_array(n.points()); },
                              "Point colours, (N, 3) uint8 RGB ((0, 3) when the node has none).")
-      .def_property_readonly(
-          "candidates",
-          [](NodeHandle& n) { return n.db->with_store([&](const Store& s) { return s.candidates(n.node.id); }); },
+      .def_property_readonly("candidates", node_read(&Store::candidates),
           "Candidate parents with their posteriors (list of Candidate).")
-      .def_property_readonly(
-          "history",
-          [](NodeHandle& n) { return n.db->with_store([&](const Store& s) { return s.candidate_history(n.node.id); }); },
+      .def_property_readonly("history", node_read(&Store::candidate_history),
           "The candidate distribution over frames (list of CandidateSnapshot).")
-      .def_property_readonly(
-          "parents",
-          [](NodeHandle& n) { return n.db->with_store([&](const Store& s) { return s.parent_edges(n.node.id); }); },
+      .def_property_readonly("parents", node_read(&Store::parent_edges),
           "Edges to its parents (list of Edge).")
-      .def_property_readonly(
-          "children",
-          [](NodeHandle& n) { return n.db->with_store([&](const Store& s) { return s.child_edges(n.node.id); }); },
+      .def_property_readonly("children", node_read(&Store::child_edges),
           "Edges from its children (list of Edge).")
-      .def_property_readonly(
-          "observations",
-          [](NodeHandle& n) { return n.db->with_store([&](const Store& s) { return s.observations(n.node.id); }); },
+      .def_property_readonly("observations", node_read(&Store::observations),
           "Its sightings (list of Observation).")
       .def("__repr__", [](const NodeHandle& n) { return node_repr(n.node); });
 

@@ -56,44 +56,36 @@ def test_ambiguous_scene_is_a_query_error_without_position(tmp_path):
 
 # ---- database errors ------------------------------------------------------------------------
 
-def test_missing_database(tmp_path):
-    path = tmp_path / "missing.fsg"
-    expected = cli_error("query", path, "*")
-    with pytest.raises(fsg.DatabaseError) as info:
-        fsg.open(str(path))
-    assert str(info.value) == expected and info.value.kind == "not_found"
+def missing(path, kitchen):
+    pass
 
 
-def test_not_an_fsg_database(tmp_path):
-    path = tmp_path / "text.fsg"
+def not_sqlite(path, kitchen):
     path.write_text("hello, not a database\n")
-    expected = cli_error("query", path, "*")
-    with pytest.raises(fsg.DatabaseError) as info:
-        fsg.open(str(path))
-    assert str(info.value) == expected and info.value.kind == "not_fsg"
 
 
-def test_newer_schema(tmp_path, kitchen_graph_db):
-    path = tmp_path / "newer.fsg"
-    shutil.copy(kitchen_graph_db, path)
+def newer_schema(path, kitchen):
+    shutil.copy(kitchen, path)
     con = sqlite3.connect(path)
     con.execute("PRAGMA user_version = 999")
     con.commit()
     con.close()
-    expected = cli_error("query", path, "*")
-    with pytest.raises(fsg.DatabaseError) as info:
-        fsg.open(str(path))
-    assert str(info.value) == expected and info.value.kind == "too_new"
 
 
-def test_truncated_database(tmp_path, kitchen_graph_db):
-    path = tmp_path / "cut.fsg"
-    data = kitchen_graph_db.read_bytes()
+def truncated(path, kitchen):
+    data = kitchen.read_bytes()
     path.write_bytes(data[: len(data) // 2])
+
+
+@pytest.mark.parametrize("make,kind", [(missing, "not_found"), (not_sqlite, "not_fsg"), (newer_schema, "too_new"),
+                                       (truncated, "corrupt")])
+def test_unusable_database_has_the_cli_message(tmp_path, kitchen_graph_db, make, kind):
+    path = tmp_path / "db.fsg"
+    make(path, kitchen_graph_db)
     expected = cli_error("query", path, "*")
     with pytest.raises(fsg.DatabaseError) as info:
         fsg.open(str(path))
-    assert str(info.value) == expected and info.value.kind == "corrupt"
+    assert str(info.value) == expected and info.value.kind == kind
 
 
 def test_missing_node_and_scene(kitchen_graph_db):

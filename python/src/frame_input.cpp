@@ -49,10 +49,18 @@ json to_json(const pyb::handle& o, const std::string& where) {
   if (pyb::isinstance<pyb::bool_>(o)) return o.cast<bool>();
   if (pyb::isinstance<pyb::int_>(o)) {
     const pyb::int_ i = pyb::reinterpret_borrow<pyb::int_>(o);
-    if (PyObject_RichCompareBool(i.ptr(), pyb::int_(0).ptr(), Py_GE) == 1) return o.cast<std::uint64_t>();
-    return o.cast<std::int64_t>();
+    try {
+      if (PyObject_RichCompareBool(i.ptr(), pyb::int_(0).ptr(), Py_GE) == 1) return o.cast<std::uint64_t>();
+      return o.cast<std::int64_t>();
+    } catch (const pyb::cast_error&) {
+      throw InputError(where + ": integer " + std::string(pyb::str(o)) + " is out of range");
+    }
   }
-  if (pyb::isinstance<pyb::float_>(o)) return o.cast<double>();
+  if (pyb::isinstance<pyb::float_>(o)) {
+    const double v = o.cast<double>();
+    if (!std::isfinite(v)) throw InputError(where + ": is not finite");  // JSON (and the files) cannot hold it
+    return v;
+  }
   if (pyb::isinstance<pyb::str>(o)) return o.cast<std::string>();
   if (pyb::isinstance<pyb::bytes>(o)) return o.cast<std::string>();  // compressed RLE counts as bytes (pycocotools)
   if (pyb::isinstance<pyb::dict>(o)) {
@@ -111,6 +119,25 @@ json detection_json(const pyb::handle& d, std::size_t index, const FrameGeometry
   }
   if (!j.contains("id")) j["id"] = std::to_string(index);
   return j;
+}
+
+// Python detections -> the fsg-detections document -> the file parser.
+void parse_python_detections(const pyb::object& detections, const pyb::object& edge_scores, const FrameGeometry& g,
+                             const std::string& frame_name, Frame& frame) {
+  json doc = json::object();
+  json dets = json::array();
+  if (!detections.is_none()) {
+    if (!pyb::isinstance<pyb::list>(detections) && !pyb::isinstance<pyb::tuple>(detections))
+      throw InputError("detections: expected a list of dicts, got " + type_name(detections));
+    std::size_t i = 0;
+    for (auto d : detections) dets.push_back(detection_json(d, i++, g));
+  }
+  doc["detections"] = std::move(dets);
+  if (!edge_scores.is_none()) doc["edge_scores"] = to_json(edge_scores, "edge_scores");
+  DetectionsContext where{"IngestSession.feed", frame_name, g.intrinsics.width, g.intrinsics.height, ""};
+  FrameDetections fd = parse_detections_json(doc.dump(), where);
+  frame.detections = std::move(fd.detections);
+  frame.edge_scores = std::move(fd.edge_scores);
 }
 
 }  // namespace
@@ -195,20 +222,14 @@ Eigen::Matrix4d pose_from_array(const pyb::object& o, const std::string& where) 
 
 void detections_from_python(const pyb::object& detections, const pyb::object& edge_scores, const FrameGeometry& g,
                             const std::string& frame_name, Frame& frame) {
-  json doc = json::object();
-  json dets = json::array();
-  if (!detections.is_none()) {
-    if (!pyb::isinstance<pyb::list>(detections) && !pyb::isinstance<pyb::tuple>(detections))
-      throw InputError("detections: expected a list of dicts, got " + type_name(detections));
-    std::size_t i = 0;
-    for (auto d : detections) dets.push_back(detection_json(d, i++, g));
+  try {
+    parse_python_detections(detections, edge_scores, g, frame_name, frame);
+  } catch (const SequenceError&) {
+    throw;  // already "IngestSession.feed: frame F: FIELD: problem"
+  } catch (const InputError& e) {
+    throw InputError("IngestSession.feed: frame " + frame_name + ": " + e.what());
   }
-  doc["detections"] = std::move(dets);
-  if (!edge_scores.is_none()) doc["edge_scores"] = to_json(edge_scores, "edge_scores");
-  DetectionsContext where{"IngestSession.feed", frame_name, g.intrinsics.width, g.intrinsics.height, ""};
-  FrameDetections fd = parse_detections_json(doc.dump(), where);
-  frame.detections = std::move(fd.detections);
-  frame.edge_scores = std::move(fd.edge_scores);
 }
 
 }  // namespace fsg::py
+

@@ -202,11 +202,29 @@ def test_bad_arrays(tmp_path, field, value, message):
 def test_bad_boolean_mask(tmp_path):
     frame = first_frame()
     frame["detections"][0]["mask"] = np.ones((10, 10), bool)
-    with pytest.raises(fsg.InputError, match=r"detections\[0\].mask: boolean mask of shape \(10, 10\)"):
+    with pytest.raises(fsg.InputError, match=r"^IngestSession.feed: frame 000000: detections\[0\].mask: boolean mask of shape \(10, 10\)"):
         session(tmp_path).feed(**frame)
     frame["detections"][0]["mask"] = np.ones((192, 256), np.uint8)
     with pytest.raises(fsg.InputError, match=r"detections\[0\].mask: array of dtype uint8, expected bool"):
         session(tmp_path, "s2").feed(**frame)
+
+
+@pytest.mark.parametrize("detections,message", [
+    ("not a list", "detections: expected a list of dicts, got str"),
+    ([object()], "detections[0]: expected a dict, got object"),
+    ([{1: "x"}], "detections[0]: keys must be strings"),
+    ([{"label": "x", "score": float("nan"), "box": [1, 1, 3, 3], "mask": {"size": [192, 256], "counts": [5]}}],
+     "detections[0].score: is not finite"),
+    ([{"id": 10**30, "label": "x"}], "detections[0].id: integer 1000000000000000000000000000000 is out of range"),
+    ([{"label": "x", "score": 0.5, "box": [1, 1, 3, 3], "mask": {"png": "m.png"}}],
+     "detections[0].mask: PNG masks are for files; pass a boolean array or COCO RLE"),
+])
+def test_bad_python_detections(tmp_path, detections, message):
+    frame = first_frame()
+    frame["detections"] = detections
+    with pytest.raises(fsg.InputError) as info:
+        session(tmp_path).feed(**frame)
+    assert str(info.value) == "IngestSession.feed: frame 000000: " + message
 
 
 def test_frames_out_of_order(tmp_path):

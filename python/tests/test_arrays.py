@@ -97,6 +97,7 @@ def test_candidates_and_history_equal_the_export(db, exported):
 def test_graph_equals_the_export(db, exported):
     g = db.graph()
     assert g.scene.name == "kitchen-s3" and g.scene.up.shape == (3,)
+    assert db.graph(g.scene.id).scene.name == db.graph("kitchen-s3").scene.name == "kitchen-s3"  # id or name
     assert sorted(n.id for n in g.nodes) == sorted(n["id"] for n in exported["nodes"])
     assert sorted((e.child_id, e.parent_id, e.posterior, e.kind) for e in g.edges) == \
         sorted((e["child"], e["parent"], e["posterior"], e["kind"]) for e in exported["edges"])

@@ -13,13 +13,18 @@ add_library(fsg_cli STATIC
   cmd_query.cpp
   cmd_repl.cpp
   cmd_eval.cpp
+  cmd_view.cpp
 )
 target_link_libraries(fsg_cli
   PUBLIC fsg_storage fsg_labels nlohmann_json::nlohmann_json
-  PRIVATE fsg_ingest fsg_warnings fsg_sim fsg_pipeline fsg_eval)
+  PRIVATE fsg_ingest fsg_warnings fsg_sim fsg_pipeline fsg_eval fsg_web)
 
 add_executable(fsg main.cpp)
 target_link_libraries(fsg PRIVATE fsg_cli fsg_warnings)
+# `fsg view` serves the page from ../share/fsg/web next to the executable.
+add_dependencies(fsg fsg_web_page)
+include(GNUInstallDirs)
+install(TARGETS fsg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT viewer)
 
 # Query commands (cmd_query.cpp, cmd_repl.cpp): the query library and libedit.
 find_path(FSG_LIBEDIT_INCLUDE_DIR editline/readline.h REQUIRED)

@@ -27,5 +27,6 @@ Command ingest_command();
 Command query_command();  // cmd_query.cpp
 Command repl_command();   // cmd_repl.cpp
 Command eval_command();
+Command view_command();   // cmd_view.cpp (server in web/)
 
 }  // namespace fsg::cli

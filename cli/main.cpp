@@ -25,6 +25,7 @@ const std::vector<Command>& commands() {
       query_command(),
       repl_command(),
       eval_command(),
+      view_command(),
   };
   return all;
 }

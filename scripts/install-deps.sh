@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages fsg needs to build, test and fuzz. Idempotent:
+# Installs the Debian 12 packages fsg needs to build, test and fuzz, and the
+# viewer's browser-test driver from npm (pinned by its lockfile). Idempotent:
 # packages already present are skipped, so a second run does nothing.
 # Usage: scripts/install-deps.sh        (as root, or with sudo available)
 set -euo pipefail
@@ -16,6 +17,9 @@ PACKAGES=(
   wordnet-base                   # label semantics (WordNet 3.0 dictionary files)
   libedit-dev                    # REPL line editing (BSD licence)
   clang libclang-rt-14-dev       # libFuzzer target
+  libcpp-httplib-dev             # `fsg view` HTTP server (web/README.md)
+  libjs-three                    # three.js for the viewer page, served offline
+  chromium                       # the viewer's real-browser test (Debian's build; none is downloaded)
 )
 
 missing=()
@@ -25,14 +29,29 @@ for p in "${PACKAGES[@]}"; do
   fi
 done
 
+# npm drives the browser test; Debian's nodejs ships it separately.
+if ! command -v npm >/dev/null 2>&1; then missing+=(nodejs npm); fi
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages present"
-  exit 0
+else
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# puppeteer-core for tests/web/browser, exactly as package-lock.json pins it.
+# puppeteer-core never downloads a browser; the test runs Debian's chromium.
+# A stamp (a copy of the lockfile) skips the install when nothing changed.
+BROWSER_TEST="$(cd "$(dirname "$0")/.." && pwd)/tests/web/browser"
+STAMP="$BROWSER_TEST/node_modules/.fsg-lock-stamp"
+if cmp -s "$BROWSER_TEST/package-lock.json" "$STAMP" 2>/dev/null; then
+  echo "install-deps: browser-test npm packages present"
+else
+  echo "install-deps: npm ci in tests/web/browser"
+  (cd "$BROWSER_TEST" && npm ci --no-audit --no-fund --loglevel=error)
+  cp "$BROWSER_TEST/package-lock.json" "$STAMP"
+fi

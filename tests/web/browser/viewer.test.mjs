@@ -1,0 +1,257 @@
+// The viewer in a real browser (Debian's chromium, driven by puppeteer-core):
+//  1. `fsg view` on an empty database, then `fsg ingest` of the bundled example
+//     while the page is open: the page must refresh during the ingest and end
+//     with the final graph;
+//  2. a query typed into the query box highlights exactly the CLI's answer ids;
+//  3. clicking an answer opens its detail with the stored candidate posteriors,
+//     their history and its observing cameras;
+//  4. the tentative/retired toggle hides the faded nodes;
+//  5. a malformed query shows the CLI's caret error (same column) inline;
+//  6. a screenshot is saved and the canvas is checked not to be blank.
+// Usage: node viewer.test.mjs --fsg BIN --source DIR --out DIR [--chromium PATH]
+// Exits 77 (ctest: skipped) when chromium is absent.
+import { spawn, execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import process from 'node:process';
+
+const QUERY = 'handle <- drawer[top] <- cabinet';
+const MALFORMED = 'handle <- drawer[top <- cabinet';
+const TIMEOUT_MS = 60000;
+
+function arg(name, fallback) {
+  const i = process.argv.indexOf(`--${name}`);
+  return i > 0 ? process.argv[i + 1] : fallback;
+}
+const fsgBin = arg('fsg');
+const sourceDir = arg('source');
+const outDir = arg('out');
+const chromium = arg('chromium', process.env.FSG_CHROMIUM || '/usr/bin/chromium');
+const screenshot = arg('screenshot', path.join(outDir, 'viewer.png'));
+
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures++;
+}
+function fatal(what) {
+  console.error(`FAIL ${what}`);
+  process.exit(1);
+}
+
+if (!fs.existsSync(chromium)) {
+  console.log(`SKIP: no chromium at ${chromium} (scripts/install-deps.sh installs Debian's chromium)`);
+  process.exit(77);
+}
+let puppeteer;
+try {
+  puppeteer = (await import('puppeteer-core')).default;
+} catch (e) {
+  fatal(`puppeteer-core is not installed in tests/web/browser: run scripts/install-deps.sh (${e.message})`);
+}
+
+const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fsg-viewer-test-'));
+const db = path.join(tmp, 'kitchen.fsg');
+const fsg = (...args) => execFileSync(fsgBin, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+const fsgFailure = (...args) => {
+  try {
+    fsg(...args);
+    return null;
+  } catch (e) {
+    return e.stderr.toString();
+  }
+};
+const sortNum = (a) => [...a].map(Number).sort((x, y) => x - y);
+const sameList = (a, b) => JSON.stringify(sortNum(a)) === JSON.stringify(sortNum(b));
+
+// Nodes seen fewer than 3 times are retired: the example then has faded nodes.
+const config = path.join(tmp, 'config.json');
+fs.writeFileSync(config, JSON.stringify({ edges: { min_node_observations: 3 } }));
+fsg('init', db);
+
+// ---- the server: a free port, and a fast poll so the test sees each batch ----
+const server = spawn(fsgBin, ['view', db, '--port', '0', '--poll-ms', '100'], { stdio: ['ignore', 'pipe', 'inherit'] });
+const url = await new Promise((resolve, reject) => {
+  let out = '';
+  server.stdout.on('data', (d) => {
+    out += d;
+    const m = out.match(/at (http:\/\/\S+)/);
+    if (m) resolve(m[1]);
+  });
+  server.on('exit', (code) => reject(new Error(`fsg view exited with ${code} before printing its URL`)));
+  setTimeout(() => reject(new Error('fsg view printed no URL')), 20000);
+}).catch((e) => fatal(e.message));
+console.log(`server: ${url}`);
+
+const userDataDir = fs.mkdtempSync(path.join(tmp, 'chromium-'));
+const browser = await puppeteer.launch({
+  executablePath: chromium,
+  headless: true,
+  pipe: true,
+  userDataDir,
+  defaultViewport: { width: 1100, height: 640 },
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync',
+    '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+});
+const cleanup = async () => {
+  await browser.close().catch(() => {});
+  if (server.exitCode === null) server.kill('SIGTERM');
+};
+
+let page = null;
+try {
+  page = await browser.newPage();
+  page.setDefaultTimeout(TIMEOUT_MS);
+  const pageErrors = [];
+  page.on('pageerror', (e) => pageErrors.push(e.message));
+  // The refused query's 400 is expected (the browser logs every 4xx fetch).
+  page.on('console', (m) => {
+    if (m.type() === 'error' && !(m.text().includes('status of 400') && (m.location().url || '').includes('/api/query?')))
+      pageErrors.push(`${m.text()} (${m.location().url})`);
+  });
+  await page.goto(url);
+  check(await page.evaluate(() => window.fsgViewer.ready), 'page started (WebGL and the API answered)');
+  await page.waitForFunction(() => document.getElementById('status').textContent.includes('waiting'));
+  check(true, 'an empty database shows "waiting for data"');
+
+  // ---- 1. live refresh while an ingest commits one frame at a time ----
+  const seq = path.join(sourceDir, 'examples', 'kitchen-sequence');
+  const ingest = spawn(fsgBin, ['ingest', db, seq, '--batch', '1', '--quiet', '--config', config], { stdio: 'inherit' });
+  const ingestCode = await new Promise((resolve) => ingest.on('exit', resolve));
+  check(ingestCode === 0, 'fsg ingest of the bundled example exited 0');
+  const stats = JSON.parse(fsg('stats', db, '--json'));
+  const finalNodes = stats.scenes[0].nodes.total;
+  const finalEdges = stats.scenes[0].edges.total;
+  await page.waitForFunction((n, e) => {
+    const r = window.fsgViewer.state.refreshes.at(-1);
+    return r && r.nodes === n && r.edges === e && window.fsgViewer.state.busy === 0;
+  }, {}, finalNodes, finalEdges);
+  const refreshes = await page.evaluate(() => window.fsgViewer.state.refreshes);
+  const frames = new Set(refreshes.map((r) => r.frame).filter((f) => f !== null));
+  check(frames.size >= 2, `the page refreshed during the ingest (frames seen: ${[...frames].join(', ')})`);
+  check(true, `the page ends at the final graph (${finalNodes} nodes, ${finalEdges} edges)`);
+
+  // ---- 2. a query typed into the box highlights the CLI's answers ----
+  const cli = JSON.parse(fsg('query', db, QUERY, '--json'));
+  const cliIds = cli.rows.map((r) => r.id);
+  check(cliIds.length > 0, `the CLI answers "${QUERY}" with ${cliIds.length} rows`);
+  const runs = await page.evaluate(() => window.fsgViewer.state.queryRuns);
+  await page.click('#query-input', { clickCount: 3 });
+  await page.type('#query-input', QUERY);
+  await page.keyboard.press('Enter');
+  await page.waitForFunction((n) => window.fsgViewer.state.queryRuns > n && window.fsgViewer.state.busy === 0, {}, runs);
+  const shown = await page.evaluate(() => ({
+    highlighted: window.fsgViewer.state.highlighted,
+    listed: [...document.querySelectorAll('#rows li')].map((li) => Number(li.dataset.nodeId)),
+    chains: [...document.querySelectorAll('#rows .row-chain')].map((c) => c.textContent),
+    answerColoured: window.fsgViewer.state.highlighted.filter((id) =>
+      window.fsgViewer.view.nodes.get(id).box.material.color.getHex() === 0xffd400).length,
+  }));
+  check(sameList(shown.highlighted, cliIds), `highlighted ids ${sortNum(shown.highlighted)} equal the CLI's ${sortNum(cliIds)}`);
+  check(JSON.stringify(shown.listed) === JSON.stringify(cliIds), 'the side list shows the rows in the CLI\'s order');
+  check(shown.answerColoured === cliIds.length, 'every answer box is drawn in the answer colour');
+  check(shown.chains.length === cliIds.length && shown.chains.every((c) => c.includes('<-')),
+    `each row shows its chain (${shown.chains[0]})`);
+
+  // ---- 3. click an answer: its detail, bars = stored candidates, cameras ----
+  const target = cliIds[0];
+  const at = await page.evaluate((id) => window.fsgViewer.screenPosition(id), target);
+  check(at !== null, `answer #${target} is on screen`);
+  await page.mouse.click(at.x, at.y);
+  await page.waitForFunction(() => document.getElementById('detail').dataset.nodeId && window.fsgViewer.state.busy === 0);
+  const clicked = await page.evaluate(() => Number(document.getElementById('detail').dataset.nodeId));
+  check(clicked === target, `clicking answer #${target} selects it (selected #${clicked})`);
+  const detail = JSON.parse(await page.evaluate(async (id) => JSON.stringify(await (await fetch(`/api/nodes/${id}`)).json()), clicked));
+  const panel = await page.evaluate(() => ({
+    label: document.querySelector('#detail-fields dd[data-field="label"]').textContent,
+    role: document.querySelector('#detail-fields dd[data-field="role"]').textContent,
+    bars: [...document.querySelectorAll('#candidates-chart rect.bar')].map((r) => Number(r.dataset.probability)),
+    lines: document.querySelectorAll('#history-chart polyline.series').length,
+    cameras: window.fsgViewer.view.frusta.count(),
+  }));
+  check(panel.label === detail.node.label && panel.role === detail.node.role, `the panel shows ${panel.label} (${panel.role})`);
+  const stored = detail.candidates.map((c) => c.probability).sort((a, b) => b - a);
+  check(panel.bars.length > 0 && JSON.stringify(panel.bars) === JSON.stringify(stored),
+    `the bar chart shows the ${stored.length} stored candidate posteriors`);
+  const historyParents = new Set(detail.history.map((h) => String(h.parent)));
+  check(panel.lines === historyParents.size && panel.lines > 0, `the history chart has one line per candidate (${panel.lines})`);
+  check(panel.cameras === Math.min(40, detail.observations.length) && panel.cameras > 0,
+    `the observing cameras are drawn as frusta (${panel.cameras})`);
+
+  // ---- 4. tentative / retired nodes: faded, and hidden by the toggle ----
+  const faded = await page.evaluate(() => {
+    const v = window.fsgViewer.view;
+    const ids = [...v.nodes.values()].filter((e) => e.node.status !== 'active').map((e) => e.node.id);
+    return { ids, faded: ids.filter((id) => v.nodes.get(id).box.material.opacity < 0.5 && v.nodes.get(id).box.visible).length };
+  });
+  check(faded.ids.length > 0 && faded.faded === faded.ids.length, `${faded.ids.length} retired nodes are drawn faded`);
+  await page.click('#show-unconfirmed');
+  const hidden = await page.evaluate((ids) => ids.filter((id) => !window.fsgViewer.view.nodes.get(id).box.visible).length, faded.ids);
+  check(hidden === faded.ids.length, 'unticking "tentative / retired" hides them');
+  await page.click('#show-unconfirmed');
+
+  // ---- 5. a malformed query: the CLI's caret error, inline ----
+  const cliError = fsgFailure('query', db, MALFORMED);
+  const cliColumn = Number((cliError || '').match(/column (\d+)/)?.[1]);
+  check(cliError !== null && cliColumn > 0, `the CLI refuses "${MALFORMED}" at column ${cliColumn}`);
+  const runs2 = await page.evaluate(() => window.fsgViewer.state.queryRuns);
+  await page.click('#query-input', { clickCount: 3 });
+  await page.type('#query-input', MALFORMED);
+  await page.keyboard.press('Enter');
+  await page.waitForFunction((n) => window.fsgViewer.state.queryRuns > n && window.fsgViewer.state.busy === 0, {}, runs2);
+  const err = await page.evaluate(() => {
+    const pre = document.getElementById('query-error');
+    const input = document.getElementById('query-input');
+    return { visible: !pre.classList.contains('hidden'), text: pre.textContent, column: Number(pre.dataset.column),
+      invalid: input.getAttribute('aria-invalid'), caret: input.selectionStart,
+      highlighted: window.fsgViewer.state.highlighted.length };
+  });
+  check(err.visible && err.text.includes('^') && err.text.includes(MALFORMED), 'the caret error is shown under the query box');
+  check(err.column === cliColumn && err.caret === cliColumn - 1, `it points at column ${err.column}, as the CLI does`);
+  check(err.invalid === 'true' && err.highlighted === 0, 'the box is marked invalid and nothing is highlighted');
+
+  // ---- 6. the screenshot a person looks at, and the canvas is not blank ----
+  await page.click('#query-input', { clickCount: 3 });
+  await page.type('#query-input', QUERY);
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(() => window.fsgViewer.state.highlighted.length > 0 && window.fsgViewer.state.busy === 0);
+  await page.evaluate((id) => window.fsgViewer.select(id), target);
+  await page.screenshot({ path: screenshot });
+  const canvas = await page.evaluate(() => {
+    const c = document.getElementById('canvas');
+    const t = document.createElement('canvas');
+    t.width = c.width;
+    t.height = c.height;
+    const ctx = t.getContext('2d');
+    ctx.drawImage(c, 0, 0);
+    const d = ctx.getImageData(0, 0, t.width, t.height).data;
+    const bg = [0x1b, 0x1d, 0x22];
+    let drawn = 0;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 4) {
+      if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 24) drawn++;
+      colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    }
+    return { fraction: drawn / (d.length / 4), colours: colours.size };
+  });
+  check(canvas.fraction > 0.01 && canvas.colours > 20,
+    `the canvas is not blank (${(100 * canvas.fraction).toFixed(1)}% drawn, ${canvas.colours} colours)`);
+  check(fs.statSync(screenshot).size > 10000, `screenshot saved: ${screenshot}`);
+  check(pageErrors.length === 0, `no errors in the page${pageErrors.length ? ': ' + pageErrors.join(' | ') : ''}`);
+} catch (e) {
+  check(false, `unexpected: ${e.stack || e}`);
+  // What the page thought, to tell a slow machine from a broken page.
+  const seen = page && await page.evaluate(() => JSON.stringify({
+    status: document.getElementById('status').textContent, lastError: window.fsgViewer.state.lastError,
+    busy: window.fsgViewer.state.busy, refreshes: window.fsgViewer.state.refreshes.slice(-5) })).catch(() => null);
+  console.log(`page state: ${seen}`);
+} finally {
+  await cleanup();
+}
+const code = await new Promise((resolve) => (server.exitCode !== null ? resolve(server.exitCode) : server.on('exit', resolve)));
+check(code === 0, `fsg view exits 0 on SIGTERM (got ${code})`);
+fs.rmSync(tmp, { recursive: true, force: true });
+console.log(`${failures === 0 ? 'PASS' : 'FAIL'}: viewer browser test, ${failures} failures`);
+process.exit(failures === 0 ? 0 : 1);

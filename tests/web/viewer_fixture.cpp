@@ -1,0 +1,96 @@
+#include "tests/web/viewer_fixture.h"
+
+#include <httplib.h>
+
+#include <filesystem>
+
+namespace fsg::test {
+
+const std::string& example_db() {
+  static const std::string path = [] {
+    namespace fs = std::filesystem;
+    const std::string db = FSG_WEB_TEST_DB;
+    std::error_code ec;
+    if (fs::exists(db, ec) && fs::last_write_time(db) >= fs::last_write_time(FSG_BINARY)) return db;
+    // Ingest beside it and rename: tests running in parallel never see half a database.
+    const std::string part = db + ".part" + std::to_string(::getpid());
+    fs::remove(part, ec);
+    const CommandResult r = run_fsg("ingest '" + part + "' '" + source_path("examples/kitchen-sequence") + "' --quiet");
+    if (r.exit_code != 0) ADD_FAILURE() << "ingest of the bundled example failed: " << r.err;
+    fs::rename(part, db);
+    return db;
+  }();
+  return path;
+}
+
+nlohmann::json Reply::json() const {
+  try {
+    return nlohmann::json::parse(body);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not JSON (" << e.what() << "): " << body.substr(0, 200);
+    return nullptr;
+  }
+}
+
+web::ViewerOptions RunningViewer::options_for(const std::string& db) {
+  web::ViewerOptions o;
+  o.db_path = db;
+  o.port = 0;
+  o.assets_dir = FSG_WEB_ASSETS_DIR;
+  return o;
+}
+
+RunningViewer::RunningViewer(web::ViewerOptions options)
+    : server_(std::make_unique<web::ViewerServer>(std::move(options))) {
+  port_ = server_->bind();
+  thread_ = std::thread([this] { server_->run(); });
+  server_->wait_until_running();
+}
+
+RunningViewer::~RunningViewer() {
+  server_->stop();
+  thread_.join();
+}
+
+Reply RunningViewer::get(const std::string& path, const std::string& host_header) const {
+  httplib::Client client("127.0.0.1", port_);
+  client.set_read_timeout(30, 0);
+  httplib::Headers headers;
+  if (!host_header.empty()) headers.emplace("Host", host_header);
+  auto res = client.Get(path.c_str(), headers);
+  if (!res) {
+    ADD_FAILURE() << "GET " << path << ": no reply (" << httplib::to_string(res.error()) << ")";
+    return {};
+  }
+  return {res->status, res->body, res->get_header_value("Content-Type")};
+}
+
+Reply RunningViewer::send(const std::string& method, const std::string& path) const {
+  httplib::Client client("127.0.0.1", port_);
+  httplib::Result res = method == "POST"     ? client.Post(path.c_str(), "{}", "application/json")
+                        : method == "PUT"    ? client.Put(path.c_str(), "{}", "application/json")
+                        : method == "DELETE" ? client.Delete(path.c_str())
+                                             : client.Patch(path.c_str(), "{}", "application/json");
+  if (!res) {
+    ADD_FAILURE() << method << " " << path << ": no reply";
+    return {};
+  }
+  return {res->status, res->body, res->get_header_value("Content-Type")};
+}
+
+std::string url_encode(const std::string& text) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char c : text) {
+    if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
+}  // namespace fsg::test

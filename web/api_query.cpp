@@ -1,0 +1,45 @@
+// /api/query: FSGQL through the query library, the same rows as `fsg query --json`.
+#include "web/api.h"
+
+#include "query/format.h"
+
+#include <regex>
+
+namespace fsg::web {
+namespace {
+
+// The query library's errors read "line L, column C: MESSAGE\n  QUERY\n  ^^^"
+// (fsg/query.h); the page needs the position to mark the query box.
+nlohmann::json error_position(const std::string& error) {
+  static const std::regex head(R"(^line (\d+), column (\d+): ([^\n]*))");
+  std::smatch m;
+  if (!std::regex_search(error, m, head))
+    return {{"message", error}, {"line", nullptr}, {"column", nullptr}, {"length", nullptr}};
+  const std::string carets = error.substr(error.find_last_of('\n') + 1);
+  const auto length = std::count(carets.begin(), carets.end(), '^');
+  return {{"message", m[3].str()},
+          {"line", std::stoi(m[1].str())},
+          {"column", std::stoi(m[2].str())},
+          {"length", std::max<std::ptrdiff_t>(1, length)}};
+}
+
+}  // namespace
+
+nlohmann::json api_query(Reader& reader, const Params& params) {
+  const auto q = params.find("q");
+  if (q == params.end() || q->second.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw ApiError(400, "missing query: pass the FSGQL statement as parameter q");
+  if (q->second.size() > kMaxQueryLength)
+    throw ApiError(400, "query is " + std::to_string(q->second.size()) + " bytes; the viewer runs at most " +
+                            std::to_string(kMaxQueryLength));
+  ql::QueryOptions options;
+  if (auto s = params.find("scene"); s != params.end() && !s->second.empty()) options.scene = s->second;
+  options.limit = count_param(params, "limit", 0, 1'000'000);
+  const ql::Result r = reader.queries.execute(q->second, options);
+  if (!r.ok()) throw ApiError(400, r.error(), error_position(r.error()));
+  nlohmann::json out = nlohmann::json::parse(ql::format_json(r));
+  out["version"] = reader.version;
+  return out;
+}
+
+}  // namespace fsg::web

@@ -1,0 +1,32 @@
+// The server's JSON endpoints (web/README.md). Every call resolves to the body;
+// a 4xx/5xx rejects with an ApiError carrying the server's message and fields.
+
+export class ApiError extends Error {
+  constructor(status, body) {
+    super(body && body.error ? body.error : `HTTP ${status}`);
+    this.status = status;
+    this.body = body || {};
+  }
+}
+
+async function get(path) {
+  const res = await fetch(path, { cache: 'no-store' });
+  let body = null;
+  try {
+    body = await res.json();
+  } catch (e) {
+    body = { error: `HTTP ${res.status}: not JSON` };
+  }
+  if (!res.ok) throw new ApiError(res.status, body);
+  return body;
+}
+
+export const api = {
+  config: () => get('/api/config'),
+  version: () => get('/api/version'),
+  scenes: () => get('/api/scenes'),
+  graph: (sceneId) => get(`/api/scenes/${encodeURIComponent(sceneId)}/graph`),
+  points: (sceneId, max) => get(`/api/scenes/${encodeURIComponent(sceneId)}/points?max=${max}`),
+  node: (id) => get(`/api/nodes/${encodeURIComponent(id)}`),
+  query: (q, sceneId) => get(`/api/query?q=${encodeURIComponent(q)}&scene=${encodeURIComponent(sceneId)}`),
+};

@@ -1,0 +1,13 @@
+// One palette for the 3D view, the legend (style.css) and the charts.
+export const ROLE_COLOURS = { object: 0x4e79a7, carrier: 0xf28e2b, unit: 0x59a14f };
+export const ANSWER_COLOUR = 0xffd400;
+export const CHAIN_COLOUR = 0x00c8e6;
+export const DIM_COLOUR = 0x555a63;
+export const BACKGROUND = 0x1b1d22;
+export const CAMERA_COLOUR = 0xe377c2;
+// Chart series (candidate parents), in order of decreasing posterior.
+export const SERIES = ['#ffd400', '#00c8e6', '#e377c2', '#bcbd22', '#ff7f0e', '#9467bd', '#8c564b', '#17becf'];
+
+export function roleColour(role) {
+  return ROLE_COLOURS[role] !== undefined ? ROLE_COLOURS[role] : 0xaaaaaa;
+}

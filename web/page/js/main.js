@@ -1,0 +1,217 @@
+// The viewer page: loads the scene, keeps it current while an ingest commits
+// (polling /api/version), runs queries and shows node details.
+// window.fsgViewer exposes the state for the browser test (tests/web/browser).
+import { api, ApiError } from './api.js';
+import { clearDetail, renderDetail } from './detail_panel.js';
+import { clearQueryError, highlightOf, renderRows, showQueryError } from './query_panel.js';
+import { edgeKey, SceneView } from './scene_view.js';
+
+const MAX_CAMERAS = 40;  // observing cameras drawn for a selected node
+
+const state = {
+  config: null,
+  version: null,
+  scenes: [],
+  sceneId: null,
+  graph: null,
+  edgesByKey: new Map(),
+  query: '',
+  result: null,
+  highlighted: [],   // answer node ids of the current query
+  selected: null,
+  refreshes: [],     // one entry per refresh: {version, nodes, edges, frame}
+  queryRuns: 0,
+  busy: 0,
+  lastError: null,
+};
+let view = null;
+const $ = (id) => document.getElementById(id);
+
+function setStatus(text, live = false) {
+  $('status').textContent = text;
+  $('status').classList.toggle('live', live);
+}
+
+function message(text) {
+  $('view-message').textContent = text || '';
+  $('view-message').classList.toggle('hidden', !text);
+}
+
+async function busy(fn) {
+  state.busy++;
+  try {
+    return await fn();
+  } finally {
+    state.busy--;
+  }
+}
+
+// A user action: its failure is shown in the status line, not lost.
+function act(fn) {
+  busy(fn).catch((e) => {
+    state.lastError = String(e.message || e);
+    setStatus(`error: ${state.lastError}`);
+  });
+}
+
+function populateScenes() {
+  const select = $('scene-select');
+  const current = select.value;
+  select.replaceChildren(...state.scenes.map((s) => new Option(`${s.name} (${s.nodes} nodes)`, String(s.id))));
+  select.value = state.sceneId !== null ? String(state.sceneId) : current;
+}
+
+// Reloads everything shown from the database (after a commit, or a scene change).
+async function refresh() {
+  state.scenes = (await api.scenes()).scenes;
+  if (state.sceneId === null || !state.scenes.some((s) => s.id === state.sceneId))
+    state.sceneId = state.config.default_scene ?? (state.scenes[0] ? state.scenes[0].id : null);
+  populateScenes();
+  if (state.sceneId === null) {
+    message('No scene in this database yet; waiting for an ingest to commit.');
+    setStatus('waiting for data', true);
+    return;
+  }
+  const graph = await api.graph(state.sceneId);
+  const points = await api.points(state.sceneId, state.config.max_points);
+  message(graph.nodes.length === 0 ? 'This scene has no nodes yet.' : '');
+  state.graph = graph;
+  state.edgesByKey = new Map(graph.edges.map((e) => [edgeKey(e.child, e.parent), e]));
+  view.setGraph(graph);
+  view.setPoints(points);
+  if (state.query) await runQuery(state.query);
+  if (state.selected !== null) await select(state.selected);
+  state.refreshes.push({ version: graph.version, nodes: graph.nodes.length, edges: graph.edges.length,
+    frame: graph.last_committed_frame });
+  const frame = graph.last_committed_frame !== null ? ` · frame ${graph.last_committed_frame}` : '';
+  setStatus(`${graph.scene.name}: ${graph.nodes.length} nodes, ${graph.edges.length} edges${frame} · live`, true);
+}
+
+async function poll() {
+  try {
+    const v = await api.version();
+    if (v.version !== state.version) {
+      await busy(refresh);
+      state.version = v.version;
+    }
+  } catch (e) {
+    state.lastError = String(e.message || e);
+    setStatus(`cannot reach the server (${state.lastError}); retrying`);
+  } finally {
+    setTimeout(poll, state.config.poll_ms);
+  }
+}
+
+async function runQuery(text) {
+  state.query = text;
+  try {
+    const result = await api.query(text, state.sceneId);
+    clearQueryError();
+    const scene = state.scenes.find((s) => s.name === result.scene);
+    if (scene && scene.id !== state.sceneId) {  // `in scene "..."` named another scene
+      state.sceneId = scene.id;
+      await refresh();
+      return;
+    }
+    state.result = result;
+  } catch (e) {
+    if (!(e instanceof ApiError) || e.status !== 400) throw e;
+    showQueryError(e.body);
+    state.result = null;
+  } finally {
+    state.queryRuns++;
+  }
+  const rows = state.result ? state.result.rows : [];
+  renderRows(state.result, state.edgesByKey, (id) => act(() => select(id)));
+  const h = highlightOf(rows);
+  state.highlighted = [...h.answers];
+  view.setHighlight(h);
+}
+
+function clearQuery() {
+  state.query = '';
+  state.result = null;
+  state.highlighted = [];
+  $('query-input').value = '';
+  clearQueryError();
+  renderRows(null, state.edgesByKey, () => {});
+  view.setHighlight(highlightOf([]));
+}
+
+// Every k-th observation, so a node seen in hundreds of frames stays readable.
+function sample(list, max) {
+  if (list.length <= max) return list;
+  const step = list.length / max;
+  return Array.from({ length: max }, (_, i) => list[Math.floor(i * step)]);
+}
+
+async function select(id) {
+  if (id === null) {
+    state.selected = null;
+    clearDetail();
+    view.showCameras([]);
+    return;
+  }
+  try {
+    const detail = await api.node(id);
+    state.selected = id;
+    renderDetail(detail);
+    view.showCameras(sample(detail.observations, MAX_CAMERAS));
+  } catch (e) {
+    if (!(e instanceof ApiError) || e.status !== 404) throw e;
+    await select(null);  // the node is gone (a newer commit replaced it)
+  }
+  for (const li of $('rows').children) li.classList.toggle('selected', Number(li.dataset.nodeId) === state.selected);
+}
+
+function wire() {
+  $('query-form').addEventListener('submit', (ev) => {
+    ev.preventDefault();
+    const text = $('query-input').value;
+    if (text.trim()) act(() => runQuery(text));
+    else clearQuery();
+  });
+  $('query-clear').addEventListener('click', clearQuery);
+  $('scene-select').addEventListener('change', (ev) => {
+    state.sceneId = Number(ev.target.value);
+    state.selected = null;
+    clearDetail();
+    act(refresh);
+  });
+  for (const [box, layer] of [['show-points', 'points'], ['show-boxes', 'boxes'], ['show-edges', 'edges'], ['show-cameras', 'cameras']])
+    $(box).addEventListener('change', (ev) => view.setLayerVisible(layer, ev.target.checked));
+  $('show-unconfirmed').addEventListener('change', (ev) => view.setOptions({ showUnconfirmed: ev.target.checked }));
+  $('true-colour').addEventListener('change', (ev) => view.setOptions({ trueColour: ev.target.checked }));
+  $('detail-links').addEventListener('click', (ev) => {
+    const id = Number(ev.target.dataset.nodeId);
+    if (id) act(() => select(id));
+  });
+  // A click (not a drag of the orbit controls) picks the node under the pointer.
+  let down = null;
+  $('canvas').addEventListener('pointerdown', (ev) => { down = [ev.clientX, ev.clientY]; });
+  $('canvas').addEventListener('pointerup', (ev) => {
+    if (!down || Math.hypot(ev.clientX - down[0], ev.clientY - down[1]) > 4) return;
+    act(() => select(view.pick(ev.clientX, ev.clientY)));
+  });
+}
+
+async function start() {
+  state.config = await api.config();
+  try {
+    view = new SceneView($('canvas'));
+  } catch (e) {
+    message(`This browser cannot draw 3D (WebGL): ${e.message}`);
+    throw e;
+  }
+  wire();
+  await poll();
+}
+
+window.fsgViewer = {
+  state,
+  get view() { return view; },
+  runQuery: (text) => busy(() => runQuery(text)),
+  select: (id) => busy(() => select(id)),
+  screenPosition: (id) => view.screenPosition(id),
+  ready: start().then(() => true, (e) => { state.lastError = String(e.message || e); return false; }),
+};

@@ -43,11 +43,11 @@ Command view_command() {
             pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
             std::signal(SIGPIPE, SIG_IGN);  // a browser that hangs up must not end the server
 
+            if (!web::is_loopback_host(o.host))
+              std::cerr << "fsg view: warning: --host " << o.host << " is not loopback: anyone who can reach it"
+                        << " can read '" << o.db_path << "' (no authentication)\n";
             web::ViewerServer server(o);
             server.bind();
-            if (o.host != "127.0.0.1" && o.host != "localhost" && o.host != "::1")
-              std::cerr << "fsg view: warning: serving '" << o.db_path << "' on " << o.host
-                        << " to anyone who can reach it (no authentication)\n";
             std::cout << "fsg view: serving " << o.db_path << " read-only at " << server.url() << std::endl;
             std::thread waiter([&server, stop_signals] {
               int sig = 0;

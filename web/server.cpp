@@ -17,10 +17,6 @@
 namespace fsg::web {
 namespace {
 
-bool is_loopback(const std::string& host) {
-  return host == "localhost" || host == "::1" || host == "[::1]" || host.rfind("127.", 0) == 0;
-}
-
 // The host name of a Host header ("127.0.0.1:8765", "[::1]:8765", "localhost").
 std::string host_name(const std::string& header) {
   if (!header.empty() && header[0] == '[') return header.substr(0, header.find(']') + 1);
@@ -60,6 +56,10 @@ const char* kEndpoints =
     "/api/nodes/{id}, /api/query?q=FSGQL[&scene=S][&limit=N]";
 
 }  // namespace
+
+bool is_loopback_host(const std::string& host) {
+  return host == "localhost" || host == "::1" || host == "[::1]" || host.rfind("127.", 0) == 0;
+}
 
 std::string default_assets_dir() {
   if (const char* env = std::getenv("FSG_WEB_DIR"); env && *env) return env;
@@ -132,9 +132,9 @@ struct ViewerServer::Impl {
       // loopback compression gains nothing. The request object is httplib's own
       // non-const one, handed to this hook as const.
       const_cast<httplib::Request&>(req).headers.erase("Accept-Encoding");
-      if (!is_loopback(options.host)) return httplib::Server::HandlerResponse::Unhandled;
+      if (!is_loopback_host(options.host)) return httplib::Server::HandlerResponse::Unhandled;
       const std::string host = host_name(req.get_header_value("Host"));
-      if (is_loopback(host) || host == options.host) return httplib::Server::HandlerResponse::Unhandled;
+      if (is_loopback_host(host) || host == options.host) return httplib::Server::HandlerResponse::Unhandled;
       send_error(res, 403, "this viewer serves loopback only; Host '" + host + "' is refused");
       return httplib::Server::HandlerResponse::Handled;
     });

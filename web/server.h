@@ -23,6 +23,9 @@ struct ViewerOptions {
   int threads{8};                      // request threads; browsers keep up to 6 connections open
 };
 
+// 127.x.y.z, ::1 or localhost: addresses only this machine reaches.
+bool is_loopback_host(const std::string& host);
+
 // Where the build installs the page: <dir of the fsg executable>/../share/fsg/web
 // (the same layout in the build tree and under an install prefix), or $FSG_WEB_DIR.
 std::string default_assets_dir();

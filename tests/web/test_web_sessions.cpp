@@ -246,6 +246,7 @@ TEST(WebSessions, ViewCommandRefusesBadArguments) {
   const CommandResult host = run_fsg("view '" + example_db() + "' --port 0 --host 203.0.113.9");
   EXPECT_EQ(host.exit_code, 1);
   EXPECT_NE(host.err.find("cannot listen on 203.0.113.9 "), std::string::npos) << host.err;
+  EXPECT_NE(host.err.find("warning: --host 203.0.113.9 is not loopback"), std::string::npos) << host.err;
 }
 
 TEST(WebSessions, TheInstalledLayoutServesThePage) {

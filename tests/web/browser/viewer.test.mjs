@@ -5,9 +5,12 @@
 //  2. a query typed into the query box highlights exactly the CLI's answer ids;
 //  3. clicking an answer opens its detail with the stored candidate posteriors,
 //     their history and its observing cameras;
-//  4. the tentative/retired toggle hides the faded nodes;
-//  5. a malformed query shows the CLI's caret error (same column) inline;
-//  6. a screenshot is saved and the canvas is checked not to be blank.
+//  4. a screenshot is saved and the canvas is checked not to be blank;
+//  5. retired nodes are faded, and the tentative/retired toggle hides them;
+//  6. the RGB and layer toggles; 7. orbit and zoom keep the scene's up; 8. explain;
+//  9. a malformed query shows the CLI's caret error (same column) inline;
+// 10. a second scene arrives; a query `in scene` switches to it; its remote edge
+//     is dashed and part edges widen with the posterior.
 // Usage: node viewer.test.mjs --fsg BIN --source DIR --out DIR [--chromium PATH]
 // Exits 77 (ctest: skipped) when chromium is absent.
 import { spawn, execFileSync } from 'node:child_process';
@@ -180,44 +183,7 @@ try {
   check(panel.cameras === Math.min(40, detail.observations.length) && panel.cameras > 0,
     `the observing cameras are drawn as frusta (${panel.cameras})`);
 
-  // ---- 4. tentative / retired nodes: faded, and hidden by the toggle ----
-  const faded = await page.evaluate(() => {
-    const v = window.fsgViewer.view;
-    const ids = [...v.nodes.values()].filter((e) => e.node.status !== 'active').map((e) => e.node.id);
-    return { ids, faded: ids.filter((id) => v.nodes.get(id).box.material.opacity < 0.5 && v.nodes.get(id).box.visible).length };
-  });
-  check(faded.ids.length > 0 && faded.faded === faded.ids.length, `${faded.ids.length} retired nodes are drawn faded`);
-  await page.click('#show-unconfirmed');
-  const hidden = await page.evaluate((ids) => ids.filter((id) => !window.fsgViewer.view.nodes.get(id).box.visible).length, faded.ids);
-  check(hidden === faded.ids.length, 'unticking "tentative / retired" hides them');
-  await page.click('#show-unconfirmed');
-
-  // ---- 5. a malformed query: the CLI's caret error, inline ----
-  const cliError = fsgFailure('query', db, MALFORMED);
-  const cliColumn = Number((cliError || '').match(/column (\d+)/)?.[1]);
-  check(cliError !== null && cliColumn > 0, `the CLI refuses "${MALFORMED}" at column ${cliColumn}`);
-  const runs2 = await page.evaluate(() => window.fsgViewer.state.queryRuns);
-  await page.click('#query-input', { clickCount: 3 });
-  await page.type('#query-input', MALFORMED);
-  await page.keyboard.press('Enter');
-  await page.waitForFunction((n) => window.fsgViewer.state.queryRuns > n && window.fsgViewer.state.busy === 0, {}, runs2);
-  const err = await page.evaluate(() => {
-    const pre = document.getElementById('query-error');
-    const input = document.getElementById('query-input');
-    return { visible: !pre.classList.contains('hidden'), text: pre.textContent, column: Number(pre.dataset.column),
-      invalid: input.getAttribute('aria-invalid'), caret: input.selectionStart,
-      highlighted: window.fsgViewer.state.highlighted.length };
-  });
-  check(err.visible && err.text.includes('^') && err.text.includes(MALFORMED), 'the caret error is shown under the query box');
-  check(err.column === cliColumn && err.caret === cliColumn - 1, `it points at column ${err.column}, as the CLI does`);
-  check(err.invalid === 'true' && err.highlighted === 0, 'the box is marked invalid and nothing is highlighted');
-
-  // ---- 6. the screenshot a person looks at, and the canvas is not blank ----
-  await page.click('#query-input', { clickCount: 3 });
-  await page.type('#query-input', QUERY);
-  await page.keyboard.press('Enter');
-  await page.waitForFunction(() => window.fsgViewer.state.highlighted.length > 0 && window.fsgViewer.state.busy === 0);
-  await page.evaluate((id) => window.fsgViewer.select(id), target);
+  // ---- 4. the screenshot a person looks at (an answer and its detail); the canvas is not blank ----
   await page.screenshot({ path: screenshot });
   const canvas = await page.evaluate(() => {
     const c = document.getElementById('canvas');
@@ -239,13 +205,136 @@ try {
   check(canvas.fraction > 0.01 && canvas.colours > 20,
     `the canvas is not blank (${(100 * canvas.fraction).toFixed(1)}% drawn, ${canvas.colours} colours)`);
   check(fs.statSync(screenshot).size > 10000, `screenshot saved: ${screenshot}`);
+
+  // ---- 5. tentative / retired nodes: faded, and hidden by the toggle ----
+  const faded = await page.evaluate(() => {
+    const v = window.fsgViewer.view;
+    const ids = [...v.nodes.values()].filter((e) => e.node.status !== 'active').map((e) => e.node.id);
+    return { ids, faded: ids.filter((id) => v.nodes.get(id).box.material.opacity < 0.5 && v.nodes.get(id).box.visible).length };
+  });
+  check(faded.ids.length > 0 && faded.faded === faded.ids.length, `${faded.ids.length} retired nodes are drawn faded`);
+  await page.click('#show-unconfirmed');
+  const hidden = await page.evaluate((ids) => ids.filter((id) => !window.fsgViewer.view.nodes.get(id).box.visible).length, faded.ids);
+  check(hidden === faded.ids.length, 'unticking "tentative / retired" hides them');
+  await page.click('#show-unconfirmed');
+
+  // ---- 6. RGB colour, and the layer toggles ----
+  await page.click('#true-colour');
+  const rgb = await page.evaluate(() => {
+    const v = window.fsgViewer.view;
+    const plain = [...v.nodes.values()].filter((e) => e.points && !window.fsgViewer.state.highlighted.includes(e.node.id));
+    return plain.length > 0 && plain.every((e) => e.points.material.vertexColors === 2);
+  });
+  check(rgb, 'the RGB toggle draws the stored point colours');
+  await page.click('#true-colour');
+  for (const [box, group] of [['show-points', 'points'], ['show-boxes', 'boxes'], ['show-edges', 'edges'], ['show-cameras', 'frusta']]) {
+    const visible = () => page.evaluate((g) => window.fsgViewer.view.scene.getObjectByName(g).visible, group);
+    const before = await visible();
+    await page.click(`#${box}`);
+    const after = await visible();
+    await page.click(`#${box}`);
+    check(before === true && after === false && (await visible()) === true, `the "${box}" toggle hides and shows the ${group}`);
+  }
+
+  // ---- 7. orbit and zoom keep the scene's up vector up ----
+  const cam = () => page.evaluate(() => {
+    const v = window.fsgViewer.view;
+    return { up: v.camera.up.toArray(), pos: v.camera.position.toArray(), dist: v.camera.position.distanceTo(v.controls.target) };
+  });
+  const sceneUp = await page.evaluate(() => window.fsgViewer.state.graph.scene.up);
+  const c0 = await cam();
+  check(JSON.stringify(c0.up) === JSON.stringify(sceneUp), `the camera's up is the scene's up (${sceneUp})`);
+  const box = await page.$eval('#canvas', (c) => { const r = c.getBoundingClientRect(); return { x: r.x + r.width / 2, y: r.y + r.height / 2 }; });
+  await page.mouse.move(box.x, box.y);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 120, box.y + 30, { steps: 6 });
+  await page.mouse.up();
+  const c1 = await cam();
+  check(JSON.stringify(c1.pos) !== JSON.stringify(c0.pos) && Math.abs(c1.dist - c0.dist) < 1e-6 * c0.dist &&
+    JSON.stringify(c1.up) === JSON.stringify(sceneUp), 'dragging orbits around the target with up kept');
+  await page.mouse.wheel({ deltaY: -300 });
+  const c2 = await cam();
+  check(c2.dist < c1.dist, `the wheel zooms in (${c1.dist.toFixed(2)} -> ${c2.dist.toFixed(2)} m)`);
+  const selectedAfterDrag = await page.evaluate(() => window.fsgViewer.state.selected);
+  check(selectedAfterDrag === target, 'a drag does not count as a click');
+
+  // ---- 8. explain answers with text ----
+  const runs3 = await page.evaluate(() => window.fsgViewer.state.queryRuns);
+  await page.click('#query-input', { clickCount: 3 });
+  await page.type('#query-input', `explain ${QUERY}`);
+  await page.keyboard.press('Enter');
+  await page.waitForFunction((n) => window.fsgViewer.state.queryRuns > n && window.fsgViewer.state.busy === 0, {}, runs3);
+  const plan = await page.$eval('#rows-text', (e) => e.textContent);
+  const cliPlan = JSON.parse(fsg('query', db, `explain ${QUERY}`, '--json')).text;
+  check(plan.length > 0 && plan === cliPlan, 'explain shows the CLI\'s plan text');
+
+  // ---- 9. a malformed query: the CLI's caret error, inline ----
+  const cliError = fsgFailure('query', db, MALFORMED);
+  const cliColumn = Number((cliError || '').match(/column (\d+)/)?.[1]);
+  check(cliError !== null && cliColumn > 0, `the CLI refuses "${MALFORMED}" at column ${cliColumn}`);
+  const runs2 = await page.evaluate(() => window.fsgViewer.state.queryRuns);
+  await page.click('#query-input', { clickCount: 3 });
+  await page.type('#query-input', MALFORMED);
+  await page.keyboard.press('Enter');
+  await page.waitForFunction((n) => window.fsgViewer.state.queryRuns > n && window.fsgViewer.state.busy === 0, {}, runs2);
+  const err = await page.evaluate(() => {
+    const pre = document.getElementById('query-error');
+    const input = document.getElementById('query-input');
+    return { visible: !pre.classList.contains('hidden'), text: pre.textContent, column: Number(pre.dataset.column),
+      invalid: input.getAttribute('aria-invalid'), caret: input.selectionStart,
+      highlighted: window.fsgViewer.state.highlighted.length };
+  });
+  check(err.visible && err.text.includes('^') && err.text.includes(MALFORMED), 'the caret error is shown under the query box');
+  check(err.column === cliColumn && err.caret === cliColumn - 1, `it points at column ${err.column}, as the CLI does`);
+  check(err.invalid === 'true' && err.highlighted === 0, 'the box is marked invalid and nothing is highlighted');
+
+
+  // ---- 10. a second scene arrives: a query `in scene` switches to it ----
+  fsg('import', db, path.join(sourceDir, 'examples', 'kitchen-graph.json'));
+  await page.waitForFunction(() => document.querySelectorAll('#scene-select option').length === 2);
+  check(true, 'an imported scene appears in the scene list');
+  const REMOTE = 'switch <- "ceiling light" in scene "demo_kitchen"';
+  const remoteIds = JSON.parse(fsg('query', db, REMOTE, '--json')).rows.map((r) => r.id);
+  await page.click('#query-input', { clickCount: 3 });
+  await page.type('#query-input', REMOTE);
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(() => window.fsgViewer.state.graph.scene.name === 'demo_kitchen' &&
+    window.fsgViewer.state.highlighted.length > 0 && window.fsgViewer.state.busy === 0);
+  const remote = await page.evaluate(() => {
+    const v = window.fsgViewer.view;
+    const edges = v.edges.map(({ edge, object }) => ({ kind: edge.kind, posterior: edge.posterior,
+      material: object.material.type, colour: object.material.color.getHex(), opacity: object.userData.baseOpacity,
+      radius: object.geometry.parameters ? object.geometry.parameters.radiusTop : null }));
+    return { select: document.getElementById('scene-select').value, scene: window.fsgViewer.state.sceneId,
+      highlighted: window.fsgViewer.state.highlighted, edges };
+  });
+  check(remote.select === String(remote.scene), 'the query switched the page (and its scene list) to demo_kitchen');
+  check(sameList(remote.highlighted, remoteIds), `the remote answer ${sortNum(remoteIds)} is highlighted`);
+  const dashed = remote.edges.filter((e) => e.kind === 'remote');
+  check(dashed.length === 1 && dashed[0].material === 'LineDashedMaterial' && dashed[0].colour === 0x00c8e6,
+    'the remote edge is dashed, and in the chain colour as part of the answer');
+  const parts = remote.edges.filter((e) => e.kind === 'part').sort((a, b) => a.posterior - b.posterior);
+  const lo = parts[0], hi = parts[parts.length - 1];
+  const monotone = parts.every((e, i) => i === 0 || (e.radius >= parts[i - 1].radius && e.opacity >= parts[i - 1].opacity));
+  check(parts.length === 29 && hi.posterior > lo.posterior && hi.radius > lo.radius && hi.opacity > lo.opacity && monotone,
+    `part edges are wider and more opaque with the posterior (${lo.posterior}: r=${lo.radius.toFixed(4)}, ` +
+    `${hi.posterior}: r=${hi.radius.toFixed(4)})`);
+  await page.select('#scene-select', String(JSON.parse(fsg('scenes', db, '--json')).find((x) => x.name === 'kitchen-s3').id));
+  await page.waitForFunction((n) => window.fsgViewer.state.graph.scene.name === 'kitchen-s3' &&
+    window.fsgViewer.view.nodes.size === n && window.fsgViewer.state.busy === 0, {}, finalNodes);
+  const cleared = await page.evaluate(() => window.fsgViewer.state.highlighted.length === 0 &&
+    document.getElementById('query-input').value === '');
+  check(cleared, 'the scene list switches back to the ingested scene, and clears the other scene\'s query');
   check(pageErrors.length === 0, `no errors in the page${pageErrors.length ? ': ' + pageErrors.join(' | ') : ''}`);
 } catch (e) {
   check(false, `unexpected: ${e.stack || e}`);
   // What the page thought, to tell a slow machine from a broken page.
   const seen = page && await page.evaluate(() => JSON.stringify({
     status: document.getElementById('status').textContent, lastError: window.fsgViewer.state.lastError,
-    busy: window.fsgViewer.state.busy, refreshes: window.fsgViewer.state.refreshes.slice(-5) })).catch(() => null);
+    busy: window.fsgViewer.state.busy, refreshes: window.fsgViewer.state.refreshes.slice(-5),
+    sceneId: window.fsgViewer.state.sceneId, query: window.fsgViewer.state.query,
+    input: document.getElementById('query-input').value, select: document.getElementById('scene-select').value,
+    highlighted: window.fsgViewer.state.highlighted, runs: window.fsgViewer.state.queryRuns })).catch(() => null);
   console.log(`page state: ${seen}`);
 } finally {
   await cleanup();

@@ -28,5 +28,6 @@ export const api = {
   graph: (sceneId) => get(`/api/scenes/${encodeURIComponent(sceneId)}/graph`),
   points: (sceneId, max) => get(`/api/scenes/${encodeURIComponent(sceneId)}/points?max=${max}`),
   node: (id) => get(`/api/nodes/${encodeURIComponent(id)}`),
-  query: (q, sceneId) => get(`/api/query?q=${encodeURIComponent(q)}&scene=${encodeURIComponent(sceneId)}`),
+  query: (q, sceneId, limit) =>
+    get(`/api/query?q=${encodeURIComponent(q)}&scene=${encodeURIComponent(sceneId)}&limit=${limit}`),
 };

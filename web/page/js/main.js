@@ -7,6 +7,7 @@ import { clearQueryError, highlightOf, renderRows, showQueryError } from './quer
 import { edgeKey, SceneView } from './scene_view.js';
 
 const MAX_CAMERAS = 40;  // observing cameras drawn for a selected node
+const MAX_ROWS = 1000;   // rows listed and highlighted (the count is always the full one)
 
 const state = {
   config: null,
@@ -37,18 +38,20 @@ function message(text) {
   $('view-message').classList.toggle('hidden', !text);
 }
 
-async function busy(fn) {
+// Every change of what is shown (refresh, query, selection) runs one at a time,
+// in order: a refresh started by the poll can never draw an older scene over a
+// newer one. state.busy counts the tasks queued or running.
+let queue = Promise.resolve();
+function serial(fn) {
   state.busy++;
-  try {
-    return await fn();
-  } finally {
-    state.busy--;
-  }
+  const run = queue.then(fn).finally(() => { state.busy--; });
+  queue = run.catch(() => {});
+  return run;
 }
 
 // A user action: its failure is shown in the status line, not lost.
 function act(fn) {
-  busy(fn).catch((e) => {
+  serial(fn).catch((e) => {
     state.lastError = String(e.message || e);
     setStatus(`error: ${state.lastError}`);
   });
@@ -91,7 +94,7 @@ async function poll() {
   try {
     const v = await api.version();
     if (v.version !== state.version) {
-      await busy(refresh);
+      await serial(refresh);
       state.version = v.version;
     }
   } catch (e) {
@@ -102,10 +105,11 @@ async function poll() {
   }
 }
 
-async function runQuery(text) {
+// fromUser: the user ran it (rather than a refresh re-running it after a commit).
+async function runQuery(text, fromUser = false) {
   state.query = text;
   try {
-    const result = await api.query(text, state.sceneId);
+    const result = await api.query(text, state.sceneId, MAX_ROWS);
     clearQueryError();
     const scene = state.scenes.find((s) => s.name === result.scene);
     if (scene && scene.id !== state.sceneId) {  // `in scene "..."` named another scene
@@ -116,7 +120,7 @@ async function runQuery(text) {
     state.result = result;
   } catch (e) {
     if (!(e instanceof ApiError) || e.status !== 400) throw e;
-    showQueryError(e.body);
+    showQueryError(e.body, fromUser);
     state.result = null;
   } finally {
     state.queryRuns++;
@@ -168,15 +172,18 @@ function wire() {
   $('query-form').addEventListener('submit', (ev) => {
     ev.preventDefault();
     const text = $('query-input').value;
-    if (text.trim()) act(() => runQuery(text));
+    if (text.trim()) act(() => runQuery(text, true));
     else clearQuery();
   });
   $('query-clear').addEventListener('click', clearQuery);
+  // Another scene: the old answers and the selected node belong to the old one.
   $('scene-select').addEventListener('change', (ev) => {
     state.sceneId = Number(ev.target.value);
-    state.selected = null;
-    clearDetail();
-    act(refresh);
+    clearQuery();
+    act(async () => {
+      await select(null);
+      await refresh();
+    });
   });
   for (const [box, layer] of [['show-points', 'points'], ['show-boxes', 'boxes'], ['show-edges', 'edges'], ['show-cameras', 'cameras']])
     $(box).addEventListener('change', (ev) => view.setLayerVisible(layer, ev.target.checked));
@@ -210,8 +217,8 @@ async function start() {
 window.fsgViewer = {
   state,
   get view() { return view; },
-  runQuery: (text) => busy(() => runQuery(text)),
-  select: (id) => busy(() => select(id)),
+  runQuery: (text) => serial(() => runQuery(text, true)),
+  select: (id) => serial(() => select(id)),
   screenPosition: (id) => view.screenPosition(id),
   ready: start().then(() => true, (e) => { state.lastError = String(e.message || e); return false; }),
 };

@@ -52,8 +52,13 @@ export function renderRows(result, edgesByKey, onPick) {
   const list = document.getElementById('rows');
   list.replaceChildren();
   const rows = result ? result.rows : [];
-  document.getElementById('rows-count').textContent = result ? `(${result.count})` : '';
+  const cut = result && rows.length < result.count ? `, first ${rows.length} shown` : '';
+  document.getElementById('rows-count').textContent = result ? `(${result.count}${cut})` : '';
   document.getElementById('rows-note').textContent = result && result.note ? result.note : '';
+  // explain / show / path answer with text (the plan, the node, the path).
+  const text = document.getElementById('rows-text');
+  text.textContent = result && result.text ? result.text : '';
+  text.classList.toggle('hidden', !(result && result.text));
   for (const row of rows) {
     const li = document.createElement('li');
     li.dataset.nodeId = row.id;
@@ -86,7 +91,9 @@ export function renderRows(result, edgesByKey, onPick) {
 }
 
 // body: the 400 reply of /api/query ({error, message, line, column, length}).
-export function showQueryError(body) {
+// moveCaret: put the text cursor on the error (only right after the user ran
+// the query: a re-run after a commit must not move the cursor of someone typing).
+export function showQueryError(body, moveCaret) {
   const pre = document.getElementById('query-error');
   const input = document.getElementById('query-input');
   pre.textContent = body.error;
@@ -95,7 +102,7 @@ export function showQueryError(body) {
   pre.classList.remove('hidden');
   input.setAttribute('aria-invalid', 'true');
   // Put the text cursor on the offending token (single-line box: line 1 only).
-  if (body.line === 1 && body.column) {
+  if (moveCaret && body.line === 1 && body.column) {
     // Columns count code points; the input's offsets count UTF-16 units.
     const cps = [...input.value];
     const start = cps.slice(0, body.column - 1).join('').length;

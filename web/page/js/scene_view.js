@@ -56,6 +56,7 @@ export class SceneView {
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.screenSpacePanning = true;
     this.controls.addEventListener('change', () => this.render());
+    this.controls.addEventListener('start', () => { this.userMoved = true; });
   }
 
   resize() {
@@ -101,7 +102,9 @@ export class SceneView {
     this.size = bounds.isEmpty() ? 1 : Math.max(0.1, bounds.getSize(new THREE.Vector3()).length());
     this.bounds = bounds;
     this.setEdges(graph.edges);
-    if (newScene || !this.fitted) this.fit(graph.cameras);
+    // Until the user moves the camera, it keeps the whole (growing) map in view.
+    if (newScene) this.userMoved = false;
+    if (!this.userMoved) this.fit(graph.cameras);
     this.applyStyles();
   }
 
@@ -240,14 +243,16 @@ export class SceneView {
     if (dir.lengthSq() < 1e-9) dir = new THREE.Vector3().crossVectors(this.up, new THREE.Vector3(1, 0, 0));
     if (dir.lengthSq() < 1e-9) dir = new THREE.Vector3().crossVectors(this.up, new THREE.Vector3(0, 1, 0));
     dir.normalize().addScaledVector(this.up, 0.6).normalize();
-    const distance = this.size / (2 * Math.tan((this.camera.fov * Math.PI) / 360)) * 1.05;
+    // The bounding sphere fits the narrower of the two fields of view.
+    const half = Math.min((this.camera.fov * Math.PI) / 360,
+      Math.atan(Math.tan((this.camera.fov * Math.PI) / 360) * this.camera.aspect));
+    const distance = (this.size / 2) / Math.sin(half);
     this.camera.position.copy(centre).addScaledVector(dir, distance);
     this.camera.near = distance / 200;
     this.camera.far = distance * 20;
     this.camera.updateProjectionMatrix();
     this.controls.target.copy(centre);
     this.controls.update();
-    this.fitted = true;
   }
 
   // The node under a click (client coordinates): the smallest box the ray meets.

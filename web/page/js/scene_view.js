@@ -246,11 +246,24 @@ export class SceneView {
     // The bounding sphere fits the narrower of the two fields of view.
     const half = Math.min((this.camera.fov * Math.PI) / 360,
       Math.atan(Math.tan((this.camera.fov * Math.PI) / 360) * this.camera.aspect));
-    const distance = (this.size / 2) / Math.sin(half);
-    this.camera.position.copy(centre).addScaledVector(dir, distance);
+    let distance = (this.size / 2) / Math.sin(half);
     this.camera.near = distance / 200;
     this.camera.far = distance * 20;
     this.camera.updateProjectionMatrix();
+    // The sphere is loose for a long row of cabinets: move in until the box's
+    // corners fill 90% of the view (a few steps; the ratio is close to linear).
+    const { min, max } = this.bounds;
+    const corners = [];
+    for (const x of [min.x, max.x]) for (const y of [min.y, max.y]) for (const z of [min.z, max.z]) corners.push(new THREE.Vector3(x, y, z));
+    for (let step = 0; step < 4; step++) {
+      this.camera.position.copy(centre).addScaledVector(dir, distance);
+      this.camera.lookAt(centre);
+      this.camera.updateMatrixWorld();
+      const extent = Math.max(...corners.map((c) => { const p = c.clone().project(this.camera); return Math.max(Math.abs(p.x), Math.abs(p.y)); }));
+      if (!(extent > 0.2 && extent < 5)) break;
+      distance *= extent / 0.9;
+    }
+    this.camera.position.copy(centre).addScaledVector(dir, distance);
     this.controls.target.copy(centre);
     this.controls.update();
   }

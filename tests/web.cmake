@@ -2,7 +2,8 @@
 fsg_test(test_web web/viewer_fixture.cpp web/test_web_endpoints.cpp web/test_web_sessions.cpp)
 target_link_libraries(test_web PRIVATE fsg_web PkgConfig::FSG_HTTPLIB)
 target_compile_definitions(test_web PRIVATE
-  FSG_WEB_TEST_DB="${CMAKE_CURRENT_BINARY_DIR}/web-kitchen.fsg"
+  FSG_WEB_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/web-example"
+  FSG_THREE_DIR="${FSG_THREE_DIR}"
   FSG_WEB_ASSETS_DIR="${FSG_WEB_BUILD_DIR}"
   FSG_BUILD_DIR="${PROJECT_BINARY_DIR}"
   FSG_CMAKE_COMMAND="${CMAKE_COMMAND}")

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 namespace fsg::test {
@@ -52,7 +53,7 @@ RunningViewer* WebEndpoints::viewer_ = nullptr;
 
 TEST_F(WebEndpoints, ConfigAndVersion) {
   const nlohmann::json c = ok("/api/config");
-  EXPECT_EQ(c["database"], "web-kitchen.fsg");
+  EXPECT_EQ(c["database"], std::filesystem::path(example_db()).filename().string());
   EXPECT_TRUE(c["default_scene"].is_null());  // no --scene: the page takes the first
   EXPECT_EQ(c["read_only"], true);
   EXPECT_EQ(c["poll_ms"], 1000);
@@ -300,7 +301,7 @@ TEST_F(WebEndpoints, ServesThePageAndThreeJsFromTheInstalledFiles) {
   const Reply three = viewer_->get("/vendor/three/build/three.module.js");
   EXPECT_EQ(three.status, 200);
   EXPECT_NE(three.content_type.find("text/javascript"), std::string::npos);
-  EXPECT_EQ(three.body, read_text("/usr/share/javascript/three/build/three.module.js"));
+  EXPECT_EQ(three.body, read_text(std::string(FSG_THREE_DIR) + "/build/three.module.js"));
   const Reply controls = viewer_->get("/vendor/three/examples/jsm/controls/OrbitControls.js");
   EXPECT_EQ(controls.status, 200);
   EXPECT_NE(controls.body.find("from \"../../../build/three.module.js\""), std::string::npos);

@@ -27,27 +27,25 @@ namespace {
 namespace fs = std::filesystem;
 
 // Every endpoint, with good and bad input.
-const std::vector<std::string>& session_paths(SceneId scene, NodeId node) {
-  static std::vector<std::string> paths;
+std::vector<std::string> session_paths(SceneId scene, NodeId node) {
   const std::string s = std::to_string(scene), n = std::to_string(node);
-  paths = {"/",
-           "/js/main.js",
-           "/api/config",
-           "/api/version",
-           "/api/scenes",
-           "/api/scenes/" + s + "/graph",
-           "/api/scenes/" + s + "/points",
-           "/api/scenes/" + s + "/points?max=100",
-           "/api/nodes/" + n,
-           "/api/query?q=" + url_encode("handle <- drawer[top] <- cabinet"),
-           "/api/query?q=" + url_encode("count knob"),
-           "/api/query?q=" + url_encode("handle <- drawer[top <- cabinet"),
-           "/api/query",
-           "/api/scenes/abc/graph",
-           "/api/scenes/999/points?max=x",
-           "/api/nodes/0",
-           "/api/nothing"};
-  return paths;
+  return {"/",
+          "/js/main.js",
+          "/api/config",
+          "/api/version",
+          "/api/scenes",
+          "/api/scenes/" + s + "/graph",
+          "/api/scenes/" + s + "/points",
+          "/api/scenes/" + s + "/points?max=100",
+          "/api/nodes/" + n,
+          "/api/query?q=" + url_encode("handle <- drawer[top] <- cabinet"),
+          "/api/query?q=" + url_encode("count knob"),
+          "/api/query?q=" + url_encode("handle <- drawer[top <- cabinet"),
+          "/api/query",
+          "/api/scenes/abc/graph",
+          "/api/scenes/999/points?max=x",
+          "/api/nodes/0",
+          "/api/nothing"};
 }
 
 TEST(WebSessions, TheDatabaseFileIsUnchangedAfterASessionOfRequests) {
@@ -67,14 +65,15 @@ TEST(WebSessions, TheDatabaseFileIsUnchangedAfterASessionOfRequests) {
     const NodeId node = store.nodes(scene).at(0).id;
     RunningViewer viewer(db);
     int answered = 0;
+    const std::vector<std::string> paths = session_paths(scene, node);
     for (int round = 0; round < 3; ++round)
-      for (const std::string& p : session_paths(scene, node)) {
+      for (const std::string& p : paths) {
         const Reply r = viewer.get(p);
         EXPECT_TRUE(r.status == 200 || (r.status >= 400 && r.status < 500)) << p << " -> " << r.status;
         ++answered;
       }
     for (const char* method : {"POST", "PUT", "DELETE"}) EXPECT_EQ(viewer.send(method, "/api/scenes").status, 405);
-    EXPECT_EQ(answered, 3 * 17);
+    EXPECT_EQ(answered, 3 * static_cast<int>(paths.size()));
   }
   EXPECT_TRUE(read_text(db) == before) << "the database file changed";
   EXPECT_EQ(fs::last_write_time(db), mtime);

@@ -9,15 +9,23 @@ namespace fsg::test {
 const std::string& example_db() {
   static const std::string path = [] {
     namespace fs = std::filesystem;
-    const std::string db = FSG_WEB_TEST_DB;
+    // One database per fsg binary (named by its build time): a rebuilt fsg
+    // ingests anew, and a database other tests are reading is never replaced.
+    const auto stamp = static_cast<unsigned long long>(fs::last_write_time(FSG_BINARY).time_since_epoch().count());
+    const fs::path dir = FSG_WEB_TEST_DIR;
+    const std::string db = (dir / ("web-kitchen-" + std::to_string(stamp) + ".fsg")).string();
     std::error_code ec;
-    if (fs::exists(db, ec) && fs::last_write_time(db) >= fs::last_write_time(FSG_BINARY)) return db;
+    if (fs::exists(db, ec)) return db;
+    fs::create_directories(dir, ec);
+    for (const auto& old : fs::directory_iterator(dir, ec))  // databases of earlier builds
+      if (old.path().filename().string().rfind("web-kitchen-", 0) == 0) fs::remove(old.path(), ec);
     // Ingest beside it and rename: tests running in parallel never see half a database.
     const std::string part = db + ".part" + std::to_string(::getpid());
-    fs::remove(part, ec);
     const CommandResult r = run_fsg("ingest '" + part + "' '" + source_path("examples/kitchen-sequence") + "' --quiet");
     if (r.exit_code != 0) ADD_FAILURE() << "ingest of the bundled example failed: " << r.err;
-    fs::rename(part, db);
+    fs::rename(part, db, ec);
+    fs::remove(part + "-wal", ec);
+    fs::remove(part + "-shm", ec);
     return db;
   }();
   return path;

@@ -14,7 +14,7 @@
 namespace fsg::test {
 
 // examples/kitchen-sequence ingested into a database in the build tree (made on
-// first use, again when the fsg binary is newer). Tests only read it.
+// first use, again for a rebuilt fsg). Tests only read it.
 const std::string& example_db();
 
 struct Reply {

@@ -81,14 +81,7 @@ struct ViewerServer::Impl {
       : options(std::move(o)),
         readers(options.db_path),
         files(options.assets_dir.empty() ? default_assets_dir() : options.assets_dir) {
-    if (options.scene) {
-      auto lease = readers.acquire();
-      try {
-        default_scene = find_scene_or_404(lease->store, *options.scene).id;
-      } catch (const ApiError& e) {
-        throw std::runtime_error(e.what());
-      }
-    }
+    if (options.scene) default_scene = find_scene_or_404(readers.acquire()->store, *options.scene).id;
     routes();
   }
 

@@ -284,6 +284,7 @@ TEST_F(WebEndpoints, UnknownPathsMethodsAndHostsAreRefused) {
     EXPECT_EQ(r.status, 405) << method;
     EXPECT_NE(r.json()["error"].get<std::string>().find("the viewer is read-only; use GET"), std::string::npos);
   }
+  EXPECT_EQ(viewer_->send("POST", "/api/query", std::string(100 * 1024, 'x')).status, 413);  // bodies are capped
   // DNS rebinding: a loopback server answers loopback names only.
   const Reply evil = viewer_->get("/api/scenes", "attacker.example:8765");
   EXPECT_EQ(evil.status, 403);

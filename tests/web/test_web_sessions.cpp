@@ -81,6 +81,25 @@ TEST(WebSessions, TheDatabaseFileIsUnchangedAfterASessionOfRequests) {
   EXPECT_TRUE(!fs::exists(db + "-wal") || fs::file_size(db + "-wal") == 0);
 }
 
+TEST(WebSessions, ADamagedDatabaseGivesErrorsNotACrash) {
+  TempDir tmp;
+  const std::string db = tmp.path("damaged.fsg");
+  fs::copy_file(example_db(), db);
+  RunningViewer viewer(db);
+  ASSERT_EQ(viewer.get("/api/scenes/1/graph").status, 200);
+  // Cut the file to its first page while the viewer has it open.
+  fs::resize_file(db, 4096);
+  for (const std::string p : {"/api/scenes", "/api/scenes/1/graph", "/api/scenes/1/points", "/api/nodes/3",
+                              "/api/query?q=handle"}) {
+    const Reply r = viewer.get(p);
+    EXPECT_GE(r.status, 400) << p;
+    const nlohmann::json j = r.json();
+    EXPECT_FALSE(j.value("error", "").empty()) << p << ": " << r.body;
+  }
+  EXPECT_EQ(viewer.get("/api/version").status, 200);  // still serving
+  EXPECT_EQ(viewer.get("/").status, 200);
+}
+
 TEST(WebSessions, AnswersStayConsistentWhileAnIngestCommits) {
   TempDir tmp;
   const std::string db = tmp.path("live.fsg");

@@ -73,12 +73,12 @@ Reply RunningViewer::get(const std::string& path, const std::string& host_header
   return {res->status, res->body, res->get_header_value("Content-Type")};
 }
 
-Reply RunningViewer::send(const std::string& method, const std::string& path) const {
+Reply RunningViewer::send(const std::string& method, const std::string& path, const std::string& body) const {
   httplib::Client client("127.0.0.1", port_);
-  httplib::Result res = method == "POST"     ? client.Post(path.c_str(), "{}", "application/json")
-                        : method == "PUT"    ? client.Put(path.c_str(), "{}", "application/json")
+  httplib::Result res = method == "POST"     ? client.Post(path.c_str(), body, "application/json")
+                        : method == "PUT"    ? client.Put(path.c_str(), body, "application/json")
                         : method == "DELETE" ? client.Delete(path.c_str())
-                                             : client.Patch(path.c_str(), "{}", "application/json");
+                                             : client.Patch(path.c_str(), body, "application/json");
   if (!res) {
     ADD_FAILURE() << method << " " << path << ": no reply";
     return {};

@@ -32,7 +32,7 @@ class RunningViewer {
 
   static web::ViewerOptions options_for(const std::string& db);
   Reply get(const std::string& path, const std::string& host_header = "") const;
-  Reply send(const std::string& method, const std::string& path) const;
+  Reply send(const std::string& method, const std::string& path, const std::string& body = "{}") const;
   int port() const { return port_; }
 
  private:

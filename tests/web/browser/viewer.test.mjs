@@ -183,6 +183,13 @@ try {
   check(panel.cameras === Math.min(40, detail.observations.length) && panel.cameras > 0,
     `the observing cameras are drawn as frusta (${panel.cameras})`);
 
+  // A row of the side list selects its node too.
+  await page.evaluate(() => window.fsgViewer.select(null));
+  await page.click('#rows li');
+  await page.waitForFunction((id) => document.getElementById('detail').dataset.nodeId === String(id) &&
+    window.fsgViewer.state.busy === 0, {}, cliIds[0]);
+  check(true, 'clicking a row opens its node');
+
   // ---- 4. the screenshot a person looks at (an answer and its detail); the canvas is not blank ----
   await page.screenshot({ path: screenshot });
   const canvas = await page.evaluate(() => {
@@ -257,6 +264,14 @@ try {
   check(c2.dist < c1.dist, `the wheel zooms in (${c1.dist.toFixed(2)} -> ${c2.dist.toFixed(2)} m)`);
   const selectedAfterDrag = await page.evaluate(() => window.fsgViewer.state.selected);
   check(selectedAfterDrag === target, 'a drag does not count as a click');
+  const targetOf = () => page.evaluate(() => window.fsgViewer.view.controls.target.toArray());
+  const t0 = await targetOf();
+  await page.mouse.move(box.x, box.y);
+  await page.mouse.down({ button: 'right' });
+  await page.mouse.move(box.x + 80, box.y + 40, { steps: 6 });
+  await page.mouse.up({ button: 'right' });
+  const t1 = await targetOf();
+  check(JSON.stringify(t1) !== JSON.stringify(t0), 'a right drag pans (the orbit target moves)');
 
   // ---- 8. explain answers with text ----
   const runs3 = await page.evaluate(() => window.fsgViewer.state.queryRuns);

@@ -1,4 +1,4 @@
-// `fsg view DB [--scene S] [--port 8765] [--host 127.0.0.1]`: the 3D web viewer (web/README.md).
+// `fsg view DB [--scene S] [--port 8765] [--host 127.0.0.1] [--poll-ms MS]`: the 3D web viewer (web/README.md).
 #include "cli/command.h"
 #include "web/server.h"
 
@@ -12,13 +12,13 @@ namespace fsg::cli {
 
 Command view_command() {
   CommandSpec spec{"view",
-                   "DB [--scene S] [--port 8765] [--host 127.0.0.1]",
+                   "DB [--scene S] [--port 8765] [--host 127.0.0.1] [--poll-ms MS]",
                    "Serve a 3D viewer of DB on a local web page and print its URL: points, boxes and\n"
                    "edges with their posteriors, live FSGQL queries, node details; it follows an ingest\n"
                    "writing DB. Read-only; the page works offline. Stop with Ctrl-C.",
                    {{"scene", "S", "scene (name or id) the page opens first"},
                     {"port", "P", "TCP port (default 8765; 0 picks a free one)"},
-                    {"host", "H", "address to listen on (default 127.0.0.1, loopback only)"},
+                    {"host", "H", "address to listen on (default 127.0.0.1: this machine only)"},
                     {"poll-ms", "MS", "how often the page checks for new commits (default 1000)"}},
                    1,
                    1};

@@ -4,6 +4,8 @@
 #include "tests/web/viewer_fixture.h"
 
 #include "fsg/query.h"
+#include "storage/internal/schema.h"
+#include "storage/internal/sqlite.h"
 #include "storage/store.h"
 
 #include <gtest/gtest.h>
@@ -79,6 +81,31 @@ TEST(WebSessions, TheDatabaseFileIsUnchangedAfterASessionOfRequests) {
   EXPECT_EQ(fs::last_write_time(db), mtime);
   // Nothing was left to be written back later either.
   EXPECT_TRUE(!fs::exists(db + "-wal") || fs::file_size(db + "-wal") == 0);
+}
+
+TEST(WebSessions, AnOlderSchemaIsRefusedNotMigrated) {
+  TempDir tmp;
+  const std::string db = tmp.path("old.fsg");
+  {
+    sql::Database old(db, sql::Database::Mode::ReadWriteCreate);
+    schema::migrate(old, 0, 1);
+    old.exec("INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('old', 0, 0, 1)");
+  }
+  const std::string before = read_text(db);
+  try {
+    web::ViewerServer server(RunningViewer::options_for(db));
+    ADD_FAILURE() << "a schema-1 database was opened";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'" + db + "' has schema version 1"), std::string::npos) << m;
+    EXPECT_NE(m.find("the viewer never writes the database, so migrate it first with a writing command"),
+              std::string::npos)
+        << m;
+  }
+  EXPECT_TRUE(read_text(db) == before);
+  const CommandResult cli = run_fsg("view '" + db + "' --port 0");
+  EXPECT_EQ(cli.exit_code, 1);
+  EXPECT_NE(cli.err.find("migrate it first"), std::string::npos) << cli.err;
 }
 
 TEST(WebSessions, ADamagedDatabaseGivesErrorsNotACrash) {

@@ -149,6 +149,7 @@ try {
     highlighted: window.fsgViewer.state.highlighted,
     listed: [...document.querySelectorAll('#rows li')].map((li) => Number(li.dataset.nodeId)),
     chains: [...document.querySelectorAll('#rows .row-chain')].map((c) => c.textContent),
+    relations: [...document.querySelectorAll('#rows .row-relation')].map((c) => c.textContent),
     answerColoured: window.fsgViewer.state.highlighted.filter((id) =>
       window.fsgViewer.view.nodes.get(id).box.material.color.getHex() === 0xffd400).length,
   }));
@@ -157,6 +158,12 @@ try {
   check(shown.answerColoured === cliIds.length, 'every answer box is drawn in the answer colour');
   check(shown.chains.length === cliIds.length && shown.chains.every((c) => c.includes('<-')),
     `each row shows its chain (${shown.chains[0]})`);
+  // The relation text is the stored one of the answer's edge up its chain.
+  const firstEdge = await page.evaluate((row) => {
+    const e = window.fsgViewer.state.graph.edges.find((x) => x.child === row.path[0].id && x.parent === row.path[1].id);
+    return e ? e.relation : null;
+  }, cli.rows[0]);
+  check(firstEdge && shown.relations[0] === firstEdge, `each row shows its relation text ("${shown.relations[0]}")`);
 
   // ---- 3. click an answer: its detail, bars = stored candidates, cameras ----
   const target = cliIds[0];
@@ -170,11 +177,14 @@ try {
   const panel = await page.evaluate(() => ({
     label: document.querySelector('#detail-fields dd[data-field="label"]').textContent,
     role: document.querySelector('#detail-fields dd[data-field="role"]').textContent,
+    observations: document.querySelector('#detail-fields dd[data-field="observations"]').textContent,
     bars: [...document.querySelectorAll('#candidates-chart rect.bar')].map((r) => Number(r.dataset.probability)),
     lines: document.querySelectorAll('#history-chart polyline.series').length,
     cameras: window.fsgViewer.view.frusta.count(),
   }));
-  check(panel.label === detail.node.label && panel.role === detail.node.role, `the panel shows ${panel.label} (${panel.role})`);
+  check(panel.label === detail.node.label && panel.role === detail.node.role &&
+    panel.observations.startsWith(`${detail.observations.length} (frames `),
+    `the panel shows ${panel.label} (${panel.role}), seen ${panel.observations}`);
   const stored = detail.candidates.map((c) => c.probability).sort((a, b) => b - a);
   check(panel.bars.length > 0 && JSON.stringify(panel.bars) === JSON.stringify(stored),
     `the bar chart shows the ${stored.length} stored candidate posteriors`);

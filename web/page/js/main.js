@@ -99,7 +99,8 @@ async function poll() {
     }
   } catch (e) {
     state.lastError = String(e.message || e);
-    setStatus(`cannot reach the server (${state.lastError}); retrying`);
+    setStatus(e instanceof ApiError ? `the server says: ${state.lastError}; retrying`
+      : `cannot reach the server (${state.lastError}); retrying`);
   } finally {
     setTimeout(poll, state.config.poll_ms);
   }

@@ -18,6 +18,10 @@ if(FSG_NODE)
     COMMAND ${FSG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser/viewer.test.mjs
       --fsg $<TARGET_FILE:fsg> --source ${PROJECT_SOURCE_DIR} --out ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(web_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+  # Without chromium the test says so and exits 77 (ctest's "skipped").
+  add_test(NAME web_browser_skips_without_chromium
+    COMMAND bash -c "out=$(\"$0\" \"$1\" --fsg /nonexistent --source /nonexistent --out /tmp --chromium /nonexistent/chromium); code=$?; echo \"$out\"; [ $code -eq 77 ] && [[ $out == 'SKIP: no chromium at /nonexistent/chromium'* ]]"
+      ${FSG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser/viewer.test.mjs)
 else()
   message(STATUS "node not found: the viewer's browser test is not added (scripts/install-deps.sh installs it)")
 endif()

@@ -102,9 +102,15 @@ struct Scene {
   std::optional<ReferenceView> reference_view;
   std::string source;       // where it came from: "scenefun3d:420683", "ingest:<path>", ...
   std::string config_json;  // the configuration an ingest used ("" when imported)
+  // The rotation (about the origin) from the world frame of the sequence the
+  // scene came from to the scene frame its geometry is stored in; ingest makes
+  // the scene frame gravity-aligned (storage/scene_frame.h). Identity: the
+  // geometry is in the sequence's own frame.
+  Eigen::Quaterniond world_to_scene{Eigen::Quaterniond::Identity()};
   bool operator==(const Scene& o) const {
     return id == o.id && name == o.name && up == o.up && reference_view == o.reference_view &&
-           source == o.source && config_json == o.config_json;
+           source == o.source && config_json == o.config_json &&
+           world_to_scene.coeffs() == o.world_to_scene.coeffs();
   }
 };
 

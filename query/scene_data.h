@@ -4,7 +4,7 @@
 // R*Tree and k-d tree; their answers are re-tested on these boxes.
 #pragma once
 
-#include "storage/internal/centroid_index.h"
+#include "storage/centroid_index.h"
 #include "storage/store.h"
 
 #include <memory>

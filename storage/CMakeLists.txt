@@ -4,7 +4,8 @@ add_library(fsg_storage STATIC
   internal/sqlite.cpp
   internal/schema.cpp
   internal/point_codec.cpp
-  internal/centroid_index.cpp
+  centroid_index.cpp
+  scene_frame.cpp
   store_open.cpp
   store_rows.cpp
   store_nodes.cpp

@@ -43,10 +43,13 @@ Scene read_scene_row(const sql::Statement& st) {
   if (!st.column_is_null(5)) s.reference_view = reference_view_from_json(st.column_text(5));
   s.source = st.column_text(6);
   s.config_json = st.column_text(7);
+  s.world_to_scene = Eigen::Quaterniond(st.column_double(8), st.column_double(9), st.column_double(10),
+                                        st.column_double(11));
   return s;
 }
 
-constexpr const char* kSceneColumns = "id, name, up_x, up_y, up_z, ref_view, source, config_json";
+constexpr const char* kSceneColumns =
+    "id, name, up_x, up_y, up_z, ref_view, source, config_json, frame_qw, frame_qx, frame_qy, frame_qz";
 
 void bind_scene_fields(sql::Statement& st, const Scene& s) {
   st.bind(1, s.name).bind(2, s.up.x()).bind(3, s.up.y()).bind(4, s.up.z());
@@ -55,12 +58,16 @@ void bind_scene_fields(sql::Statement& st, const Scene& s) {
   else
     st.bind_null(5);
   st.bind(6, s.source).bind(7, s.config_json);
+  const Eigen::Quaterniond& q = s.world_to_scene;
+  st.bind(8, q.w()).bind(9, q.x()).bind(10, q.y()).bind(11, q.z());
 }
 
 void validate_scene(const Scene& s) {
   if (s.name.empty()) throw StoreError(K::Invalid, "a scene needs a non-empty name");
   if (!s.up.allFinite() || s.up.norm() < 1e-9)
     throw StoreError(K::Invalid, "scene '" + s.name + "' has an invalid up axis");
+  if (!s.world_to_scene.coeffs().allFinite() || std::abs(s.world_to_scene.norm() - 1.0) > 1e-6)
+    throw StoreError(K::Invalid, "scene '" + s.name + "' has a world-to-scene rotation that is not a unit quaternion");
 }
 
 }  // namespace
@@ -72,7 +79,8 @@ SceneId Store::add_scene(const Scene& scene) {
   return guarded(*impl_, [&] {
     if (find_scene(scene.name)) throw StoreError(K::Invalid, "scene '" + scene.name + "' already exists");
     sql::Statement st = impl_->db.cached(
-        "INSERT INTO scenes(name, up_x, up_y, up_z, ref_view, source, config_json) VALUES (?,?,?,?,?,?,?)");
+        "INSERT INTO scenes(name, up_x, up_y, up_z, ref_view, source, config_json, frame_qw, frame_qx, frame_qy, "
+        "frame_qz) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
     bind_scene_fields(st, scene);
     st.run();
     return impl_->db.last_insert_rowid();
@@ -83,9 +91,10 @@ void Store::update_scene(const Scene& scene) {
   validate_scene(scene);
   guarded(*impl_, [&] {
     sql::Statement st = impl_->db.cached(
-        "UPDATE scenes SET name=?, up_x=?, up_y=?, up_z=?, ref_view=?, source=?, config_json=? WHERE id=?");
+        "UPDATE scenes SET name=?, up_x=?, up_y=?, up_z=?, ref_view=?, source=?, config_json=?, frame_qw=?, "
+        "frame_qx=?, frame_qy=?, frame_qz=? WHERE id=?");
     bind_scene_fields(st, scene);
-    st.bind(8, scene.id);
+    st.bind(12, scene.id);
     st.run();
     if (impl_->db.changes() == 0) throw StoreError(K::NotFound, "no scene with id " + std::to_string(scene.id));
   });

@@ -55,7 +55,7 @@ TEST(StoreSchema, CreatesAtLatestVersionWithWalAndApplicationId) {
   {
     Store s = create(path);
     EXPECT_EQ(s.schema_version(), Store::code_schema_version());
-    EXPECT_EQ(Store::code_schema_version(), 2);
+    EXPECT_EQ(Store::code_schema_version(), 3);
   }
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
@@ -83,9 +83,9 @@ TEST(StoreSchema, MigratesVersionOneDatabaseKeepingItsData) {
     EXPECT_EQ(db.query_int64("PRAGMA user_version"), 1);
   }
   // Read-only cannot migrate and says so.
-  EXPECT_NE(open_error(path, OpenOptions::Mode::ReadOnly).find("needs migrating to 2"), std::string::npos);
+  EXPECT_NE(open_error(path, OpenOptions::Mode::ReadOnly).find("needs migrating to 3"), std::string::npos);
   Store s = Store::open(path);
-  EXPECT_EQ(s.schema_version(), 2);
+  EXPECT_EQ(s.schema_version(), 3);
   const Scene scene = s.get_scene("old");
   const auto nodes = s.nodes(scene.id);
   ASSERT_EQ(nodes.size(), 1u);
@@ -107,7 +107,7 @@ TEST(StoreSchema, RefusesNewerSchemaVersion) {
   { create(path); }
   raw_exec(path, "PRAGMA user_version = 99");
   EXPECT_EQ(open_error(path), "database '" + path +
-                                  "' has schema version 99, newer than this fsg supports (2); upgrade fsg to open it");
+                                  "' has schema version 99, newer than this fsg supports (3); upgrade fsg to open it");
 }
 
 TEST(StoreSchema, RefusesAFileThatIsNotSqlite) {

@@ -1,5 +1,7 @@
 #include "storage/interchange/graph_json.h"
 
+#include "storage/scene_frame.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -42,9 +44,14 @@ json node_json(const Node& n) {
 
 json parent_json(NodeId id) { return id == kNoNode ? json(nullptr) : json(id); }
 
-json scene_json(const SceneGraph& g, bool with_geometry) {
+json scene_json(const SceneGraph& g, bool with_geometry, GeometryFrame frame, const Eigen::Quaterniond& world_to_scene) {
   const Scene& s = g.scene;
   json j = {{"name", s.name}, {"up", vec(s.up)}, {"source", s.source}, {"config", s.config_json}};
+  // Written only when it says something, so files of scenes without a
+  // rotation read and write back byte for byte as before.
+  if (world_to_scene.coeffs() != Eigen::Quaterniond::Identity().coeffs())
+    j["world_to_scene_wxyz"] = {world_to_scene.w(), world_to_scene.x(), world_to_scene.y(), world_to_scene.z()};
+  if (frame == GeometryFrame::World) j["frame"] = "world";
   if (s.reference_view) {
     const ReferenceView& v = *s.reference_view;
     if (v.kind == ReferenceView::Kind::CameraPose) {
@@ -258,6 +265,21 @@ SceneGraph read_scene(const Reader& r, const json& j, const std::string& p) {
     }
     g.scene.reference_view = view;
   }
+  Eigen::Quaterniond world_to_scene = Eigen::Quaterniond::Identity();
+  if (const json* q = r.optional(j, "world_to_scene_wxyz")) {
+    const std::string qp = p + ".world_to_scene_wxyz";
+    if (!q->is_array() || q->size() != 4) r.fail(qp, "expected 4 numbers (w x y z)");
+    world_to_scene = Eigen::Quaterniond(r.number((*q)[0], qp), r.number((*q)[1], qp), r.number((*q)[2], qp),
+                                        r.number((*q)[3], qp));
+    // Kept as written (exact round trip); rotations normalise their own copy.
+    if (std::abs(world_to_scene.norm() - 1.0) > 1e-6) r.fail(qp, "is not a unit quaternion");
+  }
+  bool world_frame = false;
+  if (const json* f = r.optional(j, "frame")) {
+    const std::string frame = r.text(*f, p + ".frame");
+    if (frame != "scene" && frame != "world") r.fail(p + ".frame", "unknown frame '" + frame + "' (expected scene or world)");
+    world_frame = frame == "world";
+  }
   std::set<NodeId> ids;
   const json& nodes = r.array(r.member(j, p, "nodes"), p + ".nodes");
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -344,15 +366,26 @@ SceneGraph read_scene(const Reader& r, const json& j, const std::string& p) {
       g.observations.push_back(ob);
     }
   }
+  // Geometry written in the sequence's world frame comes back to the scene frame.
+  if (world_frame) rotate_scene_graph(g, world_to_scene);
+  g.scene.world_to_scene = world_to_scene;
   return g;
 }
 
 }  // namespace
 
-std::string write_graph_json(const std::vector<SceneGraph>& graphs, bool with_geometry) {
+std::string write_graph_json(const std::vector<SceneGraph>& graphs, bool with_geometry, GeometryFrame frame) {
   json doc = {{"format", kGraphFormatName}, {"version", kGraphFormatVersion}};
   json scenes = json::array();
-  for (const SceneGraph& g : graphs) scenes.push_back(scene_json(g, with_geometry));
+  for (const SceneGraph& g : graphs) {
+    if (frame == GeometryFrame::Scene) {
+      scenes.push_back(scene_json(g, with_geometry, frame, g.scene.world_to_scene));
+      continue;
+    }
+    SceneGraph world = g;
+    scene_to_world(world);
+    scenes.push_back(scene_json(world, with_geometry, frame, g.scene.world_to_scene));
+  }
   doc["scenes"] = scenes;
   return doc.dump(1) + "\n";
 }

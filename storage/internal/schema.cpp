@@ -120,6 +120,14 @@ CREATE TABLE ingest_runs(
   engine_state         BLOB NOT NULL
 );
 )sql"},
+      {3, "the scene frame: rotation from the sequence's world to the stored geometry", R"sql(
+-- A unit quaternion (w, x, y, z). Scenes stored before it keep their
+-- geometry as it was: the identity.
+ALTER TABLE scenes ADD COLUMN frame_qw REAL NOT NULL DEFAULT 1;
+ALTER TABLE scenes ADD COLUMN frame_qx REAL NOT NULL DEFAULT 0;
+ALTER TABLE scenes ADD COLUMN frame_qy REAL NOT NULL DEFAULT 0;
+ALTER TABLE scenes ADD COLUMN frame_qz REAL NOT NULL DEFAULT 0;
+)sql"},
   };
   return list;
 }

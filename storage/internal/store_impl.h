@@ -1,7 +1,7 @@
 // Store::Impl and the helpers the store_*.cpp files share.
 #pragma once
 
-#include "storage/internal/centroid_index.h"
+#include "storage/centroid_index.h"
 #include "storage/internal/sqlite.h"
 #include "storage/store.h"
 

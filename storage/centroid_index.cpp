@@ -1,4 +1,4 @@
-#include "storage/internal/centroid_index.h"
+#include "storage/centroid_index.h"
 
 #include <nanoflann.hpp>
 

@@ -5,6 +5,7 @@
 #include "engine/eval/evaluation.h"
 #include "engine/labels/label_similarity.h"
 #include "storage/interchange/graph_json.h"
+#include "storage/scene_frame.h"
 
 #include <cstdio>
 #include <iostream>
@@ -51,8 +52,12 @@ Command eval_command() {
             if (!gt_path) throw UsageError("fsg eval: --gt GT.json is required");
             Store store = open_store_for_reading(a.positional(0));
             const Scene scene = resolve_scene(store, a.value("scene"));
-            const SceneGraph predicted = store.read_scene_graph(scene.id, false);
-            const SceneGraph truth = pick_ground_truth(*gt_path, scene.name);
+            SceneGraph predicted = store.read_scene_graph(scene.id, false);
+            SceneGraph truth = pick_ground_truth(*gt_path, scene.name);
+            // Both in their gravity-aligned frame (a no-op for ingested scenes and
+            // for `synth project` ground truth; older tilted files are rotated).
+            align_to_gravity(predicted);
+            align_to_gravity(truth);
             eval::EvalSettings settings;
             settings.confirmed_edges_only = a.has("confirmed-only");
             const LabelSimilarity& labels = LabelSimilarity::shared();

@@ -92,7 +92,7 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
       continue;
     }
     f->index = static_cast<FrameIndex>(i);
-    session.feed(*f);
+    session.feed(std::move(*f));
     ++s.frames_processed;
     if (progress && p.frames_done < p.frames_total) {  // the last line comes after finish()
       const double secs = std::chrono::duration<double>(Clock::now() - t0).count();

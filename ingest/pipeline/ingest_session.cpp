@@ -1,6 +1,7 @@
 #include "ingest/pipeline/ingest_session.h"
 
 #include "engine/state_codec.h"
+#include "storage/scene_frame.h"
 
 #include <nlohmann/json.hpp>
 
@@ -23,7 +24,8 @@ std::string ingest_config_json(const EngineConfig& config, const Interactability
 IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptions options)
     : store_(store),
       options_(std::move(options)),
-      mapper_(options_.config, options_.map, info.intrinsics, options_.similarity) {
+      mapper_(options_.config, options_.map, info.intrinsics, options_.similarity),
+      world_to_scene_(gravity_alignment(info.up)) {
   if (options_.scene_name.empty()) throw std::runtime_error("ingest: the scene needs a name");
   if (options_.batch_frames == 0) options_.batch_frames = 1;
   const std::string config_json = ingest_config_json(options_.config, options_.map);
@@ -40,7 +42,12 @@ IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptio
                                "' was started with another configuration (see `fsg show` for the one stored)");
     if (state->engine_state.empty())
       throw std::runtime_error("ingest --resume: the ingest of scene '" + options_.scene_name + "' already finished");
+    if ((existing->world_to_scene.coeffs() - world_to_scene_.coeffs()).norm() > 1e-12)
+      throw std::runtime_error("ingest --resume: scene '" + options_.scene_name +
+                               "' is stored in another frame than this fsg would use for the sequence (it was "
+                               "started by an fsg without the gravity-aligned scene frame); ingest it again");
     scene_id_ = existing->id;
+    has_reference_view_ = existing->reference_view.has_value();
     // Snapshot: [mapper bytes][id map].
     StateReader r(state->engine_state, "ingest state of scene '" + options_.scene_name + "'");
     const std::uint64_t n = r.count(1);
@@ -68,7 +75,8 @@ IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptio
                              "' already exists (choose another --scene, or --resume an interrupted ingest)");
   Scene s;
   s.name = options_.scene_name;
-  s.up = info.up;
+  s.up = Eigen::Vector3d::UnitZ();
+  s.world_to_scene = world_to_scene_;
   s.source = "ingest:" + options_.sequence_path;
   s.config_json = config_json;
   Store::Transaction tx(store_);
@@ -105,12 +113,24 @@ std::vector<std::uint8_t> IngestSession::snapshot() const {
 }
 
 FrameReport IngestSession::feed(const Frame& frame) {
+  if (world_to_scene_.coeffs() == Eigen::Quaterniond::Identity().coeffs()) return process(frame);
+  Frame rotated = frame;
+  return feed(std::move(rotated));
+}
+
+FrameReport IngestSession::feed(Frame&& frame) {
+  frame.camera_to_world = rotation_transform(world_to_scene_) * frame.camera_to_world;
+  return process(frame);
+}
+
+FrameReport IngestSession::process(const Frame& frame) {
   if (finished_) throw std::runtime_error("ingest: frame fed after finish()");
   if (frame.index <= last_fed_)
     throw std::runtime_error("ingest: frame " + std::to_string(frame.index) + " comes after frame " +
                              std::to_string(last_fed_) + " (frames must be fed in increasing order)");
   FrameReport r = mapper_.process(frame);
   last_fed_ = frame.index;
+  if (!has_reference_view_) pending_reference_view_ = frame.camera_to_world, has_reference_view_ = true;
   if (++pending_frames_ >= options_.batch_frames) commit();
   return r;
 }
@@ -145,6 +165,15 @@ void IngestSession::commit() {
   const auto t0 = Clock::now();
   MapperDelta d = mapper_.take_delta();
   Store::Transaction tx(store_);
+  if (pending_reference_view_) {
+    Scene scene = *store_.find_scene(scene_id_);
+    ReferenceView v;
+    v.kind = ReferenceView::Kind::CameraPose;
+    v.camera_to_world = *pending_reference_view_;
+    scene.reference_view = v;
+    store_.update_scene(scene);
+    pending_reference_view_.reset();
+  }
   for (NodeId id : d.nodes) {
     const MapNode* v = mapper_.node(id);
     Node n;

@@ -7,6 +7,13 @@
 // queried between frames and a killed ingest resumes from the last committed
 // frame with exactly the state it had then. finish() applies stage 4 and
 // writes the final edges.
+//
+// Frames are fed in the sequence's world frame; the session rotates each pose
+// into the scene's gravity-aligned frame (storage/scene_frame.h: the smallest
+// rotation taking SequenceInfo::up to +z) before the engine sees it, so every
+// stored box, point and camera is in that frame, the scene's up is +z and it
+// records the rotation (Scene::world_to_scene). The first frame's camera pose
+// becomes the scene's reference view.
 #pragma once
 
 #include "engine/config.h"
@@ -18,6 +25,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace fsg {
@@ -51,6 +59,7 @@ class IngestSession {
   FrameIndex resume_after() const { return resume_after_; }
 
   FrameReport feed(const Frame& frame);  // commits when a batch is full
+  FrameReport feed(Frame&& frame);       // the same, rotating the pose in place
   void commit();                         // writes what is pending now
   void finish();                         // stage 4, final edges, commit
 
@@ -63,6 +72,7 @@ class IngestSession {
 
  private:
   std::size_t write_edges(const std::vector<Edge>& edges);
+  FrameReport process(const Frame& scene_frame_pose);
   std::vector<std::uint8_t> snapshot() const;
 
   Store& store_;
@@ -74,6 +84,9 @@ class IngestSession {
   std::size_t pending_frames_{0};
   std::map<NodeId, NodeId> ids_;  // engine -> store
   std::size_t edge_count_{0};
+  Eigen::Quaterniond world_to_scene_{Eigen::Quaterniond::Identity()};
+  bool has_reference_view_{false};
+  std::optional<Eigen::Matrix4d> pending_reference_view_;  // written with the next commit
   IngestTimes times_;
   bool finished_{false};
 };

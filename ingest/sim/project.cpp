@@ -6,6 +6,7 @@
 #include "ingest/sim/detector_sim.h"
 #include "ingest/sim/rng.h"
 #include "storage/interchange/graph_json.h"
+#include "storage/scene_frame.h"
 
 #include <algorithm>
 #include <fstream>
@@ -102,7 +103,11 @@ ProjectReport project_annotations(const std::string& sequence, const std::string
     throw std::runtime_error("--overlay-frame " + o.overlay_frame + ": no such frame in " + sequence);
   {
     std::ofstream g(out + "/gt.json", std::ios::binary);
-    g << write_graph_json({annotations_ground_truth(ann, in_info.up)}, true);
+    // In the gravity-aligned scene frame ingest will store the sequence in,
+    // so a scene and its ground truth compare in one frame.
+    SceneGraph truth = annotations_ground_truth(ann, in_info.up);
+    align_to_gravity(truth);
+    g << write_graph_json({truth}, true);
   }
   writer.set_ground_truth("gt.json");
   writer.finish();

@@ -35,7 +35,9 @@ struct ProjectReport {
 };
 
 // Reads `sequence` (any layout SequenceReader opens), writes an fsg-sequence
-// (colour in the depth image's frame) with detections and gt.json to `out`.
+// (colour in the depth image's frame; poses and up as the input has them)
+// with detections, and gt.json (the annotations in the gravity-aligned scene
+// frame ingest stores the sequence in, with that rotation recorded) to `out`.
 ProjectReport project_annotations(const std::string& sequence, const std::string& annotations_path,
                                   const std::string& out, const ProjectOptions& o);
 

@@ -72,6 +72,13 @@ std::string export_ply(const SceneGraph& g) {
     auto it = clouds.find(n.id);
     if (it != clouds.end() && !it->second->xyz.empty()) {
       for (const auto& p : it->second->xyz) emit(p.x(), p.y(), p.z());
+    } else if (n.oriented_box) {  // the exact box (e.g. a scene box exported in the world frame)
+      const OrientedBox& b = *n.oriented_box;
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d s(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
+        const Eigen::Vector3d p = b.center + b.rotation * s.cwiseProduct(b.half_extents);
+        emit(p.x(), p.y(), p.z());
+      }
     } else {
       for (int corner = 0; corner < 8; ++corner)
         emit(corner & 1 ? n.box.max.x() : n.box.min.x(), corner & 2 ? n.box.max.y() : n.box.min.y(),

@@ -13,8 +13,8 @@ namespace fsg {
 // are drawn parent -> child so the hierarchy reads top-down.
 std::string export_dot(const SceneGraph& graph);
 
-// ASCII PLY of every node's points (or, for nodes without points, its box
-// corners), coloured by role: objects blue, carriers green, units red.
+// ASCII PLY of every node's points (or, for nodes without points, the corners
+// of its oriented box, else of its box), coloured by role: objects blue, carriers green, units red.
 std::string export_ply(const SceneGraph& graph);
 
 }  // namespace fsg

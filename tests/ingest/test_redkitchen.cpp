@@ -1,13 +1,19 @@
 // Ingest on the real 7-Scenes RedKitchen frames with detections projected from
 // 3D box annotations (`fsg synth project`, examples/redkitchen-annotations.json):
-// each annotated handle's node must hang under the node of its annotated door.
+// each annotated handle's node must hang under the node of its annotated door,
+// and in the gravity-aligned scene frame `cup on table` / `mug on table` find
+// the cup and the mug standing on the table (the world of this sequence is
+// tilted: its up is about 115 degrees from +z).
 #include "tests/test_support.h"
+#include "storage/interchange/graph_json.h"
+#include "storage/scene_frame.h"
 #include "storage/store.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <tuple>
 
 namespace fsg {
 namespace {
@@ -15,7 +21,9 @@ namespace {
 struct Annotated {
   std::string id, label, parent;
   Role role{Role::Object};
-  Eigen::Vector3d center{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d center{Eigen::Vector3d::Zero()};  // the sequence's world frame
+  Eigen::Vector3d half{Eigen::Vector3d::Zero()};
+  Eigen::Matrix3d axes{Eigen::Matrix3d::Identity()};  // columns: the box axes in the world frame
 };
 
 std::vector<Annotated> read_annotations(const std::string& path) {
@@ -28,6 +36,10 @@ std::vector<Annotated> read_annotations(const std::string& path) {
     if (b.contains("parent") && b["parent"].is_string()) a.parent = b["parent"].get<std::string>();
     a.role = *parse_role(b.at("role").get<std::string>());
     for (int k = 0; k < 3; ++k) a.center[k] = b.at("center").at(k).get<double>();
+    for (int k = 0; k < 3; ++k) a.half[k] = b.at("half_extents").at(k).get<double>();
+    if (b.contains("axes"))
+      for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 3; ++k) a.axes(k, c) = b["axes"][static_cast<std::size_t>(c)][static_cast<std::size_t>(k)].get<double>();
     out.push_back(a);
   }
   return out;
@@ -45,9 +57,12 @@ TEST(IngestRedKitchen, EachHandleHangsUnderItsDoor) {
   const auto r = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") + " --quiet --scene rk");
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
-  const auto boxes = read_annotations(ann);
   Store store = Store::open(dir.path("g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
-  const auto nodes = store.nodes(store.get_scene("rk").id);
+  const Scene scene = store.get_scene("rk");
+  const auto nodes = store.nodes(scene.id);
+  // The annotations are in the sequence's world frame, the nodes in the scene frame.
+  auto boxes = read_annotations(ann);
+  for (auto& b : boxes) b.center = scene.world_to_scene * b.center;
   auto nearest_box = [&](const Eigen::Vector3d& p, Role role) {
     const Annotated* best = nullptr;
     for (const auto& b : boxes)
@@ -74,6 +89,93 @@ TEST(IngestRedKitchen, EachHandleHangsUnderItsDoor) {
     ++checked;
   }
   EXPECT_GE(checked, 2);
+}
+
+// The store ids of the rows of `fsg query DB QUERY --json`.
+std::vector<NodeId> row_ids(const std::string& db, const std::string& query) {
+  const auto j = nlohmann::json::parse(test::fsg_out("query " + db + " '" + query + "' --json"));
+  std::vector<NodeId> out;
+  for (const auto& r : j.at("rows")) out.push_back(r.at("id").get<NodeId>());
+  return out;
+}
+
+// Is the node's centroid (scene frame) inside the annotated box (world frame) grown by `margin`?
+bool inside(const Node& n, const Annotated& b, const Scene& scene, double margin) {
+  const Eigen::Vector3d world = scene.world_to_scene.conjugate() * n.centroid;
+  const Eigen::Vector3d local = b.axes.transpose() * (world - b.center);
+  return (local.cwiseAbs().array() <= b.half.array() + margin).all();
+}
+
+// Clean detections (`--noise clean`), so what is tested is the frame and the
+// predicate, not the detector noise model.
+TEST(IngestRedKitchen, CupAndMugStandOnTheTableInTheGravityAlignedFrame) {
+  FSG_REQUIRE_SHARED(rk, "redkitchen");
+  const std::string ann = test::source_path("examples/redkitchen-annotations.json");
+  test::TempDir dir;
+  const auto proj =
+      test::run_fsg("synth project " + rk + " --annotations " + ann + " --out " + dir.path("seq") + " --noise clean");
+  ASSERT_EQ(proj.exit_code, 0) << proj.err;
+  const std::string db = dir.path("g.fsg");
+  const auto r = test::run_fsg("ingest " + db + " " + dir.path("seq") + " --quiet --scene rk");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  Scene scene;
+  std::vector<Node> nodes;
+  {
+    Store store = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
+    scene = store.get_scene("rk");
+    nodes = store.nodes(scene.id);
+  }
+  // The scene frame: up is +z, and the rotation is the rule's for this sequence's up.
+  const auto manifest = nlohmann::json::parse(test::read_text(dir.path("seq/manifest.json")));
+  const Eigen::Vector3d up(manifest["up"][0].get<double>(), manifest["up"][1].get<double>(),
+                           manifest["up"][2].get<double>());
+  EXPECT_EQ(scene.up, Eigen::Vector3d::UnitZ());
+  EXPECT_LT((scene.world_to_scene.coeffs() - gravity_alignment(up).coeffs()).norm(), 1e-12);
+  ASSERT_TRUE(scene.reference_view) << "the first camera pose is the reference view";
+
+  const auto boxes = read_annotations(ann);
+  auto box = [&](const std::string& id) {
+    for (const auto& b : boxes)
+      if (b.id == id) return b;
+    ADD_FAILURE() << "no box " << id;
+    return Annotated{};
+  };
+  auto node = [&](NodeId id) {
+    for (const Node& n : nodes)
+      if (n.id == id) return n;
+    ADD_FAILURE() << "no node " << id;
+    return Node{};
+  };
+  for (const auto& [query, want, other] : {std::tuple<std::string, std::string, std::string>{"cup on table", "cup", "mug"},
+                                           {"mug on table", "mug", "cup"}}) {
+    const auto ids = row_ids(db, query);
+    ASSERT_FALSE(ids.empty()) << query;
+    // Every row is the real object (the engine still splits fragments of it into
+    // nodes of their own, which issue 10 removes), never the other one.
+    std::int64_t most_seen = 0;
+    for (NodeId id : ids) {
+      const Node n = node(id);
+      EXPECT_TRUE(inside(n, box(want), scene, 0.02)) << query << ": row #" << id << " " << n.label << " at "
+                                                      << n.centroid.transpose() << " is not the real " << want;
+      EXPECT_FALSE(inside(n, box(other), scene, 0.02)) << query << ": row #" << id << " is the " << other;
+      most_seen = std::max(most_seen, n.observation_count);
+    }
+    EXPECT_GE(most_seen, 30) << query << ": the object's own node (seen in most frames) is among the rows";
+  }
+
+  // The same scene in the sequence's tilted world frame (as ingest stored it
+  // before the scene frame): world-axis boxes are bloated, and `on` finds no cup.
+  {
+    Store store = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
+    SceneGraph world = store.read_scene_graph(scene.id, false);
+    scene_to_world(world);
+    world.scene.name = "rk-world";
+    Store w = Store::open(dir.path("world.fsg"), OpenOptions{OpenOptions::Mode::Create});
+    w.write_scene_graph(world);
+  }
+  EXPECT_TRUE(row_ids(dir.path("world.fsg"), "cup on table").empty());
+  EXPECT_FALSE(row_ids(dir.path("world.fsg"), "cup near table").empty());
 }
 
 }  // namespace

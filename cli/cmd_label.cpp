@@ -74,22 +74,38 @@ int run_sim(const Args& a, const LabelSimilarity& m) {
   return kExitOk;
 }
 
+// The directional query decision (docs/labels.md, "Query matching").
 int run_match(const Args& a, const LabelSimilarity& m) {
   need(a, 3, "match TERM LABEL [--json]");
-  const bool yes = m.matches(a.positional(1), a.positional(2));
-  const LabelExplanation e = m.explain(a.positional(1), a.positional(2));
+  const std::string& term = a.positional(1);
+  const std::string& label = a.positional(2);
+  const LabelMatch r = m.match(term, label);
+  std::string chain;
+  for (const std::string& w : r.chain_modifiers) chain += (chain.empty() ? "'" : ", '") + w + "'";
   if (a.has("json")) {
-    print_json({{"term", a.positional(1)},
-                {"label", a.positional(2)},
-                {"matches", yes},
-                {"score", e.score},
-                {"rule", e.rule},
+    print_json({{"term", term},
+                {"label", label},
+                {"matches", r.matched && r.chain_modifiers.empty()},
+                {"chain_modifiers", r.chain_modifiers},
+                {"score", r.score},
+                {"rule", r.rule},
+                {"detail", r.detail},
+                {"similarity", m.similarity(term, label)},
                 {"match_threshold", m.match_threshold()},
                 {"measure", m.name()}});
     return kExitOk;
   }
-  std::cout << (yes ? "match" : "no match") << "  (" << fmt(e.score) << " " << e.rule << "; threshold "
-            << fmt(m.match_threshold()) << ")\n";
+  if (!r.matched)
+    std::cout << "no match  (" << r.rule << ")\n";
+  else if (!r.chain_modifiers.empty())
+    std::cout << "match if an ancestor of the node matches " << chain << "  (" << fmt(r.score) << " " << r.rule << ")\n";
+  else
+    std::cout << "match  (" << fmt(r.score) << " " << r.rule << ")\n";
+  std::cout << "  " << r.detail << "\n";
+  if (r.matched && r.score < 1.0)
+    std::cout << "  score: max(similarity " << fmt(m.similarity(term, label)) << ", threshold " << fmt(m.match_threshold())
+              << ")\n";
+  std::cout << "  measure: " << m.name() << "\n";
   return kExitOk;
 }
 
@@ -122,9 +138,10 @@ int run_top(const Args& a, const LabelSimilarity& m) {
 Command label_command() {
   CommandSpec spec{"label",
                    "sim A B | match TERM LABEL | top VOCAB.json LABEL [-k K] [--json]",
-                   "Label semantics (docs/labels.md). sim: the similarity of two labels and why;\n"
-                   "match: does node label LABEL match query term TERM; top: the K most similar\n"
-                   "labels of a JSON array of labels.",
+                   "Label semantics (docs/labels.md). sim: the symmetric similarity of two labels\n"
+                   "and why (association, evaluation); match: does node label LABEL satisfy query\n"
+                   "term TERM (directional: a kettle satisfies 'pot', a pot not 'kettle'), and why;\n"
+                   "top: the K most similar labels of a JSON array of labels.",
                    {{"k", "K", "top: how many (default 3)", 'k'},
                     {"json", "", "print JSON"},
                     {"embeddings", "FILE", "use label embeddings from FILE (cosine)"},

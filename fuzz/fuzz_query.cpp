@@ -13,7 +13,9 @@ namespace {
 // Exact matching keeps the target free of WordNet (the label library has its own tests).
 class ExactMatcher final : public fsg::ql::LabelMatcher {
  public:
-  double match(std::string_view t, std::string_view l) const override { return fsg::ql::exact_label_match(t, l) ? 1 : 0; }
+  fsg::ql::TermMatch match(std::string_view t, std::string_view l) const override {
+    return {fsg::ql::exact_label_match(t, l) ? 1.0 : 0.0, {}};
+  }
   std::string name() const override { return "exact"; }
 };
 

@@ -17,8 +17,8 @@ flags="-std=c++17 -O1 -g -fsanitize=fuzzer-no-link,address -I$src -I$src/grammar
 objs=""
 for f in grammar/generated/FSGQLLexer.cpp grammar/generated/FSGQLParser.cpp grammar/generated/FSGQLVisitor.cpp \
          grammar/generated/FSGQLBaseVisitor.cpp query/ast.cpp query/errors.cpp query/parse.cpp query/label_matcher.cpp \
-         query/binder.cpp query/spatial.cpp query/positions.cpp query/scene_data.cpp engine/graph.cpp \
-         storage/internal/centroid_index.cpp fuzz/fuzz_query.cpp; do
+         query/binder.cpp query/edge_rule.cpp query/spatial.cpp query/positions.cpp query/scene_data.cpp engine/graph.cpp \
+         storage/centroid_index.cpp fuzz/fuzz_query.cpp; do
   o="$out/obj/$(echo "$f" | tr / _).o"
   if [ ! -f "$o" ] || [ "$src/$f" -nt "$o" ] || [ -n "$(find "$src/query" "$src/grammar" -name '*.h' -newer "$o" | head -1)" ]; then
     $cxx $flags -c "$src/$f" -o "$o"

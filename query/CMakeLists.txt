@@ -12,6 +12,7 @@ add_library(fsg_query_core STATIC
   scene_data_load.cpp
   positions.cpp
   spatial.cpp
+  edge_rule.cpp
   binder.cpp
   planner.cpp
   executor.cpp

@@ -1,6 +1,7 @@
 #include "query/binder.h"
 
 #include "query/errors.h"
+#include "query/edge_rule.h"
 #include "query/spatial.h"
 
 #include <algorithm>
@@ -31,6 +32,39 @@ std::unique_ptr<BoundExpr> bind_expr(const ast::PredExpr& e, const SceneData& sc
   return b;
 }
 
+// A term's modifier the label lacks is supplied by the graph when an ancestor
+// of the node (through edges of the default rule, any depth) matches that
+// modifier as a term of its own: "oven door" is a door under an oven, or
+// under an oven's front. Bounded: a graph is a forest, but a stored one may
+// hold a cycle.
+bool ancestors_supply(const SceneData& scene, Index x, const std::vector<std::string>& modifiers,
+                      const LabelMatcher& matcher, LabelScoreCache& cache) {
+  constexpr std::size_t kMaxAncestors = 64;
+  std::vector<Index> ancestors, todo{x};
+  const ast::EdgeFilter defaults;
+  while (!todo.empty() && ancestors.size() < kMaxAncestors) {
+    const Index n = todo.back();
+    todo.pop_back();
+    for (std::uint32_t e : scene.parent_edges[n]) {
+      const Edge& edge = scene.edges[e];
+      const Index p = scene.by_id.at(edge.parent_id);
+      if (!edge_passes(edge, defaults) || p == x || std::find(ancestors.begin(), ancestors.end(), p) != ancestors.end())
+        continue;
+      ancestors.push_back(p);
+      todo.push_back(p);
+    }
+  }
+  for (const std::string& m : modifiers) {
+    const std::vector<TermMatch>& scores = cache.matches(scene, matcher, ast::Pattern{ast::PatternKind::Similar, m, {}});
+    const bool found = std::any_of(ancestors.begin(), ancestors.end(), [&](Index a) {
+      const TermMatch& t = scores[scene.label_of[a]];
+      return t.score > 0 && t.chain_modifiers.empty() && scene.nodes[a].status == NodeStatus::Active;
+    });
+    if (!found) return false;
+  }
+  return true;
+}
+
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
@@ -38,16 +72,34 @@ std::string lower(std::string s) {
 
 }  // namespace
 
-const std::vector<double>& LabelScoreCache::scores(const SceneData& scene, const LabelMatcher& matcher,
-                                                   const ast::Pattern& p) {
+const std::vector<TermMatch>& LabelScoreCache::matches(const SceneData& scene, const LabelMatcher& matcher,
+                                                       const ast::Pattern& p) {
   const int kind = p.kind == ast::PatternKind::Exact ? 1 : 0;
   auto key = std::make_pair(kind, p.text);
   auto it = cache_.find(key);
   if (it != cache_.end()) return it->second;
-  std::vector<double> s(scene.labels.size(), 0.0);
+  std::vector<TermMatch> s(scene.labels.size());
   for (std::size_t i = 0; i < scene.labels.size(); ++i)
-    s[i] = kind == 1 ? (exact_label_match(p.text, scene.labels[i]) ? 1.0 : 0.0) : matcher.match(p.text, scene.labels[i]);
+    s[i] = kind == 1 ? TermMatch{exact_label_match(p.text, scene.labels[i]) ? 1.0 : 0.0, {}}
+                     : matcher.match(p.text, scene.labels[i]);
   return cache_.emplace(std::move(key), std::move(s)).first->second;
+}
+
+double BoundTerm::label_score(const SceneData& scene, Index x) const {
+  if (label_scores.empty()) return 1.0;
+  const double s = label_scores[scene.label_of[x]];
+  if (s > 0 || node_scores.empty()) return s;
+  const auto it = node_scores.find(x);
+  return it == node_scores.end() ? 0.0 : it->second;
+}
+
+std::vector<Index> BoundTerm::label_candidates(const SceneData& scene) const {
+  std::vector<Index> out;
+  for (std::size_t l = 0; l < scene.labels.size(); ++l)
+    if (label_scores[l] > 0) out.insert(out.end(), scene.label_nodes[l].begin(), scene.label_nodes[l].end());
+  for (const auto& [x, score] : node_scores) out.push_back(x);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 std::optional<Index> resolve_node_ref(const SceneData& scene, const std::string& ref) {
@@ -81,9 +133,19 @@ BoundChain bind_chain(const ast::Chain& chain, const ast::Term* answer, const Sc
         break;
       case ast::PatternKind::Similar:
       case ast::PatternKind::Exact: {
-        bt.label_scores = cache.scores(scene, matcher, t.pattern);
-        for (std::size_t l = 0; l < scene.labels.size(); ++l)
-          if (bt.label_scores[l] > 0) bt.label_matches += scene.label_nodes[l].size();
+        const std::vector<TermMatch>& m = cache.matches(scene, matcher, t.pattern);
+        bt.label_scores.assign(scene.labels.size(), 0.0);
+        for (std::size_t l = 0; l < scene.labels.size(); ++l) {
+          if (m[l].score <= 0) continue;
+          if (m[l].chain_modifiers.empty()) {
+            bt.label_scores[l] = m[l].score;
+            bt.label_matches += scene.label_nodes[l].size();
+            continue;
+          }
+          for (Index x : scene.label_nodes[l])
+            if (ancestors_supply(scene, x, m[l].chain_modifiers, matcher, cache)) bt.node_scores.emplace(x, m[l].score);
+        }
+        bt.label_matches += bt.node_scores.size();
         break;
       }
     }

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace fsg::ql {
@@ -37,12 +38,20 @@ struct BoundTerm {
   // Similar/Exact: score per distinct label of the scene (0: no match).
   // Any / NodeRef: empty.
   std::vector<double> label_scores;
+  // Nodes whose label matched on condition (modifiers the label lacks) and
+  // whose ancestors supply them: node -> score. Their labels score 0 above.
+  std::unordered_map<Index, double> node_scores;
   std::size_t label_matches{0};         // nodes whose label matched (the label-index estimate)
   std::optional<Index> node;            // NodeRef: the node it names
   bool node_missing{false};             // NodeRef naming no node of the scene
   std::unique_ptr<BoundExpr> predicate; // null: none
   int parent_link{-1};                  // the link to this term's query parent (ordinals), -1: none
   int parent_term{-1};
+
+  // The label-match score of node x (1 for `*` and `#ref`, 0: no match).
+  double label_score(const SceneData& scene, Index x) const;
+  // Every node whose label matches (label index plus node_scores), sorted.
+  std::vector<Index> label_candidates(const SceneData& scene) const;
 };
 
 struct BoundChain {
@@ -51,13 +60,14 @@ struct BoundChain {
   int answer{0};
 };
 
-// Caches label scores per (matcher, pattern) for one scene snapshot.
+// Caches label matches per (matcher, pattern) for one scene snapshot: one per
+// distinct label of the scene.
 class LabelScoreCache {
  public:
-  const std::vector<double>& scores(const SceneData& scene, const LabelMatcher& matcher, const ast::Pattern& p);
+  const std::vector<TermMatch>& matches(const SceneData& scene, const LabelMatcher& matcher, const ast::Pattern& p);
 
  private:
-  std::map<std::pair<int, std::string>, std::vector<double>> cache_;
+  std::map<std::pair<int, std::string>, std::vector<TermMatch>> cache_;
 };
 
 // Binds a chain (its answer is its leftmost term unless `answer` names another).

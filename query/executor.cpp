@@ -222,11 +222,7 @@ class Run {
     return " around " + quoted(seed_.probe->source->text);
   }
 
-  double label_score(int i, Index x) const {
-    const BoundTerm& t = term(i);
-    if (t.label_scores.empty()) return 1.0;
-    return t.label_scores[s_.label_of[x]];
-  }
+  double label_score(int i, Index x) const { return term(i).label_score(s_, x); }
 
   double attr_value(ast::Attr a, Index x) const {
     const Node& n = s_.nodes[x];
@@ -260,7 +256,7 @@ class Run {
         if (!t.node || *t.node != x) return false;
         break;
       default:
-        if (t.label_scores[s_.label_of[x]] <= 0) return false;
+        if (t.label_score(s_, x) <= 0) return false;
     }
     for (const ast::AttrFilter& f : t.source->attrs)
       if (!ast::compare(attr_value(f.attr, x), f.op, f.value)) return false;
@@ -289,9 +285,7 @@ class Run {
         if (t.node) out.push_back(*t.node);
         break;
       case Access::LabelIndex:
-        for (std::size_t l = 0; l < s_.labels.size(); ++l)
-          if (t.label_scores[l] > 0) out.insert(out.end(), s_.label_nodes[l].begin(), s_.label_nodes[l].end());
-        std::sort(out.begin(), out.end());
+        out = t.label_candidates(s_);
         break;
       case Access::FullScan:
         out.resize(s_.nodes.size());
@@ -666,15 +660,6 @@ class Run {
 };
 
 }  // namespace
-
-bool edge_passes(const Edge& e, const ast::EdgeFilter& f) {
-  if (e.kind == EdgeKind::Part ? !f.part : !f.remote) return false;
-  if (f.status && e.status != *f.status) return false;
-  if (f.any) return true;
-  if (f.posterior) return ast::compare(e.posterior, f.posterior->first, f.posterior->second);
-  if (f.status) return true;
-  return e.status == EdgeStatus::Confirmed || e.posterior >= kDefaultPosteriorThreshold;
-}
 
 const OrdinalFrame& node_frame(SceneContext& ctx, Index node) {
   auto it = ctx.frames.find(node);

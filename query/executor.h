@@ -5,6 +5,7 @@
 
 #include "fsg/query.h"
 #include "query/binder.h"
+#include "query/edge_rule.h"
 #include "query/planner.h"
 #include "query/positions.h"
 
@@ -35,9 +36,6 @@ ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const Bound
 // The frame of a node as a parent (cameras, part children, scene centroid).
 const OrdinalFrame& node_frame(SceneContext& ctx, Index node);
 
-// Default edge rule: part or remote edges that are confirmed or have posterior >= this.
-constexpr double kDefaultPosteriorThreshold = 0.5;
-bool edge_passes(const Edge& e, const ast::EdgeFilter& f);
 
 Row make_row(const SceneData& s, Index node);
 

@@ -13,11 +13,10 @@ namespace {
 class SimilarityMatcher final : public LabelMatcher {
  public:
   explicit SimilarityMatcher(const LabelSimilarity& s) : s_(s) {}
-  double match(std::string_view term, std::string_view label) const override {
-    if (!s_.matches(term, label)) return 0.0;
-    // A match scores its similarity, and never less than the match threshold
-    // (head-noun matches can score lower on the relatedness measure).
-    return std::max(s_.similarity(term, label), s_.match_threshold());
+  TermMatch match(std::string_view term, std::string_view label) const override {
+    const LabelMatch m = s_.match(term, label);
+    if (!m.matched) return {};
+    return {m.score, m.chain_modifiers};
   }
   std::string name() const override { return s_.name(); }
 

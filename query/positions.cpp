@@ -31,14 +31,6 @@ OrdinalFrame make_frame(const Eigen::Vector3d& up, const Eigen::Vector3d& front,
   return f;
 }
 
-OrdinalFrame toward_scene_centroid(const SceneData& scene, const Eigen::Vector3d& from, const Eigen::Vector3d& up) {
-  const Eigen::Vector3d d = horizontal(scene.centroid_mean - from, up);
-  if (d.norm() > 1e-6) return make_frame(up, d, "scene centroid");
-  OrdinalFrame r = reference_frame(scene);
-  r.source = "reference view (at the scene centroid)";
-  return r;
-}
-
 // Tie groups along a coordinate: sorted by `key` ascending; consecutive
 // values within kTieDistance share a rank.
 std::vector<std::vector<Index>> tie_groups(std::vector<std::pair<double, Index>> keyed) {
@@ -88,39 +80,33 @@ std::vector<std::vector<Index>> along(const SceneData& s, const OrdinalFrame& f,
 }
 
 // Columns (axis = right, numbered left to right) or rows (axis = up, numbered
-// top to bottom): connected components of "extents overlap or the gap is at
-// most max(0.5 x median extent, 2 cm)". On intervals that relation's
-// components are exactly what a sweep over the sorted starts merges.
+// top to bottom) by natural breaks: sorted along the axis, a new group starts
+// at a gap between consecutive centroids that exceeds both
+// max(kGroupGapMin, kGroupExtentShare x the median extent on the axis) and
+// kGroupLargestShare x the largest gap.
 std::vector<std::vector<Index>> groups_along(const SceneData& s, const OrdinalFrame& f, const std::vector<Index>& c,
                                              bool columns) {
   if (c.empty()) return {};
   const Eigen::Vector3d axis = columns ? f.right : Eigen::Vector3d(-f.up);  // rows: top first
-  struct Item {
-    double lo, hi;
-    Index i;
-  };
-  std::vector<Item> items;
+  std::vector<std::pair<double, Index>> keyed;
   std::vector<double> extents;
   for (Index i : c) {
-    auto [lo, hi] = box_interval(s.nodes[i].box, axis);
-    items.push_back({lo, hi, i});
+    keyed.emplace_back(s.nodes[i].centroid.dot(axis), i);
+    const auto [lo, hi] = box_interval(s.nodes[i].box, axis);
     extents.push_back(hi - lo);
   }
-  std::nth_element(extents.begin(), extents.begin() + static_cast<long>(extents.size() / 2), extents.end());
-  double median = extents[extents.size() / 2];
-  if (extents.size() % 2 == 0) {
-    const double upper = median;
-    const double lower = *std::max_element(extents.begin(), extents.begin() + static_cast<long>(extents.size() / 2));
-    median = 0.5 * (lower + upper);
-  }
-  const double gap = std::max(0.5 * median, kGroupGapMin);
-  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.lo < b.lo || (a.lo == b.lo && a.i < b.i); });
-  std::vector<std::vector<Index>> groups;
-  double reach = 0;
-  for (const Item& it : items) {
-    if (groups.empty() || it.lo - reach > gap + 1e-12) groups.emplace_back(), reach = it.hi;
-    groups.back().push_back(it.i);
-    reach = std::max(reach, it.hi);
+  std::sort(keyed.begin(), keyed.end());
+  std::sort(extents.begin(), extents.end());
+  const std::size_t n = extents.size();
+  const double median = n % 2 ? extents[n / 2] : 0.5 * (extents[n / 2 - 1] + extents[n / 2]);
+  double largest = 0;
+  for (std::size_t k = 1; k < keyed.size(); ++k) largest = std::max(largest, keyed[k].first - keyed[k - 1].first);
+  const double floor = std::max(kGroupGapMin, kGroupExtentShare * median);
+  std::vector<std::vector<Index>> groups(1);
+  for (std::size_t k = 0; k < keyed.size(); ++k) {
+    const double gap = k ? keyed[k].first - keyed[k - 1].first : 0.0;
+    if (k && gap > floor && gap > kGroupLargestShare * largest) groups.emplace_back();
+    groups.back().push_back(keyed[k].second);
   }
   return groups;
 }
@@ -164,22 +150,25 @@ OrdinalFrame parent_frame(const SceneData& scene, Index parent, const std::vecto
       const Eigen::Vector3d d = horizontal(scene.nodes[c].centroid, up) - mean;
       cov += d * d.transpose();
     }
+    // The left-right axis: the children's horizontal principal axis; front is
+    // its horizontal normal on the children's side of P. Children centred on
+    // P (a lid's knob) or stacked (drawers in one column) leave the side open.
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-    const Eigen::Vector3d offset = mean - horizontal(pc, up);
-    const bool offset_ok = offset.norm() >= kChildrenOffsetMin;
-    // Children on a line through P's face give a left-right axis; when they are
-    // stacked (no horizontal spread) the axis is undefined and only the offset
-    // toward the children says where the face is.
-    if (eig.eigenvalues()(2) > kTieDistance * kTieDistance) {
-      const Eigen::Vector3d axis = horizontal(eig.eigenvectors().col(2), up).normalized();
-      Eigen::Vector3d normal = up.cross(axis).normalized();
-      if (!offset_ok) return toward_scene_centroid(scene, pc, up);
-      if (normal.dot(offset) < 0) normal = -normal;
-      return make_frame(up, normal, "part children");
+    const Eigen::Vector3d axis = horizontal(eig.eigenvectors().col(2), up);
+    if (axis.norm() > 1e-9) {
+      const Eigen::Vector3d a = axis.normalized();
+      double lo = INFINITY, hi = -INFINITY;
+      for (Index c : part_children) {
+        const double t = scene.nodes[c].centroid.dot(a);
+        lo = std::min(lo, t), hi = std::max(hi, t);
+      }
+      const Eigen::Vector3d normal = up.cross(a).normalized();
+      const double offset = (mean - horizontal(pc, up)).dot(normal);
+      if (hi - lo >= kChildrenSpreadMin && std::abs(offset) >= kChildrenOffsetMin)
+        return make_frame(up, offset > 0 ? normal : Eigen::Vector3d(-normal), "part children");
     }
-    if (offset_ok) return make_frame(up, offset, "part children (stacked)");
   }
-  return toward_scene_centroid(scene, pc, up);
+  return reference_frame(scene);
 }
 
 std::vector<Index> apply_selector(const SceneData& s, const OrdinalFrame& f, std::vector<Index> c,

@@ -14,16 +14,26 @@ struct OrdinalFrame {
   Eigen::Vector3d up{0, 0, 1};
   Eigen::Vector3d front{0, -1, 0};
   Eigen::Vector3d right{1, 0, 0};  // up x front: the right hand of a person facing the parent
-  std::string source;              // "cameras", "part children", "scene centroid", "reference view"
+  std::string source;              // "cameras", "part children", "reference view"
 };
 
 // Constants of the position rules (documented in docs/query-language.md).
-constexpr double kTieDistance = 0.01;       // candidates within 1 cm on an axis are tied
-constexpr double kGroupGapMin = 0.02;       // columns/rows: gap allowed is max(0.5 x median extent, 2 cm)
-constexpr double kChildrenOffsetMin = 0.05; // children's mean within 5 cm of P: front toward the scene centroid
+constexpr double kTieDistance = 0.01;        // candidates within 1 cm on an axis are tied
+// Columns/rows (natural breaks): a group starts at a gap between consecutive
+// centroids larger than max(kGroupGapMin, kGroupExtentShare x median extent)
+// and than kGroupLargestShare x the largest gap.
+constexpr double kGroupGapMin = 0.02;
+constexpr double kGroupExtentShare = 0.5;
+constexpr double kGroupLargestShare = 0.5;
+// P's front from its part children is determined only when their mean lies at
+// least this far in front of or behind P's centroid along the normal...
+constexpr double kChildrenOffsetMin = 0.05;
+// ...and they spread at least this far along the left-right axis.
+constexpr double kChildrenSpreadMin = 0.10;
 
 // P's frame: from the cameras that observed it (camera_positions), else from
-// its part children's centroids, else toward the scene centroid.
+// its part children's centroids when they determine a side, else facing the
+// viewer of the scene's reference view.
 OrdinalFrame parent_frame(const SceneData& scene, Index parent, const std::vector<Eigen::Vector3d>& camera_positions,
                           const std::vector<Index>& part_children);
 // The frame of the scene's reference view (for terms with no parent in the query).

@@ -26,12 +26,10 @@ SceneData SceneData::build(const Scene& scene, std::vector<Node> nodes, std::vec
     if (fresh) d.labels.push_back(node.label), d.label_nodes.emplace_back();
     d.label_of[i] = it->second;
     d.label_nodes[it->second].push_back(i);
-    d.centroid_mean += node.centroid;
     d.max_half_diagonal = std::max(d.max_half_diagonal, 0.5 * node.box.diagonal());
     if (!node.box.is_empty()) d.bounds.extend(node.box);
   }
   if (n > 0) {
-    d.centroid_mean /= static_cast<double>(n);
     std::vector<double> half(n);
     for (Index i = 0; i < n; ++i) half[i] = 0.5 * d.nodes[i].box.diagonal();
     std::nth_element(half.begin(), half.begin() + static_cast<long>(n / 2), half.end());

@@ -4,6 +4,7 @@ add_library(fsg_labels STATIC
   label_phrase.cpp
   wordnet.cpp
   wordnet_relatedness.cpp
+  wordnet_isa.cpp
   label_embeddings.cpp
   label_similarity.cpp
   label_files.cpp

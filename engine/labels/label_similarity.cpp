@@ -5,6 +5,7 @@
 #include "engine/labels/label_phrase.h"
 #include "engine/labels/label_text.h"
 #include "engine/labels/wordnet.h"
+#include "engine/labels/wordnet_isa.h"
 #include "engine/labels/wordnet_relatedness.h"
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <shared_mutex>
 #include <unordered_map>
 
@@ -160,6 +162,64 @@ struct LabelSimilarity::Impl {
     return phrase_pair(p, q);
   }
 
+  // Directional match of one alternative of a term against one of a label.
+  LabelMatch phrase_match(const LabelPhrase& t, const LabelPhrase& l) const {
+    if (t.text == l.text) return {true, 1.0, {}, "identical", "'" + t.text + "'"};
+    const bool same_head = t.head == l.head;
+    LabelMatch head{true, 0.0, {}, "same head", "same head '" + t.head + "'"};
+    if (!same_head) {
+      // "switch" vs "switch panel", "door" vs "door handle": the head decides.
+      const bool names_a_modifier = contains(l.modifiers, t.head) || contains(l.modifiers, t.surface_head) ||
+                                    contains(l.modifiers, t.text);
+      if (names_a_modifier && !l.lexicalised)
+        return {false, 0.0, {}, "same head", "'" + t.text + "' names a modifier of '" + l.text + "', whose head is '" +
+                                                 l.head + "'"};
+      if (const auto c = emb ? emb->cosine(t.text, l.text) : std::nullopt) {
+        // Vectors know no direction: the same concept when close enough.
+        const bool close = *c >= kMatchThreshold;
+        return {close, 0.0, {}, "embedding",
+                "cosine of '" + t.text + "' and '" + l.text + "' " + fmt(*c) + (close ? " >= " : " < ") +
+                    fmt(kMatchThreshold) + " (embeddings are not directional)"};
+      }
+      // The head nouns decide: "door handle" is a handle narrowed by "door",
+      // although WordNet's doorhandle (= doorknob) is a kind of knob.
+      if (!wn || t.concept.empty() || l.concept.empty())
+        return {false, 0.0, {}, "same head",
+                "different heads '" + t.head + "' and '" + l.head + "'" + (wn ? " (not both in WordNet)" : "")};
+      IsA r;
+      try {
+        r = wordnet_is_a(*wn, l.head, t.head);
+        if (!r.holds) {
+          const IsA back = wordnet_is_a(*wn, t.head, l.head);
+          if (back.holds) r.detail += "; the other way round: " + back.detail;
+        }
+      } catch (const std::exception& e) {
+        return {false, 0.0, {}, "is-a", std::string("WordNet entry unreadable (") + e.what() + ")"};
+      }
+      if (!r.holds) return {false, 0.0, {}, r.rule, r.detail};
+      head = {true, 0.0, {}, r.rule, r.detail};
+    }
+    // Modifiers: the label must have the term's (it may add its own: a narrower
+    // kind). Between different heads only modifiers outside the lemmas count.
+    const auto& tm = same_head ? t.modifiers : t.free_modifiers;
+    const auto& lm = same_head ? l.modifiers : l.free_modifiers;
+    std::vector<std::string> missing, extra, unused;
+    for (const std::string& m : tm)
+      if (!covered({m}, l.modifiers, unused)) missing.push_back(m);
+    for (const std::string& m : lm)
+      if (!covered({m}, tm, unused)) extra.push_back(m);
+    if (missing.empty()) {
+      if (!extra.empty()) head.detail += "; '" + join_words(extra) + "' narrows";
+      return head;
+    }
+    if (!extra.empty())
+      return {false, 0.0, {}, head.rule,
+              head.detail + "; different modifiers '" + join_words(missing) + "' / '" + join_words(extra) + "'"};
+    head.chain_modifiers = missing;
+    head.detail += "; the label lacks '" + join_words(missing) + "': it matches a node with an ancestor matching it";
+    return head;
+  }
+
   LabelExplanation explain(std::string_view a, std::string_view b) const {
     const std::string na = normalize_label(a), nb = normalize_label(b);
     if (na.empty() || nb.empty()) return {0.0, "identical", "an empty label matches nothing"};
@@ -268,21 +328,42 @@ LabelExplanation LabelSimilarity::explain(std::string_view a, std::string_view b
   return e;
 }
 
-bool LabelSimilarity::matches(std::string_view term, std::string_view label) const {
+LabelMatch LabelSimilarity::match(std::string_view term, std::string_view label) const {
+  const std::string nt = normalize_label(term), nl = normalize_label(label);
+  if (nt.empty() || nl.empty()) return {false, 0.0, {}, "identical", "an empty label matches nothing"};
+  if (nt == nl) return {true, 1.0, {}, "identical", "'" + nt + "'"};
   const auto ts = impl_->analyse(term), ls = impl_->analyse(label);
+  const bool several = ts->size() > 1 || ls->size() > 1;
+  // Best: a full match, else the conditional one with the fewest modifiers left.
+  std::optional<LabelMatch> best;
+  std::string why_not;
   for (const LabelPhrase& t : *ts)
     for (const LabelPhrase& l : *ls) {
-      if (t.head == l.head &&
-          std::includes(l.modifiers.begin(), l.modifiers.end(), t.modifiers.begin(), t.modifiers.end()))
-        return true;  // "handle" matches "drawer handle": a modifier narrows
-      // "switch" vs "switch panel", "door" vs "door handle": the head decides.
-      // A phrase WordNet knows whole ("remote control") has no free modifiers.
-      const bool names_a_modifier = contains(l.modifiers, t.head) || contains(l.modifiers, t.surface_head) ||
-                                    contains(l.modifiers, t.text);
-      if (t.head != l.head && names_a_modifier && !l.lexicalised) continue;
-      if (std::clamp(impl_->alt_pair(t, l).score, 0.0, 1.0) >= kMatchThreshold) return true;
+      LabelMatch m = impl_->phrase_match(t, l);
+      if (several) m.detail = "alternative '" + t.text + "' vs '" + l.text + "': " + m.detail;
+      if (!m.matched) {
+        why_not += (why_not.empty() ? "" : "; ") + m.detail;
+        if (!best) best = m;
+        continue;
+      }
+      if (m.rule == "identical") m.rule = "alternative", m.score = 1.0;
+      // Fewer conditions first, then an identical alternative (score 1) first.
+      const auto rank = [](const LabelMatch& x) { return std::make_pair(x.chain_modifiers.size(), -x.score); };
+      if (!best || !best->matched || rank(m) < rank(*best)) best = m;
     }
-  return false;
+  if (!best->matched) {
+    best->detail = why_not;
+    return *best;
+  }
+  // A match scores its similarity, and never less than the threshold
+  // (a head-noun or is-a match can score lower on the relatedness measure).
+  if (best->score < 1.0) best->score = std::max(similarity(term, label), kMatchThreshold);
+  return *best;
+}
+
+bool LabelSimilarity::matches(std::string_view term, std::string_view label) const {
+  const LabelMatch m = match(term, label);
+  return m.matched && m.chain_modifiers.empty();
 }
 
 std::vector<std::pair<std::string, double>> LabelSimilarity::top_k(std::string_view label,

@@ -24,6 +24,18 @@ struct LabelExplanation {
   std::string detail;
 };
 
+// Query-side matching (directional): does a node label satisfy a query term?
+struct LabelMatch {
+  bool matched{false};  // the label names the term's concept or a more specific one
+  double score{0.0};    // when matched: max(similarity, match threshold), 1 when identical; else 0
+  // Modifiers of the term the label lacks ("oven" for term "oven door", label
+  // "door"): the match holds only for a node with an ancestor that matches
+  // each of them on its own (the query engine checks the graph).
+  std::vector<std::string> chain_modifiers;
+  std::string rule;    // "identical", "same head", "synonym", "is-a", "definition", "embedding"
+  std::string detail;  // why (also why not)
+};
+
 // The constants of the measure (docs/labels.md explains each).
 namespace label_constants {
 constexpr double kMatchThreshold = 0.75;   // matches(): similarity >= this
@@ -73,11 +85,16 @@ class LabelSimilarity {
   double similarity(std::string_view a, std::string_view b) const;
   LabelExplanation explain(std::string_view a, std::string_view b) const;
 
-  // Query-side matching: does node label `label` match query term `term`?
-  // For some alternative of each: the term's head equals the label's head and
-  // the term's modifiers are among the label's (match); else the term names a
-  // modifier of the label ("switch" vs "switch panel": no match); else
-  // similarity >= match_threshold().
+  // Query-side matching, directional (docs/labels.md, "Query matching"): the
+  // label matches the term when, for some alternative of each, its head names
+  // the term's head concept or a narrower one (the same head word, or WordNet:
+  // synonym, hypernym closure, definition genus of the main senses) and it has
+  // the term's modifiers ("oven door" vs "cabinet door": no). A label that
+  // only lacks some of them ("door" for "oven door") matches on condition
+  // (LabelMatch::chain_modifiers). A full match is preferred to a conditional
+  // one. Association and evaluation keep the symmetric similarity().
+  LabelMatch match(std::string_view term, std::string_view label) const;
+  // match() with no condition left.
   bool matches(std::string_view term, std::string_view label) const;
   double match_threshold() const { return label_constants::kMatchThreshold; }
 

@@ -23,7 +23,8 @@ std::vector<std::string> lemma_words(const std::string& lemma) {
   return labels::tokenize(spaced);
 }
 
-// Does the genus contain the words of `lemma` in a row?
+}  // namespace
+
 bool genus_names(const std::vector<std::string>& genus, const std::string& lemma) {
   const auto words = lemma_words(lemma);
   if (words.empty() || words.size() > genus.size()) return false;
@@ -31,8 +32,6 @@ bool genus_names(const std::vector<std::string>& genus, const std::string& lemma
     if (std::equal(words.begin(), words.end(), genus.begin() + static_cast<std::ptrdiff_t>(i))) return true;
   return false;
 }
-
-}  // namespace
 
 std::vector<std::uint32_t> domain_senses(const WordNetNouns& wn, const std::string& lemma) {
   std::vector<std::uint32_t> all = wn.senses(lemma);

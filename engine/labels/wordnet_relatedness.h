@@ -25,6 +25,9 @@ std::vector<std::uint32_t> domain_senses(const WordNetNouns& wn, const std::stri
 // cabinet), singularised, "piece of"/"kind of"/"type of" skipped.
 std::vector<std::string> definition_genus(const WordNetNouns& wn, std::uint32_t synset);
 
+// Does the genus contain the words of `lemma` ("cabinet", "chest_of_drawers") in a row?
+bool genus_names(const std::vector<std::string>& genus, const std::string& lemma);
+
 // max over sense pairs (i, j) of decay^(i+j) times: 1 for a shared synset;
 // kWordNetScale * wu-palmer otherwise; kDefinition when the definition genus
 // of one sense names the other lemma.

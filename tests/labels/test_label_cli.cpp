@@ -31,19 +31,47 @@ TEST(LabelCli, SimJson) {
   EXPECT_EQ(j["rule"], "wordnet");
   EXPECT_EQ(j["detail"], "definition: cupboard.n.01 is defined as a kind of 'cabinet' x sense weight 1.000");
   EXPECT_EQ(j["normalized"], nlohmann::json({"cupboard", "cabinet"}));
-  EXPECT_EQ(j["matches"], true);
+  EXPECT_EQ(j["matches"], false);  // directional: a cabinet is not a kind of cupboard (the reverse holds)
   EXPECT_DOUBLE_EQ(j["match_threshold"].get<double>(), 0.75);
   EXPECT_EQ(j["measure"], "wordnet-3.0 wu-palmer + head noun");
 }
 
-TEST(LabelCli, MatchAppliesTheHeadRule) {
+TEST(LabelCli, MatchExplainsTheDirectionalDecision) {
   FSG_REQUIRE_WORDNET(m);
-  auto r = run_fsg("label match switch 'switch panel'");
-  EXPECT_EQ(r.out, "no match  (0.424 wordnet; threshold 0.750)\n");
+  auto r = run_fsg("label match pot kettle");
+  EXPECT_EQ(r.out,
+            "match  (0.800 is-a)\n"
+            "  kettle.n.01 is a kind of pot.n.01 (kettle.n.01 -> pot.n.01)\n"
+            "  score: max(similarity 0.800, threshold 0.750)\n"
+            "  measure: wordnet-3.0 wu-palmer + head noun\n");
+  r = run_fsg("label match kettle pot");
+  EXPECT_EQ(r.out,
+            "no match  (is-a)\n"
+            "  pot.n.01 (the main sense of 'pot') is not a kind of 'kettle'; the other way round: kettle.n.01 is a "
+            "kind of pot.n.01 (kettle.n.01 -> pot.n.01)\n"
+            "  measure: wordnet-3.0 wu-palmer + head noun\n");
+  r = run_fsg("label match switch 'switch panel'");
+  EXPECT_EQ(r.out,
+            "no match  (same head)\n"
+            "  'switch' names a modifier of 'switch panel', whose head is 'panel'\n"
+            "  measure: wordnet-3.0 wu-palmer + head noun\n");
+  r = run_fsg("label match 'oven door' door");
+  EXPECT_EQ(r.out,
+            "match if an ancestor of the node matches 'oven'  (0.900 same head)\n"
+            "  same head 'door'; the label lacks 'oven': it matches a node with an ancestor matching it\n"
+            "  score: max(similarity 0.900, threshold 0.750)\n"
+            "  measure: wordnet-3.0 wu-palmer + head noun\n");
+  r = run_fsg("label match 'oven door' door --json");
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["matches"], false);
+  EXPECT_EQ(j["chain_modifiers"], nlohmann::json({"oven"}));
+  EXPECT_EQ(j["rule"], "same head");
   r = run_fsg("label match handle 'door handle' --json");
-  const auto j = nlohmann::json::parse(r.out);
+  j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["matches"], true);
-  EXPECT_EQ(j["rule"], "head noun");
+  EXPECT_EQ(j["chain_modifiers"], nlohmann::json::array());
+  EXPECT_EQ(j["rule"], "same head");
+  EXPECT_DOUBLE_EQ(j["score"].get<double>(), 0.9);
 }
 
 TEST(LabelCli, TopRanksAVocabularyFile) {

@@ -1,5 +1,7 @@
-// Query-side matching (docs/query-language.md, "Terms"): the head noun decides,
-// alternatives match one at a time, else similarity >= the threshold.
+// Query-side matching (docs/query-language.md, "Terms"; docs/labels.md, "Query
+// matching"): directional. The label must name the term's head concept or a
+// narrower one (same head word, or WordNet synonym / is-a / definition), with
+// the term's modifiers; alternatives match one at a time.
 #include "tests/labels/label_test_support.h"
 
 #include <thread>
@@ -20,24 +22,35 @@ const MatchCase kContract[] = {
     {"handle", "Door Handles", true},
     {"switch", "switch panel", false},
     {"nightstand", "nightstand drawer", false},
-    {"cupboard", "cabinet", true},
+    {"pot", "kettle", true},    // kettle.n.01 is a kind of pot.n.01
+    {"kettle", "pot", false},   // ...a pot is not a kettle
+    {"cabinet", "cupboard", true},   // cupboard.n.01: "a small room or cabinet"
+    {"cupboard", "cabinet", false},  // a cabinet is not defined as a cupboard
+    {"kitchen cabinet", "cabinet", false},  // only if the graph supplies "kitchen" (LabelMatch::chain_modifiers)
+    {"cabinet", "kitchen cabinet", true},
+    {"oven door", "cabinet door", false},   // other modifiers: another kind of door
+    {"oven door", "Oven Doors", true},
     {"dresser", "chest of drawers / dresser", true},
     {"chest of drawers", "chest of drawers / dresser", true},
     {"bureau", "chest of drawers / dresser", true},  // WordNet synonym of one alternative
     {"faucet", "faucet / knob / handle", true},
     {"knob", "faucet / knob / handle", true},
+    {"tv", "television", true},   // synonyms match both ways
+    {"television", "tv", true},
     // More of the same rules.
     {"door", "door handle", false},
     {"bottle", "bottle cap", false},
     {"drawer", "nightstand drawer", true},
     {"switch", "light switch", true},
     {"light", "light switch", false},
-    {"cabinet", "kitchen cabinet", true},
-    {"kitchen cabinet", "cabinet", true},  // 0.9: the node may well be one
     {"remote", "remote control", true},    // one WordNet lemma: "remote" is not a free modifier
-    {"handle", "knob", false},             // 0.68: a knob is a different unit
-    {"stove", "oven", false},              // 0.73: siblings, not the same thing
-    {"fridge", "refrigerator", true},
+    {"handle", "knob", false},             // a knob is first a knob (knob.n.02 "a round handle" is its second sense)
+    {"knob", "door handle", false},        // the head noun decides: a handle (WordNet's doorhandle is a knob)
+    {"stove", "oven", false},              // siblings, not the same thing
+    {"refrigerator", "fridge", true},      // fridge.n.01 is an electric refrigerator
+    {"fridge", "refrigerator", false},
+    {"container", "bottle", true},
+    {"bottle", "container", false},
     {"door", "doors", true},
     {"*", "cabinet", false},  // wildcards are the query language's business
     {"", "cabinet", false},
@@ -51,13 +64,45 @@ TEST(LabelMatching, QueryContractCases) {
         << m->explain(c.term, c.label).score << " " << m->explain(c.term, c.label).detail;
 }
 
-TEST(LabelMatching, ThresholdIsTheDocumentedOne) {
+TEST(LabelMatching, ScoresAreTheSimilarityAtLeastTheThreshold) {
   FSG_REQUIRE_WORDNET(m);
   EXPECT_DOUBLE_EQ(m->match_threshold(), 0.75);
-  // Just above and just below it: 0.8 (definition link) and 0.72 (the same, narrowed).
-  EXPECT_TRUE(m->matches("cupboard", "cabinet"));
-  EXPECT_FALSE(m->matches("cupboard", "kitchen cabinet"));
-  EXPECT_NEAR(m->similarity("cupboard", "kitchen cabinet"), 0.72, 1e-12);
+  const LabelMatch pot = m->match("pot", "kettle");
+  EXPECT_EQ(pot.rule, "is-a");
+  EXPECT_EQ(pot.detail, "kettle.n.01 is a kind of pot.n.01 (kettle.n.01 -> pot.n.01)");
+  EXPECT_DOUBLE_EQ(pot.score, m->similarity("pot", "kettle"));
+  // A match below the threshold on the symmetric measure scores the threshold.
+  const LabelMatch bottle = m->match("container", "bottle");
+  EXPECT_LT(m->similarity("container", "bottle"), 0.75);
+  EXPECT_DOUBLE_EQ(bottle.score, 0.75);
+  EXPECT_DOUBLE_EQ(m->match("dresser", "chest of drawers / dresser").score, 1.0);
+  EXPECT_EQ(m->match("dresser", "chest of drawers / dresser").rule, "alternative");
+  EXPECT_DOUBLE_EQ(m->match("oven door", "oven door").score, 1.0);
+  const LabelMatch no = m->match("kettle", "pot");
+  EXPECT_FALSE(no.matched);
+  EXPECT_DOUBLE_EQ(no.score, 0.0);
+  EXPECT_EQ(no.detail, "pot.n.01 (the main sense of 'pot') is not a kind of 'kettle'; the other way round: "
+                       "kettle.n.01 is a kind of pot.n.01 (kettle.n.01 -> pot.n.01)");
+}
+
+TEST(LabelMatching, ModifiersTheLabelLacksAreLeftToTheGraph) {
+  FSG_REQUIRE_WORDNET(m);
+  const LabelMatch door = m->match("oven door", "door");
+  EXPECT_TRUE(door.matched);
+  EXPECT_EQ(door.chain_modifiers, std::vector<std::string>{"oven"});
+  EXPECT_DOUBLE_EQ(door.score, 0.9);
+  EXPECT_FALSE(m->matches("oven door", "door"));  // matches(): no condition left
+  EXPECT_EQ(m->match("kitchen cabinet", "cabinet").chain_modifiers, std::vector<std::string>{"kitchen"});
+  EXPECT_EQ(m->match("door handle", "handle").chain_modifiers, std::vector<std::string>{"door"});
+  // A label with other modifiers names another kind: no condition rescues it.
+  const LabelMatch other = m->match("oven door", "cabinet door");
+  EXPECT_FALSE(other.matched);
+  EXPECT_EQ(other.detail, "same head 'door'; different modifiers 'oven' / 'cabinet'");
+  // Modifier synonyms count as the modifier; extra ones narrow.
+  EXPECT_TRUE(m->matches("tv stand", "television stand"));
+  EXPECT_TRUE(m->matches("oven door", "glass oven door"));
+  // A full match of one alternative beats a conditional one of another.
+  EXPECT_TRUE(m->match("oven door", "door / oven door").chain_modifiers.empty());
 }
 
 TEST(LabelMatching, HeadRuleHoldsWithoutWordNetToo) {

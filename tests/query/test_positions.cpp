@@ -170,48 +170,134 @@ TEST(QueryPositions, CamerasDecideFrontWhenPresent) {
   EXPECT_NEAR(f.right.y(), std::sqrt(0.5), 1e-12);
 }
 
-TEST(QueryPositions, FewChildrenOrCentredChildrenFaceTheSceneCentroid) {
+// The reference view of these tests' scene looks west (along -x): facing the
+// viewer means front = +x, right = up x front = +y.
+void look_west(SceneData& d) {
+  fsg::ReferenceView v;
+  v.direction = {-1, 0, 0};
+  d.scene.reference_view = v;
+}
+
+TEST(QueryPositions, UndeterminedSidesFaceTheViewerOfTheReferenceView) {
   auto b = dresser(false);
-  const SceneData& d = b->data;
+  SceneData& d = b->data;
+  look_west(d);
   const Index p = d.index_of(1);
-  const Eigen::Vector3d toward = (d.centroid_mean - d.nodes[p].centroid);
-  const Eigen::Vector3d expect = Eigen::Vector3d(toward.x(), toward.y(), 0).normalized();
-  for (const std::vector<Index>& children : {std::vector<Index>{}, std::vector<Index>{d.index_of(2)}}) {
-    const auto f = fsg::ql::parent_frame(d, p, {}, children);
-    EXPECT_EQ(f.source, "scene centroid");
-    EXPECT_NEAR((f.front - expect).norm(), 0.0, 1e-12);
-  }
-}
-
-TEST(QueryPositions, ColumnsJoinWhenTheGapIsAtMostMaxOfHalfTheMedianExtentAndTwoCentimetres) {
-  auto b = dresser(false);
-  const SceneData& d = b->data;
-  fsg::ql::OrdinalFrame f;  // right = +x
-  // Knob boxes are 4 cm wide: the allowed gap is max(2 cm, 2 cm) = 2 cm.
-  // Use the left-column knob 2 and a copy shifted right by 6.1 cm (gap 2.1 cm) or 5.9 cm (gap 1.9 cm).
-  for (double shift : {0.059, 0.061}) {
-    SceneData copy = d;
-    fsg::Node& n = copy.nodes[copy.index_of(3)];
-    n.box.min.x() = copy.nodes[copy.index_of(2)].box.min.x() + shift;
-    n.box.max.x() = n.box.min.x() + 0.04;
+  // No or one part child; one column of stacked knobs (no spread along the
+  // axis); the two knobs of the top row seen as if centred on the dresser.
+  SceneData centred = d;
+  for (fsg::NodeId id : {2, 5}) {
+    fsg::Node& n = centred.nodes[centred.index_of(id)];
+    n.box.min.y() += 0.27, n.box.max.y() += 0.27;  // y 1.48 -> 1.75, the dresser's centroid
     n.centroid = n.box.center();
-    auto col = sel(K::Group, 1);
-    col.columns = true;
-    const auto first = ids(copy, fsg::ql::apply_selector(copy, f, {copy.index_of(2), copy.index_of(3)}, col));
-    if (shift < 0.06)
-      EXPECT_EQ(first, (std::vector<fsg::NodeId>{2, 3}));
-    else
-      EXPECT_EQ(first, (std::vector<fsg::NodeId>{2}));
+  }
+  const std::vector<std::pair<const SceneData*, std::vector<Index>>> cases = {
+      {&d, {}},
+      {&d, {d.index_of(2)}},
+      {&d, {d.index_of(2), d.index_of(3), d.index_of(4)}},
+      {&centred, {centred.index_of(2), centred.index_of(5)}}};
+  for (const auto& [scene, children] : cases) {
+    const auto f = fsg::ql::parent_frame(*scene, p, {}, children);
+    EXPECT_EQ(f.source, "reference view") << children.size() << " children";
+    EXPECT_NEAR((f.front - Eigen::Vector3d(1, 0, 0)).norm(), 0.0, 1e-12) << children.size() << " children";
+    EXPECT_NEAR((f.right - Eigen::Vector3d(0, 1, 0)).norm(), 0.0, 1e-12);
   }
 }
 
-TEST(QueryPositions, StackedChildrenGiveFrontTowardTheirMean) {
-  auto b = dresser(false);
-  const SceneData& d = b->data;
-  // One column of knobs (x = 0.25, y = 1.48): no horizontal spread, so front
-  // points from the dresser's centroid (0.5, 1.75) toward their mean.
-  const auto f = fsg::ql::parent_frame(d, d.index_of(1), {}, {d.index_of(2), d.index_of(3), d.index_of(4)});
-  EXPECT_EQ(f.source, "part children (stacked)");
-  const Eigen::Vector3d expect = Eigen::Vector3d(0.25 - 0.5, 1.48 - 1.75, 0).normalized();
-  EXPECT_NEAR((f.front - expect).norm(), 0.0, 1e-12);
+// The children's side is determined from 5 cm off P's centroid along the normal
+// and a 10 cm spread along the axis: just below either, the viewer decides.
+TEST(QueryPositions, FiveCentimetresOffsetAndTenCentimetresSpreadDecideTheSide) {
+  for (double offset : {0.049, 0.051})
+    for (double spread : {0.099, 0.101}) {
+      auto b = dresser(false);
+      SceneData& d = b->data;
+      look_west(d);
+      // Knobs 2 and 5 (top row) moved to x = 0.5 -/+ spread/2, y = 1.75 - offset.
+      for (fsg::NodeId id : {2, 5}) {
+        fsg::Node& n = d.nodes[d.index_of(id)];
+        const double x = 0.5 + (id == 2 ? -0.5 : 0.5) * spread, y = 1.75 - offset;
+        n.box = fsg::Box3::from_min_max({x - 0.02, y - 0.02, 0.78}, {x + 0.02, y + 0.02, 0.82});
+        n.centroid = n.box.center();
+      }
+      const auto f = fsg::ql::parent_frame(d, d.index_of(1), {}, {d.index_of(2), d.index_of(5)});
+      const bool determined = offset > 0.05 && spread > 0.1;
+      EXPECT_EQ(f.source, determined ? "part children" : "reference view") << offset << " " << spread;
+      const Eigen::Vector3d want = determined ? Eigen::Vector3d(0, -1, 0) : Eigen::Vector3d(1, 0, 0);
+      EXPECT_NEAR((f.front - want).norm(), 0.0, 1e-9) << offset << " " << spread;
+    }
+}
+
+// Candidates along +x (the right axis of a default frame): boxes `width` wide
+// at the given centroids; returns the columns as lists of ids (1, 2, ...).
+std::vector<std::vector<fsg::NodeId>> columns_of(const std::vector<double>& x, double width) {
+  fsg::Scene scene;
+  std::vector<fsg::Node> nodes;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    nodes.push_back(box_node(static_cast<fsg::NodeId>(i + 1), "knob", fsg::Role::Unit, {x[i] - width / 2, 0, 0},
+                             {x[i] + width / 2, 0.02, 0.02}));
+  const SceneData d = SceneData::build(scene, nodes, {}, {});
+  fsg::ql::OrdinalFrame f;  // right = +x
+  std::vector<std::vector<fsg::NodeId>> out;
+  std::vector<Index> all;
+  for (Index i = 0; i < d.nodes.size(); ++i) all.push_back(i);
+  for (int k = 1;; ++k) {
+    auto col = sel(K::Group, k);
+    col.columns = true;
+    const auto g = ids(d, fsg::ql::apply_selector(d, f, all, col));
+    if (g.empty()) break;
+    out.push_back(g);
+  }
+  return out;
+}
+
+using Groups = std::vector<std::vector<fsg::NodeId>>;
+
+TEST(QueryPositions, NaturalBreaksTheTwoCentimetreFloorBinds) {
+  // 2 cm wide: half the median extent (1 cm) is below the 2 cm floor.
+  EXPECT_EQ(columns_of({0.0, 0.019}, 0.02), (Groups{{1, 2}}));
+  EXPECT_EQ(columns_of({0.0, 0.021}, 0.02), (Groups{{1}, {2}}));
+  // A row with 1 cm jitter stays one row.
+  EXPECT_EQ(columns_of({0.0, 0.01, 0.02, 0.03, 0.04}, 0.005), (Groups{{1, 2, 3, 4, 5}}));
+}
+
+TEST(QueryPositions, NaturalBreaksHalfTheMedianExtentBinds) {
+  // 6 cm wide: the floor is 0.5 x 6 = 3 cm.
+  EXPECT_EQ(columns_of({0.0, 0.029}, 0.06), (Groups{{1, 2}}));
+  EXPECT_EQ(columns_of({0.0, 0.031}, 0.06), (Groups{{1}, {2}}));
+  // The median of an even count is the mean of the two central extents: 2, 4, 8, 10 cm
+  // wide -> median 6 cm, floor 3 cm. (Boxes of different widths, centroids 0, 2.9, 100, 102.9 cm.)
+  fsg::Scene scene;
+  std::vector<fsg::Node> nodes;
+  const double xs[] = {0.0, 0.029, 1.0, 1.029}, ws[] = {0.02, 0.04, 0.08, 0.10};
+  for (int i = 0; i < 4; ++i)
+    nodes.push_back(box_node(i + 1, "knob", fsg::Role::Unit, {xs[i] - ws[i] / 2, 0, 0}, {xs[i] + ws[i] / 2, 0.02, 0.02}));
+  const SceneData d = SceneData::build(scene, nodes, {}, {});
+  auto col = sel(K::Group, 1);
+  col.columns = true;
+  EXPECT_EQ(ids(d, fsg::ql::apply_selector(d, fsg::ql::OrdinalFrame{}, {0, 1, 2, 3}, col)),
+            (std::vector<fsg::NodeId>{1, 2}));
+}
+
+TEST(QueryPositions, NaturalBreaksHalfTheLargestGapBinds) {
+  // Gaps 9.9 and 20 cm: only the second exceeds half the largest (10 cm).
+  EXPECT_EQ(columns_of({0.0, 0.099, 0.299}, 0.02), (Groups{{1, 2}, {3}}));
+  EXPECT_EQ(columns_of({0.0, 0.101, 0.301}, 0.02), (Groups{{1}, {2}, {3}}));
+  // The contract's example: a wide top drawer's two knobs 4 cm apart, among knob
+  // columns 40 cm apart, share a column.
+  EXPECT_EQ(columns_of({0.0, 0.40, 0.44, 0.84}, 0.03), (Groups{{1}, {2, 3}, {4}}));
+}
+
+TEST(QueryPositions, FourTouchingStackedDrawersAreFourRows) {
+  fsg::Scene scene;
+  std::vector<fsg::Node> nodes;
+  for (int i = 0; i < 4; ++i)  // 26 cm tall, touching: z 0..0.26, 0.26..0.52, ...
+    nodes.push_back(box_node(i + 1, "drawer", fsg::Role::Carrier, {0, 0, 0.26 * (3 - i)}, {0.6, 0.02, 0.26 * (4 - i)}));
+  const SceneData d = SceneData::build(scene, nodes, {}, {});
+  const fsg::ql::OrdinalFrame f;
+  for (int k = 1; k <= 4; ++k) {
+    auto row = sel(K::Group, k);
+    row.columns = false;
+    EXPECT_EQ(ids(d, fsg::ql::apply_selector(d, f, {0, 1, 2, 3}, row)), (std::vector<fsg::NodeId>{k})) << "row " << k;
+    EXPECT_EQ(ids(d, fsg::ql::apply_selector(d, f, {0, 1, 2, 3}, sel(K::Reading, k))), (std::vector<fsg::NodeId>{k}));
+  }
 }

@@ -16,6 +16,7 @@ add_library(fsg_query_core STATIC
   binder.cpp
   planner.cpp
   executor.cpp
+  approach.cpp
   engine.cpp
   api.cpp
   format.cpp

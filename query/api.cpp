@@ -1,6 +1,7 @@
 // The public API edge: exceptions stop here and become Result / Database errors.
 #include "fsg/query.h"
 
+#include "query/approach.h"
 #include "query/engine.h"
 #include "query/errors.h"
 #include "query/parse.h"
@@ -91,7 +92,7 @@ std::optional<NodeFrame> Connection::frame(std::int64_t node_id) {
   try {
     SceneContext* c = impl_->engine->context_of_node(node_id);
     if (!c) return std::nullopt;
-    const OrdinalFrame& f = node_frame(*c, c->data.index_of(node_id));
+    const OrdinalFrame& f = approach_frame(impl_->engine->store(), *c, c->data.index_of(node_id));
     return NodeFrame{f.up, f.front, f.right, f.source};
   } catch (const std::exception&) {
     return std::nullopt;

@@ -1,8 +1,10 @@
 #include "query/engine.h"
 
+#include "query/approach.h"
 #include "query/binder.h"
 #include "query/errors.h"
 #include "query/parse.h"
+#include "storage/scene_frame.h"
 
 #include <algorithm>
 #include <iomanip>
@@ -34,7 +36,33 @@ StatementKind public_kind(ast::StatementKind k) {
   return StatementKind::Find;
 }
 
+NodeFrame public_frame(const OrdinalFrame& f) { return NodeFrame{f.up, f.front, f.right, f.source}; }
+
+// A row's geometry in the world frame of the scene's sequence (q: scene -> world).
+void rotate_row(Row& r, const Eigen::Quaterniond& q) {
+  r.centroid = q * r.centroid;
+  r.box_center = q * r.box_center;
+  r.box_rotation = (q * r.box_rotation).normalized();
+  const Box3 bounds = rotated_box_bounds(Box3::from_min_max(r.box_min, r.box_max), q);
+  r.box_min = bounds.min, r.box_max = bounds.max;
+  r.approach.up = q * r.approach.up;
+  r.approach.front = q * r.approach.front;
+  r.approach.right = q * r.approach.right;
+}
+
 }  // namespace
+
+// What a planner needs beyond the chain: each row's approach frame, in the frame asked for.
+Result Engine::finish(Result r, SceneContext& ctx, const QueryOptions& options) {
+  std::vector<Row> rows = r.rows();
+  for (Row& row : rows) {
+    row.approach = public_frame(approach_frame(store_, ctx, ctx.data.index_of(row.id)));
+    if (options.frame == GeometryFrame::World) rotate_row(row, ctx.data.scene.world_to_scene.conjugate());
+  }
+  Result out(r.kind(), r.scene(), std::move(rows), r.total_rows(), r.note(), r.text());
+  out.set_frame(options.frame, ctx.data.scene.world_to_scene);
+  return out;
+}
 
 Engine::Engine(Store store, const LabelMatcher& matcher) : store_(std::move(store)), matcher_(matcher) {}
 
@@ -61,7 +89,7 @@ bool Engine::use_scene(const std::string& name_or_id) {
 
 SceneContext& Engine::context(const Scene& scene) {
   auto& slot = contexts_[scene.id];
-  if (!slot) slot = std::make_unique<SceneContext>(SceneContext{SceneData::load(store_, scene), {}, {}});
+  if (!slot) slot = std::make_unique<SceneContext>(SceneContext{SceneData::load(store_, scene), {}, {}, {}});
   return *slot;
 }
 
@@ -103,8 +131,8 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
     scene = all.front();
   }
   SceneContext& ctx = context(*scene);
-  if (st.kind == ast::StatementKind::Show) return show(st, ctx);
-  if (st.kind == ast::StatementKind::Path) return path(st, ctx);
+  if (st.kind == ast::StatementKind::Show) return finish(show(st, ctx), ctx, options);
+  if (st.kind == ast::StatementKind::Path) return finish(path(st, ctx), ctx, options);
 
   const BoundChain chain =
       bind_chain(st.chain, st.answer ? &*st.answer : nullptr, ctx.data, matcher_, ctx.labels, text);
@@ -124,7 +152,7 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
     for (const std::string& line : ex.trace) plan += "  " + std::to_string(++k) + ". " + line + "\n";
     plan += "  result: " + std::to_string(total) + " row(s)\n";
   }
-  return Result(public_kind(st.kind), scene->name, std::move(ex.rows), total, note, plan);
+  return finish(Result(public_kind(st.kind), scene->name, std::move(ex.rows), total, note, plan), ctx, options);
 }
 
 Result Engine::show(const ast::Statement& st, SceneContext& ctx) {
@@ -196,6 +224,7 @@ Result Engine::path(const ast::Statement& st, SceneContext& ctx) {
     text += (i ? " " : "") + std::string("#") + std::to_string(n.id) + " " + n.label;
     if (i < edges.size()) {
       ps.posterior = edges[i]->posterior, ps.edge_kind = to_string(edges[i]->kind), ps.arrow = "<-";
+      ps.relation = edges[i]->relation;
       text += " <-[" + std::string(to_string(edges[i]->kind)) + " " + fmt(edges[i]->posterior) + "]";
       conf *= edges[i]->posterior;
     }

@@ -31,6 +31,7 @@ class Engine {
   std::optional<Scene> find_scene(const std::string& name_or_id) const;
   SceneContext& context(const Scene& scene);
   Result show(const ast::Statement& st, SceneContext& ctx);
+  Result finish(Result r, SceneContext& ctx, const QueryOptions& options);
   Result path(const ast::Statement& st, SceneContext& ctx);
 
   Store store_;

@@ -151,6 +151,7 @@ class Run {
           prev.posterior = e.posterior;
           prev.edge_kind = to_string(e.kind);
           prev.arrow = e.child_id == s_.nodes[prev_index(row)].id ? "<-" : "->";
+          prev.relation = e.relation;
           row.path.push_back(step(nodes[j], j + 1 == nodes.size() ? static_cast<int>(k) + 1 : -1));
         }
       }
@@ -661,19 +662,23 @@ class Run {
 
 }  // namespace
 
+std::vector<Index> part_children(const SceneData& s, Index node) {
+  std::vector<Index> out;
+  const ast::EdgeFilter defaults;
+  for (std::uint32_t e : s.child_edges[node]) {
+    const Edge& edge = s.edges[e];
+    if (edge.kind == EdgeKind::Part && edge_passes(edge, defaults)) out.push_back(s.by_id.at(edge.child_id));
+  }
+  return out;
+}
+
 const OrdinalFrame& node_frame(SceneContext& ctx, Index node) {
   auto it = ctx.frames.find(node);
   if (it != ctx.frames.end()) return it->second;
   const SceneData& s = ctx.data;
-  std::vector<Index> part_children;
-  const ast::EdgeFilter defaults;
-  for (std::uint32_t e : s.child_edges[node]) {
-    const Edge& edge = s.edges[e];
-    if (edge.kind == EdgeKind::Part && edge_passes(edge, defaults)) part_children.push_back(s.by_id.at(edge.child_id));
-  }
   auto cams = s.cameras.find(node);
   static const std::vector<Eigen::Vector3d> none;
-  return ctx.frames.emplace(node, parent_frame(s, node, cams == s.cameras.end() ? none : cams->second, part_children))
+  return ctx.frames.emplace(node, parent_frame(s, node, cams == s.cameras.end() ? none : cams->second, part_children(s, node)))
       .first->second;
 }
 
@@ -687,6 +692,8 @@ Row make_row(const SceneData& s, Index x) {
   r.centroid = n.centroid;
   r.box_min = n.box.min;
   r.box_max = n.box.max;
+  r.box_center = n.box.center();
+  r.box_half_extents = 0.5 * n.box.extent();
   r.score = n.score;
   r.confidence = 1.0;
   return r;

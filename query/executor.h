@@ -20,7 +20,8 @@ namespace fsg::ql {
 struct SceneContext {
   SceneData data;
   LabelScoreCache labels;
-  std::unordered_map<Index, OrdinalFrame> frames;  // parent frames (ordinals, left/right of)
+  std::unordered_map<Index, OrdinalFrame> frames;      // parent frames (ordinals, left/right of)
+  std::unordered_map<Index, OrdinalFrame> approaches;  // approach frames of rows (query/approach.h)
 };
 
 struct ExecutionResult {
@@ -33,8 +34,11 @@ struct ExecutionResult {
 // resource limits (the work budget: a query may not test more than ~10^8 pairs).
 ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain);
 
-// The frame of a node as a parent (cameras, part children, scene centroid).
+// The frame of a node as a parent (cameras, part children, reference view).
 const OrdinalFrame& node_frame(SceneContext& ctx, Index node);
+
+// The node's part children over edges of the default rule (what fronts are made of).
+std::vector<Index> part_children(const SceneData& s, Index node);
 
 
 Row make_row(const SceneData& s, Index node);

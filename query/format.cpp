@@ -14,13 +14,23 @@ std::string fixed(double v, int p = 3) {
   return o.str();
 }
 
-std::string path_text(const Row& row, bool shorten) {
+// The path: each node, then the edge to the next (arrow, kind, posterior and,
+// in the table, the relation text: "#5 <-0.85 "pull to open" #4").
+std::string path_text(const Row& row, bool shorten, bool relations) {
   std::string out;
   for (const PathStep& s : row.path) {
     out += node_name(s.id, s.external_id, shorten);
-    if (s.posterior) out += " " + s.arrow + (s.edge_kind == "remote" ? "[remote]" : "") + fixed(*s.posterior, 2) + " ";
+    if (!s.posterior) continue;
+    out += " " + s.arrow + (s.edge_kind == "remote" ? "[remote]" : "") + fixed(*s.posterior, 2) + " ";
+    if (relations && !s.relation.empty()) out += "\"" + s.relation + "\" ";
   }
   return out;
+}
+
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json frame_json(const NodeFrame& f) {
+  return {{"front", vec(f.front)}, {"right", vec(f.right)}, {"up", vec(f.up)}, {"source", f.source}};
 }
 
 const char* kind_name(StatementKind k) {
@@ -33,8 +43,6 @@ const char* kind_name(StatementKind k) {
   }
   return "?";
 }
-
-nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 
@@ -68,7 +76,7 @@ std::string format_table(const Result& r) {
         << (row.external_id.empty() ? "-" : row.external_id) << "  " << std::setw(static_cast<int>(w_label))
         << row.label << "  " << std::setw(7) << row.role << "  " << std::setw(20)
         << (fixed(row.centroid.x()) + " " + fixed(row.centroid.y()) + " " + fixed(row.centroid.z())) << "  "
-        << fixed(row.confidence, 3) << "  " << path_text(row, false) << (row.view_dependent ? "  (reference view)" : "")
+        << fixed(row.confidence, 3) << "  " << path_text(row, false, true) << (row.view_dependent ? "  (reference view)" : "")
         << "\n";
     }
   }
@@ -91,10 +99,11 @@ std::string format_json(const Result& r) {
     for (const PathStep& s : row.path) {
       nlohmann::json step = {{"id", s.id}, {"external_id", s.external_id}, {"label", s.label}, {"role", s.role},
                              {"term", s.term}};
-      if (s.posterior) step["edge"] = {{"posterior", *s.posterior}, {"kind", s.edge_kind}, {"arrow", s.arrow}};
+      if (s.posterior)
+        step["edge"] = {{"posterior", *s.posterior}, {"kind", s.edge_kind}, {"arrow", s.arrow}, {"relation", s.relation}};
       path.push_back(step);
     }
-    j["rows"].push_back({{"id", row.id},
+    nlohmann::json jr = {{"id", row.id},
                          {"external_id", row.external_id},
                          {"label", row.label},
                          {"role", row.role},
@@ -104,8 +113,18 @@ std::string format_json(const Result& r) {
                          {"score", row.score},
                          {"confidence", row.confidence},
                          {"view_dependent", row.view_dependent},
-                         {"path", path}});
+                         {"approach", frame_json(row.approach)},
+                         {"path", path}};
+    // In the world frame the box is no longer axis-aligned: the exact one too.
+    if (r.frame() == GeometryFrame::World) {
+      const Eigen::Quaterniond& q = row.box_rotation;
+      jr["oriented_box"] = {{"center", vec(row.box_center)},
+                            {"half_extents", vec(row.box_half_extents)},
+                            {"rotation_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+    }
+    j["rows"].push_back(std::move(jr));
   }
+  j["frame"] = r.frame() == GeometryFrame::World ? "world" : "scene";
   j["count"] = r.total_rows();
   j["note"] = r.note().empty() ? nlohmann::json(nullptr) : nlohmann::json(r.note());
   if (!r.text().empty()) j["text"] = r.text();
@@ -124,7 +143,7 @@ std::string format_compact(const Result& r) {
     for (const Row& row : r.rows()) {
       o << node_name(row.id, row.external_id, true) << " " << row.label << " [" << row.role << "] conf=" << fixed(row.confidence);
       if (row.view_dependent) o << " view";
-      if (row.path.size() > 1) o << " path: " << path_text(row, true);
+      if (row.path.size() > 1) o << " path: " << path_text(row, true, false);
       o << "\n";
     }
     if (r.rows().empty()) o << "(no rows)\n";

@@ -11,7 +11,9 @@ namespace fsg::ql {
 // Table (default CLI output): one line per row, then "(N rows)" and the note.
 std::string format_table(const Result& r);
 // {"scene", "kind", "rows": [{id, external_id, label, role, centroid, box_min,
-// box_max, score, confidence, view_dependent, path: [...]}], "count", "note", "text"}
+// box_max, score, confidence, view_dependent, approach: {front, right, up,
+// source}, [oriented_box in the world frame,] path: [{..., edge: {posterior,
+// kind, arrow, relation}}]}], "frame", "count", "note", "text"}
 std::string format_json(const Result& r);
 // Golden form: "EXT label [role] conf=0.680 path: EXT <-0.85 EXT ..." per row.
 std::string format_compact(const Result& r);

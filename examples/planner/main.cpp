@@ -1,13 +1,13 @@
 // A tiny "planner": asks the scene graph which handle to grasp and prints a
-// grasp target (centroid, box, approach direction), using only the public
-// query library (fsg/query.h, CMake target fsg::query).
+// grasp target per answer, using only the public query library (fsg/query.h,
+// CMake target fsg::query): the centroid and box, the approach direction and
+// where it came from, and the path that justified the answer with each edge's
+// relation (what to do: "pull to open or close"), kind and posterior.
 //
 //   fsg_planner_example DB ["QUERY"]
 //
-// The approach direction is the carrier's front: a person (or gripper) comes
-// toward the handle along -front. A carrier whose front is only a guess
-// (fewer than two part children and no cameras: "scene centroid") borrows the
-// front of the object it belongs to (a drawer faces where its cabinet faces).
+// The approach direction is -front of the row's approach frame: a gripper
+// comes toward the node against the direction the node faces.
 #include <fsg/query.h>
 
 #include <iomanip>
@@ -52,24 +52,15 @@ int main(int argc, char** argv) {
     print_vec("centroid", row.centroid);
     print_vec("box min", row.box_min);
     print_vec("box max", row.box_max);
-    // The carrier is the next node on the path; fall back along the path to a
-    // node whose front is not a guess.
-    std::optional<fsg::ql::NodeFrame> frame;
-    std::string from;
-    for (std::size_t i = 1; i < row.path.size(); ++i) {
-      auto f = conn.frame(row.path[i].id);
-      if (!f) continue;
-      if (!frame) frame = f, from = row.path[i].label;
-      if (f->source != "scene centroid") {
-        frame = f, from = row.path[i].label;
-        break;
-      }
-    }
-    if (!frame) frame = conn.frame(row.id), from = row.label;
-    if (frame) {
-      print_vec("front", frame->front);
-      print_vec("approach", -frame->front);
-      std::cout << "  (front of the " << from << ", from " << frame->source << ")\n";
+    print_vec("front", row.approach.front);
+    print_vec("approach", -row.approach.front);
+    std::cout << "  (from " << row.approach.source << ")\n";
+    for (const fsg::ql::PathStep& s : row.path) {
+      std::cout << "  " << s.label << " #" << s.id;
+      if (s.posterior)
+        std::cout << " " << s.arrow << " " << s.edge_kind << " p=" << std::fixed << std::setprecision(2) << *s.posterior
+                  << (s.relation.empty() ? "" : " \"" + s.relation + "\"");
+      std::cout << "\n";
     }
   }
   return 0;

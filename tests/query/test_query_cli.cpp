@@ -21,7 +21,8 @@ TEST(QueryCli, TableOutput) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out,
             "id  external_id  label  role     centroid              conf   path\n"
-            "19  oven-1-k3    knob   unit     1.800 1.365 0.830     0.800  oven-1-k3 <-0.80 oven-1-panel\n"
+            "19  oven-1-k3    knob   unit     1.800 1.365 0.830     0.800  oven-1-k3 <-0.80 \"rotate to adjust the "
+            "setting\" oven-1-panel\n"
             "(1 row)\n");
 }
 
@@ -43,6 +44,24 @@ TEST(QueryCli, JsonOutputHasTheRowFields) {
   EXPECT_EQ(row["path"][1]["external_id"], "light-1");
   EXPECT_TRUE(j["note"].is_null());
   EXPECT_TRUE(row.contains("confidence") && row.contains("id"));
+
+  EXPECT_EQ(row["path"][0]["edge"]["relation"], "control, turn on or turn off");
+  EXPECT_EQ(j["frame"], "scene");
+
+  // What a planner needs: per step the relation and posterior, the approach frame and its source.
+  r = run_fsg("query " + q(db) + " 'handle <- drawer[top left] <- =cabinet' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto h = nlohmann::json::parse(r.out)["rows"].at(0);
+  EXPECT_EQ(h["external_id"], "cab-1-h00");
+  EXPECT_EQ(h["path"][0]["edge"]["relation"], "pull to open or close");
+  EXPECT_DOUBLE_EQ(h["path"][0]["edge"]["posterior"].get<double>(), 0.85);
+  EXPECT_EQ(h["path"][1]["edge"]["relation"], "pull to open or close a drawer");
+  EXPECT_DOUBLE_EQ(h["path"][1]["edge"]["posterior"].get<double>(), 0.9);
+  EXPECT_FALSE(h["path"][2].contains("edge"));
+  // The handle and its drawer say nothing about their facing; the cabinet's six drawers do.
+  EXPECT_EQ(h["approach"]["source"], "parent cabinet #1 (part children)");
+  EXPECT_EQ(h["approach"]["front"], nlohmann::json({0.0, -1.0, 0.0}));
+  EXPECT_EQ(h["approach"]["up"], nlohmann::json({0.0, 0.0, 1.0}));
 
   r = run_fsg("query " + q(db) + " unicorn --json");
   ASSERT_EQ(r.exit_code, 0);
@@ -89,13 +108,13 @@ TEST(QueryCli, ReplRunsScriptsFromStdin) {
             "using scene 'demo_kitchen'\n"
             "5\n"
             "id  external_id     label  role     centroid              conf   path\n"
-            "32  kettle-1-lid-k  knob   unit     0.300 0.900 0.985     0.750  kettle-1-lid-k <-0.75 kettle-1-lid\n"
+            "32  kettle-1-lid-k  knob   unit     0.300 0.900 0.985     0.750  kettle-1-lid-k <-0.75 \"lift to open\" kettle-1-lid\n"
             "(1 row)\n"
             "error: line 1, column 6: unknown predicate 'nera' (did you mean 'near'?)\n"
             "  knob nera lamp\n"
             "       ^^^^\n"
             "mode json\n"
-            "{\n  \"count\": 2,\n  \"kind\": \"count\",\n  \"note\": null,\n  \"rows\": [],\n  \"scene\": \"demo_kitchen\"\n}\n"
+            "{\n  \"count\": 2,\n  \"frame\": \"scene\",\n  \"kind\": \"count\",\n  \"note\": null,\n  \"rows\": [],\n  \"scene\": \"demo_kitchen\"\n}\n"
             "error: .mode table|json\n"
             "error: unknown command '.frobnicate' (try .help)\n");
 }

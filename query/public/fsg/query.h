@@ -14,6 +14,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstdint>
 #include <memory>
@@ -34,7 +35,24 @@ struct PathStep {
   std::optional<double> posterior;
   std::string edge_kind;  // "part" or "remote"
   std::string arrow;      // "<-" (this node is the child of the next) or "->" (its parent)
+  std::string relation;   // the edge's relation text (the affordance: "pull to open or close"), may be ""
 };
+
+// The horizontal frame of a node: up, front (horizontal), right = up x front.
+// As a row's approach frame, a grasp comes toward the node along -front.
+struct NodeFrame {
+  Eigen::Vector3d up{0, 0, 1};
+  Eigen::Vector3d front{0, -1, 0};
+  Eigen::Vector3d right{1, 0, 0};
+  // Where front came from: "face normal" (the node's points, oriented toward
+  // the cameras that saw it), "cameras", "part children", "parent LABEL #ID
+  // (...)" (borrowed from an ancestor), or "reference view".
+  std::string source;
+};
+
+// The frame geometry is reported in: the scene's gravity-aligned frame (as
+// stored: +z up), or the world frame of the sequence it was ingested from.
+enum class GeometryFrame { Scene, World };
 
 struct Row {
   std::int64_t id{0};
@@ -44,18 +62,19 @@ struct Row {
   Eigen::Vector3d centroid{Eigen::Vector3d::Zero()};
   Eigen::Vector3d box_min{Eigen::Vector3d::Zero()};
   Eigen::Vector3d box_max{Eigen::Vector3d::Zero()};
+  // The box exactly, as an oriented box in the reported frame: in the scene
+  // frame the axis-aligned box itself (rotation identity); in the world frame
+  // that box rotated, with box_min / box_max its axis-aligned bounds there.
+  Eigen::Vector3d box_center{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d box_half_extents{Eigen::Vector3d::Zero()};
+  Eigen::Quaterniond box_rotation{Eigen::Quaterniond::Identity()};
   double score{0.0};       // the node's detection score
   double confidence{0.0};  // product of the path's edge posteriors x the label-match scores
   bool view_dependent{false};  // an ordinal was taken in the scene's reference view
+  NodeFrame approach;      // how to come at the node (a grasp approaches along -approach.front)
   std::vector<PathStep> path;
-};
-
-// The horizontal frame of a node, as ordinals use it: a grasp approaches along -front.
-struct NodeFrame {
-  Eigen::Vector3d up{0, 0, 1};
-  Eigen::Vector3d front{0, -1, 0};
-  Eigen::Vector3d right{1, 0, 0};
-  std::string source;  // how front was found: "cameras", "part children", "scene centroid", ...
+  // Not here yet: the node's existence probability (stored by the engine's
+  // node-existence work; until then a row cannot say how sure the node is).
 };
 
 enum class StatementKind { Find, Count, Explain, Show, Path };
@@ -71,15 +90,25 @@ class Result {
   std::int64_t count() const { return static_cast<std::int64_t>(total_); }
   const std::string& note() const { return note_; }   // why a result is empty or cut, else ""
   const std::string& text() const { return text_; }   // explain: the plan; show/path: the details
+  GeometryFrame frame() const { return frame_; }      // the frame of the rows' geometry
+  // The scene's rotation from its sequence's world frame to the scene frame
+  // (identity for scenes stored in their own frame).
+  const Eigen::Quaterniond& world_to_scene() const { return world_to_scene_; }
 
   // Built by the engine.
   static Result failure(std::string error);
   Result() = default;
   Result(StatementKind kind, std::string scene, std::vector<Row> rows, std::size_t total, std::string note,
          std::string text);
+  void set_frame(GeometryFrame frame, const Eigen::Quaterniond& world_to_scene) {
+    frame_ = frame;
+    world_to_scene_ = world_to_scene;
+  }
 
  private:
   StatementKind kind_{StatementKind::Find};
+  GeometryFrame frame_{GeometryFrame::Scene};
+  Eigen::Quaterniond world_to_scene_{Eigen::Quaterniond::Identity()};
   std::string scene_, error_, note_, text_;
   std::vector<Row> rows_;
   std::size_t total_{0};
@@ -88,6 +117,7 @@ class Result {
 struct QueryOptions {
   std::optional<std::string> scene;  // used when the statement has no `in scene`
   std::size_t limit{0};              // 0: all rows
+  GeometryFrame frame{GeometryFrame::Scene};  // World: rows' centroid, box and approach frame in the world frame
 };
 
 class Connection {
@@ -106,7 +136,8 @@ class Connection {
   // Distinct labels and node references (#id, #external-id) of a scene, for completion.
   std::vector<std::string> labels(const std::string& scene) const;
   std::vector<std::string> node_refs(const std::string& scene) const;
-  // The frame of a node (by store id): its front is the approach direction for a grasp.
+  // The approach frame of a node (by store id), in the scene frame: a grasp
+  // comes toward the node along -front (the same as Row::approach).
   std::optional<NodeFrame> frame(std::int64_t node_id);
   void refresh();  // drop cached scene snapshots
 

@@ -1,0 +1,32 @@
+// The approach frame of a row's node (docs/query-language.md, "Results"): the
+// frame a grasp comes in by, along -front. Ordinals use the contract's frame
+// of a parent (positions.h); a planner needs a front for every node, a knob or
+// a handle included, so this one tries, in order:
+//  1. "face normal": the node's own points, seen by cameras: the normal of the
+//     plane they lie in (their least principal axis, when the points are flat
+//     and the normal mostly horizontal), on the side the cameras saw it from;
+//  2. "cameras": the mean horizontal direction toward the cameras that saw it;
+//  3. "part children": its part children, when they determine a side;
+//  4. "parent ...": the approach frame of its most probable part parent (a
+//     knob faces where its control panel faces), up the chain;
+//  5. "reference view": facing the viewer of the scene's reference view.
+#pragma once
+
+#include "query/executor.h"
+
+namespace fsg::ql {
+
+constexpr std::size_t kFacePointsMin = 20;   // fewer stored points: no face normal
+constexpr double kFaceFlatness = 0.25;       // least principal variance below this share of the middle one
+constexpr double kFaceHorizontalMin = 0.7;   // the normal's horizontal part at least this (a vertical face)
+constexpr int kApproachParentDepth = 8;      // how far up the chain a front is borrowed
+
+// Cached per node in ctx.approaches; reads the node's points from `store` once.
+const OrdinalFrame& approach_frame(const Store& store, SceneContext& ctx, Index node);
+
+// The face normal of points seen from `cameras` (rule 1), or nullopt when the
+// points are not flat, the normal not horizontal enough, or there are too few.
+std::optional<Eigen::Vector3d> face_normal(const std::vector<Eigen::Vector3f>& points,
+                                           const std::vector<Eigen::Vector3d>& cameras, const Eigen::Vector3d& up);
+
+}  // namespace fsg::ql

@@ -55,6 +55,21 @@ std::optional<Index> best_parent(const SceneData& s, Index x) {
 
 }  // namespace
 
+std::optional<Eigen::Vector3d> face_of_box(const Box3& b, const Eigen::Vector3d& p) {
+  if (b.is_empty()) return std::nullopt;
+  const std::pair<double, Eigen::Vector3d> faces[] = {{std::abs(p.x() - b.min.x()), {-1, 0, 0}},
+                                                      {std::abs(p.x() - b.max.x()), {1, 0, 0}},
+                                                      {std::abs(p.y() - b.min.y()), {0, -1, 0}},
+                                                      {std::abs(p.y() - b.max.y()), {0, 1, 0}}};
+  const auto* best = &faces[0];
+  for (const auto& f : faces)
+    if (f.first < best->first) best = &f;
+  if (best->first > kOnFaceMax) return std::nullopt;
+  for (const auto& f : faces)
+    if (&f != best && f.first < std::max(kOnFaceRatio * best->first, best->first + kOnFaceMargin)) return std::nullopt;
+  return best->second;
+}
+
 std::optional<Eigen::Vector3d> face_normal(const std::vector<Eigen::Vector3f>& points,
                                            const std::vector<Eigen::Vector3d>& cameras, const Eigen::Vector3d& up) {
   if (points.size() < kFacePointsMin || cameras.empty()) return std::nullopt;
@@ -95,6 +110,13 @@ const OrdinalFrame& approach_frame(const Store& store, SceneContext& ctx, Index 
     if ((found = own_frame(store, ctx, x))) break;
     const auto p = best_parent(s, x);
     if (!p || std::find(chain.begin(), chain.end(), *p) != chain.end()) break;
+    // Boxes are axis-aligned in the scene frame, so only a +z-up scene has vertical faces.
+    const Eigen::Vector3d up = scene_up(s);
+    if (up == Eigen::Vector3d::UnitZ())
+      if (const auto n = face_of_box(s.nodes[*p].box, s.nodes[x].centroid)) {
+        found = frame_of(up, *n, "face of its parent " + s.nodes[*p].label + " #" + std::to_string(s.nodes[*p].id));
+        break;
+      }
     chain.push_back(*p);
   }
   const Index settled = chain.back();

@@ -124,24 +124,34 @@ TEST(QueryApproach, NodesWithoutEvidenceBorrowTheirParentsFrontElseFaceTheViewer
              box_node(4, "knob", fsg::Role::Unit, {0.28, -0.05, 0.63}, {0.32, -0.02, 0.67}),
              box_node(5, "knob", fsg::Role::Unit, {5, 5, 1}, {5.04, 5.04, 1.04}),
              box_node(6, "knob", fsg::Role::Unit, {6, 6, 1}, {6.04, 6.04, 1.04}),
-             box_node(7, "knob", fsg::Role::Unit, {7, 7, 1}, {7.04, 7.04, 1.04})};
+             box_node(7, "knob", fsg::Role::Unit, {7, 7, 1}, {7.04, 7.04, 1.04}),
+             box_node(8, "knob", fsg::Role::Unit, {0.56, -0.04, 0.70}, {0.60, 0.0, 0.74})};
   auto edge = [](fsg::NodeId c, fsg::NodeId p) {
     fsg::Edge e;
     e.child_id = c, e.parent_id = p, e.posterior = 0.9, e.relation = "pull";
     return e;
   };
-  g.edges = {edge(2, 1), edge(3, 1), edge(4, 2), edge(6, 7), edge(7, 6)};  // 6 and 7: a cycle
+  g.edges = {edge(2, 1), edge(3, 1), edge(4, 2), edge(8, 2), edge(6, 7), edge(7, 6)};  // 6 and 7: a cycle
   const std::string db = tmp.path("b.fsg");
   {
     fsg::Store s = fsg::Store::open(db, fsg::OpenOptions{fsg::OpenOptions::Mode::Create});
     s.write_scene_graph(g);
   }
   fsg::ql::Connection c = fsg::ql::Database::open(db).connect();
-  const fsg::ql::Result r4 = c.execute("knob <- drawer");
-  ASSERT_EQ(r4.rows().size(), 1u);
-  EXPECT_EQ(r4.rows()[0].approach.source, "parent cabinet #1 (part children)");
-  EXPECT_LT((r4.rows()[0].approach.front - Eigen::Vector3d(0, -1, 0)).norm(), 1e-12);
-  EXPECT_EQ(r4.rows()[0].path[0].relation, "pull");
+  // Knob 4 sits on its drawer's front face (1.5 cm off it, 28 cm from the sides):
+  // that face's normal. Knob 8 sits on the drawer's corner, as near its side as
+  // its front: it borrows the drawer's front, which the drawer takes from the
+  // cabinet's face it sits on (its two knobs are centred on it, 1.75 cm off).
+  const fsg::ql::Result r = c.execute("knob <- drawer");
+  ASSERT_EQ(r.rows().size(), 2u);
+  EXPECT_EQ(r.rows()[0].id, 4);
+  EXPECT_EQ(r.rows()[0].approach.source, "face of its parent drawer #2");
+  EXPECT_EQ(r.rows()[1].approach.source, "parent drawer #2 (face of its parent cabinet #1)");
+  for (const fsg::ql::Row& row : r.rows()) EXPECT_LT((row.approach.front - Eigen::Vector3d(0, -1, 0)).norm(), 1e-12);
+  EXPECT_EQ(r.rows()[0].path[0].relation, "pull");
+  EXPECT_EQ(fsg::ql::face_of_box(g.nodes[1].box, {0.3, -0.035, 0.65}), std::optional<Eigen::Vector3d>({0, -1, 0}));
+  EXPECT_FALSE(fsg::ql::face_of_box(g.nodes[1].box, {0.3, -0.06, 0.65}));  // 6 cm off: not on it
+  EXPECT_FALSE(fsg::ql::face_of_box(g.nodes[1].box, {0.57, -0.01, 0.65}));  // 1 cm from the front and the side
   // A lone knob, and knobs whose parents form a cycle: the reference viewer's frame, no hang.
   for (fsg::NodeId id : {5, 6, 7}) {
     const auto f = c.frame(id);

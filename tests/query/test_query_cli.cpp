@@ -58,8 +58,8 @@ TEST(QueryCli, JsonOutputHasTheRowFields) {
   EXPECT_EQ(h["path"][1]["edge"]["relation"], "pull to open or close a drawer");
   EXPECT_DOUBLE_EQ(h["path"][1]["edge"]["posterior"].get<double>(), 0.9);
   EXPECT_FALSE(h["path"][2].contains("edge"));
-  // The handle and its drawer say nothing about their facing; the cabinet's six drawers do.
-  EXPECT_EQ(h["approach"]["source"], "parent cabinet #1 (part children)");
+  // The handle says nothing about its facing; it sits on its drawer's front face.
+  EXPECT_EQ(h["approach"]["source"], "face of its parent drawer #2");
   EXPECT_EQ(h["approach"]["front"], nlohmann::json({0.0, -1.0, 0.0}));
   EXPECT_EQ(h["approach"]["up"], nlohmann::json({0.0, 0.0, 1.0}));
 

@@ -11,7 +11,10 @@
 
 #include "fsg/query.h"
 
+#include <nlohmann/json.hpp>
+
 #include <map>
+#include <sstream>
 
 using namespace fsg;
 using fsg::test::TempDir;
@@ -113,4 +116,40 @@ TEST(TiltedScene, OnAndOrdinalsAnswerTheSameAsInTheZUpCopy) {
     w.write_scene_graph(world);
   }
   EXPECT_TRUE(answers(tmp.path("world.fsg"), "cup on table").empty());
+}
+
+TEST(TiltedScene, ExportInTheWorldFrameAndImportItBack) {
+  TempDir tmp;
+  const std::string tilted = ingest(tmp.path("tilted.fsg"), kTilt);
+  const std::string out = tmp.path("world.json");
+  const auto e = test::run_fsg("export '" + tilted + "' --frame world -o '" + out + "'");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const auto doc = nlohmann::json::parse(test::read_text(out))["scenes"][0];
+  EXPECT_EQ(doc["frame"], "world");
+  const Eigen::Vector3d world_up = kTilt * Eigen::Vector3d::UnitZ();
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(doc["up"][k].get<double>(), world_up[k], 1e-12);
+  // Re-imported, the scene is back in its gravity-aligned frame with the same boxes.
+  ASSERT_EQ(test::run_fsg("import '" + tmp.path("again.fsg") + "' '" + out + "'").exit_code, 0);
+  Store a = Store::open(tilted, OpenOptions{OpenOptions::Mode::ReadOnly});
+  Store b = Store::open(tmp.path("again.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
+  const auto na = a.nodes(a.get_scene("hand-made").id), nb = b.nodes(b.get_scene("hand-made").id);
+  ASSERT_EQ(na.size(), nb.size());
+  for (std::size_t i = 0; i < na.size(); ++i) {
+    EXPECT_LT((na[i].centroid - nb[i].centroid).norm(), 1e-9) << na[i].label;
+    EXPECT_LT((na[i].box.min - nb[i].box.min).norm(), 1e-9) << na[i].label;
+    EXPECT_LT((na[i].box.max - nb[i].box.max).norm(), 1e-9) << na[i].label;
+  }
+  EXPECT_EQ(b.get_scene("hand-made").up, Eigen::Vector3d::UnitZ());
+  // PLY in the world frame: each point where the tilted world has it.
+  auto first_vertex = [&](const std::string& frame) {
+    const std::string ply = test::fsg_out("export '" + tilted + "' --format ply --frame " + frame);
+    std::istringstream in(ply.substr(ply.find("end_header\n") + 11));
+    Eigen::Vector3d v;
+    in >> v.x() >> v.y() >> v.z();
+    return v;
+  };
+  EXPECT_LT((first_vertex("world") - kTilt * first_vertex("scene")).norm(), 1e-5);
+  const auto bad = test::run_fsg("export '" + tilted + "' --frame camera");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("unknown --frame 'camera' (expected scene or world)"), std::string::npos) << bad.err;
 }

@@ -2,9 +2,12 @@
 #include "ingest/sequence/sequence_reader.h"
 #include "ingest/sim/detector_sim.h"
 #include "ingest/sim/project.h"
+#include "storage/interchange/graph_json.h"
+#include "storage/scene_frame.h"
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace fsg::test {
 namespace {
@@ -96,8 +99,21 @@ TEST(Project, WritesAValidSequenceWithGroundTruth) {
                          "' --out '" + tmp.path("rk") + "' --every 20 --overlay '" + tmp.path("o.png") +
                          "' --overlay-frame frame-000600");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, "projected 8 annotated boxes into 5 frames: " + r.out.substr(r.out.find(": ") + 2));
+  EXPECT_EQ(r.out, "projected 9 annotated boxes into 5 frames: " + r.out.substr(r.out.find(": ") + 2));
   EXPECT_EQ(run_fsg("validate '" + tmp.path("rk") + "'").exit_code, 0);
+  // The ground truth is in the gravity-aligned scene frame ingest will use:
+  // up +z, the rotation recorded, the annotated cup's centre rotated with it.
+  const SceneGraph gt = read_graph_json_file(tmp.path("rk/gt.json")).at(0);
+  const auto up = nlohmann::json::parse(read_text(tmp.path("rk/manifest.json")))["up"];
+  const Eigen::Quaterniond q = gravity_alignment({up[0].get<double>(), up[1].get<double>(), up[2].get<double>()});
+  EXPECT_EQ(gt.scene.up, Eigen::Vector3d::UnitZ());
+  EXPECT_LT((gt.scene.world_to_scene.coeffs() - q.coeffs()).norm(), 1e-12);
+  const sim::Annotations ann = sim::read_annotations(source_path("examples/redkitchen-annotations.json"));
+  const Node* cup = nullptr;
+  for (const Node& n : gt.nodes)
+    if (n.external_id == "cup") cup = &n;
+  ASSERT_TRUE(cup);
+  EXPECT_LT((cup->centroid - q * ann.boxes[static_cast<std::size_t>(ann.index_of("cup"))].box.center).norm(), 1e-9);
   EXPECT_FALSE(read_text(tmp.path("o.png")).empty());
   EXPECT_EQ(run_fsg("import '" + tmp.path("db") + "' '" + tmp.path("rk/gt.json") + "'").exit_code, 0);
 }

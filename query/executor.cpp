@@ -151,6 +151,7 @@ class Run {
           prev.posterior = e.posterior;
           prev.edge_kind = to_string(e.kind);
           prev.arrow = e.child_id == s_.nodes[prev_index(row)].id ? "<-" : "->";
+          prev.relation = e.relation;
           row.path.push_back(step(nodes[j], j + 1 == nodes.size() ? static_cast<int>(k) + 1 : -1));
         }
       }
@@ -222,11 +223,7 @@ class Run {
     return " around " + quoted(seed_.probe->source->text);
   }
 
-  double label_score(int i, Index x) const {
-    const BoundTerm& t = term(i);
-    if (t.label_scores.empty()) return 1.0;
-    return t.label_scores[s_.label_of[x]];
-  }
+  double label_score(int i, Index x) const { return term(i).label_score(s_, x); }
 
   double attr_value(ast::Attr a, Index x) const {
     const Node& n = s_.nodes[x];
@@ -260,7 +257,7 @@ class Run {
         if (!t.node || *t.node != x) return false;
         break;
       default:
-        if (t.label_scores[s_.label_of[x]] <= 0) return false;
+        if (t.label_score(s_, x) <= 0) return false;
     }
     for (const ast::AttrFilter& f : t.source->attrs)
       if (!ast::compare(attr_value(f.attr, x), f.op, f.value)) return false;
@@ -289,9 +286,7 @@ class Run {
         if (t.node) out.push_back(*t.node);
         break;
       case Access::LabelIndex:
-        for (std::size_t l = 0; l < s_.labels.size(); ++l)
-          if (t.label_scores[l] > 0) out.insert(out.end(), s_.label_nodes[l].begin(), s_.label_nodes[l].end());
-        std::sort(out.begin(), out.end());
+        out = t.label_candidates(s_);
         break;
       case Access::FullScan:
         out.resize(s_.nodes.size());
@@ -667,28 +662,23 @@ class Run {
 
 }  // namespace
 
-bool edge_passes(const Edge& e, const ast::EdgeFilter& f) {
-  if (e.kind == EdgeKind::Part ? !f.part : !f.remote) return false;
-  if (f.status && e.status != *f.status) return false;
-  if (f.any) return true;
-  if (f.posterior) return ast::compare(e.posterior, f.posterior->first, f.posterior->second);
-  if (f.status) return true;
-  return e.status == EdgeStatus::Confirmed || e.posterior >= kDefaultPosteriorThreshold;
+std::vector<Index> part_children(const SceneData& s, Index node) {
+  std::vector<Index> out;
+  const ast::EdgeFilter defaults;
+  for (std::uint32_t e : s.child_edges[node]) {
+    const Edge& edge = s.edges[e];
+    if (edge.kind == EdgeKind::Part && edge_passes(edge, defaults)) out.push_back(s.by_id.at(edge.child_id));
+  }
+  return out;
 }
 
 const OrdinalFrame& node_frame(SceneContext& ctx, Index node) {
   auto it = ctx.frames.find(node);
   if (it != ctx.frames.end()) return it->second;
   const SceneData& s = ctx.data;
-  std::vector<Index> part_children;
-  const ast::EdgeFilter defaults;
-  for (std::uint32_t e : s.child_edges[node]) {
-    const Edge& edge = s.edges[e];
-    if (edge.kind == EdgeKind::Part && edge_passes(edge, defaults)) part_children.push_back(s.by_id.at(edge.child_id));
-  }
   auto cams = s.cameras.find(node);
   static const std::vector<Eigen::Vector3d> none;
-  return ctx.frames.emplace(node, parent_frame(s, node, cams == s.cameras.end() ? none : cams->second, part_children))
+  return ctx.frames.emplace(node, parent_frame(s, node, cams == s.cameras.end() ? none : cams->second, part_children(s, node)))
       .first->second;
 }
 
@@ -702,6 +692,8 @@ Row make_row(const SceneData& s, Index x) {
   r.centroid = n.centroid;
   r.box_min = n.box.min;
   r.box_max = n.box.max;
+  r.box_center = n.box.center();
+  r.box_half_extents = 0.5 * n.box.extent();
   r.score = n.score;
   r.confidence = 1.0;
   return r;

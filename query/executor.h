@@ -5,6 +5,7 @@
 
 #include "fsg/query.h"
 #include "query/binder.h"
+#include "query/edge_rule.h"
 #include "query/planner.h"
 #include "query/positions.h"
 
@@ -19,7 +20,8 @@ namespace fsg::ql {
 struct SceneContext {
   SceneData data;
   LabelScoreCache labels;
-  std::unordered_map<Index, OrdinalFrame> frames;  // parent frames (ordinals, left/right of)
+  std::unordered_map<Index, OrdinalFrame> frames;      // parent frames (ordinals, left/right of)
+  std::unordered_map<Index, OrdinalFrame> approaches;  // approach frames of rows (query/approach.h)
 };
 
 struct ExecutionResult {
@@ -32,12 +34,12 @@ struct ExecutionResult {
 // resource limits (the work budget: a query may not test more than ~10^8 pairs).
 ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain);
 
-// The frame of a node as a parent (cameras, part children, scene centroid).
+// The frame of a node as a parent (cameras, part children, reference view).
 const OrdinalFrame& node_frame(SceneContext& ctx, Index node);
 
-// Default edge rule: part or remote edges that are confirmed or have posterior >= this.
-constexpr double kDefaultPosteriorThreshold = 0.5;
-bool edge_passes(const Edge& e, const ast::EdgeFilter& f);
+// The node's part children over edges of the default rule (what fronts are made of).
+std::vector<Index> part_children(const SceneData& s, Index node);
+
 
 Row make_row(const SceneData& s, Index node);
 

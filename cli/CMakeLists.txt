@@ -3,6 +3,13 @@
 add_library(fsg_cli STATIC
   args.cpp
   common.cpp
+  stdout_check.cpp
+  graphviz.cpp
+  progress.cpp
+  repl_input.cpp
+  repl_session.cpp
+  line_editor.cpp
+  scene_summary.cpp
   cmd_init_import.cpp
   cmd_export.cpp
   cmd_inspect.cpp

@@ -1,5 +1,7 @@
 #include "cli/args.h"
 
+#include "query/errors.h"
+
 #include <cctype>
 #include <cstdint>
 #include <iostream>
@@ -14,7 +16,62 @@ const OptionSpec* find_option(const CommandSpec& spec, const std::string& name, 
   return nullptr;
 }
 
+// "unknown option '--jsn' (did you mean '--json'?)".
+UsageError unknown_option(const CommandSpec& spec, const std::string& arg) {
+  std::vector<std::string> names{"help"};
+  for (const OptionSpec& o : spec.options) names.push_back(o.name);
+  std::string word = arg.substr(arg.find_first_not_of('-'));
+  word = word.substr(0, word.find('='));
+  const std::string near = arg.size() > 2 && arg[1] == '-' ? ql::closest_word(word, names) : "";
+  return UsageError("fsg " + spec.name + ": unknown option '" + arg + "'" +
+                    (near.empty() ? " (try --help)" : " (did you mean '--" + near + "'?)"));
+}
+
+// Words of `text` filled into lines of at most `width` columns, each line after
+// the first starting with `indent`.
+std::string wrap(const std::string& text, std::size_t first_column, std::size_t indent, std::size_t width) {
+  std::istringstream words(text);
+  std::string word, out;
+  std::size_t column = first_column;
+  bool line_start = true;
+  while (words >> word) {
+    if (!line_start && column + 1 + word.size() > width) {
+      out += "\n" + std::string(indent, ' ');
+      column = indent;
+      line_start = true;
+    }
+    if (!line_start) out += ' ', ++column;
+    out += word;
+    column += word.size();
+    line_start = false;
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string first_sentence(const std::string& summary) {
+  std::string joined;
+  for (char c : summary) joined += c == '\n' ? ' ' : c;
+  // A sentence ends at ". " (or the end); "e.g. " and "i.e. " do not end one.
+  for (std::size_t i = joined.find(". "); i != std::string::npos; i = joined.find(". ", i + 1)) {
+    const bool abbreviation = (i >= 3 && joined.compare(i - 3, 3, "e.g") == 0) || (i >= 3 && joined.compare(i - 3, 3, "i.e") == 0);
+    if (!abbreviation) return joined.substr(0, i + 1);
+  }
+  return joined;
+}
+
+std::string usage_text(const std::vector<CommandSpec>& commands) {
+  std::ostringstream out;
+  out << "usage: fsg COMMAND [ARGS]   (fsg help COMMAND or fsg COMMAND --help for details)\n\ncommands:\n";
+  for (const CommandSpec& c : commands) {
+    const std::size_t column = 12;
+    out << "  " << c.name << std::string(c.name.size() + 2 < column ? column - 2 - c.name.size() : 1, ' ')
+        << wrap(first_sentence(c.summary), column, column, 88) << "\n";
+  }
+  out << "\nExit codes: 0 success, 1 failure (input, database, query, output), 2 usage (docs/cli.md).\n";
+  return out.str();
+}
 
 std::string help_text(const CommandSpec& spec) {
   std::ostringstream out;
@@ -26,7 +83,8 @@ std::string help_text(const CommandSpec& spec) {
       std::string left = "  ";
       left += o.short_name ? std::string("-") + o.short_name + ", " : "    ";
       left += "--" + o.name + (o.value_name.empty() ? "" : " " + o.value_name);
-      out << left << std::string(left.size() < 30 ? 30 - left.size() : 1, ' ') << o.help << "\n";
+      out << left << std::string(left.size() < 30 ? 30 - left.size() : 1, ' ') << o.help
+          << (o.required ? " (required)" : "") << "\n";
     }
   }
   out << "  -h, --help                  show this help\n";
@@ -65,10 +123,10 @@ std::optional<Args> Args::parse(const CommandSpec& spec, const std::vector<std::
       }
       opt = find_option(spec, name, 0);
     } else {
-      if (arg.size() != 2) throw UsageError("fsg " + spec.name + ": unknown option '" + arg + "' (try --help)");
+      if (arg.size() != 2) throw unknown_option(spec, arg);
       opt = find_option(spec, "", arg[1]);
     }
-    if (!opt) throw UsageError("fsg " + spec.name + ": unknown option '" + arg + "' (try --help)");
+    if (!opt) throw unknown_option(spec, arg);
     if (opt->value_name.empty()) {
       if (has_value) throw UsageError("fsg " + spec.name + ": --" + opt->name + " takes no value");
       a.flags_.insert(opt->name);
@@ -83,6 +141,9 @@ std::optional<Args> Args::parse(const CommandSpec& spec, const std::vector<std::
   }
   if (a.positionals_.size() < spec.min_positionals || a.positionals_.size() > spec.max_positionals)
     throw UsageError("usage: fsg " + spec.name + " " + spec.synopsis + " (try --help)");
+  for (const OptionSpec& o : spec.options)
+    if (o.required && !a.has(o.name))
+      throw UsageError("fsg " + spec.name + ": --" + o.name + " " + o.value_name + " is required (try --help)");
   return a;
 }
 

@@ -26,12 +26,16 @@ struct OptionSpec {
   std::string value_name;  // empty: a flag
   std::string help;
   char short_name{0};
+  bool required{false};  // Args::parse refuses a command line without it
 };
 
 struct CommandSpec {
   std::string name;
-  std::string synopsis;  // "DB FILE... [--format F]"
-  std::string summary;
+  // "DB FILE... [--format F]": optional options in brackets; an unbracketed
+  // option is a required one (a test checks this against OptionSpec::required,
+  // or the option's help saying when it is required).
+  std::string synopsis;
+  std::string summary;  // the first sentence is the command's line in `fsg --help`
   std::vector<OptionSpec> options;
   std::size_t min_positionals{0};
   std::size_t max_positionals{0};  // SIZE_MAX: unbounded
@@ -43,6 +47,7 @@ class Args {
   // Returns std::nullopt when --help was asked (help already printed).
   static std::optional<Args> parse(const CommandSpec& spec, const std::vector<std::string>& argv);
 
+  const std::string& command() const { return command_; }
   const std::vector<std::string>& positionals() const { return positionals_; }
   const std::string& positional(std::size_t i) const { return positionals_.at(i); }
   bool has(const std::string& name) const { return flags_.count(name) || values_.count(name); }
@@ -58,6 +63,11 @@ class Args {
   std::string command_;
 };
 
+// `fsg CMD --help` / `fsg help CMD`.
 std::string help_text(const CommandSpec& spec);
+// `fsg --help`: every command with the first sentence of its summary, wrapped.
+std::string usage_text(const std::vector<CommandSpec>& commands);
+// The first sentence of a summary, its line breaks joined.
+std::string first_sentence(const std::string& summary);
 
 }  // namespace fsg::cli

@@ -1,4 +1,4 @@
-// `fsg eval DB --scene S --gt GT.json [--json]`: the paper's retrieval protocol
+// `fsg eval DB --gt GT.json [--scene S] [--json]`: the paper's retrieval protocol
 // (docs/evaluation.md) for a stored scene against a ground-truth graph.
 #include "cli/command.h"
 #include "cli/common.h"
@@ -12,8 +12,12 @@
 namespace fsg::cli {
 namespace {
 
+// Every rate in --json is a percentage, named so in its key (null when there is nothing to count).
+nlohmann::json percent_or_null(std::size_t total, double percent) {
+  return total ? nlohmann::json(percent) : nlohmann::json(nullptr);
+}
 nlohmann::json recall_json(const eval::Recall& r) {
-  return {{"recall", r.percent()}, {"hits", r.hits}, {"total", r.total}};
+  return {{"recall_percent", percent_or_null(r.total, r.percent())}, {"hits", r.hits}, {"total", r.total}};
 }
 
 std::string row(const std::string& name, const eval::Recall& r) {
@@ -40,15 +44,14 @@ Command eval_command() {
                    "protocol: node recall (objects, carriers, units, tabletop, overall) and triplet\n"
                    "recall (hierarchical, tabletop, overall), one-to-one Hungarian matching; plus\n"
                    "false nodes and the wrong-parent rate of matched units. See docs/evaluation.md.",
-                   {{"gt", "FILE", "ground truth (fsg-graph JSON, e.g. a synthetic sequence's gt.json)"},
+                   {{"gt", "FILE", "ground truth (fsg-graph JSON, e.g. a synthetic sequence's gt.json)", 0, true},
                     {"scene", "NAME|ID", "the stored scene (default: the only one)"},
-                    {"json", "", "print a JSON object instead of the table"},
+                    {"json", "", "print a JSON object instead of the table (rates in percent)"},
                     {"confirmed-only", "", "count only confirmed predicted edges"}},
                    1,
                    1};
   return {spec, [](const Args& a) {
-            const auto gt_path = a.value("gt");
-            if (!gt_path) throw UsageError("fsg eval: --gt GT.json is required");
+            const auto gt_path = a.value("gt");  // required: Args::parse checked it
             Store store = open_store_for_reading(a.positional(0));
             const Scene scene = resolve_scene(store, a.value("scene"));
             const SceneGraph predicted = store.read_scene_graph(scene.id, false);
@@ -79,7 +82,7 @@ Command eval_command() {
                     {"predicted_triplets", r.predicted_triplets},
                     {"matched_units", r.matched_units},
                     {"wrong_parent_units", r.wrong_parent_units},
-                    {"wrong_parent_rate", r.wrong_parent_rate()},
+                    {"wrong_parent_percent", percent_or_null(r.matched_units, 100.0 * r.wrong_parent_rate())},
                     {"matched_triplets", recall_json(r.matched_triplets)}}}};
               print_json(j);
               return kExitOk;

@@ -1,6 +1,7 @@
 // `fsg export`.
 #include "cli/command.h"
 #include "cli/common.h"
+#include "cli/graphviz.h"
 #include "storage/interchange/exporters.h"
 #include "storage/interchange/graph_json.h"
 
@@ -11,34 +12,42 @@ namespace fsg::cli {
 
 Command export_command() {
   CommandSpec spec{"export",
-                   "DB --scene S --format json|dot|ply -o OUT",
+                   "DB [--scene S] [--format json|dot|svg|png|ply] [-o OUT] [--geometry]",
                    "Export one scene: json (the fsg interchange format, re-importable), dot\n"
-                   "(Graphviz picture of the hierarchy) or ply (node points coloured by role).",
+                   "(Graphviz text of the hierarchy: each object a cluster with its parts), svg or\n"
+                   "png (that picture rendered by Graphviz's dot, which must be installed) or ply\n"
+                   "(node points coloured by role).",
                    {{"scene", "S", "scene name or id (default: the only scene)"},
-                    {"format", "FMT", "json, dot or ply (default: json)"},
+                    {"format", "FMT", "json, dot, svg, png or ply (default: json)"},
                     {"output", "OUT", "output file; - for standard output (default: -)", 'o'},
                     {"geometry", "", "json: include node points"}},
                    1,
                    1};
   return {spec, [](const Args& a) {
             const std::string format = a.value_or("format", "json");
-            if (format != "json" && format != "dot" && format != "ply")
-              throw UsageError("fsg export: unknown --format '" + format + "' (expected json, dot or ply)");
+            const bool picture = format == "svg" || format == "png";
+            if (format != "json" && format != "dot" && format != "ply" && !picture)
+              throw UsageError("fsg export: unknown --format '" + format + "' (expected json, dot, svg, png or ply)");
             Store store = open_store_for_reading(a.positional(0));
             const Scene scene = resolve_scene(store, a.value("scene"));
             const bool geometry = format == "ply" || a.has("geometry");
             const SceneGraph g = store.read_scene_graph(scene.id, geometry);
-            const std::string text = format == "json" ? write_graph_json({g}, geometry)
-                                     : format == "dot" ? export_dot(g)
-                                                       : export_ply(g);
             const std::string out = a.value_or("output", "-");
-            if (out == "-") {
-              std::cout << text;
+            if (picture) {
+              render_with_graphviz(export_dot(g), format, out);
             } else {
+              const std::string text = format == "json" ? write_graph_json({g}, geometry)
+                                       : format == "dot" ? export_dot(g)
+                                                         : export_ply(g);
+              if (out == "-") {
+                std::cout << text;
+                return kExitOk;
+              }
               std::ofstream f(out, std::ios::binary);
               if (!f || !(f << text) || !f.flush()) throw StoreError(StoreError::Kind::Io, "cannot write '" + out + "'");
-              std::cerr << "exported scene '" << scene.name << "' (" << g.nodes.size() << " nodes) to " << out << "\n";
             }
+            if (out != "-")
+              std::cerr << "exported scene '" << scene.name << "' (" << g.nodes.size() << " nodes) to " << out << "\n";
             return kExitOk;
           }};
 }

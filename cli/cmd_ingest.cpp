@@ -1,47 +1,13 @@
 // `fsg ingest`: build a scene graph from a posed RGB-D sequence with detections.
 #include "cli/command.h"
 #include "cli/common.h"
+#include "cli/progress.h"
 #include "ingest/pipeline/ingest_run.h"
 
-#include <unistd.h>
-
-#include <cstdio>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 
 namespace fsg::cli {
-
-namespace {
-
-// One status line: a bar on a terminal (redrawn in place), plain lines otherwise.
-class ProgressPrinter {
- public:
-  ProgressPrinter() : tty_(isatty(fileno(stderr)) != 0) {}
-  void operator()(const IngestProgress& p) {
-    const bool last = p.frames_done == p.frames_total;
-    std::ostringstream s;
-    s << "frames " << p.frames_done << "/" << p.frames_total << "  nodes " << p.nodes << "  edges " << p.edges
-      << "  " << std::fixed << std::setprecision(1) << p.fps << " fps";
-    if (tty_) {
-      const int width = 30;
-      const int filled = p.frames_total ? static_cast<int>(width * p.frames_done / p.frames_total) : width;
-      std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
-                << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << s.str() << "\x1b[K";
-      if (last) std::cerr << "\n";
-    } else if (last || p.frames_done >= next_) {
-      std::cerr << s.str() << "\n";
-      next_ = p.frames_done + std::max<std::size_t>(1, p.frames_total / 10);
-    }
-    std::cerr.flush();
-  }
-
- private:
-  bool tty_;
-  std::size_t next_{0};
-};
-
-}  // namespace
 
 Command ingest_command() {
   CommandSpec spec{"ingest",

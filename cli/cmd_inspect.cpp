@@ -38,12 +38,15 @@ std::string node_ref(const Store& store, NodeId id) {
 }  // namespace
 
 Command scenes_command() {
-  CommandSpec spec{"scenes", "DB [--json]", "List the scenes in DB with their node and edge counts.",
-                   {{"json", "", "print JSON"}}, 1, 1};
+  CommandSpec spec{"scenes", "DB [--format F | --json]", "List the scenes in DB with their node and edge counts.",
+                   {{"format", "F", "table (default), box, markdown, csv, tsv or json"},
+                    {"json", "", "same as --format json"}},
+                   1, 1};
   return {spec, [](const Args& a) {
+            const ql::OutputMode mode = output_mode(a, ql::OutputMode::Table);
             Store store = open_store_for_reading(a.positional(0));
             const StoreStats st = store.stats();
-            if (a.has("json")) {
+            if (mode == ql::OutputMode::Json) {
               json rows = json::array();
               for (const SceneStats& s : st.scenes) {
                 const Scene sc = *store.find_scene(s.scene_id);
@@ -53,10 +56,15 @@ Command scenes_command() {
               print_json(rows);
               return kExitOk;
             }
-            if (st.scenes.empty()) std::cout << "(no scenes)\n";
+            if (st.scenes.empty() && !ql::machine_readable(mode)) {
+              std::cout << "(no scenes)\n";
+              return kExitOk;
+            }
+            ql::TextTable t{{"id", "name", "nodes", "edges", "source"}, {}};
             for (const SceneStats& s : st.scenes)
-              std::cout << std::setw(4) << s.scene_id << "  " << std::left << std::setw(24) << s.name << std::right
-                        << std::setw(7) << s.nodes << " nodes " << std::setw(6) << s.edges << " edges\n";
+              t.rows.push_back({std::to_string(s.scene_id), s.name, std::to_string(s.nodes), std::to_string(s.edges),
+                                store.find_scene(s.scene_id)->source});
+            std::cout << ql::render_table(t, mode);
             return kExitOk;
           }};
 }

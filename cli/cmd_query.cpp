@@ -1,5 +1,6 @@
-// `fsg query DB "QUERY" [--scene S] [--json] [--limit N]`: one FSGQL statement.
+// `fsg query DB "QUERY" [--scene S] [--format F] [--limit N]`: one FSGQL statement.
 #include "cli/command.h"
+#include "cli/common.h"
 #include "fsg/query.h"
 #include "query/format.h"
 
@@ -9,33 +10,47 @@ namespace fsg::cli {
 
 Command query_command() {
   CommandSpec spec{"query",
-                   "DB \"QUERY\" [--scene S] [--json] [--limit N]",
-                   "Run one query (docs/query-language.md) against DB and print the rows\n"
-                   "(a table, or JSON with --json). A malformed query exits with 1 and a caret message.",
+                   "DB \"QUERY\" [--scene S] [--format F | --json] [--limit N]",
+                   "Run one query (docs/query-language.md) against DB and print the rows: an\n"
+                   "aligned table, or box, markdown, csv, tsv or json with --format. A malformed\n"
+                   "query, or a scene that is not in DB, exits with 1 and a message on stderr.",
                    {{"scene", "S", "scene (name or id) when the query has no `in scene`"},
-                    {"json", "", "print {\"rows\": [...], \"note\": ...}"},
-                    {"limit", "N", "print at most N rows"}},
+                    {"format", "F", "table (default), box, markdown, csv, tsv or json"},
+                    {"json", "", "same as --format json: {\"rows\": [...], \"note\": ...}"},
+                    {"limit", "N", "print at most N rows (0: none, only the count)"}},
                    2,
                    2};
   return {spec, [](const Args& a) {
-            const ql::Database db = ql::Database::open(a.positional(0));
-            if (!db.ok()) {
-              std::cerr << "fsg query: " << db.error() << "\n";
-              return kExitFailure;
+            const ql::OutputMode mode = output_mode(a, ql::OutputMode::Table);
+            std::optional<std::size_t> limit;
+            if (a.value("limit")) {
+              const long long n = a.int_or("limit", 0);
+              if (n < 0) throw UsageError("fsg query: --limit must be >= 0");
+              limit = static_cast<std::size_t>(n);
             }
+            require_database_file(a.positional(0));
+            const ql::Database db = ql::Database::open(a.positional(0));
+            if (!db.ok()) throw CommandError(db.error());
             ql::Connection conn = db.connect();
             ql::QueryOptions options;
-            options.scene = a.value("scene");
-            const long long limit = a.int_or("limit", 0);
-            if (limit < 0) throw UsageError("fsg query: --limit must be >= 0");
-            options.limit = static_cast<std::size_t>(limit);
+            if (const auto scene = a.value("scene")) {
+              if (!conn.use_scene(*scene)) throw CommandError(missing_scene_message(*scene, conn.scenes()));
+              options.scene = *scene;
+            }
+            options.limit = limit;
             const ql::Result r = conn.execute(a.positional(1), options);
             if (!r.ok()) {
-              if (a.has("json")) std::cout << ql::format_json(r);
-              std::cerr << "fsg query: " << r.error() << "\n";
-              return kExitFailure;
+              if (mode == ql::OutputMode::Json) std::cout << ql::format_json(r);
+              throw CommandError(r.error() + scene_choice_hint(r.error(), "--scene NAME"));
             }
-            std::cout << (a.has("json") ? ql::format_json(r) : ql::format_table(r));
+            // An unknown scene named by the statement (`in scene "x"`) fails too.
+            if (r.scene().empty() || !conn.use_scene(r.scene())) {
+              if (mode == ql::OutputMode::Json) std::cout << ql::format_json(r);
+              throw CommandError(r.note());
+            }
+            std::cout << ql::format_result(r, mode);
+            if (ql::machine_readable(mode) && mode != ql::OutputMode::Json && !r.note().empty())
+              std::cerr << "note: " << r.note() << "\n";
             return kExitOk;
           }};
 }

@@ -67,13 +67,13 @@ int run_project(const Args& a) {
 
 Command synth_command() {
   CommandSpec spec{"synth",
-                   "OUT --scene KIND --seed N [--frames F] [--width W --height H] [--noise clean] [--set K=V,...]\n"
+                   "OUT [--scene KIND] [--seed N] [--frames F] [--width W --height H] [--noise clean] [--set K=V,...]\n"
                    "       fsg synth project SEQ --annotations BOXES.json --out OUT [--overlay PNG --overlay-frame ID]",
                    "Render a procedural indoor scene (kitchen, bedroom, tabletop) into an fsg-sequence\n"
                    "folder with simulated detections and the ground-truth graph gt.json; or, with\n"
                    "`project`, make detections for a real 7-Scenes sequence from 3D box annotations.\n"
                    "Noise model knobs: docs/simulator.md.",
-                   {{"scene", "KIND", "kitchen, bedroom or tabletop"},
+                   {{"scene", "KIND", "kitchen (default), bedroom or tabletop"},
                     {"seed", "N", "random seed (same seed: byte-identical output); default 1"},
                     {"frames", "F", "number of frames; default 30"},
                     {"width", "W", "image width; default 320"},
@@ -81,8 +81,8 @@ Command synth_command() {
                     {"noise", "MODE", "default or clean (perfect detections and depth)"},
                     {"set", "K=V,...", "override noise-model knobs"},
                     {"threads", "T", "rendering threads; default 1"},
-                    {"annotations", "FILE", "project: 3D box annotations (docs/simulator.md)"},
-                    {"out", "DIR", "project: output fsg-sequence folder"},
+                    {"annotations", "FILE", "project: 3D box annotations (docs/simulator.md); required with project"},
+                    {"out", "DIR", "project: output fsg-sequence folder; required with project"},
                     {"every", "K", "project: use every K-th frame; default 1"},
                     {"overlay", "PNG", "write a detection overlay (masks, boxes) of one frame"},
                     {"overlay-frame", "ID", "the frame id of the overlay (e.g. 000003)"}},

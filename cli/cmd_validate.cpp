@@ -1,5 +1,6 @@
 // `fsg validate SEQ`: checks a sequence folder against the input contract.
 #include "cli/command.h"
+#include "cli/common.h"
 #include "ingest/sequence/sequence_reader.h"
 #include "storage/interchange/graph_json.h"
 
@@ -9,21 +10,24 @@ namespace fsg::cli {
 
 Command validate_command() {
   CommandSpec spec{"validate",
-                   "SEQ [--detections DIR]",
+                   "SEQ [--detections DIR] [--json]",
                    "Check a sequence folder (fsg-sequence or 7-Scenes layout): every frame's images,\n"
                    "pose and detections, and its ground-truth graph. Prints OK, or one problem per\n"
                    "bad frame and exits 1.",
-                   {{"detections", "DIR", "7-Scenes layout: folder of <frame id>.json detection files"}},
+                   {{"detections", "DIR", "7-Scenes layout: folder of <frame id>.json detection files"},
+                    {"json", "", "print {\"ok\", \"problems\": [...], ...} (exit code as without it)"}},
                    1,
                    1};
   return {spec, [](const Args& a) {
             ReadOptions o;
             o.detections_folder = a.value_or("detections", "");
+            const bool json = a.has("json");
             std::unique_ptr<SequenceReader> reader;
             try {
               reader = SequenceReader::open(a.positional(0), o);
             } catch (const SequenceError& e) {
-              std::cout << e.what() << "\n";
+              if (json) print_json({{"sequence", a.positional(0)}, {"ok", false}, {"problems", {e.what()}}});
+              else std::cout << e.what() << "\n";
               return kExitFailure;
             }
             std::vector<std::string> problems = reader->validate();
@@ -35,6 +39,18 @@ Command validate_command() {
               }
             }
             const SequenceInfo& info = reader->info();
+            if (json) {
+              print_json({{"sequence", a.positional(0)},
+                          {"ok", problems.empty()},
+                          {"name", info.name},
+                          {"format", info.format},
+                          {"format_version", info.format_version},
+                          {"frames", info.frame_count},
+                          {"width", info.intrinsics.width},
+                          {"height", info.intrinsics.height},
+                          {"problems", problems}});
+              return problems.empty() ? kExitOk : kExitFailure;
+            }
             if (problems.empty()) {
               std::cout << "OK: " << info.name << " (" << info.format << " v" << info.format_version << ", "
                         << info.frame_count << " frames, " << info.intrinsics.width << "x" << info.intrinsics.height

@@ -1,10 +1,20 @@
 #include "cli/common.h"
 
+#include <filesystem>
 #include <iostream>
 
 namespace fsg::cli {
 
+void require_database_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw StoreError(StoreError::Kind::NotFound, "no database at '" + path + "' (make one with `fsg init " + path +
+                                                     "`, `fsg import " + path + " FILE` or `fsg ingest " + path +
+                                                     " SEQ`)");
+}
+
 Store open_store_for_reading(const std::string& path) {
+  require_database_file(path);
   OpenOptions o;
   o.mode = OpenOptions::Mode::ReadOnly;
   try {
@@ -35,8 +45,9 @@ Scene resolve_scene(const Store& store, const std::optional<std::string>& ref) {
   if (all.empty()) throw StoreError(StoreError::Kind::NotFound, "'" + store.path() + "' has no scenes");
   std::string names;
   for (const Scene& s : all) names += (names.empty() ? "" : ", ") + s.name;
-  throw UsageError("'" + store.path() + "' has " + std::to_string(all.size()) + " scenes; pick one with --scene (" +
-                   names + ")");
+  // Exit 1, not 2: the command line is well-formed, the database decides (docs/cli.md).
+  throw CommandError("'" + store.path() + "' has " + std::to_string(all.size()) + " scenes; pick one with --scene (" +
+                     names + ")");
 }
 
 Node resolve_node(const Store& store, const std::string& ref, const std::optional<Scene>& scene) {
@@ -54,8 +65,29 @@ Node resolve_node(const Store& store, const std::string& ref, const std::optiona
     throw StoreError(StoreError::Kind::NotFound,
                      "no node '" + ref + "'" + (scene ? " in scene '" + scene->name + "'" : std::string()) +
                          " (use a numeric id or an external id)");
-  throw UsageError("node '" + ref + "' is ambiguous: it is an external id in " + std::to_string(found.size()) +
+  throw CommandError("node '" + ref + "' is ambiguous: it is an external id in " + std::to_string(found.size()) +
                    " scenes; pick one with --scene");
+}
+
+std::string missing_scene_message(const std::string& wanted, const std::vector<std::string>& scenes) {
+  std::string list;
+  for (const std::string& n : scenes) list += (list.empty() ? "" : ", ") + n;
+  return "no scene '" + wanted + "' in the database (scenes: " + (list.empty() ? "none" : list) + ")";
+}
+
+std::string scene_choice_hint(const std::string& error, const std::string& how) {
+  const bool choose = error.rfind("the database holds ", 0) == 0 && error.find("choose one with") != std::string::npos;
+  return choose ? " or " + how : "";
+}
+
+ql::OutputMode output_mode(const Args& a, ql::OutputMode fallback) {
+  const auto f = a.value("format");
+  if (!f) return a.has("json") ? ql::OutputMode::Json : fallback;
+  const auto m = ql::parse_output_mode(*f);
+  if (!m) throw UsageError("fsg " + a.command() + ": unknown --format '" + *f + "' (expected " + ql::output_mode_list() + ")");
+  if (a.has("json") && *m != ql::OutputMode::Json)
+    throw UsageError("fsg " + a.command() + ": --json and --format " + *f + " contradict each other");
+  return *m;
 }
 
 nlohmann::json vec_json(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }

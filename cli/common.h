@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cli/args.h"
+#include "query/text_table.h"
 #include "storage/store.h"
 
 #include <nlohmann/json.hpp>
@@ -11,6 +12,14 @@
 
 namespace fsg::cli {
 
+// A failure the command reports as "fsg CMD: MESSAGE" with exit code 1.
+class CommandError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws StoreError NotFound, with a hint how to make one, when `path` does not exist.
+void require_database_file(const std::string& path);
 Store open_store_for_reading(const std::string& path);
 Store open_store_for_writing(const std::string& path);
 
@@ -20,6 +29,15 @@ Scene resolve_scene(const Store& store, const std::optional<std::string>& name_o
 // A node reference: the store's numeric id, or an external id (searched in
 // `scene` when given, else in every scene; ambiguous references are errors).
 Node resolve_node(const Store& store, const std::string& ref, const std::optional<Scene>& scene);
+
+// "no scene 'x' in the database (scenes: a, b)".
+std::string missing_scene_message(const std::string& wanted, const std::vector<std::string>& scenes);
+// For the query library's "the database holds N scenes ...; choose one with
+// `in scene "NAME"`": the CLI's own way to choose one (e.g. "--scene NAME"), else "".
+std::string scene_choice_hint(const std::string& error, const std::string& how);
+
+// --format F (or --json, the same as --format json) of a read command.
+ql::OutputMode output_mode(const Args& a, ql::OutputMode fallback);
 
 nlohmann::json vec_json(const Eigen::Vector3d& v);
 void print_json(const nlohmann::json& j);

@@ -1,5 +1,7 @@
 // The `fsg` executable: dispatches to subcommands. Exit codes: docs/cli.md.
 #include "cli/command.h"
+#include "cli/stdout_check.h"
+#include "query/errors.h"
 #include "storage/interchange/graph_json.h"
 #include "storage/store.h"
 
@@ -29,12 +31,40 @@ const std::vector<Command>& commands() {
   return all;
 }
 
-void print_usage(std::ostream& out) {
-  out << "usage: fsg COMMAND [ARGS]   (fsg COMMAND --help for details)\n\ncommands:\n";
-  for (const Command& c : commands()) {
-    const std::string first_line = c.spec.summary.substr(0, c.spec.summary.find('\n'));
-    out << "  " << c.spec.name << std::string(c.spec.name.size() < 10 ? 10 - c.spec.name.size() : 1, ' ')
-        << first_line << "\n";
+std::vector<CommandSpec> specs() {
+  std::vector<CommandSpec> out;
+  for (const Command& c : commands()) out.push_back(c.spec);
+  return out;
+}
+
+const Command* find_command(const std::string& name) {
+  for (const Command& c : commands())
+    if (c.spec.name == name) return &c;
+  return nullptr;
+}
+
+// "fsg: unknown command 'qurey' (did you mean 'query'?)" and the command list.
+int unknown_command(const std::string& name) {
+  std::vector<std::string> names;
+  for (const Command& c : commands()) names.push_back(c.spec.name);
+  const std::string near = fsg::ql::closest_word(name, names);
+  std::cerr << "fsg: unknown command '" << name << "'" << (near.empty() ? "" : " (did you mean '" + near + "'?)")
+            << "\n";
+  if (near.empty()) std::cerr << "\n" << usage_text(specs());
+  return kExitUsage;
+}
+
+int run(const Command& c, const std::vector<std::string>& args) {
+  try {
+    const auto parsed = Args::parse(c.spec, args);
+    if (!parsed) return kExitOk;  // --help
+    return c.run(*parsed);
+  } catch (const UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "fsg " << c.spec.name << ": " << e.what() << "\n";
+    return kExitFailure;
   }
 }
 
@@ -43,33 +73,30 @@ void print_usage(std::ostream& out) {
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
-    print_usage(std::cerr);
+    std::cerr << usage_text(specs());
     return kExitUsage;
   }
-  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    print_usage(std::cout);
-    return kExitOk;
-  }
-  if (args[0] == "--version") {
+  int code = kExitOk;
+  std::string name = "fsg";
+  if (args[0] == "--help" || args[0] == "-h" || (args[0] == "help" && args.size() == 1)) {
+    std::cout << usage_text(specs());
+  } else if (args[0] == "help") {  // fsg help COMMAND
+    const Command* c = find_command(args[1]);
+    if (!c) return unknown_command(args[1]);
+    if (args.size() > 2) {
+      std::cerr << "usage: fsg help [COMMAND]\n";
+      return kExitUsage;
+    }
+    std::cout << help_text(c->spec);
+  } else if (args[0] == "--version") {
     std::cout << "fsg 0.1.0 (schema " << fsg::Store::code_schema_version() << ", graph format "
               << fsg::kGraphFormatVersion << ")\n";
-    return kExitOk;
+  } else {
+    const Command* c = find_command(args[0]);
+    if (!c) return unknown_command(args[0]);
+    name = "fsg " + c->spec.name;
+    code = run(*c, {args.begin() + 1, args.end()});
   }
-  for (const Command& c : commands()) {
-    if (c.spec.name != args[0]) continue;
-    try {
-      const auto parsed = Args::parse(c.spec, {args.begin() + 1, args.end()});
-      if (!parsed) return kExitOk;  // --help
-      return c.run(*parsed);
-    } catch (const UsageError& e) {
-      std::cerr << e.what() << "\n";
-      return kExitUsage;
-    } catch (const std::exception& e) {
-      std::cerr << "fsg " << c.spec.name << ": " << e.what() << "\n";
-      return kExitFailure;
-    }
-  }
-  std::cerr << "fsg: unknown command '" << args[0] << "'\n";
-  print_usage(std::cerr);
-  return kExitUsage;
+  // Output that never reached its file (a full disk, a closed pipe) is a failure.
+  return check_stdout(name, code);
 }

@@ -488,7 +488,7 @@ void Mapper::load_state(const std::vector<std::uint8_t>& bytes, const std::funct
   StateReader r(bytes, "engine state");
   if (r.u32() != kStateMagic) throw std::invalid_argument("engine state: not an fsg engine snapshot");
   if (r.u32() != kStateVersion)
-    throw std::invalid_argument("engine state: snapshot from another fsg version (ingest again without --resume)");
+    throw std::invalid_argument("engine state: snapshot from another fsg version (start the ingest again from the first frame)");
   const bool with_points = r.u32() != 0;
   if (!with_points && !points) throw std::invalid_argument("engine state: snapshot without points needs a point source");
   Mapper fresh(config_, map_, K_, J_);

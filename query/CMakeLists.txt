@@ -18,6 +18,7 @@ add_library(fsg_query_core STATIC
   engine.cpp
   api.cpp
   format.cpp
+  text_table.cpp
 )
 target_include_directories(fsg_query_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/public>

@@ -38,6 +38,10 @@ Result Connection::execute(const std::string& statement, const QueryOptions& opt
   }
 }
 
+void Connection::interrupt() {
+  if (impl_ && impl_->engine) impl_->engine->interrupt();
+}
+
 bool Connection::use_scene(const std::string& name_or_id) {
   if (!impl_->engine) return false;
   try {

@@ -78,6 +78,7 @@ SceneContext* Engine::context_of_node(std::int64_t id) {
 }
 
 Result Engine::run(const std::string& text, const QueryOptions& options) {
+  interrupted_.store(false, std::memory_order_relaxed);  // an interrupt stops the statement running when it comes
   const ast::Statement st = parse_statement(text);
   const ast::StatementKind kind = st.kind == ast::StatementKind::Explain ? st.explained : st.kind;
   // Scene: the statement's, else the caller's, else the current one, else the only one.
@@ -98,7 +99,7 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
       std::string list;
       for (const Scene& s : all) list += (list.empty() ? "" : ", ") + s.name;
       throw QueryError(QueryError::Kind::Scene, "the database holds " + std::to_string(all.size()) + " scenes (" +
-                                                    list + "); choose one with `in scene \"NAME\"` or --scene");
+                                                    list + "); choose one with `in scene \"NAME\"`");
     }
     scene = all.front();
   }
@@ -108,13 +109,13 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
 
   const BoundChain chain =
       bind_chain(st.chain, st.answer ? &*st.answer : nullptr, ctx.data, matcher_, ctx.labels, text);
-  ExecutionResult ex = execute_chain(store_, ctx, chain);
+  ExecutionResult ex = execute_chain(store_, ctx, chain, &interrupted_);
   const std::size_t total = ex.rows.size();
   std::string note = ex.note;
   if (kind == ast::StatementKind::Count) ex.rows.clear();
-  if (options.limit > 0 && ex.rows.size() > options.limit) {
-    ex.rows.resize(options.limit);
-    note = "showing " + std::to_string(options.limit) + " of " + std::to_string(total) + " rows";
+  if (options.limit && ex.rows.size() > *options.limit) {
+    ex.rows.resize(*options.limit);
+    note = "showing " + std::to_string(*options.limit) + " of " + std::to_string(total) + " rows";
   }
   std::string plan;
   if (st.kind == ast::StatementKind::Explain) {

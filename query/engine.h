@@ -6,6 +6,7 @@
 #include "query/executor.h"
 #include "query/label_matcher.h"
 
+#include <atomic>
 #include <map>
 #include <memory>
 #include <string>
@@ -25,6 +26,8 @@ class Engine {
   SceneContext* context(const std::string& name_or_id);  // nullptr: no such scene
   SceneContext* context_of_node(std::int64_t id);
   void refresh() { contexts_.clear(); }
+  // Async-signal-safe: the running statement (if any) stops with "interrupted".
+  void interrupt() { interrupted_.store(true, std::memory_order_relaxed); }
   const Store& store() const { return store_; }
 
  private:
@@ -37,6 +40,8 @@ class Engine {
   const LabelMatcher& matcher_;
   std::string current_;
   std::map<SceneId, std::unique_ptr<SceneContext>> contexts_;
+  std::atomic<bool> interrupted_{false};
+  static_assert(std::atomic<bool>::is_always_lock_free, "interrupt() is called from signal handlers");
 };
 
 }  // namespace fsg::ql

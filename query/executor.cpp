@@ -41,11 +41,18 @@ void sort_unique(std::vector<Index>& v) {
   v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
+// Work spent by one statement (its references included) and the caller's
+// interrupt flag, checked with the work.
+struct Budget {
+  double work{0};
+  const std::atomic<bool>* stop{nullptr};
+};
+
 class Run {
  public:
   Run(const Store& store, SceneContext& ctx, const BoundChain& chain, int depth, std::vector<std::string>& trace,
-      double& work)
-      : store_(store), ctx_(ctx), s_(ctx.data), chain_(chain), depth_(depth), trace_(trace), work_(work),
+      Budget& budget)
+      : store_(store), ctx_(ctx), s_(ctx.data), chain_(chain), depth_(depth), trace_(trace), budget_(budget),
         n_(static_cast<int>(chain.terms.size())), terms_(chain.terms.size()), sets_(chain.terms.size()),
         pairs_(chain.terms.size() > 0 ? chain.terms.size() - 1 : 0), group_cache_(pairs_.size()) {
     up_ = s_.scene.up.norm() > 1e-9 ? Eigen::Vector3d(s_.scene.up.normalized()) : Eigen::Vector3d(0, 0, 1);
@@ -199,9 +206,11 @@ class Run {
   const std::vector<Index>& set(int i) const { return sets_[static_cast<std::size_t>(i)]; }
   void log(const std::string& line) { trace_.push_back(std::string(static_cast<std::size_t>(2 * depth_), ' ') + line); }
   void spend(double units) {
-    work_ += units;
-    if (work_ > kWorkBudget)
+    budget_.work += units;
+    if (budget_.work > kWorkBudget)
       throw QueryError(QueryError::Kind::Semantic, "query too expensive: more than 2e8 tests (narrow a term)");
+    if (budget_.stop && budget_.stop->load(std::memory_order_relaxed))
+      throw QueryError(QueryError::Kind::Interrupted, "interrupted");
   }
 
   Index prev_index(const Row& row) const { return s_.by_id.at(row.path.back().id); }
@@ -335,7 +344,7 @@ class Run {
     AtomState& st = atoms_[&p];
     if (st.evaluated) return st;
     st.evaluated = true;
-    Run sub(store_, ctx_, *p.reference, depth_ + 1, trace_, work_);
+    Run sub(store_, ctx_, *p.reference, depth_ + 1, trace_, budget_);
     log("reference of " + quoted(p.source->text) + ":");
     sub.execute();
     st.refs = sub.answers();
@@ -652,7 +661,7 @@ class Run {
   const BoundChain& chain_;
   int depth_;
   std::vector<std::string>& trace_;
-  double& work_;
+  Budget& budget_;
   int n_;
   Eigen::Vector3d up_;
   SeedChoice seed_;
@@ -707,10 +716,12 @@ Row make_row(const SceneData& s, Index x) {
   return r;
 }
 
-ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain) {
+ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain,
+                              const std::atomic<bool>* stop) {
   ExecutionResult out;
-  double work = 0;
-  Run run(store, ctx, chain, 0, out.trace, work);
+  Budget budget;
+  budget.stop = stop;
+  Run run(store, ctx, chain, 0, out.trace, budget);
   run.execute();
   out.rows = run.rows();
   if (out.rows.empty()) out.note = run.empty_note();

@@ -8,6 +8,7 @@
 #include "query/planner.h"
 #include "query/positions.h"
 
+#include <atomic>
 #include <map>
 #include <string>
 #include <unordered_map>
@@ -29,8 +30,10 @@ struct ExecutionResult {
 };
 
 // Runs `chain` (already bound against ctx.data). Throws QueryError on
-// resource limits (the work budget: a query may not test more than ~10^8 pairs).
-ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain);
+// resource limits (the work budget: a query may not test more than ~10^8 pairs),
+// and QueryError of kind Interrupted soon after `*stop` becomes true.
+ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain,
+                              const std::atomic<bool>* stop = nullptr);
 
 // The frame of a node as a parent (cameras, part children, scene centroid).
 const OrdinalFrame& node_frame(SceneContext& ctx, Index node);

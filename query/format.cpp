@@ -43,39 +43,80 @@ std::string node_name(std::int64_t id, const std::string& ext, bool shorten) {
   return shorten && ext.size() >= 32 ? ext.substr(0, 8) : ext;  // UUIDs: the first 8 hex digits
 }
 
-std::string format_table(const Result& r) {
-  if (!r.ok()) return "error: " + r.error() + "\n";
-  std::ostringstream o;
-  if (r.kind() == StatementKind::Count) {
-    o << r.count() << "\n";
-    if (!r.note().empty() && r.count() == 0) o << "note: " << r.note() << "\n";
-    return o.str();
-  }
-  if (!r.text().empty()) o << r.text();
-  if (r.kind() == StatementKind::Show) return o.str() + (r.note().empty() ? "" : "note: " + r.note() + "\n");
-  std::size_t w_id = 2, w_ext = 11, w_label = 5;
-  for (const Row& row : r.rows()) {
-    w_id = std::max(w_id, std::to_string(row.id).size());
-    w_ext = std::max(w_ext, row.external_id.size());
-    w_label = std::max(w_label, row.label.size());
-  }
-  if (!r.rows().empty()) {
-    o << std::left << std::setw(static_cast<int>(w_id)) << "id" << "  " << std::setw(static_cast<int>(w_ext))
-      << "external_id" << "  " << std::setw(static_cast<int>(w_label)) << "label" << "  " << std::setw(7) << "role"
-      << "  " << std::setw(20) << "centroid" << "  " << std::setw(5) << "conf" << "  path\n";
-    for (const Row& row : r.rows()) {
-      o << std::left << std::setw(static_cast<int>(w_id)) << row.id << "  " << std::setw(static_cast<int>(w_ext))
-        << (row.external_id.empty() ? "-" : row.external_id) << "  " << std::setw(static_cast<int>(w_label))
-        << row.label << "  " << std::setw(7) << row.role << "  " << std::setw(20)
-        << (fixed(row.centroid.x()) + " " + fixed(row.centroid.y()) + " " + fixed(row.centroid.z())) << "  "
-        << fixed(row.confidence, 3) << "  " << path_text(row, false) << (row.view_dependent ? "  (reference view)" : "")
-        << "\n";
-    }
-  }
-  o << "(" << r.total_rows() << (r.total_rows() == 1 ? " row" : " rows") << ")\n";
-  if (!r.note().empty()) o << "note: " << r.note() << "\n";
-  return o.str();
+namespace {
+
+std::string vec_cell(const Eigen::Vector3d& v) { return fixed(v.x()) + "," + fixed(v.y()) + "," + fixed(v.z()); }
+
+// One entry per row field: a new Row field is one more line here.
+struct Column {
+  const char* name;
+  bool in_table;  // shown by the aligned table (and box, markdown); CSV/TSV show every column
+  std::string (*cell)(const Row&);
+};
+const std::vector<Column>& result_columns() {
+  static const std::vector<Column> all = {
+      {"id", true, [](const Row& r) { return std::to_string(r.id); }},
+      {"external_id", true, [](const Row& r) { return r.external_id.empty() ? std::string("-") : r.external_id; }},
+      {"label", true, [](const Row& r) { return r.label; }},
+      {"role", true, [](const Row& r) { return r.role; }},
+      {"centroid", true, [](const Row& r) { return vec_cell(r.centroid); }},
+      {"box_min", false, [](const Row& r) { return vec_cell(r.box_min); }},
+      {"box_max", false, [](const Row& r) { return vec_cell(r.box_max); }},
+      {"score", false, [](const Row& r) { return fixed(r.score); }},
+      {"conf", true, [](const Row& r) { return fixed(r.confidence); }},
+      {"view_dependent", false, [](const Row& r) { return std::string(r.view_dependent ? "true" : "false"); }},
+      {"path", true,
+       [](const Row& r) {
+         std::string p = path_text(r, false);
+         while (!p.empty() && p.back() == ' ') p.pop_back();
+         return p;
+       }},
+  };
+  return all;
 }
+
+std::string footer(const Result& r) {
+  return "(" + std::to_string(r.total_rows()) + (r.total_rows() == 1 ? " row" : " rows") + ")\n" +
+         (r.note().empty() ? "" : "note: " + r.note() + "\n");
+}
+
+}  // namespace
+
+TextTable result_table(const Result& r, bool all_fields) {
+  TextTable t;
+  if (r.kind() == StatementKind::Count) {
+    t.columns = {"count"};
+    t.rows = {{std::to_string(r.count())}};
+    return t;
+  }
+  for (const Column& c : result_columns())
+    if (all_fields || c.in_table) t.columns.push_back(c.name);
+  for (const Row& row : r.rows()) {
+    std::vector<std::string> cells;
+    for (const Column& c : result_columns())
+      if (all_fields || c.in_table) cells.push_back(c.cell(row));
+    // The aligned table marks view-dependent rows after the path instead of a column.
+    if (!all_fields && row.view_dependent) cells.back() += "  (reference view)";
+    t.rows.push_back(std::move(cells));
+  }
+  return t;
+}
+
+std::string format_result(const Result& r, OutputMode mode, bool headers) {
+  if (mode == OutputMode::Json) return format_json(r);
+  if (!r.ok()) return "error: " + r.error() + "\n";
+  if (machine_readable(mode)) return render_table(result_table(r, true), mode, headers);
+  if (r.kind() == StatementKind::Count && mode == OutputMode::Table) {
+    return std::to_string(r.count()) + "\n" + (!r.note().empty() && r.count() == 0 ? "note: " + r.note() + "\n" : "");
+  }
+  std::string out = r.text();
+  if (r.kind() == StatementKind::Show) return out + (r.note().empty() ? "" : "note: " + r.note() + "\n");
+  const TextTable t = result_table(r, false);
+  if (!t.rows.empty()) out += render_table(t, mode, headers);
+  return out + (r.kind() == StatementKind::Count ? (r.note().empty() ? "" : "note: " + r.note() + "\n") : footer(r));
+}
+
+std::string format_table(const Result& r) { return format_result(r, OutputMode::Table, true); }
 
 std::string format_json(const Result& r) {
   nlohmann::json j;

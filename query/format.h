@@ -3,6 +3,7 @@
 #pragma once
 
 #include "fsg/query.h"
+#include "query/text_table.h"
 
 #include <string>
 
@@ -10,6 +11,17 @@ namespace fsg::ql {
 
 // Table (default CLI output): one line per row, then "(N rows)" and the note.
 std::string format_table(const Result& r);
+
+// The rows of a result as text cells, one column per row field (result_columns
+// in format.cpp is the one list of them). `all_fields`: every field (CSV, TSV);
+// else the columns the aligned table shows (no boxes, score, view flag).
+// Counts are one "count" cell. Vectors are "x,y,z" (no spaces: whitespace-cuttable).
+TextTable result_table(const Result& r, bool all_fields);
+
+// A result in any output mode. Table, Box and Markdown are for people: the text
+// of explain/show/path, "(N rows)" and the note come with them. Csv and Tsv hold
+// the cells only (the caller shows the note elsewhere); Json is format_json.
+std::string format_result(const Result& r, OutputMode mode, bool headers = true);
 // {"scene", "kind", "rows": [{id, external_id, label, role, centroid, box_min,
 // box_max, score, confidence, view_dependent, path: [...]}], "count", "note", "text"}
 std::string format_json(const Result& r);

@@ -14,6 +14,7 @@ add_library(fsg_storage STATIC
   store_graph.cpp
   interchange/graph_json.cpp
   interchange/exporters.cpp
+  interchange/dot_export.cpp
   interchange/scenefun3d.cpp
 )
 add_library(fsg::storage ALIAS fsg_storage)

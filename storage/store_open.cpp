@@ -65,7 +65,7 @@ Store Store::open(const std::string& path, const OpenOptions& options) {
   std::error_code ec;
   const bool exists = fs::exists(path, ec);
   if (!exists && options.mode != Mode::Create)
-    throw StoreError(K::NotFound, "no database at '" + path + "' (create one with `fsg init " + path + "`)");
+    throw StoreError(K::NotFound, "no database at '" + path + "'");
   if (exists && fs::is_directory(path, ec))
     throw StoreError(K::Io, "'" + path + "' is a directory, not an fsg database");
   if (exists) check_file_header(path);

@@ -153,7 +153,7 @@ TEST(StoreSchema, RefusesAFileWithAMangledHeader) {
 TEST(StoreSchema, MissingFileIsNotCreatedUnlessAsked) {
   TempDir tmp;
   const std::string path = tmp.path("absent.fsg");
-  EXPECT_EQ(open_error(path), "no database at '" + path + "' (create one with `fsg init " + path + "`)");
+  EXPECT_EQ(open_error(path), "no database at '" + path + "'");
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 

@@ -1,24 +1,11 @@
 #include "storage/interchange/exporters.h"
 
+#include <array>
 #include <map>
 #include <sstream>
 
 namespace fsg {
 namespace {
-
-// DOT string literal: escape quotes and backslashes, keep it on one line.
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n' || c == '\r') {
-      out += ' ';
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
 
 std::array<std::uint8_t, 3> role_colour(Role r) {
   switch (r) {
@@ -30,31 +17,6 @@ std::array<std::uint8_t, 3> role_colour(Role r) {
 }
 
 }  // namespace
-
-std::string export_dot(const SceneGraph& g) {
-  std::ostringstream out;
-  out << "digraph " << quoted(g.scene.name) << " {\n"
-      << "  rankdir=TB;\n  node [fontname=\"Helvetica\", fontsize=10];\n  edge [fontname=\"Helvetica\", fontsize=8];\n";
-  for (const Node& n : g.nodes) {
-    const char* shape = n.role == Role::Object ? "box" : n.role == Role::Carrier ? "box, style=rounded" : "ellipse";
-    const char* colour = n.role == Role::Object ? "#285ADC" : n.role == Role::Carrier ? "#28AA46" : "#DC3228";
-    // Two lines: the label, then role and id (\n is DOT's line break, kept unescaped).
-    const std::string first = quoted(n.label), second = quoted(std::string(to_string(n.role)) + " #" + std::to_string(n.id));
-    out << "  n" << n.id << " [label=" << first.substr(0, first.size() - 1) << "\\n" << second.substr(1)
-        << ", shape=" << shape << ", color=\"" << colour << "\"];\n";
-  }
-  for (const Edge& e : g.edges) {
-    std::ostringstream label;
-    label.precision(2);
-    label << e.relation << (e.relation.empty() ? "" : " ") << "p=" << std::fixed << e.posterior;
-    out << "  n" << e.parent_id << " -> n" << e.child_id << " [label=" << quoted(label.str());
-    if (e.kind == EdgeKind::Remote) out << ", style=dashed";
-    if (e.status == EdgeStatus::Provisional) out << ", color=gray";
-    out << "];\n";
-  }
-  out << "}\n";
-  return out.str();
-}
 
 std::string export_ply(const SceneGraph& g) {
   std::map<NodeId, const PointCloud*> clouds;

@@ -8,9 +8,10 @@
 
 namespace fsg {
 
-// A left-to-right picture: objects, carriers and units as differently shaped
-// boxes; part edges solid, remote edges dashed; provisional edges grey. Edges
-// are drawn parent -> child so the hierarchy reads top-down.
+// A top-down picture (dot_export.cpp): each object a cluster with its parts;
+// objects, carriers and units as differently shaped boxes; part edges solid,
+// remote edges dashed; provisional edges grey. Edges are drawn parent -> child.
+// Clusters are packed in rows so the rendering is about 1.6 times as wide as tall.
 std::string export_dot(const SceneGraph& graph);
 
 // ASCII PLY of every node's points (or, for nodes without points, its box

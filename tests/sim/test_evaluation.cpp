@@ -180,13 +180,13 @@ TEST(EvalCli, JsonReportOfGroundTruthAgainstItself) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* k : {"objects", "carriers", "units", "tabletop", "overall"}) {
-    EXPECT_EQ(j["nodes"][k]["recall"], 100.0) << k;
+    EXPECT_EQ(j["nodes"][k]["recall_percent"], 100.0) << k;
     EXPECT_EQ(j["nodes"][k]["hits"], j["nodes"][k]["total"]) << k;
   }
   for (const char* k : {"hierarchical", "tabletop", "overall"}) EXPECT_TRUE(j["triplets"].contains(k)) << k;
-  EXPECT_EQ(j["triplets"]["overall"]["recall"], 100.0);
+  EXPECT_EQ(j["triplets"]["overall"]["recall_percent"], 100.0);
   EXPECT_EQ(j["diagnostics"]["false_nodes"], 0);
-  EXPECT_EQ(j["diagnostics"]["matched_triplets"]["recall"], 100.0);
+  EXPECT_EQ(j["diagnostics"]["matched_triplets"]["recall_percent"], 100.0);
   EXPECT_EQ(j["label_similarity"], LabelSimilarity::shared().name());
   const auto table = test::run_fsg("eval '" + tmp.path("db") + "' --gt '" + tmp.path("s/gt.json") + "'");
   EXPECT_NE(table.out.find("  overall                100.0%"), std::string::npos) << table.out;

@@ -87,7 +87,7 @@ class Result {
 
 struct QueryOptions {
   std::optional<std::string> scene;  // used when the statement has no `in scene`
-  std::size_t limit{0};              // 0: all rows
+  std::optional<std::size_t> limit;  // keep at most this many rows (0: none); unset: all rows
 };
 
 class Connection {
@@ -97,6 +97,10 @@ class Connection {
   ~Connection();
 
   Result execute(const std::string& statement, const QueryOptions& options = {});
+  // Stops the statement running on this connection: execute() returns soon with
+  // the error "interrupted". Safe from another thread and from a signal handler
+  // (it sets one lock-free flag); no effect when no statement runs.
+  void interrupt();
 
   // The scene used when neither the statement nor the options name one.
   // Returns false (and keeps the old one) when no such scene exists.

@@ -1,0 +1,41 @@
+// The terminal side of `fsg repl`: libedit line editing with Tab completion, a
+// history file kept across sessions, and Ctrl-C.
+//
+// Ctrl-C: the SIGINT handler only sets a flag and asks the connection to stop
+// its statement (an atomic store). It calls nothing of libedit: while a line
+// is read the handler is installed without SA_RESTART, so the read() inside
+// libedit fails with EINTR, readline() returns, and the next readline() starts
+// from a fresh, empty line (no history search or half-typed text survives).
+#pragma once
+
+#include "fsg/query.h"
+
+#include <string>
+#include <vector>
+
+namespace fsg::cli {
+
+// $FSG_HISTORY when set (empty: no history file), else ~/.fsg_history ("" without $HOME).
+std::string history_file_path();
+
+class LineEditor {
+ public:
+  // Loads the history file (when there is one) and installs the SIGINT handler;
+  // Ctrl-C during a statement calls conn->interrupt().
+  LineEditor(std::string history_path, ql::Connection* conn);
+  ~LineEditor();  // restores the previous SIGINT handling
+  LineEditor(const LineEditor&) = delete;
+  LineEditor& operator=(const LineEditor&) = delete;
+
+  enum class Status { Line, Interrupted, End };
+  Status read(const std::string& prompt, std::string& line);
+  // Adds a line to the history and saves the history file.
+  void remember(const std::string& line);
+  void set_completions(std::vector<std::string> words);
+
+ private:
+  std::string history_path_;
+  bool warned_{false};
+};
+
+}  // namespace fsg::cli

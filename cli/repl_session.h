@@ -1,0 +1,65 @@
+// The REPL's state and its meta commands, independent of the terminal: the
+// same object runs a terminal session, a script on stdin and `.read FILE`.
+// Results go to the current output (standard output, `.output FILE`, or the
+// `.once FILE` of the next statement); errors go to standard error.
+#pragma once
+
+#include "cli/repl_input.h"
+#include "fsg/query.h"
+#include "query/text_table.h"
+#include "storage/store.h"
+
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fsg::cli {
+
+class ReplSession {
+ public:
+  // interactive: a person at a terminal (confirmations are printed, errors
+  // carry no line numbers, `.bail` does not end the session).
+  ReplSession(std::string db_path, ql::Connection conn, bool interactive);
+
+  enum class Next { Continue, Quit, Stop };  // Stop: `.bail on` and an error
+  // One item from a StatementReader, `source` naming its input for messages
+  // ("" for standard input or the terminal).
+  Next handle(const ReplItem& item, const std::string& source = "");
+  // Feeds a whole input (a script, a `.read` file) line by line.
+  Next run_lines(std::istream& in, const std::string& source);
+
+  // Statements and meta commands that failed so far (script mode exits 1 when any did).
+  std::size_t errors() const { return errors_; }
+  ql::Connection& connection() { return conn_; }
+  // Completion words: keywords, meta commands, scene names, labels and node refs.
+  std::vector<std::string> completion_words();
+
+ private:
+  Next meta(const std::string& line);
+  void run(const std::string& statement);
+  void error(const std::string& message, const std::string& source, int line_no);
+  void confirm(const std::string& message);
+  std::ostream& out();
+  std::string scene_for_introspection(const std::string& arg);
+  const Store& store();
+  bool set_output(const std::string& path, bool once);
+
+  std::string db_path_;
+  ql::Connection conn_;
+  bool interactive_;
+  ql::OutputMode mode_{ql::OutputMode::Table};
+  bool headers_{true};
+  bool timer_{false};
+  bool bail_{false};
+  std::size_t errors_{0};
+  int read_depth_{0};
+  std::unique_ptr<std::ofstream> output_;  // .output FILE
+  std::string output_path_;
+  std::unique_ptr<std::ofstream> once_;  // .once FILE: the next statement only
+  std::string once_path_;
+  std::optional<Store> store_;  // opened on first introspection
+};
+
+}  // namespace fsg::cli

@@ -2,6 +2,7 @@
 # tests can link the same code.
 add_library(fsg_cli STATIC
   args.cpp
+  command_list.cpp
   common.cpp
   stdout_check.cpp
   graphviz.cpp

@@ -28,4 +28,7 @@ Command query_command();  // cmd_query.cpp
 Command repl_command();   // cmd_repl.cpp
 Command eval_command();
 
+// Every command, in `fsg --help` order (command_list.cpp).
+const std::vector<Command>& all_commands();
+
 }  // namespace fsg::cli

@@ -80,6 +80,7 @@ LineEditor::~LineEditor() {
 
 LineEditor::Status LineEditor::read(const std::string& prompt, std::string& line) {
   g_interrupted = 0;
+  std::cout.flush();  // libedit writes the prompt through stdio, after what std::cout holds
   install_handler(false);
   char* raw = readline(prompt.c_str());
   install_handler(true);

@@ -11,25 +11,7 @@ namespace {
 
 using namespace fsg::cli;
 
-const std::vector<Command>& commands() {
-  // One command per line keeps merges of new commands trivial.
-  static const std::vector<Command> all = {
-      init_command(),
-      import_command(),
-      export_command(),
-      scenes_command(),
-      stats_command(),
-      show_command(),
-      validate_command(),
-      label_command(),
-      synth_command(),
-      ingest_command(),
-      query_command(),
-      repl_command(),
-      eval_command(),
-  };
-  return all;
-}
+const std::vector<Command>& commands() { return all_commands(); }
 
 std::vector<CommandSpec> specs() {
   std::vector<CommandSpec> out;
@@ -71,6 +53,7 @@ int run(const Command& c, const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  install_stdout_buffer();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     std::cerr << usage_text(specs());

@@ -160,7 +160,15 @@ TEST(Exporters, DotShowsHierarchyKindsAndStatus) {
   EXPECT_NE(dot.find("n30 [label=\"knob \\\"brass\\\"\\nunit #30\", shape=ellipse"), std::string::npos) << dot;
   EXPECT_NE(dot.find("n10 -> n20 [label=\"pull to open p=0.93\"];"), std::string::npos) << dot;
   EXPECT_NE(dot.find("n20 -> n30 [label=\"p=0.51\", color=gray];"), std::string::npos) << dot;
-  EXPECT_NE(dot.find("n10 -> n40 [label=\"control p=1.00\", style=dashed];"), std::string::npos) << dot;
+  // The remote edge joins two clusters: it must not pull the layout.
+  EXPECT_NE(dot.find("n10 -> n40 [label=\"control p=1.00\", style=dashed, constraint=false];"), std::string::npos) << dot;
+  // Each object is a cluster with its parts; a part without an object gets a dashed one.
+  const std::size_t cluster = dot.find("subgraph cluster_10 {"), other = dot.find("subgraph cluster_40 {");
+  ASSERT_NE(cluster, std::string::npos) << dot;
+  ASSERT_NE(other, std::string::npos) << dot;
+  EXPECT_LT(cluster, dot.find("    n30 [")) << dot;
+  EXPECT_GT(other, dot.find("    n30 [")) << dot;
+  EXPECT_NE(dot.find("label=\"(no object)\""), std::string::npos) << dot;
 }
 
 TEST(Exporters, PlyHasOneVertexPerPointOrBoxCorner) {

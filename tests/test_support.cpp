@@ -50,10 +50,15 @@ void write_text(const std::string& path, const std::string& text) {
 }
 
 CommandResult run_fsg(const std::string& args, const std::string& stdin_text) {
+  return run_shell("\"$FSG\" " + args, stdin_text);
+}
+
+CommandResult run_shell(const std::string& command, const std::string& stdin_text) {
   TempDir tmp;
   const std::string in = tmp.path("stdin"), out = tmp.path("stdout"), err = tmp.path("stderr");
   write_text(in, stdin_text);
-  const std::string cmd = std::string("'") + FSG_BINARY + "' " + args + " <'" + in + "' >'" + out + "' 2>'" + err + "'";
+  const std::string cmd = std::string("FSG='") + FSG_BINARY + "'; export FSG; (" + command + ") <'" + in + "' >'" +
+                          out + "' 2>'" + err + "'";
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

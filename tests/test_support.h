@@ -38,6 +38,8 @@ struct CommandResult {
 };
 // Runs the built `fsg` with the given shell-quoted argument string.
 CommandResult run_fsg(const std::string& args, const std::string& stdin_text = "");
+// Runs a shell command line, with the built fsg in $FSG: `FOO=1 "$FSG" query ...`.
+CommandResult run_shell(const std::string& command, const std::string& stdin_text = "");
 // `fsg ARGS`'s standard output; a nonzero exit fails the test (naming the
 // command and its stderr) and returns "".
 std::string fsg_out(const std::string& args);

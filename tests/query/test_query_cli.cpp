@@ -20,8 +20,8 @@ TEST(QueryCli, TableOutput) {
   const auto r = run_fsg("query " + q(db) + " 'knob[2 from right] <- \"control panel\"'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out,
-            "id  external_id  label  role     centroid              conf   path\n"
-            "19  oven-1-k3    knob   unit     1.800 1.365 0.830     0.800  oven-1-k3 <-0.80 oven-1-panel\n"
+            "id  external_id  label  role  centroid           conf   path\n"
+            "19  oven-1-k3    knob   unit  1.800,1.365,0.830  0.800  oven-1-k3 <-0.80 oven-1-panel\n"
             "(1 row)\n");
 }
 
@@ -83,19 +83,18 @@ TEST(QueryCli, ReplRunsScriptsFromStdin) {
       ".quit\n"
       "count knob\n";
   const auto r = run_fsg("repl " + q(db), script);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // sqlite3's rule for scripts: errors on stderr with their line, exit code 1.
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.out,
             "  demo_kitchen\n"
-            "using scene 'demo_kitchen'\n"
             "5\n"
-            "id  external_id     label  role     centroid              conf   path\n"
-            "32  kettle-1-lid-k  knob   unit     0.300 0.900 0.985     0.750  kettle-1-lid-k <-0.75 kettle-1-lid\n"
+            "id  external_id     label  role  centroid           conf   path\n"
+            "32  kettle-1-lid-k  knob   unit  0.300,0.900,0.985  0.750  kettle-1-lid-k <-0.75 kettle-1-lid\n"
             "(1 row)\n"
-            "error: line 1, column 6: unknown predicate 'nera' (did you mean 'near'?)\n"
+            "{\n  \"count\": 2,\n  \"kind\": \"count\",\n  \"note\": null,\n  \"rows\": [],\n  \"scene\": \"demo_kitchen\"\n}\n");
+  EXPECT_EQ(r.err,
+            "error near line 8: line 1, column 6: unknown predicate 'nera' (did you mean 'near'?)\n"
             "  knob nera lamp\n"
             "       ^^^^\n"
-            "mode json\n"
-            "{\n  \"count\": 2,\n  \"kind\": \"count\",\n  \"note\": null,\n  \"rows\": [],\n  \"scene\": \"demo_kitchen\"\n}\n"
-            "error: .mode table|json\n"
-            "error: unknown command '.frobnicate' (try .help)\n");
+            "error near line 12: unknown command '.frobnicate' (try .help)\n");
 }

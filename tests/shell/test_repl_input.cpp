@@ -1,0 +1,64 @@
+// How the REPL cuts input into statements and meta commands (cli/repl_input.h).
+#include "cli/repl_input.h"
+
+#include <gtest/gtest.h>
+
+using fsg::cli::ReplItem;
+using fsg::cli::StatementReader;
+
+namespace {
+
+// "S3:count knob" per statement (started on line 3), "M1:.mode csv" per meta command.
+std::string items(const std::vector<std::string>& lines) {
+  StatementReader reader;
+  std::string out;
+  auto add = [&](const std::vector<ReplItem>& v) {
+    for (const ReplItem& i : v)
+      out += (i.kind == ReplItem::Kind::Meta ? "M" : "S") + std::to_string(i.line) + ":" + i.text + "|";
+  };
+  for (const std::string& l : lines) add(reader.feed(l));
+  add(reader.finish());
+  return out;
+}
+
+}  // namespace
+
+TEST(ReplInput, SemicolonsSeparateStatementsOnOneLine) {
+  EXPECT_EQ(items({"count knob; count lid"}), "S1:count knob|S1:count lid|");
+  EXPECT_EQ(items({"count knob;"}), "S1:count knob|");
+  EXPECT_EQ(items({"count knob;; ;count lid;"}), "S1:count knob|S1:count lid|");
+}
+
+TEST(ReplInput, SemicolonsInsideQuotesAndBracketsDoNotSplit) {
+  EXPECT_EQ(items({"count \"a;b\"; count 'c;d'"}), "S1:count \"a;b\"|S1:count 'c;d'|");
+  EXPECT_EQ(items({"knob[top; x] <- lid"}), "S1:knob[top; x] <- lid|");
+}
+
+TEST(ReplInput, StatementsContinueAfterArrowsBracketsAndBackslash) {
+  EXPECT_EQ(items({"count knob <-", "  \"control panel\""}), "S1:count knob <-\n\"control panel\"|");
+  EXPECT_EQ(items({"knob[top", "] <- lid", "count cap"}), "S1:knob[top\n] <- lid|S3:count cap|");
+  EXPECT_EQ(items({"count knob \\", "  near lamp"}), "S1:count knob \nnear lamp|");
+  EXPECT_EQ(items({"count knob and", "not near lamp"}), "S1:count knob and\nnot near lamp|");
+  // A statement ended by ';' in the middle of a continued one starts the next on its line.
+  EXPECT_EQ(items({"count knob <-", "lid; count cap <-", "bottle"}), "S1:count knob <-\nlid|S2:count cap <-\nbottle|");
+  // ... and what is left after the ';' ends at the end of the line like any statement.
+  EXPECT_EQ(items({"count knob <-", "lid; count", "cap"}), "S1:count knob <-\nlid|S2:count|S3:cap|");
+}
+
+TEST(ReplInput, MetaCommandsAndCommentsAreWholeLines) {
+  EXPECT_EQ(items({"  .mode csv  ", "-- a comment", "", "count cap"}), "M1:.mode csv|S4:count cap|");
+  // Inside a continued statement a '.' line is part of the statement.
+  EXPECT_EQ(items({"count knob <-", ".x"}), "S1:count knob <-\n.x|");
+}
+
+TEST(ReplInput, EndOfInputCompletesAnOpenStatementAndResetDropsIt) {
+  EXPECT_EQ(items({"count knob <-"}), "S1:count knob <-|");
+  StatementReader reader;
+  EXPECT_TRUE(reader.feed("handle <-").empty());
+  EXPECT_TRUE(reader.pending());
+  reader.reset();  // Ctrl-C
+  EXPECT_FALSE(reader.pending());
+  const auto next = reader.feed("count lid");
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_EQ(next[0].text, "count lid");
+}

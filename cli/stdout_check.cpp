@@ -53,6 +53,8 @@ void install_stdout_buffer() {
   static StdoutBuffer buffer;
   g_buffer = &buffer;
   std::cout.rdbuf(&buffer);
+  // On a terminal every output shows at once, in order with what goes to stderr.
+  if (isatty(STDOUT_FILENO)) std::cout.setf(std::ios::unitbuf);
 }
 
 int check_stdout(const std::string& name, int code) {

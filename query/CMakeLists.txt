@@ -31,7 +31,10 @@ target_include_directories(fsg_query PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/public>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(fsg_query PUBLIC Eigen3::Eigen PRIVATE $<LINK_LIBRARY:WHOLE_ARCHIVE,fsg_query_core> fsg_warnings)
-set_target_properties(fsg_query PROPERTIES EXPORT_NAME query VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(fsg_query PROPERTIES EXPORT_NAME query VERSION ${PROJECT_VERSION} SOVERSION 0
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+# Only <fsg/query.h>'s API leaves the library (tests/embedding checks the list).
+target_link_options(fsg_query PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map")
 
 include(GNUInstallDirs)
 install(TARGETS fsg_query EXPORT fsgQueryTargets
@@ -39,4 +42,14 @@ install(TARGETS fsg_query EXPORT fsgQueryTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES public/fsg/query.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fsg)
 install(EXPORT fsgQueryTargets NAMESPACE fsg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fsgQuery)
-install(FILES fsgQueryConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fsgQuery)
+# find_package(fsgQuery 0.1): 0.1.z is compatible with 0.1 (SameMinorVersion while below 1.0).
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fsgQueryConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES fsgQueryConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fsgQueryConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fsgQuery)
+# pkg-config --cflags --libs fsg-query; the prefix is found from the .pc file's
+# own place, so an install with `cmake --install --prefix P` works anywhere.
+file(RELATIVE_PATH FSG_PC_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+configure_file(fsg-query.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fsg-query.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fsg-query.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -16,6 +16,8 @@ PACKAGES=(
   wordnet-base                   # label semantics (WordNet 3.0 dictionary files)
   libedit-dev                    # REPL line editing (BSD licence)
   clang libclang-rt-14-dev       # libFuzzer target
+  python3 sqlite3                # the docs test (tests/docs/run_doc_blocks.py) and its SQL examples
+  graphviz                       # optional at run time (fsg export --format svg|png); tested in CI
 )
 
 missing=()

@@ -13,6 +13,9 @@ struct Migration {
 };
 
 // Append only: never edit a migration that has shipped; add a new one.
+// Every column and code (role 0 object / 1 carrier / 2 unit; edge kind 0 part /
+// 1 remote; edge status 0 provisional / 1 confirmed; node status 0 active /
+// 1 retired) is listed in docs/storage.md; keep it in step with a new migration.
 const std::vector<Migration>& migrations() {
   static const std::vector<Migration> list = {
       {1, "scenes, nodes, R*Tree on node boxes, edges, candidates, geometry, observations", R"sql(

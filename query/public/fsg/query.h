@@ -21,6 +21,10 @@
 #include <string>
 #include <vector>
 
+// The library exports exactly what this header declares (and a linker version
+// script, query/exports.map, keeps everything else local).
+#define FSG_QUERY_API __attribute__((visibility("default")))
+
 namespace fsg::ql {
 
 // One node on the path that justified a row, in chain order (left to right).
@@ -60,7 +64,7 @@ struct NodeFrame {
 
 enum class StatementKind { Find, Count, Explain, Show, Path };
 
-class Result {
+class FSG_QUERY_API Result {
  public:
   bool ok() const { return error_.empty(); }
   const std::string& error() const { return error_; }  // with line, column and a caret
@@ -90,7 +94,7 @@ struct QueryOptions {
   std::optional<std::size_t> limit;  // keep at most this many rows (0: none); unset: all rows
 };
 
-class Connection {
+class FSG_QUERY_API Connection {
  public:
   Connection(Connection&&) noexcept;
   Connection& operator=(Connection&&) noexcept;
@@ -122,7 +126,7 @@ class Connection {
   std::unique_ptr<Impl> impl_;
 };
 
-class Database {
+class FSG_QUERY_API Database {
  public:
   static Database open(const std::string& path);
   bool ok() const { return error_.empty(); }
@@ -136,6 +140,6 @@ class Database {
 };
 
 // Keywords of the language (for completion and highlighting).
-const std::vector<std::string>& language_keywords();
+FSG_QUERY_API const std::vector<std::string>& language_keywords();
 
 }  // namespace fsg::ql

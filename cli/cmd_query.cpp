@@ -43,10 +43,11 @@ Command query_command() {
               if (mode == ql::OutputMode::Json) std::cout << ql::format_json(r);
               throw CommandError(r.error() + scene_choice_hint(r.error(), "--scene NAME"));
             }
-            // An unknown scene named by the statement (`in scene "x"`) fails too.
-            if (r.scene().empty() || !conn.use_scene(r.scene())) {
+            try {  // an unknown scene named by the statement (`in scene "x"`) fails too
+              require_known_scene(r, conn);
+            } catch (const CommandError&) {
               if (mode == ql::OutputMode::Json) std::cout << ql::format_json(r);
-              throw CommandError(r.note());
+              throw;
             }
             std::cout << ql::format_result(r, mode);
             if (ql::machine_readable(mode) && mode != ql::OutputMode::Json && !r.note().empty())

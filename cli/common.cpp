@@ -1,5 +1,6 @@
 #include "cli/common.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -78,6 +79,11 @@ std::string missing_scene_message(const std::string& wanted, const std::vector<s
 std::string scene_choice_hint(const std::string& error, const std::string& how) {
   const bool choose = error.rfind("the database holds ", 0) == 0 && error.find("choose one with") != std::string::npos;
   return choose ? " or " + how : "";
+}
+
+void require_known_scene(const ql::Result& r, const ql::Connection& conn) {
+  const std::vector<std::string> scenes = conn.scenes();
+  if (std::find(scenes.begin(), scenes.end(), r.scene()) == scenes.end()) throw CommandError(r.note());
 }
 
 ql::OutputMode output_mode(const Args& a, ql::OutputMode fallback) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cli/args.h"
+#include "fsg/query.h"
 #include "query/text_table.h"
 #include "storage/store.h"
 
@@ -35,6 +36,10 @@ std::string missing_scene_message(const std::string& wanted, const std::vector<s
 // For the query library's "the database holds N scenes ...; choose one with
 // `in scene "NAME"`": the CLI's own way to choose one (e.g. "--scene NAME"), else "".
 std::string scene_choice_hint(const std::string& error, const std::string& how);
+
+// The query library answers a statement about a scene that is not there with
+// an empty result and a note; the CLI and the REPL fail it (exit 1) with that note.
+void require_known_scene(const ql::Result& r, const ql::Connection& conn);
 
 // --format F (or --json, the same as --format json) of a read command.
 ql::OutputMode output_mode(const Args& a, ql::OutputMode fallback);

@@ -5,7 +5,6 @@
 #include "query/errors.h"
 #include "query/format.h"
 
-#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <iomanip>
@@ -137,9 +136,7 @@ void ReplSession::run(const std::string& statement) {
   const ql::Result r = conn_.execute(statement);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!r.ok()) throw CommandError(r.error() + scene_choice_hint(r.error(), ".use SCENE"));
-  // A statement naming a scene that is not there fails, as in `fsg query`.
-  const std::vector<std::string> scenes = conn_.scenes();
-  if (std::find(scenes.begin(), scenes.end(), r.scene()) == scenes.end()) throw CommandError(r.note());
+  require_known_scene(r, conn_);  // as in `fsg query`
   std::ostream& o = out();
   o << ql::format_result(r, mode_, headers_);
   if (ql::machine_readable(mode_) && mode_ != ql::OutputMode::Json && !r.note().empty())

@@ -38,7 +38,9 @@ CM
 if cmake -S "$work/too-new" -B "$work/too-new/build" -DCMAKE_PREFIX_PATH="$prefix" >"$work/too-new.log" 2>&1; then
   fail "find_package(fsgQuery 99.0) succeeded against version $(grep -o 'PACKAGE_VERSION "[^"]*"' "$prefix/lib/cmake/fsgQuery/fsgQueryConfigVersion.cmake")"
 fi
-grep -q "fsgQueryConfigVersion.cmake" "$work/too-new.log" || { cat "$work/too-new.log"; fail "the refusal does not name the version file"; }
+# CMake read the version from fsgQueryConfigVersion.cmake: it names the installed one.
+grep -q 'compatible with requested version "99.0"' "$work/too-new.log" && grep -q "version: 0\.1\." "$work/too-new.log" \
+  || { cat "$work/too-new.log"; fail "the refusal does not say which version is installed"; }
 
 # 3. pkg-config.
 export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
@@ -51,10 +53,10 @@ c++ -std=c++17 "$src/examples/planner/main.cpp" $flags -Wl,-rpath,"$prefix/lib" 
 
 # 4. Exported symbols: the public API and nothing else (no ANTLR, Eigen, nlohmann, storage).
 nm -D --defined-only "$lib" | c++filt | awk '{ $1 = ""; $2 = ""; sub(/^  /, ""); print }' | sort -u >"$work/symbols.txt"
-extra="$(grep -Ev '^fsg::ql::(Database|Connection|Result)::|^fsg::ql::language_keywords\(\)$' "$work/symbols.txt" || true)"
+extra="$(grep -Ev '^fsg::ql::(Database|Connection|Result)::|^fsg::ql::language_keywords(\[abi:cxx11\])?\(\)$' "$work/symbols.txt" || true)"
 [ -z "$extra" ] || { echo "$extra" | head -20 >&2; fail "$(echo "$extra" | wc -l) exported symbols outside the API of <fsg/query.h> (first 20 above)"; }
 for api in 'fsg::ql::Database::open(' 'fsg::ql::Connection::execute(' 'fsg::ql::Connection::interrupt()' \
-           'fsg::ql::Connection::frame(' 'fsg::ql::language_keywords()'; do
+           'fsg::ql::Connection::frame(' 'fsg::ql::language_keywords'; do
   grep -qF "$api" "$work/symbols.txt" || fail "the library does not export $api"
 done
 echo "ok: $(wc -l <"$work/symbols.txt") exported symbols, all of <fsg/query.h>"

@@ -112,9 +112,10 @@ TEST(CliConventions, SynopsesBracketWhatIsOptional) {
       for (const auto& o : c.spec.options)
         if (o.name == name) spec = &o;
       ASSERT_NE(spec, nullptr) << c.spec.name << ": synopsis names --" << name << " but it has no such option";
-      if (depth == 0)
+      if (depth == 0) {
         EXPECT_TRUE(spec->required || spec->help.find("required") != std::string::npos)
             << c.spec.name << ": --" << name << " is shown as required in '" << syn << "'";
+      }
       i += 1 + name.size();
     }
   }

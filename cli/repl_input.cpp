@@ -15,9 +15,14 @@ std::string trimmed(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-// Positions of the `;` that end statements: outside quotes and brackets.
-std::vector<std::size_t> terminators(const std::string& text) {
-  std::vector<std::size_t> out;
+// One pass over statement text: the `;` that end statements (outside quotes
+// and brackets), and whether a quote or bracket is still open at the end.
+struct Scan {
+  std::vector<std::size_t> terminators;
+  bool open{false};
+};
+Scan scan(const std::string& text) {
+  Scan out;
   int depth = 0;
   char quote = 0;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -29,29 +34,17 @@ std::vector<std::size_t> terminators(const std::string& text) {
     }
     if (c == '"' || c == '\'') quote = c;
     else if (c == '(' || c == '[' || c == '{') ++depth;
-    else if ((c == ')' || c == ']' || c == '}') && depth > 0) --depth;
-    else if (c == ';' && depth == 0) out.push_back(i);
+    else if (c == ')' || c == ']' || c == '}') --depth;
+    else if (c == ';' && depth <= 0) out.terminators.push_back(i);
   }
+  out.open = quote || depth > 0;
   return out;
 }
 
 }  // namespace
 
 bool statement_continues(const std::string& text) {
-  int depth = 0;
-  char quote = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quote) {
-      if (c == '\\') ++i;
-      else if (c == quote) quote = 0;
-      continue;
-    }
-    if (c == '"' || c == '\'') quote = c;
-    if (c == '(' || c == '[' || c == '{') ++depth;
-    if (c == ')' || c == ']' || c == '}') --depth;
-  }
-  if (quote || depth > 0) return true;
+  if (scan(text).open) return true;
   const std::string t = trimmed(text);
   if (t.empty()) return false;
   if (t.back() == '\\') return true;
@@ -77,7 +70,7 @@ std::vector<ReplItem> StatementReader::feed(const std::string& raw) {
   pending_ += (pending_.empty() ? "" : "\n") + text;
   // Every `;` ends a statement; the text after the last one is still open.
   std::size_t from = 0;
-  for (std::size_t end : terminators(pending_)) {
+  for (std::size_t end : scan(pending_).terminators) {
     const std::string st = trimmed(pending_.substr(from, end - from));
     if (!st.empty()) out.push_back({ReplItem::Kind::Statement, st, start_line_});
     from = end + 1;

@@ -37,6 +37,15 @@ std::string fsg_out(const std::string& args) {
   return "";
 }
 
+std::string quoted(const std::string& text) { return "'" + text + "'"; }
+
+std::string import_kitchen(const TempDir& dir) {
+  const std::string db = dir.path("k.fsg");
+  const CommandResult r = run_fsg("import " + quoted(db) + " " + quoted(source_path("examples/kitchen-graph.json")));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return db;
+}
+
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream ss;

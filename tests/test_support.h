@@ -44,6 +44,12 @@ CommandResult run_shell(const std::string& command, const std::string& stdin_tex
 // command and its stderr) and returns "".
 std::string fsg_out(const std::string& args);
 
+// 'text' for a shell command line (no quote inside, as for temp paths).
+std::string quoted(const std::string& text);
+// A database in `dir` (k.fsg) holding the bundled hand-made kitchen
+// (examples/kitchen-graph.json: scene demo_kitchen, 38 nodes); fails the test otherwise.
+std::string import_kitchen(const TempDir& dir);
+
 std::string read_text(const std::string& path);
 void write_text(const std::string& path, const std::string& text);
 

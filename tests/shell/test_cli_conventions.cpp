@@ -11,19 +11,13 @@
 #include <sys/wait.h>
 
 using fsg::test::run_fsg;
+const auto q = fsg::test::quoted;  // 'text' for a shell command line
 using fsg::test::TempDir;
 using json = nlohmann::json;
 
 namespace {
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
 const std::string kExample = fsg::test::source_path("examples/kitchen-graph.json");
-
-std::string kitchen_db(const TempDir& tmp) {
-  const std::string db = tmp.path("k.fsg");
-  EXPECT_EQ(run_fsg("import " + q(db) + " " + q(kExample)).exit_code, 0);
-  return db;
-}
 
 // Two scenes: the kitchen twice, under two names.
 std::string two_scene_db(const TempDir& tmp) {
@@ -165,7 +159,7 @@ TEST(CliConventions, ChoosingASceneIsOneRuleExitOne) {
 
 TEST(CliConventions, LimitZeroPrintsNoRows) {
   TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   auto r = run_fsg("query " + q(db) + " 'knob <- \"control panel\"' --limit 0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "(5 rows)\nnote: showing 0 of 5 rows\n");
@@ -180,7 +174,7 @@ TEST(CliConventions, LimitZeroPrintsNoRows) {
 
 TEST(CliConventions, FormatOnReadCommands) {
   TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   auto r = run_fsg("query " + q(db) + " 'knob[2 from right] <- \"control panel\"' --format tsv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out,
@@ -211,7 +205,7 @@ TEST(CliConventions, FormatOnReadCommands) {
 
 TEST(CliConventions, WriteErrorsOnStandardOutputExitOne) {
   TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const std::string seq = fsg::test::source_path("examples/kitchen-sequence");
   // Each of these writes more or less than a stdio buffer: both must be caught.
   for (const std::string& cmd :
@@ -248,7 +242,7 @@ TEST(CliConventions, ValidateJson) {
 
 TEST(CliConventions, EvalJsonRatesAreAllPercent) {
   TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const auto r = run_fsg("eval " + q(db) + " --gt " + q(kExample) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
@@ -263,7 +257,7 @@ TEST(CliConventions, EvalJsonRatesAreAllPercent) {
 
 TEST(CliConventions, MissingWordNetIsSaidOnce) {
   TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const auto r = fsg::test::run_shell("FSG_WORDNET_DIR=" + q(tmp.path("nowhere")) + " \"$FSG\" query " + q(db) +
                                       " 'count knob'");
   EXPECT_EQ(r.exit_code, 0);

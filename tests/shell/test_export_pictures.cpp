@@ -5,12 +5,11 @@
 #include <regex>
 
 using fsg::test::run_fsg;
+const auto q = fsg::test::quoted;  // 'text' for a shell command line
 using fsg::test::run_shell;
 using fsg::test::TempDir;
 
 namespace {
-
-std::string q(const std::string& s) { return "'" + s + "'"; }
 
 bool have_graphviz() { return run_shell("command -v dot").exit_code == 0; }
 
@@ -43,8 +42,7 @@ TEST(ExportPictures, BundledIngestRendersAtMostThreeToOne) {
 TEST(ExportPictures, HandMadeKitchenRendersAtMostThreeToOne) {
   REQUIRE_GRAPHVIZ();
   TempDir tmp;
-  const std::string db = tmp.path("k.fsg");
-  ASSERT_EQ(run_fsg("import " + q(db) + " " + q(fsg::test::source_path("examples/kitchen-graph.json"))).exit_code, 0);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const auto r = run_fsg("export " + q(db) + " --format svg");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("<?xml", 0), 0u);
@@ -56,8 +54,7 @@ TEST(ExportPictures, HandMadeKitchenRendersAtMostThreeToOne) {
 TEST(ExportPictures, PngToAFile) {
   REQUIRE_GRAPHVIZ();
   TempDir tmp;
-  const std::string db = tmp.path("k.fsg"), png = tmp.path("k.png");
-  ASSERT_EQ(run_fsg("import " + q(db) + " " + q(fsg::test::source_path("examples/kitchen-graph.json"))).exit_code, 0);
+  const std::string db = fsg::test::import_kitchen(tmp), png = tmp.path("k.png");
   const auto r = run_fsg("export " + q(db) + " --format png -o " + q(png));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "exported scene 'demo_kitchen' (38 nodes) to " + png + "\n");
@@ -70,8 +67,7 @@ TEST(ExportPictures, PngToAFile) {
 
 TEST(ExportPictures, WithoutGraphvizSvgSaysWhatToInstall) {
   TempDir tmp;
-  const std::string db = tmp.path("k.fsg");
-  ASSERT_EQ(run_fsg("import " + q(db) + " " + q(fsg::test::source_path("examples/kitchen-graph.json"))).exit_code, 0);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const auto r = run_shell("PATH=" + q(tmp.path("empty")) + " \"$FSG\" export " + q(db) + " --format svg");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err,

@@ -5,23 +5,17 @@
 #include <nlohmann/json.hpp>
 
 using fsg::test::run_fsg;
+const auto q = fsg::test::quoted;  // 'text' for a shell command line
 using fsg::test::TempDir;
 
 namespace {
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
-
-std::string kitchen_db(const TempDir& tmp) {
-  const std::string db = tmp.path("k.fsg");
-  EXPECT_EQ(run_fsg("import " + q(db) + " " + q(fsg::test::source_path("examples/kitchen-graph.json"))).exit_code, 0);
-  return db;
-}
 
 }  // namespace
 
 TEST(ReplScript, SeveralStatementsOnOneLineAndModes) {
   TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const auto r = run_fsg("repl " + q(db),
                          "count cap; count lid\n"
                          ".mode csv\n"
@@ -53,7 +47,7 @@ TEST(ReplScript, SeveralStatementsOnOneLineAndModes) {
 
 TEST(ReplScript, ErrorsGoToStderrWithTheirLineAndExitOne) {
   TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   auto r = run_fsg("repl " + q(db), "count cap\nknob nera lamp\ncount lid in scene nope\n.mode column\ncount lid\n");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.out, "2\n1\n");  // the script goes on after an error
@@ -70,7 +64,7 @@ TEST(ReplScript, ErrorsGoToStderrWithTheirLineAndExitOne) {
 
 TEST(ReplScript, BailStopsAtTheFirstError) {
   TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const auto r = run_fsg("repl " + q(db), ".bail on\ncount cap\ncount cap {bogus > 1}\ncount lid\n");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.out, "2\n");
@@ -80,7 +74,7 @@ TEST(ReplScript, BailStopsAtTheFirstError) {
 
 TEST(ReplScript, OutputOnceAndRead) {
   TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const std::string all = tmp.path("all.txt"), one = tmp.path("one.csv"), inc = tmp.path("inc.fsgq");
   fsg::test::write_text(inc, "-- included\ncount lid\n.mode json\ncount cap\n");
   const auto r = run_fsg("repl " + q(db), ".output " + all +
@@ -108,7 +102,7 @@ TEST(ReplScript, OutputOnceAndRead) {
 
 TEST(ReplScript, ReadAndOutputErrorsNameTheFile) {
   TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const std::string bad = tmp.path("bad.fsgq"), self = tmp.path("self.fsgq");
   fsg::test::write_text(bad, "count cap\n\ncount cap {bogus > 1}\n");
   fsg::test::write_text(self, ".read " + self + "\n");
@@ -127,7 +121,7 @@ TEST(ReplScript, ReadAndOutputErrorsNameTheFile) {
 
 TEST(ReplScript, SchemaAndLabelsDescribeTheScene) {
   TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const auto r = run_fsg("repl " + q(db), ".schema\n.labels\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out,

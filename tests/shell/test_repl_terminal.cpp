@@ -15,13 +15,12 @@
 #include <thread>
 
 using fsg::test::run_fsg;
+const auto q = fsg::test::quoted;  // 'text' for a shell command line
 using fsg::test::TempDir;
 
 #include <optional>
 
 namespace {
-
-std::string q(const std::string& s) { return "'" + s + "'"; }
 
 // A program on the slave side of a pseudo-terminal; we type on the master side.
 class Terminal {
@@ -117,8 +116,7 @@ class Terminal {
 class ReplTerminal : public ::testing::Test {
  protected:
   void SetUp() override {
-    db_ = tmp_.path("k.fsg");
-    ASSERT_EQ(run_fsg("import " + q(db_) + " " + q(fsg::test::source_path("examples/kitchen-graph.json"))).exit_code, 0);
+    db_ = fsg::test::import_kitchen(tmp_);
   }
   std::unique_ptr<Terminal> repl(const std::string& db, std::vector<std::pair<std::string, std::optional<std::string>>> env = {}) {
     env.push_back({"TERM", "xterm"});

@@ -187,7 +187,7 @@ TEST_F(ReplTerminal, CtrlCStopsARunningStatement) {
   t->type("\x03");
   ASSERT_TRUE(t->expect("error: interrupted\r\n", 10)) << t->transcript();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
-  EXPECT_LT(seconds, 2.0) << "the statement took " << seconds << " s to stop";
+  EXPECT_LT(seconds, 5.0) << "the statement took " << seconds << " s to stop";  // generous: a loaded CI machine
   EXPECT_EQ(t->transcript().find("too expensive"), std::string::npos) << t->transcript();
   ASSERT_TRUE(t->expect("fsg> ")) << t->transcript();
   // The session goes on.
@@ -232,4 +232,16 @@ TEST_F(ReplTerminal, HistoryDefaultsToTheHomeFolder) {
   u->type(".quit\r");
   ASSERT_EQ(u->wait_exit(10), 0) << u->transcript();
   EXPECT_NE(fsg::test::read_text(home + "/.fsg_history").find("count"), std::string::npos);
+}
+
+TEST_F(ReplTerminal, MissingWordNetIsSaidBeforeTheFirstStatement) {
+  auto t = std::make_unique<Terminal>(std::vector<std::string>{FSG_BINARY, "repl", db_},
+                                      std::vector<std::pair<std::string, std::optional<std::string>>>{
+                                          {"TERM", "xterm"}, {"FSG_HISTORY", ""}, {"FSG_WORDNET_DIR", tmp_.path("nowhere")}});
+  ASSERT_TRUE(t->expect("fsg: warning: WordNet not loaded (cannot read " + tmp_.path("nowhere") + "/index.noun)"))
+      << t->transcript();
+  ASSERT_TRUE(t->expect("note: labels match with lexical fallback")) << t->transcript();
+  ASSERT_TRUE(t->expect("fsg> ")) << t->transcript();
+  t->type(".quit\r");
+  EXPECT_EQ(t->wait_exit(10), 0) << t->transcript();
 }

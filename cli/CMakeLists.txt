@@ -2,7 +2,15 @@
 # tests can link the same code.
 add_library(fsg_cli STATIC
   args.cpp
+  command_list.cpp
   common.cpp
+  stdout_check.cpp
+  graphviz.cpp
+  progress.cpp
+  repl_input.cpp
+  repl_session.cpp
+  line_editor.cpp
+  scene_summary.cpp
   cmd_init_import.cpp
   cmd_export.cpp
   cmd_inspect.cpp

@@ -29,4 +29,7 @@ Command repl_command();   // cmd_repl.cpp
 Command eval_command();
 Command view_command();   // cmd_view.cpp (server in web/)
 
+// Every command, in `fsg --help` order (command_list.cpp).
+const std::vector<Command>& all_commands();
+
 }  // namespace fsg::cli

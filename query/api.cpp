@@ -1,7 +1,6 @@
 // The public API edge: exceptions stop here and become Result / Database errors.
 #include "fsg/query.h"
 
-#include "query/approach.h"
 #include "query/engine.h"
 #include "query/errors.h"
 #include "query/parse.h"
@@ -37,6 +36,10 @@ Result Connection::execute(const std::string& statement, const QueryOptions& opt
   } catch (const std::exception& e) {
     return Result::failure(e.what());
   }
+}
+
+void Connection::interrupt() {
+  if (impl_ && impl_->engine) impl_->engine->interrupt();
 }
 
 bool Connection::use_scene(const std::string& name_or_id) {
@@ -90,10 +93,7 @@ std::vector<std::string> Connection::node_refs(const std::string& scene) const {
 std::optional<NodeFrame> Connection::frame(std::int64_t node_id) {
   if (!impl_->engine) return std::nullopt;
   try {
-    SceneContext* c = impl_->engine->context_of_node(node_id);
-    if (!c) return std::nullopt;
-    const OrdinalFrame& f = approach_frame(impl_->engine->store(), *c, c->data.index_of(node_id));
-    return NodeFrame{f.up, f.front, f.right, f.source};
+    return impl_->engine->approach_of(node_id);
   } catch (const std::exception&) {
     return std::nullopt;
   }

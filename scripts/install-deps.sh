@@ -23,6 +23,8 @@ PACKAGES=(
   libcpp-httplib-dev             # `fsg view` HTTP server (web/README.md)
   libjs-three                    # three.js for the viewer page, served offline
   chromium                       # the viewer's real-browser test (Debian's build; none is downloaded)
+  python3 sqlite3                # the docs test (tests/docs/run_doc_blocks.py) and its SQL examples
+  graphviz                       # optional at run time (fsg export --format svg|png); tested in CI
 )
 
 missing=()

@@ -34,7 +34,7 @@ nlohmann::json api_query(Reader& reader, const Params& params) {
                             std::to_string(kMaxQueryLength));
   ql::QueryOptions options;
   if (auto s = params.find("scene"); s != params.end() && !s->second.empty()) options.scene = s->second;
-  options.limit = count_param(params, "limit", 0, 1'000'000);
+  if (params.count("limit")) options.limit = count_param(params, "limit", 0, 1'000'000);  // absent: every row
   const ql::Result r = reader.queries.execute(q->second, options);
   if (!r.ok()) throw ApiError(400, r.error(), error_position(r.error()));
   nlohmann::json out = nlohmann::json::parse(ql::format_json(r));

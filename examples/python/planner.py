@@ -16,8 +16,8 @@ if not result:
 for row in result:
     print(f"grasp {row.label} #{row.id} ({row.external_id})  confidence {row.confidence:.3f}")
     print("  centroid", " ".join(f"{v:.3f}" for v in row.centroid))
-    # Approach along -front of the carrier (next on the path); a front that is only a guess
-    # ("scene centroid") gives way to the next node's, e.g. the drawer's cabinet.
-    frames = [(step.label, db.frame(step.id)) for step in row.path[1:]] or [(row.label, db.frame(row.id))]
-    label, frame = next(((l, f) for l, f in frames if f.source != "scene centroid"), frames[0])
-    print("  approach", " ".join(f"{v + 0.0:.3f}" for v in -frame.front), f"(front of the {label}, from {frame.source})")
+    # A gripper comes at the node along -front of its approach frame.
+    print("  approach", " ".join(f"{v + 0.0:.3f}" for v in -row.approach.front), f"(from {row.approach.source})")
+    for step in row.path:  # the chain that justified the answer, with each edge's affordance
+        edge = f' <- {step.edge.kind} p={step.edge.posterior:.2f} "{step.edge.relation}"' if step.edge else ""
+        print(f"  {step.label} #{step.id}{edge}")

@@ -119,7 +119,10 @@ FrameReport IngestSession::feed(const Frame& frame) {
 }
 
 FrameReport IngestSession::feed(Frame&& frame) {
-  frame.camera_to_world = rotation_transform(world_to_scene_) * frame.camera_to_world;
+  // Both overloads leave a z-up sequence's poses bit for bit as given (an
+  // identity product would still turn -0.0 into 0.0).
+  if (world_to_scene_.coeffs() != Eigen::Quaterniond::Identity().coeffs())
+    frame.camera_to_world = rotation_transform(world_to_scene_) * frame.camera_to_world;
   return process(frame);
 }
 

@@ -112,7 +112,7 @@ void register_database(pyb::module_& m) {
           [](Database& db, const std::string& text, const pyb::object& scene, std::optional<std::size_t> limit) {
             ql::QueryOptions o;
             o.scene = scene_arg(scene);
-            o.limit = limit.value_or(0);
+            o.limit = limit;  // None: every row; 0: none
             return db.with_engine([&](ql::Engine& e) { return std::make_shared<ql::Result>(e.run(text, o)); });
           },
           arg("text"), arg("scene") = pyb::none(), arg("limit") = pyb::none(),
@@ -172,16 +172,11 @@ void register_database(pyb::module_& m) {
       .def(
           "frame",
           [](Database& db, NodeId id) -> std::optional<ql::NodeFrame> {
-            return db.with_engine([&](ql::Engine& e) -> std::optional<ql::NodeFrame> {
-              ql::SceneContext* c = e.context_of_node(id);
-              if (!c) return std::nullopt;
-              const ql::OrdinalFrame& f = ql::node_frame(*c, c->data.index_of(id));
-              return ql::NodeFrame{f.up, f.front, f.right, f.source};
-            });
+            return db.with_engine([&](ql::Engine& e) { return e.approach_of(id); });
           },
           arg("id"),
-          "The frame (up, front, right, source) ordinals use for this node; a gripper approaches along "
-          "-front. None when there is no such node.")
+          "The node's approach frame (up, front, right, source), the same as a row's `approach`; a "
+          "gripper approaches along -front. None when there is no such node.")
       .def(
           "export",
           [](Database& db, const pyb::object& scene, bool geometry) {

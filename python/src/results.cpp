@@ -21,6 +21,7 @@ struct StepEdge {
   double posterior{0};
   std::string kind;
   std::string arrow;
+  std::string relation;
 };
 
 const char* kind_name(ql::StatementKind k) {
@@ -67,6 +68,7 @@ void register_results(pyb::module_& m) {
       .def_readonly("posterior", &StepEdge::posterior, "The edge's posterior.")
       .def_readonly("kind", &StepEdge::kind, "'part' or 'remote'.")
       .def_readonly("arrow", &StepEdge::arrow, "'<-': this step is the child of the next; '->': its parent.")
+      .def_readonly("relation", &StepEdge::relation, "The edge's relation text (the affordance), may be ''.")
       .def("__repr__", [](const StepEdge& e) { return "<fsg.StepEdge " + e.arrow + " " + e.kind + " " + std::to_string(e.posterior) + ">"; });
 
   pyb::class_<PathStep>(m, "PathStep", "One node of the path that justified a row, in chain order.")
@@ -79,7 +81,7 @@ void register_results(pyb::module_& m) {
           "edge",
           [](const PathStep& s) -> std::optional<StepEdge> {
             if (!s.posterior) return std::nullopt;
-            return StepEdge{*s.posterior, s.edge_kind, s.arrow};
+            return StepEdge{*s.posterior, s.edge_kind, s.arrow, s.relation};
           },
           "The edge to the next step (StepEdge), None on the last step.")
       .def("__repr__", [](const PathStep& s) { return "<fsg.PathStep #" + std::to_string(s.id) + " '" + s.label + "'>"; });
@@ -95,6 +97,8 @@ void register_results(pyb::module_& m) {
       .def_readonly("score", &Row::score, "The node's detection score.")
       .def_readonly("confidence", &Row::confidence, "Product of the path's edge posteriors x the label-match scores.")
       .def_readonly("view_dependent", &Row::view_dependent, "An ordinal was taken in the scene's reference view.")
+      .def_readonly("approach", &Row::approach,
+                    "NodeFrame: how to come at the node (a grasp approaches along -approach.front), with its source.")
       .def_readonly("path", &Row::path, "list of PathStep, left to right.")
       .def("__repr__", &row_repr);
 
@@ -120,6 +124,8 @@ void register_results(pyb::module_& m) {
                              "'find', 'count', 'explain', 'show' or 'path'.")
       .def_property_readonly("count", [](const Result& r) { return r.total_rows(); },
                              "Rows before the limit (the answer of `count`).")
+      .def_property_readonly("frame", [](const Result& r) { return r.frame() == ql::GeometryFrame::World ? "world" : "scene"; },
+                             "The frame of the rows' geometry: 'scene' (gravity-aligned, as stored) or 'world'.")
       .def_property_readonly("note", [](const Result& r) { return text_or_none(r.note()); },
                              "Why a result is empty or cut; None otherwise.")
       .def_property_readonly("text", [](const Result& r) { return text_or_none(r.text()); },

@@ -51,7 +51,8 @@ def test_ambiguous_scene_is_a_query_error_without_position(tmp_path):
     expected = cli_error("query", db_path, "*")
     with fsg.open(str(db_path)) as db, pytest.raises(fsg.QueryError) as info:
         db.query("*")
-    assert str(info.value) == expected and info.value.line is None and info.value.column is None
+    # The CLI's message is the library's plus the CLI's own way out ("or --scene NAME").
+    assert expected.startswith(str(info.value)) and info.value.line is None and info.value.column is None
 
 
 # ---- database errors ------------------------------------------------------------------------
@@ -85,7 +86,8 @@ def test_unusable_database_has_the_cli_message(tmp_path, kitchen_graph_db, make,
     expected = cli_error("query", path, "*")
     with pytest.raises(fsg.DatabaseError) as info:
         fsg.open(str(path))
-    assert str(info.value) == expected and info.value.kind == kind
+    # The CLI's message is the library's plus the commands that make a database.
+    assert expected.startswith(str(info.value)) and info.value.kind == kind
 
 
 def test_missing_node_and_scene(kitchen_graph_db):

@@ -23,7 +23,10 @@ def test_planner_prints_the_grasp_target(kitchen_graph_db):
     assert out == ('query: handle <- drawer[2 from top][leftmost] <- ="cabinet" near kettle\n'
                    "grasp handle #5 (cab-1-h01)  confidence 0.722\n"
                    "  centroid 0.300 1.365 0.470\n"
-                   "  approach 0.000 1.000 0.000 (front of the cabinet, from part children)\n")
+                   "  approach 0.000 1.000 0.000 (from face of its parent drawer #4)\n"
+                   '  handle #5 <- part p=0.85 "pull to open or close"\n'
+                   '  drawer #4 <- part p=0.85 "pull to open or close a drawer"\n'
+                   "  cabinet #1\n")
 
 
 def test_planner_reports_no_target(kitchen_graph_db):

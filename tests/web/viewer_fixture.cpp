@@ -1,6 +1,9 @@
 #include "tests/web/viewer_fixture.h"
 
 #include <httplib.h>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -15,17 +18,24 @@ const std::string& example_db() {
     const fs::path dir = FSG_WEB_TEST_DIR;
     const std::string db = (dir / ("web-kitchen-" + std::to_string(stamp) + ".fsg")).string();
     std::error_code ec;
-    if (fs::exists(db, ec)) return db;
     fs::create_directories(dir, ec);
-    for (const auto& old : fs::directory_iterator(dir, ec))  // databases of earlier builds
-      if (old.path().filename().string().rfind("web-kitchen-", 0) == 0) fs::remove(old.path(), ec);
-    // Ingest beside it and rename: tests running in parallel never see half a database.
-    const std::string part = db + ".part" + std::to_string(::getpid());
-    const CommandResult r = run_fsg("ingest '" + part + "' '" + source_path("examples/kitchen-sequence") + "' --quiet");
-    if (r.exit_code != 0) ADD_FAILURE() << "ingest of the bundled example failed: " << r.err;
-    fs::rename(part, db, ec);
-    fs::remove(part + "-wal", ec);
-    fs::remove(part + "-shm", ec);
+    // ctest runs these tests as parallel processes: one makes the database
+    // while the others wait on the lock (without it, one process's clean-up
+    // removed another's half-made database, and its suite was skipped).
+    const int lock = ::open((dir / "example.lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+    if (lock < 0 || ::flock(lock, LOCK_EX) != 0) ADD_FAILURE() << "cannot lock " << (dir / "example.lock");
+    if (!fs::exists(db, ec)) {
+      for (const auto& old : fs::directory_iterator(dir, ec))  // databases of earlier builds
+        if (old.path().filename().string().rfind("web-kitchen-", 0) == 0) fs::remove(old.path(), ec);
+      // Ingest beside it and rename: a reader never sees half a database.
+      const std::string part = db + ".part";
+      const CommandResult r = run_fsg("ingest '" + part + "' '" + source_path("examples/kitchen-sequence") + "' --quiet");
+      if (r.exit_code != 0) ADD_FAILURE() << "ingest of the bundled example failed: " << r.err;
+      fs::rename(part, db, ec);
+      fs::remove(part + "-wal", ec);
+      fs::remove(part + "-shm", ec);
+    }
+    if (lock >= 0) ::close(lock);  // releases the lock
     return db;
   }();
   return path;

@@ -22,6 +22,10 @@
 #include <string>
 #include <vector>
 
+// The library exports exactly what this header declares (and a linker version
+// script, query/exports.map, keeps everything else local).
+#define FSG_QUERY_API __attribute__((visibility("default")))
+
 namespace fsg::ql {
 
 // One node on the path that justified a row, in chain order (left to right).
@@ -79,7 +83,7 @@ struct Row {
 
 enum class StatementKind { Find, Count, Explain, Show, Path };
 
-class Result {
+class FSG_QUERY_API Result {
  public:
   bool ok() const { return error_.empty(); }
   const std::string& error() const { return error_; }  // with line, column and a caret
@@ -116,17 +120,21 @@ class Result {
 
 struct QueryOptions {
   std::optional<std::string> scene;  // used when the statement has no `in scene`
-  std::size_t limit{0};              // 0: all rows
+  std::optional<std::size_t> limit;  // keep at most this many rows (0: none); unset: all rows
   GeometryFrame frame{GeometryFrame::Scene};  // World: rows' centroid, box and approach frame in the world frame
 };
 
-class Connection {
+class FSG_QUERY_API Connection {
  public:
   Connection(Connection&&) noexcept;
   Connection& operator=(Connection&&) noexcept;
   ~Connection();
 
   Result execute(const std::string& statement, const QueryOptions& options = {});
+  // Stops the statement running on this connection: execute() returns soon with
+  // the error "interrupted". Safe from another thread and from a signal handler
+  // (it sets one lock-free flag); no effect when no statement runs.
+  void interrupt();
 
   // The scene used when neither the statement nor the options name one.
   // Returns false (and keeps the old one) when no such scene exists.
@@ -149,7 +157,7 @@ class Connection {
   std::unique_ptr<Impl> impl_;
 };
 
-class Database {
+class FSG_QUERY_API Database {
  public:
   static Database open(const std::string& path);
   bool ok() const { return error_.empty(); }
@@ -163,6 +171,6 @@ class Database {
 };
 
 // Keywords of the language (for completion and highlighting).
-const std::vector<std::string>& language_keywords();
+FSG_QUERY_API const std::vector<std::string>& language_keywords();
 
 }  // namespace fsg::ql

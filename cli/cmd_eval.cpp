@@ -31,15 +31,52 @@ SceneGraph pick_ground_truth(const std::string& path, const std::string& scene_n
   throw FormatError(path + ": holds " + std::to_string(graphs.size()) + " scenes and none is named '" + scene_name + "'");
 }
 
+// One view of the evaluation (with or without tentative nodes) as JSON.
+nlohmann::json report_json(const eval::EvalReport& r) {
+  return {{"headline",
+           {{"node_precision", r.node_precision()},
+            {"matched_triplets", r.matched_triplets.percent()},
+            {"triplet_recall", r.triplets_overall.percent()},
+            {"node_recall", r.nodes_overall.percent()}}},
+          {"nodes",
+           {{"objects", recall_json(r.objects)},
+            {"carriers", recall_json(r.carriers)},
+            {"units", recall_json(r.units)},
+            {"tabletop", recall_json(r.tabletop_nodes)},
+            {"overall", recall_json(r.nodes_overall)}}},
+          {"triplets",
+           {{"hierarchical", recall_json(r.hierarchical)},
+            {"tabletop", recall_json(r.tabletop_triplets)},
+            {"overall", recall_json(r.triplets_overall)}}},
+          {"diagnostics",
+           {{"predicted_nodes", r.predicted_nodes},
+            {"false_nodes", r.false_nodes},
+            {"node_precision", r.node_precision()},
+            {"tentative_nodes", r.tentative_nodes},
+            {"predicted_triplets", r.predicted_triplets},
+            {"matched_units", r.matched_units},
+            {"wrong_parent_units", r.wrong_parent_units},
+            {"wrong_parent_rate", r.wrong_parent_rate()},
+            {"matched_triplets", recall_json(r.matched_triplets)}}}};
+}
+
+std::string percent(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%5.1f%%", v);
+  return buf;
+}
+
 }  // namespace
 
 Command eval_command() {
   CommandSpec spec{"eval",
                    "DB --gt GT.json [--scene S] [--json] [--confirmed-only]",
-                   "Evaluate a stored scene against a ground-truth graph with the paper's retrieval\n"
-                   "protocol: node recall (objects, carriers, units, tabletop, overall) and triplet\n"
-                   "recall (hierarchical, tabletop, overall), one-to-one Hungarian matching; plus\n"
-                   "false nodes and the wrong-parent rate of matched units. See docs/evaluation.md.",
+                   "Evaluate a stored scene against a ground-truth graph. Headline: node precision\n"
+                   "(1 - false / predicted nodes) and matched triplets (GT edges whose matched child\n"
+                   "hangs under the matched parent), beside the paper's retrieval recalls: node recall\n"
+                   "(objects, carriers, units, tabletop, overall) and triplet recall (hierarchical,\n"
+                   "tabletop, overall). Tentative nodes are left out, as queries leave them out; the\n"
+                   "view with them is printed too. See docs/evaluation.md.",
                    {{"gt", "FILE", "ground truth (fsg-graph JSON, e.g. a synthetic sequence's gt.json)"},
                     {"scene", "NAME|ID", "the stored scene (default: the only one)"},
                     {"json", "", "print a JSON object instead of the table"},
@@ -57,43 +94,38 @@ Command eval_command() {
             settings.confirmed_edges_only = a.has("confirmed-only");
             const LabelSimilarity& labels = LabelSimilarity::shared();
             const eval::EvalReport r = eval::evaluate(predicted, truth, labels, settings);
+            settings.include_tentative = true;
+            const eval::EvalReport all = eval::evaluate(predicted, truth, labels, settings);
             if (a.has("json")) {
-              nlohmann::json j = {
-                  {"scene", scene.name},
-                  {"ground_truth", *gt_path},
-                  {"label_similarity", r.label_similarity},
-                  {"relation_similarity", r.relation_similarity},
-                  {"nodes",
-                   {{"objects", recall_json(r.objects)},
-                    {"carriers", recall_json(r.carriers)},
-                    {"units", recall_json(r.units)},
-                    {"tabletop", recall_json(r.tabletop_nodes)},
-                    {"overall", recall_json(r.nodes_overall)}}},
-                  {"triplets",
-                   {{"hierarchical", recall_json(r.hierarchical)},
-                    {"tabletop", recall_json(r.tabletop_triplets)},
-                    {"overall", recall_json(r.triplets_overall)}}},
-                  {"diagnostics",
-                   {{"predicted_nodes", r.predicted_nodes},
-                    {"false_nodes", r.false_nodes},
-                    {"predicted_triplets", r.predicted_triplets},
-                    {"matched_units", r.matched_units},
-                    {"wrong_parent_units", r.wrong_parent_units},
-                    {"wrong_parent_rate", r.wrong_parent_rate()},
-                    {"matched_triplets", recall_json(r.matched_triplets)}}}};
+              nlohmann::json j = report_json(r);
+              j["scene"] = scene.name;
+              j["ground_truth"] = *gt_path;
+              j["label_similarity"] = r.label_similarity;
+              j["relation_similarity"] = r.relation_similarity;
+              j["with_tentative"] = report_json(all);
               print_json(j);
               return kExitOk;
             }
             std::cout << "scene '" << scene.name << "' against " << *gt_path << "\n"
                       << "label similarity: " << r.label_similarity << "\n"
                       << "relation similarity: " << r.relation_similarity << "\n\n"
-                      << "  " << std::string(22, ' ') << " recall    hits / total\n"
+                      << "headline                 without tentative   with tentative\n"
+                      << "  node precision           " << percent(r.node_precision()) << "            "
+                      << percent(all.node_precision()) << "\n"
+                      << "  matched triplets         " << percent(r.matched_triplets.percent()) << "            "
+                      << percent(all.matched_triplets.percent()) << "\n"
+                      << "  triplet recall (paper)   " << percent(r.triplets_overall.percent()) << "            "
+                      << percent(all.triplets_overall.percent()) << "\n"
+                      << "  node recall (paper)      " << percent(r.nodes_overall.percent()) << "            "
+                      << percent(all.nodes_overall.percent()) << "\n\n"
+                      << "without tentative nodes  recall    hits / total\n"
                       << "node recall\n"
                       << row("objects", r.objects) << row("carriers", r.carriers) << row("units", r.units)
                       << row("tabletop", r.tabletop_nodes) << row("overall", r.nodes_overall) << "triplet recall\n"
                       << row("hierarchical", r.hierarchical) << row("tabletop", r.tabletop_triplets)
                       << row("overall", r.triplets_overall) << "diagnostics\n"
-                      << "  false nodes            " << r.false_nodes << " of " << r.predicted_nodes << " predicted\n"
+                      << "  false nodes            " << r.false_nodes << " of " << r.predicted_nodes << " predicted ("
+                      << r.tentative_nodes << " tentative left out)\n"
                       << "  wrong parent (units)   " << r.wrong_parent_units << " of " << r.matched_units
                       << " matched units\n"
                       << "  matched triplets       " << r.matched_triplets.hits << " of " << r.matched_triplets.total

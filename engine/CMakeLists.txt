@@ -14,6 +14,9 @@ add_library(fsg_engine STATIC
   lifting.cpp
   edge_candidates.cpp
   association.cpp
+  visibility.cpp
+  existence.cpp
+  reconcile.cpp
   simplex_solver.cpp
   edge_posterior.cpp
   node_fusion.cpp

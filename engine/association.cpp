@@ -1,6 +1,6 @@
 #include "engine/association.h"
 
-#include "engine/lifting.h"
+#include "engine/visibility.h"
 
 #include <algorithm>
 #include <cmath>
@@ -55,40 +55,9 @@ bool touches_border(const Eigen::Vector4d& box, const CameraIntrinsics& K, doubl
 std::optional<Eigen::Vector4d> projected_box(const std::vector<Eigen::Vector3f>& points, const Frame& frame,
                                              const CameraIntrinsics& K, const AssociationConfig& c,
                                              Eigen::Vector3d* visible_median) {
-  if (points.empty()) return std::nullopt;
-  const Eigen::Matrix4d w2c = frame.camera_to_world.inverse();
-  const Eigen::Matrix3d R = w2c.topLeftCorner<3, 3>();
-  const Eigen::Vector3d t = w2c.topRightCorner<3, 1>();
-  const std::size_t step = std::max<std::size_t>(1, points.size() / std::max(1, c.projection_max_points));
-  std::vector<double> us, vs;
-  std::vector<Eigen::Vector3f> seen;
-  const bool have_depth = !frame.depth.empty();
-  for (std::size_t i = 0; i < points.size(); i += step) {
-    const Eigen::Vector3d p = R * points[i].cast<double>() + t;
-    if (p.z() <= 1e-6) continue;
-    const double u = K.fx * p.x() / p.z() + K.cx, v = K.fy * p.y() / p.z() + K.cy;
-    if (!(u >= 0 && v >= 0 && u < K.width && v < K.height)) continue;
-    if (have_depth) {
-      const int x = static_cast<int>(u), y = static_cast<int>(v);
-      if (x < frame.depth.width && y < frame.depth.height) {
-        const float d = frame.depth.at(x, y);
-        if (std::isfinite(d) && d > 0 && d < p.z() - c.projection_depth_tolerance) continue;  // occluded
-      }
-    }
-    us.push_back(u);
-    vs.push_back(v);
-    if (visible_median) seen.push_back(points[i]);
-  }
-  if (static_cast<int>(us.size()) < c.projection_min_points) return std::nullopt;
-  auto pct = [](std::vector<double>& x, double q) {
-    const auto k = static_cast<std::size_t>(std::floor(q * double(x.size() - 1) + 0.5));
-    std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(k), x.end());
-    return x[k];
-  };
-  if (visible_median) *visible_median = median_point(seen);
-  Eigen::Vector4d box(pct(us, c.projection_low_percentile), pct(vs, c.projection_low_percentile),
-                      pct(us, c.projection_high_percentile), pct(vs, c.projection_high_percentile));
-  return box;
+  const NodeView v = view_node(points, frame, K, c);
+  if (visible_median && v.box) *visible_median = v.visible_median;
+  return v.box;
 }
 
 std::vector<int> max_weight_matching(int rows, int cols, const std::vector<WeightedPair>& pairs) {

@@ -69,7 +69,6 @@ void visit(Config& c, F&& f) {
   f("edges", "kl_floor", c.edges.kl_floor);
   f("edges", "null_parent", c.edges.null_parent);
   f("edges", "provisional_margin", c.edges.provisional_margin);
-  f("edges", "min_node_observations", c.edges.min_node_observations);
   f("hierarchy", "w_prior", c.hierarchy.w_prior);
   f("hierarchy", "w_near", c.hierarchy.w_near);
   f("hierarchy", "w_support", c.hierarchy.w_support);
@@ -77,6 +76,33 @@ void visit(Config& c, F&& f) {
   f("hierarchy", "gate", c.hierarchy.gate);
   f("hierarchy", "min_score", c.hierarchy.min_score);
   f("hierarchy", "max_points", c.hierarchy.max_points);
+  f("existence", "prior", c.existence.prior);
+  f("existence", "false_positive_rate", c.existence.false_positive_rate);
+  f("existence", "miss_base", c.existence.miss_base);
+  f("existence", "miss_small", c.existence.miss_small);
+  f("existence", "small_area", c.existence.small_area);
+  f("existence", "miss_far", c.existence.miss_far);
+  f("existence", "far_start", c.existence.far_start);
+  f("existence", "far_end", c.existence.far_end);
+  f("existence", "miss_occluded", c.existence.miss_occluded);
+  f("existence", "min_miss", c.existence.min_miss);
+  f("existence", "max_miss", c.existence.max_miss);
+  f("existence", "min_visible_fraction", c.existence.min_visible_fraction);
+  f("existence", "min_area_pixels", c.existence.min_area_pixels);
+  f("existence", "max_points", c.existence.max_points);
+  f("existence", "tentative_below", c.existence.tentative_below);
+  f("reconcile", "enabled", c.reconcile.enabled);
+  f("reconcile", "every_frames", c.reconcile.every_frames);
+  f("reconcile", "overlap_radius", c.reconcile.overlap_radius);
+  f("reconcile", "min_containment", c.reconcile.min_containment);
+  f("reconcile", "max_growth", c.reconcile.max_growth);
+  f("reconcile", "min_mutual_overlap", c.reconcile.min_mutual_overlap);
+  f("reconcile", "max_mutual_growth", c.reconcile.max_mutual_growth);
+  f("reconcile", "min_label_similarity", c.reconcile.min_label_similarity);
+  f("reconcile", "label_vote_share", c.reconcile.label_vote_share);
+  f("reconcile", "neighbour_margin", c.reconcile.neighbour_margin);
+  f("reconcile", "max_points", c.reconcile.max_points);
+  f("reconcile", "grid_cell", c.reconcile.grid_cell);
 }
 
 template <class T>

@@ -57,10 +57,12 @@ struct AssociationConfig {
   int projection_min_points{3};
   int projection_max_points{600}; // node points sampled for the projected box
   // Which node centroid the distance term and gate compare x_n with: the
-  // paper's μ_v (Never), or the median of v's points visible in this frame
-  // (in the image, not occluded) for detections reaching the image border
-  // (Truncated) or for all (Always). See docs/method.md.
-  VisibleCentroid visible_centroid{VisibleCentroid::Never};
+  // median of v's points visible in this frame (in the image, not occluded)
+  // for every detection (Always, the project's default: a partial view is
+  // compared with the part of the node it can show), for detections reaching
+  // the image border only (Truncated), or the paper's μ_v (Never).
+  // docs/method.md, "Stage 2".
+  VisibleCentroid visible_centroid{VisibleCentroid::Always};
   double border_margin{2.0};
   // τ_d from max(d_v, d_n) instead of d_v: a node first seen as a fragment
   // (tiny d_v) can still take later, fuller views (docs/method.md).
@@ -82,11 +84,67 @@ struct EdgeConfig {
   double kl_floor{1e-6};          // z_prev floor of a new candidate under the KL variant
   bool null_parent{true};         // keep a null parent with L = 0 (ref)
   double provisional_margin{0.05};
-  // Nodes observed in fewer frames are left out of the decided graph: they
-  // get no parent, are no candidate parent, and are stored as retired. 1 =
-  // keep all (the paper is silent; the reference's lineage drops objects seen
-  // fewer than 3 times). docs/ingest.md, "Node support".
-  std::int64_t min_node_observations{1};
+};
+
+// Node existence (a project extension; docs/method.md, "Node existence").
+// P(exists) from the frames in which a node should have been seen against
+// those in which it was detected, with the front end's detection model:
+//   p_miss = miss_base + miss_small exp(-area / (small_area W H))
+//            + miss_far ramp(depth; far_start, far_end) + miss_occluded (1 - visible)
+// clamped to [min_miss, max_miss]; a detection adds log((1 - p_miss) / false_positive_rate),
+// a frame that should have shown the node but did not adds
+// log(p_miss / (1 - false_positive_rate)). The defaults are the simulator's
+// documented detector rates (docs/simulator.md).
+struct ExistenceConfig {
+  double prior{0.5};                   // P(exists) before any frame
+  double false_positive_rate{0.05};    // P(detected here | nothing there, in view)
+  double miss_base{0.04};
+  double miss_small{0.5};
+  double small_area{0.0015};           // fraction of the image area
+  double miss_far{0.3};
+  double far_start{2.5};               // m
+  double far_end{5.0};                 // m
+  double miss_occluded{0.3};
+  double min_miss{0.02};
+  double max_miss{0.95};
+  // A frame "should have shown" the node when at least this share of its
+  // sampled points lands in the image with depth confirming it (within the
+  // projection's depth tolerance) ...
+  double min_visible_fraction{0.5};
+  // ... and the box of those points covers at least this many pixels (the
+  // detector's smallest mask).
+  double min_area_pixels{12.0};
+  int max_points{200};                 // node points sampled for the visibility test
+  // Nodes with P(exists) below this are tentative: stored, but left out of
+  // query answers unless asked for, and no parent of established nodes.
+  double tentative_below{0.5};
+};
+
+// Duplicate reconciliation (a project extension; docs/method.md,
+// "Reconciliation"). Every `every_frames` frames the nodes fused or created
+// since the last pass are compared with their neighbours (a spatial hash of
+// node boxes), and at the end of an ingest all nodes, until nothing merges.
+// Two nodes merge only when they have the same role, were never matched to
+// two detections of the same frame, their labels are compatible and their
+// fused points agree:
+//   the share of the smaller node's points within `overlap_radius` of the
+//   larger's is >= min_containment and the union box is at most max_growth
+//   times the larger node's box volume (a slice inside the whole), or
+//   both shares are >= min_mutual_overlap and the growth is at most
+//   max_mutual_growth (two overlapping partial views).
+struct ReconcileConfig {
+  bool enabled{true};
+  int every_frames{5};
+  double overlap_radius{0.01};         // m: two voxels of 5 mm
+  double min_containment{0.6};
+  double max_growth{1.5};
+  double min_mutual_overlap{0.5};
+  double max_mutual_growth{2.0};
+  double min_label_similarity{0.5};    // best J over the labels holding >= label_vote_share of each node's votes
+  double label_vote_share{0.2};
+  double neighbour_margin{0.02};       // m: boxes closer than this are candidate pairs
+  int max_points{400};                 // points of the smaller node tested
+  double grid_cell{0.25};              // m, spatial hash cell
 };
 
 struct HierarchyConfig {
@@ -110,6 +168,8 @@ struct EngineConfig {
   FusionConfig fusion;
   EdgeConfig edges;
   HierarchyConfig hierarchy;
+  ExistenceConfig existence;
+  ReconcileConfig reconcile;
 
   // Full JSON (every key). from_json accepts a partial object over the
   // defaults and rejects unknown keys, naming them ("association.sigmaa").

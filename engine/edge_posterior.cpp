@@ -57,6 +57,59 @@ void EdgePosterior::update(const EdgeConfig& config) {
   }
 }
 
+bool EdgePosterior::has_candidate(NodeId parent) const {
+  for (const auto& c : candidates_)
+    if (c.parent == parent) return true;
+  return false;
+}
+
+void EdgePosterior::absorb_child(const EdgePosterior& other, const EdgeConfig& config) {
+  double na = 0, nb = 0;
+  for (const auto& c : candidates_) na += double(c.observations);
+  for (const auto& c : other.candidates_) nb += double(c.observations);
+  const double wa = na + nb > 0 ? na / (na + nb) : 0.5, wb = 1.0 - wa;
+  for (auto& c : candidates_) c.z *= wa;
+  for (const auto& o : other.candidates_) {
+    CandidateState* c = find(o.parent);
+    if (!c) {
+      if (o.parent == kNoNode) {
+        candidates_.push_back(o);
+        c = &candidates_.back();
+        c->z = 0;
+      } else {
+        c = &find_or_add(o.parent);
+      }
+      c->log_odds = 0;
+      c->observations = 0;
+      c->top1 = 0;
+    }
+    c->log_odds += o.log_odds;
+    c->observations += o.observations;
+    c->top1 += o.top1;
+    c->z += wb * o.z;
+  }
+  update(config);
+}
+
+bool EdgePosterior::merge_parent(NodeId from, NodeId to) {
+  CandidateState* f = find(from);
+  if (!f || from == to) return false;
+  CandidateState* t = find(to);
+  if (!t) {
+    f->parent = to;
+    return true;
+  }
+  t->log_odds += f->log_odds;
+  t->observations += f->observations;
+  t->top1 += f->top1;
+  t->z += f->z;
+  // log(z_t + z_f), in log space so that underflowed z keep their order.
+  const double hi = std::max(t->log_z, f->log_z), lo = std::min(t->log_z, f->log_z);
+  t->log_z = std::isfinite(lo) ? hi + std::log1p(std::exp(lo - hi)) : hi;
+  candidates_.erase(candidates_.begin() + (f - candidates_.data()));
+  return true;
+}
+
 std::optional<EdgeDecision> EdgePosterior::decide(const EdgeConfig& config, bool by_count,
                                                   const std::function<bool(NodeId)>& eligible) const {
   const CandidateState* best = nullptr;

@@ -51,6 +51,17 @@ class EdgePosterior {
   std::optional<EdgeDecision> decide(const EdgeConfig& config, bool by_count,
                                      const std::function<bool(NodeId)>& eligible = {}) const;
 
+  // Reconciliation merged this child with `other`: the union of the
+  // candidates with L, observation and top-1 counts added, z_prev the mean of
+  // the two distributions weighted by their pair observations, then one
+  // solve (so the evidence is summed, not restarted).
+  void absorb_child(const EdgePosterior& other, const EdgeConfig& config);
+  // Reconciliation merged candidate parent `from` into `to`: one candidate
+  // with L, counts and z added (z stays a distribution; no re-solve).
+  // Returns false when `from` was no candidate.
+  bool merge_parent(NodeId from, NodeId to);
+  bool has_candidate(NodeId parent) const;
+
   const std::vector<CandidateState>& candidates() const { return candidates_; }
   std::vector<CandidateState>& mutable_candidates() { return candidates_; }
   bool empty() const { return candidates_.empty(); }

@@ -27,6 +27,7 @@ constexpr FrameIndex kNoFrame = -1;
 enum class Role { Object = 0, Carrier = 1, Unit = 2 };
 enum class EdgeKind { Part = 0, Remote = 1 };
 enum class EdgeStatus { Provisional = 0, Confirmed = 1 };
+// Retired: merged into another node by reconciliation (see NodeMerge).
 enum class NodeStatus { Active = 0, Retired = 1 };
 
 const char* to_string(Role r);
@@ -125,12 +126,29 @@ struct Node {
   FrameIndex first_frame{kNoFrame};
   FrameIndex last_frame{kNoFrame};
   NodeStatus status{NodeStatus::Active};
+  // P(exists) from the frames that should have shown the node (ingest;
+  // empty for imported graphs). Tentative: below the ingest's threshold, so
+  // left out of query answers unless asked for (docs/method.md).
+  std::optional<double> existence;
+  bool tentative{false};
   bool operator==(const Node& o) const {
     return id == o.id && scene_id == o.scene_id && external_id == o.external_id && role == o.role &&
            label == o.label && score == o.score && centroid == o.centroid && box == o.box &&
            oriented_box == o.oriented_box && point_count == o.point_count &&
            observation_count == o.observation_count && first_frame == o.first_frame &&
-           last_frame == o.last_frame && status == o.status;
+           last_frame == o.last_frame && status == o.status && existence == o.existence &&
+           tentative == o.tentative;
+  }
+};
+
+// Provenance of a reconciliation merge: node `old_id` (now retired) was
+// merged into `survivor_id` after frame `frame`.
+struct NodeMerge {
+  NodeId old_id{kNoNode};
+  NodeId survivor_id{kNoNode};
+  FrameIndex frame{kNoFrame};
+  bool operator==(const NodeMerge& o) const {
+    return old_id == o.old_id && survivor_id == o.survivor_id && frame == o.frame;
   }
 };
 

@@ -5,11 +5,13 @@
 #include "engine/hierarchy.h"
 #include "engine/lifting.h"
 #include "engine/state_codec.h"
+#include "engine/visibility.h"
 
 #include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace fsg {
 
@@ -31,11 +33,6 @@ std::set<std::string> words(const std::string& label) {
   return out;
 }
 
-struct Projection {
-  std::optional<Eigen::Vector4d> box;
-  Eigen::Vector3d visible_median{Eigen::Vector3d::Zero()};
-};
-
 }  // namespace
 
 double token_label_similarity(const std::string& a, const std::string& b) {
@@ -50,6 +47,7 @@ double token_label_similarity(const std::string& a, const std::string& b) {
 Mapper::Mapper(EngineConfig config, InteractabilityMap map, CameraIntrinsics intrinsics, LabelSimilarityFn J)
     : config_(std::move(config)), map_(std::move(map)), K_(intrinsics), J_(std::move(J)) {
   if (!J_) J_ = token_label_similarity;
+  hash_ = SpatialHash(config_.reconcile.grid_cell);
 }
 
 double Mapper::similarity(const std::string& a, const std::string& b) const {
@@ -64,6 +62,26 @@ double Mapper::similarity(const std::string& a, const std::string& b) const {
 const MapNode* Mapper::node(NodeId id) const {
   if (id < 1 || id > static_cast<NodeId>(nodes_.size())) return nullptr;
   return &nodes_[static_cast<std::size_t>(id - 1)];
+}
+
+NodeId Mapper::current(NodeId id) const {
+  for (const MapNode* v = node(id); v && !v->alive(); v = node(id)) id = v->merged_into;
+  return id;
+}
+
+double Mapper::existence(NodeId id) const {
+  const MapNode* v = node(id);
+  return v ? existence_probability(v->existence, config_.existence) : 0.0;
+}
+
+bool Mapper::tentative(NodeId id) const {
+  const MapNode* v = node(id);
+  return !v || !v->alive() || existence(id) < config_.existence.tentative_below;
+}
+
+void Mapper::touch(NodeId id) {
+  touched_.insert(id);
+  hash_.set(id, nodes_[static_cast<std::size_t>(id - 1)].box);
 }
 
 FrameReport Mapper::process(const Frame& frame) {
@@ -94,11 +112,22 @@ FrameReport Mapper::process(const Frame& frame) {
   }
   times_.lifting += seconds_since(t0);
 
-  // Node association, per role.
+  // Node association, per role. A node's view (its points projected into
+  // this frame and depth-tested) is computed once, when first needed.
   t0 = Clock::now();
+  std::map<NodeId, NodeView> views;
+  const auto view_of = [&](const MapNode& v) -> const NodeView& {
+    auto it = views.find(v.id);
+    if (it == views.end()) it = views.emplace(v.id, view_node(v.points, frame, K_, config_.association, v.voxel)).first;
+    return it->second;
+  };
   std::vector<NodeId> node_of(n, kNoNode);
   const bool openfg = config_.ablation == Ablation::AssocOpenFG;
   const AssociationConfig& ac = config_.association;
+  // Every gate passes only nodes whose box comes within tau_d <= max(tau_d_max,
+  // tau_d_floor) of the detection's points (the compared centroid lies in the
+  // node's box), so the spatial hash lists all candidates.
+  const double reach = std::max(ac.tau_d_max, ac.tau_d_floor);
   for (Role role : {Role::Object, Role::Carrier, Role::Unit}) {
     std::vector<std::size_t> rows;
     for (std::size_t i = 0; i < n; ++i)
@@ -106,12 +135,12 @@ FrameReport Mapper::process(const Frame& frame) {
     if (rows.empty()) continue;
     std::vector<NodeId> cols;
     std::map<NodeId, int> col_of;
-    std::map<NodeId, Projection> projected;  // computed lazily, once per frame
     std::vector<WeightedPair> pairs;
     for (std::size_t r = 0; r < rows.size(); ++r) {
       const std::size_t i = rows[r];
-      for (const MapNode& v : nodes_) {
-        if (v.role != role) continue;
+      for (NodeId id : hash_.near(lifted[i].box, reach)) {
+        const MapNode& v = nodes_[static_cast<std::size_t>(id - 1)];
+        if (v.role != role || !v.alive()) continue;
         double score = 0;
         if (openfg) {
           const double iou3 = iou(lifted[i].box, v.box);
@@ -124,20 +153,15 @@ FrameReport Mapper::process(const Frame& frame) {
                                                            : v.box.diagonal();
           const double tau_d = distance_gate(scale, ac);
           t.dist = (lifted[i].centroid - v.centroid).norm();
-          const bool truncated = ac.visible_centroid == VisibleCentroid::Always ||
-                                 (ac.visible_centroid == VisibleCentroid::Truncated &&
-                                  touches_border(dets[i].box, K_, ac.border_margin));
+          const bool visible = ac.visible_centroid == VisibleCentroid::Always ||
+                               (ac.visible_centroid == VisibleCentroid::Truncated &&
+                                touches_border(dets[i].box, K_, ac.border_margin));
           // A partial view's centroid can sit up to half the node's size away from μ_v.
-          if (!(t.dist < (truncated ? tau_d + 0.5 * v.box.diagonal() : tau_d))) continue;
-          auto pit = projected.find(v.id);
-          if (pit == projected.end()) {
-            Projection pr;
-            pr.box = projected_box(v.points, frame, K_, ac, &pr.visible_median);
-            pit = projected.emplace(v.id, pr).first;
-          }
-          if (!pit->second.box) continue;
-          if (truncated) t.dist = (lifted[i].centroid - pit->second.visible_median).norm();
-          t.iou = box_iou(dets[i].box, *pit->second.box);
+          if (!(t.dist < (visible ? tau_d + 0.5 * v.box.diagonal() : tau_d))) continue;
+          const NodeView& view = view_of(v);
+          if (!view.box) continue;
+          if (visible) t.dist = (lifted[i].centroid - view.visible_median).norm();
+          t.iou = box_iou(dets[i].box, *view.box);
           if (!(t.iou > 0)) continue;
           t.cos = cosine(lifted[i].histogram, v.histogram);
           t.sem = similarity(labels[i], v.label);
@@ -159,6 +183,7 @@ FrameReport Mapper::process(const Frame& frame) {
         const NodeId id = cols[static_cast<std::size_t>(match[r])];
         fuse(nodes_[static_cast<std::size_t>(id - 1)], labels[i], dets[i].score, lifted[i], frame.index, config_.fusion);
         node_of[i] = id;
+        touch(id);
         ++report.matched;
       }
     }
@@ -169,22 +194,45 @@ FrameReport Mapper::process(const Frame& frame) {
       const NodeId id = static_cast<NodeId>(nodes_.size()) + 1;
       nodes_.push_back(make_node(id, role, labels[i], dets[i].score, lifted[i], frame.index, config_.fusion));
       node_of[i] = id;
+      touch(id);
       ++report.created;
     }
   }
   const Eigen::Vector3d cam = frame.camera_to_world.topRightCorner<3, 1>();
+  const Eigen::Matrix4d w2c = frame.camera_to_world.inverse();
+  const double image_area = double(K_.width) * double(K_.height);
+  const ExistenceConfig& ec = config_.existence;
+  std::set<NodeId> detected;
   for (std::size_t i = 0; i < n; ++i) {
     if (node_of[i] == kNoNode) continue;
-    delta_.nodes.insert(node_of[i]);
+    MapNode& v = nodes_[static_cast<std::size_t>(node_of[i] - 1)];
+    delta_.nodes.insert(v.id);
     Observation o;
-    o.node_id = node_of[i];
+    o.node_id = v.id;
     o.frame = frame.index;
     o.box2d = dets[i].box;
     o.score = dets[i].score;
     o.camera_position = cam;
-    const Eigen::Vector3d d = nodes_[static_cast<std::size_t>(node_of[i] - 1)].centroid - cam;
+    const Eigen::Vector3d d = v.centroid - cam;
     o.view_direction = d.norm() > 0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
     delta_.observations.push_back(o);
+    // Existence: this frame detected the node (the mask's size and depth set
+    // how likely the detector was to see it).
+    const double area = double(lifted[i].sampled_pixels) * lifted[i].stride * lifted[i].stride;
+    const double depth = (w2c.topLeftCorner<3, 3>() * lifted[i].centroid + w2c.topRightCorner<3, 1>()).z();
+    v.existence[frame.index] = detection_evidence(miss_probability(area, depth, 0.0, image_area, ec), ec);
+    detected.insert(v.id);
+    delta_.existence.insert(v.id);
+  }
+  // Existence: every other node the frame should have shown counts a miss.
+  for (MapNode& v : nodes_) {
+    if (!v.alive() || detected.count(v.id) || !box_may_be_in_view(v.box, frame, K_)) continue;
+    const NodeView& view = view_of(v);
+    if (!should_have_seen(view, ec)) continue;
+    const double p = miss_probability(view.confirmed_area, view.confirmed_depth, 1.0 - view.visible_fraction(),
+                                      image_area, ec);
+    v.existence[frame.index] = miss_evidence(p, ec);
+    delta_.existence.insert(v.id);
   }
   times_.association += seconds_since(t0);
 
@@ -210,9 +258,7 @@ FrameReport Mapper::process(const Frame& frame) {
     EdgePosterior& p = posteriors_[f];
     p.observe_frame(pairs);
     p.update(config_.edges);
-    delta_.children.insert(f);
-    for (const auto& c : p.candidates())
-      delta_.history.push_back({f, frame.index, c.parent, c.z, c.log_odds});
+    snapshot_history(f, frame.index);
   }
   // Carrier <- unit containment in 2D: support for stage 4, and the per-frame
   // decision of the 2D-Hierarchy ablation.
@@ -236,12 +282,134 @@ FrameReport Mapper::process(const Frame& frame) {
   }
   times_.edges += seconds_since(t0);
   ++frames_processed_;
+  last_frame_ = frame.index;
+  const ReconcileConfig& rc = config_.reconcile;
+  if (rc.enabled && rc.every_frames > 0 && frames_processed_ % rc.every_frames == 0) {
+    t0 = Clock::now();
+    const std::set<NodeId> todo = std::move(touched_);
+    touched_.clear();
+    report.merged = reconcile(todo, frame.index);
+    times_.reconciliation += seconds_since(t0);
+  }
   return report;
 }
 
-bool Mapper::established(NodeId id) const {
-  const MapNode* v = node(id);
-  return v && v->observations >= config_.edges.min_node_observations;
+void Mapper::snapshot_history(NodeId child, FrameIndex frame) {
+  delta_.children.insert(child);
+  for (const auto& c : posteriors_.at(child).candidates())
+    delta_.history.push_back({child, frame, c.parent, c.z, c.log_odds});
+}
+
+int Mapper::reconcile_all() {
+  if (!config_.reconcile.enabled) return 0;
+  const auto t0 = Clock::now();
+  std::set<NodeId> all;
+  for (const MapNode& v : nodes_)
+    if (v.alive()) all.insert(v.id);
+  touched_.clear();
+  const int merged = reconcile(all, last_frame_);
+  times_.reconciliation += seconds_since(t0);
+  return merged;
+}
+
+// Rounds until nothing merges: each round compares the `todo` nodes with
+// their neighbours, orders the passing pairs (strongest containment first,
+// then ids) and merges them greedily, each node at most once per round; the
+// survivors are the next round's todo.
+int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
+  const ReconcileConfig& rc = config_.reconcile;
+  const auto J = [this](const std::string& a, const std::string& b) { return similarity(a, b); };
+  std::set<NodeId> todo = todo_in;
+  int merged = 0;
+  while (!todo.empty()) {
+    std::set<std::pair<NodeId, NodeId>> seen;
+    struct Passing {
+      double strength;
+      NodeId a, b;
+    };
+    std::vector<Passing> passing;
+    for (NodeId a : todo) {
+      const MapNode* va = node(a);
+      if (!va || !va->alive()) continue;
+      for (NodeId b : hash_.near(va->box, rc.neighbour_margin)) {
+        if (b == a) continue;
+        const MapNode& vb = nodes_[static_cast<std::size_t>(b - 1)];
+        if (!vb.alive() || vb.role != va->role) continue;
+        const auto key = std::minmax(a, b);
+        if (!seen.insert(key).second) continue;
+        const MergeEvidence e = merge_evidence(*node(key.first), *node(key.second), J, rc);
+        if (e.merge) passing.push_back({e.containment + e.reverse, key.first, key.second});
+      }
+    }
+    std::sort(passing.begin(), passing.end(), [](const Passing& x, const Passing& y) {
+      return x.strength != y.strength ? x.strength > y.strength : std::tie(x.a, x.b) < std::tie(y.a, y.b);
+    });
+    std::set<NodeId> used, next;
+    for (const Passing& p : passing) {
+      if (used.count(p.a) || used.count(p.b)) continue;
+      used.insert(p.a);
+      used.insert(p.b);
+      const MapNode& a = *node(p.a);
+      const MapNode& b = *node(p.b);
+      // The survivor: more observations, then the lower id.
+      const bool keep_a = a.observations != b.observations ? a.observations > b.observations : a.id < b.id;
+      const NodeId keep = keep_a ? p.a : p.b, gone = keep_a ? p.b : p.a;
+      merge_nodes(keep, gone, frame);
+      next.insert(keep);
+      ++merged;
+    }
+    todo = std::move(next);
+  }
+  return merged;
+}
+
+void Mapper::merge_nodes(NodeId keep, NodeId gone, FrameIndex frame) {
+  MapNode& k = nodes_[static_cast<std::size_t>(keep - 1)];
+  MapNode& g = nodes_[static_cast<std::size_t>(gone - 1)];
+  absorb(k, g, config_.fusion);
+  hash_.erase(gone);
+  hash_.set(keep, k.box);
+  // Its own candidate-parent distributions join the survivor's.
+  std::set<NodeId> changed;
+  for (auto* posteriors : {&posteriors_, &remote_posteriors_}) {
+    const auto it = posteriors->find(gone);
+    if (it == posteriors->end()) continue;
+    const auto kt = posteriors->find(keep);
+    if (kt == posteriors->end()) (*posteriors)[keep] = std::move(it->second);
+    else kt->second.absorb_child(it->second, config_.edges);
+    posteriors->erase(gone);
+    if (posteriors == &posteriors_) changed.insert(keep);
+  }
+  // As a candidate parent of other children.
+  for (auto& [child, p] : posteriors_)
+    if (p.merge_parent(gone, keep)) changed.insert(child);
+  for (auto& [child, p] : remote_posteriors_) p.merge_parent(gone, keep);
+  // 2D containment support and the 2D-Hierarchy decisions.
+  std::map<std::pair<NodeId, NodeId>, std::int64_t> moved;
+  for (auto it = support_.begin(); it != support_.end();) {
+    if (it->first.first != gone && it->first.second != gone) {
+      ++it;
+      continue;
+    }
+    const NodeId c = it->first.first == gone ? keep : it->first.first;
+    const NodeId u = it->first.second == gone ? keep : it->first.second;
+    moved[{c, u}] += it->second;
+    it = support_.erase(it);
+  }
+  for (const auto& [key, count] : moved) support_[key] += count;
+  if (const auto it = carrier_2d_.find(gone); it != carrier_2d_.end()) {
+    carrier_2d_.try_emplace(keep, it->second);
+    carrier_2d_.erase(it);
+  }
+  for (auto& [u, c] : carrier_2d_)
+    if (c == gone) c = keep;
+  for (NodeId child : changed) snapshot_history(child, frame);
+  const NodeMerge m{gone, keep, frame};
+  merges_.push_back(m);
+  delta_.merges.push_back(m);
+  delta_.nodes.insert(keep);
+  delta_.nodes.insert(gone);
+  delta_.existence.insert(keep);
 }
 
 std::vector<NodeId> Mapper::fine_nodes() const {
@@ -257,16 +425,23 @@ std::vector<NodeId> Mapper::fine_nodes() const {
   return out;
 }
 
+std::optional<EdgeDecision> Mapper::decide(const EdgePosterior& p) const {
+  const bool by_count = config_.ablation == Ablation::NoGoCount;
+  const auto established = [this](NodeId id) { return !tentative(id); };
+  if (auto d = p.decide(config_.edges, by_count, established)) return d;
+  return p.decide(config_.edges, by_count, [this](NodeId id) {
+    const MapNode* v = node(id);
+    return v && v->alive();
+  });
+}
+
 std::vector<Edge> Mapper::edges(bool shaped) const {
   std::vector<Edge> out;
-  const bool by_count = config_.ablation == Ablation::NoGoCount;
-  const auto eligible = [this](NodeId id) { return established(id); };
   std::map<NodeId, std::size_t> edge_of;
   std::vector<HierarchyInput> fine;
   std::map<NodeId, const MapNode*> objects;
   for (const auto& [f, p] : posteriors_) {
-    if (!established(f)) continue;
-    const auto d = p.decide(config_.edges, by_count, eligible);
+    const auto d = decide(p);
     if (!d) continue;
     const MapNode* child = node(f);
     Edge e;
@@ -280,7 +455,8 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
     e.status = d->provisional ? EdgeStatus::Provisional : EdgeStatus::Confirmed;
     edge_of[f] = out.size();
     out.push_back(e);
-    fine.push_back({child, d->parent});
+    // A tentative carrier takes no units in stage 4 (it keeps its own edge).
+    if (child->role != Role::Carrier || !tentative(f)) fine.push_back({child, d->parent});
     objects[d->parent] = node(d->parent);
   }
   if (!shaped) {
@@ -291,7 +467,7 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
   if (config_.ablation == Ablation::Hierarchy2D) {
     for (const auto& [u, c] : carrier_2d_) {
       const auto it = edge_of.find(u);
-      if (it == edge_of.end() || !established(c)) continue;
+      if (it == edge_of.end() || tentative(c)) continue;
       out[it->second].parent_id = c;
       out[it->second].relation = map_.relation(node(u)->label, Role::Carrier);
     }
@@ -309,10 +485,8 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
 }
 
 void Mapper::append_remote_edges(std::vector<Edge>& out) const {
-  const auto eligible = [this](NodeId id) { return established(id); };
   for (const auto& [f, p] : remote_posteriors_) {
-    if (!established(f)) continue;
-    const auto d = p.decide(config_.edges, config_.ablation == Ablation::NoGoCount, eligible);
+    const auto d = decide(p);
     if (!d) continue;
     Edge e;
     e.child_id = f;
@@ -351,22 +525,28 @@ std::vector<Candidate> Mapper::candidates(NodeId child) const {
   return out;
 }
 
+Node Mapper::describe(const MapNode& v) const {
+  Node nd;
+  nd.id = v.id;
+  nd.role = v.role;
+  nd.label = v.label;
+  nd.score = v.score();
+  nd.centroid = v.centroid;
+  nd.box = v.box;
+  nd.point_count = static_cast<std::int64_t>(v.points.size());
+  nd.observation_count = v.observations;
+  nd.first_frame = v.first_frame;
+  nd.last_frame = v.last_frame;
+  nd.status = v.alive() ? NodeStatus::Active : NodeStatus::Retired;
+  nd.existence = existence(v.id);
+  nd.tentative = tentative(v.id);
+  return nd;
+}
+
 SceneGraph Mapper::graph(bool with_geometry, bool shaped) const {
   SceneGraph g;
   for (const MapNode& v : nodes_) {
-    Node nd;
-    nd.id = v.id;
-    nd.role = v.role;
-    nd.label = v.label;
-    nd.score = v.score();
-    nd.centroid = v.centroid;
-    nd.box = v.box;
-    nd.point_count = static_cast<std::int64_t>(v.points.size());
-    nd.observation_count = v.observations;
-    nd.first_frame = v.first_frame;
-    nd.last_frame = v.last_frame;
-    nd.status = established(v.id) ? NodeStatus::Active : NodeStatus::Retired;
-    g.nodes.push_back(nd);
+    g.nodes.push_back(describe(v));
     if (with_geometry) {
       PointCloud pc;
       pc.xyz = v.points;
@@ -392,7 +572,7 @@ MapperDelta Mapper::take_delta() {
 
 namespace {
 constexpr std::uint32_t kStateMagic = 0x46534745;  // "FSGE"
-constexpr std::uint32_t kStateVersion = 2;  // 2: top-1 counts, remote posteriors
+constexpr std::uint32_t kStateVersion = 3;  // 2: top-1 counts, remote posteriors; 3: existence, merges
 
 void write_posteriors(StateWriter& w, const std::map<NodeId, EdgePosterior>& posteriors) {
   w.u64(posteriors.size());
@@ -467,7 +647,24 @@ std::vector<std::uint8_t> Mapper::save_state(bool with_points) const {
     w.i64(v.observations);
     w.i64(v.first_frame);
     w.i64(v.last_frame);
+    w.u64(v.frames.size());
+    for (FrameIndex f : v.frames) w.i64(f);
+    w.u64(v.existence.size());
+    for (const auto& [f, e] : v.existence) {
+      w.i64(f);
+      w.f64(e);
+    }
+    w.i64(v.merged_into);
   }
+  w.i64(last_frame_);
+  w.u64(merges_.size());
+  for (const NodeMerge& m : merges_) {
+    w.i64(m.old_id);
+    w.i64(m.survivor_id);
+    w.i64(m.frame);
+  }
+  w.u64(touched_.size());
+  for (NodeId id : touched_) w.i64(id);
   write_posteriors(w, posteriors_);
   write_posteriors(w, remote_posteriors_);
   w.u64(support_.size());
@@ -534,9 +731,31 @@ void Mapper::load_state(const std::vector<std::uint8_t>& bytes, const std::funct
     v.observations = r.i64();
     v.first_frame = r.i64();
     v.last_frame = r.i64();
+    const std::uint64_t nf = r.count(8);
+    v.frames.resize(nf);
+    for (FrameIndex& f : v.frames) f = r.i64();
+    const std::uint64_t ne = r.count(16);
+    for (std::uint64_t k = 0; k < ne; ++k) {
+      const FrameIndex f = r.i64();
+      v.existence[f] = r.f64();
+    }
+    v.merged_into = r.i64();
+    if (v.merged_into < 0 || v.merged_into > static_cast<NodeId>(nn) || v.merged_into == v.id)
+      throw std::invalid_argument("engine state: node " + std::to_string(v.id) + " merged into an unknown node");
     v.reindex();
     fresh.nodes_.push_back(std::move(v));
   }
+  fresh.last_frame_ = r.i64();
+  const std::uint64_t nm = r.count(24);
+  for (std::uint64_t i = 0; i < nm; ++i) {
+    NodeMerge m;
+    m.old_id = r.i64();
+    m.survivor_id = r.i64();
+    m.frame = r.i64();
+    fresh.merges_.push_back(m);
+  }
+  const std::uint64_t nt = r.count(8);
+  for (std::uint64_t i = 0; i < nt; ++i) fresh.touched_.insert(r.i64());
   fresh.posteriors_ = read_posteriors(r);
   fresh.remote_posteriors_ = read_posteriors(r);
   const std::uint64_t ns = r.count(24);
@@ -551,6 +770,12 @@ void Mapper::load_state(const std::vector<std::uint8_t>& bytes, const std::funct
   }
   r.finish();
   nodes_ = std::move(fresh.nodes_);
+  last_frame_ = fresh.last_frame_;
+  merges_ = std::move(fresh.merges_);
+  touched_ = std::move(fresh.touched_);
+  hash_.clear();
+  for (const MapNode& v : nodes_)
+    if (v.alive()) hash_.set(v.id, v.box);
   posteriors_ = std::move(fresh.posteriors_);
   remote_posteriors_ = std::move(fresh.remote_posteriors_);
   support_ = std::move(fresh.support_);

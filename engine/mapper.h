@@ -8,10 +8,12 @@
 #include "engine/frame.h"
 #include "engine/interactability.h"
 #include "engine/node_fusion.h"
+#include "engine/reconcile.h"
 
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -25,7 +27,7 @@ using LabelSimilarityFn = std::function<double(const std::string&, const std::st
 double token_label_similarity(const std::string& a, const std::string& b);
 
 struct StageTimes {
-  double lifting{0}, association{0}, edges{0}, hierarchy{0};  // seconds, summed over calls
+  double lifting{0}, association{0}, edges{0}, hierarchy{0}, reconciliation{0};  // seconds, summed over calls
 };
 
 struct FrameReport {
@@ -36,36 +38,53 @@ struct FrameReport {
   int created{0};       // started new nodes
   int edge_candidates{0};
   int fallback_scores{0};
+  int merged{0};        // nodes merged into others by reconciliation after this frame
 };
 
 // What changed since the last take_delta(): the driver's unit of writing.
 struct MapperDelta {
-  std::set<NodeId> nodes;     // created or fused
-  std::set<NodeId> children;  // candidate distribution re-solved
+  std::set<NodeId> nodes;     // created, fused, merged into, or merged away
+  std::set<NodeId> children;  // candidate distribution re-solved or merged
+  std::set<NodeId> existence; // existence evidence changed (nodes not in `nodes` too)
   std::vector<Observation> observations;
   std::vector<CandidateSnapshot> history;
+  std::vector<NodeMerge> merges;  // in the order they were made
 };
 
 class Mapper {
  public:
   Mapper(EngineConfig config, InteractabilityMap map, CameraIntrinsics intrinsics, LabelSimilarityFn J = {});
 
-  // Stages 1-3 for one frame. Throws std::invalid_argument naming the frame
-  // when the depth image does not match the intrinsics.
+  // Stages 1-3 for one frame, node existence, and every
+  // reconcile.every_frames frames a reconciliation pass over the nodes
+  // changed since the last one. Throws std::invalid_argument naming the
+  // frame when the depth image does not match the intrinsics.
   FrameReport process(const Frame& frame);
+  // The end of an ingest: reconciliation over all nodes until nothing
+  // merges (then shape with edges(true)). Returns the number of merges.
+  int reconcile_all();
 
   // Nodes, edges (stage 4 applied when `shaped`), current candidates, and
   // optionally geometry; the Scene part is left for the caller. Observations
   // and candidate history are not kept in memory (see take_delta).
   SceneGraph graph(bool with_geometry, bool shaped) const;
   std::vector<Edge> edges(bool shaped) const;
-  // Seen in at least edges.min_node_observations frames: part of the decided graph.
-  bool established(NodeId id) const;
+  // The node as the graph holds it (no scene, no external id).
+  Node describe(const MapNode& v) const;
+  // P(exists) (existence.*) and whether it is below existence.tentative_below.
+  double existence(NodeId id) const;
+  bool tentative(NodeId id) const;
+  // Every reconciliation merge so far, in order.
+  const std::vector<NodeMerge>& merges() const { return merges_; }
   // Nodes with a candidate-parent distribution (the children edges() decides).
   std::vector<NodeId> fine_nodes() const;
   std::vector<Candidate> candidates(NodeId child) const;
+  // Any node ever made, merged ones included (check alive()).
   const MapNode* node(NodeId id) const;
-  std::size_t node_count() const { return nodes_.size(); }
+  std::size_t node_count() const { return nodes_.size() - merges_.size(); }  // alive nodes
+  std::size_t id_count() const { return nodes_.size(); }
+  // The alive node that holds `id` now (itself unless merged away).
+  NodeId current(NodeId id) const;
   // Children that currently have a parent (cheap; stage 4 does not change it).
   std::size_t edge_count() const;
 
@@ -88,6 +107,12 @@ class Mapper {
  private:
   double similarity(const std::string& a, const std::string& b) const;
   void append_remote_edges(std::vector<Edge>& out) const;  // after the part edges
+  // Real parents a decision may pick: established ones, else any alive one.
+  std::optional<EdgeDecision> decide(const EdgePosterior& p) const;
+  void touch(NodeId id);  // created or fused: box changed, due for reconciliation
+  int reconcile(const std::set<NodeId>& todo, FrameIndex frame);
+  void merge_nodes(NodeId keep, NodeId gone, FrameIndex frame);
+  void snapshot_history(NodeId child, FrameIndex frame);
 
   EngineConfig config_;
   InteractabilityMap map_;
@@ -101,6 +126,10 @@ class Mapper {
   std::map<std::pair<NodeId, NodeId>, std::int64_t> support_;  // (carrier, unit) 2D containments
   std::map<NodeId, NodeId> carrier_2d_;      // unit -> carrier of its latest frame (2D-Hierarchy ablation)
   std::int64_t frames_processed_{0};
+  FrameIndex last_frame_{kNoFrame};
+  std::vector<NodeMerge> merges_;
+  std::set<NodeId> touched_;                 // changed since the last reconciliation pass
+  SpatialHash hash_;                         // boxes of the alive nodes (derived; rebuilt on load)
   MapperDelta delta_;
   mutable StageTimes times_;  // edges(shaped) times stage 4
 };

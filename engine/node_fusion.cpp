@@ -1,6 +1,8 @@
 #include "engine/node_fusion.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace fsg {
 
@@ -15,13 +17,13 @@ std::uint64_t voxel_key(const Eigen::Vector3f& p, double voxel) {
   return (q(p.x()) << 42) | (q(p.y()) << 21) | q(p.z());
 }
 
-void add_points(MapNode& n, const LiftedMask& l) {
-  const bool colour = !l.colors.empty() && (n.points.empty() || !n.colors.empty());
+void add_points(MapNode& n, const std::vector<Eigen::Vector3f>& points, const std::vector<Rgb>& colors) {
+  const bool colour = !colors.empty() && (n.points.empty() || !n.colors.empty());
   if (!colour) n.colors.clear();
-  for (std::size_t i = 0; i < l.points.size(); ++i) {
-    if (!n.voxel_keys.insert(voxel_key(l.points[i], n.voxel)).second) continue;
-    n.points.push_back(l.points[i]);
-    if (colour) n.colors.push_back(l.colors[i]);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!n.voxel_keys.insert(voxel_key(points[i], n.voxel)).second) continue;
+    n.points.push_back(points[i]);
+    if (colour) n.colors.push_back(colors[i]);
   }
 }
 
@@ -47,8 +49,7 @@ void refresh_geometry(MapNode& n) {
   for (const auto& p : n.points) n.box.extend(p.cast<double>());
 }
 
-void vote(MapNode& n, const std::string& label, double score) {
-  n.label_votes[label] += score;
+void pick_label(MapNode& n) {
   double best = -1;
   for (const auto& [l, v] : n.label_votes)
     if (v > best) {  // map order breaks ties: the alphabetically first label
@@ -77,7 +78,7 @@ MapNode make_node(NodeId id, Role role, const std::string& label, double score, 
 
 void fuse(MapNode& n, const std::string& label, double score, const LiftedMask& lifted, FrameIndex frame,
           const FusionConfig& config) {
-  add_points(n, lifted);
+  add_points(n, lifted.points, lifted.colors);
   cap_points(n, config);
   refresh_geometry(n);
   if (!lifted.histogram.empty()) {
@@ -94,10 +95,51 @@ void fuse(MapNode& n, const std::string& label, double score, const LiftedMask& 
         for (float& x : n.histogram) x = static_cast<float>(x / std::sqrt(n2));
     }
   }
-  vote(n, label, score);
+  n.label_votes[label] += score;
+  pick_label(n);
   n.score_sum += score;
   n.observations += 1;
   n.last_frame = frame;
+  if (n.frames.empty() || n.frames.back() < frame) n.frames.push_back(frame);
+}
+
+void absorb(MapNode& s, MapNode& o, const FusionConfig& config) {
+  // The coarser voxel of the two, so the survivor's cloud stays within its cap.
+  if (o.voxel > s.voxel) {
+    s.voxel = o.voxel;
+    s.reindex();
+  }
+  add_points(s, o.points, o.colors);
+  cap_points(s, config);
+  refresh_geometry(s);
+  if (s.histogram.empty()) {
+    s.histogram = o.histogram;
+  } else if (!o.histogram.empty() && o.histogram.size() == s.histogram.size()) {
+    const double ws = double(s.observations), wo = double(o.observations);
+    double n2 = 0;
+    for (std::size_t i = 0; i < s.histogram.size(); ++i) {
+      s.histogram[i] = static_cast<float>((ws * s.histogram[i] + wo * o.histogram[i]) / std::max(1.0, ws + wo));
+      n2 += double(s.histogram[i]) * s.histogram[i];
+    }
+    if (n2 > 0)
+      for (float& x : s.histogram) x = static_cast<float>(x / std::sqrt(n2));
+  }
+  for (const auto& [l, v] : o.label_votes) s.label_votes[l] += v;
+  pick_label(s);
+  s.score_sum += o.score_sum;
+  s.observations += o.observations;
+  s.first_frame = std::min(s.first_frame, o.first_frame);
+  s.last_frame = std::max(s.last_frame, o.last_frame);
+  std::vector<FrameIndex> frames;
+  std::set_union(s.frames.begin(), s.frames.end(), o.frames.begin(), o.frames.end(), std::back_inserter(frames));
+  s.frames = std::move(frames);
+  merge_evidence(s.existence, o.existence);
+  o.merged_into = s.id;
+  o.points.clear();
+  o.points.shrink_to_fit();
+  o.colors.clear();
+  o.colors.shrink_to_fit();
+  o.voxel_keys.clear();
 }
 
 }  // namespace fsg

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "engine/config.h"
+#include "engine/existence.h"
 #include "engine/frame.h"
 #include "engine/lifting.h"
 
@@ -31,7 +32,11 @@ struct MapNode {
   std::int64_t observations{0};
   FrameIndex first_frame{kNoFrame};
   FrameIndex last_frame{kNoFrame};
+  std::vector<FrameIndex> frames;  // frames it was matched in, increasing
+  ExistenceEvidence existence;     // per frame: detected (+) or should have been seen (-)
+  NodeId merged_into{kNoNode};     // reconciliation moved it into this node
 
+  bool alive() const { return merged_into == kNoNode; }
   double score() const { return observations > 0 ? score_sum / double(observations) : 0.0; }
   // Rebuilds the voxel index after loading points (resume).
   void reindex();
@@ -45,5 +50,11 @@ MapNode make_node(NodeId id, Role role, const std::string& label, double score, 
 // Fuses a matched detection into the node.
 void fuse(MapNode& node, const std::string& label, double score, const LiftedMask& lifted, FrameIndex frame,
           const FusionConfig& config);
+// Reconciliation: moves everything `other` holds into `survivor` — points
+// (re-voxelised at the survivor's voxel, then capped), label votes and score
+// sums (added), observation counts and frames (united), the histogram
+// (weighted by observations), existence evidence (merge_evidence) — and
+// marks `other` merged into it (its points are released).
+void absorb(MapNode& survivor, MapNode& other, const FusionConfig& config);
 
 }  // namespace fsg

@@ -102,6 +102,20 @@ class Store {
   std::optional<Node> find_node_by_external_id(SceneId scene, const std::string& external_id) const;
   Node get_node(NodeId id) const;  // throws NotFound
   std::vector<Node> nodes(SceneId scene) const;
+  // Only the existence columns (ingest updates them for every node in view).
+  void set_existence(NodeId id, std::optional<double> existence, bool tentative);
+
+  // ---- reconciliation provenance ----
+  // Records that m.old_id was merged into m.survivor_id after m.frame: the
+  // old node's observations and candidate history move to the survivor, its
+  // edges (as child or parent), candidate rows and geometry are removed, and
+  // its row stays with status retired so `fsg show OLD` can say where it went.
+  // The caller rewrites the survivor and the children whose candidates changed.
+  void merge_node(const NodeMerge& m);
+  std::optional<NodeMerge> merged_into(NodeId old_id) const;
+  // Where a node went: the merges from `id` to the node that holds it now.
+  std::vector<NodeMerge> merge_chain(NodeId id) const;
+  std::vector<NodeMerge> merges(SceneId scene) const;
 
   // ---- edges (child -> parent) ----
   std::int64_t add_edge(const Edge& edge);  // edge.scene_id defaults to the child's scene

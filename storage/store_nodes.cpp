@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <set>
 
 namespace fsg {
 namespace {
@@ -14,6 +15,8 @@ void validate_node(const Node& n) {
     throw StoreError(K::Invalid, "node '" + n.label + "' has a non-finite centroid, box or score");
   if (n.box.is_empty())
     throw StoreError(K::Invalid, "node '" + n.label + "' has an empty box (min > max on some axis)");
+  if (n.existence && !(*n.existence >= 0.0 && *n.existence <= 1.0))
+    throw StoreError(K::Invalid, "node '" + n.label + "' has an existence outside [0, 1]");
 }
 
 void bind_node_fields(sql::Statement& st, const Node& n) {
@@ -33,6 +36,11 @@ void bind_node_fields(sql::Statement& st, const Node& n) {
   }
   st.bind(16, n.point_count).bind(17, n.observation_count).bind(18, n.first_frame).bind(19, n.last_frame);
   st.bind(20, static_cast<int>(n.status));
+  if (n.existence)
+    st.bind(21, *n.existence);
+  else
+    st.bind_null(21);
+  st.bind(22, n.tentative ? 1 : 0);
 }
 
 Scene read_scene_row(const sql::Statement& st) {
@@ -145,13 +153,13 @@ NodeId Store::add_node(const Node& node) {
                    impl_->db.cached("SELECT 1 FROM nodes WHERE id = ?").bind(1, node.id).step() == false;
     sql::Statement st = impl_->db.cached(
         "INSERT INTO nodes(scene_id, external_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, "
-        "max_x, max_y, max_z, obb, point_count, observation_count, first_frame, last_frame, status, id) "
-        "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+        "max_x, max_y, max_z, obb, point_count, observation_count, first_frame, last_frame, status, existence, "
+        "tentative, id) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     bind_node_fields(st, node);
     if (keep_id)
-      st.bind(21, node.id);
+      st.bind(23, node.id);
     else
-      st.bind_null(21);
+      st.bind_null(23);
     st.run();
     impl_->touched();
     return impl_->db.last_insert_rowid();
@@ -164,9 +172,9 @@ void Store::update_node(const Node& node) {
     sql::Statement st = impl_->db.cached(
         "UPDATE nodes SET scene_id=?, external_id=?, role=?, label=?, score=?, cx=?, cy=?, cz=?, min_x=?, "
         "min_y=?, min_z=?, max_x=?, max_y=?, max_z=?, obb=?, point_count=?, observation_count=?, "
-        "first_frame=?, last_frame=?, status=? WHERE id=?");
+        "first_frame=?, last_frame=?, status=?, existence=?, tentative=? WHERE id=?");
     bind_node_fields(st, node);
-    st.bind(21, node.id);
+    st.bind(23, node.id);
     st.run();
     if (impl_->db.changes() == 0) throw StoreError(K::NotFound, "no node with id " + std::to_string(node.id));
     impl_->touched();
@@ -190,6 +198,94 @@ std::optional<Node> Store::find_node_by_external_id(SceneId scene, const std::st
     if (!st.step()) return std::nullopt;
     return read_node_row(st);
   });
+}
+
+void Store::set_existence(NodeId id, std::optional<double> existence, bool tentative) {
+  if (existence && !(*existence >= 0.0 && *existence <= 1.0))
+    throw StoreError(K::Invalid, "node " + std::to_string(id) + ": existence outside [0, 1]");
+  guarded(*impl_, [&] {
+    sql::Statement st = impl_->db.cached("UPDATE nodes SET existence = ?, tentative = ? WHERE id = ?");
+    if (existence)
+      st.bind(1, *existence);
+    else
+      st.bind_null(1);
+    st.bind(2, tentative ? 1 : 0).bind(3, id);
+    st.run();
+    if (impl_->db.changes() == 0) throw StoreError(K::NotFound, "no node with id " + std::to_string(id));
+  });
+}
+
+void Store::merge_node(const NodeMerge& m) {
+  guarded(*impl_, [&] {
+    const Node old_node = get_node(m.old_id);
+    const Node survivor = get_node(m.survivor_id);
+    if (old_node.scene_id != survivor.scene_id)
+      throw StoreError(K::Invalid, "cannot merge node " + std::to_string(m.old_id) + " into node " +
+                                       std::to_string(m.survivor_id) + " of another scene");
+    if (survivor.status != NodeStatus::Active)
+      throw StoreError(K::Invalid, "cannot merge node " + std::to_string(m.old_id) + " into node " +
+                                       std::to_string(m.survivor_id) + ", which was itself merged away");
+    impl_->db.exec("SAVEPOINT merge_node");
+    try {
+      auto run = [&](const char* sql) {
+        sql::Statement st = impl_->db.cached(sql);
+        st.bind(1, m.survivor_id).bind(2, m.old_id);
+        st.run();
+      };
+      // Its sightings and its history now belong to the survivor (the two
+      // were never seen in one frame, so no observation collides).
+      run("UPDATE observations SET node_id = ? WHERE node_id = ?");
+      run("UPDATE candidate_history SET child_id = ? WHERE child_id = ?");
+      // Earlier merges into it now lead on to the survivor as well; their rows stay.
+      auto drop = [&](const char* sql) { impl_->db.cached(sql).bind(1, m.old_id).run(); };
+      drop("DELETE FROM edges WHERE child_id = ?1 OR parent_id = ?1");
+      drop("DELETE FROM candidates WHERE child_id = ?1 OR parent_id = ?1");
+      drop("DELETE FROM node_geometry WHERE node_id = ?");
+      sql::Statement up = impl_->db.cached("UPDATE nodes SET status = 1, point_count = 0, tentative = 0 WHERE id = ?");
+      up.bind(1, m.old_id).run();
+      sql::Statement ins =
+          impl_->db.cached("INSERT INTO node_merges(old_id, survivor_id, scene_id, frame) VALUES (?,?,?,?)");
+      ins.bind(1, m.old_id).bind(2, m.survivor_id).bind(3, old_node.scene_id).bind(4, m.frame);
+      ins.run();
+      impl_->db.exec("RELEASE merge_node");
+    } catch (...) {
+      impl_->db.exec("ROLLBACK TO merge_node");
+      impl_->db.exec("RELEASE merge_node");
+      throw;
+    }
+    impl_->touched();
+  });
+}
+
+std::optional<NodeMerge> Store::merged_into(NodeId old_id) const {
+  return guarded(*impl_, [&]() -> std::optional<NodeMerge> {
+    sql::Statement st = impl_->db.cached("SELECT old_id, survivor_id, frame FROM node_merges WHERE old_id = ?");
+    st.bind(1, old_id);
+    if (!st.step()) return std::nullopt;
+    return NodeMerge{st.column_int64(0), st.column_int64(1), st.column_int64(2)};
+  });
+}
+
+std::vector<NodeMerge> Store::merges(SceneId scene) const {
+  return guarded(*impl_, [&] {
+    std::vector<NodeMerge> out;
+    sql::Statement st = impl_->db.cached(
+        "SELECT old_id, survivor_id, frame FROM node_merges WHERE scene_id = ? ORDER BY frame, rowid");
+    st.bind(1, scene);
+    while (st.step()) out.push_back({st.column_int64(0), st.column_int64(1), st.column_int64(2)});
+    return out;
+  });
+}
+
+std::vector<NodeMerge> Store::merge_chain(NodeId id) const {
+  std::vector<NodeMerge> out;
+  std::set<NodeId> seen{id};
+  while (auto m = merged_into(id)) {
+    out.push_back(*m);
+    id = m->survivor_id;
+    if (!seen.insert(id).second) break;  // a cycle cannot be written, but never loop on a damaged file
+  }
+  return out;
 }
 
 Node Store::get_node(NodeId id) const {

@@ -29,7 +29,7 @@ std::optional<OrientedBox> decode_obb(const std::vector<std::uint8_t>& blob) {
 
 const char* const kNodeColumns =
     "id, scene_id, external_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, max_y, max_z, "
-    "obb, point_count, observation_count, first_frame, last_frame, status";
+    "obb, point_count, observation_count, first_frame, last_frame, status, existence, tentative";
 
 Node read_node_row(const sql::Statement& st) {
   Node n;
@@ -48,6 +48,8 @@ Node read_node_row(const sql::Statement& st) {
   n.first_frame = st.column_int64(18);
   n.last_frame = st.column_int64(19);
   n.status = st.column_int64(20) == 0 ? NodeStatus::Active : NodeStatus::Retired;
+  if (!st.column_is_null(21)) n.existence = st.column_double(21);
+  n.tentative = st.column_int64(22) != 0;
   return n;
 }
 

@@ -101,23 +101,33 @@ void print_misses(const Sequence& s, const SceneGraph& predicted, const eval::Ev
   std::map<NodeId, NodeId> match(r.node_matches.begin(), r.node_matches.end());
   std::map<NodeId, std::vector<NodeId>> parents;
   for (const Edge& e : predicted.edges) parents[e.child_id].push_back(e.parent_id);
-  for (const Edge& e : s.truth.edges) {
+  for (std::size_t t = 0; t < s.truth.edges.size(); ++t) {
+    const Edge& e = s.truth.edges[t];
     const Node* child = s.truth.find_node(e.child_id);
     const Node* parent = s.truth.find_node(e.parent_id);
     const auto mc = match.find(e.child_id);
     const auto mp = match.find(e.parent_id);
+    const bool triplet_hit = t < r.triplet_hits.size() && r.triplet_hits[t];
     std::string why;
     if (mc == match.end()) why = "child not matched";
     else if (mp == match.end()) why = "parent not matched";
     else {
       const std::vector<NodeId>& ps = parents[mc->second];
-      if (std::find(ps.begin(), ps.end(), mp->second) != ps.end()) continue;
-      const Node* got = ps.empty() ? nullptr : predicted.find_node(ps.front());
-      why = "predicted parent: " + (got ? got->label + " (" + to_string(got->role) + ")" : std::string("none"));
+      if (std::find(ps.begin(), ps.end(), mp->second) != ps.end()) {
+        if (triplet_hit) continue;
+        why = "matched";
+      } else {
+        const Node* got = ps.empty() ? nullptr : predicted.find_node(ps.front());
+        why = "predicted parent: " +
+              (got ? "#" + std::to_string(got->id) + " " + got->label + " (" + to_string(got->role) + ")"
+                   : std::string("none"));
+      }
+      why += " [#" + std::to_string(mc->second) + " <- #" + std::to_string(mp->second) + "]";
     }
-    std::printf("    %-12s %s %lld <- %s %lld (%s): %s\n", s.name.c_str(), parent ? parent->label.c_str() : "?",
-                static_cast<long long>(e.parent_id), child ? child->label.c_str() : "?",
-                static_cast<long long>(e.child_id), to_string(e.kind), why.c_str());
+    std::printf("    %-12s %s %lld <- %s %lld (%s): %s; triplet %s\n", s.name.c_str(),
+                parent ? parent->label.c_str() : "?", static_cast<long long>(e.parent_id),
+                child ? child->label.c_str() : "?", static_cast<long long>(e.child_id), to_string(e.kind),
+                why.c_str(), triplet_hit ? "hit" : "MISSED");
   }
 }
 
@@ -133,14 +143,16 @@ std::string pct(const eval::Recall& r) {
 int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
     std::fprintf(stderr,
-                 "usage: bench_quality SUITE_DIR [--config FILE] [--misses]\n"
+                 "usage: bench_quality SUITE_DIR [--config FILE] [--misses] [--variant NAME]...\n"
                  "(make SUITE_DIR with scripts/make-bench-suite.sh)\n");
     return 2;
   }
   bool misses = false;
   std::string config_file;
+  std::vector<std::string> only;
   for (int i = 2; i < argc; ++i) {
     if (std::strcmp(argv[i], "--misses") == 0) misses = true;
+    else if (std::strcmp(argv[i], "--variant") == 0 && i + 1 < argc) only.push_back(argv[++i]);
     else if (std::strcmp(argv[i], "--config") == 0 && i + 1 < argc) config_file = argv[++i];
     else {
       std::fprintf(stderr, "bench_quality: unknown argument '%s'\n", argv[i]);
@@ -166,6 +178,7 @@ int main(int argc, char** argv) {
                 "--------------------\n");
     double full_fps = 0;
     for (const Variant& v : variants(base)) {
+      if (!only.empty() && std::find(only.begin(), only.end(), v.name) == only.end()) continue;
       const fs::path db = tmp / "quality.db";
       fs::remove(db);
       fs::remove(tmp / "quality.db-wal");
@@ -194,7 +207,7 @@ int main(int argc, char** argv) {
                   pct(total.objects).c_str(), pct(total.carriers).c_str(), pct(total.units).c_str(),
                   pct(total.tabletop_nodes).c_str(), pct(total.nodes_overall).c_str(), pct(total.hierarchical).c_str(),
                   pct(total.tabletop_triplets).c_str(), pct(total.triplets_overall).c_str(), total.false_nodes,
-                  100 * total.wrong_parent_rate(), pct(total.matched_triplets).c_str(), fps, fps / full_fps);
+                  100 * total.wrong_parent_rate(), pct(total.matched_triplets).c_str(), fps, full_fps > 0 ? fps / full_fps : 1.0);
       if (v.name == "full")
         std::printf("%-14s | ground truth: %zu nodes, %zu triplets (%zu hierarchical, %zu tabletop); %zu frames\n", "",
                     total.nodes_overall.total, total.triplets_overall.total, total.hierarchical.total,

@@ -76,12 +76,16 @@ std::vector<char> tabletop_flags(const SceneGraph& g, double tabletop_extent) {
 
 EvalReport evaluate(const SceneGraph& predicted, const SceneGraph& gt, const LabelSimilarity& labels,
                     const EvalSettings& s) {
-  // Retired nodes are not predictions (queries skip them too); their edges go with them.
+  // Retired (merged) nodes are not predictions, nor are tentative ones unless
+  // asked for (queries skip them too); their edges go with them.
   SceneGraph pred;
-  for (const Node& n : predicted.nodes)
-    if (n.status == NodeStatus::Active) pred.nodes.push_back(n);
-  pred.edges = predicted.edges;
   EvalReport rep;
+  for (const Node& n : predicted.nodes) {
+    if (n.status != NodeStatus::Active) continue;
+    rep.tentative_nodes += n.tentative;
+    if (!n.tentative || s.include_tentative) pred.nodes.push_back(n);
+  }
+  pred.edges = predicted.edges;
   rep.label_similarity = labels.name();
   rep.relation_similarity = kRelationSimilarityName;
   rep.predicted_nodes = pred.nodes.size();
@@ -167,11 +171,13 @@ EvalReport evaluate(const SceneGraph& predicted, const SceneGraph& gt, const Lab
     }
   }
   const std::vector<int> tmatch = max_weight_assignment(tw);
+  rep.triplet_hits.assign(gt.edges.size(), 0);
   for (std::size_t t = 0; t < gt.edges.size(); ++t) {
     const Edge& ge = gt.edges[t];
     const auto gc = gt_idx.find(ge.child_id), gp = gt_idx.find(ge.parent_id);
     if (gc == gt_idx.end() || gp == gt_idx.end()) continue;
     const bool hit = tmatch[t] >= 0;
+    rep.triplet_hits[t] = hit;
     const Node& child = gt.nodes[gc->second];
     const Node& parent = gt.nodes[gp->second];
     bool hierarchical = false;
@@ -196,6 +202,7 @@ void accumulate(EvalReport& total, const EvalReport& scene) {
   }
   total.predicted_nodes += scene.predicted_nodes;
   total.false_nodes += scene.false_nodes;
+  total.tentative_nodes += scene.tentative_nodes;
   total.predicted_triplets += scene.predicted_triplets;
   total.matched_units += scene.matched_units;
   total.wrong_parent_units += scene.wrong_parent_units;

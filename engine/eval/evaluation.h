@@ -21,6 +21,9 @@ struct EvalSettings {
   double triplet_threshold{0.70};
   double tabletop_extent{0.45};       // metres: an object this small (largest box side) is a tabletop object
   bool confirmed_edges_only{false};   // predicted edges: only status confirmed (default: all stored edges)
+  // Tentative predicted nodes (low P(exists), docs/method.md) are left out,
+  // as queries leave them out, unless this is set.
+  bool include_tentative{false};
 };
 
 struct Recall {
@@ -37,6 +40,11 @@ struct EvalReport {
   // Diagnostics the paper does not report.
   std::size_t predicted_nodes{0};
   std::size_t false_nodes{0};        // predicted nodes matched to no GT node
+  std::size_t tentative_nodes{0};    // tentative predicted nodes (counted as predictions only with include_tentative)
+  // 1 - false / predicted, in percent (100 with no prediction).
+  double node_precision() const {
+    return predicted_nodes ? 100.0 * (1.0 - double(false_nodes) / double(predicted_nodes)) : 100.0;
+  }
   std::size_t predicted_triplets{0};
   std::size_t matched_units{0};      // GT units (with a GT parent) matched to a predicted node
   std::size_t wrong_parent_units{0}; // ... whose predicted parent is not the match of the GT parent
@@ -49,6 +57,8 @@ struct EvalReport {
     return matched_units ? static_cast<double>(wrong_parent_units) / static_cast<double>(matched_units) : 0.0;
   }
   std::vector<std::pair<NodeId, NodeId>> node_matches;  // (GT node, predicted node)
+  // Per GT edge (ground_truth.edges order): hit by the triplet protocol.
+  std::vector<char> triplet_hits;
   std::string label_similarity;     // names the measure used for labels
   std::string relation_similarity;  // and for relation texts (relation_similarity.h)
 };
@@ -61,7 +71,8 @@ std::vector<char> tabletop_flags(const SceneGraph& g, double tabletop_extent);
 // totals and diagnostics into `total`; node_matches are not kept.
 void accumulate(EvalReport& total, const EvalReport& scene);
 
-// Predicted nodes that are not Active (retired) are left out, with their edges.
+// Predicted nodes that are not Active (merged into others) are left out, with
+// their edges, and so are tentative ones unless settings.include_tentative.
 EvalReport evaluate(const SceneGraph& predicted, const SceneGraph& ground_truth, const LabelSimilarity& labels,
                     const EvalSettings& settings = {});
 

@@ -73,13 +73,7 @@ IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptio
   s.config_json = config_json;
   Store::Transaction tx(store_);
   scene_id_ = store_.add_scene(s);
-  Store::IngestState st;
-  st.scene_id = scene_id_;
-  st.sequence_path = options_.sequence_path;
-  st.config_json = config_json;
-  st.last_committed_frame = kNoFrame;
-  st.engine_state = snapshot();
-  store_.save_ingest_state(st);
+  save_state(snapshot());
   tx.commit();
 }
 
@@ -145,21 +139,17 @@ void IngestSession::commit() {
   const auto t0 = Clock::now();
   MapperDelta d = mapper_.take_delta();
   Store::Transaction tx(store_);
+  // Nodes first (also those merged away in this batch, so that every engine
+  // node has a store row its provenance can name), then their sightings,
+  // then the merges in the order they were made (each moves the old node's
+  // sightings on to its survivor), then edges and distributions.
   for (NodeId id : d.nodes) {
     const MapNode* v = mapper_.node(id);
-    Node n;
+    Node n = mapper_.describe(*v);
+    n.id = kNoNode;
     n.scene_id = scene_id_;
-    n.role = v->role;
-    n.label = v->label;
-    n.score = v->score();
-    n.centroid = v->centroid;
-    n.box = v->box;
-    n.point_count = static_cast<std::int64_t>(v->points.size());
-    n.observation_count = v->observations;
-    n.first_frame = v->first_frame;
-    n.last_frame = v->last_frame;
-    n.status = mapper_.established(id) ? NodeStatus::Active : NodeStatus::Retired;
     n.external_id = "engine:" + std::to_string(id);
+    n.status = NodeStatus::Active;  // merge_node retires it
     const auto it = ids_.find(id);
     if (it == ids_.end()) {
       ids_[id] = store_.add_node(n);
@@ -167,19 +157,26 @@ void IngestSession::commit() {
       n.id = it->second;
       store_.update_node(n);
     }
+    if (!v->alive()) continue;
     PointCloud pc;
     pc.xyz = v->points;
     pc.rgb.assign(v->colors.begin(), v->colors.end());
     store_.set_geometry(ids_[id], pc);
   }
+  for (NodeId id : d.existence) {
+    if (d.nodes.count(id)) continue;
+    store_.set_existence(store_id(id), mapper_.existence(id), mapper_.tentative(id));
+  }
   for (Observation o : d.observations) {
     o.node_id = store_id(o.node_id);
     store_.add_observation(o);
   }
-  // Every child's edge: a decision changes with the child's evidence and
-  // with its candidates becoming established (edges.min_node_observations).
+  for (const NodeMerge& m : d.merges) store_.merge_node({store_id(m.old_id), store_id(m.survivor_id), m.frame});
+  // Every child's edge: a decision changes with the child's evidence, with
+  // its candidates' existence and with merges.
   edge_count_ = write_edges(mapper_.edges(false));
   for (NodeId f : d.children) {
+    if (!mapper_.node(f)->alive()) continue;
     std::vector<Candidate> cs = mapper_.candidates(f);
     for (Candidate& c : cs) {
       c.child_id = store_id(f);
@@ -189,36 +186,35 @@ void IngestSession::commit() {
   }
   std::vector<CandidateSnapshot> hist = std::move(d.history);
   for (auto& h : hist) {
-    h.child_id = store_id(h.child_id);
+    h.child_id = store_id(mapper_.current(h.child_id));
     h.parent_id = h.parent_id == kNoNode ? kNoNode : store_id(h.parent_id);
   }
   store_.add_candidate_history(hist);
-  Store::IngestState st;
-  st.scene_id = scene_id_;
-  st.sequence_path = options_.sequence_path;
-  st.config_json = ingest_config_json(options_.config, options_.map);
-  st.last_committed_frame = last_fed_;
-  st.engine_state = snapshot();
-  store_.save_ingest_state(st);
+  save_state(snapshot());
   tx.commit();
   pending_frames_ = 0;
   times_.store += std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-void IngestSession::finish() {
-  if (finished_) return;
-  commit();
-  const auto t0 = Clock::now();
-  const std::vector<Edge> shaped = mapper_.edges(true);
-  Store::Transaction tx(store_);
-  edge_count_ = write_edges(shaped);
+void IngestSession::save_state(std::vector<std::uint8_t> engine_state) {
   Store::IngestState st;
   st.scene_id = scene_id_;
   st.sequence_path = options_.sequence_path;
   st.config_json = ingest_config_json(options_.config, options_.map);
   st.last_committed_frame = last_fed_;
-  // An empty snapshot marks the ingest as finished (nothing to resume).
+  st.engine_state = std::move(engine_state);
   store_.save_ingest_state(st);
+}
+
+void IngestSession::finish() {
+  if (finished_) return;
+  mapper_.reconcile_all();  // the final reconciliation, written by this commit
+  commit();
+  const auto t0 = Clock::now();
+  const std::vector<Edge> shaped = mapper_.edges(true);
+  Store::Transaction tx(store_);
+  edge_count_ = write_edges(shaped);
+  save_state({});  // an empty snapshot marks the ingest as finished (nothing to resume)
   tx.commit();
   times_.store += std::chrono::duration<double>(Clock::now() - t0).count();
   finished_ = true;

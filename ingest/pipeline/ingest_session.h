@@ -64,6 +64,7 @@ class IngestSession {
  private:
   std::size_t write_edges(const std::vector<Edge>& edges);
   std::vector<std::uint8_t> snapshot() const;
+  void save_state(std::vector<std::uint8_t> engine_state);  // the resume record at last_fed_
 
   Store& store_;
   IngestOptions options_;

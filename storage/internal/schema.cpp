@@ -120,6 +120,22 @@ CREATE TABLE ingest_runs(
   engine_state         BLOB NOT NULL
 );
 )sql"},
+      {3, "node existence and merge provenance", R"sql(
+-- P(exists) of ingested nodes (NULL: unknown, e.g. imported) and whether it
+-- is below the ingest's threshold (tentative nodes are left out of answers).
+ALTER TABLE nodes ADD COLUMN existence REAL CHECK (existence IS NULL OR (existence >= 0 AND existence <= 1));
+ALTER TABLE nodes ADD COLUMN tentative INTEGER NOT NULL DEFAULT 0 CHECK (tentative IN (0, 1));
+-- Reconciliation: node old_id (kept, status retired) was merged into survivor_id after `frame`.
+CREATE TABLE node_merges(
+  old_id      INTEGER PRIMARY KEY REFERENCES nodes(id) ON DELETE CASCADE,
+  survivor_id INTEGER NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  scene_id    INTEGER NOT NULL REFERENCES scenes(id) ON DELETE CASCADE,
+  frame       INTEGER NOT NULL,
+  CHECK (old_id <> survivor_id)
+);
+CREATE INDEX node_merges_by_survivor ON node_merges(survivor_id);
+CREATE INDEX node_merges_by_scene ON node_merges(scene_id);
+)sql"},
   };
   return list;
 }

@@ -1,0 +1,45 @@
+#include "engine/existence.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fsg {
+
+double miss_probability(double area, double depth, double hidden, double image_area, const ExistenceConfig& c) {
+  const double small = image_area > 0 ? std::exp(-area / (c.small_area * image_area)) : 1.0;
+  const double span = c.far_end - c.far_start;
+  const double far = span > 0 ? std::clamp((depth - c.far_start) / span, 0.0, 1.0) : (depth >= c.far_end ? 1.0 : 0.0);
+  const double p = c.miss_base + c.miss_small * small + c.miss_far * far + c.miss_occluded * std::clamp(hidden, 0.0, 1.0);
+  return std::clamp(p, c.min_miss, c.max_miss);
+}
+
+double detection_evidence(double p_miss, const ExistenceConfig& c) {
+  return std::log((1.0 - p_miss) / c.false_positive_rate);
+}
+
+double miss_evidence(double p_miss, const ExistenceConfig& c) {
+  return std::log(p_miss / (1.0 - c.false_positive_rate));
+}
+
+bool should_have_seen(const NodeView& view, const ExistenceConfig& c) {
+  return view.confirmed > 0 && view.visible_fraction() >= c.min_visible_fraction &&
+         view.confirmed_area >= c.min_area_pixels;
+}
+
+double existence_probability(const ExistenceEvidence& evidence, const ExistenceConfig& c) {
+  double L = std::log(c.prior / (1.0 - c.prior));
+  for (const auto& [frame, w] : evidence) {
+    (void)frame;
+    L += w;
+  }
+  return 1.0 / (1.0 + std::exp(-L));
+}
+
+void merge_evidence(ExistenceEvidence& into, const ExistenceEvidence& from) {
+  for (const auto& [frame, w] : from) {
+    auto [it, fresh] = into.emplace(frame, w);
+    if (!fresh) it->second = std::max(it->second, w);
+  }
+}
+
+}  // namespace fsg

@@ -1,0 +1,39 @@
+// Node existence as a posterior (a project extension; docs/method.md, "Node
+// existence"). Each frame either detected a node (its detection was matched
+// to it) or should have shown it (enough of its points in view with the
+// depth confirming them, over the detector's smallest mask) without a
+// detection, or says nothing. With the front end's miss probability p for
+// that view and its false-positive rate f:
+//   detected:            + log((1 - p) / f)
+//   should have, did not: + log(p / (1 - f))
+// L = logit(prior) + the sum over frames; P(exists) = 1 / (1 + exp(-L)).
+#pragma once
+
+#include "engine/config.h"
+#include "engine/graph.h"
+#include "engine/visibility.h"
+
+#include <map>
+
+namespace fsg {
+
+// The detector's miss probability for a view of `area` pixels at `depth`
+// metres with `hidden` (0..1) of the node cut off or occluded, in an image of
+// `image_area` pixels, clamped to [min_miss, max_miss].
+double miss_probability(double area, double depth, double hidden, double image_area, const ExistenceConfig& c);
+double detection_evidence(double p_miss, const ExistenceConfig& c);
+double miss_evidence(double p_miss, const ExistenceConfig& c);
+
+// The frame should have shown the node (NodeView of its points).
+bool should_have_seen(const NodeView& view, const ExistenceConfig& c);
+
+// Per-frame evidence of one node: frame -> log-likelihood ratio.
+using ExistenceEvidence = std::map<FrameIndex, double>;
+double existence_probability(const ExistenceEvidence& evidence, const ExistenceConfig& c);
+// Evidence of two merged nodes: every frame of either; where both have one
+// (never two detections: merged nodes were never seen in one frame), a
+// detection wins over a miss, and of two misses the weaker one counts (the
+// frame showed the thing once, not twice).
+void merge_evidence(ExistenceEvidence& into, const ExistenceEvidence& from);
+
+}  // namespace fsg

@@ -1,0 +1,184 @@
+#include "engine/reconcile.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fsg {
+
+namespace {
+
+GridCell cell_of(const Eigen::Vector3f& p, double r) {
+  return {static_cast<std::int64_t>(std::floor(double(p.x()) / r)), static_cast<std::int64_t>(std::floor(double(p.y()) / r)),
+          static_cast<std::int64_t>(std::floor(double(p.z()) / r))};
+}
+
+double volume_or_floor(const Box3& b) {
+  // Flat nodes (a door seen from the front) have almost no volume; a 1 mm
+  // floor per axis keeps the growth ratio meaningful.
+  const Eigen::Vector3d e = b.extent().cwiseMax(Eigen::Vector3d::Constant(0.001));
+  return e.x() * e.y() * e.z();
+}
+
+}  // namespace
+
+double point_overlap(const std::vector<Eigen::Vector3f>& a, const std::vector<Eigen::Vector3f>& b, double radius,
+                     int max_points) {
+  if (a.empty() || b.empty() || !(radius > 0)) return 0.0;
+  std::unordered_map<GridCell, std::vector<std::size_t>, GridCellHash> grid;
+  grid.reserve(b.size());
+  for (std::size_t j = 0; j < b.size(); ++j) grid[cell_of(b[j], radius)].push_back(j);
+  const std::size_t step = std::max<std::size_t>(1, a.size() / static_cast<std::size_t>(std::max(1, max_points)));
+  const float r2 = static_cast<float>(radius * radius);
+  std::size_t tested = 0, near = 0;
+  for (std::size_t i = 0; i < a.size(); i += step) {
+    ++tested;
+    const GridCell k = cell_of(a[i], radius);
+    bool found = false;
+    for (int dx = -1; dx <= 1 && !found; ++dx)
+      for (int dy = -1; dy <= 1 && !found; ++dy)
+        for (int dz = -1; dz <= 1 && !found; ++dz) {
+          const auto it = grid.find({k.x + dx, k.y + dy, k.z + dz});
+          if (it == grid.end()) continue;
+          for (std::size_t j : it->second)
+            if ((a[i] - b[j]).squaredNorm() <= r2) {
+              found = true;
+              break;
+            }
+        }
+    near += found;
+  }
+  return double(near) / double(tested);
+}
+
+bool share_a_frame(const std::vector<FrameIndex>& a, const std::vector<FrameIndex>& b) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (a[i] == b[j]) return true;
+    if (a[i] < b[j]) ++i;
+    else ++j;
+  }
+  return false;
+}
+
+double label_compatibility(const MapNode& a, const MapNode& b,
+                           const std::function<double(const std::string&, const std::string&)>& J, double vote_share) {
+  auto strong = [vote_share](const MapNode& n) {
+    double total = 0;
+    for (const auto& [l, v] : n.label_votes) total += v;
+    std::vector<std::string> out;
+    for (const auto& [l, v] : n.label_votes)
+      if (total > 0 && v >= vote_share * total) out.push_back(l);
+    if (out.empty()) out.push_back(n.label);
+    return out;
+  };
+  double best = 0;
+  for (const std::string& la : strong(a))
+    for (const std::string& lb : strong(b)) best = std::max(best, la == lb ? 1.0 : J(la, lb));
+  return best;
+}
+
+MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
+                             const std::function<double(const std::string&, const std::string&)>& J,
+                             const ReconcileConfig& c) {
+  MergeEvidence e;
+  e.same_role = a.role == b.role;
+  e.covisible = share_a_frame(a.frames, b.frames);
+  if (!e.same_role || e.covisible) return e;
+  e.label = label_compatibility(a, b, J, c.label_vote_share);
+  if (e.label < c.min_label_similarity) return e;
+  const bool a_smaller = a.points.size() < b.points.size() || (a.points.size() == b.points.size() && a.id > b.id);
+  const MapNode& small = a_smaller ? a : b;
+  const MapNode& large = a_smaller ? b : a;
+  Box3 u = large.box;
+  u.extend(small.box);
+  e.growth = volume_or_floor(u) / volume_or_floor(large.box);
+  if (e.growth > std::max(c.max_growth, c.max_mutual_growth)) return e;
+  e.containment = point_overlap(small.points, large.points, c.overlap_radius, c.max_points);
+  e.reverse = point_overlap(large.points, small.points, c.overlap_radius, c.max_points);
+  e.merge = (e.containment >= c.min_containment && e.growth <= c.max_growth) ||
+            (e.containment >= c.min_mutual_overlap && e.reverse >= c.min_mutual_overlap &&
+             e.growth <= c.max_mutual_growth);
+  return e;
+}
+
+// ---- spatial hash ----
+
+std::size_t GridCellHash::operator()(const GridCell& k) const {
+  return std::hash<std::int64_t>()(k.x * 73856093 ^ k.y * 19349663 ^ k.z * 83492791);
+}
+
+std::int64_t SpatialHash::cell_count(const Box3& box) const {
+  if (box.is_empty()) return 0;
+  const auto lo = (box.min / cell_).array().floor().cast<std::int64_t>();
+  const auto hi = (box.max / cell_).array().floor().cast<std::int64_t>();
+  const auto n = (hi - lo + 1).cast<double>();
+  return n.prod() > double(kMaxCells) ? kMaxCells + 1 : static_cast<std::int64_t>(n.prod());
+}
+
+template <class F>
+void SpatialHash::cells(const Box3& box, F&& f) const {
+  if (box.is_empty()) return;
+  const auto lo = (box.min / cell_).array().floor().cast<std::int64_t>();
+  const auto hi = (box.max / cell_).array().floor().cast<std::int64_t>();
+  for (std::int64_t x = lo.x(); x <= hi.x(); ++x)
+    for (std::int64_t y = lo.y(); y <= hi.y(); ++y)
+      for (std::int64_t z = lo.z(); z <= hi.z(); ++z) f(GridCell{x, y, z});
+}
+
+void SpatialHash::set(NodeId id, const Box3& box) {
+  erase(id);
+  boxes_[id] = box;
+  if (cell_count(box) > kMaxCells) large_.push_back(id);
+  else cells(box, [&](const GridCell& k) { grid_[k].push_back(id); });
+}
+
+void SpatialHash::erase(NodeId id) {
+  const auto it = boxes_.find(id);
+  if (it == boxes_.end()) return;
+  const auto large = std::find(large_.begin(), large_.end(), id);
+  if (large != large_.end()) {
+    large_.erase(large);
+    boxes_.erase(it);
+    return;
+  }
+  cells(it->second, [&](const GridCell& k) {
+    auto g = grid_.find(k);
+    if (g == grid_.end()) return;
+    auto& v = g->second;
+    v.erase(std::remove(v.begin(), v.end(), id), v.end());
+    if (v.empty()) grid_.erase(g);
+  });
+  boxes_.erase(it);
+}
+
+std::vector<NodeId> SpatialHash::near(const Box3& box, double margin) const {
+  std::vector<NodeId> out;
+  if (box.is_empty()) return out;
+  Box3 grown = box;
+  grown.min.array() -= margin;
+  grown.max.array() += margin;
+  const auto look = [&](NodeId id) {
+    if (boxes_overlap(boxes_.at(id), grown)) out.push_back(id);
+  };
+  if (cell_count(grown) > kMaxCells) {  // a huge query box: every node is a candidate
+    for (const auto& [id, b] : boxes_) look(id);
+  } else {
+    cells(grown, [&](const GridCell& k) {
+      const auto g = grid_.find(k);
+      if (g != grid_.end())
+        for (NodeId id : g->second) look(id);
+    });
+    for (NodeId id : large_) look(id);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+void SpatialHash::clear() {
+  grid_.clear();
+  boxes_.clear();
+  large_.clear();
+}
+
+}  // namespace fsg

@@ -1,0 +1,78 @@
+// Duplicate reconciliation (a project extension; docs/method.md,
+// "Reconciliation"): the evidence that two map nodes are one physical thing,
+// the merge rule, and the spatial hash that finds candidate pairs without
+// looking at the whole map.
+#pragma once
+
+#include "engine/config.h"
+#include "engine/node_fusion.h"
+
+#include <functional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace fsg {
+
+// Share of a's points (evenly sampled to at most max_points) that lie within
+// `radius` of some point of b. 0 when either is empty.
+double point_overlap(const std::vector<Eigen::Vector3f>& a, const std::vector<Eigen::Vector3f>& b, double radius,
+                     int max_points);
+
+// Two sorted frame lists share a frame.
+bool share_a_frame(const std::vector<FrameIndex>& a, const std::vector<FrameIndex>& b);
+
+// Label compatibility: the best J over the labels holding at least
+// `vote_share` of each node's score-weighted votes (so a node seen as
+// "cooker" and "oven" matches one seen as "oven").
+double label_compatibility(const MapNode& a, const MapNode& b,
+                           const std::function<double(const std::string&, const std::string&)>& J, double vote_share);
+
+struct MergeEvidence {
+  bool same_role{false};
+  bool covisible{false};     // matched to two detections of one frame: two things, never merged
+  double label{0.0};         // label_compatibility
+  double containment{0.0};   // share of the smaller node's points near the larger's
+  double reverse{0.0};       // share of the larger node's points near the smaller's
+  double growth{0.0};        // union box volume / larger node's box volume
+  bool merge{false};
+};
+
+// The evidence and the rule (ReconcileConfig). "Smaller" is the node with
+// fewer points (ties: the higher id).
+MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
+                             const std::function<double(const std::string&, const std::string&)>& J,
+                             const ReconcileConfig& c);
+
+// A cell of a regular 3D grid, and its hash.
+struct GridCell {
+  std::int64_t x, y, z;
+  bool operator==(const GridCell& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+struct GridCellHash {
+  std::size_t operator()(const GridCell& k) const;
+};
+
+// Node ids by the grid cells their boxes cover; a query returns the ids
+// whose boxes come within `margin` of a box, sorted. Boxes covering more
+// than kMaxCells cells are kept in a short list tested one by one.
+class SpatialHash {
+ public:
+  explicit SpatialHash(double cell = 0.25) : cell_(cell) {}
+  void set(NodeId id, const Box3& box);  // inserts or moves
+  void erase(NodeId id);
+  std::vector<NodeId> near(const Box3& box, double margin) const;
+  void clear();
+  static constexpr std::int64_t kMaxCells = 4096;
+
+ private:
+  std::int64_t cell_count(const Box3& box) const;
+  template <class F>
+  void cells(const Box3& box, F&& f) const;
+  double cell_;
+  std::unordered_map<GridCell, std::vector<NodeId>, GridCellHash> grid_;
+  std::unordered_map<NodeId, Box3> boxes_;
+  std::vector<NodeId> large_;
+};
+
+}  // namespace fsg

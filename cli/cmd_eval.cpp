@@ -33,7 +33,10 @@ SceneGraph pick_ground_truth(const std::string& path, const std::string& scene_n
 
 // One view of the evaluation (with or without tentative nodes) as JSON.
 nlohmann::json report_json(const eval::EvalReport& r) {
-  return {{"headline",
+  nlohmann::json matches = nlohmann::json::array();
+  for (const auto& [g, p] : r.node_matches) matches.push_back({{"ground_truth", g}, {"predicted", p}});
+  return {{"node_matches", matches},
+          {"headline",
            {{"node_precision", r.node_precision()},
             {"matched_triplets", r.matched_triplets.percent()},
             {"triplet_recall", r.triplets_overall.percent()},

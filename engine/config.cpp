@@ -61,6 +61,9 @@ void visit(Config& c, F&& f) {
   f("association", "openfg_iou_weight", c.association.openfg_iou_weight);
   f("association", "border_margin", c.association.border_margin);
   f("association", "gate_uses_detection_size", c.association.gate_uses_detection_size);
+  f("association", "merged_guard", c.association.merged_guard);
+  f("association", "merged_cover", c.association.merged_cover);
+  f("association", "merged_min_share", c.association.merged_min_share);
   f("fusion", "voxel_size", c.fusion.voxel_size);
   f("fusion", "max_points", c.fusion.max_points);
   f("fusion", "histogram_keep", c.fusion.histogram_keep);

@@ -8,6 +8,8 @@
 #include "engine/visibility.h"
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -177,10 +179,22 @@ FrameReport Mapper::process(const Frame& frame) {
       }
     }
     const auto match = max_weight_matching(static_cast<int>(rows.size()), static_cast<int>(cols.size()), pairs);
+    const std::vector<char> merged = merged_detections(frame, rows, match, cols, lifted, role, view_of);
     for (std::size_t r = 0; r < rows.size(); ++r) {
       const std::size_t i = rows[r];
+      if (merged[r]) {
+        ++report.merged_detections;
+        continue;
+      }
       if (match[r] >= 0) {
         const NodeId id = cols[static_cast<std::size_t>(match[r])];
+        if (const char* dbg = std::getenv("FSG_DEBUG_NODE"); dbg && std::atoll(dbg) == id) {  // DEBUG
+          const MapNode& v = nodes_[static_cast<std::size_t>(id - 1)];
+          std::fprintf(stderr, "node %lld frame %lld fuse %s det box %.3f %.3f %.3f | %.3f %.3f %.3f into %.3f %.3f %.3f | %.3f %.3f %.3f\n",
+                       (long long)id, (long long)frame.index, labels[i].c_str(), lifted[i].box.min.x(), lifted[i].box.min.y(),
+                       lifted[i].box.min.z(), lifted[i].box.max.x(), lifted[i].box.max.y(), lifted[i].box.max.z(),
+                       v.box.min.x(), v.box.min.y(), v.box.min.z(), v.box.max.x(), v.box.max.y(), v.box.max.z());
+        }
         fuse(nodes_[static_cast<std::size_t>(id - 1)], labels[i], dets[i].score, lifted[i], frame.index, config_.fusion);
         node_of[i] = id;
         touch(id);
@@ -189,9 +203,13 @@ FrameReport Mapper::process(const Frame& frame) {
     }
     // New nodes after all matches of this role, in detection order.
     for (std::size_t r = 0; r < rows.size(); ++r) {
-      if (match[r] >= 0) continue;
+      if (match[r] >= 0 || merged[r]) continue;
       const std::size_t i = rows[r];
       const NodeId id = static_cast<NodeId>(nodes_.size()) + 1;
+      if (const char* dbg = std::getenv("FSG_DEBUG_NODE"); dbg && std::atoll(dbg) == id)  // DEBUG
+        std::fprintf(stderr, "node %lld frame %lld create %s det box %.3f %.3f %.3f | %.3f %.3f %.3f\n", (long long)id,
+                     (long long)frame.index, labels[i].c_str(), lifted[i].box.min.x(), lifted[i].box.min.y(),
+                     lifted[i].box.min.z(), lifted[i].box.max.x(), lifted[i].box.max.y(), lifted[i].box.max.z());
       nodes_.push_back(make_node(id, role, labels[i], dets[i].score, lifted[i], frame.index, config_.fusion));
       node_of[i] = id;
       touch(id);
@@ -223,6 +241,9 @@ FrameReport Mapper::process(const Frame& frame) {
     v.existence[frame.index] = detection_evidence(miss_probability(area, depth, 0.0, image_area, ec), ec);
     detected.insert(v.id);
     delta_.existence.insert(v.id);
+    if (const char* dbg = std::getenv("FSG_DEBUG_NODE"); dbg && std::atoll(dbg) == v.id)  // DEBUG
+      std::fprintf(stderr, "node %lld frame %lld detected: area %.1f depth %.2f w %.3f\n", (long long)v.id,
+                   (long long)frame.index, area, depth, v.existence[frame.index]);
   }
   // Existence: every other node the frame should have shown counts a miss.
   for (MapNode& v : nodes_) {
@@ -233,6 +254,10 @@ FrameReport Mapper::process(const Frame& frame) {
                                       image_area, ec);
     v.existence[frame.index] = miss_evidence(p, ec);
     delta_.existence.insert(v.id);
+    if (const char* dbg = std::getenv("FSG_DEBUG_NODE"); dbg && std::atoll(dbg) == v.id)  // DEBUG
+      std::fprintf(stderr, "node %lld frame %lld miss: confirmed %d/%d area %.1f depth %.2f p %.3f w %.3f\n",
+                   (long long)v.id, (long long)frame.index, view.confirmed, view.sampled, view.confirmed_area,
+                   view.confirmed_depth, p, v.existence[frame.index]);
   }
   times_.association += seconds_since(t0);
 
@@ -294,6 +319,49 @@ FrameReport Mapper::process(const Frame& frame) {
   return report;
 }
 
+// A detection whose box covers the projections of two nodes of its role
+// that were detected apart in some frame (two things the front end has told
+// apart before) is two things seen as one (adjacent drawers, bottles in a
+// row): fusing it would make one node of two, starting one would add a node
+// that is neither. It is left out of association. "Covers" a node: at least
+// merged_cover of the node's projected box lies inside the detection's box,
+// and that box is at least merged_min_share of the detection's.
+std::vector<char> Mapper::merged_detections(const Frame& frame, const std::vector<std::size_t>& rows,
+                                            const std::vector<int>& match, const std::vector<NodeId>& cols,
+                                            const std::vector<LiftedMask>& lifted, Role role,
+                                            const std::function<const NodeView&(const MapNode&)>& view_of) const {
+  const AssociationConfig& ac = config_.association;
+  std::vector<char> out(rows.size(), 0);
+  if (!ac.merged_guard || config_.ablation == Ablation::AssocOpenFG) return out;
+  std::set<NodeId> matched;
+  for (int m : match)
+    if (m >= 0) matched.insert(cols[static_cast<std::size_t>(m)]);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const Detection& d = frame.detections[rows[r]];
+    const double det_area = std::max(0.0, d.box[2] - d.box[0]) * std::max(0.0, d.box[3] - d.box[1]);
+    if (!(det_area > 0)) continue;
+    const NodeId own = match[r] >= 0 ? cols[static_cast<std::size_t>(match[r])] : kNoNode;
+    std::vector<const MapNode*> covered;
+    if (own != kNoNode) covered.push_back(node(own));
+    for (NodeId id : hash_.near(lifted[rows[r]].box, 0.0)) {
+      const MapNode& v = nodes_[static_cast<std::size_t>(id - 1)];
+      if (id == own || v.role != role || !v.alive() || matched.count(id) || tentative(id)) continue;
+      const NodeView& view = view_of(v);
+      if (!view.box) continue;
+      const Eigen::Vector4d& b = *view.box;
+      const double area = (b[2] - b[0]) * (b[3] - b[1]);
+      if (!(area >= ac.merged_min_share * det_area)) continue;
+      const double iw = std::min(b[2], d.box[2]) - std::max(b[0], d.box[0]);
+      const double ih = std::min(b[3], d.box[3]) - std::max(b[1], d.box[1]);
+      if (iw > 0 && ih > 0 && iw * ih >= ac.merged_cover * area) covered.push_back(&v);
+    }
+    for (std::size_t a = 0; a < covered.size() && !out[r]; ++a)
+      for (std::size_t b = a + 1; b < covered.size() && !out[r]; ++b)
+        if (share_a_frame(covered[a]->frames, covered[b]->frames)) out[r] = 1;
+  }
+  return out;
+}
+
 void Mapper::snapshot_history(NodeId child, FrameIndex frame) {
   delta_.children.insert(child);
   for (const auto& c : posteriors_.at(child).candidates())
@@ -338,6 +406,11 @@ int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
         const auto key = std::minmax(a, b);
         if (!seen.insert(key).second) continue;
         const MergeEvidence e = merge_evidence(*node(key.first), *node(key.second), J, rc);
+        if (std::getenv("FSG_DEBUG_PAIRS"))  // DEBUG
+          std::fprintf(stderr, "pair %lld %lld (%s/%s): covis %d label %.2f contain %.2f rev %.2f growth %.2f merge %d\n",
+                       (long long)key.first, (long long)key.second, node(key.first)->label.c_str(),
+                       node(key.second)->label.c_str(), e.covisible, e.label, e.containment, e.reverse, e.growth,
+                       e.merge);
         if (e.merge) passing.push_back({e.containment + e.reverse, key.first, key.second});
       }
     }

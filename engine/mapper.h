@@ -9,6 +9,8 @@
 #include "engine/interactability.h"
 #include "engine/node_fusion.h"
 #include "engine/reconcile.h"
+#include "engine/lifting.h"
+#include "engine/visibility.h"
 
 #include <cstdint>
 #include <functional>
@@ -39,6 +41,7 @@ struct FrameReport {
   int edge_candidates{0};
   int fallback_scores{0};
   int merged{0};        // nodes merged into others by reconciliation after this frame
+  int merged_detections{0};  // detections of two known nodes as one, left out (association.merged_guard)
 };
 
 // What changed since the last take_delta(): the driver's unit of writing.
@@ -113,6 +116,10 @@ class Mapper {
   int reconcile(const std::set<NodeId>& todo, FrameIndex frame);
   void merge_nodes(NodeId keep, NodeId gone, FrameIndex frame);
   void snapshot_history(NodeId child, FrameIndex frame);
+  std::vector<char> merged_detections(const Frame& frame, const std::vector<std::size_t>& rows,
+                                      const std::vector<int>& match, const std::vector<NodeId>& cols,
+                                      const std::vector<LiftedMask>& lifted, Role role,
+                                      const std::function<const NodeView&(const MapNode&)>& view_of) const;
 
   EngineConfig config_;
   InteractabilityMap map_;

@@ -47,7 +47,7 @@ NodeView view_node(const std::vector<Eigen::Vector3f>& points, const Frame& fram
   const Eigen::Matrix3d R = w2c.topLeftCorner<3, 3>();
   const Eigen::Vector3d t = w2c.topRightCorner<3, 1>();
   const std::size_t step = std::max<std::size_t>(1, points.size() / std::max(1, c.projection_max_points));
-  std::vector<double> us, vs, cz;
+  std::vector<double> us, vs, cu, cv, cz;
   const double pixel_area = K.fx * K.fy * voxel * voxel * double(step);
   std::vector<Eigen::Vector3f> seen;
   const bool have_depth = !frame.depth.empty();
@@ -74,11 +74,20 @@ NodeView view_node(const std::vector<Eigen::Vector3f>& points, const Frame& fram
     seen.push_back(points[i]);
     if (confirmed) {
       ++out.confirmed;
+      cu.push_back(u);
+      cv.push_back(v);
       cz.push_back(p.z());
       out.confirmed_area += pixel_area / (p.z() * p.z());
     }
   }
-  if (out.confirmed > 0) out.confirmed_depth = percentile(cz, 0.5);
+  if (out.confirmed > 0) {
+    out.confirmed_depth = percentile(cz, 0.5);
+    // The surface estimate overcounts a cloud thickened by depth noise, the
+    // box overcounts thin slanted shapes: the smaller of the two.
+    const double w = percentile(cu, c.projection_high_percentile) - percentile(cu, c.projection_low_percentile);
+    const double h = percentile(cv, c.projection_high_percentile) - percentile(cv, c.projection_low_percentile);
+    out.confirmed_area = std::min(out.confirmed_area, w * h);
+  }
   if (static_cast<int>(us.size()) < c.projection_min_points) return out;
   out.visible_median = median_point(seen);
   out.box = Eigen::Vector4d(percentile(us, c.projection_low_percentile), percentile(vs, c.projection_low_percentile),

@@ -21,8 +21,10 @@ struct NodeView {
   // projection_min_points.
   std::optional<Eigen::Vector4d> box;
   Eigen::Vector3d visible_median{Eigen::Vector3d::Zero()};  // world, of the unoccluded points
-  // pixels the confirmed surface covers: each fused point stands for voxel^2
-  // of surface, fx fy voxel^2 / z^2 pixels at depth z (times the sampling step)
+  // Pixels the confirmed part covers: the smaller of its surface estimate
+  // (each fused point stands for voxel^2 of surface, fx fy voxel^2 / z^2
+  // pixels at depth z, times the sampling step) and the area of the
+  // percentile box of the confirmed points' pixels.
   double confirmed_area{0.0};
   double confirmed_depth{0.0};  // m: median camera depth of the confirmed points
   double visible_fraction() const { return sampled > 0 ? double(confirmed) / double(sampled) : 0.0; }

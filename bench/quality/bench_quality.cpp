@@ -82,16 +82,17 @@ std::vector<Variant> variants(const EngineConfig& base) {
   v[2].config.ablation = Ablation::NoGoCount;
   v[3].name = "2D-Hierarchy";
   v[3].config.ablation = Ablation::Hierarchy2D;
-  // The project's options (docs/ingest.md): distance to the node's points
-  // visible in the frame; τ_d from the larger of node and detection; node support.
-  v[4].name = "full+visible";
-  v[4].config.association.visible_centroid = VisibleCentroid::Always;
-  v[5].name = "full+vis+size";
-  v[5].config.association.visible_centroid = VisibleCentroid::Always;
-  v[5].config.association.gate_uses_detection_size = true;
-  // Nodes seen in fewer than 3 frames retired (edges.min_node_observations).
-  v[6].name = "full+min-obs-3";
-  v[6].config.edges.min_node_observations = 3;
+  // The project's extensions switched off one at a time (docs/method.md):
+  // the paper's centroid gate instead of the node's visible part; no
+  // reconciliation; and the paper's graph (neither, nothing tentative).
+  v[4].name = "-visible";
+  v[4].config.association.visible_centroid = VisibleCentroid::Never;
+  v[5].name = "-reconcile";
+  v[5].config.reconcile.enabled = false;
+  v[6].name = "paper";
+  v[6].config.association.visible_centroid = VisibleCentroid::Never;
+  v[6].config.reconcile.enabled = false;
+  v[6].config.existence.tentative_below = 0;
   return v;
 }
 
@@ -171,12 +172,19 @@ int main(int argc, char** argv) {
     fs::create_directories(tmp);
     const LabelSimilarity& labels = LabelSimilarity::shared();
     std::printf("bench_quality: %zu sequences from %s; labels: %s\n", suite.size(), argv[1], labels.name().c_str());
-    std::printf("\n%-14s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5s %5s %7s | %s\n", "method", "O", "C", "U",
-                "tabletop", "overall", "hier.", "tabletop", "overall", "false", "w.par", "matched",
-                "ingest frames/s (vs full)");
-    std::printf("---------------+-------------------------------------------+--------------------------+---------------------+"
-                "--------------------\n");
+    std::printf("\n%-14s | %5s %7s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5s %5s %4s | %s\n", "method", "prec.",
+                "matched", "O", "C", "U", "tabletop", "overall", "hier.", "tabletop", "overall", "false", "w.par",
+                "tent", "ingest frames/s (vs full)");
+    std::printf("---------------+---------------+-------------------------------------------+--------------------------+"
+                "-----------------+--------------------\n");
     double full_fps = 0;
+    const auto line = [](const std::string& name, const eval::EvalReport& t, const std::string& speed) {
+      std::printf("%-14s | %5.1f %7s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5zu %4.0f%% %4zu | %s\n", name.c_str(),
+                  t.node_precision(), pct(t.matched_triplets).c_str(), pct(t.objects).c_str(), pct(t.carriers).c_str(),
+                  pct(t.units).c_str(), pct(t.tabletop_nodes).c_str(), pct(t.nodes_overall).c_str(),
+                  pct(t.hierarchical).c_str(), pct(t.tabletop_triplets).c_str(), pct(t.triplets_overall).c_str(),
+                  t.false_nodes, 100 * t.wrong_parent_rate(), t.tentative_nodes, speed.c_str());
+    };
     for (const Variant& v : variants(base)) {
       if (!only.empty() && std::find(only.begin(), only.end(), v.name) == only.end()) continue;
       const fs::path db = tmp / "quality.db";
@@ -184,7 +192,7 @@ int main(int argc, char** argv) {
       fs::remove(tmp / "quality.db-wal");
       fs::remove(tmp / "quality.db-shm");
       Store store = Store::open(db.string(), OpenOptions{OpenOptions::Mode::Create});
-      eval::EvalReport total;
+      eval::EvalReport total, with_tentative;
       std::size_t frames = 0;
       double seconds = 0;
       if (misses) std::printf("  %s misses:\n", v.name.c_str());
@@ -197,26 +205,31 @@ int main(int argc, char** argv) {
         frames += sum.frames_processed;
         seconds += sum.seconds;
         const SceneGraph predicted = store.read_scene_graph(sum.scene_id, false);
-        const eval::EvalReport r = eval::evaluate(predicted, s.truth, labels);
+        eval::EvalSettings settings;
+        const eval::EvalReport r = eval::evaluate(predicted, s.truth, labels, settings);
         if (misses) print_misses(s, predicted, r);
         eval::accumulate(total, r);
+        settings.include_tentative = true;
+        eval::accumulate(with_tentative, eval::evaluate(predicted, s.truth, labels, settings));
       }
       const double fps = double(frames) / seconds;
       if (v.name == "full") full_fps = fps;
-      std::printf("%-14s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5zu %4.0f%% %7s | %6.1f (%.2fx)\n", v.name.c_str(),
-                  pct(total.objects).c_str(), pct(total.carriers).c_str(), pct(total.units).c_str(),
-                  pct(total.tabletop_nodes).c_str(), pct(total.nodes_overall).c_str(), pct(total.hierarchical).c_str(),
-                  pct(total.tabletop_triplets).c_str(), pct(total.triplets_overall).c_str(), total.false_nodes,
-                  100 * total.wrong_parent_rate(), pct(total.matched_triplets).c_str(), fps, full_fps > 0 ? fps / full_fps : 1.0);
-      if (v.name == "full")
+      char speed[64];
+      std::snprintf(speed, sizeof speed, "%6.1f (%.2fx)", fps, full_fps > 0 ? fps / full_fps : 1.0);
+      line(v.name, total, speed);
+      if (v.name == "full") {
+        line("  +tentative", with_tentative, "");
         std::printf("%-14s | ground truth: %zu nodes, %zu triplets (%zu hierarchical, %zu tabletop); %zu frames\n", "",
                     total.nodes_overall.total, total.triplets_overall.total, total.hierarchical.total,
                     total.tabletop_triplets.total, frames);
+      }
       std::fflush(stdout);
     }
     fs::remove_all(tmp);
-    std::printf("\nfalse: predicted nodes matched to no ground-truth node; w.par: matched units under the wrong parent;\n"
-                "matched: %% of GT edges whose matched child hangs under the matched parent (a duplicate never helps).\n"
+    std::printf("\nprec.: node precision, 1 - false / predicted nodes; matched: %% of GT edges whose matched child hangs\n"
+                "under the matched parent (a duplicate never helps); then the paper's node and triplet recalls.\n"
+                "false: predicted nodes matched to no ground-truth node; w.par: matched units under the wrong parent;\n"
+                "tent: tentative nodes, left out of the predictions as queries leave them out (+tentative: kept).\n"
                 "Ingest frames/s: whole `fsg ingest` (PNG decoding, engine, store) at the suite's 320x240.\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_quality: %s\n", e.what());

@@ -102,13 +102,17 @@ EvalReport evaluate(const SceneGraph& predicted, const SceneGraph& gt, const Lab
   for (std::size_t g = 0; g < gt.nodes.size(); ++g)
     for (std::size_t p = 0; p < pred.nodes.size(); ++p) iou_gp[g][p] = iou(gt.nodes[g].box, pred.nodes[p].box);
 
-  // Nodes: one-to-one, most hits first, then the largest total IoU. A hit
-  // weighs more than any sum of IoUs (each <= 1), which makes the order strict.
+  // Nodes: one-to-one, most hits first, then the most pairs of the same role
+  // (the protocol does not look at roles; among matchings with as many hits,
+  // a knob goes to the knob node rather than to the lid around it), then the
+  // largest total IoU. A hit weighs more than any sum of role terms, and a
+  // role term more than any sum of IoUs (each <= 1), so the order is strict.
   const double big = static_cast<double>(std::max(gt.nodes.size(), pred.nodes.size())) + 1.0;
   std::vector<std::vector<double>> w(gt.nodes.size(), std::vector<double>(pred.nodes.size(), 0.0));
   for (std::size_t g = 0; g < gt.nodes.size(); ++g)
     for (std::size_t p = 0; p < pred.nodes.size(); ++p)
-      if (iou_gp[g][p] > 0 && node_hits.hit(pred.nodes[p].label, gt.nodes[g].label)) w[g][p] = big + iou_gp[g][p];
+      if (iou_gp[g][p] > 0 && node_hits.hit(pred.nodes[p].label, gt.nodes[g].label))
+        w[g][p] = big * big + (gt.nodes[g].role == pred.nodes[p].role ? big : 0.0) + iou_gp[g][p];
   const std::vector<int> match = max_weight_assignment(w);
   const std::vector<char> tabletop = tabletop_flags(gt, s.tabletop_extent);
   std::vector<int> pred_matched_to(pred.nodes.size(), -1);

@@ -33,6 +33,7 @@ void visit(Config& c, F&& f) {
   f("lifting", "min_depth", c.lifting.min_depth);
   f("lifting", "max_depth", c.lifting.max_depth);
   f("lifting", "depth_gap", c.lifting.depth_gap);
+  f("lifting", "max_slant_degrees", c.lifting.max_slant_degrees);
   f("lifting", "centre_fraction", c.lifting.centre_fraction);
   f("lifting", "min_points", c.lifting.min_points);
   f("lifting", "max_samples", c.lifting.max_samples);
@@ -67,6 +68,7 @@ void visit(Config& c, F&& f) {
   f("fusion", "voxel_size", c.fusion.voxel_size);
   f("fusion", "max_points", c.fusion.max_points);
   f("fusion", "histogram_keep", c.fusion.histogram_keep);
+  f("fusion", "known_label_share", c.fusion.known_label_share);
   f("edges", "lambda_h", c.edges.lambda_h);
   f("edges", "lambda_t", c.edges.lambda_t);
   f("edges", "kl_floor", c.edges.kl_floor);
@@ -95,6 +97,7 @@ void visit(Config& c, F&& f) {
   f("existence", "max_points", c.existence.max_points);
   f("existence", "tentative_below", c.existence.tentative_below);
   f("reconcile", "enabled", c.reconcile.enabled);
+  f("reconcile", "cross_role", c.reconcile.cross_role);
   f("reconcile", "every_frames", c.reconcile.every_frames);
   f("reconcile", "overlap_radius", c.reconcile.overlap_radius);
   f("reconcile", "min_containment", c.reconcile.min_containment);

@@ -24,7 +24,8 @@ enum class VisibleCentroid { Never, Truncated, Always };
 struct LiftingConfig {
   double min_depth{0.1};          // m; depth outside [min, max] is invalid
   double max_depth{10.0};
-  double depth_gap{0.04};         // m; sorted mask depths split into layers at gaps larger than this
+  double depth_gap{0.04};         // m; sorted mask depths split into layers at gaps larger than this ...
+  double max_slant_degrees{80};   // ... and than the row-to-row step of a surface this slanted (docs/method.md)
   double centre_fraction{0.5};    // central window (fraction of the mask box) that picks the layer
   int min_points{3};              // fewer valid points: the mask is not lifted
   int max_samples{3000};          // pixel stride chosen so at most this many mask pixels are lifted
@@ -82,6 +83,10 @@ struct FusionConfig {
   double voxel_size{0.005};       // m (ref 4-5 mm)
   int max_points{8000};           // per node; the voxel doubles until the cloud fits
   double histogram_keep{0.7};     // h <- normalise(keep h + (1 - keep) h_obs)
+  // Label choice: votes of labels the map resolves to one entry are pooled,
+  // and a label the map describes wins when it holds this share of the
+  // votes (docs/method.md, "Stage 2").
+  double known_label_share{0.25};
 };
 
 struct EdgeConfig {
@@ -103,7 +108,7 @@ struct EdgeConfig {
 // log(p_miss / (1 - false_positive_rate)). The defaults are the simulator's
 // documented detector rates (docs/simulator.md).
 struct ExistenceConfig {
-  double prior{0.5};                   // P(exists) before any frame
+  double prior{0.1};                   // P(exists) before any frame (docs/method.md: why 0.1)
   double false_positive_rate{0.05};    // P(detected here | nothing there, in view)
   double miss_base{0.04};
   double miss_small{0.5};
@@ -139,8 +144,12 @@ struct ExistenceConfig {
 //   times the larger node's box volume (a slice inside the whole), or
 //   both shares are >= min_mutual_overlap and the growth is at most
 //   max_mutual_growth (two overlapping partial views).
+// With cross_role, a carrier and a unit also merge when both shares are >=
+// min_mutual_overlap and the growth is at most max_growth (one part named
+// both ways); the survivor keeps its role.
 struct ReconcileConfig {
   bool enabled{true};
+  bool cross_role{true};
   int every_frames{5};
   double overlap_radius{0.02};         // m: about the depth noise at 2-3 m (docs/simulator.md)
   double min_containment{0.6};

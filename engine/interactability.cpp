@@ -65,6 +65,10 @@ std::string InteractabilityMap::lookup(const std::string& label, const std::set<
   return "";
 }
 
+std::string InteractabilityMap::key_of(const std::string& label, Role role) const {
+  return lookup(label, role == Role::Object ? object_keys_ : role == Role::Carrier ? carrier_keys_ : unit_keys_);
+}
+
 void InteractabilityMap::rebuild_keys() {
   object_keys_.clear();
   carrier_keys_.clear();

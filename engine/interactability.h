@@ -53,6 +53,9 @@ class InteractabilityMap {
   // ("oven control panel" -> "control panel", "drawer handle" -> "handle").
   // Empty when nothing matches.
   std::string lookup(const std::string& label, const std::set<std::string>& keys) const;
+  // The key describing `label` in the role's section (objects, carriers or
+  // units; "" when the map does not describe it in that role).
+  std::string key_of(const std::string& label, Role role) const;
 
   std::string to_json() const;
 

@@ -114,8 +114,13 @@ LiftedMask lift_mask(const Mask& mask, const Frame& frame, const CameraIntrinsic
   std::sort(sorted.begin(), sorted.end());
   std::vector<std::pair<float, float>> layers;  // [lo, hi]
   float lo = sorted.front();
+  // A surface slanted up to max_slant from the image plane, sampled every
+  // `stride` pixels, steps stride z / f tan(max_slant) in depth from row to
+  // row (a bed top or floor seen at a grazing angle): such steps are one
+  // surface, not a gap.
+  const double slant = stride / std::min(K.fx, K.fy) * std::tan(config.max_slant_degrees * M_PI / 180.0);
   for (std::size_t i = 1; i < sorted.size(); ++i) {
-    if (sorted[i] - sorted[i - 1] > config.depth_gap) {
+    if (sorted[i] - sorted[i - 1] > std::max(config.depth_gap, slant * sorted[i - 1])) {
       layers.push_back({lo, sorted[i - 1]});
       lo = sorted[i];
     }

@@ -81,6 +81,13 @@ bool Mapper::tentative(NodeId id) const {
   return !v || !v->alive() || existence(id) < config_.existence.tentative_below;
 }
 
+void Mapper::relabel(MapNode& v) const {
+  const Role role = v.role;
+  v.label = choose_label(
+      v.label_votes, [this, role](const std::string& l) { return map_.key_of(l, role); },
+      config_.fusion.known_label_share);
+}
+
 void Mapper::touch(NodeId id) {
   touched_.insert(id);
   hash_.set(id, nodes_[static_cast<std::size_t>(id - 1)].box);
@@ -111,6 +118,11 @@ FrameReport Mapper::process(const Frame& frame) {
   for (std::size_t i = 0; i < n; ++i) {
     lifted[i] = lift_mask(dets[i].mask, frame, K_, config_.lifting);
     report.lifted += lifted[i].ok;
+    if (const char* dbg = std::getenv("FSG_DEBUG_LABEL"); dbg && labels[i] == dbg)  // DEBUG
+      std::fprintf(stderr, "frame %lld %s: area %zu sampled %d valid %d points %zu stride %d box %.2f %.2f %.2f | %.2f %.2f %.2f\n",
+                   (long long)frame.index, dbg, dets[i].mask.area(), lifted[i].sampled_pixels, lifted[i].valid_pixels,
+                   lifted[i].points.size(), lifted[i].stride, lifted[i].box.min.x(), lifted[i].box.min.y(),
+                   lifted[i].box.min.z(), lifted[i].box.max.x(), lifted[i].box.max.y(), lifted[i].box.max.z());
   }
   times_.lifting += seconds_since(t0);
 
@@ -195,7 +207,9 @@ FrameReport Mapper::process(const Frame& frame) {
                        lifted[i].box.min.z(), lifted[i].box.max.x(), lifted[i].box.max.y(), lifted[i].box.max.z(),
                        v.box.min.x(), v.box.min.y(), v.box.min.z(), v.box.max.x(), v.box.max.y(), v.box.max.z());
         }
-        fuse(nodes_[static_cast<std::size_t>(id - 1)], labels[i], dets[i].score, lifted[i], frame.index, config_.fusion);
+        MapNode& v = nodes_[static_cast<std::size_t>(id - 1)];
+        fuse(v, labels[i], dets[i].score, lifted[i], frame.index, config_.fusion);
+        relabel(v);
         node_of[i] = id;
         touch(id);
         ++report.matched;
@@ -211,6 +225,7 @@ FrameReport Mapper::process(const Frame& frame) {
                      (long long)frame.index, labels[i].c_str(), lifted[i].box.min.x(), lifted[i].box.min.y(),
                      lifted[i].box.min.z(), lifted[i].box.max.x(), lifted[i].box.max.y(), lifted[i].box.max.z());
       nodes_.push_back(make_node(id, role, labels[i], dets[i].score, lifted[i], frame.index, config_.fusion));
+      relabel(nodes_.back());
       node_of[i] = id;
       touch(id);
       ++report.created;
@@ -402,7 +417,7 @@ int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
       for (NodeId b : hash_.near(va->box, rc.neighbour_margin)) {
         if (b == a) continue;
         const MapNode& vb = nodes_[static_cast<std::size_t>(b - 1)];
-        if (!vb.alive() || vb.role != va->role) continue;
+        if (!vb.alive() || (vb.role != va->role && (vb.role == Role::Object || va->role == Role::Object))) continue;
         const auto key = std::minmax(a, b);
         if (!seen.insert(key).second) continue;
         const MergeEvidence e = merge_evidence(*node(key.first), *node(key.second), J, rc);
@@ -440,6 +455,7 @@ void Mapper::merge_nodes(NodeId keep, NodeId gone, FrameIndex frame) {
   MapNode& k = nodes_[static_cast<std::size_t>(keep - 1)];
   MapNode& g = nodes_[static_cast<std::size_t>(gone - 1)];
   absorb(k, g, config_.fusion);
+  relabel(k);
   hash_.erase(gone);
   hash_.set(keep, k.box);
   // Its own candidate-parent distributions join the survivor's.

@@ -112,6 +112,7 @@ class Mapper {
   void append_remote_edges(std::vector<Edge>& out) const;  // after the part edges
   // Real parents a decision may pick: established ones, else any alive one.
   std::optional<EdgeDecision> decide(const EdgePosterior& p) const;
+  void relabel(MapNode& v) const;  // choose_label with the map's keys
   void touch(NodeId id);  // created or fused: box changed, due for reconciliation
   int reconcile(const std::set<NodeId>& todo, FrameIndex frame);
   void merge_nodes(NodeId keep, NodeId gone, FrameIndex frame);

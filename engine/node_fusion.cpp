@@ -60,6 +60,37 @@ void pick_label(MapNode& n) {
 
 }  // namespace
 
+std::string choose_label(const std::map<std::string, double>& votes,
+                         const std::function<std::string(const std::string&)>& key, double known_share) {
+  struct Group {
+    double total{0};
+    std::string best;
+    double best_votes{-1};
+    bool known{false};
+  };
+  std::map<std::string, Group> groups;  // by key (unknown labels: "?" + label)
+  double total = 0;
+  for (const auto& [l, v] : votes) {  // alphabetical: the first of tied labels stays best
+    const std::string k = key ? key(l) : std::string();
+    Group& g = groups[k.empty() ? "?" + l : k];
+    g.known = !k.empty();
+    g.total += v;
+    if (v > g.best_votes) {
+      g.best_votes = v;
+      g.best = l;
+    }
+    total += v;
+  }
+  const Group* best = nullptr;
+  const Group* best_known = nullptr;
+  for (const auto& [k, g] : groups) {
+    if (!best || g.total > best->total) best = &g;
+    if (g.known && (!best_known || g.total > best_known->total)) best_known = &g;
+  }
+  if (best_known && best_known->total >= known_share * total) return best_known->best;
+  return best ? best->best : std::string();
+}
+
 void MapNode::reindex() {
   voxel_keys.clear();
   for (const auto& p : points) voxel_keys.insert(voxel_key(p, voxel));

@@ -10,6 +10,7 @@
 #include "engine/frame.h"
 #include "engine/lifting.h"
 
+#include <functional>
 #include <map>
 #include <string>
 #include <unordered_set>
@@ -50,6 +51,15 @@ MapNode make_node(NodeId id, Role role, const std::string& label, double score, 
 // Fuses a matched detection into the node.
 void fuse(MapNode& node, const std::string& label, double score, const LiftedMask& lifted, FrameIndex frame,
           const FusionConfig& config);
+// The node's label from its score-weighted votes: votes of labels with the
+// same key (`key`, e.g. the interactability map's entry: "oven control
+// panel" and "control panel") are pooled; the best pooled group whose key is
+// not empty wins when it holds at least `known_share` of all votes (a label
+// the map can reason about), else the best group; within the group, the most
+// voted label (ties: alphabetical). Without `key` every label is its own group.
+std::string choose_label(const std::map<std::string, double>& votes,
+                         const std::function<std::string(const std::string&)>& key, double known_share);
+
 // Reconciliation: moves everything `other` holds into `survivor` — points
 // (re-voxelised at the survivor's voxel, then capped), label votes and score
 // sums (added), observation counts and frames (united), the histogram

@@ -82,8 +82,11 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
                              const ReconcileConfig& c) {
   MergeEvidence e;
   e.same_role = a.role == b.role;
+  // A carrier and a unit may be one part the front end named both ways (a
+  // jar's lid seen as "lid" and as "cover"); objects stay objects.
+  const bool cross = !e.same_role && c.cross_role && a.role != Role::Object && b.role != Role::Object;
   e.covisible = share_a_frame(a.frames, b.frames);
-  if (!e.same_role || e.covisible) return e;
+  if ((!e.same_role && !cross) || e.covisible) return e;
   e.label = label_compatibility(a, b, J, c.label_vote_share);
   if (e.label < c.min_label_similarity) return e;
   const bool a_smaller = a.points.size() < b.points.size() || (a.points.size() == b.points.size() && a.id > b.id);
@@ -95,9 +98,10 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
   if (e.growth > std::max(c.max_growth, c.max_mutual_growth)) return e;
   e.containment = point_overlap(small.points, large.points, c.overlap_radius, c.max_points);
   e.reverse = point_overlap(large.points, small.points, c.overlap_radius, c.max_points);
-  e.merge = (e.containment >= c.min_containment && e.growth <= c.max_growth) ||
-            (e.containment >= c.min_mutual_overlap && e.reverse >= c.min_mutual_overlap &&
-             e.growth <= c.max_mutual_growth);
+  const bool mutual = e.containment >= c.min_mutual_overlap && e.reverse >= c.min_mutual_overlap;
+  e.merge = cross ? mutual && e.growth <= c.max_growth
+                  : (e.containment >= c.min_containment && e.growth <= c.max_growth) ||
+                        (mutual && e.growth <= c.max_mutual_growth);
   return e;
 }
 

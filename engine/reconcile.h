@@ -29,7 +29,7 @@ double label_compatibility(const MapNode& a, const MapNode& b,
                            const std::function<double(const std::string&, const std::string&)>& J, double vote_share);
 
 struct MergeEvidence {
-  bool same_role{false};
+  bool same_role{false};     // else only a carrier and a unit with reconcile.cross_role
   bool covisible{false};     // matched to two detections of one frame: two things, never merged
   double label{0.0};         // label_compatibility
   double containment{0.0};   // share of the smaller node's points near the larger's

@@ -172,7 +172,7 @@ struct HierarchyConfig {
   // A unit moves to its best carrier only when the score reaches this (the
   // paper's "at most one carrier"; 0 = always, the reference). 0.5 needs 2D
   // support, or a described carrier within 12 mm. docs/method.md, stage 4.
-  double min_score{0.5};
+  double min_score{0.65};
   int max_points{800};            // points per node sampled for the nearest-point distance
 };
 

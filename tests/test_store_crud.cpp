@@ -74,12 +74,73 @@ TEST_F(StoreCrud, NodeRoundTripKeepsEveryField) {
   n.first_frame = 3;
   n.last_frame = 90;
   n.status = NodeStatus::Retired;
+  n.existence = 0.3125;
+  n.tentative = true;
   n.id = store->add_node(n);
   EXPECT_EQ(store->get_node(n.id), n);
   EXPECT_EQ(*store->find_node_by_external_id(scene, "uuid-1"), n);
   n.label = "drawer front";
   store->update_node(n);
   EXPECT_EQ(store->get_node(n.id).label, "drawer front");
+}
+
+TEST_F(StoreCrud, MergeProvenanceSaysWhereAMergedNodeWent) {
+  // Reconciliation merged drawer b into a after frame 12, then a into c
+  // after frame 30: b's row stays (retired), its sightings and history follow
+  // the survivor, its edges and candidates go, and its chain leads to c.
+  const NodeId cab = add("cabinet", Role::Object, 0), a = add("drawer", Role::Carrier, 1),
+               b = add("drawer", Role::Carrier, 1.05), c = add("drawer", Role::Carrier, 1.1),
+               h = add("handle", Role::Unit, 2);
+  Observation o;
+  o.node_id = b;
+  o.frame = 4;
+  store->add_observation(o);
+  o.node_id = a;
+  o.frame = 5;
+  store->add_observation(o);
+  Edge e;
+  e.child_id = b;
+  e.parent_id = cab;
+  store->add_edge(e);
+  e.child_id = h;
+  e.parent_id = b;
+  store->add_edge(e);
+  store->set_candidates(b, {{b, cab, 1.0, 3.0, 2, 3.0}});
+  store->set_candidates(h, {{h, b, 0.6, 1.0, 1, 0.5}, {h, a, 0.4, 0.5, 1, -0.4}});
+  store->add_candidate_history({{b, 4, cab, 1.0, 3.0}});
+  store->set_geometry(b, PointCloud{{Eigen::Vector3f(1, 0, 0)}, {}});
+
+  store->merge_node({b, a, 12});
+  const Node gone = store->get_node(b);
+  EXPECT_EQ(gone.status, NodeStatus::Retired);
+  EXPECT_EQ(gone.point_count, 0);
+  EXPECT_FALSE(store->geometry(b));
+  EXPECT_TRUE(store->observations(b).empty());
+  ASSERT_EQ(store->observations(a).size(), 2u);
+  EXPECT_EQ(store->observations(a)[0].frame, 4);
+  EXPECT_TRUE(store->parent_edges(b).empty());
+  EXPECT_TRUE(store->child_edges(b).empty());  // h's edge to b went with it; ingest rewrites h's
+  EXPECT_TRUE(store->candidates(b).empty());
+  ASSERT_EQ(store->candidates(h).size(), 1u);  // the candidate row naming b went too
+  EXPECT_EQ(store->candidates(h)[0].parent_id, a);
+  EXPECT_EQ(store->candidate_history(a).size(), 1u);
+  EXPECT_EQ(*store->merged_into(b), (NodeMerge{b, a, 12}));
+  EXPECT_FALSE(store->merged_into(a));
+
+  store->merge_node({a, c, 30});
+  EXPECT_EQ(store->merge_chain(b), (std::vector<NodeMerge>{{b, a, 12}, {a, c, 30}}));
+  EXPECT_EQ(store->merge_chain(c), std::vector<NodeMerge>{});
+  EXPECT_EQ(store->merges(scene), (std::vector<NodeMerge>{{b, a, 12}, {a, c, 30}}));
+  EXPECT_EQ(store->observations(c).size(), 2u);
+  // Into a node that was itself merged away, or across scenes: refused.
+  try {
+    store->merge_node({h, a, 31});
+    FAIL();
+  } catch (const StoreError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot merge node " + std::to_string(h) + " into node " + std::to_string(a) +
+                                         ", which was itself merged away");
+  }
+  EXPECT_EQ(store->get_node(h).status, NodeStatus::Active);
 }
 
 TEST_F(StoreCrud, RejectsInvalidNodes) {

@@ -55,7 +55,7 @@ TEST(StoreSchema, CreatesAtLatestVersionWithWalAndApplicationId) {
   {
     Store s = create(path);
     EXPECT_EQ(s.schema_version(), Store::code_schema_version());
-    EXPECT_EQ(Store::code_schema_version(), 2);
+    EXPECT_EQ(Store::code_schema_version(), 3);
   }
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
@@ -83,9 +83,9 @@ TEST(StoreSchema, MigratesVersionOneDatabaseKeepingItsData) {
     EXPECT_EQ(db.query_int64("PRAGMA user_version"), 1);
   }
   // Read-only cannot migrate and says so.
-  EXPECT_NE(open_error(path, OpenOptions::Mode::ReadOnly).find("needs migrating to 2"), std::string::npos);
+  EXPECT_NE(open_error(path, OpenOptions::Mode::ReadOnly).find("needs migrating to 3"), std::string::npos);
   Store s = Store::open(path);
-  EXPECT_EQ(s.schema_version(), 2);
+  EXPECT_EQ(s.schema_version(), 3);
   const Scene scene = s.get_scene("old");
   const auto nodes = s.nodes(scene.id);
   ASSERT_EQ(nodes.size(), 1u);
@@ -107,7 +107,42 @@ TEST(StoreSchema, RefusesNewerSchemaVersion) {
   { create(path); }
   raw_exec(path, "PRAGMA user_version = 99");
   EXPECT_EQ(open_error(path), "database '" + path +
-                                  "' has schema version 99, newer than this fsg supports (2); upgrade fsg to open it");
+                                  "' has schema version 99, newer than this fsg supports (3); upgrade fsg to open it");
+}
+
+TEST(StoreSchema, MigratesVersionTwoDatabaseToExistenceAndMergeProvenance) {
+  // A v2 store (before node existence and reconciliation) with two ingested
+  // nodes and a sighting of each: after migrating, the nodes have no
+  // existence (unknown) and are not tentative, and a merge can be recorded.
+  TempDir tmp;
+  const std::string path = tmp.path("v2.fsg");
+  {
+    sql::Database db(path, sql::Database::Mode::ReadWriteCreate);
+    schema::migrate(db, 0, 2);
+    db.exec("INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('kitchen', 0, 0, 1)");
+    for (int i = 0; i < 2; ++i)
+      db.exec("INSERT INTO nodes(scene_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, max_y, max_z, "
+              "observation_count) VALUES (1, 1, 'drawer', 0.8, 1, 1, 1, 0, 0, 0, 2, 2, 2, 1)");
+    db.exec("INSERT INTO observations VALUES (1, 3, 0, 0, 10, 10, 0.8, 0, 0, 0, 0, 1, 0)");
+    db.exec("INSERT INTO observations VALUES (2, 9, 0, 0, 10, 10, 0.7, 0, 0, 0, 0, 1, 0)");
+    EXPECT_EQ(db.query_int64("PRAGMA user_version"), 2);
+  }
+  Store s = Store::open(path);
+  EXPECT_EQ(s.schema_version(), 3);
+  const auto nodes = s.nodes(s.get_scene("kitchen").id);
+  ASSERT_EQ(nodes.size(), 2u);
+  for (const Node& n : nodes) {
+    EXPECT_FALSE(n.existence);
+    EXPECT_FALSE(n.tentative);
+    EXPECT_EQ(n.status, NodeStatus::Active);
+  }
+  s.set_existence(nodes[0].id, 0.25, true);
+  EXPECT_EQ(*s.get_node(nodes[0].id).existence, 0.25);
+  EXPECT_TRUE(s.get_node(nodes[0].id).tentative);
+  s.merge_node({nodes[1].id, nodes[0].id, 9});
+  EXPECT_EQ(s.get_node(nodes[1].id).status, NodeStatus::Retired);
+  EXPECT_EQ(s.observations(nodes[0].id).size(), 2u);
+  EXPECT_EQ(s.merge_chain(nodes[1].id), (std::vector<NodeMerge>{{nodes[1].id, nodes[0].id, 9}}));
 }
 
 TEST(StoreSchema, RefusesAFileThatIsNotSqlite) {

@@ -63,7 +63,10 @@ TEST(EngineConfig, AssociationVariants) {
       R"({"association": {"visible_centroid": "truncated", "gate_uses_detection_size": true}})");
   EXPECT_EQ(c.association.visible_centroid, VisibleCentroid::Truncated);
   EXPECT_TRUE(c.association.gate_uses_detection_size);
-  EXPECT_EQ(EngineConfig{}.association.visible_centroid, VisibleCentroid::Never);  // the paper's μ_v
+  // The project's default compares with the node's visible part; "never" is the paper's μ_v.
+  EXPECT_EQ(EngineConfig{}.association.visible_centroid, VisibleCentroid::Always);
+  EXPECT_EQ(EngineConfig::from_json(R"({"association": {"visible_centroid": "never"}})").association.visible_centroid,
+            VisibleCentroid::Never);
   try {
     EngineConfig::from_json(R"({"association": {"visible_centroid": "sometimes"}})");
     FAIL();

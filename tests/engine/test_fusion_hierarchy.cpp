@@ -73,19 +73,20 @@ TEST(Hierarchy, CabinetWithTwoDrawersAndTwoHandles) {
   // Every fine node's chosen parent is the cabinet (stage 3's output).
   const std::vector<HierarchyInput> fine = {{&top, 1}, {&bottom, 1}, {&h_top, 1}, {&h_bottom, 1}};
   const std::map<NodeId, const MapNode*> objects = {{1, &cabinet}};
-  const std::map<std::pair<NodeId, NodeId>, std::int64_t> support = {{{2, 4}, 2}};  // top drawer held h_top in 2 of 4 frames
+  const std::map<std::pair<NodeId, NodeId>, std::int64_t> support = {{{2, 4}, 3}};  // top drawer held h_top in 3 of 4 frames
   HierarchyConfig reference;  // the reference's argmax, no minimum score
   reference.min_score = 0;
   const auto choices = shape_hierarchy(fine, objects, support, InteractabilityMap::default_map(), reference);
   ASSERT_EQ(choices.size(), 2u);
   EXPECT_EQ(choices[0].unit, 4);
   EXPECT_EQ(choices[0].carrier, 2);
-  EXPECT_NEAR(choices[0].score, 0.3 + 0.3 * std::exp(-1.0) + 0.4 * 0.5, 1e-6);
+  EXPECT_NEAR(choices[0].score, 0.3 + 0.3 * std::exp(-1.0) + 0.4 * 0.75, 1e-6);
   EXPECT_EQ(choices[1].unit, 5);
   EXPECT_EQ(choices[1].carrier, 3);
   EXPECT_NEAR(choices[1].score, 0.3 + 0.3 * std::exp(-1.0), 1e-6);
-  // The default minimum score 0.5: the bottom handle, 3 cm off its drawer with
-  // no 2D support (0.41), stays on the cabinet; the top one (0.61) moves.
+  // The default minimum score 0.65 asks for 2D support: the bottom handle, 3
+  // cm off its drawer with none (0.41), stays on the cabinet; the top one
+  // (0.71) moves. With support in 2 of 4 frames (0.61) it would stay too.
   const auto strict = shape_hierarchy(fine, objects, support, InteractabilityMap::default_map(), HierarchyConfig{});
   ASSERT_EQ(strict.size(), 1u);
   EXPECT_EQ(strict[0].unit, 4);

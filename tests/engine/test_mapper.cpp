@@ -25,7 +25,8 @@ std::vector<Frame> sequence(const std::vector<SceneBox>& scene, int frames) {
 }
 
 // For each GT box, the node of its label and role whose centroid lies within
-// 5 cm of the box (only the front faces are seen), nearest to the box centre.
+// 5 cm of the box (only the front faces are seen), nearest to the box centre;
+// nodes merged into others are not in the graph.
 std::vector<NodeId> match_gt(const Mapper& m, const std::vector<SceneBox>& scene) {
   std::vector<NodeId> out;
   const SceneGraph g = m.graph(false, true);
@@ -33,7 +34,7 @@ std::vector<NodeId> match_gt(const Mapper& m, const std::vector<SceneBox>& scene
     NodeId best = kNoNode;
     double bd = 1e9;
     for (const Node& n : g.nodes) {
-      if (n.role != b.role || n.label != b.label) continue;
+      if (n.role != b.role || n.label != b.label || n.status != NodeStatus::Active) continue;
       if (box_gap(b.box, Box3::from_min_max(n.centroid, n.centroid)) > 0.05) continue;
       const double d = (n.centroid - b.box.center()).norm();
       if (d < bd) { bd = d; best = n.id; }
@@ -88,36 +89,41 @@ TEST(Mapper, AFrontEndRoleTheMapRulesOutIsReplacedByTheMapsRole) {
   }
 }
 
-TEST(Mapper, NodesBelowTheObservationFloorAreRetiredAndLeftOutOfTheEdges) {
-  // The bottle and its cap are seen only in the last two frames.
+TEST(Mapper, NodesTheFramesShowButTheDetectorMissesBecomeTentative) {
+  // The bottle is detected in the first two frames only, although every
+  // frame shows it: each later frame is evidence against it (existence), so
+  // it ends tentative; everything detected in every frame is certain.
   const auto scene = kitchen();
   std::vector<Frame> frames = sequence(scene, 8);
-  for (std::size_t t = 0; t + 2 < frames.size(); ++t) {
+  for (std::size_t t = 2; t < frames.size(); ++t) {
     auto& ds = frames[t].detections;
-    ds.erase(std::remove_if(ds.begin(), ds.end(), [](const Detection& d) { return d.label == "bottle" || d.label == "cap"; }),
-             ds.end());
+    ds.erase(std::remove_if(ds.begin(), ds.end(), [](const Detection& d) { return d.label == "bottle"; }), ds.end());
   }
   EngineConfig c;
-  c.edges.min_node_observations = 3;
   Mapper m(c, InteractabilityMap::default_map(), camera());
   for (const Frame& f : frames) m.process(f);
   const SceneGraph g = m.graph(false, true);
+  ASSERT_EQ(g.nodes.size(), scene.size());
   std::map<NodeId, const Node*> by_id;
   for (const Node& n : g.nodes) by_id[n.id] = &n;
   for (const Node& n : g.nodes) {
-    const bool late = n.label == "bottle" || n.label == "cap";
-    EXPECT_EQ(n.observation_count < 3, late) << n.label;
-    EXPECT_EQ(n.status, late ? NodeStatus::Retired : NodeStatus::Active) << n.label;
+    const bool missed = n.label == "bottle";
+    ASSERT_TRUE(n.existence) << n.label;
+    EXPECT_EQ(n.tentative, missed) << n.label << " P(exists) " << *n.existence;
+    if (missed) EXPECT_LT(*n.existence, 0.01) << n.label;
+    else EXPECT_GT(*n.existence, 0.999) << n.label;
+    EXPECT_EQ(n.status, NodeStatus::Active);
   }
-  EXPECT_EQ(g.edges.size(), 4u);  // the cabinet's; the cap <- bottle edge needs both established
-  for (const Edge& e : g.edges) {
-    EXPECT_EQ(by_id.at(e.child_id)->status, NodeStatus::Active);
-    EXPECT_EQ(by_id.at(e.parent_id)->status, NodeStatus::Active);
-  }
-  c.edges.min_node_observations = 1;  // the paper's default keeps them
+  // The cap keeps its edge to the tentative bottle (its only candidate), so a
+  // query that asks for tentative nodes still finds the hierarchy.
+  EXPECT_EQ(g.edges.size(), 5u);
+  for (const Edge& e : g.edges)
+    EXPECT_EQ(by_id.at(e.parent_id)->tentative, by_id.at(e.child_id)->label == "cap") << by_id.at(e.child_id)->label;
+  // With the threshold at 0 nothing is tentative (the paper's graph).
+  c.existence.tentative_below = 0;
   Mapper all(c, InteractabilityMap::default_map(), camera());
   for (const Frame& f : frames) all.process(f);
-  EXPECT_EQ(all.edges(true).size(), 5u);
+  for (const Node& n : all.graph(false, true).nodes) EXPECT_FALSE(n.tentative) << n.label;
 }
 
 TEST(Mapper, AblationsRunOnTheSameEngine) {

@@ -65,6 +65,7 @@ void visit(Config& c, F&& f) {
   f("association", "merged_guard", c.association.merged_guard);
   f("association", "merged_cover", c.association.merged_cover);
   f("association", "merged_min_share", c.association.merged_min_share);
+  f("association", "merged_max_overlap", c.association.merged_max_overlap);
   f("fusion", "voxel_size", c.fusion.voxel_size);
   f("fusion", "max_points", c.fusion.max_points);
   f("fusion", "histogram_keep", c.fusion.histogram_keep);

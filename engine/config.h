@@ -68,13 +68,15 @@ struct AssociationConfig {
   // τ_d from max(d_v, d_n) instead of d_v: a node first seen as a fragment
   // (tiny d_v) can still take later, fuller views (docs/method.md).
   bool gate_uses_detection_size{false};
-  // A detection covering the projections of two nodes of its role that were
+  // A detection covering the projections of two nodes of its role that lie
+  // side by side (projected boxes with IoU <= merged_max_overlap) and were
   // detected apart before is left out (two things seen as one): at least
   // merged_cover of each node's projected box inside the detection's box,
   // each at least merged_min_share of it. docs/method.md, "Stage 2".
   bool merged_guard{true};
   double merged_cover{0.7};
   double merged_min_share{0.2};
+  double merged_max_overlap{0.3};
   // Assoc-OpenFG ablation: S = w * IoU3D + (1 - w) * J, gate S >= tau_ass.
   double openfg_iou_weight{0.5};
 };

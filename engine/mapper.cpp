@@ -335,12 +335,14 @@ FrameReport Mapper::process(const Frame& frame) {
 }
 
 // A detection whose box covers the projections of two nodes of its role
-// that were detected apart in some frame (two things the front end has told
-// apart before) is two things seen as one (adjacent drawers, bottles in a
-// row): fusing it would make one node of two, starting one would add a node
-// that is neither. It is left out of association. "Covers" a node: at least
-// merged_cover of the node's projected box lies inside the detection's box,
-// and that box is at least merged_min_share of the detection's.
+// that lie side by side in the image (projected boxes overlapping by IoU <=
+// merged_max_overlap) and were detected apart in some frame (two things the
+// front end has told apart before) is two things seen as one (adjacent
+// drawers, bottles in a row): fusing it would make one node of two, starting
+// one would add a node that is neither. It is left out of association.
+// "Covers" a node: at least merged_cover of the node's projected box lies
+// inside the detection's box, and that box is at least merged_min_share of
+// the detection's.
 std::vector<char> Mapper::merged_detections(const Frame& frame, const std::vector<std::size_t>& rows,
                                             const std::vector<int>& match, const std::vector<NodeId>& cols,
                                             const std::vector<LiftedMask>& lifted, Role role,
@@ -356,8 +358,11 @@ std::vector<char> Mapper::merged_detections(const Frame& frame, const std::vecto
     const double det_area = std::max(0.0, d.box[2] - d.box[0]) * std::max(0.0, d.box[3] - d.box[1]);
     if (!(det_area > 0)) continue;
     const NodeId own = match[r] >= 0 ? cols[static_cast<std::size_t>(match[r])] : kNoNode;
-    std::vector<const MapNode*> covered;
-    if (own != kNoNode) covered.push_back(node(own));
+    std::vector<std::pair<const MapNode*, Eigen::Vector4d>> covered;  // with the projected box
+    if (own != kNoNode) {
+      const NodeView& view = view_of(*node(own));
+      if (view.box) covered.emplace_back(node(own), *view.box);
+    }
     for (NodeId id : hash_.near(lifted[rows[r]].box, 0.0)) {
       const MapNode& v = nodes_[static_cast<std::size_t>(id - 1)];
       if (id == own || v.role != role || !v.alive() || matched.count(id) || tentative(id)) continue;
@@ -368,11 +373,16 @@ std::vector<char> Mapper::merged_detections(const Frame& frame, const std::vecto
       if (!(area >= ac.merged_min_share * det_area)) continue;
       const double iw = std::min(b[2], d.box[2]) - std::max(b[0], d.box[0]);
       const double ih = std::min(b[3], d.box[3]) - std::max(b[1], d.box[1]);
-      if (iw > 0 && ih > 0 && iw * ih >= ac.merged_cover * area) covered.push_back(&v);
+      if (iw > 0 && ih > 0 && iw * ih >= ac.merged_cover * area) covered.emplace_back(&v, b);
     }
+    // Two of them side by side in the image, known apart: two things. (Two
+    // nodes projecting onto the same pixels are more likely one thing
+    // reported twice, which existence sorts out.)
     for (std::size_t a = 0; a < covered.size() && !out[r]; ++a)
       for (std::size_t b = a + 1; b < covered.size() && !out[r]; ++b)
-        if (share_a_frame(covered[a]->frames, covered[b]->frames)) out[r] = 1;
+        if (box_iou(covered[a].second, covered[b].second) <= ac.merged_max_overlap &&
+            share_a_frame(covered[a].first->frames, covered[b].first->frames))
+          out[r] = 1;
   }
   return out;
 }

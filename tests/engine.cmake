@@ -6,6 +6,7 @@ fsg_test(test_engine_formulas
   engine/test_association.cpp
   engine/test_simplex.cpp
   engine/test_edge_posterior.cpp
+  engine/test_reconcile.cpp
 )
 target_link_libraries(test_engine_formulas PRIVATE fsg_engine)
 

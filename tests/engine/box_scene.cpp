@@ -109,6 +109,14 @@ Frame render(const std::vector<SceneBox>& scene, const CameraIntrinsics& K, cons
   return f;
 }
 
+void crop_to_right(Detection& d, double fraction) {
+  const int cut = d.mask.x0 + static_cast<int>(fraction * d.mask.width);
+  for (int v = 0; v < d.mask.height; ++v)
+    for (int u = 0; u < d.mask.width && d.mask.x0 + u < cut; ++u)
+      d.mask.bits[static_cast<std::size_t>(v) * d.mask.width + u] = 0;
+  d.box[0] = cut;
+}
+
 Box3 box_from(double x0, double y0, double z0, double x1, double y1, double z1) {
   return Box3::from_min_max({x0, y0, z0}, {x1, y1, z1});
 }

@@ -126,6 +126,101 @@ TEST(Mapper, NodesTheFramesShowButTheDetectorMissesBecomeTentative) {
   for (const Node& n : all.graph(false, true).nodes) EXPECT_FALSE(n.tentative) << n.label;
 }
 
+// The top drawer (detection d1) seen as its right 55% in frames 4-7, as if
+// something in front cut its mask: no gate takes that slice for the drawer
+// (its centroid is 16 cm from the drawer's), so a duplicate starts.
+std::vector<Frame> with_cut_drawer(const std::vector<SceneBox>& scene) {
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 4; t < frames.size(); ++t)
+    for (Detection& d : frames[t].detections)
+      if (d.id == "d1") test::crop_to_right(d, 0.45);
+  return frames;
+}
+
+TEST(Mapper, ReconciliationMergesTheSliceIntoItsDrawerAndMovesItsEvidence) {
+  const auto scene = kitchen();
+  const auto frames = with_cut_drawer(scene);
+  EngineConfig off;
+  off.reconcile.enabled = false;
+  Mapper split(off, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) split.process(f);
+  ASSERT_EQ(split.node_count(), scene.size() + 1);  // the slice is a second top drawer
+  EXPECT_EQ(split.reconcile_all(), 0);
+
+  Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  int merged = 0;
+  for (const Frame& f : frames) merged += m.process(f).merged;
+  // The pass after frame 4 (every 5 frames) merged the slice of frame 4 into
+  // the drawer of frames 0-3; frame 5's slice started again (the gate still
+  // fails), took frames 6 and 7, and the final pass merged it too.
+  EXPECT_EQ(merged, 1);
+  ASSERT_EQ(m.merges().size(), 1u);
+  EXPECT_EQ(m.merges()[0].frame, 4);
+  EXPECT_EQ(m.reconcile_all(), 1);
+  EXPECT_EQ(m.reconcile_all(), 0);
+  ASSERT_EQ(m.merges().size(), 2u);
+  EXPECT_EQ(m.merges()[0].survivor_id, m.merges()[1].survivor_id);
+  EXPECT_EQ(m.merges()[1].frame, 7);
+  const NodeMerge mg = m.merges()[1];
+  EXPECT_EQ(m.node(mg.old_id)->frames, (std::vector<FrameIndex>{5, 6, 7}));
+  EXPECT_EQ(m.node_count(), scene.size());
+  EXPECT_EQ(m.id_count(), scene.size() + 2);
+  const MapNode* slice = m.node(mg.old_id);
+  const MapNode* drawer = m.node(mg.survivor_id);
+  EXPECT_FALSE(slice->alive());
+  EXPECT_EQ(slice->merged_into, drawer->id);
+  EXPECT_EQ(m.current(mg.old_id), drawer->id);
+  EXPECT_EQ(drawer->label, "drawer");
+  EXPECT_EQ(drawer->observations, 8);
+  EXPECT_EQ(drawer->frames, (std::vector<FrameIndex>{0, 1, 2, 3, 4, 5, 6, 7}));
+  // Its candidate-parent distribution is one, with the evidence of all 8 frames.
+  const auto cands = m.candidates(drawer->id);
+  EXPECT_TRUE(m.candidates(slice->id).empty());
+  std::int64_t pair_frames = 0;
+  for (const Candidate& c : cands)
+    if (c.parent_id != kNoNode) pair_frames += c.observations;
+  EXPECT_EQ(pair_frames, 8);
+  // The same graph as the split one otherwise: the top handle under the drawer.
+  const auto ids = match_gt(m, scene);
+  EXPECT_EQ(ids[1], drawer->id);
+  std::map<NodeId, NodeId> parent;
+  for (const Edge& e : m.edges(true)) parent[e.child_id] = e.parent_id;
+  EXPECT_EQ(parent[ids[3]], drawer->id);
+  EXPECT_EQ(parent[drawer->id], ids[0]);
+  EXPECT_FALSE(parent.count(slice->id));
+  // The delta carries the merge for the store.
+  const MapperDelta d = m.take_delta();
+  EXPECT_EQ(d.merges, m.merges());
+}
+
+TEST(Mapper, TwoDetectionsOfOneFrameAreNeverMerged) {
+  // In frames 0 and 1 the front end reports the top drawer twice (the same
+  // mask): two nodes, matched in the same frames, are two things to the
+  // engine however alike. Only one is detected afterwards, so the other ends
+  // tentative instead.
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 0; t < 2; ++t) {
+    Detection copy;
+    for (const Detection& d : frames[t].detections)
+      if (d.id == "d1") copy = d;
+    copy.id = "d1-again";
+    frames[t].detections.push_back(copy);
+  }
+  Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) m.process(f);
+  EXPECT_EQ(m.reconcile_all(), 0);
+  EXPECT_TRUE(m.merges().empty());
+  std::vector<const MapNode*> drawers;
+  for (NodeId id = 1; id <= static_cast<NodeId>(m.id_count()); ++id)
+    if (m.node(id)->label == "drawer" && m.node(id)->centroid.z() > 0.4) drawers.push_back(m.node(id));
+  ASSERT_EQ(drawers.size(), 2u);
+  const auto e = merge_evidence(*drawers[0], *drawers[1], token_label_similarity, EngineConfig{}.reconcile);
+  EXPECT_TRUE(e.covisible);
+  EXPECT_FALSE(e.merge);
+  EXPECT_NE(m.tentative(drawers[0]->id), m.tentative(drawers[1]->id));
+}
+
 TEST(Mapper, AblationsRunOnTheSameEngine) {
   const auto scene = kitchen();
   for (Ablation a : {Ablation::AssocOpenFG, Ablation::NoGoCount, Ablation::Hierarchy2D}) {

@@ -1,0 +1,279 @@
+// Duplicate reconciliation and node existence (docs/method.md): the merge
+// evidence and rule, what a merge moves (hand-computed), the spatial hash,
+// and the existence posterior's formulas.
+#include "engine/edge_posterior.h"
+#include "engine/existence.h"
+#include "engine/reconcile.h"
+#include "engine/simplex_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace fsg {
+namespace {
+
+// A flat grid of points on the plane y = 0 from x0 to x1, z0 to z1 (1 cm spacing).
+std::vector<Eigen::Vector3f> sheet(double x0, double x1, double z0, double z1) {
+  std::vector<Eigen::Vector3f> out;
+  const int nx = static_cast<int>(std::lround((x1 - x0) / 0.01)), nz = static_cast<int>(std::lround((z1 - z0) / 0.01));
+  for (int i = 0; i <= nx; ++i)
+    for (int k = 0; k <= nz; ++k) out.emplace_back(float(x0 + 0.01 * i), 0.0f, float(z0 + 0.01 * k));
+  return out;
+}
+
+MapNode node(NodeId id, Role role, const std::string& label, std::vector<Eigen::Vector3f> points,
+             std::vector<FrameIndex> frames) {
+  MapNode n;
+  n.id = id;
+  n.role = role;
+  n.label = label;
+  n.label_votes[label] = 1.0;
+  n.points = std::move(points);
+  for (const auto& p : n.points) n.box.extend(p.cast<double>());
+  n.frames = std::move(frames);
+  n.observations = static_cast<std::int64_t>(n.frames.size());
+  return n;
+}
+
+double same_label(const std::string& a, const std::string& b) { return a == b ? 1.0 : 0.0; }
+
+TEST(Reconcile, PointOverlapCountsPointsWithinTheRadius) {
+  const auto whole = sheet(0, 0.59, 0, 0.29);  // 60 x 30 points
+  const auto right = sheet(0.40, 0.79, 0, 0.29);  // 40 x 30, the left 20 columns on `whole`
+  EXPECT_NEAR(point_overlap(right, whole, 0.005, 100000), 20.0 / 40.0, 1e-12);
+  // Within 1.5 cm the next column counts too.
+  EXPECT_NEAR(point_overlap(right, whole, 0.015, 100000), 21.0 / 40.0, 1e-12);
+  EXPECT_NEAR(point_overlap(whole, right, 0.005, 100000), 20.0 / 60.0, 1e-12);
+  EXPECT_EQ(point_overlap({}, whole, 0.01, 10), 0.0);
+  // Sampling: every k-th point of a, k = size / max_points.
+  EXPECT_NEAR(point_overlap(right, whole, 0.005, 600), 20.0 / 40.0, 0.05);
+}
+
+TEST(Reconcile, ASliceInsideTheWholeMergesAndTheRuleNamesItsEvidence) {
+  ReconcileConfig c;
+  c.overlap_radius = 0.015;
+  c.max_points = 100000;  // every point, for exact shares
+  const MapNode whole = node(1, Role::Carrier, "drawer", sheet(0, 0.59, 0, 0.29), {0, 1, 2});
+  const MapNode slice = node(2, Role::Carrier, "drawer", sheet(0.30, 0.59, 0, 0.29), {5, 6});
+  const MergeEvidence e = merge_evidence(whole, slice, same_label, c);
+  EXPECT_TRUE(e.same_role);
+  EXPECT_FALSE(e.covisible);
+  EXPECT_EQ(e.label, 1.0);
+  EXPECT_NEAR(e.containment, 1.0, 1e-12);  // the smaller node's points all lie on the larger one
+  EXPECT_NEAR(e.reverse, 31.0 / 60.0, 1e-12);  // columns 0.29..0.59 of the whole are within 1.5 cm of the slice
+  EXPECT_NEAR(e.growth, 1.0, 1e-12);
+  EXPECT_TRUE(e.merge);
+  // Two siblings side by side: little overlap, the union twice as large.
+  const MapNode next = node(3, Role::Carrier, "drawer", sheet(0.61, 1.20, 0, 0.29), {5, 6});
+  const MergeEvidence s = merge_evidence(whole, next, same_label, c);
+  EXPECT_FALSE(s.merge);
+  EXPECT_LT(s.containment, 0.1);
+  EXPECT_NEAR(s.growth, 1.20 / 0.59, 1e-3);
+}
+
+TEST(Reconcile, NodesMatchedInOneFrameAreTwoThingsAndNeverMerge) {
+  // Identical geometry and label, but both were matched to detections of frame 6.
+  const MapNode a = node(1, Role::Carrier, "drawer", sheet(0, 0.59, 0, 0.29), {0, 6});
+  const MapNode b = node(2, Role::Carrier, "drawer", sheet(0, 0.59, 0, 0.29), {6, 9});
+  const MergeEvidence e = merge_evidence(a, b, same_label, ReconcileConfig{});
+  EXPECT_TRUE(e.covisible);
+  EXPECT_FALSE(e.merge);
+  EXPECT_EQ(e.containment, 0.0);  // not even looked at
+  EXPECT_TRUE(share_a_frame({1, 3, 6}, {2, 6}));
+  EXPECT_FALSE(share_a_frame({1, 3, 7}, {2, 6, 8}));
+}
+
+TEST(Reconcile, LabelsRolesAndGrowthGateTheMerge) {
+  const ReconcileConfig c;
+  MapNode a = node(1, Role::Carrier, "drawer", sheet(0, 0.59, 0, 0.29), {0});
+  MapNode b = node(2, Role::Carrier, "door", sheet(0.30, 0.59, 0, 0.29), {1});
+  EXPECT_FALSE(merge_evidence(a, b, same_label, c).merge);  // J(drawer, door) = 0 here
+  // A node voted "door" once and "drawer" four times can be the drawer.
+  b.label_votes = {{"door", 1.0}, {"drawer", 4.0}};
+  EXPECT_EQ(label_compatibility(a, b, same_label, 0.2), 1.0);
+  b.label_votes = {{"door", 9.0}, {"drawer", 1.0}};  // "drawer" holds 10% < 20% of its votes
+  EXPECT_EQ(label_compatibility(a, b, same_label, 0.2), 0.0);
+  // Objects never merge with parts; a carrier and a unit may (one part named
+  // both ways), on mutual overlap.
+  MapNode unit = node(3, Role::Unit, "drawer", sheet(0, 0.59, 0, 0.29), {4});
+  EXPECT_TRUE(merge_evidence(a, unit, same_label, c).merge);
+  ReconcileConfig same_role_only = c;
+  same_role_only.cross_role = false;
+  EXPECT_FALSE(merge_evidence(a, unit, same_label, same_role_only).merge);
+  MapNode object = node(4, Role::Object, "drawer", sheet(0, 0.59, 0, 0.29), {4});
+  EXPECT_FALSE(merge_evidence(a, object, same_label, c).merge);
+  EXPECT_FALSE(merge_evidence(a, object, same_label, c).same_role);
+}
+
+TEST(Reconcile, AbsorbMovesPointsVotesCountsFramesHistogramAndExistence) {
+  FusionConfig fc;  // 5 mm voxels
+  MapNode s = node(1, Role::Carrier, "drawer", {{0, 0, 0}, {0.012f, 0, 0}}, {1, 2});
+  s.label_votes = {{"drawer", 1.6}};
+  s.score_sum = 1.6;
+  s.histogram = {1.0f, 0.0f};
+  s.existence = {{1, 2.0}, {2, 2.0}, {3, -1.0}};
+  s.first_frame = 1;
+  s.last_frame = 2;
+  s.reindex();
+  MapNode o = node(2, Role::Carrier, "cabinet drawer", {{0.013f, 0, 0}, {0.021f, 0, 0}}, {3, 5});
+  o.label_votes = {{"cabinet drawer", 0.9}, {"drawer", 0.5}};
+  o.score_sum = 1.4;
+  o.histogram = {0.0f, 1.0f};
+  o.existence = {{3, 2.5}, {4, -1.5}, {5, 2.5}};
+  o.first_frame = 3;
+  o.last_frame = 5;
+  absorb(s, o, fc);
+  // (0.013, 0, 0) falls in the voxel of (0.012, 0, 0) (10..15 mm): 3 points, not 4.
+  ASSERT_EQ(s.points.size(), 3u);
+  EXPECT_EQ(s.points[2], Eigen::Vector3f(0.021f, 0, 0));
+  EXPECT_NEAR(s.centroid.x(), 0.012, 1e-7);  // per-axis median
+  EXPECT_EQ(s.label_votes, (std::map<std::string, double>{{"cabinet drawer", 0.9}, {"drawer", 2.1}}));
+  EXPECT_EQ(s.label, "drawer");
+  EXPECT_DOUBLE_EQ(s.score_sum, 3.0);
+  EXPECT_EQ(s.observations, 4);
+  EXPECT_EQ(s.frames, (std::vector<FrameIndex>{1, 2, 3, 5}));
+  EXPECT_EQ(s.first_frame, 1);
+  EXPECT_EQ(s.last_frame, 5);
+  // Histogram weighted by observations (2 and 2), normalised.
+  EXPECT_NEAR(s.histogram[0], std::sqrt(0.5), 1e-6);
+  EXPECT_NEAR(s.histogram[1], std::sqrt(0.5), 1e-6);
+  // Frame 3: o's detection wins over s's miss; frame 4 is o's miss.
+  EXPECT_EQ(s.existence, (ExistenceEvidence{{1, 2.0}, {2, 2.0}, {3, 2.5}, {4, -1.5}, {5, 2.5}}));
+  EXPECT_EQ(o.merged_into, 1);
+  EXPECT_FALSE(o.alive());
+  EXPECT_TRUE(o.points.empty());
+}
+
+TEST(Reconcile, MergedChildDistributionsAddTheirEvidence) {
+  EdgeConfig cfg;
+  EdgePosterior a, b;
+  a.observe_frame({{10, 0.9}});
+  a.update(cfg);
+  a.observe_frame({{10, 0.8}, {11, 0.6}});
+  a.update(cfg);
+  b.observe_frame({{11, 0.7}});
+  b.update(cfg);
+  b.observe_frame({{12, 0.9}});
+  b.update(cfg);
+  // Expected by hand: L added, counts added, z_prev the mean of the two
+  // distributions weighted by their pair observations (3 and 2), one solve.
+  auto z_of = [](const EdgePosterior& p, NodeId parent) {
+    for (const auto& c : p.candidates())
+      if (c.parent == parent) return c.z;
+    return 0.0;
+  };
+  const std::vector<double> L = {logit(0.9) + logit(0.8), logit(0.6) + logit(0.7), logit(0.9), 0.0};
+  const std::vector<double> z_prev = {0.6 * z_of(a, 10), 0.6 * z_of(a, 11) + 0.4 * z_of(b, 11), 0.4 * z_of(b, 12),
+                                      0.6 * z_of(a, kNoNode) + 0.4 * z_of(b, kNoNode)};
+  const SimplexSolution want = solve_entropy_quadratic(L, z_prev);
+  a.absorb_child(b, cfg);
+  const auto& cs = a.candidates();
+  ASSERT_EQ(cs.size(), 4u);
+  const std::vector<NodeId> parents = {10, 11, 12, kNoNode};
+  const std::vector<std::int64_t> obs = {2, 2, 1, 0}, top1 = {2, 1, 1, 0};
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(cs[i].parent, parents[i]);
+    EXPECT_NEAR(cs[i].log_odds, L[i], 1e-12);
+    EXPECT_EQ(cs[i].observations, obs[i]);
+    EXPECT_EQ(cs[i].top1, top1[i]);
+    EXPECT_NEAR(cs[i].z, want.z[i], 1e-12);
+  }
+}
+
+TEST(Reconcile, AMergedParentIsOneCandidateWithTheSumOfBoth) {
+  EdgeConfig cfg;
+  EdgePosterior p;
+  p.observe_frame({{10, 0.7}, {11, 0.6}});
+  p.update(cfg);
+  p.observe_frame({{11, 0.8}});
+  p.update(cfg);
+  const auto before = p.candidates();
+  ASSERT_EQ(before.size(), 3u);  // 10, 11, null
+  ASSERT_TRUE(p.merge_parent(11, 10));
+  const auto& after = p.candidates();
+  ASSERT_EQ(after.size(), 2u);
+  EXPECT_EQ(after[0].parent, 10);
+  EXPECT_NEAR(after[0].log_odds, logit(0.7) + logit(0.6) + logit(0.8), 1e-12);
+  EXPECT_EQ(after[0].observations, 3);
+  EXPECT_EQ(after[0].top1, 2);  // frame 1's best was 10, frame 2's 11
+  EXPECT_NEAR(after[0].z, before[0].z + before[1].z, 1e-15);
+  EXPECT_NEAR(after[0].log_z, std::log(before[0].z + before[1].z), 1e-12);
+  EXPECT_EQ(after[1].parent, kNoNode);
+  EXPECT_FALSE(p.merge_parent(13, 10));  // no such candidate
+  ASSERT_TRUE(p.merge_parent(10, 14));   // into a parent it did not have: renamed
+  EXPECT_EQ(p.candidates()[0].parent, 14);
+}
+
+TEST(Reconcile, SpatialHashFindsWhatABruteForceScanFinds) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-3, 3), size(0.01, 0.8);
+  SpatialHash hash(0.25);
+  std::map<NodeId, Box3> boxes;
+  for (NodeId id = 1; id <= 300; ++id) {
+    const Eigen::Vector3d lo(pos(rng), pos(rng), pos(rng));
+    boxes[id] = Box3::from_min_max(lo, lo + Eigen::Vector3d(size(rng), size(rng), size(rng)));
+    hash.set(id, boxes[id]);
+  }
+  boxes[301] = Box3::from_min_max({-20, -20, -1}, {20, 20, 1});  // larger than kMaxCells cells
+  hash.set(301, boxes[301]);
+  for (NodeId id = 1; id <= 300; id += 3) {  // move some, drop some
+    boxes[id].min.x() += 0.5;
+    boxes[id].max.x() += 0.5;
+    hash.set(id, boxes[id]);
+  }
+  for (NodeId id = 2; id <= 300; id += 7) {
+    hash.erase(id);
+    boxes.erase(id);
+  }
+  for (int q = 0; q < 200; ++q) {
+    const Eigen::Vector3d lo(pos(rng), pos(rng), pos(rng));
+    const Box3 query = Box3::from_min_max(lo, lo + Eigen::Vector3d(size(rng), size(rng), size(rng)));
+    Box3 grown = query;
+    grown.min.array() -= 0.02;
+    grown.max.array() += 0.02;
+    std::vector<NodeId> brute;
+    for (const auto& [id, b] : boxes)
+      if (boxes_overlap(b, grown)) brute.push_back(id);
+    EXPECT_EQ(hash.near(query, 0.02), brute) << "query " << q;
+  }
+}
+
+TEST(Existence, MissProbabilityIsTheDetectorsModel) {
+  const ExistenceConfig c;  // base 0.04, small 0.5 exp(-a / (0.0015 A)), far 0.3 ramp(2.5, 5), occluded 0.3
+  const double A = 320.0 * 240.0;
+  EXPECT_NEAR(miss_probability(1e9, 1.0, 0.0, A, c), 0.04, 1e-12);
+  EXPECT_NEAR(miss_probability(115.2, 1.0, 0.0, A, c), 0.04 + 0.5 * std::exp(-1.0), 1e-12);
+  EXPECT_NEAR(miss_probability(1e9, 3.75, 0.0, A, c), 0.04 + 0.3 * 0.5, 1e-12);
+  EXPECT_NEAR(miss_probability(1e9, 1.0, 0.5, A, c), 0.04 + 0.15, 1e-12);
+  EXPECT_NEAR(miss_probability(0, 9.0, 1.0, A, c), 0.95, 1e-12);  // clamped to max_miss
+  EXPECT_NEAR(detection_evidence(0.04, c), std::log(0.96 / 0.05), 1e-12);
+  EXPECT_NEAR(miss_evidence(0.04, c), std::log(0.04 / 0.95), 1e-12);
+}
+
+TEST(Existence, PosteriorFromTheFramesThatShouldHaveShownTheNode) {
+  ExistenceConfig c;
+  ExistenceEvidence e;
+  EXPECT_NEAR(existence_probability(e, c), 0.1, 1e-12);  // the prior
+  e[0] = detection_evidence(0.04, c);
+  e[1] = miss_evidence(0.04, c);
+  e[2] = miss_evidence(0.04, c);
+  const double L = std::log(0.1 / 0.9) + std::log(0.96 / 0.05) + 2 * std::log(0.04 / 0.95);
+  EXPECT_NEAR(existence_probability(e, c), 1 / (1 + std::exp(-L)), 1e-12);
+  EXPECT_LT(existence_probability(e, c), c.tentative_below);
+  // Which frames count: enough of the node confirmed by depth, over the smallest mask.
+  NodeView v;
+  v.sampled = 100;
+  v.confirmed = 60;
+  v.confirmed_area = 20;
+  EXPECT_TRUE(should_have_seen(v, c));
+  v.confirmed = 40;  // 40% < 50% visible
+  EXPECT_FALSE(should_have_seen(v, c));
+  v.confirmed = 60;
+  v.confirmed_area = 11;  // below 12 pixels
+  EXPECT_FALSE(should_have_seen(v, c));
+}
+
+}  // namespace
+}  // namespace fsg

@@ -109,12 +109,13 @@ Frame render(const std::vector<SceneBox>& scene, const CameraIntrinsics& K, cons
   return f;
 }
 
-void crop_to_right(Detection& d, double fraction) {
-  const int cut = d.mask.x0 + static_cast<int>(fraction * d.mask.width);
+void crop_columns(Detection& d, double from, double to) {
+  const int lo = static_cast<int>(from * d.mask.width), hi = static_cast<int>(to * d.mask.width);
   for (int v = 0; v < d.mask.height; ++v)
-    for (int u = 0; u < d.mask.width && d.mask.x0 + u < cut; ++u)
-      d.mask.bits[static_cast<std::size_t>(v) * d.mask.width + u] = 0;
-  d.box[0] = cut;
+    for (int u = 0; u < d.mask.width; ++u)
+      if (u < lo || u >= hi) d.mask.bits[static_cast<std::size_t>(v) * d.mask.width + u] = 0;
+  d.box[0] = d.mask.x0 + lo;
+  d.box[2] = d.mask.x0 + hi;
 }
 
 Box3 box_from(double x0, double y0, double z0, double x1, double y1, double z1) {

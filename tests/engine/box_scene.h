@@ -32,10 +32,10 @@ Eigen::Matrix4d camera_looking_along_y(const Eigen::Vector3d& position);
 Frame render(const std::vector<SceneBox>& scene, const CameraIntrinsics& K, const Eigen::Matrix4d& camera_to_world,
              FrameIndex index, const RenderOptions& options = {});
 
-// Keeps the part of a detection's mask from `fraction` of its box width to
-// the right (a partial view that the depth does not explain: the mask is
-// cut, not the surface), and shrinks its box to match.
-void crop_to_right(Detection& d, double fraction);
+// Keeps the part of a detection's mask between `from` and `to` (fractions of
+// its box width, left to right): a partial view that the depth does not
+// explain (the mask is cut, not the surface). The box shrinks to match.
+void crop_columns(Detection& d, double from, double to);
 
 // The object ancestor of box i (i itself for a root).
 int root_of(const std::vector<SceneBox>& scene, int i);

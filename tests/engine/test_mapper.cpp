@@ -133,7 +133,7 @@ std::vector<Frame> with_cut_drawer(const std::vector<SceneBox>& scene) {
   std::vector<Frame> frames = sequence(scene, 8);
   for (std::size_t t = 4; t < frames.size(); ++t)
     for (Detection& d : frames[t].detections)
-      if (d.id == "d1") test::crop_to_right(d, 0.45);
+      if (d.id == "d1") test::crop_columns(d, 0.45, 1.0);
   return frames;
 }
 

@@ -20,7 +20,7 @@ std::vector<Frame> box_frames(const std::vector<SceneBox>& scene, const CameraIn
 }
 
 void write_box_sequence(const std::string& folder, const std::string& name, const std::vector<SceneBox>& scene,
-                        const CameraIntrinsics& K, int frames) {
+                        const CameraIntrinsics& K, int frames, const std::function<void(Frame&)>& edit) {
   SequenceInfo info;
   info.name = name;
   info.intrinsics = K;
@@ -30,6 +30,7 @@ void write_box_sequence(const std::string& folder, const std::string& name, cons
     // Depth goes through 16-bit millimetres; keep the engine's input identical
     // on both sides of the writer by rounding here already.
     for (float& d : f.depth.pixels) d = d > 0 ? static_cast<float>(std::round(d * 1000.0) / 1000.0) : 0.0f;
+    if (edit) edit(f);
     w.write_frame(f);
   }
   w.finish();

@@ -4,6 +4,7 @@
 
 #include "tests/engine/box_scene.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,8 @@ namespace fsg::test {
 
 // Frames sweep the camera along x in front of the scene.
 std::vector<Frame> box_frames(const std::vector<SceneBox>& scene, const CameraIntrinsics& K, int frames);
+// `edit` may change each frame's detections before it is written.
 void write_box_sequence(const std::string& folder, const std::string& name, const std::vector<SceneBox>& scene,
-                        const CameraIntrinsics& K, int frames);
+                        const CameraIntrinsics& K, int frames, const std::function<void(Frame&)>& edit = {});
 
 }  // namespace fsg::test

@@ -29,6 +29,7 @@ struct Flat {
   std::vector<CandidateSnapshot> history;
   std::vector<Observation> observations;
   std::vector<std::pair<NodeId, PointCloud>> geometry;
+  std::vector<NodeMerge> merges;
 };
 
 Flat flatten(const Store& store, SceneId scene) {
@@ -43,6 +44,7 @@ Flat flatten(const Store& store, SceneId scene) {
   f.history = g.candidate_history;
   f.observations = g.observations;
   f.geometry = g.geometry;
+  f.merges = store.merges(scene);
   return f;
 }
 
@@ -53,6 +55,7 @@ void expect_same(const Flat& a, const Flat& b) {
   EXPECT_EQ(a.history, b.history);
   EXPECT_EQ(a.observations, b.observations);
   EXPECT_EQ(a.geometry, b.geometry);
+  EXPECT_EQ(a.merges, b.merges);
   EXPECT_FALSE(a.nodes.empty());
   EXPECT_FALSE(a.edges.empty());
 }
@@ -172,10 +175,23 @@ TEST(Ingest, OnlineApiTheStoreIsQueryableBetweenFrames) {
   EXPECT_TRUE(store.ingest_state(session.scene_id())->engine_state.empty());
 }
 
+// The top drawer's mask cut to its left or right 30% in frames 3-5 of every
+// 8 (sides alternating): each time a slice node starts (its centroid is 25
+// cm from the drawer's), and reconciliation (every 5 frames, and at the end)
+// merges it into the drawer, so merges happen all through the ingest.
+void cut_the_top_drawer(Frame& f) {
+  if (f.index % 8 < 3 || f.index % 8 > 5) return;
+  const bool left = (f.index / 8) % 2 == 0;
+  for (Detection& d : f.detections)
+    if (d.id == "d1") test::crop_columns(d, left ? 0.0 : 0.7, left ? 0.3 : 1.0);
+}
+
 TEST(Ingest, ResumeAfterAnInterruptedSessionGivesTheSameGraph) {
   TempDir dir;
   const auto K = test::box_camera(160, 120);
-  test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), K, 12);
+  // Slices of the top drawer in frames 3-5 and 11: the run stops after frame
+  // 6 with a merge committed and the next slice not merged yet.
+  test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), K, 12, cut_the_top_drawer);
   IngestRunOptions o;
   o.sequence = dir.path("seq");
   o.batch_frames = 3;
@@ -201,16 +217,29 @@ TEST(Ingest, ResumeAfterAnInterruptedSessionGivesTheSameGraph) {
   again.resume = true;
   const IngestSummary s = run_ingest(cut, again);
   EXPECT_EQ(s.frames_processed, 6u);  // frames 6..11
+  // Merges after frames 4 (committed before the stop), 9 and 11 (the end).
+  const auto merges = full.merges(1);
+  ASSERT_EQ(merges.size(), 3u);
+  EXPECT_EQ(merges[0].frame, 4);
+  EXPECT_EQ(merges[2].frame, 11);
   expect_same(flatten(full, 1), flatten(cut, 1));
 }
 
-TEST(Ingest, SigkillMidIngestThenResumeGivesTheSameGraph) {
+TEST(Ingest, SigkillMidIngestWithMergesInFlightThenResumeGivesTheSameGraph) {
   TempDir dir;
   const auto K = test::box_camera(320, 240);
   const int frames = 48;
-  test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), K, frames);
+  test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), K, frames, cut_the_top_drawer);
   const auto ok = test::run_fsg("ingest " + dir.path("full.fsg") + " " + dir.path("seq") + " --quiet --batch 2");
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  {
+    Store full = Store::open(dir.path("full.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
+    const auto merges = full.merges(1);
+    ASSERT_GE(merges.size(), 4u);  // slices of several episodes
+    EXPECT_LT(merges.front().frame, 10);
+    EXPECT_GT(merges.back().frame, 30);
+    for (const NodeMerge& m : merges) EXPECT_EQ(full.get_node(m.old_id).status, NodeStatus::Retired);
+  }
 
   const std::string db = dir.path("killed.fsg"), seq = dir.path("seq");
   const pid_t pid = fork();
@@ -222,9 +251,9 @@ TEST(Ingest, SigkillMidIngestThenResumeGivesTheSameGraph) {
     execl(FSG_BINARY, FSG_BINARY, "ingest", db.c_str(), seq.c_str(), "--quiet", "--batch", "2", static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Kill as soon as a few batches are committed.
+  // Kill as soon as a batch after the first merge (frame 9) is committed.
   FrameIndex seen = kNoFrame;
-  for (int i = 0; i < 20000 && seen < 5; ++i) {
+  for (int i = 0; i < 20000 && seen < 11; ++i) {
     std::this_thread::sleep_for(std::chrono::microseconds(500));
     try {
       Store s = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
@@ -244,6 +273,7 @@ TEST(Ingest, SigkillMidIngestThenResumeGivesTheSameGraph) {
     EXPECT_LT(st->last_committed_frame, frames - 1);
     EXPECT_FALSE(st->engine_state.empty());
     EXPECT_EQ(s.check_integrity(), "ok");
+    EXPECT_FALSE(s.merges(1).empty()) << "killed at frame " << st->last_committed_frame << " before any merge";
   }
   const auto r = test::run_fsg("ingest " + db + " " + seq + " --quiet --batch 2 --resume");
   ASSERT_EQ(r.exit_code, 0) << r.err;

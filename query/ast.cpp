@@ -31,6 +31,7 @@ const char* to_string(Attr a) {
     case Attr::Posterior: return "p";
     case Attr::Score: return "score";
     case Attr::Seen: return "seen";
+    case Attr::Existence: return "existence";
     case Attr::Points: return "points";
     case Attr::Volume: return "volume";
     case Attr::Height: return "height";

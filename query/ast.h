@@ -33,7 +33,7 @@ struct Pattern {
 };
 
 // Node attributes usable in `{...}` filters.
-enum class Attr { Posterior, Score, Seen, Points, Volume, Height, X, Y, Z, Id };
+enum class Attr { Posterior, Score, Seen, Points, Volume, Height, X, Y, Z, Id, Existence };
 const char* to_string(Attr a);
 struct AttrFilter {
   Attr attr{Attr::Score};

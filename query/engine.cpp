@@ -103,6 +103,7 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
     scene = all.front();
   }
   SceneContext& ctx = context(*scene);
+  ctx.include_tentative = options.include_tentative;
   if (st.kind == ast::StatementKind::Show) return show(st, ctx);
   if (st.kind == ast::StatementKind::Path) return path(st, ctx);
 

@@ -171,12 +171,16 @@ class Run {
       if (t.label_matches == 0)
         return "term " + quoted(t.source->text) + " matched no node in scene " + scene;
     }
-    for (const std::string& n : reference_notes_) return n;
+    const std::string tentative =
+        tentative_left_out_ == 0 ? ""
+                                 : " (tentative nodes were left out; ask for them with --tentative or a filter such as "
+                                   "{existence >= 0})";
+    for (const std::string& n : reference_notes_) return n + tentative;
     for (const auto& [order, text] : zero_steps_) {
       (void)order;
-      return text;
+      return text + tentative;
     }
-    return "no node satisfies the whole chain";
+    return "no node satisfies the whole chain" + tentative;
   }
 
  private:
@@ -194,6 +198,7 @@ class Run {
     std::unordered_set<Index> satisfied;
   };
 
+  std::size_t tentative_left_out_{0};  // candidates rejected only for being tentative
   const BoundTerm& term(int i) const { return chain_.terms[static_cast<std::size_t>(i)]; }
   TermState& state(int i) { return terms_[static_cast<std::size_t>(i)]; }
   const std::vector<Index>& set(int i) const { return sets_[static_cast<std::size_t>(i)]; }
@@ -244,8 +249,18 @@ class Run {
       case ast::Attr::Y: return n.centroid.y();
       case ast::Attr::Z: return n.centroid.z();
       case ast::Attr::Id: return static_cast<double>(n.id);
+      case ast::Attr::Existence: return n.existence.value_or(1.0);
     }
     return 0;
+  }
+
+  // Tentative nodes match a term only when the statement asks for them or
+  // the term filters on existence.
+  bool admits_tentative(const BoundTerm& t) const {
+    if (ctx_.include_tentative) return true;
+    for (const ast::AttrFilter& f : t.source->attrs)
+      if (f.attr == ast::Attr::Existence) return true;
+    return false;
   }
 
   bool base(int i, Index x) {
@@ -254,6 +269,10 @@ class Run {
     const Node& n = s_.nodes[x];
     if (n.status != NodeStatus::Active) return false;
     if (t.source->role && n.role != *t.source->role) return false;
+    if (n.tentative && !admits_tentative(t)) {
+      ++tentative_left_out_;
+      return false;
+    }
     switch (t.source->pattern.kind) {
       case ast::PatternKind::Any: break;
       case ast::PatternKind::NodeRef:
@@ -704,6 +723,8 @@ Row make_row(const SceneData& s, Index x) {
   r.box_max = n.box.max;
   r.score = n.score;
   r.confidence = 1.0;
+  r.existence = n.existence;
+  r.tentative = n.tentative;
   return r;
 }
 

@@ -18,6 +18,7 @@ namespace fsg::ql {
 // Per-scene state a connection keeps between queries.
 struct SceneContext {
   SceneData data;
+  bool include_tentative{false};  // this statement's QueryOptions::include_tentative
   LabelScoreCache labels;
   std::unordered_map<Index, OrdinalFrame> frames;  // parent frames (ordinals, left/right of)
 };

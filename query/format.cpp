@@ -54,7 +54,9 @@ std::string format_table(const Result& r) {
   if (!r.text().empty()) o << r.text();
   if (r.kind() == StatementKind::Show) return o.str() + (r.note().empty() ? "" : "note: " + r.note() + "\n");
   std::size_t w_id = 2, w_ext = 11, w_label = 5;
+  bool existence = false;  // the column appears when some row has a P(exists)
   for (const Row& row : r.rows()) {
+    existence = existence || row.existence.has_value();
     w_id = std::max(w_id, std::to_string(row.id).size());
     w_ext = std::max(w_ext, row.external_id.size());
     w_label = std::max(w_label, row.label.size());
@@ -62,14 +64,17 @@ std::string format_table(const Result& r) {
   if (!r.rows().empty()) {
     o << std::left << std::setw(static_cast<int>(w_id)) << "id" << "  " << std::setw(static_cast<int>(w_ext))
       << "external_id" << "  " << std::setw(static_cast<int>(w_label)) << "label" << "  " << std::setw(7) << "role"
-      << "  " << std::setw(20) << "centroid" << "  " << std::setw(5) << "conf" << "  path\n";
+      << "  " << std::setw(20) << "centroid" << "  " << std::setw(5) << "conf" << "  "
+      << (existence ? "exist  " : "") << "path\n";
     for (const Row& row : r.rows()) {
       o << std::left << std::setw(static_cast<int>(w_id)) << row.id << "  " << std::setw(static_cast<int>(w_ext))
         << (row.external_id.empty() ? "-" : row.external_id) << "  " << std::setw(static_cast<int>(w_label))
         << row.label << "  " << std::setw(7) << row.role << "  " << std::setw(20)
         << (fixed(row.centroid.x()) + " " + fixed(row.centroid.y()) + " " + fixed(row.centroid.z())) << "  "
-        << fixed(row.confidence, 3) << "  " << path_text(row, false) << (row.view_dependent ? "  (reference view)" : "")
-        << "\n";
+        << fixed(row.confidence, 3) << "  "
+        << (!existence ? "" : row.existence ? fixed(*row.existence, 3) + "  " : std::string("-      "))
+        << path_text(row, false) << (row.view_dependent ? "  (reference view)" : "")
+        << (row.tentative ? "  (tentative)" : "") << "\n";
     }
   }
   o << "(" << r.total_rows() << (r.total_rows() == 1 ? " row" : " rows") << ")\n";
@@ -104,6 +109,8 @@ std::string format_json(const Result& r) {
                          {"score", row.score},
                          {"confidence", row.confidence},
                          {"view_dependent", row.view_dependent},
+                         {"existence", row.existence ? nlohmann::json(*row.existence) : nlohmann::json(nullptr)},
+                         {"tentative", row.tentative},
                          {"path", path}});
   }
   j["count"] = r.total_rows();
@@ -124,6 +131,7 @@ std::string format_compact(const Result& r) {
     for (const Row& row : r.rows()) {
       o << node_name(row.id, row.external_id, true) << " " << row.label << " [" << row.role << "] conf=" << fixed(row.confidence);
       if (row.view_dependent) o << " view";
+      if (row.tentative) o << " tentative";
       if (row.path.size() > 1) o << " path: " << path_text(row, true);
       o << "\n";
     }

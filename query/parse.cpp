@@ -333,7 +333,8 @@ class Builder {
         {"p", ast::Attr::Posterior},   {"posterior", ast::Attr::Posterior}, {"score", ast::Attr::Score},
         {"seen", ast::Attr::Seen},     {"observations", ast::Attr::Seen},   {"points", ast::Attr::Points},
         {"volume", ast::Attr::Volume}, {"height", ast::Attr::Height},       {"x", ast::Attr::X},
-        {"y", ast::Attr::Y},           {"z", ast::Attr::Z},                 {"id", ast::Attr::Id}};
+        {"y", ast::Attr::Y},           {"z", ast::Attr::Z},                 {"id", ast::Attr::Id},
+        {"existence", ast::Attr::Existence}, {"exists", ast::Attr::Existence}};
     ast::AttrFilter f;
     f.span = span(c);
     std::string name = text(c->anyWord());

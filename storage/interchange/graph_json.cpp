@@ -37,6 +37,8 @@ json node_json(const Node& n) {
                          {"half_extents", vec(b.half_extents)},
                          {"rotation_wxyz", {b.rotation.w(), b.rotation.x(), b.rotation.y(), b.rotation.z()}}};
   }
+  if (n.existence) j["existence"] = *n.existence;
+  if (n.tentative) j["tentative"] = true;
   return j;
 }
 
@@ -206,6 +208,14 @@ Node read_node(const Reader& r, const json& j, const std::string& p) {
     auto s = parse_node_status(r.text(*v, p + ".status"));
     if (!s) r.fail(p + ".status", "unknown node status (expected active or retired)");
     n.status = *s;
+  }
+  if (const json* v = r.optional(j, "existence")) {
+    n.existence = r.number(*v, p + ".existence");
+    if (!(*n.existence >= 0 && *n.existence <= 1)) r.fail(p + ".existence", "expected a probability in [0, 1]");
+  }
+  if (const json* v = r.optional(j, "tentative")) {
+    if (!v->is_boolean()) r.fail(p + ".tentative", "expected true or false");
+    n.tentative = v->get<bool>();
   }
   return n;
 }

@@ -88,3 +88,66 @@ TEST(QueryApi, ScenesLabelsAndNodeRefsForCompletion) {
   EXPECT_NE(std::find(kw.begin(), kw.end(), "near"), kw.end());
   EXPECT_NE(std::find(kw.begin(), kw.end(), "farthest"), kw.end());
 }
+
+namespace {
+
+// A cabinet with two drawers, each with a handle; the right drawer and its
+// handle are tentative (an ingest found them unlikely to exist).
+std::string tentative_db(const fsg::test::TempDir& tmp) {
+  const std::string json = tmp.path("t.json"), db = tmp.path("t.fsg");
+  fsg::test::write_text(json, R"({"format": "fsg-graph", "version": 1, "scenes": [{"name": "t", "nodes": [
+    {"id": 1, "role": "object", "label": "cabinet", "box_min": [0, 0, 0], "box_max": [1, 0.5, 0.8], "existence": 1},
+    {"id": 2, "role": "carrier", "label": "drawer", "box_min": [0, -0.02, 0.4], "box_max": [0.5, 0, 0.8], "existence": 0.99},
+    {"id": 3, "role": "carrier", "label": "drawer", "box_min": [0.5, -0.02, 0.4], "box_max": [1, 0, 0.8],
+     "existence": 0.2, "tentative": true},
+    {"id": 4, "role": "unit", "label": "handle", "box_min": [0.2, -0.05, 0.6], "box_max": [0.3, -0.02, 0.62], "existence": 0.98},
+    {"id": 5, "role": "unit", "label": "handle", "box_min": [0.7, -0.05, 0.6], "box_max": [0.8, -0.02, 0.62],
+     "existence": 0.3, "tentative": true}],
+   "edges": [{"child": 2, "parent": 1}, {"child": 3, "parent": 1}, {"child": 4, "parent": 2}, {"child": 5, "parent": 3}]}]})");
+  const auto r = fsg::test::run_fsg("import '" + db + "' '" + json + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return db;
+}
+
+std::vector<std::int64_t> ids(const fsg::ql::Result& r) {
+  std::vector<std::int64_t> out;
+  for (const auto& row : r.rows()) out.push_back(row.id);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+TEST(QueryApi, TentativeNodesAnswerOnlyWhenAskedFor) {
+  fsg::test::TempDir tmp;
+  fsg::ql::Connection conn = fsg::ql::Database::open(tentative_db(tmp)).connect();
+  // By default the tentative drawer and its handle are left out, also as
+  // intermediate nodes of a chain.
+  const fsg::ql::Result plain = conn.execute("handle <- drawer <- cabinet");
+  ASSERT_TRUE(plain.ok()) << plain.error();
+  EXPECT_EQ(ids(plain), (std::vector<std::int64_t>{4}));
+  ASSERT_TRUE(plain.rows()[0].existence);
+  EXPECT_DOUBLE_EQ(*plain.rows()[0].existence, 0.98);
+  EXPECT_FALSE(plain.rows()[0].tentative);
+  EXPECT_EQ(conn.execute("count drawer").count(), 1);
+  // The option lets them answer, flagged.
+  fsg::ql::QueryOptions all;
+  all.include_tentative = true;
+  const fsg::ql::Result both = conn.execute("handle <- drawer <- cabinet", all);
+  EXPECT_EQ(ids(both), (std::vector<std::int64_t>{4, 5}));
+  for (const auto& row : both.rows()) EXPECT_EQ(row.tentative, row.id == 5);
+  // A filter on existence asks for them on its term only.
+  EXPECT_EQ(ids(conn.execute("drawer{existence < 0.5}")), (std::vector<std::int64_t>{3}));
+  EXPECT_EQ(ids(conn.execute("drawer{exists >= 0}")), (std::vector<std::int64_t>{2, 3}));
+  EXPECT_EQ(ids(conn.execute("handle <- drawer{existence >= 0}")), (std::vector<std::int64_t>{4}));
+  // An empty answer says what was left out.
+  const fsg::ql::Result none = conn.execute("handle <- drawer[2 from left]");
+  EXPECT_TRUE(none.rows().empty());
+  EXPECT_NE(none.note().find("tentative nodes were left out"), std::string::npos) << none.note();
+  // Nodes without an existence (imported graphs) count as certain.
+  fsg::test::TempDir other;
+  fsg::ql::Connection k = fsg::ql::Database::open(kitchen_db(other)).connect();
+  const fsg::ql::Result kr = k.execute("cabinet{existence >= 1}");
+  EXPECT_FALSE(kr.rows().empty());
+  EXPECT_FALSE(kr.rows()[0].existence);
+}

@@ -43,6 +43,8 @@ TEST(QueryCli, JsonOutputHasTheRowFields) {
   EXPECT_EQ(row["path"][1]["external_id"], "light-1");
   EXPECT_TRUE(j["note"].is_null());
   EXPECT_TRUE(row.contains("confidence") && row.contains("id"));
+  EXPECT_TRUE(row["existence"].is_null());  // an imported graph has none
+  EXPECT_EQ(row["tentative"], false);
 
   r = run_fsg("query " + q(db) + " unicorn --json");
   ASSERT_EQ(r.exit_code, 0);
@@ -98,4 +100,31 @@ TEST(QueryCli, ReplRunsScriptsFromStdin) {
             "{\n  \"count\": 2,\n  \"kind\": \"count\",\n  \"note\": null,\n  \"rows\": [],\n  \"scene\": \"demo_kitchen\"\n}\n"
             "error: .mode table|json\n"
             "error: unknown command '.frobnicate' (try .help)\n");
+}
+
+TEST(QueryCli, TentativeFlagAndExistenceColumn) {
+  // An ingested node with its P(exists), one tentative: the table shows the
+  // column, the default answer leaves the tentative node out, --tentative
+  // lets it in, marked.
+  fsg::test::TempDir tmp;
+  const std::string json = tmp.path("t.json"), db = tmp.path("t.fsg");
+  fsg::test::write_text(json, R"({"format": "fsg-graph", "version": 1, "scenes": [{"name": "t", "nodes": [
+    {"id": 1, "role": "object", "label": "kettle", "box_min": [0, 0, 0], "box_max": [0.2, 0.2, 0.3], "existence": 0.9},
+    {"id": 2, "role": "object", "label": "kettle", "box_min": [1, 0, 0], "box_max": [1.2, 0.2, 0.3],
+     "existence": 0.125, "tentative": true}]}]})");
+  ASSERT_EQ(run_fsg("import " + q(db) + " " + q(json)).exit_code, 0);
+  auto r = run_fsg("query " + q(db) + " kettle");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("exist"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0.900"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(1 row)"), std::string::npos) << r.out;
+  r = run_fsg("query " + q(db) + " kettle --tentative");
+  EXPECT_NE(r.out.find("(2 rows)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0.125"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(tentative)"), std::string::npos) << r.out;
+  r = run_fsg("query " + q(db) + " kettle --tentative --json");
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["rows"].size(), 2u);
+  EXPECT_EQ(j["rows"][1]["existence"], 0.125);
+  EXPECT_EQ(j["rows"][1]["tentative"], true);
 }

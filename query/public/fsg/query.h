@@ -47,6 +47,12 @@ struct Row {
   double score{0.0};       // the node's detection score
   double confidence{0.0};  // product of the path's edge posteriors x the label-match scores
   bool view_dependent{false};  // an ordinal was taken in the scene's reference view
+  // P(exists) of the node (ingested scenes; empty when the store has none,
+  // e.g. imported graphs) and whether it is tentative: below the ingest's
+  // threshold. Tentative nodes answer only queries that ask for them
+  // (QueryOptions::include_tentative, or an `existence` filter on the term).
+  std::optional<double> existence;
+  bool tentative{false};
   std::vector<PathStep> path;
 };
 
@@ -88,6 +94,7 @@ class Result {
 struct QueryOptions {
   std::optional<std::string> scene;  // used when the statement has no `in scene`
   std::size_t limit{0};              // 0: all rows
+  bool include_tentative{false};     // let tentative nodes match every term
 };
 
 class Connection {

@@ -119,6 +119,8 @@ Command show_command() {
             const auto cands = store.candidates(n.id);
             const auto obs = store.observations(n.id);
             const Scene sc = *store.find_scene(n.scene_id);
+            // A node reconciliation merged away: where it went (the chain to the node holding it now).
+            const auto chain = store.merge_chain(n.id);
             if (a.has("json")) {
               auto edge_json = [&](const Edge& e, NodeId other) {
                 const Node o = store.get_node(other);
@@ -137,8 +139,13 @@ Command show_command() {
                           {"box_min", vec_json(n.box.min)}, {"box_max", vec_json(n.box.max)},
                           {"point_count", n.point_count}, {"observation_count", n.observation_count},
                           {"first_frame", n.first_frame}, {"last_frame", n.last_frame},
-                          {"status", to_string(n.status)}, {"parents", jp}, {"children", jc}, {"candidates", jk},
-                          {"observations", obs.size()}});
+                          {"status", to_string(n.status)},
+                          {"existence", n.existence ? json(*n.existence) : json(nullptr)}, {"tentative", n.tentative},
+                          {"merged_into", chain.empty() ? json(nullptr)
+                                                        : json{{"id", chain.front().survivor_id},
+                                                               {"frame", chain.front().frame},
+                                                               {"now", chain.back().survivor_id}}},
+                          {"parents", jp}, {"children", jc}, {"candidates", jk}, {"observations", obs.size()}});
               return kExitOk;
             }
             std::cout << "node #" << n.id << (n.external_id.empty() ? "" : " (" + n.external_id + ")") << " in scene "
@@ -149,6 +156,12 @@ Command show_command() {
                       << n.observation_count << " times";
             if (n.first_frame != kNoFrame) std::cout << " (frames " << n.first_frame << ".." << n.last_frame << ")";
             std::cout << "\n  status    " << to_string(n.status) << "\n";
+            if (n.existence)
+              std::cout << "  exists    P = " << *n.existence << (n.tentative ? " (tentative: left out of answers)" : "")
+                        << "\n";
+            for (std::size_t i = 0; i < chain.size(); ++i)
+              std::cout << (i == 0 ? "  merged    into " : "            then ") << node_ref(store, chain[i].survivor_id)
+                        << " after frame " << chain[i].frame << "\n";
             std::cout << "parents:\n";
             if (parents.empty()) std::cout << "  (none)\n";
             for (const Edge& e : parents)

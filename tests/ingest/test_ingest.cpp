@@ -6,6 +6,7 @@
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -281,6 +282,49 @@ TEST(Ingest, SigkillMidIngestWithMergesInFlightThenResumeGivesTheSameGraph) {
   Store a = Store::open(dir.path("full.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
   Store b = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
   expect_same(flatten(a, 1), flatten(b, 1));
+}
+
+NodeId merges_first_survivor(const std::string& db, NodeId old_id) {
+  Store s = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
+  return s.merged_into(old_id)->survivor_id;
+}
+
+TEST(Ingest, ShowSaysWhereAMergedNodeWent) {
+  // The slices of the cut drawer are merged into it; `fsg show` of a slice's
+  // id names the drawer and the frame, and the drawer holds the slice's sightings.
+  TempDir dir;
+  const auto K = test::box_camera(160, 120);
+  test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), K, 12, cut_the_top_drawer);
+  ASSERT_EQ(test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") + " --quiet").exit_code, 0);
+  NodeId old_id = kNoNode, survivor = kNoNode;
+  FrameIndex frame = kNoFrame;
+  {
+    Store s = Store::open(dir.path("g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
+    const auto merges = s.merges(1);
+    ASSERT_FALSE(merges.empty());
+    old_id = merges.front().old_id;
+    survivor = s.merge_chain(old_id).back().survivor_id;
+    frame = merges.front().frame;
+    EXPECT_EQ(s.get_node(survivor).label, "drawer");
+    EXPECT_TRUE(s.observations(old_id).empty());
+    EXPECT_EQ(s.observations(survivor).size(), 12u);  // every frame, the slices' included
+  }
+  const auto r = test::run_fsg("show " + dir.path("g.fsg") + " " + std::to_string(old_id));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("status    retired"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("merged    into #" + std::to_string(merges_first_survivor(dir.path("g.fsg"), old_id)) +
+                       " drawer (carrier) after frame " + std::to_string(frame)),
+            std::string::npos)
+      << r.out;
+  const auto j = nlohmann::json::parse(test::fsg_out("show " + dir.path("g.fsg") + " " + std::to_string(old_id) + " --json"));
+  EXPECT_EQ(j["status"], "retired");
+  EXPECT_EQ(j["merged_into"]["frame"], frame);
+  EXPECT_EQ(j["merged_into"]["now"], survivor);
+  // The survivor itself went nowhere.
+  const auto k = nlohmann::json::parse(test::fsg_out("show " + dir.path("g.fsg") + " " + std::to_string(survivor) + " --json"));
+  EXPECT_TRUE(k["merged_into"].is_null());
+  EXPECT_GT(k["existence"].get<double>(), 0.99);
+  EXPECT_EQ(k["tentative"], false);
 }
 
 TEST(Ingest, ResumeRefusesAnotherSequenceOrConfig) {

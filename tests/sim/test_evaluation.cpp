@@ -119,7 +119,66 @@ TEST(Evaluation, CraftedCaseMatchesHandComputedValues) {
   EXPECT_EQ(r.wrong_parent_rate(), 1.0);
   EXPECT_EQ(r.matched_triplets.hits, 1u);  // 102 <- 101 only: 3 is unmatched, 104 hangs on 101
   EXPECT_EQ(r.matched_triplets.total, 3u);
+  EXPECT_NEAR(r.node_precision(), 100.0 * (1.0 - 3.0 / 7.0), 1e-9);
+  EXPECT_EQ(r.tentative_nodes, 0u);
   EXPECT_EQ(r.label_similarity, labels.name());
+}
+
+TEST(Evaluation, TentativeNodesAreLeftOutUnlessAsked) {
+  // Marking the three false predictions tentative: they and their edges are
+  // no predictions by default, so precision is 4 of 4; with them it is 4 of 7.
+  const LabelSimilarity& labels = LabelSimilarity::shared();
+  const SceneGraph truth = crafted_truth();
+  SceneGraph pred = crafted_prediction();
+  for (Node& n : pred.nodes)
+    if (n.id == 103 || n.id == 105 || n.id == 107) n.tentative = true;
+  const EvalReport r = evaluate(pred, truth, labels);
+  EXPECT_EQ(r.predicted_nodes, 4u);
+  EXPECT_EQ(r.false_nodes, 0u);
+  EXPECT_EQ(r.tentative_nodes, 3u);
+  EXPECT_EQ(r.node_precision(), 100.0);
+  EXPECT_EQ(r.nodes_overall.hits, 4u);
+  EXPECT_EQ(r.predicted_triplets, 2u);  // 103 <- 102 went with the handle
+  EvalSettings all;
+  all.include_tentative = true;
+  const EvalReport w = evaluate(pred, truth, labels, all);
+  EXPECT_EQ(w.predicted_nodes, 7u);
+  EXPECT_EQ(w.false_nodes, 3u);
+  EXPECT_EQ(w.predicted_triplets, 3u);
+  EXPECT_NEAR(w.node_precision(), 100.0 * 4.0 / 7.0, 1e-9);
+  // Merged-away (retired) nodes are never predictions.
+  for (Node& n : pred.nodes) n.status = n.tentative ? NodeStatus::Retired : NodeStatus::Active;
+  EXPECT_EQ(evaluate(pred, truth, labels, all).predicted_nodes, 4u);
+}
+
+TEST(Evaluation, AmongEqualHitsTheNodeMatchPrefersTheSameRole) {
+  // A poorly seen lid node around the knob and a knob node: with a
+  // vocabulary of three labels every label hits every GT node, and matching
+  // them crosswise (GT knob to the lid node: IoU 0.364, GT lid to the knob
+  // node: 0.013) has more IoU than the right way round (0.040 + 0.150). The
+  // match keeps the roles, so the knob's edge to its lid counts.
+  const LabelSimilarity& labels = LabelSimilarity::shared();
+  SceneGraph truth, pred;
+  truth.nodes = {node(1, Role::Object, "pot", {0, 0, 0}, {0.3, 0.3, 0.2}),
+                 node(2, Role::Carrier, "lid", {0, 0, 0.2}, {0.3, 0.3, 0.23}),
+                 node(3, Role::Unit, "knob", {0.13, 0.13, 0.2}, {0.17, 0.17, 0.26})};
+  truth.edges = {edge(2, 1, "lift"), edge(3, 2, "lift")};
+  pred.nodes = {node(11, Role::Object, "pot", {0, 0, 0}, {0.3, 0.3, 0.2}),
+                node(12, Role::Carrier, "lid", {0.12, 0.12, 0.2}, {0.18, 0.18, 0.24}),
+                node(13, Role::Unit, "knob", {0.14, 0.14, 0.22}, {0.2, 0.2, 0.27})};
+  pred.edges = {edge(12, 11, "lift"), edge(13, 12, "lift")};
+  const std::vector<std::string> vocab = {"pot", "lid", "knob"};
+  ASSERT_TRUE(labels.vocabulary_hit("lid", "knob", vocab, 3, 0.75));
+  ASSERT_TRUE(labels.vocabulary_hit("knob", "lid", vocab, 3, 0.75));
+  EXPECT_NEAR(iou(pred.nodes[1].box, truth.nodes[2].box), 6.4e-5 / 1.76e-4, 1e-9);
+  EXPECT_NEAR(iou(pred.nodes[2].box, truth.nodes[1].box), 3.6e-5 / 2.844e-3, 1e-9);
+  EXPECT_NEAR(iou(pred.nodes[1].box, truth.nodes[1].box), 1.08e-4 / 2.736e-3, 1e-9);
+  EXPECT_NEAR(iou(pred.nodes[2].box, truth.nodes[2].box), 3.6e-5 / 2.4e-4, 1e-9);
+  const EvalReport r = evaluate(pred, truth, labels);
+  const std::vector<std::pair<NodeId, NodeId>> matches{{1, 11}, {2, 12}, {3, 13}};
+  EXPECT_EQ(r.node_matches, matches);
+  EXPECT_EQ(r.matched_triplets.hits, 2u);
+  EXPECT_EQ(r.nodes_overall.hits, 3u);
 }
 
 TEST(Evaluation, GroundTruthAgainstItselfIsPerfectAndEmptyIsZero) {

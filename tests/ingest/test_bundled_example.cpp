@@ -1,6 +1,7 @@
 // The README's main command ingests examples/kitchen-sequence and queries it:
 // the same steps here, with the answers checked against the example's own
-// ground truth (examples/make-kitchen-sequence.sh writes both).
+// ground truth (examples/make-kitchen-sequence.sh writes both), and the
+// quality numbers pinned.
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
@@ -9,28 +10,44 @@
 namespace fsg {
 namespace {
 
-TEST(BundledExample, IngestRecoversEveryGroundTruthNodeAndAnswersTheDemoQueries) {
+TEST(BundledExample, IngestGivesOneNodePerThingAndAnswersTheDemoQueries) {
   test::TempDir dir;
   const std::string db = dir.path("demo.fsg");
   const std::string seq = test::source_path("examples/kitchen-sequence");
   const std::string ingested = test::fsg_out("ingest " + db + " " + seq + " --scene kitchen_sim --quiet");
   EXPECT_NE(ingested.find("ingested scene 'kitchen_sim'"), std::string::npos) << ingested;
 
+  // The measured numbers (docs/ingest.md, "Quality"): the engine is
+  // deterministic, so any change to them is a change of the method.
   const auto j = nlohmann::json::parse(test::fsg_out("eval " + db + " --gt " + seq + "/gt.json --json"));
   // Every object, carrier and unit is found (51 of 51) ...
   EXPECT_EQ(j["nodes"]["overall"]["total"], 51);
   EXPECT_EQ(j["nodes"]["overall"]["hits"], 51);
-  // ... and most triplets; the measured value is 36 of 39 (docs/ingest.md).
+  // ... with 3 false nodes among the 54 that are not tentative (precision
+  // 94.4%; 5 tentative nodes left out, all of them false) ...
+  EXPECT_EQ(j["diagnostics"]["predicted_nodes"], 54);
+  EXPECT_EQ(j["diagnostics"]["false_nodes"], 3);
+  EXPECT_EQ(j["diagnostics"]["tentative_nodes"], 5);
+  EXPECT_NEAR(j["headline"]["node_precision"].get<double>(), 100.0 * 51 / 54, 1e-9);
+  EXPECT_EQ(j["with_tentative"]["diagnostics"]["false_nodes"], 8);
+  // ... and 38 of the 39 triplets, both by the paper's protocol and with each
+  // ground-truth node matched to one predicted node.
   EXPECT_EQ(j["triplets"]["overall"]["total"], 39);
-  EXPECT_GE(j["triplets"]["overall"]["hits"].get<int>(), 33);
+  EXPECT_EQ(j["triplets"]["overall"]["hits"], 38);
+  EXPECT_EQ(j["diagnostics"]["matched_triplets"]["hits"], 38);
 
-  // The demo's queries (scripts/demo.sh) have answers.
-  const std::string count = test::fsg_out("query " + db + " --scene kitchen_sim 'count handle <- drawer <- cabinet'");
-  EXPECT_GE(std::atoi(count.c_str()), 2) << count;
+  // The demo's queries (scripts/demo.sh): one answer per handle, as in the
+  // ground truth (3 drawer handles, 3 door handles, 5 oven knobs).
+  auto count = [&](const std::string& q) {
+    return std::atoi(test::fsg_out("query " + db + " --scene kitchen_sim 'count " + q + "'").c_str());
+  };
+  EXPECT_EQ(count("handle <- drawer <- cabinet"), 3);
+  EXPECT_EQ(count("handle <- door <- cabinet"), 3);
+  EXPECT_EQ(count("knob <- \"control panel\" <- oven"), 5);
   const std::string top = test::fsg_out("query " + db + " --scene kitchen_sim 'handle <- drawer[top] <- cabinet'");
   EXPECT_NE(top.find("(1 row)"), std::string::npos) << top;
   const auto caps = nlohmann::json::parse(test::fsg_out("query " + db + " --scene kitchen_sim --json 'cap <- bottle'"));
-  EXPECT_GE(caps["rows"].size(), 2u) << caps.dump();
+  EXPECT_EQ(caps["rows"].size(), 2u) << caps.dump();  // of 3: one cap's edge is the missed triplet
 }
 
 }  // namespace

@@ -247,8 +247,18 @@ TEST(EvalCli, JsonReportOfGroundTruthAgainstItself) {
   EXPECT_EQ(j["diagnostics"]["false_nodes"], 0);
   EXPECT_EQ(j["diagnostics"]["matched_triplets"]["recall"], 100.0);
   EXPECT_EQ(j["label_similarity"], LabelSimilarity::shared().name());
+  // Headline: precision and matched triplets, in both views (nothing here is tentative).
+  for (const auto* v : {&j, &j["with_tentative"]}) {
+    EXPECT_EQ((*v)["headline"]["node_precision"], 100.0);
+    EXPECT_EQ((*v)["headline"]["matched_triplets"], 100.0);
+    EXPECT_EQ((*v)["headline"]["triplet_recall"], 100.0);
+    EXPECT_EQ((*v)["diagnostics"]["tentative_nodes"], 0);
+    EXPECT_EQ((*v)["node_matches"].size(), j["nodes"]["overall"]["total"]);
+  }
   const auto table = test::run_fsg("eval '" + tmp.path("db") + "' --gt '" + tmp.path("s/gt.json") + "'");
   EXPECT_NE(table.out.find("  overall                100.0%"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("  node precision           100.0%            100.0%"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("  matched triplets         100.0%            100.0%"), std::string::npos) << table.out;
   const auto missing = test::run_fsg("eval '" + tmp.path("db") + "'");
   EXPECT_EQ(missing.exit_code, 2);
 }

@@ -1,8 +1,6 @@
 #include "engine/hierarchy.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 namespace fsg {
@@ -61,11 +59,6 @@ std::vector<HierarchyChoice> shape_hierarchy(const std::vector<HierarchyInput>& 
                                ? 0.0
                                : std::min(1.0, double(s->second) / double(u->observations));
         const double score = hierarchy_score(prior, d, sup, config);
-        if (std::getenv("FSG_DEBUG_SHAPE"))  // DEBUG
-          std::fprintf(stderr, "shape unit %lld %s (obs %lld) carrier %lld %s: prior %.2f d %.3f support %lld/%lld score %.3f\n",
-                       (long long)u->id, u->label.c_str(), (long long)u->observations, (long long)c->id,
-                       c->label.c_str(), prior, d, (long long)(s == support.end() ? 0 : s->second),
-                       (long long)u->observations, score);
         if (score > best.score || (score == best.score && c->id < best.carrier)) {
           best.score = score;
           best.carrier = c->id;

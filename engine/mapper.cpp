@@ -8,8 +8,6 @@
 #include "engine/visibility.h"
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -118,11 +116,6 @@ FrameReport Mapper::process(const Frame& frame) {
   for (std::size_t i = 0; i < n; ++i) {
     lifted[i] = lift_mask(dets[i].mask, frame, K_, config_.lifting);
     report.lifted += lifted[i].ok;
-    if (const char* dbg = std::getenv("FSG_DEBUG_LABEL"); dbg && labels[i] == dbg)  // DEBUG
-      std::fprintf(stderr, "frame %lld %s: area %zu sampled %d valid %d points %zu stride %d box %.2f %.2f %.2f | %.2f %.2f %.2f\n",
-                   (long long)frame.index, dbg, dets[i].mask.area(), lifted[i].sampled_pixels, lifted[i].valid_pixels,
-                   lifted[i].points.size(), lifted[i].stride, lifted[i].box.min.x(), lifted[i].box.min.y(),
-                   lifted[i].box.min.z(), lifted[i].box.max.x(), lifted[i].box.max.y(), lifted[i].box.max.z());
   }
   times_.lifting += seconds_since(t0);
 
@@ -200,13 +193,6 @@ FrameReport Mapper::process(const Frame& frame) {
       }
       if (match[r] >= 0) {
         const NodeId id = cols[static_cast<std::size_t>(match[r])];
-        if (const char* dbg = std::getenv("FSG_DEBUG_NODE"); dbg && std::atoll(dbg) == id) {  // DEBUG
-          const MapNode& v = nodes_[static_cast<std::size_t>(id - 1)];
-          std::fprintf(stderr, "node %lld frame %lld fuse %s det box %.3f %.3f %.3f | %.3f %.3f %.3f into %.3f %.3f %.3f | %.3f %.3f %.3f\n",
-                       (long long)id, (long long)frame.index, labels[i].c_str(), lifted[i].box.min.x(), lifted[i].box.min.y(),
-                       lifted[i].box.min.z(), lifted[i].box.max.x(), lifted[i].box.max.y(), lifted[i].box.max.z(),
-                       v.box.min.x(), v.box.min.y(), v.box.min.z(), v.box.max.x(), v.box.max.y(), v.box.max.z());
-        }
         MapNode& v = nodes_[static_cast<std::size_t>(id - 1)];
         fuse(v, labels[i], dets[i].score, lifted[i], frame.index, config_.fusion);
         relabel(v);
@@ -220,10 +206,6 @@ FrameReport Mapper::process(const Frame& frame) {
       if (match[r] >= 0 || merged[r]) continue;
       const std::size_t i = rows[r];
       const NodeId id = static_cast<NodeId>(nodes_.size()) + 1;
-      if (const char* dbg = std::getenv("FSG_DEBUG_NODE"); dbg && std::atoll(dbg) == id)  // DEBUG
-        std::fprintf(stderr, "node %lld frame %lld create %s det box %.3f %.3f %.3f | %.3f %.3f %.3f\n", (long long)id,
-                     (long long)frame.index, labels[i].c_str(), lifted[i].box.min.x(), lifted[i].box.min.y(),
-                     lifted[i].box.min.z(), lifted[i].box.max.x(), lifted[i].box.max.y(), lifted[i].box.max.z());
       nodes_.push_back(make_node(id, role, labels[i], dets[i].score, lifted[i], frame.index, config_.fusion));
       relabel(nodes_.back());
       node_of[i] = id;
@@ -256,9 +238,6 @@ FrameReport Mapper::process(const Frame& frame) {
     v.existence[frame.index] = detection_evidence(miss_probability(area, depth, 0.0, image_area, ec), ec);
     detected.insert(v.id);
     delta_.existence.insert(v.id);
-    if (const char* dbg = std::getenv("FSG_DEBUG_NODE"); dbg && std::atoll(dbg) == v.id)  // DEBUG
-      std::fprintf(stderr, "node %lld frame %lld detected: area %.1f depth %.2f w %.3f\n", (long long)v.id,
-                   (long long)frame.index, area, depth, v.existence[frame.index]);
   }
   // Existence: every other node the frame should have shown counts a miss.
   for (MapNode& v : nodes_) {
@@ -269,10 +248,6 @@ FrameReport Mapper::process(const Frame& frame) {
                                       image_area, ec);
     v.existence[frame.index] = miss_evidence(p, ec);
     delta_.existence.insert(v.id);
-    if (const char* dbg = std::getenv("FSG_DEBUG_NODE"); dbg && std::atoll(dbg) == v.id)  // DEBUG
-      std::fprintf(stderr, "node %lld frame %lld miss: confirmed %d/%d area %.1f depth %.2f p %.3f w %.3f\n",
-                   (long long)v.id, (long long)frame.index, view.confirmed, view.sampled, view.confirmed_area,
-                   view.confirmed_depth, p, v.existence[frame.index]);
   }
   times_.association += seconds_since(t0);
 
@@ -431,11 +406,6 @@ int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
         const auto key = std::minmax(a, b);
         if (!seen.insert(key).second) continue;
         const MergeEvidence e = merge_evidence(*node(key.first), *node(key.second), J, rc);
-        if (std::getenv("FSG_DEBUG_PAIRS"))  // DEBUG
-          std::fprintf(stderr, "pair %lld %lld (%s/%s): covis %d label %.2f contain %.2f rev %.2f growth %.2f merge %d\n",
-                       (long long)key.first, (long long)key.second, node(key.first)->label.c_str(),
-                       node(key.second)->label.c_str(), e.covisible, e.label, e.containment, e.reverse, e.growth,
-                       e.merge);
         if (e.merge) passing.push_back({e.containment + e.reverse, key.first, key.second});
       }
     }

@@ -94,8 +94,9 @@ Result run(const std::vector<Frame>& distinct, int total, const CameraIntrinsics
   r.store = session.times().store;
   r.nodes = session.mapper().node_count();
   if (std::getenv("FSG_BENCH_VERBOSE"))
-    for (std::size_t i = 1; i <= r.nodes; ++i) {
+    for (std::size_t i = 1; i <= session.mapper().id_count(); ++i) {
       const MapNode* n = session.mapper().node(static_cast<NodeId>(i));
+      if (!n->alive()) continue;
       std::fprintf(stderr, "%zu %s obs %lld centroid %.2f %.2f %.2f\n", i, n->label.c_str(),
                    static_cast<long long>(n->observations), n->centroid.x(), n->centroid.y(), n->centroid.z());
     }
@@ -119,10 +120,10 @@ void print(const char* name, const Result& r) {
   const double total = r.seconds;
   std::printf("%-10s %6.1f frames/s  %5.1f detections/frame  %4zu nodes %4zu edges\n", name, r.fps,
               r.detections_per_frame, r.nodes, r.edges);
-  std::printf("           stages (share of wall time): lifting %.0f%%  association %.0f%%  edges %.0f%%  "
-              "hierarchy %.0f%%  store %.0f%%\n",
+  std::printf("           stages (share of wall time): lifting %.0f%%  association+existence %.0f%%  edges %.0f%%  "
+              "reconciliation %.0f%%  hierarchy %.0f%%  store %.0f%%\n",
               100 * r.stages.lifting / total, 100 * r.stages.association / total, 100 * r.stages.edges / total,
-              100 * r.stages.hierarchy / total, 100 * r.store / total);
+              100 * r.stages.reconciliation / total, 100 * r.stages.hierarchy / total, 100 * r.store / total);
 }
 
 }  // namespace

@@ -26,13 +26,18 @@ bool should_have_seen(const NodeView& view, const ExistenceConfig& c) {
          view.confirmed_area >= c.min_area_pixels;
 }
 
+double existence_probability(double evidence_sum, const ExistenceConfig& c) {
+  const double L = std::log(c.prior / (1.0 - c.prior)) + evidence_sum;
+  return 1.0 / (1.0 + std::exp(-L));
+}
+
 double existence_probability(const ExistenceEvidence& evidence, const ExistenceConfig& c) {
-  double L = std::log(c.prior / (1.0 - c.prior));
+  double sum = 0;
   for (const auto& [frame, w] : evidence) {
     (void)frame;
-    L += w;
+    sum += w;
   }
-  return 1.0 / (1.0 + std::exp(-L));
+  return existence_probability(sum, c);
 }
 
 void merge_evidence(ExistenceEvidence& into, const ExistenceEvidence& from) {

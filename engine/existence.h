@@ -30,6 +30,8 @@ bool should_have_seen(const NodeView& view, const ExistenceConfig& c);
 // Per-frame evidence of one node: frame -> log-likelihood ratio.
 using ExistenceEvidence = std::map<FrameIndex, double>;
 double existence_probability(const ExistenceEvidence& evidence, const ExistenceConfig& c);
+// The same from the sum of the evidence.
+double existence_probability(double evidence_sum, const ExistenceConfig& c);
 // Evidence of two merged nodes: every frame of either; where both have one
 // (never two detections: merged nodes were never seen in one frame), a
 // detection wins over a miss, and of two misses the weaker one counts (the

@@ -71,7 +71,7 @@ NodeId Mapper::current(NodeId id) const {
 
 double Mapper::existence(NodeId id) const {
   const MapNode* v = node(id);
-  return v ? existence_probability(v->existence, config_.existence) : 0.0;
+  return v ? existence_probability(v->existence_sum, config_.existence) : 0.0;
 }
 
 bool Mapper::tentative(NodeId id) const {
@@ -235,18 +235,24 @@ FrameReport Mapper::process(const Frame& frame) {
     // how likely the detector was to see it).
     const double area = double(lifted[i].sampled_pixels) * lifted[i].stride * lifted[i].stride;
     const double depth = (w2c.topLeftCorner<3, 3>() * lifted[i].centroid + w2c.topRightCorner<3, 1>()).z();
-    v.existence[frame.index] = detection_evidence(miss_probability(area, depth, 0.0, image_area, ec), ec);
+    set_existence(v, frame.index, detection_evidence(miss_probability(area, depth, 0.0, image_area, ec), ec));
     detected.insert(v.id);
     delta_.existence.insert(v.id);
   }
   // Existence: every other node the frame should have shown counts a miss.
+  // A node association did not project is projected here with fewer points
+  // (existence.max_points): a share and an area need fewer than a box does.
+  AssociationConfig sparse = ac;
+  sparse.projection_max_points = std::min(ac.projection_max_points, ec.max_points);
   for (MapNode& v : nodes_) {
     if (!v.alive() || detected.count(v.id) || !box_may_be_in_view(v.box, frame, K_)) continue;
-    const NodeView& view = view_of(v);
+    const auto cached = views.find(v.id);
+    const NodeView view =
+        cached != views.end() ? cached->second : view_node(v.points, frame, K_, sparse, v.voxel);
     if (!should_have_seen(view, ec)) continue;
     const double p = miss_probability(view.confirmed_area, view.confirmed_depth, 1.0 - view.visible_fraction(),
                                       image_area, ec);
-    v.existence[frame.index] = miss_evidence(p, ec);
+    set_existence(v, frame.index, miss_evidence(p, ec));
     delta_.existence.insert(v.id);
   }
   times_.association += seconds_since(t0);
@@ -806,7 +812,7 @@ void Mapper::load_state(const std::vector<std::uint8_t>& bytes, const std::funct
     const std::uint64_t ne = r.count(16);
     for (std::uint64_t k = 0; k < ne; ++k) {
       const FrameIndex f = r.i64();
-      v.existence[f] = r.f64();
+      set_existence(v, f, r.f64());
     }
     v.merged_into = r.i64();
     if (v.merged_into < 0 || v.merged_into > static_cast<NodeId>(nn) || v.merged_into == v.id)

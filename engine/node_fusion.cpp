@@ -91,6 +91,15 @@ std::string choose_label(const std::map<std::string, double>& votes,
   return best ? best->best : std::string();
 }
 
+void set_existence(MapNode& n, FrameIndex frame, double evidence) {
+  auto [it, fresh] = n.existence.emplace(frame, evidence);
+  if (!fresh) {
+    n.existence_sum -= it->second;
+    it->second = evidence;
+  }
+  n.existence_sum += evidence;
+}
+
 void MapNode::reindex() {
   voxel_keys.clear();
   for (const auto& p : points) voxel_keys.insert(voxel_key(p, voxel));
@@ -165,6 +174,8 @@ void absorb(MapNode& s, MapNode& o, const FusionConfig& config) {
   std::set_union(s.frames.begin(), s.frames.end(), o.frames.begin(), o.frames.end(), std::back_inserter(frames));
   s.frames = std::move(frames);
   merge_evidence(s.existence, o.existence);
+  s.existence_sum = 0;
+  for (const auto& [frame, w] : s.existence) s.existence_sum += w;
   o.merged_into = s.id;
   o.points.clear();
   o.points.shrink_to_fit();

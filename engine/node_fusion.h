@@ -35,6 +35,7 @@ struct MapNode {
   FrameIndex last_frame{kNoFrame};
   std::vector<FrameIndex> frames;  // frames it was matched in, increasing
   ExistenceEvidence existence;     // per frame: detected (+) or should have been seen (-)
+  double existence_sum{0.0};       // the sum of `existence` (kept by set_existence and absorb)
   NodeId merged_into{kNoNode};     // reconciliation moved it into this node
 
   bool alive() const { return merged_into == kNoNode; }
@@ -44,6 +45,9 @@ struct MapNode {
 
   std::unordered_set<std::uint64_t> voxel_keys;
 };
+
+// Sets the existence evidence of one frame (replacing that frame's), keeping existence_sum.
+void set_existence(MapNode& node, FrameIndex frame, double evidence);
 
 // Starts a node from a lifted detection.
 MapNode make_node(NodeId id, Role role, const std::string& label, double score, const LiftedMask& lifted,

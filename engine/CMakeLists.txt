@@ -23,6 +23,8 @@ add_library(fsg_engine STATIC
   hierarchy.cpp
   state_codec.cpp
   mapper.cpp
+  mapper_reconcile.cpp
+  mapper_state.cpp
 )
 add_library(fsg::engine ALIAS fsg_engine)
 target_include_directories(fsg_engine PUBLIC

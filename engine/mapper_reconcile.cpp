@@ -1,0 +1,128 @@
+// Mapper: duplicate reconciliation (docs/method.md, "Reconciliation").
+#include "engine/mapper.h"
+
+#include <algorithm>
+#include <chrono>
+#include <tuple>
+
+namespace fsg {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+}  // namespace
+
+int Mapper::reconcile_all() {
+  if (!config_.reconcile.enabled) return 0;
+  const auto t0 = Clock::now();
+  std::set<NodeId> all;
+  for (const MapNode& v : nodes_)
+    if (v.alive()) all.insert(v.id);
+  touched_.clear();
+  const int merged = reconcile(all, last_frame_);
+  times_.reconciliation += seconds_since(t0);
+  return merged;
+}
+
+// Rounds until nothing merges: each round compares the `todo` nodes with
+// their neighbours, orders the passing pairs (strongest containment first,
+// then ids) and merges them greedily, each node at most once per round; the
+// survivors are the next round's todo.
+int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
+  const ReconcileConfig& rc = config_.reconcile;
+  const auto J = [this](const std::string& a, const std::string& b) { return similarity(a, b); };
+  std::set<NodeId> todo = todo_in;
+  int merged = 0;
+  while (!todo.empty()) {
+    std::set<std::pair<NodeId, NodeId>> seen;
+    struct Passing {
+      double strength;
+      NodeId a, b;
+    };
+    std::vector<Passing> passing;
+    for (NodeId a : todo) {
+      const MapNode* va = node(a);
+      if (!va || !va->alive()) continue;
+      for (NodeId b : hash_.near(va->box, rc.neighbour_margin)) {
+        if (b == a) continue;
+        const MapNode& vb = nodes_[static_cast<std::size_t>(b - 1)];
+        if (!vb.alive() || (vb.role != va->role && (vb.role == Role::Object || va->role == Role::Object))) continue;
+        const auto key = std::minmax(a, b);
+        if (!seen.insert(key).second) continue;
+        const MergeEvidence e = merge_evidence(*node(key.first), *node(key.second), J, rc);
+        if (e.merge) passing.push_back({e.containment + e.reverse, key.first, key.second});
+      }
+    }
+    std::sort(passing.begin(), passing.end(), [](const Passing& x, const Passing& y) {
+      return x.strength != y.strength ? x.strength > y.strength : std::tie(x.a, x.b) < std::tie(y.a, y.b);
+    });
+    std::set<NodeId> used, next;
+    for (const Passing& p : passing) {
+      if (used.count(p.a) || used.count(p.b)) continue;
+      used.insert(p.a);
+      used.insert(p.b);
+      const MapNode& a = *node(p.a);
+      const MapNode& b = *node(p.b);
+      // The survivor: more observations, then the lower id.
+      const bool keep_a = a.observations != b.observations ? a.observations > b.observations : a.id < b.id;
+      const NodeId keep = keep_a ? p.a : p.b, gone = keep_a ? p.b : p.a;
+      merge_nodes(keep, gone, frame);
+      next.insert(keep);
+      ++merged;
+    }
+    todo = std::move(next);
+  }
+  return merged;
+}
+
+void Mapper::merge_nodes(NodeId keep, NodeId gone, FrameIndex frame) {
+  MapNode& k = nodes_[static_cast<std::size_t>(keep - 1)];
+  MapNode& g = nodes_[static_cast<std::size_t>(gone - 1)];
+  absorb(k, g, config_.fusion);
+  relabel(k);
+  hash_.erase(gone);
+  hash_.set(keep, k.box);
+  // Its own candidate-parent distributions join the survivor's.
+  std::set<NodeId> changed;
+  for (auto* posteriors : {&posteriors_, &remote_posteriors_}) {
+    const auto it = posteriors->find(gone);
+    if (it == posteriors->end()) continue;
+    const auto kt = posteriors->find(keep);
+    if (kt == posteriors->end()) (*posteriors)[keep] = std::move(it->second);
+    else kt->second.absorb_child(it->second, config_.edges);
+    posteriors->erase(gone);
+    if (posteriors == &posteriors_) changed.insert(keep);
+  }
+  // As a candidate parent of other children.
+  for (auto& [child, p] : posteriors_)
+    if (p.merge_parent(gone, keep)) changed.insert(child);
+  for (auto& [child, p] : remote_posteriors_) p.merge_parent(gone, keep);
+  // 2D containment support and the 2D-Hierarchy decisions.
+  std::map<std::pair<NodeId, NodeId>, std::int64_t> moved;
+  for (auto it = support_.begin(); it != support_.end();) {
+    if (it->first.first != gone && it->first.second != gone) {
+      ++it;
+      continue;
+    }
+    const NodeId c = it->first.first == gone ? keep : it->first.first;
+    const NodeId u = it->first.second == gone ? keep : it->first.second;
+    moved[{c, u}] += it->second;
+    it = support_.erase(it);
+  }
+  for (const auto& [key, count] : moved) support_[key] += count;
+  if (const auto it = carrier_2d_.find(gone); it != carrier_2d_.end()) {
+    carrier_2d_.try_emplace(keep, it->second);
+    carrier_2d_.erase(it);
+  }
+  for (auto& [u, c] : carrier_2d_)
+    if (c == gone) c = keep;
+  for (NodeId child : changed) snapshot_history(child, frame);
+  const NodeMerge m{gone, keep, frame};
+  merges_.push_back(m);
+  delta_.merges.push_back(m);
+  delta_.nodes.insert(keep);
+  delta_.nodes.insert(gone);
+  delta_.existence.insert(keep);
+}
+
+}  // namespace fsg

@@ -47,7 +47,7 @@ TEST(Project, DepthTestGivesTheVisiblePartToTheSmallestBox) {
 TEST(Project, RedKitchenDoorBoxIsStableBetweenNeighbouringFrames) {
   FSG_REQUIRE_SHARED(dir, "redkitchen");
   const Annotations ann = sim::read_annotations(source_path("examples/redkitchen-annotations.json"));
-  const int door = ann.index_of("door-2");
+  const int door = ann.index_of("door-1c");
   ASSERT_GE(door, 0);
   std::vector<sim::InstanceInfo> infos;
   for (const auto& b : ann.boxes) infos.push_back({b.label, b.role, b.parent.empty() ? -1 : ann.index_of(b.parent), b.kind});
@@ -66,7 +66,7 @@ TEST(Project, RedKitchenDoorBoxIsStableBetweenNeighbouringFrames) {
       return std::nullopt;
     };
     const auto da = door_detection(a), db = door_detection(b);
-    ASSERT_TRUE(da && db) << "door-2 should be seen in frames " << i << " and " << i + 1;
+    ASSERT_TRUE(da && db) << "door-1c should be seen in frames " << i << " and " << i + 1;
     // Carry frame a's door pixels into frame b.
     const Eigen::Matrix4d a_to_b = b.camera_to_world.inverse() * a.camera_to_world;
     double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
@@ -96,7 +96,7 @@ TEST(Project, WritesAValidSequenceWithGroundTruth) {
                          "' --out '" + tmp.path("rk") + "' --every 20 --overlay '" + tmp.path("o.png") +
                          "' --overlay-frame frame-000600");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, "projected 8 annotated boxes into 5 frames: " + r.out.substr(r.out.find(": ") + 2));
+  EXPECT_EQ(r.out, "projected 23 annotated boxes into 5 frames: " + r.out.substr(r.out.find(": ") + 2));
   EXPECT_EQ(run_fsg("validate '" + tmp.path("rk") + "'").exit_code, 0);
   EXPECT_FALSE(read_text(tmp.path("o.png")).empty());
   EXPECT_EQ(run_fsg("import '" + tmp.path("db") + "' '" + tmp.path("rk/gt.json") + "'").exit_code, 0);

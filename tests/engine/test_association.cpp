@@ -1,4 +1,5 @@
 #include "engine/association.h"
+#include "engine/visibility.h"
 
 #include <gtest/gtest.h>
 
@@ -120,6 +121,53 @@ TEST(Association, ProjectedBoxWithDepthTest) {
   EXPECT_FALSE(projected_box(pts, f, K, c));
   // Behind the camera: nothing.
   EXPECT_FALSE(projected_box({{0, 0, -1}, {0, 0, -1}, {0, 0, -1}}, Frame{}, K, c));
+}
+
+}  // namespace
+}  // namespace fsg
+
+namespace fsg {
+namespace {
+
+TEST(Visibility, NodeViewCountsConfirmedPointsAndTheirArea) {
+  // 10 x 10 points, 1 cm apart, on a plane 1 m in front of a 100-pixel camera
+  // (f = 100): each point stands for 1 cm^2 of surface = 1 pixel at 1 m.
+  CameraIntrinsics K;
+  K.width = K.height = 100;
+  K.fx = K.fy = 100;
+  K.cx = K.cy = 50;
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) pts.emplace_back(0.01f * i, 0.01f * j, 1.0f);
+  Frame f;
+  f.depth = DepthImage(100, 100, 1.0f);
+  AssociationConfig c;
+  NodeView v = view_node(pts, f, K, c, 0.01);
+  EXPECT_EQ(v.sampled, 100);
+  EXPECT_EQ(v.in_image, 100);
+  EXPECT_EQ(v.unoccluded, 100);
+  EXPECT_EQ(v.confirmed, 100);
+  EXPECT_DOUBLE_EQ(v.visible_fraction(), 1.0);
+  EXPECT_NEAR(v.confirmed_depth, 1.0, 1e-6);
+  // The smaller of the surface estimate (100 x 1 px) and the percentile box (about 9 x 9 px).
+  EXPECT_NEAR(v.confirmed_area, 81.0, 1e-3);
+  // Without depth the points are not hidden, but nothing confirms them.
+  f.depth = DepthImage(100, 100, 0.0f);
+  v = view_node(pts, f, K, c, 0.01);
+  EXPECT_EQ(v.unoccluded, 100);
+  EXPECT_EQ(v.confirmed, 0);
+  EXPECT_EQ(v.confirmed_area, 0.0);
+  // A surface 0.5 m in front hides them all.
+  f.depth = DepthImage(100, 100, 0.5f);
+  v = view_node(pts, f, K, c, 0.01);
+  EXPECT_EQ(v.unoccluded, 0);
+  EXPECT_FALSE(v.box);
+  // Outside the view, by the cheap box test too.
+  Frame behind;
+  behind.camera_to_world.topRightCorner<3, 1>() = Eigen::Vector3d(0, 0, 2);  // the points are behind it
+  EXPECT_FALSE(box_may_be_in_view(Box3::from_min_max({0, 0, 1}, {0.1, 0.1, 1}), behind, K));
+  EXPECT_TRUE(box_may_be_in_view(Box3::from_min_max({0, 0, 1}, {0.1, 0.1, 1}), f, K));
+  EXPECT_FALSE(box_may_be_in_view(Box3::from_min_max({5, 0, 1}, {6, 0.1, 1}), f, K));  // beyond the right side
 }
 
 }  // namespace

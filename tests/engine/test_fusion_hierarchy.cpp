@@ -103,3 +103,26 @@ TEST(Hierarchy, CabinetWithTwoDrawersAndTwoHandles) {
 
 }  // namespace
 }  // namespace fsg
+
+namespace fsg {
+namespace {
+
+TEST(NodeFusion, LabelVotesOfOneMapEntryArePooledAndAKnownLabelWins) {
+  const InteractabilityMap& map = InteractabilityMap::default_map();
+  const auto key = [&](const std::string& l) { return map.key_of(l, Role::Carrier); };
+  // "panel" (not in the map) has the most votes, but "control panel" and
+  // "oven control panel" are one entry, 1.0 + 0.9 > 1.2.
+  const std::map<std::string, double> votes = {{"panel", 1.2}, {"control panel", 0.9}, {"oven control panel", 1.0}};
+  EXPECT_EQ(choose_label(votes, key, 0.25), "oven control panel");
+  EXPECT_EQ(choose_label(votes, {}, 0.25), "panel");  // without a map: the top vote
+  // A lid seen as "cover" (unknown) more often than as "lid": the known label
+  // wins while it holds at least a quarter of the votes.
+  EXPECT_EQ(choose_label({{"cover", 2.0}, {"lid", 1.0}}, key, 0.25), "lid");
+  EXPECT_EQ(choose_label({{"cover", 4.0}, {"lid", 1.0}}, key, 0.25), "cover");
+  EXPECT_EQ(choose_label({{"door", 1.0}, {"drawer", 1.0}}, key, 0.25), "door");  // ties: alphabetical
+  EXPECT_EQ(map.key_of("kitchen drawer", Role::Carrier), "drawer");
+  EXPECT_EQ(map.key_of("cover", Role::Carrier), "");
+}
+
+}  // namespace
+}  // namespace fsg

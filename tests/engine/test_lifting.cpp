@@ -105,3 +105,32 @@ TEST(Lifting, HsvHistogramOfPureRed) {
 
 }  // namespace
 }  // namespace fsg
+
+namespace fsg {
+namespace {
+
+TEST(Lifting, ASurfaceSeenAtAGrazingAngleIsOneLayer) {
+  // A floor seen at a grazing angle: each image row 5 cm farther than the one
+  // above (more than depth_gap = 4 cm). The rows are one surface: with
+  // f = 10 and stride 1 a surface slanted 80 degrees steps z / 10 * tan(80)
+  // = 0.57 z per row, so no gap splits it; a mask on a wall 2 m behind does split.
+  Frame f;
+  f.depth = DepthImage(10, 10, 0.0f);
+  for (int y = 0; y < 10; ++y)
+    for (int x = 0; x < 10; ++x) f.depth.at(x, y) = static_cast<float>(1.0 + 0.05 * y);
+  CameraIntrinsics K;
+  K.width = K.height = 10;
+  K.fx = K.fy = 10;
+  K.cx = K.cy = 5;
+  const LiftedMask l = lift_mask(test::block(0, 0, 10, 10), f, K, LiftingConfig{});
+  ASSERT_TRUE(l.ok);
+  EXPECT_EQ(l.points.size(), 100u);
+  LiftingConfig paper;
+  paper.max_slant_degrees = 0;  // the reference's fixed 4 cm gap
+  EXPECT_EQ(lift_mask(test::block(0, 0, 10, 10), f, K, paper).points.size(), 10u);
+  for (int x = 0; x < 10; ++x) f.depth.at(x, 9) = 4.0f;  // the last row: a wall far behind
+  EXPECT_EQ(lift_mask(test::block(0, 0, 10, 10), f, K, LiftingConfig{}).points.size(), 90u);
+}
+
+}  // namespace
+}  // namespace fsg

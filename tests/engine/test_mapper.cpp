@@ -221,6 +221,59 @@ TEST(Mapper, TwoDetectionsOfOneFrameAreNeverMerged) {
   EXPECT_NE(m.tentative(drawers[0]->id), m.tentative(drawers[1]->id));
 }
 
+TEST(Mapper, ADetectionOfTwoKnownDrawersAsOneIsLeftOut) {
+  // Frames 4 and 5 report the two drawers as one detection (their masks
+  // united, as a front end that merges adjacent siblings does). Both drawers
+  // were detected apart in frames 0-3, so that detection is two things seen
+  // as one: it is neither fused (no drawer grows over the other) nor started.
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 4; t < 6; ++t) {
+    auto& ds = frames[t].detections;
+    const auto top = std::find_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d1"; });
+    const auto bottom = std::find_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d2"; });
+    ASSERT_TRUE(top != ds.end() && bottom != ds.end());
+    Detection both = *top;
+    both.id = "d1+d2";
+    both.box = top->box.cwiseMin(bottom->box);
+    both.box.tail<2>() = top->box.tail<2>().cwiseMax(bottom->box.tail<2>());
+    Mask m;
+    m.x0 = static_cast<int>(both.box[0]);
+    m.y0 = static_cast<int>(both.box[1]);
+    m.width = static_cast<int>(both.box[2]) - m.x0;
+    m.height = static_cast<int>(both.box[3]) - m.y0;
+    m.bits.assign(static_cast<std::size_t>(m.width) * m.height, 0);
+    for (int y = m.y0; y < m.y0 + m.height; ++y)
+      for (int x = m.x0; x < m.x0 + m.width; ++x)
+        m.bits[static_cast<std::size_t>(y - m.y0) * m.width + (x - m.x0)] = top->mask.contains(x, y) || bottom->mask.contains(x, y);
+    both.mask = m;
+    ds.erase(std::remove_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d1" || d.id == "d2"; }), ds.end());
+    ds.push_back(both);
+  }
+  Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  int left_out = 0;
+  for (const Frame& f : frames) left_out += m.process(f).merged_detections;
+  EXPECT_EQ(left_out, 2);
+  EXPECT_EQ(m.node_count(), scene.size());
+  const auto ids = match_gt(m, scene);
+  for (int d : {1, 2}) {
+    const MapNode* drawer = m.node(ids[static_cast<std::size_t>(d)]);
+    ASSERT_TRUE(drawer);
+    EXPECT_EQ(drawer->observations, 6);
+    EXPECT_LT(drawer->box.max.z() - drawer->box.min.z(), 0.35);  // one drawer's height, not both
+  }
+  // Without the guard the united detection fuses into one drawer, which then spans both.
+  EngineConfig off;
+  off.association.merged_guard = false;
+  Mapper u(off, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) EXPECT_EQ(u.process(f).merged_detections, 0);
+  double tallest = 0;
+  for (NodeId id = 1; id <= static_cast<NodeId>(u.id_count()); ++id)
+    if (u.node(id)->alive() && u.node(id)->label == "drawer")
+      tallest = std::max(tallest, u.node(id)->box.max.z() - u.node(id)->box.min.z());
+  EXPECT_GT(tallest, 0.6);
+}
+
 TEST(Mapper, AblationsRunOnTheSameEngine) {
   const auto scene = kitchen();
   for (Ablation a : {Ablation::AssocOpenFG, Ablation::NoGoCount, Ablation::Hierarchy2D}) {

@@ -33,6 +33,8 @@ SceneGraph rich_graph() {
     n.observation_count = 2 * i;
     n.first_frame = i;
     n.last_frame = 10 * i;
+    if (i >= 3) n.existence = i == 3 ? 0.1 / 3.0 : 0.999;  // ingested nodes; i == 3 tentative
+    n.tentative = i == 3;
     if (i == 3) {
       OrientedBox ob;
       ob.center = {1, 2, 3};
@@ -151,6 +153,12 @@ TEST(GraphJson, ErrorsNameTheFileAndThePath) {
   std::string inverted = kMinimal;
   inverted.replace(inverted.find("\"box_max\":[1,1,1]"), 17, "\"box_max\":[-1,1,1]");
   EXPECT_EQ(parse_error(inverted), "g.json: scenes[0].nodes[0]: box_min exceeds box_max");
+  std::string unlikely = kMinimal;
+  unlikely.replace(unlikely.find("\"box_max\":[1,1,1]"), 17, "\"box_max\":[1,1,1],\"existence\":1.5");
+  EXPECT_EQ(parse_error(unlikely), "g.json: scenes[0].nodes[0].existence: expected a probability in [0, 1]");
+  std::string flag = kMinimal;
+  flag.replace(flag.find("\"box_max\":[1,1,1]"), 17, "\"box_max\":[1,1,1],\"tentative\":1");
+  EXPECT_EQ(parse_error(flag), "g.json: scenes[0].nodes[0].tentative: expected true or false");
 }
 
 TEST(Exporters, DotShowsHierarchyKindsAndStatus) {

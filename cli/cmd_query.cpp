@@ -1,4 +1,4 @@
-// `fsg query DB "QUERY" [--scene S] [--format F] [--limit N]`: one FSGQL statement.
+// `fsg query DB "QUERY" [--scene S] [--format F] [--limit N] [--tentative]`: one FSGQL statement.
 #include "cli/command.h"
 #include "cli/common.h"
 #include "fsg/query.h"
@@ -10,14 +10,15 @@ namespace fsg::cli {
 
 Command query_command() {
   CommandSpec spec{"query",
-                   "DB \"QUERY\" [--scene S] [--format F | --json] [--limit N]",
+                   "DB \"QUERY\" [--scene S] [--format F | --json] [--limit N] [--tentative]",
                    "Run one query (docs/query-language.md) against DB and print the rows: an\n"
                    "aligned table, or box, markdown, csv, tsv or json with --format. A malformed\n"
                    "query, or a scene that is not in DB, exits with 1 and a message on stderr.",
                    {{"scene", "S", "scene (name or id) when the query has no `in scene`"},
                     {"format", "F", "table (default), box, markdown, csv, tsv or json"},
                     {"json", "", "same as --format json: {\"rows\": [...], \"note\": ...}"},
-                    {"limit", "N", "print at most N rows (0: none, only the count)"}},
+                    {"limit", "N", "print at most N rows (0: none, only the count)"},
+                    {"tentative", "", "let tentative nodes (unlikely to exist) answer too"}},
                    2,
                    2};
   return {spec, [](const Args& a) {
@@ -38,6 +39,7 @@ Command query_command() {
               options.scene = *scene;
             }
             options.limit = limit;
+            options.include_tentative = a.has("tentative");
             const ql::Result r = conn.execute(a.positional(1), options);
             if (!r.ok()) {
               if (mode == ql::OutputMode::Json) std::cout << ql::format_json(r);

@@ -14,12 +14,17 @@ add_library(fsg_engine STATIC
   lifting.cpp
   edge_candidates.cpp
   association.cpp
+  visibility.cpp
+  existence.cpp
+  reconcile.cpp
   simplex_solver.cpp
   edge_posterior.cpp
   node_fusion.cpp
   hierarchy.cpp
   state_codec.cpp
   mapper.cpp
+  mapper_reconcile.cpp
+  mapper_state.cpp
 )
 add_library(fsg::engine ALIAS fsg_engine)
 target_include_directories(fsg_engine PUBLIC

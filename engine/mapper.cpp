@@ -4,7 +4,7 @@
 #include "engine/edge_candidates.h"
 #include "engine/hierarchy.h"
 #include "engine/lifting.h"
-#include "engine/state_codec.h"
+#include "engine/visibility.h"
 
 #include <chrono>
 #include <cmath>
@@ -31,11 +31,6 @@ std::set<std::string> words(const std::string& label) {
   return out;
 }
 
-struct Projection {
-  std::optional<Eigen::Vector4d> box;
-  Eigen::Vector3d visible_median{Eigen::Vector3d::Zero()};
-};
-
 }  // namespace
 
 double token_label_similarity(const std::string& a, const std::string& b) {
@@ -50,6 +45,7 @@ double token_label_similarity(const std::string& a, const std::string& b) {
 Mapper::Mapper(EngineConfig config, InteractabilityMap map, CameraIntrinsics intrinsics, LabelSimilarityFn J)
     : config_(std::move(config)), map_(std::move(map)), K_(intrinsics), J_(std::move(J)) {
   if (!J_) J_ = token_label_similarity;
+  hash_ = SpatialHash(config_.reconcile.grid_cell);
 }
 
 double Mapper::similarity(const std::string& a, const std::string& b) const {
@@ -64,6 +60,33 @@ double Mapper::similarity(const std::string& a, const std::string& b) const {
 const MapNode* Mapper::node(NodeId id) const {
   if (id < 1 || id > static_cast<NodeId>(nodes_.size())) return nullptr;
   return &nodes_[static_cast<std::size_t>(id - 1)];
+}
+
+NodeId Mapper::current(NodeId id) const {
+  for (const MapNode* v = node(id); v && !v->alive(); v = node(id)) id = v->merged_into;
+  return id;
+}
+
+double Mapper::existence(NodeId id) const {
+  const MapNode* v = node(id);
+  return v ? existence_probability(v->existence_sum, config_.existence) : 0.0;
+}
+
+bool Mapper::tentative(NodeId id) const {
+  const MapNode* v = node(id);
+  return !v || !v->alive() || existence(id) < config_.existence.tentative_below;
+}
+
+void Mapper::relabel(MapNode& v) const {
+  const Role role = v.role;
+  v.label = choose_label(
+      v.label_votes, [this, role](const std::string& l) { return map_.key_of(l, role); },
+      config_.fusion.known_label_share);
+}
+
+void Mapper::touch(NodeId id) {
+  touched_.insert(id);
+  hash_.set(id, nodes_[static_cast<std::size_t>(id - 1)].box);
 }
 
 FrameReport Mapper::process(const Frame& frame) {
@@ -94,11 +117,22 @@ FrameReport Mapper::process(const Frame& frame) {
   }
   times_.lifting += seconds_since(t0);
 
-  // Node association, per role.
+  // Node association, per role. A node's view (its points projected into
+  // this frame and depth-tested) is computed once, when first needed.
   t0 = Clock::now();
+  std::map<NodeId, NodeView> views;
+  const auto view_of = [&](const MapNode& v) -> const NodeView& {
+    auto it = views.find(v.id);
+    if (it == views.end()) it = views.emplace(v.id, view_node(v.points, frame, K_, config_.association, v.voxel)).first;
+    return it->second;
+  };
   std::vector<NodeId> node_of(n, kNoNode);
   const bool openfg = config_.ablation == Ablation::AssocOpenFG;
   const AssociationConfig& ac = config_.association;
+  // Every gate passes only nodes whose box comes within tau_d <= max(tau_d_max,
+  // tau_d_floor) of the detection's points (the compared centroid lies in the
+  // node's box), so the spatial hash lists all candidates.
+  const double reach = std::max(ac.tau_d_max, ac.tau_d_floor);
   for (Role role : {Role::Object, Role::Carrier, Role::Unit}) {
     std::vector<std::size_t> rows;
     for (std::size_t i = 0; i < n; ++i)
@@ -106,12 +140,12 @@ FrameReport Mapper::process(const Frame& frame) {
     if (rows.empty()) continue;
     std::vector<NodeId> cols;
     std::map<NodeId, int> col_of;
-    std::map<NodeId, Projection> projected;  // computed lazily, once per frame
     std::vector<WeightedPair> pairs;
     for (std::size_t r = 0; r < rows.size(); ++r) {
       const std::size_t i = rows[r];
-      for (const MapNode& v : nodes_) {
-        if (v.role != role) continue;
+      for (NodeId id : hash_.near(lifted[i].box, reach)) {
+        const MapNode& v = nodes_[static_cast<std::size_t>(id - 1)];
+        if (v.role != role || !v.alive()) continue;
         double score = 0;
         if (openfg) {
           const double iou3 = iou(lifted[i].box, v.box);
@@ -124,20 +158,15 @@ FrameReport Mapper::process(const Frame& frame) {
                                                            : v.box.diagonal();
           const double tau_d = distance_gate(scale, ac);
           t.dist = (lifted[i].centroid - v.centroid).norm();
-          const bool truncated = ac.visible_centroid == VisibleCentroid::Always ||
-                                 (ac.visible_centroid == VisibleCentroid::Truncated &&
-                                  touches_border(dets[i].box, K_, ac.border_margin));
+          const bool visible = ac.visible_centroid == VisibleCentroid::Always ||
+                               (ac.visible_centroid == VisibleCentroid::Truncated &&
+                                touches_border(dets[i].box, K_, ac.border_margin));
           // A partial view's centroid can sit up to half the node's size away from μ_v.
-          if (!(t.dist < (truncated ? tau_d + 0.5 * v.box.diagonal() : tau_d))) continue;
-          auto pit = projected.find(v.id);
-          if (pit == projected.end()) {
-            Projection pr;
-            pr.box = projected_box(v.points, frame, K_, ac, &pr.visible_median);
-            pit = projected.emplace(v.id, pr).first;
-          }
-          if (!pit->second.box) continue;
-          if (truncated) t.dist = (lifted[i].centroid - pit->second.visible_median).norm();
-          t.iou = box_iou(dets[i].box, *pit->second.box);
+          if (!(t.dist < (visible ? tau_d + 0.5 * v.box.diagonal() : tau_d))) continue;
+          const NodeView& view = view_of(v);
+          if (!view.box) continue;
+          if (visible) t.dist = (lifted[i].centroid - view.visible_median).norm();
+          t.iou = box_iou(dets[i].box, *view.box);
           if (!(t.iou > 0)) continue;
           t.cos = cosine(lifted[i].histogram, v.histogram);
           t.sem = similarity(labels[i], v.label);
@@ -153,38 +182,76 @@ FrameReport Mapper::process(const Frame& frame) {
       }
     }
     const auto match = max_weight_matching(static_cast<int>(rows.size()), static_cast<int>(cols.size()), pairs);
+    const std::vector<char> merged = merged_detections(frame, rows, match, cols, lifted, role, view_of);
     for (std::size_t r = 0; r < rows.size(); ++r) {
       const std::size_t i = rows[r];
+      if (merged[r]) {
+        ++report.merged_detections;
+        continue;
+      }
       if (match[r] >= 0) {
         const NodeId id = cols[static_cast<std::size_t>(match[r])];
-        fuse(nodes_[static_cast<std::size_t>(id - 1)], labels[i], dets[i].score, lifted[i], frame.index, config_.fusion);
+        MapNode& v = nodes_[static_cast<std::size_t>(id - 1)];
+        fuse(v, labels[i], dets[i].score, lifted[i], frame.index, config_.fusion);
+        relabel(v);
         node_of[i] = id;
+        touch(id);
         ++report.matched;
       }
     }
     // New nodes after all matches of this role, in detection order.
     for (std::size_t r = 0; r < rows.size(); ++r) {
-      if (match[r] >= 0) continue;
+      if (match[r] >= 0 || merged[r]) continue;
       const std::size_t i = rows[r];
       const NodeId id = static_cast<NodeId>(nodes_.size()) + 1;
       nodes_.push_back(make_node(id, role, labels[i], dets[i].score, lifted[i], frame.index, config_.fusion));
+      relabel(nodes_.back());
       node_of[i] = id;
+      touch(id);
       ++report.created;
     }
   }
   const Eigen::Vector3d cam = frame.camera_to_world.topRightCorner<3, 1>();
+  const Eigen::Matrix4d w2c = frame.camera_to_world.inverse();
+  const double image_area = double(K_.width) * double(K_.height);
+  const ExistenceConfig& ec = config_.existence;
+  std::set<NodeId> detected;
   for (std::size_t i = 0; i < n; ++i) {
     if (node_of[i] == kNoNode) continue;
-    delta_.nodes.insert(node_of[i]);
+    MapNode& v = nodes_[static_cast<std::size_t>(node_of[i] - 1)];
+    delta_.nodes.insert(v.id);
     Observation o;
-    o.node_id = node_of[i];
+    o.node_id = v.id;
     o.frame = frame.index;
     o.box2d = dets[i].box;
     o.score = dets[i].score;
     o.camera_position = cam;
-    const Eigen::Vector3d d = nodes_[static_cast<std::size_t>(node_of[i] - 1)].centroid - cam;
+    const Eigen::Vector3d d = v.centroid - cam;
     o.view_direction = d.norm() > 0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
     delta_.observations.push_back(o);
+    // Existence: this frame detected the node (the mask's size and depth set
+    // how likely the detector was to see it).
+    const double area = double(lifted[i].sampled_pixels) * lifted[i].stride * lifted[i].stride;
+    const double depth = (w2c.topLeftCorner<3, 3>() * lifted[i].centroid + w2c.topRightCorner<3, 1>()).z();
+    set_existence(v, frame.index, detection_evidence(miss_probability(area, depth, 0.0, image_area, ec), ec));
+    detected.insert(v.id);
+    delta_.existence.insert(v.id);
+  }
+  // Existence: every other node the frame should have shown counts a miss.
+  // A node association did not project is projected here with fewer points
+  // (existence.max_points): a share and an area need fewer than a box does.
+  AssociationConfig sparse = ac;
+  sparse.projection_max_points = std::min(ac.projection_max_points, ec.max_points);
+  for (MapNode& v : nodes_) {
+    if (!v.alive() || detected.count(v.id) || !box_may_be_in_view(v.box, frame, K_)) continue;
+    const auto cached = views.find(v.id);
+    const NodeView view =
+        cached != views.end() ? cached->second : view_node(v.points, frame, K_, sparse, v.voxel);
+    if (!should_have_seen(view, ec)) continue;
+    const double p = miss_probability(view.confirmed_area, view.confirmed_depth, 1.0 - view.visible_fraction(),
+                                      image_area, ec);
+    set_existence(v, frame.index, miss_evidence(p, ec));
+    delta_.existence.insert(v.id);
   }
   times_.association += seconds_since(t0);
 
@@ -210,9 +277,7 @@ FrameReport Mapper::process(const Frame& frame) {
     EdgePosterior& p = posteriors_[f];
     p.observe_frame(pairs);
     p.update(config_.edges);
-    delta_.children.insert(f);
-    for (const auto& c : p.candidates())
-      delta_.history.push_back({f, frame.index, c.parent, c.z, c.log_odds});
+    snapshot_history(f, frame.index);
   }
   // Carrier <- unit containment in 2D: support for stage 4, and the per-frame
   // decision of the 2D-Hierarchy ablation.
@@ -236,12 +301,75 @@ FrameReport Mapper::process(const Frame& frame) {
   }
   times_.edges += seconds_since(t0);
   ++frames_processed_;
+  last_frame_ = frame.index;
+  const ReconcileConfig& rc = config_.reconcile;
+  if (rc.enabled && rc.every_frames > 0 && frames_processed_ % rc.every_frames == 0) {
+    t0 = Clock::now();
+    const std::set<NodeId> todo = std::move(touched_);
+    touched_.clear();
+    report.merged = reconcile(todo, frame.index);
+    times_.reconciliation += seconds_since(t0);
+  }
   return report;
 }
 
-bool Mapper::established(NodeId id) const {
-  const MapNode* v = node(id);
-  return v && v->observations >= config_.edges.min_node_observations;
+// A detection whose box covers the projections of two nodes of its role
+// that lie side by side in the image (projected boxes overlapping by IoU <=
+// merged_max_overlap) and were detected apart in some frame (two things the
+// front end has told apart before) is two things seen as one (adjacent
+// drawers, bottles in a row): fusing it would make one node of two, starting
+// one would add a node that is neither. It is left out of association.
+// "Covers" a node: at least merged_cover of the node's projected box lies
+// inside the detection's box, and that box is at least merged_min_share of
+// the detection's.
+std::vector<char> Mapper::merged_detections(const Frame& frame, const std::vector<std::size_t>& rows,
+                                            const std::vector<int>& match, const std::vector<NodeId>& cols,
+                                            const std::vector<LiftedMask>& lifted, Role role,
+                                            const std::function<const NodeView&(const MapNode&)>& view_of) const {
+  const AssociationConfig& ac = config_.association;
+  std::vector<char> out(rows.size(), 0);
+  if (!ac.merged_guard || config_.ablation == Ablation::AssocOpenFG) return out;
+  std::set<NodeId> matched;
+  for (int m : match)
+    if (m >= 0) matched.insert(cols[static_cast<std::size_t>(m)]);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const Detection& d = frame.detections[rows[r]];
+    const double det_area = std::max(0.0, d.box[2] - d.box[0]) * std::max(0.0, d.box[3] - d.box[1]);
+    if (!(det_area > 0)) continue;
+    const NodeId own = match[r] >= 0 ? cols[static_cast<std::size_t>(match[r])] : kNoNode;
+    std::vector<std::pair<const MapNode*, Eigen::Vector4d>> covered;  // with the projected box
+    if (own != kNoNode) {
+      const NodeView& view = view_of(*node(own));
+      if (view.box) covered.emplace_back(node(own), *view.box);
+    }
+    for (NodeId id : hash_.near(lifted[rows[r]].box, 0.0)) {
+      const MapNode& v = nodes_[static_cast<std::size_t>(id - 1)];
+      if (id == own || v.role != role || !v.alive() || matched.count(id) || tentative(id)) continue;
+      const NodeView& view = view_of(v);
+      if (!view.box) continue;
+      const Eigen::Vector4d& b = *view.box;
+      const double area = (b[2] - b[0]) * (b[3] - b[1]);
+      if (!(area >= ac.merged_min_share * det_area)) continue;
+      const double iw = std::min(b[2], d.box[2]) - std::max(b[0], d.box[0]);
+      const double ih = std::min(b[3], d.box[3]) - std::max(b[1], d.box[1]);
+      if (iw > 0 && ih > 0 && iw * ih >= ac.merged_cover * area) covered.emplace_back(&v, b);
+    }
+    // Two of them side by side in the image, known apart: two things. (Two
+    // nodes projecting onto the same pixels are more likely one thing
+    // reported twice, which existence sorts out.)
+    for (std::size_t a = 0; a < covered.size() && !out[r]; ++a)
+      for (std::size_t b = a + 1; b < covered.size() && !out[r]; ++b)
+        if (box_iou(covered[a].second, covered[b].second) <= ac.merged_max_overlap &&
+            share_a_frame(covered[a].first->frames, covered[b].first->frames))
+          out[r] = 1;
+  }
+  return out;
+}
+
+void Mapper::snapshot_history(NodeId child, FrameIndex frame) {
+  delta_.children.insert(child);
+  for (const auto& c : posteriors_.at(child).candidates())
+    delta_.history.push_back({child, frame, c.parent, c.z, c.log_odds});
 }
 
 std::vector<NodeId> Mapper::fine_nodes() const {
@@ -257,16 +385,23 @@ std::vector<NodeId> Mapper::fine_nodes() const {
   return out;
 }
 
+std::optional<EdgeDecision> Mapper::decide(const EdgePosterior& p) const {
+  const bool by_count = config_.ablation == Ablation::NoGoCount;
+  const auto established = [this](NodeId id) { return !tentative(id); };
+  if (auto d = p.decide(config_.edges, by_count, established)) return d;
+  return p.decide(config_.edges, by_count, [this](NodeId id) {
+    const MapNode* v = node(id);
+    return v && v->alive();
+  });
+}
+
 std::vector<Edge> Mapper::edges(bool shaped) const {
   std::vector<Edge> out;
-  const bool by_count = config_.ablation == Ablation::NoGoCount;
-  const auto eligible = [this](NodeId id) { return established(id); };
   std::map<NodeId, std::size_t> edge_of;
   std::vector<HierarchyInput> fine;
   std::map<NodeId, const MapNode*> objects;
   for (const auto& [f, p] : posteriors_) {
-    if (!established(f)) continue;
-    const auto d = p.decide(config_.edges, by_count, eligible);
+    const auto d = decide(p);
     if (!d) continue;
     const MapNode* child = node(f);
     Edge e;
@@ -280,7 +415,8 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
     e.status = d->provisional ? EdgeStatus::Provisional : EdgeStatus::Confirmed;
     edge_of[f] = out.size();
     out.push_back(e);
-    fine.push_back({child, d->parent});
+    // A tentative carrier takes no units in stage 4 (it keeps its own edge).
+    if (child->role != Role::Carrier || !tentative(f)) fine.push_back({child, d->parent});
     objects[d->parent] = node(d->parent);
   }
   if (!shaped) {
@@ -291,7 +427,7 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
   if (config_.ablation == Ablation::Hierarchy2D) {
     for (const auto& [u, c] : carrier_2d_) {
       const auto it = edge_of.find(u);
-      if (it == edge_of.end() || !established(c)) continue;
+      if (it == edge_of.end() || tentative(c)) continue;
       out[it->second].parent_id = c;
       out[it->second].relation = map_.relation(node(u)->label, Role::Carrier);
     }
@@ -309,10 +445,8 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
 }
 
 void Mapper::append_remote_edges(std::vector<Edge>& out) const {
-  const auto eligible = [this](NodeId id) { return established(id); };
   for (const auto& [f, p] : remote_posteriors_) {
-    if (!established(f)) continue;
-    const auto d = p.decide(config_.edges, config_.ablation == Ablation::NoGoCount, eligible);
+    const auto d = decide(p);
     if (!d) continue;
     Edge e;
     e.child_id = f;
@@ -351,22 +485,28 @@ std::vector<Candidate> Mapper::candidates(NodeId child) const {
   return out;
 }
 
+Node Mapper::describe(const MapNode& v) const {
+  Node nd;
+  nd.id = v.id;
+  nd.role = v.role;
+  nd.label = v.label;
+  nd.score = v.score();
+  nd.centroid = v.centroid;
+  nd.box = v.box;
+  nd.point_count = static_cast<std::int64_t>(v.points.size());
+  nd.observation_count = v.observations;
+  nd.first_frame = v.first_frame;
+  nd.last_frame = v.last_frame;
+  nd.status = v.alive() ? NodeStatus::Active : NodeStatus::Retired;
+  nd.existence = existence(v.id);
+  nd.tentative = tentative(v.id);
+  return nd;
+}
+
 SceneGraph Mapper::graph(bool with_geometry, bool shaped) const {
   SceneGraph g;
   for (const MapNode& v : nodes_) {
-    Node nd;
-    nd.id = v.id;
-    nd.role = v.role;
-    nd.label = v.label;
-    nd.score = v.score();
-    nd.centroid = v.centroid;
-    nd.box = v.box;
-    nd.point_count = static_cast<std::int64_t>(v.points.size());
-    nd.observation_count = v.observations;
-    nd.first_frame = v.first_frame;
-    nd.last_frame = v.last_frame;
-    nd.status = established(v.id) ? NodeStatus::Active : NodeStatus::Retired;
-    g.nodes.push_back(nd);
+    g.nodes.push_back(describe(v));
     if (with_geometry) {
       PointCloud pc;
       pc.xyz = v.points;
@@ -386,177 +526,6 @@ MapperDelta Mapper::take_delta() {
   MapperDelta d;
   std::swap(d, delta_);
   return d;
-}
-
-// ---- state snapshot (resume) ----
-
-namespace {
-constexpr std::uint32_t kStateMagic = 0x46534745;  // "FSGE"
-constexpr std::uint32_t kStateVersion = 2;  // 2: top-1 counts, remote posteriors
-
-void write_posteriors(StateWriter& w, const std::map<NodeId, EdgePosterior>& posteriors) {
-  w.u64(posteriors.size());
-  for (const auto& [f, p] : posteriors) {
-    w.i64(f);
-    w.u64(p.candidates().size());
-    for (const auto& c : p.candidates()) {
-      w.i64(c.parent);
-      w.f64(c.log_odds);
-      w.i64(c.observations);
-      w.i64(c.top1);
-      w.f64(c.z);
-      w.f64(c.log_z);
-    }
-  }
-}
-
-std::map<NodeId, EdgePosterior> read_posteriors(StateReader& r) {
-  std::map<NodeId, EdgePosterior> out;
-  const std::uint64_t n = r.count(16);
-  for (std::uint64_t i = 0; i < n; ++i) {
-    EdgePosterior& p = out[r.i64()];
-    const std::uint64_t nc = r.count(48);
-    for (std::uint64_t k = 0; k < nc; ++k) {
-      CandidateState c;
-      c.parent = r.i64();
-      c.log_odds = r.f64();
-      c.observations = r.i64();
-      c.top1 = r.i64();
-      c.z = r.f64();
-      c.log_z = r.f64();
-      p.mutable_candidates().push_back(c);
-    }
-  }
-  return out;
-}
-}  // namespace
-
-std::vector<std::uint8_t> Mapper::save_state(bool with_points) const {
-  StateWriter w;
-  w.u32(kStateMagic);
-  w.u32(kStateVersion);
-  w.u32(with_points ? 1 : 0);
-  w.i64(frames_processed_);
-  w.u64(nodes_.size());
-  for (const MapNode& v : nodes_) {
-    w.i64(v.id);
-    w.i64(static_cast<std::int64_t>(v.role));
-    w.u64(v.label_votes.size());
-    for (const auto& [l, s] : v.label_votes) {
-      w.str(l);
-      w.f64(s);
-    }
-    w.str(v.label);
-    w.f64(v.score_sum);
-    if (with_points) {
-      w.u64(v.points.size());
-      for (const auto& p : v.points) {
-        w.f32(p.x());
-        w.f32(p.y());
-        w.f32(p.z());
-      }
-      w.u64(v.colors.size());
-      for (const auto& c : v.colors) w.bytes(c.data(), 3);
-    }
-    w.f64(v.voxel);
-    for (int a = 0; a < 3; ++a) w.f64(v.centroid[a]);
-    for (int a = 0; a < 3; ++a) w.f64(v.box.min[a]);
-    for (int a = 0; a < 3; ++a) w.f64(v.box.max[a]);
-    w.u64(v.histogram.size());
-    for (float h : v.histogram) w.f32(h);
-    w.i64(v.observations);
-    w.i64(v.first_frame);
-    w.i64(v.last_frame);
-  }
-  write_posteriors(w, posteriors_);
-  write_posteriors(w, remote_posteriors_);
-  w.u64(support_.size());
-  for (const auto& [k, v] : support_) {
-    w.i64(k.first);
-    w.i64(k.second);
-    w.i64(v);
-  }
-  w.u64(carrier_2d_.size());
-  for (const auto& [u, c] : carrier_2d_) {
-    w.i64(u);
-    w.i64(c);
-  }
-  return w.take();
-}
-
-void Mapper::load_state(const std::vector<std::uint8_t>& bytes, const std::function<PointCloud(NodeId)>& points) {
-  StateReader r(bytes, "engine state");
-  if (r.u32() != kStateMagic) throw std::invalid_argument("engine state: not an fsg engine snapshot");
-  if (r.u32() != kStateVersion)
-    throw std::invalid_argument("engine state: snapshot from another fsg version (start the ingest again from the first frame)");
-  const bool with_points = r.u32() != 0;
-  if (!with_points && !points) throw std::invalid_argument("engine state: snapshot without points needs a point source");
-  Mapper fresh(config_, map_, K_, J_);
-  fresh.frames_processed_ = r.i64();
-  const std::uint64_t nn = r.count(64);
-  for (std::uint64_t i = 0; i < nn; ++i) {
-    MapNode v;
-    v.id = r.i64();
-    if (v.id != static_cast<NodeId>(i + 1)) throw std::invalid_argument("engine state: node ids out of order");
-    const auto role = r.i64();
-    if (role < 0 || role > 2) throw std::invalid_argument("engine state: bad role");
-    v.role = static_cast<Role>(role);
-    const std::uint64_t nv = r.count(16);
-    for (std::uint64_t k = 0; k < nv; ++k) {
-      std::string l = r.str();
-      v.label_votes[l] = r.f64();
-    }
-    v.label = r.str();
-    v.score_sum = r.f64();
-    if (with_points) {
-      const std::uint64_t np = r.count(12);
-      v.points.resize(np);
-      for (auto& p : v.points) {
-        p.x() = r.f32();
-        p.y() = r.f32();
-        p.z() = r.f32();
-      }
-      const std::uint64_t nc = r.count(3);
-      v.colors.resize(nc);
-      for (auto& c : v.colors) r.bytes(c.data(), 3);
-    } else {
-      PointCloud pc = points(v.id);
-      v.points = std::move(pc.xyz);
-      v.colors.assign(pc.rgb.begin(), pc.rgb.end());
-    }
-    v.voxel = r.f64();
-    for (int a = 0; a < 3; ++a) v.centroid[a] = r.f64();
-    for (int a = 0; a < 3; ++a) v.box.min[a] = r.f64();
-    for (int a = 0; a < 3; ++a) v.box.max[a] = r.f64();
-    const std::uint64_t nh = r.count(4);
-    v.histogram.resize(nh);
-    for (float& h : v.histogram) h = r.f32();
-    v.observations = r.i64();
-    v.first_frame = r.i64();
-    v.last_frame = r.i64();
-    v.reindex();
-    fresh.nodes_.push_back(std::move(v));
-  }
-  fresh.posteriors_ = read_posteriors(r);
-  fresh.remote_posteriors_ = read_posteriors(r);
-  const std::uint64_t ns = r.count(24);
-  for (std::uint64_t i = 0; i < ns; ++i) {
-    const NodeId c = r.i64(), u = r.i64();
-    fresh.support_[{c, u}] = r.i64();
-  }
-  const std::uint64_t n2 = r.count(16);
-  for (std::uint64_t i = 0; i < n2; ++i) {
-    const NodeId u = r.i64();
-    fresh.carrier_2d_[u] = r.i64();
-  }
-  r.finish();
-  nodes_ = std::move(fresh.nodes_);
-  posteriors_ = std::move(fresh.posteriors_);
-  remote_posteriors_ = std::move(fresh.remote_posteriors_);
-  support_ = std::move(fresh.support_);
-  carrier_2d_ = std::move(fresh.carrier_2d_);
-  frames_processed_ = fresh.frames_processed_;
-  delta_ = MapperDelta{};
 }
 
 }  // namespace fsg

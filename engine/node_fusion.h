@@ -6,9 +6,11 @@
 #pragma once
 
 #include "engine/config.h"
+#include "engine/existence.h"
 #include "engine/frame.h"
 #include "engine/lifting.h"
 
+#include <functional>
 #include <map>
 #include <string>
 #include <unordered_set>
@@ -31,7 +33,12 @@ struct MapNode {
   std::int64_t observations{0};
   FrameIndex first_frame{kNoFrame};
   FrameIndex last_frame{kNoFrame};
+  std::vector<FrameIndex> frames;  // frames it was matched in, increasing
+  ExistenceEvidence existence;     // per frame: detected (+) or should have been seen (-)
+  double existence_sum{0.0};       // the sum of `existence` (kept by set_existence and absorb)
+  NodeId merged_into{kNoNode};     // reconciliation moved it into this node
 
+  bool alive() const { return merged_into == kNoNode; }
   double score() const { return observations > 0 ? score_sum / double(observations) : 0.0; }
   // Rebuilds the voxel index after loading points (resume).
   void reindex();
@@ -39,11 +46,29 @@ struct MapNode {
   std::unordered_set<std::uint64_t> voxel_keys;
 };
 
+// Sets the existence evidence of one frame (replacing that frame's), keeping existence_sum.
+void set_existence(MapNode& node, FrameIndex frame, double evidence);
+
 // Starts a node from a lifted detection.
 MapNode make_node(NodeId id, Role role, const std::string& label, double score, const LiftedMask& lifted,
                   FrameIndex frame, const FusionConfig& config);
 // Fuses a matched detection into the node.
 void fuse(MapNode& node, const std::string& label, double score, const LiftedMask& lifted, FrameIndex frame,
           const FusionConfig& config);
+// The node's label from its score-weighted votes: votes of labels with the
+// same key (`key`, e.g. the interactability map's entry: "oven control
+// panel" and "control panel") are pooled; the best pooled group whose key is
+// not empty wins when it holds at least `known_share` of all votes (a label
+// the map can reason about), else the best group; within the group, the most
+// voted label (ties: alphabetical). Without `key` every label is its own group.
+std::string choose_label(const std::map<std::string, double>& votes,
+                         const std::function<std::string(const std::string&)>& key, double known_share);
+
+// Reconciliation: moves everything `other` holds into `survivor` — points
+// (re-voxelised at the survivor's voxel, then capped), label votes and score
+// sums (added), observation counts and frames (united), the histogram
+// (weighted by observations), existence evidence (merge_evidence) — and
+// marks `other` merged into it (its points are released).
+void absorb(MapNode& survivor, MapNode& other, const FusionConfig& config);
 
 }  // namespace fsg

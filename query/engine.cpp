@@ -139,6 +139,7 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
     scene = all.front();
   }
   SceneContext& ctx = context(*scene);
+  ctx.include_tentative = options.include_tentative;
   if (st.kind == ast::StatementKind::Show) return finish(show(st, ctx), ctx, options);
   if (st.kind == ast::StatementKind::Path) return finish(path(st, ctx), ctx, options);
 

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -60,7 +61,12 @@ struct Column {
   const char* name;
   bool in_table;  // shown by the aligned table (and box, markdown); CSV/TSV show every column
   std::string (*cell)(const Row&);
+  // When set, the aligned table shows the column only for results it holds for.
+  bool (*in_table_if)(const Result&) = nullptr;
 };
+bool some_row_has_existence(const Result& r) {
+  return std::any_of(r.rows().begin(), r.rows().end(), [](const Row& x) { return x.existence.has_value(); });
+}
 const std::vector<Column>& result_columns() {
   static const std::vector<Column> all = {
       {"id", true, [](const Row& r) { return std::to_string(r.id); }},
@@ -72,7 +78,10 @@ const std::vector<Column>& result_columns() {
       {"box_max", false, [](const Row& r) { return vec_cell(r.box_max); }},
       {"score", false, [](const Row& r) { return fixed(r.score); }},
       {"conf", true, [](const Row& r) { return fixed(r.confidence); }},
+      {"exist", true, [](const Row& r) { return r.existence ? fixed(*r.existence) : std::string("-"); },
+       some_row_has_existence},
       {"view_dependent", false, [](const Row& r) { return std::string(r.view_dependent ? "true" : "false"); }},
+      {"tentative", false, [](const Row& r) { return std::string(r.tentative ? "true" : "false"); }},
       {"approach_front", false, [](const Row& r) { return vec_cell(r.approach.front); }},
       {"approach_source", false, [](const Row& r) { return r.approach.source; }},
       {"path", true,
@@ -99,14 +108,16 @@ TextTable result_table(const Result& r, bool all_fields) {
     t.rows = {{std::to_string(r.count())}};
     return t;
   }
+  std::vector<const Column*> shown;
   for (const Column& c : result_columns())
-    if (all_fields || c.in_table) t.columns.push_back(c.name);
+    if (all_fields || (c.in_table && (!c.in_table_if || c.in_table_if(r)))) shown.push_back(&c);
+  for (const Column* c : shown) t.columns.push_back(c->name);
   for (const Row& row : r.rows()) {
     std::vector<std::string> cells;
-    for (const Column& c : result_columns())
-      if (all_fields || c.in_table) cells.push_back(c.cell(row));
-    // The aligned table marks view-dependent rows after the path instead of a column.
+    for (const Column* c : shown) cells.push_back(c->cell(row));
+    // The aligned table marks view-dependent and tentative rows after the path instead of columns.
     if (!all_fields && row.view_dependent) cells.back() += "  (reference view)";
+    if (!all_fields && row.tentative) cells.back() += "  (tentative)";
     t.rows.push_back(std::move(cells));
   }
   return t;
@@ -156,6 +167,8 @@ std::string format_json(const Result& r) {
                          {"score", row.score},
                          {"confidence", row.confidence},
                          {"view_dependent", row.view_dependent},
+                         {"existence", row.existence ? nlohmann::json(*row.existence) : nlohmann::json(nullptr)},
+                         {"tentative", row.tentative},
                          {"approach", frame_json(row.approach)},
                          {"path", path}};
     // In the world frame the box is no longer axis-aligned: the exact one too.
@@ -186,6 +199,7 @@ std::string format_compact(const Result& r) {
     for (const Row& row : r.rows()) {
       o << node_name(row.id, row.external_id, true) << " " << row.label << " [" << row.role << "] conf=" << fixed(row.confidence);
       if (row.view_dependent) o << " view";
+      if (row.tentative) o << " tentative";
       if (row.path.size() > 1) o << " path: " << path_text(row, true, false);
       o << "\n";
     }

@@ -37,7 +37,9 @@ nlohmann::json node_json(const Node& n) {
           {"observation_count", n.observation_count},
           {"first_frame", n.first_frame},
           {"last_frame", n.last_frame},
-          {"status", to_string(n.status)}};
+          {"status", to_string(n.status)},
+          {"existence", n.existence ? nlohmann::json(*n.existence) : nlohmann::json(nullptr)},
+          {"tentative", n.tentative}};
 }
 
 nlohmann::json edge_json(const Edge& e) {

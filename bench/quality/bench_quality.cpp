@@ -82,16 +82,17 @@ std::vector<Variant> variants(const EngineConfig& base) {
   v[2].config.ablation = Ablation::NoGoCount;
   v[3].name = "2D-Hierarchy";
   v[3].config.ablation = Ablation::Hierarchy2D;
-  // The project's options (docs/ingest.md): distance to the node's points
-  // visible in the frame; τ_d from the larger of node and detection; node support.
-  v[4].name = "full+visible";
-  v[4].config.association.visible_centroid = VisibleCentroid::Always;
-  v[5].name = "full+vis+size";
-  v[5].config.association.visible_centroid = VisibleCentroid::Always;
-  v[5].config.association.gate_uses_detection_size = true;
-  // Nodes seen in fewer than 3 frames retired (edges.min_node_observations).
-  v[6].name = "full+min-obs-3";
-  v[6].config.edges.min_node_observations = 3;
+  // The project's extensions switched off one at a time (docs/method.md):
+  // the paper's centroid gate instead of the node's visible part; no
+  // reconciliation; and the paper's graph (neither, nothing tentative).
+  v[4].name = "-visible";
+  v[4].config.association.visible_centroid = VisibleCentroid::Never;
+  v[5].name = "-reconcile";
+  v[5].config.reconcile.enabled = false;
+  v[6].name = "paper";
+  v[6].config.association.visible_centroid = VisibleCentroid::Never;
+  v[6].config.reconcile.enabled = false;
+  v[6].config.existence.tentative_below = 0;
   return v;
 }
 
@@ -101,23 +102,33 @@ void print_misses(const Sequence& s, const SceneGraph& predicted, const eval::Ev
   std::map<NodeId, NodeId> match(r.node_matches.begin(), r.node_matches.end());
   std::map<NodeId, std::vector<NodeId>> parents;
   for (const Edge& e : predicted.edges) parents[e.child_id].push_back(e.parent_id);
-  for (const Edge& e : s.truth.edges) {
+  for (std::size_t t = 0; t < s.truth.edges.size(); ++t) {
+    const Edge& e = s.truth.edges[t];
     const Node* child = s.truth.find_node(e.child_id);
     const Node* parent = s.truth.find_node(e.parent_id);
     const auto mc = match.find(e.child_id);
     const auto mp = match.find(e.parent_id);
+    const bool triplet_hit = t < r.triplet_hits.size() && r.triplet_hits[t];
     std::string why;
     if (mc == match.end()) why = "child not matched";
     else if (mp == match.end()) why = "parent not matched";
     else {
       const std::vector<NodeId>& ps = parents[mc->second];
-      if (std::find(ps.begin(), ps.end(), mp->second) != ps.end()) continue;
-      const Node* got = ps.empty() ? nullptr : predicted.find_node(ps.front());
-      why = "predicted parent: " + (got ? got->label + " (" + to_string(got->role) + ")" : std::string("none"));
+      if (std::find(ps.begin(), ps.end(), mp->second) != ps.end()) {
+        if (triplet_hit) continue;
+        why = "matched";
+      } else {
+        const Node* got = ps.empty() ? nullptr : predicted.find_node(ps.front());
+        why = "predicted parent: " +
+              (got ? "#" + std::to_string(got->id) + " " + got->label + " (" + to_string(got->role) + ")"
+                   : std::string("none"));
+      }
+      why += " [#" + std::to_string(mc->second) + " <- #" + std::to_string(mp->second) + "]";
     }
-    std::printf("    %-12s %s %lld <- %s %lld (%s): %s\n", s.name.c_str(), parent ? parent->label.c_str() : "?",
-                static_cast<long long>(e.parent_id), child ? child->label.c_str() : "?",
-                static_cast<long long>(e.child_id), to_string(e.kind), why.c_str());
+    std::printf("    %-12s %s %lld <- %s %lld (%s): %s; triplet %s\n", s.name.c_str(),
+                parent ? parent->label.c_str() : "?", static_cast<long long>(e.parent_id),
+                child ? child->label.c_str() : "?", static_cast<long long>(e.child_id), to_string(e.kind),
+                why.c_str(), triplet_hit ? "hit" : "MISSED");
   }
 }
 
@@ -133,14 +144,16 @@ std::string pct(const eval::Recall& r) {
 int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
     std::fprintf(stderr,
-                 "usage: bench_quality SUITE_DIR [--config FILE] [--misses]\n"
+                 "usage: bench_quality SUITE_DIR [--config FILE] [--misses] [--variant NAME]...\n"
                  "(make SUITE_DIR with scripts/make-bench-suite.sh)\n");
     return 2;
   }
   bool misses = false;
   std::string config_file;
+  std::vector<std::string> only;
   for (int i = 2; i < argc; ++i) {
     if (std::strcmp(argv[i], "--misses") == 0) misses = true;
+    else if (std::strcmp(argv[i], "--variant") == 0 && i + 1 < argc) only.push_back(argv[++i]);
     else if (std::strcmp(argv[i], "--config") == 0 && i + 1 < argc) config_file = argv[++i];
     else {
       std::fprintf(stderr, "bench_quality: unknown argument '%s'\n", argv[i]);
@@ -159,19 +172,27 @@ int main(int argc, char** argv) {
     fs::create_directories(tmp);
     const LabelSimilarity& labels = LabelSimilarity::shared();
     std::printf("bench_quality: %zu sequences from %s; labels: %s\n", suite.size(), argv[1], labels.name().c_str());
-    std::printf("\n%-14s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5s %5s %7s | %s\n", "method", "O", "C", "U",
-                "tabletop", "overall", "hier.", "tabletop", "overall", "false", "w.par", "matched",
-                "ingest frames/s (vs full)");
-    std::printf("---------------+-------------------------------------------+--------------------------+---------------------+"
-                "--------------------\n");
+    std::printf("\n%-14s | %5s %7s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5s %5s %4s | %s\n", "method", "prec.",
+                "matched", "O", "C", "U", "tabletop", "overall", "hier.", "tabletop", "overall", "false", "w.par",
+                "tent", "ingest frames/s (vs full)");
+    std::printf("---------------+---------------+-------------------------------------------+--------------------------+"
+                "-----------------+--------------------\n");
     double full_fps = 0;
+    const auto line = [](const std::string& name, const eval::EvalReport& t, const std::string& speed) {
+      std::printf("%-14s | %5.1f %7s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5zu %4.0f%% %4zu | %s\n", name.c_str(),
+                  t.node_precision(), pct(t.matched_triplets).c_str(), pct(t.objects).c_str(), pct(t.carriers).c_str(),
+                  pct(t.units).c_str(), pct(t.tabletop_nodes).c_str(), pct(t.nodes_overall).c_str(),
+                  pct(t.hierarchical).c_str(), pct(t.tabletop_triplets).c_str(), pct(t.triplets_overall).c_str(),
+                  t.false_nodes, 100 * t.wrong_parent_rate(), t.tentative_nodes, speed.c_str());
+    };
     for (const Variant& v : variants(base)) {
+      if (!only.empty() && std::find(only.begin(), only.end(), v.name) == only.end()) continue;
       const fs::path db = tmp / "quality.db";
       fs::remove(db);
       fs::remove(tmp / "quality.db-wal");
       fs::remove(tmp / "quality.db-shm");
       Store store = Store::open(db.string(), OpenOptions{OpenOptions::Mode::Create});
-      eval::EvalReport total;
+      eval::EvalReport total, with_tentative;
       std::size_t frames = 0;
       double seconds = 0;
       if (misses) std::printf("  %s misses:\n", v.name.c_str());
@@ -184,26 +205,31 @@ int main(int argc, char** argv) {
         frames += sum.frames_processed;
         seconds += sum.seconds;
         const SceneGraph predicted = store.read_scene_graph(sum.scene_id, false);
-        const eval::EvalReport r = eval::evaluate(predicted, s.truth, labels);
+        eval::EvalSettings settings;
+        const eval::EvalReport r = eval::evaluate(predicted, s.truth, labels, settings);
         if (misses) print_misses(s, predicted, r);
         eval::accumulate(total, r);
+        settings.include_tentative = true;
+        eval::accumulate(with_tentative, eval::evaluate(predicted, s.truth, labels, settings));
       }
       const double fps = double(frames) / seconds;
       if (v.name == "full") full_fps = fps;
-      std::printf("%-14s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5zu %4.0f%% %7s | %6.1f (%.2fx)\n", v.name.c_str(),
-                  pct(total.objects).c_str(), pct(total.carriers).c_str(), pct(total.units).c_str(),
-                  pct(total.tabletop_nodes).c_str(), pct(total.nodes_overall).c_str(), pct(total.hierarchical).c_str(),
-                  pct(total.tabletop_triplets).c_str(), pct(total.triplets_overall).c_str(), total.false_nodes,
-                  100 * total.wrong_parent_rate(), pct(total.matched_triplets).c_str(), fps, fps / full_fps);
-      if (v.name == "full")
+      char speed[64];
+      std::snprintf(speed, sizeof speed, "%6.1f (%.2fx)", fps, full_fps > 0 ? fps / full_fps : 1.0);
+      line(v.name, total, speed);
+      if (v.name == "full") {
+        line("  +tentative", with_tentative, "");
         std::printf("%-14s | ground truth: %zu nodes, %zu triplets (%zu hierarchical, %zu tabletop); %zu frames\n", "",
                     total.nodes_overall.total, total.triplets_overall.total, total.hierarchical.total,
                     total.tabletop_triplets.total, frames);
+      }
       std::fflush(stdout);
     }
     fs::remove_all(tmp);
-    std::printf("\nfalse: predicted nodes matched to no ground-truth node; w.par: matched units under the wrong parent;\n"
-                "matched: %% of GT edges whose matched child hangs under the matched parent (a duplicate never helps).\n"
+    std::printf("\nprec.: node precision, 1 - false / predicted nodes; matched: %% of GT edges whose matched child hangs\n"
+                "under the matched parent (a duplicate never helps); then the paper's node and triplet recalls.\n"
+                "false: predicted nodes matched to no ground-truth node; w.par: matched units under the wrong parent;\n"
+                "tent: tentative nodes, left out of the predictions as queries leave them out (+tentative: kept).\n"
                 "Ingest frames/s: whole `fsg ingest` (PNG decoding, engine, store) at the suite's 320x240.\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_quality: %s\n", e.what());

@@ -76,12 +76,16 @@ std::vector<char> tabletop_flags(const SceneGraph& g, double tabletop_extent) {
 
 EvalReport evaluate(const SceneGraph& predicted, const SceneGraph& gt, const LabelSimilarity& labels,
                     const EvalSettings& s) {
-  // Retired nodes are not predictions (queries skip them too); their edges go with them.
+  // Retired (merged) nodes are not predictions, nor are tentative ones unless
+  // asked for (queries skip them too); their edges go with them.
   SceneGraph pred;
-  for (const Node& n : predicted.nodes)
-    if (n.status == NodeStatus::Active) pred.nodes.push_back(n);
-  pred.edges = predicted.edges;
   EvalReport rep;
+  for (const Node& n : predicted.nodes) {
+    if (n.status != NodeStatus::Active) continue;
+    rep.tentative_nodes += n.tentative;
+    if (!n.tentative || s.include_tentative) pred.nodes.push_back(n);
+  }
+  pred.edges = predicted.edges;
   rep.label_similarity = labels.name();
   rep.relation_similarity = kRelationSimilarityName;
   rep.predicted_nodes = pred.nodes.size();
@@ -98,13 +102,17 @@ EvalReport evaluate(const SceneGraph& predicted, const SceneGraph& gt, const Lab
   for (std::size_t g = 0; g < gt.nodes.size(); ++g)
     for (std::size_t p = 0; p < pred.nodes.size(); ++p) iou_gp[g][p] = iou(gt.nodes[g].box, pred.nodes[p].box);
 
-  // Nodes: one-to-one, most hits first, then the largest total IoU. A hit
-  // weighs more than any sum of IoUs (each <= 1), which makes the order strict.
+  // Nodes: one-to-one, most hits first, then the most pairs of the same role
+  // (the protocol does not look at roles; among matchings with as many hits,
+  // a knob goes to the knob node rather than to the lid around it), then the
+  // largest total IoU. A hit weighs more than any sum of role terms, and a
+  // role term more than any sum of IoUs (each <= 1), so the order is strict.
   const double big = static_cast<double>(std::max(gt.nodes.size(), pred.nodes.size())) + 1.0;
   std::vector<std::vector<double>> w(gt.nodes.size(), std::vector<double>(pred.nodes.size(), 0.0));
   for (std::size_t g = 0; g < gt.nodes.size(); ++g)
     for (std::size_t p = 0; p < pred.nodes.size(); ++p)
-      if (iou_gp[g][p] > 0 && node_hits.hit(pred.nodes[p].label, gt.nodes[g].label)) w[g][p] = big + iou_gp[g][p];
+      if (iou_gp[g][p] > 0 && node_hits.hit(pred.nodes[p].label, gt.nodes[g].label))
+        w[g][p] = big * big + (gt.nodes[g].role == pred.nodes[p].role ? big : 0.0) + iou_gp[g][p];
   const std::vector<int> match = max_weight_assignment(w);
   const std::vector<char> tabletop = tabletop_flags(gt, s.tabletop_extent);
   std::vector<int> pred_matched_to(pred.nodes.size(), -1);
@@ -167,11 +175,13 @@ EvalReport evaluate(const SceneGraph& predicted, const SceneGraph& gt, const Lab
     }
   }
   const std::vector<int> tmatch = max_weight_assignment(tw);
+  rep.triplet_hits.assign(gt.edges.size(), 0);
   for (std::size_t t = 0; t < gt.edges.size(); ++t) {
     const Edge& ge = gt.edges[t];
     const auto gc = gt_idx.find(ge.child_id), gp = gt_idx.find(ge.parent_id);
     if (gc == gt_idx.end() || gp == gt_idx.end()) continue;
     const bool hit = tmatch[t] >= 0;
+    rep.triplet_hits[t] = hit;
     const Node& child = gt.nodes[gc->second];
     const Node& parent = gt.nodes[gp->second];
     bool hierarchical = false;
@@ -196,6 +206,7 @@ void accumulate(EvalReport& total, const EvalReport& scene) {
   }
   total.predicted_nodes += scene.predicted_nodes;
   total.false_nodes += scene.false_nodes;
+  total.tentative_nodes += scene.tentative_nodes;
   total.predicted_triplets += scene.predicted_triplets;
   total.matched_units += scene.matched_units;
   total.wrong_parent_units += scene.wrong_parent_units;

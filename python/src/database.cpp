@@ -109,16 +109,19 @@ void register_database(pyb::module_& m) {
           "The scenes of the store (list of Scene).")
       .def(
           "query",
-          [](Database& db, const std::string& text, const pyb::object& scene, std::optional<std::size_t> limit) {
+          [](Database& db, const std::string& text, const pyb::object& scene, std::optional<std::size_t> limit,
+             bool tentative) {
             ql::QueryOptions o;
             o.scene = scene_arg(scene);
             o.limit = limit;  // None: every row; 0: none
+            o.include_tentative = tentative;
             return db.with_engine([&](ql::Engine& e) { return std::make_shared<ql::Result>(e.run(text, o)); });
           },
-          arg("text"), arg("scene") = pyb::none(), arg("limit") = pyb::none(),
+          arg("text"), arg("scene") = pyb::none(), arg("limit") = pyb::none(), arg("tentative") = false,
           "Runs one FSGQL statement (find, count, explain, show, path; docs/query-language.md) and returns a "
           "Result whose rows have the fields of `fsg query --json`. scene: name or id, used when the "
           "statement has no `in scene`. limit: at most this many rows (Result.count keeps the total). "
+          "tentative: also answer nodes whose existence is still below threshold (`fsg query --tentative`). "
           "Raises QueryError (with the caret text) or DatabaseError. The GIL is released while it runs.")
       .def(
           "node",

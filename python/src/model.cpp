@@ -122,7 +122,11 @@ void register_model(pyb::module_& m) {
       .def_property_readonly("first_frame", [](const NodeHandle& n) { return n.node.first_frame; }, "-1: none.")
       .def_property_readonly("last_frame", [](const NodeHandle& n) { return n.node.last_frame; }, "-1: none.")
       .def_property_readonly("status", [](const NodeHandle& n) { return to_string(n.node.status); },
-                             "'active' or 'retired'.")
+                             "'active', or 'retired' (merged into another node by reconciliation).")
+      .def_property_readonly("existence", [](const NodeHandle& n) { return n.node.existence; },
+                             "P(the node exists); None for imported graphs.")
+      .def_property_readonly("tentative", [](const NodeHandle& n) { return n.node.tentative; },
+                             "Existence still below its threshold: queries leave it out unless asked.")
       .def_property_readonly("points", [](NodeHandle& n) { return points_array(n.points()); },
                              "Fused points, (N, 3) float32, world metres (a copy; loaded once).")
       .def_property_readonly("colors", [](NodeHandle& n) { return colors_array(n.points()); },

@@ -96,6 +96,10 @@ void register_results(pyb::module_& m) {
       .def_readonly("box_max", &Row::box_max, "(3,) float64.")
       .def_readonly("score", &Row::score, "The node's detection score.")
       .def_readonly("confidence", &Row::confidence, "Product of the path's edge posteriors x the label-match scores.")
+      .def_readonly("existence", &Row::existence,
+                    "P(the node exists) from ingest's existence belief; None for imported graphs.")
+      .def_readonly("tentative", &Row::tentative,
+                    "Existence not yet above its threshold (only in results asked with tentative=True).")
       .def_readonly("view_dependent", &Row::view_dependent, "An ordinal was taken in the scene's reference view.")
       .def_readonly("approach", &Row::approach,
                     "NodeFrame: how to come at the node (a grasp approaches along -approach.front), with its source.")

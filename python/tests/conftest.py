@@ -33,8 +33,8 @@ def cli_error(command, *args):
     return p.stderr[len(prefix):].rstrip("\n")
 
 
-def cli_json(db, query, scene=None, limit=None):
-    args = ["query", db, query, "--json"]
+def cli_json(db, query, scene=None, limit=None, tentative=False):
+    args = ["query", db, query, "--json"] + (["--tentative"] if tentative else [])
     if scene is not None:
         args += ["--scene", scene]
     if limit is not None:

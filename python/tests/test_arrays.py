@@ -65,11 +65,14 @@ def test_node_points_and_colours_equal_the_export(db, exported):
         pts, cols = node.points, node.colors
         assert pts.dtype == np.float32 and pts.ndim == 2 and pts.shape[1] == 3
         assert cols.dtype == np.uint8 and cols.shape == pts.shape
-        assert pts.shape[0] == node.point_count > 0
+        assert pts.shape[0] == node.point_count
+        # Reconciliation hands a merged node's points to the survivor.
+        assert (node.point_count > 0) == (node.status == "active"), node
         expected = nodes[node.id]
         assert (node.label, node.role, node.external_id) == (expected["label"], expected["role"], expected["external_id"])
-        np.testing.assert_array_equal(pts, np.asarray(expected["points"]["xyz"], np.float32).reshape(-1, 3))
-        np.testing.assert_array_equal(cols, np.asarray(expected["points"]["rgb"], np.uint8).reshape(-1, 3))
+        points = expected.get("points", {"xyz": [], "rgb": []})  # the export leaves out retired nodes' points
+        np.testing.assert_array_equal(pts, np.asarray(points["xyz"], np.float32).reshape(-1, 3))
+        np.testing.assert_array_equal(cols, np.asarray(points["rgb"], np.uint8).reshape(-1, 3))
         np.testing.assert_array_equal(node.centroid, expected["centroid"])
         seen += 1
     assert seen == len(nodes) > 40

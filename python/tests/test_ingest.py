@@ -157,7 +157,7 @@ def test_resume_continues_to_the_same_graph(tmp_path, cli_export):
 
 
 def test_config_and_ablation_as_the_cli_takes_them(tmp_path):
-    config = {"edges": {"min_node_observations": 2}}
+    config = {"hierarchy": {"min_score": 0.5}}
     config_file = tmp_path / "config.json"
     config_file.write_text(json.dumps(config))
     cli_db = tmp_path / "cli.fsg"

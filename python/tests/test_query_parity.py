@@ -35,10 +35,10 @@ def assert_same(expected, actual, where):
         assert actual == expected, f"{where}: {actual!r} != {expected!r}"
 
 
-def assert_parity(db_path, query, scene=None, limit=None):
-    expected = cli_json(db_path, query, scene=scene, limit=limit)
+def assert_parity(db_path, query, scene=None, limit=None, tentative=False):
+    expected = cli_json(db_path, query, scene=scene, limit=limit, tentative=tentative)
     with fsg.open(str(db_path)) as db:
-        result = db.query(query, scene=scene, limit=limit)
+        result = db.query(query, scene=scene, limit=limit, tentative=tentative)
     assert_same(expected, result, f"{query!r}")
     if "text" not in expected:
         assert result.text is None
@@ -71,6 +71,15 @@ def test_bundled_kitchen_graph(kitchen_graph_db, query):
 def test_limit_keeps_the_count(kitchen_graph_db):
     expected = assert_parity(kitchen_graph_db, "handle <<- *", limit=3)
     assert len(expected["rows"]) == 3 and expected["count"] > 3
+
+
+def test_ingested_rows_carry_existence_and_tentative_as_asked(cli_ingested_db):
+    # An ingest stores existence beliefs; tentative nodes answer only when asked.
+    default = assert_parity(cli_ingested_db, "*")
+    everything = assert_parity(cli_ingested_db, "*", tentative=True)
+    assert all(isinstance(r["existence"], float) and not r["tentative"] for r in default["rows"])
+    tentative = [r for r in everything["rows"] if r["tentative"]]
+    assert tentative and len(everything["rows"]) == len(default["rows"]) + len(tentative)
 
 
 def test_the_rule_exercises_every_row_key(kitchen_graph_db):

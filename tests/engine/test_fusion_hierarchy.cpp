@@ -73,19 +73,20 @@ TEST(Hierarchy, CabinetWithTwoDrawersAndTwoHandles) {
   // Every fine node's chosen parent is the cabinet (stage 3's output).
   const std::vector<HierarchyInput> fine = {{&top, 1}, {&bottom, 1}, {&h_top, 1}, {&h_bottom, 1}};
   const std::map<NodeId, const MapNode*> objects = {{1, &cabinet}};
-  const std::map<std::pair<NodeId, NodeId>, std::int64_t> support = {{{2, 4}, 2}};  // top drawer held h_top in 2 of 4 frames
+  const std::map<std::pair<NodeId, NodeId>, std::int64_t> support = {{{2, 4}, 3}};  // top drawer held h_top in 3 of 4 frames
   HierarchyConfig reference;  // the reference's argmax, no minimum score
   reference.min_score = 0;
   const auto choices = shape_hierarchy(fine, objects, support, InteractabilityMap::default_map(), reference);
   ASSERT_EQ(choices.size(), 2u);
   EXPECT_EQ(choices[0].unit, 4);
   EXPECT_EQ(choices[0].carrier, 2);
-  EXPECT_NEAR(choices[0].score, 0.3 + 0.3 * std::exp(-1.0) + 0.4 * 0.5, 1e-6);
+  EXPECT_NEAR(choices[0].score, 0.3 + 0.3 * std::exp(-1.0) + 0.4 * 0.75, 1e-6);
   EXPECT_EQ(choices[1].unit, 5);
   EXPECT_EQ(choices[1].carrier, 3);
   EXPECT_NEAR(choices[1].score, 0.3 + 0.3 * std::exp(-1.0), 1e-6);
-  // The default minimum score 0.5: the bottom handle, 3 cm off its drawer with
-  // no 2D support (0.41), stays on the cabinet; the top one (0.61) moves.
+  // The default minimum score 0.65 asks for 2D support: the bottom handle, 3
+  // cm off its drawer with none (0.41), stays on the cabinet; the top one
+  // (0.71) moves. With support in 2 of 4 frames (0.61) it would stay too.
   const auto strict = shape_hierarchy(fine, objects, support, InteractabilityMap::default_map(), HierarchyConfig{});
   ASSERT_EQ(strict.size(), 1u);
   EXPECT_EQ(strict[0].unit, 4);
@@ -98,6 +99,29 @@ TEST(Hierarchy, CabinetWithTwoDrawersAndTwoHandles) {
   const MapNode jar = make_node(8, Role::Object, "jar", 0.9, cloud(face(0, 0.8, 0, 0.8, 0.01, 0.02)), 0, fc);
   const MapNode lid = make_node(9, Role::Carrier, "drawer", 0.9, cloud(face(0.05, 0.75, 0.45, 0.75, 0.0)), 0, fc);
   EXPECT_TRUE(shape_hierarchy({{&lid, 8}, {&cap, 8}}, {{8, &jar}}, {}, InteractabilityMap::default_map(), HierarchyConfig{}).empty());
+}
+
+}  // namespace
+}  // namespace fsg
+
+namespace fsg {
+namespace {
+
+TEST(NodeFusion, LabelVotesOfOneMapEntryArePooledAndAKnownLabelWins) {
+  const InteractabilityMap& map = InteractabilityMap::default_map();
+  const auto key = [&](const std::string& l) { return map.key_of(l, Role::Carrier); };
+  // "panel" (not in the map) has the most votes, but "control panel" and
+  // "oven control panel" are one entry, 1.0 + 0.9 > 1.2.
+  const std::map<std::string, double> votes = {{"panel", 1.2}, {"control panel", 0.9}, {"oven control panel", 1.0}};
+  EXPECT_EQ(choose_label(votes, key, 0.25), "oven control panel");
+  EXPECT_EQ(choose_label(votes, {}, 0.25), "panel");  // without a map: the top vote
+  // A lid seen as "cover" (unknown) more often than as "lid": the known label
+  // wins while it holds at least a quarter of the votes.
+  EXPECT_EQ(choose_label({{"cover", 2.0}, {"lid", 1.0}}, key, 0.25), "lid");
+  EXPECT_EQ(choose_label({{"cover", 4.0}, {"lid", 1.0}}, key, 0.25), "cover");
+  EXPECT_EQ(choose_label({{"door", 1.0}, {"drawer", 1.0}}, key, 0.25), "door");  // ties: alphabetical
+  EXPECT_EQ(map.key_of("kitchen drawer", Role::Carrier), "drawer");
+  EXPECT_EQ(map.key_of("cover", Role::Carrier), "");
 }
 
 }  // namespace

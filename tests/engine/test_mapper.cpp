@@ -25,7 +25,8 @@ std::vector<Frame> sequence(const std::vector<SceneBox>& scene, int frames) {
 }
 
 // For each GT box, the node of its label and role whose centroid lies within
-// 5 cm of the box (only the front faces are seen), nearest to the box centre.
+// 5 cm of the box (only the front faces are seen), nearest to the box centre;
+// nodes merged into others are not in the graph.
 std::vector<NodeId> match_gt(const Mapper& m, const std::vector<SceneBox>& scene) {
   std::vector<NodeId> out;
   const SceneGraph g = m.graph(false, true);
@@ -33,7 +34,7 @@ std::vector<NodeId> match_gt(const Mapper& m, const std::vector<SceneBox>& scene
     NodeId best = kNoNode;
     double bd = 1e9;
     for (const Node& n : g.nodes) {
-      if (n.role != b.role || n.label != b.label) continue;
+      if (n.role != b.role || n.label != b.label || n.status != NodeStatus::Active) continue;
       if (box_gap(b.box, Box3::from_min_max(n.centroid, n.centroid)) > 0.05) continue;
       const double d = (n.centroid - b.box.center()).norm();
       if (d < bd) { bd = d; best = n.id; }
@@ -88,36 +89,189 @@ TEST(Mapper, AFrontEndRoleTheMapRulesOutIsReplacedByTheMapsRole) {
   }
 }
 
-TEST(Mapper, NodesBelowTheObservationFloorAreRetiredAndLeftOutOfTheEdges) {
-  // The bottle and its cap are seen only in the last two frames.
+TEST(Mapper, NodesTheFramesShowButTheDetectorMissesBecomeTentative) {
+  // The bottle is detected in the first two frames only, although every
+  // frame shows it: each later frame is evidence against it (existence), so
+  // it ends tentative; everything detected in every frame is certain.
   const auto scene = kitchen();
   std::vector<Frame> frames = sequence(scene, 8);
-  for (std::size_t t = 0; t + 2 < frames.size(); ++t) {
+  for (std::size_t t = 2; t < frames.size(); ++t) {
     auto& ds = frames[t].detections;
-    ds.erase(std::remove_if(ds.begin(), ds.end(), [](const Detection& d) { return d.label == "bottle" || d.label == "cap"; }),
-             ds.end());
+    ds.erase(std::remove_if(ds.begin(), ds.end(), [](const Detection& d) { return d.label == "bottle"; }), ds.end());
   }
   EngineConfig c;
-  c.edges.min_node_observations = 3;
   Mapper m(c, InteractabilityMap::default_map(), camera());
   for (const Frame& f : frames) m.process(f);
   const SceneGraph g = m.graph(false, true);
+  ASSERT_EQ(g.nodes.size(), scene.size());
   std::map<NodeId, const Node*> by_id;
   for (const Node& n : g.nodes) by_id[n.id] = &n;
   for (const Node& n : g.nodes) {
-    const bool late = n.label == "bottle" || n.label == "cap";
-    EXPECT_EQ(n.observation_count < 3, late) << n.label;
-    EXPECT_EQ(n.status, late ? NodeStatus::Retired : NodeStatus::Active) << n.label;
+    const bool missed = n.label == "bottle";
+    ASSERT_TRUE(n.existence) << n.label;
+    EXPECT_EQ(n.tentative, missed) << n.label << " P(exists) " << *n.existence;
+    if (missed) EXPECT_LT(*n.existence, 0.01) << n.label;
+    else EXPECT_GT(*n.existence, 0.999) << n.label;
+    EXPECT_EQ(n.status, NodeStatus::Active);
   }
-  EXPECT_EQ(g.edges.size(), 4u);  // the cabinet's; the cap <- bottle edge needs both established
-  for (const Edge& e : g.edges) {
-    EXPECT_EQ(by_id.at(e.child_id)->status, NodeStatus::Active);
-    EXPECT_EQ(by_id.at(e.parent_id)->status, NodeStatus::Active);
-  }
-  c.edges.min_node_observations = 1;  // the paper's default keeps them
+  // The cap keeps its edge to the tentative bottle (its only candidate), so a
+  // query that asks for tentative nodes still finds the hierarchy.
+  EXPECT_EQ(g.edges.size(), 5u);
+  for (const Edge& e : g.edges)
+    EXPECT_EQ(by_id.at(e.parent_id)->tentative, by_id.at(e.child_id)->label == "cap") << by_id.at(e.child_id)->label;
+  // With the threshold at 0 nothing is tentative (the paper's graph).
+  c.existence.tentative_below = 0;
   Mapper all(c, InteractabilityMap::default_map(), camera());
   for (const Frame& f : frames) all.process(f);
-  EXPECT_EQ(all.edges(true).size(), 5u);
+  for (const Node& n : all.graph(false, true).nodes) EXPECT_FALSE(n.tentative) << n.label;
+}
+
+// The top drawer (detection d1) seen as its right 55% in frames 4-7, as if
+// something in front cut its mask: no gate takes that slice for the drawer
+// (its centroid is 16 cm from the drawer's), so a duplicate starts.
+std::vector<Frame> with_cut_drawer(const std::vector<SceneBox>& scene) {
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 4; t < frames.size(); ++t)
+    for (Detection& d : frames[t].detections)
+      if (d.id == "d1") test::crop_columns(d, 0.45, 1.0);
+  return frames;
+}
+
+TEST(Mapper, ReconciliationMergesTheSliceIntoItsDrawerAndMovesItsEvidence) {
+  const auto scene = kitchen();
+  const auto frames = with_cut_drawer(scene);
+  EngineConfig off;
+  off.reconcile.enabled = false;
+  Mapper split(off, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) split.process(f);
+  ASSERT_EQ(split.node_count(), scene.size() + 1);  // the slice is a second top drawer
+  EXPECT_EQ(split.reconcile_all(), 0);
+
+  Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  int merged = 0;
+  for (const Frame& f : frames) merged += m.process(f).merged;
+  // The pass after frame 4 (every 5 frames) merged the slice of frame 4 into
+  // the drawer of frames 0-3; frame 5's slice started again (the gate still
+  // fails), took frames 6 and 7, and the final pass merged it too.
+  EXPECT_EQ(merged, 1);
+  ASSERT_EQ(m.merges().size(), 1u);
+  EXPECT_EQ(m.merges()[0].frame, 4);
+  EXPECT_EQ(m.reconcile_all(), 1);
+  EXPECT_EQ(m.reconcile_all(), 0);
+  ASSERT_EQ(m.merges().size(), 2u);
+  EXPECT_EQ(m.merges()[0].survivor_id, m.merges()[1].survivor_id);
+  EXPECT_EQ(m.merges()[1].frame, 7);
+  const NodeMerge mg = m.merges()[1];
+  EXPECT_EQ(m.node(mg.old_id)->frames, (std::vector<FrameIndex>{5, 6, 7}));
+  EXPECT_EQ(m.node_count(), scene.size());
+  EXPECT_EQ(m.id_count(), scene.size() + 2);
+  const MapNode* slice = m.node(mg.old_id);
+  const MapNode* drawer = m.node(mg.survivor_id);
+  EXPECT_FALSE(slice->alive());
+  EXPECT_EQ(slice->merged_into, drawer->id);
+  EXPECT_EQ(m.current(mg.old_id), drawer->id);
+  EXPECT_EQ(drawer->label, "drawer");
+  EXPECT_EQ(drawer->observations, 8);
+  EXPECT_EQ(drawer->frames, (std::vector<FrameIndex>{0, 1, 2, 3, 4, 5, 6, 7}));
+  // Its candidate-parent distribution is one, with the evidence of all 8 frames.
+  const auto cands = m.candidates(drawer->id);
+  EXPECT_TRUE(m.candidates(slice->id).empty());
+  std::int64_t pair_frames = 0;
+  for (const Candidate& c : cands)
+    if (c.parent_id != kNoNode) pair_frames += c.observations;
+  EXPECT_EQ(pair_frames, 8);
+  // The same graph as the split one otherwise: the top handle under the drawer.
+  const auto ids = match_gt(m, scene);
+  EXPECT_EQ(ids[1], drawer->id);
+  std::map<NodeId, NodeId> parent;
+  for (const Edge& e : m.edges(true)) parent[e.child_id] = e.parent_id;
+  EXPECT_EQ(parent[ids[3]], drawer->id);
+  EXPECT_EQ(parent[drawer->id], ids[0]);
+  EXPECT_FALSE(parent.count(slice->id));
+  // The delta carries the merge for the store.
+  const MapperDelta d = m.take_delta();
+  EXPECT_EQ(d.merges, m.merges());
+}
+
+TEST(Mapper, TwoDetectionsOfOneFrameAreNeverMerged) {
+  // In frames 0 and 1 the front end reports the top drawer twice (the same
+  // mask): two nodes, matched in the same frames, are two things to the
+  // engine however alike. Only one is detected afterwards, so the other ends
+  // tentative instead.
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 0; t < 2; ++t) {
+    Detection copy;
+    for (const Detection& d : frames[t].detections)
+      if (d.id == "d1") copy = d;
+    copy.id = "d1-again";
+    frames[t].detections.push_back(copy);
+  }
+  Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) m.process(f);
+  EXPECT_EQ(m.reconcile_all(), 0);
+  EXPECT_TRUE(m.merges().empty());
+  std::vector<const MapNode*> drawers;
+  for (NodeId id = 1; id <= static_cast<NodeId>(m.id_count()); ++id)
+    if (m.node(id)->label == "drawer" && m.node(id)->centroid.z() > 0.4) drawers.push_back(m.node(id));
+  ASSERT_EQ(drawers.size(), 2u);
+  const auto e = merge_evidence(*drawers[0], *drawers[1], token_label_similarity, EngineConfig{}.reconcile);
+  EXPECT_TRUE(e.covisible);
+  EXPECT_FALSE(e.merge);
+  EXPECT_NE(m.tentative(drawers[0]->id), m.tentative(drawers[1]->id));
+}
+
+TEST(Mapper, ADetectionOfTwoKnownDrawersAsOneIsLeftOut) {
+  // Frames 4 and 5 report the two drawers as one detection (their masks
+  // united, as a front end that merges adjacent siblings does). Both drawers
+  // were detected apart in frames 0-3, so that detection is two things seen
+  // as one: it is neither fused (no drawer grows over the other) nor started.
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 4; t < 6; ++t) {
+    auto& ds = frames[t].detections;
+    const auto top = std::find_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d1"; });
+    const auto bottom = std::find_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d2"; });
+    ASSERT_TRUE(top != ds.end() && bottom != ds.end());
+    Detection both = *top;
+    both.id = "d1+d2";
+    both.box = top->box.cwiseMin(bottom->box);
+    both.box.tail<2>() = top->box.tail<2>().cwiseMax(bottom->box.tail<2>());
+    Mask m;
+    m.x0 = static_cast<int>(both.box[0]);
+    m.y0 = static_cast<int>(both.box[1]);
+    m.width = static_cast<int>(both.box[2]) - m.x0;
+    m.height = static_cast<int>(both.box[3]) - m.y0;
+    m.bits.assign(static_cast<std::size_t>(m.width) * m.height, 0);
+    for (int y = m.y0; y < m.y0 + m.height; ++y)
+      for (int x = m.x0; x < m.x0 + m.width; ++x)
+        m.bits[static_cast<std::size_t>(y - m.y0) * m.width + (x - m.x0)] = top->mask.contains(x, y) || bottom->mask.contains(x, y);
+    both.mask = m;
+    ds.erase(std::remove_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d1" || d.id == "d2"; }), ds.end());
+    ds.push_back(both);
+  }
+  Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  int left_out = 0;
+  for (const Frame& f : frames) left_out += m.process(f).merged_detections;
+  EXPECT_EQ(left_out, 2);
+  EXPECT_EQ(m.node_count(), scene.size());
+  const auto ids = match_gt(m, scene);
+  for (int d : {1, 2}) {
+    const MapNode* drawer = m.node(ids[static_cast<std::size_t>(d)]);
+    ASSERT_TRUE(drawer);
+    EXPECT_EQ(drawer->observations, 6);
+    EXPECT_LT(drawer->box.max.z() - drawer->box.min.z(), 0.35);  // one drawer's height, not both
+  }
+  // Without the guard the united detection fuses into one drawer, which then spans both.
+  EngineConfig off;
+  off.association.merged_guard = false;
+  Mapper u(off, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) EXPECT_EQ(u.process(f).merged_detections, 0);
+  double tallest = 0;
+  for (NodeId id = 1; id <= static_cast<NodeId>(u.id_count()); ++id)
+    if (u.node(id)->alive() && u.node(id)->label == "drawer")
+      tallest = std::max(tallest, u.node(id)->box.max.z() - u.node(id)->box.min.z());
+  EXPECT_GT(tallest, 0.6);
 }
 
 TEST(Mapper, AblationsRunOnTheSameEngine) {

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -101,12 +102,17 @@ TEST_F(WebEndpoints, GraphHasEveryNodeBoxAndEdgePosterior) {
   ASSERT_EQ(g["nodes"].size(), nodes.size());
   ASSERT_EQ(g["edges"].size(), edges.size());
   ASSERT_GT(edges.size(), 10u);
+  // Ingest stores existence beliefs, and reconciliation leaves retired rows behind.
+  EXPECT_TRUE(std::any_of(nodes.begin(), nodes.end(), [](const Node& n) { return n.existence.has_value(); }));
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const nlohmann::json& n = g["nodes"][i];
     EXPECT_EQ(n["id"], nodes[i].id);
     EXPECT_EQ(n["label"], nodes[i].label);
     EXPECT_EQ(n["role"], to_string(nodes[i].role));
-    EXPECT_EQ(n["status"], "active");
+    EXPECT_EQ(n["status"], to_string(nodes[i].status));
+    EXPECT_EQ(n["tentative"], nodes[i].tentative);
+    if (nodes[i].existence) EXPECT_EQ(n["existence"], *nodes[i].existence);
+    else EXPECT_TRUE(n["existence"].is_null());
     EXPECT_EQ(n["box"]["min"][2], nodes[i].box.min.z());
     EXPECT_EQ(n["box"]["max"][0], nodes[i].box.max.x());
     EXPECT_EQ(n["observation_count"], nodes[i].observation_count);

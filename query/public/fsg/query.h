@@ -76,9 +76,13 @@ struct Row {
   double confidence{0.0};  // product of the path's edge posteriors x the label-match scores
   bool view_dependent{false};  // an ordinal was taken in the scene's reference view
   NodeFrame approach;      // how to come at the node (a grasp approaches along -approach.front)
+  // P(exists) of the node (ingested scenes; empty when the store has none,
+  // e.g. imported graphs) and whether it is tentative: below the ingest's
+  // threshold. Tentative nodes answer only queries that ask for them
+  // (QueryOptions::include_tentative, or an `existence` filter on the term).
+  std::optional<double> existence;
+  bool tentative{false};
   std::vector<PathStep> path;
-  // Not here yet: the node's existence probability (stored by the engine's
-  // node-existence work; until then a row cannot say how sure the node is).
 };
 
 enum class StatementKind { Find, Count, Explain, Show, Path };
@@ -122,6 +126,7 @@ struct QueryOptions {
   std::optional<std::string> scene;  // used when the statement has no `in scene`
   std::optional<std::size_t> limit;  // keep at most this many rows (0: none); unset: all rows
   GeometryFrame frame{GeometryFrame::Scene};  // World: rows' centroid, box and approach frame in the world frame
+  bool include_tentative{false};     // let tentative nodes match every term
 };
 
 class FSG_QUERY_API Connection {

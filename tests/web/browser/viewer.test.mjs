@@ -68,9 +68,8 @@ const fsgFailure = (...args) => {
 const sortNum = (a) => [...a].map(Number).sort((x, y) => x - y);
 const sameList = (a, b) => JSON.stringify(sortNum(a)) === JSON.stringify(sortNum(b));
 
-// Nodes seen fewer than 3 times are retired: the example then has faded nodes.
-const config = path.join(tmp, 'config.json');
-fs.writeFileSync(config, JSON.stringify({ edges: { min_node_observations: 3 } }));
+// A default ingest of the example leaves tentative nodes and retired (merged)
+// duplicates: the page draws both faded.
 fsg('init', db);
 
 // ---- the server: a free port, and a fast poll so the test sees each batch ----
@@ -121,7 +120,7 @@ try {
 
   // ---- 1. live refresh while an ingest commits one frame at a time ----
   const seq = path.join(sourceDir, 'examples', 'kitchen-sequence');
-  const ingest = spawn(fsgBin, ['ingest', db, seq, '--batch', '1', '--quiet', '--config', config], { stdio: 'inherit' });
+  const ingest = spawn(fsgBin, ['ingest', db, seq, '--batch', '1', '--quiet'], { stdio: 'inherit' });
   const ingestCode = await new Promise((resolve) => ingest.on('exit', resolve));
   check(ingestCode === 0, 'fsg ingest of the bundled example exited 0');
   const stats = JSON.parse(fsg('stats', db, '--json'));
@@ -226,10 +225,10 @@ try {
   // ---- 5. tentative / retired nodes: faded, and hidden by the toggle ----
   const faded = await page.evaluate(() => {
     const v = window.fsgViewer.view;
-    const ids = [...v.nodes.values()].filter((e) => e.node.status !== 'active').map((e) => e.node.id);
+    const ids = [...v.nodes.values()].filter((e) => e.node.status !== 'active' || e.node.tentative).map((e) => e.node.id);
     return { ids, faded: ids.filter((id) => v.nodes.get(id).box.material.opacity < 0.5 && v.nodes.get(id).box.visible).length };
   });
-  check(faded.ids.length > 0 && faded.faded === faded.ids.length, `${faded.ids.length} retired nodes are drawn faded`);
+  check(faded.ids.length > 0 && faded.faded === faded.ids.length, `${faded.ids.length} tentative or retired nodes are drawn faded`);
   await page.click('#show-unconfirmed');
   const hidden = await page.evaluate((ids) => ids.filter((id) => !window.fsgViewer.view.nodes.get(id).box.visible).length, faded.ids);
   check(hidden === faded.ids.length, 'unticking "tentative / retired" hides them');

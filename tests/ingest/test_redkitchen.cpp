@@ -4,7 +4,7 @@
 // the table, a mug and a cup): `handle <- door <- cabinet` answers each
 // annotated handle exactly once, under its own door, and nothing else; and in
 // the gravity-aligned scene frame `cup on table` / `mug on table` answer the
-// cup and the mug standing on the table (the world of this sequence is tilted:
+// cup and the mug standing on the table, one row each (the world of this sequence is tilted:
 // its up is about 115 degrees from +z).
 #include "tests/test_support.h"
 #include "storage/interchange/graph_json.h"
@@ -165,18 +165,13 @@ TEST(IngestRedKitchen, CupAndMugStandOnTheTableInTheGravityAlignedFrame) {
   for (const auto& [query, want, other] : {std::tuple<std::string, std::string, std::string>{"cup on table", "cup", "mug"},
                                            {"mug on table", "mug", "cup"}}) {
     const auto ids = row_ids(db, query);
-    ASSERT_FALSE(ids.empty()) << query;
-    // Every row is the real object (the engine still splits fragments of it into
-    // nodes of their own, which issue 10 removes), never the other one.
-    std::int64_t most_seen = 0;
-    for (NodeId id : ids) {
-      const Node n = node(id);
-      EXPECT_TRUE(inside(n, box(want), scene, 0.02)) << query << ": row #" << id << " " << n.label << " at "
-                                                      << n.centroid.transpose() << " is not the real " << want;
-      EXPECT_FALSE(inside(n, box(other), scene, 0.02)) << query << ": row #" << id << " is the " << other;
-      most_seen = std::max(most_seen, n.observation_count);
-    }
-    EXPECT_GE(most_seen, 30) << query << ": the object's own node (seen in most frames) is among the rows";
+    // One row: the real object, in one node (reconciliation folds its fragments).
+    ASSERT_EQ(ids.size(), 1u) << query;
+    const Node n = node(ids[0]);
+    EXPECT_TRUE(inside(n, box(want), scene, 0.02)) << query << ": row #" << n.id << " " << n.label << " at "
+                                                    << n.centroid.transpose() << " is not the real " << want;
+    EXPECT_FALSE(inside(n, box(other), scene, 0.02)) << query << ": row #" << n.id << " is the " << other;
+    EXPECT_GE(n.observation_count, 30) << query << ": the answer is the object's own node, seen in most frames";
   }
 
   // The same scene in the sequence's tilted world frame (as ingest stored it

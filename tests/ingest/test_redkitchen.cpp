@@ -97,8 +97,9 @@ TEST(IngestRedKitchen, EachHandleIsAnsweredOnceUnderItsOwnDoor) {
     EXPECT_EQ(own->id, h->parent) << h->id << " hangs under a door nearest to " << own->id;
     EXPECT_FALSE(row["tentative"].get<bool>());
   }
-  for (const auto& b : boxes)
+  for (const auto& b : boxes) {
     if (b.label == "handle") EXPECT_EQ(answered[b.id], 1) << b.id;
+  }
   // The scored view agrees: every annotated node is found and every
   // annotated edge holds between the matched nodes.
   const auto e = nlohmann::json::parse(test::fsg_out("eval " + dir.path("g.fsg") + " --gt " + dir.path("seq/gt.json") + " --json"));

@@ -98,7 +98,9 @@ TEST(IngestRedKitchen, EachHandleIsAnsweredOnceUnderItsOwnDoor) {
     EXPECT_FALSE(row["tentative"].get<bool>());
   }
   for (const auto& b : boxes) {
-    if (b.label == "handle") EXPECT_EQ(answered[b.id], 1) << b.id;
+    if (b.label == "handle") {
+      EXPECT_EQ(answered[b.id], 1) << b.id;
+    }
   }
   // The scored view agrees: every annotated node is found and every
   // annotated edge holds between the matched nodes.

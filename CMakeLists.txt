@@ -13,6 +13,19 @@ endif()
 
 option(FSG_BUILD_TESTS "Build the test suite" ON)
 option(FSG_BUILD_BENCH "Build the benchmarks" ON)
+# The sanitizer build (scripts/sanitize-build.sh): clang++ with
+# FSG_SANITIZE=address,undefined builds every target instrumented, and
+# FSG_FUZZ adds libFuzzer coverage and the fuzz/ targets.
+set(FSG_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+option(FSG_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only)" OFF)
+if(FSG_SANITIZE)
+  # Any report aborts the process: a test or a fuzz run then fails by exit status.
+  add_compile_options(-fsanitize=${FSG_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${FSG_SANITIZE})
+endif()
+if(FSG_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # ---- third-party dependencies (Debian packages; see scripts/install-deps.sh) ----
 find_package(SQLite3 REQUIRED)
@@ -20,6 +33,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Threads REQUIRED)
+# PNG and JPEG are decoded with libpng / libjpeg directly (errors captured, never printed).
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 
 # Debian ships OpenCV's module packages without OpenCVConfig.cmake (that comes
 # with the big libopencv-dev meta package), so locate the three modules we use.
@@ -40,6 +56,7 @@ target_compile_options(fsg_warnings INTERFACE -Wall -Wextra -Wpedantic)
 set(FSG_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with real test data")
 
 # Data flows one way: ingest (readers) -> engine -> storage; query -> storage.
+add_subdirectory(io)
 add_subdirectory(engine)
 add_subdirectory(storage)
 add_subdirectory(grammar)
@@ -54,4 +71,7 @@ if(FSG_BUILD_TESTS)
 endif()
 if(FSG_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FSG_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -16,7 +16,7 @@ add_library(fsg_cli STATIC
 )
 target_link_libraries(fsg_cli
   PUBLIC fsg_storage fsg_labels nlohmann_json::nlohmann_json
-  PRIVATE fsg_ingest fsg_warnings fsg_sim fsg_pipeline fsg_eval)
+  PRIVATE fsg_io fsg_ingest fsg_warnings fsg_sim fsg_pipeline fsg_eval)
 
 add_executable(fsg main.cpp)
 target_link_libraries(fsg PRIVATE fsg_cli fsg_warnings)

@@ -4,32 +4,33 @@
 #include "storage/interchange/graph_json.h"
 #include "storage/interchange/scenefun3d.h"
 
-#include <nlohmann/json.hpp>
+#include "io/file.h"
+#include "io/json_reader.h"
 
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 namespace fsg::cli {
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FormatError("cannot read '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+std::string read_input(const std::string& path) {
+  try {
+    return io::read_file(path);
+  } catch (const io::InputError& e) {
+    throw FormatError(e.what());
+  }
 }
 
 // Sniffs the format from the document itself when --format is not given.
 std::string detect_format(const std::string& text, const std::string& path) {
   try {
-    const auto j = nlohmann::json::parse(text);
-    if (j.is_object() && j.value("format", "") == kGraphFormatName) return "fsg";
-    if (j.is_object() && j.contains("node_list")) return "scenefun3d";
-  } catch (const nlohmann::json::parse_error& e) {
-    throw FormatError(path + ": not valid JSON: " + e.what());
+    const io::Document doc = io::Document::parse(text, path);
+    const io::Value root = doc.root();
+    if (root.is_object() && root.has("format") && root.at("format").is_string() &&
+        root.at("format").text() == kGraphFormatName)
+      return "fsg";
+    if (root.is_object() && root.has("node_list")) return "scenefun3d";
+  } catch (const io::InputError& e) {
+    throw FormatError(e.what());
   }
   throw FormatError(path + ": cannot tell its format (neither an fsg-graph nor a SceneFun3D scene); use --format");
 }
@@ -59,18 +60,30 @@ Command import_command() {
                    SIZE_MAX};
   return {spec, [](const Args& a) {
             std::vector<SceneGraph> graphs;
+            std::vector<std::string> origin;  // per graph: "FILE: JSON path of its name"
             for (std::size_t i = 1; i < a.positionals().size(); ++i) {
               const std::string& path = a.positional(i);
-              const std::string text = read_file(path);
-              const std::string format = a.value_or("format", detect_format(text, path));
+              const std::string text = read_input(path);
+              const std::string format = a.has("format") ? *a.value("format") : detect_format(text, path);
               if (format == "fsg") {
-                for (SceneGraph& g : read_graph_json(text, path)) graphs.push_back(std::move(g));
+                std::size_t k = 0;
+                for (SceneGraph& g : read_graph_json(text, path)) {
+                  graphs.push_back(std::move(g));
+                  origin.push_back(path + ": scenes[" + std::to_string(k++) + "].name");
+                }
               } else if (format == "scenefun3d") {
                 graphs.push_back(read_scenefun3d_text(text, path));
+                origin.push_back(path + ": scene_id");
               } else {
                 throw UsageError("fsg import: unknown --format '" + format + "' (expected fsg or scenefun3d)");
               }
             }
+            // One name twice among the files is the input's fault, not the database's.
+            for (std::size_t i = 0; i < graphs.size(); ++i)
+              for (std::size_t k = 0; k < i; ++k)
+                if (graphs[i].scene.name == graphs[k].scene.name)
+                  throw FormatError(origin[i] + ": scene '" + graphs[i].scene.name + "' is also imported from " +
+                                    origin[k]);
             if (auto name = a.value("scene")) {
               if (graphs.size() != 1)
                 throw UsageError("fsg import: --scene names one scene, but the files hold " +
@@ -79,6 +92,7 @@ Command import_command() {
             }
             OpenOptions o;
             o.mode = OpenOptions::Mode::Create;
+            o.verify = true;  // a corrupted database is refused before anything is written to it
             Store store = Store::open(a.positional(0), o);
             Store::Transaction tx(store);
             for (const SceneGraph& g : graphs) {

@@ -8,6 +8,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 
 add_library(fsg_engine STATIC
   graph.cpp
+  pose_check.cpp
   config.cpp
   interactability.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_interactability.cpp
@@ -25,7 +26,7 @@ add_library(fsg::engine ALIAS fsg_engine)
 target_include_directories(fsg_engine PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/fsg>)
-target_link_libraries(fsg_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fsg_warnings)
+target_link_libraries(fsg_engine PUBLIC Eigen3::Eigen PRIVATE fsg_io nlohmann_json::nlohmann_json fsg_warnings)
 
 # Label semantics (WordNet, embeddings) build as their own library.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/labels/CMakeLists.txt)

@@ -1,7 +1,10 @@
 #include "engine/config.h"
 
+#include "io/json_reader.h"
+
 #include <nlohmann/json.hpp>
 
+#include <limits>
 #include <stdexcept>
 
 namespace fsg {
@@ -80,16 +83,17 @@ void visit(Config& c, F&& f) {
 }
 
 template <class T>
-void read_value(const json& v, const std::string& where, T& out) {
+void read_value(const io::Value& v, T& out) {
   if constexpr (std::is_same_v<T, bool>) {
-    if (!v.is_boolean()) throw std::invalid_argument("config: " + where + " must be true or false");
-    out = v.get<bool>();
+    out = v.boolean();
   } else if constexpr (std::is_integral_v<T>) {
-    if (!v.is_number_integer()) throw std::invalid_argument("config: " + where + " must be an integer");
-    out = v.get<T>();
+    // The type's own range: 1e20 or -1 for a count would wrap around.
+    constexpr auto hi = std::numeric_limits<T>::max() > std::numeric_limits<std::int64_t>::max()
+                            ? std::numeric_limits<std::int64_t>::max()
+                            : static_cast<std::int64_t>(std::numeric_limits<T>::max());
+    out = static_cast<T>(v.integer(static_cast<std::int64_t>(std::numeric_limits<T>::min()), hi));
   } else {
-    if (!v.is_number()) throw std::invalid_argument("config: " + where + " must be a number");
-    out = v.get<T>();
+    out = static_cast<T>(v.number());
   }
 }
 
@@ -109,55 +113,54 @@ std::string EngineConfig::to_json() const {
   return j.dump(2);
 }
 
-EngineConfig EngineConfig::from_json(const std::string& text) {
-  json j;
+EngineConfig EngineConfig::from_json(const std::string& text, const std::string& source) {
   try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw std::invalid_argument(std::string("config: not valid JSON: ") + e.what());
-  }
-  if (!j.is_object()) throw std::invalid_argument("config: expected a JSON object");
-  EngineConfig c;
-  std::size_t known = 0;
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& k = it.key();
-    if (k == "format" || k == "version") continue;
-    if (k == "ablation") {
-      if (!it->is_string()) throw std::invalid_argument("config: ablation must be a string");
-      c.ablation = parse_ablation(it->get<std::string>());
-      continue;
-    }
-    if (!it->is_object()) throw std::invalid_argument("config: " + k + " must be an object");
-    for (auto f = it->begin(); f != it->end(); ++f) {
-      const std::string where = k + "." + f.key();
-      if (where == "edges.solver") {
-        const std::string s = f->is_string() ? f->get<std::string>() : "";
-        if (s == "entropy-quadratic") c.edges.solver = EdgeSolver::EntropyQuadratic;
-        else if (s == "kl") c.edges.solver = EdgeSolver::KLClosedForm;
-        else throw std::invalid_argument("config: edges.solver must be \"entropy-quadratic\" or \"kl\"");
-        continue;
-      }
-      if (where == "association.visible_centroid") {
-        const std::string s = f->is_string() ? f->get<std::string>() : "";
-        if (s == "never") c.association.visible_centroid = VisibleCentroid::Never;
-        else if (s == "truncated") c.association.visible_centroid = VisibleCentroid::Truncated;
-        else if (s == "always") c.association.visible_centroid = VisibleCentroid::Always;
-        else throw std::invalid_argument("config: association.visible_centroid must be \"never\", \"truncated\" or \"always\"");
-        continue;
-      }
-      bool found = false;
-      visit(c, [&](const char* section, const char* key, auto& value) {
-        if (!found && k == section && f.key() == key) {
-          read_value(*f, where, value);
-          found = true;
+    const io::Document doc = io::Document::parse(text, source);
+    const io::Value root = doc.root();
+    if (!root.is_object()) root.fail("expected a JSON object");
+    EngineConfig c;
+    root.for_each_member([&](const std::string& k, const io::Value& section) {
+      if (k == "format" || k == "version") return;
+      if (k == "ablation") {
+        try {
+          c.ablation = parse_ablation(section.text());
+        } catch (const std::invalid_argument& e) {
+          section.fail(e.what());
         }
+        return;
+      }
+      if (!section.is_object()) section.fail("expected an object of settings");
+      section.for_each_member([&](const std::string& key, const io::Value& value) {
+        const std::string where = k + "." + key;
+        if (where == "edges.solver") {
+          const std::string s = value.is_string() ? value.text() : "";
+          if (s == "entropy-quadratic") c.edges.solver = EdgeSolver::EntropyQuadratic;
+          else if (s == "kl") c.edges.solver = EdgeSolver::KLClosedForm;
+          else value.fail("must be \"entropy-quadratic\" or \"kl\"");
+          return;
+        }
+        if (where == "association.visible_centroid") {
+          const std::string s = value.is_string() ? value.text() : "";
+          if (s == "never") c.association.visible_centroid = VisibleCentroid::Never;
+          else if (s == "truncated") c.association.visible_centroid = VisibleCentroid::Truncated;
+          else if (s == "always") c.association.visible_centroid = VisibleCentroid::Always;
+          else value.fail("must be \"never\", \"truncated\" or \"always\"");
+          return;
+        }
+        bool found = false;
+        visit(c, [&](const char* sec, const char* name, auto& out) {
+          if (!found && k == sec && key == name) {
+            read_value(value, out);
+            found = true;
+          }
+        });
+        if (!found) value.fail("unknown setting");
       });
-      if (!found) throw std::invalid_argument("config: unknown setting '" + where + "'");
-      ++known;
-    }
+    });
+    return c;
+  } catch (const io::InputError& e) {
+    throw std::invalid_argument(e.what());
   }
-  (void)known;
-  return c;
 }
 
 }  // namespace fsg

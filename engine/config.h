@@ -114,7 +114,8 @@ struct EngineConfig {
   // Full JSON (every key). from_json accepts a partial object over the
   // defaults and rejects unknown keys, naming them ("association.sigmaa").
   std::string to_json() const;
-  static EngineConfig from_json(const std::string& text);
+  // Errors are std::invalid_argument "SOURCE: section.key: problem".
+  static EngineConfig from_json(const std::string& text, const std::string& source = "config");
 };
 
 }  // namespace fsg

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <unordered_map>
 
 namespace fsg {
 namespace {
@@ -112,6 +113,67 @@ const Node* SceneGraph::find_node(NodeId id) const {
   for (const Node& n : nodes)
     if (n.id == id) return &n;
   return nullptr;
+}
+
+// Iterative depth-first search along parent edges: a chain of 10^6 nodes must
+// not overflow the stack.
+std::optional<ParentCycle> find_parent_cycle(const std::vector<Node>& nodes, const std::vector<Edge>& edges) {
+  std::unordered_map<NodeId, std::vector<std::size_t>> up;  // child -> indexes of its edges
+  for (std::size_t i = 0; i < edges.size(); ++i) up[edges[i].child_id].push_back(i);
+  std::unordered_map<NodeId, int> state;  // absent: unvisited, 1: on the current path, 2: done
+  struct Frame {
+    NodeId node;
+    std::size_t next;  // next edge of up[node] to follow
+    std::size_t via;   // the edge that led here (unused for the root)
+  };
+  static const std::vector<std::size_t> none;
+  for (const Node& root : nodes) {
+    if (state.count(root.id)) continue;
+    std::vector<Frame> stack{{root.id, 0, 0}};
+    state[root.id] = 1;
+    while (!stack.empty()) {
+      Frame& f = stack.back();
+      const auto it = up.find(f.node);
+      const std::vector<std::size_t>& out = it == up.end() ? none : it->second;
+      if (f.next == out.size()) {
+        state[f.node] = 2;
+        stack.pop_back();
+        continue;
+      }
+      const std::size_t e = out[f.next++];
+      const NodeId p = edges[e].parent_id;
+      const auto st = state.find(p);
+      if (st == state.end()) {
+        state[p] = 1;
+        stack.push_back({p, 0, e});
+      } else if (st->second == 1) {
+        // The cycle: p ... f.node along the stack, closed by e. Blame its edge
+        // that comes last in the input (usually the one added by mistake).
+        auto k = stack.begin();
+        while (k->node != p) ++k;
+        std::vector<std::size_t> cycle_edges;
+        for (auto j = k + 1; j != stack.end(); ++j) cycle_edges.push_back(j->via);
+        cycle_edges.push_back(e);
+        const std::size_t blamed = *std::max_element(cycle_edges.begin(), cycle_edges.end());
+        ParentCycle c;
+        c.closing_edge = blamed;
+        // Nodes from the blamed edge's child around to it again.
+        std::vector<NodeId> ring;
+        for (auto j = k; j != stack.end(); ++j) ring.push_back(j->node);
+        const auto start = std::find(ring.begin(), ring.end(), edges[blamed].child_id) - ring.begin();
+        for (std::size_t i = 0; i <= ring.size(); ++i)
+          c.nodes.push_back(ring[(static_cast<std::size_t>(start) + i) % ring.size()]);
+        return c;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+std::string to_string(const ParentCycle& c) {
+  std::string s;
+  for (NodeId n : c.nodes) s += (s.empty() ? "" : " -> ") + std::to_string(n);
+  return s;
 }
 
 }  // namespace fsg

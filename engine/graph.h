@@ -216,4 +216,13 @@ struct SceneGraph {
   const Node* find_node(NodeId id) const;
 };
 
+// A cycle of child -> parent edges (a node its own ancestor), which readers
+// refuse: queries (<<-) and the hierarchy assume a forest.
+struct ParentCycle {
+  std::size_t closing_edge{0};  // index in `edges` of the edge that closes it
+  std::vector<NodeId> nodes;    // child -> parent -> ... -> back to the first
+};
+std::optional<ParentCycle> find_parent_cycle(const std::vector<Node>& nodes, const std::vector<Edge>& edges);
+std::string to_string(const ParentCycle& c);  // "3 -> 5 -> 3"
+
 }  // namespace fsg

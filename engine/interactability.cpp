@@ -1,5 +1,7 @@
 #include "engine/interactability.h"
 
+#include "io/json_reader.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -32,14 +34,25 @@ namespace {
 
 using nlohmann::json;
 
-std::set<std::string> read_names(const json& j, const std::string& where) {
+std::set<std::string> read_names(const io::Value& j) {
   std::set<std::string> out;
-  if (!j.is_array()) throw std::invalid_argument(where + " must be an array of labels");
-  for (const auto& v : j) {
-    if (!v.is_string()) throw std::invalid_argument(where + " must contain only strings");
-    out.insert(normalise_label(v.get<std::string>()));
-  }
+  if (!j.is_array()) j.fail("must be an array of labels");
+  for (std::size_t i = 0; i < j.size(); ++i) out.insert(normalise_label(j[i].text()));
   return out;
+}
+
+std::string relation_of(const io::Value& entry) {
+  auto r = entry.get("relation");
+  return r ? r->text() : std::string();
+}
+
+// An entry may hold only the keys its section defines.
+void known_keys(const io::Value& entry, std::initializer_list<const char*> keys) {
+  entry.for_each_member([&](const std::string& k, const io::Value& v) {
+    for (const char* known : keys)
+      if (k == known) return;
+    v.fail("unknown key");
+  });
 }
 
 std::string singular(const std::string& s) {
@@ -88,60 +101,53 @@ void InteractabilityMap::rebuild_keys() {
 }
 
 InteractabilityMap InteractabilityMap::from_json(const std::string& text, const std::string& source) {
-  json j;
   try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw std::invalid_argument(source + ": not valid JSON: " + e.what());
+    const io::Document doc = io::Document::parse(text, source);
+    const io::Value root = doc.root();
+    if (!root.is_object()) root.fail("expected a JSON object");
+    if (auto f = root.get("format"); f && (!f->is_string() || f->text() != "fsg-interactability"))
+      f->fail("must be \"fsg-interactability\"");
+    InteractabilityMap m;
+    root.for_each_member([&](const std::string& key, const io::Value& section) {
+      if (key == "format" || key == "version") return;
+      if (key != "objects" && key != "carriers" && key != "units" && key != "remotes")
+        section.fail("unknown section (expected objects, carriers, units or remotes)");
+      if (!section.is_object()) section.fail("must be an object");
+      section.for_each_member([&](const std::string& label, const io::Value& e) {
+        const std::string name = normalise_label(label);
+        if (name.empty() || !e.is_object()) e.fail("must be an object with a label");
+        if (label.find('\0') != std::string::npos) e.fail("label contains a NUL character");
+        if (key == "objects") {
+          known_keys(e, {"carriers", "units"});
+          ObjectEntry o;
+          if (auto v = e.get("carriers")) o.carriers = read_names(*v);
+          if (auto v = e.get("units")) o.units = read_names(*v);
+          m.objects_[name] = o;
+        } else if (key == "carriers") {
+          known_keys(e, {"units", "relation"});
+          CarrierEntry c;
+          if (auto v = e.get("units")) c.units = read_names(*v);
+          c.relation = relation_of(e);
+          m.carriers_[name] = c;
+        } else if (key == "remotes") {
+          known_keys(e, {"targets", "relation"});
+          RemoteEntry r;
+          const io::Value targets = e.at("targets");
+          r.targets = read_names(targets);
+          if (r.targets.empty()) targets.fail("must name at least one target");
+          r.relation = relation_of(e);
+          m.remotes_[name] = r;
+        } else {
+          known_keys(e, {"relation"});
+          m.units_[name] = relation_of(e);
+        }
+      });
+    });
+    m.rebuild_keys();
+    return m;
+  } catch (const io::InputError& e) {
+    throw std::invalid_argument(e.what());
   }
-  if (!j.is_object()) throw std::invalid_argument(source + ": expected a JSON object");
-  if (j.contains("format") && j["format"] != "fsg-interactability")
-    throw std::invalid_argument(source + ": format must be \"fsg-interactability\"");
-  InteractabilityMap m;
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& key = it.key();
-    if (key == "format" || key == "version") continue;
-    if (key != "objects" && key != "carriers" && key != "units" && key != "remotes")
-      throw std::invalid_argument(source + ": unknown key '" + key + "'");
-    if (!it->is_object()) throw std::invalid_argument(source + ": " + key + " must be an object");
-    for (auto e = it->begin(); e != it->end(); ++e) {
-      const std::string where = source + ": " + key + "." + e.key();
-      const std::string name = normalise_label(e.key());
-      if (name.empty() || !e->is_object()) throw std::invalid_argument(where + " must be an object with a label");
-      if (key == "objects") {
-        ObjectEntry o;
-        if (e->contains("carriers")) o.carriers = read_names((*e)["carriers"], where + ".carriers");
-        if (e->contains("units")) o.units = read_names((*e)["units"], where + ".units");
-        m.objects_[name] = o;
-      } else if (key == "carriers") {
-        CarrierEntry c;
-        if (e->contains("units")) c.units = read_names((*e)["units"], where + ".units");
-        if (e->contains("relation")) {
-          if (!(*e)["relation"].is_string()) throw std::invalid_argument(where + ".relation must be a string");
-          c.relation = (*e)["relation"].get<std::string>();
-        }
-        m.carriers_[name] = c;
-      } else if (key == "remotes") {
-        RemoteEntry r;
-        if (!e->contains("targets")) throw std::invalid_argument(where + ".targets is missing");
-        r.targets = read_names((*e)["targets"], where + ".targets");
-        if (e->contains("relation")) {
-          if (!(*e)["relation"].is_string()) throw std::invalid_argument(where + ".relation must be a string");
-          r.relation = (*e)["relation"].get<std::string>();
-        }
-        m.remotes_[name] = r;
-      } else {
-        std::string rel;
-        if (e->contains("relation")) {
-          if (!(*e)["relation"].is_string()) throw std::invalid_argument(where + ".relation must be a string");
-          rel = (*e)["relation"].get<std::string>();
-        }
-        m.units_[name] = rel;
-      }
-    }
-  }
-  m.rebuild_keys();
-  return m;
 }
 
 const InteractabilityMap& InteractabilityMap::default_map() {

@@ -19,4 +19,4 @@ add_library(fsg_storage STATIC
 add_library(fsg::storage ALIAS fsg_storage)
 target_link_libraries(fsg_storage
   PUBLIC fsg_engine
-  PRIVATE SQLite::SQLite3 nanoflann::nanoflann nlohmann_json::nlohmann_json fsg_warnings)
+  PRIVATE fsg_io SQLite::SQLite3 nanoflann::nanoflann nlohmann_json::nlohmann_json fsg_warnings)

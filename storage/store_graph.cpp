@@ -66,8 +66,14 @@ SceneId Store::write_scene_graph(const SceneGraph& g) {
       impl_->db.exec("RELEASE write_scene_graph");
       return scene;
     } catch (...) {
-      impl_->db.exec("ROLLBACK TO write_scene_graph");
-      impl_->db.exec("RELEASE write_scene_graph");
+      // After an I/O error SQLite may have rolled the whole transaction back,
+      // and this savepoint with it: the error to report is the original one,
+      // not "no such savepoint".
+      try {
+        impl_->db.exec("ROLLBACK TO write_scene_graph");
+        impl_->db.exec("RELEASE write_scene_graph");
+      } catch (const sql::Error&) {
+      }
       throw;
     }
   });

@@ -18,7 +18,9 @@ SceneGraph rich_graph() {
   g.scene.config_json = R"({"tau_ass":0.45})";
   ReferenceView v;
   v.kind = ReferenceView::Kind::CameraPose;
-  v.camera_to_world << 0.1, 0.2, 0.3, 1.0 / 3.0, 0, 1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1;
+  // A rigid pose (import refuses others) with doubles that need all 17 digits.
+  v.camera_to_world << std::cos(0.3), -std::sin(0.3), 0, 1.0 / 3.0, std::sin(0.3), std::cos(0.3), 0, 2, 0, 0, 1, 3, 0, 0,
+      0, 1;
   g.scene.reference_view = v;
   for (int i = 1; i <= 4; ++i) {
     Node n;
@@ -147,7 +149,7 @@ TEST(GraphJson, ErrorsNameTheFileAndThePath) {
   EXPECT_EQ(parse_error(dangling), "g.json: scenes[0].edges[0].parent: refers to unknown node 9");
   std::string dup = kMinimal;
   dup.replace(dup.find("\"id\":2"), 6, "\"id\":1");
-  EXPECT_EQ(parse_error(dup), "g.json: scenes[0].nodes[1].id: duplicate node id 1");
+  EXPECT_EQ(parse_error(dup), "g.json: scenes[0].nodes[1].id: duplicate node id 1 (also nodes[0])");
   std::string inverted = kMinimal;
   inverted.replace(inverted.find("\"box_max\":[1,1,1]"), 17, "\"box_max\":[-1,1,1]");
   EXPECT_EQ(parse_error(inverted), "g.json: scenes[0].nodes[0]: box_min exceeds box_max");

@@ -109,7 +109,7 @@ TEST(SceneFun3D, BadFilesGetMessagesNamingTheField) {
     }
     return std::string("(parsed)");
   };
-  EXPECT_EQ(err("{}"), "x.json: missing \"node_list\"");
+  EXPECT_EQ(err("{}"), "x.json: (document): missing \"node_list\"");
   EXPECT_EQ(err(R"({"node_list":[{"node_id":"a","label":"knob","is_functional_part_like":true}]})"),
             "x.json: node_list[0]: missing \"geometry\"");
   EXPECT_EQ(err(R"({"node_list":[{"node_id":"a","label":"knob","is_functional_part_like":true,

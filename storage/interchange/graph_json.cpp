@@ -1,12 +1,16 @@
 #include "storage/interchange/graph_json.h"
 
+#include "engine/pose_check.h"
+#include "io/json_reader.h"
+#include "io/file.h"
+
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <limits>
 #include <map>
-#include <set>
-#include <sstream>
+#include <tuple>
 
 namespace fsg {
 namespace {
@@ -114,237 +118,237 @@ json scene_json(const SceneGraph& g, bool with_geometry) {
   return j;
 }
 
-// ---- reading: every access names its JSON path in errors -------------------------
+// ---- reading: every value through the io layer, so errors name file and JSON path ----
 
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+using io::Value;
 
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw FormatError(source_ + ": " + path + ": " + what);
-  }
-  const json& member(const json& obj, const std::string& path, const char* key) const {
-    if (!obj.is_object()) fail(path, "expected an object");
-    auto it = obj.find(key);
-    if (it == obj.end()) fail(path, std::string("missing \"") + key + "\"");
-    return *it;
-  }
-  const json* optional(const json& obj, const char* key) const {
-    auto it = obj.find(key);
-    return it == obj.end() || it->is_null() ? nullptr : &*it;
-  }
-  double number(const json& v, const std::string& path) const {
-    if (!v.is_number()) fail(path, "expected a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(path, "expected a finite number");
-    return d;
-  }
-  std::int64_t integer(const json& v, const std::string& path) const {
-    if (!v.is_number_integer()) fail(path, "expected an integer");
-    return v.get<std::int64_t>();
-  }
-  std::string text(const json& v, const std::string& path) const {
-    if (!v.is_string()) fail(path, "expected a string");
-    return v.get<std::string>();
-  }
-  const json& array(const json& v, const std::string& path) const {
-    if (!v.is_array()) fail(path, "expected an array");
-    return v;
-  }
-  Eigen::Vector3d vec3(const json& v, const std::string& path) const {
-    if (!v.is_array() || v.size() != 3) fail(path, "expected an array of 3 numbers");
-    return {number(v[0], path + "[0]"), number(v[1], path + "[1]"), number(v[2], path + "[2]")};
-  }
-  double num_at(const json& o, const std::string& p, const char* k) const { return number(member(o, p, k), p + "." + k); }
-  std::int64_t int_at(const json& o, const std::string& p, const char* k) const {
-    return integer(member(o, p, k), p + "." + k);
-  }
-  std::string text_at(const json& o, const std::string& p, const char* k) const {
-    return text(member(o, p, k), p + "." + k);
-  }
-  Eigen::Vector3d vec_at(const json& o, const std::string& p, const char* k) const {
-    return vec3(member(o, p, k), p + "." + k);
-  }
-  NodeId parent_at(const json& o, const std::string& p, const char* k) const {
-    const json& v = member(o, p, k);
-    return v.is_null() ? kNoNode : integer(v, p + "." + k);
-  }
+// An integer count: [0, 2^62] (a negative point_count means nothing).
+std::int64_t count_of(const Value& v) { return v.integer(0, std::int64_t(1) << 62); }
+FrameIndex frame_of(const Value& v) { return v.integer(kNoFrame, std::int64_t(1) << 62); }
 
- private:
-  std::string source_;
-};
+double in_unit_interval(const Value& v) {
+  const double d = v.number();
+  if (d < 0.0 || d > 1.0) v.fail(io::format_number(d) + " is outside [0, 1]");
+  return d;
+}
 
-Node read_node(const Reader& r, const json& j, const std::string& p) {
+Node read_node(const Value& j) {
   Node n;
-  n.id = r.int_at(j, p, "id");
-  if (n.id <= 0) r.fail(p + ".id", "node ids must be positive");
-  if (const json* v = r.optional(j, "external_id")) n.external_id = r.text(*v, p + ".external_id");
-  const std::string role = r.text_at(j, p, "role");
-  auto parsed = parse_role(role);
-  if (!parsed) r.fail(p + ".role", "unknown role '" + role + "' (expected object, carrier or unit)");
+  n.id = j.at("id").integer(1, std::numeric_limits<std::int64_t>::max());
+  if (auto v = j.get("external_id")) n.external_id = v->text();
+  const Value role = j.at("role");
+  auto parsed = parse_role(role.text());
+  if (!parsed) role.fail("unknown role '" + role.text() + "' (expected object, carrier or unit)");
   n.role = *parsed;
-  n.label = r.text_at(j, p, "label");
-  if (const json* v = r.optional(j, "score")) n.score = r.number(*v, p + ".score");
-  n.box.min = r.vec_at(j, p, "box_min");
-  n.box.max = r.vec_at(j, p, "box_max");
-  if (n.box.is_empty()) r.fail(p, "box_min exceeds box_max");
-  n.centroid = r.optional(j, "centroid") ? r.vec_at(j, p, "centroid") : n.box.center();
-  if (const json* v = r.optional(j, "oriented_box")) {
+  n.label = j.at("label").text();
+  if (auto v = j.get("score")) n.score = in_unit_interval(*v);
+  n.box.min = j.at("box_min").vec3();
+  n.box.max = j.at("box_max").vec3();
+  if (n.box.is_empty()) j.fail("box_min exceeds box_max");
+  n.centroid = j.get("centroid") ? j.at("centroid").vec3() : n.box.center();
+  if (auto v = j.get("oriented_box")) {
     OrientedBox b;
-    b.center = r.vec_at(*v, p + ".oriented_box", "center");
-    b.half_extents = r.vec_at(*v, p + ".oriented_box", "half_extents");
-    const json& q = r.member(*v, p + ".oriented_box", "rotation_wxyz");
-    if (!q.is_array() || q.size() != 4) r.fail(p + ".oriented_box.rotation_wxyz", "expected 4 numbers");
-    b.rotation = Eigen::Quaterniond(r.number(q[0], p), r.number(q[1], p), r.number(q[2], p), r.number(q[3], p));
+    b.center = v->at("center").vec3();
+    const Value he = v->at("half_extents");
+    b.half_extents = he.vec3();
+    if ((b.half_extents.array() < 0).any()) he.fail("half extents must not be negative");
+    const Value q = v->at("rotation_wxyz");
+    q.array(4);
+    b.rotation = Eigen::Quaterniond(q[0].number(), q[1].number(), q[2].number(), q[3].number());
+    // A rotation is a unit quaternion; [0, 0, 0, 0] or a scaled one is not.
+    if (std::abs(b.rotation.norm() - 1.0) > 1e-6)
+      q.fail("is not a unit quaternion (norm " + io::format_number(b.rotation.norm()) + ")");
     n.oriented_box = b;
   }
-  if (const json* v = r.optional(j, "point_count")) n.point_count = r.integer(*v, p + ".point_count");
-  if (const json* v = r.optional(j, "observation_count")) n.observation_count = r.integer(*v, p + ".observation_count");
-  if (const json* v = r.optional(j, "first_frame")) n.first_frame = r.integer(*v, p + ".first_frame");
-  if (const json* v = r.optional(j, "last_frame")) n.last_frame = r.integer(*v, p + ".last_frame");
-  if (const json* v = r.optional(j, "status")) {
-    auto s = parse_node_status(r.text(*v, p + ".status"));
-    if (!s) r.fail(p + ".status", "unknown node status (expected active or retired)");
+  if (auto v = j.get("point_count")) n.point_count = count_of(*v);
+  if (auto v = j.get("observation_count")) n.observation_count = count_of(*v);
+  if (auto v = j.get("first_frame")) n.first_frame = frame_of(*v);
+  if (auto v = j.get("last_frame")) n.last_frame = frame_of(*v);
+  if (auto v = j.get("status")) {
+    auto s = parse_node_status(v->text());
+    if (!s) v->fail("unknown node status (expected active or retired)");
     n.status = *s;
   }
   return n;
 }
 
-PointCloud read_points(const Reader& r, const json& j, const std::string& p) {
+PointCloud read_points(const Value& j) {
   PointCloud c;
-  const json& xyz = r.array(r.member(j, p, "xyz"), p + ".xyz");
-  if (xyz.size() % 3 != 0) r.fail(p + ".xyz", "length is not a multiple of 3");
+  const Value xyz = j.at("xyz");
+  xyz.array();
+  if (xyz.size() % 3 != 0) xyz.fail("length is not a multiple of 3");
   for (std::size_t i = 0; i < xyz.size(); i += 3)
-    c.xyz.emplace_back(static_cast<float>(r.number(xyz[i], p + ".xyz")), static_cast<float>(r.number(xyz[i + 1], p + ".xyz")),
-                       static_cast<float>(r.number(xyz[i + 2], p + ".xyz")));
-  if (const json* rgb = r.optional(j, "rgb")) {
-    r.array(*rgb, p + ".rgb");
-    if (!rgb->empty() && rgb->size() != xyz.size()) r.fail(p + ".rgb", "needs one colour per point");
+    c.xyz.emplace_back(static_cast<float>(xyz[i].number()), static_cast<float>(xyz[i + 1].number()),
+                       static_cast<float>(xyz[i + 2].number()));
+  if (auto rgb = j.get("rgb")) {
+    rgb->array();
+    if (rgb->size() != 0 && rgb->size() != xyz.size()) rgb->fail("needs one colour per point");
     for (std::size_t i = 0; i < rgb->size(); i += 3) {
       std::array<std::uint8_t, 3> col{};
-      for (std::size_t k = 0; k < 3; ++k) {
-        const std::int64_t v = r.integer((*rgb)[i + k], p + ".rgb");
-        if (v < 0 || v > 255) r.fail(p + ".rgb", "colour components must be 0..255");
-        col[k] = static_cast<std::uint8_t>(v);
-      }
+      for (std::size_t k = 0; k < 3; ++k) col[k] = static_cast<std::uint8_t>((*rgb)[i + k].integer(0, 255));
       c.rgb.push_back(col);
     }
   }
   return c;
 }
 
-SceneGraph read_scene(const Reader& r, const json& j, const std::string& p) {
-  SceneGraph g;
-  g.scene.name = r.text_at(j, p, "name");
-  if (g.scene.name.empty()) r.fail(p + ".name", "must not be empty");
-  if (r.optional(j, "up")) g.scene.up = r.vec_at(j, p, "up");
-  if (g.scene.up.norm() < 1e-9) r.fail(p + ".up", "must not be the zero vector");
-  if (const json* v = r.optional(j, "source")) g.scene.source = r.text(*v, p + ".source");
-  if (const json* v = r.optional(j, "config")) g.scene.config_json = r.text(*v, p + ".config");
-  if (const json* v = r.optional(j, "reference_view")) {
-    const std::string vp = p + ".reference_view";
-    ReferenceView view;
-    const std::string kind = r.text_at(*v, vp, "kind");
-    if (kind == "camera_pose") {
-      view.kind = ReferenceView::Kind::CameraPose;
-      const json& m = r.member(*v, vp, "camera_to_world");
-      if (!m.is_array() || m.size() != 16) r.fail(vp + ".camera_to_world", "expected 16 numbers (row-major 4x4)");
-      for (int i = 0; i < 16; ++i) view.camera_to_world(i / 4, i % 4) = r.number(m[static_cast<std::size_t>(i)], vp);
-    } else if (kind == "direction") {
-      view.direction = r.vec_at(*v, vp, "direction");
-      if (view.direction.norm() < 1e-9) r.fail(vp + ".direction", "must not be the zero vector");
-    } else {
-      r.fail(vp + ".kind", "unknown kind '" + kind + "' (expected camera_pose or direction)");
-    }
-    g.scene.reference_view = view;
+ReferenceView read_reference_view(const Value& v) {
+  ReferenceView view;
+  const Value kind = v.at("kind");
+  const std::string k = kind.text();
+  if (k == "camera_pose") {
+    view.kind = ReferenceView::Kind::CameraPose;
+    const Value m = v.at("camera_to_world");
+    if (!m.is_array() || m.size() != 16) m.fail("expected 16 numbers (row-major 4x4)");
+    for (int i = 0; i < 16; ++i) view.camera_to_world(i / 4, i % 4) = m[static_cast<std::size_t>(i)].number();
+    if (const std::string why = pose_problem(view.camera_to_world); !why.empty()) m.fail(why);
+  } else if (k == "direction") {
+    const Value d = v.at("direction");
+    view.direction = d.vec3();
+    if (view.direction.norm() < 1e-9) d.fail("must not be the zero vector");
+  } else {
+    kind.fail("unknown kind '" + k + "' (expected camera_pose or direction)");
   }
-  std::set<NodeId> ids;
-  const json& nodes = r.array(r.member(j, p, "nodes"), p + ".nodes");
+  return view;
+}
+
+SceneGraph read_scene(const Value& j) {
+  SceneGraph g;
+  g.scene.name = j.at("name").nonempty_text();
+  if (auto up = j.get("up")) {
+    g.scene.up = up->vec3();
+    if (g.scene.up.norm() < 1e-9) up->fail("must not be the zero vector");
+  }
+  if (auto v = j.get("source")) g.scene.source = v->text();
+  if (auto v = j.get("config")) g.scene.config_json = v->text();
+  if (auto v = j.get("reference_view")) g.scene.reference_view = read_reference_view(*v);
+  std::map<NodeId, std::size_t> ids;
+  std::map<std::string, std::size_t> external_ids;
+  const Value nodes = j.at("nodes");
+  nodes.array();
   for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const std::string np = p + ".nodes[" + std::to_string(i) + "]";
-    Node n = read_node(r, nodes[i], np);
-    if (!ids.insert(n.id).second) r.fail(np + ".id", "duplicate node id " + std::to_string(n.id));
-    if (const json* pts = r.optional(nodes[i], "points")) g.geometry.emplace_back(n.id, read_points(r, *pts, np + ".points"));
+    const Value nj = nodes[i];
+    Node n = read_node(nj);
+    if (!ids.emplace(n.id, i).second)
+      nj.at("id").fail("duplicate node id " + std::to_string(n.id) + " (also nodes[" + std::to_string(ids[n.id]) + "])");
+    if (!n.external_id.empty() && !external_ids.emplace(n.external_id, i).second)
+      nj.at("external_id").fail("duplicate external id '" + n.external_id + "' (also nodes[" +
+                                std::to_string(external_ids[n.external_id]) + "])");
+    if (auto pts = nj.get("points")) g.geometry.emplace_back(n.id, read_points(*pts));
     g.nodes.push_back(std::move(n));
   }
-  auto known = [&](NodeId id, const std::string& path) {
-    if (id != kNoNode && !ids.count(id)) r.fail(path, "refers to unknown node " + std::to_string(id));
+  auto known = [&](const Value& v, bool nullable) -> NodeId {
+    if (nullable && v.is_null()) return kNoNode;
+    const NodeId id = v.integer();
+    if (!ids.count(id)) v.fail("refers to unknown node " + std::to_string(id));
     return id;
   };
-  if (const json* edges = r.optional(j, "edges")) {
-    r.array(*edges, p + ".edges");
+  if (auto edges = j.get("edges")) {
+    edges->array();
+    std::map<std::tuple<NodeId, NodeId, EdgeKind>, std::size_t> seen;
     for (std::size_t i = 0; i < edges->size(); ++i) {
-      const std::string ep = p + ".edges[" + std::to_string(i) + "]";
-      const json& e = (*edges)[i];
+      const Value e = (*edges)[i];
       Edge edge;
-      edge.child_id = known(r.int_at(e, ep, "child"), ep + ".child");
-      edge.parent_id = known(r.int_at(e, ep, "parent"), ep + ".parent");
-      if (edge.child_id == edge.parent_id) r.fail(ep, "a node cannot be its own parent");
-      if (const json* v = r.optional(e, "kind")) {
-        auto k = parse_edge_kind(r.text(*v, ep + ".kind"));
-        if (!k) r.fail(ep + ".kind", "unknown edge kind (expected part or remote)");
+      edge.child_id = known(e.at("child"), false);
+      edge.parent_id = known(e.at("parent"), false);
+      if (edge.child_id == edge.parent_id) e.fail("a node cannot be its own parent");
+      if (auto v = e.get("kind")) {
+        auto k = parse_edge_kind(v->text());
+        if (!k) v->fail("unknown edge kind (expected part or remote)");
         edge.kind = *k;
       }
-      if (const json* v = r.optional(e, "relation")) edge.relation = r.text(*v, ep + ".relation");
-      if (const json* v = r.optional(e, "posterior")) edge.posterior = r.number(*v, ep + ".posterior");
-      if (edge.posterior < 0.0 || edge.posterior > 1.0) r.fail(ep + ".posterior", "must lie in [0, 1]");
-      if (const json* v = r.optional(e, "log_odds")) edge.log_odds = r.number(*v, ep + ".log_odds");
-      if (const json* v = r.optional(e, "decision")) edge.decision = r.number(*v, ep + ".decision");
-      if (const json* v = r.optional(e, "status")) {
-        auto s = parse_edge_status(r.text(*v, ep + ".status"));
-        if (!s) r.fail(ep + ".status", "unknown edge status (expected confirmed or provisional)");
+      if (auto v = e.get("relation")) edge.relation = v->text();
+      if (auto v = e.get("posterior")) edge.posterior = in_unit_interval(*v);
+      if (auto v = e.get("log_odds")) edge.log_odds = v->number();
+      if (auto v = e.get("decision")) edge.decision = v->number();
+      if (auto v = e.get("status")) {
+        auto s = parse_edge_status(v->text());
+        if (!s) v->fail("unknown edge status (expected confirmed or provisional)");
         edge.status = *s;
       }
+      if (!seen.emplace(std::tuple{edge.child_id, edge.parent_id, edge.kind}, i).second)
+        e.fail(std::string("duplicate ") + to_string(edge.kind) + " edge " + std::to_string(edge.child_id) + " -> " +
+               std::to_string(edge.parent_id) + " (also edges[" +
+               std::to_string(seen[{edge.child_id, edge.parent_id, edge.kind}]) + "])");
       g.edges.push_back(edge);
     }
+    if (auto cycle = find_parent_cycle(g.nodes, g.edges))
+      (*edges)[cycle->closing_edge].fail("closes a cycle of parent edges (" + to_string(*cycle) + ")");
   }
-  if (const json* cands = r.optional(j, "candidates")) {
-    r.array(*cands, p + ".candidates");
+  if (auto cands = j.get("candidates")) {
+    cands->array();
+    std::map<std::pair<NodeId, NodeId>, std::size_t> seen;
     for (std::size_t i = 0; i < cands->size(); ++i) {
-      const std::string cp = p + ".candidates[" + std::to_string(i) + "]";
-      const json& c = (*cands)[i];
+      const Value c = (*cands)[i];
       Candidate cand;
-      cand.child_id = known(r.int_at(c, cp, "child"), cp + ".child");
-      cand.parent_id = known(r.parent_at(c, cp, "parent"), cp + ".parent");
-      cand.probability = r.num_at(c, cp, "probability");
-      if (const json* v = r.optional(c, "log_odds")) cand.log_odds = r.number(*v, cp + ".log_odds");
-      if (const json* v = r.optional(c, "observations")) cand.observations = r.integer(*v, cp + ".observations");
-      if (const json* v = r.optional(c, "decision")) cand.decision = r.number(*v, cp + ".decision");
+      cand.child_id = known(c.at("child"), false);
+      cand.parent_id = known(c.at("parent"), true);
+      cand.probability = in_unit_interval(c.at("probability"));
+      if (auto v = c.get("log_odds")) cand.log_odds = v->number();
+      if (auto v = c.get("observations")) cand.observations = count_of(*v);
+      if (auto v = c.get("decision")) cand.decision = v->number();
+      if (!seen.emplace(std::pair{cand.child_id, cand.parent_id}, i).second)
+        c.fail("duplicate candidate (child " + std::to_string(cand.child_id) + ", parent " +
+               (cand.parent_id == kNoNode ? std::string("null") : std::to_string(cand.parent_id)) + "; also candidates[" +
+               std::to_string(seen[{cand.child_id, cand.parent_id}]) + "])");
       g.candidates.push_back(cand);
     }
   }
-  if (const json* hist = r.optional(j, "candidate_history")) {
-    r.array(*hist, p + ".candidate_history");
+  if (auto hist = j.get("candidate_history")) {
+    hist->array();
     for (std::size_t i = 0; i < hist->size(); ++i) {
-      const std::string hp = p + ".candidate_history[" + std::to_string(i) + "]";
-      const json& h = (*hist)[i];
+      const Value h = (*hist)[i];
       CandidateSnapshot s;
-      s.child_id = known(r.int_at(h, hp, "child"), hp + ".child");
-      s.frame = r.int_at(h, hp, "frame");
-      s.parent_id = known(r.parent_at(h, hp, "parent"), hp + ".parent");
-      s.probability = r.num_at(h, hp, "probability");
-      if (const json* v = r.optional(h, "log_odds")) s.log_odds = r.number(*v, hp + ".log_odds");
+      s.child_id = known(h.at("child"), false);
+      s.frame = frame_of(h.at("frame"));
+      s.parent_id = known(h.at("parent"), true);
+      s.probability = in_unit_interval(h.at("probability"));
+      if (auto v = h.get("log_odds")) s.log_odds = v->number();
       g.candidate_history.push_back(s);
     }
   }
-  if (const json* obs = r.optional(j, "observations")) {
-    r.array(*obs, p + ".observations");
+  if (auto obs = j.get("observations")) {
+    obs->array();
     for (std::size_t i = 0; i < obs->size(); ++i) {
-      const std::string op = p + ".observations[" + std::to_string(i) + "]";
-      const json& o = (*obs)[i];
+      const Value o = (*obs)[i];
       Observation ob;
-      ob.node_id = known(r.int_at(o, op, "node"), op + ".node");
-      ob.frame = r.int_at(o, op, "frame");
-      const json& b = r.member(o, op, "box2d");
-      if (!b.is_array() || b.size() != 4) r.fail(op + ".box2d", "expected 4 numbers (x0 y0 x1 y1)");
-      for (std::size_t k = 0; k < 4; ++k) ob.box2d[static_cast<Eigen::Index>(k)] = r.number(b[k], op + ".box2d");
-      ob.score = r.num_at(o, op, "score");
-      if (r.optional(o, "camera_position")) ob.camera_position = r.vec_at(o, op, "camera_position");
-      if (r.optional(o, "view_direction")) ob.view_direction = r.vec_at(o, op, "view_direction");
+      ob.node_id = known(o.at("node"), false);
+      ob.frame = frame_of(o.at("frame"));
+      const Value b = o.at("box2d");
+      if (!b.is_array() || b.size() != 4) b.fail("expected 4 numbers (x0 y0 x1 y1)");
+      for (std::size_t k = 0; k < 4; ++k) ob.box2d[static_cast<Eigen::Index>(k)] = b[k].number();
+      ob.score = in_unit_interval(o.at("score"));
+      if (auto v = o.get("camera_position")) ob.camera_position = v->vec3();
+      if (auto v = o.get("view_direction")) ob.view_direction = v->vec3();
       g.observations.push_back(ob);
     }
   }
   return g;
+}
+
+std::vector<SceneGraph> read_document(const std::string& text, const std::string& source) {
+  const io::Document doc = io::Document::parse(text, source);
+  const Value root = doc.root();
+  root.object();
+  const Value format = root.at("format");
+  if (format.text() != kGraphFormatName)
+    format.fail("is '" + format.text() + "', expected '" + kGraphFormatName + "'");
+  const Value version = root.at("version");
+  const std::int64_t v = version.integer();
+  if (v > kGraphFormatVersion || v < 1)
+    version.fail(std::to_string(v) + " is not supported (this fsg reads version " +
+                 std::to_string(kGraphFormatVersion) + ")");
+  std::vector<SceneGraph> out;
+  std::map<std::string, std::size_t> names;
+  const Value scenes = root.at("scenes");
+  scenes.array();
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    out.push_back(read_scene(scenes[i]));
+    if (!names.emplace(out.back().scene.name, i).second)
+      scenes[i].at("name").fail("duplicate scene name '" + out.back().scene.name + "' (also scenes[" +
+                                std::to_string(names[out.back().scene.name]) + "])");
+  }
+  return out;
 }
 
 }  // namespace
@@ -358,33 +362,21 @@ std::string write_graph_json(const std::vector<SceneGraph>& graphs, bool with_ge
 }
 
 std::vector<SceneGraph> read_graph_json(const std::string& text, const std::string& source) {
-  json doc;
   try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw FormatError(source + ": not valid JSON: " + e.what());
+    return read_document(text, source);
+  } catch (const io::InputError& e) {
+    throw FormatError(e.what());
   }
-  const Reader r(source);
-  if (!doc.is_object()) r.fail("(top level)", "expected an object");
-  const std::string format = r.text_at(doc, "(top level)", "format");
-  if (format != kGraphFormatName)
-    r.fail("format", "is '" + format + "', expected '" + kGraphFormatName + "'");
-  const std::int64_t version = r.int_at(doc, "(top level)", "version");
-  if (version > kGraphFormatVersion || version < 1)
-    r.fail("version", std::to_string(version) + " is not supported (this fsg reads version " +
-                          std::to_string(kGraphFormatVersion) + ")");
-  std::vector<SceneGraph> out;
-  const json& scenes = r.array(r.member(doc, "(top level)", "scenes"), "scenes");
-  for (std::size_t i = 0; i < scenes.size(); ++i) out.push_back(read_scene(r, scenes[i], "scenes[" + std::to_string(i) + "]"));
-  return out;
 }
 
 std::vector<SceneGraph> read_graph_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FormatError("cannot read '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return read_graph_json(ss.str(), path);
+  std::string text;
+  try {
+    text = io::read_file(path);
+  } catch (const io::InputError& e) {
+    throw FormatError(e.what());
+  }
+  return read_graph_json(text, path);
 }
 
 }  // namespace fsg

@@ -46,13 +46,13 @@ TEST(EngineConfig, RejectsUnknownAndMistypedSettingsByName) {
     EngineConfig::from_json(R"({"association": {"sigmaa": 1}})");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "config: unknown setting 'association.sigmaa'");
+    EXPECT_STREQ(e.what(), "config: association.sigmaa: unknown setting");
   }
   try {
     EngineConfig::from_json(R"({"lifting": {"min_points": 2.5}})");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "config: lifting.min_points must be an integer");
+    EXPECT_STREQ(e.what(), "config: lifting.min_points: 2.5 is not an integer");
   }
   EXPECT_THROW(EngineConfig::from_json("{"), std::invalid_argument);
   EXPECT_THROW(EngineConfig::from_json(R"({"ablation": "fancy"})"), std::invalid_argument);
@@ -68,7 +68,7 @@ TEST(EngineConfig, AssociationVariants) {
     EngineConfig::from_json(R"({"association": {"visible_centroid": "sometimes"}})");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "config: association.visible_centroid must be \"never\", \"truncated\" or \"always\"");
+    EXPECT_STREQ(e.what(), "config: association.visible_centroid: must be \"never\", \"truncated\" or \"always\"");
   }
 }
 

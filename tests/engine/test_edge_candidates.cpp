@@ -153,7 +153,7 @@ TEST(Interactability, RemoteSection) {
     InteractabilityMap::from_json(R"({"remotes": {"clicker": {"relation": "x"}}})", "seq/map.json");
     FAIL() << "accepted a remote without targets";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "seq/map.json: remotes.clicker.targets is missing");
+    EXPECT_STREQ(e.what(), "seq/map.json: remotes.clicker: missing \"targets\"");
   }
 }
 
@@ -166,7 +166,7 @@ TEST(Interactability, SequenceMapExtendsTheDefault) {
     InteractabilityMap::from_json(R"({"objects": {"zorble": {"units": "knob"}}})", "seq/map.json");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "seq/map.json: objects.zorble.units must be an array of labels");
+    EXPECT_STREQ(e.what(), "seq/map.json: objects.zorble.units: must be an array of labels");
   }
 }
 

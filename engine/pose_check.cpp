@@ -1,4 +1,4 @@
-#include "ingest/sequence/pose_check.h"
+#include "engine/pose_check.h"
 
 #include <Eigen/Dense>
 
@@ -24,6 +24,11 @@ std::string pose_problem(const Eigen::Matrix4d& m) {
   const double det = r.determinant();
   if (std::abs(det - 1.0) > kPoseTolerance) {
     why << "is not rigid: rotation has determinant " << det;
+    return why.str();
+  }
+  const double t = m.topRightCorner<3, 1>().cwiseAbs().maxCoeff();
+  if (t > kMaxPoseTranslation) {
+    why << "translation " << t << " m is beyond the " << kMaxPoseTranslation << " m this reader accepts";
     return why.str();
   }
   return {};

@@ -4,17 +4,12 @@
 
 namespace fsg::cli {
 
+// Read commands never write: no schema for an empty file, no migration (the
+// store's message names `fsg init`, which migrates).
 Store open_store_for_reading(const std::string& path) {
   OpenOptions o;
   o.mode = OpenOptions::Mode::ReadOnly;
-  try {
-    return Store::open(path, o);
-  } catch (const StoreError& e) {
-    // An older schema cannot be migrated read-only; open read-write once.
-    if (e.kind() != StoreError::Kind::ReadOnly) throw;
-    o.mode = OpenOptions::Mode::ReadWrite;
-    return Store::open(path, o);
-  }
+  return Store::open(path, o);
 }
 
 Store open_store_for_writing(const std::string& path) {

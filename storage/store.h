@@ -61,7 +61,10 @@ class Store {
 
   // Opens (or, with Mode::Create, creates) a store. Refuses, with a clear
   // message, files that are not fsg databases, are truncated or corrupted, or
-  // carry a schema newer than this code. Migrates older schemas in place.
+  // carry a schema newer than this code. Read-write modes migrate older
+  // schemas in place; Mode::ReadOnly never writes: it refuses an empty file
+  // and an older schema (naming `fsg init`, which migrates), and reads a
+  // database in a folder it cannot write as immutable (docs/storage.md).
   static Store open(const std::string& path, const OpenOptions& options = {});
 
   Store(Store&&) noexcept;
@@ -160,6 +163,8 @@ class Store {
 
  private:
   explicit Store(std::unique_ptr<Impl> impl);
+  // Opens with an SQLite mode (sql::Database::Mode, kept out of this header) and checks the file.
+  static Store open_checked(const std::string& path, const OpenOptions& options, int sql_mode);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -3,6 +3,8 @@
 #include "storage/internal/schema.h"
 #include "storage/internal/store_impl.h"
 
+#include <unistd.h>
+
 #include <array>
 #include <cstring>
 #include <filesystem>
@@ -20,11 +22,17 @@ std::uint32_t be32(const unsigned char* p) {
 
 // Reads the 100-byte SQLite header. SQLite itself would accept a truncated
 // file and fail later, mid-query; we refuse it up front with a clear message.
-void check_file_header(const std::string& path) {
+void check_file_header(const std::string& path, bool read_only) {
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
   if (ec) throw StoreError(K::Io, "cannot read '" + path + "': " + ec.message());
-  if (size == 0) return;  // an empty file is a new database
+  if (size == 0) {
+    // An empty file becomes a new database only for a command that writes.
+    if (read_only)
+      throw StoreError(K::NotFsg, "'" + path + "' is an empty file, not an fsg database (create one with `fsg init " +
+                                      path + "`)");
+    return;
+  }
   std::ifstream in(path, std::ios::binary);
   std::array<unsigned char, 100> h{};
   in.read(reinterpret_cast<char*>(h.data()), h.size());
@@ -48,6 +56,14 @@ bool has_user_tables(sql::Database& db) {
   return db.query_int64("SELECT count(*) FROM sqlite_master") > 0;
 }
 
+// Did a read-only open fail because SQLite could not create or open the
+// WAL index (-shm) in a folder this process may not write?
+bool needs_immutable_fallback(const std::string& path, const StoreError& e) {
+  if (e.kind() != K::ReadOnly && e.kind() != K::Io) return false;
+  const fs::path dir = fs::absolute(path).parent_path();
+  return access(dir.c_str(), W_OK) != 0;
+}
+
 }  // namespace
 
 int Store::code_schema_version() { return schema::latest_version(); }
@@ -68,18 +84,40 @@ Store Store::open(const std::string& path, const OpenOptions& options) {
     throw StoreError(K::NotFound, "no database at '" + path + "' (create one with `fsg init " + path + "`)");
   if (exists && fs::is_directory(path, ec))
     throw StoreError(K::Io, "'" + path + "' is a directory, not an fsg database");
-  if (exists) check_file_header(path);
+  const bool read_only = options.mode == Mode::ReadOnly;
+  if (exists) check_file_header(path, read_only);
 
-  const auto sql_mode = options.mode == Mode::ReadOnly ? sql::Database::Mode::ReadOnly
-                        : options.mode == Mode::Create ? sql::Database::Mode::ReadWriteCreate
-                                                       : sql::Database::Mode::ReadWrite;
+  if (read_only) {
+    try {
+      return open_checked(path, options, static_cast<int>(sql::Database::Mode::ReadOnly));
+    } catch (const StoreError& e) {
+      // A reader needs the -shm file beside a WAL database; in a folder it may
+      // not write (and without one) SQLite cannot make it. Such a file cannot
+      // change under us, so read it as immutable, unless a write-ahead log
+      // still holds commits that are not in the database file.
+      if (!needs_immutable_fallback(path, e)) throw;
+      const std::string wal = path + "-wal";
+      std::error_code ec;
+      if (fs::exists(wal, ec) && fs::file_size(wal, ec) > 0)
+        throw StoreError(K::ReadOnly, "database '" + path + "' lies in a folder fsg cannot write and its write-ahead log '" +
+                                          wal + "' holds commits not yet in the file; open it once where it can be written");
+      return open_checked(path, options, static_cast<int>(sql::Database::Mode::ReadOnlyImmutable));
+    }
+  }
+  return open_checked(path, options,
+                      static_cast<int>(options.mode == Mode::Create ? sql::Database::Mode::ReadWriteCreate
+                                                                    : sql::Database::Mode::ReadWrite));
+}
+
+Store Store::open_checked(const std::string& path, const OpenOptions& options, int mode) {
+  const auto sql_mode = static_cast<sql::Database::Mode>(mode);
   std::unique_ptr<Impl> impl;
   try {
     impl = std::make_unique<Impl>(path, sql_mode);
   } catch (const sql::Error& e) {
-    throw StoreError(K::Io, e.what());
+    throw StoreError(e.is_readonly() ? K::ReadOnly : K::Io, e.what());
   }
-  impl->read_only = options.mode == Mode::ReadOnly;
+  impl->read_only = options.mode == OpenOptions::Mode::ReadOnly;
   Impl& s = *impl;
   guarded(s, [&] {
     s.db.set_busy_timeout(options.busy_timeout_ms);
@@ -92,6 +130,9 @@ Store Store::open(const std::string& path, const OpenOptions& options) {
     const std::int64_t app_id = s.db.query_int64("PRAGMA application_id");
     int version = static_cast<int>(s.db.query_int64("PRAGMA user_version"));
     const bool fresh = app_id == 0 && version == 0 && !has_user_tables(s.db);
+    if (fresh && s.read_only)
+      throw StoreError(K::NotFsg, "'" + path + "' is an empty SQLite database, not an fsg database (create one with `fsg init " +
+                                      path + "`)");
     if (!fresh && app_id != schema::kApplicationId)
       throw StoreError(K::NotFsg, "'" + path + "' is an SQLite database but not an fsg database (application_id " +
                                       std::to_string(app_id) + ")");
@@ -99,19 +140,12 @@ Store Store::open(const std::string& path, const OpenOptions& options) {
       throw StoreError(K::TooNew, "database '" + path + "' has schema version " + std::to_string(version) +
                                       ", newer than this fsg supports (" +
                                       std::to_string(schema::latest_version()) + "); upgrade fsg to open it");
-    if (!s.read_only) {
-      s.db.exec("PRAGMA journal_mode = WAL");
-      s.db.exec("PRAGMA synchronous = NORMAL");
-    }
-    if (version < schema::latest_version()) {
-      if (s.read_only)
-        throw StoreError(K::ReadOnly, "database '" + path + "' has schema version " + std::to_string(version) +
-                                          " and needs migrating to " + std::to_string(schema::latest_version()) +
-                                          "; open it read-write once");
-      schema::migrate(s.db, version, schema::latest_version());
-      version = schema::latest_version();
-    }
-    s.version = version;
+    if (version < schema::latest_version() && s.read_only)
+      throw StoreError(K::ReadOnly, "database '" + path + "' has schema version " + std::to_string(version) +
+                                        ", older than this fsg's " + std::to_string(schema::latest_version()) +
+                                        "; read commands never write: migrate it with `fsg init " + path + "`");
+    // Checks that only read come first: a corrupted file is refused before
+    // anything (the journal mode, a migration) is written to it.
     if (options.verify) {
       sql::Statement st = s.db.prepare("PRAGMA quick_check(5)");
       std::string problems;
@@ -119,8 +153,19 @@ Store Store::open(const std::string& path, const OpenOptions& options) {
         const std::string line = st.column_text(0);
         if (line != "ok") problems += (problems.empty() ? "" : "; ") + line;
       }
-      if (!problems.empty()) throw StoreError(K::Corrupt, "database '" + path + "' is corrupted: " + problems);
+      if (!problems.empty())
+        throw StoreError(K::Corrupt, "database '" + path + "' is corrupted: " + problems +
+                                         " (nothing was written; restore it from a backup)");
     }
+    if (!s.read_only) {
+      s.db.exec("PRAGMA journal_mode = WAL");
+      s.db.exec("PRAGMA synchronous = NORMAL");
+    }
+    if (version < schema::latest_version()) {
+      schema::migrate(s.db, version, schema::latest_version());
+      version = schema::latest_version();
+    }
+    s.version = version;
   });
   return Store(std::move(impl));
 }

@@ -82,8 +82,10 @@ TEST(StoreSchema, MigratesVersionOneDatabaseKeepingItsData) {
             "VALUES (1, 0, 'cabinet', 0.5, 1, 1, 1, 0, 0, 0, 2, 2, 2)");
     EXPECT_EQ(db.query_int64("PRAGMA user_version"), 1);
   }
-  // Read-only cannot migrate and says so.
-  EXPECT_NE(open_error(path, OpenOptions::Mode::ReadOnly).find("needs migrating to 2"), std::string::npos);
+  // Read-only cannot migrate and says which command does.
+  EXPECT_EQ(open_error(path, OpenOptions::Mode::ReadOnly),
+            "database '" + path + "' has schema version 1, older than this fsg's 2; read commands never write: "
+            "migrate it with `fsg init " + path + "`");
   Store s = Store::open(path);
   EXPECT_EQ(s.schema_version(), 2);
   const Scene scene = s.get_scene("old");

@@ -49,11 +49,16 @@ void write_text(const std::string& path, const std::string& text) {
   out << text;
 }
 
-CommandResult run_fsg(const std::string& args, const std::string& stdin_text) {
+CommandResult run_fsg(const std::string& args, const std::string& stdin_text) { return run_fsg_as("", args, stdin_text); }
+
+CommandResult run_fsg_as(const std::string& prefix, const std::string& args, const std::string& stdin_text) {
   TempDir tmp;
   const std::string in = tmp.path("stdin"), out = tmp.path("stdout"), err = tmp.path("stderr");
   write_text(in, stdin_text);
-  const std::string cmd = std::string("'") + FSG_BINARY + "' " + args + " <'" + in + "' >'" + out + "' 2>'" + err + "'";
+  // The temporary folder must be usable by a command that dropped privileges.
+  std::filesystem::permissions(tmp.dir(), std::filesystem::perms::all);
+  std::filesystem::permissions(in, std::filesystem::perms::all);
+  const std::string cmd = prefix + "'" + FSG_BINARY + "' " + args + " <'" + in + "' >'" + out + "' 2>'" + err + "'";
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -38,6 +38,9 @@ struct CommandResult {
 };
 // Runs the built `fsg` with the given shell-quoted argument string.
 CommandResult run_fsg(const std::string& args, const std::string& stdin_text = "");
+// Runs `prefix 'fsg' args` through sh (prefix: e.g. "ulimit -f 64;" or a
+// command that drops privileges, ending with a space).
+CommandResult run_fsg_as(const std::string& prefix, const std::string& args, const std::string& stdin_text = "");
 // `fsg ARGS`'s standard output; a nonzero exit fails the test (naming the
 // command and its stderr) and returns "".
 std::string fsg_out(const std::string& args);

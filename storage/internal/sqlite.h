@@ -23,6 +23,7 @@ class Error : public std::runtime_error {
   int code() const { return code_; }
   bool is_corruption() const;
   bool is_busy() const;
+  bool is_readonly() const;
 
  private:
   int code_;
@@ -75,7 +76,9 @@ class Statement {
 
 class Database {
  public:
-  enum class Mode { ReadOnly, ReadWrite, ReadWriteCreate };
+  // ReadOnlyImmutable: read-only with `immutable=1` (no locks, no -shm): only
+  // for a file nothing can change, such as one in a folder we cannot write.
+  enum class Mode { ReadOnly, ReadWrite, ReadWriteCreate, ReadOnlyImmutable };
   Database(const std::string& path, Mode mode);
   ~Database();
   Database(const Database&) = delete;

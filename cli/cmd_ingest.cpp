@@ -6,7 +6,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -81,13 +83,28 @@ Command ingest_command() {
             o.resume = a.has("resume");
             o.skip_bad_frames = a.has("skip-bad-frames");
             o.detections_folder = a.value_or("detections", "");
-            Store store = Store::open(a.positional(0), OpenOptions{OpenOptions::Mode::Create});
+            const std::string db = a.positional(0);
+            const bool existed = std::filesystem::exists(db);
+            // verify: a corrupted database is refused before anything is written to it.
+            OpenOptions open;
+            open.mode = OpenOptions::Mode::Create;
+            open.verify = true;
             ProgressPrinter printer;
             std::function<void(const IngestProgress&)> progress;
             if (!a.has("quiet")) progress = std::ref(printer);
-            const IngestSummary s = run_ingest(store, o, progress, [](const std::string& w) {
-              std::cerr << "warning: " << w << "\n";
-            });
+            IngestSummary s;
+            std::optional<Store> store(Store::open(db, open));
+            try {
+              s = run_ingest(*store, o, progress, [](const std::string& w) { std::cerr << "warning: " << w << "\n"; });
+            } catch (...) {
+              // A database this run created and never committed to goes again:
+              // a failed ingest leaves the disk as it was.
+              if (!existed && store->scenes().empty()) {
+                store.reset();
+                for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
+              }
+              throw;
+            }
             std::cout << "ingested scene '" << s.scene << "': " << s.nodes << " nodes, " << s.edges << " edges, "
                       << s.frames_processed << " frames" << (o.resume ? " (resumed)" : "");
             if (s.frames_skipped) std::cout << ", " << s.frames_skipped << " bad frames skipped";

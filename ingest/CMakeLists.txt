@@ -2,9 +2,9 @@
 # OpenCV (image codecs) is a private dependency: no cv:: type in any header.
 add_library(fsg_ingest STATIC
   sequence/image_io.cpp
+  sequence/image_decode.cpp
   sequence/mask_rle.cpp
   sequence/safe_path.cpp
-  sequence/pose_check.cpp
   sequence/detections_json.cpp
   sequence/fsg_sequence_reader.cpp
   sequence/seven_scenes_reader.cpp
@@ -16,7 +16,7 @@ add_library(fsg::ingest ALIAS fsg_ingest)
 target_include_directories(fsg_ingest PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(fsg_ingest
   PUBLIC fsg_engine
-  PRIVATE fsg_opencv nlohmann_json::nlohmann_json fsg_warnings)
+  PRIVATE fsg_io fsg_opencv PNG::PNG JPEG::JPEG nlohmann_json::nlohmann_json fsg_warnings)
 
 # Other ingest parts bring their own CMakeLists (the simulator, the pipeline).
 foreach(part sim pipeline)

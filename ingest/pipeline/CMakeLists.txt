@@ -7,7 +7,7 @@ add_library(fsg_pipeline STATIC
 target_include_directories(fsg_pipeline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(fsg_pipeline
   PUBLIC fsg_engine fsg_storage fsg_ingest
-  PRIVATE nlohmann_json::nlohmann_json fsg_warnings)
+  PRIVATE fsg_io nlohmann_json::nlohmann_json fsg_warnings)
 # J: the project's label similarity when the labels library is built.
 if(TARGET fsg_labels)
   target_link_libraries(fsg_pipeline PRIVATE fsg_labels)

@@ -6,9 +6,10 @@
 #include "engine/labels/label_similarity.h"
 #endif
 
+#include "io/file.h"
+#include "io/json_reader.h"
+
 #include <chrono>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace fsg {
@@ -21,23 +22,17 @@ LabelSimilarityFn default_label_similarity() {
 #endif
 }
 
-namespace {
-
-std::string read_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + what + " '" + path + "'");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
-
 EngineConfig read_engine_config(const std::string& path) {
+  std::string text;
   try {
-    return EngineConfig::from_json(read_file(path, "config file"));
+    text = io::read_file(path, "config file");
+  } catch (const io::InputError& e) {
+    throw std::runtime_error(e.what());
+  }
+  try {
+    return EngineConfig::from_json(text, path);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    throw std::runtime_error(e.what());
   }
 }
 
@@ -60,14 +55,7 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
   if (o.config) io.config = *o.config;
   if (!o.config_file.empty()) io.config = read_engine_config(o.config_file);
   if (o.ablation) io.config.ablation = *o.ablation;
-  if (!reader->interactability_path().empty()) {
-    const std::string& p = reader->interactability_path();
-    try {
-      io.map.extend(InteractabilityMap::from_json(read_file(p, "interactability map"), p));
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(e.what());
-    }
-  }
+  if (reader->interactability()) io.map.extend(*reader->interactability());
   io.similarity = default_label_similarity();
   io.batch_frames = o.batch_frames;
   io.resume = o.resume;
@@ -79,7 +67,6 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
 
   IngestSummary s;
   s.scene = io.scene_name;
-  s.scene_id = session.scene_id();
   IngestProgress p;
   p.frames_total = schedule.size();
   for (std::size_t k = 0; k < schedule.size(); ++k) {
@@ -92,7 +79,15 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
       continue;
     }
     f->index = static_cast<FrameIndex>(i);
-    session.feed(*f);
+    try {
+      session.feed(*f);
+    } catch (const SequenceError&) {
+      throw;
+    } catch (const std::exception& e) {
+      // The engine or the store failed on this frame (or on the batch it
+      // completed): name the sequence and the frame, as the readers do.
+      throw std::runtime_error(o.sequence + ": frame " + f->frame_id + ": " + e.what());
+    }
     ++s.frames_processed;
     if (progress && p.frames_done < p.frames_total) {  // the last line comes after finish()
       const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -102,7 +97,14 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
       progress(p);
     }
   }
-  session.finish();
+  try {
+    session.finish();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(o.sequence + ": last batch (frames up to " +
+                             (schedule.empty() ? std::string("none") : reader->frame_id(schedule.back())) +
+                             "): " + e.what());
+  }
+  s.scene_id = session.scene_id();
   s.nodes = session.mapper().node_count();
   s.edges = session.edge_count();
   s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -66,21 +66,13 @@ IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptio
   if (existing)
     throw std::runtime_error("ingest: scene '" + options_.scene_name +
                              "' already exists (choose another --scene, or --resume an interrupted ingest)");
-  Scene s;
-  s.name = options_.scene_name;
-  s.up = info.up;
-  s.source = "ingest:" + options_.sequence_path;
-  s.config_json = config_json;
-  Store::Transaction tx(store_);
-  scene_id_ = store_.add_scene(s);
-  Store::IngestState st;
-  st.scene_id = scene_id_;
-  st.sequence_path = options_.sequence_path;
-  st.config_json = config_json;
-  st.last_committed_frame = kNoFrame;
-  st.engine_state = snapshot();
-  store_.save_ingest_state(st);
-  tx.commit();
+  // Nothing is written yet: the scene is created in the first batch's
+  // transaction, so an ingest that fails before its first commit leaves the
+  // database exactly as it was (and a plain re-run is not blocked).
+  new_scene_.name = options_.scene_name;
+  new_scene_.up = info.up;
+  new_scene_.source = "ingest:" + options_.sequence_path;
+  new_scene_.config_json = config_json;
 }
 
 IngestSession::~IngestSession() = default;
@@ -143,8 +135,9 @@ std::size_t IngestSession::write_edges(const std::vector<Edge>& edges) {
 
 void IngestSession::commit() {
   const auto t0 = Clock::now();
-  MapperDelta d = mapper_.take_delta();
   Store::Transaction tx(store_);
+  if (scene_id_ == 0) scene_id_ = store_.add_scene(new_scene_);
+  MapperDelta d = mapper_.take_delta();
   for (NodeId id : d.nodes) {
     const MapNode* v = mapper_.node(id);
     Node n;

@@ -38,8 +38,9 @@ struct IngestTimes {
 
 class IngestSession {
  public:
-  // Creates the scene (fails when it exists, unless resuming), or with
-  // options.resume reloads the engine from the last commit. Throws
+  // Prepares a new scene (fails when it exists, unless resuming; the scene is
+  // written by the first commit), or with options.resume reloads the engine
+  // from the last commit. Throws
   // std::runtime_error naming the scene on a mismatch (other sequence,
   // other config, nothing to resume, already finished).
   IngestSession(Store& store, const SequenceInfo& info, IngestOptions options);
@@ -54,6 +55,7 @@ class IngestSession {
   void commit();                         // writes what is pending now
   void finish();                         // stage 4, final edges, commit
 
+  // 0 until the first commit creates the scene (or the resumed scene's id).
   SceneId scene_id() const { return scene_id_; }
   const Mapper& mapper() const { return mapper_; }
   const IngestTimes& times() const { return times_; }
@@ -69,6 +71,7 @@ class IngestSession {
   IngestOptions options_;
   Mapper mapper_;
   SceneId scene_id_{0};
+  Scene new_scene_;  // written by the first commit (not resuming)
   FrameIndex resume_after_{kNoFrame};
   FrameIndex last_fed_{kNoFrame};
   std::size_t pending_frames_{0};

@@ -1,22 +1,24 @@
 // Reader of the project's own layout (docs/sequence-format.md).
+#include "engine/pose_check.h"
 #include "ingest/sequence/detections_json.h"
+#include "ingest/sequence/image_decode.h"
 #include "ingest/sequence/image_io.h"
 #include "ingest/sequence/layouts.h"
-#include "ingest/sequence/pose_check.h"
 #include "ingest/sequence/safe_path.h"
+#include "io/file.h"
+#include "io/json_reader.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <limits>
 #include <set>
-#include <sstream>
 
 namespace fsg {
 namespace {
 
-using nlohmann::json;
+using io::Value;
 
 // One manifest frame entry. A broken entry keeps its problem, so that only
 // that frame fails (and can be skipped), not the whole sequence.
@@ -30,54 +32,15 @@ struct Entry {
 
 class FsgSequenceReader final : public SequenceReader {
  public:
-  FsgSequenceReader(const std::string& folder, const ReadOptions& options) : SequenceReader(folder, options) {
+  // `text`: the manifest's content when given, else read from the folder.
+  FsgSequenceReader(const std::string& folder, const ReadOptions& options, const std::string* text)
+      : SequenceReader(folder, options) {
     manifest_ = join_path(folder_, kManifestFile);
-    std::ifstream in(manifest_, std::ios::binary);
-    if (!in) fail("(file)", "cannot be read");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    json doc;
     try {
-      doc = json::parse(ss.str());
-    } catch (const json::parse_error& e) {
-      fail("(document)", std::string("not valid JSON: ") + e.what());
+      read_manifest(text);
+    } catch (const io::InputError& e) {
+      throw SequenceError(e.what());
     }
-    if (!doc.is_object()) fail("(document)", "expected a JSON object");
-    if (doc.value("format", std::string()) != kSequenceFormatName)
-      fail("format", std::string("expected \"") + kSequenceFormatName + "\"");
-    if (!doc.contains("version") || !doc["version"].is_number_integer()) fail("version", "expected an integer");
-    info_.format = kSequenceFormatName;
-    info_.format_version = doc["version"].get<int>();
-    if (info_.format_version < 1 || info_.format_version > kSequenceFormatVersion)
-      fail("version", std::to_string(info_.format_version) + " is not supported (this reader reads version " +
-                          std::to_string(kSequenceFormatVersion) + ")");
-    info_.name = doc.contains("name") ? text(doc["name"], "name")
-                                      : std::filesystem::path(folder_).lexically_normal().filename().string();
-    if (info_.name.empty()) info_.name = std::filesystem::path(folder_).lexically_normal().parent_path().filename().string();
-    read_intrinsics(member(doc, "intrinsics", ""));
-    info_.depth_scale = number(member(doc, "depth_scale", ""), "depth_scale");
-    if (info_.depth_scale <= 0) fail("depth_scale", "must be positive");
-    if (doc.contains("up")) {
-      info_.up = vec3(doc["up"], "up");
-    } else if (doc.contains("gravity")) {
-      info_.up = -vec3(doc["gravity"], "gravity");
-    } else {
-      fail("up", "missing (give \"up\" or \"gravity\")");
-    }
-    if (info_.up.norm() < 1e-9) fail("up", "is the zero vector");
-    info_.up.normalize();
-    if (doc.contains("ground_truth")) ground_truth_path_ = companion(doc["ground_truth"], "ground_truth");
-    if (doc.contains("interactability")) interactability_path_ = companion(doc["interactability"], "interactability");
-    const json& frames = member(doc, "frames", "");
-    if (!frames.is_array()) fail("frames", "expected an array");
-    std::set<std::string> ids;
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      Entry e = entry(frames[i], i);
-      if (e.problem.empty() && !ids.insert(e.id).second)
-        e.problem = manifest_ + ": frame " + e.id + ": frames[" + std::to_string(i) + "].id: duplicate frame id";
-      entries_.push_back(std::move(e));
-    }
-    info_.frame_count = entries_.size();
   }
 
   const std::string& frame_id(std::size_t i) const override { return entries_.at(i).id; }
@@ -93,35 +56,33 @@ class FsgSequenceReader final : public SequenceReader {
     f.frame_id = e.id;
     f.timestamp = e.timestamp;
     f.camera_to_world = e.pose;
-    const int w = info_.intrinsics.width, h = info_.intrinsics.height;
+    const ImageSize size{info_.intrinsics.width, info_.intrinsics.height};
     auto frame_fail = [&](const std::string& field, const std::string& what) -> void {
       throw SequenceError(manifest_ + ": frame " + e.id + ": " + field + ": " + what);
     };
-    auto size_text = [](int a, int b) { return std::to_string(a) + "x" + std::to_string(b); };
     // Depth: 16-bit single channel of the intrinsics' size.
     Image<std::uint16_t> raw;
     try {
-      raw = read_u16_file(join_path(folder_, e.depth));
+      raw = read_u16_file(inside_folder(folder_, e.depth), size);
     } catch (const std::runtime_error& ex) {
       frame_fail("depth", "\"" + e.depth + "\" " + ex.what());
     }
-    if (raw.width != w || raw.height != h)
-      frame_fail("depth", "\"" + e.depth + "\" is " + size_text(raw.width, raw.height) + ", expected " + size_text(w, h));
     f.depth = depth_from_raw(raw, info_.depth_scale, 0);
-    const std::string rgb_path = join_path(folder_, e.rgb);
-    if (options_.read_rgb) {
-      try {
-        f.rgb = read_rgb_file(rgb_path);
-      } catch (const std::runtime_error& ex) {
-        frame_fail("rgb", "\"" + e.rgb + "\" " + ex.what());
-      }
-      if (f.rgb.width != w || f.rgb.height != h)
-        frame_fail("rgb", "\"" + e.rgb + "\" is " + size_text(f.rgb.width, f.rgb.height) + ", expected " + size_text(w, h));
-    } else if (!std::filesystem::is_regular_file(rgb_path)) {
-      frame_fail("rgb", "\"" + e.rgb + "\" is missing");
+    try {
+      const std::string rgb_path = inside_folder(folder_, e.rgb);
+      if (options_.read_rgb) f.rgb = read_rgb_file(rgb_path, size);
+      else if (!std::filesystem::is_regular_file(rgb_path)) throw std::runtime_error("is missing");
+    } catch (const std::runtime_error& ex) {
+      frame_fail("rgb", "\"" + e.rgb + "\" " + ex.what());
     }
     if (!e.detections.empty()) {
-      DetectionsContext where{join_path(folder_, e.detections), e.id, w, h, folder_};
+      std::string path;
+      try {
+        path = inside_folder(folder_, e.detections);
+      } catch (const std::runtime_error& ex) {
+        frame_fail("detections", "\"" + e.detections + "\" " + ex.what());
+      }
+      DetectionsContext where{path, e.id, size.width, size.height, folder_};
       FrameDetections d = read_detections_file(where);
       f.detections = std::move(d.detections);
       f.edge_scores = std::move(d.edge_scores);
@@ -130,102 +91,142 @@ class FsgSequenceReader final : public SequenceReader {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw SequenceError(manifest_ + ": " + field + ": " + what);
+  void read_manifest(const std::string* given) {
+    std::string text;
+    if (given) {
+      text = *given;
+    } else {
+      try {
+        text = io::read_file(inside_folder(folder_, kManifestFile));
+      } catch (const std::runtime_error& e) {
+        throw SequenceError(manifest_ + ": (file): cannot be read: " + e.what());
+      }
+    }
+    const io::Document doc = io::Document::parse(text, manifest_);
+    const Value root = doc.root();
+    if (!root.is_object()) root.fail("expected a JSON object");
+    if (!root.has("format") || !root.at("format").is_string() || root.at("format").text() != kSequenceFormatName)
+      (root.has("format") ? root.at("format") : root).fail(std::string("expected \"") + kSequenceFormatName + "\"");
+    info_.format = kSequenceFormatName;
+    const Value version = root.at("version");
+    info_.format_version = static_cast<int>(version.integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+    if (info_.format_version < 1 || info_.format_version > kSequenceFormatVersion)
+      version.fail(std::to_string(info_.format_version) + " is not supported (this reader reads version " +
+                   std::to_string(kSequenceFormatVersion) + ")");
+    info_.name = root.get("name") ? root.at("name").text()
+                                  : std::filesystem::path(folder_).lexically_normal().filename().string();
+    if (info_.name.empty()) info_.name = std::filesystem::path(folder_).lexically_normal().parent_path().filename().string();
+    read_intrinsics(root.at("intrinsics"));
+    const Value scale = root.at("depth_scale");
+    info_.depth_scale = scale.number();
+    if (info_.depth_scale <= 0) scale.fail("must be positive");
+    if (auto up = root.get("up")) {
+      info_.up = up->vec3();
+      if (info_.up.norm() < 1e-9) up->fail("is the zero vector");
+    } else if (auto g = root.get("gravity")) {
+      info_.up = -g->vec3();
+      if (info_.up.norm() < 1e-9) g->fail("is the zero vector");
+    } else {
+      throw SequenceError(manifest_ + ": up: missing (give \"up\" or \"gravity\")");
+    }
+    info_.up.normalize();
+    if (auto v = root.get("ground_truth")) ground_truth_path_ = companion(*v);
+    if (auto v = root.get("interactability")) {
+      interactability_path_ = companion(*v);
+      // Read now, as ingest will: validate reports a broken map, and ingest
+      // fails on it before anything is written.
+      interactability_ = read_interactability_file(interactability_path_);
+    }
+    const Value frames = root.at("frames");
+    frames.array();
+    std::set<std::string> ids;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      Entry e = entry(frames[i].raw(), i);
+      if (e.problem.empty() && !ids.insert(e.id).second)
+        e.problem = manifest_ + ": frame " + e.id + ": frames[" + std::to_string(i) + "].id: duplicate frame id";
+      entries_.push_back(std::move(e));
+    }
+    info_.frame_count = entries_.size();
   }
-  const json& member(const json& j, const char* key, const std::string& prefix) const {
-    if (!j.is_object() || !j.contains(key)) fail(prefix + key, "missing");
-    return j[key];
-  }
-  double number(const json& j, const std::string& field) const {
-    if (!j.is_number() || !std::isfinite(j.get<double>())) fail(field, "expected a finite number");
-    return j.get<double>();
-  }
-  std::string text(const json& j, const std::string& field) const {
-    if (!j.is_string()) fail(field, "expected a string");
-    return j.get<std::string>();
-  }
-  Eigen::Vector3d vec3(const json& j, const std::string& field) const {
-    if (!j.is_array() || j.size() != 3) fail(field, "expected [x, y, z]");
-    return {number(j[0], field + "[0]"), number(j[1], field + "[1]"), number(j[2], field + "[2]")};
-  }
-  std::string companion(const json& j, const std::string& field) const {
-    const std::string rel = text(j, field);
-    if (const std::string why = unsafe_path_reason(rel); !why.empty()) fail(field, "path \"" + rel + "\" " + why);
-    const std::string full = join_path(folder_, rel);
-    if (!std::filesystem::is_regular_file(full)) fail(field, "\"" + rel + "\" is missing");
+
+  std::string companion(const Value& v) const {
+    const std::string rel = v.text();
+    if (const std::string why = unsafe_path_reason(rel); !why.empty()) v.fail("path \"" + rel + "\" " + why);
+    std::string full;
+    try {
+      full = inside_folder(folder_, rel);
+    } catch (const std::runtime_error& e) {
+      v.fail("\"" + rel + "\" " + e.what());
+    }
+    if (!std::filesystem::is_regular_file(full)) v.fail("\"" + rel + "\" is missing");
     return full;
   }
-  void read_intrinsics(const json& j) {
+
+  void read_intrinsics(const Value& j) {
     CameraIntrinsics& k = info_.intrinsics;
-    const json& wj = member(j, "width", "intrinsics.");
-    const json& hj = member(j, "height", "intrinsics.");
-    if (!wj.is_number_integer() || wj.get<long long>() <= 0 || wj.get<long long>() > 100000)
-      fail("intrinsics.width", "expected a positive integer");
-    if (!hj.is_number_integer() || hj.get<long long>() <= 0 || hj.get<long long>() > 100000)
-      fail("intrinsics.height", "expected a positive integer");
-    k.width = wj.get<int>();
-    k.height = hj.get<int>();
-    k.fx = number(member(j, "fx", "intrinsics."), "intrinsics.fx");
-    k.fy = number(member(j, "fy", "intrinsics."), "intrinsics.fy");
-    k.cx = number(member(j, "cx", "intrinsics."), "intrinsics.cx");
-    k.cy = number(member(j, "cy", "intrinsics."), "intrinsics.cy");
-    if (k.fx <= 0) fail("intrinsics.fx", "must be positive");
-    if (k.fy <= 0) fail("intrinsics.fy", "must be positive");
+    k.width = static_cast<int>(j.at("width").integer(1, 100000));
+    k.height = static_cast<int>(j.at("height").integer(1, 100000));
+    if (std::int64_t(k.width) * k.height > kMaxImagePixels)
+      j.fail(std::to_string(k.width) + "x" + std::to_string(k.height) + " is more than the " +
+             std::to_string(kMaxImagePixels) + " pixels fsg reads");
+    // A focal length under a pixel (or absurdly long) sends lifted points to infinity.
+    for (const auto& [key, out] : {std::pair<const char*, double*>{"fx", &k.fx}, {"fy", &k.fy}}) {
+      const Value f = j.at(key);
+      *out = f.number();
+      if (*out < 1.0 || *out > 1e7) f.fail(io::format_number(*out) + " is outside [1, 1e7] pixels");
+    }
+    k.cx = j.at("cx").number();
+    k.cy = j.at("cy").number();
   }
 
   // Parses one frame entry; problems are kept in the entry, not thrown.
-  Entry entry(const json& j, std::size_t i) const {
+  Entry entry(const nlohmann::json& raw, std::size_t i) const {
     Entry e;
     const std::string at = "frames[" + std::to_string(i) + "]";
     e.id = "#" + std::to_string(i);
-    auto problem = [&](const std::string& field, const std::string& what) {
-      if (e.problem.empty()) e.problem = manifest_ + ": frame " + e.id + ": " + at + field + ": " + what;
-    };
-    if (!j.is_object()) {
-      problem("", "expected an object");
+    const std::string unnamed = manifest_ + ": frame " + e.id;
+    try {
+      const Value first(raw, unnamed, at);
+      first.object();
+      e.id = first.at("id").nonempty_text();
+    } catch (const io::InputError& ex) {
+      e.problem = ex.what();
       return e;
     }
-    if (!j.contains("id") || !j["id"].is_string() || j["id"].get<std::string>().empty()) {
-      problem(".id", "expected a non-empty string");
-      return e;
+    const std::string source = manifest_ + ": frame " + e.id;
+    const Value j(raw, source, at);
+    try {
+      auto path = [&](const char* key, bool required) -> std::string {
+        auto v = j.get(key);
+        if (!v) {
+          if (required) (void)j.at(key);  // "missing"
+          return {};
+        }
+        if (!v->is_string()) v->fail("expected a path");
+        const std::string rel = v->text();
+        if (const std::string why = unsafe_path_reason(rel); !why.empty()) v->fail("path \"" + rel + "\" " + why);
+        return rel;
+      };
+      e.rgb = path("rgb", true);
+      e.depth = path("depth", true);
+      e.detections = path("detections", false);
+      const Value ts = j.at("timestamp");
+      if (!ts.is_number()) ts.fail("expected a finite number (seconds)");
+      e.timestamp = ts.number();
+      const Value pose = j.at("camera_to_world");
+      bool shape_ok = pose.is_array() && pose.size() == 4;
+      for (std::size_t r = 0; shape_ok && r < 4; ++r) shape_ok = pose[r].is_array() && pose[r].size() == 4;
+      if (!shape_ok) pose.fail("expected 4 rows of 4 numbers");
+      for (std::size_t r = 0; r < 4; ++r)
+        for (std::size_t c = 0; c < 4; ++c) {
+          const nlohmann::json& v = pose[r][c].raw();
+          // JSON has no NaN/inf literal; null (nlohmann writes non-finite as null) counts as non-finite.
+          e.pose(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = v.is_number() ? v.get<double>() : std::nan("");
+        }
+      if (const std::string why = pose_problem(e.pose); !why.empty()) pose.fail(why);
+    } catch (const io::InputError& ex) {
+      e.problem = ex.what();
     }
-    e.id = j["id"].get<std::string>();
-    auto path = [&](const char* key, bool required) -> std::string {
-      if (!j.contains(key) || j[key].is_null()) {
-        if (required) problem(std::string(".") + key, "missing");
-        return {};
-      }
-      if (!j[key].is_string()) {
-        problem(std::string(".") + key, "expected a path");
-        return {};
-      }
-      const std::string rel = j[key].get<std::string>();
-      if (const std::string why = unsafe_path_reason(rel); !why.empty())
-        problem(std::string(".") + key, "path \"" + rel + "\" " + why);
-      return rel;
-    };
-    e.rgb = path("rgb", true);
-    e.depth = path("depth", true);
-    e.detections = path("detections", false);
-    if (!j.contains("timestamp") || !j["timestamp"].is_number() || !std::isfinite(j["timestamp"].get<double>()))
-      problem(".timestamp", "expected a finite number (seconds)");
-    else
-      e.timestamp = j["timestamp"].get<double>();
-    const json* pose = j.contains("camera_to_world") ? &j["camera_to_world"] : nullptr;
-    bool shape_ok = pose && pose->is_array() && pose->size() == 4;
-    for (std::size_t r = 0; shape_ok && r < 4; ++r) shape_ok = (*pose)[r].is_array() && (*pose)[r].size() == 4;
-    if (!shape_ok) {
-      problem(".camera_to_world", "expected 4 rows of 4 numbers");
-      return e;
-    }
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) {
-        const json& v = (*pose)[r][c];
-        // JSON has no NaN/inf literal; null (nlohmann writes non-finite as null) counts as non-finite.
-        e.pose(r, c) = v.is_number() ? v.get<double>() : std::nan("");
-      }
-    if (const std::string why = pose_problem(e.pose); !why.empty()) problem(".camera_to_world", why);
     return e;
   }
 
@@ -236,7 +237,12 @@ class FsgSequenceReader final : public SequenceReader {
 }  // namespace
 
 std::unique_ptr<SequenceReader> open_fsg_sequence(const std::string& folder, const ReadOptions& options) {
-  return std::make_unique<FsgSequenceReader>(folder, options);
+  return std::make_unique<FsgSequenceReader>(folder, options, nullptr);
+}
+
+std::unique_ptr<SequenceReader> open_fsg_sequence_text(const std::string& folder, const std::string& manifest,
+                                                        const ReadOptions& options) {
+  return std::make_unique<FsgSequenceReader>(folder, options, &manifest);
 }
 
 }  // namespace fsg

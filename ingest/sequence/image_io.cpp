@@ -3,34 +3,120 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "ingest/sequence/image_decode.h"
+#include "io/file.h"
+#include "io/json_reader.h"
+
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
 namespace fsg {
 namespace {
 
-cv::Mat load(const std::string& path, ImageFileInfo* info) {
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("is missing");
+std::string describe(int bits, int channels) {
+  return std::to_string(bits) + "-bit with " + std::to_string(channels) + " channel(s)";
+}
+
+// Formats other than PNG and JPEG (BMP, TIFF, ...): OpenCV, as before.
+DecodedImage decode_other(std::string_view bytes, ImageSize expect) {
   cv::Mat m;
   try {
-    m = cv::imread(path, cv::IMREAD_UNCHANGED);
+    const cv::Mat buf(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
+    m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception&) {
     m.release();
   }
   if (m.empty()) throw std::runtime_error("cannot be read as an image");
-  ImageFileInfo fi;
-  fi.width = m.cols;
-  fi.height = m.rows;
-  fi.channels = m.channels();
-  fi.bit_depth = m.depth() == CV_8U ? 8 : m.depth() == CV_16U ? 16 : static_cast<int>(m.elemSize1() * 8);
-  if (info) *info = fi;
-  return m;
+  if (expect.width > 0 && (m.cols != expect.width || m.rows != expect.height))
+    throw std::runtime_error("is " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + ", expected " +
+                             std::to_string(expect.width) + "x" + std::to_string(expect.height));
+  DecodedImage d;
+  d.width = m.cols;
+  d.height = m.rows;
+  d.channels = m.channels();
+  d.bit_depth = m.depth() == CV_8U ? 8 : m.depth() == CV_16U ? 16 : static_cast<int>(m.elemSize1() * 8);
+  d.row_bytes = m.cols * m.elemSize();
+  d.data.resize(d.row_bytes * static_cast<std::size_t>(m.rows));
+  for (int y = 0; y < m.rows; ++y) std::memcpy(d.data.data() + d.row_bytes * y, m.ptr(y), d.row_bytes);
+  // OpenCV gives BGR(A); the other decoders RGB(A).
+  if (d.bit_depth == 8 && d.channels >= 3)
+    for (std::size_t k = 0; k + 2 < d.data.size(); k += static_cast<std::size_t>(d.channels)) std::swap(d.data[k], d.data[k + 2]);
+  return d;
 }
 
-std::string describe(const cv::Mat& m) {
-  const int bits = m.depth() == CV_8U ? 8 : m.depth() == CV_16U ? 16 : static_cast<int>(m.elemSize1() * 8);
-  return std::to_string(bits) + "-bit with " + std::to_string(m.channels()) + " channel(s)";
+DecodedImage decode(std::string_view bytes, ImageSize expect, ImageFileInfo* info) {
+  if (bytes.empty()) throw std::runtime_error("cannot be read as an image (the file is empty)");
+  const ExpectedSize e{expect.width, expect.height};
+  DecodedImage d;
+  switch (sniff_codec(bytes)) {
+    case ImageCodec::Png: d = decode_png(bytes, e); break;
+    case ImageCodec::Jpeg: d = decode_jpeg(bytes, e); break;
+    case ImageCodec::Other: d = decode_other(bytes, expect); break;
+  }
+  if (info) *info = {d.width, d.height, d.channels, d.bit_depth};
+  return d;
 }
+
+std::string read_bytes(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("is missing");
+  try {
+    return io::read_file(path);
+  } catch (const io::InputError& e) {
+    throw std::runtime_error(std::string("cannot be read: ") + e.what());
+  }
+}
+
+}  // namespace
+
+RgbImage decode_rgb(std::string_view bytes, ImageSize expect, ImageFileInfo* info) {
+  const DecodedImage d = decode(bytes, expect, info);
+  if (d.bit_depth != 8 || d.channels < 1 || d.channels > 4)
+    throw std::runtime_error("is " + describe(d.bit_depth, d.channels) + ", expected 8-bit colour or grey");
+  RgbImage out(d.width, d.height);
+  const bool grey = d.channels <= 2;
+  for (int y = 0; y < d.height; ++y) {
+    const std::uint8_t* row = d.data.data() + d.row_bytes * static_cast<std::size_t>(y);
+    for (int x = 0; x < d.width; ++x) {
+      const std::uint8_t* p = row + static_cast<std::size_t>(x) * static_cast<std::size_t>(d.channels);
+      out.at(x, y) = grey ? Rgb{p[0], p[0], p[0]} : Rgb{p[0], p[1], p[2]};
+    }
+  }
+  return out;
+}
+
+Image<std::uint16_t> decode_u16(std::string_view bytes, ImageSize expect, ImageFileInfo* info) {
+  const DecodedImage d = decode(bytes, expect, info);
+  if (d.bit_depth != 16 || d.channels != 1)
+    throw std::runtime_error("is " + describe(d.bit_depth, d.channels) + ", expected 16-bit with 1 channel");
+  Image<std::uint16_t> out(d.width, d.height);
+  for (int y = 0; y < d.height; ++y)
+    std::memcpy(&out.at(0, y), d.data.data() + d.row_bytes * static_cast<std::size_t>(y),
+                static_cast<std::size_t>(d.width) * 2);
+  return out;
+}
+
+Image<std::uint8_t> decode_u8(std::string_view bytes, ImageSize expect, ImageFileInfo* info) {
+  const DecodedImage d = decode(bytes, expect, info);
+  if (d.bit_depth != 8 || d.channels != 1)
+    throw std::runtime_error("is " + describe(d.bit_depth, d.channels) + ", expected 8-bit with 1 channel");
+  Image<std::uint8_t> out(d.width, d.height);
+  for (int y = 0; y < d.height; ++y)
+    std::memcpy(&out.at(0, y), d.data.data() + d.row_bytes * static_cast<std::size_t>(y), static_cast<std::size_t>(d.width));
+  return out;
+}
+
+RgbImage read_rgb_file(const std::string& path, ImageSize expect, ImageFileInfo* info) {
+  return decode_rgb(read_bytes(path), expect, info);
+}
+Image<std::uint16_t> read_u16_file(const std::string& path, ImageSize expect, ImageFileInfo* info) {
+  return decode_u16(read_bytes(path), expect, info);
+}
+Image<std::uint8_t> read_u8_file(const std::string& path, ImageSize expect, ImageFileInfo* info) {
+  return decode_u8(read_bytes(path), expect, info);
+}
+
+namespace {
 
 void save(const std::string& path, const cv::Mat& m) {
   bool ok = false;
@@ -44,43 +130,6 @@ void save(const std::string& path, const cv::Mat& m) {
 }
 
 }  // namespace
-
-RgbImage read_rgb_file(const std::string& path, ImageFileInfo* info) {
-  cv::Mat m = load(path, info);
-  if (m.depth() != CV_8U || (m.channels() != 1 && m.channels() != 3 && m.channels() != 4))
-    throw std::runtime_error("is " + describe(m) + ", expected 8-bit colour or grey");
-  RgbImage out(m.cols, m.rows);
-  for (int y = 0; y < m.rows; ++y) {
-    const std::uint8_t* row = m.ptr<std::uint8_t>(y);
-    for (int x = 0; x < m.cols; ++x) {
-      const std::uint8_t* p = row + static_cast<std::size_t>(x) * m.channels();
-      out.at(x, y) = m.channels() == 1 ? Rgb{p[0], p[0], p[0]} : Rgb{p[2], p[1], p[0]};  // OpenCV is BGR
-    }
-  }
-  return out;
-}
-
-Image<std::uint16_t> read_u16_file(const std::string& path, ImageFileInfo* info) {
-  cv::Mat m = load(path, info);
-  if (m.depth() != CV_16U || m.channels() != 1) throw std::runtime_error("is " + describe(m) + ", expected 16-bit with 1 channel");
-  Image<std::uint16_t> out(m.cols, m.rows);
-  for (int y = 0; y < m.rows; ++y) {
-    const std::uint16_t* row = m.ptr<std::uint16_t>(y);
-    std::copy(row, row + m.cols, &out.at(0, y));
-  }
-  return out;
-}
-
-Image<std::uint8_t> read_u8_file(const std::string& path, ImageFileInfo* info) {
-  cv::Mat m = load(path, info);
-  if (m.depth() != CV_8U || m.channels() != 1) throw std::runtime_error("is " + describe(m) + ", expected 8-bit with 1 channel");
-  Image<std::uint8_t> out(m.cols, m.rows);
-  for (int y = 0; y < m.rows; ++y) {
-    const std::uint8_t* row = m.ptr<std::uint8_t>(y);
-    std::copy(row, row + m.cols, &out.at(0, y));
-  }
-  return out;
-}
 
 void write_rgb_png(const std::string& path, const RgbImage& img) {
   cv::Mat m(img.height, img.width, CV_8UC3);

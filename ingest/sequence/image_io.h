@@ -1,10 +1,13 @@
-// Image files <-> engine/frame.h images. OpenCV stays inside image_io.cpp.
+// Image files <-> engine/frame.h images. PNG and JPEG are decoded by
+// image_decode.cpp (libpng / libjpeg, errors captured, nothing printed); other
+// formats OpenCV reads go through OpenCV, which stays inside image_io.cpp.
 #pragma once
 
 #include "engine/frame.h"
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace fsg {
 
@@ -16,11 +19,23 @@ struct ImageFileInfo {
   int bit_depth{0};  // 8 or 16 (other depths are reported as read)
 };
 
-// Each reader throws std::runtime_error with a short reason ("cannot be read",
-// "is 8-bit, expected 16-bit", ...); callers add the file, frame and field.
-RgbImage read_rgb_file(const std::string& path, ImageFileInfo* info = nullptr);  // 8-bit colour or grey
-Image<std::uint16_t> read_u16_file(const std::string& path, ImageFileInfo* info = nullptr);  // 16-bit, 1 channel
-Image<std::uint8_t> read_u8_file(const std::string& path, ImageFileInfo* info = nullptr);    // 8-bit, 1 channel
+// The size an image must have; 0 x 0: any. A mismatch is found from the
+// file's header, before its pixels are decoded.
+struct ImageSize {
+  int width{0};
+  int height{0};
+};
+
+// Each reader throws std::runtime_error with a short reason ("is missing",
+// "cannot be read as an image", "is 8-bit, expected 16-bit", "is 8x7, expected
+// 8x6", ...); callers add the file, frame and field.
+RgbImage read_rgb_file(const std::string& path, ImageSize expect = {}, ImageFileInfo* info = nullptr);  // 8-bit colour or grey
+Image<std::uint16_t> read_u16_file(const std::string& path, ImageSize expect = {}, ImageFileInfo* info = nullptr);  // 16-bit, 1 channel
+Image<std::uint8_t> read_u8_file(const std::string& path, ImageSize expect = {}, ImageFileInfo* info = nullptr);    // 8-bit, 1 channel
+// The same from the bytes of a file (what the readers and the fuzz target call).
+RgbImage decode_rgb(std::string_view bytes, ImageSize expect = {}, ImageFileInfo* info = nullptr);
+Image<std::uint16_t> decode_u16(std::string_view bytes, ImageSize expect = {}, ImageFileInfo* info = nullptr);
+Image<std::uint8_t> decode_u8(std::string_view bytes, ImageSize expect = {}, ImageFileInfo* info = nullptr);
 
 // PNG writers (deterministic output). Throw std::runtime_error on failure.
 void write_rgb_png(const std::string& path, const RgbImage& img);

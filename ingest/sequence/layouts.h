@@ -13,6 +13,10 @@ constexpr int kSequenceFormatVersion = 1;
 constexpr const char* kManifestFile = "manifest.json";
 
 std::unique_ptr<SequenceReader> open_fsg_sequence(const std::string& folder, const ReadOptions& options);
+// The same with the manifest's text given (the fuzz target): the files it
+// names are still looked up in `folder`.
+std::unique_ptr<SequenceReader> open_fsg_sequence_text(const std::string& folder, const std::string& manifest,
+                                                        const ReadOptions& options);
 std::unique_ptr<SequenceReader> open_seven_scenes(const std::string& folder, const ReadOptions& options);
 
 // Fills `depth` (metres, 0 = invalid) from raw units; `invalid` is a second

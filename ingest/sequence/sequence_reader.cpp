@@ -1,6 +1,8 @@
 #include "ingest/sequence/sequence_reader.h"
 
 #include "ingest/sequence/layouts.h"
+#include "io/file.h"
+#include "io/json_reader.h"
 
 #include <filesystem>
 #include <iostream>
@@ -41,6 +43,16 @@ std::vector<std::string> SequenceReader::validate() const {
     }
   }
   return problems;
+}
+
+InteractabilityMap read_interactability_file(const std::string& path) {
+  try {
+    return InteractabilityMap::from_json(io::read_file(path, "interactability map"), path);
+  } catch (const io::InputError& e) {
+    throw SequenceError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw SequenceError(e.what());
+  }
 }
 
 DepthImage depth_from_raw(const Image<std::uint16_t>& raw, double depth_scale, std::uint16_t invalid) {

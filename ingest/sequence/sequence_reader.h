@@ -12,6 +12,7 @@
 #pragma once
 
 #include "engine/frame.h"
+#include "engine/interactability.h"
 
 #include <functional>
 #include <memory>
@@ -68,6 +69,8 @@ class SequenceReader {
   // Optional companions named by the manifest ("" when absent), as full paths.
   const std::string& ground_truth_path() const { return ground_truth_path_; }
   const std::string& interactability_path() const { return interactability_path_; }
+  // The sequence's interactability map, read and checked when the reader opened ("" path: none).
+  const std::optional<InteractabilityMap>& interactability() const { return interactability_; }
 
  protected:
   SequenceReader(std::string folder, ReadOptions options);
@@ -76,6 +79,11 @@ class SequenceReader {
   SequenceInfo info_;
   std::string ground_truth_path_;
   std::string interactability_path_;
+  std::optional<InteractabilityMap> interactability_;
 };
+
+// An interactability map file (docs/sequence-format.md); throws SequenceError
+// naming the file and the key (unknown sections, a remote without targets, ...).
+InteractabilityMap read_interactability_file(const std::string& path);
 
 }  // namespace fsg

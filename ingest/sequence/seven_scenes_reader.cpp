@@ -3,7 +3,7 @@
 #include "ingest/sequence/detections_json.h"
 #include "ingest/sequence/image_io.h"
 #include "ingest/sequence/layouts.h"
-#include "ingest/sequence/pose_check.h"
+#include "engine/pose_check.h"
 #include "ingest/sequence/safe_path.h"
 
 #include <algorithm>
@@ -39,7 +39,7 @@ std::vector<double> read_numbers(const std::string& path, std::size_t count, con
 
 struct SevenScenesFrame {
   std::string id;     // "frame-000120"
-  std::string stem;   // full path without the ".pose.txt"-style suffix
+  std::string stem;   // path without the ".pose.txt"-style suffix, relative to the folder
   long number{0};
 };
 
@@ -52,16 +52,17 @@ class SevenScenesReader final : public SequenceReader {
     if (info_.name.empty()) info_.name = fs::path(folder_).lexically_normal().parent_path().filename().string();
     info_.depth_scale = 1000.0;  // millimetres
     const std::string kpath = join_path(folder_, "camera-intrinsics.txt");
-    const auto k = read_numbers(kpath, 9, "intrinsics");
-    if (!(k[0] > 0 && k[4] > 0 && std::isfinite(k[2]) && std::isfinite(k[5])))
-      throw SequenceError(kpath + ": intrinsics: fx and fy must be positive");
+    const auto k = read_numbers(resolved("camera-intrinsics.txt", "intrinsics"), 9, "intrinsics");
+    // A focal length under a pixel (or absurdly long) sends lifted points to infinity.
+    if (!(k[0] >= 1 && k[0] <= 1e7 && k[4] >= 1 && k[4] <= 1e7 && std::isfinite(k[2]) && std::isfinite(k[5])))
+      throw SequenceError(kpath + ": intrinsics: fx and fy must lie in [1, 1e7] pixels, cx and cy be finite");
     info_.intrinsics.fx = k[0];
     info_.intrinsics.fy = k[4];
     info_.intrinsics.cx = k[2];
     info_.intrinsics.cy = k[5];
     const std::string gpath = join_path(folder_, "gravity-direction.txt");
     if (fs::exists(gpath)) {
-      const auto g = read_numbers(gpath, 3, "gravity");
+      const auto g = read_numbers(resolved("gravity-direction.txt", "gravity"), 3, "gravity");
       const Eigen::Vector3d gv(g[0], g[1], g[2]);
       if (!gv.allFinite() || gv.norm() < 1e-9) throw SequenceError(gpath + ": gravity: not a direction");
       info_.up = -gv.normalized();
@@ -70,22 +71,23 @@ class SevenScenesReader final : public SequenceReader {
       info_.up = Eigen::Vector3d(0, -1, 0);
     }
     // Frames live in frames/ (as in the RedKitchen subset) or in the folder itself.
-    const fs::path dir = fs::is_directory(fs::path(folder_) / "frames") ? fs::path(folder_) / "frames" : fs::path(folder_);
+    const bool sub = fs::is_directory(fs::path(folder_) / "frames");
+    const fs::path dir = sub ? fs::path(folder_) / "frames" : fs::path(folder_);
     static const std::regex pose_name(R"((frame-(\d+))\.pose\.txt)");
     for (const auto& entry : fs::directory_iterator(dir)) {
       std::smatch m;
       const std::string name = entry.path().filename().string();
       if (!std::regex_match(name, m, pose_name)) continue;
-      frames_.push_back({m[1].str(), (dir / m[1].str()).string(), std::stol(m[2].str())});
+      frames_.push_back({m[1].str(), sub ? "frames/" + m[1].str() : m[1].str(), std::stol(m[2].str())});
     }
     std::sort(frames_.begin(), frames_.end(), [](const auto& a, const auto& b) { return a.number < b.number; });
     if (frames_.empty()) throw SequenceError(dir.string() + ": no frame-XXXXXX.pose.txt files (7-Scenes layout)");
     info_.frame_count = frames_.size();
     // Image size: from the first frame's depth image.
-    const std::string first_depth = frames_.front().stem + ".depth.png";
+    const std::string first_depth = join_path(folder_, frames_.front().stem + ".depth.png");
     try {
       ImageFileInfo fi;
-      (void)read_u16_file(first_depth, &fi);
+      (void)read_u16_file(inside_folder(folder_, frames_.front().stem + ".depth.png"), {}, &fi);
       info_.intrinsics.width = fi.width;
       info_.intrinsics.height = fi.height;
     } catch (const std::runtime_error& e) {
@@ -104,31 +106,29 @@ class SevenScenesReader final : public SequenceReader {
     f.index = static_cast<FrameIndex>(i);
     f.frame_id = sf.id;
     f.timestamp = static_cast<double>(sf.number) / kFramesPerSecond;
-    const std::string pose_path = sf.stem + ".pose.txt";
-    const auto p = read_numbers(pose_path, 16, "frame " + sf.id + ": pose");
+    const std::string pose_path = join_path(folder_, sf.stem + ".pose.txt");
+    const auto p = read_numbers(file(sf, ".pose.txt", "pose"), 16, "frame " + sf.id + ": pose");
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) f.camera_to_world(r, c) = p[static_cast<std::size_t>(r * 4 + c)];
     if (const std::string why = pose_problem(f.camera_to_world); !why.empty())
       throw SequenceError(pose_path + ": frame " + sf.id + ": pose: " + why);
     const int w = info_.intrinsics.width, h = info_.intrinsics.height;
     auto size_text = [](int a, int b) { return std::to_string(a) + "x" + std::to_string(b); };
-    const std::string depth_path = sf.stem + ".depth.png";
+    const std::string depth_path = join_path(folder_, sf.stem + ".depth.png");
     Image<std::uint16_t> raw;
     try {
-      raw = read_u16_file(depth_path);
+      raw = read_u16_file(file(sf, ".depth.png", "depth"), {w, h});
     } catch (const std::runtime_error& e) {
       throw SequenceError(depth_path + ": frame " + sf.id + ": depth: " + e.what());
     }
-    if (raw.width != w || raw.height != h)
-      throw SequenceError(depth_path + ": frame " + sf.id + ": depth: is " + size_text(raw.width, raw.height) +
-                          ", expected " + size_text(w, h));
     f.depth = depth_from_raw(raw, info_.depth_scale, 65535);  // 7-Scenes marks "no reading" as 65535 too
-    std::string colour_path = sf.stem + ".color.png";
-    if (!fs::exists(colour_path)) colour_path = sf.stem + ".color.jpg";
+    std::string colour = ".color.png";
+    if (!fs::exists(join_path(folder_, sf.stem + colour))) colour = ".color.jpg";
+    const std::string colour_path = join_path(folder_, sf.stem + colour);
     if (options_.read_rgb) {
       RgbImage raw_rgb;
       try {
-        raw_rgb = read_rgb_file(colour_path);
+        raw_rgb = read_rgb_file(file(sf, colour, "rgb"));
       } catch (const std::runtime_error& e) {
         throw SequenceError(colour_path + ": frame " + sf.id + ": rgb: " + e.what());
       }
@@ -136,12 +136,17 @@ class SevenScenesReader final : public SequenceReader {
       if (f.rgb.width != w || f.rgb.height != h)
         throw SequenceError(colour_path + ": frame " + sf.id + ": rgb: is " + size_text(f.rgb.width, f.rgb.height) +
                             ", expected " + size_text(w, h));
-    } else if (!fs::exists(colour_path)) {
+    } else if (!fs::exists(file(sf, colour, "rgb"))) {
       throw SequenceError(colour_path + ": frame " + sf.id + ": rgb: is missing");
     }
     if (!options_.detections_folder.empty()) {
-      const std::string dpath = join_path(options_.detections_folder, sf.id + ".json");
+      std::string dpath = join_path(options_.detections_folder, sf.id + ".json");
       if (fs::exists(dpath)) {
+        try {
+          dpath = inside_folder(options_.detections_folder, sf.id + ".json");
+        } catch (const std::runtime_error& e) {
+          throw SequenceError(dpath + ": frame " + sf.id + ": detections: " + e.what());
+        }
         FrameDetections d = read_detections_file({dpath, sf.id, w, h, options_.detections_folder});
         f.detections = std::move(d.detections);
         f.edge_scores = std::move(d.edge_scores);
@@ -151,6 +156,18 @@ class SevenScenesReader final : public SequenceReader {
   }
 
  private:
+  // A file of the folder, with links resolved inside it.
+  std::string resolved(const std::string& rel, const std::string& field) const {
+    try {
+      return inside_folder(folder_, rel);
+    } catch (const std::runtime_error& e) {
+      throw SequenceError(join_path(folder_, rel) + ": " + field + ": " + e.what());
+    }
+  }
+  std::string file(const SevenScenesFrame& sf, const std::string& suffix, const char* field) const {
+    return resolved(sf.stem + suffix, "frame " + sf.id + ": " + field);
+  }
+
   static constexpr double kFramesPerSecond = 30.0;  // Kinect v1 frame rate of 7-Scenes
   std::vector<SevenScenesFrame> frames_;
 };

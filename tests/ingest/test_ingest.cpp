@@ -134,7 +134,7 @@ TEST(Ingest, CliRejectsBadOptions) {
   test::write_box_sequence(seq.path("s"), "k", test::small_kitchen(), test::box_camera(160, 120), 2);
   r = test::run_fsg("ingest " + dir.path("g2.fsg") + " " + seq.path("s") + " --config " + dir.path("bad.json"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("unknown setting 'association.tau'"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, "fsg ingest: " + dir.path("bad.json") + ": association.tau: unknown setting\n");
 }
 
 TEST(Ingest, OnlineApiTheStoreIsQueryableBetweenFrames) {

@@ -1,0 +1,121 @@
+// Issue 12 items 5 and 6: `fsg validate` finds everything `fsg ingest` would
+// reject, ingest errors name the file and the frame, and a failed ingest
+// leaves the database as it was (no committed empty scene; nothing written to
+// a corrupted file).
+#include "ingest/sequence/sequence_reader.h"
+#include "storage/store.h"
+#include "tests/ingest/box_sequence.h"
+#include "tests/sequence/sequence_fixture.h"
+#include "tests/test_support.h"
+
+#include <filesystem>
+#include <fstream>
+
+namespace fsg::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+class IngestFailure : public ::testing::Test {
+ protected:
+  void SetUp() override { write_box_sequence(seq(), "kitchen", small_kitchen(), box_camera(160, 120), 6); }
+  std::string seq() const { return tmp_.path("seq"); }
+  std::string db() const { return tmp_.path("g.fsg"); }
+  std::string manifest() const { return seq() + "/manifest.json"; }
+  json frames() const { return read_json(manifest())["frames"]; }
+  std::string frame_id(int i) const { return frames()[static_cast<std::size_t>(i)]["id"]; }
+  void edit_manifest(const std::function<void(json&)>& f) const {
+    json m = read_json(manifest());
+    f(m);
+    write_json(manifest(), m);
+  }
+  CommandResult ingest(const std::string& extra = "") const {
+    return run_fsg("ingest " + q(db()) + " " + q(seq()) + " --quiet" + extra);
+  }
+  // The database as bytes, with its write-ahead log checkpointed first.
+  std::string bytes() const {
+    { Store s = Store::open(db(), OpenOptions{OpenOptions::Mode::ReadWrite}); }
+    return read_text(db());
+  }
+  TempDir tmp_;
+};
+
+TEST_F(IngestFailure, AnEnormousTranslationFailsValidateAndIngestAlikeNamingFileAndFrame) {
+  edit_manifest([](json& m) { m["frames"][2]["camera_to_world"][0][3] = 1e308; });
+  const std::string problem = manifest() + ": frame " + frame_id(2) +
+                              ": frames[2].camera_to_world: translation 1e+308 m is beyond the 1e+07 m this reader accepts";
+  const auto v = run_fsg("validate " + q(seq()));
+  EXPECT_EQ(v.exit_code, 1);
+  EXPECT_EQ(v.out, problem + "\n1 problem(s) in 6 frames\n");
+  const auto i = ingest();
+  EXPECT_EQ(i.exit_code, 1);
+  EXPECT_EQ(i.err, "fsg ingest: " + problem + "\n");
+  EXPECT_FALSE(fs::exists(db()));  // it was created by this run and never committed to
+  const auto skip = ingest(" --skip-bad-frames");
+  EXPECT_EQ(skip.exit_code, 0) << skip.err;
+  EXPECT_EQ(skip.err, "warning: skipping frame " + frame_id(2) + ": " + problem + "\n");
+  EXPECT_NE(skip.out.find("5 frames, 1 bad frames skipped"), std::string::npos) << skip.out;
+}
+
+TEST_F(IngestFailure, ABrokenInteractabilityMapFailsValidateAndIngestBeforeAnyWrite) {
+  edit_manifest([](json& m) { m["interactability"] = "map.json"; });
+  write_text(seq() + "/map.json", R"({"objects": {"cabinet": {"units": ["knob"], "drawers": ["x"]}}})");
+  const std::string unknown = seq() + "/map.json: objects.cabinet.drawers: unknown key";
+  auto v = run_fsg("validate " + q(seq()));
+  EXPECT_EQ(v.exit_code, 1);
+  EXPECT_EQ(v.out, unknown + "\n");
+  auto i = ingest();
+  EXPECT_EQ(i.exit_code, 1);
+  EXPECT_EQ(i.err, "fsg ingest: " + unknown + "\n");
+  write_text(seq() + "/map.json", R"({"remotes": {"clicker": {"relation": "press"}}})");
+  v = run_fsg("validate " + q(seq()));
+  EXPECT_EQ(v.exit_code, 1);
+  EXPECT_EQ(v.out, seq() + "/map.json: remotes.clicker: missing \"targets\"\n");
+  write_text(seq() + "/map.json", R"({"gadgets": {}})");
+  v = run_fsg("validate " + q(seq()));
+  EXPECT_EQ(v.out, seq() + "/map.json: gadgets: unknown section (expected objects, carriers, units or remotes)\n");
+  EXPECT_FALSE(fs::exists(db()));
+}
+
+TEST_F(IngestFailure, AFailedFirstBatchLeavesAnExistingDatabaseAsItWasAndARerunWorks) {
+  ASSERT_EQ(run_fsg("import " + q(db()) + " " + q(source_path("examples/kitchen-graph.json"))).exit_code, 0);
+  const std::string before = bytes();
+  const std::string depth = seq() + "/" + frames()[3]["depth"].get<std::string>();
+  fs::rename(depth, depth + ".away");
+  const auto r = ingest();  // frames 0-2 read fine, frame 3 fails inside the first batch of 20
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "fsg ingest: " + manifest() + ": frame " + frame_id(3) + ": depth: \"" +
+                       frames()[3]["depth"].get<std::string>() + "\" is missing\n");
+  EXPECT_EQ(bytes(), before);
+  {
+    Store s = Store::open(db(), OpenOptions{OpenOptions::Mode::ReadOnly});
+    ASSERT_EQ(s.scenes().size(), 1u);  // no committed empty 'kitchen'
+  }
+  fs::rename(depth + ".away", depth);
+  const auto again = ingest();  // a plain re-run, no --resume needed
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("ingested scene 'kitchen'"), std::string::npos);
+}
+
+TEST_F(IngestFailure, ACorruptedDatabaseIsRefusedBeforeAnythingIsWritten) {
+  ASSERT_EQ(run_fsg("import " + q(db()) + " " + q(source_path("examples/kitchen-graph.json"))).exit_code, 0);
+  std::string raw = bytes();
+  ASSERT_GT(raw.size(), 4u * 4096);
+  // Garbage over the third page (a b-tree page of the schema's tables).
+  for (std::size_t k = 2 * 4096 + 100; k < 3 * 4096; ++k) raw[k] = static_cast<char>(k * 7);
+  write_text(db(), raw);
+  const auto r = ingest();
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("database '" + db() + "' is corrupted"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nothing was written"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text(db()), raw);
+  const auto imp = run_fsg("import " + q(db()) + " " + q(source_path("examples/kitchen-graph.json")) + " --replace");
+  EXPECT_EQ(imp.exit_code, 1);
+  EXPECT_EQ(read_text(db()), raw);
+}
+
+}  // namespace
+}  // namespace fsg::test

@@ -108,7 +108,8 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
 
   const BoundChain chain =
       bind_chain(st.chain, st.answer ? &*st.answer : nullptr, ctx.data, matcher_, ctx.labels, text);
-  ExecutionResult ex = execute_chain(store_, ctx, chain);
+  const std::size_t with_paths = kind == ast::StatementKind::Count ? 0 : options.limit > 0 ? options.limit : SIZE_MAX;
+  ExecutionResult ex = execute_chain(store_, ctx, chain, options.limits, with_paths);
   const std::size_t total = ex.rows.size();
   std::string note = ex.note;
   if (kind == ast::StatementKind::Count) ex.rows.clear();

@@ -13,7 +13,7 @@ namespace fsg::ql {
 
 class QueryError : public std::runtime_error {
  public:
-  enum class Kind { Lexical, Syntax, Semantic, Scene, Store };
+  enum class Kind { Lexical, Syntax, Semantic, Scene, Store, Limit };  // Limit: a QueryLimits ceiling was reached
   // `message` without position; what() is the full caret message.
   QueryError(Kind kind, std::string message, ast::Span span, const std::string& query, std::string hint = "");
   // An error with no position in the query (e.g. the database could not be read).

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <queue>
 #include <sstream>
 #include <unordered_set>
@@ -12,29 +13,47 @@
 namespace fsg::ql {
 namespace {
 
-constexpr double kWorkBudget = 2e8;   // box tests / hops per statement before it is refused
 constexpr int kMaxReferenceDepth = 16;
+constexpr std::size_t kReferenceProbeTests = 8;  // nearest references tried before a full radius search
 constexpr double kNearestTie = 1e-3;  // nearest/farthest: gaps within 1 mm are tied
 
-// A hop from an origin node along a link: intermediate nodes and edges are
-// listed from the origin outward.
+// A hop from an origin node along a link. For `<<-`/`->>` the intermediate
+// nodes are not copied into each hop (that made a 2,000-node chain take 6 GB):
+// they stay in the origin's closure, a predecessor tree, and a path is rebuilt
+// only for the rows printed.
 struct Hop {
   Index node;
   double weight;
-  std::vector<Index> via;
-  std::vector<std::uint32_t> edges;
+  std::uint32_t edge;  // direct links: the edge; transitive ones: unused
+};
+
+// The nodes one origin reaches through a transitive link, sorted, each with
+// its predecessor on the most probable path and the edge from it.
+struct Closure {
+  Index origin{0};
+  bool from_left{true};
+  std::vector<Index> nodes, pred;
+  std::vector<std::uint32_t> edge;
 };
 
 // A consistent (left term node, right term node) pair of one link, oriented
-// left to right.
+// left to right: one edge, or a path in closure `closure` of the link.
 struct Pair {
   Index left, right;
   double weight;
-  std::vector<Index> via;
-  std::vector<std::uint32_t> edges;
+  std::uint32_t edge;     // direct links
+  std::uint32_t closure;  // transitive links: index into the link's closures
 };
 
+constexpr std::uint32_t kNoClosure = 0xffffffffu;
+
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+std::string short_number(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
 
 void sort_unique(std::vector<Index>& v) {
   std::sort(v.begin(), v.end());
@@ -44,10 +63,11 @@ void sort_unique(std::vector<Index>& v) {
 class Run {
  public:
   Run(const Store& store, SceneContext& ctx, const BoundChain& chain, int depth, std::vector<std::string>& trace,
-      double& work)
-      : store_(store), ctx_(ctx), s_(ctx.data), chain_(chain), depth_(depth), trace_(trace), work_(work),
+      QueryBudget& budget)
+      : store_(store), ctx_(ctx), s_(ctx.data), chain_(chain), depth_(depth), trace_(trace), budget_(budget),
         n_(static_cast<int>(chain.terms.size())), terms_(chain.terms.size()), sets_(chain.terms.size()),
-        pairs_(chain.terms.size() > 0 ? chain.terms.size() - 1 : 0), group_cache_(pairs_.size()) {
+        pairs_(chain.terms.size() > 0 ? chain.terms.size() - 1 : 0), closures_(pairs_.size()),
+        group_cache_(pairs_.size()) {
     up_ = s_.scene.up.norm() > 1e-9 ? Eigen::Vector3d(s_.scene.up.normalized()) : Eigen::Vector3d(0, 0, 1);
     for (int i = 0; i < n_; ++i) {
       const BoundTerm& t = term(i);
@@ -87,7 +107,8 @@ class Run {
 
   std::vector<Index> answers() const { return sets_[static_cast<std::size_t>(chain_.answer)]; }
 
-  std::vector<Row> rows() {
+  // Ranked rows; the first `with_paths` of them carry their path.
+  std::vector<Row> rows(std::size_t with_paths) {
     const int a = chain_.answer;
     const std::size_t A = static_cast<std::size_t>(a);
     // Best path products to the left (F, including the answer's own label
@@ -122,6 +143,16 @@ class Run {
       Row row = make_row(s_, x);
       row.confidence = f->second.first * b->second.first;
       row.view_dependent = view_dependent;
+      out.push_back(std::move(row));
+    }
+    std::sort(out.begin(), out.end(), [](const Row& l, const Row& r) {
+      return l.confidence != r.confidence ? l.confidence > r.confidence : l.id < r.id;
+    });
+    // Paths only for the rows that will be shown: one per answer node of a
+    // deep `<<-` would otherwise cost (answers x depth) steps.
+    for (std::size_t r = 0; r < out.size() && r < with_paths; ++r) {
+      Row& row = out[r];
+      const Index x = s_.by_id.at(row.id);
       // The path: walk back to term 0, then forward to the last term.
       std::vector<const Pair*> left_pairs, right_pairs;
       Index cur = x;
@@ -143,10 +174,11 @@ class Run {
       row.path.push_back(step(first, 0));
       for (std::size_t k = 0; k < all.size(); ++k) {
         const Pair& p = *all[k];
-        std::vector<Index> nodes = p.via;
-        nodes.push_back(p.right);
+        std::vector<Index> nodes;  // `all` holds one pair per link, in link order
+        std::vector<std::uint32_t> edges;
+        path_of(k, p, nodes, edges);
         for (std::size_t j = 0; j < nodes.size(); ++j) {
-          const Edge& e = s_.edges[p.edges[j]];
+          const Edge& e = s_.edges[edges[j]];
           PathStep& prev = row.path.back();
           prev.posterior = e.posterior;
           prev.edge_kind = to_string(e.kind);
@@ -154,11 +186,8 @@ class Run {
           row.path.push_back(step(nodes[j], j + 1 == nodes.size() ? static_cast<int>(k) + 1 : -1));
         }
       }
-      out.push_back(std::move(row));
+      budget_.hold(row.path.size() * sizeof(PathStep));
     }
-    std::sort(out.begin(), out.end(), [](const Row& l, const Row& r) {
-      return l.confidence != r.confidence ? l.confidence > r.confidence : l.id < r.id;
-    });
     return out;
   }
 
@@ -190,19 +219,17 @@ class Run {
   struct AtomState {
     bool evaluated{false};
     std::vector<Index> refs;
-    bool probe_set{false};
+    bool probe_set{false};                     // satisfied holds every node that satisfies it
     std::unordered_set<Index> satisfied;
+    std::unique_ptr<CentroidIndex> ref_index;  // or: a k-d tree of refs, probed per candidate
+    double ref_max_radius{0};  // the largest box_radius of a reference
   };
 
   const BoundTerm& term(int i) const { return chain_.terms[static_cast<std::size_t>(i)]; }
   TermState& state(int i) { return terms_[static_cast<std::size_t>(i)]; }
   const std::vector<Index>& set(int i) const { return sets_[static_cast<std::size_t>(i)]; }
   void log(const std::string& line) { trace_.push_back(std::string(static_cast<std::size_t>(2 * depth_), ' ') + line); }
-  void spend(double units) {
-    work_ += units;
-    if (work_ > kWorkBudget)
-      throw QueryError(QueryError::Kind::Semantic, "query too expensive: more than 2e8 tests (narrow a term)");
-  }
+  void spend(double units) { budget_.spend(units); }
 
   Index prev_index(const Row& row) const { return s_.by_id.at(row.path.back().id); }
 
@@ -322,7 +349,7 @@ class Run {
         if (it != s_.by_id.end()) out.push_back(it->second);
       }
     } else {
-      const double r = reach + 0.5 * nb.box.diagonal() + s_.max_half_diagonal;
+      const double r = reach + box_radius(nb) + s_.max_box_radius;
       for (const Neighbor& nn : s_.kd_tree().within(nb.centroid, r)) out.push_back(static_cast<Index>(nn.id));
     }
     spend(static_cast<double>(out.size()));
@@ -335,7 +362,7 @@ class Run {
     AtomState& st = atoms_[&p];
     if (st.evaluated) return st;
     st.evaluated = true;
-    Run sub(store_, ctx_, *p.reference, depth_ + 1, trace_, work_);
+    Run sub(store_, ctx_, *p.reference, depth_ + 1, trace_, budget_);
     log("reference of " + quoted(p.source->text) + ":");
     sub.execute();
     st.refs = sub.answers();
@@ -346,13 +373,36 @@ class Run {
     const bool unbounded = !std::isfinite(probe_reach(p.op, p.distance, Node{}));
     const bool set_level = p.op == ast::SpatialOp::Nearest || p.op == ast::SpatialOp::Farthest;
     if (!set_level && !unbounded && st.refs.size() > kBruteForceRefs) {
-      const Access a = choose_probe_index(s_, p.op, p.distance, st.refs.size());
-      for (Index b : st.refs)
-        for (Index x : probe_around(a, p.op, p.distance, b))
-          if (test(p, x, b)) st.satisfied.insert(x);
-      st.probe_set = true;
-      log("predicate " + quoted(p.source->text) + ": " + std::to_string(st.refs.size()) + " references, " +
-          to_string(a) + " -> " + std::to_string(st.satisfied.size()) + " nodes satisfy it");
+      // Two plans. Probing around every reference costs references x the
+      // nodes near each: in a crowded scene (6,000 x 6,000 boxes within reach
+      // of each other) that is every pair. Probing a k-d tree of the
+      // references once per candidate stops at the first reference that
+      // satisfies the predicate, usually one of the nearest few.
+      double around_refs = 0;
+      const Access a = choose_probe_index(s_, p.op, p.distance, st.refs.size(), &around_refs);
+      const double candidates = static_cast<double>(candidate_estimate(p));
+      const double per_candidate = candidates * (kKdProbeCost + kReferenceProbeTests);
+      if (per_candidate < around_refs) {
+        std::vector<NodeId> ids(st.refs.size());
+        std::vector<Eigen::Vector3d> centroids(st.refs.size());
+        for (std::size_t k = 0; k < st.refs.size(); ++k) {
+          ids[k] = static_cast<NodeId>(k);
+          centroids[k] = s_.nodes[st.refs[k]].centroid;
+          st.ref_max_radius = std::max(st.ref_max_radius, box_radius(s_.nodes[st.refs[k]]));
+        }
+        st.ref_index = std::make_unique<CentroidIndex>(std::move(ids), std::move(centroids));
+        budget_.hold(st.refs.size() * 64);
+        log("predicate " + quoted(p.source->text) + ": " + std::to_string(st.refs.size()) +
+            " references, a k-d tree of them probed per candidate (at most " +
+            std::to_string(static_cast<std::size_t>(candidates)) + ")");
+      } else {
+        for (Index b : st.refs)
+          for (Index x : probe_around(a, p.op, p.distance, b))
+            if (test(p, x, b)) st.satisfied.insert(x);
+        st.probe_set = true;
+        log("predicate " + quoted(p.source->text) + ": " + std::to_string(st.refs.size()) + " references, " +
+            to_string(a) + " -> " + std::to_string(st.satisfied.size()) + " nodes satisfy it");
+      }
     } else if (!set_level) {
       log("predicate " + quoted(p.source->text) + ": " + std::to_string(st.refs.size()) +
           " reference(s), tested box by box");
@@ -367,9 +417,49 @@ class Run {
     return spatial_test(p.op, p.distance, s_.nodes[x], s_.nodes[b], up_, f);
   }
 
+  // Does x satisfy p against a reference found through the references' k-d
+  // tree? The nearest few first: in a crowded scene one of them nearly always
+  // does, so the full radius search runs only for the others.
+  bool reference_probe(const BoundPredicate& p, const AtomState& st, Index x) {
+    const Node& nx = s_.nodes[x];
+    const double radius = probe_reach(p.op, p.distance, nx) + box_radius(nx) + st.ref_max_radius;
+    spend(kKdProbeCost);
+    const std::vector<Neighbor> nearest = st.ref_index->nearest(nx.centroid, kReferenceProbeTests);
+    for (const Neighbor& nb : nearest) {
+      if (nb.distance > radius) return false;  // sorted: the rest are farther still
+      if (test(p, x, st.refs[static_cast<std::size_t>(nb.id)])) return true;
+    }
+    if (nearest.size() < kReferenceProbeTests) return false;  // every reference was tested
+    const std::vector<Neighbor> around = st.ref_index->within(nx.centroid, radius);
+    spend(static_cast<double>(around.size()));
+    for (std::size_t k = nearest.size(); k < around.size(); ++k)
+      if (test(p, x, st.refs[static_cast<std::size_t>(around[k].id)])) return true;
+    return false;
+  }
+
+  // How many nodes the term carrying predicate `p` may test (its label index
+  // estimate): the per-candidate plan's cost.
+  std::size_t candidate_estimate(const BoundPredicate& p) const {
+    std::function<bool(const BoundExpr&)> holds = [&](const BoundExpr& e) {
+      if (e.kind == ast::PredExpr::Kind::Atom) return e.atom.get() == &p;
+      for (const auto& o : e.operands)
+        if (holds(*o)) return true;
+      return false;
+    };
+    for (int i = 0; i < n_; ++i) {
+      const BoundTerm& t = term(i);
+      if (!t.predicate || !holds(*t.predicate)) continue;
+      if (t.source->pattern.kind == ast::PatternKind::NodeRef) return 1;
+      if (t.source->pattern.kind == ast::PatternKind::Any) return s_.nodes.size();
+      return t.label_matches;
+    }
+    return s_.nodes.size();
+  }
+
   bool atom_test(const BoundPredicate& p, Index x) {
     AtomState& st = atom(p);
     if (st.probe_set) return st.satisfied.count(x) > 0;
+    if (st.ref_index) return reference_probe(p, st, x);
     for (Index b : st.refs)
       if (test(p, x, b)) return true;
     return false;
@@ -489,69 +579,124 @@ class Run {
 
   // ---- graph walks ----
 
-  std::vector<Hop> hops(int l, bool from_left, Index x) {
-    const ast::Link& link = chain_.source->links[static_cast<std::size_t>(l)];
-    const ast::Arrow a = link.arrow;
+  struct LinkWalk {
+    bool up;          // toward parents
+    bool transitive;  // <<- / ->>
+  };
+  LinkWalk link_walk(int l, bool from_left) const {
+    const ast::Arrow a = chain_.source->links[static_cast<std::size_t>(l)].arrow;
     const bool left_is_child = a == ast::Arrow::ChildOf || a == ast::Arrow::DescendantOf;
-    const bool up = from_left == left_is_child;  // walking from the child side goes to parents
-    const bool transitive = a == ast::Arrow::DescendantOf || a == ast::Arrow::AncestorOf;
-    std::vector<Hop> out;
+    return {from_left == left_is_child,  // walking from the child side goes to parents
+            a == ast::Arrow::DescendantOf || a == ast::Arrow::AncestorOf};
+  }
+
+  // The nodes x reaches along link l. For a transitive link `closure` (when
+  // given) receives the predecessor tree; the work is linear in the edges
+  // looked at, and so is the memory.
+  std::vector<Hop> hops(int l, bool from_left, Index x, Closure* closure = nullptr) {
+    const ast::EdgeFilter& filter = chain_.source->links[static_cast<std::size_t>(l)].filter;
+    const LinkWalk w = link_walk(l, from_left);
     auto next_edges = [&](Index n) -> const std::vector<std::uint32_t>& {
-      return up ? s_.parent_edges[n] : s_.child_edges[n];
+      return w.up ? s_.parent_edges[n] : s_.child_edges[n];
     };
-    auto other = [&](const Edge& e) { return s_.by_id.at(up ? e.parent_id : e.child_id); };
-    if (!transitive) {
+    auto other = [&](const Edge& e) { return s_.by_id.at(w.up ? e.parent_id : e.child_id); };
+    std::vector<Hop> out;
+    if (!w.transitive) {
       for (std::uint32_t e : next_edges(x)) {
         spend(1);
         const Edge& edge = s_.edges[e];
-        if (edge_passes(edge, link.filter)) out.push_back({other(edge), edge.posterior, {}, {e}});
+        if (edge_passes(edge, filter)) out.push_back({other(edge), edge.posterior, e});
       }
       return out;
     }
     // Best-first over products of posteriors (each <= 1), so the first time a
     // node is popped its path is the most probable one.
+    if (stamp_.size() != s_.nodes.size()) {
+      stamp_.assign(s_.nodes.size(), 0);
+      best_.assign(s_.nodes.size(), 0.0);
+      pred_.assign(s_.nodes.size(), 0);
+      pred_edge_.assign(s_.nodes.size(), 0);
+      done_.assign(s_.nodes.size(), 0);
+    }
+    if (++walk_id_ == 0) std::fill(stamp_.begin(), stamp_.end(), 0), walk_id_ = 1;
+    auto seen = [&](Index n) { return stamp_[n] == walk_id_; };
+    auto touch = [&](Index n) {
+      if (!seen(n)) stamp_[n] = walk_id_, done_[n] = 0, best_[n] = -1.0;
+    };
     struct Item {
       double w;
       Index n;
       bool operator<(const Item& o) const { return w < o.w || (w == o.w && n > o.n); }
     };
-    std::unordered_map<Index, std::pair<Index, std::uint32_t>> pred;
-    std::unordered_map<Index, double> best;
     std::priority_queue<Item> q;
+    touch(x);
+    best_[x] = 1.0;
     q.push({1.0, x});
-    best[x] = 1.0;
-    std::unordered_set<Index> done;
     while (!q.empty()) {
       const Item it = q.top();
       q.pop();
-      if (!done.insert(it.n).second) continue;
-      if (it.n != x) {
-        Hop h{it.n, it.w, {}, {}};
-        for (Index c = it.n; c != x;) {
-          const auto& [p, e] = pred.at(c);
-          h.edges.push_back(e);
-          if (p != x) h.via.push_back(p);
-          c = p;
-        }
-        std::reverse(h.via.begin(), h.via.end());
-        std::reverse(h.edges.begin(), h.edges.end());
-        out.push_back(std::move(h));
-      }
+      if (done_[it.n]) continue;
+      done_[it.n] = 1;
+      if (it.n != x) out.push_back({it.n, it.w, pred_edge_[it.n]});
       for (std::uint32_t e : next_edges(it.n)) {
         spend(1);
         const Edge& edge = s_.edges[e];
-        if (!edge_passes(edge, link.filter)) continue;
+        if (!edge_passes(edge, filter)) continue;
         const Index o = other(edge);
-        const double w = it.w * edge.posterior;
-        auto b = best.find(o);
-        if (done.count(o) || (b != best.end() && b->second >= w)) continue;
-        best[o] = w;
-        pred[o] = {it.n, e};
-        q.push({w, o});
+        const double wt = it.w * edge.posterior;
+        touch(o);
+        if (done_[o] || best_[o] >= wt) continue;
+        best_[o] = wt;
+        pred_[o] = it.n;
+        pred_edge_[o] = e;
+        q.push({wt, o});
       }
     }
-    std::sort(out.begin(), out.end(), [](const Hop& l, const Hop& r) { return l.node < r.node; });
+    std::sort(out.begin(), out.end(), [](const Hop& a, const Hop& b) { return a.node < b.node; });
+    if (closure) {
+      closure->origin = x;
+      closure->from_left = from_left;
+      closure->nodes.reserve(out.size());
+      closure->pred.reserve(out.size());
+      closure->edge.reserve(out.size());
+      for (const Hop& h : out) {
+        closure->nodes.push_back(h.node);
+        closure->pred.push_back(pred_[h.node]);
+        closure->edge.push_back(pred_edge_[h.node]);
+      }
+    }
     return out;
+  }
+
+  // The nodes strictly between p.left and p.right (left to right) followed by
+  // p.right, and the edges between consecutive nodes from p.left on.
+  void path_of(std::size_t link, const Pair& p, std::vector<Index>& nodes, std::vector<std::uint32_t>& edges) const {
+    nodes.clear();
+    edges.clear();
+    if (p.closure == kNoClosure) {
+      nodes.push_back(p.right);
+      edges.push_back(p.edge);
+      return;
+    }
+    const Closure& c = closures_[link][p.closure];
+    // Walk the predecessor tree from the far end back to the origin.
+    std::vector<Index> rev;  // far end ... first hop
+    for (Index n = c.from_left ? p.right : p.left; n != c.origin;) {
+      const auto k = static_cast<std::size_t>(std::lower_bound(c.nodes.begin(), c.nodes.end(), n) - c.nodes.begin());
+      rev.push_back(n);
+      edges.push_back(c.edge[k]);
+      n = c.pred[k];
+    }
+    // rev and edges run from the far end to the origin; the path runs left to right.
+    if (c.from_left) {
+      std::reverse(rev.begin(), rev.end());
+      std::reverse(edges.begin(), edges.end());
+      nodes = rev;  // first hop ... p.right
+    } else {
+      // Origin is p.right: left to right is far end (p.left) ... origin.
+      nodes.assign(rev.begin() + 1, rev.end());
+      nodes.push_back(c.origin);
+    }
   }
 
   // Ordinals of a term with a query parent: is `child` among the selected
@@ -583,17 +728,27 @@ class Run {
   void walk(int l, bool from_left) {
     const int from = from_left ? l : l + 1, to = from_left ? l + 1 : l;
     std::vector<Pair>& pairs = pairs_[static_cast<std::size_t>(l)];
+    std::vector<Closure>& closures = closures_[static_cast<std::size_t>(l)];
+    const bool transitive = link_walk(l, from_left).transitive;
     std::vector<Index> reached;
     std::size_t visited = 0;
     for (Index x : set(from)) {
-      for (Hop& h : hops(l, from_left, x)) {
+      Closure c;
+      const std::uint32_t ci = transitive ? static_cast<std::uint32_t>(closures.size()) : kNoClosure;
+      bool used = false;
+      for (const Hop& h : hops(l, from_left, x, transitive ? &c : nullptr)) {
         ++visited;
         if (!accept(to, h.node)) continue;
         const Index left = from_left ? x : h.node, right = from_left ? h.node : x;
         if (!ordinal_ok(l, left, right)) continue;
-        if (!from_left) std::reverse(h.via.begin(), h.via.end()), std::reverse(h.edges.begin(), h.edges.end());
-        pairs.push_back({left, right, h.weight, std::move(h.via), std::move(h.edges)});
+        pairs.push_back({left, right, h.weight, h.edge, ci});
+        budget_.hold(sizeof(Pair));
         reached.push_back(h.node);
+        used = true;
+      }
+      if (used && transitive) {
+        budget_.hold(c.nodes.size() * (2 * sizeof(Index) + sizeof(std::uint32_t)) + sizeof(Closure));
+        closures.push_back(std::move(c));
       }
     }
     sort_unique(reached);
@@ -652,14 +807,23 @@ class Run {
   const BoundChain& chain_;
   int depth_;
   std::vector<std::string>& trace_;
-  double& work_;
+  QueryBudget& budget_;
   int n_;
   Eigen::Vector3d up_;
   SeedChoice seed_;
   std::vector<TermState> terms_;
   std::vector<std::vector<Index>> sets_;
   std::vector<std::vector<Pair>> pairs_;
+  std::vector<std::vector<Closure>> closures_;  // per link: the closures its pairs refer to
   std::vector<std::unordered_map<Index, std::vector<Index>>> group_cache_;
+  // Scratch for best-first walks, one slot per node, reused by every origin
+  // (a stamp marks which walk wrote a slot): no per-origin hash maps.
+  std::vector<std::uint32_t> stamp_;
+  std::vector<double> best_;
+  std::vector<Index> pred_;
+  std::vector<std::uint32_t> pred_edge_;
+  std::vector<char> done_;
+  std::uint32_t walk_id_{0};
   std::map<const BoundPredicate*, AtomState> atoms_;
   std::vector<std::string> reference_notes_;
   std::vector<std::pair<std::size_t, std::string>> zero_steps_;
@@ -707,12 +871,40 @@ Row make_row(const SceneData& s, Index x) {
   return r;
 }
 
-ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain) {
+QueryBudget::QueryBudget(const QueryLimits& limits)
+    : limits_(limits),
+      deadline_(std::chrono::steady_clock::now() +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(std::min(limits.seconds, 1e9)))) {}
+
+void QueryBudget::spend(double units) {
+  work_ += units;
+  if (work_ > limits_.work)
+    throw QueryError(QueryError::Kind::Limit, "query too expensive: more than " + short_number(limits_.work) +
+                                                  " tests and hops (narrow a term)");
+  if (work_ >= next_clock_check_) {
+    next_clock_check_ = work_ + 65536;
+    if (std::chrono::steady_clock::now() > deadline_)
+      throw QueryError(QueryError::Kind::Limit, "query stopped after its time limit of " +
+                                                    short_number(limits_.seconds) + " s (narrow a term)");
+  }
+}
+
+void QueryBudget::hold(std::size_t bytes) {
+  held_ += bytes;
+  if (held_ > limits_.memory_mb * std::size_t(1 << 20))
+    throw QueryError(QueryError::Kind::Limit, "query stopped at its memory limit of " +
+                                                  std::to_string(limits_.memory_mb) +
+                                                  " MiB of intermediate results (narrow a term)");
+}
+
+ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain,
+                              const QueryLimits& limits, std::size_t with_paths) {
   ExecutionResult out;
-  double work = 0;
-  Run run(store, ctx, chain, 0, out.trace, work);
+  QueryBudget budget(limits);
+  Run run(store, ctx, chain, 0, out.trace, budget);
   run.execute();
-  out.rows = run.rows();
+  out.rows = run.rows(with_paths);
   if (out.rows.empty()) out.note = run.empty_note();
   return out;
 }

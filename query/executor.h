@@ -8,6 +8,8 @@
 #include "query/planner.h"
 #include "query/positions.h"
 
+#include <chrono>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <unordered_map>
@@ -28,9 +30,27 @@ struct ExecutionResult {
   std::string note;              // why the result is empty ("" otherwise)
 };
 
-// Runs `chain` (already bound against ctx.data). Throws QueryError on
-// resource limits (the work budget: a query may not test more than ~10^8 pairs).
-ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain);
+// The ceilings of one statement (QueryLimits), shared by its sub-queries.
+// Each throws QueryError of kind Limit naming the ceiling it hit.
+class QueryBudget {
+ public:
+  explicit QueryBudget(const QueryLimits& limits);
+  void spend(double units);      // box tests and hops; the clock is read every 2^16 units
+  void hold(std::size_t bytes);  // intermediate results kept until the statement ends
+  std::size_t held() const { return held_; }
+
+ private:
+  QueryLimits limits_;
+  std::chrono::steady_clock::time_point deadline_;
+  double work_{0}, next_clock_check_{0};
+  std::size_t held_{0};
+};
+
+// Runs `chain` (already bound against ctx.data). Throws QueryError (kind
+// Limit) when the statement reaches one of `limits`. Only the first
+// `with_paths` ranked rows get their path (count: none; --limit N: N).
+ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain,
+                              const QueryLimits& limits = {}, std::size_t with_paths = SIZE_MAX);
 
 // The frame of a node as a parent (cameras, part children, scene centroid).
 const OrdinalFrame& node_frame(SceneContext& ctx, Index node);

@@ -54,7 +54,7 @@ Access choose_probe_index(const SceneData& s, ast::SpatialOp op, double d, std::
   const double typical = s.median_half_diagonal;
   const double rt_side = 2 * (typical + d);
   const double rt_hits = std::min(n, density * rt_side * rt_side * rt_side);
-  const double kd_r = d + typical + s.max_half_diagonal;
+  const double kd_r = d + typical + s.max_box_radius;
   const double kd_hits = std::min(n, density * 4.18879 * kd_r * kd_r * kd_r);
   const double rt = static_cast<double>(refs) * (kRTreeProbeCost + rt_hits);
   const double kd = static_cast<double>(refs) * (kKdProbeCost + kd_hits);

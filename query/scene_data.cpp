@@ -1,5 +1,7 @@
 #include "query/scene_data.h"
 
+#include "query/spatial.h"
+
 #include <algorithm>
 
 namespace fsg::ql {
@@ -28,6 +30,7 @@ SceneData SceneData::build(const Scene& scene, std::vector<Node> nodes, std::vec
     d.label_nodes[it->second].push_back(i);
     d.centroid_mean += node.centroid;
     d.max_half_diagonal = std::max(d.max_half_diagonal, 0.5 * node.box.diagonal());
+    d.max_box_radius = std::max(d.max_box_radius, box_radius(node));
     if (!node.box.is_empty()) d.bounds.extend(node.box);
   }
   if (n > 0) {

@@ -32,6 +32,7 @@ struct SceneData {
   std::vector<double> best_parent_posterior;             // per node: max posterior of its parent edges (0: none)
   Eigen::Vector3d centroid_mean{Eigen::Vector3d::Zero()};  // mean of node centroids ("scene centroid")
   double max_half_diagonal{0.0};
+  double max_box_radius{0.0};  // the largest box_radius (query/spatial.h) of a node
   double median_half_diagonal{0.0};
   Box3 bounds;                                            // union of the node boxes
   std::unordered_map<Index, std::vector<Eigen::Vector3d>> cameras;  // per node: camera positions that observed it

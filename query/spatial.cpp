@@ -34,6 +34,11 @@ double default_distance(ast::SpatialOp op) {
   return 0;
 }
 
+double box_radius(const Node& n) {
+  if (n.box.is_empty()) return 0.0;
+  return (n.centroid - n.box.min).cwiseAbs().cwiseMax((n.centroid - n.box.max).cwiseAbs()).norm();
+}
+
 double footprint_gap(const Box3& a, const Box3& b, const Eigen::Vector3d& up) {
   const auto [h1, h2] = horizontal_axes(up);
   const double g1 = interval_gap(box_interval(a, h1), box_interval(b, h1));

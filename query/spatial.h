@@ -29,6 +29,12 @@ bool spatial_test(ast::SpatialOp op, double distance, const Node& a, const Node&
 // with box_gap(A, B) > reach(op, d) fails the test.
 double probe_reach(ast::SpatialOp op, double distance, const Node& b);
 
+// The distance from a node's centroid to the farthest point of its box: any
+// point of the box lies within it of the centroid, even when an imported
+// centroid lies off the box's centre (or outside it). Radius probes of the
+// k-d tree over centroids rely on it.
+double box_radius(const Node& n);
+
 // Gap between footprints (boxes projected on the plane normal to up).
 double footprint_gap(const Box3& a, const Box3& b, const Eigen::Vector3d& up);
 

@@ -40,14 +40,21 @@ TEST(QueryPlanner, PicksTheKdTreeForCompactNodesAndTheRTreeWhenOneNodeIsHuge) {
   fsg::test::TempDir tmp;
   for (bool floor : {false, true}) {
     fsg::ql::Connection conn = fsg::ql::Database::open(build(tmp, floor)).connect();
-    const fsg::ql::Result r = conn.execute("explain cabinet near kettle");
+    // `*` has every node as a candidate: probing around the 20 kettles is cheaper.
+    const fsg::ql::Result r = conn.execute("explain * near kettle");
     ASSERT_TRUE(r.ok()) << r.error();
-    EXPECT_EQ(r.total_rows(), 20u);  // every cabinet, and never the floor or a chair
+    EXPECT_EQ(r.total_rows(), floor ? 21u : 20u);  // every cabinet (and the floor), never a chair
     const std::string index = floor ? "R*Tree box probes (SQLite)" : "k-d tree radius probes (in memory)";
     EXPECT_NE(r.text().find("predicate 'near kettle': 20 references, " + index + (floor ? " -> 21" : " -> 20") +
                             " nodes satisfy it"),
               std::string::npos)
         << r.text();
+    // 20 cabinets: a k-d tree of the kettles probed per cabinet is cheaper.
+    const fsg::ql::Result c = conn.execute("explain cabinet near kettle");
+    EXPECT_EQ(c.total_rows(), 20u);  // every cabinet, and never the floor or a chair
+    EXPECT_NE(c.text().find("predicate 'near kettle': 20 references, a k-d tree of them probed per candidate (at most 20)"),
+              std::string::npos)
+        << c.text();
     // The same answer as testing every chair and cabinet against every kettle.
     EXPECT_EQ(conn.execute("count chair near kettle").count(), 0);
     // Chairs are 3.9 m behind the kettles: within 4 m when the x gap is at most

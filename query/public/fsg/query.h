@@ -85,9 +85,18 @@ class Result {
   std::size_t total_{0};
 };
 
+// Ceilings of one statement: reaching one ends it with an error naming it
+// (docs/query-language.md, "Limits"), instead of exhausting the machine.
+struct QueryLimits {
+  double seconds{10.0};          // wall-clock time
+  std::size_t memory_mb{512};    // intermediate results: candidate pairs and walk closures
+  double work{2e8};              // box tests and edge hops
+};
+
 struct QueryOptions {
   std::optional<std::string> scene;  // used when the statement has no `in scene`
   std::size_t limit{0};              // 0: all rows
+  QueryLimits limits;
 };
 
 class Connection {

@@ -1,9 +1,10 @@
 // Store benchmark: insert N nodes with geometry, then box-overlap, radius and
 // k-nearest look-ups through the store's indexes, each against a brute-force
 // scan of the same data in the same run. Prints times, the speed-up ratio and
-// the bytes per node on disk.
+// the bytes per node on disk. Exits 1 when an index answer differs from the
+// brute force (a benchmark of a wrong answer measures nothing).
 //
-//   bench_store [--max N] [--points P] [--queries Q] [--dir DIR]
+//   bench_store [--max N] [--points P] [--queries Q] [--dir DIR] [--check-gate]
 // N runs over 10^3, 10^4, ... up to --max (default 10^6).
 #include "storage/store.h"
 
@@ -50,6 +51,10 @@ PointCloud random_points(std::mt19937_64& rng, const Box3& b, int count) {
   return pc;
 }
 
+bool by_distance(const Neighbor& a, const Neighbor& b) {
+  return a.distance < b.distance || (a.distance == b.distance && a.id < b.id);
+}
+
 struct Timing {
   double indexed{0}, brute{0};
   std::size_t hits{0};
@@ -68,12 +73,15 @@ int main(int argc, char** argv) {
   std::int64_t max_n = 1000000;
   int points = 32, queries = 200;
   std::string dir = std::filesystem::temp_directory_path().string();
+  bool check_gate = false;  // --check-gate: add a false brute-force hit, so the run must fail
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--max")) max_n = std::atoll(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--points")) points = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--queries")) queries = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--dir")) dir = argv[i + 1];
   }
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--check-gate")) check_gate = true;
   std::printf("bench_store: %d points per node, %d queries per look-up; brute = scan of all nodes in memory\n",
               points, queries);
   for (std::int64_t n = 1000; n <= max_n; n *= 10) {
@@ -135,16 +143,13 @@ int main(int argc, char** argv) {
       const auto got = store.nodes_within(scene, p, 1.0);
       radius.indexed += seconds_since(t0);
       t0 = Clock::now();
-      std::vector<Neighbor> all;
-      all.reserve(nodes.size());
-      for (const Node& node : nodes) all.push_back({node.id, (node.centroid - p).norm()});
-      auto by = [](const Neighbor& a, const Neighbor& b) {
-        return a.distance < b.distance || (a.distance == b.distance && a.id < b.id);
-      };
       std::vector<Neighbor> want;
-      for (const Neighbor& nb : all)
-        if (nb.distance <= 1.0) want.push_back(nb);
-      std::sort(want.begin(), want.end(), by);
+      for (const Node& node : nodes) {
+        const double d = (node.centroid - p).norm();
+        if (d <= 1.0) want.push_back({node.id, d});
+      }
+      std::sort(want.begin(), want.end(), by_distance);
+      if (check_gate) want.push_back({kNoNode, 0.0});
       radius.brute += seconds_since(t0);
       radius.agree = radius.agree && got == want;
       radius.hits += got.size();
@@ -152,8 +157,13 @@ int main(int argc, char** argv) {
       t0 = Clock::now();
       const auto got_k = store.nearest_nodes(scene, p, 10);
       knn.indexed += seconds_since(t0);
+      // Each brute force pays for its own pass over every node: the
+      // distances are not shared between the radius and k-nearest baselines.
       t0 = Clock::now();
-      std::partial_sort(all.begin(), all.begin() + std::min<std::size_t>(10, all.size()), all.end(), by);
+      std::vector<Neighbor> all;
+      all.reserve(nodes.size());
+      for (const Node& node : nodes) all.push_back({node.id, (node.centroid - p).norm()});
+      std::partial_sort(all.begin(), all.begin() + std::min<std::size_t>(10, all.size()), all.end(), by_distance);
       all.resize(std::min<std::size_t>(10, all.size()));
       knn.brute += seconds_since(t0);
       knn.agree = knn.agree && got_k == all;
@@ -162,6 +172,12 @@ int main(int argc, char** argv) {
     report("radius (1 m)", n, queries, radius);
     report("10-nearest", n, queries, knn);
     for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
+    for (const Timing* t : {&overlap, &radius, &knn})
+      if (!t->agree) {
+        std::fprintf(stderr, "bench_store: the index and the brute force gave different answers at N=%lld\n",
+                     static_cast<long long>(n));
+        return 1;
+      }
   }
   return 0;
 }

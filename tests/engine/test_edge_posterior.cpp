@@ -116,5 +116,79 @@ TEST(EdgePosterior, TemporalSmoothingDampsASuddenSwitch) {
   EXPECT_TRUE(e.decide(c, false)->provisional == (e.candidates()[0].decision() - e.candidates()[1].decision() < 0.05));
 }
 
+// Pinned values for both solvers, computed independently (mpmath, 40 digits:
+// z_o = W(exp(L_o + p_o - 1 + nu)) with nu the root of sum z = 1 for the
+// paper's objective; z ∝ exp(L / (λ_H + λ_T)) max(p, 1e-6)^(λ_T / (λ_H + λ_T))
+// with λ_H = 0.1, λ_T = 0.05 for the KL variant). The default config must be
+// the paper's solver: switching it to KL changes every number below.
+//
+// A is seen at s = 0.7 (L = logit 0.7 = 0.847297860387), then B at s = 0.8
+// (L = logit 0.8 = 1.386294361120); the null parent has L = 0.
+struct Pinned {
+  double z1_a, z1_null;           // after frame 1: [A, null]
+  double z2_a, z2_b, z2_null;     // after frame 2: [A, B, null]
+  double decision_a, decision_b;  // Λ = L + log z after frame 2
+};
+
+void expect_pinned(EdgeSolver solver, const Pinned& want, NodeId winner) {
+  EdgeConfig c;
+  c.solver = solver;
+  EdgePosterior e;
+  const NodeId A = 1, B = 2;
+  e.observe(A, 0.7);
+  e.update(c);
+  ASSERT_EQ(e.candidates().size(), 2u);
+  EXPECT_NEAR(e.candidates()[0].z, want.z1_a, 1e-12);
+  EXPECT_NEAR(e.candidates()[1].z, want.z1_null, 1e-12);
+  e.observe(B, 0.8);
+  e.update(c);
+  ASSERT_EQ(e.candidates().size(), 3u);
+  ASSERT_EQ(e.candidates()[1].parent, B);
+  EXPECT_NEAR(e.candidates()[0].z, want.z2_a, 1e-12);
+  EXPECT_NEAR(e.candidates()[1].z, want.z2_b, 1e-12);
+  EXPECT_NEAR(e.candidates()[2].z, want.z2_null, 1e-12);
+  EXPECT_NEAR(e.candidates()[0].decision(), want.decision_a, 1e-12);
+  EXPECT_NEAR(e.candidates()[1].decision(), want.decision_b, 1e-12);
+  const auto d = e.decide(c, false);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->parent, winner);
+  EXPECT_NEAR(d->z, winner == A ? want.z2_a : want.z2_b, 1e-12);
+  EXPECT_FALSE(d->provisional);  // L > 0, margin over the runner-up > 0.05, the null loses
+}
+
+TEST(EdgePosterior, PaperSolverIsTheDefaultAndPinnedByHand) {
+  EXPECT_EQ(EdgeConfig{}.solver, EdgeSolver::EntropyQuadratic);
+  // The quadratic smoothing term is weak: the stronger new evidence wins (B).
+  expect_pinned(EdgeConfig{}.solver,
+                {0.6387270998744719, 0.3612729001255281, 0.42587077862096181, 0.3968124335900501,
+                 0.17731678778898809, -0.0063214549119184713, 0.46200279170989534},
+                2);
+}
+
+TEST(EdgePosterior, KlSolverPinnedByHandDecidesDifferently) {
+  // z_prev enters as p^(1/3) with B's floored at 1e-6: the history keeps A.
+  expect_pinned(EdgeSolver::KLClosedForm,
+                {0.99649010260497257, 0.0035098973950274315, 0.73286685184060079, 0.26674039442738513,
+                 0.00039275373201408071, 0.53650661855238897, 0.064814962026961572},
+                1);
+}
+
+TEST(EdgePosterior, OneObservationAgainstTheNullParent) {
+  // L = (ln 9, 0), p = (0, 0): log z + z = L - 1 + nu.
+  EdgeConfig c;
+  EdgePosterior e;
+  e.observe(7, 0.9);
+  e.update(c);
+  EXPECT_NEAR(e.candidates()[0].z, 0.82462190154340117, 1e-12);
+  EXPECT_NEAR(e.candidates()[1].z, 0.17537809845659883, 1e-12);
+  EXPECT_NEAR(e.decide(c, false)->decision, 2.004394278477175, 1e-12);
+  c.solver = EdgeSolver::KLClosedForm;
+  EdgePosterior k;
+  k.observe(7, 0.9);
+  k.update(c);
+  EXPECT_NEAR(k.candidates()[0].z, 0.99999956510633491, 1e-12);
+  EXPECT_NEAR(k.decide(c, false)->decision, 2.1972241424424597, 1e-12);
+}
+
 }  // namespace
 }  // namespace fsg

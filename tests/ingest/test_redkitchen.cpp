@@ -35,12 +35,12 @@ std::vector<Annotated> read_annotations(const std::string& path) {
 
 TEST(IngestRedKitchen, EachHandleHangsUnderItsDoor) {
   FSG_REQUIRE_SHARED(rk, "redkitchen");
+  // The annotations are checked in and `fsg synth project` is built: a
+  // missing one is a failure, never a skip (only ../shared may be absent).
   const std::string ann = test::source_path("examples/redkitchen-annotations.json");
-  if (!std::filesystem::exists(ann)) GTEST_SKIP() << "examples/redkitchen-annotations.json is not on this branch yet";
+  ASSERT_TRUE(std::filesystem::exists(ann)) << ann;
   test::TempDir dir;
   const auto proj = test::run_fsg("synth project " + rk + " --annotations " + ann + " --out " + dir.path("seq"));
-  if (proj.exit_code == 2 && proj.err.find("unknown command") != std::string::npos)
-    GTEST_SKIP() << "fsg synth is not built on this branch yet";
   ASSERT_EQ(proj.exit_code, 0) << proj.err;
   const auto r = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") + " --quiet --scene rk");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -1,0 +1,13 @@
+# Issue 12 (hardening): malformed input, read-only opening, failed ingests,
+# sequence-folder escapes, query ceilings, the JSON reading layer.
+fsg_test(test_hardening
+  hardening/test_json_reader.cpp
+  hardening/test_import_refusals.cpp
+  hardening/test_read_only_open.cpp
+  hardening/test_sequence_escapes.cpp
+  hardening/test_ingest_failures.cpp
+  hardening/test_query_limits.cpp
+  sequence/sequence_fixture.cpp
+  ingest/box_sequence.cpp
+  engine/box_scene.cpp)
+target_link_libraries(test_hardening PRIVATE fsg_ingest fsg_io fsg_query_core fsg_opencv)

@@ -12,4 +12,4 @@ add_library(fsg::labels ALIAS fsg_labels)
 target_include_directories(fsg_labels PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/fsg>)
-target_link_libraries(fsg_labels PRIVATE nlohmann_json::nlohmann_json Threads::Threads fsg_warnings)
+target_link_libraries(fsg_labels PRIVATE fsg_io nlohmann_json::nlohmann_json Threads::Threads fsg_warnings)

@@ -2,10 +2,11 @@
 
 #include "engine/labels/label_text.h"
 
-#include <nlohmann/json.hpp>
+#include "io/json_reader.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -39,21 +40,21 @@ LabelEmbeddings LabelEmbeddings::parse(std::istream& in, const std::string& sour
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw std::runtime_error(source + ": no embeddings");
   if (text[first] == '{') {
-    nlohmann::json j;
     try {
-      j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& ex) {
-      throw std::runtime_error(source + ": not valid JSON: " + ex.what());
-    }
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      if (!it.value().is_array())
-        throw std::runtime_error(source + ": label '" + it.key() + "': expected an array of numbers");
-      std::vector<float> v;
-      for (const auto& x : it.value()) {
-        if (!x.is_number()) throw std::runtime_error(source + ": label '" + it.key() + "': expected an array of numbers");
-        v.push_back(x.get<float>());
-      }
-      e.add(it.key(), std::move(v), source);
+      const io::Document doc = io::Document::parse(text, source);
+      doc.root().for_each_member([&](const std::string& label, const io::Value& list) {
+        if (!list.is_array()) list.fail("expected an array of numbers");
+        std::vector<float> v;
+        for (std::size_t k = 0; k < list.size(); ++k) {
+          const double x = list[k].number();
+          // A float holds it (converting a larger double is undefined behaviour).
+          if (std::abs(x) > std::numeric_limits<float>::max()) list[k].fail("is beyond the float range");
+          v.push_back(static_cast<float>(x));
+        }
+        e.add(label, std::move(v), source);
+      });
+    } catch (const io::InputError& ex) {
+      throw std::runtime_error(ex.what());
     }
   } else {
     std::istringstream lines(text);

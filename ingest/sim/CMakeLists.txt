@@ -19,4 +19,4 @@ add_library(fsg_sim STATIC
 )
 target_link_libraries(fsg_sim
   PUBLIC fsg_ingest fsg_engine
-  PRIVATE fsg_storage nlohmann_json::nlohmann_json Threads::Threads fsg_warnings)
+  PRIVATE fsg_io fsg_storage nlohmann_json::nlohmann_json Threads::Threads fsg_warnings)

@@ -1,16 +1,13 @@
 #include "ingest/sim/annotations.h"
 
-#include <nlohmann/json.hpp>
+#include "io/file.h"
+#include "io/json_reader.h"
 
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 namespace fsg::sim {
-
-using nlohmann::json;
 
 bool AnnotatedBox::contains(const Eigen::Vector3d& p, double margin) const {
   const Eigen::Vector3d q = box.rotation.conjugate() * (p - box.center);
@@ -38,71 +35,52 @@ namespace {
   throw std::runtime_error(path + ": " + field + ": " + what);
 }
 
-Eigen::Vector3d vec3(const json& j, const std::string& path, const std::string& field) {
-  if (!j.is_array() || j.size() != 3) fail(path, field, "expected [x, y, z]");
-  Eigen::Vector3d v;
-  for (int k = 0; k < 3; ++k) {
-    if (!j[static_cast<std::size_t>(k)].is_number()) fail(path, field, "expected numbers");
-    v[k] = j[static_cast<std::size_t>(k)].get<double>();
-  }
-  if (!v.allFinite()) fail(path, field, "not finite");
-  return v;
-}
+// The ground truth samples each box's surface every 2 cm: a box of a few
+// kilometres would take all memory. No annotated part of a room is this big.
+constexpr double kMaxHalfExtent = 50.0;  // m
 
-}  // namespace
-
-Annotations read_annotations(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "(file)", "cannot be read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  json doc;
-  try {
-    doc = json::parse(ss.str());
-  } catch (const json::parse_error& e) {
-    fail(path, "(document)", std::string("not valid JSON: ") + e.what());
-  }
-  if (!doc.is_object() || doc.value("format", std::string()) != "fsg-annotations")
-    fail(path, "format", "expected \"fsg-annotations\"");
-  if (doc.value("version", 0) != 1) fail(path, "version", "expected 1");
+Annotations read_document(const std::string& text, const std::string& path) {
+  const io::Document doc = io::Document::parse(text, path);
+  const io::Value root = doc.root();
+  root.object();
+  if (!root.has("format") || !root.at("format").is_string() || root.at("format").text() != "fsg-annotations")
+    (root.has("format") ? root.at("format") : root).fail("expected \"fsg-annotations\"");
+  if (root.at("version").integer() != 1) root.at("version").fail("expected 1");
   Annotations a;
-  a.scene = doc.value("scene", std::string("annotated"));
-  if (!doc.contains("boxes") || !doc["boxes"].is_array()) fail(path, "boxes", "expected an array");
+  a.scene = root.get("scene") ? root.at("scene").nonempty_text() : std::string("annotated");
+  const io::Value boxes = root.at("boxes");
+  boxes.array();
   std::set<std::string> ids;
-  for (std::size_t i = 0; i < doc["boxes"].size(); ++i) {
-    const json& j = doc["boxes"][i];
-    const std::string f = "boxes[" + std::to_string(i) + "]";
-    if (!j.is_object()) fail(path, f, "expected an object");
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const io::Value j = boxes[i];
+    j.object();
     AnnotatedBox b;
-    if (!j.contains("id") || !j["id"].is_string()) fail(path, f + ".id", "expected a string");
-    b.id = j["id"].get<std::string>();
-    if (!ids.insert(b.id).second) fail(path, f + ".id", "duplicate id \"" + b.id + "\"");
-    if (!j.contains("label") || !j["label"].is_string() || j["label"].get<std::string>().empty())
-      fail(path, f + ".label", "expected a non-empty string");
-    b.label = j["label"].get<std::string>();
-    const auto role = parse_role(j.value("role", std::string()));
-    if (!role) fail(path, f + ".role", "expected object, carrier or unit");
+    b.id = j.at("id").text();
+    if (!ids.insert(b.id).second) j.at("id").fail("duplicate id \"" + b.id + "\"");
+    b.label = j.at("label").nonempty_text();
+    const auto role = parse_role(j.get("role") ? j.at("role").text() : std::string());
+    if (!role) (j.get("role") ? j.at("role") : j).fail("expected a role: object, carrier or unit");
     b.role = *role;
-    if (j.contains("parent") && !j["parent"].is_null()) {
-      if (!j["parent"].is_string()) fail(path, f + ".parent", "expected a box id or null");
-      b.parent = j["parent"].get<std::string>();
-    }
-    b.relation = j.value("relation", std::string());
-    const auto kind = parse_edge_kind(j.value("kind", std::string("part")));
-    if (!kind) fail(path, f + ".kind", "expected part or remote");
+    if (auto p = j.get("parent")) b.parent = p->text();
+    if (auto r = j.get("relation")) b.relation = r->text();
+    const auto kind = parse_edge_kind(j.get("kind") ? j.at("kind").text() : std::string("part"));
+    if (!kind) j.at("kind").fail("expected part or remote");
     b.kind = *kind;
-    if (!j.contains("center")) fail(path, f + ".center", "missing");
-    if (!j.contains("half_extents")) fail(path, f + ".half_extents", "missing");
-    b.box.center = vec3(j["center"], path, f + ".center");
-    b.box.half_extents = vec3(j["half_extents"], path, f + ".half_extents");
-    if ((b.box.half_extents.array() <= 0).any()) fail(path, f + ".half_extents", "must be positive");
+    b.box.center = j.at("center").vec3();
+    const io::Value he = j.at("half_extents");
+    b.box.half_extents = he.vec3();
+    if ((b.box.half_extents.array() <= 0).any()) he.fail("must be positive");
+    if ((b.box.half_extents.array() > kMaxHalfExtent).any()) he.fail("must be at most 50 m");
     Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-    if (j.contains("axes")) {
-      const json& ax = j["axes"];
-      if (!ax.is_array() || ax.size() != 3) fail(path, f + ".axes", "expected 3 axis vectors");
-      for (int k = 0; k < 3; ++k) r.col(k) = vec3(ax[static_cast<std::size_t>(k)], path, f + ".axes").normalized();
+    if (auto ax = j.get("axes")) {
+      if (!ax->is_array() || ax->size() != 3) ax->fail("expected 3 axis vectors");
+      for (std::size_t k = 0; k < 3; ++k) {
+        const Eigen::Vector3d axis = (*ax)[k].vec3();
+        if (axis.norm() < 1e-9) (*ax)[k].fail("is the zero vector");
+        r.col(static_cast<Eigen::Index>(k)) = axis.normalized();
+      }
       if ((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-3 || r.determinant() < 0)
-        fail(path, f + ".axes", "must be orthonormal and right-handed");
+        ax->fail("must be orthonormal and right-handed");
       // Re-orthonormalise what was given to 3 decimals.
       Eigen::Quaterniond q(r);
       b.box.rotation = q.normalized();
@@ -121,6 +99,16 @@ Annotations read_annotations(const std::string& path) {
         fail(path, "boxes[" + std::to_string(i) + "].parent", "parent links form a cycle");
   }
   return a;
+}
+
+}  // namespace
+
+Annotations read_annotations(const std::string& path) {
+  try {
+    return read_document(io::read_file(path, "annotations"), path);
+  } catch (const io::InputError& e) {
+    throw std::runtime_error(e.what());
+  }
 }
 
 SceneGraph annotations_ground_truth(const Annotations& a, const Eigen::Vector3d& up) {

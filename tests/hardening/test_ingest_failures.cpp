@@ -8,6 +8,7 @@
 #include "tests/sequence/sequence_fixture.h"
 #include "tests/test_support.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -115,6 +116,32 @@ TEST_F(IngestFailure, ACorruptedDatabaseIsRefusedBeforeAnythingIsWritten) {
   const auto imp = run_fsg("import " + q(db()) + " " + q(source_path("examples/kitchen-graph.json")) + " --replace");
   EXPECT_EQ(imp.exit_code, 1);
   EXPECT_EQ(read_text(db()), raw);
+}
+
+// Issue 12 item 7: libpng's own "libpng error: Read Error" reached stderr
+// before fsg's message. The reason is now in the message, and only there.
+TEST_F(IngestFailure, ABrokenPngIsReportedInTheMessageAndNothingElseIsPrinted) {
+  const std::string rgb = frames()[1]["rgb"].get<std::string>();
+  const std::string depth = frames()[2]["depth"].get<std::string>();
+  const std::string rgb_bytes = read_text(seq() + "/" + rgb);
+  write_text(seq() + "/" + rgb, rgb_bytes.substr(0, rgb_bytes.size() / 2));  // truncated inside IDAT
+  std::string depth_bytes = read_text(seq() + "/" + depth);
+  depth_bytes[depth_bytes.size() / 2] ^= 0x55;  // a flipped byte: a CRC or zlib error
+  write_text(seq() + "/" + depth, depth_bytes);
+  const auto v = run_fsg("validate " + q(seq()));
+  EXPECT_EQ(v.exit_code, 1);
+  EXPECT_EQ(v.err, "");
+  EXPECT_NE(v.out.find(manifest() + ": frame " + frame_id(1) + ": rgb: \"" + rgb +
+                       "\" is not a valid PNG image (the file ends too early (truncated))"),
+            std::string::npos)
+      << v.out;
+  EXPECT_NE(v.out.find(manifest() + ": frame " + frame_id(2) + ": depth: \"" + depth + "\" is not a valid PNG image ("),
+            std::string::npos)
+      << v.out;
+  const auto i = ingest();
+  EXPECT_EQ(i.exit_code, 1);
+  EXPECT_EQ(i.err.find("libpng"), std::string::npos) << i.err;
+  EXPECT_EQ(std::count(i.err.begin(), i.err.end(), '\n'), 1) << i.err;  // one message
 }
 
 }  // namespace

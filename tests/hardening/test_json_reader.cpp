@@ -1,5 +1,6 @@
 // The one JSON reading layer (io/json_reader.h, io/file.h): every message
 // names the source and the JSON path.
+#include "ingest/sim/annotations.h"
 #include "io/file.h"
 #include "io/json_reader.h"
 #include "tests/test_support.h"
@@ -53,6 +54,28 @@ TEST(JsonReader, FilesThatAreNotFilesAreNamed) {
             "config file '" + tmp.path("nope.json") + "' does not exist");
   test::write_text(tmp.path("a.json"), "{}");
   EXPECT_EQ(read_file(tmp.path("a.json")), "{}");
+}
+
+// `fsg synth project --annotations`: the same layer, and a box size bound
+// (its ground truth samples the surface every 2 cm: 1e6 m boxes took all memory).
+TEST(JsonReader, AnnotationsAreReadThroughTheSameLayer) {
+  test::TempDir tmp;
+  const std::string f = tmp.path("a.json");
+  auto error = [&](const std::string& text) -> std::string {
+    test::write_text(f, text);
+    try {
+      sim::read_annotations(f);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  const std::string head = R"({"format": "fsg-annotations", "version": 1, "boxes": [{"id": "a", "label": "door",
+      "role": "carrier", "center": [0, 0, 1], "half_extents": )";
+  EXPECT_EQ(error(head + "[1e6, 0.1, 0.5]}]}"), f + ": boxes[0].half_extents: must be at most 50 m");
+  EXPECT_EQ(error(head + "[1e400, 0.1, 0.5]}]}"),
+            f + ": boxes[0].half_extents[0]: number 1e400 is out of range (beyond the largest double)");
+  EXPECT_EQ(error(head + "[0.4, 0.1, 0.5]}]}"), "(no error)");
 }
 
 }  // namespace

@@ -63,8 +63,9 @@ TEST(LabelEmbeddings, ErrorsNameFileLineAndProblem) {
   EXPECT_EQ(parse_error("a\tnan 1\n"), "emb.txt line 1: label 'a' has a non-finite component");
   EXPECT_EQ(parse_error("# only comments\n"), "emb.txt: no embeddings");
   EXPECT_EQ(parse_error(""), "emb.txt: no embeddings");
-  EXPECT_EQ(parse_error("{\"a\": 3}"), "emb.txt: label 'a': expected an array of numbers");
-  EXPECT_EQ(parse_error("{\"a\": [1, \"x\"]}"), "emb.txt: label 'a': expected an array of numbers");
+  EXPECT_EQ(parse_error("{\"a\": 3}"), "emb.txt: a: expected an array of numbers");
+  EXPECT_EQ(parse_error("{\"a\": [1, \"x\"]}"), "emb.txt: a[1]: expected a number");
+  EXPECT_EQ(parse_error("{\"a b\": [1e300]}"), "emb.txt: [\"a b\"][0]: is beyond the float range");
   EXPECT_EQ(parse_error("{\"a\": [1,"), parse_error("{\"a\": [1,"));  // deterministic
   EXPECT_EQ(parse_error("{\"a\": [1,").rfind("emb.txt: not valid JSON: ", 0), 0u);
 }

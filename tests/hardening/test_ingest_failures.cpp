@@ -118,6 +118,18 @@ TEST_F(IngestFailure, ACorruptedDatabaseIsRefusedBeforeAnythingIsWritten) {
   EXPECT_EQ(read_text(db()), raw);
 }
 
+// An error of the store (here: the file size limit reached by the first
+// batch's write) names the sequence and the frame too, and rolls back.
+TEST_F(IngestFailure, AStoreErrorNamesTheSequenceAndTheFrame) {
+  ASSERT_EQ(run_fsg("init " + q(db())).exit_code, 0);
+  const std::string before = bytes();
+  const auto limit = std::to_string(fs::file_size(db()) / 1024 + 16);
+  const auto r = run_fsg_as("trap '' XFSZ; ulimit -f " + limit + "; ", "ingest " + q(db()) + " " + q(seq()) + " --quiet --batch 2");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "fsg ingest: " + seq() + ": frame " + frame_id(1) + ": database '" + db() + "': disk I/O error\n");
+  EXPECT_EQ(bytes(), before);
+}
+
 // Issue 12 item 7: libpng's own "libpng error: Read Error" reached stderr
 // before fsg's message. The reason is now in the message, and only there.
 TEST_F(IngestFailure, ABrokenPngIsReportedInTheMessageAndNothingElseIsPrinted) {

@@ -1,32 +1,36 @@
-#!/bin/sh
-# Builds the parser+binder fuzz target with clang++ -fsanitize=fuzzer,address
-# (incrementally, in OUT) and runs it for SECONDS seconds over a copy of the
-# checked-in corpus of malformed queries. Exit 0: no crash.
-#   fuzz/run_fuzz.sh SRC_DIR OUT_DIR [SECONDS]
-set -eu
-src=$1; out=$2; secs=${3:-60}
-cxx=${FSG_FUZZ_CXX:-clang++}
-antlr_inc=$(dirname "$(find /usr/include -name antlr4-runtime.h | head -1)")
-mkdir -p "$out/obj" "$out/shim"
-# clang rejects one header of Debian's ANTLR 4.9 runtime (InterpreterDataReader.h,
-# unused here): compile against a copy of the umbrella header without it.
-grep -v InterpreterDataReader "$antlr_inc/antlr4-runtime.h" > "$out/shim/antlr4-runtime.h.new"
-cmp -s "$out/shim/antlr4-runtime.h.new" "$out/shim/antlr4-runtime.h" 2>/dev/null || mv "$out/shim/antlr4-runtime.h.new" "$out/shim/antlr4-runtime.h"
-rm -f "$out/shim/antlr4-runtime.h.new"
-flags="-std=c++17 -O1 -g -fsanitize=fuzzer-no-link,address -I$src -I$src/grammar/generated -I$out/shim -isystem $antlr_inc -isystem /usr/include/eigen3 -w"
-objs=""
-for f in grammar/generated/FSGQLLexer.cpp grammar/generated/FSGQLParser.cpp grammar/generated/FSGQLVisitor.cpp \
-         grammar/generated/FSGQLBaseVisitor.cpp query/ast.cpp query/errors.cpp query/parse.cpp query/label_matcher.cpp \
-         query/binder.cpp query/spatial.cpp query/positions.cpp query/scene_data.cpp engine/graph.cpp \
-         storage/internal/centroid_index.cpp fuzz/fuzz_query.cpp; do
-  o="$out/obj/$(echo "$f" | tr / _).o"
-  if [ ! -f "$o" ] || [ "$src/$f" -nt "$o" ] || [ -n "$(find "$src/query" "$src/grammar" -name '*.h' -newer "$o" | head -1)" ]; then
-    $cxx $flags -c "$src/$f" -o "$o"
-  fi
-  objs="$objs $o"
-done
-$cxx -fsanitize=fuzzer,address $objs -lantlr4-runtime -o "$out/fuzz_query"
-rm -rf "$out/corpus" && cp -r "$src/fuzz/corpus" "$out/corpus"
-# -timeout: one input may not take over 5 s; -rss_limit_mb bounds memory.
-"$out/fuzz_query" "$out/corpus" -max_total_time="$secs" -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 \
-  -dict="$src/fuzz/fsgql.dict" 2>&1 | tail -25
+#!/usr/bin/env bash
+# Runs one libFuzzer target of the sanitizer build (scripts/sanitize-build.sh)
+# for SECONDS seconds over a copy of its checked-in seed corpus.
+#   fuzz/run_fuzz.sh ASAN_BUILD_DIR TARGET [SECONDS]     TARGET: query, graph_json, ...
+# The verdict is the fuzzer's exit status: a crash, an AddressSanitizer or
+# UBSan report (every sanitizer aborts: -fno-sanitize-recover), a timeout or
+# running out of memory makes it non-zero, and so this script's. As a second
+# check the WHOLE log (not a tail) is searched for a sanitizer report.
+set -euo pipefail
+build=$1
+target=$2
+secs=${3:-60}
+src=$(cd "$(dirname "$0")/.." && pwd)
+bin="$build/fuzz/fuzz_$target"
+work="$build/fuzz/run-$target"
+[ -x "$bin" ] || { echo "run_fuzz: $bin is not built (scripts/sanitize-build.sh $build)" >&2; exit 1; }
+rm -rf "$work"
+mkdir -p "$work/corpus"
+cp "$src/fuzz/corpus/$target"/* "$work/corpus/"
+args=("$work/corpus" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+      -artifact_prefix="$work/")
+[ -f "$src/fuzz/$target.dict" ] && args+=(-dict="$src/fuzz/$target.dict")
+log="$work/fuzz.log"
+status=0
+"$bin" "${args[@]}" >"$log" 2>&1 || status=$?
+tail -n 20 "$log"  # for the reader only; the verdict below does not depend on it
+if [ "$status" -ne 0 ]; then
+  echo "FUZZ FAILED: fuzz_$target exited with status $status; reproducer in $work/, full log $log"
+  exit 1
+fi
+if grep -qE '(^|==[0-9]+== *)ERROR: |^SUMMARY: |runtime error: ' "$log"; then
+  echo "FUZZ FAILED: fuzz_$target exited 0 but its log has a sanitizer report ($log)"
+  exit 1
+fi
+runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
+echo "fuzz_$target: ${runs:-?} runs in ${secs} s, no finding"

@@ -1,11 +1,31 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The executables the sanitizer build (scripts/sanitize-build.sh) builds and
+# runs, labelled `sanitized`: every suite that feeds untrusted input to a
+# reader, the store or the query engine, plus the CLI. Left out for CI time
+# (each runs the same readers on larger, well-formed data): ingest, sim,
+# labels, engine (docs/benchmarks.md, "CI time").
+set(FSG_SANITIZED_TESTS test_graph_model test_store test_spatial test_interchange test_concurrency test_cli
+    test_sequence test_query test_hardening)
+add_custom_target(sanitized_tests)
+
 # One executable per area keeps rebuilds small; all are discovered by ctest.
 function(fsg_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE fsg_test_support GTest::gtest GTest::gtest_main fsg_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  set(labels "")
+  if(name IN_LIST FSG_SANITIZED_TESTS)
+    set(labels sanitized)
+    add_dependencies(sanitized_tests ${name})
+  endif()
+  # ASan and UBSan slow the sanitized suites down about threefold.
+  if(FSG_SANITIZE)
+    set(timeout 900)
+  else()
+    set(timeout 300)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${timeout} LABELS "${labels}")
 endfunction()
 
 add_library(fsg_test_support STATIC test_support.cpp)

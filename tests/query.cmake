@@ -15,15 +15,3 @@ add_test(NAME QueryPlannerExample
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(QueryPlannerExample PROPERTIES
   PASS_REGULAR_EXPRESSION "grasp handle #5 \\(cab-1-h01\\)  confidence 0.722\n  centroid 0.300 1.365 0.470\n  box min  0.220 1.350 0.460\n  box max  0.380 1.380 0.480\n  front    0.000 -1.000 0.000\n  approach 0.000 1.000 0.000\n  \\(front of the cabinet, from part children\\)")
-
-# Fuzz the parser + binder for a bounded time when clang++ with libFuzzer exists.
-find_program(FSG_CLANGXX clang++)
-if(FSG_CLANGXX)
-  execute_process(COMMAND sh -c "echo 'extern \"C\" int LLVMFuzzerTestOneInput(const char*, unsigned long){return 0;}' | ${FSG_CLANGXX} -x c++ -fsanitize=fuzzer - -o /dev/null"
-                  RESULT_VARIABLE FSG_LIBFUZZER_RC OUTPUT_QUIET ERROR_QUIET)
-  if(FSG_LIBFUZZER_RC EQUAL 0)
-    add_test(NAME QueryFuzz COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz 30)
-    set_tests_properties(QueryFuzz PROPERTIES TIMEOUT 900 ENVIRONMENT "FSG_FUZZ_CXX=${FSG_CLANGXX}"
-                         FAIL_REGULAR_EXPRESSION "ERROR: (AddressSanitizer|libFuzzer)|SUMMARY: ")
-  endif()
-endif()

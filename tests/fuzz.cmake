@@ -1,0 +1,54 @@
+# The AddressSanitizer + UBSan build and the libFuzzer runs, from this build's
+# ctest: SanitizerBuild (a fixture) builds ${CMAKE_BINARY_DIR}/asan with
+# clang++ (scripts/sanitize-build.sh); SanitizedSuite runs its `sanitized`
+# tests; Fuzz.TARGET runs each fuzz target for FSG_FUZZ_SECONDS over its seed
+# corpus (fuzz/run_fuzz.sh: the verdict is the fuzzer's exit status). Without
+# clang++ and libFuzzer each shows up as a skipped test saying why.
+set(FSG_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest")
+set(FSG_ASAN_DIR ${CMAKE_BINARY_DIR}/asan)
+set(FSG_FUZZ_NAMES query graph_json scenefun3d detections manifest image)
+
+if(FSG_SANITIZE)
+  return()  # the sanitizer build itself does not nest another one
+endif()
+
+# Without clang++ these tests must show up as skipped, with the reason.
+add_test(NAME FuzzAbsenceIsASkippedTest
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz_skip_check.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz-skip-check)
+
+find_program(FSG_CLANGXX NAMES clang++ clang++-14)
+find_program(FSG_CLANG NAMES clang clang-14)
+set(FSG_FUZZ_MISSING "")
+if(NOT FSG_CLANGXX OR NOT FSG_CLANG)
+  set(FSG_FUZZ_MISSING "clang++ is not installed (scripts/install-deps.sh installs clang)")
+else()
+  execute_process(COMMAND sh -c "echo 'extern \"C\" int LLVMFuzzerTestOneInput(const char*, unsigned long){return 0;}' | ${FSG_CLANGXX} -x c++ -fsanitize=fuzzer,address,undefined - -o /dev/null"
+                  RESULT_VARIABLE FSG_LIBFUZZER_RC OUTPUT_QUIET ERROR_QUIET)
+  if(NOT FSG_LIBFUZZER_RC EQUAL 0)
+    set(FSG_FUZZ_MISSING "${FSG_CLANGXX} cannot link -fsanitize=fuzzer,address,undefined (install libclang-rt-14-dev)")
+  endif()
+endif()
+
+if(FSG_FUZZ_MISSING)
+  foreach(t SanitizerBuild SanitizedSuite)
+    add_test(NAME ${t} COMMAND sh -c "echo 'SKIPPED: ${FSG_FUZZ_MISSING}'; exit 77")
+    set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+  foreach(t ${FSG_FUZZ_NAMES})
+    add_test(NAME Fuzz.${t} COMMAND sh -c "echo 'SKIPPED: ${FSG_FUZZ_MISSING}'; exit 77")
+    set_tests_properties(Fuzz.${t} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+  return()
+endif()
+
+add_test(NAME SanitizerBuild COMMAND ${PROJECT_SOURCE_DIR}/scripts/sanitize-build.sh ${FSG_ASAN_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(SanitizerBuild PROPERTIES FIXTURES_SETUP asan TIMEOUT 3000 RUN_SERIAL TRUE
+                     ENVIRONMENT "FSG_CLANGXX=${FSG_CLANGXX};FSG_CLANG=${FSG_CLANG}")
+add_test(NAME SanitizedSuite COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${FSG_ASAN_DIR} -L sanitized
+         --output-on-failure -j2)
+set_tests_properties(SanitizedSuite PROPERTIES FIXTURES_REQUIRED asan TIMEOUT 2400 RUN_SERIAL TRUE)
+foreach(t ${FSG_FUZZ_NAMES})
+  add_test(NAME Fuzz.${t} COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh ${FSG_ASAN_DIR} ${t} ${FSG_FUZZ_SECONDS})
+  set_tests_properties(Fuzz.${t} PROPERTIES FIXTURES_REQUIRED asan TIMEOUT 600)
+endforeach()

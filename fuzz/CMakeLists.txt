@@ -1,6 +1,7 @@
 # libFuzzer targets (FSG_FUZZ=ON with clang++; scripts/sanitize-build.sh):
 # each parses untrusted input and is built against the instrumented libraries.
-set(FSG_FUZZ_TARGETS query graph_json scenefun3d detections manifest image)
+set(FSG_FUZZ_TARGETS query graph_json scenefun3d detections manifest image
+    gate_asan gate_ubsan)  # the last two plant a bug: the gate's own test
 foreach(t ${FSG_FUZZ_TARGETS})
   add_executable(fuzz_${t} fuzz_${t}.cpp)
   target_include_directories(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR})

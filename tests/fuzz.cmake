@@ -52,3 +52,11 @@ foreach(t ${FSG_FUZZ_NAMES})
   add_test(NAME Fuzz.${t} COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh ${FSG_ASAN_DIR} ${t} ${FSG_FUZZ_SECONDS})
   set_tests_properties(Fuzz.${t} PROPERTIES FIXTURES_REQUIRED asan TIMEOUT 600)
 endforeach()
+# The gate itself: a planted heap overflow and a planted signed overflow must
+# each fail run_fuzz.sh (exit 1 with its message), whatever the log's tail says.
+foreach(kind asan ubsan)
+  add_test(NAME FuzzGate.FailsOn_${kind}
+           COMMAND sh -c "${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh ${FSG_ASAN_DIR} gate_${kind} 30 > gate_${kind}.log 2>&1; rc=$?; cat gate_${kind}.log; test $rc -eq 1 && grep -q 'FUZZ FAILED: fuzz_gate_${kind} exited with status' gate_${kind}.log"
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(FuzzGate.FailsOn_${kind} PROPERTIES FIXTURES_REQUIRED asan TIMEOUT 300)
+endforeach()

@@ -85,25 +85,31 @@ RgbImage decode_rgb(std::string_view bytes, ImageSize expect, ImageFileInfo* inf
   return out;
 }
 
-Image<std::uint16_t> decode_u16(std::string_view bytes, ImageSize expect, ImageFileInfo* info) {
+namespace {
+
+// A single-channel image of T samples (8 or 16 bits), row by row.
+template <class T>
+Image<T> decode_grey(std::string_view bytes, ImageSize expect, ImageFileInfo* info) {
+  constexpr int bits = 8 * static_cast<int>(sizeof(T));
   const DecodedImage d = decode(bytes, expect, info);
-  if (d.bit_depth != 16 || d.channels != 1)
-    throw std::runtime_error("is " + describe(d.bit_depth, d.channels) + ", expected 16-bit with 1 channel");
-  Image<std::uint16_t> out(d.width, d.height);
+  if (d.bit_depth != bits || d.channels != 1)
+    throw std::runtime_error("is " + describe(d.bit_depth, d.channels) + ", expected " + std::to_string(bits) +
+                             "-bit with 1 channel");
+  Image<T> out(d.width, d.height);
   for (int y = 0; y < d.height; ++y)
     std::memcpy(&out.at(0, y), d.data.data() + d.row_bytes * static_cast<std::size_t>(y),
-                static_cast<std::size_t>(d.width) * 2);
+                static_cast<std::size_t>(d.width) * sizeof(T));
   return out;
 }
 
+}  // namespace
+
+Image<std::uint16_t> decode_u16(std::string_view bytes, ImageSize expect, ImageFileInfo* info) {
+  return decode_grey<std::uint16_t>(bytes, expect, info);
+}
+
 Image<std::uint8_t> decode_u8(std::string_view bytes, ImageSize expect, ImageFileInfo* info) {
-  const DecodedImage d = decode(bytes, expect, info);
-  if (d.bit_depth != 8 || d.channels != 1)
-    throw std::runtime_error("is " + describe(d.bit_depth, d.channels) + ", expected 8-bit with 1 channel");
-  Image<std::uint8_t> out(d.width, d.height);
-  for (int y = 0; y < d.height; ++y)
-    std::memcpy(&out.at(0, y), d.data.data() + d.row_bytes * static_cast<std::size_t>(y), static_cast<std::size_t>(d.width));
-  return out;
+  return decode_grey<std::uint8_t>(bytes, expect, info);
 }
 
 RgbImage read_rgb_file(const std::string& path, ImageSize expect, ImageFileInfo* info) {

@@ -89,20 +89,25 @@ std::vector<std::uint32_t> decompress_counts(const std::string& s) {
   std::vector<std::uint32_t> counts;
   std::size_t p = 0;
   while (p < s.size()) {
-    long long x = 0;
+    // 5 bits per character, the last one's 0x10 the sign. Runs are 32-bit
+    // and stored as differences, so 7 characters (35 bits) hold any of them;
+    // more would shift past 64 bits (undefined behaviour the fuzzer found).
+    constexpr int kMaxChars = 7;
+    std::uint64_t bits = 0;
     int k = 0;
     bool more = true;
     while (more) {
       if (p >= s.size()) throw std::invalid_argument("compressed RLE ends inside a number");
-      const long long c = static_cast<long long>(s[p]) - 48;
+      const int c = static_cast<unsigned char>(s[p]) - 48;
       if (c < 0 || c > 63) throw std::invalid_argument("compressed RLE has an invalid character at " + std::to_string(p));
-      if (k > 12) throw std::invalid_argument("compressed RLE number too long at " + std::to_string(p));
-      x |= (c & 0x1f) << (5 * k);
+      if (k == kMaxChars) throw std::invalid_argument("compressed RLE number too long at " + std::to_string(p));
+      bits |= static_cast<std::uint64_t>(c & 0x1f) << (5 * k);
       more = (c & 0x20) != 0;
       ++p;
       ++k;
-      if (!more && (c & 0x10)) x |= -1LL * (1LL << (5 * k));
+      if (!more && (c & 0x10)) bits |= ~std::uint64_t(0) << (5 * k);  // sign-extend
     }
+    long long x = static_cast<long long>(bits);
     if (counts.size() > 2) x += counts[counts.size() - 2];
     if (x < 0 || x > 0xffffffffLL) throw std::invalid_argument("compressed RLE decodes to a negative run");
     counts.push_back(static_cast<std::uint32_t>(x));

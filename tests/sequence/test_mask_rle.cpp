@@ -43,5 +43,27 @@ TEST(MaskRle, RejectsCountsThatDoNotCoverTheImage) {
   EXPECT_THROW(decompress_counts("X"), std::invalid_argument);  // ends inside a number
 }
 
+// Found by fuzz_detections: a run of continuation characters shifted past 64
+// bits (undefined behaviour, reported by the sanitized suite) before the
+// length check. Seven characters are the most a 32-bit run's difference needs.
+TEST(MaskRle, CompressedNumbersLongerThanSevenCharactersAreRefused) {
+  // 'd' = 52: 5 bits 10100 with the continuation bit; '0' = 0: the end.
+  EXPECT_EQ(decompress_counts("dddddd0"), (std::vector<std::uint32_t>{20u + (20u << 5) + (20u << 10) + (20u << 15) +
+                                                                       (20u << 20) + (20u << 25)}));
+  try {
+    decompress_counts("lo0" + std::string(80, 'd') + "3]");
+    FAIL() << "accepted a 83-character number";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "compressed RLE number too long at 10");
+  }
+  // 'A' = 17: the value 1 with the sign bit, so -31: a negative run.
+  try {
+    decompress_counts("A");
+    FAIL() << "accepted a negative run";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "compressed RLE decodes to a negative run");
+  }
+}
+
 }  // namespace
 }  // namespace fsg

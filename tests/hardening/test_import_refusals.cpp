@@ -2,6 +2,7 @@
 // where: the file and the JSON path, never a raw library or SQL message.
 #include "tests/test_support.h"
 
+#include "storage/internal/sqlite.h"
 #include "storage/store.h"
 
 #include <nlohmann/json.hpp>
@@ -164,6 +165,45 @@ TEST_F(ImportRefusal, SceneFun3DErrorsNameThePathToo) {
       R"({"scene_id": "s1", "node_list": [{"node_id": "a", "label": "do\u0000or", "is_functional_part_like": false,
           "geometry": {"bbox_min": [0, 0, 0], "bbox_max": [1, 1, 1]}}]})";
   EXPECT_EQ(refused(nul), msg("node_list[0].label: contains a NUL character"));
+}
+
+// When SQLite rolls the whole transaction back by itself (it may on an I/O
+// error or a full disk inside a statement; here a trigger forces it), the
+// error of that statement is reported, not "no such savepoint" from undoing
+// write_scene_graph's savepoint that no longer exists.
+TEST(ImportRollback, AnErrorThatEndsTheTransactionIsReportedAsItself) {
+  TempDir tmp;
+  const std::string db = tmp.path("t.fsg");
+  { Store s = Store::open(db, OpenOptions{OpenOptions::Mode::Create}); }
+  {
+    sql::Database raw(db, sql::Database::Mode::ReadWrite);
+    raw.exec("CREATE TRIGGER boom BEFORE INSERT ON edges BEGIN SELECT RAISE(ROLLBACK, 'the disk went away'); END");
+  }
+  Store s = Store::open(db);
+  SceneGraph g;
+  g.scene.name = "x";
+  for (NodeId id : {1, 2}) {
+    Node n;
+    n.id = id;
+    n.label = "box";
+    n.box = Box3::from_min_max(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+    n.centroid = n.box.center();
+    g.nodes.push_back(n);
+  }
+  Edge e;
+  e.child_id = 2;
+  e.parent_id = 1;
+  g.edges.push_back(e);
+  try {
+    Store::Transaction tx(s);
+    s.write_scene_graph(g);
+    tx.commit();
+    FAIL() << "the trigger did not fire";
+  } catch (const StoreError& err) {
+    EXPECT_EQ(std::string(err.what()).find("savepoint"), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("the disk went away"), std::string::npos) << err.what();
+  }
+  EXPECT_TRUE(s.scenes().empty());
 }
 
 // An I/O error in the middle of the import transaction is reported as that

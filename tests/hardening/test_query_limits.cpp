@@ -23,7 +23,8 @@ Node box_node(const std::string& label, const Eigen::Vector3d& lo, double size) 
 }
 
 // Scene "chain": node k+1 is the only child of node k (2,000 nodes).
-// Scene "crowd": 6,000 'box 7' and 6,000 'box 8' in a 3 m cube, all within reach of each other.
+// Scene "crowd": 6,000 'box 7' and 6,000 'box 8' in a 3 m cube, all within reach of each
+// other, on a 23 m floor.
 class QueryLimits : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -56,6 +57,13 @@ class QueryLimits : public ::testing::Test {
       n.scene_id = w;
       s.add_node(n);
     }
+    // A huge floor makes k-d probes around references poor, so fe518ca probed
+    // the R*Tree around each of the 6,000 references: 3.6e7 rows, 9 s.
+    Node floor = box_node("floor", Eigen::Vector3d(-10, -10, -0.1), 23);
+    floor.box.max.z() = 0;
+    floor.centroid = floor.box.center();
+    floor.scene_id = w;
+    s.add_node(floor);
     tx.commit();
   }
   static void TearDownTestSuite() { delete dir_; }

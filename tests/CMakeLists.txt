@@ -3,11 +3,14 @@ include(GoogleTest)
 
 # The executables the sanitizer build (scripts/sanitize-build.sh) builds and
 # runs, labelled `sanitized`: every suite that feeds untrusted input to a
-# reader, the store or the query engine, plus the CLI. Left out for CI time
-# (each runs the same readers on larger, well-formed data): ingest, sim,
-# labels, engine (docs/benchmarks.md, "CI time").
+# reader, the store, the query engine or the CLI, the engine's numeric code
+# (where shifts, overflows and float casts hide) and the WordNet file reader.
+# Left out for CI time (docs/benchmarks.md, "CI time"): test_ingest (end to
+# end, slow and timing-bound under ASan; its readers, engine and store run
+# sanitized through test_hardening's ingests of the sanitized fsg) and
+# test_sim (the simulator makes its own data).
 set(FSG_SANITIZED_TESTS test_graph_model test_store test_spatial test_interchange test_concurrency test_cli
-    test_sequence test_query test_hardening)
+    test_sequence test_query test_hardening test_engine_formulas test_engine_pipeline test_labels)
 add_custom_target(sanitized_tests)
 
 # One executable per area keeps rebuilds small; all are discovered by ctest.

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace fsg::cli {
@@ -98,8 +98,14 @@ Command ingest_command() {
               s = run_ingest(*store, o, progress, [](const std::string& w) { std::cerr << "warning: " << w << "\n"; });
             } catch (...) {
               // A database this run created and never committed to goes again:
-              // a failed ingest leaves the disk as it was.
-              if (!existed && store->scenes().empty()) {
+              // a failed ingest leaves the disk as it was. (Asking must not
+              // replace the error being reported.)
+              bool created_empty = false;
+              try {
+                created_empty = !existed && store->scenes().empty();
+              } catch (const std::exception&) {
+              }
+              if (created_empty) {
                 store.reset();
                 for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(db + suffix);
               }

@@ -145,7 +145,9 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
 
   const BoundChain chain =
       bind_chain(st.chain, st.answer ? &*st.answer : nullptr, ctx.data, matcher_, ctx.labels, text);
-  ExecutionResult ex = execute_chain(store_, ctx, chain, &interrupted_);
+  const std::size_t with_paths =
+      kind == ast::StatementKind::Count ? 0 : options.limit ? *options.limit : SIZE_MAX;
+  ExecutionResult ex = execute_chain(store_, ctx, chain, options.limits, with_paths, &interrupted_);
   const std::size_t total = ex.rows.size();
   std::string note = ex.note;
   if (kind == ast::StatementKind::Count) ex.rows.clear();

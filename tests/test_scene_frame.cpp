@@ -189,7 +189,7 @@ TEST(SceneFrame, JsonWritesTheWorldFrameAndReadsItBackIntoTheSceneFrame) {
   };
   std::string bad = scene_text;
   bad.replace(bad.find("\"world_to_scene_wxyz\""), 21, "\"world_to_scene_wxyz\": [2, 0, 0, 0], \"x\"");
-  EXPECT_EQ(error_of(bad), "x.json: scenes[0].world_to_scene_wxyz: is not a unit quaternion");
+  EXPECT_EQ(error_of(bad), "x.json: scenes[0].world_to_scene_wxyz: is not a unit quaternion (norm 2)");
   std::string frame = world_text;
   frame.replace(frame.find("\"frame\": \"world\""), 16, "\"frame\": \"camera\"");
   EXPECT_EQ(error_of(frame), "x.json: scenes[0].frame: unknown frame 'camera' (expected scene or world)");

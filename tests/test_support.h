@@ -40,6 +40,9 @@ struct CommandResult {
 CommandResult run_fsg(const std::string& args, const std::string& stdin_text = "");
 // Runs a shell command line, with the built fsg in $FSG: `FOO=1 "$FSG" query ...`.
 CommandResult run_shell(const std::string& command, const std::string& stdin_text = "");
+// Runs `prefix "$FSG" args` through sh (prefix: e.g. "ulimit -f 64;" or a
+// command that drops privileges, ending with a space).
+CommandResult run_fsg_as(const std::string& prefix, const std::string& args, const std::string& stdin_text = "");
 // `fsg ARGS`'s standard output; a nonzero exit fails the test (naming the
 // command and its stderr) and returns "".
 std::string fsg_out(const std::string& args);

@@ -73,16 +73,14 @@ IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptio
   if (existing)
     throw std::runtime_error("ingest: scene '" + options_.scene_name +
                              "' already exists (choose another --scene, or --resume an interrupted ingest)");
-  Scene s;
-  s.name = options_.scene_name;
-  s.up = Eigen::Vector3d::UnitZ();
-  s.world_to_scene = world_to_scene_;
-  s.source = "ingest:" + options_.sequence_path;
-  s.config_json = config_json;
-  Store::Transaction tx(store_);
-  scene_id_ = store_.add_scene(s);
-  save_state(snapshot());
-  tx.commit();
+  // Nothing is written yet: the scene is created in the first batch's
+  // transaction, so an ingest that fails before its first commit leaves the
+  // database exactly as it was (and a plain re-run is not blocked).
+  new_scene_.name = options_.scene_name;
+  new_scene_.up = Eigen::Vector3d::UnitZ();
+  new_scene_.world_to_scene = world_to_scene_;
+  new_scene_.source = "ingest:" + options_.sequence_path;
+  new_scene_.config_json = config_json;
 }
 
 IngestSession::~IngestSession() = default;
@@ -160,8 +158,9 @@ std::size_t IngestSession::write_edges(const std::vector<Edge>& edges) {
 
 void IngestSession::commit() {
   const auto t0 = Clock::now();
-  MapperDelta d = mapper_.take_delta();
   Store::Transaction tx(store_);
+  if (scene_id_ == 0) scene_id_ = store_.add_scene(new_scene_);
+  MapperDelta d = mapper_.take_delta();
   if (pending_reference_view_) {
     Scene scene = *store_.find_scene(scene_id_);
     ReferenceView v;

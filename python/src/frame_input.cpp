@@ -3,7 +3,7 @@
 #include "ingest/sequence/detections_json.h"
 #include "ingest/sequence/layouts.h"
 #include "ingest/sequence/mask_rle.h"
-#include "ingest/sequence/pose_check.h"
+#include "engine/pose_check.h"
 #include "python/src/errors.h"
 
 #include <nlohmann/json.hpp>

@@ -184,9 +184,10 @@ def test_interactability_as_a_dict_or_a_file(tmp_path):
     map_file.write_text(json.dumps(extra))
     db = fsg.open(str(tmp_path / "maps.fsg"), readonly=False, create=True)
     intrinsics = dict(width=256, height=192, fx=210.0, fy=210.0, cx=127.5, cy=95.5)
-    fsg.IngestSession(db, intrinsics, scene="from-dict", interactability=extra)
-    fsg.IngestSession(db, intrinsics, scene="from-file", interactability=str(map_file))
-    fsg.IngestSession(db, intrinsics, scene="default")
+    # A session writes its scene with its first commit (finish() of no frames here).
+    fsg.IngestSession(db, intrinsics, scene="from-dict", interactability=extra).finish()
+    fsg.IngestSession(db, intrinsics, scene="from-file", interactability=str(map_file)).finish()
+    fsg.IngestSession(db, intrinsics, scene="default").finish()
     configs = {s.name: json.loads(s.config_json) for s in db.scenes()}
     assert configs["from-dict"] == configs["from-file"] != configs["default"]
     assert "twist it" in json.dumps(configs["from-file"]["interactability"])

@@ -59,7 +59,10 @@ const Annotated* nearest(const std::vector<Annotated>& boxes, const std::string&
 
 TEST(IngestRedKitchen, EachHandleIsAnsweredOnceUnderItsOwnDoor) {
   FSG_REQUIRE_SHARED(rk, "redkitchen");
+  // The annotations are checked in and `fsg synth project` is built: a
+  // missing one is a failure, never a skip (only ../shared may be absent).
   const std::string ann = test::source_path("examples/redkitchen-annotations.json");
+  ASSERT_TRUE(std::filesystem::exists(ann)) << ann;
   test::TempDir dir;
   const auto proj = test::run_fsg("synth project " + rk + " --annotations " + ann + " --out " + dir.path("seq"));
   ASSERT_EQ(proj.exit_code, 0) << proj.err;

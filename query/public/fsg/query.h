@@ -122,11 +122,20 @@ class FSG_QUERY_API Result {
   std::size_t total_{0};
 };
 
+// Ceilings of one statement: reaching one ends it with an error naming it
+// (docs/query-language.md, "Limits"), instead of exhausting the machine.
+struct QueryLimits {
+  double seconds{10.0};          // wall-clock time
+  std::size_t memory_mb{512};    // intermediate results: candidate pairs and walk closures
+  double work{2e8};              // box tests and edge hops
+};
+
 struct QueryOptions {
   std::optional<std::string> scene;  // used when the statement has no `in scene`
   std::optional<std::size_t> limit;  // keep at most this many rows (0: none); unset: all rows
   GeometryFrame frame{GeometryFrame::Scene};  // World: rows' centroid, box and approach frame in the world frame
   bool include_tentative{false};     // let tentative nodes match every term
+  QueryLimits limits;
 };
 
 class FSG_QUERY_API Connection {

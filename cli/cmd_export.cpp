@@ -32,10 +32,7 @@ Command export_command() {
             const bool picture = format == "svg" || format == "png";
             if (format != "json" && format != "dot" && format != "ply" && !picture)
               throw UsageError("fsg export: unknown --format '" + format + "' (expected json, dot, svg, png or ply)");
-            const std::string frame = a.value_or("frame", "scene");
-            if (frame != "scene" && frame != "world")
-              throw UsageError("fsg export: unknown --frame '" + frame + "' (expected scene or world)");
-            const bool world = frame == "world";
+            const bool world = world_frame_option(a);
             Store store = open_store_for_reading(a.positional(0));
             const Scene scene = resolve_scene(store, a.value("scene"));
             const bool geometry = format == "ply" || a.has("geometry");

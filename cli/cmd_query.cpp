@@ -1,4 +1,5 @@
-// `fsg query DB "QUERY" [--scene S] [--format F] [--limit N] [--tentative]`: one FSGQL statement.
+// `fsg query DB "QUERY" [--scene S] [--format F] [--limit N] [--tentative] [--frame scene|world]`:
+// one FSGQL statement.
 #include "cli/command.h"
 #include "cli/common.h"
 #include "fsg/query.h"
@@ -10,7 +11,7 @@ namespace fsg::cli {
 
 Command query_command() {
   CommandSpec spec{"query",
-                   "DB \"QUERY\" [--scene S] [--format F | --json] [--limit N] [--tentative]",
+                   "DB \"QUERY\" [--scene S] [--format F | --json] [--limit N] [--tentative] [--frame scene|world]",
                    "Run one query (docs/query-language.md) against DB and print the rows: an\n"
                    "aligned table, or box, markdown, csv, tsv or json with --format. A malformed\n"
                    "query, or a scene that is not in DB, exits with 1 and a message on stderr.",
@@ -18,11 +19,13 @@ Command query_command() {
                     {"format", "F", "table (default), box, markdown, csv, tsv or json"},
                     {"json", "", "same as --format json: {\"rows\": [...], \"note\": ...}"},
                     {"limit", "N", "print at most N rows (0: none, only the count)"},
-                    {"tentative", "", "let tentative nodes (unlikely to exist) answer too"}},
+                    {"tentative", "", "let tentative nodes (unlikely to exist) answer too"},
+                    {"frame", "F", "scene (default: gravity-aligned) or world (the sequence's frame) for rows' geometry"}},
                    2,
                    2};
   return {spec, [](const Args& a) {
             const ql::OutputMode mode = output_mode(a, ql::OutputMode::Table);
+            const bool world = world_frame_option(a);
             std::optional<std::size_t> limit;
             if (a.value("limit")) {
               const long long n = a.int_or("limit", 0);
@@ -40,6 +43,7 @@ Command query_command() {
             }
             options.limit = limit;
             options.include_tentative = a.has("tentative");
+            if (world) options.frame = ql::GeometryFrame::World;
             const ql::Result r = conn.execute(a.positional(1), options);
             if (!r.ok()) {
               if (mode == ql::OutputMode::Json) std::cout << ql::format_json(r);

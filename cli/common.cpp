@@ -29,6 +29,13 @@ Store open_store_for_writing(const std::string& path) {
   return Store::open(path, o);
 }
 
+bool world_frame_option(const Args& a) {
+  const std::string frame = a.value_or("frame", "scene");
+  if (frame != "scene" && frame != "world")
+    throw UsageError("fsg " + a.command() + ": unknown --frame '" + frame + "' (expected scene or world)");
+  return frame == "world";
+}
+
 Scene resolve_scene(const Store& store, const std::optional<std::string>& ref) {
   if (ref) {
     if (auto s = store.find_scene(*ref)) return *s;

@@ -24,6 +24,9 @@ void require_database_file(const std::string& path);
 Store open_store_for_reading(const std::string& path);
 Store open_store_for_writing(const std::string& path);
 
+// --frame scene|world (default scene): true for world.
+bool world_frame_option(const Args& a);
+
 // --scene NAME|ID, or the only scene when the store has exactly one.
 Scene resolve_scene(const Store& store, const std::optional<std::string>& name_or_id);
 

@@ -7,15 +7,6 @@
 namespace fsg::ql {
 namespace {
 
-OrdinalFrame frame_of(const Eigen::Vector3d& up, const Eigen::Vector3d& front, std::string source) {
-  OrdinalFrame f;
-  f.up = up;
-  f.front = front.normalized();
-  f.right = up.cross(f.front).normalized();
-  f.source = std::move(source);
-  return f;
-}
-
 Eigen::Vector3d scene_up(const SceneData& s) {
   return s.scene.up.norm() > 1e-9 ? Eigen::Vector3d(s.scene.up.normalized()) : Eigen::Vector3d::UnitZ();
 }
@@ -29,7 +20,7 @@ std::optional<OrdinalFrame> own_frame(const Store& store, const SceneContext& ct
   if (cams != s.cameras.end() && n.point_count >= static_cast<std::int64_t>(kFacePointsMin)) {
     const std::optional<PointCloud> pc = store.geometry(n.id);
     if (pc)
-      if (const auto normal = face_normal(pc->xyz, cams->second, up)) return frame_of(up, *normal, "face normal");
+      if (const auto normal = face_normal(pc->xyz, cams->second, up)) return make_frame(up, *normal, "face normal");
   }
   if (cams != s.cameras.end()) {
     const OrdinalFrame f = parent_frame(s, x, cams->second, {});
@@ -114,7 +105,7 @@ const OrdinalFrame& approach_frame(const Store& store, SceneContext& ctx, Index 
     const Eigen::Vector3d up = scene_up(s);
     if (up == Eigen::Vector3d::UnitZ())
       if (const auto n = face_of_box(s.nodes[*p].box, s.nodes[x].centroid)) {
-        found = frame_of(up, *n, "face of its parent " + s.nodes[*p].label + " #" + std::to_string(s.nodes[*p].id));
+        found = make_frame(up, *n, "face of its parent " + s.nodes[*p].label + " #" + std::to_string(s.nodes[*p].id));
         break;
       }
     chain.push_back(*p);

@@ -89,7 +89,10 @@ bool Engine::use_scene(const std::string& name_or_id) {
 
 SceneContext& Engine::context(const Scene& scene) {
   auto& slot = contexts_[scene.id];
-  if (!slot) slot = std::make_unique<SceneContext>(SceneContext{SceneData::load(store_, scene), {}, {}, {}});
+  if (!slot) {
+    slot = std::make_unique<SceneContext>();
+    slot->data = SceneData::load(store_, scene);
+  }
   return *slot;
 }
 

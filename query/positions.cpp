@@ -22,15 +22,6 @@ Eigen::Vector3d fallback_front(const Eigen::Vector3d& up) {
   return f.normalized();
 }
 
-OrdinalFrame make_frame(const Eigen::Vector3d& up, const Eigen::Vector3d& front, std::string source) {
-  OrdinalFrame f;
-  f.up = up;
-  f.front = front.normalized();
-  f.right = up.cross(f.front).normalized();
-  f.source = std::move(source);
-  return f;
-}
-
 // Tie groups along a coordinate: sorted by `key` ascending; consecutive
 // values within kTieDistance share a rank.
 std::vector<std::vector<Index>> tie_groups(std::vector<std::pair<double, Index>> keyed) {
@@ -112,6 +103,15 @@ std::vector<std::vector<Index>> groups_along(const SceneData& s, const OrdinalFr
 }
 
 }  // namespace
+
+OrdinalFrame make_frame(const Eigen::Vector3d& up, const Eigen::Vector3d& front, std::string source) {
+  OrdinalFrame f;
+  f.up = up;
+  f.front = front.normalized();
+  f.right = up.cross(f.front).normalized();
+  f.source = std::move(source);
+  return f;
+}
 
 std::pair<double, double> box_interval(const Box3& box, const Eigen::Vector3d& axis) {
   const double c = box.center().dot(axis);

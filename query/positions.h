@@ -17,6 +17,9 @@ struct OrdinalFrame {
   std::string source;              // "cameras", "part children", "reference view"
 };
 
+// The frame with this up and (normalised) front; right = up x front.
+OrdinalFrame make_frame(const Eigen::Vector3d& up, const Eigen::Vector3d& front, std::string source);
+
 // Constants of the position rules (documented in docs/query-language.md).
 constexpr double kTieDistance = 0.01;        // candidates within 1 cm on an axis are tied
 // Columns/rows (natural breaks): a group starts at a gap between consecutive

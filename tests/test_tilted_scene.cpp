@@ -153,3 +153,22 @@ TEST(TiltedScene, ExportInTheWorldFrameAndImportItBack) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("unknown --frame 'camera' (expected scene or world)"), std::string::npos) << bad.err;
 }
+
+TEST(TiltedScene, QueryGivesRowsInTheWorldFrameWhenAsked) {
+  TempDir tmp;
+  const std::string tilted = ingest(tmp.path("tilted.fsg"), kTilt);
+  const auto scene = nlohmann::json::parse(test::fsg_out("query '" + tilted + "' 'cup on table' --json"));
+  const auto world = nlohmann::json::parse(test::fsg_out("query '" + tilted + "' 'cup on table' --json --frame world"));
+  ASSERT_EQ(scene["rows"].size(), 1u);
+  ASSERT_EQ(world["rows"].size(), 1u);
+  EXPECT_EQ(scene["frame"], "scene");
+  EXPECT_EQ(world["frame"], "world");
+  auto vec = [](const nlohmann::json& v) { return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>()); };
+  // The same row, its centroid rotated back into the tilted world.
+  EXPECT_EQ(scene["rows"][0]["id"], world["rows"][0]["id"]);
+  EXPECT_LT((vec(world["rows"][0]["centroid"]) - kTilt * vec(scene["rows"][0]["centroid"])).norm(), 1e-9);
+  EXPECT_LT((vec(world["rows"][0]["approach"]["up"]) - kTilt * Eigen::Vector3d::UnitZ()).norm(), 1e-9);
+  const auto bad = test::run_fsg("query '" + tilted + "' cup --frame camera");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "fsg query: unknown --frame 'camera' (expected scene or world)\n");
+}

@@ -19,6 +19,9 @@ double volume_or_floor(const Box3& b) {
   return e.x() * e.y() * e.z();
 }
 
+// The surface a fused cloud covers: one point per voxel, voxel^2 each.
+double surface_estimate(const MapNode& n) { return double(n.points.size()) * n.voxel * n.voxel; }
+
 }  // namespace
 
 double point_overlap(const std::vector<Eigen::Vector3f>& a, const std::vector<Eigen::Vector3f>& b, double radius,
@@ -89,7 +92,14 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
   if ((!e.same_role && !cross) || e.covisible) return e;
   e.label = label_compatibility(a, b, J, c.label_vote_share);
   if (e.label < c.min_label_similarity) return e;
-  const bool a_smaller = a.points.size() < b.points.size() || (a.points.size() == b.points.size() && a.id > b.id);
+  // The smaller node is the one whose fused cloud covers less surface. The
+  // point count alone says that only at equal voxels: a node whose cloud
+  // outgrew fusion.max_points was re-voxelised coarser, and a whole table at
+  // 10 mm holds fewer points than a close-up slice of it at 5 mm (the slice
+  // then counted as "larger", its box as the growth reference, and the pair
+  // failed the growth test unexamined).
+  const double sa = surface_estimate(a), sb = surface_estimate(b);
+  const bool a_smaller = sa < sb || (sa == sb && a.id > b.id);
   const MapNode& small = a_smaller ? a : b;
   const MapNode& large = a_smaller ? b : a;
   Box3 u = large.box;

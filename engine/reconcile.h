@@ -38,8 +38,8 @@ struct MergeEvidence {
   bool merge{false};
 };
 
-// The evidence and the rule (ReconcileConfig). "Smaller" is the node with
-// fewer points (ties: the higher id).
+// The evidence and the rule (ReconcileConfig). "Smaller" is the node whose
+// fused cloud covers less surface, points x voxel^2 (ties: the higher id).
 MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
                              const std::function<double(const std::string&, const std::string&)>& J,
                              const ReconcileConfig& c);

@@ -14,12 +14,14 @@
 namespace fsg {
 namespace {
 
-// A flat grid of points on the plane y = 0 from x0 to x1, z0 to z1 (1 cm spacing).
-std::vector<Eigen::Vector3f> sheet(double x0, double x1, double z0, double z1) {
+// A flat grid of points on the plane y = 0 from x0 to x1, z0 to z1 (1 cm
+// spacing unless given: a cloud fused at that voxel).
+std::vector<Eigen::Vector3f> sheet(double x0, double x1, double z0, double z1, double spacing = 0.01) {
   std::vector<Eigen::Vector3f> out;
-  const int nx = static_cast<int>(std::lround((x1 - x0) / 0.01)), nz = static_cast<int>(std::lround((z1 - z0) / 0.01));
+  const int nx = static_cast<int>(std::lround((x1 - x0) / spacing));
+  const int nz = static_cast<int>(std::lround((z1 - z0) / spacing));
   for (int i = 0; i <= nx; ++i)
-    for (int k = 0; k <= nz; ++k) out.emplace_back(float(x0 + 0.01 * i), 0.0f, float(z0 + 0.01 * k));
+    for (int k = 0; k <= nz; ++k) out.emplace_back(float(x0 + spacing * i), 0.0f, float(z0 + spacing * k));
   return out;
 }
 
@@ -71,6 +73,28 @@ TEST(Reconcile, ASliceInsideTheWholeMergesAndTheRuleNamesItsEvidence) {
   EXPECT_FALSE(s.merge);
   EXPECT_LT(s.containment, 0.1);
   EXPECT_NEAR(s.growth, 1.20 / 0.59, 1e-3);
+}
+
+TEST(Reconcile, TheWholeIsTheLargerNodeEvenWhenACoarserVoxelLeftItFewerPoints) {
+  // A 2 m table top seen whole for a while: its cloud outgrew
+  // fusion.max_points and was re-voxelised at 2 cm (101 x 16 points). A
+  // close-up of its right 0.8 m started a second node, fused at 1 cm (81 x 31
+  // points): more points, a third of the surface.
+  MapNode whole = node(1, Role::Object, "table", sheet(0, 2.0, 0, 0.30, 0.02), {0, 1, 2});
+  whole.voxel = 0.02;
+  MapNode slice = node(2, Role::Object, "table", sheet(1.2, 2.0, 0, 0.30), {3, 4});
+  slice.voxel = 0.01;
+  ASSERT_LT(whole.points.size(), slice.points.size());
+  const ReconcileConfig c;  // defaults: 2 cm radius, 400 sampled points
+  const MergeEvidence e = merge_evidence(whole, slice, same_label, c);
+  // The slice is the smaller node (0.25 m^2 of surface against 0.65 m^2):
+  // every point of it lies within 2 cm of the whole's, and the union box is
+  // the whole's. Taken by point count, the slice's box was the reference and
+  // the union 2.5 times it, so the pair was refused unexamined.
+  EXPECT_NEAR(e.containment, 1.0, 1e-12);
+  EXPECT_NEAR(e.growth, 1.0, 1e-12);
+  EXPECT_TRUE(e.merge);
+  EXPECT_TRUE(merge_evidence(slice, whole, same_label, c).merge);  // either order
 }
 
 TEST(Reconcile, NodesMatchedInOneFrameAreTwoThingsAndNeverMerge) {

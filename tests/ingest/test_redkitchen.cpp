@@ -4,8 +4,9 @@
 // the table, a mug and a cup): `handle <- door <- cabinet` answers each
 // annotated handle exactly once, under its own door, and nothing else; and in
 // the gravity-aligned scene frame `cup on table` / `mug on table` answer the
-// cup and the mug standing on the table, one row each (the world of this sequence is tilted:
-// its up is about 115 degrees from +z).
+// cup and the mug standing on the table, one row each, and `table` the one
+// table (the world of this sequence is tilted: its up is about 115 degrees
+// from +z).
 #include "tests/test_support.h"
 #include "storage/interchange/graph_json.h"
 #include "storage/scene_frame.h"
@@ -15,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <tuple>
@@ -165,6 +167,21 @@ TEST(IngestRedKitchen, CupAndMugStandOnTheTableInTheGravityAlignedFrame) {
     ADD_FAILURE() << "no node " << id;
     return Node{};
   };
+  // One table, one node: a close-up of part of the table starts a second
+  // node (its centroid is too far from the visible part's), and
+  // reconciliation folds it into the whole (docs/method.md, "Reconciliation":
+  // the smaller node is the one covering less surface, not the one with
+  // fewer points).
+  const auto tables = row_ids(db, "table");
+  ASSERT_EQ(tables.size(), 1u) << "one annotated table";
+  EXPECT_TRUE(inside(node(tables[0]), box("table"), scene, 0.02));
+  std::int64_t table_frames = 0;
+  for (const auto& f : std::filesystem::directory_iterator(dir.path("seq/detections"))) {
+    const auto dets = nlohmann::json::parse(test::read_text(f.path().string()))["detections"];
+    table_frames += std::any_of(dets.begin(), dets.end(), [](const nlohmann::json& d) { return d["label"] == "table"; });
+  }
+  ASSERT_GT(table_frames, 0);
+  EXPECT_EQ(node(tables[0]).observation_count, table_frames) << "every frame that detected the table, in its node";
   for (const auto& [query, want, other] : {std::tuple<std::string, std::string, std::string>{"cup on table", "cup", "mug"},
                                            {"mug on table", "mug", "cup"}}) {
     const auto ids = row_ids(db, query);

@@ -40,6 +40,9 @@ struct EdgeCandidateConfig {
   double s2d_max{0.99};
   bool fallback_score{true};      // score pairs the front end left unscored (marked as fallback)
   bool allow_unknown_objects{true};  // objects the map does not list accept any fine part
+  // An object-role detection inside an object whose type lists its label as
+  // a part takes the part's role (parts_inside_objects, docs/method.md "Roles").
+  bool parts_inside_objects{true};
 };
 
 struct AssociationConfig {

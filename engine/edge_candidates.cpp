@@ -39,6 +39,28 @@ double camc(const Mask& fine, const Mask& object, int dilation) {
   return double(inside) / double(nf);
 }
 
+std::vector<Role> parts_inside_objects(const Frame& frame, std::vector<Role> roles, const InteractabilityMap& map,
+                                       const EdgeCandidateConfig& config) {
+  const auto& dets = frame.detections;
+  const std::vector<Role> given = roles;  // containers are judged by the roles before this rule
+  for (std::size_t f = 0; f < dets.size(); ++f) {
+    if (given[f] != Role::Object) continue;
+    const bool carrier = map.may_take(dets[f].label, Role::Carrier), unit = map.may_take(dets[f].label, Role::Unit);
+    if (!carrier && !unit) continue;
+    for (std::size_t o = 0; o < dets.size(); ++o) {
+      if (o == f || given[o] != Role::Object || !map.knows_object(dets[o].label)) continue;
+      const Role part = carrier && map.carrier_feasible(dets[o].label, dets[f].label) ? Role::Carrier
+                        : unit && map.unit_feasible(dets[o].label, dets[f].label)    ? Role::Unit
+                                                                                     : Role::Object;
+      if (part == Role::Object || !(std::min(dets[o].score, dets[f].score) > config.tau_det)) continue;
+      if (!(camc(dets[f].mask, dets[o].mask, config.dilation) > config.tau_geo)) continue;
+      roles[f] = part;
+      break;
+    }
+  }
+  return roles;
+}
+
 std::vector<EdgeCandidate2D> edge_candidates(const Frame& frame, const std::vector<Role>& roles,
                                              const InteractabilityMap& map, const EdgeCandidateConfig& config) {
   std::vector<EdgeCandidate2D> out;

@@ -32,6 +32,16 @@ struct EdgeCandidate2D {
   EdgeKind kind{EdgeKind::Part};
 };
 
+// Stage 1's map for the objects seen decides a role the label alone leaves
+// open: a detection given the object role whose label the map also allows
+// as a part ("door": a room door, or a cabinet's), lying inside the mask of
+// another object detection of the frame (S_det > tau_det, G_camc > tau_geo)
+// whose type lists that label as a carrier (else as a unit), is that
+// object's part and takes the carrier (unit) role. `roles[i]` is the role of
+// frame.detections[i] before this rule; the result, after it.
+std::vector<Role> parts_inside_objects(const Frame& frame, std::vector<Role> roles, const InteractabilityMap& map,
+                                       const EdgeCandidateConfig& config);
+
 // `roles[i]` is the role of frame.detections[i].
 std::vector<EdgeCandidate2D> edge_candidates(const Frame& frame, const std::vector<Role>& roles,
                                              const InteractabilityMap& map, const EdgeCandidateConfig& config);

@@ -107,6 +107,7 @@ FrameReport Mapper::process(const Frame& frame) {
     labels[i] = normalise_label(dets[i].label);
     roles[i] = dets[i].role && map_.may_take(labels[i], *dets[i].role) ? *dets[i].role : map_.role_of(labels[i]);
   }
+  if (config_.candidates.parts_inside_objects) roles = parts_inside_objects(frame, roles, map_, config_.candidates);
 
   // Lifting.
   auto t0 = Clock::now();

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace fsg {
 namespace {
 
@@ -38,6 +40,36 @@ Detection det(const std::string& id, const std::string& label, double score, con
   d.mask = m;
   d.box = Eigen::Vector4d(m.x0, m.y0, m.x0 + m.width, m.y0 + m.height);
   return d;
+}
+
+TEST(PartsInsideObjects, AnObjectRoleDoorInsideACabinetIsTheCabinetsDoor) {
+  // "door" may be an object (a room door) or a carrier (a cabinet's): the
+  // objects seen in the frame decide. The map lists doors as carriers of
+  // cabinets, not of bottles; tables list no parts.
+  Frame f;
+  f.detections = {det("cab", "cabinet", 0.9, block(0, 0, 20, 20)),
+                  det("d1", "door", 0.8, block(2, 2, 8, 16)),        // inside the cabinet
+                  det("d2", "cupboard door", 0.8, block(12, 2, 6, 16)),  // inside too (the map's suffix rule)
+                  det("d3", "door", 0.8, block(40, 0, 10, 30)),      // a room door beside it
+                  det("d4", "door", 0.2, block(3, 3, 4, 4)),         // inside, but S_det 0.2 <= 0.25
+                  det("bot", "bottle", 0.9, block(60, 0, 20, 20)),
+                  det("d5", "door", 0.9, block(62, 2, 4, 4)),        // inside a bottle: no part of it
+                  det("d6", "door", 0.9, block(16, 16, 8, 8)),       // 36 of 64 pixels within the dilated cabinet: G = 0.56
+                  det("h", "handle", 0.9, block(4, 8, 2, 2))};
+  const std::vector<Role> given = {Role::Object, Role::Object, Role::Object, Role::Object, Role::Object,
+                                   Role::Object, Role::Object, Role::Object, Role::Unit};
+  const EdgeCandidateConfig c;
+  const auto roles = parts_inside_objects(f, given, InteractabilityMap::default_map(), c);
+  EXPECT_EQ(roles, (std::vector<Role>{Role::Object, Role::Carrier, Role::Carrier, Role::Object, Role::Object,
+                                      Role::Object, Role::Object, Role::Object, Role::Unit}));
+  // Only object-role detections are containers: a cabinet the front end
+  // called a carrier makes no door a part.
+  std::vector<Role> carrier_cabinet = given;
+  carrier_cabinet[0] = Role::Carrier;
+  EXPECT_EQ(parts_inside_objects(f, carrier_cabinet, InteractabilityMap::default_map(), c)[1], Role::Object);
+  // The stage-1 edge then exists: cabinet <- door.
+  const auto edges = edge_candidates(f, roles, InteractabilityMap::default_map(), c);
+  EXPECT_TRUE(std::any_of(edges.begin(), edges.end(), [](const EdgeCandidate2D& e) { return e.object == 0 && e.fine == 1; }));
 }
 
 TEST(EdgeCandidates, GatesOnMapScoreAndContainment) {

@@ -89,6 +89,44 @@ TEST(Mapper, AFrontEndRoleTheMapRulesOutIsReplacedByTheMapsRole) {
   }
 }
 
+TEST(Mapper, AnObjectRoleDoorInsideItsCabinetIsTheCabinetsCarrier) {
+  // The front end names the upper drawer "door" and, every other frame,
+  // calls it an object. The map allows "door" as an object (a room door),
+  // but the cabinet seen around it lists doors as its carriers: those
+  // detections fuse into the one door carrier node instead of starting an
+  // object "door" node beside the cabinet (the duplicate that, seen in the
+  // same frames as the cabinet, later took the cabinet's detections on
+  // RedKitchen and could never be merged back).
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 0; t < frames.size(); ++t)
+    for (Detection& d : frames[t].detections)
+      if (d.label == "drawer" && d.box[1] < 50) {
+        d.label = "door";
+        if (t % 2 == 0) d.role = Role::Object;
+      }
+  for (const bool rule : {true, false}) {
+    EngineConfig c;
+    c.candidates.parts_inside_objects = rule;
+    Mapper m(c, InteractabilityMap::default_map(), camera());
+    for (const Frame& f : frames) m.process(f);
+    const SceneGraph g = m.graph(false, true);
+    int doors = 0, object_doors = 0;
+    for (const Node& n : g.nodes) {
+      if (n.label != "door" || n.status != NodeStatus::Active) continue;
+      ++doors;
+      object_doors += n.role == Role::Object;
+    }
+    if (rule) {
+      EXPECT_EQ(m.node_count(), scene.size());
+      EXPECT_EQ(doors, 1);
+      EXPECT_EQ(object_doors, 0);
+    } else {
+      EXPECT_EQ(object_doors, 1) << "without the rule the object-role detections start an object door";
+    }
+  }
+}
+
 TEST(Mapper, NodesTheFramesShowButTheDetectorMissesBecomeTentative) {
   // The bottle is detected in the first two frames only, although every
   // frame shows it: each later frame is evidence against it (existence), so

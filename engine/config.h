@@ -179,6 +179,9 @@ struct HierarchyConfig {
   // support, or a described carrier within 12 mm. docs/method.md, stage 4.
   double min_score{0.65};
   int max_points{800};            // points per node sampled for the nearest-point distance
+  // A unit with no candidate parent takes, by the same score and min_score,
+  // a carrier its mask lay inside in 2D (docs/method.md, stage 4).
+  bool orphan_units{true};
 };
 
 struct EngineConfig {

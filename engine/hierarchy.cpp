@@ -24,6 +24,39 @@ double shaping_prior(const InteractabilityMap& map, const std::string& carrier, 
   return map.carrier_unit_prior(carrier, unit);
 }
 
+namespace {
+
+// The unit's carrier among `carriers`: the best score over those with
+// C_prior > 0 within the gate, if it reaches min_score.
+std::optional<HierarchyChoice> best_carrier(const MapNode& u, const std::vector<const MapNode*>& carriers,
+                                            const std::map<std::pair<NodeId, NodeId>, std::int64_t>& support,
+                                            const InteractabilityMap& map, const HierarchyConfig& config) {
+  HierarchyChoice best;
+  best.unit = u.id;
+  best.score = -1;
+  for (const MapNode* c : carriers) {
+    const double prior = shaping_prior(map, c->label, u.label);
+    if (!(prior > 0)) continue;
+    if (box_gap(c->box, u.box) > config.gate) continue;  // cheap bound before the point distance
+    const double d = nearest_point_distance(c->points, u.points, config.max_points);
+    if (!(d <= config.gate)) continue;
+    const auto s = support.find({c->id, u.id});
+    const double sup = s == support.end() || u.observations == 0
+                           ? 0.0
+                           : std::min(1.0, double(s->second) / double(u.observations));
+    const double score = hierarchy_score(prior, d, sup, config);
+    if (score > best.score || (score == best.score && c->id < best.carrier)) {
+      best.score = score;
+      best.carrier = c->id;
+      best.distance = d;
+    }
+  }
+  if (best.carrier == kNoNode || !(best.score >= config.min_score)) return std::nullopt;
+  return best;
+}
+
+}  // namespace
+
 std::vector<HierarchyChoice> shape_hierarchy(const std::vector<HierarchyInput>& fine,
                                              const std::map<NodeId, const MapNode*>& objects,
                                              const std::map<std::pair<NodeId, NodeId>, std::int64_t>& support,
@@ -44,29 +77,26 @@ std::vector<HierarchyChoice> shape_hierarchy(const std::vector<HierarchyInput>& 
   for (const auto& [o, us] : units) {
     const auto cit = carriers.find(o);
     if (cit == carriers.end()) continue;
-    for (const MapNode* u : us) {
-      HierarchyChoice best;
-      best.unit = u->id;
-      best.score = -1;
-      for (const MapNode* c : cit->second) {
-        const double prior = shaping_prior(map, c->label, u->label);
-        if (!(prior > 0)) continue;
-        if (box_gap(c->box, u->box) > config.gate) continue;  // cheap bound before the point distance
-        const double d = nearest_point_distance(c->points, u->points, config.max_points);
-        if (!(d <= config.gate)) continue;
-        const auto s = support.find({c->id, u->id});
-        const double sup = s == support.end() || u->observations == 0
-                               ? 0.0
-                               : std::min(1.0, double(s->second) / double(u->observations));
-        const double score = hierarchy_score(prior, d, sup, config);
-        if (score > best.score || (score == best.score && c->id < best.carrier)) {
-          best.score = score;
-          best.carrier = c->id;
-          best.distance = d;
-        }
-      }
-      if (best.carrier != kNoNode && best.score >= config.min_score) out.push_back(best);
-    }
+    for (const MapNode* u : us)
+      if (auto best = best_carrier(*u, cit->second, support, map, config)) out.push_back(*best);
+  }
+  return out;
+}
+
+std::vector<HierarchyChoice> carriers_for_orphans(const std::vector<const MapNode*>& orphans,
+                                                  const std::map<NodeId, const MapNode*>& carriers,
+                                                  const std::map<std::pair<NodeId, NodeId>, std::int64_t>& support,
+                                                  const InteractabilityMap& map, const HierarchyConfig& config) {
+  std::map<NodeId, std::vector<const MapNode*>> held;  // unit -> carriers its mask lay inside
+  for (const auto& [pair, count] : support) {
+    const auto it = carriers.find(pair.first);
+    if (count > 0 && it != carriers.end() && it->second) held[pair.second].push_back(it->second);
+  }
+  std::vector<HierarchyChoice> out;
+  for (const MapNode* u : orphans) {
+    const auto it = u ? held.find(u->id) : held.end();
+    if (it == held.end()) continue;
+    if (auto best = best_carrier(*u, it->second, support, map, config)) out.push_back(*best);
   }
   return out;
 }

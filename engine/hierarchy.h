@@ -42,6 +42,15 @@ std::vector<HierarchyChoice> shape_hierarchy(const std::vector<HierarchyInput>& 
                                              const std::map<std::pair<NodeId, NodeId>, std::int64_t>& support,
                                              const InteractabilityMap& map, const HierarchyConfig& config);
 
+// Units with no candidate parent (never detected with an object in one
+// frame) whose mask lay inside a carrier's in some frame: each takes the
+// best such carrier by the same score and min_score. `carriers` holds the
+// carriers that may take units (alive, not tentative).
+std::vector<HierarchyChoice> carriers_for_orphans(const std::vector<const MapNode*>& orphans,
+                                                  const std::map<NodeId, const MapNode*>& carriers,
+                                                  const std::map<std::pair<NodeId, NodeId>, std::int64_t>& support,
+                                                  const InteractabilityMap& map, const HierarchyConfig& config);
+
 // C_prior used by shaping (InteractabilityMap::carrier_unit_prior).
 double shaping_prior(const InteractabilityMap& map, const std::string& carrier, const std::string& unit);
 

@@ -439,10 +439,38 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
       e.relation = map_.relation(node(ch.unit)->label, Role::Carrier);
       e.decision = ch.score;
     }
+    if (config_.hierarchy.orphan_units) append_orphan_edges(out, edge_of);
   }
   times_.hierarchy += seconds_since(t0);
   append_remote_edges(out);
   return out;
+}
+
+// A unit detected only in frames without its object has no candidate parent
+// (stage 3 pairs fine parts with objects), yet its mask lay inside a
+// carrier's: stage 4's score over those carriers gives it one. Such an edge
+// has no distribution: L = 0, so it is provisional (as the reference marks
+// an edge whose L <= 0), and its posterior and decision are the score.
+void Mapper::append_orphan_edges(std::vector<Edge>& out, const std::map<NodeId, std::size_t>& edge_of) const {
+  std::vector<const MapNode*> orphans;
+  std::map<NodeId, const MapNode*> carriers;
+  for (const MapNode& v : nodes_) {
+    if (!v.alive()) continue;
+    if (v.role == Role::Unit && !edge_of.count(v.id)) orphans.push_back(&v);
+    if (v.role == Role::Carrier && !tentative(v.id)) carriers[v.id] = &v;
+  }
+  for (const auto& ch : carriers_for_orphans(orphans, carriers, support_, map_, config_.hierarchy)) {
+    Edge e;
+    e.child_id = ch.unit;
+    e.parent_id = ch.carrier;
+    e.kind = EdgeKind::Part;
+    e.relation = map_.relation(node(ch.unit)->label, Role::Carrier);
+    e.posterior = ch.score;
+    e.log_odds = 0.0;
+    e.decision = ch.score;
+    e.status = EdgeStatus::Provisional;
+    out.push_back(e);
+  }
 }
 
 void Mapper::append_remote_edges(std::vector<Edge>& out) const {

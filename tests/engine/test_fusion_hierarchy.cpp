@@ -101,6 +101,37 @@ TEST(Hierarchy, CabinetWithTwoDrawersAndTwoHandles) {
   EXPECT_TRUE(shape_hierarchy({{&lid, 8}, {&cap, 8}}, {{8, &jar}}, {}, InteractabilityMap::default_map(), HierarchyConfig{}).empty());
 }
 
+TEST(Hierarchy, AUnitWithoutCandidateParentsTakesACarrierItLayInside) {
+  // The handles were never detected with their cabinet in one frame, so
+  // stage 3 gave them no parent. The top one lay inside the top drawer's
+  // mask in 3 of its 4 frames: it takes that drawer by stage 4's score,
+  // 0.30 + 0.30 exp(-1) + 0.40 * 3/4 = 0.71 >= 0.65. The bottom one, 3 cm
+  // from its drawer but never inside it in 2D, takes nothing (support is
+  // what an orphan needs: without it no carrier is even considered).
+  FusionConfig fc;
+  fc.voxel_size = 0.001;
+  const MapNode top = make_node(2, Role::Carrier, "drawer", 0.9, cloud(face(0.05, 0.75, 0.45, 0.75, 0.0)), 0, fc);
+  const MapNode bottom = make_node(3, Role::Carrier, "drawer", 0.9, cloud(face(0.05, 0.75, 0.05, 0.35, 0.0)), 0, fc);
+  MapNode h_top = make_node(4, Role::Unit, "handle", 0.9, cloud(face(0.3, 0.5, 0.58, 0.62, -0.03)), 0, fc);
+  const MapNode h_bottom = make_node(5, Role::Unit, "handle", 0.9, cloud(face(0.3, 0.5, 0.18, 0.22, -0.03)), 0, fc);
+  for (int i = 0; i < 3; ++i) fuse(h_top, "handle", 0.9, cloud({}), i + 1, fc);  // 4 observations
+  const std::map<NodeId, const MapNode*> carriers = {{2, &top}, {3, &bottom}};
+  std::map<std::pair<NodeId, NodeId>, std::int64_t> support = {{{2, 4}, 3}};
+  const auto map = InteractabilityMap::default_map();
+  auto choices = carriers_for_orphans({&h_top, &h_bottom}, carriers, support, map, HierarchyConfig{});
+  ASSERT_EQ(choices.size(), 1u);
+  EXPECT_EQ(choices[0].unit, 4);
+  EXPECT_EQ(choices[0].carrier, 2);
+  EXPECT_NEAR(choices[0].score, 0.3 + 0.3 * std::exp(-1.0) + 0.4 * 0.75, 1e-6);
+  // Support in 2 of 4 frames scores 0.61 < 0.65: no edge.
+  support[{2, 4}] = 2;
+  EXPECT_TRUE(carriers_for_orphans({&h_top}, carriers, support, map, HierarchyConfig{}).empty());
+  // A carrier that may not take units (not in `carriers`: tentative) gives none.
+  support[{2, 4}] = 4;
+  EXPECT_TRUE(carriers_for_orphans({&h_top}, {{3, &bottom}}, support, map, HierarchyConfig{}).empty());
+  EXPECT_EQ(carriers_for_orphans({&h_top}, carriers, support, map, HierarchyConfig{}).size(), 1u);
+}
+
 }  // namespace
 }  // namespace fsg
 

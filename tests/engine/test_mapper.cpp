@@ -127,6 +127,49 @@ TEST(Mapper, AnObjectRoleDoorInsideItsCabinetIsTheCabinetsCarrier) {
   }
 }
 
+TEST(Mapper, AHandleSeenOnlyWithoutItsCabinetHangsUnderTheDrawerItLayInside) {
+  // The cabinet is never detected in the frames that show the top handle
+  // (and those frames show the handle only), so stage 3 has no object to
+  // pair the handle with; its mask lay inside the top drawer's in each of
+  // them: stage 4 gives it that drawer, a provisional edge (no evidence: L = 0).
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 0; t < frames.size(); ++t) {
+    auto& ds = frames[t].detections;
+    const bool late = t >= 4;
+    ds.erase(std::remove_if(ds.begin(), ds.end(),
+                            [&](const Detection& d) {
+                              const bool top_handle = d.label == "handle" && d.box[1] < 50;
+                              return late ? d.label == "cabinet" : top_handle;
+                            }),
+             ds.end());
+  }
+  for (const bool rule : {true, false}) {
+    EngineConfig c;
+    c.hierarchy.orphan_units = rule;
+    Mapper m(c, InteractabilityMap::default_map(), camera());
+    for (const Frame& f : frames) m.process(f);
+    const auto ids = match_gt(m, scene);
+    ASSERT_NE(ids[3], kNoNode) << "the top handle's node";
+    ASSERT_NE(ids[1], kNoNode) << "the top drawer's node";
+    EXPECT_TRUE(m.candidates(ids[3]).empty()) << "no object was seen with the handle";
+    const auto edges = m.edges(true);
+    const auto it = std::find_if(edges.begin(), edges.end(), [&](const Edge& e) { return e.child_id == ids[3]; });
+    if (!rule) {
+      EXPECT_EQ(it, edges.end());
+      continue;
+    }
+    ASSERT_NE(it, edges.end());
+    EXPECT_EQ(it->parent_id, ids[1]);
+    EXPECT_EQ(it->status, EdgeStatus::Provisional);
+    EXPECT_EQ(it->relation, "pull to open or close");
+    EXPECT_GE(it->decision, c.hierarchy.min_score);
+    EXPECT_TRUE(std::none_of(m.edges(false).begin(), m.edges(false).end(),
+                             [&](const Edge& e) { return e.child_id == ids[3]; }))
+        << "stage 4 only: the unshaped graph has no edge for it";
+  }
+}
+
 TEST(Mapper, NodesTheFramesShowButTheDetectorMissesBecomeTentative) {
   // The bottle is detected in the first two frames only, although every
   // frame shows it: each later frame is evidence against it (existence), so

@@ -164,8 +164,8 @@ TEST(Mapper, AHandleSeenOnlyWithoutItsCabinetHangsUnderTheDrawerItLayInside) {
     EXPECT_EQ(it->status, EdgeStatus::Provisional);
     EXPECT_EQ(it->relation, "pull to open or close");
     EXPECT_GE(it->decision, c.hierarchy.min_score);
-    EXPECT_TRUE(std::none_of(m.edges(false).begin(), m.edges(false).end(),
-                             [&](const Edge& e) { return e.child_id == ids[3]; }))
+    const auto unshaped = m.edges(false);
+    EXPECT_TRUE(std::none_of(unshaped.begin(), unshaped.end(), [&](const Edge& e) { return e.child_id == ids[3]; }))
         << "stage 4 only: the unshaped graph has no edge for it";
   }
 }

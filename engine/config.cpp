@@ -48,6 +48,7 @@ void visit(Config& c, F&& f) {
   f("candidates", "s2d_max", c.candidates.s2d_max);
   f("candidates", "fallback_score", c.candidates.fallback_score);
   f("candidates", "allow_unknown_objects", c.candidates.allow_unknown_objects);
+  f("candidates", "parts_inside_objects", c.candidates.parts_inside_objects);
   f("association", "w_iou", c.association.w_iou);
   f("association", "w_geo", c.association.w_geo);
   f("association", "w_app", c.association.w_app);
@@ -85,6 +86,7 @@ void visit(Config& c, F&& f) {
   f("hierarchy", "gate", c.hierarchy.gate);
   f("hierarchy", "min_score", c.hierarchy.min_score);
   f("hierarchy", "max_points", c.hierarchy.max_points);
+  f("hierarchy", "orphan_units", c.hierarchy.orphan_units);
   f("existence", "prior", c.existence.prior);
   f("existence", "false_positive_rate", c.existence.false_positive_rate);
   f("existence", "miss_base", c.existence.miss_base);

@@ -40,6 +40,9 @@ struct EdgeCandidateConfig {
   double s2d_max{0.99};
   bool fallback_score{true};      // score pairs the front end left unscored (marked as fallback)
   bool allow_unknown_objects{true};  // objects the map does not list accept any fine part
+  // An object-role detection inside an object whose type lists its label as
+  // a part takes the part's role (parts_inside_objects, docs/method.md "Roles").
+  bool parts_inside_objects{true};
 };
 
 struct AssociationConfig {
@@ -176,6 +179,9 @@ struct HierarchyConfig {
   // support, or a described carrier within 12 mm. docs/method.md, stage 4.
   double min_score{0.65};
   int max_points{800};            // points per node sampled for the nearest-point distance
+  // A unit with no candidate parent takes, by the same score and min_score,
+  // a carrier its mask lay inside in 2D (docs/method.md, stage 4).
+  bool orphan_units{true};
 };
 
 struct EngineConfig {

@@ -89,6 +89,87 @@ TEST(Mapper, AFrontEndRoleTheMapRulesOutIsReplacedByTheMapsRole) {
   }
 }
 
+TEST(Mapper, AnObjectRoleDoorInsideItsCabinetIsTheCabinetsCarrier) {
+  // The front end names the upper drawer "door" and, every other frame,
+  // calls it an object. The map allows "door" as an object (a room door),
+  // but the cabinet seen around it lists doors as its carriers: those
+  // detections fuse into the one door carrier node instead of starting an
+  // object "door" node beside the cabinet (the duplicate that, seen in the
+  // same frames as the cabinet, later took the cabinet's detections on
+  // RedKitchen and could never be merged back).
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 0; t < frames.size(); ++t)
+    for (Detection& d : frames[t].detections)
+      if (d.label == "drawer" && d.box[1] < 50) {
+        d.label = "door";
+        if (t % 2 == 0) d.role = Role::Object;
+      }
+  for (const bool rule : {true, false}) {
+    EngineConfig c;
+    c.candidates.parts_inside_objects = rule;
+    Mapper m(c, InteractabilityMap::default_map(), camera());
+    for (const Frame& f : frames) m.process(f);
+    const SceneGraph g = m.graph(false, true);
+    int doors = 0, object_doors = 0;
+    for (const Node& n : g.nodes) {
+      if (n.label != "door" || n.status != NodeStatus::Active) continue;
+      ++doors;
+      object_doors += n.role == Role::Object;
+    }
+    if (rule) {
+      EXPECT_EQ(m.node_count(), scene.size());
+      EXPECT_EQ(doors, 1);
+      EXPECT_EQ(object_doors, 0);
+    } else {
+      EXPECT_EQ(object_doors, 1) << "without the rule the object-role detections start an object door";
+    }
+  }
+}
+
+TEST(Mapper, AHandleSeenOnlyWithoutItsCabinetHangsUnderTheDrawerItLayInside) {
+  // The cabinet is never detected in the frames that show the top handle
+  // (and those frames show the handle only), so stage 3 has no object to
+  // pair the handle with; its mask lay inside the top drawer's in each of
+  // them: stage 4 gives it that drawer, a provisional edge (no evidence: L = 0).
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 0; t < frames.size(); ++t) {
+    auto& ds = frames[t].detections;
+    const bool late = t >= 4;
+    ds.erase(std::remove_if(ds.begin(), ds.end(),
+                            [&](const Detection& d) {
+                              const bool top_handle = d.label == "handle" && d.box[1] < 50;
+                              return late ? d.label == "cabinet" : top_handle;
+                            }),
+             ds.end());
+  }
+  for (const bool rule : {true, false}) {
+    EngineConfig c;
+    c.hierarchy.orphan_units = rule;
+    Mapper m(c, InteractabilityMap::default_map(), camera());
+    for (const Frame& f : frames) m.process(f);
+    const auto ids = match_gt(m, scene);
+    ASSERT_NE(ids[3], kNoNode) << "the top handle's node";
+    ASSERT_NE(ids[1], kNoNode) << "the top drawer's node";
+    EXPECT_TRUE(m.candidates(ids[3]).empty()) << "no object was seen with the handle";
+    const auto edges = m.edges(true);
+    const auto it = std::find_if(edges.begin(), edges.end(), [&](const Edge& e) { return e.child_id == ids[3]; });
+    if (!rule) {
+      EXPECT_EQ(it, edges.end());
+      continue;
+    }
+    ASSERT_NE(it, edges.end());
+    EXPECT_EQ(it->parent_id, ids[1]);
+    EXPECT_EQ(it->status, EdgeStatus::Provisional);
+    EXPECT_EQ(it->relation, "pull to open or close");
+    EXPECT_GE(it->decision, c.hierarchy.min_score);
+    const auto unshaped = m.edges(false);
+    EXPECT_TRUE(std::none_of(unshaped.begin(), unshaped.end(), [&](const Edge& e) { return e.child_id == ids[3]; }))
+        << "stage 4 only: the unshaped graph has no edge for it";
+  }
+}
+
 TEST(Mapper, NodesTheFramesShowButTheDetectorMissesBecomeTentative) {
   // The bottle is detected in the first two frames only, although every
   // frame shows it: each later frame is evidence against it (existence), so

@@ -34,6 +34,11 @@ set_target_properties(fsg_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${FSG_PYTHON_DIR})
 target_include_directories(fsg_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fsg_python PRIVATE FSG_VERSION="${PROJECT_VERSION}")
+# GCC 12 flags pybind11's own Eigen caster (pybind11/eigen/matrix.h, inlined
+# into our TU) with a false -Wmaybe-uninitialized; the warning is not ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/ingest.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 target_link_libraries(fsg_python PRIVATE
   fsg_query_core fsg_storage fsg_pipeline fsg_ingest nlohmann_json::nlohmann_json fsg_warnings)
 

@@ -1,7 +1,6 @@
 // The gravity-aligned scene frame (storage/scene_frame.h): the rotation rule,
 // moving graphs between the world and the scene frame, the schema migration
 // that gives old scenes the identity, and the JSON "world" frame.
-#include "storage/internal/schema.h"
 #include "storage/interchange/graph_json.h"
 #include "storage/scene_frame.h"
 #include "storage/store.h"
@@ -122,11 +121,8 @@ TEST(SceneFrame, RotatesEveryGeometricFieldAndComesBack) {
 TEST(SceneFrame, StoreKeepsTheRotationAndOldScenesGetTheIdentity) {
   TempDir tmp;
   const std::string path = tmp.path("v2.fsg");
-  {
-    sql::Database db(path, sql::Database::Mode::ReadWriteCreate);
-    schema::migrate(db, 0, 2);
-    db.exec("INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('legacy', 0.0089, -0.9044, -0.4265)");
-  }
+  test::write_old_database(path, 2,
+                           {"INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('legacy', 0.0089, -0.9044, -0.4265)"});
   Store s = Store::open(path);
   EXPECT_EQ(s.schema_version(), 4);
   const Scene legacy = s.get_scene("legacy");

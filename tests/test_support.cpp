@@ -1,5 +1,8 @@
 #include "tests/test_support.h"
 
+#include "storage/internal/schema.h"
+#include "storage/internal/sqlite.h"
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -35,6 +38,12 @@ std::string fsg_out(const std::string& args) {
   if (r.exit_code == 0) return r.out;
   ADD_FAILURE() << "fsg " << args << " exited " << r.exit_code << ": " << r.err;
   return "";
+}
+
+void write_old_database(const std::string& path, int version, const std::vector<std::string>& statements) {
+  sql::Database db(path, sql::Database::Mode::ReadWriteCreate);
+  schema::migrate(db, 0, version);
+  for (const std::string& s : statements) db.exec(s);
 }
 
 std::string quoted(const std::string& text) { return "'" + text + "'"; }

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace fsg::test {
 
@@ -46,6 +47,11 @@ CommandResult run_fsg_as(const std::string& prefix, const std::string& args, con
 // `fsg ARGS`'s standard output; a nonzero exit fails the test (naming the
 // command and its stderr) and returns "".
 std::string fsg_out(const std::string& args);
+
+// A database file at `path` with the schema of an older fsg (user_version
+// `version`), holding what `statements` insert: the input of migration and
+// read-only-refusal tests.
+void write_old_database(const std::string& path, int version, const std::vector<std::string>& statements);
 
 // 'text' for a shell command line (no quote inside, as for temp paths).
 std::string quoted(const std::string& text);

@@ -3,8 +3,6 @@
 // which command does), and read a database in a folder they may not write.
 #include "tests/test_support.h"
 
-#include "storage/internal/schema.h"
-#include "storage/internal/sqlite.h"
 #include "storage/store.h"
 
 #include <unistd.h>
@@ -60,11 +58,7 @@ TEST(ReadOnlyOpen, AnEmptyFileIsRefusedAndStaysEmpty) {
 TEST(ReadOnlyOpen, AnOlderSchemaIsNotMigratedAndTheMessageNamesTheCommandThatDoes) {
   TempDir tmp;
   const std::string db = tmp.path("old.fsg");
-  {
-    sql::Database d(db, sql::Database::Mode::ReadWriteCreate);
-    schema::migrate(d, 0, 1);
-    d.exec("INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('old', 0, 0, 1)");
-  }
+  test::write_old_database(db, 1, {"INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('old', 0, 0, 1)"});
   const std::string before = test::read_text(db);
   for (const std::string& cmd : read_commands(db, kExample)) {
     const auto r = run_fsg(cmd, "count *;\n");

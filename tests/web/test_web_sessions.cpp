@@ -4,8 +4,6 @@
 #include "tests/web/viewer_fixture.h"
 
 #include "fsg/query.h"
-#include "storage/internal/schema.h"
-#include "storage/internal/sqlite.h"
 #include "storage/store.h"
 
 #include <gtest/gtest.h>
@@ -86,11 +84,7 @@ TEST(WebSessions, TheDatabaseFileIsUnchangedAfterASessionOfRequests) {
 TEST(WebSessions, AnOlderSchemaIsRefusedNotMigrated) {
   TempDir tmp;
   const std::string db = tmp.path("old.fsg");
-  {
-    sql::Database old(db, sql::Database::Mode::ReadWriteCreate);
-    schema::migrate(old, 0, 1);
-    old.exec("INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('old', 0, 0, 1)");
-  }
+  test::write_old_database(db, 1, {"INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('old', 0, 0, 1)"});
   const std::string before = read_text(db);
   try {
     web::ViewerServer server(RunningViewer::options_for(db));

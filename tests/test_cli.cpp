@@ -8,7 +8,7 @@ using fsg::test::TempDir;
 using json = nlohmann::json;
 
 namespace {
-std::string q(const std::string& s) { return "'" + s + "'"; }
+const auto q = fsg::test::quoted;  // 'text' for a shell command line
 const std::string kExample = fsg::test::source_path("examples/kitchen-graph.json");
 }  // namespace
 

@@ -72,14 +72,7 @@ Store fresh(const TempDir& tmp, const std::string& name) {
   return Store::open(tmp.path(name), o);
 }
 
-std::string parse_error(const std::string& text) {
-  try {
-    read_graph_json(text, "g.json");
-  } catch (const FormatError& e) {
-    return e.what();
-  }
-  return "(parsed)";
-}
+std::string parse_error(const std::string& text) { return test::graph_json_error(text, "g.json"); }
 
 const char* kMinimal = R"({"format":"fsg-graph","version":1,"scenes":[{"name":"s","nodes":[
   {"id":1,"role":"object","label":"cabinet","box_min":[0,0,0],"box_max":[1,1,1]},
@@ -139,28 +132,20 @@ TEST(GraphJson, ErrorsNameTheFileAndThePath) {
             "g.json: format: is 'other', expected 'fsg-graph'");
   EXPECT_EQ(parse_error(R"({"format":"fsg-graph","version":7,"scenes":[]})"),
             "g.json: version: 7 is not supported (this fsg reads version 1)");
-  std::string bad_role = kMinimal;
-  bad_role.replace(bad_role.find("\"unit\""), 6, "\"gizmo\"");
-  EXPECT_EQ(parse_error(bad_role),
+  EXPECT_EQ(parse_error(test::with_replaced(kMinimal, "\"unit\"", "\"gizmo\"")),
             "g.json: scenes[0].nodes[1].role: unknown role 'gizmo' (expected object, carrier or unit)");
-  std::string bad_box = kMinimal;
-  bad_box.replace(bad_box.find("[0.1,0.1,0.1]"), 13, "[0.1,0.1]");
-  EXPECT_EQ(parse_error(bad_box), "g.json: scenes[0].nodes[1].box_max: expected an array of 3 numbers");
-  std::string dangling = kMinimal;
-  dangling.replace(dangling.find("\"parent\":1"), 10, "\"parent\":9");
-  EXPECT_EQ(parse_error(dangling), "g.json: scenes[0].edges[0].parent: refers to unknown node 9");
-  std::string dup = kMinimal;
-  dup.replace(dup.find("\"id\":2"), 6, "\"id\":1");
-  EXPECT_EQ(parse_error(dup), "g.json: scenes[0].nodes[1].id: duplicate node id 1 (also nodes[0])");
-  std::string inverted = kMinimal;
-  inverted.replace(inverted.find("\"box_max\":[1,1,1]"), 17, "\"box_max\":[-1,1,1]");
-  EXPECT_EQ(parse_error(inverted), "g.json: scenes[0].nodes[0]: box_min exceeds box_max");
-  std::string unlikely = kMinimal;
-  unlikely.replace(unlikely.find("\"box_max\":[1,1,1]"), 17, "\"box_max\":[1,1,1],\"existence\":1.5");
-  EXPECT_EQ(parse_error(unlikely), "g.json: scenes[0].nodes[0].existence: 1.5 is outside [0, 1]");
-  std::string flag = kMinimal;
-  flag.replace(flag.find("\"box_max\":[1,1,1]"), 17, "\"box_max\":[1,1,1],\"tentative\":1");
-  EXPECT_EQ(parse_error(flag), "g.json: scenes[0].nodes[0].tentative: expected true or false");
+  EXPECT_EQ(parse_error(test::with_replaced(kMinimal, "[0.1,0.1,0.1]", "[0.1,0.1]")),
+            "g.json: scenes[0].nodes[1].box_max: expected an array of 3 numbers");
+  EXPECT_EQ(parse_error(test::with_replaced(kMinimal, "\"parent\":1", "\"parent\":9")),
+            "g.json: scenes[0].edges[0].parent: refers to unknown node 9");
+  EXPECT_EQ(parse_error(test::with_replaced(kMinimal, "\"id\":2", "\"id\":1")),
+            "g.json: scenes[0].nodes[1].id: duplicate node id 1 (also nodes[0])");
+  EXPECT_EQ(parse_error(test::with_replaced(kMinimal, "\"box_max\":[1,1,1]", "\"box_max\":[-1,1,1]")),
+            "g.json: scenes[0].nodes[0]: box_min exceeds box_max");
+  EXPECT_EQ(parse_error(test::with_replaced(kMinimal, "\"box_max\":[1,1,1]", "\"box_max\":[1,1,1],\"existence\":1.5")),
+            "g.json: scenes[0].nodes[0].existence: 1.5 is outside [0, 1]");
+  EXPECT_EQ(parse_error(test::with_replaced(kMinimal, "\"box_max\":[1,1,1]", "\"box_max\":[1,1,1],\"tentative\":1")),
+            "g.json: scenes[0].nodes[0].tentative: expected true or false");
 }
 
 TEST(Exporters, DotShowsHierarchyKindsAndStatus) {

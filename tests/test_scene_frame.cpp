@@ -175,18 +175,11 @@ TEST(SceneFrame, JsonWritesTheWorldFrameAndReadsItBackIntoTheSceneFrame) {
   }
 
   // Bad rotations and frames are named.
-  auto error_of = [](std::string text) {
-    try {
-      read_graph_json(text, "x.json");
-    } catch (const FormatError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(parsed)");
-  };
-  std::string bad = scene_text;
-  bad.replace(bad.find("\"world_to_scene_wxyz\""), 21, "\"world_to_scene_wxyz\": [2, 0, 0, 0], \"x\"");
-  EXPECT_EQ(error_of(bad), "x.json: scenes[0].world_to_scene_wxyz: is not a unit quaternion (norm 2)");
-  std::string frame = world_text;
-  frame.replace(frame.find("\"frame\": \"world\""), 16, "\"frame\": \"camera\"");
-  EXPECT_EQ(error_of(frame), "x.json: scenes[0].frame: unknown frame 'camera' (expected scene or world)");
+  const std::string bad =
+      test::with_replaced(scene_text, "\"world_to_scene_wxyz\"", "\"world_to_scene_wxyz\": [2, 0, 0, 0], \"x\"");
+  EXPECT_EQ(test::graph_json_error(bad, "x.json"),
+            "x.json: scenes[0].world_to_scene_wxyz: is not a unit quaternion (norm 2)");
+  const std::string frame = test::with_replaced(world_text, "\"frame\": \"world\"", "\"frame\": \"camera\"");
+  EXPECT_EQ(test::graph_json_error(frame, "x.json"),
+            "x.json: scenes[0].frame: unknown frame 'camera' (expected scene or world)");
 }

@@ -29,6 +29,10 @@ std::string open_error(const std::string& path, OpenOptions::Mode mode = OpenOpt
   return "(opened)";
 }
 
+std::int64_t user_version(const std::string& path) {
+  return sql::Database(path, sql::Database::Mode::ReadOnly).query_int64("PRAGMA user_version");
+}
+
 void raw_exec(const std::string& path, const std::string& sql) {
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
@@ -74,14 +78,11 @@ TEST(StoreSchema, CreatesAtLatestVersionWithWalAndApplicationId) {
 TEST(StoreSchema, MigratesVersionOneDatabaseKeepingItsData) {
   TempDir tmp;
   const std::string path = tmp.path("old.fsg");
-  {
-    sql::Database db(path, sql::Database::Mode::ReadWriteCreate);
-    schema::migrate(db, 0, 1);
-    db.exec("INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('old', 0, 0, 1)");
-    db.exec("INSERT INTO nodes(scene_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, max_y, max_z) "
-            "VALUES (1, 0, 'cabinet', 0.5, 1, 1, 1, 0, 0, 0, 2, 2, 2)");
-    EXPECT_EQ(db.query_int64("PRAGMA user_version"), 1);
-  }
+  test::write_old_database(path, 1,
+                           {"INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('old', 0, 0, 1)",
+                            "INSERT INTO nodes(scene_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, "
+                            "max_y, max_z) VALUES (1, 0, 'cabinet', 0.5, 1, 1, 1, 0, 0, 0, 2, 2, 2)"});
+  EXPECT_EQ(user_version(path), 1);
   // Read-only cannot migrate and says which command does.
   EXPECT_EQ(open_error(path, OpenOptions::Mode::ReadOnly),
             "database '" + path + "' has schema version 1, older than this fsg's 4; read commands never write: "
@@ -118,17 +119,14 @@ TEST(StoreSchema, MigratesVersionTwoDatabaseToExistenceAndMergeProvenance) {
   // existence (unknown) and are not tentative, and a merge can be recorded.
   TempDir tmp;
   const std::string path = tmp.path("v2.fsg");
-  {
-    sql::Database db(path, sql::Database::Mode::ReadWriteCreate);
-    schema::migrate(db, 0, 2);
-    db.exec("INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('kitchen', 0, 0, 1)");
-    for (int i = 0; i < 2; ++i)
-      db.exec("INSERT INTO nodes(scene_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, max_y, max_z, "
-              "observation_count) VALUES (1, 1, 'drawer', 0.8, 1, 1, 1, 0, 0, 0, 2, 2, 2, 1)");
-    db.exec("INSERT INTO observations VALUES (1, 3, 0, 0, 10, 10, 0.8, 0, 0, 0, 0, 1, 0)");
-    db.exec("INSERT INTO observations VALUES (2, 9, 0, 0, 10, 10, 0.7, 0, 0, 0, 0, 1, 0)");
-    EXPECT_EQ(db.query_int64("PRAGMA user_version"), 2);
-  }
+  const std::string drawer =
+      "INSERT INTO nodes(scene_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, max_y, max_z, "
+      "observation_count) VALUES (1, 1, 'drawer', 0.8, 1, 1, 1, 0, 0, 0, 2, 2, 2, 1)";
+  test::write_old_database(path, 2,
+                           {"INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('kitchen', 0, 0, 1)", drawer, drawer,
+                            "INSERT INTO observations VALUES (1, 3, 0, 0, 10, 10, 0.8, 0, 0, 0, 0, 1, 0)",
+                            "INSERT INTO observations VALUES (2, 9, 0, 0, 10, 10, 0.7, 0, 0, 0, 0, 1, 0)"});
+  EXPECT_EQ(user_version(path), 2);
   Store s = Store::open(path);
   EXPECT_EQ(s.schema_version(), 4);
   const auto nodes = s.nodes(s.get_scene("kitchen").id);

@@ -1,5 +1,6 @@
 #include "tests/test_support.h"
 
+#include "storage/interchange/graph_json.h"
 #include "storage/internal/schema.h"
 #include "storage/internal/sqlite.h"
 
@@ -38,6 +39,34 @@ std::string fsg_out(const std::string& args) {
   if (r.exit_code == 0) return r.out;
   ADD_FAILURE() << "fsg " << args << " exited " << r.exit_code << ": " << r.err;
   return "";
+}
+
+Node box_node(NodeId id, const std::string& label, Role role, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  Node n;
+  n.id = id;
+  n.label = label;
+  n.role = role;
+  n.box = Box3::from_min_max(lo, hi);
+  n.centroid = n.box.center();
+  return n;
+}
+
+std::string graph_json_error(const std::string& text, const std::string& source) {
+  try {
+    read_graph_json(text, source);
+  } catch (const FormatError& e) {
+    return e.what();
+  }
+  return "(parsed)";
+}
+
+std::string with_replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "'" << from << "' is not in the text";
+    return text;
+  }
+  return text.replace(at, from.size(), to);
 }
 
 void write_old_database(const std::string& path, int version, const std::vector<std::string>& statements) {

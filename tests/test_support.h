@@ -1,6 +1,8 @@
 // Shared test helpers: temporary folders, the real-data folder, running fsg.
 #pragma once
 
+#include "engine/graph.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -52,6 +54,15 @@ std::string fsg_out(const std::string& args);
 // `version`), holding what `statements` insert: the input of migration and
 // read-only-refusal tests.
 void write_old_database(const std::string& path, int version, const std::vector<std::string>& statements);
+
+// A node with this axis-aligned box (centroid at its centre), no external id.
+Node box_node(NodeId id, const std::string& label, Role role, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
+// The FormatError message of reading `text` as fsg-graph JSON named `source`
+// ("(parsed)" when it reads).
+std::string graph_json_error(const std::string& text, const std::string& source);
+// `text` with the first `from` replaced by `to`; a missing `from` fails the test.
+std::string with_replaced(std::string text, const std::string& from, const std::string& to);
 
 // 'text' for a shell command line (no quote inside, as for temp paths).
 std::string quoted(const std::string& text);

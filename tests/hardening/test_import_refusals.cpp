@@ -14,7 +14,7 @@ using json = nlohmann::json;
 using test::run_fsg;
 using test::TempDir;
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
+const auto q = fsg::test::quoted;  // 'text' for a shell command line
 
 // One scene: a cabinet (1) with a drawer (2) that has a handle (3).
 json base_doc() {

@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
+const auto q = fsg::test::quoted;  // 'text' for a shell command line
 
 class IngestFailure : public ::testing::Test {
  protected:

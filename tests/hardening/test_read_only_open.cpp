@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 using test::run_fsg;
 using test::TempDir;
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
+const auto q = fsg::test::quoted;  // 'text' for a shell command line
 const std::string kExample = test::source_path("examples/kitchen-graph.json");
 
 // Every read command, with the arguments it needs after DB.

@@ -15,14 +15,10 @@
 
 namespace {
 
+// A box node whose external id is "label-id" (the rows name it).
 fsg::Node box_node(fsg::NodeId id, const std::string& label, fsg::Role role, Eigen::Vector3d lo, Eigen::Vector3d hi) {
-  fsg::Node n;
-  n.id = id;
+  fsg::Node n = fsg::test::box_node(id, label, role, lo, hi);
   n.external_id = label + "-" + std::to_string(id);
-  n.label = label;
-  n.role = role;
-  n.box = fsg::Box3::from_min_max(lo, hi);
-  n.centroid = n.box.center();
   return n;
 }
 

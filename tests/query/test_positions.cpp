@@ -15,15 +15,7 @@ struct Built {
   SceneData data;
 };
 
-fsg::Node box_node(fsg::NodeId id, const std::string& label, fsg::Role role, Eigen::Vector3d lo, Eigen::Vector3d hi) {
-  fsg::Node n;
-  n.id = id;
-  n.label = label;
-  n.role = role;
-  n.box = fsg::Box3::from_min_max(lo, hi);
-  n.centroid = n.box.center();
-  return n;
-}
+using fsg::test::box_node;
 
 // A dresser with 2 x 3 knobs; `east` rotates it to stand against the east wall facing west.
 std::unique_ptr<Built> dresser(bool east, double second_top_z = 0.8) {

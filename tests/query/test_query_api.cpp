@@ -3,20 +3,9 @@
 
 #include "fsg/query.h"
 
-namespace {
-
-std::string kitchen_db(const fsg::test::TempDir& tmp) {
-  const std::string db = tmp.path("k.fsg");
-  const auto r = fsg::test::run_fsg("import '" + db + "' '" + fsg::test::source_path("examples/kitchen-graph.json") + "'");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return db;
-}
-
-}  // namespace
-
 TEST(QueryApi, TypedRowsWithEigenGeometryAndPath) {
   fsg::test::TempDir tmp;
-  const fsg::ql::Database db = fsg::ql::Database::open(kitchen_db(tmp));
+  const fsg::ql::Database db = fsg::ql::Database::open(fsg::test::import_kitchen(tmp));
   ASSERT_TRUE(db.ok()) << db.error();
   fsg::ql::Connection conn = db.connect();
   const fsg::ql::Result r = conn.execute(R"(handle <- drawer[1 from top] <- ="cabinet" near kettle)");
@@ -44,7 +33,7 @@ TEST(QueryApi, TypedRowsWithEigenGeometryAndPath) {
 
 TEST(QueryApi, ErrorsAndNotesComeBackAsResults) {
   fsg::test::TempDir tmp;
-  fsg::ql::Connection conn = fsg::ql::Database::open(kitchen_db(tmp)).connect();
+  fsg::ql::Connection conn = fsg::ql::Database::open(fsg::test::import_kitchen(tmp)).connect();
   const fsg::ql::Result bad = conn.execute("knob nera lamp");
   EXPECT_FALSE(bad.ok());
   EXPECT_EQ(bad.error(), "line 1, column 6: unknown predicate 'nera' (did you mean 'near'?)\n  knob nera lamp\n       ^^^^");
@@ -73,7 +62,7 @@ TEST(QueryApi, ErrorsAndNotesComeBackAsResults) {
 
 TEST(QueryApi, ScenesLabelsAndNodeRefsForCompletion) {
   fsg::test::TempDir tmp;
-  fsg::ql::Connection conn = fsg::ql::Database::open(kitchen_db(tmp)).connect();
+  fsg::ql::Connection conn = fsg::ql::Database::open(fsg::test::import_kitchen(tmp)).connect();
   EXPECT_EQ(conn.scenes(), (std::vector<std::string>{"demo_kitchen"}));
   EXPECT_FALSE(conn.use_scene("nope"));
   EXPECT_TRUE(conn.use_scene("demo_kitchen"));
@@ -146,7 +135,7 @@ TEST(QueryApi, TentativeNodesAnswerOnlyWhenAskedFor) {
   EXPECT_NE(none.note().find("tentative nodes were left out"), std::string::npos) << none.note();
   // Nodes without an existence (imported graphs) count as certain.
   fsg::test::TempDir other;
-  fsg::ql::Connection k = fsg::ql::Database::open(kitchen_db(other)).connect();
+  fsg::ql::Connection k = fsg::ql::Database::open(fsg::test::import_kitchen(other)).connect();
   const fsg::ql::Result kr = k.execute("cabinet{existence >= 1}");
   EXPECT_FALSE(kr.rows().empty());
   EXPECT_FALSE(kr.rows()[0].existence);

@@ -6,17 +6,12 @@
 using fsg::test::run_fsg;
 
 namespace {
-std::string q(const std::string& s) { return "'" + s + "'"; }
-std::string kitchen_db(const fsg::test::TempDir& tmp) {
-  const std::string db = tmp.path("k.fsg");
-  EXPECT_EQ(run_fsg("import " + q(db) + " " + q(fsg::test::source_path("examples/kitchen-graph.json"))).exit_code, 0);
-  return db;
-}
+const auto q = fsg::test::quoted;  // 'text' for a shell command line
 }  // namespace
 
 TEST(QueryCli, TableOutput) {
   fsg::test::TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const auto r = run_fsg("query " + q(db) + " 'knob[2 from right] <- \"control panel\"'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out,
@@ -27,7 +22,7 @@ TEST(QueryCli, TableOutput) {
 
 TEST(QueryCli, JsonOutputHasTheRowFields) {
   fsg::test::TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   auto r = run_fsg("query " + q(db) + " 'switch <- \"ceiling light\"' --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -73,7 +68,7 @@ TEST(QueryCli, JsonOutputHasTheRowFields) {
 
 TEST(QueryCli, MalformedQueryExitsOneWithCaret) {
   fsg::test::TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const auto r = run_fsg("query " + q(db) + " 'handle <- drawer[0]'");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err,
@@ -86,7 +81,7 @@ TEST(QueryCli, MalformedQueryExitsOneWithCaret) {
 
 TEST(QueryCli, ReplRunsScriptsFromStdin) {
   fsg::test::TempDir tmp;
-  const std::string db = kitchen_db(tmp);
+  const std::string db = fsg::test::import_kitchen(tmp);
   const std::string script =
       "-- a comment\n"
       ".scenes\n"

@@ -8,11 +8,6 @@ using fsg::test::run_fsg;
 const auto q = fsg::test::quoted;  // 'text' for a shell command line
 using fsg::test::TempDir;
 
-namespace {
-
-
-}  // namespace
-
 TEST(ReplScript, SeveralStatementsOnOneLineAndModes) {
   TempDir tmp;
   const std::string db = fsg::test::import_kitchen(tmp);

@@ -101,7 +101,6 @@ void visit(Config& c, F&& f) {
   f("existence", "min_visible_fraction", c.existence.min_visible_fraction);
   f("existence", "min_area_pixels", c.existence.min_area_pixels);
   f("existence", "max_points", c.existence.max_points);
-  f("existence", "max_points", c.existence.max_points);
   f("existence", "tentative_below", c.existence.tentative_below);
   f("reconcile", "enabled", c.reconcile.enabled);
   f("reconcile", "cross_role", c.reconcile.cross_role);

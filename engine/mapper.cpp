@@ -4,9 +4,9 @@
 #include "engine/edge_candidates.h"
 #include "engine/hierarchy.h"
 #include "engine/lifting.h"
+#include "engine/stopwatch.h"
 #include "engine/visibility.h"
 
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -14,11 +14,6 @@
 namespace fsg {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 std::set<std::string> words(const std::string& label) {
   std::set<std::string> out;
@@ -305,11 +300,9 @@ FrameReport Mapper::process(const Frame& frame) {
   last_frame_ = frame.index;
   const ReconcileConfig& rc = config_.reconcile;
   if (rc.enabled && rc.every_frames > 0 && frames_processed_ % rc.every_frames == 0) {
-    t0 = Clock::now();
     const std::set<NodeId> todo = std::move(touched_);
     touched_.clear();
     report.merged = reconcile(todo, frame.index);
-    times_.reconciliation += seconds_since(t0);
   }
   return report;
 }

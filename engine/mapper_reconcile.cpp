@@ -1,27 +1,19 @@
 // Mapper: duplicate reconciliation (docs/method.md, "Reconciliation").
 #include "engine/mapper.h"
+#include "engine/stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <tuple>
 
 namespace fsg {
 
-namespace {
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-}  // namespace
-
 int Mapper::reconcile_all() {
   if (!config_.reconcile.enabled) return 0;
-  const auto t0 = Clock::now();
   std::set<NodeId> all;
   for (const MapNode& v : nodes_)
     if (v.alive()) all.insert(v.id);
   touched_.clear();
-  const int merged = reconcile(all, last_frame_);
-  times_.reconciliation += seconds_since(t0);
-  return merged;
+  return reconcile(all, last_frame_);
 }
 
 // Rounds until nothing merges: each round compares the `todo` nodes with
@@ -29,6 +21,7 @@ int Mapper::reconcile_all() {
 // then ids) and merges them greedily, each node at most once per round; the
 // survivors are the next round's todo.
 int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
+  const auto t0 = Clock::now();
   const ReconcileConfig& rc = config_.reconcile;
   const auto J = [this](const std::string& a, const std::string& b) { return similarity(a, b); };
   std::set<NodeId> todo = todo_in;
@@ -72,6 +65,7 @@ int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
     }
     todo = std::move(next);
   }
+  times_.reconciliation += seconds_since(t0);
   return merged;
 }
 

@@ -209,8 +209,10 @@ int main(int argc, char** argv) {
         const eval::EvalReport r = eval::evaluate(predicted, s.truth, labels, settings);
         if (misses) print_misses(s, predicted, r);
         eval::accumulate(total, r);
-        settings.include_tentative = true;
-        eval::accumulate(with_tentative, eval::evaluate(predicted, s.truth, labels, settings));
+        if (v.name == "full") {  // the only row printed with tentative nodes
+          settings.include_tentative = true;
+          eval::accumulate(with_tentative, eval::evaluate(predicted, s.truth, labels, settings));
+        }
       }
       const double fps = double(frames) / seconds;
       if (v.name == "full") full_fps = fps;

@@ -4,12 +4,12 @@
 
 #ifdef FSG_HAVE_LABELS
 #include "engine/labels/label_similarity.h"
+#include "engine/stopwatch.h"
 #endif
 
 #include "io/file.h"
 #include "io/json_reader.h"
 
-#include <chrono>
 #include <stdexcept>
 
 namespace fsg {
@@ -39,7 +39,6 @@ EngineConfig read_engine_config(const std::string& path) {
 IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
                          const std::function<void(const IngestProgress&)>& progress,
                          const std::function<void(const std::string&)>& warn) {
-  using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   if (o.stride == 0) throw std::runtime_error("ingest: --stride must be at least 1");
   ReadOptions ro;
@@ -91,7 +90,7 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
     }
     ++s.frames_processed;
     if (progress && p.frames_done < p.frames_total) {  // the last line comes after finish()
-      const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
+      const double secs = seconds_since(t0);
       p.nodes = session.mapper().node_count();
       p.edges = session.mapper().edge_count();
       p.fps = secs > 0 ? double(s.frames_processed) / secs : 0;
@@ -108,7 +107,7 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
   s.scene_id = session.scene_id();
   s.nodes = session.mapper().node_count();
   s.edges = session.edge_count();
-  s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  s.seconds = seconds_since(t0);
   s.stages = session.mapper().times();
   s.store_seconds = session.times().store;
   if (progress) {

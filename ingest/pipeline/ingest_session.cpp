@@ -1,17 +1,16 @@
 #include "ingest/pipeline/ingest_session.h"
 
 #include "engine/state_codec.h"
+#include "engine/stopwatch.h"
 #include "storage/scene_frame.h"
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <stdexcept>
 
 namespace fsg {
 
 namespace {
-using Clock = std::chrono::steady_clock;
 }  // namespace
 
 std::string ingest_config_json(const EngineConfig& config, const InteractabilityMap& map) {
@@ -28,7 +27,8 @@ IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptio
       world_to_scene_(gravity_alignment(info.up)) {
   if (options_.scene_name.empty()) throw std::runtime_error("ingest: the scene needs a name");
   if (options_.batch_frames == 0) options_.batch_frames = 1;
-  const std::string config_json = ingest_config_json(options_.config, options_.map);
+  config_json_ = ingest_config_json(options_.config, options_.map);
+  const std::string& config_json = config_json_;
   const auto existing = store_.find_scene(options_.scene_name);
   if (options_.resume) {
     if (!existing) throw std::runtime_error("ingest --resume: scene '" + options_.scene_name + "' does not exist");
@@ -224,14 +224,14 @@ void IngestSession::commit() {
   save_state(snapshot());
   tx.commit();
   pending_frames_ = 0;
-  times_.store += std::chrono::duration<double>(Clock::now() - t0).count();
+  times_.store += seconds_since(t0);
 }
 
 void IngestSession::save_state(std::vector<std::uint8_t> engine_state) {
   Store::IngestState st;
   st.scene_id = scene_id_;
   st.sequence_path = options_.sequence_path;
-  st.config_json = ingest_config_json(options_.config, options_.map);
+  st.config_json = config_json_;
   st.last_committed_frame = last_fed_;
   st.engine_state = std::move(engine_state);
   store_.save_ingest_state(st);
@@ -247,7 +247,7 @@ void IngestSession::finish() {
   edge_count_ = write_edges(shaped);
   save_state({});  // an empty snapshot marks the ingest as finished (nothing to resume)
   tx.commit();
-  times_.store += std::chrono::duration<double>(Clock::now() - t0).count();
+  times_.store += seconds_since(t0);
   finished_ = true;
 }
 

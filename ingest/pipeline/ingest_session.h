@@ -83,6 +83,7 @@ class IngestSession {
   Mapper mapper_;
   SceneId scene_id_{0};
   Scene new_scene_;  // written by the first commit (not resuming)
+  std::string config_json_;  // ingest_config_json of the options, for every resume record
   FrameIndex resume_after_{kNoFrame};
   FrameIndex last_fed_{kNoFrame};
   std::size_t pending_frames_{0};

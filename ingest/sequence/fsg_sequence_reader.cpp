@@ -132,10 +132,9 @@ class FsgSequenceReader final : public SequenceReader {
     info_.up.normalize();
     if (auto v = root.get("ground_truth")) ground_truth_path_ = companion(*v);
     if (auto v = root.get("interactability")) {
-      interactability_path_ = companion(*v);
       // Read now, as ingest will: validate reports a broken map, and ingest
       // fails on it before anything is written.
-      interactability_ = read_interactability_file(interactability_path_);
+      interactability_ = read_interactability_file(companion(*v));
     }
     const Value frames = root.at("frames");
     frames.array();

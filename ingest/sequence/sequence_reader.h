@@ -68,8 +68,7 @@ class SequenceReader {
 
   // Optional companions named by the manifest ("" when absent), as full paths.
   const std::string& ground_truth_path() const { return ground_truth_path_; }
-  const std::string& interactability_path() const { return interactability_path_; }
-  // The sequence's interactability map, read and checked when the reader opened ("" path: none).
+  // The sequence's interactability map, read and checked when the reader opened (none: not named).
   const std::optional<InteractabilityMap>& interactability() const { return interactability_; }
 
  protected:
@@ -78,7 +77,6 @@ class SequenceReader {
   ReadOptions options_;
   SequenceInfo info_;
   std::string ground_truth_path_;
-  std::string interactability_path_;
   std::optional<InteractabilityMap> interactability_;
 };
 

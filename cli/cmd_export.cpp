@@ -35,9 +35,11 @@ Command export_command() {
             const bool world = world_frame_option(a);
             Store store = open_store_for_reading(a.positional(0));
             const Scene scene = resolve_scene(store, a.value("scene"));
-            const bool geometry = format == "ply" || a.has("geometry");
+            const bool geometry = format == "ply" || (format == "json" && a.has("geometry"));  // pictures draw no points
             SceneGraph g = store.read_scene_graph(scene.id, geometry);
-            if (world && format != "json") scene_to_world(g);  // json converts (and says so) itself
+            // Only PLY carries geometry this command converts; json converts (and says so)
+            // itself, and the pictures draw no coordinates.
+            if (world && format == "ply") scene_to_world(g);
             const std::string out = a.value_or("output", "-");
             if (picture) {
               render_with_graphviz(export_dot(g), format, out);

@@ -1,5 +1,7 @@
 #include "cli/scene_summary.h"
 
+#include "query/edge_rule.h"
+
 #include <cctype>
 #include <map>
 #include <set>
@@ -14,9 +16,6 @@ std::string term(const std::string& label) {
   for (unsigned char c : label) plain = plain && (std::isalnum(c) || c == '_');
   return plain ? label : "\"" + label + "\"";
 }
-
-// The query language's default edge rule: confirmed, or posterior >= 0.5.
-bool passes_default_rule(const Edge& e) { return e.status == EdgeStatus::Confirmed || e.posterior >= 0.5; }
 
 struct Census {
   std::map<NodeId, const Node*> active;
@@ -60,7 +59,7 @@ std::string describe_scene(const Store& store, const Scene& scene) {
     auto ch = c.active.find(e.child_id), pa = c.active.find(e.parent_id);
     if (ch == c.active.end() || pa == c.active.end()) continue;
     (e.kind == EdgeKind::Remote ? remote : part) += 1;
-    if (!passes_default_rule(e)) {
+    if (!ql::edge_passes(e, ql::ast::EdgeFilter{})) {  // the query language's default edge rule
       ++below_rule;
       continue;
     }

@@ -67,11 +67,7 @@ Result Engine::finish(Result r, SceneContext& ctx, const QueryOptions& options) 
 Engine::Engine(Store store, const LabelMatcher& matcher) : store_(std::move(store)), matcher_(matcher) {}
 
 std::optional<Scene> Engine::find_scene(const std::string& name_or_id) const {
-  if (auto s = store_.find_scene(name_or_id)) return s;
-  if (!name_or_id.empty() && name_or_id.size() < 19 &&
-      std::all_of(name_or_id.begin(), name_or_id.end(), [](unsigned char c) { return std::isdigit(c); }))
-    return store_.find_scene(static_cast<SceneId>(std::stoll(name_or_id)));
-  return std::nullopt;
+  return store_.find_scene_by_name_or_id(name_or_id);
 }
 
 std::vector<std::string> Engine::scene_names() const {
@@ -111,8 +107,7 @@ SceneContext* Engine::context_of_node(std::int64_t id) {
 std::optional<NodeFrame> Engine::approach_of(std::int64_t id) {
   SceneContext* c = context_of_node(id);
   if (!c) return std::nullopt;
-  const OrdinalFrame& f = approach_frame(store_, *c, c->data.index_of(id));
-  return NodeFrame{f.up, f.front, f.right, f.source};
+  return public_frame(approach_frame(store_, *c, c->data.index_of(id)));
 }
 
 Result Engine::run(const std::string& text, const QueryOptions& options) {

@@ -42,7 +42,6 @@ class QueryBudget {
   explicit QueryBudget(const QueryLimits& limits, const std::atomic<bool>* stop = nullptr);
   void spend(double units);      // box tests and hops; the clock is read every 2^16 units
   void hold(std::size_t bytes);  // intermediate results kept until the statement ends
-  std::size_t held() const { return held_; }
 
  private:
   QueryLimits limits_;

@@ -137,13 +137,12 @@ std::string format_result(const Result& r, OutputMode mode, bool headers) {
   return out + (r.kind() == StatementKind::Count ? (r.note().empty() ? "" : "note: " + r.note() + "\n") : footer(r));
 }
 
-std::string format_table(const Result& r) { return format_result(r, OutputMode::Table, true); }
 
-std::string format_json(const Result& r) {
+nlohmann::json result_json(const Result& r) {
   nlohmann::json j;
   if (!r.ok()) {
     j["error"] = r.error();
-    return j.dump(2) + "\n";
+    return j;
   }
   j["scene"] = r.scene();
   j["kind"] = kind_name(r.kind());
@@ -184,8 +183,10 @@ std::string format_json(const Result& r) {
   j["count"] = r.total_rows();
   j["note"] = r.note().empty() ? nlohmann::json(nullptr) : nlohmann::json(r.note());
   if (!r.text().empty()) j["text"] = r.text();
-  return j.dump(2) + "\n";
+  return j;
 }
+
+std::string format_json(const Result& r) { return result_json(r).dump(2) + "\n"; }
 
 std::string format_compact(const Result& r) {
   if (!r.ok()) return "error: " + r.error() + "\n";

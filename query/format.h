@@ -5,12 +5,11 @@
 #include "fsg/query.h"
 #include "query/text_table.h"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <string>
 
 namespace fsg::ql {
-
-// Table (default CLI output): one line per row, then "(N rows)" and the note.
-std::string format_table(const Result& r);
 
 // The rows of a result as text cells, one column per row field (result_columns
 // in format.cpp is the one list of them). `all_fields`: every field (CSV, TSV);
@@ -27,6 +26,8 @@ std::string format_result(const Result& r, OutputMode mode, bool headers = true)
 // source}, [oriented_box in the world frame,] path: [{..., edge: {posterior,
 // kind, arrow, relation}}]}], "frame", "count", "note", "text"}
 std::string format_json(const Result& r);
+// The same document as a JSON value (format_json prints it), for servers that add fields.
+nlohmann::json result_json(const Result& r);
 // Golden form: "EXT label [role] conf=0.680 path: EXT <-0.85 EXT ..." per row.
 std::string format_compact(const Result& r);
 

@@ -28,7 +28,6 @@ SceneData SceneData::build(const Scene& scene, std::vector<Node> nodes, std::vec
     if (fresh) d.labels.push_back(node.label), d.label_nodes.emplace_back();
     d.label_of[i] = it->second;
     d.label_nodes[it->second].push_back(i);
-    d.max_half_diagonal = std::max(d.max_half_diagonal, 0.5 * node.box.diagonal());
     d.max_box_radius = std::max(d.max_box_radius, box_radius(node));
     if (!node.box.is_empty()) d.bounds.extend(node.box);
   }

@@ -30,7 +30,6 @@ struct SceneData {
   std::vector<std::vector<Index>> label_nodes;           // per distinct label
   std::vector<std::uint32_t> label_of;                   // per node: its label's index
   std::vector<double> best_parent_posterior;             // per node: max posterior of its parent edges (0: none)
-  double max_half_diagonal{0.0};
   double max_box_radius{0.0};  // the largest box_radius (query/spatial.h) of a node
   double median_half_diagonal{0.0};
   Box3 bounds;                                            // union of the node boxes

@@ -37,7 +37,7 @@ nlohmann::json api_query(Reader& reader, const Params& params) {
   if (params.count("limit")) options.limit = count_param(params, "limit", 0, 1'000'000);  // absent: every row
   const ql::Result r = reader.queries.execute(q->second, options);
   if (!r.ok()) throw ApiError(400, r.error(), error_position(r.error()));
-  nlohmann::json out = nlohmann::json::parse(ql::format_json(r));
+  nlohmann::json out = ql::result_json(r);
   out["version"] = reader.version;
   return out;
 }

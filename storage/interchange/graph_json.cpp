@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -140,6 +139,15 @@ double in_unit_interval(const Value& v) {
   return d;
 }
 
+// A w x y z rotation, kept as written (exact round trip): [0, 0, 0, 0] or a
+// scaled quaternion is not a rotation.
+Eigen::Quaterniond unit_quaternion(const Value& q) {
+  q.array(4);
+  const Eigen::Quaterniond r(q[0].number(), q[1].number(), q[2].number(), q[3].number());
+  if (std::abs(r.norm() - 1.0) > 1e-6) q.fail("is not a unit quaternion (norm " + io::format_number(r.norm()) + ")");
+  return r;
+}
+
 Node read_node(const Value& j) {
   Node n;
   n.id = j.at("id").integer(1, std::numeric_limits<std::int64_t>::max());
@@ -160,12 +168,7 @@ Node read_node(const Value& j) {
     const Value he = v->at("half_extents");
     b.half_extents = he.vec3();
     if ((b.half_extents.array() < 0).any()) he.fail("half extents must not be negative");
-    const Value q = v->at("rotation_wxyz");
-    q.array(4);
-    b.rotation = Eigen::Quaterniond(q[0].number(), q[1].number(), q[2].number(), q[3].number());
-    // A rotation is a unit quaternion; [0, 0, 0, 0] or a scaled one is not.
-    if (std::abs(b.rotation.norm() - 1.0) > 1e-6)
-      q.fail("is not a unit quaternion (norm " + io::format_number(b.rotation.norm()) + ")");
+    b.rotation = unit_quaternion(v->at("rotation_wxyz"));
     n.oriented_box = b;
   }
   if (auto v = j.get("point_count")) n.point_count = count_of(*v);
@@ -233,13 +236,7 @@ SceneGraph read_scene(const Value& j) {
   if (auto v = j.get("config")) g.scene.config_json = v->text();
   if (auto v = j.get("reference_view")) g.scene.reference_view = read_reference_view(*v);
   Eigen::Quaterniond world_to_scene = Eigen::Quaterniond::Identity();
-  if (auto q = j.get("world_to_scene_wxyz")) {
-    q->array(4);
-    world_to_scene = Eigen::Quaterniond((*q)[0].number(), (*q)[1].number(), (*q)[2].number(), (*q)[3].number());
-    // Kept as written (exact round trip); rotations normalise their own copy.
-    if (std::abs(world_to_scene.norm() - 1.0) > 1e-6)
-      q->fail("is not a unit quaternion (norm " + io::format_number(world_to_scene.norm()) + ")");
-  }
+  if (auto q = j.get("world_to_scene_wxyz")) world_to_scene = unit_quaternion(*q);
   bool world_frame = false;
   if (auto f = j.get("frame")) {
     const std::string frame = f->text();

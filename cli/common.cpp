@@ -38,9 +38,7 @@ bool world_frame_option(const Args& a) {
 
 Scene resolve_scene(const Store& store, const std::optional<std::string>& ref) {
   if (ref) {
-    if (auto s = store.find_scene(*ref)) return *s;
-    if (!ref->empty() && ref->find_first_not_of("0123456789") == std::string::npos)
-      if (auto s = store.find_scene(static_cast<SceneId>(std::stoll(*ref)))) return *s;
+    if (auto s = store.find_scene_by_name_or_id(*ref)) return *s;
     return store.get_scene(*ref);  // throws with the list of scenes
   }
   const auto all = store.scenes();

@@ -95,6 +95,9 @@ class Store {
   std::vector<Scene> scenes() const;
   std::optional<Scene> find_scene(const std::string& name) const;
   std::optional<Scene> find_scene(SceneId id) const;
+  // What a user types for a scene (`--scene`, `in scene "..."`): its name, else
+  // its numeric id (all digits, at most 18 of them).
+  std::optional<Scene> find_scene_by_name_or_id(const std::string& ref) const;
   Scene get_scene(const std::string& name) const;  // throws NotFound
 
   // ---- nodes ----
@@ -168,6 +171,8 @@ class Store {
   };
   void save_ingest_state(const IngestState& state);
   std::optional<IngestState> ingest_state(SceneId scene) const;
+  // The ingest's last committed frame, without reading its engine snapshot (none: no ingest record).
+  std::optional<FrameIndex> last_committed_frame(SceneId scene) const;
 
   StoreStats stats(std::optional<SceneId> scene = std::nullopt) const;
   // Full integrity check (PRAGMA integrity_check); returns "ok" or the problems.

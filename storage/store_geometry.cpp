@@ -94,6 +94,15 @@ void Store::save_ingest_state(const IngestState& s) {
   });
 }
 
+std::optional<FrameIndex> Store::last_committed_frame(SceneId scene) const {
+  return guarded(*impl_, [&]() -> std::optional<FrameIndex> {
+    sql::Statement st = impl_->db.cached("SELECT last_committed_frame FROM ingest_runs WHERE scene_id = ?");
+    st.bind(1, scene);
+    if (!st.step()) return std::nullopt;
+    return st.column_int64(0);
+  });
+}
+
 std::optional<Store::IngestState> Store::ingest_state(SceneId scene) const {
   return guarded(*impl_, [&]() -> std::optional<IngestState> {
     sql::Statement st = impl_->db.cached(

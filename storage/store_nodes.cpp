@@ -133,6 +133,13 @@ std::optional<Scene> Store::find_scene(const std::string& name) const {
   });
 }
 
+std::optional<Scene> Store::find_scene_by_name_or_id(const std::string& ref) const {
+  if (auto s = find_scene(ref)) return s;
+  if (!ref.empty() && ref.size() <= 18 && ref.find_first_not_of("0123456789") == std::string::npos)
+    return find_scene(static_cast<SceneId>(std::stoll(ref)));
+  return std::nullopt;
+}
+
 std::optional<Scene> Store::find_scene(SceneId id) const {
   return guarded(*impl_, [&]() -> std::optional<Scene> {
     sql::Statement st = impl_->db.cached(std::string("SELECT ") + kSceneColumns + " FROM scenes WHERE id = ?");

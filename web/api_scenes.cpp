@@ -15,9 +15,9 @@ Scene scene_by_id_or_404(const Store& store, const std::string& id_text) {
 }
 
 nlohmann::json last_frame_json(const Store& store, SceneId scene) {
-  const auto state = store.ingest_state(scene);
-  if (!state || state->last_committed_frame == kNoFrame) return nullptr;
-  return state->last_committed_frame;
+  const auto frame = store.last_committed_frame(scene);
+  if (!frame || *frame == kNoFrame) return nullptr;
+  return *frame;
 }
 
 // Where the scene was seen from, for the page's first camera: the mean camera
@@ -38,9 +38,7 @@ double mm(float v) { return std::round(static_cast<double>(v) * 1000.0) / 1000.0
 }  // namespace
 
 Scene find_scene_or_404(const Store& store, const std::string& ref) {
-  if (auto s = store.find_scene(ref)) return *s;
-  if (!ref.empty() && ref.size() <= 18 && ref.find_first_not_of("0123456789") == std::string::npos)
-    if (auto s = store.find_scene(static_cast<SceneId>(std::stoll(ref)))) return *s;
+  if (auto s = store.find_scene_by_name_or_id(ref)) return *s;
   std::string names;
   for (const Scene& s : store.scenes()) names += (names.empty() ? "" : ", ") + s.name;
   throw ApiError(404, "no scene '" + ref + "' (scenes: " + (names.empty() ? "none yet" : names) + ")");

@@ -59,9 +59,7 @@ ql::Engine& Database::engine() {
 
 Scene Database::resolve_scene(const Store& store, const std::optional<std::string>& ref) {
   if (ref) {
-    if (auto s = store.find_scene(*ref)) return *s;
-    if (!ref->empty() && ref->size() < 19 && ref->find_first_not_of("0123456789") == std::string::npos)
-      if (auto s = store.find_scene(static_cast<SceneId>(std::stoll(*ref)))) return *s;
+    if (auto s = store.find_scene_by_name_or_id(*ref)) return *s;
     return store.get_scene(*ref);  // throws NotFound with the list of scenes
   }
   const std::vector<Scene> all = store.scenes();

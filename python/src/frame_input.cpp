@@ -223,9 +223,9 @@ Eigen::Matrix4d pose_from_array(const pyb::object& o, const std::string& where) 
 void detections_from_python(const pyb::object& detections, const pyb::object& edge_scores, const FrameGeometry& g,
                             const std::string& frame_name, Frame& frame) {
   try {
+    // A SequenceError (not an InputError) passes through: its message already
+    // reads "IngestSession.feed: frame F: FIELD: problem".
     parse_python_detections(detections, edge_scores, g, frame_name, frame);
-  } catch (const SequenceError&) {
-    throw;  // already "IngestSession.feed: frame F: FIELD: problem"
   } catch (const InputError& e) {
     throw InputError("IngestSession.feed: frame " + frame_name + ": " + e.what());
   }

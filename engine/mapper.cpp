@@ -116,10 +116,12 @@ FrameReport Mapper::process(const Frame& frame) {
   // Node association, per role. A node's view (its points projected into
   // this frame and depth-tested) is computed once, when first needed.
   t0 = Clock::now();
+  const Eigen::Matrix4d w2c = frame.camera_to_world.inverse();  // once per frame, for every node's projection
   std::map<NodeId, NodeView> views;
   const auto view_of = [&](const MapNode& v) -> const NodeView& {
     auto it = views.find(v.id);
-    if (it == views.end()) it = views.emplace(v.id, view_node(v.points, frame, K_, config_.association, v.voxel)).first;
+    if (it == views.end())
+      it = views.emplace(v.id, view_node(v.points, frame, w2c, K_, config_.association, v.voxel)).first;
     return it->second;
   };
   std::vector<NodeId> node_of(n, kNoNode);
@@ -208,7 +210,6 @@ FrameReport Mapper::process(const Frame& frame) {
     }
   }
   const Eigen::Vector3d cam = frame.camera_to_world.topRightCorner<3, 1>();
-  const Eigen::Matrix4d w2c = frame.camera_to_world.inverse();
   const double image_area = double(K_.width) * double(K_.height);
   const ExistenceConfig& ec = config_.existence;
   std::set<NodeId> detected;
@@ -239,10 +240,10 @@ FrameReport Mapper::process(const Frame& frame) {
   AssociationConfig sparse = ac;
   sparse.projection_max_points = std::min(ac.projection_max_points, ec.max_points);
   for (MapNode& v : nodes_) {
-    if (!v.alive() || detected.count(v.id) || !box_may_be_in_view(v.box, frame, K_)) continue;
+    if (!v.alive() || detected.count(v.id) || !box_may_be_in_view(v.box, w2c, K_)) continue;
     const auto cached = views.find(v.id);
     const NodeView view =
-        cached != views.end() ? cached->second : view_node(v.points, frame, K_, sparse, v.voxel);
+        cached != views.end() ? cached->second : view_node(v.points, frame, w2c, K_, sparse, v.voxel);
     if (!should_have_seen(view, ec)) continue;
     const double p = miss_probability(view.confirmed_area, view.confirmed_depth, 1.0 - view.visible_fraction(),
                                       image_area, ec);

@@ -18,8 +18,11 @@ double percentile(std::vector<double>& x, double q) {
 }  // namespace
 
 bool box_may_be_in_view(const Box3& box, const Frame& frame, const CameraIntrinsics& K) {
+  return box_may_be_in_view(box, Eigen::Matrix4d(frame.camera_to_world.inverse()), K);
+}
+
+bool box_may_be_in_view(const Box3& box, const Eigen::Matrix4d& w2c, const CameraIntrinsics& K) {
   if (box.is_empty()) return false;
-  const Eigen::Matrix4d w2c = frame.camera_to_world.inverse();
   bool any_front = false, left = true, right = true, top = true, bottom = true;
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3d w((i & 1) ? box.max.x() : box.min.x(), (i & 2) ? box.max.y() : box.min.y(),
@@ -41,9 +44,13 @@ bool box_may_be_in_view(const Box3& box, const Frame& frame, const CameraIntrins
 
 NodeView view_node(const std::vector<Eigen::Vector3f>& points, const Frame& frame, const CameraIntrinsics& K,
                    const AssociationConfig& c, double voxel) {
+  return view_node(points, frame, Eigen::Matrix4d(frame.camera_to_world.inverse()), K, c, voxel);
+}
+
+NodeView view_node(const std::vector<Eigen::Vector3f>& points, const Frame& frame, const Eigen::Matrix4d& w2c,
+                   const CameraIntrinsics& K, const AssociationConfig& c, double voxel) {
   NodeView out;
   if (points.empty()) return out;
-  const Eigen::Matrix4d w2c = frame.camera_to_world.inverse();
   const Eigen::Matrix3d R = w2c.topLeftCorner<3, 3>();
   const Eigen::Vector3d t = w2c.topRightCorner<3, 1>();
   const std::size_t step = std::max<std::size_t>(1, points.size() / std::max(1, c.projection_max_points));

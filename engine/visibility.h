@@ -33,10 +33,16 @@ struct NodeView {
 // Cheap culling: false when the box cannot project into the image (all its
 // corners behind the camera, or all beyond one image side).
 bool box_may_be_in_view(const Box3& box, const Frame& frame, const CameraIntrinsics& K);
+// The same with the frame's world -> camera transform (camera_to_world's
+// inverse) already computed: the mapper tests every node of a frame.
+bool box_may_be_in_view(const Box3& box, const Eigen::Matrix4d& world_to_camera, const CameraIntrinsics& K);
 
 // `voxel`: the node's fusion voxel; each fused point stands for about
 // voxel^2 of surface, which gives confirmed_area.
 NodeView view_node(const std::vector<Eigen::Vector3f>& points, const Frame& frame, const CameraIntrinsics& K,
                    const AssociationConfig& c, double voxel = 0.005);
+NodeView view_node(const std::vector<Eigen::Vector3f>& points, const Frame& frame,
+                   const Eigen::Matrix4d& world_to_camera, const CameraIntrinsics& K, const AssociationConfig& c,
+                   double voxel);
 
 }  // namespace fsg

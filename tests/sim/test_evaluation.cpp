@@ -21,13 +21,7 @@ TEST(Hungarian, MaximisesTotalWeightOneToOne) {
 }
 
 Node node(NodeId id, Role role, const std::string& label, Eigen::Vector3d lo, Eigen::Vector3d hi) {
-  Node n;
-  n.id = id;
-  n.role = role;
-  n.label = label;
-  n.box = Box3::from_min_max(lo, hi);
-  n.centroid = n.box.center();
-  return n;
+  return test::box_node(id, label, role, lo, hi);
 }
 
 Edge edge(NodeId child, NodeId parent, const std::string& relation) {

@@ -42,6 +42,10 @@ find_package(Threads REQUIRED)
 # PNG and JPEG are decoded with libpng / libjpeg directly (errors captured, never printed).
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
+# NumPy .npz archives (io/npy.cpp) are zip files. Through pkg-config: Debian's
+# libzip-config.cmake names the zipcmp/zipmerge tools, which libzip-dev lacks.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 # Debian ships OpenCV's module packages without OpenCVConfig.cmake (that comes
 # with the big libopencv-dev meta package), so locate the three modules we use.

@@ -12,6 +12,8 @@
 // include this header from .cpp files only (never from a public header).
 #pragma once
 
+#include "io/input_error.h"
+
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
@@ -23,12 +25,6 @@
 #include <string_view>
 
 namespace fsg::io {
-
-// Bad input; the message is complete ("SOURCE: PATH: problem").
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 class Value;
 

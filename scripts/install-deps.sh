@@ -14,6 +14,7 @@ PACKAGES=(
   nlohmann-json3-dev             # interchange and sequence files
   libgtest-dev                   # tests
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev  # images, masks
+  libzip-dev                     # NumPy .npz archives (io/npy.cpp: the reference pipeline's outputs)
   libpng-dev libjpeg-dev         # PNG / JPEG decoding with errors captured (ingest/sequence/image_decode.cpp)
   wordnet-base                   # label semantics (WordNet 3.0 dictionary files)
   libedit-dev                    # REPL line editing (BSD licence)

@@ -6,7 +6,7 @@
 # clang++ and libFuzzer each shows up as a skipped test saying why.
 set(FSG_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest")
 set(FSG_ASAN_DIR ${CMAKE_BINARY_DIR}/asan)
-set(FSG_FUZZ_NAMES query graph_json scenefun3d detections manifest image)
+set(FSG_FUZZ_NAMES query graph_json scenefun3d detections manifest image npz)
 
 if(FSG_SANITIZE)
   return()  # the sanitizer build itself does not nest another one

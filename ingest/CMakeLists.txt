@@ -11,6 +11,8 @@ add_library(fsg_ingest STATIC
   sequence/colour_registration.cpp
   sequence/sequence_reader.cpp
   sequence/sequence_writer.cpp
+  sequence/hhofg_frontend.cpp
+  sequence/hhofg_run_reader.cpp
 )
 add_library(fsg::ingest ALIAS fsg_ingest)
 target_include_directories(fsg_ingest PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

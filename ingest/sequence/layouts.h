@@ -18,6 +18,10 @@ std::unique_ptr<SequenceReader> open_fsg_sequence(const std::string& folder, con
 std::unique_ptr<SequenceReader> open_fsg_sequence_text(const std::string& folder, const std::string& manifest,
                                                         const ReadOptions& options);
 std::unique_ptr<SequenceReader> open_seven_scenes(const std::string& folder, const ReadOptions& options);
+// A reference front-end run (ingest/sequence/hhofg_frontend.h) over its RGB-D
+// sequence: `sequence`, or when empty the one its run_config.json names.
+std::unique_ptr<SequenceReader> open_hhofg_run(const std::string& run, const std::string& sequence,
+                                               const ReadOptions& options);
 
 // Fills `depth` (metres, 0 = invalid) from raw units; `invalid` is a second
 // raw value that means "no reading" (65535 in 7-Scenes), or 0 for none.

@@ -1,5 +1,6 @@
 #include "ingest/sequence/sequence_reader.h"
 
+#include "ingest/sequence/hhofg_frontend.h"
 #include "ingest/sequence/layouts.h"
 #include "io/file.h"
 #include "io/json_reader.h"
@@ -17,10 +18,15 @@ SequenceReader::SequenceReader(std::string folder, ReadOptions options)
 std::unique_ptr<SequenceReader> SequenceReader::open(const std::string& folder, const ReadOptions& options) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(folder)) throw SequenceError("'" + folder + "' is not a folder");
+  // The seed paper's front end: a run folder (its sequence named in its
+  // run_config.json), or a sequence with --detections RUN.
+  if (!options.detections_folder.empty() && is_hhofg_run(options.detections_folder))
+    return open_hhofg_run(options.detections_folder, folder, options);
+  if (!fs::exists(fs::path(folder) / kManifestFile) && is_hhofg_run(folder)) return open_hhofg_run(folder, "", options);
   if (fs::exists(fs::path(folder) / kManifestFile)) return open_fsg_sequence(folder, options);
   if (fs::exists(fs::path(folder) / "camera-intrinsics.txt")) return open_seven_scenes(folder, options);
   throw SequenceError("'" + folder + "' is not a sequence: it has neither " + kManifestFile +
-                      " (fsg-sequence) nor camera-intrinsics.txt (7-Scenes layout)");
+                      " (fsg-sequence) nor camera-intrinsics.txt (7-Scenes layout) nor frames/*.npz (a front-end run)");
 }
 
 std::optional<Frame> SequenceReader::read_frame_or_skip(std::size_t i) const {

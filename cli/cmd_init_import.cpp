@@ -2,6 +2,7 @@
 #include "cli/command.h"
 #include "cli/common.h"
 #include "storage/interchange/graph_json.h"
+#include "storage/interchange/hhofg_map.h"
 #include "storage/interchange/scenefun3d.h"
 
 #include "io/file.h"
@@ -50,10 +51,11 @@ Command init_command() {
 
 Command import_command() {
   CommandSpec spec{"import",
-                   "DB FILE... [--format fsg|scenefun3d] [--scene NAME] [--replace]",
+                   "DB FILE... [--format fsg|scenefun3d|hhofg] [--scene NAME] [--replace]",
                    "Import graphs into DB (created if missing). All files go in one transaction:\n"
-                   "either every scene is imported or none is.",
-                   {{"format", "FMT", "fsg (interchange JSON) or scenefun3d; default: detected"},
+                   "either every scene is imported or none is. A FILE may be the seed paper's\n"
+                   "reference map folder (map_nodes.json + .npz, final_hierarchical_graph.json).",
+                   {{"format", "FMT", "fsg (interchange JSON), scenefun3d or hhofg (a map folder); default: detected"},
                     {"scene", "NAME", "name of the imported scene (one scene only)"},
                     {"replace", "", "replace scenes that already exist under the same name"}},
                    2,
@@ -63,6 +65,12 @@ Command import_command() {
             std::vector<std::string> origin;  // per graph: "FILE: JSON path of its name"
             for (std::size_t i = 1; i < a.positionals().size(); ++i) {
               const std::string& path = a.positional(i);
+              // The reference map is a folder of files, not one document.
+              if (a.value_or("format", is_hhofg_map(path) ? "hhofg" : "") == "hhofg") {
+                graphs.push_back(read_hhofg_map(path));
+                origin.push_back(path + ": its folder name");
+                continue;
+              }
               const std::string text = read_input(path);
               const std::string format = a.has("format") ? *a.value("format") : detect_format(text, path);
               if (format == "fsg") {
@@ -75,7 +83,7 @@ Command import_command() {
                 graphs.push_back(read_scenefun3d_text(text, path));
                 origin.push_back(path + ": scene_id");
               } else {
-                throw UsageError("fsg import: unknown --format '" + format + "' (expected fsg or scenefun3d)");
+                throw UsageError("fsg import: unknown --format '" + format + "' (expected fsg, scenefun3d or hhofg)");
               }
             }
             // One name twice among the files is the input's fault, not the database's.

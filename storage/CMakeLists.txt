@@ -18,6 +18,7 @@ add_library(fsg_storage STATIC
   interchange/exporters.cpp
   interchange/dot_export.cpp
   interchange/scenefun3d.cpp
+  interchange/hhofg_map.cpp
 )
 add_library(fsg::storage ALIAS fsg_storage)
 target_link_libraries(fsg_storage

@@ -5,5 +5,6 @@
 fsg_test(test_hhofg
   hhofg/test_npy.cpp
   hhofg/test_hhofg_frontend.cpp
+  hhofg/test_hhofg_map.cpp
   hhofg/hhofg_fixture.cpp)
 target_link_libraries(test_hhofg PRIVATE fsg_io fsg_ingest PkgConfig::LIBZIP)

@@ -4,7 +4,8 @@ fsg sequence, for fsg's tests. The repository of that pipeline ships no output
 files, so this writes them in exactly its schemas (file names, keys, dtypes,
 shapes; docs/interchange.md lists each):
 
-  frontend SEQ RUN [--schema 1|2|3] [--inference-only]
+  frontend SEQ RUN [--schema 1|2|3] [--inference-only] [--key-prefix P] [--key-suffix S]
+           [--sequence-root DIR]
       A front-end run folder as its save_frame2d_result writes it: RUN/frames/
       <frame_key>.json (a Frame2DResult) + <frame_key>.npz (boxes, scores,
       masks and their _raw / _inference variants), run_config.json naming SEQ.
@@ -12,6 +13,13 @@ shapes; docs/interchange.md lists each):
       schema_version, no inference fields, NPZ with boxes/scores/masks only;
       v2: inference fields but no local_relations_final). --inference-only
       writes masks only at half resolution (masks_inference, downsample 2).
+      --key-prefix and --key-suffix wrap the frame keys, --sequence-root names another folder
+      in run_config.json (the 7-Scenes copy below).
+
+  seven-scenes SEQ OUT DETS
+      The same frames in the 7-Scenes layout (frame-XXXXXX.color.png, .depth.png,
+      .pose.txt, camera-intrinsics.txt, gravity-direction.txt) and their
+      fsg-detections files in DETS/frame-XXXXXX.json (for --detections DETS).
 
   map SEQ MAP_DIR [--defect KIND] [--string-nodes]
       A map folder as save_map and the functional graph step write it:
@@ -79,8 +87,9 @@ def frontend(args):
     run = os.path.abspath(args.run)
     manifest = read_json(os.path.join(seq, "manifest.json"))
     width, height = manifest["intrinsics"]["width"], manifest["intrinsics"]["height"]
+    root = os.path.abspath(args.sequence_root) if args.sequence_root else seq
     write_json(os.path.join(run, "run_config.json"), {
-        "data": {"dataset": "fsg-sequence", "dataset_root": os.path.relpath(seq, run)},
+        "data": {"dataset": "fsg-sequence", "dataset_root": os.path.relpath(root, run)},
         "frontend_commit": "fixture",
     })
     write_json(os.path.join(run, "global_atlas.json"), {"objects": [], "remote_relation_candidates": []})
@@ -118,7 +127,7 @@ def frontend(args):
         boxes = np.asarray([d["box_xyxy"] for d in detections], dtype=np.float32).reshape(n, 4)
         scores = np.asarray([d["score"] for d in detections], dtype=np.float32).reshape(n)
         masks_raw = np.stack(masks, axis=0) if masks else np.zeros((0, height, width), dtype=bool)
-        key = frame["id"]
+        key = args.key_prefix + frame["id"] + args.key_suffix
         debug_edges = [{"type": r["edge_type"], "parent_idx": r["parent_det_id"], "child_idx": r["child_det_id"],
                         "parent_label": detections[r["parent_det_id"]]["label"],
                         "child_label": detections[r["child_det_id"]]["label"],
@@ -166,6 +175,30 @@ def frontend(args):
         else:
             np.savez_compressed(npz, boxes=boxes, boxes_raw=boxes, boxes_inference=boxes, scores=scores,
                                 masks=masks_raw, masks_raw=masks_raw, masks_inference=masks_raw)
+
+
+def seven_scenes(args):
+    """Copies SEQ's frames into the 7-Scenes layout (images are copied byte for byte)."""
+    import shutil
+    seq, out, dets = (os.path.abspath(p) for p in (args.seq, args.out, args.dets))
+    manifest = read_json(os.path.join(seq, "manifest.json"))
+    if float(manifest["depth_scale"]) != 1000.0:
+        raise SystemExit("7-Scenes depth is in millimetres: the sequence's depth_scale must be 1000")
+    k = manifest["intrinsics"]
+    os.makedirs(out, exist_ok=True)
+    os.makedirs(dets, exist_ok=True)
+    np.savetxt(os.path.join(out, "camera-intrinsics.txt"),
+               np.array([[k["fx"], 0, k["cx"]], [0, k["fy"], k["cy"]], [0, 0, 1]], dtype=float))
+    np.savetxt(os.path.join(out, "gravity-direction.txt"), -np.asarray(manifest["up"], dtype=float)[None, :])
+    for frame in manifest["frames"]:
+        stem = os.path.join(out, "frame-" + frame["id"])
+        shutil.copyfile(os.path.join(seq, frame["rgb"]), stem + ".color.png")
+        shutil.copyfile(os.path.join(seq, frame["depth"]), stem + ".depth.png")
+        np.savetxt(stem + ".pose.txt", np.asarray(frame["camera_to_world"], dtype=float))
+        if "detections" in frame:
+            d = read_json(os.path.join(seq, frame["detections"]))
+            d["frame"] = "frame-" + frame["id"]
+            write_json(os.path.join(dets, "frame-" + frame["id"] + ".json"), d)
 
 
 def label_feature(label, dim=16):
@@ -286,13 +319,20 @@ def main():
     f.add_argument("run")
     f.add_argument("--schema", type=int, choices=(1, 2, 3), default=3)
     f.add_argument("--inference-only", action="store_true")
+    f.add_argument("--key-prefix", default="")
+    f.add_argument("--key-suffix", default="")
+    f.add_argument("--sequence-root")
+    z = sub.add_parser("seven-scenes")
+    z.add_argument("seq")
+    z.add_argument("out")
+    z.add_argument("dets")
     m = sub.add_parser("map")
     m.add_argument("seq")
     m.add_argument("map")
     m.add_argument("--defect", choices=("wrong-dtype", "offsets-mismatch", "unknown-edge-type", "dangling-node"))
     m.add_argument("--string-nodes", action="store_true")
     args = ap.parse_args()
-    (frontend if args.what == "frontend" else map_folder)(args)
+    {"frontend": frontend, "map": map_folder, "seven-scenes": seven_scenes}[args.what](args)
 
 
 if __name__ == "__main__":

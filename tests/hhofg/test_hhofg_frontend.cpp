@@ -65,6 +65,25 @@ TEST_P(FrontEndRun, IngestsToTheSameGraphAsTheFsgSequence) {
 INSTANTIATE_TEST_SUITE_P(Schemas, FrontEndRun, ::testing::Values(3, 2, 1),
                          [](const auto& info) { return "v" + std::to_string(info.param); });
 
+// The same over a 7-Scenes folder (the frames copied into that layout): the
+// run's keys are the colour files' stems (frame-000003.color), as the
+// reference's folder loader names them.
+TEST(FrontEndRun, OverASevenScenesFolderIngestsLikeItsDetectionsFolder) {
+  const std::string& seq = test::hhofg_kitchen();
+  test::TempDir dir;
+  const std::string z = dir.path("7scenes"), dets = dir.path("dets"), run = dir.path("run");
+  test::make_hhofg("seven-scenes " + sq(seq) + " " + sq(z) + " " + sq(dets));
+  test::make_hhofg("frontend " + sq(seq) + " " + sq(run) + " --key-prefix frame- --key-suffix .color --sequence-root " +
+                   sq(z));
+  const test::CommandResult v = fsg("validate " + sq(run));
+  EXPECT_EQ(v.out, "OK: 7scenes (hhofg-frontend+7scenes v1, 12 frames, 160x120)\n") << v.err;
+  ingest(dir.path("a.fsg"), sq(z) + " --detections " + sq(dets));
+  ingest(dir.path("b.fsg"), sq(run));
+  const nlohmann::json a = graph_of(dir.path("a.fsg"));
+  ASSERT_GT(a["edges"].size(), 10u);
+  EXPECT_EQ(graph_of(dir.path("b.fsg")), a);
+}
+
 TEST(FrontEndRunValidate, ReportsTheLayoutAndEachBadFrame) {
   const std::string& seq = test::hhofg_kitchen();
   test::TempDir dir;

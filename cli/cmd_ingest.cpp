@@ -19,7 +19,8 @@ Command ingest_command() {
   CommandSpec spec{"ingest",
                    "DB SEQ [--scene NAME] [--config FILE] [--stride K] [--ablation A] [--resume]",
                    "Build a functional scene graph from the sequence folder SEQ (fsg-sequence or\n"
-                   "7-Scenes layout) and store it in DB (created when missing) as a new scene.\n"
+                   "7-Scenes layout, or a reference front-end run over the sequence its\n"
+                   "run_config.json names) and store it in DB (created when missing) as a new scene.\n"
                    "Commits every --batch frames; --resume continues an interrupted ingest.",
                    {{"scene", "NAME", "scene name (default: the sequence's name)"},
                     {"config", "FILE", "engine settings (JSON over the defaults; docs/ingest.md)"},
@@ -27,7 +28,7 @@ Command ingest_command() {
                     {"ablation", "A", "assoc-openfg, no-go-count or 2d-hierarchy"},
                     {"resume", "", "continue the scene's interrupted ingest"},
                     {"batch", "N", "frames per transaction (default: 20)"},
-                    {"detections", "DIR", "7-Scenes layout: folder of per-frame detection files"},
+                    {"detections", "DIR", "7-Scenes layout: folder of per-frame detection files; any layout: a front-end run"},
                     {"skip-bad-frames", "", "skip unreadable frames with a warning instead of failing"},
                     {"quiet", "", "no progress output"}},
                    2,

@@ -11,10 +11,10 @@ namespace fsg::cli {
 Command validate_command() {
   CommandSpec spec{"validate",
                    "SEQ [--detections DIR] [--json]",
-                   "Check a sequence folder (fsg-sequence or 7-Scenes layout): every frame's images,\n"
-                   "pose and detections, and its ground-truth graph. Prints OK, or one problem per\n"
-                   "bad frame and exits 1.",
-                   {{"detections", "DIR", "7-Scenes layout: folder of <frame id>.json detection files"},
+                   "Check a sequence folder (fsg-sequence or 7-Scenes layout, or a reference front-end\n"
+                   "run over its sequence): every frame's images, pose and detections, and its\n"
+                   "ground-truth graph. Prints OK, or one problem per bad frame and exits 1.",
+                   {{"detections", "DIR", "7-Scenes layout: folder of <frame id>.json detection files; any layout: a front-end run"},
                     {"json", "", "print {\"ok\", \"problems\": [...], ...} (exit code as without it)"}},
                    1,
                    1};

@@ -22,7 +22,9 @@ std::unique_ptr<SequenceReader> SequenceReader::open(const std::string& folder, 
   // run_config.json), or a sequence with --detections RUN.
   if (!options.detections_folder.empty() && is_hhofg_run(options.detections_folder))
     return open_hhofg_run(options.detections_folder, folder, options);
-  if (!fs::exists(fs::path(folder) / kManifestFile) && is_hhofg_run(folder)) return open_hhofg_run(folder, "", options);
+  if (!fs::exists(fs::path(folder) / kManifestFile) && !fs::exists(fs::path(folder) / "camera-intrinsics.txt") &&
+      is_hhofg_run(folder))
+    return open_hhofg_run(folder, "", options);
   if (fs::exists(fs::path(folder) / kManifestFile)) return open_fsg_sequence(folder, options);
   if (fs::exists(fs::path(folder) / "camera-intrinsics.txt")) return open_seven_scenes(folder, options);
   throw SequenceError("'" + folder + "' is not a sequence: it has neither " + kManifestFile +

@@ -194,3 +194,83 @@ TEST(FrontEndRunFrame, InferenceMasksAreScaledBackThroughTheImageTransform) {
 
 }  // namespace
 }  // namespace fsg
+
+namespace fsg {
+namespace {
+
+// The relation rules on one frame, edited: mask containment first, else box
+// containment; 0 and 1 pulled into the open interval; no score: skipped; a
+// pair listed twice keeps the larger score. And the JSON and NPZ must agree.
+TEST(FrontEndRunFrame, RelationScoresFollowTheDocumentedRules) {
+  const std::string& seq = test::hhofg_kitchen();
+  test::TempDir dir;
+  const std::string run = dir.path("run");
+  test::make_hhofg("frontend " + sq(seq) + " " + sq(run));
+  // A frame with at least three relations.
+  std::string json, npz;
+  nlohmann::json j;
+  for (int f = 0; f < 12 && json.empty(); ++f) {
+    char key[8];
+    std::snprintf(key, sizeof key, "%06d", f);
+    const std::string p = run + "/frames/" + key + ".json";
+    j = nlohmann::json::parse(slurp(p));
+    if (j["local_relations_final"].size() >= 3) {
+      json = p;
+      npz = run + "/frames/" + key + ".npz";
+    }
+  }
+  ASSERT_FALSE(json.empty());
+  auto& r = j["local_relations_final"];
+  r[0]["mask_contain"] = nullptr;
+  r[0]["contain"] = 1.0;  // box containment only, at the edge of [0, 1]
+  r[1]["mask_contain"] = nullptr;
+  r[1]["contain"] = nullptr;  // no score at all
+  r[2]["mask_contain"] = 0.0;
+  nlohmann::json twice = r[0];
+  twice["contain"] = 0.4;  // the same pair again, lower
+  r.push_back(twice);
+  const FrameDetections d = read_hhofg_frame(j.dump(), json, npz, 160, 120);
+  const auto id = [](const nlohmann::json& e, const char* k) { return std::to_string(e[k].get<int>()); };
+  ASSERT_EQ(d.edge_scores.size(), r.size() - 2);  // r[1] skipped, the repeat merged
+  EXPECT_EQ(d.edge_scores[0].parent_id, id(r[0], "parent_det_id"));
+  EXPECT_EQ(d.edge_scores[0].child_id, id(r[0], "child_det_id"));
+  EXPECT_EQ(d.edge_scores[0].score, 0.99);
+  EXPECT_EQ(d.edge_scores[1].child_id, id(r[2], "child_det_id"));
+  EXPECT_EQ(d.edge_scores[1].score, 0.01);
+  for (std::size_t k = 3; k + 1 < r.size(); ++k) EXPECT_EQ(d.edge_scores[k - 1].score, r[k]["mask_contain"].get<double>());
+
+  // A role that does not fit the edge type, a box and a score that disagree with the NPZ.
+  auto bad = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json b = nlohmann::json::parse(slurp(json));
+    edit(b);
+    try {
+      (void)read_hhofg_frame(b.dump(), json, npz, 160, 120);
+    } catch (const SequenceError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string flip = bad([](nlohmann::json& b) {
+    auto& e = b["local_relations_final"][0];
+    const std::string t = e["edge_type"];
+    e["edge_type"] = t == "O-C" ? "O-U" : t == "O-U" ? "O-C" : "O-U";
+  });
+  EXPECT_NE(flip.find(json + ": frame "), std::string::npos) << flip;
+  EXPECT_NE(flip.find("local_relations_final[0]."), std::string::npos) << flip;
+  EXPECT_NE(flip.find(", but edge_type "), std::string::npos) << flip;
+  const std::string moved = bad([](nlohmann::json& b) { b["detections"][0]["box_xyxy"][2] = 2.0 + b["detections"][0]["box_xyxy"][0].get<double>(); });
+  EXPECT_NE(moved.find(npz + ": boxes_raw: row 0: box differs from detections[0].box_xyxy"), std::string::npos) << moved;
+  const std::string score = bad([](nlohmann::json& b) { b["detections"][0]["score"] = 0.123; });
+  EXPECT_NE(score.find(npz + ": scores: element 0: "), std::string::npos) << score;
+  const std::string size = bad([](nlohmann::json& b) { b["image_width"] = 320; });
+  EXPECT_NE(size.find("image_width: the result is for a 320x120 image, the RGB-D frame is 160x120"), std::string::npos)
+      << size;
+  const std::string space = bad([](nlohmann::json& b) { b["coordinate_space"] = "inference"; });
+  EXPECT_NE(space.find("coordinate_space: \"inference\" (expected \"raw\""), std::string::npos) << space;
+  const std::string version = bad([](nlohmann::json& b) { b["schema_version"] = 4; });
+  EXPECT_NE(version.find(json + ": schema_version: 4 is not supported (expected 1, 2 or 3)"), std::string::npos)
+      << version;
+}
+
+}  // namespace
+}  // namespace fsg

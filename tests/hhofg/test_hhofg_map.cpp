@@ -2,6 +2,8 @@
 // a map folder written from a simulated kitchen's ground truth imports with
 // its points, boxes, roles and edges, answers chain queries, scores with
 // `fsg eval`, and every malformed file is refused naming the file and field.
+#include "engine/labels/label_embeddings.h"
+#include "engine/labels/label_similarity.h"
 #include "io/npy.h"
 #include "storage/interchange/hhofg_map.h"
 #include "storage/interchange/graph_json.h"
@@ -174,6 +176,18 @@ TEST(HhofgMap, SemanticFeaturesBecomeLabelEmbeddings) {
     for (float x : v) norm += double(x) * x;
     EXPECT_NEAR(norm, 1.0, 1e-6) << label;
   }
+  // The label machinery takes them: the similarity of two labels is the cosine of their vectors.
+  auto vectors = std::make_shared<const LabelEmbeddings>(LabelEmbeddings::from_pairs(emb, map));
+  const auto sim = LabelSimilarity::create(LabelSettings{}, nullptr, vectors);
+  const auto vec = [&](const std::string& l) {
+    return std::find_if(emb.begin(), emb.end(), [&](const auto& p) { return p.first == l; })->second;
+  };
+  const auto a = vec("drawer"), b = vec("knob");
+  double dot = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) dot += double(a[k]) * b[k];
+  const LabelExplanation why = sim->explain("drawer", "knob");
+  EXPECT_EQ(why.rule, "embedding") << why.detail;
+  EXPECT_NEAR(why.score, std::max(0.0, dot), 1e-6);
 }
 
 TEST(HhofgMap, EvalScoresTheImportedMapBesideTheIngestedGraph) {

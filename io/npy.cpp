@@ -273,16 +273,16 @@ NpyArray parse_npy(std::string_view bytes, const std::string& where, const NpyLi
 
   // Element count and byte size, refusing overflow and the limit before allocating.
   const std::size_t isz = item_size(a.dtype_);
-  std::uint64_t total = isz;
-  bool zero = false;
+  // An empty array (a zero dimension anywhere) has no data, whatever its other dimensions.
+  const bool zero = std::find(a.shape_.begin(), a.shape_.end(), std::size_t{0}) != a.shape_.end();
+  std::uint64_t total = zero ? 0 : isz;
   for (std::size_t d : a.shape_) {
-    if (d == 0) zero = true;
-    else if (!zero && total > limits.max_array_bytes / d)
+    if (zero) break;
+    if (total > limits.max_array_bytes / d)
       throw InputError(where + ": shape: " + shape_text(a.shape_) + " of " + to_string(a.dtype_) +
                        " is over the limit of " + std::to_string(limits.max_array_bytes) + " bytes");
-    else if (!zero) total *= d;
+    total *= d;
   }
-  if (zero) total = 0;
   const std::uint64_t present = bytes.size() - data_start;
   if (present != total)
     throw InputError(where + ": data: shape " + shape_text(a.shape_) + " of " + to_string(a.dtype_) + " needs " +

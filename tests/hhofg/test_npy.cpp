@@ -99,6 +99,10 @@ TEST(Npy, Versions2And3AndOneByteTypes) {
   EXPECT_FALSE(b.flag(1));
   const NpyArray e = parse_npy(npy("{'descr': '<f4', 'fortran_order': False, 'shape': (0, 3), }", "", 3), "f: e");
   EXPECT_EQ(e.count(), 0u);
+  // A zero dimension empties the array however large the others are.
+  const NpyArray z = parse_npy(npy("{'descr': '<f8', 'fortran_order': False, 'shape': (100000000000, 0), }", "", 3),
+                               "f: z");
+  EXPECT_EQ(z.count(), 0u);
   const NpyArray s = parse_npy(npy("{'descr': '<i4', 'fortran_order': False, 'shape': (), }", bytes_of<int>({-7})),
                                "f: scalar");
   EXPECT_EQ(s.count(), 1u);

@@ -274,3 +274,44 @@ TEST(FrontEndRunFrame, RelationScoresFollowTheDocumentedRules) {
 
 }  // namespace
 }  // namespace fsg
+
+namespace fsg {
+namespace {
+
+// Mask pixels outside the detection's box window are dropped; a mask with
+// none inside is refused, naming the archive and the mask.
+TEST(FrontEndRunFrame, MaskPixelsOutsideTheBoxAreDroppedAndEmptyMasksRefused) {
+  const std::string& seq = test::hhofg_kitchen();
+  test::TempDir dir;
+  const std::string run = dir.path("run");
+  test::make_hhofg("frontend " + sq(seq) + " " + sq(run));
+  const std::string json = run + "/frames/000002.json", npz = run + "/frames/000002.npz";
+  const FrameDetections before = read_hhofg_frame(slurp(json), json, npz, 160, 120);
+  ASSERT_FALSE(before.detections.empty());
+  // Paint every pixel outside detection 0's box window into its mask (both raw arrays).
+  const auto edit = [&](const std::string& py) {
+    const test::CommandResult r = test::run_shell(
+        "timeout 60 /usr/bin/python3 -c " +
+        sq("import numpy as np, sys\n"
+           "d = dict(np.load(sys.argv[1]))\n"
+           "x0, y0, x1, y1 = [float(v) for v in d['boxes_raw'][0]]\n"
+           "win = np.zeros(d['masks_raw'][0].shape, bool)\n"
+           "win[int(np.floor(y0)):int(np.ceil(y1)), int(np.floor(x0)):int(np.ceil(x1))] = True\n" +
+           py + "\nnp.savez_compressed(sys.argv[1], **d)\n") +
+        " " + sq(npz));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  };
+  edit("for k in ('masks', 'masks_raw'): d[k][0] |= ~win");
+  const FrameDetections outside = read_hhofg_frame(slurp(json), json, npz, 160, 120);
+  EXPECT_EQ(outside.detections[0].mask, before.detections[0].mask);
+  edit("for k in ('masks', 'masks_raw'): d[k][0] &= ~win");
+  try {
+    (void)read_hhofg_frame(slurp(json), json, npz, 160, 120);
+    ADD_FAILURE() << "an empty mask was accepted";
+  } catch (const SequenceError& e) {
+    EXPECT_EQ(std::string(e.what()), npz + ": masks_raw: mask 0: no mask pixel lies inside the detection's box");
+  }
+}
+
+}  // namespace
+}  // namespace fsg

@@ -4,6 +4,7 @@ add_library(fsg_cli STATIC
   args.cpp
   command_list.cpp
   common.cpp
+  output_file.cpp
   stdout_check.cpp
   graphviz.cpp
   progress.cpp

@@ -2,12 +2,13 @@
 #include "cli/command.h"
 #include "cli/common.h"
 #include "cli/graphviz.h"
+#include "cli/output_file.h"
 #include "storage/interchange/exporters.h"
 #include "storage/interchange/graph_json.h"
 #include "storage/scene_frame.h"
 
-#include <fstream>
 #include <iostream>
+#include <optional>
 
 namespace fsg::cli {
 
@@ -41,8 +42,13 @@ Command export_command() {
             // itself, and the pictures draw no coordinates.
             if (world && format == "ply") scene_to_world(g);
             const std::string out = a.value_or("output", "-");
+            if (out != "-") refuse_output_over_input(out, database_files(a.positional(0)));
             if (picture) {
-              render_with_graphviz(export_dot(g), format, out);
+              // dot writes a temporary file beside OUT, renamed over it once complete.
+              std::optional<OutputFile> file;
+              if (out != "-") file.emplace(out);
+              render_with_graphviz(export_dot(g), format, file ? file->write_path() : out);
+              if (file) file->commit();
             } else {
               const std::string text = format == "json"
                                            ? write_graph_json({g}, geometry, world ? GeometryFrame::World : GeometryFrame::Scene)
@@ -52,8 +58,7 @@ Command export_command() {
                 std::cout << text;
                 return kExitOk;
               }
-              std::ofstream f(out, std::ios::binary);
-              if (!f || !(f << text) || !f.flush()) throw StoreError(StoreError::Kind::Io, "cannot write '" + out + "'");
+              write_output_file(out, text);
             }
             if (out != "-")
               std::cerr << "exported scene '" << scene.name << "' (" << g.nodes.size() << " nodes) to " << out << "\n";

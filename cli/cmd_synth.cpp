@@ -2,9 +2,11 @@
 // `fsg synth project SEQ --annotations BOXES.json --out OUT`: detections for a real
 // 7-Scenes sequence from 3D box annotations.
 #include "cli/command.h"
+#include "cli/output_file.h"
 #include "ingest/sim/project.h"
 #include "ingest/sim/synth.h"
 
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -57,6 +59,15 @@ int run_project(const Args& a) {
   o.overlay_path = a.value_or("overlay", "");
   if (o.overlay_path.empty() != o.overlay_frame.empty())
     throw UsageError("fsg synth project: --overlay PNG and --overlay-frame ID go together");
+  if (!o.overlay_path.empty()) {
+    // The overlay must not replace a file the projection reads.
+    std::vector<std::string> inputs{*ann};
+    std::error_code ec;
+    for (auto it = std::filesystem::recursive_directory_iterator(a.positional(1), ec);
+         !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
+      inputs.push_back(it->path().string());
+    refuse_output_over_input(o.overlay_path, inputs);
+  }
   const auto r = sim::project_annotations(a.positional(1), *ann, *out, o);
   std::cout << "projected " << r.boxes << " annotated boxes into " << r.frames << " frames: " << r.detections
             << " detections -> " << *out << "\n";

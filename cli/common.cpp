@@ -7,6 +7,7 @@
 namespace fsg::cli {
 
 void require_database_file(const std::string& path) {
+  Store::check_path(path);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
     throw StoreError(StoreError::Kind::NotFound, "no database at '" + path + "' (make one with `fsg init " + path +

@@ -5,6 +5,7 @@
 #include "storage/interchange/graph_json.h"
 #include "storage/store.h"
 
+#include <csignal>
 #include <iostream>
 
 namespace {
@@ -53,6 +54,9 @@ int run(const Command& c, const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG, reported like
+  // any write error, instead of SIGXFSZ killing fsg midway without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
   install_stdout_buffer();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {

@@ -1,6 +1,7 @@
 #include "cli/repl_session.h"
 
 #include "cli/common.h"
+#include "cli/output_file.h"
 #include "cli/scene_summary.h"
 #include "query/errors.h"
 #include "query/format.h"
@@ -105,12 +106,15 @@ std::string ReplSession::scene_for_introspection(const std::string& arg) {
                                           " scenes; name one (e.g. .schema " + scenes.front() + ") or .use one");
 }
 
-bool ReplSession::set_output(const std::string& path, bool once) {
+void ReplSession::set_output(const std::string& path, bool once) {
+  // Truncating the open database (or a script being read) would destroy it.
+  std::vector<std::string> inputs = database_files(db_path_);
+  inputs.insert(inputs.end(), reading_.begin(), reading_.end());
+  refuse_output_over_input(path, inputs);
   auto file = std::make_unique<std::ofstream>(path, std::ios::binary | std::ios::trunc);
-  if (!*file) return false;
+  if (!*file) throw CommandError("cannot write '" + path + "': " + os_cause());
   (once ? once_ : output_) = std::move(file);
   (once ? once_path_ : output_path_) = path;
-  return true;
 }
 
 std::vector<std::string> ReplSession::completion_words() {
@@ -217,14 +221,13 @@ ReplSession::Next ReplSession::meta(const std::string& line) {
     if (arg.empty() || arg == "stdout") {
       output_.reset();
       confirm("output to standard output");
-    } else if (!set_output(unquoted(arg), false)) {
-      throw CommandError("cannot write '" + unquoted(arg) + "'");
     } else {
+      set_output(unquoted(arg), false);
       confirm("output to '" + output_path_ + "'");
     }
   } else if (cmd == ".once") {
     if (arg.empty()) throw CommandError(".once FILE");
-    if (!set_output(unquoted(arg), true)) throw CommandError("cannot write '" + unquoted(arg) + "'");
+    set_output(unquoted(arg), true);
   } else if (cmd == ".read") {
     if (arg.empty()) throw CommandError(".read FILE");
     const std::string path = unquoted(arg);
@@ -232,7 +235,9 @@ ReplSession::Next ReplSession::meta(const std::string& line) {
     if (!in) throw CommandError("cannot read '" + path + "'");
     if (read_depth_ >= kMaxReadDepth) throw CommandError(".read nested more than 16 deep (does '" + path + "' read itself?)");
     ++read_depth_;
+    reading_.push_back(path);
     const Next n = run_lines(in, path);
+    reading_.pop_back();
     --read_depth_;
     if (n != Next::Continue) return n;
   } else {

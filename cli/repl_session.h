@@ -44,7 +44,8 @@ class ReplSession {
   std::ostream& out();
   std::string scene_for_introspection(const std::string& arg);
   const Store& store();
-  bool set_output(const std::string& path, bool once);
+  // .output/.once FILE; throws CommandError (an input, or the OS cause).
+  void set_output(const std::string& path, bool once);
 
   std::string db_path_;
   ql::Connection conn_;
@@ -55,6 +56,7 @@ class ReplSession {
   bool bail_{false};
   std::size_t errors_{0};
   int read_depth_{0};
+  std::vector<std::string> reading_;  // the .read files being run, outermost first
   std::unique_ptr<std::ofstream> output_;  // .output FILE
   std::string output_path_;
   std::unique_ptr<std::ofstream> once_;  // .once FILE: the next statement only

@@ -66,6 +66,11 @@ class Store {
   // and an older schema (naming `fsg init`, which migrates), and reads a
   // database in a folder it cannot write as immutable (docs/storage.md).
   static Store open(const std::string& path, const OpenOptions& options = {});
+  // Database names are plain file paths. Throws StoreError (Invalid) for ""
+  // and ":memory:" (SQLite's temporary and in-memory databases, which keep
+  // nothing) and for a path with a NUL. "file:k.fsg" or "x.fsg?mode=memory" is
+  // a file of exactly that name, never an SQLite URI. open() checks this first.
+  static void check_path(const std::string& path);
 
   Store(Store&&) noexcept;
   Store& operator=(Store&&) noexcept;

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -64,6 +65,24 @@ bool needs_immutable_fallback(const std::string& path, const StoreError& e) {
   return access(dir.c_str(), W_OK) != 0;
 }
 
+// A writer needs to write the file and, for its -wal and -shm files, its
+// folder. SQLite reports a read-only file system or file as "unable to open
+// database file" or "attempt to write a readonly database"; say which it is.
+void check_writable(const std::string& path, bool exists) {
+  const fs::path dir = fs::absolute(path).parent_path();
+  const auto refuse = [&](const std::string& what, int err) {
+    if (err == EROFS) throw StoreError(K::ReadOnly, what + " on a read-only file system");
+    if (err == EACCES || err == EPERM) throw StoreError(K::ReadOnly, what + " read-only to this process (no write permission)");
+  };
+  if (exists && access(path.c_str(), W_OK) != 0) refuse("database '" + path + "' is", errno);
+  if (access(dir.c_str(), W_OK) != 0)
+    refuse(exists ? "database '" + path + "' can be read but not written: a writer adds its -wal and -shm files "
+                    "beside it, and its folder '" + dir.string() + "' is"
+                  : "cannot create database '" + path + "': its folder '" + dir.string() + "' is",
+           errno);
+  // Anything else (a missing folder) is SQLite's to report.
+}
+
 }  // namespace
 
 int Store::code_schema_version() { return schema::latest_version(); }
@@ -76,8 +95,20 @@ Store::~Store() = default;
 const std::string& Store::path() const { return impl_->db.path(); }
 int Store::schema_version() const { return impl_->version; }
 
+void Store::check_path(const std::string& path) {
+  if (path.empty())
+    throw StoreError(K::Invalid, "the database path is empty (SQLite would open a temporary database that keeps nothing); "
+                                 "name a file");
+  if (path == ":memory:")
+    throw StoreError(K::Invalid, "':memory:' is SQLite's in-memory database, which keeps nothing; name a file (./:memory: "
+                                 "for a file of that name)");
+  if (path.find('\0') != std::string::npos)
+    throw StoreError(K::Invalid, "the database path contains a NUL character");
+}
+
 Store Store::open(const std::string& path, const OpenOptions& options) {
   using Mode = OpenOptions::Mode;
+  check_path(path);
   std::error_code ec;
   const bool exists = fs::exists(path, ec);
   if (!exists && options.mode != Mode::Create)
@@ -86,6 +117,7 @@ Store Store::open(const std::string& path, const OpenOptions& options) {
     throw StoreError(K::Io, "'" + path + "' is a directory, not an fsg database");
   const bool read_only = options.mode == Mode::ReadOnly;
   if (exists) check_file_header(path, read_only);
+  if (!read_only) check_writable(path, exists);
 
   if (read_only) {
     try {
@@ -127,19 +159,29 @@ Store Store::open_checked(const std::string& path, const OpenOptions& options, i
     // store holds more than a few 10^4 nodes (10^6-node inserts ran 8x slower).
     s.db.exec("PRAGMA cache_size = -65536");
     s.db.exec("PRAGMA mmap_size = 268435456");
-    const std::int64_t app_id = s.db.query_int64("PRAGMA application_id");
-    int version = static_cast<int>(s.db.query_int64("PRAGMA user_version"));
-    const bool fresh = app_id == 0 && version == 0 && !has_user_tables(s.db);
-    if (fresh && s.read_only)
-      throw StoreError(K::NotFsg, "'" + path + "' is an empty SQLite database, not an fsg database (create one with `fsg init " +
-                                      path + "`)");
-    if (!fresh && app_id != schema::kApplicationId)
-      throw StoreError(K::NotFsg, "'" + path + "' is an SQLite database but not an fsg database (application_id " +
-                                      std::to_string(app_id) + ")");
-    if (version > schema::latest_version())
-      throw StoreError(K::TooNew, "database '" + path + "' has schema version " + std::to_string(version) +
-                                      ", newer than this fsg supports (" +
-                                      std::to_string(schema::latest_version()) + "); upgrade fsg to open it");
+    // What the file holds; refused before anything is written to it.
+    struct State {
+      std::int64_t app_id;
+      int version;
+      bool fresh;
+    };
+    const auto read_state = [&] {
+      State st{s.db.query_int64("PRAGMA application_id"), static_cast<int>(s.db.query_int64("PRAGMA user_version")),
+               false};
+      st.fresh = st.app_id == 0 && st.version == 0 && !has_user_tables(s.db);
+      if (st.fresh && s.read_only)
+        throw StoreError(K::NotFsg, "'" + path + "' is an empty SQLite database, not an fsg database (create one with `fsg init " +
+                                        path + "`)");
+      if (!st.fresh && st.app_id != schema::kApplicationId)
+        throw StoreError(K::NotFsg, "'" + path + "' is an SQLite database but not an fsg database (application_id " +
+                                        std::to_string(st.app_id) + ")");
+      if (st.version > schema::latest_version())
+        throw StoreError(K::TooNew, "database '" + path + "' has schema version " + std::to_string(st.version) +
+                                        ", newer than this fsg supports (" +
+                                        std::to_string(schema::latest_version()) + "); upgrade fsg to open it");
+      return st;
+    };
+    int version = read_state().version;
     if (version < schema::latest_version() && s.read_only)
       throw StoreError(K::ReadOnly, "database '" + path + "' has schema version " + std::to_string(version) +
                                         ", older than this fsg's " + std::to_string(schema::latest_version()) +
@@ -162,7 +204,13 @@ Store Store::open_checked(const std::string& path, const OpenOptions& options, i
       s.db.exec("PRAGMA synchronous = NORMAL");
     }
     if (version < schema::latest_version()) {
-      schema::migrate(s.db, version, schema::latest_version());
+      // Under the write lock, and from the version read under it: another
+      // process creating or migrating the same file (`fsg init r.fsg & fsg init
+      // r.fsg`) has either finished, and there is nothing left to do, or waits.
+      sql::Transaction tx(s.db);
+      version = read_state().version;
+      schema::migrate_in_transaction(s.db, version, schema::latest_version());
+      tx.commit();
       version = schema::latest_version();
     }
     s.version = version;

@@ -7,6 +7,8 @@ fsg_test(test_hardening
   hardening/test_sequence_escapes.cpp
   hardening/test_ingest_failures.cpp
   hardening/test_query_limits.cpp
+  hardening/test_output_files.cpp
+  hardening/test_database_paths.cpp
   sequence/sequence_fixture.cpp
   ingest/box_sequence.cpp
   engine/box_scene.cpp)

@@ -4,6 +4,7 @@
 
 #include <signal.h>
 #include <sys/wait.h>
+#include <poll.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -75,7 +76,9 @@ TEST(Concurrency, WriterKilledMidTransactionLeavesLastCommitIntact) {
   close(pipefd[1]);
   int commits = 0;
   char c = 0;
-  while (read(pipefd[0], &c, 1) == 1 && c == 'C') ++commits;
+  // A writer that stops reporting for 60 s is killed below: the test never hangs.
+  pollfd ready{pipefd[0], POLLIN, 0};
+  while (::poll(&ready, 1, 60000) > 0 && read(pipefd[0], &c, 1) == 1 && c == 'C') ++commits;
   ASSERT_EQ(c, 'M') << "writer died before reaching the mid-transaction point";
   kill(pid, SIGKILL);
   int status = 0;
@@ -124,7 +127,13 @@ TEST(Concurrency, OneWriterAndOneReaderProcessBothSucceedUnderWal) {
   std::size_t last = 0;
   int reads = 0, done = 0;
   int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (true) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      FAIL() << "the writer process was still running after 120 s";
+    }
     const std::size_t n = reader.nodes(scene).size();  // a consistent snapshot each time
     EXPECT_EQ(n % kBatch, 0u) << "reader saw a partial transaction";
     EXPECT_GE(n, last);

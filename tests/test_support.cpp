@@ -6,12 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <thread>
 
 namespace fsg::test {
 
@@ -96,27 +100,58 @@ void write_text(const std::string& path, const std::string& text) {
   out << text;
 }
 
-CommandResult run_fsg(const std::string& args, const std::string& stdin_text) { return run_fsg_as("", args, stdin_text); }
-
-CommandResult run_fsg_as(const std::string& prefix, const std::string& args, const std::string& stdin_text) {
-  return run_shell(prefix + "\"$FSG\" " + args, stdin_text);
+CommandResult run_fsg(const std::string& args, const std::string& stdin_text, int timeout_seconds) {
+  return run_fsg_as("", args, stdin_text, timeout_seconds);
 }
 
-CommandResult run_shell(const std::string& command, const std::string& stdin_text) {
+CommandResult run_fsg_as(const std::string& prefix, const std::string& args, const std::string& stdin_text,
+                         int timeout_seconds) {
+  return run_shell(prefix + "\"$FSG\" " + args, stdin_text, timeout_seconds);
+}
+
+CommandResult run_shell(const std::string& command, const std::string& stdin_text, int timeout_seconds) {
   TempDir tmp;
   const std::string in = tmp.path("stdin"), out = tmp.path("stdout"), err = tmp.path("stderr");
+  const std::string script = tmp.path("command.sh");
   write_text(in, stdin_text);
+  write_text(script, command + "\n");
   // The temporary folder must be usable by a command that dropped privileges.
   std::filesystem::permissions(tmp.dir(), std::filesystem::perms::all);
   std::filesystem::permissions(in, std::filesystem::perms::all);
-  const std::string cmd = std::string("FSG='") + FSG_BINARY + "'; export FSG; (" + command + ") <'" + in + "' >'" +
-                          out + "' 2>'" + err + "'";
+  std::filesystem::permissions(script, std::filesystem::perms::all);
+  // timeout(1) runs the script in a process group of its own and signals the
+  // whole group, so an fsg the script started dies with it.
+  const std::string cmd = std::string("FSG='") + FSG_BINARY + "'; export FSG; timeout -k 5 " +
+                          std::to_string(timeout_seconds) + " sh '" + script + "' <'" + in + "' >'" + out + "' 2>'" +
+                          err + "'";
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = read_text(out);
   r.err = read_text(err);
+  if (r.exit_code == kTimedOutExit || r.exit_code == 128 + 9) {
+    r.exit_code = kTimedOutExit;
+    r.err += "[killed: still running after " + std::to_string(timeout_seconds) + " s]";
+    ADD_FAILURE() << "command still running after " << timeout_seconds << " s, killed: " << command;
+  }
   return r;
+}
+
+int wait_for_child(int pid, int timeout_seconds, const std::string& what) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_seconds);
+  int status = 0;
+  while (true) {
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) return status;
+    if (done < 0 && errno != EINTR) return -1;
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      ADD_FAILURE() << what << ": still running after " << timeout_seconds << " s, killed";
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
 
 }  // namespace fsg::test

@@ -39,13 +39,28 @@ struct CommandResult {
   std::string out;  // stdout
   std::string err;  // stderr
 };
+// Every child process a test starts has a time limit: a command that hangs
+// (a server that never exits, a lock never released) fails its test instead
+// of stalling the suite. Seconds; the commands' own tests take well under one.
+constexpr int kChildTimeoutSeconds = 120;
+// The exit code of a command that ran out of its time (that of timeout(1));
+// its stderr then ends with "[killed: still running after N s]".
+constexpr int kTimedOutExit = 124;
+
 // Runs the built `fsg` with the given shell-quoted argument string.
-CommandResult run_fsg(const std::string& args, const std::string& stdin_text = "");
+CommandResult run_fsg(const std::string& args, const std::string& stdin_text = "",
+                      int timeout_seconds = kChildTimeoutSeconds);
 // Runs a shell command line, with the built fsg in $FSG: `FOO=1 "$FSG" query ...`.
-CommandResult run_shell(const std::string& command, const std::string& stdin_text = "");
+// The whole process group is killed after `timeout_seconds`.
+CommandResult run_shell(const std::string& command, const std::string& stdin_text = "",
+                        int timeout_seconds = kChildTimeoutSeconds);
 // Runs `prefix "$FSG" args` through sh (prefix: e.g. "ulimit -f 64;" or a
 // command that drops privileges, ending with a space).
-CommandResult run_fsg_as(const std::string& prefix, const std::string& args, const std::string& stdin_text = "");
+CommandResult run_fsg_as(const std::string& prefix, const std::string& args, const std::string& stdin_text = "",
+                         int timeout_seconds = kChildTimeoutSeconds);
+// Waits for a forked child; past `timeout_seconds` kills it (SIGKILL), fails
+// the test naming `what`, and returns -1. Else its waitpid status.
+int wait_for_child(int pid, int timeout_seconds, const std::string& what);
 // `fsg ARGS`'s standard output; a nonzero exit fails the test (naming the
 // command and its stderr) and returns "".
 std::string fsg_out(const std::string& args);

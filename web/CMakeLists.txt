@@ -10,6 +10,7 @@ pkg_check_modules(FSG_HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib>=0.11)
 add_library(fsg_web STATIC
   server.cpp
   readers.cpp
+  query_slots.cpp
   static_files.cpp
   api_error.cpp
   json_model.cpp

@@ -23,7 +23,8 @@ nlohmann::json api_points(Reader& reader, const std::string& scene_id, const Par
 nlohmann::json api_node(Reader& reader, const std::string& node_id);
 // GET /api/query?q=FSGQL[&scene=S][&limit=N]: the query library's rows
 // (fsg query --json). A query it refuses is a 400 with line, column and caret.
-nlohmann::json api_query(Reader& reader, const Params& params);
+// `limits`: the ceilings the server gives each query (its memory share).
+nlohmann::json api_query(Reader& reader, const Params& params, const ql::QueryLimits& limits = {});
 
 // Scene ref (name or id) -> the scene, or 404 naming the scenes there are.
 Scene find_scene_or_404(const Store& store, const std::string& name_or_id);

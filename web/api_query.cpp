@@ -25,7 +25,7 @@ nlohmann::json error_position(const std::string& error) {
 
 }  // namespace
 
-nlohmann::json api_query(Reader& reader, const Params& params) {
+nlohmann::json api_query(Reader& reader, const Params& params, const ql::QueryLimits& limits) {
   const auto q = params.find("q");
   if (q == params.end() || q->second.find_first_not_of(" \t\r\n") == std::string::npos)
     throw ApiError(400, "missing query: pass the FSGQL statement as parameter q");
@@ -33,6 +33,7 @@ nlohmann::json api_query(Reader& reader, const Params& params) {
     throw ApiError(400, "query is " + std::to_string(q->second.size()) + " bytes; the viewer runs at most " +
                             std::to_string(kMaxQueryLength));
   ql::QueryOptions options;
+  options.limits = limits;
   if (auto s = params.find("scene"); s != params.end() && !s->second.empty()) options.scene = s->second;
   if (params.count("limit")) options.limit = count_param(params, "limit", 0, 1'000'000);  // absent: every row
   const ql::Result r = reader.queries.execute(q->second, options);

@@ -2,6 +2,7 @@
 #include "web/server.h"
 
 #include "web/api.h"
+#include "web/query_slots.h"
 #include "web/static_files.h"
 
 #include <httplib.h>
@@ -9,6 +10,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -17,10 +20,26 @@
 namespace fsg::web {
 namespace {
 
-// The host name of a Host header ("127.0.0.1:8765", "[::1]:8765", "localhost").
-std::string host_name(const std::string& header) {
-  if (!header.empty() && header[0] == '[') return header.substr(0, header.find(']') + 1);
-  return header.substr(0, header.find(':'));
+// 127.a.b.c with four decimal octets of at most three digits, each <= 255.
+bool is_loopback_ipv4(const std::string& host) {
+  if (host.rfind("127.", 0) != 0) return false;
+  int octets = 0;
+  std::size_t i = 0;
+  while (i <= host.size()) {
+    const std::size_t end = std::min(host.find('.', i), host.size());
+    const std::string part = host.substr(i, end - i);
+    if (part.empty() || part.size() > 3 || part.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoi(part) > 255)
+      return false;
+    ++octets;
+    i = end + 1;
+  }
+  return octets == 4;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
 }
 
 Params params_of(const httplib::Request& req) {
@@ -58,7 +77,46 @@ const char* kEndpoints =
 }  // namespace
 
 bool is_loopback_host(const std::string& host) {
-  return host == "localhost" || host == "::1" || host == "[::1]" || host.rfind("127.", 0) == 0;
+  const std::string h = lower(host);
+  return h == "localhost" || h == "::1" || h == "[::1]" || is_loopback_ipv4(h);
+}
+
+bool host_header_allowed(const std::string& header, const std::string& bind_host, int port) {
+  // Split NAME[:PORT]; a bracketed IPv6 literal keeps its brackets.
+  std::string name, port_text;
+  bool has_port = false;
+  if (!header.empty() && header[0] == '[') {
+    const std::size_t close = header.find(']');
+    if (close == std::string::npos) return false;
+    name = header.substr(0, close + 1);
+    const std::string rest = header.substr(close + 1);
+    if (!rest.empty()) {
+      if (rest[0] != ':') return false;
+      has_port = true;
+      port_text = rest.substr(1);
+    }
+  } else {
+    const std::size_t colon = header.find(':');
+    name = header.substr(0, colon);
+    if (colon != std::string::npos) {
+      has_port = true;
+      port_text = header.substr(colon + 1);
+    }
+  }
+  // The port must be this server's: a browser leaves it out only for port 80.
+  if (has_port) {
+    if (port_text.empty() || port_text.size() > 5 || port_text.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoi(port_text) != port)
+      return false;
+  } else if (port != 80) {
+    return false;
+  }
+  name = lower(name);
+  if (name == "localhost" || name == "[::1]" || is_loopback_ipv4(name)) return true;
+  // What --host names, as a browser writes it (IPv6 literals in brackets).
+  const std::string bound = lower(bind_host);
+  const std::string bracketed = bound.find(':') != std::string::npos && bound[0] != '[' ? "[" + bound + "]" : bound;
+  return !bound.empty() && name == bracketed;
 }
 
 std::string default_assets_dir() {
@@ -73,6 +131,7 @@ struct ViewerServer::Impl {
   ViewerOptions options;
   ReaderPool readers;
   StaticFiles files;
+  QuerySlots queries;
   nlohmann::json default_scene = nullptr;
   httplib::Server http;
   int port{0};
@@ -80,7 +139,8 @@ struct ViewerServer::Impl {
   explicit Impl(ViewerOptions o)
       : options(std::move(o)),
         readers(options.db_path),
-        files(options.assets_dir.empty() ? default_assets_dir() : options.assets_dir) {
+        files(options.assets_dir.empty() ? default_assets_dir() : options.assets_dir),
+        queries(options.query_slots, options.query_memory_mb) {
     if (options.scene) default_scene = find_scene_or_404(readers.acquire()->store, *options.scene).id;
     routes();
   }
@@ -108,6 +168,9 @@ struct ViewerServer::Impl {
     http.new_task_queue = [n = options.threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
     // Idle keep-alive connections hold a thread; browsers open several.
     http.set_keep_alive_timeout(1);
+    // A client that stops mid-request (half-sent headers) holds its thread
+    // only this long, so a few of them cannot stall everyone else for seconds.
+    http.set_read_timeout(std::chrono::milliseconds(options.read_timeout_ms));
     http.set_payload_max_length(64 * 1024);
     http.set_default_headers({{"X-Content-Type-Options", "nosniff"}});
     // SO_REUSEADDR only: httplib's default SO_REUSEPORT would let a second
@@ -126,9 +189,10 @@ struct ViewerServer::Impl {
       // non-const one, handed to this hook as const.
       const_cast<httplib::Request&>(req).headers.erase("Accept-Encoding");
       if (!is_loopback_host(options.host)) return httplib::Server::HandlerResponse::Unhandled;
-      const std::string host = host_name(req.get_header_value("Host"));
-      if (is_loopback_host(host) || host == options.host) return httplib::Server::HandlerResponse::Unhandled;
-      send_error(res, 403, "this viewer serves loopback only; Host '" + host + "' is refused");
+      const std::string host = req.get_header_value("Host");
+      if (host_header_allowed(host, options.host, port)) return httplib::Server::HandlerResponse::Unhandled;
+      send_error(res, 403, "this viewer serves loopback only; Host '" + host + "' is refused (use http://127.0.0.1:" +
+                               std::to_string(port) + "/ or http://localhost:" + std::to_string(port) + "/)");
       return httplib::Server::HandlerResponse::Handled;
     });
 
@@ -149,7 +213,15 @@ struct ViewerServer::Impl {
     }));
     http.Get(R"(/api/nodes/([^/]*))",
              api([](Reader& r, const httplib::Request& q) { return api_node(r, q.matches[1].str()); }));
-    http.Get("/api/query", api([](Reader& r, const httplib::Request& q) { return api_query(r, params_of(q)); }));
+    http.Get("/api/query", api([this](Reader& r, const httplib::Request& q) {
+      const QuerySlots::Slot slot = queries.acquire(std::chrono::milliseconds(options.query_wait_ms));
+      if (!slot)
+        throw ApiError(503, "the viewer is busy: " + std::to_string(options.query_slots) +
+                                " queries are running; try again");
+      ql::QueryLimits limits;
+      limits.memory_mb = queries.memory_mb_per_query();
+      return api_query(r, params_of(q), limits);
+    }));
     http.Get(R"(/api/.*)", [](const httplib::Request& req, httplib::Response& res) {
       send_error(res, 404, "no endpoint GET " + req.path + "; endpoints: " + kEndpoints);
     });

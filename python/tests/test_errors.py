@@ -90,6 +90,21 @@ def test_unusable_database_has_the_cli_message(tmp_path, kitchen_graph_db, make,
     assert expected.startswith(str(info.value)) and info.value.kind == kind
 
 
+def test_read_only_file_system_is_kind_read_only(tmp_path):
+    """Creating a database on a read-only file system: kind read_only, saying so (issue 20)."""
+    import os
+    import subprocess
+    if subprocess.run(["unshare", "-rm", "true"], capture_output=True, timeout=30).returncode != 0:
+        pytest.skip("no unshare -rm (mount namespaces) here")
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    child = ("import fsg\ntry:\n    fsg.open(%r, readonly=False, create=True)\nexcept fsg.DatabaseError as e:\n"
+             "    print(e.kind, e)\n" % str(ro / "new.fsg"))
+    r = subprocess.run(["unshare", "-rm", "sh", "-c", f"mount -t tmpfs -o ro none '{ro}' && exec '{sys.executable}' -c \"$0\"",
+                        child], capture_output=True, text=True, timeout=60, env=os.environ)
+    assert r.stdout == f"read_only cannot create database '{ro / 'new.fsg'}': its folder '{ro}' is on a read-only file system\n", r.stderr
+
+
 def test_missing_node_and_scene(kitchen_graph_db):
     with fsg.open(str(kitchen_graph_db)) as db:
         with pytest.raises(fsg.DatabaseError) as info:

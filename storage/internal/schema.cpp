@@ -158,6 +158,12 @@ int latest_version() { return migrations().back().version; }
 void migrate(sql::Database& db, int from, int to) {
   if (from >= to) return;
   sql::Transaction tx(db);
+  migrate_in_transaction(db, from, to);
+  tx.commit();
+}
+
+void migrate_in_transaction(sql::Database& db, int from, int to) {
+  if (from >= to) return;
   if (from == 0) db.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
   for (const Migration& m : migrations()) {
     if (m.version <= from || m.version > to) continue;
@@ -169,7 +175,6 @@ void migrate(sql::Database& db, int from, int to) {
     }
     db.exec("PRAGMA user_version = " + std::to_string(m.version));
   }
-  tx.commit();
 }
 
 }  // namespace fsg::schema

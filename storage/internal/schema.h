@@ -14,5 +14,8 @@ int latest_version();
 // Applies migrations (from, to] inside one transaction. Tests use a smaller
 // `to` to build an old-version database.
 void migrate(sql::Database& db, int from, int to);
+// The same inside the caller's write transaction (BEGIN IMMEDIATE), which
+// has read the version it migrates from under that lock.
+void migrate_in_transaction(sql::Database& db, int from, int to);
 
 }  // namespace fsg::schema

@@ -43,7 +43,10 @@ std::string file_uri(const std::string& path, const char* query) {
 
 Database::Database(const std::string& path, Mode mode) : path_(path) {
   int flags = SQLITE_OPEN_NOMUTEX;
-  std::string name = path;
+  // A plain path, never a URI: this SQLite may be built to read "file:..." as
+  // one (SQLITE_USE_URI) even without SQLITE_OPEN_URI, so such a relative name
+  // gets a "./" that keeps it a file name. (Store::open refuses "" and ":memory:".)
+  std::string name = path.rfind("file:", 0) == 0 ? "./" + path : path;
   switch (mode) {
     case Mode::ReadOnly: flags |= SQLITE_OPEN_READONLY; break;
     case Mode::ReadWrite: flags |= SQLITE_OPEN_READWRITE; break;

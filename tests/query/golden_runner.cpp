@@ -176,7 +176,7 @@ TEST(GoldenFormat, EveryCaseNeedsAReasonAndUpdateModeFails) {
             "@db kitchen\n> cabinet\nA\n\n> kettle\n# the only node labelled kettle\nB\n");
   // Update mode: the same runner on a real file fails (run in a child, so this test's own result stands).
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  const std::string cmd = "cd '" + tmp.dir().string() + "' && FSG_GOLDEN_UPDATE=1 '" + self +
+  const std::string cmd = "cd '" + tmp.dir().string() + "' && FSG_GOLDEN_UPDATE=1 timeout -k 5 120 '" + self +
                           "' --gtest_filter='Query/Golden.Matches/kitchen_terms' > out.txt 2>&1";
   const int rc = std::system(cmd.c_str());
   EXPECT_NE(rc, 0) << "update mode passed";

@@ -292,11 +292,48 @@ TEST_F(WebEndpoints, UnknownPathsMethodsAndHostsAreRefused) {
   }
   EXPECT_EQ(viewer_->send("POST", "/api/query", std::string(100 * 1024, 'x')).status, 413);  // bodies are capped
   // DNS rebinding: a loopback server answers loopback names only.
+  const std::string port = std::to_string(viewer_->port());
   const Reply evil = viewer_->get("/api/scenes", "attacker.example:8765");
   EXPECT_EQ(evil.status, 403);
-  EXPECT_NE(evil.body.find("Host 'attacker.example' is refused"), std::string::npos);
-  EXPECT_EQ(viewer_->get("/api/version", "localhost:" + std::to_string(viewer_->port())).status, 200);
-  EXPECT_EQ(viewer_->get("/api/version", "[::1]:" + std::to_string(viewer_->port())).status, 200);
+  EXPECT_NE(evil.body.find("Host 'attacker.example:8765' is refused"), std::string::npos) << evil.body;
+  // Names that start like a loopback address but resolve anywhere (issue 20).
+  for (const std::string& bad : {"127.evil.example:" + port, "127.0.0.1.rebind.example:" + port,
+                                 "127.0.0.1:" + port + "0", "localhost.evil.example:" + port}) {
+    const Reply r = viewer_->get("/api/scenes", bad);
+    EXPECT_EQ(r.status, 403) << bad;
+    EXPECT_EQ(r.body.find("\"scenes\""), std::string::npos) << bad;
+  }
+  EXPECT_EQ(viewer_->get("/api/version", "localhost:" + port).status, 200);
+  EXPECT_EQ(viewer_->get("/api/version", "[::1]:" + port).status, 200);
+  EXPECT_EQ(viewer_->get("/api/version", "127.0.0.1:" + port).status, 200);
+}
+
+// The Host rule itself, without a server: exact loopback literals with this port.
+TEST(HostHeader, OnlyExactLoopbackLiteralsWithThePortPass) {
+  const std::string bind = "127.0.0.1";
+  for (const char* good : {"127.0.0.1:18800", "127.1.2.3:18800", "127.255.255.255:18800", "localhost:18800",
+                           "LocalHost:18800", "[::1]:18800"})
+    EXPECT_TRUE(web::host_header_allowed(good, bind, 18800)) << good;
+  for (const char* bad :
+       {"127.evil.example:18800", "127.0.0.1.rebind.example:18800", "127.0.0.1.rebind.example", "127.0.0.1:8080",
+        "127.0.0.1", "localhost", "127.0.0:18800", "127.0.0.256:18800", "127.0.0.1.:18800", "127..0.1:18800",
+        "127.0.0.0001:18800", "[::1]x:18800", "[::1:18800", "::1:18800", "localhost.:18800", "localhostx:18800",
+        "attacker.example:18800", "", ":18800", "127.0.0.1:", "127.0.0.1:+18800", "127.0.0.1:18800:1",
+        "[::ffff:127.0.0.1]:18800", "0x7f.0.0.1:18800", "2130706433:18800"})
+    EXPECT_FALSE(web::host_header_allowed(bad, bind, 18800)) << bad;
+  // Port 80: browsers send no port.
+  EXPECT_TRUE(web::host_header_allowed("localhost", bind, 80));
+  EXPECT_TRUE(web::host_header_allowed("127.0.0.1:80", bind, 80));
+  // What --host names passes too (an IPv6 literal in brackets, as a browser writes it).
+  EXPECT_TRUE(web::host_header_allowed("127.0.0.2:18800", "127.0.0.2", 18800));
+  EXPECT_TRUE(web::host_header_allowed("[::1]:18800", "::1", 18800));
+  EXPECT_TRUE(web::host_header_allowed("myhost.lan:18800", "myhost.lan", 18800));
+  EXPECT_FALSE(web::host_header_allowed("myhost.lan.evil:18800", "myhost.lan", 18800));
+  // The --host rule: exact literals only.
+  EXPECT_TRUE(web::is_loopback_host("127.0.0.1"));
+  EXPECT_TRUE(web::is_loopback_host("::1"));
+  EXPECT_FALSE(web::is_loopback_host("127.evil.example"));
+  EXPECT_FALSE(web::is_loopback_host("127.0.0.1.rebind.example"));
 }
 
 TEST_F(WebEndpoints, ServesThePageAndThreeJsFromTheInstalledFiles) {

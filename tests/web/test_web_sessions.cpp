@@ -5,6 +5,7 @@
 
 #include "fsg/query.h"
 #include "storage/store.h"
+#include "web/readers.h"
 
 #include <gtest/gtest.h>
 #include <httplib.h>
@@ -81,6 +82,32 @@ TEST(WebSessions, TheDatabaseFileIsUnchangedAfterASessionOfRequests) {
   EXPECT_TRUE(!fs::exists(db + "-wal") || fs::file_size(db + "-wal") == 0);
 }
 
+// The read-only rule itself (issue 20, item 27): the handles the server reads
+// through cannot write, so a viewer opened read-write fails here by name
+// rather than only in tests that compare bytes afterwards.
+TEST(WebSessions, TheViewersReadersCannotWrite) {
+  TempDir tmp;
+  const std::string db = tmp.path("kitchen.fsg");
+  fs::copy_file(example_db(), db);
+  const std::string before = read_text(db);
+  {
+    web::ReaderPool pool(db);
+    const auto lease = pool.acquire();
+    Scene intruder;
+    intruder.name = "written-by-the-viewer";
+    try {
+      lease->store.add_scene(intruder);
+      ADD_FAILURE() << "the viewer's store handle wrote a scene";
+    } catch (const StoreError& e) {
+      EXPECT_EQ(e.kind(), StoreError::Kind::ReadOnly) << e.what();
+    }
+  }
+  EXPECT_TRUE(read_text(db) == before);
+  OpenOptions ro;
+  ro.mode = OpenOptions::Mode::ReadOnly;
+  EXPECT_FALSE(Store::open(db, ro).find_scene("written-by-the-viewer"));
+}
+
 TEST(WebSessions, AnOlderSchemaIsRefusedNotMigrated) {
   TempDir tmp;
   const std::string db = tmp.path("old.fsg");
@@ -97,7 +124,8 @@ TEST(WebSessions, AnOlderSchemaIsRefusedNotMigrated) {
         << m;
   }
   EXPECT_TRUE(read_text(db) == before);
-  const CommandResult cli = run_fsg("view '" + db + "' --port 0");
+  // A viewer that migrated would start serving: 30 s bounds it.
+  const CommandResult cli = run_fsg("view '" + db + "' --port 0", "", 30);
   EXPECT_EQ(cli.exit_code, 1);
   EXPECT_NE(cli.err.find("migrate it first"), std::string::npos) << cli.err;
 }
@@ -246,13 +274,24 @@ struct ViewProcess {
     if (at != std::string::npos) url = text.substr(at, text.find_first_of(" \n", at) - at);
   }
   int port() const { return std::stoi(url.substr(url.rfind(':') + 1)); }
+  // SIGTERM, then at most 20 s for it to exit (else SIGKILL and a failure).
   int stop() {
+    if (pid <= 0) return -1;
     kill(pid, SIGTERM);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    const int status = wait_for_child(pid, 20, "fsg view after SIGTERM");
+    pid = -1;
     close(out);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return status >= 0 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
+  // A test that failed before stop() leaves no server behind.
+  ~ViewProcess() {
+    if (pid <= 0) return;
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+    close(out);
+  }
+  ViewProcess(const ViewProcess&) = delete;
+  ViewProcess& operator=(const ViewProcess&) = delete;
 };
 
 TEST(WebSessions, ViewCommandPrintsItsUrlAndStopsOnSigterm) {
@@ -270,19 +309,20 @@ TEST(WebSessions, ViewCommandPrintsItsUrlAndStopsOnSigterm) {
 }
 
 TEST(WebSessions, ViewCommandRefusesBadArguments) {
-  const CommandResult missing = run_fsg("view /nonexistent/k.fsg --port 0");
+  // Each would serve forever if it did not refuse: 30 s bounds them.
+  const CommandResult missing = run_fsg("view /nonexistent/k.fsg --port 0", "", 30);
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.err.find("fsg view: "), std::string::npos);
   EXPECT_NE(missing.err.find("/nonexistent/k.fsg"), std::string::npos) << missing.err;
-  const CommandResult port = run_fsg("view '" + example_db() + "' --port 70000");
+  const CommandResult port = run_fsg("view '" + example_db() + "' --port 70000", "", 30);
   EXPECT_EQ(port.exit_code, 2);
   EXPECT_NE(port.err.find("--port must be from 0 to 65535"), std::string::npos) << port.err;
-  const CommandResult poll = run_fsg("view '" + example_db() + "' --poll-ms 5");
+  const CommandResult poll = run_fsg("view '" + example_db() + "' --poll-ms 5", "", 30);
   EXPECT_EQ(poll.exit_code, 2);
-  const CommandResult scene = run_fsg("view '" + example_db() + "' --port 0 --scene attic");
+  const CommandResult scene = run_fsg("view '" + example_db() + "' --port 0 --scene attic", "", 30);
   EXPECT_EQ(scene.exit_code, 1);
   EXPECT_NE(scene.err.find("no scene 'attic'"), std::string::npos) << scene.err;
-  const CommandResult host = run_fsg("view '" + example_db() + "' --port 0 --host 203.0.113.9");
+  const CommandResult host = run_fsg("view '" + example_db() + "' --port 0 --host 203.0.113.9", "", 30);
   EXPECT_EQ(host.exit_code, 1);
   EXPECT_NE(host.err.find("cannot listen on 203.0.113.9 "), std::string::npos) << host.err;
   EXPECT_NE(host.err.find("warning: --host 203.0.113.9 is not loopback"), std::string::npos) << host.err;
@@ -291,7 +331,7 @@ TEST(WebSessions, ViewCommandRefusesBadArguments) {
 TEST(WebSessions, TheInstalledLayoutServesThePage) {
   TempDir tmp;
   const std::string prefix = tmp.path("prefix");
-  const std::string cmd = std::string("'") + FSG_CMAKE_COMMAND + "' --install '" + FSG_BUILD_DIR +
+  const std::string cmd = std::string("timeout -k 5 120 '") + FSG_CMAKE_COMMAND + "' --install '" + FSG_BUILD_DIR +
                           "' --component viewer --prefix '" + prefix + "' >'" + tmp.path("install.log") + "' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(tmp.path("install.log"));
   const std::string web = prefix + "/share/fsg/web";

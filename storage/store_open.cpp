@@ -7,9 +7,11 @@
 
 #include <array>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 namespace fsg {
 namespace {
@@ -23,7 +25,7 @@ std::uint32_t be32(const unsigned char* p) {
 
 // Reads the 100-byte SQLite header. SQLite itself would accept a truncated
 // file and fail later, mid-query; we refuse it up front with a clear message.
-void check_file_header(const std::string& path, bool read_only) {
+void check_file_header_once(const std::string& path, bool read_only) {
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
   if (ec) throw StoreError(K::Io, "cannot read '" + path + "': " + ec.message());
@@ -51,6 +53,24 @@ void check_file_header(const std::string& path, bool read_only) {
                                      std::to_string(pages) + " pages of " + std::to_string(page_size) +
                                      " bytes (" + std::to_string(page_size * pages) + " bytes) but the file has " +
                                      std::to_string(size) + " bytes");
+}
+
+// The header is read without SQLite's locks: another process checkpointing
+// its write-ahead log into the file (a writer closing) writes page 1, with the
+// new page count, before the pages after it, so for a moment the file looks
+// truncated. With a -wal beside it, look again for up to half a second before
+// calling it truncated.
+void check_file_header(const std::string& path, bool read_only) {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      check_file_header_once(path, read_only);
+      return;
+    } catch (const StoreError& e) {
+      std::error_code ec;
+      if (e.kind() != K::Corrupt || attempt >= 20 || !fs::exists(path + "-wal", ec)) throw;
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    }
+  }
 }
 
 bool has_user_tables(sql::Database& db) {

@@ -11,9 +11,17 @@
 namespace fsg::cli {
 namespace {
 
+// The front-end profile: realistic (the default) or v1 (the model of issue 4).
+std::string profile_of(const Args& a) { return a.value_or("profile", "realistic"); }
+
 sim::DetectorSettings detector_settings(const Args& a) {
   const std::string noise = a.value_or("noise", "default");
   sim::DetectorSettings s;
+  try {
+    s = sim::DetectorSettings::profile(profile_of(a));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("fsg synth: --profile: ") + e.what());
+  }
   if (noise == "clean") s = sim::DetectorSettings::clean();
   else if (noise != "default") throw UsageError("fsg synth: --noise must be default or clean, not '" + noise + "'");
   if (auto set = a.value("set")) {
@@ -67,17 +75,19 @@ int run_project(const Args& a) {
 
 Command synth_command() {
   CommandSpec spec{"synth",
-                   "OUT [--scene KIND] [--seed N] [--frames F] [--width W --height H] [--noise clean] [--set K=V,...]\n"
+                   "OUT [--scene KIND | --from-graph FILE] [--seed N] [--frames F] [--width W --height H] [--profile P] [--noise clean] [--set K=V,...]\n"
                    "       fsg synth project SEQ --annotations BOXES.json --out OUT [--overlay PNG --overlay-frame ID]",
                    "Render a procedural indoor scene (kitchen, bedroom, tabletop) into an fsg-sequence\n"
                    "folder with simulated detections and the ground-truth graph gt.json; or, with\n"
                    "`project`, make detections for a real 7-Scenes sequence from 3D box annotations.\n"
                    "Noise model knobs: docs/simulator.md.",
                    {{"scene", "KIND", "kitchen (default), bedroom or tabletop"},
+                    {"from-graph", "FILE", "render a real layout: a SceneFun3D scene or fsg-graph file (docs/simulator.md)"},
                     {"seed", "N", "random seed (same seed: byte-identical output); default 1"},
                     {"frames", "F", "number of frames; default 30"},
                     {"width", "W", "image width; default 320"},
                     {"height", "H", "image height; default 240"},
+                    {"profile", "P", "front-end model: realistic (default) or v1 (issue 4's)"},
                     {"noise", "MODE", "default or clean (perfect detections and depth)"},
                     {"set", "K=V,...", "override noise-model knobs"},
                     {"threads", "T", "rendering threads; default 1"},
@@ -99,16 +109,19 @@ Command synth_command() {
             o.height = static_cast<int>(bounded(a, "height", 240, 16, 8192));
             o.threads = static_cast<int>(bounded(a, "threads", 1, 1, 64));
             o.detector = detector_settings(a);
+            o.profile = a.value_or("noise", "default") == "clean" ? "clean" : profile_of(a);
             o.depth.enabled = a.value_or("noise", "default") != "clean";
             o.overlay_frame = a.value_or("overlay-frame", "");
             o.overlay_path = a.value_or("overlay", "");
             if (o.overlay_path.empty() != o.overlay_frame.empty())
               throw UsageError("fsg synth: --overlay PNG and --overlay-frame ID go together");
+            o.from_graph = a.value_or("from-graph", "");
+            if (!o.from_graph.empty() && a.value("scene")) throw UsageError("fsg synth: --scene and --from-graph exclude each other");
             bool known = false;
             for (const auto& k : {"kitchen", "bedroom", "tabletop"}) known |= o.kind == k;
             if (!known) throw UsageError("fsg synth: unknown --scene '" + o.kind + "' (expected kitchen, bedroom or tabletop)");
             const auto r = sim::synthesize(a.positional(0), o);
-            std::cout << "synthesized " << o.kind << " seed " << o.seed << ": " << r.frames << " frames, " << r.instances
+            std::cout << "synthesized " << (o.from_graph.empty() ? o.kind : o.from_graph) << " seed " << o.seed << ": " << r.frames << " frames, " << r.instances
                       << " ground-truth nodes, " << r.detections << " detections -> " << a.positional(0) << "\n";
             return kExitOk;
           }};

@@ -3,6 +3,8 @@ fsg_test(test_sim
   sim/test_raycast.cpp
   sim/test_scenes.cpp
   sim/test_detector_sim.cpp
+  sim/test_front_end_modes.cpp
+  sim/test_scene_from_graph.cpp
   sim/test_synth_cli.cpp
   sim/test_project.cpp
   sim/test_evaluation.cpp)

@@ -132,6 +132,16 @@ void print_misses(const Sequence& s, const SceneGraph& predicted, const eval::Ev
   }
 }
 
+// The paper's overall triplet recall on FunGraph3D for the variants it reports
+// (../shared/docs/method.md), printed beside the measured one.
+std::string paper_triplets(const std::string& variant) {
+  if (variant == "full") return "55.6";
+  if (variant == "2D-Hierarchy") return "49.2";
+  if (variant == "No-GO-Count") return "47.1";
+  if (variant == "Assoc-OpenFG") return "40.9";
+  return "";
+}
+
 std::string pct(const eval::Recall& r) {
   char b[16];
   if (r.total == 0) return "-";
@@ -144,21 +154,26 @@ std::string pct(const eval::Recall& r) {
 int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
     std::fprintf(stderr,
-                 "usage: bench_quality SUITE_DIR [--config FILE] [--misses] [--variant NAME]...\n"
-                 "(make SUITE_DIR with scripts/make-bench-suite.sh)\n");
+                 "usage: bench_quality SUITE_DIR... [--config FILE] [--misses] [--variant NAME]...\n"
+                 "(make SUITE_DIR with scripts/make-bench-suite.sh [--profile realistic])\n");
     return 2;
   }
   bool misses = false;
   std::string config_file;
-  std::vector<std::string> only;
-  for (int i = 2; i < argc; ++i) {
+  std::vector<std::string> only, suites;
+  for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--misses") == 0) misses = true;
     else if (std::strcmp(argv[i], "--variant") == 0 && i + 1 < argc) only.push_back(argv[++i]);
     else if (std::strcmp(argv[i], "--config") == 0 && i + 1 < argc) config_file = argv[++i];
+    else if (argv[i][0] != '-') suites.push_back(argv[i]);
     else {
       std::fprintf(stderr, "bench_quality: unknown argument '%s'\n", argv[i]);
       return 2;
     }
+  }
+  if (suites.empty()) {
+    std::fprintf(stderr, "bench_quality: no SUITE_DIR given\n");
+    return 2;
   }
   try {
     EngineConfig base;
@@ -166,24 +181,25 @@ int main(int argc, char** argv) {
       base = read_engine_config(config_file);
       std::printf("engine settings under every variant: %s\n", config_file.c_str());
     }
-    const std::vector<Sequence> suite = load_suite(argv[1]);
-    warm_page_cache(suite);
     const fs::path tmp = fs::temp_directory_path() / ("fsg-bench-quality-" + std::to_string(::getpid()));
     fs::create_directories(tmp);
     const LabelSimilarity& labels = LabelSimilarity::shared();
-    std::printf("bench_quality: %zu sequences from %s; labels: %s\n", suite.size(), argv[1], labels.name().c_str());
-    std::printf("\n%-14s | %5s %7s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5s %5s %4s | %s\n", "method", "prec.",
-                "matched", "O", "C", "U", "tabletop", "overall", "hier.", "tabletop", "overall", "false", "w.par",
-                "tent", "ingest frames/s (vs full)");
-    std::printf("---------------+---------------+-------------------------------------------+--------------------------+"
+    for (const std::string& suite_dir : suites) {
+    const std::vector<Sequence> suite = load_suite(suite_dir);
+    warm_page_cache(suite);
+    std::printf("\nbench_quality: %zu sequences from %s; labels: %s\n", suite.size(), suite_dir.c_str(), labels.name().c_str());
+    std::printf("\n%-14s | %5s %7s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5s %5s %4s | %s\n", "method", "prec.",
+                "matched", "O", "C", "U", "tabletop", "overall", "hier.", "tabletop", "overall", "paper", "false",
+                "w.par", "tent", "ingest frames/s (vs full)");
+    std::printf("---------------+---------------+-------------------------------------------+--------------------------------+"
                 "-----------------+--------------------\n");
     double full_fps = 0;
     const auto line = [](const std::string& name, const eval::EvalReport& t, const std::string& speed) {
-      std::printf("%-14s | %5.1f %7s | %6s %6s %6s %8s %7s | %6s %8s %7s | %5zu %4.0f%% %4zu | %s\n", name.c_str(),
+      std::printf("%-14s | %5.1f %7s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5zu %4.0f%% %4zu | %s\n", name.c_str(),
                   t.node_precision(), pct(t.matched_triplets).c_str(), pct(t.objects).c_str(), pct(t.carriers).c_str(),
                   pct(t.units).c_str(), pct(t.tabletop_nodes).c_str(), pct(t.nodes_overall).c_str(),
                   pct(t.hierarchical).c_str(), pct(t.tabletop_triplets).c_str(), pct(t.triplets_overall).c_str(),
-                  t.false_nodes, 100 * t.wrong_parent_rate(), t.tentative_nodes, speed.c_str());
+                  paper_triplets(name).c_str(), t.false_nodes, 100 * t.wrong_parent_rate(), t.tentative_nodes, speed.c_str());
     };
     for (const Variant& v : variants(base)) {
       if (!only.empty() && std::find(only.begin(), only.end(), v.name) == only.end()) continue;
@@ -227,9 +243,11 @@ int main(int argc, char** argv) {
       }
       std::fflush(stdout);
     }
+    }
     fs::remove_all(tmp);
     std::printf("\nprec.: node precision, 1 - false / predicted nodes; matched: %% of GT edges whose matched child hangs\n"
-                "under the matched parent (a duplicate never helps); then the paper's node and triplet recalls.\n"
+                "under the matched parent (a duplicate never helps); then the paper's node and triplet recalls;\n"
+                "paper: the paper's overall triplet recall on FunGraph3D for that variant (real data).\n"
                 "false: predicted nodes matched to no ground-truth node; w.par: matched units under the wrong parent;\n"
                 "tent: tentative nodes, left out of the predictions as queries leave them out (+tentative: kept).\n"
                 "Ingest frames/s: whole `fsg ingest` (PNG decoding, engine, store) at the suite's 320x240.\n");

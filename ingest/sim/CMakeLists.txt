@@ -8,6 +8,7 @@ add_library(fsg_sim STATIC
   scene_bedroom.cpp
   scene_tabletop.cpp
   scenes.cpp
+  scene_from_graph.cpp
   raycast.cpp
   trajectory.cpp
   depth_noise.cpp

@@ -26,6 +26,31 @@ DetectorSettings DetectorSettings::clean() {
   return s;
 }
 
+DetectorSettings DetectorSettings::profile(const std::string& name) {
+  DetectorSettings s;
+  if (name == "v1") return s;
+  if (name != "realistic") throw std::invalid_argument("unknown front-end profile '" + name + "' (expected realistic or v1)");
+  // Defaults and their sources: docs/simulator.md, "The realistic profile".
+  s.bleed_prob = 0.15;
+  s.merge_prob = 0.15;
+  s.label_confusion = 0.05;
+  s.edge_ancestor_mean = 0.7;
+  s.camera_distance = 0.6;
+  s.mask_small_gain = 1.0;
+  s.mask_grazing_gain = 1.0;
+  s.mask_frames = 5;
+  s.partial_occluded = 0.5;
+  s.unit_holes = 0.3;
+  s.label_frames = 6;
+  s.label_hypernym = 0.1;
+  s.label_flicker = 0.1;
+  s.part_object_confusion = 0.1;
+  s.view_degrees = 20;
+  s.fp_persistent = 0.01;
+  s.fp_frames = 8;
+  return s;
+}
+
 std::vector<std::pair<std::string, double*>> DetectorSettings::knobs() {
   return {{"min_pixels", &min_pixels},
           {"miss_base", &miss_base},
@@ -58,7 +83,20 @@ std::vector<std::pair<std::string, double*>> DetectorSettings::knobs() {
           {"edge_false_mean", &edge_false_mean},
           {"edge_sigma", &edge_sigma},
           {"junction_pixels", &junction_pixels},
-          {"junction_flip", &junction_flip}};
+          {"junction_flip", &junction_flip},
+          {"camera_distance", &camera_distance},
+          {"mask_small_gain", &mask_small_gain},
+          {"mask_grazing_gain", &mask_grazing_gain},
+          {"mask_frames", &mask_frames},
+          {"partial_occluded", &partial_occluded},
+          {"unit_holes", &unit_holes},
+          {"label_frames", &label_frames},
+          {"label_hypernym", &label_hypernym},
+          {"label_flicker", &label_flicker},
+          {"part_object_confusion", &part_object_confusion},
+          {"view_degrees", &view_degrees},
+          {"fp_persistent", &fp_persistent},
+          {"fp_frames", &fp_frames}};
 }
 
 void DetectorSettings::set(const std::string& name, double value) {

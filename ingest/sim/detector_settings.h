@@ -1,5 +1,7 @@
 // Every knob of the detector simulator's noise model (docs/simulator.md), each
-// with its default. `clean()` gives perfect detections.
+// with its default. The member defaults are the `v1` profile (the model of
+// issue 4); `profile("realistic")` adds the failure modes of issue 19, each a
+// knob that is 0 (off) in v1. `clean()` gives perfect detections.
 #pragma once
 
 #include <string>
@@ -50,6 +52,36 @@ struct DetectorSettings {
   double edge_sigma{0.1};
   double junction_pixels{6};         // a unit this close to a second carrier ...
   double junction_flip{0.5};         // ... swaps its true and false scores with up to this probability (viewpoint-dependent)
+
+  // --- Failure modes of the realistic profile (all 0: off, the v1 model). ---
+  // Large objects seen piecewise (fsg synth only: real sequences have their own
+  // poses): every keyframe's camera moves towards its look-at target to this
+  // fraction of its distance (0 or 1: unchanged).
+  double camera_distance{0};
+  // Segmenter. Rates below scale with size and viewing angle:
+  //   p x (1 + mask_small_gain exp(-area / small_area)) x (1 + mask_grazing_gain (1 - mean |cos|)).
+  double mask_small_gain{0};
+  double mask_grazing_gain{0};
+  double mask_frames{0};             // > 1: bleed, merge and hole decisions hold for blocks of this many frames
+  double partial_occluded{0};        // a mask split by an occluder keeps only its largest piece
+  double unit_holes{0};              // an object's or carrier's mask leaves out its units' pixels
+  // Open-vocabulary labels: > 1 makes an instance's label (canonical, synonym,
+  // hypernym or confusion) hold for blocks of this many frames.
+  double label_frames{0};
+  double label_hypernym{0};          // a hypernym ("furniture" for a cabinet)
+  double label_flicker{0};           // per frame: another label of the instance's set
+  // View-dependent part <-> object confusion: a part reported as an object, or
+  // an object as a part, constant over bins of this many degrees of viewing direction.
+  double part_object_confusion{0};
+  double view_degrees{0};            // > 0: also the junction flips hold over such view bins
+  // Persistent false positives: per instance and block of fp_frames frames, a
+  // phantom detection (wrong label, a piece of the instance's mask) with this probability.
+  double fp_persistent{0};
+  double fp_frames{1};
+
+  // The named profile: "v1" (the member defaults) or "realistic". Throws
+  // std::invalid_argument naming an unknown profile.
+  static DetectorSettings profile(const std::string& name);
 
   static DetectorSettings clean();
   // Name -> member, for `--set NAME=VALUE` and for echoing the settings.

@@ -41,13 +41,15 @@ int level(Role r) { return static_cast<int>(r); }
 class Simulator {
  public:
   Simulator(const DetectorInput& in, const DetectorSettings& s, std::uint64_t seed)
-      : ids_(*in.instance), depth_(*in.depth), inst_(*in.instances), s_(s), seed_(seed), pose_(in.camera_to_world) {
+      : ids_(*in.instance), depth_(*in.depth), inst_(*in.instances), s_(s), seed_(seed), pose_(in.camera_to_world),
+        k_(in.intrinsics), seq_(in.sequence_seed), frame_(in.frame) {
     W_ = ids_.width;
     H_ = ids_.height;
   }
 
   SimulatedDetections run() {
     collect_pixels();
+    view_geometry();
     SimulatedDetections out;
     const std::size_t n = inst_.size();
     std::vector<char> detected(n, 0);
@@ -65,8 +67,13 @@ class Simulator {
         if (!detected[b] || merged_into[b] >= 0 || swallowed[b] >= 0) continue;
         if (inst_[a].label != inst_[b].label || inst_[a].role != inst_[b].role || inst_[a].parent != inst_[b].parent) continue;
         if (!adjacent(boxes_[a], boxes_[b], static_cast<int>(s_.merge_gap_pixels))) continue;
-        Rng rng(mix64(seed_, 2, a * n + b));
-        if (!rng.chance(s_.merge_prob)) continue;
+        const double p = mask_rate(static_cast<int>(a), s_.merge_prob);
+        if (s_.mask_frames > 1) {
+          if (!block_rng(seq_, 20, a * n + b, frame_, s_.mask_frames).chance(p)) continue;
+        } else {
+          Rng rng(mix64(seed_, 2, a * n + b));
+          if (!rng.chance(p)) continue;
+        }
         const std::size_t keep = pixels_[a].size() >= pixels_[b].size() ? a : b, gone = keep == a ? b : a;
         merged_into[gone] = static_cast<int>(keep);
         swallowed[keep] = static_cast<int>(gone);
@@ -80,8 +87,10 @@ class Simulator {
       out.detections.push_back(std::move(d));
       out.source.push_back(static_cast<int>(i));
       out.merged_with.push_back(swallowed[i]);
+      out.phantom_of.push_back(-1);
     }
     false_positives(out);
+    persistent_false_positives(out);
     for (std::size_t k = 0; k < out.detections.size(); ++k) out.detections[k].id = "d" + std::to_string(k);
     edge_scores(out);
     return out;
@@ -106,6 +115,102 @@ class Simulator {
           g = inst_[static_cast<std::size_t>(g)].kind == EdgeKind::Part ? inst_[static_cast<std::size_t>(g)].parent : -1;
         }
       }
+  }
+
+  // Per instance: the mean |cos| between the viewing ray and the surface
+  // (normals from the depth of neighbouring pixels of the same leaf) and the
+  // azimuth (degrees) of the direction from the camera to the centroid of its
+  // visible points. Only when a mode needs them (v1 output does not change).
+  void view_geometry() {
+    const std::size_t n = inst_.size();
+    cos_.assign(n, 1.0);
+    azimuth_.assign(n, 0.0);
+    const Eigen::Vector3d fwd = pose_.block<3, 1>(0, 2);
+    const double yaw = std::atan2(fwd.y(), fwd.x()) * 180.0 / M_PI;
+    std::fill(azimuth_.begin(), azimuth_.end(), yaw);
+    const bool need_angle = s_.mask_grazing_gain > 0, need_view = s_.view_degrees > 0 || s_.part_object_confusion > 0;
+    if (!k_ || (!need_angle && !need_view)) return;
+    auto point = [&](int x, int y) {
+      const double z = depth_.at(x, y);
+      return Eigen::Vector3d((x - k_->cx) / k_->fx * z, (y - k_->cy) / k_->fy * z, z);
+    };
+    std::vector<double> cos_sum(n, 0), cos_n(n, 0);
+    std::vector<Eigen::Vector3d> sum(n, Eigen::Vector3d::Zero());
+    std::vector<double> count(n, 0);
+    for (int y = 0; y < H_; ++y)
+      for (int x = 0; x < W_; ++x) {
+        const int leaf = ids_.at(x, y);
+        if (leaf < 0 || static_cast<std::size_t>(leaf) >= n || depth_.at(x, y) <= 0) continue;
+        const Eigen::Vector3d p = point(x, y);
+        double c = -1;
+        if (x + 1 < W_ && y + 1 < H_ && ids_.at(x + 1, y) == leaf && ids_.at(x, y + 1) == leaf && depth_.at(x + 1, y) > 0 &&
+            depth_.at(x, y + 1) > 0 && std::abs(depth_.at(x + 1, y) - depth_.at(x, y)) < 0.05 &&
+            std::abs(depth_.at(x, y + 1) - depth_.at(x, y)) < 0.05) {
+          const Eigen::Vector3d nrm = (point(x + 1, y) - p).cross(point(x, y + 1) - p);
+          if (nrm.norm() > 0) c = std::abs(nrm.normalized().dot(p.normalized()));
+        }
+        for (int g = leaf; g >= 0 && static_cast<std::size_t>(g) < n;
+             g = inst_[static_cast<std::size_t>(g)].kind == EdgeKind::Part ? inst_[static_cast<std::size_t>(g)].parent : -1) {
+          const auto gi = static_cast<std::size_t>(g);
+          sum[gi] += p;
+          count[gi] += 1;
+          if (c >= 0) cos_sum[gi] += c, cos_n[gi] += 1;
+        }
+      }
+    const Eigen::Matrix3d r = pose_.topLeftCorner<3, 3>();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (cos_n[i] > 0) cos_[i] = cos_sum[i] / cos_n[i];
+      if (count[i] > 0) {
+        const Eigen::Vector3d d = r * (sum[i] / count[i]);  // camera -> centroid, in world axes
+        azimuth_[i] = std::atan2(d.y(), d.x()) * 180.0 / M_PI;
+      }
+    }
+  }
+
+  // A segmenter error rate for instance i: higher for small and for grazing views.
+  double mask_rate(int i, double p) const {
+    if (p <= 0) return 0;
+    const double area = static_cast<double>(pixels_[static_cast<std::size_t>(i)].size()) / (static_cast<double>(W_) * H_);
+    double f = 1.0;
+    if (s_.mask_small_gain > 0 && s_.small_area > 0) f *= 1.0 + s_.mask_small_gain * std::exp(-area / s_.small_area);
+    if (s_.mask_grazing_gain > 0) f *= 1.0 + s_.mask_grazing_gain * (1.0 - cos_[static_cast<std::size_t>(i)]);
+    return std::min(1.0, p * f);
+  }
+
+  // A segmenter decision for instance i: held for blocks of mask_frames frames
+  // when that is > 1, else drawn from the frame's stream.
+  bool mask_decision(std::uint64_t stream, int i, double p, Rng& frame_rng) const {
+    if (s_.mask_frames > 1) return block_rng(seq_, stream, static_cast<std::uint64_t>(i), frame_, s_.mask_frames).chance(p);
+    return frame_rng.chance(p);
+  }
+
+  // The instance's visible pixels split by occluders: its 4-connected pieces.
+  std::vector<std::vector<int>> pieces(int i) const {
+    const auto& px = pixels_[static_cast<std::size_t>(i)];
+    std::map<int, int> index;  // pixel -> piece
+    std::vector<std::vector<int>> out;
+    std::vector<char> member(static_cast<std::size_t>(W_) * H_, 0);
+    for (int p : px) member[static_cast<std::size_t>(p)] = 1;
+    std::vector<char> seen(static_cast<std::size_t>(W_) * H_, 0);
+    for (int p0 : px) {
+      if (seen[static_cast<std::size_t>(p0)]) continue;
+      std::vector<int> piece{p0};
+      seen[static_cast<std::size_t>(p0)] = 1;
+      for (std::size_t k = 0; k < piece.size(); ++k) {
+        const int x = piece[k] % W_, y = piece[k] / W_;
+        for (int d = 0; d < 4; ++d) {
+          const int nx = x + kDx[d], ny = y + kDy[d];
+          if (nx < 0 || ny < 0 || nx >= W_ || ny >= H_) continue;
+          const int q = ny * W_ + nx;
+          if (member[static_cast<std::size_t>(q)] && !seen[static_cast<std::size_t>(q)]) {
+            seen[static_cast<std::size_t>(q)] = 1;
+            piece.push_back(q);
+          }
+        }
+      }
+      out.push_back(std::move(piece));
+    }
+    return out;
   }
 
   static bool adjacent(const PixelBox& a, const PixelBox& b, int gap) {
@@ -194,7 +299,7 @@ class Simulator {
         }
       for (auto [x, y] : flip) r.set(x, y, !r.get(x, y));
     }
-    if (s_.bleed_prob > 0 && rng.chance(s_.bleed_prob)) {
+    if (s_.bleed_prob > 0 && mask_decision(22, i, mask_rate(i, s_.bleed_prob), rng)) {
       // Bleed into one instance that touches the mask.
       std::vector<int> neighbours;
       for (int y = r.y0; y < r.y0 + r.h; ++y)
@@ -223,10 +328,81 @@ class Simulator {
     }
   }
 
+  // Partial masks at occlusions and carriers whose masks leave out their
+  // units (realistic profile; each decision from its own stream).
+  void segmenter_failures(int i, Region& r) const {
+    Rng rng(mix64(seed_, 21, static_cast<std::uint64_t>(i)));
+    if (s_.partial_occluded > 0) {
+      auto ps = pieces(i);
+      if (ps.size() >= 2 && mask_decision(23, i, mask_rate(i, s_.partial_occluded), rng)) {
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < ps.size(); ++k)
+          if (ps[k].size() > ps[best].size()) best = k;
+        std::fill(r.bits.begin(), r.bits.end(), 0);
+        for (int p : ps[best]) r.set(p % W_, p / W_, true);
+      }
+    }
+    const Role role = inst_[static_cast<std::size_t>(i)].role;
+    if (s_.unit_holes > 0 && role != Role::Unit && mask_decision(24, i, mask_rate(i, s_.unit_holes), rng)) {
+      for (int p : pixels_[static_cast<std::size_t>(i)]) {
+        const int leaf = ids_.at(p % W_, p / W_);
+        bool unit = false;  // the leaf is (part of) a unit below i
+        for (int g = leaf; g >= 0 && g != i; g = inst_[static_cast<std::size_t>(g)].kind == EdgeKind::Part ? inst_[static_cast<std::size_t>(g)].parent : -1)
+          unit |= inst_[static_cast<std::size_t>(g)].role == Role::Unit;
+        if (unit) r.set(p % W_, p / W_, false);
+      }
+    }
+  }
+
+  // The open-vocabulary label of the realistic profile: one of the
+  // instance's labels held for blocks of label_frames frames (a confusion, a
+  // hypernym, a synonym or the canonical label), then per-frame flicker.
+  std::string persistent_label(int i) const {
+    const LabelInfo& li = label_info(inst_[static_cast<std::size_t>(i)].label);
+    const std::string& hyper = hypernym_of(li.canonical);
+    Rng b = block_rng(seq_, 25, static_cast<std::uint64_t>(i), frame_, s_.label_frames);
+    const double u = b.uniform();
+    std::string label = li.canonical;
+    if (u < s_.label_confusion) {
+      if (!li.confusions.empty())
+        label = li.confusions[static_cast<std::size_t>(b.integer(0, static_cast<int>(li.confusions.size()) - 1))];
+    } else if (u < s_.label_confusion + s_.label_hypernym) {
+      if (!hyper.empty()) label = hyper;
+    } else if (u < s_.label_confusion + s_.label_hypernym + s_.synonym_prob) {
+      if (li.synonyms.size() > 1)
+        label = li.synonyms[static_cast<std::size_t>(b.integer(1, static_cast<int>(li.synonyms.size()) - 1))];
+    }
+    if (s_.label_flicker > 0) {
+      Rng f(mix64(seed_, 26, static_cast<std::uint64_t>(i)));
+      if (f.chance(s_.label_flicker)) {
+        std::vector<std::string> others;
+        for (const auto& v : {li.synonyms, li.confusions, std::vector<std::string>{hyper}})
+          for (const std::string& l : v)
+            if (!l.empty() && l != label && std::find(others.begin(), others.end(), l) == others.end()) others.push_back(l);
+        if (!others.empty()) label = others[static_cast<std::size_t>(f.integer(0, static_cast<int>(others.size()) - 1))];
+      }
+    }
+    return label;
+  }
+
+  // A part reported as an object, from some viewing directions: held over
+  // bins of view_degrees of the direction to it (per frame when 0).
+  bool part_seen_as_object(int i) const {
+    const InstanceInfo& info = inst_[static_cast<std::size_t>(i)];
+    if (s_.part_object_confusion <= 0 || info.role != Role::Carrier || info.kind != EdgeKind::Part || info.parent < 0)
+      return false;
+    if (s_.view_degrees > 0)
+      return block_rng(seq_, 28, static_cast<std::uint64_t>(i), azimuth_[static_cast<std::size_t>(i)], s_.view_degrees)
+          .chance(s_.part_object_confusion);
+    Rng rng(mix64(seed_, 28, static_cast<std::uint64_t>(i)));
+    return rng.chance(s_.part_object_confusion);
+  }
+
   bool make_detection(int i, int j, Detection& d) {
     Rng rng(mix64(seed_, 3, static_cast<std::uint64_t>(i)));
     const InstanceInfo& info = inst_[static_cast<std::size_t>(i)];
     Region r = region_of(i, j, static_cast<int>(s_.bleed_pixels) + 2);
+    if (j < 0) segmenter_failures(i, r);
     const Region exact = r;
     mask_noise(i, r, rng);
     if (r.area() == 0) r = exact;
@@ -260,13 +436,16 @@ class Simulator {
     // Label: canonical, a synonym, or a confusion.
     const LabelInfo& li = label_info(info.label);
     d.label = info.label;
-    if (!li.confusions.empty() && rng.chance(s_.label_confusion))
+    if (s_.label_frames > 1)
+      d.label = persistent_label(i);
+    else if (!li.confusions.empty() && rng.chance(s_.label_confusion))
       d.label = li.confusions[static_cast<std::size_t>(rng.integer(0, static_cast<int>(li.confusions.size()) - 1))];
     else if (li.synonyms.size() > 1 && rng.chance(s_.synonym_prob))
       d.label = li.synonyms[static_cast<std::size_t>(rng.integer(1, static_cast<int>(li.synonyms.size()) - 1))];
     d.role = info.role;
     if (rng.chance(s_.role_unknown)) d.role.reset();
     else if (rng.chance(s_.role_wrong)) d.role = static_cast<Role>((level(info.role) + rng.integer(1, 2)) % 3);
+    else if (part_seen_as_object(i)) d.role = Role::Object;
     d.score = clamp01(rng.normal(s_.score_mean, s_.score_sigma), 0.05, 1.0);
     return true;
   }
@@ -301,6 +480,51 @@ class Simulator {
       out.detections.push_back(std::move(d));
       out.source.push_back(-1);
       out.merged_with.push_back(-1);
+      out.phantom_of.push_back(-1);
+    }
+  }
+
+  // A phantom that stays: per instance and block of fp_frames frames, with
+  // probability fp_persistent, a detection of a fixed piece of the instance's
+  // visible box (relative coordinates, so it moves with the instance from
+  // view to view) with one wrong label and role for the whole block.
+  void persistent_false_positives(SimulatedDetections& out) const {
+    if (s_.fp_persistent <= 0) return;
+    const auto& labels = known_labels();
+    for (std::size_t i = 0; i < inst_.size(); ++i) {
+      if (pixels_[i].size() < std::max(1.0, s_.min_pixels)) continue;
+      Rng rng = block_rng(seq_, 27, i, frame_, s_.fp_frames);
+      if (!rng.chance(s_.fp_persistent)) continue;
+      const double u0 = rng.uniform(0, 0.6), v0 = rng.uniform(0, 0.6);
+      const double du = rng.uniform(0.25, 0.4), dv = rng.uniform(0.25, 0.4);
+      auto li = static_cast<std::size_t>(rng.integer(0, static_cast<int>(labels.size()) - 1));
+      if (labels[li] == inst_[i].label) li = (li + 1) % labels.size();  // a wrong label
+      const std::string& label = labels[li];
+      const Role role = static_cast<Role>(rng.integer(0, 2));
+      const double score = clamp01(rng.normal(s_.fp_score_mean, s_.fp_score_sigma), 0.05, 1.0);
+      const PixelBox& b = boxes_[i];
+      const int bw = b.x1 - b.x0 + 1, bh = b.y1 - b.y0 + 1;
+      const int x0 = b.x0 + static_cast<int>(u0 * bw), y0 = b.y0 + static_cast<int>(v0 * bh);
+      const int x1 = std::min(b.x1 + 1, x0 + std::max(1, static_cast<int>(du * bw)));
+      const int y1 = std::min(b.y1 + 1, y0 + std::max(1, static_cast<int>(dv * bh)));
+      Detection d;
+      d.mask = Mask{x0, y0, x1 - x0, y1 - y0, std::vector<std::uint8_t>(static_cast<std::size_t>(x1 - x0) * (y1 - y0), 0)};
+      PixelBox pb;
+      for (int p : pixels_[i]) {
+        const int x = p % W_, y = p / W_;
+        if (x < x0 || y < y0 || x >= x1 || y >= y1) continue;
+        d.mask.bits[static_cast<std::size_t>(y - y0) * d.mask.width + (x - x0)] = 1;
+        pb.add(x, y);
+      }
+      if (static_cast<double>(d.mask.area()) < std::max(1.0, s_.min_pixels)) continue;
+      d.box = Eigen::Vector4d(pb.x0, pb.y0, pb.x1 + 1, pb.y1 + 1);
+      d.label = label;
+      d.role = role;
+      d.score = score;
+      out.detections.push_back(std::move(d));
+      out.source.push_back(-1);
+      out.merged_with.push_back(-1);
+      out.phantom_of.push_back(static_cast<int>(i));
     }
   }
 
@@ -355,8 +579,16 @@ class Simulator {
         if (!near(out.detections[f.parent].box, dc.box, s_.junction_pixels)) continue;
         const double phase = static_cast<double>(mix64(static_cast<std::uint64_t>(out.source[t.child]) + 17u) % 6283) / 1000.0;
         const double p_flip = s_.junction_flip * (0.5 + 0.5 * std::sin(3.0 * yaw + phase));
-        Rng rng(mix64(seed_, 6, t.child * 100003u + f.parent));
-        if (rng.chance(p_flip)) std::swap(t.score, f.score);
+        bool flip = false;
+        if (s_.view_degrees > 0) {  // held over bins of the direction to the unit
+          const int unit = out.source[t.child];
+          const std::uint64_t key = static_cast<std::uint64_t>(unit) * 100003u + static_cast<std::uint64_t>(out.source[f.parent] + 1);
+          flip = block_rng(seq_, 29, key, unit >= 0 ? azimuth_[static_cast<std::size_t>(unit)] : 0.0, s_.view_degrees).chance(p_flip);
+        } else {
+          Rng rng(mix64(seed_, 6, t.child * 100003u + f.parent));
+          flip = rng.chance(p_flip);
+        }
+        if (flip) std::swap(t.score, f.score);
         break;
       }
     }
@@ -370,7 +602,11 @@ class Simulator {
   const DetectorSettings& s_;
   std::uint64_t seed_;
   Eigen::Matrix4d pose_;
+  const CameraIntrinsics* k_;
+  std::uint64_t seq_;
+  int frame_;
   int W_{0}, H_{0};
+  std::vector<double> cos_, azimuth_;
   std::vector<std::vector<int>> pixels_;
   std::vector<PixelBox> boxes_;
 };

@@ -26,6 +26,13 @@ struct DetectorInput {
   const DepthImage* depth{nullptr};              // for distance and occlusion (0 = unknown)
   const std::vector<InstanceInfo>* instances{nullptr};
   Eigen::Matrix4d camera_to_world{Eigen::Matrix4d::Identity()};  // for viewpoint-dependent flips
+  // For viewing directions and angles of the realistic modes (null: the
+  // camera's yaw stands in for the direction, and there is no angle term).
+  const CameraIntrinsics* intrinsics{nullptr};
+  // Persistent failure modes draw from (sequence seed, instance, block of
+  // frames or of viewing direction) instead of the frame's seed.
+  std::uint64_t sequence_seed{0};
+  int frame{0};
 };
 
 struct SimulatedDetections {
@@ -34,6 +41,7 @@ struct SimulatedDetections {
   std::vector<int> source;          // per detection: its instance, -1 for a false positive
   std::vector<int> merged_with;     // per detection: a second instance it swallowed, else -1
   std::vector<int> visible;         // instances that were detectable (>= min_pixels)
+  std::vector<int> phantom_of;      // per detection: the instance a persistent false positive sits on, else -1
 };
 
 // The instances of a procedural scene, as the simulator needs them.

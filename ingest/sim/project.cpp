@@ -87,7 +87,7 @@ ProjectReport project_annotations(const std::string& sequence, const std::string
   for (std::size_t i = 0; i < in_info.frame_count; i += static_cast<std::size_t>(std::max(1, o.every))) {
     Frame f = reader->read_frame(i);
     const Image<std::int32_t> ids = project_instances(ann, f.depth, in_info.intrinsics, f.camera_to_world, o.margin);
-    DetectorInput din{&ids, &f.depth, &infos, f.camera_to_world};
+    DetectorInput din{&ids, &f.depth, &infos, f.camera_to_world, &in_info.intrinsics, o.seed, static_cast<int>(i)};
     SimulatedDetections sim = simulate_detections(din, o.detector, mix64(o.seed, i + 1));
     f.detections = std::move(sim.detections);
     f.edge_scores = std::move(sim.edge_scores);

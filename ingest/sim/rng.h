@@ -50,4 +50,15 @@ class Rng {
   std::uint64_t s_;
 };
 
+// The generator of a persistent draw: the same along blocks of `length` of a
+// coordinate (frame index, or degrees of viewing direction), each key with its
+// own phase so that blocks of different instances do not switch together. A
+// failure mode drawn from it is on for whole blocks, not frame by frame.
+inline Rng block_rng(std::uint64_t seed, std::uint64_t stream, std::uint64_t key, double coordinate, double length) {
+  const std::uint64_t k = mix64(seed, stream, key);
+  const double phase = static_cast<double>(k >> 11) * (1.0 / 9007199254740992.0);
+  const double b = std::floor(coordinate / (length > 0 ? length : 1.0) + phase);
+  return Rng(mix64(k, static_cast<std::uint64_t>(static_cast<std::int64_t>(b))));
+}
+
 }  // namespace fsg::sim

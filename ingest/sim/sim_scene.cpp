@@ -139,7 +139,7 @@ SceneGraph ground_truth(const SimScene& scene, const std::string& name, double s
     n.id = static_cast<NodeId>(i + 1);
     n.external_id = in.external_id;
     n.role = in.role;
-    n.label = ground_truth_label(in.label);
+    n.label = in.truth_label.empty() ? ground_truth_label(in.label) : in.truth_label;
     n.score = 1.0;
     n.box = scene.subtree_box(static_cast<int>(i));
     PointCloud cloud;

@@ -25,6 +25,7 @@ struct Primitive {
 struct SimInstance {
   std::string external_id;          // "cabinet-2/drawer-1/handle"
   std::string label;                // canonical label ("handle")
+  std::string truth_label;          // the ground-truth label when not derived from `label` (real layouts)
   Role role{Role::Object};
   int parent{-1};                   // instance index, -1: none
   EdgeKind kind{EdgeKind::Part};    // of the edge to the parent

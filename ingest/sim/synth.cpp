@@ -8,7 +8,9 @@
 #include "ingest/sim/rng.h"
 #include "ingest/sim/scenes.h"
 #include "ingest/sim/trajectory.h"
+#include "ingest/sim/scene_from_graph.h"
 #include "storage/interchange/graph_json.h"
+#include "storage/interchange/scenefun3d.h"
 
 #include <chrono>
 #include <cstdio>
@@ -23,21 +25,52 @@ std::vector<InstanceInfo> instance_infos(const SimScene& scene) {
   return v;
 }
 
+namespace {
+
+// A real layout: an fsg-graph file (its one scene) or a SceneFun3D scene file.
+SceneGraph read_layout(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("--from-graph " + path + ": cannot read");
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.find("\"fsg-graph\"") != std::string::npos) {
+    std::vector<SceneGraph> graphs = read_graph_json_file(path);
+    if (graphs.size() != 1) throw std::runtime_error("--from-graph " + path + ": expected one scene, found " + std::to_string(graphs.size()));
+    return std::move(graphs.front());
+  }
+  return read_scenefun3d_file(path);
+}
+
+std::string scene_name_of(const std::string& path) {
+  const SceneGraph g = read_layout(path);
+  return g.scene.name.empty() ? "graph" : g.scene.name;
+}
+
+}  // namespace
+
+std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> camera_keyframes(const SimScene& scene, const DetectorSettings& s) {
+  auto keys = scene.keyframes;
+  if (s.camera_distance > 0 && s.camera_distance != 1)
+    for (auto& [position, target] : keys) position = target + s.camera_distance * (position - target);
+  return keys;
+}
+
 SynthReport synthesize(const std::string& out, const SynthOptions& o) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   if (o.frames < 1 || o.frames > 100000) throw std::invalid_argument("--frames must be between 1 and 100000");
   if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
     throw std::invalid_argument("--width and --height must be between 16 and 8192");
-  const SimScene scene = make_scene(o.kind, o.seed);
+  const SimScene scene = o.from_graph.empty() ? make_scene(o.kind, o.seed) : scene_from_graph(read_layout(o.from_graph), o.seed);
   const Bvh bvh(scene.primitives);
-  const auto poses = trajectory(scene.keyframes, o.frames);
+  const auto poses = trajectory(camera_keyframes(scene, o.detector), o.frames);
   const std::vector<InstanceInfo> infos = instance_infos(scene);
 
   SequenceInfo info;
   char name[64];
-  std::snprintf(name, sizeof name, "%s-s%llu", o.kind.c_str(), static_cast<unsigned long long>(o.seed));
-  info.name = name;
+  std::snprintf(name, sizeof name, "-s%llu", static_cast<unsigned long long>(o.seed));
+  info.name = (o.from_graph.empty() ? o.kind : scene_name_of(o.from_graph)) + name;
   info.format = "fsg-sequence";
   info.intrinsics = {o.width, o.height, o.width * o.focal_per_width, o.width * o.focal_per_width,
                      0.5 * (o.width - 1), 0.5 * (o.height - 1)};
@@ -51,7 +84,7 @@ SynthReport synthesize(const std::string& out, const SynthOptions& o) {
     const auto r0 = clock::now();
     RenderBuffers rb = render(scene, bvh, info.intrinsics, poses[static_cast<std::size_t>(f)], mix64(frame_seed, 1), o.threads);
     report.render_seconds += std::chrono::duration<double>(clock::now() - r0).count();
-    DetectorInput in{&rb.instance, &rb.depth, &infos, poses[static_cast<std::size_t>(f)]};
+    DetectorInput in{&rb.instance, &rb.depth, &infos, poses[static_cast<std::size_t>(f)], &info.intrinsics, o.seed, f};
     SimulatedDetections sim = simulate_detections(in, o.detector, mix64(frame_seed, 2));
     Frame frame;
     frame.index = f;
@@ -76,7 +109,7 @@ SynthReport synthesize(const std::string& out, const SynthOptions& o) {
   }
   {
     std::ofstream s(out + "/sim.json", std::ios::binary);
-    s << "{\"kind\": \"" << o.kind << "\", \"seed\": " << o.seed << ", \"frames\": " << o.frames
+    s << "{\"kind\": \"" << (o.from_graph.empty() ? o.kind : "graph") << "\", \"profile\": \"" << o.profile << "\", \"seed\": " << o.seed << ", \"frames\": " << o.frames
       << ", \"detector\": " << o.detector.to_json() << ", \"depth_noise\": " << (o.depth.enabled ? "true" : "false")
       << "}\n";
   }

@@ -4,6 +4,7 @@
 
 #include "ingest/sim/depth_noise.h"
 #include "ingest/sim/detector_settings.h"
+#include "ingest/sim/sim_scene.h"
 
 #include <cstdint>
 #include <string>
@@ -12,12 +13,14 @@ namespace fsg::sim {
 
 struct SynthOptions {
   std::string kind{"kitchen"};
+  std::string from_graph;  // a real layout (SceneFun3D scene or fsg-graph file) instead of `kind`
   std::uint64_t seed{1};
   int frames{30};
   int width{320};
   int height{240};
   double focal_per_width{525.0 / 640.0};  // fx = fy = width * this (a Kinect-like 62 degree field of view)
   DetectorSettings detector;
+  std::string profile{"v1"};  // the front-end profile `detector` came from (recorded in sim.json)
   DepthNoiseSettings depth;
   int threads{1};  // rendering threads; the output does not depend on it
   std::string overlay_frame;  // frame id whose detection overlay is written ...
@@ -31,6 +34,11 @@ struct SynthReport {
   double render_seconds{0};
   double total_seconds{0};
 };
+
+// The scene's camera keyframes (position, look-at target) under the settings:
+// with camera_distance in (0, 1) every position moves towards its target, so
+// that large objects are seen piecewise (a cabinet run, a table, a bed).
+std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> camera_keyframes(const SimScene& scene, const DetectorSettings& s);
 
 // Writes OUT (created; existing files are overwritten). Throws on bad options.
 SynthReport synthesize(const std::string& out, const SynthOptions& options);

@@ -62,6 +62,22 @@ std::string ground_truth_label(const std::string& canonical) {
              : canonical;
 }
 
+const std::string& hypernym_of(const std::string& canonical) {
+  // WordNet's direct or near hypernyms of the scene's labels, the words a
+  // detector prompted with a broad vocabulary returns for them.
+  static const std::map<std::string, std::string> h = {
+      {"cabinet", "furniture"},   {"dresser", "furniture"},  {"nightstand", "furniture"}, {"wardrobe", "furniture"},
+      {"table", "furniture"},     {"bed", "furniture"},      {"oven", "appliance"},       {"fridge", "appliance"},
+      {"kettle", "container"},    {"pot", "container"},      {"cup", "container"},        {"bottle", "container"},
+      {"jar", "container"},       {"sink", "basin"},         {"faucet", "fixture"},       {"ceiling light", "fixture"},
+      {"television", "device"},   {"remote control", "device"}, {"light switch", "device"}, {"drawer", "compartment"},
+      {"door", "panel"},          {"handle", "hardware"},    {"knob", "hardware"},        {"lid", "cover"},
+      {"cap", "cover"}};
+  static const std::string none;
+  const auto it = h.find(canonical);
+  return it == h.end() ? none : it->second;
+}
+
 const std::vector<std::string>& known_labels() {
   static const std::vector<std::string> all = [] {
     std::vector<std::string> v;

@@ -19,6 +19,9 @@ const LabelInfo& label_info(const std::string& canonical);
 // The ground-truth label: the canonical label, plus " / alternative" when the
 // label has a common synonym (as SceneFun3D writes "chest of drawers / dresser").
 std::string ground_truth_label(const std::string& canonical);
+// The broader term an open-vocabulary detector falls back to ("furniture" for
+// a cabinet, "container" for a cup); empty when the label has none.
+const std::string& hypernym_of(const std::string& canonical);
 // Every canonical label (for false positives).
 const std::vector<std::string>& known_labels();
 

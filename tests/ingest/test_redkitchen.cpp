@@ -66,7 +66,7 @@ TEST(IngestRedKitchen, EachHandleIsAnsweredOnceUnderItsOwnDoor) {
   const std::string ann = test::source_path("examples/redkitchen-annotations.json");
   ASSERT_TRUE(std::filesystem::exists(ann)) << ann;
   test::TempDir dir;
-  const auto proj = test::run_fsg("synth project " + rk + " --annotations " + ann + " --out " + dir.path("seq"));
+  const auto proj = test::run_fsg("synth project " + rk + " --annotations " + ann + " --out " + dir.path("seq") + " --profile v1");
   ASSERT_EQ(proj.exit_code, 0) << proj.err;
   const auto r = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") + " --quiet --scene rk");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -17,7 +17,7 @@ namespace {
 TEST(RemoteEdges, TheRemoteControlOperatesTheTelevision) {
   test::TempDir dir;
   const std::string seq = dir.path("bedroom"), db = dir.path("b.fsg");
-  test::fsg_out("synth " + seq + " --scene bedroom --seed 1 --frames 20 --width 320 --height 240");
+  test::fsg_out("synth " + seq + " --scene bedroom --seed 1 --frames 20 --width 320 --height 240 --profile v1");
   test::fsg_out("ingest " + db + " " + seq + " --quiet");
   const auto j = nlohmann::json::parse(test::fsg_out("query " + db + " --json 'remote <-[remote] television'"));
   ASSERT_EQ(j["rows"].size(), 1u) << j.dump();
@@ -51,7 +51,7 @@ std::vector<std::tuple<std::string, std::string, int, double, double>> edges_of(
 TEST(RemoteEdges, ResumeKeepsTheRemoteEvidence) {
   test::TempDir dir;
   const std::string seq = dir.path("bedroom");
-  test::fsg_out("synth " + seq + " --scene bedroom --seed 1 --frames 20 --width 320 --height 240");
+  test::fsg_out("synth " + seq + " --scene bedroom --seed 1 --frames 20 --width 320 --height 240 --profile v1");
   IngestRunOptions o;
   o.sequence = seq;
   o.batch_frames = 5;

@@ -4,6 +4,7 @@
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 
@@ -63,6 +64,26 @@ TEST(SynthCli, BadOptionsAreUsageErrors) {
   EXPECT_EQ(r.err, "fsg synth: unknown detector setting 'miss_rate' (see docs/simulator.md)\n");
   r = run_fsg("synth '" + tmp.path("x") + "' --frames 0");
   EXPECT_EQ(r.exit_code, 2);
+  r = run_fsg("synth '" + tmp.path("x") + "' --profile v2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "fsg synth: --profile: unknown front-end profile 'v2' (expected realistic or v1)\n");
+  r = run_fsg("synth '" + tmp.path("x") + "' --scene bedroom --from-graph g.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "fsg synth: --scene and --from-graph exclude each other\n");
+}
+
+// The profile is the realistic one unless asked, and sim.json says which.
+TEST(SynthCli, TheDefaultProfileIsRealisticAndRecorded) {
+  TempDir tmp;
+  ASSERT_EQ(run_fsg("synth '" + tmp.path("r") + "' --scene tabletop --frames 1 --width 32 --height 24").exit_code, 0);
+  ASSERT_EQ(run_fsg("synth '" + tmp.path("v") + "' --scene tabletop --frames 1 --width 32 --height 24 --profile v1").exit_code, 0);
+  const auto r = nlohmann::json::parse(read_text(tmp.path("r/sim.json")));
+  const auto v = nlohmann::json::parse(read_text(tmp.path("v/sim.json")));
+  EXPECT_EQ(r["profile"], "realistic");
+  EXPECT_EQ(r["detector"]["camera_distance"], 0.6);
+  EXPECT_EQ(v["profile"], "v1");
+  EXPECT_EQ(v["detector"]["camera_distance"], 0.0);
+  EXPECT_NE(read_text(tmp.path("r/rgb/000000.png")), read_text(tmp.path("v/rgb/000000.png")));  // the camera is closer
 }
 
 }  // namespace

@@ -10,7 +10,8 @@
 # detector seeds 1-10 with the run-level annotation; the real data is read
 # from FSG_SHARED_DIR (default: ../shared beside the checkout) and its part
 # is left out, with a message, without it. FSG_SYNTH_SET=K=V,... is passed
-# to every `fsg synth` as --set (bench_quality's per-mode costs use it).
+# to every `fsg synth` as --set (scripts/bench-mode-costs.sh uses it), and
+# FSG_SUITE_NO_REDKITCHEN=1 leaves RedKitchen out.
 # Same binary, same suite: byte-identical sequences. About a minute on 2 cores
 # (the hard suite: a few minutes).
 set -euo pipefail
@@ -97,7 +98,9 @@ if [ "$profile" = realistic ]; then
     echo "$0: no $graphs: the real layouts are left out" >&2
   fi
   rk="$shared/data/redkitchen"
-  if [ -d "$rk" ]; then
+  if [ -n "${FSG_SUITE_NO_REDKITCHEN:-}" ]; then
+    echo "$0: FSG_SUITE_NO_REDKITCHEN is set: RedKitchen is left out" >&2
+  elif [ -d "$rk" ]; then
     # RedKitchen, run-level annotation, detector seeds 1-10, every frame.
     for seed in 1 2 3 4 5 6 7 8 9 10; do
       dir="$out/redkitchen-s$seed"

@@ -344,6 +344,7 @@ class Simulator {
     }
     const Role role = inst_[static_cast<std::size_t>(i)].role;
     if (s_.unit_holes > 0 && role != Role::Unit && mask_decision(24, i, mask_rate(i, s_.unit_holes), rng)) {
+      const Region before = r;
       for (int p : pixels_[static_cast<std::size_t>(i)]) {
         const int leaf = ids_.at(p % W_, p / W_);
         bool unit = false;  // the leaf is (part of) a unit below i
@@ -351,6 +352,7 @@ class Simulator {
           unit |= inst_[static_cast<std::size_t>(g)].role == Role::Unit;
         if (unit) r.set(p % W_, p / W_, false);
       }
+      if (r.area() == 0) r = before;  // only its units are in view: the mask is theirs
     }
   }
 
@@ -410,6 +412,7 @@ class Simulator {
     for (int y = r.y0; y < r.y0 + r.h; ++y)
       for (int x = r.x0; x < r.x0 + r.w; ++x)
         if (r.get(x, y)) tight.add(x, y);
+    if (tight.x1 < 0) return false;  // nothing left to detect
     double bx0 = tight.x0, by0 = tight.y0, bx1 = tight.x1 + 1, by1 = tight.y1 + 1;
     if (s_.box_jitter > 0) {
       const double bw = bx1 - bx0, bh = by1 - by0;

@@ -166,6 +166,15 @@ struct ReconcileConfig {
   double neighbour_margin{0.02};       // m: boxes closer than this are candidate pairs
   int max_points{400};                 // points of the smaller node tested
   double grid_cell{0.25};              // m, spatial hash cell
+  // Complementary fragments of one thing seen piecewise (the reference's
+  // consolidation rule b, docs/method.md): never covisible, compatible labels,
+  // a shared child that took each as its best parent in some frame, and box
+  // gap <= max(fragment_gap, fragment_gap_share x the larger box diagonal).
+  // Off by default: measured on the hard suite it changed no headline number,
+  // and it merges RedKitchen's per-door cabinets (docs/ingest.md, "Hard suite").
+  bool fragments{false};
+  double fragment_gap{0.03};           // m
+  double fragment_gap_share{0.15};
 };
 
 struct HierarchyConfig {

@@ -118,6 +118,8 @@ class Mapper {
   void touch(NodeId id);  // created or fused: box changed, due for reconciliation
   int reconcile(const std::set<NodeId>& todo, FrameIndex frame);
   void merge_nodes(NodeId keep, NodeId gone, FrameIndex frame);
+  bool fragments_of_one_thing(const MapNode& a, const MapNode& b, const MergeEvidence& e,
+                              const std::map<NodeId, std::set<NodeId>>& best_of) const;
   void snapshot_history(NodeId child, FrameIndex frame);
   std::vector<char> merged_detections(const Frame& frame, const std::vector<std::size_t>& rows,
                                       const std::vector<int>& match, const std::vector<NodeId>& cols,

@@ -27,6 +27,12 @@ int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
   std::set<NodeId> todo = todo_in;
   int merged = 0;
   while (!todo.empty()) {
+    // Children that took a node as their best-scoring parent in some frame.
+    std::map<NodeId, std::set<NodeId>> best_of;
+    if (rc.fragments)
+      for (const auto& [child, p] : posteriors_)
+        for (const CandidateState& c : p.candidates())
+          if (c.parent != kNoNode && c.top1 > 0) best_of[c.parent].insert(child);
     std::set<std::pair<NodeId, NodeId>> seen;
     struct Passing {
       double strength;
@@ -44,6 +50,8 @@ int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
         if (!seen.insert(key).second) continue;
         const MergeEvidence e = merge_evidence(*node(key.first), *node(key.second), J, rc);
         if (e.merge) passing.push_back({e.containment + e.reverse, key.first, key.second});
+        else if (rc.fragments && fragments_of_one_thing(*node(key.first), *node(key.second), e, best_of))
+          passing.push_back({0.0, key.first, key.second});
       }
     }
     std::sort(passing.begin(), passing.end(), [](const Passing& x, const Passing& y) {
@@ -67,6 +75,25 @@ int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
   }
   times_.reconciliation += seconds_since(t0);
   return merged;
+}
+
+// Two pieces of one large thing seen piecewise (a cabinet run, a table): the
+// geometric tests fail because each node holds a different part, but they
+// were never seen in one frame, their labels agree, they lie next to each
+// other, and a child took each of them as its best parent in some frame.
+bool Mapper::fragments_of_one_thing(const MapNode& a, const MapNode& b, const MergeEvidence& e,
+                                    const std::map<NodeId, std::set<NodeId>>& best_of) const {
+  const ReconcileConfig& rc = config_.reconcile;
+  if (!e.same_role || e.covisible || e.label < rc.min_label_similarity || a.role == Role::Unit) return false;
+  const auto ca = best_of.find(a.id), cb = best_of.find(b.id);
+  if (ca == best_of.end() || cb == best_of.end()) return false;
+  bool shared = false;
+  for (NodeId c : ca->second) shared |= cb->second.count(c) > 0;
+  if (!shared) return false;
+  const Eigen::Vector3d gap =
+      (a.box.min - b.box.max).cwiseMax(b.box.min - a.box.max).cwiseMax(Eigen::Vector3d::Zero());
+  const double diagonal = std::max((a.box.max - a.box.min).norm(), (b.box.max - b.box.min).norm());
+  return gap.norm() <= std::max(rc.fragment_gap, rc.fragment_gap_share * diagonal);
 }
 
 void Mapper::merge_nodes(NodeId keep, NodeId gone, FrameIndex frame) {

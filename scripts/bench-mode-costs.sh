@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # What each failure mode of the realistic front-end profile costs the full
 # method (docs/ingest.md, "What each failure mode costs"): the hard suite's
-# procedural scenes and real layouts (RedKitchen left out: its poses are real,
-# and its projection takes most of the time) made once as they are and once
-# per mode with that mode set back to its v1 value, each scored by
-# `bench_quality --variant full`.
+# procedural scenes (the real parts left out, to keep it to minutes on 2
+# shared cores; FSG_MODE_COSTS_REAL=1 keeps the real layouts) made once as
+# they are and once per mode with that mode set back to its v1 value, each
+# scored by `bench_quality --variant full`.
 #   scripts/bench-mode-costs.sh [WORK_DIR]      (default build/mode-costs)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -30,8 +30,10 @@ mkdir -p "$work"
 echo "$modes" | while IFS='|' read -r name set; do
   [ -z "$name" ] && continue
   dir="$work/$name"
-  FSG_SUITE_NO_REDKITCHEN=1 FSG_SYNTH_SET="$set" "$root/scripts/make-bench-suite.sh" --profile realistic "$dir" "$build/cli/fsg" \
+  shared=/nonexistent
+  if [ -n "${FSG_MODE_COSTS_REAL:-}" ]; then shared=${FSG_SHARED_DIR:-"$root/../shared"}; fi
+  FSG_SHARED_DIR="$shared" FSG_SUITE_NO_REDKITCHEN=1 FSG_SYNTH_SET="$set" "$root/scripts/make-bench-suite.sh" --profile realistic "$dir" "$build/cli/fsg" \
     >/dev/null 2>&1
   echo "== mode off: $name ${set:+(--set $set)}"
-  "$build/bench/bench_quality" "$dir" --variant full | grep -E '^full |^method'
+  "$build/bench/bench_quality" "$dir" --variant full ${FSG_MODE_COSTS_CONFIG:+--config "$FSG_MODE_COSTS_CONFIG"} | grep -E '^full |^method'
 done

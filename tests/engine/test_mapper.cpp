@@ -443,3 +443,62 @@ TEST(Mapper, TokenLabelSimilarity) {
 
 }  // namespace
 }  // namespace fsg
+
+namespace fsg {
+namespace {
+
+// Keeps the image columns [from, to) of every detection (as if the image
+// border cut the view there), dropping detections left empty.
+void keep_columns(Frame& f, int from, int to) {
+  std::vector<Detection> kept;
+  for (Detection d : f.detections) {
+    int x0 = 1 << 30, x1 = -1, y0 = 1 << 30, y1 = -1;
+    for (int y = d.mask.y0; y < d.mask.y0 + d.mask.height; ++y)
+      for (int x = d.mask.x0; x < d.mask.x0 + d.mask.width; ++x) {
+        const std::size_t k = static_cast<std::size_t>(y - d.mask.y0) * d.mask.width + (x - d.mask.x0);
+        if (!d.mask.bits[k]) continue;
+        if (x < from || x >= to) d.mask.bits[k] = 0;
+        else x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    if (x1 < 0) continue;
+    d.box = Eigen::Vector4d(x0, y0, x1 + 1, y1 + 1);
+    kept.push_back(std::move(d));
+  }
+  f.detections = std::move(kept);
+}
+
+int alive_with_label(const Mapper& m, const std::string& label) {
+  int n = 0;
+  for (NodeId id = 1; id <= static_cast<NodeId>(m.id_count()); ++id)
+    n += m.node(id)->alive() && m.node(id)->label == label;
+  return n;
+}
+
+TEST(Mapper, FragmentsOfALargeObjectSeenPiecewiseBecomeOneNode) {
+  // Frames 0-3 see the left part of the view, frames 4-7 the right part: the
+  // cabinet is never wholly in view and its two pieces share no frame and
+  // few points; the drawers took each piece as their parent in some frame.
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 0; t < frames.size(); ++t) keep_columns(frames[t], t < 4 ? 0 : 70, t < 4 ? 90 : 160);
+  EngineConfig on;
+  on.reconcile.fragments = true;
+  Mapper split(EngineConfig{}, InteractabilityMap::default_map(), camera());  // the default: off
+  for (const Frame& f : frames) split.process(f);
+  split.reconcile_all();
+  EXPECT_EQ(alive_with_label(split, "cabinet"), 2);
+  Mapper m(on, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) m.process(f);
+  m.reconcile_all();
+  EXPECT_EQ(alive_with_label(m, "cabinet"), 1);
+  // Too far apart (a gap beyond 0.15 of the diagonal): two things.
+  std::vector<Frame> apart = sequence(scene, 8);
+  for (std::size_t t = 0; t < apart.size(); ++t) keep_columns(apart[t], t < 4 ? 0 : 95, t < 4 ? 65 : 160);
+  Mapper far(on, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : apart) far.process(f);
+  far.reconcile_all();
+  EXPECT_EQ(alive_with_label(far, "cabinet"), 2);
+}
+
+}  // namespace
+}  // namespace fsg

@@ -1,5 +1,6 @@
 // `fsg ingest`: build a scene graph from a posed RGB-D sequence with detections.
 #include "cli/command.h"
+#include "io/printable.h"
 #include "cli/common.h"
 #include "cli/progress.h"
 #include "ingest/pipeline/ingest_run.h"
@@ -65,7 +66,7 @@ Command ingest_command() {
             IngestSummary s;
             std::optional<Store> store(Store::open(db, open));
             try {
-              s = run_ingest(*store, o, progress, [](const std::string& w) { std::cerr << "warning: " << w << "\n"; });
+              s = run_ingest(*store, o, progress, [](const std::string& w) { std::cerr << "warning: " << io::printable(w) << "\n"; });
             } catch (...) {
               // A database this run created and never committed to goes again:
               // a failed ingest leaves the disk as it was. (Asking must not
@@ -81,7 +82,11 @@ Command ingest_command() {
               }
               throw;
             }
-            std::cout << "ingested scene '" << s.scene << "': " << s.nodes << " nodes, " << s.edges << " edges, "
+            // The store's counts, worded as `fsg scenes` and `fsg stats` word them.
+            const StoreStats st = store->stats(s.scene_id);
+            const SceneStats c = st.scenes.empty() ? SceneStats{} : st.scenes.front();
+            std::cout << "ingested scene '" << s.scene << "': " << c.nodes << " nodes ("
+                      << node_counts_text(c.active, c.tentative, c.retired) << "), " << s.edges << " edges, "
                       << s.frames_processed << " frames" << (o.resume ? " (resumed)" : "");
             if (s.frames_skipped) std::cout << ", " << s.frames_skipped << " bad frames skipped";
             std::cout << std::fixed << std::setprecision(1) << " in " << s.seconds << " s\n";

@@ -13,11 +13,17 @@ namespace fsg::cli {
 namespace {
 
 std::string read_input(const std::string& path) {
+  std::string text;
   try {
-    return io::read_file(path);
+    text = io::read_file(path);
   } catch (const io::InputError& e) {
     throw FormatError(e.what());
   }
+  // `fsg import DB OTHER.fsg`: the JSON reader would only say "not valid JSON ... last read 'S'".
+  if (text.compare(0, 16, std::string("SQLite format 3\0", 16)) == 0)
+    throw FormatError(path + ": is an SQLite database (an fsg database?), not a graph file; import reads fsg-graph "
+                             "JSON or SceneFun3D JSON (`fsg export DB` writes the first)");
+  return text;
 }
 
 // Sniffs the format from the document itself when --format is not given.

@@ -13,7 +13,9 @@ using nlohmann::json;
 json stats_json(const SceneStats& s) {
   json j = {{"scene", s.name},
             {"id", s.scene_id},
-            {"nodes", {{"total", s.nodes}, {"objects", s.objects}, {"carriers", s.carriers}, {"units", s.units}}},
+            {"nodes",
+             {{"total", s.nodes}, {"active", s.active}, {"tentative", s.tentative}, {"retired", s.retired},
+              {"objects", s.objects}, {"carriers", s.carriers}, {"units", s.units}}},
             {"edges",
              {{"total", s.edges}, {"part", s.part_edges}, {"remote", s.remote_edges}, {"confirmed", s.confirmed_edges}}},
             {"candidates", s.candidates},
@@ -51,6 +53,7 @@ Command scenes_command() {
               for (const SceneStats& s : st.scenes) {
                 const Scene sc = *store.find_scene(s.scene_id);
                 rows.push_back({{"id", s.scene_id}, {"name", s.name}, {"source", sc.source}, {"nodes", s.nodes},
+                                {"active", s.active}, {"tentative", s.tentative}, {"retired", s.retired},
                                 {"edges", s.edges}});
               }
               print_json(rows);
@@ -60,9 +63,11 @@ Command scenes_command() {
               std::cout << "(no scenes)\n";
               return kExitOk;
             }
-            ql::TextTable t{{"id", "name", "nodes", "edges", "source"}, {}};
+            // nodes = active + tentative + retired; queries answer the active ones.
+            ql::TextTable t{{"id", "name", "nodes", "active", "tentative", "retired", "edges", "source"}, {}};
             for (const SceneStats& s : st.scenes)
-              t.rows.push_back({std::to_string(s.scene_id), s.name, std::to_string(s.nodes), std::to_string(s.edges),
+              t.rows.push_back({std::to_string(s.scene_id), s.name, std::to_string(s.nodes), std::to_string(s.active),
+                                std::to_string(s.tentative), std::to_string(s.retired), std::to_string(s.edges),
                                 store.find_scene(s.scene_id)->source});
             std::cout << ql::render_table(t, mode);
             return kExitOk;
@@ -82,6 +87,7 @@ Command stats_command() {
             total.name = "(all)";
             for (const SceneStats& s : st.scenes) {
               total.nodes += s.nodes, total.objects += s.objects, total.carriers += s.carriers, total.units += s.units;
+              total.active += s.active, total.tentative += s.tentative, total.retired += s.retired;
               total.edges += s.edges, total.part_edges += s.part_edges, total.remote_edges += s.remote_edges;
               total.confirmed_edges += s.confirmed_edges, total.candidates += s.candidates;
               total.observations += s.observations, total.points += s.points;
@@ -98,7 +104,8 @@ Command stats_command() {
             }
             std::cout << "database " << store.path() << " (schema version " << st.schema_version << ")\n";
             auto line = [](const SceneStats& s) {
-              std::cout << "scene " << s.name << ": " << s.nodes << " nodes (" << s.objects << " objects, "
+              std::cout << "scene " << s.name << ": " << s.nodes << " nodes ("
+                        << node_counts_text(s.active, s.tentative, s.retired) << "; " << s.objects << " objects, "
                         << s.carriers << " carriers, " << s.units << " units), " << s.edges << " edges ("
                         << s.part_edges << " part, " << s.remote_edges << " remote; " << s.confirmed_edges
                         << " confirmed), " << s.candidates << " candidates, " << s.observations << " observations, "

@@ -1,6 +1,7 @@
 // `fsg query DB "QUERY" [--scene S] [--format F] [--limit N] [--tentative] [--frame scene|world]`:
 // one FSGQL statement.
 #include "cli/command.h"
+#include "io/printable.h"
 #include "cli/common.h"
 #include "fsg/query.h"
 #include "query/format.h"
@@ -57,7 +58,7 @@ Command query_command() {
             }
             std::cout << ql::format_result(r, mode);
             if (ql::machine_readable(mode) && mode != ql::OutputMode::Json && !r.note().empty())
-              std::cerr << "note: " << r.note() << "\n";
+              std::cerr << "note: " << io::printable(r.note()) << "\n";
             return kExitOk;
           }};
 }

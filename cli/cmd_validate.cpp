@@ -1,5 +1,6 @@
 // `fsg validate SEQ`: checks a sequence folder against the input contract.
 #include "cli/command.h"
+#include "io/printable.h"
 #include "cli/common.h"
 #include "ingest/sequence/sequence_reader.h"
 #include "storage/interchange/graph_json.h"
@@ -26,8 +27,10 @@ Command validate_command() {
             try {
               reader = SequenceReader::open(a.positional(0), o);
             } catch (const SequenceError& e) {
-              if (json) print_json({{"sequence", a.positional(0)}, {"ok", false}, {"problems", {e.what()}}});
-              else std::cout << e.what() << "\n";
+              // Not a sequence at all: an error like any command's (stderr, "fsg validate: "),
+              // except in --json, whose reader wants one document.
+              if (!json) throw;
+              print_json({{"sequence", a.positional(0)}, {"ok", false}, {"problems", {e.what()}}});
               return kExitFailure;
             }
             std::vector<std::string> problems = reader->validate();
@@ -57,7 +60,7 @@ Command validate_command() {
                         << ")\n";
               return kExitOk;
             }
-            for (const std::string& p : problems) std::cout << p << "\n";
+            for (const std::string& p : problems) std::cout << io::printable(p) << "\n";
             std::cout << problems.size() << " problem(s) in " << info.frame_count << " frames\n";
             return kExitFailure;
           }};

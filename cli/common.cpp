@@ -38,8 +38,7 @@ bool world_frame_option(const Args& a) {
 
 Scene resolve_scene(const Store& store, const std::optional<std::string>& ref) {
   if (ref) {
-    if (auto s = store.find_scene_by_name_or_id(*ref)) return *s;
-    return store.get_scene(*ref);  // throws with the list of scenes
+    return store.get_scene_by_name_or_id(*ref);  // throws with the list of scenes
   }
   const auto all = store.scenes();
   if (all.size() == 1) return all.front();
@@ -52,6 +51,13 @@ Scene resolve_scene(const Store& store, const std::optional<std::string>& ref) {
 }
 
 Node resolve_node(const Store& store, const std::string& ref, const std::optional<Scene>& scene) {
+  // '#12' is node 12, as queries write it (`show #12`); never an external id.
+  if (ref.size() > 1 && ref[0] == '#' && ref.size() < 20 && ref.find_first_not_of("0123456789", 1) == std::string::npos) {
+    if (auto n = store.find_node(std::stoll(ref.substr(1))))
+      if (!scene || n->scene_id == scene->id) return *n;
+    throw StoreError(StoreError::Kind::NotFound, "no node with id " + ref.substr(1) +
+                                                     (scene ? " in scene '" + scene->name + "'" : std::string()));
+  }
   if (!ref.empty() && ref.size() < 19 && ref.find_first_not_of("0123456789") == std::string::npos) {
     if (auto n = store.find_node(std::stoll(ref)))
       if (!scene || n->scene_id == scene->id) return *n;
@@ -65,7 +71,7 @@ Node resolve_node(const Store& store, const std::string& ref, const std::optiona
   if (found.empty())
     throw StoreError(StoreError::Kind::NotFound,
                      "no node '" + ref + "'" + (scene ? " in scene '" + scene->name + "'" : std::string()) +
-                         " (use a numeric id or an external id)");
+                         " (use a numeric id, #id or an external id)");
   throw CommandError("node '" + ref + "' is ambiguous: it is an external id in " + std::to_string(found.size()) +
                    " scenes; pick one with --scene");
 }

@@ -1,5 +1,6 @@
 // The `fsg` executable: dispatches to subcommands. Exit codes: docs/cli.md.
 #include "cli/command.h"
+#include "io/printable.h"
 #include "cli/stdout_check.h"
 #include "query/errors.h"
 #include "storage/interchange/graph_json.h"
@@ -30,7 +31,7 @@ int unknown_command(const std::string& name) {
   std::vector<std::string> names;
   for (const Command& c : commands()) names.push_back(c.spec.name);
   const std::string near = fsg::ql::closest_word(name, names);
-  std::cerr << "fsg: unknown command '" << name << "'" << (near.empty() ? "" : " (did you mean '" + near + "'?)")
+  std::cerr << "fsg: unknown command '" << fsg::io::printable(name) << "'" << (near.empty() ? "" : " (did you mean '" + near + "'?)")
             << "\n";
   if (near.empty()) std::cerr << "\n" << usage_text(specs());
   return kExitUsage;
@@ -42,10 +43,10 @@ int run(const Command& c, const std::vector<std::string>& args) {
     if (!parsed) return kExitOk;  // --help
     return c.run(*parsed);
   } catch (const UsageError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << fsg::io::printable(e.what()) << "\n";
     return kExitUsage;
   } catch (const std::exception& e) {
-    std::cerr << "fsg " << c.spec.name << ": " << e.what() << "\n";
+    std::cerr << "fsg " << c.spec.name << ": " << fsg::io::printable(e.what()) << "\n";
     return kExitFailure;
   }
 }

@@ -1,4 +1,5 @@
 #include "cli/repl_session.h"
+#include "io/printable.h"
 
 #include "cli/common.h"
 #include "cli/scene_summary.h"
@@ -79,8 +80,9 @@ std::ostream& ReplSession::out() {
   return std::cout;
 }
 
-void ReplSession::error(const std::string& message, const std::string& source, int line_no) {
+void ReplSession::error(const std::string& raw, const std::string& source, int line_no) {
   ++errors_;
+  const std::string message = io::printable(raw);  // it quotes the statement
   if (interactive_ && source.empty()) std::cerr << "error: " << message << "\n";
   else if (source.empty()) std::cerr << "error near line " << line_no << ": " << message << "\n";
   else std::cerr << "error near line " << line_no << " of " << source << ": " << message << "\n";
@@ -140,7 +142,7 @@ void ReplSession::run(const std::string& statement) {
   std::ostream& o = out();
   o << ql::format_result(r, mode_, headers_);
   if (ql::machine_readable(mode_) && mode_ != ql::OutputMode::Json && !r.note().empty())
-    std::cerr << "note: " << r.note() << "\n";
+    std::cerr << "note: " << io::printable(r.note()) << "\n";
   if (timer_) std::cerr << "time: " << std::fixed << std::setprecision(3) << ms << " ms\n";
   o.flush();
   if (!o) throw CommandError("cannot write " + (once_ ? "'" + once_path_ + "'" : output_ ? "'" + output_path_ + "'" : std::string("standard output")));

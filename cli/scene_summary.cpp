@@ -18,8 +18,8 @@ std::string term(const std::string& label) {
 }
 
 struct Census {
-  std::map<NodeId, const Node*> active;
-  std::size_t retired{0};
+  std::map<NodeId, const Node*> active;  // active and tentative: what a query may see
+  std::size_t tentative{0}, retired{0};
   std::map<std::pair<int, std::string>, std::size_t> labels;  // (role, label) -> nodes
 };
 
@@ -31,6 +31,7 @@ Census census(const SceneGraph& g) {
       continue;
     }
     c.active[n.id] = &n;
+    if (n.tentative) ++c.tentative;
     ++c.labels[{static_cast<int>(n.role), n.label}];
   }
   return c;
@@ -67,10 +68,13 @@ std::string describe_scene(const Store& store, const Scene& scene) {
   }
 
   std::ostringstream o;
-  o << "scene '" << scene.name << "': " << c.active.size() << " nodes (" << by_role[0] << " objects, " << by_role[1]
-    << " carriers, " << by_role[2] << " units), " << part + remote << " edges (" << part << " part, " << remote
-    << " remote)";
-  if (c.retired) o << "; " << c.retired << " retired nodes left out";
+  // Counts worded as `fsg stats` words them; roles, labels and links below are of the active and tentative nodes.
+  const std::size_t active = c.active.size() - c.tentative;
+  o << "scene '" << scene.name << "': " << c.active.size() + c.retired << " nodes ("
+    << node_counts_text(static_cast<std::int64_t>(active), static_cast<std::int64_t>(c.tentative),
+                        static_cast<std::int64_t>(c.retired))
+    << "; " << by_role[0] << " objects, " << by_role[1] << " carriers, " << by_role[2] << " units), " << part + remote
+    << " edges (" << part << " part, " << remote << " remote)";
   o << "\nlabels (nodes):\n";
   for (int role = 0; role < 3; ++role) {
     std::string line;

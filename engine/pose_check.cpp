@@ -1,9 +1,13 @@
 #include "engine/pose_check.h"
 
+#include "io/json_reader.h"
+
 #include <Eigen/Dense>
 
 #include <cmath>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 namespace fsg {
 
@@ -32,6 +36,32 @@ std::string pose_problem(const Eigen::Matrix4d& m) {
     return why.str();
   }
   return {};
+}
+
+namespace {
+
+std::string range_text(double lo, double hi) {
+  return "[" + io::format_number(lo) + ", " + io::format_number(hi) + "]";
+}
+
+}  // namespace
+
+std::optional<IntrinsicsProblem> intrinsics_problem(const CameraIntrinsics& k) {
+  for (const auto& [key, v] : {std::pair<const char*, double>{"fx", k.fx}, {"fy", k.fy}})
+    if (!(v >= kMinFocalLength && v <= kMaxFocalLength))
+      return IntrinsicsProblem{key, io::format_number(v) + " is outside " + range_text(kMinFocalLength, kMaxFocalLength) +
+                                        " pixels"};
+  for (const auto& [key, v, size] :
+       {std::tuple<const char*, double, int>{"cx", k.cx, k.width}, {"cy", k.cy, k.height}})
+    if (!(v >= 0 && v <= size))
+      return IntrinsicsProblem{key, io::format_number(v) + " is outside " + range_text(0, size) +
+                                        " pixels (the principal point must lie in the image)"};
+  return std::nullopt;
+}
+
+std::string depth_scale_problem(double s) {
+  if (s >= kMinDepthScale && s <= kMaxDepthScale) return {};
+  return io::format_number(s) + " is outside " + range_text(kMinDepthScale, kMaxDepthScale) + " raw units per metre";
 }
 
 }  // namespace fsg

@@ -4,6 +4,7 @@
 add_library(fsg_io STATIC
   json_reader.cpp
   file.cpp
+  printable.cpp
 )
 target_include_directories(fsg_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(fsg_io PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fsg_warnings)

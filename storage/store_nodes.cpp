@@ -134,10 +134,22 @@ std::optional<Scene> Store::find_scene(const std::string& name) const {
 }
 
 std::optional<Scene> Store::find_scene_by_name_or_id(const std::string& ref) const {
-  if (auto s = find_scene(ref)) return s;
-  if (!ref.empty() && ref.size() <= 18 && ref.find_first_not_of("0123456789") == std::string::npos)
-    return find_scene(static_cast<SceneId>(std::stoll(ref)));
-  return std::nullopt;
+  // All digits, at most 18 of them (always an int64): a possible id.
+  auto by_id = [&](const std::string& digits) -> std::optional<Scene> {
+    if (digits.empty() || digits.size() > 18 || digits.find_first_not_of("0123456789") != std::string::npos)
+      return std::nullopt;
+    return find_scene(static_cast<SceneId>(std::stoll(digits)));
+  };
+  // '#2' is always the id, as queries write nodes; it is how an id shadowed by a name is reached.
+  if (ref.size() > 1 && ref[0] == '#') return by_id(ref.substr(1));
+  std::optional<Scene> named = find_scene(ref);
+  std::optional<Scene> numbered = by_id(ref);
+  if (named && numbered && named->id != numbered->id)
+    throw StoreError(K::Invalid, "scene '" + ref + "' is ambiguous: it is the name of scene #" +
+                                     std::to_string(named->id) + " and the id of scene '" + numbered->name +
+                                     "'; write '#" + std::to_string(named->id) + "' or '#" +
+                                     std::to_string(numbered->id) + "'");
+  return named ? named : numbered;
 }
 
 std::optional<Scene> Store::find_scene(SceneId id) const {
@@ -147,6 +159,17 @@ std::optional<Scene> Store::find_scene(SceneId id) const {
     if (!st.step()) return std::nullopt;
     return read_scene_row(st);
   });
+}
+
+Scene Store::get_scene_by_name_or_id(const std::string& ref) const {
+  if (auto s = find_scene_by_name_or_id(ref)) return *s;
+  if (ref.size() > 1 && ref[0] == '#') {
+    std::string known;
+    for (const Scene& sc : scenes()) known += (known.empty() ? "" : ", ") + ("#" + std::to_string(sc.id) + " " + sc.name);
+    throw StoreError(K::NotFound, "no scene with id " + ref.substr(1) + " in '" + path() + "'" +
+                                      (known.empty() ? " (it has no scenes)" : " (scenes: " + known + ")"));
+  }
+  return get_scene(ref);  // throws NotFound with the list of scenes
 }
 
 Scene Store::get_scene(const std::string& name) const {

@@ -51,7 +51,10 @@ nlohmann::json api_scenes(Reader& reader) {
     nlohmann::json j = scene_json(s);
     for (const SceneStats& st : stats.scenes)
       if (st.scene_id == s.id) {
-        j["nodes"] = st.nodes;
+        j["nodes"] = st.nodes;  // every row: active + tentative + retired, as `fsg scenes`
+        j["active"] = st.active;
+        j["tentative"] = st.tentative;
+        j["retired"] = st.retired;
         j["edges"] = st.edges;
       }
     j["last_committed_frame"] = last_frame_json(reader.store, s.id);

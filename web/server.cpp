@@ -1,5 +1,6 @@
 // Routing and HTTP plumbing of `fsg view`; the endpoints themselves are in api_*.cpp.
 #include "web/server.h"
+#include "io/printable.h"
 
 #include "web/api.h"
 #include "web/static_files.h"
@@ -99,7 +100,7 @@ struct ViewerServer::Impl {
         send_error(res, store_error_status(e), e.what());
       } catch (const std::exception& e) {
         send_error(res, 500, e.what());
-        std::cerr << "fsg view: " << req.method << " " << req.path << ": " << e.what() << "\n";
+        std::cerr << "fsg view: " << req.method << " " << io::printable(req.path) << ": " << io::printable(e.what()) << "\n";
       }
     };
   }

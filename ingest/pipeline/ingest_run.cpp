@@ -68,41 +68,54 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
   s.scene = io.scene_name;
   IngestProgress p;
   p.frames_total = schedule.size();
-  for (std::size_t k = 0; k < schedule.size(); ++k) {
-    const std::size_t i = schedule[k];
-    p.frames_done = k + 1;
-    if (static_cast<FrameIndex>(i) <= session.resume_after()) continue;
-    std::optional<Frame> f = reader->read_frame_or_skip(i);
-    if (!f) {
-      ++s.frames_skipped;
-      continue;
-    }
-    f->index = static_cast<FrameIndex>(i);
-    const std::string frame_id = f->frame_id;
-    try {
-      session.feed(std::move(*f));
-    } catch (const SequenceError&) {
-      throw;
-    } catch (const std::exception& e) {
-      // The engine or the store failed on this frame (or on the batch it
-      // completed): name the sequence and the frame, as the readers do.
-      throw std::runtime_error(o.sequence + ": frame " + frame_id + ": " + e.what());
-    }
-    ++s.frames_processed;
-    if (progress && p.frames_done < p.frames_total) {  // the last line comes after finish()
-      const double secs = seconds_since(t0);
-      p.nodes = session.mapper().node_count();
-      p.edges = session.mapper().edge_count();
-      p.fps = secs > 0 ? double(s.frames_processed) / secs : 0;
-      progress(p);
-    }
-  }
+  // A failure after a commit leaves those frames in the database: say so, and how to go on.
+  auto committed_note = [&]() -> std::string {
+    const FrameIndex done = session.last_committed();
+    if (done == kNoFrame) return "";
+    return " (frames up to " + reader->frame_id(static_cast<std::size_t>(done)) +
+           " are committed; `fsg ingest --resume` continues)";
+  };
   try {
-    session.finish();
+    for (std::size_t k = 0; k < schedule.size(); ++k) {
+      const std::size_t i = schedule[k];
+      p.frames_done = k + 1;
+      if (static_cast<FrameIndex>(i) <= session.resume_after()) continue;
+      std::optional<Frame> f = reader->read_frame_or_skip(i);
+      if (!f) {
+        ++s.frames_skipped;
+        continue;
+      }
+      f->index = static_cast<FrameIndex>(i);
+      const std::string frame_id = f->frame_id;
+      try {
+        session.feed(std::move(*f));
+      } catch (const SequenceError&) {
+        throw;
+      } catch (const std::exception& e) {
+        // The engine or the store failed on this frame (or on the batch it
+        // completed): name the sequence and the frame, as the readers do.
+        throw std::runtime_error(o.sequence + ": frame " + frame_id + ": " + e.what());
+      }
+      ++s.frames_processed;
+      if (progress && p.frames_done < p.frames_total) {  // the last line comes after finish()
+        const double secs = seconds_since(t0);
+        p.nodes = session.mapper().node_count();
+        p.edges = session.mapper().edge_count();
+        p.fps = secs > 0 ? double(s.frames_processed) / secs : 0;
+        progress(p);
+      }
+    }
+    try {
+      session.finish();
+    } catch (const std::exception& e) {
+      throw std::runtime_error(o.sequence + ": last batch (frames up to " +
+                               (schedule.empty() ? std::string("none") : reader->frame_id(schedule.back())) +
+                               "): " + e.what());
+    }
+  } catch (const SequenceError& e) {
+    throw SequenceError(e.what() + committed_note());
   } catch (const std::exception& e) {
-    throw std::runtime_error(o.sequence + ": last batch (frames up to " +
-                             (schedule.empty() ? std::string("none") : reader->frame_id(schedule.back())) +
-                             "): " + e.what());
+    throw std::runtime_error(e.what() + committed_note());
   }
   s.scene_id = session.scene_id();
   s.nodes = session.mapper().node_count();

@@ -67,6 +67,7 @@ IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptio
       return pc ? *pc : PointCloud{};
     });
     resume_after_ = state->last_committed_frame;
+    last_committed_ = resume_after_;
     last_fed_ = resume_after_;
     return;
   }
@@ -224,6 +225,7 @@ void IngestSession::commit() {
   save_state(snapshot());
   tx.commit();
   pending_frames_ = 0;
+  last_committed_ = last_fed_;
   times_.store += seconds_since(t0);
 }
 

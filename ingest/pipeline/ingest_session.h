@@ -58,6 +58,8 @@ class IngestSession {
 
   // Frames at or before this index were committed by an earlier run (kNoFrame: none).
   FrameIndex resume_after() const { return resume_after_; }
+  // The last frame a commit (of this run or, resuming, an earlier one) wrote; kNoFrame: none.
+  FrameIndex last_committed() const { return last_committed_; }
 
   FrameReport feed(const Frame& frame);  // commits when a batch is full
   FrameReport feed(Frame&& frame);       // the same, rotating the pose in place
@@ -86,6 +88,7 @@ class IngestSession {
   std::string config_json_;  // ingest_config_json of the options, for every resume record
   FrameIndex resume_after_{kNoFrame};
   FrameIndex last_fed_{kNoFrame};
+  FrameIndex last_committed_{kNoFrame};
   std::size_t pending_frames_{0};
   std::map<NodeId, NodeId> ids_;  // engine -> store
   std::size_t edge_count_{0};

@@ -49,6 +49,12 @@ class Parser {
         v->fail(std::to_string(version) + " is not supported (this reader reads version " +
                 std::to_string(kDetectionsFormatVersion) + ")");
     }
+    // A file written for another frame (a manifest pointing at the wrong file)
+    // would fuse that frame's masks with this frame's depth and pose.
+    if (auto f = root.get("frame")) {
+      const std::string named = id_text(*f);
+      if (named != w_.frame) f->fail("\"" + named + "\" does not match the frame it is read for (\"" + w_.frame + "\")");
+    }
     FrameDetections out;
     std::set<std::string> ids;
     if (auto list = root.get("detections")) {

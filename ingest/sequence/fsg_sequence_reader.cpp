@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <set>
 
 namespace fsg {
@@ -71,7 +72,7 @@ class FsgSequenceReader final : public SequenceReader {
     try {
       const std::string rgb_path = inside_folder(folder_, e.rgb);
       if (options_.read_rgb) f.rgb = read_rgb_file(rgb_path, size);
-      else if (!std::filesystem::is_regular_file(rgb_path)) throw std::runtime_error("is missing");
+      else if (const std::string why = not_a_file_reason(rgb_path); !why.empty()) throw std::runtime_error(why);
     } catch (const std::runtime_error& ex) {
       frame_fail("rgb", "\"" + e.rgb + "\" " + ex.what());
     }
@@ -113,13 +114,12 @@ class FsgSequenceReader final : public SequenceReader {
     if (info_.format_version < 1 || info_.format_version > kSequenceFormatVersion)
       version.fail(std::to_string(info_.format_version) + " is not supported (this reader reads version " +
                    std::to_string(kSequenceFormatVersion) + ")");
-    info_.name = root.get("name") ? root.at("name").text()
-                                  : std::filesystem::path(folder_).lexically_normal().filename().string();
-    if (info_.name.empty()) info_.name = std::filesystem::path(folder_).lexically_normal().parent_path().filename().string();
+    // An empty name is refused here, as ingest refuses it: validate must not say OK.
+    info_.name = root.get("name") ? root.at("name").nonempty_text() : sequence_folder_name(folder_);
     read_intrinsics(root.at("intrinsics"));
     const Value scale = root.at("depth_scale");
     info_.depth_scale = scale.number();
-    if (info_.depth_scale <= 0) scale.fail("must be positive");
+    if (const std::string why = depth_scale_problem(info_.depth_scale); !why.empty()) scale.fail(why);
     if (auto up = root.get("up")) {
       info_.up = up->vec3();
       if (info_.up.norm() < 1e-9) up->fail("is the zero vector");
@@ -139,11 +139,17 @@ class FsgSequenceReader final : public SequenceReader {
     const Value frames = root.at("frames");
     frames.array();
     std::set<std::string> ids;
+    std::optional<Entry> previous;  // the last good entry: timestamps never go back
     for (std::size_t i = 0; i < frames.size(); ++i) {
       Entry e = entry(frames[i].raw(), i);
       if (e.problem.empty() && !ids.insert(e.id).second)
         e.problem = manifest_ + ": frame " + e.id + ": frames[" + std::to_string(i) + "].id: duplicate frame id";
+      if (e.problem.empty() && previous && e.timestamp < previous->timestamp)
+        e.problem = manifest_ + ": frame " + e.id + ": frames[" + std::to_string(i) + "].timestamp: " +
+                    io::format_number(e.timestamp) + " s is before frame " + previous->id + "'s " +
+                    io::format_number(previous->timestamp) + " s (frames are in temporal order)";
       entries_.push_back(std::move(e));
+      if (entries_.back().problem.empty()) previous = entries_.back();
     }
     info_.frame_count = entries_.size();
   }
@@ -157,7 +163,7 @@ class FsgSequenceReader final : public SequenceReader {
     } catch (const std::runtime_error& e) {
       v.fail("\"" + rel + "\" " + e.what());
     }
-    if (!std::filesystem::is_regular_file(full)) v.fail("\"" + rel + "\" is missing");
+    if (const std::string why = not_a_file_reason(full); !why.empty()) v.fail("\"" + rel + "\" " + why);
     return full;
   }
 
@@ -168,14 +174,11 @@ class FsgSequenceReader final : public SequenceReader {
     if (std::int64_t(k.width) * k.height > kMaxImagePixels)
       j.fail(std::to_string(k.width) + "x" + std::to_string(k.height) + " is more than the " +
              std::to_string(kMaxImagePixels) + " pixels fsg reads");
-    // A focal length under a pixel (or absurdly long) sends lifted points to infinity.
-    for (const auto& [key, out] : {std::pair<const char*, double*>{"fx", &k.fx}, {"fy", &k.fy}}) {
-      const Value f = j.at(key);
-      *out = f.number();
-      if (*out < 1.0 || *out > 1e7) f.fail(io::format_number(*out) + " is outside [1, 1e7] pixels");
-    }
+    k.fx = j.at("fx").number();
+    k.fy = j.at("fy").number();
     k.cx = j.at("cx").number();
     k.cy = j.at("cy").number();
+    if (const auto why = intrinsics_problem(k)) j.at(why->key.c_str()).fail(why->what);
   }
 
   // Parses one frame entry; problems are kept in the entry, not thrown.

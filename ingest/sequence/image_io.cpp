@@ -1,4 +1,5 @@
 #include "ingest/sequence/image_io.h"
+#include "ingest/sequence/safe_path.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -59,7 +60,7 @@ DecodedImage decode(std::string_view bytes, ImageSize expect, ImageFileInfo* inf
 }
 
 std::string read_bytes(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("is missing");
+  if (const std::string why = not_a_file_reason(path); !why.empty()) throw std::runtime_error(why);
   try {
     return io::read_file(path);
   } catch (const io::InputError& e) {

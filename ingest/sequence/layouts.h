@@ -19,6 +19,12 @@ std::unique_ptr<SequenceReader> open_fsg_sequence_text(const std::string& folder
                                                         const ReadOptions& options);
 std::unique_ptr<SequenceReader> open_seven_scenes(const std::string& folder, const ReadOptions& options);
 
+// The default scene name of a sequence: the folder's own name after `.`,
+// `..`, trailing separators and symbolic links are resolved ("seq" for
+// "/data/seq/", "seq" for "." inside it; never "." or ""). "sequence" for the
+// root folder, which has no name.
+std::string sequence_folder_name(const std::string& folder);
+
 // Fills `depth` (metres, 0 = invalid) from raw units; `invalid` is a second
 // raw value that means "no reading" (65535 in 7-Scenes), or 0 for none.
 DepthImage depth_from_raw(const Image<std::uint16_t>& raw, double depth_scale, std::uint16_t invalid);

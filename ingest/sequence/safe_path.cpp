@@ -35,4 +35,13 @@ std::string inside_folder(const std::string& folder, const std::string& rel) {
   return joined.string();
 }
 
+std::string not_a_file_reason(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) return "is missing";
+  if (std::filesystem::is_directory(st)) return "is a folder, not a file";
+  if (!std::filesystem::is_regular_file(st)) return "is not a regular file";
+  return "";
+}
+
 }  // namespace fsg

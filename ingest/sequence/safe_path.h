@@ -17,5 +17,8 @@ std::string join_path(const std::string& folder, const std::string& rel);
 // the folder through a symbolic link (to '/etc/passwd')") when not. A missing
 // file passes (the caller reports it missing).
 std::string inside_folder(const std::string& folder, const std::string& rel);
+// Empty when `path` is a regular file (after links), else what it is instead:
+// "is missing", "is a folder, not a file", "is not a regular file".
+std::string not_a_file_reason(const std::string& path);
 
 }  // namespace fsg

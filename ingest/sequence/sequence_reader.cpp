@@ -16,7 +16,9 @@ SequenceReader::SequenceReader(std::string folder, ReadOptions options)
 
 std::unique_ptr<SequenceReader> SequenceReader::open(const std::string& folder, const ReadOptions& options) {
   namespace fs = std::filesystem;
-  if (!fs::is_directory(folder)) throw SequenceError("'" + folder + "' is not a folder");
+  std::error_code ec;
+  if (!fs::exists(folder, ec)) throw SequenceError("'" + folder + "' does not exist");
+  if (!fs::is_directory(folder, ec)) throw SequenceError("'" + folder + "' is not a folder");
   if (fs::exists(fs::path(folder) / kManifestFile)) return open_fsg_sequence(folder, options);
   if (fs::exists(fs::path(folder) / "camera-intrinsics.txt")) return open_seven_scenes(folder, options);
   throw SequenceError("'" + folder + "' is not a sequence: it has neither " + kManifestFile +
@@ -43,6 +45,16 @@ std::vector<std::string> SequenceReader::validate() const {
     }
   }
   return problems;
+}
+
+std::string sequence_folder_name(const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(fs::absolute(folder, ec), ec);
+  if (ec) p = fs::absolute(folder).lexically_normal();
+  std::string name = p.filename().string();
+  if (name.empty()) name = p.parent_path().filename().string();  // a trailing separator left in
+  return name.empty() ? "sequence" : name;
 }
 
 InteractabilityMap read_interactability_file(const std::string& path) {

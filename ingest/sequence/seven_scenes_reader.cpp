@@ -48,14 +48,10 @@ class SevenScenesReader final : public SequenceReader {
   SevenScenesReader(const std::string& folder, const ReadOptions& options) : SequenceReader(folder, options) {
     info_.format = "7scenes";
     info_.format_version = 1;
-    info_.name = fs::path(folder_).lexically_normal().filename().string();
-    if (info_.name.empty()) info_.name = fs::path(folder_).lexically_normal().parent_path().filename().string();
+    info_.name = sequence_folder_name(folder_);
     info_.depth_scale = 1000.0;  // millimetres
     const std::string kpath = join_path(folder_, "camera-intrinsics.txt");
     const auto k = read_numbers(resolved("camera-intrinsics.txt", "intrinsics"), 9, "intrinsics");
-    // A focal length under a pixel (or absurdly long) sends lifted points to infinity.
-    if (!(k[0] >= 1 && k[0] <= 1e7 && k[4] >= 1 && k[4] <= 1e7 && std::isfinite(k[2]) && std::isfinite(k[5])))
-      throw SequenceError(kpath + ": intrinsics: fx and fy must lie in [1, 1e7] pixels, cx and cy be finite");
     info_.intrinsics.fx = k[0];
     info_.intrinsics.fy = k[4];
     info_.intrinsics.cx = k[2];
@@ -93,6 +89,9 @@ class SevenScenesReader final : public SequenceReader {
     } catch (const std::runtime_error& e) {
       throw SequenceError(first_depth + ": frame " + frames_.front().id + ": depth: " + e.what());
     }
+    // Checked once the image size is known (the principal point must lie in it).
+    if (const auto why = intrinsics_problem(info_.intrinsics))
+      throw SequenceError(kpath + ": intrinsics: " + why->key + ": " + why->what);
   }
 
   const std::string& frame_id(std::size_t i) const override { return frames_.at(i).id; }

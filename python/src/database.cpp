@@ -59,8 +59,7 @@ ql::Engine& Database::engine() {
 
 Scene Database::resolve_scene(const Store& store, const std::optional<std::string>& ref) {
   if (ref) {
-    if (auto s = store.find_scene_by_name_or_id(*ref)) return *s;
-    return store.get_scene(*ref);  // throws NotFound with the list of scenes
+    return store.get_scene_by_name_or_id(*ref);  // throws NotFound with the list of scenes
   }
   const std::vector<Scene> all = store.scenes();
   if (all.size() == 1) return all.front();
@@ -74,6 +73,8 @@ std::optional<std::string> scene_arg(const pyb::object& scene) {
   if (pyb::isinstance<pyb::bool_>(scene) || !(pyb::isinstance<pyb::str>(scene) || pyb::isinstance<pyb::int_>(scene)))
     throw InputError("scene: expected a scene name (str) or id (int), got " +
                      std::string(pyb::str(pyb::type::handle_of(scene).attr("__name__"))));
+  // An int is an id, never a name: '#N' is the store's syntax for it.
+  if (pyb::isinstance<pyb::int_>(scene)) return "#" + pyb::str(scene).cast<std::string>();
   return pyb::str(scene).cast<std::string>();
 }
 
@@ -113,7 +114,11 @@ void register_database(pyb::module_& m) {
             o.scene = scene_arg(scene);
             o.limit = limit;  // None: every row; 0: none
             o.include_tentative = tentative;
-            return db.with_engine([&](ql::Engine& e) { return std::make_shared<ql::Result>(e.run(text, o)); });
+            return db.with_engine([&](ql::Engine& e) {
+              // A scene that does not exist raises, as db.nodes(scene) does: a typo must not read as "no answer".
+              if (o.scene) (void)Database::resolve_scene(e.store(), o.scene);
+              return std::make_shared<ql::Result>(e.run(text, o));
+            });
           },
           arg("text"), arg("scene") = pyb::none(), arg("limit") = pyb::none(), arg("tentative") = false,
           "Runs one FSGQL statement (find, count, explain, show, path; docs/query-language.md) and returns a "
@@ -121,6 +126,25 @@ void register_database(pyb::module_& m) {
           "statement has no `in scene`. limit: at most this many rows (Result.count keeps the total). "
           "tentative: also answer nodes whose existence is still below threshold (`fsg query --tentative`). "
           "Raises QueryError (with the caret text) or DatabaseError. The GIL is released while it runs.")
+      .def(
+          "node_counts",
+          [](Database& db, const pyb::object& scene) {
+            const auto ref = scene_arg(scene);
+            const SceneStats s = db.with_store([&](const Store& st) {
+              const StoreStats all = st.stats(Database::resolve_scene(st, ref).id);
+              return all.scenes.empty() ? SceneStats{} : all.scenes.front();
+            });
+            pyb::dict out;
+            out["nodes"] = s.nodes;
+            out["active"] = s.active;
+            out["tentative"] = s.tentative;
+            out["retired"] = s.retired;
+            return out;
+          },
+          arg("scene") = pyb::none(),
+          "The scene's node counts as `fsg scenes` gives them: {'nodes', 'active', 'tentative', 'retired'}; "
+          "nodes = active + tentative + retired. Queries answer the active nodes (`count *`), tentative=True "
+          "adds the tentative ones; retired nodes were merged into another.")
       .def(
           "node",
           [](const DatabasePtr& db, NodeId id) {
@@ -197,6 +221,8 @@ void register_database(pyb::module_& m) {
   m.def(
       "open",
       [](const std::string& path, bool readonly, bool create) {
+        // As Python's open(): a NUL would end the C path early ('a.fsg\0.txt' would open 'a.fsg').
+        if (path.find('\0') != std::string::npos) throw pyb::value_error("fsg.open: embedded null character in path");
         if (create && readonly) throw InputError("fsg.open: create=True needs readonly=False");
         pyb::gil_scoped_release unlocked;
         return std::make_shared<Database>(path, readonly, create);

@@ -1,4 +1,5 @@
 #include "python/src/errors.h"
+#include "io/printable.h"
 
 #include "ingest/sequence/sequence_reader.h"
 #include "query/errors.h"
@@ -32,7 +33,8 @@ const char* kind_name(StoreError::Kind k) {
 
 // Raises `type(message)` with extra attributes set on the instance.
 void raise(PyObject* type, const std::string& message, const pyb::dict& attributes) {
-  pyb::object instance = pyb::reinterpret_borrow<pyb::object>(type)(message);
+  // Escaped as the CLI's messages are: a traceback prints it to a terminal.
+  pyb::object instance = pyb::reinterpret_borrow<pyb::object>(type)(io::printable(message));
   for (auto item : attributes) pyb::setattr(instance, item.first, item.second);
   PyErr_SetObject(type, instance.ptr());
 }

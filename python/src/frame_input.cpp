@@ -143,7 +143,11 @@ void parse_python_detections(const pyb::object& detections, const pyb::object& e
 }  // namespace
 
 CameraIntrinsics intrinsics_from_python(const pyb::object& o) {
-  if (pyb::isinstance<CameraIntrinsics>(o)) return o.cast<CameraIntrinsics>();
+  if (pyb::isinstance<CameraIntrinsics>(o)) {
+    const CameraIntrinsics k = o.cast<CameraIntrinsics>();
+    if (const auto why = intrinsics_problem(k)) throw InputError("intrinsics: " + why->key + ": " + why->what);
+    return k;
+  }
   if (!pyb::isinstance<pyb::dict>(o))
     throw InputError("intrinsics: expected a dict {width, height, fx, fy, cx, cy} or fsg.Intrinsics, got " + type_name(o));
   const pyb::dict d = pyb::reinterpret_borrow<pyb::dict>(o);
@@ -163,8 +167,8 @@ CameraIntrinsics intrinsics_from_python(const pyb::object& o) {
   if (k.width <= 0 || k.height <= 0 || k.width > 100000 || k.height > 100000)
     throw InputError("intrinsics: width and height must be positive (got " + std::to_string(k.width) + " x " +
                      std::to_string(k.height) + ")");
-  if (!(k.fx > 0 && k.fy > 0 && std::isfinite(k.fx) && std::isfinite(k.fy) && std::isfinite(k.cx) && std::isfinite(k.cy)))
-    throw InputError("intrinsics: fx and fy must be positive and all values finite");
+  // The readers' rule (engine/pose_check.h), so Python refuses what `fsg validate` refuses.
+  if (const auto why = intrinsics_problem(k)) throw InputError("intrinsics: " + why->key + ": " + why->what);
   return k;
 }
 

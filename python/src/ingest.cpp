@@ -7,13 +7,16 @@
 #include "python/src/errors.h"
 #include "python/src/frame_input.h"
 
+#include "engine/pose_check.h"
 #include "ingest/pipeline/ingest_run.h"
 #include "ingest/pipeline/ingest_session.h"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
 
@@ -38,6 +41,27 @@ auto input_errors(F&& f) -> decltype(f()) {
   }
 }
 
+// The path ("config.association.weights[2]") of the first NaN or infinity
+// in a dict/list tree, "" when there is none. json.dumps would write them as
+// NaN, which no JSON reader accepts, and the error would be about text the
+// user never wrote.
+std::string non_finite_number(const pyb::handle& o, const std::string& path) {
+  if (pyb::isinstance<pyb::float_>(o)) return std::isfinite(o.cast<double>()) ? "" : path;
+  if (pyb::isinstance<pyb::dict>(o)) {
+    for (const auto& [k, v] : pyb::reinterpret_borrow<pyb::dict>(o)) {
+      const std::string key = pyb::str(k).cast<std::string>();
+      if (std::string where = non_finite_number(v, path + "." + key); !where.empty()) return where;
+    }
+  } else if (pyb::isinstance<pyb::list>(o) || pyb::isinstance<pyb::tuple>(o)) {
+    std::size_t i = 0;
+    for (const pyb::handle v : o) {
+      if (std::string where = non_finite_number(v, path + "[" + std::to_string(i) + "]"); !where.empty()) return where;
+      ++i;
+    }
+  }
+  return "";
+}
+
 // A JSON object (dict) or a file path (str), as `fsg ingest --config FILE` reads it.
 std::string json_text(const pyb::object& o, const char* what, bool& is_file) {
   is_file = pyb::isinstance<pyb::str>(o);
@@ -45,6 +69,8 @@ std::string json_text(const pyb::object& o, const char* what, bool& is_file) {
   if (!pyb::isinstance<pyb::dict>(o))
     throw InputError(std::string(what) + ": expected a dict or a JSON file path, got " +
                      std::string(pyb::str(pyb::type::handle_of(o).attr("__name__"))));
+  if (const std::string where = non_finite_number(o, what); !where.empty())
+    throw InputError(where + ": is not a finite number (JSON has no NaN or infinity)");
   return pyb::module_::import("json").attr("dumps")(o).cast<std::string>();
 }
 
@@ -63,11 +89,14 @@ class Session {
           const pyb::object& interactability, std::size_t batch_frames, const std::optional<std::string>& source,
           bool resume)
       : db_(db) {
+    if (db->closed()) throw StoreError(StoreError::Kind::Io, "database '" + db->path() + "' is closed");
+    // As `fsg ingest --batch 0`: a batch of no frames would never commit.
+    if (batch_frames == 0) throw InputError("batch_frames: must be at least 1");
     if (db->readonly())
       throw StoreError(StoreError::Kind::ReadOnly, "database '" + db->path() +
                                                        "' was opened read-only; open it with "
                                                        "fsg.open(path, readonly=False) to ingest");
-    if (!(depth_scale > 0) || !std::isfinite(depth_scale)) throw InputError("depth_scale: must be positive");
+    if (const std::string why = depth_scale_problem(depth_scale); !why.empty()) throw InputError("depth_scale: " + why);
     if (!(up.allFinite() && up.norm() > 0)) throw InputError("up: must be a non-zero finite 3-vector");
     geometry_.intrinsics = intrinsics_from_python(intrinsics);
     geometry_.depth_scale = depth_scale;
@@ -118,7 +147,11 @@ class Session {
     f.depth = depth_from_array(depth, geometry_, where + ": depth");
     f.camera_to_world = pose_from_array(pose, where + ": pose");
     detections_from_python(detections, edge_scores, geometry_, f.frame_id, f);
+    // Frame ids name frames in every message and in `fsg show`: unique, as a manifest's must be.
+    if (const auto seen = frame_ids_.find(f.frame_id); seen != frame_ids_.end())
+      throw InputError(where + ": frame_id: duplicate frame id (also frame index " + std::to_string(seen->second) + ")");
     FrameReport r = locked([&](IngestSession& s) { return s.feed(f); });
+    frame_ids_.emplace(f.frame_id, index);
     pyb::dict out;
     out["frame"] = r.frame;
     out["detections"] = r.detections;
@@ -149,6 +182,7 @@ class Session {
   DatabasePtr db_;  // keeps the Python handle (and its path) alive with the session
   FrameGeometry geometry_;
   std::mutex mutex_;  // one feed at a time
+  std::map<std::string, FrameIndex> frame_ids_;  // fed by this session
   std::unique_ptr<Store> store_;
   std::unique_ptr<IngestSession> session_;  // declared after store_: destroyed first
 };
@@ -200,7 +234,8 @@ void register_ingest(pyb::module_& m) {
       .def_property_readonly("scene_id", &Session::scene_id)
       .def_property_readonly("resume_after", &Session::resume_after,
                              "Frames at or before this index were committed by an earlier run (-1: none).")
-      .def_property_readonly("node_count", &Session::node_count, "Nodes the engine holds now.")
+      .def_property_readonly("node_count", &Session::node_count, "Nodes the engine holds now: active and tentative (db.node_counts() after a commit splits them); "
+                             "retired (merged) nodes are not counted.")
       .def_property_readonly("edge_count", &Session::edge_count, "Edges written by the last commit.");
 }
 

@@ -148,6 +148,8 @@ Eigen::Quaterniond unit_quaternion(const Value& q) {
   return r;
 }
 
+bool finite_volume(const Eigen::Vector3d& size) { return size.allFinite() && std::isfinite(size.prod()); }
+
 Node read_node(const Value& j) {
   Node n;
   n.id = j.at("id").integer(1, std::numeric_limits<std::int64_t>::max());
@@ -156,11 +158,15 @@ Node read_node(const Value& j) {
   auto parsed = parse_role(role.text());
   if (!parsed) role.fail("unknown role '" + role.text() + "' (expected object, carrier or unit)");
   n.role = *parsed;
-  n.label = j.at("label").text();
+  n.label = j.at("label").nonempty_text();  // as the detections reader: a node is found by its label
   if (auto v = j.get("score")) n.score = in_unit_interval(*v);
   n.box.min = j.at("box_min").vec3();
   n.box.max = j.at("box_max").vec3();
   if (n.box.is_empty()) j.fail("box_min exceeds box_max");
+  // +-1e308 corners are finite, but the box's size and volume are not: every
+  // overlap and containment test would compute with infinities.
+  if (!finite_volume(n.box.max - n.box.min))
+    j.at("box_max").fail("the box from box_min to box_max has an infinite size or volume");
   n.centroid = j.get("centroid") ? j.at("centroid").vec3() : n.box.center();
   if (auto v = j.get("oriented_box")) {
     OrientedBox b;
@@ -168,6 +174,7 @@ Node read_node(const Value& j) {
     const Value he = v->at("half_extents");
     b.half_extents = he.vec3();
     if ((b.half_extents.array() < 0).any()) he.fail("half extents must not be negative");
+    if (!finite_volume(2.0 * b.half_extents)) he.fail("the box has an infinite size or volume");
     b.rotation = unit_quaternion(v->at("rotation_wxyz"));
     n.oriented_box = b;
   }
@@ -185,14 +192,22 @@ Node read_node(const Value& j) {
   return n;
 }
 
+// Points are stored as 32-bit floats: a coordinate beyond float32 would be
+// stored as inf and exported as null, breaking the export -> import round trip.
+float float32_of(const Value& v) {
+  const double d = v.number();
+  if (std::abs(d) > std::numeric_limits<float>::max())
+    v.fail(io::format_number(d) + " is beyond the float32 range points are stored in (|x| <= 3.4e+38)");
+  return static_cast<float>(d);
+}
+
 PointCloud read_points(const Value& j) {
   PointCloud c;
   const Value xyz = j.at("xyz");
   xyz.array();
   if (xyz.size() % 3 != 0) xyz.fail("length is not a multiple of 3");
   for (std::size_t i = 0; i < xyz.size(); i += 3)
-    c.xyz.emplace_back(static_cast<float>(xyz[i].number()), static_cast<float>(xyz[i + 1].number()),
-                       static_cast<float>(xyz[i + 2].number()));
+    c.xyz.emplace_back(float32_of(xyz[i]), float32_of(xyz[i + 1]), float32_of(xyz[i + 2]));
   if (auto rgb = j.get("rgb")) {
     rgb->array();
     if (rgb->size() != 0 && rgb->size() != xyz.size()) rgb->fail("needs one colour per point");
@@ -366,6 +381,7 @@ std::vector<SceneGraph> read_document(const std::string& text, const std::string
   std::map<std::string, std::size_t> names;
   const Value scenes = root.at("scenes");
   scenes.array();
+  if (scenes.size() == 0) scenes.fail("is empty: the document holds no scene to import");
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     out.push_back(read_scene(scenes[i]));
     if (!names.emplace(out.back().scene.name, i).second)

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <cctype>
+#include <cstring>
 #include <limits>
 
 namespace fsg::sql {
@@ -81,6 +82,35 @@ Statement Database::cached(const std::string& sql) {
   return Statement(*this, it->second.stmt, &it->second.in_use);
 }
 
+namespace {
+
+// What a statement does, in the project's words ("reading the nodes table"),
+// for messages: the SQL text itself means nothing to a user of fsg.
+std::string what_statement_does(const std::string& sql) {
+  std::string upper(sql);
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  auto table_after = [&](const char* keyword) -> std::string {
+    const std::size_t at = upper.find(keyword);
+    if (at == std::string::npos) return "";
+    std::size_t b = at + std::strlen(keyword);
+    while (b < sql.size() && (sql[b] == ' ' || sql[b] == '\n')) ++b;
+    std::size_t e = b;
+    while (e < sql.size() && (std::isalnum(static_cast<unsigned char>(sql[e])) || sql[e] == '_')) ++e;
+    return sql.substr(b, e - b);
+  };
+  const std::size_t start = upper.find_first_not_of(" \n");
+  const std::string verb = start == std::string::npos ? "" : upper.substr(start, 6);
+  std::string table, action;
+  if (verb == "SELECT" || verb.rfind("WITH", 0) == 0) action = "reading", table = table_after(" FROM ");
+  else if (verb == "INSERT" || verb.rfind("REPLAC", 0) == 0) action = "writing", table = table_after(" INTO ");
+  else if (verb == "UPDATE") action = "updating", table = table_after("UPDATE ");
+  else if (verb == "DELETE") action = "deleting from", table = table_after(" FROM ");
+  if (table.empty()) return "running a statement";
+  return action + " the " + table + " table";
+}
+
+}  // namespace
+
 void Database::fail(int rc, std::string_view context) const {
   std::string msg = "database '" + path_ + "': ";
   msg += context;
@@ -116,7 +146,7 @@ Statement::Statement(Database& db, std::string_view sql) : db_(&db) {
   if (sql.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) db.fail(SQLITE_TOOBIG, "prepare");
   const int rc = sqlite3_prepare_v3(db.handle(), sql.data(), static_cast<int>(sql.size()),
                                     SQLITE_PREPARE_PERSISTENT, &stmt_, nullptr);
-  if (rc != SQLITE_OK) db.fail(rc, "prepare '" + std::string(sql.substr(0, 60)) + "'");
+  if (rc != SQLITE_OK) db.fail(rc, what_statement_does(std::string(sql)) + " (preparing it)");
 }
 
 Statement::Statement(Database& db, sqlite3_stmt* borrowed, bool* in_use)
@@ -188,7 +218,7 @@ bool Statement::step() {
   if (rc == SQLITE_DONE) return false;
   const std::string sql = sqlite3_sql(stmt_) ? sqlite3_sql(stmt_) : "";
   sqlite3_reset(stmt_);
-  db_->fail(rc, "step '" + sql.substr(0, 60) + "'");
+  db_->fail(rc, what_statement_does(sql));
 }
 
 void Statement::run() {

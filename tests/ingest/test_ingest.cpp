@@ -73,7 +73,7 @@ TEST(Ingest, CliBuildsTheGroundTruthGraphAndEchoesItsConfig) {
   test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), K, 8);
   const auto r = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("ingested scene 'kitchen': 7 nodes, 5 edges, 8 frames"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ingested scene 'kitchen': 7 nodes (7 active, 0 tentative, 0 retired), 5 edges, 8 frames"), std::string::npos) << r.out;
   Store store = Store::open(dir.path("g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
   const Scene s = store.get_scene("kitchen");
   EXPECT_NE(s.config_json.find("\"fsg-engine-config\""), std::string::npos);
@@ -114,7 +114,7 @@ TEST(Ingest, StrideAndAblationAreRecorded) {
   const auto r = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") +
                                " --quiet --stride 3 --scene k3 --ablation no-go-count");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("ingested scene 'k3': 7 nodes, 5 edges, 3 frames"), std::string::npos) << r.out;  // 0, 3, 6
+  EXPECT_NE(r.out.find("ingested scene 'k3': 7 nodes (7 active, 0 tentative, 0 retired), 5 edges, 3 frames"), std::string::npos) << r.out;  // 0, 3, 6
   Store store = Store::open(dir.path("g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
   const Scene s = store.get_scene("k3");
   EXPECT_NE(s.config_json.find("\"ablation\": \"no-go-count\""), std::string::npos);

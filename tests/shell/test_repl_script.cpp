@@ -120,7 +120,7 @@ TEST(ReplScript, SchemaAndLabelsDescribeTheScene) {
   const auto r = run_fsg("repl " + q(db), ".schema\n.labels\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out,
-            "scene 'demo_kitchen': 38 nodes (8 objects, 11 carriers, 19 units), 30 edges (29 part, 1 remote)\n"
+            "scene 'demo_kitchen': 38 nodes (38 active, 0 tentative, 0 retired; 8 objects, 11 carriers, 19 units), 30 edges (29 part, 1 remote)\n"
             "labels (nodes):\n"
             "  object   bottle 2, cabinet 1, ceiling light 1, kettle 1, kitchen cabinet 1, oven 1, table 1\n"
             "  carrier  cabinet door 2, control panel 1, drawer 6, lid 1, oven door 1\n"
@@ -173,7 +173,7 @@ TEST(ReplScript, SchemaCountsEdgesBelowTheDefaultRuleAndRetiredNodes) {
   const auto r = run_fsg("repl " + q(db), ".schema s\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out,
-            "scene 's': 3 nodes (1 objects, 1 carriers, 1 units), 2 edges (2 part, 0 remote); 1 retired nodes left out\n"
+            "scene 's': 4 nodes (3 active, 0 tentative, 1 retired; 1 objects, 1 carriers, 1 units), 2 edges (2 part, 0 remote)\n"
             "labels (nodes):\n"
             "  object   cabinet 1\n"
             "  carrier  drawer 1\n"

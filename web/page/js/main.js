@@ -60,7 +60,7 @@ function act(fn) {
 function populateScenes() {
   const select = $('scene-select');
   const current = select.value;
-  select.replaceChildren(...state.scenes.map((s) => new Option(`${s.name} (${s.nodes} nodes)`, String(s.id))));
+  select.replaceChildren(...state.scenes.map((s) => new Option(`${s.name} (${s.nodes} nodes: ${s.active} active, ${s.tentative} tentative, ${s.retired} retired)`, String(s.id))));
   select.value = state.sceneId !== null ? String(state.sceneId) : current;
 }
 

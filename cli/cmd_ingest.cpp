@@ -1,5 +1,6 @@
 // `fsg ingest`: build a scene graph from a posed RGB-D sequence with detections.
 #include "cli/command.h"
+#include "storage/node_counts.h"
 #include "io/printable.h"
 #include "cli/common.h"
 #include "cli/progress.h"
@@ -83,10 +84,9 @@ Command ingest_command() {
               throw;
             }
             // The store's counts, worded as `fsg scenes` and `fsg stats` word them.
-            const StoreStats st = store->stats(s.scene_id);
-            const SceneStats c = st.scenes.empty() ? SceneStats{} : st.scenes.front();
-            std::cout << "ingested scene '" << s.scene << "': " << c.nodes << " nodes ("
-                      << node_counts_text(c.active, c.tentative, c.retired) << "), " << s.edges << " edges, "
+            const NodeCounts c = node_counts(*store, s.scene_id);
+            std::cout << "ingested scene '" << s.scene << "': " << c.nodes << " nodes (" << node_counts_text(c) << "), "
+                      << s.edges << " edges, "
                       << s.frames_processed << " frames" << (o.resume ? " (resumed)" : "");
             if (s.frames_skipped) std::cout << ", " << s.frames_skipped << " bad frames skipped";
             std::cout << std::fixed << std::setprecision(1) << " in " << s.seconds << " s\n";

@@ -1,6 +1,7 @@
 // Read-only inspection: `fsg scenes`, `fsg stats`, `fsg show`.
 #include "cli/command.h"
 #include "cli/common.h"
+#include "storage/node_counts.h"
 
 #include <iomanip>
 #include <iostream>
@@ -10,11 +11,11 @@ namespace {
 
 using nlohmann::json;
 
-json stats_json(const SceneStats& s) {
+json stats_json(const SceneStats& s, const NodeCounts& c) {
   json j = {{"scene", s.name},
             {"id", s.scene_id},
             {"nodes",
-             {{"total", s.nodes}, {"active", s.active}, {"tentative", s.tentative}, {"retired", s.retired},
+             {{"total", s.nodes}, {"active", c.active}, {"tentative", c.tentative}, {"retired", c.retired},
               {"objects", s.objects}, {"carriers", s.carriers}, {"units", s.units}}},
             {"edges",
              {{"total", s.edges}, {"part", s.part_edges}, {"remote", s.remote_edges}, {"confirmed", s.confirmed_edges}}},
@@ -52,8 +53,9 @@ Command scenes_command() {
               json rows = json::array();
               for (const SceneStats& s : st.scenes) {
                 const Scene sc = *store.find_scene(s.scene_id);
+                const NodeCounts c = node_counts(store, s.scene_id);
                 rows.push_back({{"id", s.scene_id}, {"name", s.name}, {"source", sc.source}, {"nodes", s.nodes},
-                                {"active", s.active}, {"tentative", s.tentative}, {"retired", s.retired},
+                                {"active", c.active}, {"tentative", c.tentative}, {"retired", c.retired},
                                 {"edges", s.edges}});
               }
               print_json(rows);
@@ -65,10 +67,12 @@ Command scenes_command() {
             }
             // nodes = active + tentative + retired; queries answer the active ones.
             ql::TextTable t{{"id", "name", "nodes", "active", "tentative", "retired", "edges", "source"}, {}};
-            for (const SceneStats& s : st.scenes)
-              t.rows.push_back({std::to_string(s.scene_id), s.name, std::to_string(s.nodes), std::to_string(s.active),
-                                std::to_string(s.tentative), std::to_string(s.retired), std::to_string(s.edges),
+            for (const SceneStats& s : st.scenes) {
+              const NodeCounts c = node_counts(store, s.scene_id);
+              t.rows.push_back({std::to_string(s.scene_id), s.name, std::to_string(s.nodes), std::to_string(c.active),
+                                std::to_string(c.tentative), std::to_string(c.retired), std::to_string(s.edges),
                                 store.find_scene(s.scene_id)->source});
+            }
             std::cout << ql::render_table(t, mode);
             return kExitOk;
           }};
@@ -85,17 +89,21 @@ Command stats_command() {
             const StoreStats st = store.stats(only);
             SceneStats total;
             total.name = "(all)";
+            std::vector<NodeCounts> counts;
+            NodeCounts all;
             for (const SceneStats& s : st.scenes) {
+              counts.push_back(node_counts(store, s.scene_id));
+              all.nodes += counts.back().nodes, all.active += counts.back().active;
+              all.tentative += counts.back().tentative, all.retired += counts.back().retired;
               total.nodes += s.nodes, total.objects += s.objects, total.carriers += s.carriers, total.units += s.units;
-              total.active += s.active, total.tentative += s.tentative, total.retired += s.retired;
               total.edges += s.edges, total.part_edges += s.part_edges, total.remote_edges += s.remote_edges;
               total.confirmed_edges += s.confirmed_edges, total.candidates += s.candidates;
               total.observations += s.observations, total.points += s.points;
             }
             if (a.has("json")) {
               json scenes = json::array();
-              for (const SceneStats& s : st.scenes) scenes.push_back(stats_json(s));
-              json t = stats_json(total);
+              for (std::size_t i = 0; i < st.scenes.size(); ++i) scenes.push_back(stats_json(st.scenes[i], counts[i]));
+              json t = stats_json(total, all);
               t.erase("scene");
               t.erase("id");
               print_json({{"database", store.path()}, {"schema_version", st.schema_version}, {"scenes", scenes},
@@ -103,9 +111,9 @@ Command stats_command() {
               return kExitOk;
             }
             std::cout << "database " << store.path() << " (schema version " << st.schema_version << ")\n";
-            auto line = [](const SceneStats& s) {
-              std::cout << "scene " << s.name << ": " << s.nodes << " nodes ("
-                        << node_counts_text(s.active, s.tentative, s.retired) << "; " << s.objects << " objects, "
+            auto line = [](const SceneStats& s, const NodeCounts& c) {
+              std::cout << "scene " << s.name << ": " << s.nodes << " nodes (" << node_counts_text(c) << "; "
+                        << s.objects << " objects, "
                         << s.carriers << " carriers, " << s.units << " units), " << s.edges << " edges ("
                         << s.part_edges << " part, " << s.remote_edges << " remote; " << s.confirmed_edges
                         << " confirmed), " << s.candidates << " candidates, " << s.observations << " observations, "
@@ -113,8 +121,8 @@ Command stats_command() {
               if (!s.bounds.is_empty())
                 std::cout << "  bounds min " << fmt_vec(s.bounds.min) << "  max " << fmt_vec(s.bounds.max) << "\n";
             };
-            for (const SceneStats& s : st.scenes) line(s);
-            if (st.scenes.size() > 1) line(total);
+            for (std::size_t i = 0; i < st.scenes.size(); ++i) line(st.scenes[i], counts[i]);
+            if (st.scenes.size() > 1) line(total, all);
             return kExitOk;
           }};
 }

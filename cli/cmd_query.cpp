@@ -39,7 +39,11 @@ Command query_command() {
             ql::Connection conn = db.connect();
             ql::QueryOptions options;
             if (const auto scene = a.value("scene")) {
-              if (!conn.use_scene(*scene)) throw CommandError(missing_scene_message(*scene, conn.scenes()));
+              if (!conn.use_scene(*scene)) {
+                // An ambiguous reference throws its own message (naming both scenes).
+                (void)open_store_for_reading(a.positional(0)).find_scene_by_name_or_id(*scene);
+                throw CommandError(missing_scene_message(*scene, conn.scenes()));
+              }
               options.scene = *scene;
             }
             options.limit = limit;

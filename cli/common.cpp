@@ -1,4 +1,5 @@
 #include "cli/common.h"
+#include "storage/scene_ref.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -38,7 +39,7 @@ bool world_frame_option(const Args& a) {
 
 Scene resolve_scene(const Store& store, const std::optional<std::string>& ref) {
   if (ref) {
-    return store.get_scene_by_name_or_id(*ref);  // throws with the list of scenes
+    return get_scene_by_name_or_id(store, *ref);  // throws with the list of scenes
   }
   const auto all = store.scenes();
   if (all.size() == 1) return all.front();

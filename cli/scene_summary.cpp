@@ -1,4 +1,5 @@
 #include "cli/scene_summary.h"
+#include "storage/node_counts.h"
 
 #include "query/edge_rule.h"
 
@@ -71,8 +72,8 @@ std::string describe_scene(const Store& store, const Scene& scene) {
   // Counts worded as `fsg stats` words them; roles, labels and links below are of the active and tentative nodes.
   const std::size_t active = c.active.size() - c.tentative;
   o << "scene '" << scene.name << "': " << c.active.size() + c.retired << " nodes ("
-    << node_counts_text(static_cast<std::int64_t>(active), static_cast<std::int64_t>(c.tentative),
-                        static_cast<std::int64_t>(c.retired))
+    << node_counts_text({static_cast<std::int64_t>(c.active.size() + c.retired), static_cast<std::int64_t>(active),
+                         static_cast<std::int64_t>(c.tentative), static_cast<std::int64_t>(c.retired)})
     << "; " << by_role[0] << " objects, " << by_role[1] << " carriers, " << by_role[2] << " units), " << part + remote
     << " edges (" << part << " part, " << remote << " remote)";
   o << "\nlabels (nodes):\n";

@@ -28,11 +28,7 @@ int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
   int merged = 0;
   while (!todo.empty()) {
     std::set<std::pair<NodeId, NodeId>> seen;
-    struct Passing {
-      double strength;
-      NodeId a, b;
-    };
-    std::vector<Passing> passing;
+    std::vector<MergeCandidate> passing;
     for (NodeId a : todo) {
       const MapNode* va = node(a);
       if (!va || !va->alive()) continue;
@@ -46,18 +42,15 @@ int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
         if (e.merge) passing.push_back({e.containment + e.reverse, key.first, key.second});
       }
     }
-    std::sort(passing.begin(), passing.end(), [](const Passing& x, const Passing& y) {
-      return x.strength != y.strength ? x.strength > y.strength : std::tie(x.a, x.b) < std::tie(y.a, y.b);
-    });
+    order_merge_candidates(passing);
     std::set<NodeId> used, next;
-    for (const Passing& p : passing) {
+    for (const MergeCandidate& p : passing) {
       if (used.count(p.a) || used.count(p.b)) continue;
       used.insert(p.a);
       used.insert(p.b);
       const MapNode& a = *node(p.a);
       const MapNode& b = *node(p.b);
-      // The survivor: more observations, then the lower id.
-      const bool keep_a = a.observations != b.observations ? a.observations > b.observations : a.id < b.id;
+      const bool keep_a = first_survives(a, b);  // more observations, then the lower id
       const NodeId keep = keep_a ? p.a : p.b, gone = keep_a ? p.b : p.a;
       merge_nodes(keep, gone, frame);
       next.insert(keep);

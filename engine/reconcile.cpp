@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace fsg {
 
@@ -113,6 +114,16 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
                   : (e.containment >= c.min_containment && e.growth <= c.max_growth) ||
                         (mutual && e.growth <= c.max_mutual_growth);
   return e;
+}
+
+void order_merge_candidates(std::vector<MergeCandidate>& pairs) {
+  std::sort(pairs.begin(), pairs.end(), [](const MergeCandidate& x, const MergeCandidate& y) {
+    return x.strength != y.strength ? x.strength > y.strength : std::tie(x.a, x.b) < std::tie(y.a, y.b);
+  });
+}
+
+bool first_survives(const MapNode& a, const MapNode& b) {
+  return a.observations != b.observations ? a.observations > b.observations : a.id < b.id;
 }
 
 // ---- spatial hash ----

@@ -44,6 +44,19 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
                              const std::function<double(const std::string&, const std::string&)>& J,
                              const ReconcileConfig& c);
 
+// A pair that passed merge_evidence in a reconciliation round (a < b);
+// strength = containment + reverse.
+struct MergeCandidate {
+  double strength;
+  NodeId a, b;
+};
+// The order a round merges its pairs in, each node at most once: the
+// strongest evidence first, then by ids (a, then b).
+void order_merge_candidates(std::vector<MergeCandidate>& pairs);
+// Which of two nodes being merged survives: the one with more observations,
+// then the lower id. True: `a`.
+bool first_survives(const MapNode& a, const MapNode& b);
+
 // A cell of a regular 3D grid, and its hash.
 struct GridCell {
   std::int64_t x, y, z;

@@ -9,6 +9,8 @@ add_library(fsg_storage STATIC
   store_open.cpp
   store_rows.cpp
   store_nodes.cpp
+  scene_ref.cpp
+  node_counts.cpp
   store_edges.cpp
   store_geometry.cpp
   store_spatial.cpp

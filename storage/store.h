@@ -43,20 +43,11 @@ struct Neighbor {
 struct SceneStats {
   SceneId scene_id{0};
   std::string name;
-  std::int64_t nodes{0}, objects{0}, carriers{0}, units{0};  // every node row
-  // nodes = active + tentative + retired. Queries answer the active ones
-  // (`count *`), --tentative adds the tentative ones; retired nodes were
-  // merged into another and stay only so that `fsg show OLD` says where.
-  std::int64_t active{0}, tentative{0}, retired{0};
+  std::int64_t nodes{0}, objects{0}, carriers{0}, units{0};
   std::int64_t edges{0}, part_edges{0}, remote_edges{0}, confirmed_edges{0};
   std::int64_t candidates{0}, observations{0}, points{0};
   Box3 bounds;  // union of the node boxes
 };
-
-// "54 active, 4 tentative, 24 retired": the one wording of a scene's node
-// counts, in the ingest summary, `fsg scenes`, `fsg stats`, the REPL's
-// `.schema` and Python (the viewer's page words its scene list the same way).
-std::string node_counts_text(std::int64_t active, std::int64_t tentative, std::int64_t retired);
 
 struct StoreStats {
   int schema_version{0};
@@ -108,11 +99,10 @@ class Store {
   // scene=, the viewer's URLs): '#N' is the scene with id N; otherwise its
   // name, else its numeric id (all digits, at most 18 of them). A bare number
   // that is one scene's name and another's id throws StoreError (Invalid)
-  // naming both. The one place this rule lives.
+  // naming both. The one place this rule lives (storage/scene_ref.h throws
+  // NotFound on top of it).
   std::optional<Scene> find_scene_by_name_or_id(const std::string& ref) const;
   Scene get_scene(const std::string& name) const;  // throws NotFound
-  // find_scene_by_name_or_id, or NotFound ("no scene with id N" for '#N', else "no scene named").
-  Scene get_scene_by_name_or_id(const std::string& ref) const;
 
   // ---- nodes ----
   // Adds a node; node.id is kept when non-zero and free, otherwise a new id is chosen.

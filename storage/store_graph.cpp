@@ -97,11 +97,6 @@ SceneGraph Store::read_scene_graph(SceneId scene, bool with_geometry) const {
   });
 }
 
-std::string node_counts_text(std::int64_t active, std::int64_t tentative, std::int64_t retired) {
-  return std::to_string(active) + " active, " + std::to_string(tentative) + " tentative, " + std::to_string(retired) +
-         " retired";
-}
-
 StoreStats Store::stats(std::optional<SceneId> only) const {
   return guarded(*impl_, [&] {
     StoreStats out;
@@ -122,14 +117,6 @@ StoreStats Store::stats(std::optional<SceneId> only) const {
         (role == 0 ? s.objects : role == 1 ? s.carriers : s.units) += n;
         s.bounds.extend(Box3{{roles.column_double(2), roles.column_double(3), roles.column_double(4)},
                              {roles.column_double(5), roles.column_double(6), roles.column_double(7)}});
-      }
-      sql::Statement states = impl_->db.cached(
-          "SELECT status, tentative, count(*) FROM nodes WHERE scene_id = ? GROUP BY status, tentative");
-      states.bind(1, sc.id);
-      while (states.step()) {
-        const std::int64_t n = states.column_int64(2);
-        if (states.column_int64(0) == 1) s.retired += n;  // status 1: retired
-        else (states.column_int64(1) ? s.tentative : s.active) += n;
       }
       sql::Statement edges = impl_->db.cached(
           "SELECT kind, status, count(*) FROM edges WHERE scene_id = ? GROUP BY kind, status");

@@ -161,17 +161,6 @@ std::optional<Scene> Store::find_scene(SceneId id) const {
   });
 }
 
-Scene Store::get_scene_by_name_or_id(const std::string& ref) const {
-  if (auto s = find_scene_by_name_or_id(ref)) return *s;
-  if (ref.size() > 1 && ref[0] == '#') {
-    std::string known;
-    for (const Scene& sc : scenes()) known += (known.empty() ? "" : ", ") + ("#" + std::to_string(sc.id) + " " + sc.name);
-    throw StoreError(K::NotFound, "no scene with id " + ref.substr(1) + " in '" + path() + "'" +
-                                      (known.empty() ? " (it has no scenes)" : " (scenes: " + known + ")"));
-  }
-  return get_scene(ref);  // throws NotFound with the list of scenes
-}
-
 Scene Store::get_scene(const std::string& name) const {
   auto s = find_scene(name);
   if (!s) {

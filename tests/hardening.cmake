@@ -1,5 +1,6 @@
 # Issue 12 (hardening): malformed input, read-only opening, failed ingests,
-# sequence-folder escapes, query ceilings, the JSON reading layer.
+# sequence-folder escapes, query ceilings, the JSON reading layer; issue 20:
+# unrepresentable values, scene references, messages.
 fsg_test(test_hardening
   hardening/test_json_reader.cpp
   hardening/test_import_refusals.cpp
@@ -7,6 +8,8 @@ fsg_test(test_hardening
   hardening/test_sequence_escapes.cpp
   hardening/test_ingest_failures.cpp
   hardening/test_query_limits.cpp
+  hardening/test_sequence_values.cpp
+  hardening/test_scene_refs.cpp
   sequence/sequence_fixture.cpp
   ingest/box_sequence.cpp
   engine/box_scene.cpp)

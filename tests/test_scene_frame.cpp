@@ -183,3 +183,49 @@ TEST(SceneFrame, JsonWritesTheWorldFrameAndReadsItBackIntoTheSceneFrame) {
   EXPECT_EQ(test::graph_json_error(frame, "x.json"),
             "x.json: scenes[0].frame: unknown frame 'camera' (expected scene or world)");
 }
+
+// Issue 20 item 25: a node's box after a rotation is the bounds of its
+// rotated oriented box, R = q * obb.rotation (not its transpose). About a
+// horizontal axis alone R and R^T give the same bounds; with yaw and tilt
+// together they do not. Bounds by hand: half extents |R| h.
+TEST(SceneFrame, AYawedAndTiltedOrientedBoxGetsTheBoundsOfItsRotation) {
+  SceneGraph g;
+  g.scene.name = "yaw";
+  Node n;
+  n.id = 1, n.label = "box";
+  OrientedBox ob;
+  ob.center = {1.0, 2.0, 0.5};
+  ob.half_extents = {0.5, 0.2, 0.1};
+  ob.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()) *
+                                   Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitX()));
+  n.oriented_box = ob;
+  n.box = {{0, 0, 0}, {2, 3, 1}};
+  n.centroid = ob.center;
+  g.nodes = {n};
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.25, Eigen::Vector3d(0.3, -0.4, 1.0).normalized()));
+  rotate_scene_graph(g, q);
+  const Eigen::Matrix3d r = (q * ob.rotation).toRotationMatrix();
+  const Eigen::Vector3d half = r.cwiseAbs() * ob.half_extents;
+  const Eigen::Vector3d c = q * ob.center;
+  expect_near(g.nodes[0].box.min, c - half, 1e-12, "min");
+  expect_near(g.nodes[0].box.max, c + half, 1e-12, "max");
+  // The transposed rotation's bounds differ by centimetres here.
+  const Eigen::Vector3d wrong = r.transpose().cwiseAbs() * ob.half_extents;
+  EXPECT_GT((wrong - half).cwiseAbs().maxCoeff(), 0.01);
+}
+
+// ... and a reference view of the Direction kind (the SceneFun3D importer's)
+// turns by q, as every other direction does.
+TEST(SceneFrame, ADirectionReferenceViewTurnsByTheRotation) {
+  SceneGraph g;
+  g.scene.name = "direction";
+  ReferenceView v;
+  v.kind = ReferenceView::Kind::Direction;
+  v.direction = {1, 0, 0};
+  g.scene.reference_view = v;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  rotate_scene_graph(g, q);
+  expect_near(g.scene.reference_view->direction, Eigen::Vector3d(0, 1, 0), 1e-12, "x turns to y");
+  scene_to_world(g);
+  expect_near(g.scene.reference_view->direction, Eigen::Vector3d(1, 0, 0), 1e-12, "and back");
+}

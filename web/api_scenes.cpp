@@ -1,5 +1,6 @@
 // /api/scenes, /api/scenes/{id}/graph and /api/scenes/{id}/points.
 #include "web/api.h"
+#include "storage/node_counts.h"
 #include "web/json_model.h"
 
 #include <cmath>
@@ -38,7 +39,12 @@ double mm(float v) { return std::round(static_cast<double>(v) * 1000.0) / 1000.0
 }  // namespace
 
 Scene find_scene_or_404(const Store& store, const std::string& ref) {
-  if (auto s = store.find_scene_by_name_or_id(ref)) return *s;
+  try {
+    if (auto s = store.find_scene_by_name_or_id(ref)) return *s;
+  } catch (const StoreError& e) {
+    if (e.kind() != StoreError::Kind::Invalid) throw;
+    throw ApiError(400, e.what());  // a name of one scene and the id of another (the page sends '#N')
+  }
   std::string names;
   for (const Scene& s : store.scenes()) names += (names.empty() ? "" : ", ") + s.name;
   throw ApiError(404, "no scene '" + ref + "' (scenes: " + (names.empty() ? "none yet" : names) + ")");
@@ -52,9 +58,10 @@ nlohmann::json api_scenes(Reader& reader) {
     for (const SceneStats& st : stats.scenes)
       if (st.scene_id == s.id) {
         j["nodes"] = st.nodes;  // every row: active + tentative + retired, as `fsg scenes`
-        j["active"] = st.active;
-        j["tentative"] = st.tentative;
-        j["retired"] = st.retired;
+        const NodeCounts c = node_counts(reader.store, s.id);
+        j["active"] = c.active;
+        j["tentative"] = c.tentative;
+        j["retired"] = c.retired;
         j["edges"] = st.edges;
       }
     j["last_committed_frame"] = last_frame_json(reader.store, s.id);

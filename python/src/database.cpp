@@ -1,4 +1,6 @@
 #include "python/src/database.h"
+#include "storage/node_counts.h"
+#include "storage/scene_ref.h"
 
 #include "python/src/errors.h"
 #include "python/src/model.h"
@@ -7,6 +9,10 @@
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <thread>
 
 namespace fsg::py {
 namespace {
@@ -57,9 +63,54 @@ ql::Engine& Database::engine() {
   return *engine_;
 }
 
+ql::Result Database::run_query(const std::string& text, const ql::QueryOptions& options) {
+  std::optional<ql::Result> result;
+  std::exception_ptr failure;
+  std::optional<pyb::error_already_set> signalled;  // what a signal handler raised
+  {
+    pyb::gil_scoped_release unlocked;
+    std::lock_guard<std::mutex> lock(mutex_);
+    ql::Engine& e = engine();
+    // A scene that does not exist raises, as db.nodes(scene) does: a typo must not read as "no answer".
+    if (options.scene) (void)resolve_scene(e.store(), options.scene);
+    std::mutex m;
+    std::condition_variable cv;
+    bool done = false;
+    std::thread worker([&] {
+      try {
+        result.emplace(e.run(text, options));
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      std::lock_guard<std::mutex> g(m);
+      done = true;
+      cv.notify_one();
+    });
+    std::unique_lock<std::mutex> wait(m);
+    while (!cv.wait_for(wait, std::chrono::milliseconds(50), [&] { return done; })) {
+      wait.unlock();
+      {
+        pyb::gil_scoped_acquire gil;  // handlers run in the main thread, under the GIL
+        if (PyErr_CheckSignals() != 0) signalled.emplace();  // takes the pending exception
+      }
+      wait.lock();
+      if (signalled) {
+        // run() clears the flag when it starts: set it until the worker ends.
+        while (!cv.wait_for(wait, std::chrono::milliseconds(5), [&] { return done; })) e.interrupt();
+        break;
+      }
+    }
+    wait.unlock();
+    worker.join();
+  }
+  if (signalled) throw std::move(*signalled);
+  if (failure) std::rethrow_exception(failure);
+  return std::move(*result);
+}
+
 Scene Database::resolve_scene(const Store& store, const std::optional<std::string>& ref) {
   if (ref) {
-    return store.get_scene_by_name_or_id(*ref);  // throws NotFound with the list of scenes
+    return get_scene_by_name_or_id(store, *ref);  // throws NotFound with the list of scenes
   }
   const std::vector<Scene> all = store.scenes();
   if (all.size() == 1) return all.front();
@@ -114,11 +165,7 @@ void register_database(pyb::module_& m) {
             o.scene = scene_arg(scene);
             o.limit = limit;  // None: every row; 0: none
             o.include_tentative = tentative;
-            return db.with_engine([&](ql::Engine& e) {
-              // A scene that does not exist raises, as db.nodes(scene) does: a typo must not read as "no answer".
-              if (o.scene) (void)Database::resolve_scene(e.store(), o.scene);
-              return std::make_shared<ql::Result>(e.run(text, o));
-            });
+            return std::make_shared<ql::Result>(db.run_query(text, o));
           },
           arg("text"), arg("scene") = pyb::none(), arg("limit") = pyb::none(), arg("tentative") = false,
           "Runs one FSGQL statement (find, count, explain, show, path; docs/query-language.md) and returns a "
@@ -130,10 +177,8 @@ void register_database(pyb::module_& m) {
           "node_counts",
           [](Database& db, const pyb::object& scene) {
             const auto ref = scene_arg(scene);
-            const SceneStats s = db.with_store([&](const Store& st) {
-              const StoreStats all = st.stats(Database::resolve_scene(st, ref).id);
-              return all.scenes.empty() ? SceneStats{} : all.scenes.front();
-            });
+            const NodeCounts s =
+                db.with_store([&](const Store& st) { return node_counts(st, Database::resolve_scene(st, ref).id); });
             pyb::dict out;
             out["nodes"] = s.nodes;
             out["active"] = s.active;

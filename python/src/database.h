@@ -47,6 +47,13 @@ class Database {
     return with_engine([&](ql::Engine& e) { return f(e.store()); });
   }
 
+  // Runs one statement as with_engine does, on a worker thread, while this
+  // thread polls PyErr_CheckSignals (with the GIL) every 50 ms: a Python
+  // signal handler that raises (Ctrl-C's KeyboardInterrupt, an exception
+  // from a signal.alarm handler) stops the statement through the engine's
+  // interrupt flag, the one the REPL's Ctrl-C sets, and is re-raised here.
+  ql::Result run_query(const std::string& text, const ql::QueryOptions& options);
+
   // scene=None: the only scene; else a scene name, or a numeric id.
   static Scene resolve_scene(const Store& store, const std::optional<std::string>& scene);
 

@@ -1,8 +1,12 @@
 """Errors raise one exception type per kind, with the CLI's messages."""
 import json
+import os
 import shutil
+import signal
 import sqlite3
 import sys
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -14,6 +18,10 @@ sys.path.insert(0, str(SOURCE / "examples" / "python"))
 import online_ingest  # noqa: E402  (its frames() reads the bundled sequence)
 
 INTRINSICS = dict(width=256, height=192, fx=210.0, fy=210.0, cx=127.5, cy=95.5)
+# A statement that runs for seconds within the default ceilings (measured in
+# test_signal_alarm_stops_a_query), on a chain of this many nodes.
+SLOW_CHAIN = 6000
+SLOW_QUERY = "count * <<- *"
 
 
 # ---- query errors: the caret text ------------------------------------------------------------
@@ -267,3 +275,173 @@ def test_image_files(tmp_path):
     assert "expected 16-bit" in str(info.value) and "000000.png" in str(info.value)
     with pytest.raises(fsg.InputError, match=r"missing.png\" is missing$"):
         fsg.read_rgb(str(tmp_path / "missing.png"))
+
+
+# ---- issue 20: what the CLI refuses, Python refuses ----------------------------------------
+
+def test_ingest_session_refuses_what_the_cli_refuses(tmp_path):
+    db = fsg.open(str(tmp_path / "b.fsg"), readonly=False, create=True)
+    with pytest.raises(fsg.InputError) as info:  # `fsg ingest --batch 0` is refused too
+        fsg.IngestSession(db, INTRINSICS, scene="s", batch_frames=0)
+    assert str(info.value) == "batch_frames: must be at least 1"
+    s = fsg.IngestSession(db, INTRINSICS, scene="s", source=str(SEQUENCE))
+    frames = online_ingest.frames(SEQUENCE)
+    s.feed(**next(frames))
+    again = next(frames)
+    again["frame_id"] = "000000"  # a manifest with a frame id twice fails validate and ingest
+    with pytest.raises(fsg.InputError) as info:
+        s.feed(**again)
+    assert str(info.value) == "IngestSession.feed: frame 000000: frame_id: duplicate frame id (also frame index 0)"
+    again["frame_id"] = "000001"
+    s.feed(**again)  # the refused frame was not fed: the next one is fine
+    db.close()
+    with pytest.raises(fsg.DatabaseError) as info:
+        fsg.IngestSession(db, INTRINSICS, scene="t")
+    assert info.value.kind == "io" and str(info.value) == f"database '{tmp_path / 'b.fsg'}' is closed"
+
+
+@pytest.mark.parametrize("intrinsics,message", [
+    (dict(INTRINSICS, cx=1e9), "intrinsics: cx: 1e+09 is outside [0, 256] pixels (the principal point must lie in the image)"),
+    (dict(INTRINSICS, fy=0.5), "intrinsics: fy: 0.5 is outside [1, 1e+07] pixels"),
+    (fsg.Intrinsics(256, 192, 210.0, 210.0, 127.5, 500.0),
+     "intrinsics: cy: 500 is outside [0, 192] pixels (the principal point must lie in the image)"),
+])
+def test_intrinsics_outside_the_readers_ranges(tmp_path, intrinsics, message):
+    db = fsg.open(str(tmp_path / "k.fsg"), readonly=False, create=True)
+    with pytest.raises(fsg.InputError) as info:
+        fsg.IngestSession(db, intrinsics, scene="s")
+    assert str(info.value) == message
+
+
+def test_depth_scale_outside_the_readers_range(tmp_path):
+    db = fsg.open(str(tmp_path / "d.fsg"), readonly=False, create=True)
+    with pytest.raises(fsg.InputError) as info:
+        fsg.IngestSession(db, INTRINSICS, scene="s", depth_scale=1e-300)
+    assert str(info.value) == "depth_scale: 1e-300 is outside [0.01, 1e+06] raw units per metre"
+
+
+def test_a_nul_in_a_path_is_a_value_error(tmp_path):
+    path = str(tmp_path / "new.fsg") + "\x00.txt"
+    with pytest.raises(ValueError, match="embedded null character"):
+        fsg.open(path, readonly=False, create=True)
+    assert not (tmp_path / "new.fsg").exists()  # not truncated at the NUL
+    with pytest.raises(ValueError):
+        open(path, "w")  # as Python's own open
+
+
+def test_a_query_in_a_missing_scene_raises_as_nodes_does(kitchen_graph_db):
+    with fsg.open(str(kitchen_graph_db)) as db:
+        with pytest.raises(fsg.DatabaseError) as nodes_error:
+            db.nodes("nope")
+        with pytest.raises(fsg.DatabaseError) as query_error:
+            db.query("handle", scene="nope")
+        assert query_error.value.kind == "not_found" and str(query_error.value) == str(nodes_error.value)
+        assert str(query_error.value).startswith("no scene named 'nope' in ")
+
+
+def test_a_config_dict_with_nan_names_the_key(tmp_path):
+    db = fsg.open(str(tmp_path / "n.fsg"), readonly=False, create=True)
+    with pytest.raises(fsg.InputError) as info:
+        fsg.IngestSession(db, INTRINSICS, scene="s", config={"association": {"weights": [0.5, float("nan")]}})
+    assert str(info.value) == "config.association.weights[1]: is not a finite number (JSON has no NaN or infinity)"
+    with pytest.raises(fsg.InputError) as info:
+        fsg.IngestSession(db, INTRINSICS, scene="s", interactability={"objects": {"x": float("inf")}})
+    assert str(info.value) == "interactability.objects.x: is not a finite number (JSON has no NaN or infinity)"
+
+
+def two_scenes(tmp_path):
+    """Scene '2' has id 1, scene 'chain' id 2: the value 2 names one and numbers the other."""
+    db = tmp_path / "refs.fsg"
+    for name, label in (("2", "kettle"), ("chain", "oven")):
+        doc = {"format": "fsg-graph", "version": 1, "scenes": [{"name": name, "nodes": [
+            {"id": 1, "role": "object", "label": label, "box_min": [0, 0, 0], "box_max": [1, 1, 1]}]}]}
+        (tmp_path / f"{name}.json").write_text(json.dumps(doc))
+        cli("import", db, tmp_path / f"{name}.json")
+    return db
+
+
+def test_scene_ids_and_names_follow_the_clis_rule(tmp_path):
+    path = two_scenes(tmp_path)
+    expected = cli_error("stats", path, "--scene", "2")
+    with fsg.open(str(path)) as db:
+        assert [n.label for n in db.nodes(2)] == ["oven"]  # an int is always an id
+        assert [n.label for n in db.nodes("#1")] == ["kettle"]
+        assert [n.label for n in db.nodes("chain")] == ["oven"]
+        with pytest.raises(fsg.DatabaseError) as info:
+            db.nodes("2")
+        assert info.value.kind == "invalid" and str(info.value) == expected
+        assert [r.label for r in db.query("*", scene=2)] == ["oven"]
+        with pytest.raises(fsg.DatabaseError) as info:
+            db.graph(2**62)
+        assert str(info.value).startswith("no scene with id 4611686018427387904 in ")
+        assert db.node_counts(2) == {"nodes": 1, "active": 1, "tentative": 0, "retired": 0}
+
+
+def test_node_counts_are_the_clis(cli_ingested_db):
+    listed = json.loads(cli("scenes", cli_ingested_db, "--json").stdout)[0]
+    with fsg.open(str(cli_ingested_db)) as db:
+        counts = db.node_counts()
+        assert counts == {k: listed[k] for k in ("nodes", "active", "tentative", "retired")}
+        assert counts["nodes"] == counts["active"] + counts["tentative"] + counts["retired"]
+        assert db.query("count *").count == counts["active"]
+        assert db.query("count *", tentative=True).count == counts["active"] + counts["tentative"]
+
+
+def test_messages_escape_control_characters(tmp_path):
+    with pytest.raises(fsg.DatabaseError) as info:
+        fsg.open(str(tmp_path / "\x1b[31mred\x07.fsg"))
+    assert "\\x1b[31mred\\x07.fsg" in str(info.value) and "\x1b" not in str(info.value)
+
+
+# ---- issue 20 item 11: a signal stops a running query ---------------------------------------
+
+def chain_db(tmp_path, n):
+    """One scene: node k+1 the only child of node k. `count * <<- *` walks n^2/2 hops."""
+    nodes = [{"id": k + 1, "role": "object", "label": "box", "box_min": [k, 0, 0], "box_max": [k + 0.5, 0.5, 0.5]}
+             for k in range(n)]
+    edges = [{"child": k + 2, "parent": k + 1} for k in range(n - 1)]
+    doc = {"format": "fsg-graph", "version": 1, "scenes": [{"name": "chain", "nodes": nodes, "edges": edges}]}
+    (tmp_path / "chain.json").write_text(json.dumps(doc))
+    cli("import", tmp_path / "chain.fsg", tmp_path / "chain.json")
+    return tmp_path / "chain.fsg"
+
+
+class Alarm(Exception):
+    pass
+
+
+def test_signal_alarm_stops_a_query(tmp_path):
+    db = fsg.open(str(chain_db(tmp_path, SLOW_CHAIN)))
+    t0 = time.monotonic()
+    db.query(SLOW_QUERY)  # uncut, for the comparison below
+    uncut = time.monotonic() - t0
+    assert uncut > 2.0, f"the query took {uncut:.2f} s: too fast to show an interrupt"
+
+    def on_alarm(signum, frame):
+        raise Alarm()
+
+    previous = signal.signal(signal.SIGALRM, on_alarm)
+    try:
+        signal.alarm(1)
+        t0 = time.monotonic()
+        with pytest.raises(Alarm):
+            db.query(SLOW_QUERY)
+        stopped = time.monotonic() - t0
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+    assert stopped < 1.5, f"stopped after {stopped:.2f} s (uncut {uncut:.2f} s)"
+    assert db.query("count box").count == SLOW_CHAIN  # the handle still works
+
+
+def test_ctrl_c_stops_a_query(tmp_path):
+    db = fsg.open(str(chain_db(tmp_path, SLOW_CHAIN)))
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    t0 = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            db.query(SLOW_QUERY)
+    finally:
+        timer.cancel()
+    assert time.monotonic() - t0 < 1.5

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 namespace fsg {
 namespace {
@@ -129,6 +130,82 @@ TEST(Reconcile, LabelsRolesAndGrowthGateTheMerge) {
   MapNode object = node(4, Role::Object, "drawer", sheet(0, 0.59, 0, 0.29), {4});
   EXPECT_FALSE(merge_evidence(a, object, same_label, c).merge);
   EXPECT_FALSE(merge_evidence(a, object, same_label, c).same_role);
+}
+
+// Issue 20 item 23: each gate of the rule on its own. A 1 m x 0.2 m sheet
+// (the larger node) and a smaller node whose points lie on its right end,
+// plus points beyond it that stretch the union box; exact shares (every
+// point, radius under the 1 cm spacing).
+std::vector<Eigen::Vector3f> with_points_beyond(std::vector<Eigen::Vector3f> on, std::vector<Eigen::Vector3f> beyond) {
+  on.insert(on.end(), beyond.begin(), beyond.end());
+  return on;
+}
+
+TEST(Reconcile, ContainmentMergesOnlyWithinMaxGrowth) {
+  ReconcileConfig c;
+  c.overlap_radius = 0.005;
+  c.max_points = 100000;
+  const MapNode large = node(1, Role::Carrier, "drawer", sheet(0, 1.0, 0, 0.2), {0, 1});
+  // 441 points on the sheet, a line of 80 beyond it to x = 1.8: growth 1.8.
+  const MapNode far = node(2, Role::Carrier, "drawer", with_points_beyond(sheet(0.8, 1.0, 0, 0.2), sheet(1.01, 1.8, 0, 0)), {3});
+  const MergeEvidence e = merge_evidence(large, far, same_label, c);
+  EXPECT_NEAR(e.containment, 441.0 / 521.0, 1e-12);
+  EXPECT_NEAR(e.reverse, 441.0 / 2121.0, 1e-12);
+  EXPECT_NEAR(e.growth, 1.8, 1e-6);
+  // Contained (0.85 >= 0.6) but the union grows past max_growth (1.5), and
+  // not mutual (0.21 < 0.5): no merge, though growth is within max_mutual_growth (2).
+  EXPECT_GT(e.growth, c.max_growth);
+  EXPECT_LE(e.growth, c.max_mutual_growth);
+  EXPECT_FALSE(e.merge);
+  // The same with the line ending at x = 1.4: growth 1.4 <= 1.5 merges.
+  const MapNode near = node(3, Role::Carrier, "drawer", with_points_beyond(sheet(0.8, 1.0, 0, 0.2), sheet(1.01, 1.4, 0, 0)), {3});
+  const MergeEvidence n = merge_evidence(large, near, same_label, c);
+  EXPECT_NEAR(n.growth, 1.4, 1e-6);
+  EXPECT_NEAR(n.containment, 441.0 / 481.0, 1e-12);
+  EXPECT_TRUE(n.merge);
+}
+
+TEST(Reconcile, MutualOverlapNeedsBothShares) {
+  ReconcileConfig c;
+  c.overlap_radius = 0.005;
+  c.max_points = 100000;
+  const MapNode large = node(1, Role::Carrier, "drawer", sheet(0, 1.0, 0, 0.2), {0, 1});
+  // Half of its points on the sheet (441 of 861: 0.51 >= min_mutual_overlap,
+  // < min_containment), but only 0.21 of the sheet near it: one share is not mutual.
+  const MapNode half = node(2, Role::Carrier, "drawer", with_points_beyond(sheet(0.8, 1.0, 0, 0.2), sheet(1.01, 1.2, 0, 0.2)), {3});
+  const MergeEvidence e = merge_evidence(large, half, same_label, c);
+  EXPECT_NEAR(e.containment, 441.0 / 861.0, 1e-12);
+  EXPECT_NEAR(e.reverse, 441.0 / 2121.0, 1e-12);
+  EXPECT_NEAR(e.growth, 1.2, 1e-6);
+  EXPECT_FALSE(e.merge);
+  // Two overlapping partial views of one thing: both shares 56/101, growth 1.45.
+  const MapNode other_half = node(3, Role::Carrier, "drawer", sheet(0.45, 1.45, 0, 0.2), {3});
+  const MergeEvidence m = merge_evidence(large, other_half, same_label, c);
+  EXPECT_NEAR(m.containment, 56.0 / 101.0, 1e-12);
+  EXPECT_NEAR(m.reverse, 56.0 / 101.0, 1e-12);
+  EXPECT_NEAR(m.growth, 1.45, 1e-6);
+  EXPECT_TRUE(m.merge);
+}
+
+// Issue 20 item 24: the survivor and the order of a round's merges.
+TEST(Reconcile, TheSurvivorHasMoreObservationsThenTheLowerId) {
+  MapNode a = node(4, Role::Carrier, "drawer", {}, {1, 2, 3});
+  MapNode b = node(2, Role::Carrier, "drawer", {}, {5, 6, 7, 8, 9});
+  EXPECT_FALSE(first_survives(a, b));  // 3 < 5 observations
+  EXPECT_TRUE(first_survives(b, a));
+  b.observations = a.observations;  // a tie: the lower id, 2
+  EXPECT_FALSE(first_survives(a, b));
+  EXPECT_TRUE(first_survives(b, a));
+}
+
+TEST(Reconcile, ARoundMergesTheStrongestPairsFirstThenByIds) {
+  std::vector<MergeCandidate> pairs = {{0.9, 3, 4}, {1.5, 5, 6}, {0.9, 1, 7}, {1.5, 2, 9}, {1.2, 8, 10}};
+  order_merge_candidates(pairs);
+  const std::vector<std::tuple<double, NodeId, NodeId>> expected = {
+      {1.5, 2, 9}, {1.5, 5, 6}, {1.2, 8, 10}, {0.9, 1, 7}, {0.9, 3, 4}};
+  ASSERT_EQ(pairs.size(), expected.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    EXPECT_EQ(std::make_tuple(pairs[i].strength, pairs[i].a, pairs[i].b), expected[i]) << i;
 }
 
 TEST(Reconcile, AbsorbMovesPointsVotesCountsFramesHistogramAndExistence) {

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+
 namespace fsg {
 namespace {
 
@@ -229,6 +231,66 @@ TEST_F(ImportRefusal, AnIoErrorMidImportIsReportedAndRolledBack) {
   EXPECT_EQ(s.check_integrity(), "ok");
   ASSERT_EQ(s.scenes().size(), 1u);
   EXPECT_EQ(s.scenes()[0].name, "demo_kitchen");
+}
+
+// ---- issue 20 item 6: values storage cannot represent are refused, naming the field ----
+
+TEST_F(ImportRefusal, PointCoordinatesBeyondFloat32) {
+  // Stored as float32 they became inf, exported as null: export -> import failed.
+  json d = base_doc();
+  d["scenes"][0]["nodes"][0]["points"] = {{"xyz", {0.5, 0.5, 0.5, 1e39, 0.5, 0.5}}};
+  EXPECT_EQ(refused(d), msg("scenes[0].nodes[0].points.xyz[3]: 1e+39 is beyond the float32 range points are stored in "
+                            "(|x| <= 3.4e+38)"));
+  d["scenes"][0]["nodes"][0]["points"] = {{"xyz", {0.5, 0.5, 0.5, 0.5, -3.5e38, 0.5}}};
+  EXPECT_EQ(refused(d), msg("scenes[0].nodes[0].points.xyz[4]: -3.5e+38 is beyond the float32 range points are stored "
+                            "in (|x| <= 3.4e+38)"));
+  // The largest float itself is representable, and comes back exactly.
+  d["scenes"][0]["nodes"][0]["points"] = {{"xyz", {0.5, 0.5, 0.5, 3.4028234663852886e38, 0.5, 0.5}}};
+  const std::string file = tmp_.path("g.json");
+  test::write_text(file, d.dump());
+  ASSERT_EQ(run_fsg("import " + q(db()) + " " + q(file)).exit_code, 0);
+  const auto out = run_fsg("export " + q(db()) + " --geometry");
+  ASSERT_EQ(out.exit_code, 0) << out.err;
+  const json back = json::parse(out.out);
+  EXPECT_EQ(back["scenes"][0]["nodes"][0]["points"]["xyz"][3].get<double>(), 3.4028234663852886e38);
+}
+
+TEST_F(ImportRefusal, BoxesOfInfiniteSizeOrVolume) {
+  json d = base_doc();
+  d["scenes"][0]["nodes"][0]["box_min"] = {-1e308, 0, 0};
+  d["scenes"][0]["nodes"][0]["box_max"] = {1e308, 1, 1};
+  EXPECT_EQ(refused(d), msg("scenes[0].nodes[0].box_max: the box from box_min to box_max has an infinite size or volume"));
+  d = base_doc();  // every side finite (1e200), the volume not
+  d["scenes"][0]["nodes"][1]["box_max"] = {1e200, 1e200, 1e200};
+  EXPECT_EQ(refused(d), msg("scenes[0].nodes[1].box_max: the box from box_min to box_max has an infinite size or volume"));
+  d = base_doc();
+  d["scenes"][0]["nodes"][0]["oriented_box"]["half_extents"] = {1e308, 1, 1};
+  EXPECT_EQ(refused(d), msg("scenes[0].nodes[0].oriented_box.half_extents: the box has an infinite size or volume"));
+}
+
+TEST_F(ImportRefusal, AnEmptyLabel) {
+  json d = base_doc();
+  d["scenes"][0]["nodes"][2]["label"] = "";
+  EXPECT_EQ(refused(d), msg("scenes[0].nodes[2].label: is empty"));
+}
+
+// Item 22: a document without scenes is refused and creates no database.
+TEST_F(ImportRefusal, NoScenesAtAll) {
+  json d = base_doc();
+  d["scenes"] = json::array();
+  EXPECT_EQ(refused(d), msg("scenes: is empty: the document holds no scene to import"));
+  EXPECT_FALSE(std::filesystem::exists(db()));
+}
+
+// Item 22: a database given as the file to import is named as one.
+TEST_F(ImportRefusal, ADatabaseIsNotAGraphFile) {
+  const std::string file = tmp_.path("g.json");
+  test::write_text(file, base_doc().dump());
+  ASSERT_EQ(run_fsg("import " + q(db()) + " " + q(file)).exit_code, 0);
+  const auto r = run_fsg("import " + q(db()) + " " + q(db()));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "fsg import: " + db() + ": is an SQLite database (an fsg database?), not a graph file; import "
+                   "reads fsg-graph JSON or SceneFun3D JSON (`fsg export DB` writes the first)\n");
 }
 
 }  // namespace

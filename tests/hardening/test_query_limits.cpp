@@ -3,10 +3,13 @@
 // clear error; `near` against thousands of references uses a spatial index
 // per candidate, and index probes are exact even for off-centre centroids.
 #include "fsg/query.h"
+#include "query/executor.h"
 #include "storage/store.h"
 #include "tests/test_support.h"
 
+#include <chrono>
 #include <random>
+#include <thread>
 
 namespace fsg {
 namespace {
@@ -137,6 +140,27 @@ TEST_F(QueryLimits, EachCeilingEndsAStatementWithAClearError) {
   EXPECT_EQ(r.error(), "query too expensive: more than 1000 tests and hops (narrow a term)");
   // The same statement within the defaults.
   EXPECT_TRUE(run("count * <<- *", "chain").ok());
+}
+
+// Issue 20 item 26: the clock is read again as the work goes on, not only at
+// the first spend(): a statement that becomes slow later still stops.
+TEST(QueryBudget, TheTimeLimitHoldsForAStatementThatBecomesSlowLater) {
+  ql::QueryLimits limits;
+  limits.seconds = 0.05;
+  ql::QueryBudget budget(limits);
+  budget.spend(1);  // fast at first: within its time
+  std::this_thread::sleep_for(std::chrono::milliseconds(80));
+  try {
+    for (int k = 0; k < 200000; ++k) budget.spend(1);  // 3 clock reads' worth of work
+    ADD_FAILURE() << "the time limit did not fire";
+  } catch (const ql::QueryError& e) {
+    EXPECT_EQ(e.kind(), ql::QueryError::Kind::Limit);
+    EXPECT_STREQ(e.what(), "query stopped after its time limit of 0.05 s (narrow a term)");
+  }
+  // Within its time, the same work passes.
+  limits.seconds = 60;
+  ql::QueryBudget roomy(limits);
+  for (int k = 0; k < 200000; ++k) roomy.spend(1);
 }
 
 TEST_F(QueryLimits, NearAgainstThousandsOfReferencesProbesPerCandidate) {

@@ -4,6 +4,7 @@
 
 #include "fsg/query.h"
 #include "query/format.h"
+#include "storage/node_counts.h"
 #include "storage/store.h"
 #include "web/readers.h"
 
@@ -89,6 +90,12 @@ TEST_F(WebEndpoints, ScenesListsCountsAndTheLastCommittedFrame) {
   EXPECT_EQ(s["id"], scene_.id);
   EXPECT_EQ(s["name"], scene_.name);
   EXPECT_EQ(s["nodes"], st.nodes);
+  // Issue 20 item 12: the counts `fsg scenes` gives, with what each one is.
+  const NodeCounts c = node_counts(store_, scene_.id);
+  EXPECT_EQ(s["active"], c.active);
+  EXPECT_EQ(s["tentative"], c.tentative);
+  EXPECT_EQ(s["retired"], c.retired);
+  EXPECT_EQ(st.nodes, c.active + c.tentative + c.retired);
   EXPECT_EQ(s["edges"], st.edges);
   EXPECT_EQ(s["up"], nlohmann::json::array({scene_.up.x(), scene_.up.y(), scene_.up.z()}));
   EXPECT_EQ(s["last_committed_frame"], store_.ingest_state(scene_.id)->last_committed_frame);
@@ -339,6 +346,32 @@ TEST(WebQuery, ARefusalWithoutAPositionHasNullLineAndColumn) {
   EXPECT_TRUE(j["line"].is_null());
   EXPECT_TRUE(j["column"].is_null());
   EXPECT_EQ(viewer.get("/api/query?q=handle&scene=second").status, 200);
+  // Issue 20 item 15: '#N' (what the page sends) is the id N.
+  const Reply by_id = viewer.get("/api/query?q=handle&scene=%232");
+  EXPECT_EQ(by_id.status, 200) << by_id.body;
+  EXPECT_EQ(by_id.json()["scene"], "second");
+}
+
+TEST(WebScenes, AnAmbiguousSceneIsRefusedNamingBoth) {
+  TempDir tmp;
+  const std::string db = tmp.path("two.fsg");
+  const std::string graph = source_path("examples/kitchen-graph.json");
+  fsg_out("import '" + db + "' '" + graph + "' --scene 2");
+  fsg_out("import '" + db + "' '" + graph + "' --scene chain");
+  web::ViewerOptions o = RunningViewer::options_for(db);
+  o.scene = "#2";
+  RunningViewer by_id(o);
+  EXPECT_EQ(by_id.get("/api/config").json()["default_scene"], 2);
+  o.scene = "2";
+  try {
+    web::ViewerServer s(o);
+    FAIL() << "an ambiguous --scene was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("scene '2' is ambiguous: it is the name of scene #1 and the id of scene "
+                                         "'chain'; write '#1' or '#2'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(WebServerStart, RefusesWhatItCannotServe) {

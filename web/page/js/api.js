@@ -21,6 +21,10 @@ async function get(path) {
   return body;
 }
 
+// A query's scene by id in the store's '#N' form: a bare number could also be a scene's
+// name (Store::find_scene_by_name_or_id refuses it then). /api/scenes/{id}/... take ids only.
+const sceneRef = (sceneId) => encodeURIComponent(`#${sceneId}`);
+
 export const api = {
   config: () => get('/api/config'),
   version: () => get('/api/version'),
@@ -29,5 +33,5 @@ export const api = {
   points: (sceneId, max) => get(`/api/scenes/${encodeURIComponent(sceneId)}/points?max=${max}`),
   node: (id) => get(`/api/nodes/${encodeURIComponent(id)}`),
   query: (q, sceneId, limit) =>
-    get(`/api/query?q=${encodeURIComponent(q)}&scene=${encodeURIComponent(sceneId)}&limit=${limit}`),
+    get(`/api/query?q=${encodeURIComponent(q)}&scene=${sceneRef(sceneId)}&limit=${limit}`),
 };

@@ -5,6 +5,7 @@
 #include "ingest/sequence/sequence_reader.h"
 #include "storage/interchange/graph_json.h"
 
+#include <filesystem>
 #include <iostream>
 
 namespace fsg::cli {
@@ -27,10 +28,13 @@ Command validate_command() {
             try {
               reader = SequenceReader::open(a.positional(0), o);
             } catch (const SequenceError& e) {
-              // Not a sequence at all: an error like any command's (stderr, "fsg validate: "),
-              // except in --json, whose reader wants one document.
-              if (!json) throw;
-              print_json({{"sequence", a.positional(0)}, {"ok", false}, {"problems", {e.what()}}});
+              // No folder there at all: an error like any command's (stderr, "fsg validate: "),
+              // except in --json, whose reader wants one document. A folder whose manifest is
+              // broken is a finding: the report on stdout.
+              std::error_code ec;
+              if (!json && !std::filesystem::is_directory(a.positional(0), ec)) throw;
+              if (json) print_json({{"sequence", a.positional(0)}, {"ok", false}, {"problems", {e.what()}}});
+              else std::cout << io::printable(e.what()) << "\n";
               return kExitFailure;
             }
             std::vector<std::string> problems = reader->validate();

@@ -54,8 +54,8 @@ std::optional<IntrinsicsProblem> intrinsics_problem(const CameraIntrinsics& k) {
   for (const auto& [key, v, size] :
        {std::tuple<const char*, double, int>{"cx", k.cx, k.width}, {"cy", k.cy, k.height}})
     if (!(v >= 0 && v <= size))
-      return IntrinsicsProblem{key, io::format_number(v) + " is outside " + range_text(0, size) +
-                                        " pixels (the principal point must lie in the image)"};
+      return IntrinsicsProblem{key, io::format_number(v) + " is outside [0, " + std::to_string(size) +
+                                        "] pixels (the principal point must lie in the image)"};
   return std::nullopt;
 }
 

@@ -1,5 +1,10 @@
-// A scene as a user names it (`--scene`, Python's scene=, the viewer's URLs),
-// on top of Store::find_scene_by_name_or_id, the one place the rule lives.
+// A scene as a user names it: `--scene`, `in scene "..."`, Python's scene=,
+// the viewer's `--scene` and query `scene=`. The rule, implemented once in
+// Store::find_scene_by_name_or_id: '#N' is the scene with id N; otherwise
+// the scene of that name, else (all digits, at most 18 of them) of that id.
+// A bare number that is one scene's name and another's id throws StoreError
+// (Invalid) naming both ("scene '2' is ambiguous: it is the name of scene #1
+// and the id of scene 'chain'; write '#1' or '#2'").
 #pragma once
 
 #include "storage/store.h"

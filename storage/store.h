@@ -95,12 +95,8 @@ class Store {
   std::vector<Scene> scenes() const;
   std::optional<Scene> find_scene(const std::string& name) const;
   std::optional<Scene> find_scene(SceneId id) const;
-  // What a user types for a scene (`--scene`, `in scene "..."`, Python's
-  // scene=, the viewer's URLs): '#N' is the scene with id N; otherwise its
-  // name, else its numeric id (all digits, at most 18 of them). A bare number
-  // that is one scene's name and another's id throws StoreError (Invalid)
-  // naming both. The one place this rule lives (storage/scene_ref.h throws
-  // NotFound on top of it).
+  // What a user types for a scene: '#N' the id N, else its name, else its id; a number that is
+  // a name and another scene's id throws Invalid naming both (the rule: storage/scene_ref.h).
   std::optional<Scene> find_scene_by_name_or_id(const std::string& ref) const;
   Scene get_scene(const std::string& name) const;  // throws NotFound
 

@@ -3,6 +3,7 @@
 // clear error; `near` against thousands of references uses a spatial index
 // per candidate, and index probes are exact even for off-centre centroids.
 #include "fsg/query.h"
+#include "query/errors.h"
 #include "query/executor.h"
 #include "storage/store.h"
 #include "tests/test_support.h"

@@ -85,7 +85,7 @@ TEST_F(SceneRefs, TheCliAndTheQueryLanguageUseIt) {
 TEST_F(SceneRefs, ShowTakesANodeAsQueriesWriteIt) {
   const auto r = run_fsg("show " + q(db()) + " '#1'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out.rfind("#1 kettle", 0), 0u) << r.out;
+  EXPECT_EQ(r.out.rfind("node #1 in scene 2\n  label     kettle\n", 0), 0u) << r.out;
   const auto none = run_fsg("show " + q(db()) + " '#99'");
   EXPECT_EQ(none.exit_code, 1);
   EXPECT_EQ(none.err, "fsg show: no node with id 99\n");

@@ -35,13 +35,13 @@ class SequenceValues : public ::testing::Test {
   CommandResult ingest(const std::string& extra = "") const {
     return run_fsg("ingest " + q(db()) + " " + q(seq()) + " --quiet" + extra);
   }
-  // A problem of the manifest as a whole: validate and ingest fail alike, on
-  // stderr with their prefix, and nothing is created.
+  // A problem of the manifest as a whole: validate reports it, ingest fails
+  // on it, and nothing is created.
   void both_refuse_the_sequence(const std::string& problem) const {
     const auto v = run_fsg("validate " + q(seq()));
     EXPECT_EQ(v.exit_code, 1);
-    EXPECT_EQ(v.out, "");
-    EXPECT_EQ(v.err, "fsg validate: " + problem + "\n");
+    EXPECT_EQ(v.out, problem + "\n");
+    EXPECT_EQ(v.err, "");
     const auto i = ingest();
     EXPECT_EQ(i.exit_code, 1);
     EXPECT_EQ(i.err, "fsg ingest: " + problem + "\n");

@@ -179,7 +179,7 @@ TEST_F(BadInput, ValidateCommandPrintsOkOrTheProblems) {
                          "\n1 problem(s) in 3 frames\n");
   auto missing = run_fsg("validate '" + tmp_.path("nowhere") + "'");
   EXPECT_EQ(missing.exit_code, 1);
-  // Issue 20 item 22: not a sequence at all is an error on stderr with the command's prefix.
+  // Issue 20 item 22: no folder there is an error on stderr with the command's prefix.
   EXPECT_EQ(missing.out, "");
   EXPECT_EQ(missing.err, "fsg validate: '" + tmp_.path("nowhere") + "' does not exist\n");
   write_text(tmp_.path("a-file"), "x");

@@ -116,6 +116,8 @@ std::string path_segment(const std::string& key) {
 }
 
 std::string format_number(double v) {
+  // Whole numbers under a million as written (500, not the shortest "5e+02").
+  if (v == std::floor(v) && std::abs(v) < 1e6) return std::to_string(static_cast<std::int64_t>(v));
   std::ostringstream s;
   s.precision(17);
   s << v;

@@ -108,7 +108,8 @@ class Value {
 // How a path segment for `key` is written: .key, or ["key"] when it is not a plain name.
 std::string path_segment(const std::string& key);
 
-// A number for messages: the shortest text that reads back the same.
+// A number for messages: the shortest text that reads back the same (whole
+// numbers under a million in full: 500, not 5e+02).
 std::string format_number(double v);
 
 }  // namespace fsg::io

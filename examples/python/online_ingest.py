@@ -35,7 +35,9 @@ def ingest(db, seq, **session_options):
                                 source=str(seq), **session_options)
     for frame in frames(seq):
         report = session.feed(**frame)
-        if frame["index"] % 8 == 7:  # the store holds every committed batch: ask it now
+        # The store holds every committed batch: ask it now (a scene not committed yet
+        # does not exist, and querying it raises, as db.nodes does).
+        if frame["index"] % 8 == 7 and session.scene_id:
             handles = db.query("count handle <<- *", scene=scene).count
             print(f"frame {frame['index']}: {report['detections']} detections, {session.node_count} nodes, "
                   f"{handles} handles stored")

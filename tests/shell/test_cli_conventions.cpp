@@ -196,11 +196,12 @@ TEST(CliConventions, FormatOnReadCommands) {
   EXPECT_EQ(r.out, "id,external_id,label,role,centroid,box_min,box_max,score,conf,exist,view_dependent,tentative,approach_front,approach_source,path\n");
   EXPECT_EQ(r.err, "note: term 'unicorn' matched no node in scene 'demo_kitchen'\n");
   r = run_fsg("scenes " + q(db) + " --format csv");
-  EXPECT_EQ(r.out, "id,name,nodes,edges,source\n1,demo_kitchen,38,30,hand-made example (examples/make_kitchen_graph.py)\n");
+  EXPECT_EQ(r.out, "id,name,nodes,active,tentative,retired,edges,source\n"
+                   "1,demo_kitchen,38,38,0,0,30,hand-made example (examples/make_kitchen_graph.py)\n");
   r = run_fsg("scenes " + q(db));
   EXPECT_EQ(r.out,
-            "id  name          nodes  edges  source\n"
-            "1   demo_kitchen  38     30     hand-made example (examples/make_kitchen_graph.py)\n");
+            "id  name          nodes  active  tentative  retired  edges  source\n"
+            "1   demo_kitchen  38     38      0          0        30     hand-made example (examples/make_kitchen_graph.py)\n");
   EXPECT_EQ(json::parse(run_fsg("scenes " + q(db) + " --format json").out)[0]["name"], "demo_kitchen");
 }
 

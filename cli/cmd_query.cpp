@@ -1,6 +1,7 @@
 // `fsg query DB "QUERY" [--scene S] [--format F] [--limit N] [--tentative] [--frame scene|world]`:
 // one FSGQL statement.
 #include "cli/command.h"
+#include "io/printable.h"
 #include "cli/common.h"
 #include "fsg/query.h"
 #include "query/format.h"
@@ -38,7 +39,11 @@ Command query_command() {
             ql::Connection conn = db.connect();
             ql::QueryOptions options;
             if (const auto scene = a.value("scene")) {
-              if (!conn.use_scene(*scene)) throw CommandError(missing_scene_message(*scene, conn.scenes()));
+              if (!conn.use_scene(*scene)) {
+                // An ambiguous reference throws its own message (naming both scenes).
+                (void)open_store_for_reading(a.positional(0)).find_scene_by_name_or_id(*scene);
+                throw CommandError(missing_scene_message(*scene, conn.scenes()));
+              }
               options.scene = *scene;
             }
             options.limit = limit;
@@ -57,7 +62,7 @@ Command query_command() {
             }
             std::cout << ql::format_result(r, mode);
             if (ql::machine_readable(mode) && mode != ql::OutputMode::Json && !r.note().empty())
-              std::cerr << "note: " << r.note() << "\n";
+              std::cerr << "note: " << io::printable(r.note()) << "\n";
             return kExitOk;
           }};
 }

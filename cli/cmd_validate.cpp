@@ -1,9 +1,11 @@
 // `fsg validate SEQ`: checks a sequence folder against the input contract.
 #include "cli/command.h"
+#include "io/printable.h"
 #include "cli/common.h"
 #include "ingest/sequence/sequence_reader.h"
 #include "storage/interchange/graph_json.h"
 
+#include <filesystem>
 #include <iostream>
 
 namespace fsg::cli {
@@ -26,8 +28,13 @@ Command validate_command() {
             try {
               reader = SequenceReader::open(a.positional(0), o);
             } catch (const SequenceError& e) {
+              // No folder there at all: an error like any command's (stderr, "fsg validate: "),
+              // except in --json, whose reader wants one document. A folder whose manifest is
+              // broken is a finding: the report on stdout.
+              std::error_code ec;
+              if (!json && !std::filesystem::is_directory(a.positional(0), ec)) throw;
               if (json) print_json({{"sequence", a.positional(0)}, {"ok", false}, {"problems", {e.what()}}});
-              else std::cout << e.what() << "\n";
+              else std::cout << io::printable(e.what()) << "\n";
               return kExitFailure;
             }
             std::vector<std::string> problems = reader->validate();
@@ -57,7 +64,7 @@ Command validate_command() {
                         << ")\n";
               return kExitOk;
             }
-            for (const std::string& p : problems) std::cout << p << "\n";
+            for (const std::string& p : problems) std::cout << io::printable(p) << "\n";
             std::cout << problems.size() << " problem(s) in " << info.frame_count << " frames\n";
             return kExitFailure;
           }};

@@ -100,8 +100,8 @@ class Store {
   std::vector<Scene> scenes() const;
   std::optional<Scene> find_scene(const std::string& name) const;
   std::optional<Scene> find_scene(SceneId id) const;
-  // What a user types for a scene (`--scene`, `in scene "..."`): its name, else
-  // its numeric id (all digits, at most 18 of them).
+  // What a user types for a scene: '#N' the id N, else its name, else its id; a number that is
+  // a name and another scene's id throws Invalid naming both (the rule: storage/scene_ref.h).
   std::optional<Scene> find_scene_by_name_or_id(const std::string& ref) const;
   Scene get_scene(const std::string& name) const;  // throws NotFound
 

@@ -1,4 +1,6 @@
 #include "python/src/database.h"
+#include "storage/node_counts.h"
+#include "storage/scene_ref.h"
 
 #include "python/src/errors.h"
 #include "python/src/model.h"
@@ -7,6 +9,10 @@
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <thread>
 
 namespace fsg::py {
 namespace {
@@ -57,10 +63,54 @@ ql::Engine& Database::engine() {
   return *engine_;
 }
 
+ql::Result Database::run_query(const std::string& text, const ql::QueryOptions& options) {
+  std::optional<ql::Result> result;
+  std::exception_ptr failure;
+  std::optional<pyb::error_already_set> signalled;  // what a signal handler raised
+  {
+    pyb::gil_scoped_release unlocked;
+    std::lock_guard<std::mutex> lock(mutex_);
+    ql::Engine& e = engine();
+    // A scene that does not exist raises, as db.nodes(scene) does: a typo must not read as "no answer".
+    if (options.scene) (void)resolve_scene(e.store(), options.scene);
+    std::mutex m;
+    std::condition_variable cv;
+    bool done = false;
+    std::thread worker([&] {
+      try {
+        result.emplace(e.run(text, options));
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      std::lock_guard<std::mutex> g(m);
+      done = true;
+      cv.notify_one();
+    });
+    std::unique_lock<std::mutex> wait(m);
+    while (!cv.wait_for(wait, std::chrono::milliseconds(50), [&] { return done; })) {
+      wait.unlock();
+      {
+        pyb::gil_scoped_acquire gil;  // handlers run in the main thread, under the GIL
+        if (PyErr_CheckSignals() != 0) signalled.emplace();  // takes the pending exception
+      }
+      wait.lock();
+      if (signalled) {
+        // run() clears the flag when it starts: set it until the worker ends.
+        while (!cv.wait_for(wait, std::chrono::milliseconds(5), [&] { return done; })) e.interrupt();
+        break;
+      }
+    }
+    wait.unlock();
+    worker.join();
+  }
+  if (signalled) throw std::move(*signalled);
+  if (failure) std::rethrow_exception(failure);
+  return std::move(*result);
+}
+
 Scene Database::resolve_scene(const Store& store, const std::optional<std::string>& ref) {
   if (ref) {
-    if (auto s = store.find_scene_by_name_or_id(*ref)) return *s;
-    return store.get_scene(*ref);  // throws NotFound with the list of scenes
+    return get_scene_by_name_or_id(store, *ref);  // throws NotFound with the list of scenes
   }
   const std::vector<Scene> all = store.scenes();
   if (all.size() == 1) return all.front();
@@ -74,6 +124,8 @@ std::optional<std::string> scene_arg(const pyb::object& scene) {
   if (pyb::isinstance<pyb::bool_>(scene) || !(pyb::isinstance<pyb::str>(scene) || pyb::isinstance<pyb::int_>(scene)))
     throw InputError("scene: expected a scene name (str) or id (int), got " +
                      std::string(pyb::str(pyb::type::handle_of(scene).attr("__name__"))));
+  // An int is an id, never a name: '#N' is the store's syntax for it.
+  if (pyb::isinstance<pyb::int_>(scene)) return "#" + pyb::str(scene).cast<std::string>();
   return pyb::str(scene).cast<std::string>();
 }
 
@@ -113,7 +165,7 @@ void register_database(pyb::module_& m) {
             o.scene = scene_arg(scene);
             o.limit = limit;  // None: every row; 0: none
             o.include_tentative = tentative;
-            return db.with_engine([&](ql::Engine& e) { return std::make_shared<ql::Result>(e.run(text, o)); });
+            return std::make_shared<ql::Result>(db.run_query(text, o));
           },
           arg("text"), arg("scene") = pyb::none(), arg("limit") = pyb::none(), arg("tentative") = false,
           "Runs one FSGQL statement (find, count, explain, show, path; docs/query-language.md) and returns a "
@@ -121,6 +173,23 @@ void register_database(pyb::module_& m) {
           "statement has no `in scene`. limit: at most this many rows (Result.count keeps the total). "
           "tentative: also answer nodes whose existence is still below threshold (`fsg query --tentative`). "
           "Raises QueryError (with the caret text) or DatabaseError. The GIL is released while it runs.")
+      .def(
+          "node_counts",
+          [](Database& db, const pyb::object& scene) {
+            const auto ref = scene_arg(scene);
+            const NodeCounts s =
+                db.with_store([&](const Store& st) { return node_counts(st, Database::resolve_scene(st, ref).id); });
+            pyb::dict out;
+            out["nodes"] = s.nodes;
+            out["active"] = s.active;
+            out["tentative"] = s.tentative;
+            out["retired"] = s.retired;
+            return out;
+          },
+          arg("scene") = pyb::none(),
+          "The scene's node counts as `fsg scenes` gives them: {'nodes', 'active', 'tentative', 'retired'}; "
+          "nodes = active + tentative + retired. Queries answer the active nodes (`count *`), tentative=True "
+          "adds the tentative ones; retired nodes were merged into another.")
       .def(
           "node",
           [](const DatabasePtr& db, NodeId id) {
@@ -197,6 +266,8 @@ void register_database(pyb::module_& m) {
   m.def(
       "open",
       [](const std::string& path, bool readonly, bool create) {
+        // As Python's open(): a NUL would end the C path early ('a.fsg\0.txt' would open 'a.fsg').
+        if (path.find('\0') != std::string::npos) throw pyb::value_error("fsg.open: embedded null character in path");
         if (create && readonly) throw InputError("fsg.open: create=True needs readonly=False");
         pyb::gil_scoped_release unlocked;
         return std::make_shared<Database>(path, readonly, create);

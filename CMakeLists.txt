@@ -28,6 +28,12 @@ if(FSG_SANITIZE)
   # Any report aborts the process: a test or a fuzz run then fails by exit status.
   add_compile_options(-fsanitize=${FSG_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${FSG_SANITIZE})
+  # A sanitizer report exits with this status (not 1, an ordinary failure's):
+  # fsg and every test executable link the defaults (tests/sanitizer_defaults.cpp),
+  # and tests/test_support.cpp fails a test whose child exits with it.
+  set(FSG_SANITIZER_EXIT_CODE 86)
+  add_library(fsg_sanitizer_defaults OBJECT tests/sanitizer_defaults.cpp)
+  target_compile_definitions(fsg_sanitizer_defaults PRIVATE FSG_SANITIZER_EXIT_CODE=${FSG_SANITIZER_EXIT_CODE})
 endif()
 if(FSG_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)

@@ -29,6 +29,9 @@ target_link_libraries(fsg_cli
 
 add_executable(fsg main.cpp)
 target_link_libraries(fsg PRIVATE fsg_cli fsg_warnings)
+if(TARGET fsg_sanitizer_defaults)
+  target_link_libraries(fsg PRIVATE fsg_sanitizer_defaults)
+endif()
 # `fsg view` serves the page from ../share/fsg/web next to the executable.
 add_dependencies(fsg fsg_web_page)
 include(GNUInstallDirs)

@@ -1,7 +1,16 @@
 #!/usr/bin/env bash
 # Configures and builds fsg into ./build (or $FSG_BUILD_DIR). Incremental.
+#   scripts/build.sh [TARGET...]     no target: everything
+# Compiles through ccache when it is installed (a local speed-up only;
+# FSG_NO_CCACHE=1 turns it off).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR="${FSG_BUILD_DIR:-build}"
-cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="${FSG_BUILD_TYPE:-RelWithDebInfo}" >/dev/null
-cmake --build "$BUILD_DIR" -j"$(nproc)"
+launcher=-DCMAKE_CXX_COMPILER_LAUNCHER=
+if [ -z "${FSG_NO_CCACHE:-}" ] && command -v ccache >/dev/null; then
+  launcher=-DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+fi
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="${FSG_BUILD_TYPE:-RelWithDebInfo}" "$launcher" >/dev/null
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+cmake --build "$BUILD_DIR" -j"$(nproc)" "${targets[@]}"

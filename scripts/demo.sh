@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The main job on bundled data: dependencies, build, then
+# The main job on bundled data: what running needs (install-deps.sh --run),
+# the one executable the demo runs (build.sh fsg), then
 #  1. ingest the bundled simulated kitchen sequence (RGB-D frames + front-end
 #     detections) into a fresh database, score it against the sequence's
 #     ground truth, and ask it questions;
@@ -7,8 +8,8 @@
 #     the query language was made for.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/install-deps.sh
-scripts/build.sh
+scripts/install-deps.sh --run
+scripts/build.sh fsg
 FSG=build/cli/fsg
 DB="${FSG_DEMO_DB:-build/demo.fsg}"
 rm -f "$DB" "$DB-wal" "$DB-shm"

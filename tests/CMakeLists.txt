@@ -17,6 +17,9 @@ add_custom_target(sanitized_tests)
 function(fsg_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE fsg_test_support GTest::gtest GTest::gtest_main fsg_warnings)
+  if(TARGET fsg_sanitizer_defaults)
+    target_link_libraries(${name} PRIVATE fsg_sanitizer_defaults)
+  endif()
   set(labels "")
   if(name IN_LIST FSG_SANITIZED_TESTS)
     set(labels sanitized)
@@ -38,6 +41,9 @@ target_compile_definitions(fsg_test_support PUBLIC
   FSG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FSG_SHARED_DIR="${FSG_SHARED_DIR}"
   FSG_BINARY="$<TARGET_FILE:fsg>")
+if(FSG_SANITIZE)
+  target_compile_definitions(fsg_test_support PUBLIC FSG_SANITIZER_EXIT_CODE=${FSG_SANITIZER_EXIT_CODE})
+endif()
 add_dependencies(fsg_test_support fsg)
 
 # Foundation: model, store, interchange, CLI.

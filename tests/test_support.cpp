@@ -116,6 +116,13 @@ CommandResult run_shell(const std::string& command, const std::string& stdin_tex
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = read_text(out);
   r.err = read_text(err);
+#ifdef FSG_SANITIZER_EXIT_CODE
+  // The sanitizer build: a report in the child is a failure of this test, even
+  // of one that expects the child to fail (tests/sanitizer_defaults.cpp).
+  if (r.exit_code == FSG_SANITIZER_EXIT_CODE)
+    ADD_FAILURE() << "a sanitizer report in a child process (exit status " << FSG_SANITIZER_EXIT_CODE
+                  << "): " << command << "\n" << r.err;
+#endif
   return r;
 }
 

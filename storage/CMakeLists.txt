@@ -9,6 +9,7 @@ add_library(fsg_storage STATIC
   store_open.cpp
   store_rows.cpp
   store_nodes.cpp
+  store_bulk.cpp
   store_edges.cpp
   store_geometry.cpp
   store_spatial.cpp

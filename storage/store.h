@@ -103,6 +103,14 @@ class Store {
   // ---- nodes ----
   // Adds a node; node.id is kept when non-zero and free, otherwise a new id is chosen.
   NodeId add_node(const Node& node);
+  // Bulk insert: adds every node (node.id ignored: all get new ids) and, when
+  // `points` is not empty, points[i] as node i's geometry (an empty cloud:
+  // none), all or nothing, inside the caller's transaction or in one of its
+  // own. Rows go in in spatial order (Morton order of the box centres), so
+  // the ids follow that order and the R*Tree grows along space; into an empty
+  // store the external-id index is built once after the rows. Returns the ids
+  // in input order. docs/storage.md, "Bulk insert".
+  std::vector<NodeId> add_nodes(const std::vector<Node>& nodes, const std::vector<PointCloud>& points = {});
   void update_node(const Node& node);
   std::optional<Node> find_node(NodeId id) const;
   std::optional<Node> find_node_by_external_id(SceneId scene, const std::string& external_id) const;

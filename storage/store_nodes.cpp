@@ -6,7 +6,6 @@
 #include <set>
 
 namespace fsg {
-namespace {
 
 using K = StoreError::Kind;
 
@@ -19,8 +18,12 @@ void validate_node(const Node& n) {
     throw StoreError(K::Invalid, "node '" + n.label + "' has an existence outside [0, 1]");
 }
 
-void bind_node_fields(sql::Statement& st, const Node& n) {
-  st.bind(1, n.scene_id).bind(2, n.external_id).bind(3, static_cast<int>(n.role)).bind(4, n.label);
+void bind_node_fields(sql::Statement& st, const Node& n, bool copy_text) {
+  st.bind(1, n.scene_id).bind(3, static_cast<int>(n.role));
+  if (copy_text)
+    st.bind(2, n.external_id).bind(4, n.label);
+  else
+    st.bind_static(2, n.external_id).bind_static(4, n.label);
   st.bind(5, n.score);
   for (int k = 0; k < 3; ++k) st.bind(6 + k, n.centroid[k]);
   for (int k = 0; k < 3; ++k) st.bind(9 + k, n.box.min[k]);
@@ -42,6 +45,13 @@ void bind_node_fields(sql::Statement& st, const Node& n) {
     st.bind_null(21);
   st.bind(22, n.tentative ? 1 : 0);
 }
+
+const char* const kInsertNodeSql =
+    "INSERT INTO nodes(scene_id, external_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, "
+    "max_x, max_y, max_z, obb, point_count, observation_count, first_frame, last_frame, status, existence, "
+    "tentative, id) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)";
+
+namespace {
 
 Scene read_scene_row(const sql::Statement& st) {
   Scene s;
@@ -167,11 +177,8 @@ NodeId Store::add_node(const Node& node) {
   return guarded(*impl_, [&] {
     bool keep_id = node.id > 0 &&
                    impl_->db.cached("SELECT 1 FROM nodes WHERE id = ?").bind(1, node.id).step() == false;
-    sql::Statement st = impl_->db.cached(
-        "INSERT INTO nodes(scene_id, external_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, "
-        "max_x, max_y, max_z, obb, point_count, observation_count, first_frame, last_frame, status, existence, "
-        "tentative, id) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-    bind_node_fields(st, node);
+    sql::Statement st = impl_->db.cached(kInsertNodeSql);
+    bind_node_fields(st, node, true);
     if (keep_id)
       st.bind(23, node.id);
     else
@@ -189,7 +196,7 @@ void Store::update_node(const Node& node) {
         "UPDATE nodes SET scene_id=?, external_id=?, role=?, label=?, score=?, cx=?, cy=?, cz=?, min_x=?, "
         "min_y=?, min_z=?, max_x=?, max_y=?, max_z=?, obb=?, point_count=?, observation_count=?, "
         "first_frame=?, last_frame=?, status=?, existence=?, tentative=? WHERE id=?");
-    bind_node_fields(st, node);
+    bind_node_fields(st, node, true);
     st.bind(23, node.id);
     st.run();
     if (impl_->db.changes() == 0) throw StoreError(K::NotFound, "no node with id " + std::to_string(node.id));

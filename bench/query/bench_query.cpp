@@ -2,7 +2,11 @@
 // index, planner, k-d tree / R*Tree probes, graph walks) against a brute-force
 // evaluation of the same query (full scans, all-pairs box tests) in the same
 // run, on synthetic kitchens of 10^3, 10^5 and 10^6 nodes. Prints p50/p99 and
-// the ratio, and checks both give the same answer set.
+// the ratio, and checks both give the same answer set. Two scenes per N: one
+// with a kettle in every 200th cell (the answers grow with N) and a
+// "small-answer" one with 10 kettles in all, where the 3-term chain + `near`
+// has 40 answers at every N (the latency a planner asking for one grasp target
+// sees in a large map; goal: p50 < 5 ms at 10^6).
 //
 //   bench_query [--max N] [--only N] [--reps R] [--dir DIR]
 #include "bench/query/synthetic_kitchens.h"
@@ -102,14 +106,16 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--dir")) dir = argv[i + 1];
     if (!std::strcmp(argv[i], "--only")) only = std::atoll(argv[i + 1]);
   }
-  std::printf("%-9s %-44s %7s %10s %10s %12s %12s %8s\n", "nodes", "query", "answers", "p50 ms", "p99 ms",
+  std::printf("%-9s %-12s %-44s %7s %10s %10s %12s %12s %8s\n", "nodes", "scene", "query", "answers", "p50 ms", "p99 ms",
               "brute p50", "brute p99", "speed-up");
   for (std::int64_t n : {1000LL, 100000LL, 1000000LL}) {
     if (n > max_n) break;
     if (only && n != only) continue;
+   for (const std::int64_t kettles : {std::int64_t{0}, std::int64_t{10}}) {
     const std::string path = dir + "/fsg_bench_query_" + std::to_string(n) + ".fsg";
     std::filesystem::remove(path);
-    const SceneGraph g = bench::synthetic_kitchens(n);
+    const SceneGraph g = bench::synthetic_kitchens(n, kettles);
+    const char* scene_kind = kettles ? "small-answer" : "kettle/200";
     {
       OpenOptions o;
       o.mode = OpenOptions::Mode::Create;
@@ -122,11 +128,13 @@ int main(int argc, char** argv) {
       const char* text;
       std::function<std::set<NodeId>()> brute;
     };
-    const std::vector<Q> queries = {
+    std::vector<Q> queries = {
         {"handle <- drawer <- cabinet near kettle", [&] { return brute.chain(false); }},
-        {"handle <- drawer[2 from top] <- cabinet near kettle", [&] { return brute.chain(true); }},
-        {"cabinet near kettle", [&] { return brute.near_kettle_cabinets(); }},
     };
+    if (!kettles) {
+      queries.push_back({"handle <- drawer[2 from top] <- cabinet near kettle", [&] { return brute.chain(true); }});
+      queries.push_back({"cabinet near kettle", [&] { return brute.near_kettle_cabinets(); }});
+    }
     const int r = n >= 1000000 ? std::max(5, reps / 10) : reps;
     for (const Q& q : queries) {
       const ql::Result first = conn.execute(q.text);  // loads the scene snapshot once
@@ -144,12 +152,14 @@ int main(int argc, char** argv) {
       std::size_t a = 0, b = 0;
       const Stats se = time_it(r, [&] { return conn.execute(q.text).rows().size(); }, a);
       const Stats sb = time_it(std::max(3, r / 20), [&] { return q.brute().size(); }, b);
-      std::printf("%-9lld %-44s %7zu %10.3f %10.3f %12.3f %12.3f %7.1fx\n", static_cast<long long>(g.nodes.size()),
-                  q.text, a, se.p50, se.p99, sb.p50, sb.p99, sb.p50 / se.p50);
+      std::printf("%-9lld %-12s %-44s %7zu %10.3f %10.3f %12.3f %12.3f %7.1fx\n",
+                  static_cast<long long>(g.nodes.size()), scene_kind, q.text, a, se.p50, se.p99, sb.p50, sb.p99,
+                  sb.p50 / se.p50);
     }
     std::filesystem::remove(path);
     std::filesystem::remove(path + "-wal");
     std::filesystem::remove(path + "-shm");
+   }
   }
   return 0;
 }

@@ -6,12 +6,14 @@
 
 namespace fsg::bench {
 
-SceneGraph synthetic_kitchens(std::int64_t target_nodes) {
+SceneGraph synthetic_kitchens(std::int64_t target_nodes, std::int64_t fixed_kettles) {
   SceneGraph g;
   g.scene.name = "synthetic";
   g.scene.reference_view = ReferenceView{};
   const std::int64_t cells = std::max<std::int64_t>(1, target_nodes / 11);
   const std::int64_t side = static_cast<std::int64_t>(std::ceil(std::sqrt(static_cast<double>(cells))));
+  const std::int64_t kettle_every = fixed_kettles > 0 ? std::max<std::int64_t>(1, cells / fixed_kettles) : 200;
+  const std::int64_t kettle_cells = fixed_kettles > 0 ? fixed_kettles : cells;
   NodeId id = 1;
   auto add = [&](const std::string& label, Role role, Eigen::Vector3d lo, Eigen::Vector3d hi) {
     Node n;
@@ -39,7 +41,7 @@ SceneGraph synthetic_kitchens(std::int64_t target_nodes) {
     }
     add("chair", Role::Object, {x + 0.2, y + 0.2, 0}, {x + 0.7, y + 0.7, 1.0});
     add("lamp", Role::Object, {x + 1.5, y + 0.2, 0}, {x + 1.8, y + 0.5, 1.6});
-    if (c % 200 == 0) add("kettle", Role::Object, {x + 0.3, y + 0.9, 0}, {x + 0.5, y + 1.1, 0.25});
+    if (c % kettle_every == 0 && c / kettle_every < kettle_cells) add("kettle", Role::Object, {x + 0.3, y + 0.9, 0}, {x + 0.5, y + 1.1, 0.25});
   }
   return g;
 }

@@ -1,8 +1,11 @@
-// Store benchmark: insert N nodes with geometry, then box-overlap, radius and
-// k-nearest look-ups through the store's indexes, each against a brute-force
-// scan of the same data in the same run. Prints times, the speed-up ratio and
-// the bytes per node on disk. Exits 1 when an index answer differs from the
-// brute force (a benchmark of a wrong answer measures nothing).
+// Store benchmark: insert N nodes with geometry (Store::add_nodes, batches of
+// 10^5 in one transaction), beside raw SQLite's bulk insert of rows of the same
+// shape in the same run (the anchor ../shared/bench/sqlite_raw_insert.sql,
+// reproduced below with N rows), then box-overlap, radius and k-nearest
+// look-ups through the store's indexes, each against a brute-force scan of the
+// same data in the same run. Prints times, the ratios and the bytes per node
+// on disk. Exits 1 when an index answer differs from the brute force (a
+// benchmark of a wrong answer measures nothing).
 //
 //   bench_store [--max N] [--points P] [--queries Q] [--dir DIR] [--check-gate]
 // N runs over 10^3, 10^4, ... up to --max (default 10^6).
@@ -15,6 +18,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -49,6 +53,38 @@ PointCloud random_points(std::mt19937_64& rng, const Box3& b, int count) {
     pc.rgb.push_back({static_cast<std::uint8_t>(i), 128, 64});
   }
   return pc;
+}
+
+// ../shared/bench/sqlite_raw_insert.sql with N rows (its only change): node-
+// shaped rows (label, role, score, centroid, box, a 480-byte blob), a unique
+// and a label index, an R*Tree row each, one transaction, WAL.
+double raw_sqlite_insert_seconds(const std::string& path, std::int64_t n) {
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
+  const std::string script =
+      "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA cache_size=-65536;"
+      "CREATE TABLE nodes(id INTEGER PRIMARY KEY, scene INTEGER, external_id TEXT, label TEXT, role INTEGER, "
+      "score REAL, cx REAL, cy REAL, cz REAL, minx REAL, miny REAL, minz REAL, maxx REAL, maxy REAL, maxz REAL, "
+      "points BLOB, UNIQUE(scene, external_id));"
+      "CREATE INDEX nodes_label ON nodes(scene, label);"
+      "CREATE VIRTUAL TABLE rt USING rtree(id, minx, maxx, miny, maxy, minz, maxz);"
+      "BEGIN;"
+      "WITH RECURSIVE c(i) AS (SELECT 1 UNION ALL SELECT i+1 FROM c WHERE i < " + std::to_string(n) + ") "
+      "INSERT INTO nodes SELECT i, 1, 'n'||i, 'label'||(i%50), i%3, 0.9, "
+      "x, y, z, x-0.1, y-0.1, z-0.1, x+0.1, y+0.1, z+0.1, randomblob(480) "
+      "FROM (SELECT i, ((i*7919)%100000)/1000.0 AS x, ((i*104729)%100000)/1000.0 AS y, "
+      "((i*15485863)%3000)/1000.0 AS z FROM c);"
+      "INSERT INTO rt SELECT id, minx, maxx, miny, maxy, minz, maxz FROM nodes;"
+      "COMMIT;";
+  sqlite3* db = nullptr;
+  const auto t0 = Clock::now();
+  if (sqlite3_open(path.c_str(), &db) != SQLITE_OK || sqlite3_exec(db, script.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK) {
+    std::fprintf(stderr, "bench_store: raw SQLite insert failed: %s\n", db ? sqlite3_errmsg(db) : "open");
+    std::exit(1);
+  }
+  sqlite3_close(db);  // the last connection: checkpoints, as the store's close does
+  const double secs = seconds_since(t0);
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
+  return secs;
 }
 
 bool by_distance(const Neighbor& a, const Neighbor& b) {
@@ -95,25 +131,42 @@ int main(int argc, char** argv) {
     double insert_s = 0;
     SceneId scene = 0;
     {
-      Store store = Store::open(path, o);
+      std::optional<Store> opened = Store::open(path, o);
+      Store& store = *opened;
       scene = store.add_scene(Scene{0, "bench", {0, 0, 1}, std::nullopt, "", ""});
-      const auto t0 = Clock::now();
-      constexpr std::int64_t kBatch = 10000;
+      // The rows are made before the clock runs (the raw anchor makes its own
+      // inside SQLite, at a cost far below the insert's).
+      constexpr std::int64_t kBatch = 100000;
+      Store::Transaction tx(store);
       for (std::int64_t b = 0; b < n; b += kBatch) {
-        Store::Transaction tx(store);
+        std::vector<Node> batch;
+        std::vector<PointCloud> clouds;
         for (std::int64_t i = b; i < std::min(n, b + kBatch); ++i) {
-          Node node = random_node(rng, scene, i);
-          node.id = store.add_node(node);
-          if (points > 0) store.set_geometry(node.id, random_points(rng, node.box, points));
-          nodes.push_back(node);
+          batch.push_back(random_node(rng, scene, i));
+          if (points > 0) clouds.push_back(random_points(rng, batch.back().box, points));
         }
-        tx.commit();
+        const auto t0 = Clock::now();
+        const std::vector<NodeId> ids = store.add_nodes(batch, clouds);
+        insert_s += seconds_since(t0);
+        for (std::size_t k = 0; k < batch.size(); ++k) {
+          batch[k].id = ids[k];
+          nodes.push_back(std::move(batch[k]));
+        }
       }
-      insert_s = seconds_since(t0);
-    }  // close: checkpoint so the file size is the real size
+      // Commit and close (the checkpoint: the file size is then the real
+      // size) are timed, as the anchor's COMMIT and close are.
+      const auto t0 = Clock::now();
+      tx.commit();
+      opened.reset();
+      insert_s += seconds_since(t0);
+    }
+    std::sort(nodes.begin(), nodes.end(), [](const Node& a, const Node& b) { return a.id < b.id; });
     const auto bytes = std::filesystem::file_size(path);
-    std::printf("N=%lld: insert %.2f s (%.0f nodes/s), %.0f bytes/node on disk (%.1f MB)\n",
-                static_cast<long long>(n), insert_s, n / insert_s, double(bytes) / n, bytes / 1e6);
+    const double raw_s = raw_sqlite_insert_seconds(dir + "/bench_store_raw_" + std::to_string(n) + ".db", n);
+    std::printf("N=%lld: insert %.2f s (%.0f nodes/s), %.0f bytes/node on disk (%.1f MB); raw SQLite, same shape, "
+                "same run: %.2f s (%.0f nodes/s): store at %.0f%% of raw SQLite\n",
+                static_cast<long long>(n), insert_s, n / insert_s, double(bytes) / n, bytes / 1e6, raw_s, n / raw_s,
+                100.0 * raw_s / insert_s);
 
     Store store = Store::open(path);
     std::uniform_real_distribution<double> xy(0.0, 100.0), z(0.0, 3.0);

@@ -1,5 +1,6 @@
 #include "ingest/pipeline/ingest_run.h"
 
+#include "ingest/pipeline/frame_prefetcher.h"
 #include "ingest/sequence/sequence_reader.h"
 
 #ifdef FSG_HAVE_LABELS
@@ -10,9 +11,19 @@
 #include "io/file.h"
 #include "io/json_reader.h"
 
+#include <iostream>
+#include <memory>
 #include <stdexcept>
 
 namespace fsg {
+namespace {
+
+// Where the reader's warnings go while the prefetch thread reads a frame: into
+// that frame's item, emitted by the ingest thread when it takes the frame, so
+// they come out in frame order between the progress lines, as without prefetch.
+thread_local std::vector<std::string>* t_frame_warnings = nullptr;
+
+}  // namespace
 
 LabelSimilarityFn default_label_similarity() {
 #ifdef FSG_HAVE_LABELS
@@ -44,7 +55,18 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
   ReadOptions ro;
   ro.skip_bad_frames = o.skip_bad_frames;
   ro.detections_folder = o.detections_folder;
-  if (warn) ro.warn = warn;
+  const auto emit = [&](const std::string& m) {
+    if (warn)
+      warn(m);
+    else
+      std::cerr << "warning: " << m << "\n";
+  };
+  ro.warn = [&](const std::string& m) {
+    if (t_frame_warnings)
+      t_frame_warnings->push_back(m);
+    else
+      emit(m);
+  };
   const auto reader = SequenceReader::open(o.sequence, ro);
   const SequenceInfo& info = reader->info();
 
@@ -64,6 +86,30 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
   for (std::size_t i = 0; i < info.frame_count; i += o.stride) schedule.push_back(i);
   if (o.max_frames > 0 && schedule.size() > o.max_frames) schedule.resize(o.max_frames);
 
+  // The frames this run reads, in order; with prefetch_frames > 0 a second
+  // thread reads them ahead while the engine works on the current one.
+  std::vector<std::size_t> to_read;
+  for (const std::size_t i : schedule)
+    if (static_cast<FrameIndex>(i) > session.resume_after()) to_read.push_back(i);
+  std::unique_ptr<FramePrefetcher> prefetch;
+  if (o.prefetch_frames > 0 && to_read.size() > 1)
+    prefetch = std::make_unique<FramePrefetcher>(
+        [&reader](std::size_t i, std::vector<std::string>& warnings) {
+          t_frame_warnings = &warnings;
+          struct Reset {
+            ~Reset() { t_frame_warnings = nullptr; }
+          } reset;
+          return reader->read_frame_or_skip(i);
+        },
+        to_read, o.prefetch_frames);
+  const auto read_next = [&](std::size_t i) -> std::optional<Frame> {
+    if (!prefetch) return reader->read_frame_or_skip(i);
+    FramePrefetcher::Item item = prefetch->next();
+    for (const std::string& w : item.warnings) emit(w);
+    if (item.error) std::rethrow_exception(item.error);
+    return std::move(item.frame);
+  };
+
   IngestSummary s;
   s.scene = io.scene_name;
   IngestProgress p;
@@ -72,7 +118,7 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
     const std::size_t i = schedule[k];
     p.frames_done = k + 1;
     if (static_cast<FrameIndex>(i) <= session.resume_after()) continue;
-    std::optional<Frame> f = reader->read_frame_or_skip(i);
+    std::optional<Frame> f = read_next(i);
     if (!f) {
       ++s.frames_skipped;
       continue;

@@ -26,6 +26,9 @@ struct IngestRunOptions {
   bool skip_bad_frames{false};
   std::string detections_folder;   // 7-Scenes layout: per-frame detection files
   std::size_t max_frames{0};       // 0: all (for tests and benchmarks)
+  // Frames read and decoded ahead of the engine on a second thread (0: read on
+  // the calling thread). The graph is the same either way.
+  std::size_t prefetch_frames{3};
 };
 
 struct IngestProgress {

@@ -6,6 +6,8 @@
 #include <jpeglib.h>
 
 #include <csetjmp>
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -161,6 +163,31 @@ DecodedImage decode_png(std::string_view bytes, ExpectedSize expect) {
     throw std::runtime_error("is not a valid PNG image (" + s.error + ")");
   }
   return out;
+}
+
+int jpeg_quality(std::string_view bytes) {
+  // The IJG standard luminance table (JPEG Annex K), in natural order; libjpeg
+  // scales it by 5000/q (q < 50) or 200 - 2q (q >= 50) percent.
+  static const int kStd[64] = {16, 11, 10, 16, 24,  40,  51,  61,  12, 12, 14, 19, 26,  58,  60,  55,
+                               14, 13, 16, 24, 40,  57,  69,  56,  14, 17, 22, 29, 51,  87,  80,  62,
+                               18, 22, 37, 56, 68,  109, 103, 77,  24, 35, 55, 64, 81,  104, 113, 92,
+                               49, 64, 78, 87, 103, 121, 120, 101, 72, 92, 95, 98, 112, 100, 103, 99};
+  JpegState s;
+  s.cinfo.err = jpeg_std_error(&s.err.mgr);
+  s.err.mgr.error_exit = jpeg_on_error;
+  s.err.mgr.output_message = jpeg_on_message;
+  if (setjmp(s.err.jump)) return 0;
+  jpeg_create_decompress(&s.cinfo);
+  s.created = true;
+  jpeg_mem_src(&s.cinfo, reinterpret_cast<const unsigned char*>(bytes.data()), static_cast<unsigned long>(bytes.size()));
+  jpeg_read_header(&s.cinfo, TRUE);
+  const JQUANT_TBL* t = s.cinfo.quant_tbl_ptrs[0];
+  if (!t) return 0;
+  double got = 0, standard = 0;
+  for (int k = 0; k < 64; ++k) got += t->quantval[k], standard += kStd[k];  // sums: the order does not matter
+  const double scale = 100.0 * got / standard;
+  const int q = static_cast<int>(std::lround(scale <= 100.0 ? (200.0 - scale) / 2.0 : 5000.0 / scale));
+  return std::clamp(q, 1, 100);
 }
 
 DecodedImage decode_jpeg(std::string_view bytes, ExpectedSize expect) {

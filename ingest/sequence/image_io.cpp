@@ -124,11 +124,11 @@ Image<std::uint8_t> read_u8_file(const std::string& path, ImageSize expect, Imag
 
 namespace {
 
-void save(const std::string& path, const cv::Mat& m) {
+// Fixed parameters (PNG: compression level 3): the same pixels always give the same bytes.
+void save(const std::string& path, const cv::Mat& m, const std::vector<int>& params = {cv::IMWRITE_PNG_COMPRESSION, 3}) {
   bool ok = false;
   try {
-    // Fixed compression level: the same pixels always give the same bytes.
-    ok = cv::imwrite(path, m, {cv::IMWRITE_PNG_COMPRESSION, 3});
+    ok = cv::imwrite(path, m, params);
   } catch (const cv::Exception& e) {
     throw std::runtime_error("cannot write '" + path + "': " + e.what());
   }
@@ -145,6 +145,17 @@ void write_rgb_png(const std::string& path, const RgbImage& img) {
       m.at<cv::Vec3b>(y, x) = cv::Vec3b(c[2], c[1], c[0]);
     }
   save(path, m);
+}
+
+void write_rgb_jpeg(const std::string& path, const RgbImage& img, int quality) {
+  if (quality < 1 || quality > 100) throw std::runtime_error("JPEG quality " + std::to_string(quality) + " is not 1-100");
+  cv::Mat m(img.height, img.width, CV_8UC3);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const Rgb& c = img.at(x, y);
+      m.at<cv::Vec3b>(y, x) = cv::Vec3b(c[2], c[1], c[0]);
+    }
+  save(path, m, {cv::IMWRITE_JPEG_QUALITY, quality});
 }
 
 void write_u16_png(const std::string& path, const Image<std::uint16_t>& img) {

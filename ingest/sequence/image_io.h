@@ -41,5 +41,7 @@ Image<std::uint8_t> decode_u8(std::string_view bytes, ImageSize expect = {}, Ima
 void write_rgb_png(const std::string& path, const RgbImage& img);
 void write_u16_png(const std::string& path, const Image<std::uint16_t>& img);
 void write_u8_png(const std::string& path, const Image<std::uint8_t>& img);
+// Baseline JPEG at IJG quality 1-100 (libjpeg through OpenCV; deterministic).
+void write_rgb_jpeg(const std::string& path, const RgbImage& img, int quality);
 
 }  // namespace fsg

@@ -29,6 +29,11 @@ SequenceWriter::SequenceWriter(std::string folder, SequenceInfo info) : folder_(
   for (const char* sub : {"rgb", "depth", "detections"}) fs::create_directories(fs::path(folder_) / sub);
 }
 
+void SequenceWriter::set_colour_jpeg(int quality) {
+  if (quality < 1 || quality > 100) throw std::runtime_error("JPEG quality " + std::to_string(quality) + " is not 1-100");
+  jpeg_quality_ = quality;
+}
+
 void SequenceWriter::write_frame(const Frame& f) {
   if (f.frame_id.empty() || f.frame_id.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") !=
                                 std::string::npos || f.frame_id.front() == '.')
@@ -38,12 +43,16 @@ void SequenceWriter::write_frame(const Frame& f) {
   const int w = info_.intrinsics.width, h = info_.intrinsics.height;
   if (f.depth.width != w || f.depth.height != h || f.rgb.width != w || f.rgb.height != h)
     throw std::runtime_error("frame " + f.frame_id + ": images must be " + std::to_string(w) + "x" + std::to_string(h));
-  write_rgb_png(join_path(folder_, "rgb/" + f.frame_id + ".png"), f.rgb);
+  const std::string rgb = "rgb/" + f.frame_id + (jpeg_quality_ ? ".jpg" : ".png");
+  if (jpeg_quality_)
+    write_rgb_jpeg(join_path(folder_, rgb), f.rgb, jpeg_quality_);
+  else
+    write_rgb_png(join_path(folder_, rgb), f.rgb);
   write_u16_png(join_path(folder_, "depth/" + f.frame_id + ".png"), depth_to_raw(f.depth, info_.depth_scale));
   std::ofstream out(join_path(folder_, "detections/" + f.frame_id + ".json"), std::ios::binary);
   out << write_detections_json(f.frame_id, {f.detections, f.edge_scores}, w, h);
   if (!out) throw std::runtime_error("cannot write the detections of frame " + f.frame_id);
-  frames_.push_back({f.frame_id, f.timestamp, f.camera_to_world});
+  frames_.push_back({f.frame_id, rgb, f.timestamp, f.camera_to_world});
 }
 
 void SequenceWriter::finish() {
@@ -54,7 +63,7 @@ void SequenceWriter::finish() {
     json pose = json::array();
     for (int r = 0; r < 4; ++r) pose.push_back({w.pose(r, 0), w.pose(r, 1), w.pose(r, 2), w.pose(r, 3)});
     frames.push_back({{"id", w.id},
-                      {"rgb", "rgb/" + w.id + ".png"},
+                      {"rgb", w.rgb},
                       {"depth", "depth/" + w.id + ".png"},
                       {"detections", "detections/" + w.id + ".json"},
                       {"timestamp", w.timestamp},

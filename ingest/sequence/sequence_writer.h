@@ -16,10 +16,16 @@ class SequenceWriter {
   // intrinsics, depth_scale and up; frame_count is counted by write_frame.
   SequenceWriter(std::string folder, SequenceInfo info);
 
-  // Writes rgb/<id>.png, depth/<id>.png (depth * depth_scale, rounded, 0 =
-  // invalid) and detections/<id>.json. The frame id must be a plain file name
-  // ([A-Za-z0-9_.-]) and unique. Throws std::runtime_error.
+  // Writes rgb/<id>.png (or .jpg, see set_colour_jpeg), depth/<id>.png (depth
+  // * depth_scale, rounded, 0 = invalid) and detections/<id>.json. The frame
+  // id must be a plain file name ([A-Za-z0-9_.-]) and unique. Throws
+  // std::runtime_error.
   void write_frame(const Frame& frame);
+
+  // Colour as JPEG at this IJG quality (1-100) instead of PNG: for colour
+  // that came from JPEG files (`fsg synth project` of a 7-Scenes sequence),
+  // where PNG stores the JPEG's artefacts losslessly at several times the size.
+  void set_colour_jpeg(int quality);
 
   // Optional companions, as paths relative to the folder (written by the caller).
   void set_ground_truth(const std::string& relative_path) { ground_truth_ = relative_path; }
@@ -33,6 +39,7 @@ class SequenceWriter {
  private:
   struct Written {
     std::string id;
+    std::string rgb;  // relative path
     double timestamp;
     Eigen::Matrix4d pose;
   };
@@ -40,6 +47,7 @@ class SequenceWriter {
   SequenceInfo info_;
   std::vector<Written> frames_;
   std::string ground_truth_, interactability_;
+  int jpeg_quality_{0};  // 0: PNG
 };
 
 // Depth in metres -> raw 16-bit units (0 for invalid, non-finite or out of range).

@@ -1,5 +1,6 @@
 #include "ingest/sim/project.h"
 
+#include "ingest/sequence/image_decode.h"
 #include "ingest/sequence/image_io.h"
 #include "ingest/sequence/sequence_reader.h"
 #include "ingest/sequence/sequence_writer.h"
@@ -9,7 +10,9 @@
 #include "storage/scene_frame.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace fsg::sim {
@@ -42,6 +45,36 @@ Image<std::int32_t> project_instances(const Annotations& a, const DepthImage& de
     }
   return ids;
 }
+
+namespace {
+
+// The IJG quality of a 7-Scenes sequence's first JPEG colour file
+// (frame-*.color.jpg, in the folder or its frames/), 0 when its colour is not
+// JPEG: the colour `fsg synth project` writes is then JPEG at that quality,
+// not a PNG several times larger holding the same JPEG artefacts.
+int source_jpeg_quality(const std::string& sequence) {
+  namespace fs = std::filesystem;
+  std::string first;
+  for (const fs::path& dir : {fs::path(sequence), fs::path(sequence) / "frames"}) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string name = e.path().filename().string();
+      const std::string suffix = ".color.jpg";
+      if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+          (first.empty() || e.path().string() < first))
+        first = e.path().string();
+    }
+    if (!first.empty()) break;
+  }
+  if (first.empty()) return 0;
+  std::ifstream in(first, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  return jpeg_quality(bytes.str());
+}
+
+}  // namespace
 
 RgbImage detection_overlay(const Frame& f) {
   RgbImage out = f.rgb.empty() ? RgbImage(f.depth.width, f.depth.height, Rgb{0, 0, 0}) : f.rgb;
@@ -82,6 +115,8 @@ ProjectReport project_annotations(const std::string& sequence, const std::string
   info.name = ann.scene;
   SequenceWriter writer(out, info);
   ProjectReport report;
+  report.colour_jpeg_quality = source_jpeg_quality(sequence);
+  if (report.colour_jpeg_quality) writer.set_colour_jpeg(report.colour_jpeg_quality);
   report.boxes = ann.boxes.size();
   bool overlay_written = false;
   for (std::size_t i = 0; i < in_info.frame_count; i += static_cast<std::size_t>(std::max(1, o.every))) {

@@ -32,10 +32,13 @@ struct ProjectReport {
   std::size_t frames{0};
   std::size_t boxes{0};
   std::size_t detections{0};
+  int colour_jpeg_quality{0};  // the colour was written as JPEG at this quality (0: PNG)
 };
 
 // Reads `sequence` (any layout SequenceReader opens), writes an fsg-sequence
-// (colour in the depth image's frame; poses and up as the input has them)
+// (colour in the depth image's frame, as JPEG at the source's quality when the
+// source colour is JPEG (7-Scenes *.color.jpg), else PNG; poses and up as the
+// input has them)
 // with detections, and gt.json (the annotations in the gravity-aligned scene
 // frame ingest stores the sequence in, with that rotation recorded) to `out`.
 ProjectReport project_annotations(const std::string& sequence, const std::string& annotations_path,

@@ -11,8 +11,9 @@ constexpr std::uint8_t kMagic[4] = {'F', 'S', 'G', 'P'};
 constexpr std::size_t kHeaderBytes = 12;
 static_assert(sizeof(float) == 4, "float32 expected");
 
-void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+std::uint8_t* put_u32(std::uint8_t* p, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+  return p + 4;
 }
 std::uint32_t get_u32(const std::uint8_t* p) {
   return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
@@ -21,27 +22,34 @@ std::uint32_t get_u32(const std::uint8_t* p) {
 }  // namespace
 
 std::vector<std::uint8_t> encode(const PointCloud& cloud) {
+  std::vector<std::uint8_t> out;
+  encode_into(cloud, out);
+  return out;
+}
+
+void encode_into(const PointCloud& cloud, std::vector<std::uint8_t>& out) {
   if (!cloud.rgb.empty() && cloud.rgb.size() != cloud.xyz.size())
     throw std::invalid_argument("point cloud has " + std::to_string(cloud.xyz.size()) + " points but " +
                                 std::to_string(cloud.rgb.size()) + " colours");
   if (cloud.xyz.size() > 0xffffffffu) throw std::invalid_argument("point cloud too large");
   const bool coloured = !cloud.rgb.empty();
-  std::vector<std::uint8_t> out;
-  out.reserve(kHeaderBytes + cloud.xyz.size() * (coloured ? 15 : 12));
-  out.insert(out.end(), kMagic, kMagic + 4);
-  out.push_back(1);
-  out.push_back(coloured ? 1 : 0);
-  out.push_back(0);
-  out.push_back(0);
-  put_u32(out, static_cast<std::uint32_t>(cloud.xyz.size()));
-  for (const Eigen::Vector3f& p : cloud.xyz)
+  out.resize(kHeaderBytes + cloud.xyz.size() * (coloured ? 15 : 12));
+  std::uint8_t* p = out.data();
+  std::memcpy(p, kMagic, 4);
+  p[4] = 1;
+  p[5] = coloured ? 1 : 0;
+  p[6] = p[7] = 0;
+  p = put_u32(p + 8, static_cast<std::uint32_t>(cloud.xyz.size()));
+  for (const Eigen::Vector3f& v : cloud.xyz)
     for (int k = 0; k < 3; ++k) {
       std::uint32_t bits;
-      std::memcpy(&bits, &p[k], 4);
-      put_u32(out, bits);
+      std::memcpy(&bits, &v[k], 4);
+      p = put_u32(p, bits);
     }
-  for (const auto& c : cloud.rgb) out.insert(out.end(), c.begin(), c.end());
-  return out;
+  for (const auto& c : cloud.rgb) {
+    std::memcpy(p, c.data(), 3);
+    p += 3;
+  }
 }
 
 PointCloud decode(const std::vector<std::uint8_t>& blob) {

@@ -53,6 +53,14 @@ auto guarded(const Store::Impl& impl, F&& f) -> decltype(f()) {
   }
 }
 
+// Node rows (store_nodes.cpp): the checks every written node passes (throws
+// StoreError Invalid); binding parameters 1-22 of kInsertNodeSql (23 is the
+// id) or of the update; copy_text false binds label and external id without
+// SQLite's copy (the node must outlive the step).
+void validate_node(const Node& n);
+void bind_node_fields(sql::Statement& st, const Node& n, bool copy_text);
+extern const char* const kInsertNodeSql;
+
 // Row <-> struct helpers (store_rows.cpp).
 Node read_node_row(const sql::Statement& st);  // columns in kNodeColumns order
 extern const char* const kNodeColumns;

@@ -226,6 +226,51 @@ TEST(Ingest, ResumeAfterAnInterruptedSessionGivesTheSameGraph) {
   expect_same(flatten(full, 1), flatten(cut, 1));
 }
 
+// Reading frames ahead on a second thread (the default) stores the same
+// graph, bit for bit, as reading each frame on the ingest thread; so does a
+// resumed run, which reads only the frames after the last committed one.
+TEST(Ingest, PrefetchedFramesGiveTheSameGraphAsReadingOnTheIngestThread) {
+  TempDir dir;
+  test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), test::box_camera(160, 120), 16,
+                           cut_the_top_drawer);
+  IngestRunOptions o;
+  o.sequence = dir.path("seq");
+  o.batch_frames = 3;
+  o.prefetch_frames = 0;
+  Store serial = Store::open(dir.path("serial.fsg"), OpenOptions{OpenOptions::Mode::Create});
+  const IngestSummary a = run_ingest(serial, o);
+  for (const std::size_t depth : {std::size_t{1}, std::size_t{3}}) {
+    IngestRunOptions p = o;
+    p.prefetch_frames = depth;
+    const std::string name = "prefetch" + std::to_string(depth) + ".fsg";
+    Store ahead = Store::open(dir.path(name), OpenOptions{OpenOptions::Mode::Create});
+    const IngestSummary b = run_ingest(ahead, p);
+    EXPECT_EQ(b.frames_processed, 16u);
+    EXPECT_EQ(b.nodes, a.nodes);
+    EXPECT_EQ(b.edges, a.edges);
+    expect_same(flatten(serial, 1), flatten(ahead, 1));
+  }
+  // An interrupted run (7 frames fed, 6 committed), resumed with prefetch:
+  // only frames 6..15 are read, and the graph is the serial run's.
+  Store cut = Store::open(dir.path("cut.fsg"), OpenOptions{OpenOptions::Mode::Create});
+  {
+    auto reader = SequenceReader::open(o.sequence);
+    IngestOptions io;
+    io.scene_name = "kitchen";
+    io.sequence_path = o.sequence;
+    io.similarity = default_label_similarity();
+    io.batch_frames = 3;
+    IngestSession session(cut, reader->info(), io);
+    for (std::size_t i = 0; i < 7; ++i) session.feed(reader->read_frame(i));
+  }
+  IngestRunOptions again = o;
+  again.resume = true;
+  again.prefetch_frames = 2;
+  EXPECT_EQ(run_ingest(cut, again).frames_processed, 10u);
+  Store& full = serial;
+  expect_same(flatten(full, 1), flatten(cut, 1));
+}
+
 TEST(Ingest, SigkillMidIngestWithMergesInFlightThenResumeGivesTheSameGraph) {
   TempDir dir;
   const auto K = test::box_camera(320, 240);

@@ -24,12 +24,12 @@ echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 # Runs "$@" once; prints "WALL CPU" seconds (CPU = user + sys of the process tree).
 timed() {
-  local t0 t1 c0 c1
-  c0=$(awk '{print $14+$15+$16+$17}' /proc/$BASHPID/stat)
+  local t0 t1 c0 c1 me=$BASHPID  # this subshell: its children's CPU time lands in its cutime/cstime
+  c0=$(awk '{print $14+$15+$16+$17}' "/proc/$me/stat")
   t0=$(date +%s.%N)
   "$@" >/dev/null
   t1=$(date +%s.%N)
-  c1=$(awk '{print $14+$15+$16+$17}' /proc/$BASHPID/stat)
+  c1=$(awk '{print $14+$15+$16+$17}' "/proc/$me/stat")
   awk -v a="$t0" -v b="$t1" -v c="$c0" -v d="$c1" -v hz="$(getconf CLK_TCK)" 'BEGIN{printf "%.2f %.2f\n", b-a, (d-c)/hz}'
 }
 have_o3d=0

@@ -1,0 +1,147 @@
+// Store::add_nodes, the bulk insert: what it stores, the ids it gives, all or
+// nothing, and the external-id index it rebuilds after an import into an
+// empty store.
+#include "storage/store.h"
+#include "tests/test_support.h"
+
+#include <sqlite3.h>
+
+using namespace fsg;
+using fsg::test::TempDir;
+
+namespace {
+
+class StoreBulk : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    store = std::make_unique<Store>(Store::open(tmp.path("bulk.fsg"), OpenOptions{OpenOptions::Mode::Create}));
+    scene = store->add_scene(Scene{0, "kitchen", {0, 0, 1}, std::nullopt, "", ""});
+  }
+  // Node i of a row along x, placed so that input order is not spatial order
+  // (x = (i * 7) mod n), with its own label, external id and points.
+  std::vector<Node> row(int n, bool external_ids) const {
+    std::vector<Node> out;
+    for (int i = 0; i < n; ++i) {
+      const double x = static_cast<double>((i * 7) % n);
+      Node node = test::box_node(0, "n" + std::to_string(i), static_cast<Role>(i % 3), {x, 0, 0}, {x + 0.5, 1, 1});
+      node.scene_id = scene;
+      if (external_ids) node.external_id = "e" + std::to_string(i);
+      node.score = 0.5 + 0.001 * i;
+      out.push_back(node);
+    }
+    return out;
+  }
+  static std::vector<PointCloud> clouds(const std::vector<Node>& nodes) {
+    std::vector<PointCloud> out;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      PointCloud pc;
+      if (i % 4 != 3)  // every fourth node has no points
+        for (int k = 0; k < 3; ++k) {
+          pc.xyz.push_back(nodes[i].box.min.cast<float>() + Eigen::Vector3f::Constant(0.1f * k));
+          pc.rgb.push_back({static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(k), 7});
+        }
+      out.push_back(pc);
+    }
+    return out;
+  }
+  std::string index_sql() const {
+    sqlite3* db = nullptr;
+    sqlite3_open_v2(tmp.path("bulk.fsg").c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+    sqlite3_stmt* st = nullptr;
+    sqlite3_prepare_v2(db, "SELECT sql FROM sqlite_master WHERE name = 'nodes_by_external_id'", -1, &st, nullptr);
+    std::string sql = sqlite3_step(st) == SQLITE_ROW ? reinterpret_cast<const char*>(sqlite3_column_text(st, 0)) : "";
+    sqlite3_finalize(st);
+    sqlite3_close(db);
+    return sql;
+  }
+  TempDir tmp;
+  std::unique_ptr<Store> store;
+  SceneId scene{0};
+};
+
+TEST_F(StoreBulk, StoresEveryNodeAndItsPointsUnderTheIdsItReturns) {
+  const std::vector<Node> nodes = row(1200, true);
+  const std::vector<PointCloud> points = clouds(nodes);
+  const std::string index_before = index_sql();
+  const std::vector<NodeId> ids = store->add_nodes(nodes, points);
+  ASSERT_EQ(ids.size(), nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    Node want = nodes[i];
+    want.id = ids[i];
+    EXPECT_EQ(store->get_node(ids[i]), want) << i;
+    const auto got = store->geometry(ids[i]);
+    if (points[i].xyz.empty()) {
+      EXPECT_FALSE(got) << i;
+    } else {
+      ASSERT_TRUE(got) << i;
+      EXPECT_EQ(got->xyz, points[i].xyz);
+      EXPECT_EQ(got->rgb, points[i].rgb);
+    }
+  }
+  // Ids 1..N follow space (x here), not input order.
+  std::vector<NodeId> sorted = ids;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted.front(), 1);
+  EXPECT_EQ(sorted.back(), 1200);
+  for (NodeId id = 1; id < 1200; ++id)
+    EXPECT_LT(store->get_node(id).box.min.x(), store->get_node(id + 1).box.min.x()) << id;
+  // The R*Tree and the external-id index (rebuilt after the rows) answer.
+  const std::vector<NodeId> at_10 = store->nodes_overlapping(scene, Box3{{10.2, 0.2, 0.2}, {10.3, 0.3, 0.3}});
+  ASSERT_EQ(at_10.size(), 1u);
+  EXPECT_EQ(store->get_node(at_10[0]).box.min.x(), 10.0);
+  EXPECT_EQ(store->find_node_by_external_id(scene, "e7")->id, ids[7]);
+  EXPECT_EQ(index_sql(), index_before);
+  // A later bulk insert appends after the last id.
+  const std::vector<NodeId> more = store->add_nodes(row(3, false));
+  EXPECT_EQ(std::set<NodeId>(more.begin(), more.end()), (std::set<NodeId>{1201, 1202, 1203}));
+}
+
+TEST_F(StoreBulk, ADuplicateExternalIdOrAMismatchedPointListWritesNothing) {
+  std::vector<Node> nodes = row(1500, true);
+  nodes[1400].external_id = "e3";
+  try {
+    store->add_nodes(nodes);
+    FAIL() << "a duplicate external id was accepted";
+  } catch (const StoreError& e) {
+    EXPECT_EQ(e.kind(), StoreError::Kind::Invalid);
+    EXPECT_STREQ(e.what(), "two nodes of scene 1 have external id 'e3'");
+  }
+  try {
+    store->add_nodes(row(2, false), clouds(row(3, false)));
+    FAIL() << "3 clouds for 2 nodes were accepted";
+  } catch (const StoreError& e) {
+    EXPECT_STREQ(e.what(), "add_nodes: 3 point clouds for 2 nodes");
+  }
+  std::vector<Node> bad = row(5, false);
+  bad[4].box.max.x() = bad[4].box.min.x() - 1;
+  EXPECT_THROW(store->add_nodes(bad), StoreError);
+  // A row SQLite refuses half-way (a scene that does not exist) undoes the
+  // rows before it and the dropped external-id index comes back.
+  const std::string index_before = index_sql();
+  std::vector<Node> orphan = row(1100, true);
+  orphan[1099].scene_id = 99;
+  EXPECT_THROW(store->add_nodes(orphan), StoreError);
+  EXPECT_TRUE(store->nodes(scene).empty());
+  EXPECT_EQ(index_sql(), index_before);
+  EXPECT_FALSE(index_before.empty());
+}
+
+TEST_F(StoreBulk, InsideTheCallersTransactionItCommitsAndRollsBackWithIt) {
+  {
+    Store::Transaction tx(*store);
+    store->add_nodes(row(4, false));
+  }  // not committed
+  EXPECT_TRUE(store->nodes(scene).empty());
+  {
+    Store::Transaction tx(*store);
+    store->add_nodes(row(4, false));
+    // A failing second call undoes only itself.
+    std::vector<Node> dup = row(2, true);
+    dup[1].external_id = dup[0].external_id;
+    EXPECT_THROW(store->add_nodes(dup), StoreError);
+    tx.commit();
+  }
+  EXPECT_EQ(store->nodes(scene).size(), 4u);
+}
+
+}  // namespace

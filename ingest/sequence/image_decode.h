@@ -39,7 +39,8 @@ DecodedImage decode_png(std::string_view bytes, ExpectedSize expect = {});
 DecodedImage decode_jpeg(std::string_view bytes, ExpectedSize expect = {});
 // The IJG quality (1-100) a JPEG's luminance quantisation table was scaled
 // to, estimated from the header alone (as ImageMagick's `identify` does); 0
-// when the bytes are not a readable baseline JPEG. `fsg synth project`
+// when the bytes are not a readable baseline JPEG (exact for 20-98; the
+// clamped tables of lower qualities and of 100 read a little off). `fsg synth project`
 // writes colour at its source's quality.
 int jpeg_quality(std::string_view bytes);
 

@@ -1,4 +1,5 @@
 // SequenceWriter -> SequenceReader round trip of the fsg-sequence layout.
+#include "ingest/sequence/image_decode.h"
 #include "ingest/sequence/image_io.h"
 #include "ingest/sequence/sequence_reader.h"
 #include "ingest/sequence/sequence_writer.h"
@@ -61,6 +62,34 @@ TEST(SequenceRoundTrip, WriterIsDeterministic) {
   write_tiny_sequence(tmp.path("b"));
   for (const char* f : {"manifest.json", "rgb/f1.png", "depth/f1.png", "detections/f1.json"})
     EXPECT_EQ(read_text(tmp.path(std::string("a/") + f)), read_text(tmp.path(std::string("b/") + f))) << f;
+}
+
+// JPEG colour (what `fsg synth project` writes for a JPEG source): the
+// manifest names rgb/<id>.jpg, the reader decodes it, and the file's
+// estimated quality is the one it was written at.
+TEST(SequenceRoundTrip, JpegColourIsWrittenAtItsQualityAndReadsBack) {
+  TempDir tmp;
+  {
+    SequenceWriter w(tmp.path("seq"), tiny_info());
+    w.set_colour_jpeg(83);
+    for (int i = 0; i < 3; ++i) w.write_frame(tiny_frame(i));
+    w.finish();
+  }
+  EXPECT_NE(read_text(tmp.path("seq/manifest.json")).find("\"rgb\": \"rgb/f1.jpg\""), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(tmp.path("seq/rgb/f1.png")));
+  EXPECT_EQ(jpeg_quality(read_text(tmp.path("seq/rgb/f1.jpg"))), 83);
+  const auto reader = SequenceReader::open(tmp.path("seq"));
+  EXPECT_TRUE(reader->validate().empty());
+  const Frame got = reader->read_frame(1);
+  EXPECT_EQ(got.rgb.width, kW);
+  EXPECT_EQ(got.rgb.height, kH);
+  for (const int q : {20, 50, 75, 90, 95}) {  // below 20 and at 100 tables clamp at 255 or 1: approximate
+    write_rgb_jpeg(tmp.path("q.jpg"), tiny_frame(0).rgb, q);
+    EXPECT_EQ(jpeg_quality(read_text(tmp.path("q.jpg"))), q) << q;
+  }
+  EXPECT_EQ(jpeg_quality("not a jpeg"), 0);
+  SequenceWriter w(tmp.path("bad"), tiny_info());
+  EXPECT_THROW(w.set_colour_jpeg(0), std::runtime_error);
 }
 
 TEST(SequenceRoundTrip, AcceptsCompressedCountsAndPngMasks) {

@@ -11,6 +11,7 @@ add_library(fsg_storage STATIC
   store_nodes.cpp
   scene_ref.cpp
   node_counts.cpp
+  store_bulk.cpp
   store_edges.cpp
   store_geometry.cpp
   store_spatial.cpp

@@ -2,7 +2,9 @@
 // (docs/labels.md), so people can see and tune it.
 #include "cli/command.h"
 #include "cli/common.h"
+#include "engine/labels/label_embeddings.h"
 #include "engine/labels/label_similarity.h"
+#include "storage/interchange/hhofg_map.h"
 
 #include <cstdio>
 #include <fstream>
@@ -22,12 +24,20 @@ std::string fmt(double x) {
 
 // The measure the flags ask for: --embeddings FILE, --no-wordnet, else the
 // process-wide one (which honours FSG_WORDNET_DIR / FSG_LABEL_EMBEDDINGS).
+// FILE may also be the seed paper's map folder: its nodes' CLIP features,
+// averaged per label (read_hhofg_label_embeddings), are the vectors.
 const LabelSimilarity& measure_for(const Args& a, std::unique_ptr<LabelSimilarity>& owned) {
   if (!a.has("embeddings") && !a.has("no-wordnet")) return LabelSimilarity::shared();
   LabelSettings s = LabelSettings::from_environment();
   if (a.has("no-wordnet")) s.use_wordnet = false;
-  if (auto e = a.value("embeddings")) s.embeddings_file = *e;
-  owned = LabelSimilarity::create(s, &std::cerr);
+  std::shared_ptr<const LabelEmbeddings> vectors;
+  if (auto e = a.value("embeddings")) {
+    if (is_hhofg_map(*e))
+      vectors = std::make_shared<const LabelEmbeddings>(LabelEmbeddings::from_pairs(read_hhofg_label_embeddings(*e), *e));
+    else
+      s.embeddings_file = *e;
+  }
+  owned = LabelSimilarity::create(s, &std::cerr, vectors);
   return *owned;
 }
 
@@ -144,7 +154,7 @@ Command label_command() {
                    "top: the K most similar labels of a JSON array of labels.",
                    {{"k", "K", "top: how many (default 3)", 'k'},
                     {"json", "", "print JSON"},
-                    {"embeddings", "FILE", "use label embeddings from FILE (cosine)"},
+                    {"embeddings", "FILE", "use label embeddings from FILE, or the CLIP features of a reference map folder (cosine)"},
                     {"no-wordnet", "", "use the lexical fallback instead of WordNet"}},
                    1,
                    3};

@@ -200,7 +200,11 @@ ReplSession::Next ReplSession::meta(const std::string& line) {
     for (const std::string& s : conn_.scenes()) out() << (s == conn_.current_scene() ? "* " : "  ") << s << "\n";
   } else if (cmd == ".use") {
     if (arg.empty()) throw CommandError(".use SCENE (see .scenes)");
-    if (!conn_.use_scene(unquoted(arg))) throw CommandError("no scene '" + unquoted(arg) + "' (see .scenes)");
+    if (!conn_.use_scene(unquoted(arg))) {
+      // An ambiguous reference throws its own message (naming both scenes), as in `fsg query --scene`.
+      (void)store().find_scene_by_name_or_id(unquoted(arg));
+      throw CommandError("no scene '" + unquoted(arg) + "' (see .scenes)");
+    }
     confirm("using scene '" + conn_.current_scene() + "'");
   } else if (cmd == ".schema") {
     const std::string wanted = scene_for_introspection(arg);

@@ -475,15 +475,7 @@ class Simulator {
       const std::string label = labels[static_cast<std::size_t>(rng.integer(0, static_cast<int>(labels.size()) - 1))];
       const Role role = static_cast<Role>(rng.integer(0, 2));
       const double score = clamp01(rng.normal(s_.fp_score_mean, s_.fp_score_sigma), 0.05, 1.0);
-      if (static_cast<double>(d.mask.area()) < std::max(1.0, s_.min_pixels)) continue;
-      d.box = Eigen::Vector4d(b.x0, b.y0, b.x1 + 1, b.y1 + 1);
-      d.label = label;
-      d.role = role;
-      d.score = score;
-      out.detections.push_back(std::move(d));
-      out.source.push_back(-1);
-      out.merged_with.push_back(-1);
-      out.phantom_of.push_back(-1);
+      push_false_positive(out, std::move(d), b, label, role, score, -1);
     }
   }
 
@@ -519,16 +511,23 @@ class Simulator {
         d.mask.bits[static_cast<std::size_t>(y - y0) * d.mask.width + (x - x0)] = 1;
         pb.add(x, y);
       }
-      if (static_cast<double>(d.mask.area()) < std::max(1.0, s_.min_pixels)) continue;
-      d.box = Eigen::Vector4d(pb.x0, pb.y0, pb.x1 + 1, pb.y1 + 1);
-      d.label = label;
-      d.role = role;
-      d.score = score;
-      out.detections.push_back(std::move(d));
-      out.source.push_back(-1);
-      out.merged_with.push_back(-1);
-      out.phantom_of.push_back(static_cast<int>(i));
+      push_false_positive(out, std::move(d), pb, label, role, score, static_cast<int>(i));
     }
+  }
+
+  // A false positive's mask is filled; too small a one is dropped (the rng
+  // draws before this are the same either way, so the sequence stays seeded).
+  void push_false_positive(SimulatedDetections& out, Detection d, const PixelBox& b, const std::string& label,
+                           Role role, double score, int phantom_of) const {
+    if (static_cast<double>(d.mask.area()) < std::max(1.0, s_.min_pixels)) return;
+    d.box = Eigen::Vector4d(b.x0, b.y0, b.x1 + 1, b.y1 + 1);
+    d.label = label;
+    d.role = role;
+    d.score = score;
+    out.detections.push_back(std::move(d));
+    out.source.push_back(-1);
+    out.merged_with.push_back(-1);
+    out.phantom_of.push_back(phantom_of);
   }
 
   int gt_parent(int i) const { return i >= 0 ? inst_[static_cast<std::size_t>(i)].parent : -1; }

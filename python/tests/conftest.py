@@ -12,13 +12,16 @@ FSG = os.environ["FSG_BINARY"]
 SOURCE = pathlib.Path(os.environ["FSG_SOURCE_DIR"])
 SHARED = pathlib.Path(os.environ.get("FSG_SHARED_DIR", SOURCE.parent / "shared"))
 SEQUENCE = SOURCE / "examples" / "kitchen-sequence"
+# Every child process a test starts is bounded: a hang fails the test, never the whole run.
+CHILD_TIMEOUT_SECONDS = 300
 KITCHEN_GRAPH = SOURCE / "examples" / "kitchen-graph.json"
 SCENEFUN3D = SHARED / "data" / "scenefun3d-graphs"
 
 
 def cli(*args, check=True):
     """Runs the fsg CLI; returns the CompletedProcess (text)."""
-    p = subprocess.run([FSG, *map(str, args)], capture_output=True, text=True, stdin=subprocess.DEVNULL)
+    p = subprocess.run([FSG, *map(str, args)], capture_output=True, text=True, stdin=subprocess.DEVNULL,
+                       timeout=CHILD_TIMEOUT_SECONDS)
     if check and p.returncode != 0:
         raise AssertionError(f"fsg {' '.join(map(str, args))} failed ({p.returncode}):\n{p.stderr}")
     return p

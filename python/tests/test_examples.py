@@ -5,14 +5,14 @@ import re
 import subprocess
 import sys
 
-from conftest import SEQUENCE, SOURCE, cli
+from conftest import CHILD_TIMEOUT_SECONDS, SEQUENCE, SOURCE, cli
 
 EXAMPLES = SOURCE / "examples" / "python"
 
 
 def run(script, *args):
     p = subprocess.run([sys.executable, str(EXAMPLES / script), *map(str, args)], capture_output=True, text=True,
-                       env=os.environ, stdin=subprocess.DEVNULL)
+                       env=os.environ, stdin=subprocess.DEVNULL, timeout=CHILD_TIMEOUT_SECONDS)
     assert p.returncode == 0, p.stderr
     return p.stdout
 

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import fsg
-from conftest import SEQUENCE, SOURCE, cli
+from conftest import CHILD_TIMEOUT_SECONDS, SEQUENCE, SOURCE, cli
 
 sys.path.insert(0, str(SOURCE / "examples" / "python"))
 import online_ingest  # noqa: E402  (the example is the loop under test)
@@ -204,10 +204,12 @@ def test_queries_see_commits_of_another_process(tmp_path, cli_export):
         "for f in frames[s.resume_after + 1:][:{count}]: s.feed(**f)\n"
         "s.commit() if {count} < 24 else s.finish()\n").format
     common = dict(examples=str(SOURCE / "examples" / "python"), seq=str(SEQUENCE), path=str(path))
-    subprocess.run([sys.executable, "-c", script(resume=False, count=10, **common)], check=True)
+    subprocess.run([sys.executable, "-c", script(resume=False, count=10, **common)], check=True,
+                   timeout=CHILD_TIMEOUT_SECONDS)
     db = fsg.open(str(path))
     partial = db.query("count *").count
-    subprocess.run([sys.executable, "-c", script(resume=True, count=24, **common)], check=True)
+    subprocess.run([sys.executable, "-c", script(resume=True, count=24, **common)], check=True,
+                   timeout=CHILD_TIMEOUT_SECONDS)
     final = db.query("count *").count  # the same handle: its snapshot was refreshed
     assert 0 < partial != final
     assert final == fsg.open(str(path)).query("count *").count

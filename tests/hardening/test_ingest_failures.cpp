@@ -4,6 +4,7 @@
 // a corrupted file).
 #include "ingest/sequence/sequence_reader.h"
 #include "storage/store.h"
+#include "tests/hardening/box_sequence_files.h"
 #include "tests/ingest/box_sequence.h"
 #include "tests/sequence/sequence_fixture.h"
 #include "tests/test_support.h"
@@ -20,28 +21,13 @@ using nlohmann::json;
 
 const auto q = fsg::test::quoted;  // 'text' for a shell command line
 
-class IngestFailure : public ::testing::Test {
+class IngestFailure : public BoxSequenceFiles {
  protected:
-  void SetUp() override { write_box_sequence(seq(), "kitchen", small_kitchen(), box_camera(160, 120), 6); }
-  std::string seq() const { return tmp_.path("seq"); }
-  std::string db() const { return tmp_.path("g.fsg"); }
-  std::string manifest() const { return seq() + "/manifest.json"; }
-  json frames() const { return read_json(manifest())["frames"]; }
-  std::string frame_id(int i) const { return frames()[static_cast<std::size_t>(i)]["id"]; }
-  void edit_manifest(const std::function<void(json&)>& f) const {
-    json m = read_json(manifest());
-    f(m);
-    write_json(manifest(), m);
-  }
-  CommandResult ingest(const std::string& extra = "") const {
-    return run_fsg("ingest " + q(db()) + " " + q(seq()) + " --quiet" + extra);
-  }
   // The database as bytes, with its write-ahead log checkpointed first.
   std::string bytes() const {
     { Store s = Store::open(db(), OpenOptions{OpenOptions::Mode::ReadWrite}); }
     return read_text(db());
   }
-  TempDir tmp_;
 };
 
 TEST_F(IngestFailure, AnEnormousTranslationFailsValidateAndIngestAlikeNamingFileAndFrame) {

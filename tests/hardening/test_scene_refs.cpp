@@ -77,6 +77,13 @@ TEST_F(SceneRefs, TheCliAndTheQueryLanguageUseIt) {
   r = run_fsg("query " + q(db()) + " " + q("kettle in scene \"#1\"") + " --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("kettle"), std::string::npos) << r.out;
+  // The REPL's .use follows the same rule.
+  r = run_fsg("repl " + q(db()), ".use 2\n.use #2\n.scenes\n");
+  EXPECT_NE(r.err.find("scene '2' is ambiguous: it is the name of scene #1 and the id of scene 'chain'; write '#1' or "
+                       "'#2'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.out.find("* chain\n"), std::string::npos) << r.out << r.err;
   r = run_fsg("export " + q(db()) + " --scene '#7'");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "fsg export: no scene with id 7 in '" + db() + "' (scenes: #1 2, #2 chain)\n");

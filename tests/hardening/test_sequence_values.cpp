@@ -4,6 +4,7 @@
 // control characters in quoted input are escaped; a folder is not "missing".
 #include "io/json_reader.h"
 #include "storage/store.h"
+#include "tests/hardening/box_sequence_files.h"
 #include "tests/ingest/box_sequence.h"
 #include "tests/sequence/sequence_fixture.h"
 #include "tests/test_support.h"
@@ -18,23 +19,9 @@ using nlohmann::json;
 
 const auto q = fsg::test::quoted;
 
-class SequenceValues : public ::testing::Test {
+class SequenceValues : public BoxSequenceFiles {
  protected:
-  void SetUp() override { write_box_sequence(seq(), "kitchen", small_kitchen(), box_camera(160, 120), 6); }
-  std::string seq() const { return tmp_.path("seq"); }
-  std::string db() const { return tmp_.path("g.fsg"); }
-  std::string manifest() const { return seq() + "/manifest.json"; }
-  json frames() const { return read_json(manifest())["frames"]; }
-  std::string frame_id(int i) const { return frames()[static_cast<std::size_t>(i)]["id"]; }
   std::string field(int i, const char* key) const { return frames()[static_cast<std::size_t>(i)][key]; }
-  void edit_manifest(const std::function<void(json&)>& f) const {
-    json m = read_json(manifest());
-    f(m);
-    write_json(manifest(), m);
-  }
-  CommandResult ingest(const std::string& extra = "") const {
-    return run_fsg("ingest " + q(db()) + " " + q(seq()) + " --quiet" + extra);
-  }
   // A problem of the manifest as a whole: validate reports it, ingest fails
   // on it, and nothing is created.
   void both_refuse_the_sequence(const std::string& problem) const {
@@ -57,7 +44,6 @@ class SequenceValues : public ::testing::Test {
     EXPECT_EQ(i.err, "fsg ingest: " + problem + "\n");
     EXPECT_FALSE(fs::exists(db()));
   }
-  TempDir tmp_;
 };
 
 TEST_F(SequenceValues, ADepthScaleThatMakesEveryReadingInfinite) {

@@ -188,6 +188,12 @@ TEST(HhofgMap, SemanticFeaturesBecomeLabelEmbeddings) {
   const LabelExplanation why = sim->explain("drawer", "knob");
   EXPECT_EQ(why.rule, "embedding") << why.detail;
   EXPECT_NEAR(why.score, std::max(0.0, dot), 1e-6);
+  // The CLI takes the map folder where it takes an embeddings file.
+  const auto r = fsg("label sim drawer knob --json --embeddings " + sq(map));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["rule"], "embedding") << r.out;
+  EXPECT_NEAR(j["score"].get<double>(), std::max(0.0, dot), 1e-6) << r.out;
 }
 
 TEST(HhofgMap, EvalScoresTheImportedMapBesideTheIngestedGraph) {

@@ -7,6 +7,7 @@
 #include "tests/sequence/sequence_fixture.h"
 #include "tests/test_support.h"
 
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -27,6 +28,28 @@ class BoxSequenceFiles : public ::testing::Test {
   }
   CommandResult ingest(const std::string& extra = "") const {
     return run_fsg("ingest " + quoted(db()) + " " + quoted(seq()) + " --quiet" + extra);
+  }
+  // A problem of the manifest as a whole: validate reports it, ingest fails
+  // on it, and nothing is created.
+  void both_refuse_the_sequence(const std::string& problem) const {
+    const auto v = run_fsg("validate " + quoted(seq()));
+    EXPECT_EQ(v.exit_code, 1);
+    EXPECT_EQ(v.out, problem + "\n");
+    EXPECT_EQ(v.err, "");
+    const auto i = ingest();
+    EXPECT_EQ(i.exit_code, 1);
+    EXPECT_EQ(i.err, "fsg ingest: " + problem + "\n");
+    EXPECT_FALSE(std::filesystem::exists(db()));
+  }
+  // A problem of one frame: validate lists it, ingest fails on it.
+  void both_refuse_the_frame(const std::string& problem) const {
+    const auto v = run_fsg("validate " + quoted(seq()));
+    EXPECT_EQ(v.exit_code, 1);
+    EXPECT_EQ(v.out, problem + "\n1 problem(s) in 6 frames\n");
+    const auto i = ingest();
+    EXPECT_EQ(i.exit_code, 1);
+    EXPECT_EQ(i.err, "fsg ingest: " + problem + "\n");
+    EXPECT_FALSE(std::filesystem::exists(db()));
   }
   TempDir tmp_;
 };

@@ -34,13 +34,7 @@ TEST_F(IngestFailure, AnEnormousTranslationFailsValidateAndIngestAlikeNamingFile
   edit_manifest([](json& m) { m["frames"][2]["camera_to_world"][0][3] = 1e308; });
   const std::string problem = manifest() + ": frame " + frame_id(2) +
                               ": frames[2].camera_to_world: translation 1e+308 m is beyond the 1e+07 m this reader accepts";
-  const auto v = run_fsg("validate " + q(seq()));
-  EXPECT_EQ(v.exit_code, 1);
-  EXPECT_EQ(v.out, problem + "\n1 problem(s) in 6 frames\n");
-  const auto i = ingest();
-  EXPECT_EQ(i.exit_code, 1);
-  EXPECT_EQ(i.err, "fsg ingest: " + problem + "\n");
-  EXPECT_FALSE(fs::exists(db()));  // it was created by this run and never committed to
+  both_refuse_the_frame(problem);  // the database was created by this run and never committed to
   const auto skip = ingest(" --skip-bad-frames");
   EXPECT_EQ(skip.exit_code, 0) << skip.err;
   EXPECT_EQ(skip.err, "warning: skipping frame " + frame_id(2) + ": " + problem + "\n");

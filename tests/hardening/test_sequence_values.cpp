@@ -22,28 +22,6 @@ const auto q = fsg::test::quoted;
 class SequenceValues : public BoxSequenceFiles {
  protected:
   std::string field(int i, const char* key) const { return frames()[static_cast<std::size_t>(i)][key]; }
-  // A problem of the manifest as a whole: validate reports it, ingest fails
-  // on it, and nothing is created.
-  void both_refuse_the_sequence(const std::string& problem) const {
-    const auto v = run_fsg("validate " + q(seq()));
-    EXPECT_EQ(v.exit_code, 1);
-    EXPECT_EQ(v.out, problem + "\n");
-    EXPECT_EQ(v.err, "");
-    const auto i = ingest();
-    EXPECT_EQ(i.exit_code, 1);
-    EXPECT_EQ(i.err, "fsg ingest: " + problem + "\n");
-    EXPECT_FALSE(fs::exists(db()));
-  }
-  // A problem of one frame: validate lists it, ingest fails on it.
-  void both_refuse_the_frame(const std::string& problem) const {
-    const auto v = run_fsg("validate " + q(seq()));
-    EXPECT_EQ(v.exit_code, 1);
-    EXPECT_EQ(v.out, problem + "\n1 problem(s) in 6 frames\n");
-    const auto i = ingest();
-    EXPECT_EQ(i.exit_code, 1);
-    EXPECT_EQ(i.err, "fsg ingest: " + problem + "\n");
-    EXPECT_FALSE(fs::exists(db()));
-  }
 };
 
 TEST_F(SequenceValues, ADepthScaleThatMakesEveryReadingInfinite) {

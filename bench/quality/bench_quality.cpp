@@ -142,6 +142,23 @@ std::string paper_triplets(const std::string& variant) {
   return "";
 }
 
+// Per-sequence spread of a score: each sequence of a suite has its own seed, so
+// the minimum and median over sequences say whether an average hides a bad seed.
+struct Spread {
+  std::vector<double> values;
+  void add(double v) { values.push_back(v); }
+  std::string text() const {
+    if (values.empty()) return "-";
+    std::vector<double> v = values;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    const double median = n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+    char b[32];
+    std::snprintf(b, sizeof b, "%.1f/%.1f", v.front(), median);
+    return b;
+  }
+};
+
 std::string pct(const eval::Recall& r) {
   char b[16];
   if (r.total == 0) return "-";
@@ -188,15 +205,17 @@ int main(int argc, char** argv) {
     const std::vector<Sequence> suite = load_suite(suite_dir);
     warm_page_cache(suite);
     std::printf("\nbench_quality: %zu sequences from %s; labels: %s\n", suite.size(), suite_dir.c_str(), labels.name().c_str());
-    std::printf("\n%-14s | %5s %7s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5s %5s %4s | %s\n", "method", "prec.",
-                "matched", "O", "C", "U", "tabletop", "overall", "hier.", "tabletop", "overall", "paper", "false",
+    std::printf("\n%-14s | %5s %7s | %11s %12s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5s %5s %4s | %s\n", "method",
+                "prec.", "matched", "prec.min/md", "match.min/md", "O", "C", "U", "tabletop", "overall", "hier.", "tabletop", "overall", "paper", "false",
                 "w.par", "tent", "ingest frames/s (vs full)");
-    std::printf("---------------+---------------+-------------------------------------------+--------------------------------+"
+    std::printf("---------------+---------------+--------------------------+-------------------------------------------+--------------------------------+"
                 "-----------------+--------------------\n");
     double full_fps = 0;
-    const auto line = [](const std::string& name, const eval::EvalReport& t, const std::string& speed) {
-      std::printf("%-14s | %5.1f %7s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5zu %4.0f%% %4zu | %s\n", name.c_str(),
-                  t.node_precision(), pct(t.matched_triplets).c_str(), pct(t.objects).c_str(), pct(t.carriers).c_str(),
+    const auto line = [](const std::string& name, const eval::EvalReport& t, const Spread& precision,
+                         const Spread& matched, const std::string& speed) {
+      std::printf("%-14s | %5.1f %7s | %11s %12s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5zu %4.0f%% %4zu | %s\n",
+                  name.c_str(), t.node_precision(), pct(t.matched_triplets).c_str(), precision.text().c_str(),
+                  matched.text().c_str(), pct(t.objects).c_str(), pct(t.carriers).c_str(),
                   pct(t.units).c_str(), pct(t.tabletop_nodes).c_str(), pct(t.nodes_overall).c_str(),
                   pct(t.hierarchical).c_str(), pct(t.tabletop_triplets).c_str(), pct(t.triplets_overall).c_str(),
                   paper_triplets(name).c_str(), t.false_nodes, 100 * t.wrong_parent_rate(), t.tentative_nodes, speed.c_str());
@@ -209,6 +228,7 @@ int main(int argc, char** argv) {
       fs::remove(tmp / "quality.db-shm");
       Store store = Store::open(db.string(), OpenOptions{OpenOptions::Mode::Create});
       eval::EvalReport total, with_tentative;
+      Spread precision, matched, precision_tentative, matched_tentative;
       std::size_t frames = 0;
       double seconds = 0;
       if (misses) std::printf("  %s misses:\n", v.name.c_str());
@@ -225,18 +245,23 @@ int main(int argc, char** argv) {
         const eval::EvalReport r = eval::evaluate(predicted, s.truth, labels, settings);
         if (misses) print_misses(s, predicted, r);
         eval::accumulate(total, r);
+        precision.add(r.node_precision());
+        if (r.matched_triplets.total > 0) matched.add(r.matched_triplets.percent());
         if (v.name == "full") {  // the only row printed with tentative nodes
           settings.include_tentative = true;
-          eval::accumulate(with_tentative, eval::evaluate(predicted, s.truth, labels, settings));
+          const eval::EvalReport t = eval::evaluate(predicted, s.truth, labels, settings);
+          eval::accumulate(with_tentative, t);
+          precision_tentative.add(t.node_precision());
+          if (t.matched_triplets.total > 0) matched_tentative.add(t.matched_triplets.percent());
         }
       }
       const double fps = double(frames) / seconds;
       if (v.name == "full") full_fps = fps;
       char speed[64];
       std::snprintf(speed, sizeof speed, "%6.1f (%.2fx)", fps, full_fps > 0 ? fps / full_fps : 1.0);
-      line(v.name, total, speed);
+      line(v.name, total, precision, matched, speed);
       if (v.name == "full") {
-        line("  +tentative", with_tentative, "");
+        line("  +tentative", with_tentative, precision_tentative, matched_tentative, "");
         std::printf("%-14s | ground truth: %zu nodes, %zu triplets (%zu hierarchical, %zu tabletop); %zu frames\n", "",
                     total.nodes_overall.total, total.triplets_overall.total, total.hierarchical.total,
                     total.tabletop_triplets.total, frames);
@@ -246,7 +271,9 @@ int main(int argc, char** argv) {
     }
     fs::remove_all(tmp);
     std::printf("\nprec.: node precision, 1 - false / predicted nodes; matched: %% of GT edges whose matched child hangs\n"
-                "under the matched parent (a duplicate never helps); then the paper's node and triplet recalls;\n"
+                "under the matched parent (a duplicate never helps), micro-averaged over the sequences;\n"
+                "prec.min/md, match.min/md: the minimum and median over the sequences (each has its own seed);\n"
+                "then the paper's node and triplet recalls;\n"
                 "paper: the paper's overall triplet recall on FunGraph3D for that variant (real data).\n"
                 "false: predicted nodes matched to no ground-truth node; w.par: matched units under the wrong parent;\n"
                 "tent: tentative nodes, left out of the predictions as queries leave them out (+tentative: kept).\n"

@@ -2,6 +2,7 @@
 // (docs/evaluation.md) for a stored scene against a ground-truth graph.
 #include "cli/command.h"
 #include "cli/common.h"
+#include "engine/eval/calibration.h"
 #include "engine/eval/evaluation.h"
 #include "engine/labels/label_similarity.h"
 #include "storage/interchange/graph_json.h"
@@ -68,6 +69,26 @@ nlohmann::json report_json(const eval::EvalReport& r) {
             {"matched_triplets", recall_json(r.matched_triplets)}}}};
 }
 
+nlohmann::json reliability_json(const eval::Reliability& r) {
+  nlohmann::json bins = nlohmann::json::array();
+  for (const eval::ReliabilityBin& b : r.bins)
+    bins.push_back({{"lower", b.lower}, {"upper", b.upper}, {"samples", b.count},
+                    {"mean_probability", b.count ? nlohmann::json(b.mean_probability) : nlohmann::json(nullptr)},
+                    {"observed_rate", b.count ? nlohmann::json(b.observed_rate) : nlohmann::json(nullptr)}});
+  return {{"samples", r.samples},
+          {"expected_calibration_error", r.samples ? nlohmann::json(r.expected_calibration_error) : nlohmann::json(nullptr)},
+          {"mean_probability", r.mean_probability},
+          {"observed_rate", r.observed_rate},
+          {"bins", bins}};
+}
+
+std::string ece_text(const eval::Reliability& r) {
+  if (r.samples == 0) return "-";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.3f", r.expected_calibration_error);
+  return buf;
+}
+
 std::string percent(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%5.1f%%", v);
@@ -78,17 +99,20 @@ std::string percent(double v) {
 
 Command eval_command() {
   CommandSpec spec{"eval",
-                   "DB --gt GT.json [--scene S] [--json] [--confirmed-only]",
+                   "DB --gt GT.json [--scene S] [--json] [--confirmed-only] [--reliability]",
                    "Evaluate a stored scene against a ground-truth graph. Headline: node precision\n"
                    "(1 - false / predicted nodes) and matched triplets (GT edges whose matched child\n"
                    "hangs under the matched parent), beside the paper's retrieval recalls: node recall\n"
                    "(objects, carriers, units, tabletop, overall) and triplet recall (hierarchical,\n"
                    "tabletop, overall). Tentative nodes are left out, as queries leave them out; the\n"
-                   "view with them is printed too. See docs/evaluation.md.",
+                   "view with them is printed too. Calibration: the expected calibration error of the\n"
+                   "stored P(exists) and candidate-parent probabilities against the ground truth\n"
+                   "(--reliability: the reliability diagrams). See docs/evaluation.md.",
                    {{"gt", "FILE", "ground truth (fsg-graph JSON, e.g. a synthetic sequence's gt.json)", 0, true},
                     {"scene", "NAME|ID", "the stored scene (default: the only one)"},
                     {"json", "", "print a JSON object instead of the table (rates in percent)"},
-                    {"confirmed-only", "", "count only confirmed predicted edges"}},
+                    {"confirmed-only", "", "count only confirmed predicted edges"},
+                    {"reliability", "", "also print the reliability diagrams (10 bins) of the calibration"}},
                    1,
                    1};
   return {spec, [](const Args& a) {
@@ -107,6 +131,9 @@ Command eval_command() {
             const eval::EvalReport r = eval::evaluate(predicted, truth, labels, settings);
             settings.include_tentative = true;
             const eval::EvalReport all = eval::evaluate(predicted, truth, labels, settings);
+            const eval::CalibrationSamples samples = eval::calibration_samples(predicted, truth, all);
+            const eval::Reliability existence = eval::reliability(samples.existence);
+            const eval::Reliability edges = eval::reliability(samples.edges);
             if (a.has("json")) {
               nlohmann::json j = report_json(r);
               j["scene"] = scene.name;
@@ -114,6 +141,7 @@ Command eval_command() {
               j["label_similarity"] = r.label_similarity;
               j["relation_similarity"] = r.relation_similarity;
               j["with_tentative"] = report_json(all);
+              j["calibration"] = {{"existence", reliability_json(existence)}, {"edges", reliability_json(edges)}};
               print_json(j);
               return kExitOk;
             }
@@ -140,7 +168,16 @@ Command eval_command() {
                       << "  wrong parent (units)   " << r.wrong_parent_units << " of " << r.matched_units
                       << " matched units\n"
                       << "  matched triplets       " << r.matched_triplets.hits << " of " << r.matched_triplets.total
-                      << " (matched child under the matched parent)\n";
+                      << " (matched child under the matched parent)\n"
+                      << "calibration (tentative nodes included; docs/evaluation.md)\n"
+                      << "  P(exists)              ECE " << ece_text(existence) << " over " << existence.samples
+                      << " nodes (real: matched one-to-one)\n"
+                      << "  candidate parents (z)  ECE " << ece_text(edges) << " over " << edges.samples
+                      << " entries of matched nodes (true: the part's object)\n";
+            if (a.has("reliability"))
+              std::cout << "reliability of P(exists)\n"
+                        << eval::reliability_table(existence) << "reliability of candidate parents (z)\n"
+                        << eval::reliability_table(edges);
             return kExitOk;
           }};
 }

@@ -11,6 +11,7 @@
 // similarity). --config FILE: engine settings (JSON, as `fsg ingest --config`)
 // under every variant. --misses lists, per variant, the ground-truth edges whose
 // matched child does not hang under the match of its parent.
+#include "engine/eval/calibration.h"
 #include "engine/eval/evaluation.h"
 #include "engine/labels/label_similarity.h"
 #include "ingest/pipeline/ingest_run.h"
@@ -159,6 +160,24 @@ struct Spread {
   }
 };
 
+// One variant's scores over a suite: micro-averaged, and spread over sequences.
+struct Scores {
+  eval::EvalReport total;
+  Spread precision, matched;
+  void add(const eval::EvalReport& r) {
+    eval::accumulate(total, r);
+    precision.add(r.node_precision());
+    if (r.matched_triplets.total > 0) matched.add(r.matched_triplets.percent());
+  }
+};
+
+std::string ece(const std::vector<eval::CalibrationSample>& samples) {
+  if (samples.empty()) return "-";
+  char b[16];
+  std::snprintf(b, sizeof b, "%.3f", eval::reliability(samples).expected_calibration_error);
+  return b;
+}
+
 std::string pct(const eval::Recall& r) {
   char b[16];
   if (r.total == 0) return "-";
@@ -171,15 +190,16 @@ std::string pct(const eval::Recall& r) {
 int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
     std::fprintf(stderr,
-                 "usage: bench_quality SUITE_DIR... [--config FILE] [--misses] [--variant NAME]...\n"
+                 "usage: bench_quality SUITE_DIR... [--config FILE] [--misses] [--reliability] [--variant NAME]...\n"
                  "(make SUITE_DIR with scripts/make-bench-suite.sh [--profile realistic])\n");
     return 2;
   }
-  bool misses = false;
+  bool misses = false, reliability = false;
   std::string config_file;
   std::vector<std::string> only, suites;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--misses") == 0) misses = true;
+    else if (std::strcmp(argv[i], "--reliability") == 0) reliability = true;
     else if (std::strcmp(argv[i], "--variant") == 0 && i + 1 < argc) only.push_back(argv[++i]);
     else if (std::strcmp(argv[i], "--config") == 0 && i + 1 < argc) config_file = argv[++i];
     else if (argv[i][0] != '-') suites.push_back(argv[i]);
@@ -205,20 +225,20 @@ int main(int argc, char** argv) {
     const std::vector<Sequence> suite = load_suite(suite_dir);
     warm_page_cache(suite);
     std::printf("\nbench_quality: %zu sequences from %s; labels: %s\n", suite.size(), suite_dir.c_str(), labels.name().c_str());
-    std::printf("\n%-14s | %5s %7s | %11s %12s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5s %5s %4s | %s\n", "method",
-                "prec.", "matched", "prec.min/md", "match.min/md", "O", "C", "U", "tabletop", "overall", "hier.", "tabletop", "overall", "paper", "false",
-                "w.par", "tent", "ingest frames/s (vs full)");
-    std::printf("---------------+---------------+--------------------------+-------------------------------------------+--------------------------------+"
-                "-----------------+--------------------\n");
+    std::printf("\n%-14s | %5s %7s | %11s %12s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5s %5s %4s | %11s | %s\n",
+                "method", "prec.", "matched", "prec.min/md", "match.min/md", "O", "C", "U", "tabletop", "overall", "hier.",
+                "tabletop", "overall", "paper", "false", "w.par", "tent", "ECE ex/edge", "ingest frames/s (vs full)");
+    std::printf("---------------+---------------+--------------------------+-------------------------------------------+"
+                "--------------------------------+-----------------+-------------+--------------------\n");
     double full_fps = 0;
-    const auto line = [](const std::string& name, const eval::EvalReport& t, const Spread& precision,
-                         const Spread& matched, const std::string& speed) {
-      std::printf("%-14s | %5.1f %7s | %11s %12s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5zu %4.0f%% %4zu | %s\n",
-                  name.c_str(), t.node_precision(), pct(t.matched_triplets).c_str(), precision.text().c_str(),
-                  matched.text().c_str(), pct(t.objects).c_str(), pct(t.carriers).c_str(),
-                  pct(t.units).c_str(), pct(t.tabletop_nodes).c_str(), pct(t.nodes_overall).c_str(),
-                  pct(t.hierarchical).c_str(), pct(t.tabletop_triplets).c_str(), pct(t.triplets_overall).c_str(),
-                  paper_triplets(name).c_str(), t.false_nodes, 100 * t.wrong_parent_rate(), t.tentative_nodes, speed.c_str());
+    const auto line = [](const std::string& name, const Scores& s, const std::string& calibration, const std::string& speed) {
+      const eval::EvalReport& t = s.total;
+      std::printf("%-14s | %5.1f %7s | %11s %12s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5zu %4.0f%% %4zu | %11s | %s\n",
+                  name.c_str(), t.node_precision(), pct(t.matched_triplets).c_str(), s.precision.text().c_str(),
+                  s.matched.text().c_str(), pct(t.objects).c_str(), pct(t.carriers).c_str(), pct(t.units).c_str(),
+                  pct(t.tabletop_nodes).c_str(), pct(t.nodes_overall).c_str(), pct(t.hierarchical).c_str(),
+                  pct(t.tabletop_triplets).c_str(), pct(t.triplets_overall).c_str(), paper_triplets(name).c_str(),
+                  t.false_nodes, 100 * t.wrong_parent_rate(), t.tentative_nodes, calibration.c_str(), speed.c_str());
     };
     for (const Variant& v : variants(base)) {
       if (!only.empty() && std::find(only.begin(), only.end(), v.name) == only.end()) continue;
@@ -227,8 +247,8 @@ int main(int argc, char** argv) {
       fs::remove(tmp / "quality.db-wal");
       fs::remove(tmp / "quality.db-shm");
       Store store = Store::open(db.string(), OpenOptions{OpenOptions::Mode::Create});
-      eval::EvalReport total, with_tentative;
-      Spread precision, matched, precision_tentative, matched_tentative;
+      Scores headline, with_tentative;
+      eval::CalibrationSamples calibration;
       std::size_t frames = 0;
       double seconds = 0;
       if (misses) std::printf("  %s misses:\n", v.name.c_str());
@@ -244,28 +264,30 @@ int main(int argc, char** argv) {
         eval::EvalSettings settings;
         const eval::EvalReport r = eval::evaluate(predicted, s.truth, labels, settings);
         if (misses) print_misses(s, predicted, r);
-        eval::accumulate(total, r);
-        precision.add(r.node_precision());
-        if (r.matched_triplets.total > 0) matched.add(r.matched_triplets.percent());
-        if (v.name == "full") {  // the only row printed with tentative nodes
-          settings.include_tentative = true;
-          const eval::EvalReport t = eval::evaluate(predicted, s.truth, labels, settings);
-          eval::accumulate(with_tentative, t);
-          precision_tentative.add(t.node_precision());
-          if (t.matched_triplets.total > 0) matched_tentative.add(t.matched_triplets.percent());
-        }
+        headline.add(r);
+        // Calibration asks about every stored probability, tentative nodes included.
+        settings.include_tentative = true;
+        const eval::EvalReport t = eval::evaluate(predicted, s.truth, labels, settings);
+        with_tentative.add(t);
+        eval::append(calibration, eval::calibration_samples(predicted, s.truth, t));
       }
       const double fps = double(frames) / seconds;
       if (v.name == "full") full_fps = fps;
       char speed[64];
       std::snprintf(speed, sizeof speed, "%6.1f (%.2fx)", fps, full_fps > 0 ? fps / full_fps : 1.0);
-      line(v.name, total, precision, matched, speed);
-      if (v.name == "full") {
-        line("  +tentative", with_tentative, precision_tentative, matched_tentative, "");
+      const std::string ece_text = ece(calibration.existence) + "/" + ece(calibration.edges);
+      line(v.name, headline, ece_text, speed);
+      if (v.name == "full") {  // the only row printed with tentative nodes
+        line("  +tentative", with_tentative, "", "");
+        const eval::EvalReport& total = headline.total;
         std::printf("%-14s | ground truth: %zu nodes, %zu triplets (%zu hierarchical, %zu tabletop); %zu frames\n", "",
                     total.nodes_overall.total, total.triplets_overall.total, total.hierarchical.total,
                     total.tabletop_triplets.total, frames);
       }
+      if (reliability)
+        std::printf("  %s: reliability of P(exists)\n%s  %s: reliability of candidate parents (z)\n%s", v.name.c_str(),
+                    eval::reliability_table(eval::reliability(calibration.existence)).c_str(), v.name.c_str(),
+                    eval::reliability_table(eval::reliability(calibration.edges)).c_str());
       std::fflush(stdout);
     }
     }
@@ -277,6 +299,8 @@ int main(int argc, char** argv) {
                 "paper: the paper's overall triplet recall on FunGraph3D for that variant (real data).\n"
                 "false: predicted nodes matched to no ground-truth node; w.par: matched units under the wrong parent;\n"
                 "tent: tentative nodes, left out of the predictions as queries leave them out (+tentative: kept).\n"
+                "ECE ex/edge: expected calibration error of the stored P(exists) and candidate-parent z, tentative\n"
+                "nodes included (docs/evaluation.md, \"Calibration\"; --reliability prints the diagrams).\n"
                 "Ingest frames/s: whole `fsg ingest` (PNG decoding, engine, store) at the suite's 320x240.\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_quality: %s\n", e.what());

@@ -249,7 +249,15 @@ TEST(EvalCli, JsonReportOfGroundTruthAgainstItself) {
     EXPECT_EQ((*v)["diagnostics"]["tentative_nodes"], 0);
     EXPECT_EQ((*v)["node_matches"].size(), j["nodes"]["overall"]["total"]);
   }
-  const auto table = test::run_fsg("eval '" + tmp.path("db") + "' --gt '" + tmp.path("s/gt.json") + "'");
+  // An imported graph stores no P(exists) and no candidates: nothing to calibrate, said so.
+  for (const char* k : {"existence", "edges"}) {
+    EXPECT_EQ(j["calibration"][k]["samples"], 0) << k;
+    EXPECT_TRUE(j["calibration"][k]["expected_calibration_error"].is_null()) << k;
+    EXPECT_EQ(j["calibration"][k]["bins"].size(), 10u) << k;
+  }
+  const auto table = test::run_fsg("eval '" + tmp.path("db") + "' --gt '" + tmp.path("s/gt.json") + "' --reliability");
+  EXPECT_NE(table.out.find("  P(exists)              ECE - over 0 nodes"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("reliability of candidate parents (z)\n    bin"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("  overall                100.0%"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("  node precision           100.0%            100.0%"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("  matched triplets         100.0%            100.0%"), std::string::npos) << table.out;

@@ -42,3 +42,6 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/CMakeLists.txt)
   add_subdirectory(eval)
 endif()
+
+# Where to look next (docs/method.md, "Looking next").
+add_subdirectory(views)

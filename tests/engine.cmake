@@ -16,3 +16,7 @@ fsg_test(test_engine_pipeline
   engine/box_scene.cpp
 )
 target_link_libraries(test_engine_pipeline PRIVATE fsg_engine)
+
+# Where to look next (engine/views): geometry built in the test.
+fsg_test(test_views engine/test_view_planner.cpp)
+target_link_libraries(test_views PRIVATE fsg_views)

@@ -1,0 +1,89 @@
+// Where to look next (docs/method.md, "Looking next"): given the nodes an
+// answer is unsure about, a camera pose in the scene frame (+z up) from which
+// they would be seen well: in the field of view, not occluded by stored
+// geometry, facing their front, from a direction the stored observations have
+// not covered, close enough that the detector resolves them. Pure: boxes and
+// directions in, poses out.
+#pragma once
+
+#include "engine/graph.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fsg {
+
+struct ViewPlannerSettings {
+  // The camera: 640 x 480 with fx = fy = 525 px (Kinect-class RGB-D, 7-Scenes).
+  double image_width{640}, image_height{480}, focal_px{525};
+  // Depth sensor range: structured light returns nothing nearer than ~0.4 m.
+  double min_distance{0.4}, max_distance{3.0};
+  // The targets' largest side must span this many pixels (judgement: the
+  // simulator's detector misses masks under 12 px area; 20 px across leaves margin).
+  double min_target_pixels{20};
+  // The targets must fill at most this share of the smaller field of view.
+  double max_fov_share{0.8};
+  // The camera stays this far from every stored box (a robot's head or arm).
+  double clearance{0.15};
+  // Camera heights allowed, above the lowest stored geometry (a mobile base's mast / arm).
+  double min_height{0.3}, max_height{2.0};
+  // Sampling of candidate directions around the targets.
+  int azimuth_steps{36};
+  std::vector<double> elevations_deg{-20, 0, 20, 40};  // camera above (+) or below the targets
+  int distance_steps{3};
+  // A view must see at least this share of the targets' sample points unoccluded.
+  double min_visible_fraction{0.75};
+  // Score weights (docs/method.md): facing the front, new direction, unoccluded share.
+  double weight_front{0.45}, weight_novelty{0.35}, weight_visible{0.2};
+};
+
+struct ViewTarget {
+  NodeId id{kNoNode};
+  Box3 box;
+  // The horizontal direction the target's front faces (zero: unknown, then
+  // no side is preferred).
+  Eigen::Vector3d front{Eigen::Vector3d::Zero()};
+};
+
+struct ViewObstacle {
+  NodeId id{kNoNode};
+  Box3 box;
+};
+
+struct ViewPlannerInput {
+  std::vector<ViewTarget> targets;
+  // Stored geometry the camera may not enter and that may hide the targets.
+  // The targets themselves and boxes containing a target's centre (its
+  // carrier, its object) block the camera but do not occlude.
+  std::vector<ViewObstacle> obstacles;
+  // Directions (unit, camera -> target) the targets were already seen from.
+  std::vector<Eigen::Vector3d> seen_from;
+};
+
+struct ProposedView {
+  Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d look_at{Eigen::Vector3d::Zero()};
+  double distance{0};
+  double score{0};
+  double front_alignment{0};   // cos of the angle between the view and the targets' front (1: head on)
+  double novelty{0};           // 1 - cos of the angle to the nearest direction already seen (0..2, clamped to 1)
+  double visible_fraction{0};  // share of the targets' sample points not occluded
+};
+
+struct ViewPlan {
+  std::optional<ProposedView> best;
+  std::vector<ProposedView> feasible;  // every feasible candidate, best first
+  std::string reason;                  // why there is none, when best is empty
+};
+
+ViewPlan plan_views(const ViewPlannerInput& input, const ViewPlannerSettings& settings = {});
+
+// The distances [near, far] at which the targets fit the field of view and
+// are resolved; near > far when no distance does both.
+std::pair<double, double> view_distance_range(const Box3& targets, const ViewPlannerSettings& settings);
+
+// Whether the segment a -> b crosses the box (slab test, closed box).
+bool segment_hits_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Box3& box);
+
+}  // namespace fsg

@@ -74,11 +74,11 @@ nlohmann::json reliability_json(const eval::Reliability& r) {
   for (const eval::ReliabilityBin& b : r.bins)
     bins.push_back({{"lower", b.lower}, {"upper", b.upper}, {"samples", b.count},
                     {"mean_probability", b.count ? nlohmann::json(b.mean_probability) : nlohmann::json(nullptr)},
-                    {"observed_rate", b.count ? nlohmann::json(b.observed_rate) : nlohmann::json(nullptr)}});
+                    {"observed_fraction", b.count ? nlohmann::json(b.observed_fraction) : nlohmann::json(nullptr)}});
   return {{"samples", r.samples},
           {"expected_calibration_error", r.samples ? nlohmann::json(r.expected_calibration_error) : nlohmann::json(nullptr)},
           {"mean_probability", r.mean_probability},
-          {"observed_rate", r.observed_rate},
+          {"observed_fraction", r.observed_fraction},
           {"bins", bins}};
 }
 

@@ -32,12 +32,12 @@ Reliability reliability(const std::vector<CalibrationSample>& samples, std::size
     if (bin.count == 0) continue;
     const double n = static_cast<double>(bin.count);
     bin.mean_probability = sum_p[b] / n;
-    bin.observed_rate = static_cast<double>(hits[b]) / n;
-    r.expected_calibration_error += n / static_cast<double>(r.samples) * std::abs(bin.mean_probability - bin.observed_rate);
+    bin.observed_fraction = static_cast<double>(hits[b]) / n;
+    r.expected_calibration_error += n / static_cast<double>(r.samples) * std::abs(bin.mean_probability - bin.observed_fraction);
   }
   if (r.samples) {
     r.mean_probability = total_p / static_cast<double>(r.samples);
-    r.observed_rate = static_cast<double>(total_hits) / static_cast<double>(r.samples);
+    r.observed_fraction = static_cast<double>(total_hits) / static_cast<double>(r.samples);
   }
   return r;
 }
@@ -104,11 +104,11 @@ std::string reliability_table(const Reliability& r) {
   for (const ReliabilityBin& b : r.bins) {
     if (b.count == 0) continue;
     std::snprintf(line, sizeof line, "    [%.2f, %.2f%c %7zu   %5.3f     %5.3f\n", b.lower, b.upper,
-                  b.upper >= 1.0 ? ']' : ')', b.count, b.mean_probability, b.observed_rate);
+                  b.upper >= 1.0 ? ']' : ')', b.count, b.mean_probability, b.observed_fraction);
     out += line;
   }
   std::snprintf(line, sizeof line, "    all          %7zu   %5.3f     %5.3f   ECE %.3f\n", r.samples, r.mean_probability,
-                r.observed_rate, r.expected_calibration_error);
+                r.observed_fraction, r.expected_calibration_error);
   return out + line;
 }
 

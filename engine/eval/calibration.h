@@ -22,17 +22,17 @@ struct ReliabilityBin {
   double lower{0.0}, upper{0.0};  // [lower, upper), the last bin closed at 1
   std::size_t count{0};
   double mean_probability{0.0};   // of the samples in the bin (0 when empty)
-  double observed_rate{0.0};      // share of them whose outcome was true
+  double observed_fraction{0.0};      // share of them whose outcome was true
 };
 
 struct Reliability {
   std::vector<ReliabilityBin> bins;
   std::size_t samples{0};
   // Expected calibration error: sum over bins of count / samples x
-  // |mean_probability - observed_rate| (0 with no sample).
+  // |mean_probability - observed_fraction| (0 with no sample).
   double expected_calibration_error{0.0};
   double mean_probability{0.0};
-  double observed_rate{0.0};
+  double observed_fraction{0.0};
 };
 
 // Equal-width bins over [0, 1]; probabilities outside are clamped into it.

@@ -18,12 +18,12 @@ TEST(Calibration, ReliabilityBinsAndErrorByHand) {
   EXPECT_EQ(r.bins[0].count, 1u);
   EXPECT_EQ(r.bins[1].count, 2u);
   EXPECT_EQ(r.bins[9].count, 3u);  // 1.0 falls in the last, closed bin
-  EXPECT_DOUBLE_EQ(r.bins[1].observed_rate, 0.5);
+  EXPECT_DOUBLE_EQ(r.bins[1].observed_fraction, 0.5);
   EXPECT_NEAR(r.bins[9].mean_probability, 2.9 / 3, 1e-12);
   // (1 x 0.05 + 2 x |0.15 - 0.5| + 3 x |0.9667 - 0.6667|) / 6 = 1.65 / 6
   EXPECT_NEAR(r.expected_calibration_error, 0.275, 1e-12);
   EXPECT_NEAR(r.mean_probability, 3.25 / 6, 1e-12);
-  EXPECT_DOUBLE_EQ(r.observed_rate, 0.5);
+  EXPECT_DOUBLE_EQ(r.observed_fraction, 0.5);
 }
 
 TEST(Calibration, PerfectAndEmptyAndHostileInputs) {

@@ -1,0 +1,145 @@
+#include "planning/look.h"
+
+#include "storage/store.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <random>
+
+namespace fsg {
+namespace {
+
+std::string fixed2(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
+// The nodes of the answer's rows that are below the bar, in row order, each once.
+class UndecidedNodes {
+ public:
+  UndecidedNodes(const Store& store, double bar) : store_(store), bar_(bar) {}
+
+  // Adds the row's undecided nodes; returns whether it had any.
+  bool add_row(const ql::Row& row) {
+    bool undecided = false;
+    for (std::size_t i = 0; i < row.path.size(); ++i) {
+      const ql::PathStep& step = row.path[i];
+      undecided |= check_existence(step.id, step.label);
+      if (!step.posterior || *step.posterior >= bar_ || i + 1 >= row.path.size()) continue;
+      // The child of the edge is the node whose parent is in doubt.
+      const ql::PathStep& next = row.path[i + 1];
+      const bool this_is_child = step.arrow != "->";
+      const ql::PathStep& child = this_is_child ? step : next;
+      const ql::PathStep& parent = this_is_child ? next : step;
+      add(child.id, child.label, "edge <-" + fixed2(*step.posterior) + " " + parent.label + " #" + std::to_string(parent.id));
+      undecided = true;
+    }
+    if (row.path.empty()) undecided |= check_existence(row.id, row.label);
+    return undecided;
+  }
+  const std::vector<LookTarget>& targets() const { return targets_; }
+
+ private:
+  bool check_existence(std::int64_t id, const std::string& label) {
+    const std::optional<Node> n = store_.find_node(id);
+    if (!n || !n->existence) return false;
+    if (!n->tentative && *n->existence >= bar_) return false;
+    add(id, label, (n->tentative ? "tentative, P(exists) " : "P(exists) ") + fixed2(*n->existence));
+    return true;
+  }
+  void add(std::int64_t id, const std::string& label, const std::string& why) {
+    const auto it = index_.find(id);
+    if (it == index_.end()) {
+      index_[id] = targets_.size();
+      targets_.push_back({id, label, why});
+    } else if (targets_[it->second].why.find(why) == std::string::npos) {
+      targets_[it->second].why += "; " + why;
+    }
+  }
+  const Store& store_;
+  double bar_;
+  std::vector<LookTarget> targets_;
+  std::map<std::int64_t, std::size_t> index_;
+};
+
+ViewPlannerInput planner_input(const SceneGraph& g, const std::vector<LookTarget>& targets, ql::Connection& conn) {
+  ViewPlannerInput in;
+  for (const LookTarget& t : targets) {
+    const Node* n = g.find_node(t.id);
+    if (!n) continue;
+    ViewTarget vt{n->id, n->box, Eigen::Vector3d::Zero()};
+    if (const std::optional<ql::NodeFrame> f = conn.frame(n->id)) vt.front = f->front;
+    in.targets.push_back(vt);
+  }
+  for (const Node& n : g.nodes)
+    if (n.status == NodeStatus::Active) in.obstacles.push_back({n.id, n.box});
+  for (const Observation& o : g.observations)
+    if (std::any_of(in.targets.begin(), in.targets.end(), [&](const ViewTarget& t) { return t.id == o.node_id; }) &&
+        !o.view_direction.isZero())
+      in.seen_from.push_back(o.view_direction.normalized());
+  return in;
+}
+
+}  // namespace
+
+LookAnswer look(const std::string& database, const std::string& query, const ql::QueryOptions& options,
+                const LookSettings& settings) {
+  const ql::Database db = ql::Database::open(database);
+  if (!db.ok()) throw LookError(db.error());
+  ql::Connection conn = db.connect();
+  if (options.scene && !conn.use_scene(*options.scene)) throw LookError("no scene '" + *options.scene + "' in " + database);
+  ql::Result r = conn.execute(query, options);
+  if (!r.ok()) throw LookError(r.error());
+  if (r.kind() != ql::StatementKind::Find)
+    throw LookError("look takes a query that finds nodes (not count, explain, show or path)");
+  LookAnswer answer;
+  answer.scene = r.scene();
+  if (r.rows().empty() && !options.include_tentative) {
+    ql::QueryOptions with_tentative = options;
+    with_tentative.include_tentative = true;
+    r = conn.execute(query, with_tentative);
+    if (!r.ok()) throw LookError(r.error());
+    answer.used_tentative = true;
+  }
+  answer.rows = r.rows().size();
+  if (r.rows().empty()) {
+    answer.reason = "the query answers nothing, even with tentative nodes: nothing to look at";
+    return answer;
+  }
+  const Store store = Store::open(database, OpenOptions{OpenOptions::Mode::ReadOnly});
+  UndecidedNodes undecided(store, settings.decided_probability);
+  for (const ql::Row& row : r.rows()) answer.undecided_rows += undecided.add_row(row) ? 1 : 0;
+  answer.targets = undecided.targets();
+  if (answer.targets.empty()) {
+    answer.reason = "decided: every edge and node of the answer is at p >= " + fixed2(settings.decided_probability);
+    return answer;
+  }
+  const std::optional<Scene> scene = store.find_scene_by_name_or_id(r.scene());
+  if (!scene) throw LookError("scene '" + r.scene() + "' vanished from " + database);
+  const SceneGraph graph = store.read_scene_graph(scene->id, false);
+  ViewPlannerInput input = planner_input(graph, answer.targets, conn);
+  ViewPlan plan = plan_views(input, settings.views);
+  if (!plan.best && input.targets.size() > 1) {
+    // The targets may not fit one view together: look at the first (the most doubtful row's) alone.
+    input.targets.resize(1);
+    plan = plan_views(input, settings.views);
+    if (plan.best) answer.targets.resize(1);
+  }
+  if (!plan.best) {
+    answer.reason = plan.reason;
+    return answer;
+  }
+  answer.view = plan.best;
+  if (settings.random_seed) {
+    std::vector<const ProposedView*> same_distance;
+    for (const ProposedView& v : plan.feasible)
+      if (v.distance == plan.best->distance) same_distance.push_back(&v);
+    std::mt19937 rng(*settings.random_seed);
+    answer.view = *same_distance[std::uniform_int_distribution<std::size_t>(0, same_distance.size() - 1)(rng)];
+  }
+  return answer;
+}
+
+}  // namespace fsg

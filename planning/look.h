@@ -1,0 +1,55 @@
+// `look QUERY`: for an answer the map is not sure of, the nodes it is unsure
+// about and a camera pose (scene frame, +z up) from which to see them well
+// (docs/planning.md). Runs the query read-only through the query library and
+// plans the view with engine/views over the stored geometry and observations.
+#pragma once
+
+#include "engine/views/view_planner.h"
+#include "fsg/query.h"
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fsg {
+
+class LookError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct LookSettings {
+  // A row is decided when every edge on its path has posterior >= this and
+  // every node on it P(exists) >= this (nodes without P(exists) count as sure).
+  double decided_probability{0.9};
+  ViewPlannerSettings views;
+  // Set: propose a feasible pose drawn at random (this seed) from those at the
+  // best pose's distance instead of the best: the baseline the policy must beat.
+  std::optional<std::uint32_t> random_seed;
+};
+
+struct LookTarget {
+  std::int64_t id{0};
+  std::string label;
+  std::string why;  // "edge <-0.31 drawer #10", "P(exists) 0.42", "tentative"
+};
+
+struct LookAnswer {
+  std::string scene;
+  std::size_t rows{0};            // rows of the answer (tentative nodes included when it had none without)
+  std::size_t undecided_rows{0};
+  bool used_tentative{false};     // the answer was empty, so tentative nodes were let in
+  std::vector<LookTarget> targets;
+  std::optional<ProposedView> view;
+  std::string reason;             // why there is no view (or nothing to decide)
+  bool decided() const { return rows > 0 && undecided_rows == 0 && !used_tentative; }
+};
+
+// Throws LookError for a database, scene or query the query library refuses
+// (its message, caret included).
+LookAnswer look(const std::string& database, const std::string& query, const ql::QueryOptions& options,
+                const LookSettings& settings = {});
+
+}  // namespace fsg

@@ -1,0 +1,147 @@
+// `look`: which nodes of an answer are undecided, and the view proposed for
+// them, on a store built here; and `fsg look`'s output and refusals.
+#include "planning/look.h"
+#include "storage/store.h"
+#include "tests/test_support.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace fsg {
+namespace {
+
+Edge part(NodeId child, NodeId parent, double posterior) {
+  Edge e;
+  e.child_id = child;
+  e.parent_id = parent;
+  e.posterior = posterior;
+  e.relation = "turn";
+  return e;
+}
+
+Observation seen(NodeId node, FrameIndex frame, Eigen::Vector3d camera, Eigen::Vector3d target) {
+  Observation o;
+  o.node_id = node;
+  o.frame = frame;
+  o.score = 0.9;
+  o.camera_position = camera;
+  o.view_direction = (target - camera).normalized();
+  return o;
+}
+
+// A cabinet (front facing -y) whose knob hangs under its top drawer at p = 0.31,
+// seen only from the far left; a second drawer at p = 0.95 with a sure knob.
+std::string kitchen(const test::TempDir& dir) {
+  SceneGraph g;
+  g.scene.name = "k";
+  g.nodes = {test::box_node(3, "cabinet", Role::Object, {0, 0, 0}, {1, 0.6, 0.9}),
+             test::box_node(10, "drawer", Role::Carrier, {0.02, -0.02, 0.55}, {0.98, 0.0, 0.85}),
+             test::box_node(11, "drawer", Role::Carrier, {0.02, -0.02, 0.15}, {0.98, 0.0, 0.45}),
+             test::box_node(20, "knob", Role::Unit, {0.47, -0.05, 0.68}, {0.53, -0.02, 0.72}),
+             test::box_node(21, "knob", Role::Unit, {0.47, -0.05, 0.28}, {0.53, -0.02, 0.32})};
+  for (Node& n : g.nodes) n.existence = 0.99;
+  g.edges = {part(10, 3, 0.97), part(11, 3, 0.97), part(20, 10, 0.31), part(21, 11, 0.95)};
+  const Eigen::Vector3d left(-1.5, -0.3, 0.7);
+  g.observations = {seen(20, 0, left, {0.5, -0.035, 0.7}), seen(20, 1, left + Eigen::Vector3d(0, -0.1, 0), {0.5, -0.035, 0.7})};
+  const std::string db = dir.path("k.fsg");
+  Store store = Store::open(db, OpenOptions{OpenOptions::Mode::Create});
+  store.write_scene_graph(g);
+  return db;
+}
+
+TEST(Look, NamesTheUndecidedEdgeAndProposesAFrontViewFromANewSide) {
+  test::TempDir dir;
+  const std::string db = kitchen(dir);
+  const LookAnswer a = look(db, "knob <- drawer", {});
+  EXPECT_EQ(a.scene, "k");
+  EXPECT_EQ(a.rows, 2u);
+  EXPECT_EQ(a.undecided_rows, 1u);
+  EXPECT_FALSE(a.decided());
+  ASSERT_EQ(a.targets.size(), 1u);
+  EXPECT_EQ(a.targets[0].id, 20);
+  EXPECT_EQ(a.targets[0].why, "edge <-0.31 drawer #10");
+  ASSERT_TRUE(a.view);
+  EXPECT_LT(a.view->position.y(), -0.05);  // in front of the cabinet
+  EXPECT_GT(a.view->front_alignment, 0.5);
+  // Its front comes from the cameras that saw it (no points stored), so the
+  // front pulls the view toward them and novelty away: > 37 degrees off both sightings.
+  EXPECT_GT(a.view->novelty, 0.2);
+  EXPECT_NEAR((a.view->look_at - Eigen::Vector3d(0.5, -0.035, 0.7)).norm(), 0.0, 1e-12);
+}
+
+TEST(Look, ABarOrATentativeNodeDecidesWhatIsUndecided) {
+  test::TempDir dir;
+  const std::string db = kitchen(dir);
+  LookSettings lenient;
+  lenient.decided_probability = 0.3;
+  const LookAnswer sure = look(db, "knob <- drawer", {}, lenient);
+  EXPECT_TRUE(sure.decided());
+  EXPECT_TRUE(sure.targets.empty());
+  EXPECT_FALSE(sure.view);
+  EXPECT_EQ(sure.reason, "decided: every edge and node of the answer is at p >= 0.30");
+
+  {
+    Store store = Store::open(db);
+    store.set_existence(21, 0.2, true);
+  }
+  // The sure knob is now tentative: its row only answers with tentative nodes let in.
+  const LookAnswer a = look(db, "knob <- drawer", {}, lenient);
+  EXPECT_EQ(a.rows, 1u);
+  EXPECT_TRUE(a.decided());
+  const LookAnswer b = look(db, "knob <- drawer[bottom]", {}, lenient);
+  EXPECT_TRUE(b.used_tentative);
+  EXPECT_FALSE(b.decided());
+  ASSERT_EQ(b.targets.size(), 1u);
+  EXPECT_EQ(b.targets[0].why, "tentative, P(exists) 0.20");
+}
+
+TEST(Look, RandomBaselineKeepsTheDistanceAndIsSeeded) {
+  test::TempDir dir;
+  const std::string db = kitchen(dir);
+  LookSettings s;
+  s.random_seed = 5;
+  const LookAnswer best = look(db, "knob <- drawer", {});
+  const LookAnswer r1 = look(db, "knob <- drawer", {}, s);
+  const LookAnswer r2 = look(db, "knob <- drawer", {}, s);
+  ASSERT_TRUE(best.view && r1.view && r2.view);
+  EXPECT_EQ(r1.view->distance, best.view->distance);
+  EXPECT_EQ(r1.view->position, r2.view->position);
+}
+
+TEST(Look, RefusesWhatItCannotAnswer) {
+  test::TempDir dir;
+  const std::string db = kitchen(dir);
+  EXPECT_THROW(look(db, "count knob", {}), LookError);
+  try {
+    look(db, "knob <- ", {});
+    FAIL() << "a malformed query was taken";
+  } catch (const LookError& e) {
+    EXPECT_NE(std::string(e.what()).find("^"), std::string::npos) << e.what();  // the caret message
+  }
+  EXPECT_EQ(look(db, "oven", {}).reason, "the query answers nothing, even with tentative nodes: nothing to look at");
+}
+
+TEST(LookCli, JsonAndTextAndErrors) {
+  test::TempDir dir;
+  const std::string db = kitchen(dir);
+  const auto j = nlohmann::json::parse(test::fsg_out("look " + test::quoted(db) + " 'knob <- drawer' --json"));
+  EXPECT_EQ(j["decided"], false);
+  EXPECT_EQ(j["targets"][0]["id"], 20);
+  EXPECT_EQ(j["view"]["frame"], "scene");
+  EXPECT_EQ(j["view"]["position"].size(), 3u);
+  const std::string text = test::fsg_out("look " + test::quoted(db) + " 'knob <- drawer'");
+  // Golden (docs/planning.md shows it): the knob has no stored points, so its front is the
+  // side its cameras saw it from, and the view rises 40 degrees for a new direction.
+  EXPECT_EQ(text,
+            "undecided: 1 of 2 row(s) (an edge or a node below p = 0.90)\n"
+            "  look at knob #20: edge <-0.31 drawer #10\n"
+            "view from (-0.245, -0.166, 1.335) at (0.500, -0.035, 0.700), 0.99 m (scene frame, +z up)\n"
+            "facing the front 1.00, new direction 0.23, unoccluded 100%\n");
+  const auto bad = test::run_fsg("look " + test::quoted(db) + " 'knob <-'");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("^"), std::string::npos) << bad.err;
+  EXPECT_EQ(test::run_fsg("look " + test::quoted(db) + " knob --decided 2").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace fsg

@@ -138,6 +138,7 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
   }
   SceneContext& ctx = context(*scene);
   ctx.include_tentative = options.include_tentative;
+  ctx.tentative_hint = options.tentative_hint;
   if (st.kind == ast::StatementKind::Show) return finish(show(st, ctx), ctx, options);
   if (st.kind == ast::StatementKind::Path) return finish(path(st, ctx), ctx, options);
 

@@ -203,8 +203,8 @@ class Run {
     }
     const std::string tentative =
         tentative_left_out_ == 0 ? ""
-                                 : " (tentative nodes were left out; ask for them with --tentative or a filter such as "
-                                   "{existence >= 0})";
+                                 : " (tentative nodes were left out; ask for them with " + ctx_.tentative_hint +
+                                       " or a filter such as {existence >= 0})";
     for (const std::string& n : reference_notes_) return n + tentative;
     for (const auto& [order, text] : zero_steps_) {
       (void)order;

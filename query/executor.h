@@ -23,6 +23,7 @@ namespace fsg::ql {
 struct SceneContext {
   SceneData data;
   bool include_tentative{false};  // this statement's QueryOptions::include_tentative
+  std::string tentative_hint{"--tentative"};  // and its QueryOptions::tentative_hint
   LabelScoreCache labels;
   std::unordered_map<Index, OrdinalFrame> frames;      // parent frames (ordinals, left/right of)
   std::unordered_map<Index, OrdinalFrame> approaches;  // approach frames of rows (query/approach.h)

@@ -38,6 +38,13 @@ struct IngestOptions {
   LabelSimilarityFn similarity;    // J; empty: token_label_similarity
   std::size_t batch_frames{20};    // frames per transaction
   bool resume{false};              // continue the scene's interrupted ingest
+  // How the session's refusals name the caller and its arguments: the CLI's
+  // command and flags by default; the Python module names its own.
+  struct Wording {
+    std::string command{"ingest"};                 // prefix of a new ingest's refusals
+    std::string resume{"ingest --resume"};         // prefix of a resume's refusals
+    std::string scene_taken{"choose another --scene, or --resume an interrupted ingest"};
+  } wording;
 };
 
 struct IngestTimes {

@@ -4,6 +4,7 @@
 
 #include "python/src/errors.h"
 #include "python/src/model.h"
+#include "python/src/repr_text.h"
 #include "query/executor.h"
 #include "storage/interchange/graph_json.h"
 
@@ -136,6 +137,10 @@ void register_database(pyb::module_& m) {
       .def("__next__", [](NodeIterator& it) {
         if (it.next >= it.nodes.size()) throw pyb::stop_iteration();
         return std::make_shared<NodeHandle>(NodeHandle{std::move(it.nodes[it.next++]), it.db, std::nullopt});
+      })
+      .def("__repr__", [](const NodeIterator& it) {
+        return "<fsg.NodeIterator: " + std::to_string(it.nodes.size() - it.next) + " of " +
+               std::to_string(it.nodes.size()) + " nodes left>";
       });
 
   pyb::class_<ql::NodeFrame>(m, "NodeFrame",
@@ -144,7 +149,11 @@ void register_database(pyb::module_& m) {
       .def_readonly("front", &ql::NodeFrame::front, "(3,) float64: toward whoever operates the node.")
       .def_readonly("right", &ql::NodeFrame::right, "(3,) float64: up x front.")
       .def_readonly("source", &ql::NodeFrame::source,
-                    "How front was found: 'cameras', 'part children', 'scene centroid', 'reference view'.");
+                    "How front was found: 'cameras', 'part children', 'scene centroid', 'reference view'.")
+      .def("__repr__", [](const ql::NodeFrame& f) {
+        return "<fsg.NodeFrame front=" + vec3(f.front) + " right=" + vec3(f.right) + " up=" + vec3(f.up) +
+               " from '" + f.source + "'>";
+      });
 
   pyb::class_<Database, DatabasePtr>(m, "Database", "An open fsg store (see fsg.open).")
       .def_property_readonly("path", &Database::path)
@@ -165,6 +174,7 @@ void register_database(pyb::module_& m) {
             o.scene = scene_arg(scene);
             o.limit = limit;  // None: every row; 0: none
             o.include_tentative = tentative;
+            o.tentative_hint = "tentative=True";  // what an empty answer's note tells the caller to pass
             return std::make_shared<ql::Result>(db.run_query(text, o));
           },
           arg("text"), arg("scene") = pyb::none(), arg("limit") = pyb::none(), arg("tentative") = false,

@@ -6,6 +6,7 @@
 #include "python/src/database.h"
 #include "python/src/errors.h"
 #include "python/src/frame_input.h"
+#include "python/src/repr_text.h"
 
 #include "engine/pose_check.h"
 #include "ingest/pipeline/ingest_run.h"
@@ -88,7 +89,7 @@ class Session {
           double depth_scale, const pyb::object& config, const std::optional<std::string>& ablation,
           const pyb::object& interactability, std::size_t batch_frames, const std::optional<std::string>& source,
           bool resume)
-      : db_(db) {
+      : db_(db), scene_(scene), resumed_(resume) {
     if (db->closed()) throw StoreError(StoreError::Kind::Io, "database '" + db->path() + "' is closed");
     // As `fsg ingest --batch 0`: a batch of no frames would never commit.
     if (batch_frames == 0) throw InputError("batch_frames: must be at least 1");
@@ -106,6 +107,10 @@ class Session {
     o.batch_frames = batch_frames;
     o.resume = resume;
     o.similarity = default_label_similarity();  // what `fsg ingest` uses
+    // Refusals name this class and its keyword arguments, not the CLI's flags.
+    o.wording.command = "IngestSession";
+    o.wording.resume = "IngestSession(resume=True)";
+    o.wording.scene_taken = "choose another scene=..., or pass resume=True to continue an interrupted ingest";
     input_errors([&] {
       bool file = false;
       if (!config.is_none()) {
@@ -164,12 +169,24 @@ class Session {
   }
 
   void commit() { locked([](IngestSession& s) { s.commit(); }); }
-  void finish() { locked([](IngestSession& s) { s.finish(); }); }
+  void finish() {
+    locked([](IngestSession& s) { s.finish(); });
+    finished_ = true;
+  }
 
   SceneId scene_id() const { return session_->scene_id(); }
   FrameIndex resume_after() const { return session_->resume_after(); }
   std::size_t node_count() { return locked([](IngestSession& s) { return s.mapper().node_count(); }); }
   std::size_t edge_count() { return locked([](IngestSession& s) { return s.edge_count(); }); }
+
+  // <fsg.IngestSession 'kitchen' in 'live.fsg': 12 frames fed[, resumed after frame 5][, finished]>
+  std::string repr() const {
+    std::string out = "<fsg.IngestSession '" + scene_ + "' in '" + db_->path() + "': " +
+                      std::to_string(frame_ids_.size()) + " frames fed";
+    if (resumed_) out += ", resumed after frame " + std::to_string(session_->resume_after());
+    if (finished_) out += ", finished";
+    return out + ">";
+  }
 
  private:
   template <class F>
@@ -180,6 +197,9 @@ class Session {
   }
 
   DatabasePtr db_;  // keeps the Python handle (and its path) alive with the session
+  std::string scene_;
+  bool resumed_{false};
+  bool finished_{false};
   FrameGeometry geometry_;
   std::mutex mutex_;  // one feed at a time
   std::map<std::string, FrameIndex> frame_ids_;  // fed by this session
@@ -200,7 +220,11 @@ void register_ingest(pyb::module_& m) {
       .def_readonly("fx", &CameraIntrinsics::fx)
       .def_readonly("fy", &CameraIntrinsics::fy)
       .def_readonly("cx", &CameraIntrinsics::cx)
-      .def_readonly("cy", &CameraIntrinsics::cy);
+      .def_readonly("cy", &CameraIntrinsics::cy)
+      .def("__repr__", [](const CameraIntrinsics& k) {
+        return "<fsg.Intrinsics " + std::to_string(k.width) + "x" + std::to_string(k.height) + " fx=" + number(k.fx) +
+               " fy=" + number(k.fy) + " cx=" + number(k.cx) + " cy=" + number(k.cy) + ">";
+      });
 
   pyb::class_<Session>(m, "IngestSession",
                        "Online ingest into a scene of a database opened with readonly=False: feed posed RGB-D "
@@ -236,7 +260,8 @@ void register_ingest(pyb::module_& m) {
                              "Frames at or before this index were committed by an earlier run (-1: none).")
       .def_property_readonly("node_count", &Session::node_count, "Nodes the engine holds now: active and tentative (db.node_counts() after a commit splits them); "
                              "retired (merged) nodes are not counted.")
-      .def_property_readonly("edge_count", &Session::edge_count, "Edges written by the last commit.");
+      .def_property_readonly("edge_count", &Session::edge_count, "Edges written by the last commit.")
+      .def("__repr__", &Session::repr);
 }
 
 }  // namespace fsg::py

@@ -1,4 +1,5 @@
 #include "python/src/model.h"
+#include "python/src/repr_text.h"
 
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
@@ -34,12 +35,43 @@ auto node_read(std::vector<T> (Store::*read)(NodeId) const) {
   return [read](NodeHandle& n) { return n.db->with_store([&](const Store& s) { return (s.*read)(n.node.id); }); };
 }
 
+std::string parent_text(NodeId id) { return id == kNoNode ? "no parent" : "#" + std::to_string(id); }
+
+pyb::list list3(const Eigen::Vector3d& v) {
+  pyb::list out;
+  for (int k = 0; k < 3; ++k) out.append(v[k]);
+  return out;
+}
+
 std::string node_repr(const Node& n) {
   return "<fsg.Node #" + std::to_string(n.id) + (n.external_id.empty() ? "" : " (" + n.external_id + ")") + " '" +
          n.label + "' " + to_string(n.role) + ">";
 }
 
 }  // namespace
+
+// The node's stored row as plain Python values (json.dumps takes it); what is
+// read on access (points, candidates, edges, ...) stays out.
+pyb::dict node_dict(const Node& n) {
+  pyb::dict d;
+  d["id"] = n.id;
+  d["scene_id"] = n.scene_id;
+  d["external_id"] = n.external_id;
+  d["label"] = n.label;
+  d["role"] = to_string(n.role);
+  d["score"] = n.score;
+  d["centroid"] = list3(n.centroid);
+  d["box_min"] = list3(n.box.min);
+  d["box_max"] = list3(n.box.max);
+  d["point_count"] = n.point_count;
+  d["observation_count"] = n.observation_count;
+  d["first_frame"] = n.first_frame;
+  d["last_frame"] = n.last_frame;
+  d["status"] = to_string(n.status);
+  d["existence"] = n.existence ? pyb::object(pyb::float_(*n.existence)) : pyb::none();
+  d["tentative"] = n.tentative;
+  return d;
+}
 
 const PointCloud& NodeHandle::points() {
   if (!cloud) {
@@ -85,7 +117,12 @@ void register_model(pyb::module_& m) {
       .def_readonly("probability", &Candidate::probability, "Posterior z_o.")
       .def_readonly("log_odds", &Candidate::log_odds, "L_o.")
       .def_readonly("observations", &Candidate::observations, "Frames in which the pair was seen in 2D.")
-      .def_readonly("decision", &Candidate::decision, "Lambda_o.");
+      .def_readonly("decision", &Candidate::decision, "Lambda_o.")
+      .def("__repr__", [](const Candidate& c) {
+        return "<fsg.Candidate #" + std::to_string(c.child_id) + " <- " + parent_text(c.parent_id) +
+               " p=" + fixed(c.probability, 3) + " L=" + fixed(c.log_odds, 2) + " seen " +
+               std::to_string(c.observations) + ">";
+      });
 
   pyb::class_<CandidateSnapshot>(m, "CandidateSnapshot", "A candidate's posterior at one frame (history).")
       .def_readonly("child_id", &CandidateSnapshot::child_id)
@@ -93,15 +130,23 @@ void register_model(pyb::module_& m) {
       .def_property_readonly("parent_id", [](const CandidateSnapshot& c) { return parent_or_none(c.parent_id); },
                              "None for the null parent.")
       .def_readonly("probability", &CandidateSnapshot::probability)
-      .def_readonly("log_odds", &CandidateSnapshot::log_odds);
+      .def_readonly("log_odds", &CandidateSnapshot::log_odds)
+      .def("__repr__", [](const CandidateSnapshot& c) {
+        return "<fsg.CandidateSnapshot #" + std::to_string(c.child_id) + " <- " + parent_text(c.parent_id) +
+               " at frame " + std::to_string(c.frame) + " p=" + fixed(c.probability, 3) + ">";
+      });
 
   pyb::class_<Observation>(m, "Observation", "One sighting of a node in one frame.")
       .def_readonly("node_id", &Observation::node_id)
       .def_readonly("frame", &Observation::frame)
       .def_readonly("box2d", &Observation::box2d, "x0 y0 x1 y1 in pixels, (4,) float64.")
       .def_readonly("score", &Observation::score)
-      .def_readonly("camera_position", &Observation::camera_position, "(3,) float64, world.")
-      .def_readonly("view_direction", &Observation::view_direction, "(3,) float64, unit, camera -> node.");
+      .def_readonly("camera_position", &Observation::camera_position, "(3,) float64, scene frame.")
+      .def_readonly("view_direction", &Observation::view_direction, "(3,) float64, unit, camera -> node.")
+      .def("__repr__", [](const Observation& o) {
+        return "<fsg.Observation #" + std::to_string(o.node_id) + " in frame " + std::to_string(o.frame) +
+               " score=" + fixed(o.score, 3) + ">";
+      });
 
   pyb::class_<NodeHandle, NodePtr>(m, "Node",
                                    "A stored node. Scalars are its row; points, colors, candidates, history, "
@@ -114,9 +159,10 @@ void register_model(pyb::module_& m) {
       .def_property_readonly("role", [](const NodeHandle& n) { return to_string(n.node.role); },
                              "'object', 'carrier' or 'unit'.")
       .def_property_readonly("score", [](const NodeHandle& n) { return n.node.score; }, "Detection score.")
-      .def_property_readonly("centroid", [](const NodeHandle& n) { return n.node.centroid; }, "(3,) float64.")
-      .def_property_readonly("box_min", [](const NodeHandle& n) { return n.node.box.min; }, "(3,) float64.")
-      .def_property_readonly("box_max", [](const NodeHandle& n) { return n.node.box.max; }, "(3,) float64.")
+      .def_property_readonly("centroid", [](const NodeHandle& n) { return n.node.centroid; },
+                             "(3,) float64, metres in the scene frame (gravity-aligned, as stored).")
+      .def_property_readonly("box_min", [](const NodeHandle& n) { return n.node.box.min; }, "(3,) float64, scene frame.")
+      .def_property_readonly("box_max", [](const NodeHandle& n) { return n.node.box.max; }, "(3,) float64, scene frame.")
       .def_property_readonly("point_count", [](const NodeHandle& n) { return n.node.point_count; })
       .def_property_readonly("observation_count", [](const NodeHandle& n) { return n.node.observation_count; })
       .def_property_readonly("first_frame", [](const NodeHandle& n) { return n.node.first_frame; }, "-1: none.")
@@ -128,7 +174,8 @@ void register_model(pyb::module_& m) {
       .def_property_readonly("tentative", [](const NodeHandle& n) { return n.node.tentative; },
                              "Existence still below its threshold: queries leave it out unless asked.")
       .def_property_readonly("points", [](NodeHandle& n) { return points_array(n.points()); },
-                             "Fused points, (N, 3) float32, world metres (a copy; loaded once).")
+                             "Fused points, (N, 3) float32, metres in the scene frame (gravity-aligned, as stored; a copy, "
+                             "loaded once).")
       .def_property_readonly("colors", [](NodeHandle& n) { return colors_array(n.points()); },
                              "Point colours, (N, 3) uint8 RGB ((0, 3) when the node has none).")
       .def_property_readonly("candidates", node_read(&Store::candidates),
@@ -141,6 +188,11 @@ void register_model(pyb::module_& m) {
           "Edges from its children (list of Edge).")
       .def_property_readonly("observations", node_read(&Store::observations),
           "Its sightings (list of Observation).")
+      .def("to_dict", [](const NodeHandle& n) { return node_dict(n.node); },
+           "The node's row as a dict of plain values (json.dumps takes it): id, scene_id, external_id, "
+           "label, role, score, centroid, box_min, box_max (lists of 3 floats, scene frame), point_count, "
+           "observation_count, first_frame, last_frame, status, existence (None for imported graphs), "
+           "tentative. Points, candidates, edges and observations stay out (read them as attributes).")
       .def("__repr__", [](const NodeHandle& n) { return node_repr(n.node); });
 
   pyb::class_<Graph>(m, "Graph", "A whole scene as Python objects: scene, nodes, edges, candidates.")

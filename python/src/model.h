@@ -31,6 +31,9 @@ struct Graph {
   std::vector<Candidate> candidates;
 };
 
+// Node.to_dict(): the node's stored row as plain Python values.
+pybind11::dict node_dict(const Node& n);
+
 void register_model(pybind11::module_& m);
 
 }  // namespace fsg::py

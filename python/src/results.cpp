@@ -1,6 +1,9 @@
 #include "python/src/results.h"
 
 #include "fsg/query.h"
+#include "query/format.h"
+
+#include <nlohmann/json.hpp>
 
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
@@ -56,12 +59,44 @@ pyb::array_t<double> stack(const Result& r, Get get) {
   return a;
 }
 
+// A JSON document as Python values, through the json module: the keys and
+// numbers are exactly those of `fsg query --json` (its doubles round-trip).
+pyb::object python_of(const nlohmann::json& j) { return pyb::module_::import("json").attr("loads")(j.dump()); }
+
+// result[i], with Python's negative indices; result[a:b:c] is a list of rows.
+pyb::object item(const pyb::object& self, const pyb::object& index) {
+  const Result& r = self.cast<const Result&>();
+  if (pyb::isinstance<pyb::slice>(index)) {
+    pyb::ssize_t start = 0, stop = 0, step = 0, length = 0;
+    if (!index.cast<pyb::slice>().compute(static_cast<pyb::ssize_t>(r.rows().size()), &start, &stop, &step, &length))
+      throw pyb::error_already_set();
+    pyb::list out;
+    for (pyb::ssize_t k = 0; k < length; ++k, start += step)
+      out.append(pyb::cast(&r.rows()[static_cast<std::size_t>(start)], pyb::return_value_policy::reference_internal, self));
+    return std::move(out);
+  }
+  if (!PyIndex_Check(index.ptr()))
+    throw pyb::type_error("Result indices must be integers or slices, not " +
+                          std::string(pyb::str(pyb::type::handle_of(index).attr("__name__"))));
+  const Row& row = row_at(r, PyNumber_AsSsize_t(index.ptr(), PyExc_IndexError));
+  if (PyErr_Occurred()) throw pyb::error_already_set();
+  return pyb::cast(&row, pyb::return_value_policy::reference_internal, self);
+}
+
 std::string row_repr(const Row& row) {
   return "<fsg.Row #" + std::to_string(row.id) + (row.external_id.empty() ? "" : " (" + row.external_id + ")") + " '" +
          row.label + "' " + row.role + " confidence=" + std::to_string(row.confidence) + ">";
 }
 
 }  // namespace
+
+// One row as its object in `fsg query --json`. Python's results are always in
+// the scene frame (Database.query never asks for the world frame), where the
+// JSON row has no oriented_box.
+pyb::object row_dict(const Row& row) {
+  const Result one(ql::StatementKind::Find, "", {row}, 1, "", "");
+  return python_of(ql::result_json(one)["rows"][0]);
+}
 
 void register_results(pyb::module_& m) {
   pyb::class_<StepEdge>(m, "StepEdge", "The edge from a path step to the next step.")
@@ -91,9 +126,11 @@ void register_results(pyb::module_& m) {
       .def_readonly("external_id", &Row::external_id, "Id in the dataset it came from ('' when none).")
       .def_readonly("label", &Row::label)
       .def_readonly("role", &Row::role, "'object', 'carrier' or 'unit'.")
-      .def_readonly("centroid", &Row::centroid, "(3,) float64, world metres (read-only view).")
-      .def_readonly("box_min", &Row::box_min, "(3,) float64.")
-      .def_readonly("box_max", &Row::box_max, "(3,) float64.")
+      .def_readonly("centroid", &Row::centroid,
+                    "(3,) float64, metres in the result's frame (Result.frame): the scene frame, "
+                    "gravity-aligned as stored (read-only view).")
+      .def_readonly("box_min", &Row::box_min, "(3,) float64, in the result's frame.")
+      .def_readonly("box_max", &Row::box_max, "(3,) float64, in the result's frame.")
       .def_readonly("score", &Row::score, "The node's detection score.")
       .def_readonly("confidence", &Row::confidence, "Product of the path's edge posteriors x the label-match scores.")
       .def_readonly("existence", &Row::existence,
@@ -104,13 +141,19 @@ void register_results(pyb::module_& m) {
       .def_readonly("approach", &Row::approach,
                     "NodeFrame: how to come at the node (a grasp approaches along -approach.front), with its source.")
       .def_readonly("path", &Row::path, "list of PathStep, left to right.")
+      .def("to_dict", &row_dict,
+           "The row as plain Python values: exactly its object in `fsg query --json` (id, external_id, "
+           "label, role, centroid, box_min, box_max, score, confidence, view_dependent, existence, "
+           "tentative, approach {front, right, up, source}, path [{id, external_id, label, role, term, "
+           "edge {posterior, kind, arrow, relation}}]); json.dumps takes it.")
       .def("__repr__", &row_repr);
 
   pyb::class_<Result, std::shared_ptr<Result>>(m, "Result",
                                                 "The answer to one statement: a sequence of Row plus the scene, "
                                                 "kind, count, note and text (explain/show/path).")
       .def("__len__", [](const Result& r) { return r.rows().size(); })
-      .def("__getitem__", &row_at, pyb::return_value_policy::reference_internal)
+      .def("__getitem__", &item, pyb::arg("index"),
+           "result[i] is a Row (negative i counts from the end); result[a:b] a list of Row, as for a list.")
       .def(
           "__iter__", [](const Result& r) { return pyb::make_iterator(r.rows().begin(), r.rows().end()); },
           pyb::keep_alive<0, 1>())
@@ -149,6 +192,10 @@ void register_results(pyb::module_& m) {
             return a;
           },
           "(N, 2, 3) float64: [i, 0] = box_min, [i, 1] = box_max.")
+      .def(
+          "to_dict", [](const Result& r) { return python_of(ql::result_json(r)); },
+          "The whole answer as plain Python values: exactly the document of `fsg query --json` (scene, "
+          "kind, rows (as Row.to_dict), frame, count, note, and text for explain/show/path).")
       .def("__repr__", [](const Result& r) {
         return "<fsg.Result " + std::string(kind_name(r.kind())) + " in '" + r.scene() + "': " +
                std::to_string(r.rows().size()) + " rows>";

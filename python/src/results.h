@@ -10,9 +10,14 @@
 // results.cpp (the parity test against `fsg query --json` fails until it is).
 #pragma once
 
+#include "fsg/query.h"
+
 #include <pybind11/pybind11.h>
 
 namespace fsg::py {
+
+// Row.to_dict(): the row's object in `fsg query --json`, as Python values.
+pybind11::object row_dict(const ql::Row& row);
 
 void register_results(pybind11::module_& m);
 

@@ -258,18 +258,30 @@ def test_frames_out_of_order(tmp_path):
     frame["index"] = 5
     s.feed(**frame)
     frame["index"], frame["frame_id"] = 3, "000003"
-    with pytest.raises(fsg.InputError, match=r"^ingest: frame 3 comes after frame 5"):
+    with pytest.raises(fsg.InputError, match=r"^IngestSession: frame 3 comes after frame 5"):
         s.feed(**frame)
 
 
-def test_existing_scene_has_the_cli_message(tmp_path):
+def test_existing_scene_names_the_python_arguments(tmp_path):
+    """The CLI's refusal names its flags; the same refusal in Python names the
+    keyword arguments (issue 24: "choose another --scene" means nothing there)."""
     path = tmp_path / "twice.fsg"
     cli("ingest", path, SEQUENCE)
-    expected = cli_error("ingest", path, SEQUENCE)
+    assert cli_error("ingest", path, SEQUENCE) == (
+        "ingest: scene 'kitchen-s3' already exists (choose another --scene, or --resume an interrupted ingest)")
     db = fsg.open(str(path), readonly=False)
     with pytest.raises(fsg.InputError) as info:
         fsg.IngestSession(db, INTRINSICS, scene="kitchen-s3", source=str(SEQUENCE))
-    assert str(info.value) == expected
+    assert str(info.value) == ("IngestSession: scene 'kitchen-s3' already exists (choose another scene=..., "
+                               "or pass resume=True to continue an interrupted ingest)")
+    with pytest.raises(fsg.InputError) as info:
+        fsg.IngestSession(db, INTRINSICS, scene="nope", source=str(SEQUENCE), resume=True)
+    assert str(info.value) == "IngestSession(resume=True): scene 'nope' does not exist"
+    with pytest.raises(fsg.InputError) as info:
+        fsg.IngestSession(db, INTRINSICS, scene="kitchen-s3", source=str(SEQUENCE), resume=True)
+    assert str(info.value) == "IngestSession(resume=True): the ingest of scene 'kitchen-s3' already finished"
+    assert "resume: the ingest of scene 'kitchen-s3' already finished" in cli_error(
+        "ingest", path, SEQUENCE, "--resume")
 
 
 def test_bad_config_and_ablation(tmp_path):

@@ -133,6 +133,12 @@ TEST(QueryApi, TentativeNodesAnswerOnlyWhenAskedFor) {
   const fsg::ql::Result none = conn.execute("handle <- drawer[2 from left]");
   EXPECT_TRUE(none.rows().empty());
   EXPECT_NE(none.note().find("tentative nodes were left out"), std::string::npos) << none.note();
+  EXPECT_NE(none.note().find("ask for them with --tentative or a filter"), std::string::npos) << none.note();
+  // Other front ends name their own way of asking (Python: tentative=True).
+  fsg::ql::QueryOptions python;
+  python.tentative_hint = "tentative=True";
+  const fsg::ql::Result named = conn.execute("handle <- drawer[2 from left]", python);
+  EXPECT_NE(named.note().find("ask for them with tentative=True or a filter"), std::string::npos) << named.note();
   // Nodes without an existence (imported graphs) count as certain.
   fsg::test::TempDir other;
   fsg::ql::Connection k = fsg::ql::Database::open(fsg::test::import_kitchen(other)).connect();

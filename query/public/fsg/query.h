@@ -135,6 +135,9 @@ struct QueryOptions {
   std::optional<std::size_t> limit;  // keep at most this many rows (0: none); unset: all rows
   GeometryFrame frame{GeometryFrame::Scene};  // World: rows' centroid, box and approach frame in the world frame
   bool include_tentative{false};     // let tentative nodes match every term
+  // How this caller asks for tentative nodes, as an empty answer's note names it
+  // ("ask for them with --tentative or ..."): the Python module says tentative=True.
+  std::string tentative_hint{"--tentative"};
   QueryLimits limits;
 };
 

@@ -1,0 +1,31 @@
+// Number formats of the module's reprs: short and stable (std::to_string's
+// "0.912000" and full 17-digit doubles would drown the fields that matter).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdio>
+#include <string>
+
+namespace fsg::py {
+
+// Up to 6 significant digits: 525, 0.912, 1.5e-07.
+inline std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
+}
+
+// Fixed decimals, for probabilities and log-odds: 0.912, -1.20.
+inline std::string fixed(double x, int decimals) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", decimals, x);
+  return text;
+}
+
+// (0.00, -1.00, 0.00)
+inline std::string vec3(const Eigen::Vector3d& v) {
+  return "(" + fixed(v.x(), 2) + ", " + fixed(v.y(), 2) + ", " + fixed(v.z(), 2) + ")";
+}
+
+}  // namespace fsg::py

@@ -152,7 +152,9 @@ TEST(Exporters, DotShowsHierarchyKindsAndStatus) {
   SceneGraph g = rich_graph();
   const std::string dot = export_dot(g);
   EXPECT_EQ(dot.rfind("digraph \"rich\" {", 0), 0u);
-  EXPECT_NE(dot.find("n30 [label=\"knob \\\"brass\\\"\\nunit #30\", shape=ellipse"), std::string::npos) << dot;
+  EXPECT_NE(dot.find("n30 [label=\"knob \\\"brass\\\"\\nunit #30\", shape=ellipse, color=\"#59a14f\"];"), std::string::npos) << dot;
+  // The role colours are the viewer's (engine/role_colours.h, served by /api/config).
+  EXPECT_NE(dot.find("n20 [label=\"drawer\\ncarrier #20\", shape=box, style=rounded, color=\"#f28e2b\"];"), std::string::npos) << dot;
   EXPECT_NE(dot.find("n10 -> n20 [label=\"pull to open p=0.93\"];"), std::string::npos) << dot;
   EXPECT_NE(dot.find("n20 -> n30 [label=\"p=0.51\", color=gray];"), std::string::npos) << dot;
   // The remote edge joins two clusters: it must not pull the layout.
@@ -171,7 +173,9 @@ TEST(Exporters, PlyHasOneVertexPerPointOrBoxCorner) {
   const std::string ply = export_ply(g);
   // 3 nodes without points x 8 corners + 2 points.
   EXPECT_NE(ply.find("element vertex 26\n"), std::string::npos);
-  EXPECT_NE(ply.find(" 220 50 40 30\n"), std::string::npos);  // unit colour, node id 30
+  EXPECT_NE(ply.find(" 89 161 79 30\n"), std::string::npos) << ply;  // unit colour #59a14f, node id 30
+  EXPECT_NE(ply.find(" 78 121 167 10\n"), std::string::npos) << ply;  // object colour #4e79a7, node id 10
+  EXPECT_NE(ply.find("(objects blue, carriers orange, units green)"), std::string::npos) << ply;
   std::size_t lines = 0;
   for (std::size_t p = ply.find("end_header\n") + 11; p < ply.size(); p = ply.find('\n', p) + 1) ++lines;
   EXPECT_EQ(lines, 26u);

@@ -10,6 +10,8 @@
 // parents do not constrain the layout.
 #include "storage/interchange/exporters.h"
 
+#include "engine/role_colours.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -161,7 +163,7 @@ class DotWriter {
 
   void write_node(std::ostringstream& out, const Node& n) const {
     const char* shape = n.role == Role::Object ? "box" : n.role == Role::Carrier ? "box, style=rounded" : "ellipse";
-    const char* colour = n.role == Role::Object ? "#285ADC" : n.role == Role::Carrier ? "#28AA46" : "#DC3228";
+    const std::string colour = role_colour_hex(n.role);  // the viewer's too (engine/role_colours.h)
     // Two lines: the label, then role and id (\n is DOT's line break, kept unescaped).
     const std::string first = quoted(n.label), second = quoted(std::string(to_string(n.role)) + " #" + std::to_string(n.id));
     out << "    n" << n.id << " [label=" << first.substr(0, first.size() - 1) << "\\n" << second.substr(1)

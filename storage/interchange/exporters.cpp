@@ -1,22 +1,11 @@
 #include "storage/interchange/exporters.h"
 
-#include <array>
+#include "engine/role_colours.h"
+
 #include <map>
 #include <sstream>
 
 namespace fsg {
-namespace {
-
-std::array<std::uint8_t, 3> role_colour(Role r) {
-  switch (r) {
-    case Role::Object: return {40, 90, 220};
-    case Role::Carrier: return {40, 170, 70};
-    case Role::Unit: return {220, 50, 40};
-  }
-  return {128, 128, 128};
-}
-
-}  // namespace
 
 std::string export_ply(const SceneGraph& g) {
   std::map<NodeId, const PointCloud*> clouds;
@@ -25,9 +14,9 @@ std::string export_ply(const SceneGraph& g) {
   body.precision(9);
   std::size_t count = 0;
   for (const Node& n : g.nodes) {
-    const auto c = role_colour(n.role);
+    const RoleColour c = role_colour(n.role);
     auto emit = [&](double x, double y, double z) {
-      body << x << ' ' << y << ' ' << z << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2]) << ' ' << n.id
+      body << x << ' ' << y << ' ' << z << ' ' << int(c.r) << ' ' << int(c.g) << ' ' << int(c.b) << ' ' << n.id
            << '\n';
       ++count;
     };
@@ -48,7 +37,7 @@ std::string export_ply(const SceneGraph& g) {
     }
   }
   std::ostringstream out;
-  out << "ply\nformat ascii 1.0\ncomment fsg scene " << g.scene.name << " (objects blue, carriers green, units red)\n"
+  out << "ply\nformat ascii 1.0\ncomment fsg scene " << g.scene.name << " (objects blue, carriers orange, units green)\n"
       << "element vertex " << count << "\nproperty double x\nproperty double y\nproperty double z\n"
       << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int node\nend_header\n"
       << body.str();

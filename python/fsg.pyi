@@ -1,6 +1,6 @@
 """Type stubs of the fsg Python module (python/src/*.cpp). Keep in step with
 the bindings: python/tests/test_stubs.py compares the two."""
-from typing import Any, Iterator, Mapping, Optional, Sequence, Union
+from typing import Any, Iterator, Mapping, Optional, Sequence, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -88,12 +88,19 @@ class Row:
     def approach(self) -> NodeFrame: ...
     @property
     def path(self) -> list[PathStep]: ...
+    def to_dict(self) -> dict[str, Any]:
+        """The row's object in `fsg query --json`, as plain Python values."""
 
 class Result(Sequence[Row]):
     """The answer to one statement: rows plus scene, kind, count, note and text."""
     def __len__(self) -> int: ...
-    def __getitem__(self, index: int) -> Row: ...  # type: ignore[override]
+    @overload
+    def __getitem__(self, index: int) -> Row: ...
+    @overload
+    def __getitem__(self, index: slice) -> list[Row]: ...
     def __iter__(self) -> Iterator[Row]: ...
+    def to_dict(self) -> dict[str, Any]:
+        """The document of `fsg query --json`, as plain Python values."""
     @property
     def rows(self) -> list[Row]: ...
     @property
@@ -242,6 +249,8 @@ class Node:
     def children(self) -> list[Edge]: ...
     @property
     def observations(self) -> list[Observation]: ...
+    def to_dict(self) -> dict[str, Any]:
+        """The node's stored row as plain Python values (no points, candidates or edges)."""
 
 class Graph:
     """A whole scene as Python objects."""
@@ -352,3 +361,10 @@ def read_depth(path: str) -> npt.NDArray[np.uint16]:
 
 def to_open3d(node: Node) -> Any:
     """The node's points as an open3d.geometry.PointCloud (needs open3d)."""
+
+@overload
+def to_networkx(graph: Graph) -> Any:
+    """The graph as a networkx.MultiDiGraph, edges parent -> child keyed by kind (needs networkx)."""
+@overload
+def to_networkx(result: Result) -> Any:
+    """The rows' paths as a networkx.MultiDiGraph (needs networkx)."""

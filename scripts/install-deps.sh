@@ -40,6 +40,7 @@ RUN_PACKAGES=(
 TEST_PACKAGES=(
   python3-numpy python3-pytest   # the Python module's arrays and its tests
   python3-open3d                 # fsg.to_open3d (optional at run time; its test uses it)
+  python3-networkx               # fsg.to_networkx (optional at run time; its test uses it)
   chromium                       # the viewer's real-browser test (Debian's build; none is downloaded)
   python3 sqlite3                # the docs test (tests/docs/run_doc_blocks.py) and its SQL examples
   graphviz                       # optional at run time (fsg export --format svg|png); tested

@@ -32,4 +32,12 @@ std::size_t count_param(const Params& params, const std::string& name, std::size
   return static_cast<std::size_t>(std::stoull(it->second));
 }
 
+bool flag_param(const Params& params, const std::string& name) {
+  const auto it = params.find(name);
+  if (it == params.end()) return false;
+  if (it->second == "1" || it->second == "true") return true;
+  if (it->second == "0" || it->second == "false") return false;
+  throw ApiError(400, "parameter '" + name + "' must be 1 or 0 (true or false), got " + shown(it->second));
+}
+
 }  // namespace fsg::web

@@ -32,5 +32,7 @@ using Params = std::map<std::string, std::string>;
 std::int64_t parse_id(const std::string& text, const std::string& what);
 // An optional non-negative count parameter, at most `max` (400 otherwise).
 std::size_t count_param(const Params& params, const std::string& name, std::size_t fallback, std::size_t max);
+// An optional flag parameter: "1" or "true", "0" or "false" (400 otherwise); absent: false.
+bool flag_param(const Params& params, const std::string& name);
 
 }  // namespace fsg::web

@@ -36,6 +36,9 @@ nlohmann::json api_query(Reader& reader, const Params& params, const ql::QueryLi
   options.limits = limits;
   if (auto s = params.find("scene"); s != params.end() && !s->second.empty()) options.scene = s->second;
   if (params.count("limit")) options.limit = count_param(params, "limit", 0, 1'000'000);  // absent: every row
+  options.include_tentative = flag_param(params, "tentative");
+  // An empty answer's note names the page's own control, not the CLI's flag.
+  options.tentative_hint = "the \"include tentative\" box";
   const ql::Result r = reader.queries.execute(q->second, options);
   if (!r.ok()) throw ApiError(400, r.error(), error_position(r.error()));
   nlohmann::json out = ql::result_json(r);

@@ -1,5 +1,7 @@
 #include "web/json_model.h"
 
+#include "engine/role_colours.h"
+
 namespace fsg::web {
 namespace {
 
@@ -72,6 +74,12 @@ nlohmann::json observation_json(const Observation& o) {
           {"box2d", {o.box2d[0], o.box2d[1], o.box2d[2], o.box2d[3]}},
           {"camera_position", vec3_json(o.camera_position)},
           {"view_direction", vec3_json(o.view_direction)}};
+}
+
+nlohmann::json role_colours_json() {
+  nlohmann::json out = nlohmann::json::object();
+  for (Role r : {Role::Object, Role::Carrier, Role::Unit}) out[to_string(r)] = role_colour_hex(r);
+  return out;
 }
 
 }  // namespace fsg::web

@@ -22,5 +22,7 @@ nlohmann::json candidate_json(const Candidate& candidate);
 nlohmann::json snapshot_json(const CandidateSnapshot& snapshot);
 // {frame, score, box2d: [x0, y0, x1, y1], camera_position, view_direction}
 nlohmann::json observation_json(const Observation& observation);
+// {object, carrier, unit}: "#rrggbb" of each role, the exports' table (engine/role_colours.h)
+nlohmann::json role_colours_json();
 
 }  // namespace fsg::web

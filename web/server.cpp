@@ -3,6 +3,7 @@
 #include "io/printable.h"
 
 #include "web/api.h"
+#include "web/json_model.h"
 #include "web/query_slots.h"
 #include "web/static_files.h"
 
@@ -203,6 +204,7 @@ struct ViewerServer::Impl {
                             {"poll_ms", options.poll_ms},
                             {"max_points", options.max_points},
                             {"read_only", true},
+                            {"role_colours", role_colours_json()},
                             {"version", r.version}};
     }));
     http.Get("/api/version", api([](Reader& r, const httplib::Request&) { return nlohmann::json{{"version", r.version}}; }));

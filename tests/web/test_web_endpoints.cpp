@@ -59,6 +59,8 @@ TEST_F(WebEndpoints, ConfigAndVersion) {
   EXPECT_TRUE(c["default_scene"].is_null());  // no --scene: the page takes the first
   EXPECT_EQ(c["read_only"], true);
   EXPECT_EQ(c["poll_ms"], 1000);
+  // The page draws roles in the exports' colours (engine/role_colours.h): one table for both.
+  EXPECT_EQ(c["role_colours"], (nlohmann::json{{"object", "#4e79a7"}, {"carrier", "#f28e2b"}, {"unit", "#59a14f"}}));
   const nlohmann::json v1 = ok("/api/version"), v2 = ok("/api/version");
   EXPECT_EQ(v1["version"], v2["version"]);  // nothing wrote in between
   EXPECT_EQ(v1["version"], web_version());
@@ -257,6 +259,48 @@ TEST_F(WebEndpoints, QueryReturnsTheQueryLibrarysRows) {
   EXPECT_EQ(ok("/api/query?q=" + url_encode(q) + "&limit=1")["rows"].size(), 1u);
   EXPECT_EQ(ok("/api/query?q=" + url_encode(q) + "&scene=" + url_encode(scene_.name))["scene"], scene_.name);
   EXPECT_EQ(ok("/api/query?q=" + url_encode("count handle"))["count"], ok("/api/query?q=handle")["count"]);
+}
+
+// The page's "include tentative" box: tentative=1 is `fsg query --tentative`,
+// and an empty answer's note names the box rather than the CLI's flag.
+TEST_F(WebEndpoints, QueryIncludesTentativeNodesWhenAsked) {
+  const std::vector<Node> nodes = store_.nodes(scene_.id);
+  const auto tentative = std::find_if(nodes.begin(), nodes.end(), [](const Node& n) { return n.tentative; });
+  ASSERT_NE(tentative, nodes.end()) << "the default ingest of the example leaves tentative nodes";
+  const std::string q = "=\"" + tentative->label + "\"";
+  const ql::Database db = ql::Database::open(example_db());
+  ql::Connection conn = db.connect();
+  ql::QueryOptions all;
+  all.include_tentative = true;
+  const nlohmann::json with = nlohmann::json::parse(ql::format_json(conn.execute(q, all)));
+  ql::QueryOptions page;  // what the server asks: notes name its box
+  page.tentative_hint = "the \"include tentative\" box";
+  const nlohmann::json without = nlohmann::json::parse(ql::format_json(conn.execute(q, page)));
+  ASSERT_GT(with["rows"].size(), without["rows"].size());
+  const auto served = [&](const std::string& flag) {
+    nlohmann::json j = ok("/api/query?q=" + url_encode(q) + flag);
+    j.erase("version");
+    return j;
+  };
+  EXPECT_EQ(served("&tentative=1"), with);
+  EXPECT_EQ(served("&tentative=true"), with);
+  EXPECT_EQ(served("&tentative=0"), without);
+  EXPECT_EQ(served("&tentative=false"), without);
+  EXPECT_EQ(served(""), without);
+  bool any = false;
+  for (const auto& row : with["rows"]) any = any || (row["tentative"] == true && row["id"] == tentative->id);
+  EXPECT_TRUE(any) << with.dump();
+
+  const std::string empty = q + "[9 from left]";
+  const std::string cli_note = conn.execute(empty).note();
+  ASSERT_NE(cli_note.find("ask for them with --tentative or a filter"), std::string::npos) << cli_note;
+  const nlohmann::json e = ok("/api/query?q=" + url_encode(empty));
+  EXPECT_TRUE(e["rows"].empty());
+  std::string expected = cli_note;
+  expected.replace(expected.find("--tentative"), 11, "the \"include tentative\" box");
+  EXPECT_EQ(e["note"], expected);
+  expect_error("/api/query?q=handle&tentative=yes", 400,
+               "parameter 'tentative' must be 1 or 0 (true or false), got 'yes'");
 }
 
 TEST_F(WebEndpoints, RefusedQueriesCarryTheCaretPosition) {

@@ -10,7 +10,11 @@
 //  6. the RGB and layer toggles; 7. orbit and zoom keep the scene's up; 8. explain;
 //  9. a malformed query shows the CLI's caret error (same column) inline;
 // 10. a second scene arrives; a query `in scene` switches to it; its remote edge
-//     is dashed and part edges widen with the posterior.
+//     is dashed and part edges widen with the posterior;
+// 11. (issue 24) role colours are the DOT export's (served by /api/config); text
+//     labels follow the query and their toggle; the selected answer is drawn apart
+//     and a new query clears it and its frusta; the candidate chart says what it
+//     is over and shows the carrier decision; "include tentative" beside Run.
 // Usage: node viewer.test.mjs --fsg BIN --source DIR --out DIR [--chromium PATH]
 // Exits 77 (ctest: skipped) when chromium is absent.
 import { spawn, execFileSync } from 'node:child_process';
@@ -135,6 +139,42 @@ try {
   check(frames.size >= 2, `the page refreshed during the ingest (frames seen: ${[...frames].join(', ')})`);
   check(true, `the page ends at the final graph (${finalNodes} nodes, ${finalEdges} edges)`);
 
+  // ---- 11a. one role colour scheme: the page's boxes and legend are the DOT export's ----
+  const dot = fsg('export', db, '--format', 'dot');
+  const dotColour = {};
+  for (const m of dot.matchAll(/\\n(object|carrier|unit) #\d+", shape=[^\]]*color="(#[0-9a-f]{6})"/g)) dotColour[m[1]] = m[2];
+  const colours = await page.evaluate(() => {
+    const v = window.fsgViewer.view;
+    const byRole = {};
+    for (const e of v.nodes.values()) {
+      (byRole[e.node.role] ||= new Set()).add(`#${e.box.material.color.getHex().toString(16).padStart(6, '0')}`);
+    }
+    const swatch = (role) => getComputedStyle(document.querySelector(`.swatch.${role}`)).backgroundColor;
+    return { config: window.fsgViewer.state.config.role_colours,
+      boxes: Object.fromEntries(Object.entries(byRole).map(([r, s]) => [r, [...s]])),
+      legend: { object: swatch('object'), carrier: swatch('carrier'), unit: swatch('unit') } };
+  });
+  const cssRgb = (hex) => `rgb(${parseInt(hex.slice(1, 3), 16)}, ${parseInt(hex.slice(3, 5), 16)}, ${parseInt(hex.slice(5, 7), 16)})`;
+  check(['object', 'carrier', 'unit'].every((r) => dotColour[r] && colours.config[r] === dotColour[r]),
+    `/api/config's role colours are the DOT export's (${JSON.stringify(dotColour)})`);
+  check(Object.entries(colours.boxes).every(([r, s]) => s.length === 1 && s[0] === colours.config[r]) &&
+    Object.keys(colours.boxes).length === 3, `every box is drawn in its role's colour (${JSON.stringify(colours.boxes)})`);
+  check(['object', 'carrier', 'unit'].every((r) => colours.legend[r] === cssRgb(colours.config[r])),
+    `the legend's swatches are the same colours (${JSON.stringify(colours.legend)})`);
+
+  // ---- 11b. text labels without a query: the objects and carriers that are drawn ----
+  const plainLabels = await page.evaluate(() => {
+    const v = window.fsgViewer.view;
+    const all = [...v.labels.elements.values()].map((el) => Number(el.dataset.nodeId));
+    const expected = [...v.nodes.values()].filter((e) => e.node.role !== 'unit' && e.node.status === 'active' &&
+      !e.node.tentative).map((e) => e.node.id);
+    const texts = v.labels.shown().every((l) => l.text === `${v.nodes.get(l.id).node.label} #${l.id}`);
+    return { all, expected, texts, shown: v.labels.shown().length };
+  });
+  check(sameList(plainLabels.all, plainLabels.expected) && plainLabels.shown > 0 && plainLabels.texts,
+    `without a query, the ${plainLabels.expected.length} objects and carriers carry "label #id" labels ` +
+    `(${plainLabels.shown} on screen)`);
+
   // ---- 2. a query typed into the box highlights the CLI's answers ----
   const cli = JSON.parse(fsg('query', db, QUERY, '--json'));
   const cliIds = cli.rows.map((r) => r.id);
@@ -163,6 +203,20 @@ try {
     return e ? e.relation : null;
   }, cli.rows[0]);
   check(firstEdge && shown.relations[0] === firstEdge, `each row shows its relation text ("${shown.relations[0]}")`);
+  const queryLabels = await page.evaluate(() => {
+    const v = window.fsgViewer.view;
+    return [...v.labels.elements.values()].map((el) => ({ id: Number(el.dataset.nodeId), kind: el.dataset.kind }));
+  });
+  const chainIds = new Set(cli.rows.flatMap((r) => r.path.map((p) => p.id)));
+  check(sameList(queryLabels.map((l) => l.id), [...chainIds]) &&
+    queryLabels.every((l) => l.kind === (cliIds.includes(l.id) ? 'answer' : 'chain')),
+    `with the query, the labels are its ${cliIds.length} answers and the rest of their chains (${chainIds.size} in all)`);
+  await page.click('#show-labels');
+  const labelsOff = await page.evaluate(() => window.fsgViewer.view.labels.shown().length === 0 &&
+    document.getElementById('labels').classList.contains('hidden'));
+  await page.click('#show-labels');
+  const labelsOn = await page.evaluate(() => window.fsgViewer.view.labels.shown().length > 0);
+  check(labelsOff && labelsOn, 'the "labels" toggle hides and shows them');
 
   // ---- 3. click an answer: its detail, bars = stored candidates, cameras ----
   const target = cliIds[0];
@@ -191,6 +245,52 @@ try {
   check(panel.lines === historyParents.size && panel.lines > 0, `the history chart has one line per candidate (${panel.lines})`);
   check(panel.cameras === Math.min(40, detail.observations.length) && panel.cameras > 0,
     `the observing cameras are drawn as frusta (${panel.cameras})`);
+
+  // ---- 11c. the selected answer is drawn apart from the other answers ----
+  const apart = await page.evaluate((id) => {
+    const v = window.fsgViewer.view;
+    const answers = window.fsgViewer.state.highlighted;
+    return { selected: v.nodes.get(id).box.material.color.getHex(),
+      others: answers.filter((a) => a !== id).map((a) => v.nodes.get(a).box.material.color.getHex()),
+      rows: [...document.querySelectorAll('#rows li.selected')].map((li) => Number(li.dataset.nodeId)),
+      label: v.labels.elements.get(id)?.dataset.kind };
+  }, target);
+  check(apart.selected === 0xffffff && apart.others.length === cliIds.length - 1 && apart.others.every((c) => c === 0xffd400),
+    `the selected answer #${target} is white, the other ${apart.others.length} answers stay yellow`);
+  check(JSON.stringify(apart.rows) === JSON.stringify([target]) && apart.label === 'selected',
+    'its row (only) is marked selected, and so is its label');
+
+  // ---- 11d. the candidate chart says what it is over, and the carrier decision beside it ----
+  const chart = await page.evaluate(() => ({
+    heading: document.getElementById('candidates-heading').textContent,
+    caption: document.getElementById('candidates-caption').textContent.replace(/\s+/g, ' '),
+    decision: document.getElementById('carrier-decision').textContent,
+    outlined: [...document.querySelectorAll('#candidates-chart rect.chosen')].map((r) => r.dataset.parent),
+    tooltips: [...document.querySelectorAll('#candidates-chart rect.bar title')].map((t) => t.textContent),
+  }));
+  const winner = detail.candidates.reduce((a, b) => (b.decision > a.decision ? b : a));
+  const partParent = detail.parents.find((e) => e.kind === 'part');
+  const name = (c) => (c.node ? `${c.node.label} #${c.parent}` : 'no parent');
+  check(chart.heading.includes('objects') && chart.caption.includes('over the objects that could own this node') &&
+    chart.caption.includes('Λ = L + log z'), `the chart says what it is over ("${chart.heading}")`);
+  check(JSON.stringify(chart.outlined) === JSON.stringify([String(winner.parent)]) &&
+    chart.tooltips.length === detail.candidates.length && chart.tooltips.every((t) => /^z = [\d.]+, L = -?[\d.]+, Λ = -?[\d.]+, seen together in \d+ frames$/.test(t)),
+    `the highest-Λ candidate (${name(winner)}) is outlined; every bar explains z, L and Λ`);
+  check(partParent && partParent.node.role === 'carrier' &&
+    chart.decision === `Parent: ${partParent.node.label} #${partParent.parent} (carrier), by the carrier decision ` +
+      `(stage 4: the carrier that best fits the unit, by the map's prior and 3D proximity); stage 3 chose ` +
+      `${name(winner)} (highest Λ = ${winner.decision.toFixed(2)}) at the object level.`,
+    `beside it, the carrier decision: "${chart.decision}"`);
+  const carrierId = partParent.parent;
+  await page.evaluate((id) => window.fsgViewer.select(id), carrierId);
+  const carrierDetail = JSON.parse(await page.evaluate(async (id) => JSON.stringify(await (await fetch(`/api/nodes/${id}`)).json()), carrierId));
+  const carrierText = await page.$eval('#carrier-decision', (e) => e.textContent);
+  const carrierWinner = carrierDetail.candidates.length ? carrierDetail.candidates.reduce((a, b) => (b.decision > a.decision ? b : a)) : null;
+  const carrierParent = carrierDetail.parents.find((e) => e.kind === 'part');
+  check(carrierWinner && carrierParent && carrierParent.parent === carrierWinner.parent &&
+    carrierText === `Parent: ${carrierParent.node.label} #${carrierParent.parent} (${carrierParent.node.role}), the candidate with the highest Λ.`,
+    `a carrier's parent is its highest-Λ candidate: "${carrierText}"`);
+  await page.evaluate((id) => window.fsgViewer.select(id), target);
 
   // A row of the side list selects its node too.
   await page.evaluate(() => window.fsgViewer.select(null));
@@ -291,6 +391,44 @@ try {
   const plan = await page.$eval('#rows-text', (e) => e.textContent);
   const cliPlan = JSON.parse(fsg('query', db, `explain ${QUERY}`, '--json')).text;
   check(plan.length > 0 && plan === cliPlan, 'explain shows the CLI\'s plan text');
+  // ---- 11e. the new query dropped the old selection and its frusta ----
+  const afterNew = await page.evaluate(() => ({ selected: window.fsgViewer.state.selected,
+    frusta: window.fsgViewer.view.frusta.count(), detail: document.getElementById('detail').classList.contains('hidden'),
+    white: [...window.fsgViewer.view.nodes.values()].filter((e) => e.box.material.color.getHex() === 0xffffff).length }));
+  check(selectedAfterDrag === target && afterNew.selected === null && afterNew.frusta === 0 && afterNew.detail &&
+    afterNew.white === 0, 'running a new query clears the previous selection and its frusta');
+
+  // ---- 11f. "include tentative" beside Run: the CLI's --tentative, and the empty note names it ----
+  const tentativeNodes = JSON.parse(await page.evaluate(() => JSON.stringify(
+    [...window.fsgViewer.view.nodes.values()].filter((e) => e.node.tentative === true).map((e) => e.node))));
+  check(tentativeNodes.length > 0, `the ingest left ${tentativeNodes.length} tentative nodes`);
+  const TENTATIVE = `="${tentativeNodes[0].label}"`;
+  const withCli = JSON.parse(fsg('query', db, TENTATIVE, '--json', '--tentative')).rows.map((r) => r.id);
+  const withoutCli = JSON.parse(fsg('query', db, TENTATIVE, '--json')).rows.map((r) => r.id);
+  const runTyped = async (text) => {
+    const n = await page.evaluate(() => window.fsgViewer.state.queryRuns);
+    await page.click('#query-input', { clickCount: 3 });
+    await page.type('#query-input', text);
+    await page.keyboard.press('Enter');
+    await page.waitForFunction((k) => window.fsgViewer.state.queryRuns > k && window.fsgViewer.state.busy === 0, {}, n);
+  };
+  await runTyped(TENTATIVE);
+  const without = await page.evaluate(() => window.fsgViewer.state.highlighted);
+  const runsT = await page.evaluate(() => window.fsgViewer.state.queryRuns);
+  await page.click('#query-tentative');  // re-runs the query
+  await page.waitForFunction((k) => window.fsgViewer.state.queryRuns > k && window.fsgViewer.state.busy === 0, {}, runsT);
+  const withBox = await page.evaluate(() => window.fsgViewer.state.highlighted);
+  check(sameList(without, withoutCli) && sameList(withBox, withCli) && withBox.includes(tentativeNodes[0].id),
+    `ticking "include tentative" re-runs ${TENTATIVE} as --tentative does (${without.length} -> ${withBox.length} answers)`);
+  await page.click('#query-tentative');
+  await page.waitForFunction(() => window.fsgViewer.state.busy === 0);
+  const EMPTY = `${TENTATIVE}[9 from left]`;
+  const cliNote = JSON.parse(fsg('query', db, EMPTY, '--json')).note || '';
+  await runTyped(EMPTY);
+  const note = await page.$eval('#rows-note', (e) => e.textContent);
+  check(cliNote.includes('ask for them with --tentative') &&
+    note === cliNote.replace('--tentative', 'the "include tentative" box'),
+    `an empty answer's note names the box, not the CLI flag ("${note}")`);
 
   // ---- 9. a malformed query: the CLI's caret error, inline ----
   const cliError = fsgFailure('query', db, MALFORMED);

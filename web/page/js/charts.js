@@ -9,7 +9,7 @@ function el(tag, attrs = {}, text = null) {
   return e;
 }
 
-// bars: [{key, label, value (0..1), colour, chosen}]
+// bars: [{key, label, value (0..1), colour, chosen, title (tooltip)}]
 export function barChart(container, bars, { width = 340, barHeight = 16, labelWidth = 150 } = {}) {
   container.replaceChildren();
   if (bars.length === 0) {
@@ -21,10 +21,12 @@ export function barChart(container, bars, { width = 340, barHeight = 16, labelWi
   bars.forEach((b, i) => {
     const y = 2 + i * (barHeight + 4);
     svg.append(el('text', { x: 0, y: y + barHeight - 4 }, b.label));
-    svg.append(el('rect', {
+    const rect = el('rect', {
       x: labelWidth, y, height: barHeight, width: Math.max(1, b.value * plot), fill: b.colour,
       class: b.chosen ? 'bar chosen' : 'bar', 'data-parent': b.key, 'data-probability': b.value,
-    }));
+    });
+    if (b.title) rect.append(el('title', {}, b.title));
+    svg.append(rect);
     svg.append(el('text', { x: labelWidth + Math.max(1, b.value * plot) + 4, y: y + barHeight - 4 }, b.value.toFixed(3)));
   });
   container.append(svg);

@@ -2,6 +2,7 @@
 // (polling /api/version), runs queries and shows node details.
 // window.fsgViewer exposes the state for the browser test (tests/web/browser).
 import { api, ApiError } from './api.js';
+import { applyRoleColours } from './colors.js';
 import { clearDetail, renderDetail } from './detail_panel.js';
 import { clearQueryError, highlightOf, renderRows, showQueryError } from './query_panel.js';
 import { edgeKey, SceneView } from './scene_view.js';
@@ -107,10 +108,12 @@ async function poll() {
 }
 
 // fromUser: the user ran it (rather than a refresh re-running it after a commit).
+// A new query drops the old selection and its frusta: they belonged to the last answer.
 async function runQuery(text, fromUser = false) {
   state.query = text;
+  if (fromUser && state.selected !== null) await select(null);
   try {
-    const result = await api.query(text, state.sceneId, MAX_ROWS);
+    const result = await api.query(text, state.sceneId, MAX_ROWS, $('query-tentative').checked);
     clearQueryError();
     const scene = state.scenes.find((s) => s.name === result.scene);
     if (scene && scene.id !== state.sceneId) {  // `in scene "..."` named another scene
@@ -155,6 +158,8 @@ async function select(id) {
     state.selected = null;
     clearDetail();
     view.showCameras([]);
+    view.setSelected(null);
+    markSelectedRow();
     return;
   }
   try {
@@ -162,10 +167,15 @@ async function select(id) {
     state.selected = id;
     renderDetail(detail);
     view.showCameras(sample(detail.observations, MAX_CAMERAS));
+    view.setSelected(id);
   } catch (e) {
     if (!(e instanceof ApiError) || e.status !== 404) throw e;
     await select(null);  // the node is gone (a newer commit replaced it)
   }
+  markSelectedRow();
+}
+
+function markSelectedRow() {
   for (const li of $('rows').children) li.classList.toggle('selected', Number(li.dataset.nodeId) === state.selected);
 }
 
@@ -177,6 +187,10 @@ function wire() {
     else clearQuery();
   });
   $('query-clear').addEventListener('click', clearQuery);
+  // "include tentative": the current query again, with or without tentative nodes.
+  $('query-tentative').addEventListener('change', () => {
+    if (state.query) act(() => runQuery(state.query, true));
+  });
   // Another scene: the old answers and the selected node belong to the old one.
   $('scene-select').addEventListener('change', (ev) => {
     state.sceneId = Number(ev.target.value);
@@ -186,7 +200,7 @@ function wire() {
       await refresh();
     });
   });
-  for (const [box, layer] of [['show-points', 'points'], ['show-boxes', 'boxes'], ['show-edges', 'edges'], ['show-cameras', 'cameras']])
+  for (const [box, layer] of [['show-points', 'points'], ['show-boxes', 'boxes'], ['show-edges', 'edges'], ['show-cameras', 'cameras'], ['show-labels', 'labels']])
     $(box).addEventListener('change', (ev) => view.setLayerVisible(layer, ev.target.checked));
   $('show-unconfirmed').addEventListener('change', (ev) => view.setOptions({ showUnconfirmed: ev.target.checked }));
   $('true-colour').addEventListener('change', (ev) => view.setOptions({ trueColour: ev.target.checked }));
@@ -205,6 +219,7 @@ function wire() {
 
 async function start() {
   state.config = await api.config();
+  applyRoleColours(state.config.role_colours);  // the exports' colours, before anything is drawn
   try {
     view = new SceneView($('canvas'));
   } catch (e) {

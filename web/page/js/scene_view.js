@@ -3,8 +3,9 @@
 // orbit/pan/zoom around the scene with the scene's up vector up.
 import * as THREE from '../vendor/three/build/three.module.js';
 import { OrbitControls } from '../vendor/three/examples/jsm/controls/OrbitControls.js';
-import { ANSWER_COLOUR, BACKGROUND, CHAIN_COLOUR, DIM_COLOUR, roleColour } from './colors.js';
+import { ANSWER_COLOUR, BACKGROUND, CHAIN_COLOUR, DIM_COLOUR, SELECTED_COLOUR, roleColour } from './colors.js';
 import { FrustaLayer } from './frusta.js';
+import { LabelLayer } from './labels.js';
 import { isUnconfirmed } from './node_status.js';
 
 const Y = new THREE.Vector3(0, 1, 0);
@@ -38,6 +39,8 @@ export class SceneView {
     }
     this.groups.pick.visible = false;  // raycast targets only
     this.frusta = new FrustaLayer(this.scene);
+    this.labels = new LabelLayer(canvas.parentElement);
+    this.selected = null;    // the selected node's id: drawn apart from the other answers
     this.up = new THREE.Vector3(0, 0, 1);
     this.nodes = new Map();  // id -> {node, box, pick, points}
     this.edges = [];         // [{edge, object}]
@@ -70,6 +73,7 @@ export class SceneView {
 
   render() {
     this.renderer.render(this.scene, this.camera);
+    this.labels.place(this.camera, this.canvas);
   }
 
   // graph: /api/scenes/{id}/graph. Keeps the camera unless the scene changed.
@@ -178,6 +182,11 @@ export class SceneView {
     this.applyStyles();
   }
 
+  setSelected(id) {
+    this.selected = id;
+    this.applyStyles();
+  }
+
   setOptions(options) {
     Object.assign(this.options, options);
     this.applyStyles();
@@ -185,6 +194,7 @@ export class SceneView {
 
   setLayerVisible(name, visible) {
     if (name === 'cameras') this.frusta.group.visible = visible;
+    else if (name === 'labels') this.labels.setVisible(visible);
     else this.groups[name].visible = visible;
     this.render();
   }
@@ -201,9 +211,11 @@ export class SceneView {
     for (const [id, e] of this.nodes) {
       const unconfirmed = isUnconfirmed(e.node);
       const shown = this.isShown(id);
-      const colour = h.answers.has(id) ? ANSWER_COLOUR : h.chain.has(id) ? CHAIN_COLOUR : roleColour(e.node.role);
+      const selected = id === this.selected;
+      const colour = selected ? SELECTED_COLOUR : h.answers.has(id) ? ANSWER_COLOUR
+        : h.chain.has(id) ? CHAIN_COLOUR : roleColour(e.node.role);
       const faded = unconfirmed ? UNCONFIRMED_OPACITY : 1;
-      const dimmed = active && !h.answers.has(id) && !h.chain.has(id);
+      const dimmed = active && !selected && !h.answers.has(id) && !h.chain.has(id);
       e.box.visible = shown;
       e.pick.userData.shown = shown;
       // Outside a query's answers and chains, boxes go grey and points keep
@@ -216,7 +228,7 @@ export class SceneView {
         const rgb = this.options.trueColour && e.points.geometry.getAttribute('color');
         m.vertexColors = rgb && !h.answers.has(id) ? THREE.VertexColors : THREE.NoColors;
         m.color.setHex(m.vertexColors === THREE.VertexColors ? 0xffffff : colour);
-        m.size = h.answers.has(id) ? 4 : 2;
+        m.size = selected ? 5 : h.answers.has(id) ? 4 : 2;
         m.opacity = faded * (dimmed ? 0.35 : 1);
         m.needsUpdate = true;
       }
@@ -228,7 +240,26 @@ export class SceneView {
       object.material.color.setHex(onChain ? CHAIN_COLOUR : base);
       object.material.opacity = onChain ? 1 : object.userData.baseOpacity * (active ? 0.35 : 1);
     }
+    this.labels.set(this.labelled());
     this.render();
+  }
+
+  // The nodes that get a text label: with a query, its answers and their chains;
+  // without one, the objects and carriers (units would bury them); the selected
+  // node always. Only nodes that are drawn.
+  labelled() {
+    const h = this.highlight;
+    const out = [];
+    for (const [id, e] of this.nodes) {
+      if (!this.isShown(id)) continue;
+      let kind = null;
+      if (id === this.selected) kind = 'selected';
+      else if (h.answers.has(id)) kind = 'answer';
+      else if (h.chain.has(id)) kind = 'chain';
+      else if (h.answers.size === 0 && e.node.role !== 'unit' && !isUnconfirmed(e.node)) kind = 'plain';
+      if (kind) out.push({ node: e.node, kind });
+    }
+    return out;
   }
 
   // Frames the scene from where its cameras were (or its reference view), up kept up.

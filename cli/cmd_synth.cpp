@@ -6,6 +6,8 @@
 #include "ingest/sim/project.h"
 #include "ingest/sim/synth.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -82,15 +84,47 @@ int run_project(const Args& a) {
   return kExitOk;
 }
 
+Eigen::Vector3d point_option(const Args& a, const char* name) {
+  const auto text = a.value(name);
+  if (!text) throw UsageError(std::string("fsg synth view: --") + name + " X,Y,Z is required");
+  Eigen::Vector3d p;
+  const char* c = text->c_str();
+  for (int k = 0; k < 3; ++k) {
+    char* end = nullptr;
+    p[k] = std::strtod(c, &end);
+    const char want = k < 2 ? ',' : '\0';
+    if (end == c || *end != want || !std::isfinite(p[k]))
+      throw UsageError(std::string("fsg synth view: --") + name + " wants X,Y,Z in metres, got '" + *text + "'");
+    c = end + (k < 2 ? 1 : 0);
+  }
+  return p;
+}
+
+// `fsg synth view SEQ --from X,Y,Z --at X,Y,Z [--frames N] [--sweep DEG]`:
+// frames from that pose appended to a synthetic sequence (docs/planning.md).
+int run_view(const Args& a) {
+  if (a.positionals().size() != 2) throw UsageError("fsg synth view: expects SEQ (a folder fsg synth wrote)");
+  const sim::CameraView view{point_option(a, "from"), point_option(a, "at")};
+  const int frames = static_cast<int>(bounded(a, "frames", 1, 1, 1000));
+  const double degrees = a.double_or("sweep", 20.0);
+  if (!(degrees >= 0 && degrees <= 180)) throw UsageError("fsg synth view: --sweep must be between 0 and 180 degrees");
+  const auto r = sim::render_views(a.positional(1), sim::sweep(view, frames, degrees),
+                                   static_cast<int>(bounded(a, "threads", 1, 1, 64)));
+  std::cout << "rendered " << r.frames << " frame(s) into " << a.positional(1) << ": " << r.detections << " detections\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 Command synth_command() {
   CommandSpec spec{"synth",
                    "OUT [--scene KIND | --from-graph FILE] [--seed N] [--frames F] [--width W --height H] [--profile P] [--noise clean] [--set K=V,...]\n"
-                   "       fsg synth project SEQ --annotations BOXES.json --out OUT [--overlay PNG --overlay-frame ID]",
+                   "       fsg synth project SEQ --annotations BOXES.json --out OUT [--overlay PNG --overlay-frame ID]\n"
+                   "       fsg synth view SEQ --from X,Y,Z --at X,Y,Z [--frames N] [--sweep DEG]",
                    "Render a procedural indoor scene (kitchen, bedroom, tabletop) into an fsg-sequence\n"
                    "folder with simulated detections and the ground-truth graph gt.json; or, with\n"
-                   "`project`, make detections for a real 7-Scenes sequence from 3D box annotations.\n"
+                   "`project`, make detections for a real 7-Scenes sequence from 3D box annotations;\n"
+                   "or, with `view`, append frames from a camera pose to a synthetic sequence.\n"
                    "Noise model knobs: docs/simulator.md.",
                    {{"scene", "KIND", "kitchen (default), bedroom or tabletop"},
                     {"from-graph", "FILE", "render a real layout: a SceneFun3D scene or fsg-graph file (docs/simulator.md)"},
@@ -106,11 +140,15 @@ Command synth_command() {
                     {"out", "DIR", "project: output fsg-sequence folder; required with project"},
                     {"every", "K", "project: use every K-th frame; default 1"},
                     {"overlay", "PNG", "write a detection overlay (masks, boxes) of one frame"},
-                    {"overlay-frame", "ID", "the frame id of the overlay (e.g. 000003)"}},
+                    {"overlay-frame", "ID", "the frame id of the overlay (e.g. 000003)"},
+                    {"from", "X,Y,Z", "view: camera position (scene frame, metres); required with view"},
+                    {"at", "X,Y,Z", "view: the point looked at; required with view"},
+                    {"sweep", "DEG", "view: with --frames N > 1, an arc of DEG degrees around --at; default 20"}},
                    1,
                    2};
   return {spec, [](const Args& a) {
             if (a.positional(0) == "project") return run_project(a);
+            if (a.positional(0) == "view") return run_view(a);
             if (a.positionals().size() != 1) throw UsageError("fsg synth: expects one output folder");
             sim::SynthOptions o;
             o.kind = a.value_or("scene", "kitchen");

@@ -8,5 +8,6 @@ fsg_test(test_sim
   sim/test_synth_cli.cpp
   sim/test_project.cpp
   sim/test_evaluation.cpp
-  sim/test_calibration.cpp)
+  sim/test_calibration.cpp
+  sim/test_synth_view.cpp)
 target_link_libraries(test_sim PRIVATE fsg_sim fsg_ingest fsg_eval fsg_labels)

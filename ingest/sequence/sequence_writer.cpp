@@ -55,6 +55,13 @@ void SequenceWriter::write_frame(const Frame& f) {
   frames_.push_back({f.frame_id, rgb, f.timestamp, f.camera_to_world});
 }
 
+void SequenceWriter::keep_frame(const std::string& id, const std::string& rgb, double timestamp,
+                                const Eigen::Matrix4d& camera_to_world) {
+  for (const Written& w : frames_)
+    if (w.id == id) throw std::runtime_error("frame id \"" + id + "\" listed twice");
+  frames_.push_back({id, rgb, timestamp, camera_to_world});
+}
+
 void SequenceWriter::finish() {
   using nlohmann::json;
   const CameraIntrinsics& k = info_.intrinsics;

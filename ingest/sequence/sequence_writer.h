@@ -22,6 +22,11 @@ class SequenceWriter {
   // std::runtime_error.
   void write_frame(const Frame& frame);
 
+  // Lists a frame already in the folder (files written earlier) in the
+  // manifest, before the frames written next: how a sequence is extended
+  // (`fsg synth view`). The id must not repeat.
+  void keep_frame(const std::string& id, const std::string& rgb, double timestamp, const Eigen::Matrix4d& camera_to_world);
+
   // Colour as JPEG at this IJG quality (1-100) instead of PNG: for colour
   // that came from JPEG files (`fsg synth project` of a 7-Scenes sequence),
   // where PNG stores the JPEG's artefacts losslessly at several times the size.

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace fsg::sim {
 
@@ -42,5 +43,23 @@ std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> camera_keyframes(const 
 
 // Writes OUT (created; existing files are overwritten). Throws on bad options.
 SynthReport synthesize(const std::string& out, const SynthOptions& options);
+
+// A camera placed at `position` looking at `look_at` (world = scene frame, z up).
+struct CameraView {
+  Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d look_at{Eigen::Vector3d::Zero()};
+};
+
+// Renders `views` as new frames after the last of SEQ, a folder `synthesize`
+// wrote: the same scene (sim.json's kind or layout, and seed), front-end
+// settings, depth noise and camera; frame ids, timestamps and per-frame seeds
+// continue the sequence's, so the extended folder is what synthesize would
+// have written with those poses at its end. Rewrites SEQ/manifest.json.
+// Closes the loop of `fsg look` (docs/planning.md). Throws std::runtime_error.
+SynthReport render_views(const std::string& seq, const std::vector<CameraView>& views, int threads = 1);
+
+// `frames` views on an arc of `degrees` around the vertical through look_at,
+// centred on `view` (1 frame: the view itself): a short sweep.
+std::vector<CameraView> sweep(const CameraView& view, int frames, double degrees);
 
 }  // namespace fsg::sim

@@ -7,6 +7,7 @@ add_library(fsg_cli STATIC
   output_file.cpp
   stdout_check.cpp
   graphviz.cpp
+  export_view.cpp
   progress.cpp
   repl_input.cpp
   repl_session.cpp

@@ -1,6 +1,7 @@
 // Read-only inspection: `fsg scenes`, `fsg stats`, `fsg show`.
 #include "cli/command.h"
 #include "cli/common.h"
+#include "engine/candidate_text.h"
 #include "storage/node_counts.h"
 
 #include <iomanip>
@@ -153,10 +154,12 @@ Command show_command() {
               json jp = json::array(), jc = json::array(), jk = json::array();
               for (const Edge& e : parents) jp.push_back(edge_json(e, e.parent_id));
               for (const Edge& e : children) jc.push_back(edge_json(e, e.child_id));
+              // Over objects (stage 3); `chosen`: the highest decision (engine/candidate_text.h).
+              const Candidate* chosen = chosen_candidate(cands);
               for (const Candidate& c : cands)
                 jk.push_back({{"parent", c.parent_id == kNoNode ? json(nullptr) : json(c.parent_id)},
                               {"probability", c.probability}, {"log_odds", c.log_odds},
-                              {"observations", c.observations}, {"decision", c.decision}});
+                              {"observations", c.observations}, {"decision", c.decision}, {"chosen", &c == chosen}});
               print_json({{"id", n.id}, {"external_id", n.external_id}, {"scene", sc.name}, {"label", n.label},
                           {"role", to_string(n.role)}, {"score", n.score}, {"centroid", vec_json(n.centroid)},
                           {"box_min", vec_json(n.box.min)}, {"box_max", vec_json(n.box.max)},
@@ -195,11 +198,9 @@ Command show_command() {
             for (const Edge& e : children)
               std::cout << "  " << node_ref(store, e.child_id) << "  " << to_string(e.kind) << ", p=" << e.posterior
                         << ", " << to_string(e.status) << (e.relation.empty() ? "" : ", \"" + e.relation + "\"") << "\n";
-            std::cout << "candidate parents:\n";
-            if (cands.empty()) std::cout << "  (none stored)\n";
-            for (const Candidate& c : cands)
-              std::cout << "  " << node_ref(store, c.parent_id) << "  z=" << c.probability << " L=" << c.log_odds
-                        << " seen " << c.observations << "x, decision " << c.decision << "\n";
+            const CandidateTextLookup lookup{[&](NodeId id) { return store.find_node(id); },
+                                             [&](NodeId id) { return store.parent_edges(id); }};
+            std::cout << candidate_section(cands, parents, lookup, "");
             std::cout << "observations: " << obs.size() << "\n";
             return kExitOk;
           }};

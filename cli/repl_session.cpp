@@ -81,12 +81,20 @@ std::ostream& ReplSession::out() {
   return std::cout;
 }
 
-void ReplSession::error(const std::string& raw, const std::string& source, int line_no) {
+void ReplSession::error(const std::string& raw, const std::string& source, const ReplItem& item) {
   ++errors_;
   const std::string message = io::printable(raw);  // it quotes the statement
-  if (interactive_ && source.empty()) std::cerr << "error: " << message << "\n";
-  else if (source.empty()) std::cerr << "error near line " << line_no << ": " << message << "\n";
-  else std::cerr << "error near line " << line_no << " of " << source << ": " << message << "\n";
+  if (interactive_ && source.empty()) {
+    std::cerr << "error: " << message << "\n";
+    return;
+  }
+  const std::string of = source.empty() ? "" : " of " + io::printable(source);
+  // A query error's position within the statement, made one position in the
+  // input ("line 1, column 23" of a statement on line 4 is line 4 of the file).
+  if (const auto at = position_in_input(item, message))
+    std::cerr << "error at line " << at->line << ", column " << at->column << of << ": " << at->message << "\n";
+  else
+    std::cerr << "error near line " << item.line << of << ": " << message << "\n";
 }
 
 void ReplSession::confirm(const std::string& message) {
@@ -164,7 +172,7 @@ ReplSession::Next ReplSession::handle(const ReplItem& item, const std::string& s
     }
   } catch (const std::exception& e) {
     once_.reset();
-    error(e.what(), source, item.line);
+    error(e.what(), source, item);
   }
   if (next == Next::Continue && errors_ > before && bail_ && !(interactive_ && source.empty())) return Next::Stop;
   return next;

@@ -39,7 +39,7 @@ class ReplSession {
  private:
   Next meta(const std::string& line);
   void run(const std::string& statement);
-  void error(const std::string& message, const std::string& source, int line_no);
+  void error(const std::string& message, const std::string& source, const ReplItem& item);
   void confirm(const std::string& message);
   std::ostream& out();
   std::string scene_for_introspection(const std::string& arg);

@@ -8,6 +8,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 
 add_library(fsg_engine STATIC
   graph.cpp
+  candidate_text.cpp
   pose_check.cpp
   config.cpp
   interactability.cpp

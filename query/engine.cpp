@@ -4,6 +4,7 @@
 #include "query/binder.h"
 #include "query/errors.h"
 #include "query/parse.h"
+#include "engine/candidate_text.h"
 #include "storage/scene_frame.h"
 
 #include <algorithm>
@@ -185,13 +186,10 @@ Result Engine::show(const ast::Statement& st, SceneContext& ctx) {
   for (std::uint32_t e : s.parent_edges[*idx]) o << "    <- " << edge_line(s.edges[e], s.edges[e].parent_id) << "\n";
   o << "  children:" << (s.child_edges[*idx].empty() ? " (none)" : "") << "\n";
   for (std::uint32_t e : s.child_edges[*idx]) o << "    -> " << edge_line(s.edges[e], s.edges[e].child_id) << "\n";
-  const std::vector<Candidate> cands = store_.candidates(n.id);
-  o << "  candidate parents:" << (cands.empty() ? " (none)" : "") << "\n";
-  for (const Candidate& c : cands) {
-    const Node* p = s.find(c.parent_id);
-    o << "    " << (c.parent_id == kNoNode ? std::string("(no parent)") : p ? node_text(*p) : "#" + std::to_string(c.parent_id))
-      << "  z=" << fmt(c.probability) << " L=" << fmt(c.log_odds) << " seen " << c.observations << "\n";
-  }
+  // The same words as `fsg show` (engine/candidate_text.h).
+  const CandidateTextLookup lookup{[&](NodeId id) { return s.find(id) ? std::optional<Node>(*s.find(id)) : std::nullopt; },
+                                   [&](NodeId id) { return store_.parent_edges(id); }};
+  o << candidate_section(store_.candidates(n.id), store_.parent_edges(n.id), lookup, "  ");
   const std::vector<Observation> obs = store_.observations(n.id);
   o << "  observations: " << obs.size() << "\n";
   for (std::size_t i = 0; i < obs.size() && i < 10; ++i)

@@ -6,7 +6,8 @@ fsg_test(test_shell
   shell/test_repl_script.cpp
   shell/test_cli_conventions.cpp
   shell/test_progress.cpp
-  shell/test_export_pictures.cpp)
+  shell/test_export_pictures.cpp
+  shell/test_show_export.cpp)
 target_link_libraries(test_shell PRIVATE fsg_query_core)
 
 # forkpty: the REPL on a pseudo-terminal (Ctrl-C, history across restarts).

@@ -51,7 +51,7 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
                          const std::function<void(const IngestProgress&)>& progress,
                          const std::function<void(const std::string&)>& warn) {
   const auto t0 = Clock::now();
-  if (o.stride == 0) throw std::runtime_error("ingest: --stride must be at least 1");
+  if (o.stride == 0) throw std::runtime_error("the stride must be at least 1");
   ReadOptions ro;
   ro.skip_bad_frames = o.skip_bad_frames;
   ro.detections_folder = o.detections_folder;

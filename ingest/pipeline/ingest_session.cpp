@@ -25,26 +25,26 @@ IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptio
       options_(std::move(options)),
       mapper_(options_.config, options_.map, info.intrinsics, options_.similarity),
       world_to_scene_(gravity_alignment(info.up)) {
-  if (options_.scene_name.empty()) throw std::runtime_error("ingest: the scene needs a name");
+  if (options_.scene_name.empty()) throw std::runtime_error("the scene needs a name");
   if (options_.batch_frames == 0) options_.batch_frames = 1;
   config_json_ = ingest_config_json(options_.config, options_.map);
   const std::string& config_json = config_json_;
   const auto existing = store_.find_scene(options_.scene_name);
   if (options_.resume) {
-    if (!existing) throw std::runtime_error("ingest --resume: scene '" + options_.scene_name + "' does not exist");
+    if (!existing) throw std::runtime_error("cannot resume scene '" + options_.scene_name + "': it does not exist");
     const auto state = store_.ingest_state(existing->id);
-    if (!state) throw std::runtime_error("ingest --resume: scene '" + options_.scene_name + "' has no interrupted ingest");
+    if (!state) throw std::runtime_error("cannot resume scene '" + options_.scene_name + "': it has no interrupted ingest");
     if (state->sequence_path != options_.sequence_path)
-      throw std::runtime_error("ingest --resume: scene '" + options_.scene_name + "' was ingested from '" +
+      throw std::runtime_error("cannot resume scene '" + options_.scene_name + "': it was ingested from '" +
                                state->sequence_path + "', not '" + options_.sequence_path + "'");
     if (state->config_json != config_json)
-      throw std::runtime_error("ingest --resume: scene '" + options_.scene_name +
-                               "' was started with another configuration (see `fsg show` for the one stored)");
+      throw std::runtime_error("cannot resume scene '" + options_.scene_name +
+                               "': it was started with another configuration (see `fsg show` for the one stored)");
     if (state->engine_state.empty())
-      throw std::runtime_error("ingest --resume: the ingest of scene '" + options_.scene_name + "' already finished");
+      throw std::runtime_error("cannot resume scene '" + options_.scene_name + "': its ingest already finished");
     if ((existing->world_to_scene.coeffs() - world_to_scene_.coeffs()).norm() > 1e-12)
-      throw std::runtime_error("ingest --resume: scene '" + options_.scene_name +
-                               "' is stored in another frame than this fsg would use for the sequence (it was "
+      throw std::runtime_error("cannot resume scene '" + options_.scene_name +
+                               "': it is stored in another frame than this fsg would use for the sequence (it was "
                                "started by an fsg without the gravity-aligned scene frame); ingest it again");
     scene_id_ = existing->id;
     has_reference_view_ = existing->reference_view.has_value();
@@ -72,7 +72,7 @@ IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptio
     return;
   }
   if (existing)
-    throw std::runtime_error("ingest: scene '" + options_.scene_name +
+    throw std::runtime_error("scene '" + options_.scene_name +
                              "' already exists (choose another --scene, or --resume an interrupted ingest)");
   // Nothing is written yet: the scene is created in the first batch's
   // transaction, so an ingest that fails before its first commit leaves the
@@ -120,9 +120,9 @@ FrameReport IngestSession::feed(Frame&& frame) {
 }
 
 FrameReport IngestSession::process(const Frame& frame) {
-  if (finished_) throw std::runtime_error("ingest: frame fed after finish()");
+  if (finished_) throw std::runtime_error("frame fed after finish()");
   if (frame.index <= last_fed_)
-    throw std::runtime_error("ingest: frame " + std::to_string(frame.index) + " comes after frame " +
+    throw std::runtime_error("frame " + std::to_string(frame.index) + " comes after frame " +
                              std::to_string(last_fed_) + " (frames must be fed in increasing order)");
   FrameReport r = mapper_.process(frame);
   last_fed_ = frame.index;

@@ -258,7 +258,7 @@ def test_frames_out_of_order(tmp_path):
     frame["index"] = 5
     s.feed(**frame)
     frame["index"], frame["frame_id"] = 3, "000003"
-    with pytest.raises(fsg.InputError, match=r"^ingest: frame 3 comes after frame 5"):
+    with pytest.raises(fsg.InputError, match=r"^frame 3 comes after frame 5"):
         s.feed(**frame)
 
 

@@ -102,10 +102,12 @@ TEST(Ingest, CliBuildsTheGroundTruthGraphAndEchoesItsConfig) {
   // The finished ingest cannot be resumed, and the scene name is taken.
   auto again = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") + " --quiet");
   EXPECT_EQ(again.exit_code, 1);
-  EXPECT_NE(again.err.find("scene 'kitchen' already exists"), std::string::npos) << again.err;
+  // One prefix: the library's message carries no "ingest: " of its own (issue 24).
+  EXPECT_EQ(again.err, "fsg ingest: scene 'kitchen' already exists (choose another --scene, or --resume an interrupted "
+                       "ingest)\n");
   again = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") + " --quiet --resume");
   EXPECT_EQ(again.exit_code, 1);
-  EXPECT_NE(again.err.find("the ingest of scene 'kitchen' already finished"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("cannot resume scene 'kitchen': its ingest already finished"), std::string::npos) << again.err;
 }
 
 TEST(Ingest, StrideAndAblationAreRecorded) {
@@ -402,7 +404,7 @@ TEST(Ingest, ResumeRefusesAnotherSequenceOrConfig) {
     run_ingest(store, o);
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "ingest --resume: scene 'other' does not exist");
+    EXPECT_STREQ(e.what(), "cannot resume scene 'other': it does not exist");
   }
 }
 

@@ -108,7 +108,7 @@ TEST(QueryCli, ReplRunsScriptsFromStdin) {
             "(1 row)\n"
             "{\n  \"count\": 2,\n  \"frame\": \"scene\",\n  \"kind\": \"count\",\n  \"note\": null,\n  \"rows\": [],\n  \"scene\": \"demo_kitchen\"\n}\n");
   EXPECT_EQ(r.err,
-            "error near line 8: line 1, column 6: unknown predicate 'nera' (did you mean 'near'?)\n"
+            "error at line 8, column 6: unknown predicate 'nera' (did you mean 'near'?)\n"
             "  knob nera lamp\n"
             "       ^^^^\n"
             "error near line 12: unknown command '.frobnicate' (try .help)\n");

@@ -114,7 +114,7 @@ TEST(CliConventions, SynopsesBracketWhatIsOptional) {
     }
   }
   const auto r = run_fsg("export --help");
-  EXPECT_EQ(r.out.rfind("usage: fsg export DB [--scene S] [--format json|dot|svg|png|ply] [-o OUT] [--geometry] [--frame scene|world]\n", 0),
+  EXPECT_EQ(r.out.rfind("usage: fsg export DB [--scene S] [--format json|dot|svg|png|ply] [-o OUT] [--geometry] [--frame scene|world] [--tentative] [--retired]\n", 0),
             0u)
       << r.out;
   const auto eval = run_fsg("eval x.fsg");

@@ -62,3 +62,32 @@ TEST(ReplInput, EndOfInputCompletesAnOpenStatementAndResetDropsIt) {
   ASSERT_EQ(next.size(), 1u);
   EXPECT_EQ(next[0].text, "count lid");
 }
+
+// A statement's error position becomes one position in the input: its own line
+// and column plus where the statement starts (after a ';', on an indented
+// continuation line).
+TEST(ReplInput, ErrorPositionsAreMadePositionsInTheInput) {
+  StatementReader reader;
+  std::vector<ReplItem> all;
+  for (const std::string& l : {std::string("count cap"), std::string("count lid;  knob nera lamp"), std::string("count knob <-"),
+                               std::string("    \"control pannel\" nera lamp")}) {
+    for (ReplItem& i : reader.feed(l)) all.push_back(std::move(i));
+  }
+  ASSERT_EQ(all.size(), 4u);
+  EXPECT_EQ(all[2].text, "knob nera lamp");
+  ASSERT_EQ(all[2].columns, std::vector<int>{13});
+  auto at = fsg::cli::position_in_input(all[2], "line 1, column 6: unknown predicate 'nera'\n  knob nera lamp\n       ^^^^");
+  ASSERT_TRUE(at);
+  EXPECT_EQ(at->line, 2);
+  EXPECT_EQ(at->column, 18);  // "count lid;  knob nera lamp": 'nera' is the 18th character
+  EXPECT_EQ(at->message, "unknown predicate 'nera'\n  knob nera lamp\n       ^^^^");
+  EXPECT_EQ(all[3].line, 3);
+  EXPECT_EQ(all[3].columns, (std::vector<int>{1, 5}));
+  at = fsg::cli::position_in_input(all[3], "line 2, column 18: unknown predicate 'nera'");
+  ASSERT_TRUE(at);
+  EXPECT_EQ(at->line, 4);
+  EXPECT_EQ(at->column, 22);  // the 4 spaces of indentation count
+  // No position, or one outside the statement: nothing to place.
+  EXPECT_FALSE(fsg::cli::position_in_input(all[3], "no scene 'x'"));
+  EXPECT_FALSE(fsg::cli::position_in_input(all[3], "line 3, column 1: x"));
+}

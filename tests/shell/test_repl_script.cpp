@@ -47,7 +47,7 @@ TEST(ReplScript, ErrorsGoToStderrWithTheirLineAndExitOne) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.out, "2\n1\n");  // the script goes on after an error
   EXPECT_EQ(r.err,
-            "error near line 2: line 1, column 6: unknown predicate 'nera' (did you mean 'near'?)\n"
+            "error at line 2, column 6: unknown predicate 'nera' (did you mean 'near'?)\n"
             "  knob nera lamp\n"
             "       ^^^^\n"
             "error near line 3: no scene 'nope' in the database (scenes: demo_kitchen)\n"
@@ -63,7 +63,7 @@ TEST(ReplScript, BailStopsAtTheFirstError) {
   const auto r = run_fsg("repl " + q(db), ".bail on\ncount cap\ncount cap {bogus > 1}\ncount lid\n");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.out, "2\n");
-  EXPECT_NE(r.err.find("error near line 3: "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("error at line 3, column 12: unknown attribute 'bogus'", 0), 0u) << r.err;
   EXPECT_EQ(r.err.find("line 4"), std::string::npos) << r.err;
 }
 
@@ -105,13 +105,29 @@ TEST(ReplScript, ReadAndOutputErrorsNameTheFile) {
                                               tmp.path("no/such/dir.txt") + "\n.once\n.read " + self + "\n");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.out, "2\n");
-  EXPECT_NE(r.err.find("error near line 3 of " + bad + ": line 1, column 12: unknown attribute 'bogus'"), std::string::npos)
+  EXPECT_NE(r.err.find("error at line 3, column 12 of " + bad + ": unknown attribute 'bogus'"), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("error near line 2: cannot read '" + tmp.path("none.fsgq") + "'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("error near line 3: cannot write '" + tmp.path("no/such/dir.txt") + "'"), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("error near line 4: .once FILE"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(".read nested more than 16 deep (does '" + self + "' read itself?)"), std::string::npos) << r.err;
+}
+
+// An error in a .read file gives one position in the file (issue 24): the
+// statement's line and column there, not its own "line 1, column 23".
+TEST(ReplScript, ReadErrorsGiveOnePositionInTheFile) {
+  TempDir tmp;
+  const std::string db = fsg::test::import_kitchen(tmp);
+  const std::string script = tmp.path("script.fsgql");
+  fsg::test::write_text(script, "-- knobs\ncount cap\n\ncount lid; count knob <-\n   \"control panel\" nera lamp\n");
+  const auto r = run_fsg("repl " + q(db), ".read " + script + "\n");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out, "2\n1\n");
+  EXPECT_EQ(r.err, "error at line 5, column 20 of " + script +
+                       ": unknown predicate 'nera' (did you mean 'near'?)\n"
+                       "  \"control panel\" nera lamp\n"
+                       "                  ^^^^\n");
 }
 
 TEST(ReplScript, SchemaAndLabelsDescribeTheScene) {

@@ -3,9 +3,11 @@
 // 7-Scenes sequence from 3D box annotations.
 #include "cli/command.h"
 #include "cli/output_file.h"
+#include "cli/progress.h"
 #include "ingest/sim/project.h"
 #include "ingest/sim/synth.h"
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -76,6 +78,14 @@ int run_project(const Args& a) {
       inputs.push_back(it->path().string());
     refuse_output_over_input(o.overlay_path, inputs);
   }
+  // Progress as `fsg ingest` shows it (a run over 1000 frames takes a while).
+  ProgressPrinter printer;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!a.has("quiet"))
+    o.progress = [&](std::size_t done, std::size_t total, std::size_t detections) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      printer.show(done, total, projection_status(done, total, detections, s > 0 ? static_cast<double>(done) / s : 0.0));
+    };
   const auto r = sim::project_annotations(a.positional(1), *ann, *out, o);
   std::cout << "projected " << r.boxes << " annotated boxes into " << r.frames << " frames: " << r.detections
             << " detections -> " << *out << "\n";
@@ -87,7 +97,7 @@ int run_project(const Args& a) {
 Command synth_command() {
   CommandSpec spec{"synth",
                    "OUT [--scene KIND | --from-graph FILE] [--seed N] [--frames F] [--width W --height H] [--profile P] [--noise clean] [--set K=V,...]\n"
-                   "       fsg synth project SEQ --annotations BOXES.json --out OUT [--overlay PNG --overlay-frame ID]",
+                   "       fsg synth project SEQ --annotations BOXES.json --out OUT [--overlay PNG --overlay-frame ID] [--quiet]",
                    "Render a procedural indoor scene (kitchen, bedroom, tabletop) into an fsg-sequence\n"
                    "folder with simulated detections and the ground-truth graph gt.json; or, with\n"
                    "`project`, make detections for a real 7-Scenes sequence from 3D box annotations.\n"
@@ -106,7 +116,8 @@ Command synth_command() {
                     {"out", "DIR", "project: output fsg-sequence folder; required with project"},
                     {"every", "K", "project: use every K-th frame; default 1"},
                     {"overlay", "PNG", "write a detection overlay (masks, boxes) of one frame"},
-                    {"overlay-frame", "ID", "the frame id of the overlay (e.g. 000003)"}},
+                    {"overlay-frame", "ID", "the frame id of the overlay (e.g. 000003)"},
+                    {"quiet", "", "project: no progress output"}},
                    1,
                    2};
   return {spec, [](const Args& a) {

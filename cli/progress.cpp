@@ -23,31 +23,42 @@ std::string short_duration(double seconds) {
   return buf;
 }
 
+std::string eta_text(std::size_t done, std::size_t total, double fps) {
+  const std::size_t left = total > done ? total - done : 0;
+  if (left == 0) return "0s";
+  if (fps > 0 && std::isfinite(fps)) return short_duration(static_cast<double>(left) / fps);
+  return "--";
+}
+
 std::string progress_status(const IngestProgress& p) {
   std::ostringstream s;
   s << "frames " << p.frames_done << "/" << p.frames_total << "  nodes " << p.nodes << "  edges " << p.edges << "  "
-    << std::fixed << std::setprecision(1) << p.fps << " fps  eta ";
-  const std::size_t left = p.frames_total > p.frames_done ? p.frames_total - p.frames_done : 0;
-  if (left == 0) s << "0s";
-  else if (p.fps > 0 && std::isfinite(p.fps)) s << short_duration(static_cast<double>(left) / p.fps);
-  else s << "--";
+    << std::fixed << std::setprecision(1) << p.fps << " fps  eta " << eta_text(p.frames_done, p.frames_total, p.fps);
+  return s.str();
+}
+
+std::string projection_status(std::size_t done, std::size_t total, std::size_t detections, double fps) {
+  std::ostringstream s;
+  s << "frames " << done << "/" << total << "  detections " << detections << "  " << std::fixed << std::setprecision(1)
+    << fps << " fps  eta " << eta_text(done, total, fps);
   return s.str();
 }
 
 ProgressPrinter::ProgressPrinter() : tty_(isatty(fileno(stderr)) != 0) {}
 
-void ProgressPrinter::operator()(const IngestProgress& p) {
-  const bool last = p.frames_done == p.frames_total;
-  const std::string s = progress_status(p);
+void ProgressPrinter::operator()(const IngestProgress& p) { show(p.frames_done, p.frames_total, progress_status(p)); }
+
+void ProgressPrinter::show(std::size_t done, std::size_t total, const std::string& s) {
+  const bool last = done == total;
   if (tty_) {
     const int width = 30;
-    const int filled = p.frames_total ? static_cast<int>(width * p.frames_done / p.frames_total) : width;
+    const int filled = total ? static_cast<int>(width * std::min(done, total) / total) : width;
     std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
               << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << s << "\x1b[K";
     if (last) std::cerr << "\n";
-  } else if (last || p.frames_done >= next_) {
+  } else if (last || done >= next_) {
     std::cerr << s << "\n";
-    next_ = p.frames_done + std::max<std::size_t>(1, p.frames_total / 10);
+    next_ = done + std::max<std::size_t>(1, total / 10);
   }
   std::cerr.flush();
 }

@@ -119,6 +119,8 @@ ProjectReport project_annotations(const std::string& sequence, const std::string
   if (report.colour_jpeg_quality) writer.set_colour_jpeg(report.colour_jpeg_quality);
   report.boxes = ann.boxes.size();
   bool overlay_written = false;
+  const std::size_t step = static_cast<std::size_t>(std::max(1, o.every));
+  const std::size_t total = (in_info.frame_count + step - 1) / step;
   for (std::size_t i = 0; i < in_info.frame_count; i += static_cast<std::size_t>(std::max(1, o.every))) {
     Frame f = reader->read_frame(i);
     const Image<std::int32_t> ids = project_instances(ann, f.depth, in_info.intrinsics, f.camera_to_world, o.margin);
@@ -133,6 +135,7 @@ ProjectReport project_annotations(const std::string& sequence, const std::string
     }
     writer.write_frame(f);
     ++report.frames;
+    if (o.progress) o.progress(report.frames, total, report.detections);
   }
   if (!o.overlay_path.empty() && !overlay_written)
     throw std::runtime_error("--overlay-frame " + o.overlay_frame + ": no such frame in " + sequence);

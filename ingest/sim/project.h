@@ -10,6 +10,7 @@
 #include "ingest/sim/detector_settings.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace fsg::sim {
@@ -26,6 +27,8 @@ struct ProjectOptions {
   double margin{0.008};
   std::string overlay_frame;   // frame id whose overlay is written ...
   std::string overlay_path;    // ... to this PNG
+  // Called after each frame written: frames done, frames to do, detections so far.
+  std::function<void(std::size_t, std::size_t, std::size_t)> progress;
 };
 
 struct ProjectReport {

@@ -18,6 +18,12 @@ TEST(Progress, EtaIsTheFramesLeftOverTheRate) {
   EXPECT_EQ(progress_status(p), "frames 40/40  nodes 12  edges 8  0.0 fps  eta 0s");
 }
 
+TEST(Progress, ProjectionStatusCountsDetections) {
+  EXPECT_EQ(fsg::cli::projection_status(10, 40, 85, 5.0), "frames 10/40  detections 85  5.0 fps  eta 6s");
+  EXPECT_EQ(fsg::cli::projection_status(0, 40, 0, 0.0), "frames 0/40  detections 0  0.0 fps  eta --");
+  EXPECT_EQ(fsg::cli::projection_status(40, 40, 300, 2.5), "frames 40/40  detections 300  2.5 fps  eta 0s");
+}
+
 TEST(Progress, ShortDurationsRoundUp) {
   EXPECT_EQ(short_duration(0), "0s");
   EXPECT_EQ(short_duration(0.2), "1s");

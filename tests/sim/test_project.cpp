@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <regex>
+
 namespace fsg::test {
 namespace {
 
@@ -100,6 +102,14 @@ TEST(Project, WritesAValidSequenceWithGroundTruth) {
                          "' --overlay-frame frame-000600");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "projected 24 annotated boxes into 5 frames: " + r.out.substr(r.out.find(": ") + 2));
+  // Progress on stderr as `fsg ingest` shows it: not a terminal here, so a line per tenth of the run (5 frames: each).
+  const std::regex progress("(frames [1-5]/5  detections [0-9]+  [0-9.]+ fps  eta ([0-9]+s|--)\n){5}");
+  EXPECT_TRUE(std::regex_match(r.err, progress)) << r.err;
+  EXPECT_EQ(r.err.find("frames 5/5  detections "), r.err.rfind("frames ")) << r.err;
+  const auto quiet = run_fsg("synth project '" + dir + "' --annotations '" + source_path("examples/redkitchen-annotations.json") +
+                             "' --out '" + tmp.path("rk2") + "' --every 50 --quiet");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
   EXPECT_EQ(run_fsg("validate '" + tmp.path("rk") + "'").exit_code, 0);
   // The ground truth is in the gravity-aligned scene frame ingest will use:
   // up +z, the rotation recorded, the annotated cup's centre rotated with it.

@@ -11,6 +11,7 @@ add_library(fsg_cli STATIC
   progress.cpp
   repl_input.cpp
   repl_session.cpp
+  repl_completion.cpp
   line_editor.cpp
   scene_summary.cpp
   cmd_init_import.cpp

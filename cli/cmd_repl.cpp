@@ -20,21 +20,44 @@ int run_terminal(ReplSession& session, const std::string& db_path) {
   const LabelSimilarity& labels = LabelSimilarity::shared();  // warns now, not at the first query
   if (!labels.has_wordnet()) std::cout << "note: labels match with " << labels.name() << ", not WordNet\n";
   LineEditor editor(history_file_path(), &session.connection());
-  editor.set_completions(session.completion_words());
   StatementReader reader;
+  // Tab completes what may come at the cursor, reading the statement typed so far.
+  editor.set_completer([&](const std::string& before) {
+    const std::string statement = reader.pending() ? reader.pending_text() + "\n" + before : before;
+    const Completion c = session.completions(statement);
+    return LineEditor::Completions{c.words, c.files};
+  });
+  session.set_interrupt_check(&LineEditor::interrupted);
+  std::vector<std::string> typed;  // the lines of the statement being typed: one history entry
   while (true) {
-    std::string line;
-    const LineEditor::Status status = editor.read(reader.pending() ? "...> " : "fsg> ", line);
+    std::string input;
+    const LineEditor::Status status = editor.read(reader.pending() ? "...> " : "fsg> ", input);
     if (status == LineEditor::Status::Interrupted) {
       reader.reset();
+      typed.clear();
       continue;
     }
     if (status == LineEditor::Status::End) break;
-    editor.remember(line);
-    for (const ReplItem& item : reader.feed(line)) {
-      const ReplSession::Next next = session.handle(item);
-      if (next == ReplSession::Next::Quit) return kExitOk;
-      if (item.kind == ReplItem::Kind::Meta) editor.set_completions(session.completion_words());
+    // A recalled entry may hold a line break (inside a quote): its lines, in turn.
+    std::vector<std::string> lines;
+    for (std::size_t from = 0;;) {
+      const std::size_t nl = input.find('\n', from);
+      lines.push_back(input.substr(from, nl == std::string::npos ? std::string::npos : nl - from));
+      if (nl == std::string::npos) break;
+      from = nl + 1;
+    }
+    for (const std::string& line : lines) {
+      typed.push_back(line);
+      const std::vector<ReplItem> items = reader.feed(line);
+      if (!reader.pending()) {
+        editor.remember(history_entry(typed));
+        typed.clear();
+      }
+      for (const ReplItem& item : items) {
+        const ReplSession::Next next = session.handle(item);
+        if (next == ReplSession::Next::Quit) return kExitOk;
+        if (item.kind == ReplItem::Kind::Meta) session.refresh_completions();
+      }
     }
   }
   std::cout << "\n";

@@ -5,6 +5,7 @@
 #include <poll.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -74,6 +75,7 @@ int read_key(FILE* in) {
 }
 
 std::vector<std::string> g_words;
+std::function<LineEditor::Completions(const std::string&)> g_completer;
 char* complete_word(const char* text, int state) {
   static std::size_t next = 0;
   static std::size_t len = 0;
@@ -84,8 +86,15 @@ char* complete_word(const char* text, int state) {
   }
   return nullptr;
 }
-char** complete(const char* text, int, int) {
+char** complete(const char* text, int start, int) {
+  LineEditor::Completions c;
+  if (g_completer) c = g_completer(std::string(rl_line_buffer, static_cast<std::size_t>(std::max(0, start))));
+  if (c.files) {
+    rl_attempted_completion_over = 0;  // libedit's file name completion
+    return nullptr;
+  }
   rl_attempted_completion_over = 1;
+  g_words = std::move(c.words);
   return rl_completion_matches(text, complete_word);
 }
 
@@ -114,6 +123,7 @@ LineEditor::LineEditor(std::string history_path, ql::Connection* conn) : history
 
 LineEditor::~LineEditor() {
   sigaction(SIGINT, &g_previous, nullptr);
+  g_completer = nullptr;
   g_connection.store(nullptr);
 }
 
@@ -133,9 +143,9 @@ LineEditor::Status LineEditor::read(const std::string& prompt, std::string& line
   return Status::Line;
 }
 
-void LineEditor::remember(const std::string& line) {
-  if (line.find_first_not_of(" \t") == std::string::npos) return;
-  add_history(line.c_str());
+void LineEditor::remember(const std::string& entry) {
+  if (entry.find_first_not_of(" \t\n") == std::string::npos) return;
+  add_history(entry.c_str());
   if (history_path_.empty()) return;
   // Saved after every line, so a session that is killed keeps its history.
   if (write_history(history_path_.c_str()) != 0 && !warned_) {
@@ -144,6 +154,10 @@ void LineEditor::remember(const std::string& line) {
   }
 }
 
-void LineEditor::set_completions(std::vector<std::string> words) { g_words = std::move(words); }
+void LineEditor::set_completer(std::function<Completions(const std::string&)> completer) {
+  g_completer = std::move(completer);
+}
+
+bool LineEditor::interrupted() { return g_interrupted != 0; }
 
 }  // namespace fsg::cli

@@ -12,6 +12,7 @@
 
 #include "fsg/query.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,17 @@ class LineEditor {
 
   enum class Status { Line, Interrupted, End };
   Status read(const std::string& prompt, std::string& line);
-  // Adds a line to the history and saves the history file.
-  void remember(const std::string& line);
-  void set_completions(std::vector<std::string> words);
+  // Adds an entry (a whole statement: history_entry()) to the history and saves the history file.
+  void remember(const std::string& entry);
+  // Tab: the completer gets the text before the word being completed and
+  // returns the words that may come there; `files` asks for file names instead.
+  struct Completions {
+    std::vector<std::string> words;
+    bool files{false};
+  };
+  void set_completer(std::function<Completions(const std::string& before)> completer);
+  // Ctrl-C came since the last read() (a running `.read` checks this).
+  static bool interrupted();
 
  private:
   std::string history_path_;

@@ -22,6 +22,7 @@ std::string trimmed(const std::string& s) {
 struct Scan {
   std::vector<std::size_t> terminators;
   bool open{false};
+  bool in_quote{false};
 };
 Scan scan(const std::string& text) {
   Scan out;
@@ -40,6 +41,7 @@ Scan scan(const std::string& text) {
     else if (c == ';' && depth <= 0) out.terminators.push_back(i);
   }
   out.open = quote || depth > 0;
+  out.in_quote = quote != 0;
   return out;
 }
 
@@ -124,6 +126,18 @@ std::vector<ReplItem> StatementReader::finish() {
   if (!blank(pending_)) out.push_back(statement(0, pending_.size()));
   pending_.clear();
   columns_.clear();
+  return out;
+}
+
+std::string history_entry(const std::vector<std::string>& lines) {
+  std::string out;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::string l = trimmed(lines[i]);
+    const bool last = i + 1 == lines.size();
+    if (!last && !l.empty() && l.back() == '\\') l.pop_back();
+    if (i > 0) out += scan(out).in_quote ? "\n" : out.empty() || out.back() == ' ' ? "" : " ";
+    out += l;
+  }
   return out;
 }
 

@@ -49,6 +49,8 @@ class StatementReader {
     columns_.clear();
   }
   bool pending() const { return !pending_.empty(); }
+  // The unfinished statement so far (its lines trimmed, joined by '\n').
+  const std::string& pending_text() const { return pending_; }
   int line() const { return line_; }
 
  private:
@@ -65,5 +67,11 @@ class StatementReader {
 
 // Does this statement text continue on the next line?
 bool statement_continues(const std::string& text);
+
+// The history entry of the lines typed for one statement (or several on one
+// line): one line, the lines joined by a space (a trailing '\' dropped), so
+// recalling it brings the whole statement back and Enter runs it as typed.
+// A line break inside an open quote stays a line break.
+std::string history_entry(const std::vector<std::string>& lines);
 
 }  // namespace fsg::cli

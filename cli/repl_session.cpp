@@ -127,22 +127,22 @@ void ReplSession::set_output(const std::string& path, bool once) {
   (once ? once_path_ : output_path_) = path;
 }
 
-std::vector<std::string> ReplSession::completion_words() {
-  std::vector<std::string> words = ql::language_keywords();
-  for (const MetaCommand& m : meta_commands()) words.push_back(m.name);
-  for (const char* mode : {"table", "box", "markdown", "csv", "tsv", "json", "on", "off"}) words.push_back(mode);
-  const std::vector<std::string> scenes = conn_.scenes();
-  words.insert(words.end(), scenes.begin(), scenes.end());
-  std::string scene = conn_.current_scene();
-  if (scene.empty() && scenes.size() == 1) scene = scenes.front();
-  if (scene.empty()) return words;
-  for (std::string l : conn_.labels(scene)) {
-    if (l.find(' ') != std::string::npos) l = "\"" + l + "\"";
-    words.push_back(l);
+Completion ReplSession::completions(const std::string& before) {
+  if (!vocabulary_) {
+    CompletionVocabulary v;
+    for (const MetaCommand& m : meta_commands()) v.meta_commands.push_back(m.name);
+    const auto quoted_if_spaced = [](std::string s) { return s.find(' ') != std::string::npos ? "\"" + s + "\"" : s; };
+    const std::vector<std::string> scenes = conn_.scenes();
+    for (const std::string& s : scenes) v.scenes.push_back(quoted_if_spaced(s));
+    std::string scene = conn_.current_scene();
+    if (scene.empty() && scenes.size() == 1) scene = scenes.front();
+    if (!scene.empty()) {
+      for (const std::string& l : conn_.labels(scene)) v.labels.push_back(quoted_if_spaced(l));
+      v.node_refs = conn_.node_refs(scene);
+    }
+    vocabulary_ = std::move(v);
   }
-  const std::vector<std::string> refs = conn_.node_refs(scene);
-  words.insert(words.end(), refs.begin(), refs.end());
-  return words;
+  return complete_at(before, *vocabulary_);
 }
 
 void ReplSession::run(const std::string& statement) {
@@ -161,6 +161,7 @@ void ReplSession::run(const std::string& statement) {
 }
 
 ReplSession::Next ReplSession::handle(const ReplItem& item, const std::string& source) {
+  if (source.empty()) interrupt_reported_ = false;
   const std::size_t before = errors_;
   Next next = Next::Continue;
   try {
@@ -172,6 +173,11 @@ ReplSession::Next ReplSession::handle(const ReplItem& item, const std::string& s
     }
   } catch (const std::exception& e) {
     once_.reset();
+    // A statement of a .read that Ctrl-C stopped: the .read says where it stopped, once.
+    if (!source.empty() && interrupted_ && interrupted_()) {
+      ++errors_;
+      return Next::Interrupted;
+    }
     error(e.what(), source, item);
   }
   if (next == Next::Continue && errors_ > before && bail_ && !(interactive_ && source.empty())) return Next::Stop;
@@ -181,13 +187,24 @@ ReplSession::Next ReplSession::handle(const ReplItem& item, const std::string& s
 ReplSession::Next ReplSession::run_lines(std::istream& in, const std::string& source) {
   StatementReader reader;
   std::string line;
+  // Ctrl-C (on a terminal) stops a .read before its next item, or in the
+  // middle of one; the innermost .read names the line that did not run.
+  auto step = [&](const ReplItem& item) {
+    const bool reading = !source.empty();
+    Next n = reading && interrupted_ && interrupted_() ? Next::Interrupted : handle(item, source);
+    if (n == Next::Interrupted && reading && !interrupt_reported_) {
+      std::cerr << "interrupted at line " << item.line << " of " << io::printable(source) << "\n";
+      interrupt_reported_ = true;
+    }
+    return n;
+  };
   while (std::getline(in, line))
     for (const ReplItem& item : reader.feed(line)) {
-      const Next n = handle(item, source);
+      const Next n = step(item);
       if (n != Next::Continue) return n;
     }
   for (const ReplItem& item : reader.finish()) {
-    const Next n = handle(item, source);
+    const Next n = step(item);
     if (n != Next::Continue) return n;
   }
   return Next::Continue;

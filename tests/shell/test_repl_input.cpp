@@ -1,4 +1,5 @@
 // How the REPL cuts input into statements and meta commands (cli/repl_input.h).
+#include "cli/repl_completion.h"
 #include "cli/repl_input.h"
 
 #include <gtest/gtest.h>
@@ -90,4 +91,60 @@ TEST(ReplInput, ErrorPositionsAreMadePositionsInTheInput) {
   // No position, or one outside the statement: nothing to place.
   EXPECT_FALSE(fsg::cli::position_in_input(all[3], "no scene 'x'"));
   EXPECT_FALSE(fsg::cli::position_in_input(all[3], "line 3, column 1: x"));
+}
+
+TEST(ReplInput, AStatementOfSeveralLinesIsOneHistoryEntry) {
+  using fsg::cli::history_entry;
+  EXPECT_EQ(history_entry({"count knob <-", "  \"control panel\""}), "count knob <- \"control panel\"");
+  EXPECT_EQ(history_entry({"count knob \\", "  near lamp  "}), "count knob near lamp");
+  EXPECT_EQ(history_entry({".mode csv"}), ".mode csv");
+  // A line break inside a quote is the statement's own: kept.
+  EXPECT_EQ(history_entry({"count \"control", "panel\""}), "count \"control\npanel\"");
+}
+
+// Tab's words come from where the cursor is (cli/repl_completion.h).
+TEST(ReplCompletion, OffersWhatCanComeAtTheCursor) {
+  using fsg::cli::complete_at;
+  fsg::cli::CompletionVocabulary v;
+  v.labels = {"drawer", "knob", "\"control panel\""};
+  v.node_refs = {"#1", "cab-1"};
+  v.scenes = {"demo_kitchen"};
+  v.meta_commands = {".help", ".mode"};
+  auto words = [&](const std::string& before) {
+    std::string out;
+    const auto c = complete_at(before, v);
+    for (const std::string& w : c.words) out += (out.empty() ? "" : "|") + w;
+    return c.files ? "(files)" : out;
+  };
+  EXPECT_EQ(words(""), "find|count|explain|show|path|drawer|knob|\"control panel\"|.help|.mode");
+  EXPECT_EQ(words("knob <- drawer "),
+            "<-|<<-|->|->>|near|next to|on|in|inside|above|below|left of|right of|nearest|farthest from|not");
+  EXPECT_EQ(words("knob <- "), "drawer|knob|\"control panel\"|*");
+  EXPECT_EQ(words("count "), "drawer|knob|\"control panel\"|*");
+  EXPECT_EQ(words("knob near "), "drawer|knob|\"control panel\"|*");
+  // A predicate's reference is followed by and / or, not by another predicate.
+  EXPECT_EQ(words("knob near drawer "), "<-|<<-|->|->>|and|or|in");
+  EXPECT_EQ(words("knob near drawer and "),
+            "near|next to|on|in|inside|above|below|left of|right of|nearest|farthest from|not");
+  EXPECT_EQ(words("knob[2 from left] "),
+            "<-|<<-|->|->>|near|next to|on|in|inside|above|below|left of|right of|nearest|farthest from|not");
+  EXPECT_EQ(words("knob next "), "to");
+  EXPECT_EQ(words("knob left "), "of");
+  EXPECT_EQ(words("knob in "), "scene|drawer|knob|\"control panel\"|*");
+  EXPECT_EQ(words("knob in scene "), "demo_kitchen");
+  EXPECT_EQ(words("knob in scene demo_kitchen "), "");
+  EXPECT_EQ(words("knob["), "top|bottom|leftmost|rightmost|middle|first|last|left|right|column|row|1st|2nd|3rd");
+  EXPECT_EQ(words("knob[2 "), "from|]");
+  EXPECT_EQ(words("knob[2 from "), "top|bottom|left|right");
+  EXPECT_EQ(words("knob <-["), "part|remote|confirmed|provisional|any|p");
+  EXPECT_EQ(words("knob {"), "p|score|seen|points|volume|height|x|y|z|id");
+  EXPECT_EQ(words("knob {score "), "<|<=|>|>=|=|!=");
+  EXPECT_EQ(words("show "), "#1|cab-1");
+  EXPECT_EQ(words(".mode "), "table|box|markdown|csv|tsv|json");
+  EXPECT_EQ(words(".bail "), "on|off");
+  EXPECT_EQ(words(".use "), "demo_kitchen");
+  EXPECT_EQ(words(".read "), "(files)");
+  // A continued statement: its earlier lines count; after a ';' a new statement starts.
+  EXPECT_EQ(words("count knob <-\n"), "drawer|knob|\"control panel\"|*");
+  EXPECT_EQ(words("count lid; "), "find|count|explain|show|path|drawer|knob|\"control panel\"|.help|.mode");
 }

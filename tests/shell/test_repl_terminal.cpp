@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <fstream>
@@ -244,4 +245,132 @@ TEST_F(ReplTerminal, MissingWordNetIsSaidBeforeTheFirstStatement) {
   ASSERT_TRUE(t->expect("fsg> ")) << t->transcript();
   t->type(".quit\r");
   EXPECT_EQ(t->wait_exit(10), 0) << t->transcript();
+}
+
+// A statement typed over several lines is one history entry (issue 24), in the
+// session and after a restart: recalled whole, Enter runs it.
+TEST_F(ReplTerminal, AMultiLineStatementIsOneHistoryEntry) {
+  const std::string history = tmp_.path("history");
+  {
+    auto t = repl(db_, {{"FSG_HISTORY", history}});
+    t->type("count knob <-\r");
+    ASSERT_TRUE(t->expect("...> ")) << t->transcript();
+    t->type("  \"control panel\"\r");
+    ASSERT_TRUE(t->expect("\r\n5\r\n")) << t->transcript();
+    ASSERT_TRUE(t->expect("fsg> ")) << t->transcript();
+    t->type("\x1b[A");  // the up arrow: the whole statement, on one line
+    ASSERT_TRUE(t->expect("count knob <- \"control panel\"")) << t->transcript();
+    t->type("\r");
+    ASSERT_TRUE(t->expect("\r\n5\r\n")) << t->transcript();
+    t->type(".quit\r");
+    ASSERT_EQ(t->wait_exit(10), 0) << t->transcript();
+  }
+  // The file holds the statement (twice: typed, then recalled and run) and .quit: no "count knob <-" alone.
+  const std::string saved = fsg::test::read_text(history);
+  EXPECT_EQ(std::count(saved.begin(), saved.end(), '\n'), 4) << saved;  // libedit's header line and 3 entries
+  EXPECT_EQ(saved.find("<-\n"), std::string::npos) << saved;
+  auto t = repl(db_, {{"FSG_HISTORY", history}});
+  t->type("\x1b[A\x1b[A");  // past .quit
+  ASSERT_TRUE(t->expect("count knob <- \"control panel\"")) << t->transcript();
+  t->type("\r");
+  ASSERT_TRUE(t->expect("\r\n5\r\n")) << t->transcript();
+  t->type(".quit\r");
+  EXPECT_EQ(t->wait_exit(10), 0) << t->transcript();
+}
+
+// Tab offers what can come at the cursor (issue 24): after a term the arrows
+// and predicates, after an arrow the scene's labels; not every word known.
+TEST_F(ReplTerminal, TabCompletesWhatCanFollowTheCursor) {
+  auto t = repl(db_);
+  t->type("knob <- drawer \t\t");  // Tab twice: the list of possibilities
+  ASSERT_TRUE(t->expect("farthest from")) << t->transcript();
+  std::string listed = t->settle(1.0);
+  listed = t->transcript().substr(t->transcript().find("knob <- drawer "));
+  for (const char* word : {"<<-", "->", "near", "above", "left of", "not"})
+    EXPECT_NE(listed.find(word), std::string::npos) << word << " missing in:\n" << listed;
+  for (const char* word : {"oven-1-k0", "#16", ".help", "markdown", "kettle", "count"})
+    EXPECT_EQ(listed.find(word), std::string::npos) << word << " offered in:\n" << listed;
+  ASSERT_TRUE(t->expect("fsg> knob <- drawer ")) << t->transcript();  // the line, shown again below the list
+  t->type("\x03");
+  ASSERT_TRUE(t->expect("fsg> ")) << t->transcript();
+  // After an arrow: labels of the scene; one match is inserted.
+  t->type("count knob <- \"con\t");
+  ASSERT_TRUE(t->expect("trol panel\"")) << t->transcript();
+  t->type("\r");
+  ASSERT_TRUE(t->expect("\r\n5\r\n")) << t->transcript();
+  t->type("count lid <- ket\t");
+  ASSERT_TRUE(t->expect("tle")) << t->transcript();
+  t->type("\r");
+  ASSERT_TRUE(t->expect("\r\n1\r\n")) << t->transcript();
+  // A meta command's argument.
+  t->type(".mode mark\t");
+  ASSERT_TRUE(t->expect("down")) << t->transcript();
+  t->type("\r");
+  ASSERT_TRUE(t->expect("mode markdown")) << t->transcript();
+  t->type(".quit\r");
+  EXPECT_EQ(t->wait_exit(10), 0) << t->transcript();
+}
+
+// Ctrl-C during a long .read stops it and says where (issue 24): in the middle
+// of a statement, and between statements.
+TEST_F(ReplTerminal, CtrlCStopsAReadAndSaysWhere) {
+  std::string nodes;
+  for (int i = 0; i < 12000; ++i) {
+    const double x = i * 0.01;
+    nodes += std::string(i ? "," : "") + "{\"id\":" + std::to_string(i + 1) +
+             ",\"role\":\"object\",\"label\":\"box\",\"box_min\":[" + std::to_string(x) + ",0,0],\"box_max\":[" +
+             std::to_string(x + 0.005) + ",0.005,0.005]}";
+  }
+  const std::string g = tmp_.path("boxes.json"), db = tmp_.path("boxes.fsg");
+  fsg::test::write_text(g, R"({"format":"fsg-graph","version":1,"scenes":[{"name":"boxes","nodes":[)" + nodes + "]}]}");
+  ASSERT_EQ(run_fsg("import " + q(db) + " " + q(g)).exit_code, 0);
+  const std::string slow = tmp_.path("slow.fsgq");
+  fsg::test::write_text(slow, "count box\ncount box farthest from (box farthest from box)\ncount box\n");
+  auto t = repl(db);
+  t->type(".read " + slow + "\r");
+  ASSERT_TRUE(t->expect("\r\n12000\r\n")) << t->transcript();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  t->type("\x03");
+  ASSERT_TRUE(t->expect("interrupted at line 2 of " + slow + "\r\n", 10)) << t->transcript();
+  ASSERT_TRUE(t->expect("fsg> ")) << t->transcript();
+  EXPECT_EQ(t->transcript().find("error"), std::string::npos) << t->transcript();
+  EXPECT_EQ(t->transcript().find("12000", t->transcript().find("interrupted at")), std::string::npos) << t->transcript();
+  t->type(".quit\r");
+  EXPECT_EQ(t->wait_exit(10), 0) << t->transcript();
+
+  // Many quick statements: the lines before N ran, N and after did not.
+  const std::string many = tmp_.path("many.fsgq"), out = tmp_.path("out.txt");
+  std::string text = ".output " + out + "\n";
+  for (int i = 0; i < 400000; ++i) text += "count lid\n";
+  fsg::test::write_text(many, text);
+  auto u = repl(db_);
+  u->type(".read " + many + "\r");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  u->type("\x03");
+  ASSERT_TRUE(u->expect("interrupted at line ", 10)) << u->transcript();
+  ASSERT_TRUE(u->expect(" of " + many + "\r\n")) << u->transcript();
+  const std::string& tr = u->transcript();
+  const std::size_t at = tr.find("interrupted at line ") + 20;
+  const long line = std::stol(tr.substr(at));
+  EXPECT_GT(line, 2);
+  EXPECT_LT(line, 400002);
+  u->type(".output\r");
+  ASSERT_TRUE(u->expect("output to standard output")) << u->transcript();
+  const std::string written = fsg::test::read_text(out);
+  EXPECT_EQ(static_cast<long>(std::count(written.begin(), written.end(), '\n')), line - 2);  // lines 2 .. N-1
+  u->type(".quit\r");
+  EXPECT_EQ(u->wait_exit(10), 0) << u->transcript();
+}
+
+// PNG is binary: on a terminal `fsg export --format png` without -o refuses (issue 24).
+TEST_F(ReplTerminal, PngExportRefusesATerminal) {
+  Terminal t({FSG_BINARY, "export", db_, "--format", "png"}, {{"TERM", "xterm"}});
+  ASSERT_TRUE(t.started());
+  ASSERT_TRUE(t.expect("fsg export: --format png writes binary data; give -o FILE (or pipe it, e.g. | display)\r\n"))
+      << t.transcript();
+  EXPECT_EQ(t.wait_exit(10), 2) << t.transcript();
+  EXPECT_EQ(t.transcript().find("PNG"), std::string::npos) << t.transcript();  // no image bytes
+  // Into a pipe it writes the image.
+  const auto piped = fsg::test::run_shell("\"$FSG\" export " + q(db_) + " --format png | head -c 4 | od -c | head -1");
+  EXPECT_NE(piped.out.find("P   N   G"), std::string::npos) << piped.out << piped.err;
 }

@@ -130,8 +130,9 @@ Command stats_command() {
 
 Command show_command() {
   CommandSpec spec{"show", "DB NODE [--scene S] [--json]",
-                   "Show a node (numeric id or external id): attributes, parents, children,\n"
-                   "candidate parents with their posteriors, observations.",
+                   "Show a node (numeric id or external id): attributes, parents, children, its\n"
+                   "candidate objects (stage 3's distribution) beside the carrier decision (stage 4)\n"
+                   "with a legend of the numbers (docs/cli.md), observations.",
                    {{"scene", "S", "look the node up in this scene"}, {"json", "", "print JSON"}}, 2, 2};
   return {spec, [](const Args& a) {
             Store store = open_store_for_reading(a.positional(0));

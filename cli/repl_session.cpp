@@ -55,7 +55,7 @@ std::string help_text() {
     const std::string left = std::string(m.name) + (*m.args ? " " : "") + m.args;
     o << "  " << std::left << std::setw(18) << left << m.help << "\n";
   }
-  o << "Ctrl-C drops the input being typed, or stops the running statement.\n";
+  o << "Ctrl-C drops the input being typed, or stops the running statement or .read.\n";
   return o.str();
 }
 

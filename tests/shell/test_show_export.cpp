@@ -2,7 +2,10 @@
 // candidate format that says what the distribution is over, beside the
 // carrier decision, with a legend; pictures and PLY without the nodes queries
 // leave out (retired, tentative) unless asked, and then marked.
+#include "engine/candidate_text.h"
 #include "tests/test_support.h"
+
+#include <map>
 
 using fsg::test::run_fsg;
 const auto q = fsg::test::quoted;  // 'text' for a shell command line
@@ -156,4 +159,40 @@ TEST(ExportHiddenNodes, RetiredNodesOfAnIngestSayWhereTheyWent) {
       << r.out;
   const auto show = run_fsg("show " + q(db) + " 68");
   EXPECT_NE(show.out.find("#71 fridge (object)"), std::string::npos) << show.out;
+}
+
+// The carrier decision's other cases, straight from the formatter.
+TEST(ShowCandidates, CarrierDecisionSaysWhenTheParentIsNotUnderTheChosenObject) {
+  using namespace fsg;
+  std::map<NodeId, Node> nodes;
+  nodes[1] = fsg::test::box_node(1, "oven", Role::Object, {0, 0, 0}, {1, 1, 1});
+  nodes[2] = fsg::test::box_node(2, "table", Role::Object, {2, 0, 0}, {3, 1, 1});
+  nodes[3] = fsg::test::box_node(3, "drawer", Role::Carrier, {2, 0, 0}, {3, 0.1, 0.5});
+  std::map<NodeId, std::vector<Edge>> parents;
+  Edge e;
+  e.child_id = 3, e.parent_id = 2, e.kind = EdgeKind::Part, e.posterior = 0.7;
+  parents[3] = {e};
+  const CandidateTextLookup lookup{[&](NodeId id) { return nodes.count(id) ? std::optional<Node>(nodes[id]) : std::nullopt; },
+                                   [&](NodeId id) { return parents.count(id) ? parents[id] : std::vector<Edge>{}; }};
+  Candidate oven{4, 1, 0.6, 1.0, 3, 0.49}, none{4, kNoNode, 0.4, 0.0, 0, -0.92};
+  auto decision = [](const std::string& section) {
+    const std::size_t at = section.find("carrier decision");
+    return section.substr(at, section.find('\n', at) - at);
+  };
+  // The node hangs on a carrier of another object.
+  Edge on_drawer;
+  on_drawer.child_id = 4, on_drawer.parent_id = 3, on_drawer.kind = EdgeKind::Part, on_drawer.posterior = 0.6;
+  EXPECT_EQ(decision(candidate_section({oven, none}, {on_drawer}, lookup, "")),
+            "carrier decision (stage 4): #3 drawer (carrier) is its parent, not under the chosen object #1 oven (object)");
+  // No parent edge; the null candidate chosen.
+  EXPECT_EQ(decision(candidate_section({oven, none}, {}, lookup, "")), "carrier decision (stage 4): none: it has no parent edge");
+  none.decision = 1.0;
+  const std::string s = candidate_section({oven, none}, {on_drawer}, lookup, "");
+  EXPECT_EQ(decision(s), "carrier decision (stage 4): #3 drawer (carrier) is its parent, although no object was chosen "
+                         "(the null candidate wins)");
+  EXPECT_NE(s.find("(no object)       z=0.400  L=0.000  decision=1.000  seen in 0 frames  chosen\n"), std::string::npos) << s;
+  // A remote edge is no part parent while a part edge exists.
+  Edge remote = on_drawer;
+  remote.parent_id = 1, remote.kind = EdgeKind::Remote, remote.posterior = 0.99;
+  EXPECT_EQ(main_parent_edge({remote, on_drawer})->parent_id, 3);
 }

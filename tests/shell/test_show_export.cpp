@@ -137,6 +137,16 @@ TEST(ExportHiddenNodes, PicturesLeaveOutRetiredAndTentativeNodesUnlessAsked) {
   EXPECT_NE(r.out.find("2 0 0 144 162 207 7\n"), std::string::npos) << r.out;      // object blue (40,90,220) faded
   EXPECT_NE(r.out.find("0.2 0 0.85 220 50 40 3\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("comment retired and tentative nodes (not in query answers) faded toward grey\n"), std::string::npos);
+  // SVG (and PNG) are rendered from that DOT.
+  if (fsg::test::run_shell("command -v dot").exit_code == 0) {
+    r = run_fsg("export " + q(db) + " --format svg");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.find("tentative: P(exists) 0.25"), std::string::npos);
+    r = run_fsg("export " + q(db) + " --format svg --tentative");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("tentative: P(exists) 0.25"), std::string::npos);
+    EXPECT_NE(r.out.find("not in query answers"), std::string::npos);
+  }
   // JSON, the interchange format, holds every node; the flags are refused there.
   r = run_fsg("export " + q(db));
   EXPECT_NE(r.out.find("\"id\": 7"), std::string::npos) << r.out;

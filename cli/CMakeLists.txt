@@ -7,9 +7,11 @@ add_library(fsg_cli STATIC
   output_file.cpp
   stdout_check.cpp
   graphviz.cpp
+  export_view.cpp
   progress.cpp
   repl_input.cpp
   repl_session.cpp
+  repl_completion.cpp
   line_editor.cpp
   scene_summary.cpp
   cmd_init_import.cpp

@@ -3,9 +3,11 @@
 // 7-Scenes sequence from 3D box annotations.
 #include "cli/command.h"
 #include "cli/output_file.h"
+#include "cli/progress.h"
 #include "ingest/sim/project.h"
 #include "ingest/sim/synth.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -78,6 +80,14 @@ int run_project(const Args& a) {
       inputs.push_back(it->path().string());
     refuse_output_over_input(o.overlay_path, inputs);
   }
+  // Progress as `fsg ingest` shows it (a run over 1000 frames takes a while).
+  ProgressPrinter printer;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!a.has("quiet"))
+    o.progress = [&](std::size_t done, std::size_t total, std::size_t detections) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      printer.show(done, total, projection_status(done, total, detections, s > 0 ? static_cast<double>(done) / s : 0.0));
+    };
   const auto r = sim::project_annotations(a.positional(1), *ann, *out, o);
   std::cout << "projected " << r.boxes << " annotated boxes into " << r.frames << " frames: " << r.detections
             << " detections -> " << *out << "\n";
@@ -119,7 +129,7 @@ int run_view(const Args& a) {
 Command synth_command() {
   CommandSpec spec{"synth",
                    "OUT [--scene KIND | --from-graph FILE] [--seed N] [--frames F] [--width W --height H] [--profile P] [--noise clean] [--set K=V,...]\n"
-                   "       fsg synth project SEQ --annotations BOXES.json --out OUT [--overlay PNG --overlay-frame ID]\n"
+                   "       fsg synth project SEQ --annotations BOXES.json --out OUT [--overlay PNG --overlay-frame ID] [--quiet]\n"
                    "       fsg synth view SEQ --from X,Y,Z --at X,Y,Z [--frames N] [--sweep DEG]",
                    "Render a procedural indoor scene (kitchen, bedroom, tabletop) into an fsg-sequence\n"
                    "folder with simulated detections and the ground-truth graph gt.json; or, with\n"
@@ -141,6 +151,7 @@ Command synth_command() {
                     {"every", "K", "project: use every K-th frame; default 1"},
                     {"overlay", "PNG", "write a detection overlay (masks, boxes) of one frame"},
                     {"overlay-frame", "ID", "the frame id of the overlay (e.g. 000003)"},
+                    {"quiet", "", "project: no progress output"},
                     {"from", "X,Y,Z", "view: camera position (scene frame, metres); required with view"},
                     {"at", "X,Y,Z", "view: the point looked at; required with view"},
                     {"sweep", "DEG", "view: with --frames N > 1, an arc of DEG degrees around --at; default 20"}},

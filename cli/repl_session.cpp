@@ -55,7 +55,7 @@ std::string help_text() {
     const std::string left = std::string(m.name) + (*m.args ? " " : "") + m.args;
     o << "  " << std::left << std::setw(18) << left << m.help << "\n";
   }
-  o << "Ctrl-C drops the input being typed, or stops the running statement.\n";
+  o << "Ctrl-C drops the input being typed, or stops the running statement or .read.\n";
   return o.str();
 }
 
@@ -81,12 +81,20 @@ std::ostream& ReplSession::out() {
   return std::cout;
 }
 
-void ReplSession::error(const std::string& raw, const std::string& source, int line_no) {
+void ReplSession::error(const std::string& raw, const std::string& source, const ReplItem& item) {
   ++errors_;
   const std::string message = io::printable(raw);  // it quotes the statement
-  if (interactive_ && source.empty()) std::cerr << "error: " << message << "\n";
-  else if (source.empty()) std::cerr << "error near line " << line_no << ": " << message << "\n";
-  else std::cerr << "error near line " << line_no << " of " << source << ": " << message << "\n";
+  if (interactive_ && source.empty()) {
+    std::cerr << "error: " << message << "\n";
+    return;
+  }
+  const std::string of = source.empty() ? "" : " of " + io::printable(source);
+  // A query error's position within the statement, made one position in the
+  // input ("line 1, column 23" of a statement on line 4 is line 4 of the file).
+  if (const auto at = position_in_input(item, message))
+    std::cerr << "error at line " << at->line << ", column " << at->column << of << ": " << at->message << "\n";
+  else
+    std::cerr << "error near line " << item.line << of << ": " << message << "\n";
 }
 
 void ReplSession::confirm(const std::string& message) {
@@ -119,22 +127,22 @@ void ReplSession::set_output(const std::string& path, bool once) {
   (once ? once_path_ : output_path_) = path;
 }
 
-std::vector<std::string> ReplSession::completion_words() {
-  std::vector<std::string> words = ql::language_keywords();
-  for (const MetaCommand& m : meta_commands()) words.push_back(m.name);
-  for (const char* mode : {"table", "box", "markdown", "csv", "tsv", "json", "on", "off"}) words.push_back(mode);
-  const std::vector<std::string> scenes = conn_.scenes();
-  words.insert(words.end(), scenes.begin(), scenes.end());
-  std::string scene = conn_.current_scene();
-  if (scene.empty() && scenes.size() == 1) scene = scenes.front();
-  if (scene.empty()) return words;
-  for (std::string l : conn_.labels(scene)) {
-    if (l.find(' ') != std::string::npos) l = "\"" + l + "\"";
-    words.push_back(l);
+Completion ReplSession::completions(const std::string& before) {
+  if (!vocabulary_) {
+    CompletionVocabulary v;
+    for (const MetaCommand& m : meta_commands()) v.meta_commands.push_back(m.name);
+    const auto quoted_if_spaced = [](std::string s) { return s.find(' ') != std::string::npos ? "\"" + s + "\"" : s; };
+    const std::vector<std::string> scenes = conn_.scenes();
+    for (const std::string& s : scenes) v.scenes.push_back(quoted_if_spaced(s));
+    std::string scene = conn_.current_scene();
+    if (scene.empty() && scenes.size() == 1) scene = scenes.front();
+    if (!scene.empty()) {
+      for (const std::string& l : conn_.labels(scene)) v.labels.push_back(quoted_if_spaced(l));
+      v.node_refs = conn_.node_refs(scene);
+    }
+    vocabulary_ = std::move(v);
   }
-  const std::vector<std::string> refs = conn_.node_refs(scene);
-  words.insert(words.end(), refs.begin(), refs.end());
-  return words;
+  return complete_at(before, *vocabulary_);
 }
 
 void ReplSession::run(const std::string& statement) {
@@ -153,6 +161,7 @@ void ReplSession::run(const std::string& statement) {
 }
 
 ReplSession::Next ReplSession::handle(const ReplItem& item, const std::string& source) {
+  if (source.empty()) interrupt_reported_ = false;
   const std::size_t before = errors_;
   Next next = Next::Continue;
   try {
@@ -164,7 +173,12 @@ ReplSession::Next ReplSession::handle(const ReplItem& item, const std::string& s
     }
   } catch (const std::exception& e) {
     once_.reset();
-    error(e.what(), source, item.line);
+    // A statement of a .read that Ctrl-C stopped: the .read says where it stopped, once.
+    if (!source.empty() && interrupted_ && interrupted_()) {
+      ++errors_;
+      return Next::Interrupted;
+    }
+    error(e.what(), source, item);
   }
   if (next == Next::Continue && errors_ > before && bail_ && !(interactive_ && source.empty())) return Next::Stop;
   return next;
@@ -173,13 +187,24 @@ ReplSession::Next ReplSession::handle(const ReplItem& item, const std::string& s
 ReplSession::Next ReplSession::run_lines(std::istream& in, const std::string& source) {
   StatementReader reader;
   std::string line;
+  // Ctrl-C (on a terminal) stops a .read before its next item, or in the
+  // middle of one; the innermost .read names the line that did not run.
+  auto step = [&](const ReplItem& item) {
+    const bool reading = !source.empty();
+    Next n = reading && interrupted_ && interrupted_() ? Next::Interrupted : handle(item, source);
+    if (n == Next::Interrupted && reading && !interrupt_reported_) {
+      std::cerr << "interrupted at line " << item.line << " of " << io::printable(source) << "\n";
+      interrupt_reported_ = true;
+    }
+    return n;
+  };
   while (std::getline(in, line))
     for (const ReplItem& item : reader.feed(line)) {
-      const Next n = handle(item, source);
+      const Next n = step(item);
       if (n != Next::Continue) return n;
     }
   for (const ReplItem& item : reader.finish()) {
-    const Next n = handle(item, source);
+    const Next n = step(item);
     if (n != Next::Continue) return n;
   }
   return Next::Continue;

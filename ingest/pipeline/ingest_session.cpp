@@ -26,26 +26,30 @@ IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptio
       mapper_(options_.config, options_.map, info.intrinsics, options_.similarity),
       world_to_scene_(gravity_alignment(info.up)) {
   const IngestOptions::Wording& say = options_.wording;
-  if (options_.scene_name.empty()) throw std::runtime_error(say.command + ": the scene needs a name");
+  // The CLI prefixes its own `fsg ingest: `; a library caller (Python) names itself.
+  const auto fail = [](const std::string& who, const std::string& what) {
+    return std::runtime_error(who.empty() ? what : who + ": " + what);
+  };
+  if (options_.scene_name.empty()) throw fail(say.command, "the scene needs a name");
   if (options_.batch_frames == 0) options_.batch_frames = 1;
   config_json_ = ingest_config_json(options_.config, options_.map);
   const std::string& config_json = config_json_;
   const auto existing = store_.find_scene(options_.scene_name);
   if (options_.resume) {
-    if (!existing) throw std::runtime_error(say.resume + ": scene '" + options_.scene_name + "' does not exist");
+    if (!existing) throw fail(say.resume, "cannot resume scene '" + options_.scene_name + "': it does not exist");
     const auto state = store_.ingest_state(existing->id);
-    if (!state) throw std::runtime_error(say.resume + ": scene '" + options_.scene_name + "' has no interrupted ingest");
+    if (!state) throw fail(say.resume, "cannot resume scene '" + options_.scene_name + "': it has no interrupted ingest");
     if (state->sequence_path != options_.sequence_path)
-      throw std::runtime_error(say.resume + ": scene '" + options_.scene_name + "' was ingested from '" +
+      throw fail(say.resume, "cannot resume scene '" + options_.scene_name + "': it was ingested from '" +
                                state->sequence_path + "', not '" + options_.sequence_path + "'");
     if (state->config_json != config_json)
-      throw std::runtime_error(say.resume + ": scene '" + options_.scene_name +
-                               "' was started with another configuration (see `fsg show` for the one stored)");
+      throw fail(say.resume, "cannot resume scene '" + options_.scene_name +
+                               "': it was started with another configuration (see `fsg show` for the one stored)");
     if (state->engine_state.empty())
-      throw std::runtime_error(say.resume + ": the ingest of scene '" + options_.scene_name + "' already finished");
+      throw fail(say.resume, "cannot resume scene '" + options_.scene_name + "': its ingest already finished");
     if ((existing->world_to_scene.coeffs() - world_to_scene_.coeffs()).norm() > 1e-12)
-      throw std::runtime_error(say.resume + ": scene '" + options_.scene_name +
-                               "' is stored in another frame than this fsg would use for the sequence (it was "
+      throw fail(say.resume, "cannot resume scene '" + options_.scene_name +
+                               "': it is stored in another frame than this fsg would use for the sequence (it was "
                                "started by an fsg without the gravity-aligned scene frame); ingest it again");
     scene_id_ = existing->id;
     has_reference_view_ = existing->reference_view.has_value();
@@ -73,8 +77,7 @@ IngestSession::IngestSession(Store& store, const SequenceInfo& info, IngestOptio
     return;
   }
   if (existing)
-    throw std::runtime_error(say.command + ": scene '" + options_.scene_name + "' already exists (" +
-                             say.scene_taken + ")");
+    throw fail(say.command, "scene '" + options_.scene_name + "' already exists (" + say.scene_taken + ")");
   // Nothing is written yet: the scene is created in the first batch's
   // transaction, so an ingest that fails before its first commit leaves the
   // database exactly as it was (and a plain re-run is not blocked).
@@ -121,9 +124,11 @@ FrameReport IngestSession::feed(Frame&& frame) {
 }
 
 FrameReport IngestSession::process(const Frame& frame) {
-  if (finished_) throw std::runtime_error(options_.wording.command + ": frame fed after finish()");
+  const std::string& who = options_.wording.command;
+  const std::string prefix = who.empty() ? "" : who + ": ";
+  if (finished_) throw std::runtime_error(prefix + "frame fed after finish()");
   if (frame.index <= last_fed_)
-    throw std::runtime_error(options_.wording.command + ": frame " + std::to_string(frame.index) + " comes after frame " +
+    throw std::runtime_error(prefix + "frame " + std::to_string(frame.index) + " comes after frame " +
                              std::to_string(last_fed_) + " (frames must be fed in increasing order)");
   FrameReport r = mapper_.process(frame);
   last_fed_ = frame.index;

@@ -41,8 +41,8 @@ struct IngestOptions {
   // How the session's refusals name the caller and its arguments: the CLI's
   // command and flags by default; the Python module names its own.
   struct Wording {
-    std::string command{"ingest"};                 // prefix of a new ingest's refusals
-    std::string resume{"ingest --resume"};         // prefix of a resume's refusals
+    std::string command;  // prefix of a new ingest's refusals ("": none, the CLI prefixes `fsg ingest: `)
+    std::string resume;   // prefix of a resume's refusals
     std::string scene_taken{"choose another --scene, or --resume an interrupted ingest"};
   } wording;
 };

@@ -276,10 +276,10 @@ def test_existing_scene_names_the_python_arguments(tmp_path):
                                "or pass resume=True to continue an interrupted ingest)")
     with pytest.raises(fsg.InputError) as info:
         fsg.IngestSession(db, INTRINSICS, scene="nope", source=str(SEQUENCE), resume=True)
-    assert str(info.value) == "IngestSession(resume=True): scene 'nope' does not exist"
+    assert str(info.value) == "IngestSession(resume=True): cannot resume scene 'nope': it does not exist"
     with pytest.raises(fsg.InputError) as info:
         fsg.IngestSession(db, INTRINSICS, scene="kitchen-s3", source=str(SEQUENCE), resume=True)
-    assert str(info.value) == "IngestSession(resume=True): the ingest of scene 'kitchen-s3' already finished"
+    assert str(info.value) == "IngestSession(resume=True): cannot resume scene 'kitchen-s3': its ingest already finished"
     assert "resume: the ingest of scene 'kitchen-s3' already finished" in cli_error(
         "ingest", path, SEQUENCE, "--resume")
 

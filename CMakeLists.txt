@@ -72,7 +72,7 @@ target_compile_options(fsg_warnings INTERFACE -Wall -Wextra -Wpedantic)
 set(FSG_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with real test data")
 
 # Data flows one way: ingest (readers) -> engine -> storage; query -> storage.
-# web/ (the viewer) reads through storage and query, like the CLI.
+# web/ (the viewer) and mcp/ (the MCP server) read through storage and query, like the CLI.
 add_subdirectory(io)
 add_subdirectory(engine)
 add_subdirectory(storage)
@@ -80,6 +80,7 @@ add_subdirectory(grammar)
 add_subdirectory(query)
 add_subdirectory(ingest)
 add_subdirectory(web)
+add_subdirectory(mcp)   # `fsg mcp`: the Model Context Protocol server over stdio
 add_subdirectory(cli)
 add_subdirectory(examples)
 if(FSG_BUILD_PYTHON)

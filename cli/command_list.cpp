@@ -19,6 +19,7 @@ const std::vector<Command>& all_commands() {
       repl_command(),
       eval_command(),
       view_command(),
+      mcp_command(),
   };
   return all;
 }

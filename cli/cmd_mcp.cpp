@@ -1,0 +1,35 @@
+// `fsg mcp DB`: a Model Context Protocol server on stdin/stdout (mcp/, docs/mcp.md).
+#include "cli/command.h"
+#include "cli/common.h"
+#include "mcp/server.h"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <iostream>
+
+namespace fsg::cli {
+
+Command mcp_command() {
+  CommandSpec spec{"mcp", "DB",
+                   "Serve DB to language-model agents as a Model Context Protocol server on stdin\n"
+                   "and stdout (JSON-RPC 2.0, one message per line; no network): tools to list\n"
+                   "scenes, describe a scene's labels and links, run and explain FSGQL queries and\n"
+                   "show nodes. Read-only. Ends when stdin ends. Client setup: docs/mcp.md.",
+                   {},
+                   1,
+                   1};
+  return {spec, [](const Args& a) {
+            require_database_file(a.positional(0));
+            mcp::ServerOptions o;
+            o.db_path = a.positional(0);
+            // A client that hangs up makes a write fail (reported, exit 1) instead of killing fsg.
+            std::signal(SIGPIPE, SIG_IGN);
+            if (isatty(STDIN_FILENO))
+              std::cerr << "fsg mcp: serving " << o.db_path
+                        << " read-only: one JSON-RPC message per line on stdin; Ctrl-D ends (docs/mcp.md)\n";
+            return mcp::serve(std::cin, std::cout, std::cerr, o);
+          }};
+}
+
+}  // namespace fsg::cli

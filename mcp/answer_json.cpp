@@ -1,0 +1,84 @@
+#include "mcp/answer_json.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace fsg::mcp {
+namespace {
+
+using nlohmann::json;
+
+// Four decimals: 0.1 mm for coordinates, plenty for probabilities; -0 reads 0.
+double round4(double v) {
+  const double r = std::round(v * 1e4) / 1e4;
+  return r == 0.0 ? 0.0 : r;
+}
+
+json vec(const Eigen::Vector3d& v) { return {round4(v.x()), round4(v.y()), round4(v.z())}; }
+
+const char* kind_name(ql::StatementKind k) {
+  switch (k) {
+    case ql::StatementKind::Count: return "count";
+    case ql::StatementKind::Explain: return "explain";
+    case ql::StatementKind::Show: return "show";
+    case ql::StatementKind::Path: return "path";
+    default: return "find";
+  }
+}
+
+std::string fixed2(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string readable_path(const ql::Row& row) {
+  std::string out;
+  for (const ql::PathStep& s : row.path) {
+    out += s.label + " #" + std::to_string(s.id);
+    if (!s.posterior) continue;
+    out += " " + s.arrow + (s.edge_kind == "remote" ? "[remote]" : "") + fixed2(*s.posterior) + " ";
+    if (!s.relation.empty()) out += "\"" + s.relation + "\" ";
+  }
+  return out;
+}
+
+json answer_json(const ql::Result& r, std::optional<std::size_t> limit) {
+  json rows = json::array();
+  for (const ql::Row& row : r.rows()) {
+    json ids = json::array();
+    for (const ql::PathStep& s : row.path) ids.push_back(s.id);
+    // The row's own edge (to the next node of its path): its affordance.
+    const std::string relation = !row.path.empty() && row.path.front().posterior ? row.path.front().relation : "";
+    rows.push_back({{"id", row.id},
+                    {"external_id", row.external_id},
+                    {"label", row.label},
+                    {"role", row.role},
+                    {"confidence", round4(row.confidence)},
+                    {"existence", row.existence ? json(round4(*row.existence)) : json(nullptr)},
+                    {"tentative", row.tentative},
+                    {"centroid", vec(row.centroid)},
+                    {"box_min", vec(row.box_min)},
+                    {"box_max", vec(row.box_max)},
+                    {"approach", {{"front", vec(row.approach.front)}, {"source", row.approach.source}}},
+                    {"relation", relation},
+                    {"path", row.path.empty() ? row.label + " #" + std::to_string(row.id) : readable_path(row)},
+                    {"path_ids", ids.empty() ? json::array({row.id}) : ids}});
+  }
+  const bool counted = r.kind() == ql::StatementKind::Count;
+  json out = {{"scene", r.scene()},
+              {"kind", kind_name(r.kind())},
+              {"frame", r.frame() == ql::GeometryFrame::World ? "world" : "scene"},
+              {"count", r.total_rows()},
+              {"returned", r.rows().size()},
+              // Cut by the limit (a count has no rows to cut).
+              {"truncated", !counted && limit && r.rows().size() == *limit && r.total_rows() > *limit},
+              {"rows", std::move(rows)}};
+  if (!r.note().empty()) out["note"] = r.note();
+  if (!r.text().empty()) out["text"] = r.text();
+  return out;
+}
+
+}  // namespace fsg::mcp

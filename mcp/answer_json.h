@@ -1,0 +1,26 @@
+// A query result as the `query` tool returns it: compact rows for a language
+// model (numbers rounded to 0.1 mm / 1e-4, one readable path per row) rather
+// than `fsg query --json`'s full document.
+#pragma once
+
+#include "fsg/query.h"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
+namespace fsg::mcp {
+
+// "handle #5 <-0.85 "pull to open or close" drawer #4 <-0.85 cabinet #1":
+// each node as label and store id, each edge as arrow, kind when remote,
+// posterior (2 decimals, as the CLI's table) and relation text.
+std::string readable_path(const ql::Row& row);
+
+// {"scene", "kind", "frame", "count" (rows before the limit, or the count),
+// "returned", "truncated" (the `limit` the query ran with left rows out), "rows": [{id, external_id, label, role,
+// confidence, existence, tentative, centroid, box_min, box_max, approach:
+// {front, source}, relation, path, path_ids}] [, "note"] [, "text"]}
+nlohmann::json answer_json(const ql::Result& r, std::optional<std::size_t> limit);
+
+}  // namespace fsg::mcp

@@ -1,12 +1,14 @@
 // `fsg mcp DB`: a Model Context Protocol server on stdin/stdout (mcp/, docs/mcp.md).
 #include "cli/command.h"
 #include "cli/common.h"
+#include "mcp/fd_input.h"
 #include "mcp/server.h"
 
 #include <unistd.h>
 
 #include <csignal>
 #include <iostream>
+#include <istream>
 
 namespace fsg::cli {
 
@@ -28,7 +30,9 @@ Command mcp_command() {
             if (isatty(STDIN_FILENO))
               std::cerr << "fsg mcp: serving " << o.db_path
                         << " read-only: one JSON-RPC message per line on stdin; Ctrl-D ends (docs/mcp.md)\n";
-            return mcp::serve(std::cin, std::cout, std::cerr, o);
+            mcp::FdInputBuffer stdin_buffer(STDIN_FILENO);
+            std::istream in(&stdin_buffer);
+            return mcp::serve(in, std::cout, std::cerr, o);
           }};
 }
 

@@ -5,6 +5,7 @@ add_library(fsg_mcp STATIC
   server.cpp
   jsonrpc.cpp
   line_reader.cpp
+  fd_input.cpp
   tools.cpp
   tool_definitions.cpp
   arguments.cpp

@@ -50,8 +50,13 @@ json answer_json(const ql::Result& r, std::optional<std::size_t> limit) {
   for (const ql::Row& row : r.rows()) {
     json ids = json::array();
     for (const ql::PathStep& s : row.path) ids.push_back(s.id);
-    // The row's own edge (to the next node of its path): its affordance.
-    const std::string relation = !row.path.empty() && row.path.front().posterior ? row.path.front().relation : "";
+    // The affordance of the row's node: the relation of its edge up to its parent on the path.
+    std::string relation;
+    for (const ql::PathStep& s : row.path)
+      if (s.id == row.id && s.posterior && s.arrow == "<-") {
+        relation = s.relation;
+        break;
+      }
     rows.push_back({{"id", row.id},
                     {"external_id", row.external_id},
                     {"label", row.label},

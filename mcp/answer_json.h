@@ -20,7 +20,9 @@ std::string readable_path(const ql::Row& row);
 // {"scene", "kind", "frame", "count" (rows before the limit, or the count),
 // "returned", "truncated" (the `limit` the query ran with left rows out), "rows": [{id, external_id, label, role,
 // confidence, existence, tentative, centroid, box_min, box_max, approach:
-// {front, source}, relation, path, path_ids}] [, "note"] [, "text"]}
+// {front, source}, relation, path, path_ids}] [, "note"] [, "text"]}, where
+// a row's relation is that of the edge from its node up to its parent on the
+// path ("" without one), the affordance ("pull to open or close").
 nlohmann::json answer_json(const ql::Result& r, std::optional<std::size_t> limit);
 
 }  // namespace fsg::mcp

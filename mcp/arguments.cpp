@@ -76,12 +76,17 @@ std::string Arguments::required_text(const char* key) const {
 std::optional<std::int64_t> Arguments::integer(const char* key, std::int64_t lo, std::int64_t hi) const {
   const json* v = find(key);
   if (!v) return std::nullopt;
-  const std::string range = "from " + std::to_string(lo) + " to " + std::to_string(hi);
-  if (v->is_number_unsigned() && v->get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
-    fail(key, "must be an integer " + range);
-  if (!v->is_number_integer()) fail(key, "must be an integer " + range + ", not " + kind_of(*v));
+  const std::string range = "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+  if (!v->is_number_integer()) fail(key, range + ", not " + kind_of(*v));
+  // nlohmann reads every non-negative integer as unsigned, up to 2^64 - 1.
+  if (v->is_number_unsigned()) {
+    const std::uint64_t u = v->get<std::uint64_t>();
+    if (hi < 0 || u > static_cast<std::uint64_t>(hi)) fail(key, range + ", not " + std::to_string(u));
+    if (static_cast<std::int64_t>(u) < lo) fail(key, range + ", not " + std::to_string(u));
+    return static_cast<std::int64_t>(u);
+  }
   const std::int64_t n = v->get<std::int64_t>();
-  if (n < lo || n > hi) fail(key, "must be an integer " + range + ", not " + std::to_string(n));
+  if (n < lo || n > hi) fail(key, range + ", not " + std::to_string(n));
   return n;
 }
 

@@ -13,10 +13,39 @@ std::string without_source(const std::string& what) {
   return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
 }
 
+// MCP messages nest a few levels; deeper is refused before the parser spends
+// time on it (a line of a million '[' is valid up to its end).
+constexpr std::size_t kMaxDepth = 64;
+
+bool nested_deeper_than(std::string_view s, std::size_t max) {
+  std::size_t depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max) return true;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return false;
+}
+
+// Error messages quote what they refuse; a long key or method name is cut.
+constexpr std::size_t kMaxMessage = 1024;
+
 }  // namespace
 
 ParsedLine parse_line(std::string_view line) {
   ParsedLine out;
+  if (nested_deeper_than(line, kMaxDepth))
+    throw MessageError(kInvalidRequest,
+                       "Invalid Request: the message nests deeper than " + std::to_string(kMaxDepth) + " levels", nullptr);
   try {
     out.doc = std::make_unique<io::Document>(io::Document::parse(line, kSource));
   } catch (const io::InputError& e) {
@@ -72,7 +101,8 @@ json result_response(const json& id, json result) {
 }
 
 json error_response(const json& id, int code, const std::string& message) {
-  return {{"jsonrpc", "2.0"}, {"id", id}, {"error", {{"code", code}, {"message", message}}}};
+  const std::string text = message.size() <= kMaxMessage ? message : message.substr(0, kMaxMessage) + "...";
+  return {{"jsonrpc", "2.0"}, {"id", id}, {"error", {{"code", code}, {"message", text}}}};
 }
 
 std::string to_line(const json& message) { return message.dump(-1, ' ', false, json::error_handler_t::replace); }

@@ -10,7 +10,7 @@ include(GoogleTest)
 # sanitized through test_hardening's ingests of the sanitized fsg) and
 # test_sim (the simulator makes its own data).
 set(FSG_SANITIZED_TESTS test_graph_model test_store test_spatial test_interchange test_concurrency test_cli
-    test_sequence test_query test_hardening test_engine_formulas test_engine_pipeline test_labels)
+    test_sequence test_query test_hardening test_engine_formulas test_engine_pipeline test_labels test_mcp)
 add_custom_target(sanitized_tests)
 
 # One executable per area keeps rebuilds small; all are discovered by ctest.

@@ -14,10 +14,10 @@ namespace fsg::cli {
 
 Command mcp_command() {
   CommandSpec spec{"mcp", "DB",
-                   "Serve DB to language-model agents as a Model Context Protocol server on stdin\n"
-                   "and stdout (JSON-RPC 2.0, one message per line; no network): tools to list\n"
-                   "scenes, describe a scene's labels and links, run and explain FSGQL queries and\n"
-                   "show nodes. Read-only. Ends when stdin ends. Client setup: docs/mcp.md.",
+                   "Serve DB to language-model agents as an MCP server (Model Context Protocol).\n"
+                   "JSON-RPC 2.0 on stdin and stdout, one message per line; no network. Its tools\n"
+                   "list scenes, describe a scene's labels and links, run and explain FSGQL queries\n"
+                   "and show nodes. Read-only; it ends when stdin ends. Client setup: docs/mcp.md.",
                    {},
                    1,
                    1};

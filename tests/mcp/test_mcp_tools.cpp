@@ -1,5 +1,6 @@
 // The tools of `fsg mcp` on the bundled kitchen: exact answers, the row limit,
 // and every failure as an isError result carrying the CLI's message.
+#include "storage/store.h"
 #include "tests/mcp/mcp_fixture.h"
 
 using fsg::test::McpTest;
@@ -223,4 +224,16 @@ TEST_F(McpTest, NothingIsWritten) {
   if (std::filesystem::exists(db + "-wal")) {
     EXPECT_EQ(std::filesystem::file_size(db + "-wal"), 0u);
   }
+}
+
+TEST_F(McpTest, CallsSeeWhatWasCommittedSinceTheLastOne) {
+  EXPECT_EQ(structured(call("query", {{"query", "count fridge"}}))["count"], 0);  // the scene is now read and kept
+  {
+    fsg::Store writer = fsg::Store::open(db);  // another process's ingest, in effect
+    fsg::Node n = writer.get_node(5);
+    n.label = "fridge";
+    writer.update_node(n);
+  }
+  EXPECT_EQ(structured(call("query", {{"query", "count fridge"}}))["count"], 1);
+  EXPECT_EQ(structured(call("query", {{"query", "fridge"}}))["rows"][0]["path"], "fridge #5");
 }

@@ -10,7 +10,7 @@
 # SanitizerBuild back into the fast mode (FastModeLeavesOutSlowTests checks).
 set(FSG_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest")
 set(FSG_ASAN_DIR ${CMAKE_BINARY_DIR}/asan)
-set(FSG_FUZZ_NAMES query graph_json scenefun3d detections manifest image npz)
+set(FSG_FUZZ_NAMES query graph_json scenefun3d detections manifest image npz mcp)
 # The sanitized suite; no test at all is a failure, not a pass (an empty label
 # selection would otherwise exit 0).
 set(FSG_SANITIZED_SUITE_ARGS -L sanitized --no-tests=error --output-on-failure -j2)

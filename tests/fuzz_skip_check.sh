@@ -10,7 +10,7 @@ rm -rf "$out"
 cmake -S "$src" -B "$out" -DFSG_CLANGXX=/bin/false -DFSG_BUILD_BENCH=OFF >/dev/null
 log=$(ctest --test-dir "$out" -R '^(Fuzz\.|Sanitize)' -V 2>&1) || { echo "$log"; exit 1; }
 echo "$log"
-for t in Fuzz.query Fuzz.graph_json Fuzz.scenefun3d Fuzz.detections Fuzz.manifest Fuzz.image Fuzz.npz SanitizerBuild SanitizedSuite; do
+for t in Fuzz.query Fuzz.graph_json Fuzz.scenefun3d Fuzz.detections Fuzz.manifest Fuzz.image Fuzz.npz Fuzz.mcp SanitizerBuild SanitizedSuite; do
   echo "$log" | grep -q "$t .*Skipped" || { echo "fuzz_skip_check: $t is not reported as skipped"; exit 1; }
 done
 echo "$log" | grep -q "SKIPPED: /bin/false cannot link -fsanitize=fuzzer,address,undefined (install libclang-rt-14-dev)" ||

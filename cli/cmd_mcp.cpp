@@ -32,7 +32,7 @@ Command mcp_command() {
                         << " read-only: one JSON-RPC message per line on stdin; Ctrl-D ends (docs/mcp.md)\n";
             mcp::FdInputBuffer stdin_buffer(STDIN_FILENO);
             std::istream in(&stdin_buffer);
-            return mcp::serve(in, std::cout, std::cerr, o);
+            return mcp::serve(in, std::cout, o);  // a failed write: main's check_stdout says why
           }};
 }
 

@@ -5,7 +5,8 @@
 #include "mcp/tool_definitions.h"
 #include "mcp/tools.h"
 
-#include <iostream>
+#include <istream>
+#include <ostream>
 
 #ifndef FSG_VERSION
 #define FSG_VERSION "0.0.0"
@@ -97,7 +98,7 @@ std::string Session::too_long(std::size_t length) const {
                                     std::to_string(impl_->options.max_line_bytes) + " bytes per line)"));
 }
 
-int serve(std::istream& in, std::ostream& out, std::ostream& log, const ServerOptions& options) {
+int serve(std::istream& in, std::ostream& out, const ServerOptions& options) {
   Session session(options);
   LineReader reader(in, options.max_line_bytes);
   std::string line;
@@ -110,10 +111,7 @@ int serve(std::istream& in, std::ostream& out, std::ostream& log, const ServerOp
     if (!response) continue;
     out << *response << '\n';
     out.flush();
-    if (!out) {
-      log << "fsg mcp: cannot write a response: the client closed standard output\n";
-      return 1;
-    }
+    if (!out) return 1;
   }
 }
 

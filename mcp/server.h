@@ -50,8 +50,8 @@ class Session {
 };
 
 // Serves `in` until it ends, writing each response and a "\n" to `out`
-// (flushed). Returns 0 at the end of the input; 1 when `out` fails (the
-// client went away), with a line on `log`.
-int serve(std::istream& in, std::ostream& out, std::ostream& log, const ServerOptions& options);
+// (flushed). Returns 0 at the end of the input; 1 as soon as `out` fails (the
+// client went away, a full disk): the caller says why (the CLI's check_stdout).
+int serve(std::istream& in, std::ostream& out, const ServerOptions& options);
 
 }  // namespace fsg::mcp

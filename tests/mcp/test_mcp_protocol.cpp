@@ -109,11 +109,11 @@ TEST_F(McpTest, HostileMessagesAreRefusedCheaply) {
 TEST_F(McpTest, LongLinesAreSkippedUnstoredAndTheSessionGoesOn) {
   std::istringstream in(std::string(5000, 'x') + "\n" + R"({"jsonrpc":"2.0","id":1,"method":"ping"})" + "\r\n" +
                         R"({"jsonrpc":"2.0","id":2,"method":"ping"})");  // the last line has no "\n"
-  std::ostringstream out, log;
+  std::ostringstream out;
   fsg::mcp::ServerOptions o;
   o.db_path = db;
   o.max_line_bytes = 1000;
-  EXPECT_EQ(fsg::mcp::serve(in, out, log, o), 0);  // the input's end ends the session cleanly
+  EXPECT_EQ(fsg::mcp::serve(in, out, o), 0);  // the input's end ends the session cleanly
   EXPECT_EQ(out.str(),
             R"j({"error":{"code":-32600,"message":"Invalid Request: a message of 5000 bytes is longer than this server reads (1000 bytes per line)"},"id":null,"jsonrpc":"2.0"})j"
             "\n"
@@ -121,7 +121,6 @@ TEST_F(McpTest, LongLinesAreSkippedUnstoredAndTheSessionGoesOn) {
             "\n"
             R"({"id":2,"jsonrpc":"2.0","result":{}})"
             "\n");
-  EXPECT_EQ(log.str(), "");
 }
 
 TEST(McpLineReader, BoundsEveryLine) {

@@ -82,6 +82,15 @@ TEST(McpStdio, EndOfInputEndsTheServerCleanly) {
   EXPECT_EQ(r.err, "");
 }
 
+TEST(McpStdio, AResponseThatCannotBeWrittenEndsTheServerWithExitOne) {
+  fsg::test::TempDir tmp;
+  const std::string db = fsg::test::import_kitchen(tmp);
+  const auto r = fsg::test::run_shell("\"$FSG\" mcp " + quoted(db) + " > /dev/full",
+                                      R"({"jsonrpc":"2.0","id":1,"method":"ping"})" "\n", 60);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "fsg mcp: cannot write standard output: No space left on device\n");
+}
+
 TEST(McpStdio, ABadDatabaseFailsAtTheStart) {
   fsg::test::TempDir tmp;
   auto r = run_fsg("mcp " + quoted(tmp.path("none.fsg")), "", 60);

@@ -237,3 +237,19 @@ TEST_F(McpTest, CallsSeeWhatWasCommittedSinceTheLastOne) {
   EXPECT_EQ(structured(call("query", {{"query", "count fridge"}}))["count"], 1);
   EXPECT_EQ(structured(call("query", {{"query", "fridge"}}))["rows"][0]["path"], "fridge #5");
 }
+
+TEST_F(McpTest, TentativeNodesAnswerWhenAskedAndTheFrameIsNamed) {
+  {
+    fsg::Store writer = fsg::Store::open(db);
+    writer.set_existence(16, 0.2, true);  // knob oven-1-k0: unlikely to exist
+  }
+  EXPECT_EQ(structured(call("query", {{"query", "count knob"}}))["count"], 5);
+  EXPECT_EQ(structured(call("query", {{"query", "count knob"}, {"tentative", true}}))["count"], 6);
+  const json t = structured(call("query", {{"query", "knob"}, {"tentative", true}, {"limit", 1}}));
+  EXPECT_EQ(t["rows"][0]["id"], 16);
+  EXPECT_EQ(t["rows"][0]["tentative"], true);
+  EXPECT_EQ(t["rows"][0]["existence"], 0.2);
+  EXPECT_EQ(structured(call("query", {{"query", "knob"}, {"frame", "world"}}))["frame"], "world");
+  EXPECT_EQ(structured(call("describe_scene"))["labels"][15],
+            json::parse(R"j({"label":"knob","role":"unit","nodes":5,"tentative":1})j"));
+}

@@ -20,6 +20,7 @@ const std::vector<Command>& all_commands() {
       eval_command(),
       view_command(),
       look_command(),
+      mcp_command(),
   };
   return all;
 }

@@ -4,8 +4,12 @@
 //    blobs bound without SQLite's copy, every blob encoded into one buffer;
 //  - one transaction (or a savepoint in the caller's) for the whole batch;
 //  - rows in Morton order of their box centres: the ids follow space, so the
-//    R*Tree (filled by the nodes_box_insert trigger) grows along space and
-//    touches few pages per insert, and the nodes table is appended in id order;
+//    R*Tree grows along space and touches few pages per insert, and the nodes
+//    table is appended in id order;
+//  - for a large batch the nodes_box_insert trigger is dropped and the R*Tree
+//    filled in one pass after the rows, as raw SQLite's bulk load does: its
+//    pages then stay in the page cache instead of being pushed out (and
+//    spilled to the WAL again and again) by the rows written between them;
 //  - into an empty store, the external-id index is dropped and built once
 //    after the rows (a sort instead of a B-tree insert per row).
 #include "storage/internal/point_codec.h"
@@ -72,6 +76,23 @@ void refuse_duplicate_external_ids(const std::vector<Node>& nodes) {
                                        *ids[i].second + "'");
 }
 
+// From this many rows on, the per-row index and trigger work is deferred to
+// one pass after the rows (below it, the schema changes cost more than they save).
+constexpr std::size_t kBulkRows = 1000;
+
+// Drops the named index or trigger and returns the statement that creates it
+// again ("" when there is none). Inside the batch's transaction: no other
+// connection ever sees it missing, and a rollback restores it.
+std::string drop_schema_object(sql::Database& db, const char* type, const char* name) {
+  sql::Statement q = db.prepare("SELECT sql FROM sqlite_master WHERE type = ? AND name = ?");
+  q.bind(1, std::string_view(type)).bind(2, std::string_view(name));
+  std::string create;
+  if (q.step()) create = q.column_text(0);
+  q.reset();
+  if (!create.empty()) db.exec(std::string("DROP ") + type + " " + name);
+  return create;
+}
+
 }  // namespace
 
 std::vector<NodeId> Store::add_nodes(const std::vector<Node>& nodes, const std::vector<PointCloud>& points) {
@@ -93,13 +114,11 @@ std::vector<NodeId> Store::add_nodes(const std::vector<Node>& nodes, const std::
       db.exec("SAVEPOINT add_nodes");
     try {
       const std::int64_t first_id = db.query_int64("SELECT ifnull(max(id), 0) + 1 FROM nodes");
-      std::string external_index;  // its CREATE statement, while it is dropped
-      if (first_id == 1 && nodes.size() >= 1000) {
-        sql::Statement q = db.prepare("SELECT sql FROM sqlite_master WHERE type = 'index' AND name = 'nodes_by_external_id'");
-        if (q.step()) external_index = q.column_text(0);
-        q.reset();
-        if (!external_index.empty()) db.exec("DROP INDEX nodes_by_external_id");
-      }
+      const bool large = nodes.size() >= kBulkRows;
+      // Their CREATE statements, while they are dropped.
+      const std::string external_index =
+          first_id == 1 && large ? drop_schema_object(db, "index", "nodes_by_external_id") : std::string();
+      const std::string box_trigger = large ? drop_schema_object(db, "trigger", "nodes_box_insert") : std::string();
       {
         sql::Statement ins = db.prepare(kInsertNodeSql);
         sql::Statement geo = db.prepare("INSERT INTO node_geometry(node_id, point_count, points) VALUES (?,?,?)");
@@ -119,6 +138,15 @@ std::vector<NodeId> Store::add_nodes(const std::vector<Node>& nodes, const std::
             geo.run();
           }
         }
+      }
+      if (!box_trigger.empty()) {
+        // The R*Tree rows the trigger would have written, in one pass over
+        // the new rows in id (= Morton) order.
+        sql::Statement fill = db.prepare(
+            "INSERT INTO node_boxes SELECT id, min_x, max_x, min_y, max_y, min_z, max_z, scene_id FROM nodes "
+            "WHERE id >= ? ORDER BY id");
+        fill.bind(1, first_id).run();
+        db.exec(box_trigger);
       }
       if (!external_index.empty()) db.exec(external_index);
       if (own)

@@ -44,11 +44,14 @@ class StoreBulk : public ::testing::Test {
     }
     return out;
   }
-  std::string index_sql() const {
+  std::string index_sql() const { return schema_sql("nodes_by_external_id"); }
+  // The R*Tree's insert trigger, dropped during a large batch and created again after it.
+  std::string trigger_sql() const { return schema_sql("nodes_box_insert"); }
+  std::string schema_sql(const std::string& name) const {
     sqlite3* db = nullptr;
     sqlite3_open_v2(tmp.path("bulk.fsg").c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
     sqlite3_stmt* st = nullptr;
-    sqlite3_prepare_v2(db, "SELECT sql FROM sqlite_master WHERE name = 'nodes_by_external_id'", -1, &st, nullptr);
+    sqlite3_prepare_v2(db, ("SELECT sql FROM sqlite_master WHERE name = '" + name + "'").c_str(), -1, &st, nullptr);
     std::string sql = sqlite3_step(st) == SQLITE_ROW ? reinterpret_cast<const char*>(sqlite3_column_text(st, 0)) : "";
     sqlite3_finalize(st);
     sqlite3_close(db);
@@ -62,7 +65,8 @@ class StoreBulk : public ::testing::Test {
 TEST_F(StoreBulk, StoresEveryNodeAndItsPointsUnderTheIdsItReturns) {
   const std::vector<Node> nodes = row(1200, true);
   const std::vector<PointCloud> points = clouds(nodes);
-  const std::string index_before = index_sql();
+  const std::string index_before = index_sql(), trigger_before = trigger_sql();
+  ASSERT_FALSE(trigger_before.empty());
   const std::vector<NodeId> ids = store->add_nodes(nodes, points);
   ASSERT_EQ(ids.size(), nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -91,9 +95,20 @@ TEST_F(StoreBulk, StoresEveryNodeAndItsPointsUnderTheIdsItReturns) {
   EXPECT_EQ(store->get_node(at_10[0]).box.min.x(), 10.0);
   EXPECT_EQ(store->find_node_by_external_id(scene, "e7")->id, ids[7]);
   EXPECT_EQ(index_sql(), index_before);
-  // A later bulk insert appends after the last id.
+  // Every row is in the R*Tree (filled in one pass after the rows), and the
+  // trigger is back for the inserts after it.
+  const Box3 everything{{-1, -1, -1}, {1300, 2, 2}};
+  EXPECT_EQ(store->nodes_overlapping(scene, everything).size(), 1200u);
+  EXPECT_EQ(trigger_sql(), trigger_before);
+  // A later bulk insert appends after the last id (a small one: through the
+  // trigger) and its rows are in the R*Tree too; so are a second large one's.
   const std::vector<NodeId> more = store->add_nodes(row(3, false));
   EXPECT_EQ(std::set<NodeId>(more.begin(), more.end()), (std::set<NodeId>{1201, 1202, 1203}));
+  EXPECT_EQ(store->nodes_overlapping(scene, everything).size(), 1203u);
+  store->add_nodes(row(1000, false));
+  EXPECT_EQ(store->nodes_overlapping(scene, everything).size(), 2203u);
+  EXPECT_EQ(store->nodes_overlapping(scene, Box3{{10.2, 0.2, 0.2}, {10.3, 0.3, 0.3}}).size(), 2u);
+  EXPECT_EQ(trigger_sql(), trigger_before);
 }
 
 TEST_F(StoreBulk, ADuplicateExternalIdOrAMismatchedPointListWritesNothing) {
@@ -124,6 +139,7 @@ TEST_F(StoreBulk, ADuplicateExternalIdOrAMismatchedPointListWritesNothing) {
   EXPECT_TRUE(store->nodes(scene).empty());
   EXPECT_EQ(index_sql(), index_before);
   EXPECT_FALSE(index_before.empty());
+  EXPECT_FALSE(trigger_sql().empty());  // the dropped trigger came back with the rollback
 }
 
 TEST_F(StoreBulk, InsideTheCallersTransactionItCommitsAndRollsBackWithIt) {

@@ -7,6 +7,7 @@
 #include "storage/store.h"
 
 #include <csignal>
+#include <malloc.h>
 #include <iostream>
 
 namespace {
@@ -58,6 +59,15 @@ int main(int argc, char** argv) {
   // Past a file-size limit (ulimit -f) a write fails with EFBIG, reported like
   // any write error, instead of SIGXFSZ killing fsg midway without a word.
   std::signal(SIGXFSZ, SIG_IGN);
+#ifdef __GLIBC__
+  // Reading a frame allocates and frees buffers of 0.3-1.2 MB (decoded
+  // colour, depth, masks), on several threads: by default glibc gives them
+  // back to the kernel and the next frame faults them in again, zeroed, which
+  // was about 40% of reading's CPU time (docs/ingest.md). Keep freed memory
+  // in the process for reuse instead.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
   install_stdout_buffer();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {

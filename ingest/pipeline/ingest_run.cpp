@@ -11,6 +11,7 @@
 #include "io/file.h"
 #include "io/json_reader.h"
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -86,8 +87,8 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
   for (std::size_t i = 0; i < info.frame_count; i += o.stride) schedule.push_back(i);
   if (o.max_frames > 0 && schedule.size() > o.max_frames) schedule.resize(o.max_frames);
 
-  // The frames this run reads, in order; with prefetch_frames > 0 a second
-  // thread reads them ahead while the engine works on the current one.
+  // The frames this run reads, in order; with prefetch_frames > 0 other
+  // threads read them ahead while the engine works on the current one.
   std::vector<std::size_t> to_read;
   for (const std::size_t i : schedule)
     if (static_cast<FrameIndex>(i) > session.resume_after()) to_read.push_back(i);
@@ -101,7 +102,7 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
           } reset;
           return reader->read_frame_or_skip(i);
         },
-        to_read, o.prefetch_frames);
+        to_read, o.prefetch_frames, std::max<std::size_t>(1, o.prefetch_threads));
   const auto read_next = [&](std::size_t i) -> std::optional<Frame> {
     if (!prefetch) return reader->read_frame_or_skip(i);
     FramePrefetcher::Item item = prefetch->next();

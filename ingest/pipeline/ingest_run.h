@@ -26,9 +26,12 @@ struct IngestRunOptions {
   bool skip_bad_frames{false};
   std::string detections_folder;   // 7-Scenes layout: per-frame detection files
   std::size_t max_frames{0};       // 0: all (for tests and benchmarks)
-  // Frames read and decoded ahead of the engine on a second thread (0: read on
-  // the calling thread). The graph is the same either way.
-  std::size_t prefetch_frames{3};
+  // Frames read and decoded ahead of the engine (0: read on the calling
+  // thread), by prefetch_threads threads (decoding a frame costs more than the
+  // engine's work on it, so two readers keep one engine busy). The graph is
+  // the same either way.
+  std::size_t prefetch_frames{4};
+  std::size_t prefetch_threads{2};
 };
 
 struct IngestProgress {

@@ -76,6 +76,13 @@ RgbImage decode_rgb(std::string_view bytes, ImageSize expect, ImageFileInfo* inf
     throw std::runtime_error("is " + describe(d.bit_depth, d.channels) + ", expected 8-bit colour or grey");
   RgbImage out(d.width, d.height);
   const bool grey = d.channels <= 2;
+  if (d.channels == 3) {  // the common case, already laid out as Rgb: whole rows at once
+    static_assert(sizeof(Rgb) == 3, "Rgb is three packed bytes");
+    for (int y = 0; y < d.height; ++y)
+      std::memcpy(&out.at(0, y), d.data.data() + d.row_bytes * static_cast<std::size_t>(y),
+                  static_cast<std::size_t>(d.width) * 3);
+    return out;
+  }
   for (int y = 0; y < d.height; ++y) {
     const std::uint8_t* row = d.data.data() + d.row_bytes * static_cast<std::size_t>(y);
     for (int x = 0; x < d.width; ++x) {

@@ -226,9 +226,10 @@ TEST(Ingest, ResumeAfterAnInterruptedSessionGivesTheSameGraph) {
   expect_same(flatten(full, 1), flatten(cut, 1));
 }
 
-// Reading frames ahead on a second thread (the default) stores the same
-// graph, bit for bit, as reading each frame on the ingest thread; so does a
-// resumed run, which reads only the frames after the last committed one.
+// Reading frames ahead on other threads (the default: two) stores the same
+// graph, bit for bit, as reading each frame on the ingest thread, whatever the
+// depth and the number of reading threads; so does a resumed run, which reads
+// only the frames after the last committed one.
 TEST(Ingest, PrefetchedFramesGiveTheSameGraphAsReadingOnTheIngestThread) {
   TempDir dir;
   test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), test::box_camera(160, 120), 16,
@@ -239,10 +240,11 @@ TEST(Ingest, PrefetchedFramesGiveTheSameGraphAsReadingOnTheIngestThread) {
   o.prefetch_frames = 0;
   Store serial = Store::open(dir.path("serial.fsg"), OpenOptions{OpenOptions::Mode::Create});
   const IngestSummary a = run_ingest(serial, o);
-  for (const std::size_t depth : {std::size_t{1}, std::size_t{3}}) {
+  for (const auto [depth, threads] : {std::pair<std::size_t, std::size_t>{1, 1}, {3, 1}, {1, 2}, {4, 2}, {2, 3}}) {
     IngestRunOptions p = o;
     p.prefetch_frames = depth;
-    const std::string name = "prefetch" + std::to_string(depth) + ".fsg";
+    p.prefetch_threads = threads;
+    const std::string name = "prefetch" + std::to_string(depth) + "x" + std::to_string(threads) + ".fsg";
     Store ahead = Store::open(dir.path(name), OpenOptions{OpenOptions::Mode::Create});
     const IngestSummary b = run_ingest(ahead, p);
     EXPECT_EQ(b.frames_processed, 16u);

@@ -39,6 +39,27 @@ if(FSG_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# ---- build time (docs/benchmarks.md, "Build time") ----
+# Unity builds (FSG_UNITY_TARGETS, set at the end of this file): those
+# targets' sources compile in batches of 8 per translation unit, so the heavy
+# headers (Eigen, nlohmann/json, OpenCV, ANTLR) are parsed once per batch
+# instead of once per file.
+option(FSG_UNITY_BUILD "Compile the targets of FSG_UNITY_TARGETS in unity batches (faster cold builds)" ON)
+# A faster linker than GNU ld when the toolchain has one (lld, else gold):
+# linking the many test executables with their debug information is a large
+# share of a build on two cores.
+option(FSG_FAST_LINKER "Link with lld or gold when available" ON)
+if(FSG_FAST_LINKER)
+  include(CheckLinkerFlag)
+  foreach(ld lld gold)
+    check_linker_flag(CXX "-fuse-ld=${ld}" FSG_LINKER_${ld})
+    if(FSG_LINKER_${ld})
+      add_link_options(-fuse-ld=${ld})
+      break()
+    endif()
+  endforeach()
+endif()
+
 # ---- third-party dependencies (Debian packages; see scripts/install-deps.sh) ----
 find_package(SQLite3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -95,4 +116,15 @@ if(FSG_BUILD_BENCH)
 endif()
 if(FSG_FUZZ)
   add_subdirectory(fuzz)
+endif()
+
+# The targets whose sources are known to compile as one unit per batch (no
+# clashing file-local names); add a target here once it builds that way.
+set(FSG_UNITY_TARGETS fsg_io fsg_grammar fsg_engine fsg_ingest)
+if(FSG_UNITY_BUILD)
+  foreach(t ${FSG_UNITY_TARGETS})
+    if(TARGET ${t})
+      set_target_properties(${t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    endif()
+  endforeach()
 endif()

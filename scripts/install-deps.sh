@@ -21,6 +21,7 @@ esac
 # Python module sources are configured in every build).
 RUN_PACKAGES=(
   build-essential cmake pkg-config
+  lld                            # a faster linker: CMake links with it when present (FSG_FAST_LINKER), else gold
   libsqlite3-dev                 # storage
   libeigen3-dev                  # geometry
   libnanoflann-dev               # k-d tree (1.4.3: radius search takes the squared radius)

@@ -166,6 +166,9 @@ struct ReconcileConfig {
   double neighbour_margin{0.02};       // m: boxes closer than this are candidate pairs
   int max_points{400};                 // points of the smaller node tested
   double grid_cell{0.25};              // m, spatial hash cell
+  // The growth test compares boxes of the points between these per-axis
+  // quantiles (a few bleeding points do not make a box); 0 = the full box.
+  double growth_quantile{0.01};
   // Complementary fragments of one thing seen piecewise (the reference's
   // consolidation rule b, docs/method.md): never covisible, compatible labels,
   // a shared child that took each as its best parent in some frame, and box

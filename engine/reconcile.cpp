@@ -64,6 +64,30 @@ bool share_a_frame(const std::vector<FrameIndex>& a, const std::vector<FrameInde
   return false;
 }
 
+Box3 quantile_box(const std::vector<Eigen::Vector3f>& points, double q, int max_points) {
+  Box3 box;
+  if (points.empty()) return box;
+  if (!(q > 0)) {
+    for (const auto& p : points) box.extend(p.cast<double>());
+    return box;
+  }
+  const std::size_t step = std::max<std::size_t>(1, points.size() / static_cast<std::size_t>(std::max(1, max_points)));
+  std::vector<float> v;
+  v.reserve(points.size() / step + 1);
+  const std::size_t n = (points.size() + step - 1) / step;
+  const std::size_t lo = std::min(n - 1, static_cast<std::size_t>(std::floor(std::min(q, 0.5) * double(n - 1))));
+  const std::size_t hi = n - 1 - lo;
+  for (int axis = 0; axis < 3; ++axis) {
+    v.clear();
+    for (std::size_t i = 0; i < points.size(); i += step) v.push_back(points[i][axis]);
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(lo), v.end());
+    box.min[axis] = v[lo];
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(hi), v.end());
+    box.max[axis] = v[hi];
+  }
+  return box;
+}
+
 double label_compatibility(const MapNode& a, const MapNode& b,
                            const std::function<double(const std::string&, const std::string&)>& J, double vote_share) {
   auto strong = [vote_share](const MapNode& n) {
@@ -103,9 +127,13 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
   const bool a_smaller = sa < sb || (sa == sb && a.id > b.id);
   const MapNode& small = a_smaller ? a : b;
   const MapNode& large = a_smaller ? b : a;
-  Box3 u = large.box;
-  u.extend(small.box);
-  e.growth = volume_or_floor(u) / volume_or_floor(large.box);
+  // Quantile boxes: a few points bled onto a chair under the table or across
+  // a depth edge make a full box that no longer says where the thing is.
+  const int sample = 2 * std::max(1, c.max_points);
+  const Box3 large_box = quantile_box(large.points, c.growth_quantile, sample);
+  Box3 u = large_box;
+  u.extend(quantile_box(small.points, c.growth_quantile, sample));
+  e.growth = volume_or_floor(u) / volume_or_floor(large_box);
   if (e.growth > std::max(c.max_growth, c.max_mutual_growth)) return e;
   e.containment = point_overlap(small.points, large.points, c.overlap_radius, c.max_points);
   e.reverse = point_overlap(large.points, small.points, c.overlap_radius, c.max_points);

@@ -22,6 +22,10 @@ double point_overlap(const std::vector<Eigen::Vector3f>& a, const std::vector<Ei
 // Two sorted frame lists share a frame.
 bool share_a_frame(const std::vector<FrameIndex>& a, const std::vector<FrameIndex>& b);
 
+// The box of the points between the per-axis quantiles q and 1 - q, from at
+// most max_points evenly sampled points (q <= 0: the full box of all points).
+Box3 quantile_box(const std::vector<Eigen::Vector3f>& points, double q, int max_points);
+
 // Label compatibility: the best J over the labels holding at least
 // `vote_share` of each node's score-weighted votes (so a node seen as
 // "cooker" and "oven" matches one seen as "oven").
@@ -34,7 +38,7 @@ struct MergeEvidence {
   double label{0.0};         // label_compatibility
   double containment{0.0};   // share of the smaller node's points near the larger's
   double reverse{0.0};       // share of the larger node's points near the smaller's
-  double growth{0.0};        // union box volume / larger node's box volume
+  double growth{0.0};        // union box volume / larger node's box volume (quantile boxes)
   bool merge{false};
 };
 

@@ -56,6 +56,7 @@ TEST(Reconcile, PointOverlapCountsPointsWithinTheRadius) {
 
 TEST(Reconcile, ASliceInsideTheWholeMergesAndTheRuleNamesItsEvidence) {
   ReconcileConfig c;
+  c.growth_quantile = 0;
   c.overlap_radius = 0.015;
   c.max_points = 100000;  // every point, for exact shares
   const MapNode whole = node(1, Role::Carrier, "drawer", sheet(0, 0.59, 0, 0.29), {0, 1, 2});
@@ -86,7 +87,8 @@ TEST(Reconcile, TheWholeIsTheLargerNodeEvenWhenACoarserVoxelLeftItFewerPoints) {
   MapNode slice = node(2, Role::Object, "table", sheet(1.2, 2.0, 0, 0.30), {3, 4});
   slice.voxel = 0.01;
   ASSERT_LT(whole.points.size(), slice.points.size());
-  const ReconcileConfig c;  // defaults: 2 cm radius, 400 sampled points
+  ReconcileConfig c;  // defaults: 2 cm radius, 400 sampled points
+  c.growth_quantile = 0;  // full boxes: the union is exactly the whole's
   const MergeEvidence e = merge_evidence(whole, slice, same_label, c);
   // The slice is the smaller node (0.25 m^2 of surface against 0.65 m^2):
   // every point of it lies within 2 cm of the whole's, and the union box is
@@ -108,6 +110,40 @@ TEST(Reconcile, NodesMatchedInOneFrameAreTwoThingsAndNeverMerge) {
   EXPECT_EQ(e.containment, 0.0);  // not even looked at
   EXPECT_TRUE(share_a_frame({1, 3, 6}, {2, 6}));
   EXPECT_FALSE(share_a_frame({1, 3, 7}, {2, 6, 8}));
+}
+
+TEST(Reconcile, QuantileBoxesLeaveOutAFewBledPoints) {
+  // The table top 0..1 m x 0..0.3 m (3131 points at 1 cm), and a second view
+  // of its left half whose mask bled onto a chair under the table: 10 points
+  // 0.6 m below it (RedKitchen seed 4: 98% of the view's points on the
+  // table, full union box 2.2 times the table's).
+  const MapNode table = node(1, Role::Object, "table", sheet(0, 1.0, 0, 0.3), {0, 1, 2});
+  std::vector<Eigen::Vector3f> view = sheet(0, 0.5, 0, 0.3);
+  for (int i = 0; i < 10; ++i) view.emplace_back(0.1f + 0.01f * float(i), 0.0f, -0.6f);
+  const MapNode half = node(2, Role::Object, "table", view, {5});
+  ReconcileConfig c;
+  c.max_points = 100000;
+  // 10 of 1591 points (0.6%) lie below the 1% quantile (the 16th lowest):
+  // the view's box is the half top.
+  const Box3 q = quantile_box(half.points, 0.01, 100000);
+  EXPECT_NEAR(q.min.z(), 0.0, 1e-6);
+  EXPECT_NEAR(q.max.z(), 0.3, 1e-6);
+  EXPECT_NEAR(q.min.x(), 0.0, 1e-6);
+  EXPECT_NEAR(q.max.x(), 0.5, 1e-6);
+  // The table's: its first and last columns (31 points each) are the 1% tails.
+  const Box3 t = quantile_box(table.points, 0.01, 100000);
+  EXPECT_NEAR(t.min.x(), 0.01, 1e-6);
+  EXPECT_NEAR(t.max.x(), 0.99, 1e-6);
+  const MergeEvidence e = merge_evidence(table, half, same_label, c);
+  EXPECT_NEAR(e.containment, 1581.0 / 1591.0, 1e-12);
+  EXPECT_NEAR(e.growth, 0.99 / 0.98, 1e-5);
+  EXPECT_TRUE(e.merge);
+  // With the full boxes the union is 3 times the table's: refused.
+  c.growth_quantile = 0;
+  const MergeEvidence f = merge_evidence(table, half, same_label, c);
+  EXPECT_NEAR(f.growth, 0.9 / 0.3, 1e-6);
+  EXPECT_FALSE(f.merge);
+  EXPECT_TRUE(quantile_box({}, 0.01, 10).is_empty());
 }
 
 TEST(Reconcile, LabelsRolesAndGrowthGateTheMerge) {
@@ -143,6 +179,7 @@ std::vector<Eigen::Vector3f> with_points_beyond(std::vector<Eigen::Vector3f> on,
 
 TEST(Reconcile, ContainmentMergesOnlyWithinMaxGrowth) {
   ReconcileConfig c;
+  c.growth_quantile = 0;  // the full boxes: the line beyond is 15% of the points
   c.overlap_radius = 0.005;
   c.max_points = 100000;
   const MapNode large = node(1, Role::Carrier, "drawer", sheet(0, 1.0, 0, 0.2), {0, 1});
@@ -167,6 +204,7 @@ TEST(Reconcile, ContainmentMergesOnlyWithinMaxGrowth) {
 
 TEST(Reconcile, MutualOverlapNeedsBothShares) {
   ReconcileConfig c;
+  c.growth_quantile = 0;
   c.overlap_radius = 0.005;
   c.max_points = 100000;
   const MapNode large = node(1, Role::Carrier, "drawer", sheet(0, 1.0, 0, 0.2), {0, 1});

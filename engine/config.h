@@ -168,7 +168,9 @@ struct ReconcileConfig {
   double grid_cell{0.25};              // m, spatial hash cell
   // The growth test compares boxes of the points between these per-axis
   // quantiles (a few bleeding points do not make a box); 0 = the full box.
-  double growth_quantile{0.01};
+  // Off by default: at 0.01 the v1 suite lost 0.8 matched triplets and the
+  // hard suite gained 0.2 (docs/ingest.md, "Issue 19, item 4").
+  double growth_quantile{0.0};
   // Complementary fragments of one thing seen piecewise (the reference's
   // consolidation rule b, docs/method.md): never covisible, compatible labels,
   // a shared child that took each as its best parent in some frame, and box

@@ -129,10 +129,12 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
   const MapNode& large = a_smaller ? b : a;
   // Quantile boxes: a few points bled onto a chair under the table or across
   // a depth edge make a full box that no longer says where the thing is.
+  // (Off, the nodes' own boxes: the same full boxes, without a pass over the points.)
+  const bool quantiles = c.growth_quantile > 0;
   const int sample = 2 * std::max(1, c.max_points);
-  const Box3 large_box = quantile_box(large.points, c.growth_quantile, sample);
+  const Box3 large_box = quantiles ? quantile_box(large.points, c.growth_quantile, sample) : large.box;
   Box3 u = large_box;
-  u.extend(quantile_box(small.points, c.growth_quantile, sample));
+  u.extend(quantiles ? quantile_box(small.points, c.growth_quantile, sample) : small.box);
   e.growth = volume_or_floor(u) / volume_or_floor(large_box);
   if (e.growth > std::max(c.max_growth, c.max_mutual_growth)) return e;
   e.containment = point_overlap(small.points, large.points, c.overlap_radius, c.max_points);

@@ -122,6 +122,8 @@ TEST(Reconcile, QuantileBoxesLeaveOutAFewBledPoints) {
   for (int i = 0; i < 10; ++i) view.emplace_back(0.1f + 0.01f * float(i), 0.0f, -0.6f);
   const MapNode half = node(2, Role::Object, "table", view, {5});
   ReconcileConfig c;
+  EXPECT_EQ(c.growth_quantile, 0.0);  // the default: full boxes
+  c.growth_quantile = 0.01;
   c.max_points = 100000;
   // 10 of 1591 points (0.6%) lie below the 1% quantile (the 16th lowest):
   // the view's box is the half top.

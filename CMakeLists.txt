@@ -41,6 +41,7 @@ endif()
 
 # ---- third-party dependencies (Debian packages; see scripts/install-deps.sh) ----
 find_package(SQLite3 REQUIRED)
+find_package(PostgreSQL REQUIRED)  # libpq only (libpq-dev): the PostgreSQL store backend
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)

@@ -23,6 +23,7 @@ add_library(fsg_cli STATIC
   cmd_repl.cpp
   cmd_eval.cpp
   cmd_view.cpp
+  cmd_push_pull.cpp
 )
 target_link_libraries(fsg_cli
   PUBLIC fsg_storage fsg_labels nlohmann_json::nlohmann_json

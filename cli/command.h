@@ -28,6 +28,8 @@ Command query_command();  // cmd_query.cpp
 Command repl_command();   // cmd_repl.cpp
 Command eval_command();
 Command view_command();   // cmd_view.cpp (server in web/)
+Command push_command();   // cmd_push_pull.cpp
+Command pull_command();
 
 // Every command, in `fsg --help` order (command_list.cpp).
 const std::vector<Command>& all_commands();

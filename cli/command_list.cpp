@@ -19,6 +19,8 @@ const std::vector<Command>& all_commands() {
       repl_command(),
       eval_command(),
       view_command(),
+      push_command(),
+      pull_command(),
   };
   return all;
 }

@@ -9,6 +9,7 @@ namespace fsg::cli {
 
 void require_database_file(const std::string& path) {
   Store::check_path(path);
+  if (Store::is_server_address(path)) return;  // the server says whether the database exists
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
     throw StoreError(StoreError::Kind::NotFound, "no database at '" + path + "' (make one with `fsg init " + path +

@@ -22,6 +22,7 @@ esac
 RUN_PACKAGES=(
   build-essential cmake pkg-config
   libsqlite3-dev                 # storage
+  libpq-dev                      # storage: the PostgreSQL backend (libpq only)
   libeigen3-dev                  # geometry
   libnanoflann-dev               # k-d tree (1.4.3: radius search takes the squared radius)
   libantlr4-runtime-dev          # query grammar runtime (4.9)
@@ -43,6 +44,7 @@ TEST_PACKAGES=(
   chromium                       # the viewer's real-browser test (Debian's build; none is downloaded)
   python3 sqlite3                # the docs test (tests/docs/run_doc_blocks.py) and its SQL examples
   graphviz                       # optional at run time (fsg export --format svg|png); tested
+  postgresql-15 postgresql-contrib  # the throwaway test server (scripts/pg-test-cluster.sh); contrib: cube
 )
 # What scripts/test.sh --full adds: the sanitizer build and the fuzz targets.
 FULL_PACKAGES=(

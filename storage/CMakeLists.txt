@@ -1,11 +1,14 @@
-# fsg_storage: the SQLite store (schema, migrations, R*Tree, k-d tree) and the
-# graph interchange formats.
+# fsg_storage: the store (a facade over two backends: the SQLite file, with
+# its schema, migrations, R*Tree and k-d tree, and a PostgreSQL server) and
+# the graph interchange formats.
 add_library(fsg_storage STATIC
   internal/sqlite.cpp
   internal/schema.cpp
   internal/point_codec.cpp
   centroid_index.cpp
   scene_frame.cpp
+  store.cpp
+  store_backend.cpp
   store_open.cpp
   store_rows.cpp
   store_nodes.cpp
@@ -17,6 +20,13 @@ add_library(fsg_storage STATIC
   store_spatial.cpp
   store_graph.cpp
   store_data_version.cpp
+  postgres/pg_connection.cpp
+  postgres/pg_schema.cpp
+  postgres/pg_open.cpp
+  postgres/pg_rows.cpp
+  postgres/pg_nodes.cpp
+  postgres/pg_records.cpp
+  postgres/pg_spatial.cpp
   interchange/graph_json.cpp
   interchange/exporters.cpp
   interchange/dot_export.cpp
@@ -26,4 +36,4 @@ add_library(fsg_storage STATIC
 add_library(fsg::storage ALIAS fsg_storage)
 target_link_libraries(fsg_storage
   PUBLIC fsg_engine
-  PRIVATE fsg_io SQLite::SQLite3 nanoflann::nanoflann nlohmann_json::nlohmann_json fsg_warnings)
+  PRIVATE fsg_io SQLite::SQLite3 PostgreSQL::PostgreSQL nanoflann::nanoflann nlohmann_json::nlohmann_json fsg_warnings)

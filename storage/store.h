@@ -1,8 +1,10 @@
-// The fsg store: one SQLite file holding scenes, nodes, edges, candidate-parent
-// distributions, geometry and observations, with spatial look-ups.
+// The fsg store: scenes, nodes, edges, candidate-parent distributions,
+// geometry and observations, with spatial look-ups; in one SQLite file (the
+// embedded default) or on a PostgreSQL server (a `postgresql://` address).
+// Both backends give the same answers (docs/storage.md, "Backends").
 //
 // Every method throws StoreError on failure; the message names the database
-// file and what went wrong. Writes made outside an explicit transaction each
+// file (or the server, never its password) and what went wrong. Writes made outside an explicit transaction each
 // commit on their own; wrap batches in `Store::Transaction` for speed and
 // atomicity (ingest commits one transaction per batch of frames).
 #pragma once
@@ -16,6 +18,8 @@
 #include <vector>
 
 namespace fsg {
+
+class StoreBackend;  // storage/internal/backend.h
 
 class StoreError : public std::runtime_error {
  public:
@@ -66,20 +70,26 @@ class Store {
   // and an older schema (naming `fsg init`, which migrates), and reads a
   // database in a folder it cannot write as immutable (docs/storage.md).
   static Store open(const std::string& path, const OpenOptions& options = {});
-  // Database names are plain file paths. Throws StoreError (Invalid) for ""
-  // and ":memory:" (SQLite's temporary and in-memory databases, which keep
-  // nothing) and for a path with a NUL. "file:k.fsg" or "x.fsg?mode=memory" is
-  // a file of exactly that name, never an SQLite URI. open() checks this first.
+  // Database names are plain file paths, or server addresses
+  // (is_server_address). Throws StoreError (Invalid) for "" and ":memory:"
+  // (SQLite's temporary and in-memory databases, which keep nothing) and for
+  // a path with a NUL. "file:k.fsg" or "x.fsg?mode=memory" is a file of
+  // exactly that name, never an SQLite URI. open() checks this first.
   static void check_path(const std::string& path);
+  // "postgresql://..." or "postgres://...": a PostgreSQL server (a libpq
+  // connection URI), not a file.
+  static bool is_server_address(const std::string& path);
 
   Store(Store&&) noexcept;
   Store& operator=(Store&&) noexcept;
   ~Store();
 
+  // The file, or the server address without its password.
   const std::string& path() const;
   int schema_version() const;
 
-  // RAII write transaction (BEGIN IMMEDIATE ... COMMIT); rolls back unless committed.
+  // RAII write transaction (SQLite: BEGIN IMMEDIATE ... COMMIT; PostgreSQL: BEGIN ...
+  // COMMIT); rolls back unless committed.
   class Transaction {
    public:
     explicit Transaction(Store& store);
@@ -194,13 +204,11 @@ class Store {
   // test for a snapshot going stale (store_data_version.cpp).
   std::int64_t data_version() const;
 
-  struct Impl;  // opaque; defined in storage/internal/store_impl.h
+  struct Impl;  // the SQLite backend's state; defined in storage/internal/store_impl.h
 
  private:
-  explicit Store(std::unique_ptr<Impl> impl);
-  // Opens with an SQLite mode (sql::Database::Mode, kept out of this header) and checks the file.
-  static Store open_checked(const std::string& path, const OpenOptions& options, int sql_mode);
-  std::unique_ptr<Impl> impl_;
+  explicit Store(std::unique_ptr<StoreBackend> backend);
+  std::unique_ptr<StoreBackend> backend_;  // SqliteBackend or PgBackend
 };
 
 }  // namespace fsg

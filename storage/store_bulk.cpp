@@ -74,7 +74,7 @@ void refuse_duplicate_external_ids(const std::vector<Node>& nodes) {
 
 }  // namespace
 
-std::vector<NodeId> Store::add_nodes(const std::vector<Node>& nodes, const std::vector<PointCloud>& points) {
+std::vector<NodeId> SqliteBackend::add_nodes(const std::vector<Node>& nodes, const std::vector<PointCloud>& points) {
   if (!points.empty() && points.size() != nodes.size())
     throw StoreError(K::Invalid, "add_nodes: " + std::to_string(points.size()) + " point clouds for " +
                                      std::to_string(nodes.size()) + " nodes");

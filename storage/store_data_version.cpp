@@ -5,7 +5,7 @@
 
 namespace fsg {
 
-std::int64_t Store::data_version() const {
+std::int64_t SqliteBackend::data_version() const {
   return guarded(*impl_, [&] { return impl_->db.query_int64("PRAGMA data_version"); });
 }
 

@@ -4,9 +4,15 @@
 #include <cmath>
 
 namespace fsg {
-namespace {
 
 using K = StoreError::Kind;
+
+void require_finite(double v, const char* what, NodeId child) {
+  if (!std::isfinite(v))
+    throw StoreError(K::Invalid, std::string(what) + " of child " + std::to_string(child) + " is not finite");
+}
+
+namespace {
 
 void bind_parent(sql::Statement& st, int index, NodeId parent) {
   if (parent == kNoNode)
@@ -16,11 +22,6 @@ void bind_parent(sql::Statement& st, int index, NodeId parent) {
 }
 
 NodeId column_parent(const sql::Statement& st, int i) { return st.column_is_null(i) ? kNoNode : st.column_int64(i); }
-
-void require_finite(double v, const char* what, NodeId child) {
-  if (!std::isfinite(v))
-    throw StoreError(K::Invalid, std::string(what) + " of child " + std::to_string(child) + " is not finite");
-}
 
 Candidate read_candidate(const sql::Statement& st) {
   Candidate c;
@@ -45,7 +46,7 @@ CandidateSnapshot read_snapshot(const sql::Statement& st) {
 
 }  // namespace
 
-std::int64_t Store::add_edge(const Edge& edge) {
+std::int64_t SqliteBackend::add_edge(const Edge& edge) {
   require_finite(edge.posterior, "edge posterior", edge.child_id);
   require_finite(edge.log_odds, "edge log-odds", edge.child_id);
   require_finite(edge.decision, "edge decision score", edge.child_id);
@@ -66,7 +67,7 @@ std::int64_t Store::add_edge(const Edge& edge) {
   });
 }
 
-void Store::update_edge(const Edge& edge) {
+void SqliteBackend::update_edge(const Edge& edge) {
   guarded(*impl_, [&] {
     sql::Statement st = impl_->db.cached(
         "UPDATE edges SET kind=?, relation=?, posterior=?, log_odds=?, decision=?, status=? WHERE id=?");
@@ -77,11 +78,11 @@ void Store::update_edge(const Edge& edge) {
   });
 }
 
-void Store::delete_edges_of_child(NodeId child) {
+void SqliteBackend::delete_edges_of_child(NodeId child) {
   guarded(*impl_, [&] { impl_->db.cached("DELETE FROM edges WHERE child_id = ?").bind(1, child).run(); });
 }
 
-std::vector<Edge> Store::edges(SceneId scene) const {
+std::vector<Edge> SqliteBackend::edges(SceneId scene) const {
   return guarded(*impl_, [&] {
     std::vector<Edge> out;
     sql::Statement st =
@@ -92,7 +93,7 @@ std::vector<Edge> Store::edges(SceneId scene) const {
   });
 }
 
-std::vector<Edge> Store::parent_edges(NodeId child) const {
+std::vector<Edge> SqliteBackend::parent_edges(NodeId child) const {
   return guarded(*impl_, [&] {
     std::vector<Edge> out;
     sql::Statement st =
@@ -103,7 +104,7 @@ std::vector<Edge> Store::parent_edges(NodeId child) const {
   });
 }
 
-std::vector<Edge> Store::child_edges(NodeId parent) const {
+std::vector<Edge> SqliteBackend::child_edges(NodeId parent) const {
   return guarded(*impl_, [&] {
     std::vector<Edge> out;
     sql::Statement st =
@@ -114,7 +115,7 @@ std::vector<Edge> Store::child_edges(NodeId parent) const {
   });
 }
 
-void Store::set_candidates(NodeId child, const std::vector<Candidate>& candidates) {
+void SqliteBackend::set_candidates(NodeId child, const std::vector<Candidate>& candidates) {
   for (const Candidate& c : candidates) {
     require_finite(c.probability, "candidate probability", child);
     require_finite(c.log_odds, "candidate log-odds", child);
@@ -134,7 +135,7 @@ void Store::set_candidates(NodeId child, const std::vector<Candidate>& candidate
   });
 }
 
-std::vector<Candidate> Store::candidates(NodeId child) const {
+std::vector<Candidate> SqliteBackend::candidates(NodeId child) const {
   return guarded(*impl_, [&] {
     std::vector<Candidate> out;
     sql::Statement st = impl_->db.cached(
@@ -146,7 +147,7 @@ std::vector<Candidate> Store::candidates(NodeId child) const {
   });
 }
 
-std::vector<Candidate> Store::scene_candidates(SceneId scene) const {
+std::vector<Candidate> SqliteBackend::scene_candidates(SceneId scene) const {
   return guarded(*impl_, [&] {
     std::vector<Candidate> out;
     sql::Statement st = impl_->db.cached(
@@ -159,7 +160,7 @@ std::vector<Candidate> Store::scene_candidates(SceneId scene) const {
   });
 }
 
-void Store::add_candidate_history(const std::vector<CandidateSnapshot>& snapshots) {
+void SqliteBackend::add_candidate_history(const std::vector<CandidateSnapshot>& snapshots) {
   guarded(*impl_, [&] {
     sql::Statement st = impl_->db.cached(
         "INSERT INTO candidate_history(child_id, frame, parent_id, probability, log_odds) VALUES (?,?,?,?,?)");
@@ -174,7 +175,7 @@ void Store::add_candidate_history(const std::vector<CandidateSnapshot>& snapshot
   });
 }
 
-std::vector<CandidateSnapshot> Store::candidate_history(NodeId child) const {
+std::vector<CandidateSnapshot> SqliteBackend::candidate_history(NodeId child) const {
   return guarded(*impl_, [&] {
     std::vector<CandidateSnapshot> out;
     sql::Statement st = impl_->db.cached(
@@ -186,7 +187,7 @@ std::vector<CandidateSnapshot> Store::candidate_history(NodeId child) const {
   });
 }
 
-std::vector<CandidateSnapshot> Store::scene_candidate_history(SceneId scene) const {
+std::vector<CandidateSnapshot> SqliteBackend::scene_candidate_history(SceneId scene) const {
   return guarded(*impl_, [&] {
     std::vector<CandidateSnapshot> out;
     sql::Statement st = impl_->db.cached(

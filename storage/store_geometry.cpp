@@ -21,7 +21,7 @@ constexpr const char* kObservationColumns =
 
 }  // namespace
 
-void Store::set_geometry(NodeId node, const PointCloud& points) {
+void SqliteBackend::set_geometry(NodeId node, const PointCloud& points) {
   guarded(*impl_, [&] {
     const std::vector<std::uint8_t> blob = point_codec::encode(points);
     sql::Statement st = impl_->db.cached(
@@ -32,7 +32,7 @@ void Store::set_geometry(NodeId node, const PointCloud& points) {
   });
 }
 
-std::optional<PointCloud> Store::geometry(NodeId node) const {
+std::optional<PointCloud> SqliteBackend::geometry(NodeId node) const {
   return guarded(*impl_, [&]() -> std::optional<PointCloud> {
     sql::Statement st = impl_->db.cached("SELECT points FROM node_geometry WHERE node_id = ?");
     st.bind(1, node);
@@ -46,7 +46,7 @@ std::optional<PointCloud> Store::geometry(NodeId node) const {
   });
 }
 
-void Store::add_observation(const Observation& o) {
+void SqliteBackend::add_observation(const Observation& o) {
   guarded(*impl_, [&] {
     sql::Statement st = impl_->db.cached(
         "INSERT OR REPLACE INTO observations(node_id, frame, x0, y0, x1, y1, score, cam_x, cam_y, cam_z, "
@@ -60,7 +60,7 @@ void Store::add_observation(const Observation& o) {
   });
 }
 
-std::vector<Observation> Store::observations(NodeId node) const {
+std::vector<Observation> SqliteBackend::observations(NodeId node) const {
   return guarded(*impl_, [&] {
     std::vector<Observation> out;
     sql::Statement st = impl_->db.cached(std::string("SELECT ") + kObservationColumns +
@@ -71,7 +71,7 @@ std::vector<Observation> Store::observations(NodeId node) const {
   });
 }
 
-std::vector<Observation> Store::scene_observations(SceneId scene) const {
+std::vector<Observation> SqliteBackend::scene_observations(SceneId scene) const {
   return guarded(*impl_, [&] {
     std::vector<Observation> out;
     sql::Statement st = impl_->db.cached(
@@ -83,7 +83,7 @@ std::vector<Observation> Store::scene_observations(SceneId scene) const {
   });
 }
 
-void Store::save_ingest_state(const IngestState& s) {
+void SqliteBackend::save_ingest_state(const IngestState& s) {
   guarded(*impl_, [&] {
     sql::Statement st = impl_->db.cached(
         "INSERT OR REPLACE INTO ingest_runs(scene_id, sequence_path, config_json, last_committed_frame, "
@@ -94,7 +94,7 @@ void Store::save_ingest_state(const IngestState& s) {
   });
 }
 
-std::optional<FrameIndex> Store::last_committed_frame(SceneId scene) const {
+std::optional<FrameIndex> SqliteBackend::last_committed_frame(SceneId scene) const {
   return guarded(*impl_, [&]() -> std::optional<FrameIndex> {
     sql::Statement st = impl_->db.cached("SELECT last_committed_frame FROM ingest_runs WHERE scene_id = ?");
     st.bind(1, scene);
@@ -103,7 +103,7 @@ std::optional<FrameIndex> Store::last_committed_frame(SceneId scene) const {
   });
 }
 
-std::optional<Store::IngestState> Store::ingest_state(SceneId scene) const {
+std::optional<Store::IngestState> SqliteBackend::ingest_state(SceneId scene) const {
   return guarded(*impl_, [&]() -> std::optional<IngestState> {
     sql::Statement st = impl_->db.cached(
         "SELECT scene_id, sequence_path, config_json, last_committed_frame, engine_state FROM ingest_runs "

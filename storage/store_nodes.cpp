@@ -18,6 +18,14 @@ void validate_node(const Node& n) {
     throw StoreError(K::Invalid, "node '" + n.label + "' has an existence outside [0, 1]");
 }
 
+void validate_scene(const Scene& s) {
+  if (s.name.empty()) throw StoreError(K::Invalid, "a scene needs a non-empty name");
+  if (!s.up.allFinite() || s.up.norm() < 1e-9)
+    throw StoreError(K::Invalid, "scene '" + s.name + "' has an invalid up axis");
+  if (!s.world_to_scene.coeffs().allFinite() || std::abs(s.world_to_scene.norm() - 1.0) > 1e-6)
+    throw StoreError(K::Invalid, "scene '" + s.name + "' has a world-to-scene rotation that is not a unit quaternion");
+}
+
 void bind_node_fields(sql::Statement& st, const Node& n, bool copy_text) {
   st.bind(1, n.scene_id).bind(3, static_cast<int>(n.role));
   if (copy_text)
@@ -80,19 +88,12 @@ void bind_scene_fields(sql::Statement& st, const Scene& s) {
   st.bind(8, q.w()).bind(9, q.x()).bind(10, q.y()).bind(11, q.z());
 }
 
-void validate_scene(const Scene& s) {
-  if (s.name.empty()) throw StoreError(K::Invalid, "a scene needs a non-empty name");
-  if (!s.up.allFinite() || s.up.norm() < 1e-9)
-    throw StoreError(K::Invalid, "scene '" + s.name + "' has an invalid up axis");
-  if (!s.world_to_scene.coeffs().allFinite() || std::abs(s.world_to_scene.norm() - 1.0) > 1e-6)
-    throw StoreError(K::Invalid, "scene '" + s.name + "' has a world-to-scene rotation that is not a unit quaternion");
-}
 
 }  // namespace
 
 // ---- scenes ---------------------------------------------------------------------
 
-SceneId Store::add_scene(const Scene& scene) {
+SceneId SqliteBackend::add_scene(const Scene& scene) {
   validate_scene(scene);
   return guarded(*impl_, [&] {
     if (find_scene(scene.name)) throw StoreError(K::Invalid, "scene '" + scene.name + "' already exists");
@@ -105,7 +106,7 @@ SceneId Store::add_scene(const Scene& scene) {
   });
 }
 
-void Store::update_scene(const Scene& scene) {
+void SqliteBackend::update_scene(const Scene& scene) {
   validate_scene(scene);
   guarded(*impl_, [&] {
     sql::Statement st = impl_->db.cached(
@@ -118,14 +119,14 @@ void Store::update_scene(const Scene& scene) {
   });
 }
 
-void Store::delete_scene(SceneId id) {
+void SqliteBackend::delete_scene(SceneId id) {
   guarded(*impl_, [&] {
     impl_->db.cached("DELETE FROM scenes WHERE id = ?").bind(1, id).run();
     impl_->touched();
   });
 }
 
-std::vector<Scene> Store::scenes() const {
+std::vector<Scene> SqliteBackend::scenes() const {
   return guarded(*impl_, [&] {
     std::vector<Scene> out;
     sql::Statement st = impl_->db.cached(std::string("SELECT ") + kSceneColumns + " FROM scenes ORDER BY id");
@@ -134,7 +135,7 @@ std::vector<Scene> Store::scenes() const {
   });
 }
 
-std::optional<Scene> Store::find_scene(const std::string& name) const {
+std::optional<Scene> SqliteBackend::find_scene(const std::string& name) const {
   return guarded(*impl_, [&]() -> std::optional<Scene> {
     sql::Statement st = impl_->db.cached(std::string("SELECT ") + kSceneColumns + " FROM scenes WHERE name = ?");
     st.bind(1, name);
@@ -143,26 +144,7 @@ std::optional<Scene> Store::find_scene(const std::string& name) const {
   });
 }
 
-std::optional<Scene> Store::find_scene_by_name_or_id(const std::string& ref) const {
-  // All digits, at most 18 of them (always an int64): a possible id.
-  auto by_id = [&](const std::string& digits) -> std::optional<Scene> {
-    if (digits.empty() || digits.size() > 18 || digits.find_first_not_of("0123456789") != std::string::npos)
-      return std::nullopt;
-    return find_scene(static_cast<SceneId>(std::stoll(digits)));
-  };
-  // '#2' is always the id, as queries write nodes; it is how an id shadowed by a name is reached.
-  if (ref.size() > 1 && ref[0] == '#') return by_id(ref.substr(1));
-  std::optional<Scene> named = find_scene(ref);
-  std::optional<Scene> numbered = by_id(ref);
-  if (named && numbered && named->id != numbered->id)
-    throw StoreError(K::Invalid, "scene '" + ref + "' is ambiguous: it is the name of scene #" +
-                                     std::to_string(named->id) + " and the id of scene '" + numbered->name +
-                                     "'; write '#" + std::to_string(named->id) + "' or '#" +
-                                     std::to_string(numbered->id) + "'");
-  return named ? named : numbered;
-}
-
-std::optional<Scene> Store::find_scene(SceneId id) const {
+std::optional<Scene> SqliteBackend::find_scene(SceneId id) const {
   return guarded(*impl_, [&]() -> std::optional<Scene> {
     sql::Statement st = impl_->db.cached(std::string("SELECT ") + kSceneColumns + " FROM scenes WHERE id = ?");
     st.bind(1, id);
@@ -171,20 +153,9 @@ std::optional<Scene> Store::find_scene(SceneId id) const {
   });
 }
 
-Scene Store::get_scene(const std::string& name) const {
-  auto s = find_scene(name);
-  if (!s) {
-    std::string known;
-    for (const Scene& sc : scenes()) known += (known.empty() ? "" : ", ") + sc.name;
-    throw StoreError(K::NotFound, "no scene named '" + name + "' in '" + path() + "'" +
-                                      (known.empty() ? " (it has no scenes)" : " (scenes: " + known + ")"));
-  }
-  return *s;
-}
-
 // ---- nodes ------------------------------------------------------------------------
 
-NodeId Store::add_node(const Node& node) {
+NodeId SqliteBackend::add_node(const Node& node) {
   validate_node(node);
   return guarded(*impl_, [&] {
     bool keep_id = node.id > 0 &&
@@ -201,7 +172,7 @@ NodeId Store::add_node(const Node& node) {
   });
 }
 
-void Store::update_node(const Node& node) {
+void SqliteBackend::update_node(const Node& node) {
   validate_node(node);
   guarded(*impl_, [&] {
     sql::Statement st = impl_->db.cached(
@@ -216,7 +187,7 @@ void Store::update_node(const Node& node) {
   });
 }
 
-std::optional<Node> Store::find_node(NodeId id) const {
+std::optional<Node> SqliteBackend::find_node(NodeId id) const {
   return guarded(*impl_, [&]() -> std::optional<Node> {
     sql::Statement st = impl_->db.cached(std::string("SELECT ") + kNodeColumns + " FROM nodes WHERE id = ?");
     st.bind(1, id);
@@ -225,7 +196,7 @@ std::optional<Node> Store::find_node(NodeId id) const {
   });
 }
 
-std::optional<Node> Store::find_node_by_external_id(SceneId scene, const std::string& external_id) const {
+std::optional<Node> SqliteBackend::find_node_by_external_id(SceneId scene, const std::string& external_id) const {
   return guarded(*impl_, [&]() -> std::optional<Node> {
     sql::Statement st = impl_->db.cached(std::string("SELECT ") + kNodeColumns +
                                           " FROM nodes WHERE scene_id = ? AND external_id = ?");
@@ -235,7 +206,7 @@ std::optional<Node> Store::find_node_by_external_id(SceneId scene, const std::st
   });
 }
 
-void Store::set_existence(NodeId id, std::optional<double> existence, bool tentative) {
+void SqliteBackend::set_existence(NodeId id, std::optional<double> existence, bool tentative) {
   if (existence && !(*existence >= 0.0 && *existence <= 1.0))
     throw StoreError(K::Invalid, "node " + std::to_string(id) + ": existence outside [0, 1]");
   guarded(*impl_, [&] {
@@ -250,7 +221,7 @@ void Store::set_existence(NodeId id, std::optional<double> existence, bool tenta
   });
 }
 
-void Store::merge_node(const NodeMerge& m) {
+void SqliteBackend::merge_node(const NodeMerge& m) {
   guarded(*impl_, [&] {
     const Node old_node = get_node(m.old_id);
     const Node survivor = get_node(m.survivor_id);
@@ -292,7 +263,7 @@ void Store::merge_node(const NodeMerge& m) {
   });
 }
 
-std::optional<NodeMerge> Store::merged_into(NodeId old_id) const {
+std::optional<NodeMerge> SqliteBackend::merged_into(NodeId old_id) const {
   return guarded(*impl_, [&]() -> std::optional<NodeMerge> {
     sql::Statement st = impl_->db.cached("SELECT old_id, survivor_id, frame FROM node_merges WHERE old_id = ?");
     st.bind(1, old_id);
@@ -301,7 +272,7 @@ std::optional<NodeMerge> Store::merged_into(NodeId old_id) const {
   });
 }
 
-std::vector<NodeMerge> Store::merges(SceneId scene) const {
+std::vector<NodeMerge> SqliteBackend::merges(SceneId scene) const {
   return guarded(*impl_, [&] {
     std::vector<NodeMerge> out;
     sql::Statement st = impl_->db.cached(
@@ -312,24 +283,7 @@ std::vector<NodeMerge> Store::merges(SceneId scene) const {
   });
 }
 
-std::vector<NodeMerge> Store::merge_chain(NodeId id) const {
-  std::vector<NodeMerge> out;
-  std::set<NodeId> seen{id};
-  while (auto m = merged_into(id)) {
-    out.push_back(*m);
-    id = m->survivor_id;
-    if (!seen.insert(id).second) break;  // a cycle cannot be written, but never loop on a damaged file
-  }
-  return out;
-}
-
-Node Store::get_node(NodeId id) const {
-  auto n = find_node(id);
-  if (!n) throw StoreError(K::NotFound, "no node with id " + std::to_string(id) + " in '" + path() + "'");
-  return *n;
-}
-
-std::vector<Node> Store::nodes(SceneId scene) const {
+std::vector<Node> SqliteBackend::nodes(SceneId scene) const {
   return guarded(*impl_, [&] {
     std::vector<Node> out;
     sql::Statement st =

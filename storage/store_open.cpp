@@ -107,14 +107,6 @@ void check_writable(const std::string& path, bool exists) {
 
 int Store::code_schema_version() { return schema::latest_version(); }
 
-Store::Store(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-Store::Store(Store&&) noexcept = default;
-Store& Store::operator=(Store&&) noexcept = default;
-Store::~Store() = default;
-
-const std::string& Store::path() const { return impl_->db.path(); }
-int Store::schema_version() const { return impl_->version; }
-
 void Store::check_path(const std::string& path) {
   if (path.empty())
     throw StoreError(K::Invalid, "the database path is empty (SQLite would open a temporary database that keeps nothing); "
@@ -126,9 +118,8 @@ void Store::check_path(const std::string& path) {
     throw StoreError(K::Invalid, "the database path contains a NUL character");
 }
 
-Store Store::open(const std::string& path, const OpenOptions& options) {
+std::unique_ptr<StoreBackend> SqliteBackend::open(const std::string& path, const OpenOptions& options) {
   using Mode = OpenOptions::Mode;
-  check_path(path);
   std::error_code ec;
   const bool exists = fs::exists(path, ec);
   if (!exists && options.mode != Mode::Create)
@@ -141,7 +132,7 @@ Store Store::open(const std::string& path, const OpenOptions& options) {
 
   if (read_only) {
     try {
-      return open_checked(path, options, static_cast<int>(sql::Database::Mode::ReadOnly));
+      return open_checked(path, options, sql::Database::Mode::ReadOnly);
     } catch (const StoreError& e) {
       // A reader needs the -shm file beside a WAL database; in a folder it may
       // not write (and without one) SQLite cannot make it. Such a file cannot
@@ -153,24 +144,23 @@ Store Store::open(const std::string& path, const OpenOptions& options) {
       if (fs::exists(wal, ec) && fs::file_size(wal, ec) > 0)
         throw StoreError(K::ReadOnly, "database '" + path + "' lies in a folder fsg cannot write and its write-ahead log '" +
                                           wal + "' holds commits not yet in the file; open it once where it can be written");
-      return open_checked(path, options, static_cast<int>(sql::Database::Mode::ReadOnlyImmutable));
+      return open_checked(path, options, sql::Database::Mode::ReadOnlyImmutable);
     }
   }
   return open_checked(path, options,
-                      static_cast<int>(options.mode == Mode::Create ? sql::Database::Mode::ReadWriteCreate
-                                                                    : sql::Database::Mode::ReadWrite));
+                      options.mode == Mode::Create ? sql::Database::Mode::ReadWriteCreate : sql::Database::Mode::ReadWrite);
 }
 
-Store Store::open_checked(const std::string& path, const OpenOptions& options, int mode) {
-  const auto sql_mode = static_cast<sql::Database::Mode>(mode);
-  std::unique_ptr<Impl> impl;
+std::unique_ptr<StoreBackend> SqliteBackend::open_checked(const std::string& path, const OpenOptions& options,
+                                                         sql::Database::Mode sql_mode) {
+  std::unique_ptr<Store::Impl> impl;
   try {
-    impl = std::make_unique<Impl>(path, sql_mode);
+    impl = std::make_unique<Store::Impl>(path, sql_mode);
   } catch (const sql::Error& e) {
     throw StoreError(e.is_readonly() ? K::ReadOnly : K::Io, e.what());
   }
   impl->read_only = options.mode == OpenOptions::Mode::ReadOnly;
-  Impl& s = *impl;
+  Store::Impl& s = *impl;
   guarded(s, [&] {
     s.db.set_busy_timeout(options.busy_timeout_ms);
     s.db.exec("PRAGMA foreign_keys = ON");
@@ -235,10 +225,10 @@ Store Store::open_checked(const std::string& path, const OpenOptions& options, i
     }
     s.version = version;
   });
-  return Store(std::move(impl));
+  return std::unique_ptr<StoreBackend>(new SqliteBackend(std::move(impl)));
 }
 
-std::string Store::check_integrity() const {
+std::string SqliteBackend::check_integrity() const {
   return guarded(*impl_, [&] {
     sql::Statement st = impl_->db.cached("PRAGMA integrity_check(20)");
     std::string out;
@@ -249,19 +239,24 @@ std::string Store::check_integrity() const {
 
 // ---- transactions -------------------------------------------------------------
 
-struct Store::Transaction::Impl {
-  Store::Impl& store;
-  sql::Transaction tx;
-  explicit Impl(Store::Impl& s) : store(s), tx(s.db) {}
+namespace {
+
+class SqliteTransaction final : public BackendTransaction {
+ public:
+  explicit SqliteTransaction(Store::Impl& s) : store_(s), tx_(s.db) {}
+  void commit() override {
+    guarded(store_, [&] { tx_.commit(); });
+  }
+
+ private:
+  Store::Impl& store_;
+  sql::Transaction tx_;
 };
 
-Store::Transaction::Transaction(Store& store)
-    : impl_(guarded(*store.impl_, [&] { return std::make_unique<Impl>(*store.impl_); })) {}
+}  // namespace
 
-Store::Transaction::~Transaction() = default;
-
-void Store::Transaction::commit() {
-  guarded(impl_->store, [&] { impl_->tx.commit(); });
+std::unique_ptr<BackendTransaction> SqliteBackend::begin() {
+  return guarded(*impl_, [&] { return std::unique_ptr<BackendTransaction>(new SqliteTransaction(*impl_)); });
 }
 
 }  // namespace fsg

@@ -25,7 +25,7 @@ const CentroidIndex& Store::Impl::centroid_index(SceneId scene) {
   return *cached.index;
 }
 
-std::vector<NodeId> Store::nodes_overlapping(SceneId scene, const Box3& box) const {
+std::vector<NodeId> SqliteBackend::nodes_overlapping(SceneId scene, const Box3& box) const {
   if (box.is_empty() || !box.min.allFinite() || !box.max.allFinite()) return {};
   return guarded(*impl_, [&] {
     // The R*Tree holds float32 boxes rounded outwards, so its answer is a
@@ -52,11 +52,11 @@ std::vector<NodeId> Store::nodes_overlapping(SceneId scene, const Box3& box) con
   });
 }
 
-std::vector<Neighbor> Store::nodes_within(SceneId scene, const Eigen::Vector3d& p, double radius) const {
+std::vector<Neighbor> SqliteBackend::nodes_within(SceneId scene, const Eigen::Vector3d& p, double radius) const {
   return guarded(*impl_, [&] { return impl_->centroid_index(scene).within(p, radius); });
 }
 
-std::vector<Neighbor> Store::nearest_nodes(SceneId scene, const Eigen::Vector3d& p, std::size_t k) const {
+std::vector<Neighbor> SqliteBackend::nearest_nodes(SceneId scene, const Eigen::Vector3d& p, std::size_t k) const {
   return guarded(*impl_, [&] { return impl_->centroid_index(scene).nearest(p, k); });
 }
 

@@ -34,13 +34,14 @@ function(fsg_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${timeout} LABELS "${labels}")
 endfunction()
 
-add_library(fsg_test_support STATIC test_support.cpp)
+add_library(fsg_test_support STATIC test_support.cpp test_support_pg.cpp)
 target_include_directories(fsg_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fsg_test_support PUBLIC fsg_storage fsg_cli GTest::gtest SQLite::SQLite3 nlohmann_json::nlohmann_json)
+target_link_libraries(fsg_test_support PUBLIC fsg_storage fsg_cli GTest::gtest SQLite::SQLite3 PostgreSQL::PostgreSQL nlohmann_json::nlohmann_json)
 target_compile_definitions(fsg_test_support PUBLIC
   FSG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FSG_SHARED_DIR="${FSG_SHARED_DIR}"
-  FSG_BINARY="$<TARGET_FILE:fsg>")
+  FSG_BINARY="$<TARGET_FILE:fsg>"
+  FSG_PG_STATE_DIR="${CMAKE_BINARY_DIR}/pg-test-cluster")
 if(FSG_SANITIZE)
   target_compile_definitions(fsg_test_support PUBLIC FSG_SANITIZER_EXIT_CODE=${FSG_SANITIZER_EXIT_CODE})
 endif()

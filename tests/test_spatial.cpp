@@ -15,7 +15,7 @@ struct Fixture {
   Store store = [&] {
     OpenOptions o;
     o.mode = OpenOptions::Mode::Create;
-    return Store::open(tmp.path("spatial.fsg"), o);
+    return Store::open(test::store_address(tmp, "spatial.fsg"), o);
   }();
   SceneId scene = store.add_scene(Scene{0, "s", {0, 0, 1}, std::nullopt, "", ""});
   SceneId other = store.add_scene(Scene{0, "other", {0, 0, 1}, std::nullopt, "", ""});
@@ -72,6 +72,7 @@ std::vector<Neighbor> brute_sorted(const std::vector<Node>& nodes, const Eigen::
 }  // namespace
 
 TEST(Spatial, BoxOverlapMatchesBruteForceOnRandomAndTouchingBoxes) {
+  FSG_REQUIRE_BACKEND();
   Fixture f;
   std::mt19937_64 rng(42);
   Store::Transaction tx(f.store);
@@ -90,6 +91,7 @@ TEST(Spatial, BoxOverlapMatchesBruteForceOnRandomAndTouchingBoxes) {
 }
 
 TEST(Spatial, BoxOverlapIsExactWhereFloat32RoundingMatters) {
+  FSG_REQUIRE_BACKEND();
   Fixture f;
   std::mt19937_64 rng(7);
   Store::Transaction tx(f.store);
@@ -113,6 +115,7 @@ TEST(Spatial, BoxOverlapIsExactWhereFloat32RoundingMatters) {
 }
 
 TEST(Spatial, RadiusAndNearestMatchBruteForce) {
+  FSG_REQUIRE_BACKEND();
   Fixture f;
   std::mt19937_64 rng(99);
   Store::Transaction tx(f.store);
@@ -145,6 +148,7 @@ TEST(Spatial, RadiusAndNearestMatchBruteForce) {
 }
 
 TEST(Spatial, IndexIsRebuiltWhenTheSceneChanges) {
+  FSG_REQUIRE_BACKEND();
   Fixture f;
   f.add({{0, 0, 0}, {1, 1, 1}}, f.scene);
   EXPECT_EQ(f.store.nearest_nodes(f.scene, Eigen::Vector3d(10, 10, 10), 1)[0].id, f.nodes[0].id);
@@ -159,6 +163,7 @@ TEST(Spatial, IndexIsRebuiltWhenTheSceneChanges) {
 }
 
 TEST(Spatial, DegenerateQueriesReturnNothing) {
+  FSG_REQUIRE_BACKEND();
   Fixture f;
   f.add({{0, 0, 0}, {1, 1, 1}}, f.scene);
   EXPECT_TRUE(f.store.nodes_overlapping(f.scene, Box3{}).empty());

@@ -14,7 +14,9 @@ namespace {
 class StoreBulk : public ::testing::Test {
  protected:
   void SetUp() override {
-    store = std::make_unique<Store>(Store::open(tmp.path("bulk.fsg"), OpenOptions{OpenOptions::Mode::Create}));
+    FSG_REQUIRE_BACKEND();
+    store = std::make_unique<Store>(
+        Store::open(test::store_address(tmp, "bulk.fsg"), OpenOptions{OpenOptions::Mode::Create}));
     scene = store->add_scene(Scene{0, "kitchen", {0, 0, 1}, std::nullopt, "", ""});
   }
   // Node i of a row along x, placed so that input order is not spatial order
@@ -44,7 +46,9 @@ class StoreBulk : public ::testing::Test {
     }
     return out;
   }
+  // The SQLite file's external-id index (the server keeps its indexes: "").
   std::string index_sql() const {
+    if (test::testing_postgres()) return "";
     sqlite3* db = nullptr;
     sqlite3_open_v2(tmp.path("bulk.fsg").c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
     sqlite3_stmt* st = nullptr;
@@ -123,7 +127,7 @@ TEST_F(StoreBulk, ADuplicateExternalIdOrAMismatchedPointListWritesNothing) {
   EXPECT_THROW(store->add_nodes(orphan), StoreError);
   EXPECT_TRUE(store->nodes(scene).empty());
   EXPECT_EQ(index_sql(), index_before);
-  EXPECT_FALSE(index_before.empty());
+  if (!test::testing_postgres()) EXPECT_FALSE(index_before.empty());
 }
 
 TEST_F(StoreBulk, InsideTheCallersTransactionItCommitsAndRollsBackWithIt) {

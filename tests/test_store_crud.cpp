@@ -1,4 +1,5 @@
-// Reading and writing every kind of record; transactions; validation.
+// Reading and writing every kind of record; transactions; validation. On
+// both backends (FSG_TEST_BACKEND=postgres: the pg.test_store entries).
 #include "storage/store.h"
 #include "tests/test_support.h"
 
@@ -10,9 +11,10 @@ namespace {
 class StoreCrud : public ::testing::Test {
  protected:
   void SetUp() override {
+    FSG_REQUIRE_BACKEND();
     OpenOptions o;
     o.mode = OpenOptions::Mode::Create;
-    store = std::make_unique<Store>(Store::open(tmp.path("crud.fsg"), o));
+    store = std::make_unique<Store>(Store::open(test::store_address(tmp, "crud.fsg"), o));
     Scene s;
     s.name = "kitchen";
     s.up = {0, 0, 1};

@@ -85,6 +85,35 @@ std::string quoted(const std::string& text);
 // (examples/kitchen-graph.json: scene demo_kitchen, 38 nodes); fails the test otherwise.
 std::string import_kitchen(const TempDir& dir);
 
+// ---- the store's two backends (docs/storage.md, "Running the tests on a server") ----
+// FSG_TEST_BACKEND=postgres runs the storage suites on the throwaway server of
+// scripts/pg-test-cluster.sh (its state folder in FSG_PG_STATE, set by ctest).
+bool testing_postgres();
+// Why no server can be used ("" when one can): the cluster did not start, or
+// FSG_PG_STATE is unset.
+std::string pg_unavailable_reason();
+// A new, empty database on the test server, owned by fsg_admin; its address
+// for `role` (fsg_admin, fsg_robot the writer, fsg_planner the reader), with no
+// password in it (they come from the cluster's pgpass file).
+std::string new_pg_database(const std::string& role = "fsg_admin");
+// The address of that database for another role.
+std::string pg_address_as(const std::string& address, const std::string& role);
+// Runs SQL on the server as fsg_admin in the database of `address`; fails the test on an error.
+void pg_admin_sql(const std::string& address, const std::string& sql);
+// Where a test's store lives: `dir`/`name` on SQLite, a new database on the server.
+std::string store_address(const TempDir& dir, const std::string& name);
+
+// Skips the current test, visibly, when the server is needed and unavailable.
+#define FSG_REQUIRE_PG()                                                                      \
+  if (const std::string why_ = ::fsg::test::pg_unavailable_reason(); !why_.empty())           \
+  GTEST_SKIP() << "no PostgreSQL test server (" << why_ << "); skipping"
+// Skips a test about the SQLite file itself when the suite runs on the server.
+#define FSG_SQLITE_ONLY()                                                                     \
+  if (::fsg::test::testing_postgres()) GTEST_SKIP() << "about the SQLite file; not run on the PostgreSQL backend"
+// At the start of a storage test: skips when it should run on a server that is not there.
+#define FSG_REQUIRE_BACKEND()                                                                 \
+  if (::fsg::test::testing_postgres()) FSG_REQUIRE_PG()
+
 std::string read_text(const std::string& path);
 void write_text(const std::string& path, const std::string& text);
 

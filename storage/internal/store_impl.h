@@ -2,6 +2,7 @@
 #pragma once
 
 #include "storage/centroid_index.h"
+#include "storage/internal/backend.h"
 #include "storage/internal/sqlite.h"
 #include "storage/store.h"
 
@@ -28,6 +29,74 @@ struct Store::Impl {
   std::int64_t local_writes{0};
   void touched() { ++local_writes; }
   const CentroidIndex& centroid_index(SceneId scene);
+};
+
+// The embedded backend: one SQLite file. Its methods are defined in the
+// store_*.cpp files beside this folder, split by what they handle.
+class SqliteBackend final : public StoreBackend {
+ public:
+  // Store::open for a file path: checks the file before SQLite sees it.
+  static std::unique_ptr<StoreBackend> open(const std::string& path, const OpenOptions& options);
+
+  const std::string& path() const override { return impl_->db.path(); }
+  int schema_version() const override { return impl_->version; }
+  std::unique_ptr<BackendTransaction> begin() override;
+
+  SceneId add_scene(const Scene& scene) override;
+  void update_scene(const Scene& scene) override;
+  void delete_scene(SceneId id) override;
+  std::vector<Scene> scenes() const override;
+  std::optional<Scene> find_scene(const std::string& name) const override;
+  std::optional<Scene> find_scene(SceneId id) const override;
+  NodeId add_node(const Node& node) override;
+  std::vector<NodeId> add_nodes(const std::vector<Node>& nodes, const std::vector<PointCloud>& points) override;
+  void update_node(const Node& node) override;
+  std::optional<Node> find_node(NodeId id) const override;
+  std::optional<Node> find_node_by_external_id(SceneId scene, const std::string& external_id) const override;
+  std::vector<Node> nodes(SceneId scene) const override;
+  void set_existence(NodeId id, std::optional<double> existence, bool tentative) override;
+  void merge_node(const NodeMerge& m) override;
+  std::optional<NodeMerge> merged_into(NodeId old_id) const override;
+  std::vector<NodeMerge> merges(SceneId scene) const override;
+  std::int64_t add_edge(const Edge& edge) override;
+  void update_edge(const Edge& edge) override;
+  void delete_edges_of_child(NodeId child) override;
+  std::vector<Edge> edges(SceneId scene) const override;
+  std::vector<Edge> parent_edges(NodeId child) const override;
+  std::vector<Edge> child_edges(NodeId parent) const override;
+  void set_candidates(NodeId child, const std::vector<Candidate>& candidates) override;
+  std::vector<Candidate> candidates(NodeId child) const override;
+  std::vector<Candidate> scene_candidates(SceneId scene) const override;
+  void add_candidate_history(const std::vector<CandidateSnapshot>& snapshots) override;
+  std::vector<CandidateSnapshot> candidate_history(NodeId child) const override;
+  std::vector<CandidateSnapshot> scene_candidate_history(SceneId scene) const override;
+  void set_geometry(NodeId node, const PointCloud& points) override;
+  std::optional<PointCloud> geometry(NodeId node) const override;
+  void add_observation(const Observation& obs) override;
+  std::vector<Observation> observations(NodeId node) const override;
+  std::vector<Observation> scene_observations(SceneId scene) const override;
+  std::vector<NodeId> nodes_overlapping(SceneId scene, const Box3& box) const override;
+  std::vector<Neighbor> nodes_within(SceneId scene, const Eigen::Vector3d& p, double radius) const override;
+  std::vector<Neighbor> nearest_nodes(SceneId scene, const Eigen::Vector3d& p, std::size_t k) const override;
+  void save_ingest_state(const Store::IngestState& state) override;
+  std::optional<Store::IngestState> ingest_state(SceneId scene) const override;
+  std::optional<FrameIndex> last_committed_frame(SceneId scene) const override;
+  StoreStats stats(std::optional<SceneId> scene) const override;
+  std::string check_integrity() const override;
+  std::int64_t data_version() const override;
+
+ protected:
+  void nested_begin(const char* name) override;
+  void nested_commit(const char* name) override;
+  void nested_abort(const char* name) noexcept override;
+
+ private:
+  using IngestState = Store::IngestState;
+  explicit SqliteBackend(std::unique_ptr<Store::Impl> impl) : impl_(std::move(impl)) {}
+  // Opens with an SQLite mode and checks what the file holds.
+  static std::unique_ptr<StoreBackend> open_checked(const std::string& path, const OpenOptions& options,
+                                                    sql::Database::Mode mode);
+  std::unique_ptr<Store::Impl> impl_;
 };
 
 // Converts SQLite failures into StoreErrors naming the file; keeps StoreErrors.
@@ -58,6 +127,9 @@ auto guarded(const Store::Impl& impl, F&& f) -> decltype(f()) {
 // id) or of the update; copy_text false binds label and external id without
 // SQLite's copy (the node must outlive the step).
 void validate_node(const Node& n);
+void validate_scene(const Scene& s);
+// Refuses a non-finite number of an edge, candidate or history row (StoreError Invalid).
+void require_finite(double v, const char* what, NodeId child);
 void bind_node_fields(sql::Statement& st, const Node& n, bool copy_text);
 extern const char* const kInsertNodeSql;
 

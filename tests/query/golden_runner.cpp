@@ -106,7 +106,7 @@ std::string rewrite(const GoldenFile& g, const std::vector<std::string>& outputs
 }
 
 std::string build_db(const GoldenFile& g, const fsg::test::TempDir& tmp) {
-  const std::string db = tmp.path("golden.fsg");
+  const std::string db = fsg::test::store_address(tmp, "golden.fsg");  // or a database on the test server
   fsg::OpenOptions o;
   o.mode = fsg::OpenOptions::Mode::Create;
   fsg::Store store = fsg::Store::open(db, o);
@@ -134,6 +134,7 @@ std::string trim_lines(const std::string& s) {
 class Golden : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Golden, Matches) {
+  FSG_REQUIRE_BACKEND();
   const std::string path = fsg::test::source_path("tests/query/golden/" + GetParam());
   const GoldenFile g = read_golden(path);
   ASSERT_FALSE(g.db.empty()) << path << ": no @db line";

@@ -1,0 +1,171 @@
+#include "storage/postgres/pg_schema.h"
+
+#include <string>
+#include <vector>
+
+namespace fsg::pg_schema {
+namespace {
+
+struct Migration {
+  int version;
+  const char* description;
+  const char* sql;
+};
+
+// Append only, as the SQLite list: never edit a migration that has shipped.
+// Differences from the SQLite schema, all invisible through the Store API:
+// boxes and centroids are also kept as 4-D cube values (generated from the
+// doubles, so never out of step) under GiST indexes, which replace the R*Tree
+// and the k-d tree as prefilters; SQLite's rowid order becomes an explicit
+// `seq` column. The cubes' first coordinate is the scene: scene_id for boxes
+// (an overlap test matches it exactly), scene_id * 1e9 for centroids (other
+// scenes lie 10^9 m away, so a nearest-neighbour scan stays in its scene).
+// A GiST index led by a btree_gist scene_id column instead inserted 50x
+// slower (measured: 1200 boxes along a line, 2.8 s against 58 ms).
+const std::vector<Migration>& migrations() {
+  static const std::vector<Migration> list = {
+      {1, "scenes, nodes, GiST on node boxes and centroids, edges, candidates, geometry, observations", R"sql(
+CREATE EXTENSION IF NOT EXISTS cube;
+CREATE TABLE scenes(
+  id          bigserial PRIMARY KEY,
+  name        text NOT NULL UNIQUE,
+  up_x float8 NOT NULL, up_y float8 NOT NULL, up_z float8 NOT NULL,
+  ref_view    text,
+  source      text NOT NULL DEFAULT '',
+  config_json text NOT NULL DEFAULT ''
+);
+CREATE TABLE nodes(
+  id          bigserial PRIMARY KEY,
+  scene_id    bigint NOT NULL REFERENCES scenes(id) ON DELETE CASCADE,
+  external_id text NOT NULL DEFAULT '',
+  role        smallint NOT NULL CHECK (role IN (0, 1, 2)),
+  label       text NOT NULL,
+  score       float8 NOT NULL,
+  cx float8 NOT NULL, cy float8 NOT NULL, cz float8 NOT NULL,
+  min_x float8 NOT NULL, min_y float8 NOT NULL, min_z float8 NOT NULL,
+  max_x float8 NOT NULL, max_y float8 NOT NULL, max_z float8 NOT NULL,
+  obb         bytea,
+  point_count       bigint NOT NULL DEFAULT 0,
+  observation_count bigint NOT NULL DEFAULT 0,
+  first_frame bigint NOT NULL DEFAULT -1,
+  last_frame  bigint NOT NULL DEFAULT -1,
+  status      smallint NOT NULL DEFAULT 0 CHECK (status IN (0, 1)),
+  box      cube GENERATED ALWAYS AS (cube(ARRAY[scene_id::float8, min_x, min_y, min_z],
+                                          ARRAY[scene_id::float8, max_x, max_y, max_z])) STORED,
+  centroid cube GENERATED ALWAYS AS (cube(ARRAY[scene_id::float8 * 1e9::float8, cx, cy, cz])) STORED
+);
+CREATE INDEX nodes_by_scene ON nodes(scene_id, id);
+CREATE UNIQUE INDEX nodes_by_external_id ON nodes(scene_id, external_id) WHERE external_id <> '';
+CREATE INDEX nodes_box_gist ON nodes USING gist (box);
+CREATE INDEX nodes_centroid_gist ON nodes USING gist (centroid);
+
+CREATE TABLE edges(
+  id        bigserial PRIMARY KEY,
+  scene_id  bigint NOT NULL REFERENCES scenes(id) ON DELETE CASCADE,
+  child_id  bigint NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  parent_id bigint NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  kind      smallint NOT NULL CHECK (kind IN (0, 1)),
+  level     text NOT NULL,
+  relation  text NOT NULL DEFAULT '',
+  posterior float8 NOT NULL,
+  log_odds  float8 NOT NULL,
+  decision  float8 NOT NULL,
+  status    smallint NOT NULL CHECK (status IN (0, 1)),
+  CHECK (child_id <> parent_id),
+  UNIQUE (child_id, parent_id, kind)
+);
+CREATE INDEX edges_by_parent ON edges(parent_id);
+CREATE INDEX edges_by_scene ON edges(scene_id);
+
+CREATE TABLE candidates(
+  child_id     bigint NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  parent_id    bigint REFERENCES nodes(id) ON DELETE CASCADE,
+  probability  float8 NOT NULL,
+  log_odds     float8 NOT NULL,
+  observations bigint NOT NULL,
+  decision     float8 NOT NULL
+);
+CREATE UNIQUE INDEX candidates_by_child ON candidates(child_id, coalesce(parent_id, 0));
+CREATE INDEX candidates_by_parent ON candidates(parent_id);
+CREATE TABLE candidate_history(
+  seq         bigserial PRIMARY KEY,
+  child_id    bigint NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  frame       bigint NOT NULL,
+  parent_id   bigint REFERENCES nodes(id) ON DELETE CASCADE,
+  probability float8 NOT NULL,
+  log_odds    float8 NOT NULL
+);
+CREATE INDEX candidate_history_by_child ON candidate_history(child_id, frame, seq);
+CREATE INDEX candidate_history_by_parent ON candidate_history(parent_id);
+
+CREATE TABLE node_geometry(
+  node_id     bigint PRIMARY KEY REFERENCES nodes(id) ON DELETE CASCADE,
+  point_count bigint NOT NULL,
+  points      bytea NOT NULL
+);
+CREATE TABLE observations(
+  node_id bigint NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  frame   bigint NOT NULL,
+  x0 float8 NOT NULL, y0 float8 NOT NULL, x1 float8 NOT NULL, y1 float8 NOT NULL,
+  score   float8 NOT NULL,
+  cam_x float8 NOT NULL, cam_y float8 NOT NULL, cam_z float8 NOT NULL,
+  dir_x float8 NOT NULL, dir_y float8 NOT NULL, dir_z float8 NOT NULL,
+  PRIMARY KEY (node_id, frame)
+);
+)sql"},
+      {2, "ingest progress for --resume", R"sql(
+CREATE TABLE ingest_runs(
+  scene_id             bigint PRIMARY KEY REFERENCES scenes(id) ON DELETE CASCADE,
+  sequence_path        text NOT NULL,
+  config_json          text NOT NULL,
+  last_committed_frame bigint NOT NULL,
+  engine_state         bytea NOT NULL
+);
+)sql"},
+      {3, "the scene frame: rotation from the sequence's world to the stored geometry", R"sql(
+ALTER TABLE scenes ADD COLUMN frame_qw float8 NOT NULL DEFAULT 1;
+ALTER TABLE scenes ADD COLUMN frame_qx float8 NOT NULL DEFAULT 0;
+ALTER TABLE scenes ADD COLUMN frame_qy float8 NOT NULL DEFAULT 0;
+ALTER TABLE scenes ADD COLUMN frame_qz float8 NOT NULL DEFAULT 0;
+)sql"},
+      {4, "node existence and merge provenance", R"sql(
+ALTER TABLE nodes ADD COLUMN existence float8 CHECK (existence IS NULL OR (existence >= 0 AND existence <= 1));
+ALTER TABLE nodes ADD COLUMN tentative smallint NOT NULL DEFAULT 0 CHECK (tentative IN (0, 1));
+CREATE TABLE node_merges(
+  old_id      bigint PRIMARY KEY REFERENCES nodes(id) ON DELETE CASCADE,
+  survivor_id bigint NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  scene_id    bigint NOT NULL REFERENCES scenes(id) ON DELETE CASCADE,
+  frame       bigint NOT NULL,
+  seq         bigserial NOT NULL,
+  CHECK (old_id <> survivor_id)
+);
+CREATE INDEX node_merges_by_survivor ON node_merges(survivor_id);
+CREATE INDEX node_merges_by_scene ON node_merges(scene_id, frame, seq);
+)sql"},
+  };
+  return list;
+}
+
+}  // namespace
+
+int latest_version() { return migrations().back().version; }
+
+void migrate_in_transaction(pg::Connection& db, int from, int to) {
+  if (from >= to) return;
+  if (from == 0) {
+    db.exec("CREATE TABLE fsg_meta(application text NOT NULL, schema_version integer NOT NULL)");
+    db.exec("INSERT INTO fsg_meta VALUES ('fsg', 0)");
+  }
+  for (const Migration& m : migrations()) {
+    if (m.version <= from || m.version > to) continue;
+    try {
+      db.exec(m.sql);
+    } catch (const pg::Error& e) {
+      throw pg::Error(e.sqlstate(), "migration " + std::to_string(m.version) + " (" + m.description +
+                                        ") failed: " + e.what());
+    }
+    db.exec("UPDATE fsg_meta SET schema_version = " + std::to_string(m.version));
+  }
+}
+
+}  // namespace fsg::pg_schema

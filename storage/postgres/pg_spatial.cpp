@@ -1,0 +1,302 @@
+// Spatial look-ups, bulk insert and statistics on the server.
+//
+// Look-ups: GiST indexes on cube values (led by scene_id) find candidates; the
+// answer is decided in C++ on the stored doubles exactly as the SQLite
+// backend decides it (boxes_overlap; distances as CentroidIndex computes them,
+// sorted by distance then id), so both backends return the same ids in the
+// same order, ties included.
+#include "storage/internal/point_codec.h"
+#include "storage/internal/store_impl.h"
+#include "storage/postgres/pg_backend.h"
+#include "storage/postgres/pg_rows.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fsg {
+namespace {
+
+using K = StoreError::Kind;
+using pg::Params;
+
+bool by_distance_then_id(const Neighbor& a, const Neighbor& b) {
+  return a.distance < b.distance || (a.distance == b.distance && a.id < b.id);
+}
+
+Params point_params(SceneId scene, const Eigen::Vector3d& p) {
+  Params out;
+  out.add(scene).add(p.x()).add(p.y()).add(p.z());
+  return out;
+}
+
+// The same spatial order as store_bulk.cpp's (Morton order of the box
+// centres over the batch's bounds, ties in input order), so that a bulk
+// insert gives the same ids on both backends.
+std::uint64_t spread3(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+std::vector<std::size_t> spatial_order(const std::vector<Node>& nodes) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Node& n : nodes) {
+    lo = lo.cwiseMin(n.box.center());
+    hi = hi.cwiseMax(n.box.center());
+  }
+  const Eigen::Vector3d extent = (hi - lo).cwiseMax(Eigen::Vector3d::Constant(1e-12));
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const Eigen::Vector3d u = (nodes[i].box.center() - lo).cwiseQuotient(extent) * 2097151.0;
+    keyed[i] = {spread3(static_cast<std::uint64_t>(u.x())) | spread3(static_cast<std::uint64_t>(u.y())) << 1 |
+                    spread3(static_cast<std::uint64_t>(u.z())) << 2,
+                i};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::size_t> order(nodes.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = keyed[i].second;
+  return order;
+}
+
+void refuse_duplicate_external_ids(const std::vector<Node>& nodes) {
+  std::vector<std::pair<SceneId, const std::string*>> ids;
+  for (const Node& n : nodes)
+    if (!n.external_id.empty()) ids.emplace_back(n.scene_id, &n.external_id);
+  std::sort(ids.begin(), ids.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : *a.second < *b.second;
+  });
+  for (std::size_t i = 1; i < ids.size(); ++i)
+    if (ids[i].first == ids[i - 1].first && *ids[i].second == *ids[i - 1].second)
+      throw StoreError(K::Invalid, "two nodes of scene " + std::to_string(ids[i].first) + " have external id '" +
+                                       *ids[i].second + "'");
+}
+
+void append_int(std::string& out, std::int64_t v) { out += std::to_string(v); }
+
+// One nodes row in COPY's text format, columns as kBulkColumns.
+void append_node_row(std::string& out, NodeId id, const Node& n) {
+  append_int(out, id);
+  out += '\t';
+  append_int(out, n.scene_id);
+  out += '\t';
+  pg::append_copy_text(out, n.external_id);
+  out += '\t';
+  append_int(out, static_cast<int>(n.role));
+  out += '\t';
+  pg::append_copy_text(out, n.label);
+  out += '\t';
+  pg::append_copy_real(out, n.score);
+  const auto reals = [&](const Eigen::Vector3d& v) {
+    for (int k = 0; k < 3; ++k) {
+      out += '\t';
+      pg::append_copy_real(out, v[k]);
+    }
+  };
+  reals(n.centroid);
+  reals(n.box.min);
+  reals(n.box.max);
+  out += '\t';
+  if (n.oriented_box) {
+    const OrientedBox& b = *n.oriented_box;
+    const double v[10] = {b.center.x(),       b.center.y(),       b.center.z(),   b.half_extents.x(),
+                          b.half_extents.y(), b.half_extents.z(), b.rotation.w(), b.rotation.x(),
+                          b.rotation.y(),     b.rotation.z()};
+    pg::append_copy_blob(out, reinterpret_cast<const std::uint8_t*>(v), sizeof v);
+  } else {
+    out += "\\N";
+  }
+  for (std::int64_t v : {n.point_count, n.observation_count, n.first_frame, n.last_frame,
+                         static_cast<std::int64_t>(n.status)}) {
+    out += '\t';
+    append_int(out, v);
+  }
+  out += '\t';
+  if (n.existence)
+    pg::append_copy_real(out, *n.existence);
+  else
+    out += "\\N";
+  out += '\t';
+  out += n.tentative ? '1' : '0';
+  out += '\n';
+}
+
+constexpr const char* kBulkColumns =
+    "id, scene_id, external_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, max_y, max_z, "
+    "obb, point_count, observation_count, first_frame, last_frame, status, existence, tentative";
+
+}  // namespace
+
+std::vector<NodeId> PgBackend::nodes_overlapping(SceneId scene, const Box3& box) const {
+  if (box.is_empty() || !box.min.allFinite() || !box.max.allFinite()) return {};
+  return guarded([&] {
+    // cube holds the doubles themselves: the GiST answer is already exact;
+    // the test below keeps the decision in one place for both backends.
+    Params p;
+    p.add(scene);
+    for (int k = 0; k < 3; ++k) p.add(box.min[k]);
+    for (int k = 0; k < 3; ++k) p.add(box.max[k]);
+    const pg::Result r = db_->query(
+        "SELECT id, min_x, min_y, min_z, max_x, max_y, max_z FROM nodes WHERE scene_id = $1 AND box && "
+        "cube(ARRAY[$1::float8, $2::float8, $3::float8, $4::float8], ARRAY[$1::float8, $5::float8, $6::float8, "
+        "$7::float8]) ORDER BY id",
+        p);
+    std::vector<NodeId> out;
+    for (int i = 0; i < r.rows(); ++i) {
+      const Box3 b{{r.real(i, 1), r.real(i, 2), r.real(i, 3)}, {r.real(i, 4), r.real(i, 5), r.real(i, 6)}};
+      if (boxes_overlap(b, box)) out.push_back(r.int64(i, 0));
+    }
+    return out;
+  });
+}
+
+std::vector<Neighbor> PgBackend::within_exact(SceneId scene, const Eigen::Vector3d& p, double radius) const {
+  // A cube around the sphere, a little wider than the radius (the server
+  // rounds p +- r), then the exact test of CentroidIndex::within.
+  const double reach = radius * (1.0 + 1e-9) + std::numeric_limits<double>::min();
+  Params q = point_params(scene, p);
+  q.add(reach);
+  const pg::Result r = db_->query(
+      "SELECT id, cx, cy, cz FROM nodes WHERE scene_id = $1 AND centroid && "
+      "cube_enlarge(cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]), $5::float8, 4)",
+      q);
+  std::vector<Neighbor> out;
+  for (int i = 0; i < r.rows(); ++i) {
+    const Eigen::Vector3d c(r.real(i, 1), r.real(i, 2), r.real(i, 3));
+    const double d = (c - p).norm();
+    if (d <= radius) out.push_back({r.int64(i, 0), d});
+  }
+  std::sort(out.begin(), out.end(), by_distance_then_id);
+  return out;
+}
+
+std::vector<Neighbor> PgBackend::nodes_within(SceneId scene, const Eigen::Vector3d& p, double radius) const {
+  if (!(radius >= 0.0) || !p.allFinite()) return {};
+  return guarded([&] {
+    if (std::isinf(radius)) {
+      // Everything: no cube can be that wide; the same exact test on every centroid.
+      const pg::Result r = db_->query("SELECT id, cx, cy, cz FROM nodes WHERE scene_id = $1", Params().add(scene));
+      std::vector<Neighbor> out;
+      for (int i = 0; i < r.rows(); ++i)
+        out.push_back({r.int64(i, 0), (Eigen::Vector3d(r.real(i, 1), r.real(i, 2), r.real(i, 3)) - p).norm()});
+      std::sort(out.begin(), out.end(), by_distance_then_id);
+      return out;
+    }
+    return within_exact(scene, p, radius);
+  });
+}
+
+std::vector<Neighbor> PgBackend::nearest_nodes(SceneId scene, const Eigen::Vector3d& p, std::size_t k) const {
+  if (k == 0 || !p.allFinite()) return {};
+  return guarded([&]() -> std::vector<Neighbor> {
+    // The GiST index's k nearest by the server's distance; every node at most
+    // as far as the k-th of them (exactly, on our distance) then competes, so
+    // ties at the k-th distance are decided by id as on SQLite.
+    Params q = point_params(scene, p);
+    q.add(static_cast<std::int64_t>(std::min<std::size_t>(k, std::numeric_limits<std::int64_t>::max())));
+    const pg::Result r = db_->query(
+        "SELECT cx, cy, cz FROM nodes WHERE scene_id = $1 "
+        "ORDER BY centroid <-> cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]) LIMIT $5",
+        q);
+    if (r.rows() == 0) return {};
+    double kth = 0.0;
+    for (int i = 0; i < r.rows(); ++i)
+      kth = std::max(kth, (Eigen::Vector3d(r.real(i, 0), r.real(i, 1), r.real(i, 2)) - p).norm());
+    std::vector<Neighbor> out = within_exact(scene, p, kth);
+    if (out.size() > k) out.resize(k);
+    return out;
+  });
+}
+
+std::vector<NodeId> PgBackend::add_nodes(const std::vector<Node>& nodes, const std::vector<PointCloud>& points) {
+  if (!points.empty() && points.size() != nodes.size())
+    throw StoreError(K::Invalid, "add_nodes: " + std::to_string(points.size()) + " point clouds for " +
+                                     std::to_string(nodes.size()) + " nodes");
+  for (const Node& n : nodes) validate_node(n);
+  refuse_duplicate_external_ids(nodes);
+  std::vector<NodeId> ids(nodes.size(), kNoNode);
+  if (nodes.empty()) return ids;
+  return guarded([&] {
+    nested_begin("add_nodes");
+    try {
+      // Ids from the sequence, handed out in spatial order (one writer: consecutive).
+      const pg::Result reserved = db_->query("SELECT nextval('nodes_id_seq') FROM generate_series(1, $1::bigint)",
+                                             Params().add(static_cast<std::int64_t>(nodes.size())));
+      const std::vector<std::size_t> order = spatial_order(nodes);
+      std::string rows, geometry;
+      std::vector<std::uint8_t> blob;
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::size_t i = order[k];
+        const NodeId id = reserved.int64(static_cast<int>(k), 0);
+        ids[i] = id;
+        append_node_row(rows, id, nodes[i]);
+        if (!points.empty() && !points[i].xyz.empty()) {
+          point_codec::encode_into(points[i], blob);
+          append_int(geometry, id);
+          geometry += '\t';
+          append_int(geometry, static_cast<std::int64_t>(points[i].xyz.size()));
+          geometry += '\t';
+          pg::append_copy_blob(geometry, blob.data(), blob.size());
+          geometry += '\n';
+        }
+      }
+      db_->copy_in(std::string("COPY nodes(") + kBulkColumns + ") FROM STDIN", rows);
+      if (!geometry.empty()) db_->copy_in("COPY node_geometry(node_id, point_count, points) FROM STDIN", geometry);
+      nested_commit("add_nodes");
+    } catch (...) {
+      nested_abort("add_nodes");
+      throw;
+    }
+    return ids;
+  });
+}
+
+StoreStats PgBackend::stats(std::optional<SceneId> only) const {
+  return guarded([&] {
+    const std::unique_ptr<BackendTransaction> snapshot = begin_read();
+    StoreStats out;
+    out.schema_version = version_;
+    for (const Scene& sc : scenes()) {
+      if (only && *only != sc.id) continue;
+      SceneStats s;
+      s.scene_id = sc.id;
+      s.name = sc.name;
+      const pg::Result roles = db_->query(
+          "SELECT role, count(*), min(min_x), min(min_y), min(min_z), max(max_x), max(max_y), max(max_z) "
+          "FROM nodes WHERE scene_id = $1 GROUP BY role",
+          Params().add(sc.id));
+      for (int i = 0; i < roles.rows(); ++i) {
+        const std::int64_t n = roles.int64(i, 1);
+        s.nodes += n;
+        const std::int64_t role = roles.int64(i, 0);
+        (role == 0 ? s.objects : role == 1 ? s.carriers : s.units) += n;
+        s.bounds.extend(Box3{{roles.real(i, 2), roles.real(i, 3), roles.real(i, 4)},
+                             {roles.real(i, 5), roles.real(i, 6), roles.real(i, 7)}});
+      }
+      const pg::Result edges = db_->query(
+          "SELECT kind, status, count(*) FROM edges WHERE scene_id = $1 GROUP BY kind, status", Params().add(sc.id));
+      for (int i = 0; i < edges.rows(); ++i) {
+        const std::int64_t n = edges.int64(i, 2);
+        s.edges += n;
+        (edges.int64(i, 0) == 0 ? s.part_edges : s.remote_edges) += n;
+        if (edges.int64(i, 1) == 1) s.confirmed_edges += n;
+      }
+      const auto count = [&](const char* sql) { return db_->query(sql, Params().add(sc.id)).int64(0, 0); };
+      s.candidates =
+          count("SELECT count(*) FROM candidates c JOIN nodes n ON n.id = c.child_id WHERE n.scene_id = $1");
+      s.observations =
+          count("SELECT count(*) FROM observations o JOIN nodes n ON n.id = o.node_id WHERE n.scene_id = $1");
+      s.points = count(
+          "SELECT coalesce(sum(g.point_count), 0)::bigint FROM node_geometry g JOIN nodes n ON n.id = g.node_id "
+          "WHERE n.scene_id = $1");
+      out.scenes.push_back(s);
+    }
+    return out;
+  });
+}
+
+}  // namespace fsg

@@ -1,0 +1,211 @@
+// Many writers and many readers on one server, with real processes; every
+// child has a time limit.
+#include "storage/store.h"
+#include "tests/ingest/box_sequence.h"
+#include "tests/postgres/pg_graphs.h"
+#include "tests/test_support.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+using namespace fsg;
+using fsg::test::TempDir;
+
+namespace {
+
+constexpr int kBatch = 100;
+constexpr int kReaders = 20;
+
+Node node_for(SceneId scene, int i) {
+  Node n = test::box_node(0, "node " + std::to_string(i), Role::Object, {0.01 * i, 0, 0}, {0.01 * i + 0.005, 0.01, 0.01});
+  n.scene_id = scene;
+  n.external_id = "e" + std::to_string(i);
+  return n;
+}
+
+// Commits batches of kBatch nodes, reporting each on `fd`; inside the fourth
+// it reports 'M' and stalls until killed.
+[[noreturn]] void writer_child(const std::string& db, SceneId scene, int fd) {
+  try {
+    Store s = Store::open(db);
+    for (int batch = 0;; ++batch) {
+      Store::Transaction tx(s);
+      for (int i = 0; i < kBatch; ++i) {
+        s.add_node(node_for(scene, batch * kBatch + i));
+        if (batch == 3 && i == kBatch / 2) {
+          const char m = 'M';
+          (void)!write(fd, &m, 1);
+          for (;;) pause();
+        }
+      }
+      tx.commit();
+      const char c = 'C';
+      (void)!write(fd, &c, 1);
+    }
+  } catch (...) {
+    _exit(3);
+  }
+}
+
+// Reads the scene over and over until `stop` exists: exit 0 when every read
+// saw whole batches (nodes and whole-graph reads alike), 1 on a partial one,
+// 2 when it could not read at all.
+[[noreturn]] void reader_child(const std::string& db, SceneId scene, const std::string& stop) {
+  try {
+    Store s = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
+    int reads = 0;
+    while (access(stop.c_str(), F_OK) != 0) {
+      const std::size_t n = s.nodes(scene).size();
+      const SceneGraph g = s.read_scene_graph(scene, false);
+      if (n % kBatch != 0 || g.nodes.size() % kBatch != 0) _exit(1);
+      ++reads;
+    }
+    _exit(reads > 0 ? 0 : 2);
+  } catch (...) {
+    _exit(2);
+  }
+}
+
+}  // namespace
+
+TEST(PgConcurrency, AKilledWriterLeavesItsLastBatchAndTwentyReadersSeeOnlyWholeBatches) {
+  FSG_REQUIRE_PG();
+  TempDir tmp;
+  const std::string db = test::pg_database_with_roles();
+  const std::string robot = test::pg_address_as(db, "fsg_robot"), planner = test::pg_address_as(db, "fsg_planner");
+  const SceneId scene = Store::open(robot).add_scene(Scene{0, "s", {0, 0, 1}, std::nullopt, "", ""});
+  const std::string stop = tmp.path("stop");
+  std::vector<pid_t> readers;
+  for (int r = 0; r < kReaders; ++r) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) reader_child(planner, scene, stop);
+    readers.push_back(pid);
+  }
+  int pipefd[2];
+  ASSERT_EQ(pipe(pipefd), 0);
+  const pid_t writer = fork();
+  ASSERT_GE(writer, 0);
+  if (writer == 0) {
+    close(pipefd[0]);
+    writer_child(robot, scene, pipefd[1]);
+  }
+  close(pipefd[1]);
+  int commits = 0;
+  char c = 0;
+  pollfd ready{pipefd[0], POLLIN, 0};
+  while (::poll(&ready, 1, 60000) > 0 && read(pipefd[0], &c, 1) == 1 && c == 'C') ++commits;
+  close(pipefd[0]);
+  // Let the readers look at the open, uncommitted batch for a moment.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(writer, SIGKILL);
+  const int wstatus = test::wait_for_child(writer, 60, "the writer");
+  EXPECT_TRUE(WIFSIGNALED(wstatus));
+  EXPECT_EQ(c, 'M') << "the writer died before its mid-batch point";
+  EXPECT_EQ(commits, 3);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // readers see the server after the kill too
+  test::write_text(stop, "");
+  for (pid_t pid : readers) {
+    const int status = test::wait_for_child(pid, 60, "a reader");
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        << "a reader saw a partial batch (1) or could not read (2): " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  }
+  // The killed writer's connection is gone; its open batch with it.
+  Store s = Store::open(db);
+  EXPECT_EQ(s.nodes(scene).size(), static_cast<std::size_t>(3 * kBatch));
+  EXPECT_TRUE(s.find_node_by_external_id(scene, "e299"));
+  EXPECT_FALSE(s.find_node_by_external_id(scene, "e300"));
+  EXPECT_EQ(s.check_integrity(), "ok");
+  // And the store takes writes again.
+  Store w = Store::open(robot);
+  EXPECT_GT(w.add_node(node_for(scene, 9999)), 0);
+}
+
+TEST(PgConcurrency, FourIngestsAtOnceGiveTheGraphsOfLoneRuns) {
+  FSG_REQUIRE_PG();
+  TempDir tmp;
+  const auto K = test::box_camera(160, 120);
+  const int robots = 4;
+  std::vector<std::string> lone(robots);
+  for (int i = 0; i < robots; ++i) {
+    const std::string seq = tmp.path("seq" + std::to_string(i));
+    test::write_box_sequence(seq, "kitchen", test::small_kitchen(), K, 8 + 2 * i);
+    const std::string db = test::new_pg_database();
+    const auto r = test::run_fsg("ingest " + test::quoted(db) + " " + seq + " --quiet --batch 2 --scene robot" +
+                                 std::to_string(i));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    lone[i] = test::ranked_graph_json(Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly}), 1);
+  }
+  EXPECT_NE(lone[0], lone[3]);  // different scenes
+  {
+    // The server stores what a file stores: the same ingest into an SQLite file.
+    const auto r = test::run_fsg("ingest " + tmp.path("lone.fsg") + " " + tmp.path("seq0") +
+                                 " --quiet --batch 2 --scene robot0");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(test::ranked_graph_json(Store::open(tmp.path("lone.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly}), 1),
+              lone[0]);
+  }
+  const std::string db = test::pg_database_with_roles();
+  const std::string robot = test::pg_address_as(db, "fsg_robot");
+  std::string script;
+  for (int i = 0; i < robots; ++i)
+    script += "( \"$FSG\" ingest " + test::quoted(robot) + " " + tmp.path("seq" + std::to_string(i)) +
+              " --quiet --batch 2 --scene robot" + std::to_string(i) + "; echo \"rc" + std::to_string(i) +
+              "=$?\" ) & ";
+  const auto all = test::run_shell(script + "wait", "", 240);
+  for (int i = 0; i < robots; ++i)
+    EXPECT_NE(all.out.find("rc" + std::to_string(i) + "=0"), std::string::npos) << all.out << all.err;
+  Store s = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
+  ASSERT_EQ(s.scenes().size(), static_cast<std::size_t>(robots));
+  for (int i = 0; i < robots; ++i) {
+    const Scene sc = s.get_scene("robot" + std::to_string(i));
+    EXPECT_EQ(test::ranked_graph_json(s, sc.id), lone[i]) << "robot" << i;
+  }
+  EXPECT_EQ(s.check_integrity(), "ok");
+}
+
+TEST(PgConcurrency, AnIngestKilledMidRunResumesToTheGraphOfALoneRun) {
+  FSG_REQUIRE_PG();
+  TempDir tmp;
+  const auto K = test::box_camera(160, 120);
+  const int frames = 24;
+  const std::string seq = tmp.path("seq");
+  test::write_box_sequence(seq, "kitchen", test::small_kitchen(), K, frames);
+  const std::string full = test::new_pg_database();
+  ASSERT_EQ(test::run_fsg("ingest " + test::quoted(full) + " " + seq + " --quiet --batch 2").exit_code, 0);
+  const std::string db = test::new_pg_database();
+  Store::open(db, OpenOptions{OpenOptions::Mode::Create});
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execl(FSG_BINARY, FSG_BINARY, "ingest", db.c_str(), seq.c_str(), "--quiet", "--batch", "2", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  FrameIndex seen = kNoFrame;
+  Store watch = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
+  for (int i = 0; i < 20000 && seen < 5; ++i) {
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+    if (const auto f = watch.last_committed_frame(1)) seen = *f;
+  }
+  kill(pid, SIGKILL);
+  const int status = test::wait_for_child(pid, 60, "the ingest");
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the ingest finished before it could be killed";
+  const auto st = watch.ingest_state(1);
+  ASSERT_TRUE(st);
+  EXPECT_LT(st->last_committed_frame, frames - 1);
+  EXPECT_FALSE(st->engine_state.empty());
+  const auto r = test::run_fsg("ingest " + test::quoted(db) + " " + seq + " --quiet --batch 2 --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(resumed)"), std::string::npos);
+  EXPECT_EQ(test::ranked_graph_json(Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly}), 1),
+            test::ranked_graph_json(Store::open(full, OpenOptions{OpenOptions::Mode::ReadOnly}), 1));
+}

@@ -1,0 +1,224 @@
+// The PostgreSQL backend itself: opening (schema, versions, refusals), the
+// address as messages print it, and the same answers as the SQLite file.
+#include "storage/interchange/graph_json.h"
+#include "storage/postgres/pg_connection.h"
+#include "storage/postgres/pg_schema.h"
+#include "storage/store.h"
+#include "tests/test_support.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <random>
+
+using namespace fsg;
+using fsg::test::TempDir;
+
+namespace {
+
+using K = StoreError::Kind;
+
+StoreError open_error(const std::string& address, OpenOptions::Mode mode) {
+  try {
+    Store::open(address, OpenOptions{mode});
+  } catch (const StoreError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "opening " << address << " did not fail";
+  return StoreError(K::Io, "");
+}
+
+// fsg_admin's password, from the cluster's pgpass file.
+std::string admin_password() {
+  std::ifstream in(std::getenv("PGPASSFILE") ? std::getenv("PGPASSFILE") : "");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("*:*:*:fsg_admin:", 0) == 0) return line.substr(16);
+  return "";
+}
+
+}  // namespace
+
+TEST(PgStore, AnEmptyDatabaseGetsTheSchemaAndReopensReadOnly) {
+  FSG_REQUIRE_PG();
+  const std::string db = test::new_pg_database();
+  // Read-only never writes: an empty database is refused, naming fsg init.
+  const StoreError e = open_error(db, OpenOptions::Mode::ReadOnly);
+  EXPECT_EQ(e.kind(), K::NotFsg);
+  EXPECT_NE(std::string(e.what()).find("is an empty PostgreSQL database, not an fsg database (create one with `fsg init "),
+            std::string::npos)
+      << e.what();
+  {
+    Store s = Store::open(db, OpenOptions{OpenOptions::Mode::Create});
+    EXPECT_EQ(s.schema_version(), Store::code_schema_version());
+    EXPECT_EQ(pg_schema::latest_version(), Store::code_schema_version());  // one numbering for both backends
+    EXPECT_EQ(s.path(), db);
+    s.add_scene(Scene{0, "k", {0, 0, 1}, std::nullopt, "", ""});
+  }
+  Store r = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
+  ASSERT_EQ(r.scenes().size(), 1u);
+  EXPECT_EQ(r.check_integrity(), "ok");
+  try {
+    r.add_scene(Scene{0, "k2", {0, 0, 1}, std::nullopt, "", ""});
+    FAIL() << "a read-only store wrote";
+  } catch (const StoreError& w) {
+    EXPECT_EQ(w.kind(), K::ReadOnly);
+    EXPECT_NE(std::string(w.what()).find("read-only transaction"), std::string::npos) << w.what();
+  }
+}
+
+TEST(PgStore, OlderSchemasMigrateNewerAndForeignOnesAreRefused) {
+  FSG_REQUIRE_PG();
+  const std::string old_db = test::new_pg_database();
+  {
+    // A version-2 store (what an older fsg wrote), with a scene in it.
+    pg::Connection c(old_db, old_db);
+    c.exec("BEGIN");
+    pg_schema::migrate_in_transaction(c, 0, 2);
+    c.exec("INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('old', 0, 0, 1)");
+    c.exec("COMMIT");
+  }
+  const StoreError ro = open_error(old_db, OpenOptions::Mode::ReadOnly);
+  EXPECT_EQ(ro.kind(), K::ReadOnly);
+  EXPECT_NE(std::string(ro.what()).find("has schema version 2, older than this fsg's 4; read commands never write: "
+                                        "migrate it with `fsg init "),
+            std::string::npos)
+      << ro.what();
+  {
+    Store s = Store::open(old_db, OpenOptions{OpenOptions::Mode::ReadWrite});
+    EXPECT_EQ(s.schema_version(), 4);
+    const Scene old = s.get_scene("old");
+    EXPECT_EQ(old.world_to_scene.w(), 1.0);  // migration 3's default
+  }
+  test::pg_admin_sql(old_db, "UPDATE fsg_meta SET schema_version = 99");
+  const StoreError too_new = open_error(old_db, OpenOptions::Mode::ReadWrite);
+  EXPECT_EQ(too_new.kind(), K::TooNew);
+  EXPECT_NE(std::string(too_new.what()).find("has schema version 99, newer than this fsg supports (4)"), std::string::npos);
+
+  const std::string foreign = test::new_pg_database();
+  test::pg_admin_sql(foreign, "CREATE TABLE invoices(id int)");
+  const StoreError nf = open_error(foreign, OpenOptions::Mode::ReadWrite);
+  EXPECT_EQ(nf.kind(), K::NotFsg);
+  EXPECT_NE(std::string(nf.what()).find("is a PostgreSQL database but not an fsg database (schema 'public' has tables "
+                                        "and no fsg_meta)"),
+            std::string::npos)
+      << nf.what();
+}
+
+TEST(PgStore, MessagesNameTheServerButNeverThePassword) {
+  FSG_REQUIRE_PG();
+  const std::string db = test::new_pg_database();
+  const std::string pw = admin_password();
+  ASSERT_FALSE(pw.empty());
+  // A working address with the password in it: path() and messages leave it out.
+  std::string with_pw = db;
+  with_pw.replace(with_pw.find("fsg_admin@"), 10, "fsg_admin:" + pw + "@");
+  {
+    Store s = Store::open(with_pw, OpenOptions{OpenOptions::Mode::Create});
+    EXPECT_EQ(s.path(), db);
+    try {
+      s.get_scene("nope");
+      FAIL();
+    } catch (const StoreError& e) {
+      EXPECT_EQ(std::string(e.what()).find(pw), std::string::npos);
+      EXPECT_NE(std::string(e.what()).find("no scene named 'nope' in '" + db + "'"), std::string::npos) << e.what();
+    }
+  }
+  // A wrong password, in the user part and as a parameter: refused, not printed.
+  for (const std::string& bad : {"postgresql://fsg_admin:wrong-secret@/postgres?host=" + std::string(getenv("FSG_PG_SOCKET")),
+                                 "postgresql://fsg_admin@/postgres?password=wrong-secret&host=" + std::string(getenv("FSG_PG_SOCKET"))}) {
+    const StoreError e = open_error(bad, OpenOptions::Mode::ReadWrite);
+    EXPECT_EQ(e.kind(), K::Io);
+    const std::string what = e.what();
+    EXPECT_EQ(what.find("wrong-secret"), std::string::npos) << what;
+    EXPECT_NE(what.find("cannot connect to PostgreSQL server 'postgresql://fsg_admin@/postgres"), std::string::npos) << what;
+    EXPECT_NE(what.find("password authentication failed for user \"fsg_admin\""), std::string::npos) << what;
+  }
+  // No server there; no such database.
+  const StoreError gone = open_error("postgresql://fsg_admin@/postgres?host=/nonexistent-fsg-socket", OpenOptions::Mode::ReadWrite);
+  EXPECT_EQ(gone.kind(), K::Io);
+  EXPECT_NE(std::string(gone.what()).find("/nonexistent-fsg-socket"), std::string::npos) << gone.what();
+  const StoreError missing = open_error(
+      "postgresql://fsg_admin@/nodb_here?host=" + std::string(getenv("FSG_PG_SOCKET")), OpenOptions::Mode::ReadWrite);
+  EXPECT_EQ(missing.kind(), K::NotFound);
+  EXPECT_NE(std::string(missing.what()).find("database \"nodb_here\" does not exist"), std::string::npos) << missing.what();
+}
+
+TEST(PgStore, RedactionKeepsEverythingButThePassword) {
+  EXPECT_EQ(pg::redact_address("postgresql://robot:s3cr%40t@db.example:5432/fleet?sslmode=require"),
+            "postgresql://robot@db.example:5432/fleet?sslmode=require");
+  EXPECT_EQ(pg::redact_address("postgres://u@h/d?password=x&host=/tmp/s"), "postgres://u@h/d?host=/tmp/s");
+  EXPECT_EQ(pg::redact_address("postgresql:///fleet?host=/run/pg&password=x"), "postgresql:///fleet?host=/run/pg");
+  EXPECT_EQ(pg::redact_address("postgresql://h:5432/d"), "postgresql://h:5432/d");  // a port is not a password
+  EXPECT_TRUE(Store::is_server_address("postgresql://x"));
+  EXPECT_TRUE(Store::is_server_address("postgres://x"));
+  EXPECT_FALSE(Store::is_server_address("postgresql:x.fsg"));
+  EXPECT_FALSE(Store::is_server_address("./postgresql://x"));
+  // check_path lets an address through and still refuses what it refused.
+  EXPECT_NO_THROW(Store::check_path("postgresql://robot@db.example/fleet"));
+  EXPECT_THROW(Store::check_path(std::string("postgresql://h/d\0x", 18)), StoreError);
+  EXPECT_THROW(Store::check_path(""), StoreError);
+  EXPECT_THROW(Store::check_path(":memory:"), StoreError);
+}
+
+// The same random scene in a file and on the server: every look-up gives the
+// same ids in the same order with the same distances, ties included.
+TEST(PgStore, SpatialLookUpsAnswerExactlyAsTheSqliteFileDoes) {
+  FSG_REQUIRE_PG();
+  TempDir tmp;
+  Store lite = Store::open(tmp.path("s.fsg"), OpenOptions{OpenOptions::Mode::Create});
+  Store pgs = Store::open(test::new_pg_database(), OpenOptions{OpenOptions::Mode::Create});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 10);
+  std::vector<Node> bulk;
+  for (Store* s : {&lite, &pgs}) s->add_scene(Scene{0, "s", {0, 0, 1}, std::nullopt, "", ""});
+  for (int i = 0; i < 600; ++i) {
+    // Coordinates on a 0.5 grid make many equal distances and touching boxes.
+    const Eigen::Vector3d lo(std::floor(u(rng)) * 0.5, std::floor(u(rng)) * 0.5, 0.1 * i);
+    Node n = test::box_node(0, "n" + std::to_string(i), Role::Object, lo, lo + Eigen::Vector3d(0.5, 0.5, 0.5));
+    n.scene_id = 1;
+    if (i % 2) n.centroid = {std::floor(u(rng)), std::floor(u(rng)), 1.0 / 3.0};
+    if (i < 300) {
+      EXPECT_EQ(lite.add_node(n), pgs.add_node(n));
+    } else {
+      bulk.push_back(n);
+    }
+  }
+  EXPECT_EQ(lite.add_nodes(bulk), pgs.add_nodes(bulk));
+  for (int q = 0; q < 200; ++q) {
+    const Eigen::Vector3d p(std::floor(u(rng)), std::floor(u(rng)), q % 3 ? 1.0 / 3.0 : u(rng) * 6);
+    const Box3 box{p, p + Eigen::Vector3d(u(rng) / 4, u(rng) / 4, u(rng))};
+    EXPECT_EQ(lite.nodes_overlapping(1, box), pgs.nodes_overlapping(1, box)) << q;
+    const double r = q % 4 == 0 ? 1.0 : u(rng) / 3;
+    EXPECT_EQ(lite.nodes_within(1, p, r), pgs.nodes_within(1, p, r)) << q;
+    const std::size_t k = 1 + static_cast<std::size_t>(q % 17);
+    EXPECT_EQ(lite.nearest_nodes(1, p, k), pgs.nearest_nodes(1, p, k)) << q;
+  }
+  EXPECT_EQ(lite.nearest_nodes(1, {0, 0, 0}, 10000).size(), 600u);
+  EXPECT_EQ(lite.nearest_nodes(1, {0, 0, 0}, 10000), pgs.nearest_nodes(1, {0, 0, 0}, 10000));
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(lite.nodes_within(1, {1, 2, 3}, inf), pgs.nodes_within(1, {1, 2, 3}, inf));
+  EXPECT_EQ(pgs.nodes_within(1, {1, 2, 3}, inf).size(), 600u);
+}
+
+// The bundled kitchen written into both: the fsg-graph JSON of each is the same text.
+TEST(PgStore, TheKitchenReadsBackAsTheSameGraphJson) {
+  FSG_REQUIRE_PG();
+  TempDir tmp;
+  Store lite = Store::open(tmp.path("k.fsg"), OpenOptions{OpenOptions::Mode::Create});
+  Store pgs = Store::open(test::new_pg_database(), OpenOptions{OpenOptions::Mode::Create});
+  for (const SceneGraph& g : read_graph_json_file(test::source_path("examples/kitchen-graph.json"))) {
+    lite.write_scene_graph(g);
+    pgs.write_scene_graph(g);
+  }
+  const std::string a = write_graph_json({lite.read_scene_graph(1, true)}, true);
+  const std::string b = write_graph_json({pgs.read_scene_graph(1, true)}, true);
+  EXPECT_EQ(a, b);
+  EXPECT_GT(a.size(), 1000u);
+  const StoreStats sa = lite.stats(), sb = pgs.stats();
+  ASSERT_EQ(sb.scenes.size(), 1u);
+  EXPECT_EQ(sa.scenes[0].nodes, sb.scenes[0].nodes);
+  EXPECT_EQ(sa.scenes[0].edges, sb.scenes[0].edges);
+  EXPECT_EQ(sa.scenes[0].candidates, sb.scenes[0].candidates);
+  EXPECT_EQ(sa.scenes[0].points, sb.scenes[0].points);
+  EXPECT_EQ(sa.scenes[0].bounds.min, sb.scenes[0].bounds.min);
+  EXPECT_EQ(sa.scenes[0].bounds.max, sb.scenes[0].bounds.max);
+}

@@ -51,8 +51,9 @@ int copy_scenes(const std::string& verb, const std::string& from_path, const std
 
 Command push_command() {
   CommandSpec spec{"push", "SQLITE_DB SERVER [--scene S] [--replace]",
-                   "Copy scenes from an fsg database file to a PostgreSQL server (postgresql://...),\n"
-                   "all in one transaction. Node ids are kept where the server has them free.",
+                   "Copy scenes from a database file to a PostgreSQL server.\n"
+                   "All in one transaction, with their points and ingest records; node ids are\n"
+                   "kept where the server has them free (docs/storage.md, \"Moving scenes\").",
                    {{"scene", "S", "only this scene (name or id)"},
                     {"replace", "", "replace scenes of the same name on the server"}},
                    2,
@@ -67,8 +68,8 @@ Command push_command() {
 
 Command pull_command() {
   CommandSpec spec{"pull", "SERVER SQLITE_DB [--scene S] [--replace]",
-                   "Copy scenes from a PostgreSQL server (postgresql://...) into an fsg database\n"
-                   "file (created if missing), all in one transaction.",
+                   "Copy scenes from a PostgreSQL server into a database file.\n"
+                   "The file is created if missing; all in one transaction.",
                    {{"scene", "S", "only this scene (name or id)"},
                     {"replace", "", "replace scenes of the same name in the file"}},
                    2,

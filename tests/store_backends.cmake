@@ -15,7 +15,7 @@ gtest_discover_tests(test_store TEST_PREFIX "pg." TEST_FILTER "-StoreSchema.*" D
   PROPERTIES ENVIRONMENT FSG_TEST_BACKEND=postgres ${FSG_PG_TEST_PROPERTIES})
 gtest_discover_tests(test_spatial TEST_PREFIX "pg." DISCOVERY_TIMEOUT 120
   PROPERTIES ENVIRONMENT FSG_TEST_BACKEND=postgres ${FSG_PG_TEST_PROPERTIES})
-gtest_discover_tests(test_query TEST_PREFIX "pg." TEST_FILTER "Golden*" DISCOVERY_TIMEOUT 120
+gtest_discover_tests(test_query TEST_PREFIX "pg." TEST_FILTER "*/Golden.*" DISCOVERY_TIMEOUT 120
   PROPERTIES ENVIRONMENT FSG_TEST_BACKEND=postgres ${FSG_PG_TEST_PROPERTIES})
 
 # What only a server has: roles, many writers and readers, push and pull.

@@ -7,8 +7,10 @@
 // on disk. Exits 1 when an index answer differs from the brute force (a
 // benchmark of a wrong answer measures nothing).
 //
-//   bench_store [--max N] [--points P] [--queries Q] [--dir DIR] [--check-gate]
-// N runs over 10^3, 10^4, ... up to --max (default 10^6).
+//   bench_store [--max N] [--points P] [--queries Q] [--dir DIR] [--check-gate] [--server ADDRESS]
+// N runs over 10^3, 10^4, ... up to --max (default 10^6). --server then runs
+// the SQLite file against a PostgreSQL database (bench_store_backends.cpp).
+#include "bench/store/bench_store_backends.h"
 #include "storage/store.h"
 
 #include <sqlite3.h>
@@ -110,11 +112,13 @@ int main(int argc, char** argv) {
   int points = 32, queries = 200;
   std::string dir = std::filesystem::temp_directory_path().string();
   bool check_gate = false;  // --check-gate: add a false brute-force hit, so the run must fail
+  std::string server;       // --server: also both backends side by side
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--max")) max_n = std::atoll(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--points")) points = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--queries")) queries = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--dir")) dir = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--server")) server = argv[i + 1];
   }
   for (int i = 1; i < argc; ++i)
     if (!std::strcmp(argv[i], "--check-gate")) check_gate = true;
@@ -232,5 +236,6 @@ int main(int argc, char** argv) {
         return 1;
       }
   }
+  if (!server.empty()) return bench::compare_backends(server, max_n, points, queries, dir);
   return 0;
 }

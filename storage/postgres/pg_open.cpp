@@ -68,7 +68,8 @@ void PgBackend::rethrow(const std::exception_ptr& ep) const {
       kind = K::Invalid;
     }
     throw StoreError(kind, msg);
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {
+    // A value the server holds that fsg cannot read (a bad blob, JSON, role code).
     throw StoreError(K::Corrupt, "database '" + display_ + "': " + e.what());
   }
 }

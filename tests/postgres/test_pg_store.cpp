@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <random>
 
 using namespace fsg;
@@ -221,4 +222,32 @@ TEST(PgStore, TheKitchenReadsBackAsTheSameGraphJson) {
   EXPECT_EQ(sa.scenes[0].points, sb.scenes[0].points);
   EXPECT_EQ(sa.scenes[0].bounds.min, sb.scenes[0].bounds.min);
   EXPECT_EQ(sa.scenes[0].bounds.max, sb.scenes[0].bounds.max);
+}
+
+// Values the server holds that fsg cannot read are Corrupt, naming the server and what.
+TEST(PgStore, UnreadableValuesAreReportedAsCorruption) {
+  FSG_REQUIRE_PG();
+  const std::string db = test::new_pg_database();
+  Store s = Store::open(db, OpenOptions{OpenOptions::Mode::Create});
+  const SceneId scene = s.add_scene(Scene{0, "k", {0, 0, 1}, std::nullopt, "", ""});
+  Node n = test::box_node(0, "cup", Role::Object, {0, 0, 0}, {1, 1, 1});
+  n.scene_id = scene;
+  const NodeId id = s.add_node(n);
+  PointCloud pc;
+  pc.xyz.push_back(Eigen::Vector3f(1.f, 2.f, 3.f));
+  s.set_geometry(id, pc);
+  test::pg_admin_sql(db, "UPDATE node_geometry SET points = '\\x0001'::bytea");
+  test::pg_admin_sql(db, "UPDATE nodes SET obb = '\\x00'::bytea");
+  for (const auto& [what, read] : std::vector<std::pair<std::string, std::function<void()>>>{
+           {"points of node " + std::to_string(id), [&] { s.geometry(id); }},
+           {"oriented box blob has the wrong size", [&] { s.nodes(scene); }}}) {
+    try {
+      read();
+      ADD_FAILURE() << what << ": read";
+    } catch (const StoreError& e) {
+      EXPECT_EQ(e.kind(), StoreError::Kind::Corrupt) << e.what();
+      EXPECT_NE(std::string(e.what()).find("database '" + db + "': "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  }
 }

@@ -251,3 +251,33 @@ TEST(PgStore, UnreadableValuesAreReportedAsCorruption) {
     }
   }
 }
+
+// A writer waiting on another's row past its busy timeout gets Busy, and the
+// other's transaction is untouched.
+TEST(PgStore, AWriterBlockedPastItsTimeoutIsBusy) {
+  FSG_REQUIRE_PG();
+  const std::string db = test::new_pg_database();
+  Store a = Store::open(db, OpenOptions{OpenOptions::Mode::Create});
+  const SceneId scene = a.add_scene(Scene{0, "k", {0, 0, 1}, std::nullopt, "", ""});
+  Node n = test::box_node(0, "cup", Role::Object, {0, 0, 0}, {1, 1, 1});
+  n.scene_id = scene;
+  n.id = a.add_node(n);
+  OpenOptions quick;
+  quick.busy_timeout_ms = 200;
+  Store b = Store::open(db, quick);
+  Store::Transaction tx(a);
+  n.label = "mug";
+  a.update_node(n);
+  Node other = n;
+  other.label = "glass";
+  try {
+    b.update_node(other);
+    FAIL() << "the second writer did not wait";
+  } catch (const StoreError& e) {
+    EXPECT_EQ(e.kind(), StoreError::Kind::Busy) << e.what();
+    EXPECT_NE(std::string(e.what()).find("canceling statement due to lock timeout"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(another writer holds what this needs; try again)"), std::string::npos);
+  }
+  tx.commit();
+  EXPECT_EQ(b.get_node(n.id).label, "mug");
+}

@@ -17,11 +17,15 @@ struct Migration {
 // boxes and centroids are also kept as 4-D cube values (generated from the
 // doubles, so never out of step) under GiST indexes, which replace the R*Tree
 // and the k-d tree as prefilters; SQLite's rowid order becomes an explicit
-// `seq` column. The cubes' first coordinate is the scene: scene_id for boxes
-// (an overlap test matches it exactly), scene_id * 1e9 for centroids (other
-// scenes lie 10^9 m away, so a nearest-neighbour scan stays in its scene).
-// A GiST index led by a btree_gist scene_id column instead inserted 50x
-// slower (measured: 1200 boxes along a line, 2.8 s against 58 ms).
+// `seq` column. The cubes' first coordinate is the scene: [scene_id - 1/4,
+// scene_id + 1/4] for boxes (a query at exactly scene_id overlaps its own
+// scene's only), [scene_id * 1e9 +- 1/4] for centroids (other scenes lie 10^9 m
+// away, so a nearest-neighbour scan stays in its scene). The width keeps the
+// cubes' volumes non-zero: cube's GiST insert penalty is a volume, and with a
+// flat coordinate every penalty is 0 and the tree degenerates (measured on
+// 10^5 random boxes: a 1 m box query took 258 ms; with the width 0.4 ms; plain
+// 3-D cubes: 4 ms, and inserts 3x slower). A GiST index led by a btree_gist
+// scene_id column inserted 50x slower still.
 const std::vector<Migration>& migrations() {
   static const std::vector<Migration> list = {
       {1, "scenes, nodes, GiST on node boxes and centroids, edges, candidates, geometry, observations", R"sql(
@@ -50,9 +54,10 @@ CREATE TABLE nodes(
   first_frame bigint NOT NULL DEFAULT -1,
   last_frame  bigint NOT NULL DEFAULT -1,
   status      smallint NOT NULL DEFAULT 0 CHECK (status IN (0, 1)),
-  box      cube GENERATED ALWAYS AS (cube(ARRAY[scene_id::float8, min_x, min_y, min_z],
-                                          ARRAY[scene_id::float8, max_x, max_y, max_z])) STORED,
-  centroid cube GENERATED ALWAYS AS (cube(ARRAY[scene_id::float8 * 1e9::float8, cx, cy, cz])) STORED
+  box      cube GENERATED ALWAYS AS (cube(ARRAY[scene_id::float8 - 0.25::float8, min_x, min_y, min_z],
+                                          ARRAY[scene_id::float8 + 0.25::float8, max_x, max_y, max_z])) STORED,
+  centroid cube GENERATED ALWAYS AS (cube(ARRAY[scene_id::float8 * 1e9::float8 - 0.25::float8, cx, cy, cz],
+                                          ARRAY[scene_id::float8 * 1e9::float8 + 0.25::float8, cx, cy, cz])) STORED
 );
 CREATE INDEX nodes_by_scene ON nodes(scene_id, id);
 CREATE UNIQUE INDEX nodes_by_external_id ON nodes(scene_id, external_id) WHERE external_id <> '';

@@ -135,13 +135,17 @@ std::vector<NodeId> PgBackend::nodes_overlapping(SceneId scene, const Box3& box)
   if (box.is_empty() || !box.min.allFinite() || !box.max.allFinite()) return {};
   return guarded([&] {
     // cube holds the doubles themselves: the GiST answer is already exact;
-    // the test below keeps the decision in one place for both backends.
+    // the test below keeps the decision in one place for both backends. The
+    // cube's first coordinate is the scene id, so the index alone selects the
+    // scene; `scene_id + 0` keeps the planner from also scanning the scene's
+    // btree (a bitmap of every node of the scene: 10 ms at 10^5 nodes before
+    // the table is analysed) while staying the exact filter.
     Params p;
     p.add(scene);
     for (int k = 0; k < 3; ++k) p.add(box.min[k]);
     for (int k = 0; k < 3; ++k) p.add(box.max[k]);
     const pg::Result r = db_->query(
-        "SELECT id, min_x, min_y, min_z, max_x, max_y, max_z FROM nodes WHERE scene_id = $1 AND box && "
+        "SELECT id, min_x, min_y, min_z, max_x, max_y, max_z FROM nodes WHERE scene_id + 0 = $1 AND box && "
         "cube(ARRAY[$1::float8, $2::float8, $3::float8, $4::float8], ARRAY[$1::float8, $5::float8, $6::float8, "
         "$7::float8]) ORDER BY id",
         p);
@@ -161,7 +165,7 @@ std::vector<Neighbor> PgBackend::within_exact(SceneId scene, const Eigen::Vector
   Params q = point_params(scene, p);
   q.add(reach);
   const pg::Result r = db_->query(
-      "SELECT id, cx, cy, cz FROM nodes WHERE scene_id = $1 AND centroid && "
+      "SELECT id, cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 AND centroid && "
       "cube_enlarge(cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]), $5::float8, 4)",
       q);
   std::vector<Neighbor> out;
@@ -199,7 +203,7 @@ std::vector<Neighbor> PgBackend::nearest_nodes(SceneId scene, const Eigen::Vecto
     Params q = point_params(scene, p);
     q.add(static_cast<std::int64_t>(std::min<std::size_t>(k, std::numeric_limits<std::int64_t>::max())));
     const pg::Result r = db_->query(
-        "SELECT cx, cy, cz FROM nodes WHERE scene_id = $1 "
+        "SELECT cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 "
         "ORDER BY centroid <-> cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]) LIMIT $5",
         q);
     if (r.rows() == 0) return {};

@@ -30,6 +30,8 @@ Command eval_command();
 Command view_command();   // cmd_view.cpp (server in web/)
 Command look_command();   // cmd_look.cpp (planning/)
 Command mcp_command();    // cmd_mcp.cpp (server in mcp/)
+Command push_command();   // cmd_push_pull.cpp
+Command pull_command();
 
 // Every command, in `fsg --help` order (command_list.cpp).
 const std::vector<Command>& all_commands();

@@ -21,6 +21,8 @@ const std::vector<Command>& all_commands() {
       view_command(),
       look_command(),
       mcp_command(),
+      push_command(),
+      pull_command(),
   };
   return all;
 }

@@ -95,7 +95,7 @@ std::string drop_schema_object(sql::Database& db, const char* type, const char* 
 
 }  // namespace
 
-std::vector<NodeId> Store::add_nodes(const std::vector<Node>& nodes, const std::vector<PointCloud>& points) {
+std::vector<NodeId> SqliteBackend::add_nodes(const std::vector<Node>& nodes, const std::vector<PointCloud>& points) {
   if (!points.empty() && points.size() != nodes.size())
     throw StoreError(K::Invalid, "add_nodes: " + std::to_string(points.size()) + " point clouds for " +
                                      std::to_string(nodes.size()) + " nodes");

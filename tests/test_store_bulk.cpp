@@ -14,7 +14,9 @@ namespace {
 class StoreBulk : public ::testing::Test {
  protected:
   void SetUp() override {
-    store = std::make_unique<Store>(Store::open(tmp.path("bulk.fsg"), OpenOptions{OpenOptions::Mode::Create}));
+    FSG_REQUIRE_BACKEND();
+    store = std::make_unique<Store>(
+        Store::open(test::store_address(tmp, "bulk.fsg"), OpenOptions{OpenOptions::Mode::Create}));
     scene = store->add_scene(Scene{0, "kitchen", {0, 0, 1}, std::nullopt, "", ""});
   }
   // Node i of a row along x, placed so that input order is not spatial order
@@ -44,10 +46,12 @@ class StoreBulk : public ::testing::Test {
     }
     return out;
   }
+  // The SQLite file's external-id index, and the R*Tree's insert trigger, dropped during a
+  // large batch and created again after it (the server keeps its indexes: "").
   std::string index_sql() const { return schema_sql("nodes_by_external_id"); }
-  // The R*Tree's insert trigger, dropped during a large batch and created again after it.
   std::string trigger_sql() const { return schema_sql("nodes_box_insert"); }
   std::string schema_sql(const std::string& name) const {
+    if (test::testing_postgres()) return "";
     sqlite3* db = nullptr;
     sqlite3_open_v2(tmp.path("bulk.fsg").c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
     sqlite3_stmt* st = nullptr;
@@ -138,8 +142,10 @@ TEST_F(StoreBulk, ADuplicateExternalIdOrAMismatchedPointListWritesNothing) {
   EXPECT_THROW(store->add_nodes(orphan), StoreError);
   EXPECT_TRUE(store->nodes(scene).empty());
   EXPECT_EQ(index_sql(), index_before);
-  EXPECT_FALSE(index_before.empty());
-  EXPECT_FALSE(trigger_sql().empty());  // the dropped trigger came back with the rollback
+  if (!test::testing_postgres()) {
+    EXPECT_FALSE(index_before.empty());
+    EXPECT_FALSE(trigger_sql().empty());  // the dropped trigger came back with the rollback
+  }
 }
 
 TEST_F(StoreBulk, InsideTheCallersTransactionItCommitsAndRollsBackWithIt) {

@@ -199,7 +199,11 @@ struct ViewerServer::Impl {
     });
 
     http.Get("/api/config", api([this](Reader& r, const httplib::Request&) {
-      return nlohmann::json{{"database", std::filesystem::path(options.db_path).filename().string()},
+      // A file by its name; a server by its address, which Store::path() gives without its password.
+      const std::string database = Store::is_server_address(options.db_path)
+                                       ? r.store.path()
+                                       : std::filesystem::path(options.db_path).filename().string();
+      return nlohmann::json{{"database", database},
                             {"default_scene", default_scene},
                             {"poll_ms", options.poll_ms},
                             {"max_points", options.max_points},

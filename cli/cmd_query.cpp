@@ -1,4 +1,5 @@
-// `fsg query DB "QUERY" [--scene S] [--format F] [--limit N] [--tentative] [--frame scene|world]`:
+// `fsg query DB "QUERY" [--scene S | --all-scenes] [--format F] [--limit N] [--tentative] [--frame scene|world]
+// [--width N]`:
 // one FSGQL statement.
 #include "cli/command.h"
 #include "io/printable.h"
@@ -12,21 +13,26 @@ namespace fsg::cli {
 
 Command query_command() {
   CommandSpec spec{"query",
-                   "DB \"QUERY\" [--scene S] [--format F | --json] [--limit N] [--tentative] [--frame scene|world]",
+                   "DB \"QUERY\" [--scene S] [--format F | --json] [--limit N] [--tentative] [--frame scene|world] [--width N] [--all-scenes]",
                    "Run one query (docs/query-language.md) against DB and print the rows: an\n"
                    "aligned table, or box, markdown, csv, tsv or json with --format. A malformed\n"
-                   "query, or a scene that is not in DB, exits with 1 and a message on stderr.",
+                   "query, or a scene that is not in DB, exits with 1 and a message on stderr.\n"
+                   "On a terminal, table and box output fit its width (columns left out or\n"
+                   "cut with ...); piped output, and --width 0, keep full lines.",
                    {{"scene", "S", "scene (name or id) when the query has no `in scene`"},
                     {"format", "F", "table (default), box, markdown, csv, tsv or json"},
                     {"json", "", "same as --format json: {\"rows\": [...], \"note\": ...}"},
                     {"limit", "N", "print at most N rows (0: none, only the count)"},
                     {"tentative", "", "let tentative nodes (unlikely to exist) answer too"},
-                    {"frame", "F", "scene (default: gravity-aligned) or world (the sequence's frame) for rows' geometry"}},
+                    {"frame", "F", "scene (default: gravity-aligned) or world (the sequence's frame) for rows' geometry"},
+                    {"all-scenes", "", "run the query in every scene of DB (as `in all scenes`); rows name their scene"},
+                    {"width", "N", "fit table and box output to N columns (0: full width; default: the terminal's)"}},
                    2,
                    2};
   return {spec, [](const Args& a) {
             const ql::OutputMode mode = output_mode(a, ql::OutputMode::Table);
             const bool world = world_frame_option(a);
+            const std::size_t width = table_width_option(a);
             std::optional<std::size_t> limit;
             if (a.value("limit")) {
               const long long n = a.int_or("limit", 0);
@@ -46,6 +52,10 @@ Command query_command() {
               }
               options.scene = *scene;
             }
+            if (a.has("all-scenes")) {
+              if (a.value("scene")) throw UsageError("fsg query: --scene and --all-scenes contradict each other");
+              options.all_scenes = true;
+            }
             options.limit = limit;
             options.include_tentative = a.has("tentative");
             if (world) options.frame = ql::GeometryFrame::World;
@@ -60,7 +70,7 @@ Command query_command() {
               if (mode == ql::OutputMode::Json) std::cout << ql::format_json(r);
               throw;
             }
-            std::cout << ql::format_result(r, mode);
+            std::cout << ql::format_result(r, mode, true, width);
             if (ql::machine_readable(mode) && mode != ql::OutputMode::Json && !r.note().empty())
               std::cerr << "note: " << io::printable(r.note()) << "\n";
             return kExitOk;

@@ -2,8 +2,12 @@
 #include "storage/scene_ref.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+
+#include <sys/ioctl.h>
+#include <unistd.h>
 
 namespace fsg::cli {
 
@@ -29,6 +33,27 @@ Store open_store_for_writing(const std::string& path) {
   OpenOptions o;
   o.mode = OpenOptions::Mode::ReadWrite;
   return Store::open(path, o);
+}
+
+std::size_t stdout_terminal_width() {
+  if (!isatty(STDOUT_FILENO)) return 0;
+  winsize ws{};
+  if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0) return ws.ws_col;
+  if (const char* c = std::getenv("COLUMNS")) {
+    char* end = nullptr;
+    const long n = std::strtol(c, &end, 10);
+    if (end != c && *end == '\0' && n > 0 && n < 100000) return static_cast<std::size_t>(n);
+  }
+  return 80;
+}
+
+std::size_t table_width_option(const Args& a) {
+  if (a.value("width")) {
+    const long long n = a.int_or("width", 0);
+    if (n < 0 || n > 100000) throw UsageError("fsg " + a.command() + ": --width must be between 0 and 100000");
+    return static_cast<std::size_t>(n);
+  }
+  return stdout_terminal_width();
 }
 
 bool world_frame_option(const Args& a) {
@@ -91,6 +116,10 @@ std::string scene_choice_hint(const std::string& error, const std::string& how) 
 
 void require_known_scene(const ql::Result& r, const ql::Connection& conn) {
   const std::vector<std::string> scenes = conn.scenes();
+  if (r.all_scenes()) {  // `in all scenes` fails only on a database without scenes
+    if (scenes.empty()) throw CommandError(r.note());
+    return;
+  }
   if (std::find(scenes.begin(), scenes.end(), r.scene()) == scenes.end()) throw CommandError(r.note());
 }
 

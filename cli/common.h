@@ -44,6 +44,14 @@ std::string scene_choice_hint(const std::string& error, const std::string& how);
 // an empty result and a note; the CLI and the REPL fail it (exit 1) with that note.
 void require_known_scene(const ql::Result& r, const ql::Connection& conn);
 
+// The width text tables are fitted to (0: none): `--width N` when given (0
+// keeps full width), else the terminal's columns when standard output is a
+// terminal (TIOCGWINSZ, else $COLUMNS, else 80), else 0: pipes and files get
+// full lines.
+std::size_t table_width_option(const Args& a);
+// The terminal's columns when standard output is a terminal, else 0.
+std::size_t stdout_terminal_width();
+
 // --format F (or --json, the same as --format json) of a read command.
 ql::OutputMode output_mode(const Args& a, ql::OutputMode fallback);
 

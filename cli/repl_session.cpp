@@ -144,7 +144,7 @@ void ReplSession::run(const std::string& statement) {
   if (!r.ok()) throw CommandError(r.error() + scene_choice_hint(r.error(), ".use SCENE"));
   require_known_scene(r, conn_);  // as in `fsg query`
   std::ostream& o = out();
-  o << ql::format_result(r, mode_, headers_);
+  o << ql::format_result(r, mode_, headers_, &o == &std::cout ? stdout_terminal_width() : 0);
   if (ql::machine_readable(mode_) && mode_ != ql::OutputMode::Json && !r.note().empty())
     std::cerr << "note: " << io::printable(r.note()) << "\n";
   if (timer_) std::cerr << "time: " << std::fixed << std::setprecision(3) << ms << " ms\n";

@@ -8,16 +8,25 @@ grammar FSGQL;
 query      : statement SEMI? EOF ;
 
 statement
-  : FIND (answer OF)? chain sceneClause?                      # findStatement
-  | COUNT (answer OF)? chain sceneClause?                     # countStatement
-  | EXPLAIN (FIND | COUNT)? (answer OF)? chain sceneClause?   # explainStatement
-  | SHOW nodeRef sceneClause?                                 # showStatement
-  | PATH nodeRef sceneClause?                                 # pathStatement
-  | chain sceneClause?                                        # bareStatement
+  : FIND (answer OF)? chain orderClause? sceneClause?                      # findStatement
+  | COUNT (answer OF)? chain sceneClause?                                  # countStatement
+  | EXPLAIN (FIND | COUNT)? (answer OF)? chain orderClause? sceneClause?   # explainStatement
+  | SHOW nodeRef sceneClause?                                              # showStatement
+  | PATH nodeRef sceneClause?                                              # pathStatement
+  | chain orderClause? sceneClause?                                        # bareStatement
   ;
 
 answer      : (role=ID COLON)? pattern ;
-sceneClause : IN SCENE (STRING | ID | INT) ;
+// `in scene "kitchen"`, or every scene of the database: `in all scenes`.
+sceneClause : IN SCENE (STRING | ID | INT) | IN ALL SCENES ;
+
+// ---- ordering: order by left, order by top to bottom, order by score desc ------
+
+orderClause : ORDER BY orderKey (COMMA orderKey)* ;
+orderKey
+  : from=(LEFT | RIGHT | TOP | BOTTOM) (TO to=(LEFT | RIGHT | TOP | BOTTOM))?  # directionKey
+  | anyWord dir=(ASC | DESC)?                                                  # valueKey
+  ;
 nodeRef     : NODEREF | INT | STRING ;
 
 // ---- chains: a <- b, a <<- b, a -> b, with optional edge filters -------------
@@ -71,7 +80,8 @@ reference  : term | LPAREN chain RPAREN ;
 
 // Words that are keywords only in some positions and may still be labels.
 softKeyword : TOP | BOTTOM | MIDDLE | LAST | FIRST | COLUMN | ROW | LEFTMOST | RIGHTMOST
-            | FROM | REMOTE | PART | CONFIRMED | PROVISIONAL | ANY ;
+            | FROM | REMOTE | PART | CONFIRMED | PROVISIONAL | ANY
+            | ORDER | BY | ASC | DESC | ALL | SCENES ;
 anyWord     : ID | softKeyword ;
 
 // ---- tokens (keywords are case-insensitive) ----------------------------------
@@ -86,6 +96,7 @@ TOP : T O P ;  BOTTOM : B O T T O M ;  MIDDLE : M I D D L E ;  LAST : L A S T ; 
 LEFTMOST : L E F T M O S T ;  RIGHTMOST : R I G H T M O S T ;  COLUMN : C O L U M N ;  ROW : R O W ;
 REMOTE : R E M O T E ;  PART : P A R T ;  CONFIRMED : C O N F I R M E D ;
 PROVISIONAL : P R O V I S I O N A L ;  ANY : A N Y ;
+ORDER : O R D E R ;  BY : B Y ;  ASC : A S C ;  DESC : D E S C ;  ALL : A L L ;  SCENES : S C E N E S ;
 
 LLARROW : '<<-' | '\u2190\u2190' ;
 LARROW  : '<-' | '\u2190' ;

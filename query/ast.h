@@ -130,6 +130,19 @@ struct PredExpr {
 enum class StatementKind { Find, Count, Explain, Show, Path };
 const char* to_string(StatementKind k);
 
+// One key of `order by`: a direction (Left: left to right, Right: right to
+// left, Top: top to bottom, Bottom: bottom to top), a node attribute, or the
+// row's confidence; attributes and confidence ascend unless `desc`.
+struct OrderKey {
+  enum class Kind { Direction, Attribute, Confidence };
+  Kind kind{Kind::Confidence};
+  Side from{Side::Left};
+  Attr attr{Attr::Score};
+  bool descending{false};
+  std::string text;  // as written
+  Span span;
+};
+
 struct Statement {
   StatementKind kind{StatementKind::Find};
   StatementKind explained{StatementKind::Find};  // Explain: what is explained (Find or Count)
@@ -138,7 +151,9 @@ struct Statement {
   std::string node_ref;                          // Show/Path
   Span node_ref_span;
   std::optional<std::string> scene;              // `in scene "..."`
+  bool all_scenes{false};                        // `in all scenes`
   Span scene_span;
+  std::vector<OrderKey> order;                   // `order by ...` (Find/Explain)
   std::string text;                              // the whole statement
 };
 

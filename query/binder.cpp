@@ -179,4 +179,31 @@ BoundChain bind_chain(const ast::Chain& chain, const ast::Term* answer, const Sc
   return b;
 }
 
+namespace {
+
+void collect_unmatched(const BoundChain& chain, std::vector<std::string>& out);
+
+void collect_unmatched(const BoundExpr& e, std::vector<std::string>& out) {
+  if (e.atom && e.atom->reference) collect_unmatched(*e.atom->reference, out);
+  for (const auto& o : e.operands) collect_unmatched(*o, out);
+}
+
+void collect_unmatched(const BoundChain& chain, std::vector<std::string>& out) {
+  for (const BoundTerm& t : chain.terms) {
+    const ast::PatternKind k = t.source->pattern.kind;
+    if ((k == ast::PatternKind::Similar || k == ast::PatternKind::Exact) && t.label_matches == 0 &&
+        std::find(out.begin(), out.end(), t.source->pattern.text) == out.end())
+      out.push_back(t.source->pattern.text);
+    if (t.predicate) collect_unmatched(*t.predicate, out);
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> unmatched_labels(const BoundChain& chain) {
+  std::vector<std::string> out;
+  collect_unmatched(chain, out);
+  return out;
+}
+
 }  // namespace fsg::ql

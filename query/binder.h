@@ -75,6 +75,11 @@ class LabelScoreCache {
 BoundChain bind_chain(const ast::Chain& chain, const ast::Term* answer, const SceneData& scene,
                       const LabelMatcher& matcher, LabelScoreCache& cache, const std::string& query_text);
 
+// The label patterns (as written, unquoted) of the chain's terms and of its
+// predicates' references that matched no node of the scene, in query order,
+// each once: what an empty answer's "did you mean" is about.
+std::vector<std::string> unmatched_labels(const BoundChain& chain);
+
 // A node reference (#12, 12, #external-id, "external-id") in a scene.
 std::optional<Index> resolve_node_ref(const SceneData& scene, const std::string& ref);
 

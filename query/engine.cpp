@@ -3,6 +3,7 @@
 #include "query/approach.h"
 #include "query/binder.h"
 #include "query/errors.h"
+#include "query/format.h"
 #include "query/parse.h"
 #include "storage/scene_frame.h"
 
@@ -53,14 +54,19 @@ void rotate_row(Row& r, const Eigen::Quaterniond& q) {
 }  // namespace
 
 // What a planner needs beyond the chain: each row's approach frame, in the frame asked for.
-Result Engine::finish(Result r, SceneContext& ctx, const QueryOptions& options) {
-  std::vector<Row> rows = r.rows();
+void Engine::finish_rows(std::vector<Row>& rows, SceneContext& ctx, const QueryOptions& options) {
   for (Row& row : rows) {
     row.approach = public_frame(approach_frame(store_, ctx, ctx.data.index_of(row.id)));
     if (options.frame == GeometryFrame::World) rotate_row(row, ctx.data.scene.world_to_scene.conjugate());
   }
+}
+
+Result Engine::finish(Result r, SceneContext& ctx, const QueryOptions& options) {
+  std::vector<Row> rows = r.rows();
+  finish_rows(rows, ctx, options);
   Result out(r.kind(), r.scene(), std::move(rows), r.total_rows(), r.note(), r.text());
   out.set_frame(options.frame, ctx.data.scene.world_to_scene);
+  out.set_suggestions(r.suggestions());
   return out;
 }
 
@@ -114,6 +120,7 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
   interrupted_.store(false, std::memory_order_relaxed);  // an interrupt stops the statement running when it comes
   const ast::Statement st = parse_statement(text);
   const ast::StatementKind kind = st.kind == ast::StatementKind::Explain ? st.explained : st.kind;
+  if (st.all_scenes || (options.all_scenes && !st.scene)) return run_all_scenes(st, text, options);
   // Scene: the statement's, else the caller's, else the current one, else the only one.
   std::optional<Scene> scene;
   std::string wanted = st.scene ? *st.scene : options.scene ? *options.scene : current_;
@@ -141,27 +148,146 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
   if (st.kind == ast::StatementKind::Show) return finish(show(st, ctx), ctx, options);
   if (st.kind == ast::StatementKind::Path) return finish(path(st, ctx), ctx, options);
 
+  SceneAnswer a = answer_in(st, text, ctx, options);
+  const std::size_t total = a.ex.rows.size();
+  std::string note = a.ex.note;
+  std::vector<LabelSuggestion> suggestions;
+  if (total == 0) {
+    suggestions = suggest_labels(a.unmatched, suggestion_labels({&ctx}));
+    note += hint_text(suggestions);
+  }
+  if (kind == ast::StatementKind::Count) a.ex.rows.clear();
+  if (options.limit && a.ex.rows.size() > *options.limit) {
+    a.ex.rows.resize(*options.limit);
+    note = "showing " + std::to_string(*options.limit) + " of " + std::to_string(total) + " rows";
+  }
+  Result r(public_kind(st.kind), scene->name, std::move(a.ex.rows), total, note, a.plan);
+  r.set_suggestions(std::move(suggestions));
+  return finish(std::move(r), ctx, options);
+}
+
+Engine::SceneAnswer Engine::answer_in(const ast::Statement& st, const std::string& text, SceneContext& ctx,
+                                      const QueryOptions& options) {
+  const ast::StatementKind kind = st.kind == ast::StatementKind::Explain ? st.explained : st.kind;
+  SceneAnswer a;
   const BoundChain chain =
       bind_chain(st.chain, st.answer ? &*st.answer : nullptr, ctx.data, matcher_, ctx.labels, text);
   const std::size_t with_paths =
       kind == ast::StatementKind::Count ? 0 : options.limit ? *options.limit : SIZE_MAX;
-  ExecutionResult ex = execute_chain(store_, ctx, chain, options.limits, with_paths, &interrupted_);
-  const std::size_t total = ex.rows.size();
-  std::string note = ex.note;
-  if (kind == ast::StatementKind::Count) ex.rows.clear();
-  if (options.limit && ex.rows.size() > *options.limit) {
-    ex.rows.resize(*options.limit);
-    note = "showing " + std::to_string(*options.limit) + " of " + std::to_string(total) + " rows";
-  }
-  std::string plan;
+  a.ex = execute_chain(store_, ctx, chain, options.limits, with_paths, &interrupted_, st.order);
+  if (a.ex.rows.empty()) a.unmatched = unmatched_labels(chain);
   if (st.kind == ast::StatementKind::Explain) {
-    plan = std::string("plan for ") + ast::to_string(kind) + " " + st.chain.text + " in scene '" + scene->name +
-           "' (label matcher: " + matcher_.name() + ")\n";
+    a.plan = std::string("plan for ") + ast::to_string(kind) + " " + st.chain.text + " in scene '" +
+             ctx.data.scene.name + "' (label matcher: " + matcher_.name() + ")\n";
     int k = 0;
-    for (const std::string& line : ex.trace) plan += "  " + std::to_string(++k) + ". " + line + "\n";
-    plan += "  result: " + std::to_string(total) + " row(s)\n";
+    for (const std::string& line : a.ex.trace) a.plan += "  " + std::to_string(++k) + ". " + line + "\n";
+    a.plan += "  result: " + std::to_string(a.ex.rows.size()) + " row(s)\n";
   }
-  return finish(Result(public_kind(st.kind), scene->name, std::move(ex.rows), total, note, plan), ctx, options);
+  return a;
+}
+
+// `in all scenes`: the statement in each scene of the store, in scene id order;
+// rows keep their scene's order and name their scene.
+Result Engine::run_all_scenes(const ast::Statement& st, const std::string& text, const QueryOptions& options) {
+  if (st.kind == ast::StatementKind::Show || st.kind == ast::StatementKind::Path) {
+    const std::string m = std::string(ast::to_string(st.kind)) +
+                          " names one node of one scene: `in all scenes` applies to find, count and explain";
+    if (st.all_scenes) throw QueryError(QueryError::Kind::Semantic, m, st.scene_span, text);
+    throw QueryError(QueryError::Kind::Semantic, m);
+  }
+  const ast::StatementKind kind = st.kind == ast::StatementKind::Explain ? st.explained : st.kind;
+  std::vector<Scene> scenes = store_.scenes();
+  std::sort(scenes.begin(), scenes.end(), [](const Scene& a, const Scene& b) { return a.id < b.id; });
+  if (scenes.empty()) {
+    Result r(public_kind(st.kind), "", {}, 0, "the database holds no scene", "");
+    r.set_all_scenes(true);
+    return r;
+  }
+  std::vector<Row> rows;
+  std::vector<std::string> notes;
+  std::vector<SceneContext*> contexts;
+  std::vector<std::string> unmatched;  // unmatched in every scene so far
+  std::string plan;
+  std::size_t all_rows = 0;  // before --limit
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    SceneContext& ctx = context(scenes[i]);
+    ctx.include_tentative = options.include_tentative;
+    contexts.push_back(&ctx);
+    SceneAnswer a = answer_in(st, text, ctx, options);
+    plan += a.plan;
+    all_rows += a.ex.rows.size();
+    if (a.ex.rows.empty()) notes.push_back(a.ex.note);
+    if (i == 0) {
+      unmatched = a.unmatched;
+    } else {
+      std::vector<std::string> both;
+      for (const std::string& u : unmatched)
+        if (std::find(a.unmatched.begin(), a.unmatched.end(), u) != a.unmatched.end()) both.push_back(u);
+      unmatched = std::move(both);
+    }
+    if (kind == ast::StatementKind::Count) a.ex.rows.clear();
+    if (options.limit && a.ex.rows.size() > *options.limit) a.ex.rows.resize(*options.limit);
+    finish_rows(a.ex.rows, ctx, options);
+    for (Row& r : a.ex.rows) rows.push_back(std::move(r));
+  }
+  std::string note;
+  std::vector<LabelSuggestion> suggestions;
+  if (all_rows == 0) {
+    const std::string n = std::to_string(scenes.size());
+    if (!unmatched.empty()) {
+      note = "term '" + unmatched.front() + "' matched no node in any of the " + n + " scenes";
+    } else {
+      note = "no row in any of the " + n + " scenes";
+      for (std::size_t i = 0; i < notes.size() && i < 3; ++i) note += (i ? "; " : ": ") + notes[i];
+      if (notes.size() > 3) note += "; ...";
+    }
+    suggestions = suggest_labels(unmatched, suggestion_labels(contexts));
+    note += hint_text(suggestions);
+  }
+  if (options.limit && all_rows > *options.limit) {
+    rows.resize(std::min(rows.size(), *options.limit));
+    note = "showing " + std::to_string(*options.limit) + " of " + std::to_string(all_rows) + " rows";
+  }
+  Result r(public_kind(st.kind), "", std::move(rows), all_rows, note, plan);
+  r.set_frame(options.frame, Eigen::Quaterniond::Identity());
+  r.set_all_scenes(true);
+  r.set_suggestions(std::move(suggestions));
+  return r;
+}
+
+// Labels to suggest from: those of the nodes a term may match (active; tentative ones only when asked for), sorted.
+std::vector<std::string> Engine::suggestion_labels(const std::vector<SceneContext*>& contexts) {
+  std::vector<std::string> out;
+  for (const SceneContext* c : contexts)
+    for (const Node& n : c->data.nodes)
+      if (n.status == NodeStatus::Active && (!n.tentative || c->include_tentative)) out.push_back(n.label);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<LabelSuggestion> Engine::suggest_labels(const std::vector<std::string>& unmatched,
+                                                    const std::vector<std::string>& labels) {
+  std::vector<LabelSuggestion> out;
+  for (const std::string& u : unmatched) out.push_back({u, closest_words(u, labels, 3)});
+  return out;
+}
+
+// " (did you mean 'handle'?)", " (did you mean 'handle' for 'handel', 'drawer' for 'drawr'?)"; "" when none.
+std::string Engine::hint_text(const std::vector<LabelSuggestion>& suggestions) {
+  std::vector<const LabelSuggestion*> with;
+  for (const LabelSuggestion& s : suggestions)
+    if (!s.labels.empty()) with.push_back(&s);
+  if (with.empty()) return "";
+  std::string out = " (did you mean ";
+  for (std::size_t i = 0; i < with.size(); ++i) {
+    const std::vector<std::string>& l = with[i]->labels;
+    if (i) out += ", ";
+    for (std::size_t k = 0; k < l.size(); ++k)
+      out += (k == 0 ? "" : k + 1 == l.size() ? " or " : ", ") + ("'" + l[k] + "'");
+    if (with.size() > 1) out += " for '" + with[i]->term + "'";
+  }
+  return out + "?)";
 }
 
 Result Engine::show(const ast::Statement& st, SceneContext& ctx) {
@@ -223,19 +349,14 @@ Result Engine::path(const ast::Statement& st, SceneContext& ctx) {
     edges.push_back(best);
   }
   std::vector<PathStep> steps;
-  std::string text;
-  double conf = 1.0;
   for (std::size_t i = 0; i < chain.size(); ++i) {
     const Node& n = s.nodes[chain[i]];
     PathStep ps;
     ps.id = n.id, ps.external_id = n.external_id, ps.label = n.label, ps.role = to_string(n.role);
     ps.term = static_cast<int>(i);
-    text += (i ? " " : "") + std::string("#") + std::to_string(n.id) + " " + n.label;
     if (i < edges.size()) {
       ps.posterior = edges[i]->posterior, ps.edge_kind = to_string(edges[i]->kind), ps.arrow = "<-";
       ps.relation = edges[i]->relation;
-      text += " <-[" + std::string(to_string(edges[i]->kind)) + " " + fmt(edges[i]->posterior) + "]";
-      conf *= edges[i]->posterior;
     }
     steps.push_back(ps);
   }
@@ -248,9 +369,9 @@ Result Engine::path(const ast::Statement& st, SceneContext& ctx) {
     rows.push_back(std::move(r));
     if (i < edges.size()) c *= edges[i]->posterior;
   }
-  (void)conf;
   const std::size_t total = rows.size();
-  return Result(StatementKind::Path, s.scene.name, std::move(rows), total, "", text + "\n");
+  // The same text as the path column of a query's table (one formatter).
+  return Result(StatementKind::Path, s.scene.name, std::move(rows), total, "", readable_path(steps) + "\n");
 }
 
 }  // namespace fsg::ql

@@ -37,6 +37,21 @@ class Engine {
   SceneContext& context(const Scene& scene);
   Result show(const ast::Statement& st, SceneContext& ctx);
   Result finish(Result r, SceneContext& ctx, const QueryOptions& options);
+  void finish_rows(std::vector<Row>& rows, SceneContext& ctx, const QueryOptions& options);
+  // A find / count / explain in one scene: its rows, the labels that matched
+  // nothing (when there is no row) and the plan (explain).
+  struct SceneAnswer {
+    ExecutionResult ex;
+    std::vector<std::string> unmatched;
+    std::string plan;
+  };
+  SceneAnswer answer_in(const ast::Statement& st, const std::string& text, SceneContext& ctx,
+                        const QueryOptions& options);
+  Result run_all_scenes(const ast::Statement& st, const std::string& text, const QueryOptions& options);
+  static std::vector<std::string> suggestion_labels(const std::vector<SceneContext*>& contexts);
+  static std::vector<LabelSuggestion> suggest_labels(const std::vector<std::string>& unmatched,
+                                                     const std::vector<std::string>& labels);
+  static std::string hint_text(const std::vector<LabelSuggestion>& suggestions);
   Result path(const ast::Statement& st, SceneContext& ctx);
 
   Store store_;

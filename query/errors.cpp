@@ -67,19 +67,37 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return d[n][m];
 }
 
-std::string closest_word(std::string_view word, const std::vector<std::string>& candidates) {
-  if (word.size() > 64) return "";  // long garbage: no hint, and bounded work
+std::vector<std::string> closest_words(std::string_view word, const std::vector<std::string>& candidates,
+                                       std::size_t max) {
+  if (word.size() > 64 || max == 0) return {};  // long garbage: no hint, and bounded work
   const std::size_t limit = word.size() <= 3 ? 1 : (word.size() <= 6 ? 2 : 3);
-  std::string best;
-  std::size_t best_d = limit + 1;
+  auto len_diff = [&](const std::string& x) { return x.size() > word.size() ? x.size() - word.size() : word.size() - x.size(); };
+  struct Near {
+    std::size_t d, len;
+    const std::string* word;
+  };
+  std::vector<Near> near;
   for (const std::string& c : candidates) {
+    if (c.size() > 128) continue;
     const std::size_t d = edit_distance(word, c);
-    if (d >= std::max(word.size(), c.size())) continue;
-    // Ties go to the candidate of the closest length ("tpo" -> "top", not "to").
-    auto len_diff = [&](const std::string& x) { return x.size() > word.size() ? x.size() - word.size() : word.size() - x.size(); };
-    if (d < best_d || (d == best_d && !best.empty() && len_diff(c) < len_diff(best))) best_d = d, best = c;
+    if (d > limit || d >= std::max(word.size(), c.size())) continue;
+    near.push_back({d, len_diff(c), &c});
   }
-  return best;
+  // Ties go to the candidate of the closest length ("tpo" -> "top", not "to").
+  std::stable_sort(near.begin(), near.end(), [](const Near& a, const Near& b) {
+    return a.d != b.d ? a.d < b.d : a.len < b.len;
+  });
+  std::vector<std::string> out;
+  for (const Near& n : near) {
+    if (out.size() == max) break;
+    if (std::find(out.begin(), out.end(), *n.word) == out.end()) out.push_back(*n.word);
+  }
+  return out;
+}
+
+std::string closest_word(std::string_view word, const std::vector<std::string>& candidates) {
+  const std::vector<std::string> near = closest_words(word, candidates, 1);
+  return near.empty() ? "" : near.front();
 }
 
 }  // namespace fsg::ql

@@ -42,6 +42,10 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 // The candidate closest to `word` (case-insensitive) within a distance that
 // scales with its length; "" when none is close enough.
 std::string closest_word(std::string_view word, const std::vector<std::string>& candidates);
+// Up to `max` candidates within that distance, closest first (ties: the
+// closest length, then the candidates' order); closest_word is the first.
+std::vector<std::string> closest_words(std::string_view word, const std::vector<std::string>& candidates,
+                                       std::size_t max);
 
 // Number of code points in a UTF-8 string (columns count code points).
 std::size_t utf8_length(std::string_view s);

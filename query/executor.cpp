@@ -107,8 +107,9 @@ class Run {
 
   std::vector<Index> answers() const { return sets_[static_cast<std::size_t>(chain_.answer)]; }
 
-  // Ranked rows; the first `with_paths` of them carry their path.
-  std::vector<Row> rows(std::size_t with_paths) {
+  // Ranked rows (then ordered by `order`, ties kept in rank order); the first
+  // `with_paths` of them carry their path.
+  std::vector<Row> rows(std::size_t with_paths, const std::vector<ast::OrderKey>& order = {}) {
     const int a = chain_.answer;
     const std::size_t A = static_cast<std::size_t>(a);
     // Best path products to the left (F, including the answer's own label
@@ -148,6 +149,7 @@ class Run {
     std::sort(out.begin(), out.end(), [](const Row& l, const Row& r) {
       return l.confidence != r.confidence ? l.confidence > r.confidence : l.id < r.id;
     });
+    if (!order.empty()) order_rows(out, order);
     // Paths only for the rows that will be shown: one per answer node of a
     // deep `<<-` would otherwise cost (answers x depth) steps.
     for (std::size_t r = 0; r < out.size() && r < with_paths; ++r) {
@@ -190,6 +192,45 @@ class Run {
       budget_.hold(row.path.size() * sizeof(PathStep));
     }
     return out;
+  }
+
+  // `order by`: a stable sort of the ranked rows by each key in turn. Directions
+  // project centroids on the scene's reference view (right) and up axis, so
+  // left-right orders are view dependent (the rows say so).
+  void order_rows(std::vector<Row>& out, const std::vector<ast::OrderKey>& order) {
+    const OrdinalFrame view = reference_frame(s_);
+    bool by_view = false;
+    std::vector<std::vector<double>> keys(out.size());
+    for (std::size_t r = 0; r < out.size(); ++r) {
+      const Index x = s_.by_id.at(out[r].id);
+      const Eigen::Vector3d& c = s_.nodes[x].centroid;
+      for (const ast::OrderKey& k : order) {
+        double v = 0;
+        switch (k.kind) {
+          case ast::OrderKey::Kind::Direction:
+            switch (k.from) {  // smaller first
+              case ast::Side::Left: v = c.dot(view.right), by_view = true; break;
+              case ast::Side::Right: v = -c.dot(view.right), by_view = true; break;
+              case ast::Side::Top: v = -c.dot(up_); break;
+              case ast::Side::Bottom: v = c.dot(up_); break;
+            }
+            break;
+          case ast::OrderKey::Kind::Attribute: v = attr_value(k.attr, x); break;
+          case ast::OrderKey::Kind::Confidence: v = out[r].confidence; break;
+        }
+        keys[r].push_back(k.descending ? -v : v);
+      }
+    }
+    std::vector<std::size_t> perm(out.size());
+    for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = i;
+    std::stable_sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+    std::vector<Row> sorted;
+    sorted.reserve(out.size());
+    for (std::size_t i : perm) {
+      sorted.push_back(std::move(out[i]));
+      if (by_view) sorted.back().view_dependent = true;
+    }
+    out = std::move(sorted);
   }
 
   // Why nothing came out: the first term or reference that matched nothing.
@@ -868,6 +909,8 @@ const OrdinalFrame& node_frame(SceneContext& ctx, Index node) {
 Row make_row(const SceneData& s, Index x) {
   const Node& n = s.nodes[x];
   Row r;
+  r.scene = s.scene.name;
+  r.scene_id = s.scene.id;
   r.id = n.id;
   r.external_id = n.external_id;
   r.label = n.label;
@@ -914,12 +957,18 @@ void QueryBudget::hold(std::size_t bytes) {
 }
 
 ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain,
-                              const QueryLimits& limits, std::size_t with_paths, const std::atomic<bool>* stop) {
+                              const QueryLimits& limits, std::size_t with_paths, const std::atomic<bool>* stop,
+                              const std::vector<ast::OrderKey>& order) {
   ExecutionResult out;
   QueryBudget budget(limits, stop);
   Run run(store, ctx, chain, 0, out.trace, budget);
   run.execute();
-  out.rows = run.rows(with_paths);
+  out.rows = run.rows(with_paths, order);
+  if (!order.empty()) {
+    std::string keys;
+    for (const ast::OrderKey& k : order) keys += (keys.empty() ? "" : ", ") + k.text;
+    out.trace.push_back("order by " + keys + " (then confidence, id)");
+  }
   if (out.rows.empty()) out.note = run.empty_note();
   return out;
 }

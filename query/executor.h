@@ -29,7 +29,7 @@ struct SceneContext {
 };
 
 struct ExecutionResult {
-  std::vector<Row> rows;         // ranked: confidence (high first), then id
+  std::vector<Row> rows;         // ranked: confidence (high first), then id; or in the statement's order
   std::vector<std::string> trace;  // explain lines
   std::string note;              // why the result is empty ("" otherwise)
 };
@@ -54,10 +54,11 @@ class QueryBudget {
 // Runs `chain` (already bound against ctx.data). Throws QueryError (kind
 // Limit) when the statement reaches one of `limits`, and of kind Interrupted
 // soon after `*stop` becomes true. Only the first `with_paths` ranked rows
-// get their path (count: none; --limit N: N).
+// get their path (count: none; --limit N: N). `order` (a statement's `order
+// by`) sorts the ranked rows by its keys, ties kept in rank order.
 ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const BoundChain& chain,
                               const QueryLimits& limits = {}, std::size_t with_paths = SIZE_MAX,
-                              const std::atomic<bool>* stop = nullptr);
+                              const std::atomic<bool>* stop = nullptr, const std::vector<ast::OrderKey>& order = {});
 
 // The frame of a node as a parent (cameras, part children, reference view).
 const OrdinalFrame& node_frame(SceneContext& ctx, Index node);

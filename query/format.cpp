@@ -15,17 +15,28 @@ std::string fixed(double v, int p = 3) {
   return o.str();
 }
 
-// The path: each node, then the edge to the next (arrow, kind, posterior and,
-// in the table, the relation text: "#5 <-0.85 "pull to open" #4").
+// The edge from a path step to the next: arrow, kind, posterior and, when
+// asked, the relation text ("<-0.85 "pull to open" ", "<-[remote]0.90 ").
+std::string edge_text(const PathStep& s, bool relations) {
+  std::string out = s.arrow + (s.edge_kind == "remote" ? "[remote]" : "") + fixed(*s.posterior, 2) + " ";
+  if (relations && !s.relation.empty()) out += "\"" + s.relation + "\" ";
+  return out;
+}
+
+// The path by ids: each node's external id (or #id), then the edge to the next
+// ("cab-1-h01 <-0.85 "pull to open" cab-1-d01"): CSV, TSV and the golden form.
 std::string path_text(const Row& row, bool shorten, bool relations) {
   std::string out;
   for (const PathStep& s : row.path) {
     out += node_name(s.id, s.external_id, shorten);
-    if (!s.posterior) continue;
-    out += " " + s.arrow + (s.edge_kind == "remote" ? "[remote]" : "") + fixed(*s.posterior, 2) + " ";
-    if (relations && !s.relation.empty()) out += "\"" + s.relation + "\" ";
+    if (s.posterior) out += " " + edge_text(s, relations);
   }
   return out;
+}
+
+std::string trimmed(std::string s) {
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
 }
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -47,6 +58,15 @@ const char* kind_name(StatementKind k) {
 
 }  // namespace
 
+std::string readable_path(const std::vector<PathStep>& steps, bool relations) {
+  std::string out;
+  for (const PathStep& s : steps) {
+    out += s.label + " #" + std::to_string(s.id);
+    if (s.posterior) out += " " + edge_text(s, relations);
+  }
+  return trimmed(out);
+}
+
 std::string node_name(std::int64_t id, const std::string& ext, bool shorten) {
   if (ext.empty()) return "#" + std::to_string(id);
   return shorten && ext.size() >= 32 ? ext.substr(0, 8) : ext;  // UUIDs: the first 8 hex digits
@@ -63,33 +83,46 @@ struct Column {
   std::string (*cell)(const Row&);
   // When set, the aligned table shows the column only for results it holds for.
   bool (*in_table_if)(const Result&) = nullptr;
+  // When set, the aligned table's cell (for people); `cell` stays the CSV/TSV one.
+  std::string (*table_cell)(const Row&) = nullptr;
+  // Fitting a narrow terminal leaves out columns of a lower priority first.
+  int priority = 1;
+  // When set, every mode (table and CSV/TSV) shows the column only for results it holds for.
+  bool (*in_result_if)(const Result&) = nullptr;
+  // When set, a shorter table cell for a narrow terminal (fit_to_width).
+  std::string (*compact_cell)(const Row&) = nullptr;
 };
+bool from_all_scenes(const Result& r) { return r.all_scenes(); }
 bool some_row_has_existence(const Result& r) {
   return std::any_of(r.rows().begin(), r.rows().end(), [](const Row& x) { return x.existence.has_value(); });
 }
 const std::vector<Column>& result_columns() {
   static const std::vector<Column> all = {
-      {"id", true, [](const Row& r) { return std::to_string(r.id); }},
-      {"external_id", true, [](const Row& r) { return r.external_id.empty() ? std::string("-") : r.external_id; }},
-      {"label", true, [](const Row& r) { return r.label; }},
-      {"role", true, [](const Row& r) { return r.role; }},
+      // `in all scenes`: which scene each row is in ("kitchen #2" in the table).
+      {"scene", true, [](const Row& r) { return r.scene; }, nullptr,
+       [](const Row& r) { return r.scene + " #" + std::to_string(r.scene_id); }, 2, from_all_scenes},
+      {"scene_id", false, [](const Row& r) { return std::to_string(r.scene_id); }, nullptr, nullptr, 1,
+       from_all_scenes},
+      {"id", true, [](const Row& r) { return std::to_string(r.id); }, nullptr, nullptr, 2},
+      {"external_id", true, [](const Row& r) { return r.external_id.empty() ? std::string("-") : r.external_id; },
+       nullptr, nullptr, 0},
+      {"label", true, [](const Row& r) { return r.label; }, nullptr, nullptr, 2},
+      {"role", true, [](const Row& r) { return r.role; }, nullptr, nullptr, 0},
       {"centroid", true, [](const Row& r) { return vec_cell(r.centroid); }},
       {"box_min", false, [](const Row& r) { return vec_cell(r.box_min); }},
       {"box_max", false, [](const Row& r) { return vec_cell(r.box_max); }},
       {"score", false, [](const Row& r) { return fixed(r.score); }},
-      {"conf", true, [](const Row& r) { return fixed(r.confidence); }},
+      {"conf", true, [](const Row& r) { return fixed(r.confidence); }, nullptr, nullptr, 2},
       {"exist", true, [](const Row& r) { return r.existence ? fixed(*r.existence) : std::string("-"); },
-       some_row_has_existence},
+       some_row_has_existence, nullptr, 2},
       {"view_dependent", false, [](const Row& r) { return std::string(r.view_dependent ? "true" : "false"); }},
       {"tentative", false, [](const Row& r) { return std::string(r.tentative ? "true" : "false"); }},
       {"approach_front", false, [](const Row& r) { return vec_cell(r.approach.front); }},
       {"approach_source", false, [](const Row& r) { return r.approach.source; }},
-      {"path", true,
-       [](const Row& r) {
-         std::string p = path_text(r, false, true);
-         while (!p.empty() && p.back() == ' ') p.pop_back();
-         return p;
-       }},
+      // Full ids for programs; labels and store ids for people ("knob #16 <-0.80 ... control panel #15").
+      {"path", true, [](const Row& r) { return trimmed(path_text(r, false, true)); }, nullptr,
+       [](const Row& r) { return readable_path(r.path); }, 2, nullptr,
+       [](const Row& r) { return readable_path(r.path, false); }},
   };
   return all;
 }
@@ -110,20 +143,29 @@ TextTable result_table(const Result& r, bool all_fields) {
   }
   std::vector<const Column*> shown;
   for (const Column& c : result_columns())
-    if (all_fields || (c.in_table && (!c.in_table_if || c.in_table_if(r)))) shown.push_back(&c);
-  for (const Column* c : shown) t.columns.push_back(c->name);
+    if ((!c.in_result_if || c.in_result_if(r)) && (all_fields || (c.in_table && (!c.in_table_if || c.in_table_if(r)))))
+      shown.push_back(&c);
+  for (const Column* c : shown) t.columns.push_back(c->name), t.priority.push_back(c->priority);
   for (const Row& row : r.rows()) {
     std::vector<std::string> cells;
-    for (const Column* c : shown) cells.push_back(c->cell(row));
+    std::vector<std::string> compact;
+    for (const Column* c : shown) {
+      cells.push_back(!all_fields && c->table_cell ? c->table_cell(row) : c->cell(row));
+      compact.push_back(!all_fields && c->compact_cell ? c->compact_cell(row) : "");
+    }
     // The aligned table marks view-dependent and tentative rows after the path instead of columns.
-    if (!all_fields && row.view_dependent) cells.back() += "  (reference view)";
-    if (!all_fields && row.tentative) cells.back() += "  (tentative)";
+    for (std::vector<std::string>* v : {&cells, &compact}) {
+      if (v->back().empty()) continue;
+      if (!all_fields && row.view_dependent) v->back() += "  (reference view)";
+      if (!all_fields && row.tentative) v->back() += "  (tentative)";
+    }
     t.rows.push_back(std::move(cells));
+    t.compact.push_back(std::move(compact));
   }
   return t;
 }
 
-std::string format_result(const Result& r, OutputMode mode, bool headers) {
+std::string format_result(const Result& r, OutputMode mode, bool headers, std::size_t max_width) {
   if (mode == OutputMode::Json) return format_json(r);
   if (!r.ok()) return "error: " + r.error() + "\n";
   if (machine_readable(mode)) return render_table(result_table(r, true), mode, headers);
@@ -133,7 +175,7 @@ std::string format_result(const Result& r, OutputMode mode, bool headers) {
   std::string out = r.text();
   if (r.kind() == StatementKind::Show) return out + (r.note().empty() ? "" : "note: " + r.note() + "\n");
   const TextTable t = result_table(r, false);
-  if (!t.rows.empty()) out += render_table(t, mode, headers);
+  if (!t.rows.empty()) out += render_table(t, mode, headers, max_width);
   return out + (r.kind() == StatementKind::Count ? (r.note().empty() ? "" : "note: " + r.note() + "\n") : footer(r));
 }
 
@@ -144,7 +186,8 @@ nlohmann::json result_json(const Result& r) {
     j["error"] = r.error();
     return j;
   }
-  j["scene"] = r.scene();
+  j["scene"] = r.all_scenes() ? nlohmann::json(nullptr) : nlohmann::json(r.scene());
+  j["all_scenes"] = r.all_scenes();
   j["kind"] = kind_name(r.kind());
   j["rows"] = nlohmann::json::array();
   for (const Row& row : r.rows()) {
@@ -156,7 +199,9 @@ nlohmann::json result_json(const Result& r) {
         step["edge"] = {{"posterior", *s.posterior}, {"kind", s.edge_kind}, {"arrow", s.arrow}, {"relation", s.relation}};
       path.push_back(step);
     }
-    nlohmann::json jr = {{"id", row.id},
+    nlohmann::json jr = {{"scene", row.scene},
+                         {"scene_id", row.scene_id},
+                         {"id", row.id},
                          {"external_id", row.external_id},
                          {"label", row.label},
                          {"role", row.role},
@@ -182,6 +227,9 @@ nlohmann::json result_json(const Result& r) {
   j["frame"] = r.frame() == GeometryFrame::World ? "world" : "scene";
   j["count"] = r.total_rows();
   j["note"] = r.note().empty() ? nlohmann::json(nullptr) : nlohmann::json(r.note());
+  // An empty answer's "did you mean": [{"term": "handel", "labels": ["handle"]}].
+  j["suggestions"] = nlohmann::json::array();
+  for (const LabelSuggestion& s : r.suggestions()) j["suggestions"].push_back({{"term", s.term}, {"labels", s.labels}});
   if (!r.text().empty()) j["text"] = r.text();
   return j;
 }
@@ -198,6 +246,7 @@ std::string format_compact(const Result& r) {
   }
   if (r.kind() != StatementKind::Count && r.kind() != StatementKind::Explain) {
     for (const Row& row : r.rows()) {
+      if (r.all_scenes()) o << row.scene << ": ";
       o << node_name(row.id, row.external_id, true) << " " << row.label << " [" << row.role << "] conf=" << fixed(row.confidence);
       if (row.view_dependent) o << " view";
       if (row.tentative) o << " tentative";

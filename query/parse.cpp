@@ -192,15 +192,20 @@ class Builder {
     P::ChainContext* chain = nullptr;
     P::AnswerContext* answer = nullptr;
     P::SceneClauseContext* scene = nullptr;
+    P::OrderClauseContext* order = nullptr;
     if (auto* c = dynamic_cast<P::FindStatementContext*>(ctx)) {
       st.kind = ast::StatementKind::Find, chain = c->chain(), answer = c->answer(), scene = c->sceneClause();
+      order = c->orderClause();
     } else if (auto* c = dynamic_cast<P::BareStatementContext*>(ctx)) {
-      st.kind = ast::StatementKind::Find, chain = c->chain(), scene = c->sceneClause();
+      st.kind = ast::StatementKind::Find, chain = c->chain(), scene = c->sceneClause(), order = c->orderClause();
     } else if (auto* c = dynamic_cast<P::CountStatementContext*>(ctx)) {
       st.kind = ast::StatementKind::Count, chain = c->chain(), answer = c->answer(), scene = c->sceneClause();
     } else if (auto* c = dynamic_cast<P::ExplainStatementContext*>(ctx)) {
       st.kind = ast::StatementKind::Explain, chain = c->chain(), answer = c->answer(), scene = c->sceneClause();
       st.explained = c->COUNT() ? ast::StatementKind::Count : ast::StatementKind::Find;
+      order = c->orderClause();
+      if (order && c->COUNT())
+        fail("a count has no order", span(order), "leave out 'order by', or explain find");
     } else if (auto* c = dynamic_cast<P::ShowStatementContext*>(ctx)) {
       st.kind = ast::StatementKind::Show, scene = c->sceneClause();
       node_ref(c->nodeRef(), st);
@@ -217,7 +222,12 @@ class Builder {
       t.span = span(answer);
       st.answer = std::move(t);
     }
-    if (scene) {
+    if (order)
+      for (P::OrderKeyContext* k : order->orderKey()) st.order.push_back(order_key(k));
+    if (scene && scene->ALL()) {
+      st.all_scenes = true;
+      st.scene_span = span(scene);
+    } else if (scene) {
       antlr4::Token* tok = scene->STRING() ? scene->STRING()->getSymbol()
                            : scene->ID()   ? scene->ID()->getSymbol()
                                            : scene->INT()->getSymbol();
@@ -328,13 +338,74 @@ class Builder {
     return t;
   }
 
-  ast::AttrFilter attr(P::AttrCondContext* c) const {
+  static ast::Side side_of(antlr4::Token* t) {
+    switch (t->getType()) {
+      case P::RIGHT: return ast::Side::Right;
+      case P::TOP: return ast::Side::Top;
+      case P::BOTTOM: return ast::Side::Bottom;
+      default: return ast::Side::Left;
+    }
+  }
+  static ast::Side opposite(ast::Side s) {
+    switch (s) {
+      case ast::Side::Left: return ast::Side::Right;
+      case ast::Side::Right: return ast::Side::Left;
+      case ast::Side::Top: return ast::Side::Bottom;
+      case ast::Side::Bottom: return ast::Side::Top;
+    }
+    return ast::Side::Left;
+  }
+
+  ast::OrderKey order_key(P::OrderKeyContext* c) const {
+    ast::OrderKey k;
+    k.span = span(c);
+    k.text = text(c);
+    if (auto* d = dynamic_cast<P::DirectionKeyContext*>(c)) {
+      k.kind = ast::OrderKey::Kind::Direction;
+      k.from = side_of(d->from);
+      if (d->to && side_of(d->to) != opposite(k.from))
+        fail("'" + k.text + "' is not a direction", k.span,
+             "order by left to right, right to left, top to bottom or bottom to top");
+      return k;
+    }
+    auto* v = static_cast<P::ValueKeyContext*>(c);
+    k.descending = v->dir && v->dir->getType() == P::DESC;
+    std::string name = text(v->anyWord());
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    if (name == "confidence" || name == "conf" || name == "probability") {
+      k.kind = ast::OrderKey::Kind::Confidence;
+      return k;
+    }
+    if (const auto a = attribute_named(name)) {
+      k.kind = ast::OrderKey::Kind::Attribute, k.attr = *a;
+      return k;
+    }
+    std::vector<std::string> all = {"left", "right", "top", "bottom", "confidence", "probability"};
+    for (const auto& kv : attribute_names()) all.push_back(kv.first);
+    const std::string near = closest_word(name, all);
+    fail("unknown order '" + text(v->anyWord()) + "'", span(v->anyWord()),
+         near.empty() ? "order by a direction (left, right, top, bottom), confidence or an attribute (p, score, seen, "
+                        "points, volume, height, x, y, z, id, existence)"
+                      : "did you mean '" + near + "'?");
+  }
+
+  static const std::vector<std::pair<std::string, ast::Attr>>& attribute_names() {
     static const std::vector<std::pair<std::string, ast::Attr>> names = {
         {"p", ast::Attr::Posterior},   {"posterior", ast::Attr::Posterior}, {"score", ast::Attr::Score},
         {"seen", ast::Attr::Seen},     {"observations", ast::Attr::Seen},   {"points", ast::Attr::Points},
         {"volume", ast::Attr::Volume}, {"height", ast::Attr::Height},       {"x", ast::Attr::X},
         {"y", ast::Attr::Y},           {"z", ast::Attr::Z},                 {"id", ast::Attr::Id},
         {"existence", ast::Attr::Existence}, {"exists", ast::Attr::Existence}};
+    return names;
+  }
+  static std::optional<ast::Attr> attribute_named(const std::string& lower) {
+    for (const auto& [n, a] : attribute_names())
+      if (n == lower) return a;
+    return std::nullopt;
+  }
+
+  ast::AttrFilter attr(P::AttrCondContext* c) const {
+    const auto& names = attribute_names();
     ast::AttrFilter f;
     f.span = span(c);
     std::string name = text(c->anyWord());

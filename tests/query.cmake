@@ -7,6 +7,7 @@ fsg_test(test_query
   query/test_query_cli.cpp
   query/test_planner.cpp
   query/test_approach.cpp
+  query/test_result_format.cpp
 )
 target_link_libraries(test_query PRIVATE fsg_query_core)
 

@@ -53,6 +53,18 @@ public:
     return visitChildren(ctx);
   }
 
+  virtual antlrcpp::Any visitOrderClause(FSGQLParser::OrderClauseContext *ctx) override {
+    return visitChildren(ctx);
+  }
+
+  virtual antlrcpp::Any visitDirectionKey(FSGQLParser::DirectionKeyContext *ctx) override {
+    return visitChildren(ctx);
+  }
+
+  virtual antlrcpp::Any visitValueKey(FSGQLParser::ValueKeyContext *ctx) override {
+    return visitChildren(ctx);
+  }
+
   virtual antlrcpp::Any visitNodeRef(FSGQLParser::NodeRefContext *ctx) override {
     return visitChildren(ctx);
   }

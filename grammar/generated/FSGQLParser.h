@@ -18,23 +18,25 @@ public:
     BELOW = 15, LEFT = 16, RIGHT = 17, NEAREST = 18, FARTHEST = 19, FROM = 20, 
     AND = 21, OR = 22, NOT = 23, TOP = 24, BOTTOM = 25, MIDDLE = 26, LAST = 27, 
     FIRST = 28, LEFTMOST = 29, RIGHTMOST = 30, COLUMN = 31, ROW = 32, REMOTE = 33, 
-    PART = 34, CONFIRMED = 35, PROVISIONAL = 36, ANY = 37, LLARROW = 38, 
-    LARROW = 39, RRARROW = 40, RARROW = 41, LE = 42, GE = 43, NE = 44, EQEQ = 45, 
-    LT = 46, GT = 47, EQ = 48, MINUS = 49, STAR = 50, COLON = 51, COMMA = 52, 
-    SEMI = 53, LBRACK = 54, RBRACK = 55, LBRACE = 56, RBRACE = 57, LPAREN = 58, 
-    RPAREN = 59, ORDINAL = 60, FLOAT = 61, INT = 62, STRING = 63, NODEREF = 64, 
-    ID = 65, WS = 66
+    PART = 34, CONFIRMED = 35, PROVISIONAL = 36, ANY = 37, ORDER = 38, BY = 39, 
+    ASC = 40, DESC = 41, ALL = 42, SCENES = 43, LLARROW = 44, LARROW = 45, 
+    RRARROW = 46, RARROW = 47, LE = 48, GE = 49, NE = 50, EQEQ = 51, LT = 52, 
+    GT = 53, EQ = 54, MINUS = 55, STAR = 56, COLON = 57, COMMA = 58, SEMI = 59, 
+    LBRACK = 60, RBRACK = 61, LBRACE = 62, RBRACE = 63, LPAREN = 64, RPAREN = 65, 
+    ORDINAL = 66, FLOAT = 67, INT = 68, STRING = 69, NODEREF = 70, ID = 71, 
+    WS = 72
   };
 
   enum {
     RuleQuery = 0, RuleStatement = 1, RuleAnswer = 2, RuleSceneClause = 3, 
-    RuleNodeRef = 4, RuleChain = 5, RuleLink = 6, RuleArrow = 7, RuleEdgeFilter = 8, 
-    RuleEdgeCond = 9, RuleChainTerm = 10, RuleTerm = 11, RulePattern = 12, 
-    RuleLabelWord = 13, RuleAttrFilter = 14, RuleAttrCond = 15, RuleCmpOp = 16, 
-    RuleSignedNumber = 17, RuleSelector = 18, RuleSelectorBody = 19, RuleIndex = 20, 
-    RulePredicates = 21, RulePredOr = 22, RulePredAnd = 23, RulePredNot = 24, 
-    RulePredicate = 25, RuleSpatialOp = 26, RuleDistance = 27, RuleReference = 28, 
-    RuleSoftKeyword = 29, RuleAnyWord = 30
+    RuleOrderClause = 4, RuleOrderKey = 5, RuleNodeRef = 6, RuleChain = 7, 
+    RuleLink = 8, RuleArrow = 9, RuleEdgeFilter = 10, RuleEdgeCond = 11, 
+    RuleChainTerm = 12, RuleTerm = 13, RulePattern = 14, RuleLabelWord = 15, 
+    RuleAttrFilter = 16, RuleAttrCond = 17, RuleCmpOp = 18, RuleSignedNumber = 19, 
+    RuleSelector = 20, RuleSelectorBody = 21, RuleIndex = 22, RulePredicates = 23, 
+    RulePredOr = 24, RulePredAnd = 25, RulePredNot = 26, RulePredicate = 27, 
+    RuleSpatialOp = 28, RuleDistance = 29, RuleReference = 30, RuleSoftKeyword = 31, 
+    RuleAnyWord = 32
   };
 
   FSGQLParser(antlr4::TokenStream *input);
@@ -51,6 +53,8 @@ public:
   class StatementContext;
   class AnswerContext;
   class SceneClauseContext;
+  class OrderClauseContext;
+  class OrderKeyContext;
   class NodeRefContext;
   class ChainContext;
   class LinkContext;
@@ -114,6 +118,7 @@ public:
     ChainContext *chain();
     AnswerContext *answer();
     antlr4::tree::TerminalNode *OF();
+    OrderClauseContext *orderClause();
     SceneClauseContext *sceneClause();
     antlr4::tree::TerminalNode *FIND();
     antlr4::tree::TerminalNode *COUNT();
@@ -138,6 +143,7 @@ public:
     ChainContext *chain();
     AnswerContext *answer();
     antlr4::tree::TerminalNode *OF();
+    OrderClauseContext *orderClause();
     SceneClauseContext *sceneClause();
     virtual antlrcpp::Any accept(antlr4::tree::ParseTreeVisitor *visitor) override;
   };
@@ -169,6 +175,7 @@ public:
     BareStatementContext(StatementContext *ctx);
 
     ChainContext *chain();
+    OrderClauseContext *orderClause();
     SceneClauseContext *sceneClause();
     virtual antlrcpp::Any accept(antlr4::tree::ParseTreeVisitor *visitor) override;
   };
@@ -199,12 +206,75 @@ public:
     antlr4::tree::TerminalNode *STRING();
     antlr4::tree::TerminalNode *ID();
     antlr4::tree::TerminalNode *INT();
+    antlr4::tree::TerminalNode *ALL();
+    antlr4::tree::TerminalNode *SCENES();
 
     virtual antlrcpp::Any accept(antlr4::tree::ParseTreeVisitor *visitor) override;
    
   };
 
   SceneClauseContext* sceneClause();
+
+  class  OrderClauseContext : public antlr4::ParserRuleContext {
+  public:
+    OrderClauseContext(antlr4::ParserRuleContext *parent, size_t invokingState);
+    virtual size_t getRuleIndex() const override;
+    antlr4::tree::TerminalNode *ORDER();
+    antlr4::tree::TerminalNode *BY();
+    std::vector<OrderKeyContext *> orderKey();
+    OrderKeyContext* orderKey(size_t i);
+    std::vector<antlr4::tree::TerminalNode *> COMMA();
+    antlr4::tree::TerminalNode* COMMA(size_t i);
+
+    virtual antlrcpp::Any accept(antlr4::tree::ParseTreeVisitor *visitor) override;
+   
+  };
+
+  OrderClauseContext* orderClause();
+
+  class  OrderKeyContext : public antlr4::ParserRuleContext {
+  public:
+    OrderKeyContext(antlr4::ParserRuleContext *parent, size_t invokingState);
+   
+    OrderKeyContext() = default;
+    void copyFrom(OrderKeyContext *context);
+    using antlr4::ParserRuleContext::copyFrom;
+
+    virtual size_t getRuleIndex() const override;
+
+   
+  };
+
+  class  DirectionKeyContext : public OrderKeyContext {
+  public:
+    DirectionKeyContext(OrderKeyContext *ctx);
+
+    antlr4::Token *from = nullptr;
+    antlr4::Token *to = nullptr;
+    std::vector<antlr4::tree::TerminalNode *> LEFT();
+    antlr4::tree::TerminalNode* LEFT(size_t i);
+    std::vector<antlr4::tree::TerminalNode *> RIGHT();
+    antlr4::tree::TerminalNode* RIGHT(size_t i);
+    std::vector<antlr4::tree::TerminalNode *> TOP();
+    antlr4::tree::TerminalNode* TOP(size_t i);
+    std::vector<antlr4::tree::TerminalNode *> BOTTOM();
+    antlr4::tree::TerminalNode* BOTTOM(size_t i);
+    antlr4::tree::TerminalNode *TO();
+    virtual antlrcpp::Any accept(antlr4::tree::ParseTreeVisitor *visitor) override;
+  };
+
+  class  ValueKeyContext : public OrderKeyContext {
+  public:
+    ValueKeyContext(OrderKeyContext *ctx);
+
+    antlr4::Token *dir = nullptr;
+    AnyWordContext *anyWord();
+    antlr4::tree::TerminalNode *ASC();
+    antlr4::tree::TerminalNode *DESC();
+    virtual antlrcpp::Any accept(antlr4::tree::ParseTreeVisitor *visitor) override;
+  };
+
+  OrderKeyContext* orderKey();
 
   class  NodeRefContext : public antlr4::ParserRuleContext {
   public:
@@ -703,6 +773,12 @@ public:
     antlr4::tree::TerminalNode *CONFIRMED();
     antlr4::tree::TerminalNode *PROVISIONAL();
     antlr4::tree::TerminalNode *ANY();
+    antlr4::tree::TerminalNode *ORDER();
+    antlr4::tree::TerminalNode *BY();
+    antlr4::tree::TerminalNode *ASC();
+    antlr4::tree::TerminalNode *DESC();
+    antlr4::tree::TerminalNode *ALL();
+    antlr4::tree::TerminalNode *SCENES();
 
     virtual antlrcpp::Any accept(antlr4::tree::ParseTreeVisitor *visitor) override;
    

@@ -38,6 +38,12 @@ public:
 
     virtual antlrcpp::Any visitSceneClause(FSGQLParser::SceneClauseContext *context) = 0;
 
+    virtual antlrcpp::Any visitOrderClause(FSGQLParser::OrderClauseContext *context) = 0;
+
+    virtual antlrcpp::Any visitDirectionKey(FSGQLParser::DirectionKeyContext *context) = 0;
+
+    virtual antlrcpp::Any visitValueKey(FSGQLParser::ValueKeyContext *context) = 0;
+
     virtual antlrcpp::Any visitNodeRef(FSGQLParser::NodeRefContext *context) = 0;
 
     virtual antlrcpp::Any visitChain(FSGQLParser::ChainContext *context) = 0;

@@ -160,18 +160,22 @@ void register_database(pyb::module_& m) {
       .def(
           "query",
           [](Database& db, const std::string& text, const pyb::object& scene, std::optional<std::size_t> limit,
-             bool tentative) {
+             bool tentative, bool all_scenes) {
             ql::QueryOptions o;
             o.scene = scene_arg(scene);
+            if (all_scenes && o.scene) throw InputError("query: scene and all_scenes=True contradict each other");
             o.limit = limit;  // None: every row; 0: none
             o.include_tentative = tentative;
+            o.all_scenes = all_scenes;
             return std::make_shared<ql::Result>(db.run_query(text, o));
           },
           arg("text"), arg("scene") = pyb::none(), arg("limit") = pyb::none(), arg("tentative") = false,
+          arg("all_scenes") = false,
           "Runs one FSGQL statement (find, count, explain, show, path; docs/query-language.md) and returns a "
           "Result whose rows have the fields of `fsg query --json`. scene: name or id, used when the "
           "statement has no `in scene`. limit: at most this many rows (Result.count keeps the total). "
           "tentative: also answer nodes whose existence is still below threshold (`fsg query --tentative`). "
+          "all_scenes: run it in every scene of the database (as `in all scenes`; each Row.scene names its own). "
           "Raises QueryError (with the caret text) or DatabaseError. The GIL is released while it runs.")
       .def(
           "node_counts",

@@ -86,7 +86,19 @@ void register_results(pyb::module_& m) {
           "The edge to the next step (StepEdge), None on the last step.")
       .def("__repr__", [](const PathStep& s) { return "<fsg.PathStep #" + std::to_string(s.id) + " '" + s.label + "'>"; });
 
+  pyb::class_<ql::LabelSuggestion>(m, "LabelSuggestion",
+                                   "A term whose label matched no node, and the scene's labels nearest to it.")
+      .def_readonly("term", &ql::LabelSuggestion::term, "The label as written in the query.")
+      .def_readonly("labels", &ql::LabelSuggestion::labels, "The nearest labels, closest first (at most 3).")
+      .def("__repr__", [](const ql::LabelSuggestion& s) {
+        std::string l;
+        for (const std::string& x : s.labels) l += (l.empty() ? "" : ", ") + ("'" + x + "'");
+        return "<fsg.LabelSuggestion '" + s.term + "' -> [" + l + "]>";
+      });
+
   pyb::class_<Row>(m, "Row", "One answer: a node with its geometry, path and confidence.")
+      .def_readonly("scene", &Row::scene, "The scene the node is in (rows of `in all scenes` come from several).")
+      .def_readonly("scene_id", &Row::scene_id, "That scene's id.")
       .def_readonly("id", &Row::id, "Store id.")
       .def_readonly("external_id", &Row::external_id, "Id in the dataset it came from ('' when none).")
       .def_readonly("label", &Row::label)
@@ -123,7 +135,14 @@ void register_results(pyb::module_& m) {
             return out;
           },
           "list of Row (each a view into this result).")
-      .def_property_readonly("scene", [](const Result& r) { return r.scene(); }, "The scene that answered.")
+      .def_property_readonly("scene", [](const Result& r) { return text_or_none(r.scene()); },
+                             "The scene that answered; None for `in all scenes` (each Row.scene says).")
+      .def_property_readonly("all_scenes", [](const Result& r) { return r.all_scenes(); },
+                             "True when the statement ran in every scene (`in all scenes`, all_scenes=True).")
+      .def_property_readonly(
+          "suggestions", [](const Result& r) { return r.suggestions(); },
+          "For an empty answer: a LabelSuggestion (term 'handel', labels ['handle']) for each term whose label "
+          "matched no node, with the nearest labels (closest first, at most 3); [] otherwise.")
       .def_property_readonly("kind", [](const Result& r) { return kind_name(r.kind()); },
                              "'find', 'count', 'explain', 'show' or 'path'.")
       .def_property_readonly("count", [](const Result& r) { return r.total_rows(); },
@@ -150,7 +169,8 @@ void register_results(pyb::module_& m) {
           },
           "(N, 2, 3) float64: [i, 0] = box_min, [i, 1] = box_max.")
       .def("__repr__", [](const Result& r) {
-        return "<fsg.Result " + std::string(kind_name(r.kind())) + " in '" + r.scene() + "': " +
+        return "<fsg.Result " + std::string(kind_name(r.kind())) +
+               (r.all_scenes() ? std::string(" in all scenes") : " in '" + r.scene() + "'") + ": " +
                std::to_string(r.rows().size()) + " rows>";
       });
 }

@@ -58,6 +58,9 @@ KITCHEN_QUERIES = [
     "cabinet -> drawer[top] -> handle",
     "knob[top]",
     "unicorn",
+    "handel <- drawr",                     # suggestions
+    "knob <- * order by left",             # order by (view dependent rows)
+    "knob <- \"control panel\" in all scenes",  # rows name their scene; Result.scene is None
 ]
 
 

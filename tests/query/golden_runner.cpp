@@ -4,6 +4,7 @@
 //   @db kitchen                      the bundled examples/kitchen-graph.json, or
 //   @db scenefun3d 420683 469011     SceneFun3D scenes from ../shared (skipped when absent), or
 //   @db file tests/query/golden/X.json   a hand-made fsg-graph file of the repository
+//                                    (several files: their scenes in one database, in order)
 //   -- a comment
 //   > QUERY                          one statement (run through fsg::ql::Connection)
 //   >> MORE                          continues the statement on a new line
@@ -111,8 +112,10 @@ std::string build_db(const GoldenFile& g, const fsg::test::TempDir& tmp) {
   o.mode = fsg::OpenOptions::Mode::Create;
   fsg::Store store = fsg::Store::open(db, o);
   if (g.db.at(0) == "kitchen" || g.db.at(0) == "file") {
-    const std::string file = g.db.at(0) == "kitchen" ? "examples/kitchen-graph.json" : g.db.at(1);
-    for (const fsg::SceneGraph& sg : fsg::read_graph_json_file(fsg::test::source_path(file))) store.write_scene_graph(sg);
+    std::vector<std::string> files(g.db.begin() + 1, g.db.end());  // `@db file A.json B.json`: one scene database of both
+    if (g.db.at(0) == "kitchen") files = {"examples/kitchen-graph.json"};
+    for (const std::string& file : files)
+      for (const fsg::SceneGraph& sg : fsg::read_graph_json_file(fsg::test::source_path(file))) store.write_scene_graph(sg);
   } else {
     const std::string dir = fsg::test::shared_data("scenefun3d-graphs");
     for (std::size_t i = 1; i < g.db.size(); ++i)

@@ -16,7 +16,7 @@ TEST(QueryCli, TableOutput) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out,
             "id  external_id  label  role  centroid           conf   path\n"
-            "19  oven-1-k3    knob   unit  1.800,1.365,0.830  0.800  oven-1-k3 <-0.80 \"rotate to adjust the setting\" oven-1-panel\n"
+            "19  oven-1-k3    knob   unit  1.800,1.365,0.830  0.800  knob #19 <-0.80 \"rotate to adjust the setting\" control panel #15\n"
             "(1 row)\n");
 }
 
@@ -104,9 +104,10 @@ TEST(QueryCli, ReplRunsScriptsFromStdin) {
             "  demo_kitchen\n"
             "5\n"
             "id  external_id     label  role  centroid           conf   path\n"
-            "32  kettle-1-lid-k  knob   unit  0.300,0.900,0.985  0.750  kettle-1-lid-k <-0.75 \"lift to open\" kettle-1-lid\n"
+            "32  kettle-1-lid-k  knob   unit  0.300,0.900,0.985  0.750  knob #32 <-0.75 \"lift to open\" lid #31\n"
             "(1 row)\n"
-            "{\n  \"count\": 2,\n  \"frame\": \"scene\",\n  \"kind\": \"count\",\n  \"note\": null,\n  \"rows\": [],\n  \"scene\": \"demo_kitchen\"\n}\n");
+            "{\n  \"all_scenes\": false,\n  \"count\": 2,\n  \"frame\": \"scene\",\n  \"kind\": \"count\",\n  \"note\": null,\n"
+            "  \"rows\": [],\n  \"scene\": \"demo_kitchen\",\n  \"suggestions\": []\n}\n");
   EXPECT_EQ(r.err,
             "error near line 8: line 1, column 6: unknown predicate 'nera' (did you mean 'near'?)\n"
             "  knob nera lamp\n"

@@ -59,6 +59,8 @@ struct NodeFrame {
 enum class GeometryFrame { Scene, World };
 
 struct Row {
+  std::string scene;         // the scene the node is in (rows of `in all scenes` come from several)
+  std::int64_t scene_id{0};
   std::int64_t id{0};
   std::string external_id;
   std::string label;
@@ -87,6 +89,13 @@ struct Row {
 
 enum class StatementKind { Find, Count, Explain, Show, Path };
 
+// A term whose label matched no node, and the labels of the scene (of the
+// database, for `in all scenes`) nearest to it in spelling: "did you mean".
+struct LabelSuggestion {
+  std::string term;                 // the label as written ("handel")
+  std::vector<std::string> labels;  // closest first, at most 3; may be empty
+};
+
 class FSG_QUERY_API Result {
  public:
   bool ok() const { return error_.empty(); }
@@ -99,6 +108,12 @@ class FSG_QUERY_API Result {
   const std::string& note() const { return note_; }   // why a result is empty or cut, else ""
   const std::string& text() const { return text_; }   // explain: the plan; show/path: the details
   GeometryFrame frame() const { return frame_; }      // the frame of the rows' geometry
+  // `in all scenes` (QueryOptions::all_scenes): rows from every scene, each
+  // naming its own (Row::scene); scene() is then "".
+  bool all_scenes() const { return all_scenes_; }
+  // For an empty answer: each term whose label matched no node, with the
+  // nearest labels (empty otherwise).
+  const std::vector<LabelSuggestion>& suggestions() const { return suggestions_; }
   // The scene's rotation from its sequence's world frame to the scene frame
   // (identity for scenes stored in their own frame).
   const Eigen::Quaterniond& world_to_scene() const { return world_to_scene_; }
@@ -112,6 +127,8 @@ class FSG_QUERY_API Result {
     frame_ = frame;
     world_to_scene_ = world_to_scene;
   }
+  void set_all_scenes(bool all) { all_scenes_ = all; }
+  void set_suggestions(std::vector<LabelSuggestion> s) { suggestions_ = std::move(s); }
 
  private:
   StatementKind kind_{StatementKind::Find};
@@ -120,6 +137,8 @@ class FSG_QUERY_API Result {
   std::string scene_, error_, note_, text_;
   std::vector<Row> rows_;
   std::size_t total_{0};
+  bool all_scenes_{false};
+  std::vector<LabelSuggestion> suggestions_;
 };
 
 // Ceilings of one statement: reaching one ends it with an error naming it
@@ -135,6 +154,9 @@ struct QueryOptions {
   std::optional<std::size_t> limit;  // keep at most this many rows (0: none); unset: all rows
   GeometryFrame frame{GeometryFrame::Scene};  // World: rows' centroid, box and approach frame in the world frame
   bool include_tentative{false};     // let tentative nodes match every term
+  // Run the statement in every scene of the database (as `in all scenes`),
+  // unless the statement names its scene.
+  bool all_scenes{false};
   QueryLimits limits;
 };
 

@@ -135,7 +135,7 @@ void register_results(pyb::module_& m) {
             return out;
           },
           "list of Row (each a view into this result).")
-      .def_property_readonly("scene", [](const Result& r) { return text_or_none(r.scene()); },
+      .def_property_readonly("scene", [](const Result& r) { return r.all_scenes() ? pyb::none() : pyb::object(pyb::str(r.scene())); },
                              "The scene that answered; None for `in all scenes` (each Row.scene says).")
       .def_property_readonly("all_scenes", [](const Result& r) { return r.all_scenes(); },
                              "True when the statement ran in every scene (`in all scenes`, all_scenes=True).")

@@ -34,9 +34,9 @@ TEST(ReplScript, SeveralStatementsOnOneLineAndModes) {
             "0.750,-,false,false,\"0.000,-1.000,0.000\",reference view,\"kettle-1-lid-k <-0.75 \"\"lift to open\"\" kettle-1-lid\"\n"
             "count\n"
             "2\n"
-            "| id  | external_id | label        | role | centroid           | conf  | path                                                           |\n"
-            "| --- | ----------- | ------------ | ---- | ------------------ | ----- | -------------------------------------------------------------- |\n"
-            "| 38  | switch-1    | light switch | unit | -0.025,0.250,1.250 | 0.810 | switch-1 <-[remote]0.90 \"control, turn on or turn off\" light-1 |\n"
+            "| id  | external_id | label        | role | centroid           | conf  | path                                                                             |\n"
+            "| --- | ----------- | ------------ | ---- | ------------------ | ----- | -------------------------------------------------------------------------------- |\n"
+            "| 38  | switch-1    | light switch | unit | -0.025,0.250,1.250 | 0.810 | light switch #38 <-[remote]0.90 \"control, turn on or turn off\" ceiling light #37 |\n"
             "(1 row)\n");
 }
 
@@ -91,8 +91,8 @@ TEST(ReplScript, OutputOnceAndRead) {
             "32,kettle-1-lid-k,knob,unit,\"0.300,0.900,0.985\",\"0.280,0.880,0.970\",\"0.320,0.920,1.000\",0.900,"
             "0.750,-,false,false,\"0.000,-1.000,0.000\",reference view,\"kettle-1-lid-k <-0.75 \"\"lift to open\"\" kettle-1-lid\"\n");
   // .read runs in the session's mode (csv here) and keeps what it sets (json).
-  EXPECT_EQ(r.out, "count\n1\n{\n  \"count\": 2,\n  \"frame\": \"scene\",\n  \"kind\": \"count\",\n  \"note\": null,\n  \"rows\": [],\n"
-                   "  \"scene\": \"demo_kitchen\"\n}\n");
+  EXPECT_EQ(r.out, "count\n1\n{\n  \"all_scenes\": false,\n  \"count\": 2,\n  \"frame\": \"scene\",\n  \"kind\": \"count\",\n"
+                   "  \"note\": null,\n  \"rows\": [],\n  \"scene\": \"demo_kitchen\",\n  \"suggestions\": []\n}\n");
 }
 
 TEST(ReplScript, ReadAndOutputErrorsNameTheFile) {

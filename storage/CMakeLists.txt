@@ -15,6 +15,7 @@ add_library(fsg_storage STATIC
   scene_ref.cpp
   node_counts.cpp
   store_bulk.cpp
+  internal/bulk_order.cpp
   store_edges.cpp
   store_geometry.cpp
   store_spatial.cpp

@@ -12,6 +12,7 @@
 //    spilled to the WAL again and again) by the rows written between them;
 //  - into an empty store, the external-id index is dropped and built once
 //    after the rows (a sort instead of a B-tree insert per row).
+#include "storage/internal/bulk_order.h"
 #include "storage/internal/point_codec.h"
 #include "storage/internal/store_impl.h"
 
@@ -27,54 +28,6 @@ namespace fsg {
 namespace {
 
 using K = StoreError::Kind;
-
-// Spreads the low 21 bits of v to every third bit.
-std::uint64_t spread3(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
-
-// Input positions in Morton (Z-order) order of the box centres over the
-// batch's bounds; ties keep input order.
-std::vector<std::size_t> spatial_order(const std::vector<Node>& nodes) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Node& n : nodes) {
-    lo = lo.cwiseMin(n.box.center());
-    hi = hi.cwiseMax(n.box.center());
-  }
-  const Eigen::Vector3d extent = (hi - lo).cwiseMax(Eigen::Vector3d::Constant(1e-12));
-  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const Eigen::Vector3d u = (nodes[i].box.center() - lo).cwiseQuotient(extent) * 2097151.0;
-    keyed[i] = {spread3(static_cast<std::uint64_t>(u.x())) | spread3(static_cast<std::uint64_t>(u.y())) << 1 |
-                    spread3(static_cast<std::uint64_t>(u.z())) << 2,
-                i};
-  }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<std::size_t> order(nodes.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = keyed[i].second;
-  return order;
-}
-
-// Two nodes of one scene with one non-empty external id: refused before any
-// write, as the unique index would refuse the second.
-void refuse_duplicate_external_ids(const std::vector<Node>& nodes) {
-  std::vector<std::pair<SceneId, const std::string*>> ids;
-  for (const Node& n : nodes)
-    if (!n.external_id.empty()) ids.emplace_back(n.scene_id, &n.external_id);
-  std::sort(ids.begin(), ids.end(), [](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first < b.first : *a.second < *b.second;
-  });
-  for (std::size_t i = 1; i < ids.size(); ++i)
-    if (ids[i].first == ids[i - 1].first && *ids[i].second == *ids[i - 1].second)
-      throw StoreError(K::Invalid, "two nodes of scene " + std::to_string(ids[i].first) + " have external id '" +
-                                       *ids[i].second + "'");
-}
 
 // From this many rows on, the per-row index and trigger work is deferred to
 // one pass after the rows (below it, the schema changes cost more than they save).
@@ -100,7 +53,7 @@ std::vector<NodeId> SqliteBackend::add_nodes(const std::vector<Node>& nodes, con
     throw StoreError(K::Invalid, "add_nodes: " + std::to_string(points.size()) + " point clouds for " +
                                      std::to_string(nodes.size()) + " nodes");
   for (const Node& n : nodes) validate_node(n);
-  refuse_duplicate_external_ids(nodes);
+  bulk::refuse_duplicate_external_ids(nodes);
   std::vector<NodeId> ids(nodes.size(), kNoNode);
   if (nodes.empty()) return ids;
   return guarded(*impl_, [&] {
@@ -123,7 +76,7 @@ std::vector<NodeId> SqliteBackend::add_nodes(const std::vector<Node>& nodes, con
         sql::Statement ins = db.prepare(kInsertNodeSql);
         sql::Statement geo = db.prepare("INSERT INTO node_geometry(node_id, point_count, points) VALUES (?,?,?)");
         std::vector<std::uint8_t> blob;
-        const std::vector<std::size_t> order = spatial_order(nodes);
+        const std::vector<std::size_t> order = bulk::spatial_order(nodes);
         for (std::size_t k = 0; k < order.size(); ++k) {
           const std::size_t i = order[k];
           const NodeId id = first_id + static_cast<std::int64_t>(k);

@@ -5,6 +5,7 @@
 // backend decides it (boxes_overlap; distances as CentroidIndex computes them,
 // sorted by distance then id), so both backends return the same ids in the
 // same order, ties included.
+#include "storage/internal/bulk_order.h"
 #include "storage/internal/point_codec.h"
 #include "storage/internal/store_impl.h"
 #include "storage/postgres/pg_backend.h"
@@ -28,52 +29,6 @@ Params point_params(SceneId scene, const Eigen::Vector3d& p) {
   Params out;
   out.add(scene).add(p.x()).add(p.y()).add(p.z());
   return out;
-}
-
-// The same spatial order as store_bulk.cpp's (Morton order of the box
-// centres over the batch's bounds, ties in input order), so that a bulk
-// insert gives the same ids on both backends.
-std::uint64_t spread3(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
-
-std::vector<std::size_t> spatial_order(const std::vector<Node>& nodes) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Node& n : nodes) {
-    lo = lo.cwiseMin(n.box.center());
-    hi = hi.cwiseMax(n.box.center());
-  }
-  const Eigen::Vector3d extent = (hi - lo).cwiseMax(Eigen::Vector3d::Constant(1e-12));
-  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const Eigen::Vector3d u = (nodes[i].box.center() - lo).cwiseQuotient(extent) * 2097151.0;
-    keyed[i] = {spread3(static_cast<std::uint64_t>(u.x())) | spread3(static_cast<std::uint64_t>(u.y())) << 1 |
-                    spread3(static_cast<std::uint64_t>(u.z())) << 2,
-                i};
-  }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<std::size_t> order(nodes.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = keyed[i].second;
-  return order;
-}
-
-void refuse_duplicate_external_ids(const std::vector<Node>& nodes) {
-  std::vector<std::pair<SceneId, const std::string*>> ids;
-  for (const Node& n : nodes)
-    if (!n.external_id.empty()) ids.emplace_back(n.scene_id, &n.external_id);
-  std::sort(ids.begin(), ids.end(), [](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first < b.first : *a.second < *b.second;
-  });
-  for (std::size_t i = 1; i < ids.size(); ++i)
-    if (ids[i].first == ids[i - 1].first && *ids[i].second == *ids[i - 1].second)
-      throw StoreError(K::Invalid, "two nodes of scene " + std::to_string(ids[i].first) + " have external id '" +
-                                       *ids[i].second + "'");
 }
 
 void append_int(std::string& out, std::int64_t v) { out += std::to_string(v); }
@@ -221,7 +176,7 @@ std::vector<NodeId> PgBackend::add_nodes(const std::vector<Node>& nodes, const s
     throw StoreError(K::Invalid, "add_nodes: " + std::to_string(points.size()) + " point clouds for " +
                                      std::to_string(nodes.size()) + " nodes");
   for (const Node& n : nodes) validate_node(n);
-  refuse_duplicate_external_ids(nodes);
+  bulk::refuse_duplicate_external_ids(nodes);
   std::vector<NodeId> ids(nodes.size(), kNoNode);
   if (nodes.empty()) return ids;
   return guarded([&] {
@@ -230,7 +185,7 @@ std::vector<NodeId> PgBackend::add_nodes(const std::vector<Node>& nodes, const s
       // Ids from the sequence, handed out in spatial order (one writer: consecutive).
       const pg::Result reserved = db_->query("SELECT nextval('nodes_id_seq') FROM generate_series(1, $1::bigint)",
                                              Params().add(static_cast<std::int64_t>(nodes.size())));
-      const std::vector<std::size_t> order = spatial_order(nodes);
+      const std::vector<std::size_t> order = bulk::spatial_order(nodes);
       std::string rows, geometry;
       std::vector<std::uint8_t> blob;
       for (std::size_t k = 0; k < order.size(); ++k) {

@@ -1,6 +1,6 @@
 // `fsg synth view`: frames from a chosen pose appended to a synthetic
-// sequence are the frames synth would have written there, and an ingest
-// resumes onto them (the closed loop of `fsg look`, docs/planning.md).
+// sequence are the frames synth would have written there, and the extended
+// sequence ingests (the closed loop of `fsg look`, docs/planning.md).
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
@@ -47,7 +47,7 @@ TEST(SynthView, AnAppendedFrameIsTheFrameSynthWouldHaveWritten) {
   EXPECT_EQ(run_fsg("validate " + quoted(b)).exit_code, 0);
 }
 
-TEST(SynthView, IngestResumesOntoTheNewFrames) {
+TEST(SynthView, TheExtendedSequenceIngestsWithItsNewFrames) {
   TempDir tmp;
   const std::string seq = tmp.path("s"), db = tmp.path("k.fsg");
   ASSERT_EQ(run_fsg("synth " + quoted(seq) + " --scene kitchen --seed 7 --frames 6 --width 96 --height 72").exit_code, 0);
@@ -56,9 +56,14 @@ TEST(SynthView, IngestResumesOntoTheNewFrames) {
   const auto r = run_fsg("synth view " + quoted(seq) + " " + view_args(first) + " --frames 3 --sweep 30");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(manifest(seq)["frames"].size(), 9u);
+  // A finished ingest is not resumed (its engine state is dropped at the end): the
+  // extended sequence goes in as a scene of its own.
   const auto resumed = run_fsg("ingest " + quoted(db) + " " + quoted(seq) + " --resume --quiet");
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find(", 9 frames in "), std::string::npos) << resumed.out;
+  EXPECT_EQ(resumed.exit_code, 1);
+  EXPECT_NE(resumed.err.find("its ingest already finished"), std::string::npos) << resumed.err;
+  const auto again = run_fsg("ingest " + quoted(db) + " " + quoted(seq) + " --scene looked --quiet");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find(", 9 frames in "), std::string::npos) << again.out;
 }
 
 TEST(SynthView, RefusesWhatItCannotRender) {

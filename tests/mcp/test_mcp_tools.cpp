@@ -78,7 +78,8 @@ TEST_F(McpTest, QueryRowsCarryConfidenceRelationAndAReadablePath) {
   EXPECT_EQ(p["kind"], "path");
   EXPECT_EQ(p["rows"][1]["relation"], "pull to open or close a drawer");
   EXPECT_EQ(p["rows"][2]["relation"], "");
-  EXPECT_EQ(p["text"], "#5 handle <-[part 0.850] #4 drawer <-[part 0.850] #1 cabinet\n");
+  EXPECT_EQ(p["text"],
+            "handle #5 <-0.85 \"pull to open or close\" drawer #4 <-0.85 \"pull to open or close a drawer\" cabinet #1\n");
 }
 
 TEST_F(McpTest, QueryRowsAreLimitedAndTheAnswerSaysSo) {
@@ -154,8 +155,8 @@ TEST_F(McpTest, ExplainPrintsThePlanAndTheRows) {
             "  3. consistent chains: 5 answer node(s) for term 1 'knob'\n"
             "  result: 5 row(s)\n"
             "id  external_id  label  role  centroid           conf   path\n"
-            "16  oven-1-k0    knob   unit  1.500,1.365,0.830  0.800  oven-1-k0 <-0.80 \"rotate to adjust the setting\" oven-1-panel\n"
-            "17  oven-1-k1    knob   unit  1.600,1.365,0.830  0.800  oven-1-k1 <-0.80 \"rotate to adjust the setting\" oven-1-panel\n"
+            "16  oven-1-k0    knob   unit  1.500,1.365,0.830  0.800  knob #16 <-0.80 \"rotate to adjust the setting\" control panel #15\n"
+            "17  oven-1-k1    knob   unit  1.600,1.365,0.830  0.800  knob #17 <-0.80 \"rotate to adjust the setting\" control panel #15\n"
             "(5 rows)\n"
             "note: showing 2 of 5 rows\n");
   // An explain statement is taken as it is; a count is explained too.
@@ -175,7 +176,7 @@ TEST_F(McpTest, ShowNodeByIdOrExternalId) {
             "  parents:\n"
             "    <- #4 (cab-1-d01) drawer [carrier]  part, p=0.850, confirmed  \"pull to open or close\"\n"
             "  children: (none)\n"
-            "  candidate parents: (none)\n"
+            "  candidate objects (stage 3: which object it is part of; z sums to 1 over them): (none stored)\n"
             "  observations: 0\n");
   EXPECT_EQ(text_of(call("show_node", {{"node", "#5"}})), shown);
   EXPECT_EQ(text_of(call("show_node", {{"node", "5"}, {"scene", "demo_kitchen"}})), shown);

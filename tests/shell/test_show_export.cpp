@@ -127,15 +127,16 @@ TEST(ExportHiddenNodes, PicturesLeaveOutRetiredAndTentativeNodesUnlessAsked) {
   EXPECT_NE(r.out.find("  n6 [label="), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("n7 "), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("legend_retired"), std::string::npos) << r.out;
-  // PLY: left out, or faded toward grey (the knob #3 keeps its red).
+  // PLY: left out, or faded toward grey (the knob #3 keeps its green).
   r = run_fsg("export " + q(db) + " --format ply");
   EXPECT_EQ(r.out.find(" 6\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("element vertex 40\n"), std::string::npos) << r.out;  // 5 nodes x 8 box corners
   r = run_fsg("export " + q(db) + " --format ply --tentative --retired");
   EXPECT_NE(r.out.find("element vertex 56\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("0.1 0 0.1 207 148 144 6\n"), std::string::npos) << r.out;  // unit red (220,50,40) faded
-  EXPECT_NE(r.out.find("2 0 0 144 162 207 7\n"), std::string::npos) << r.out;      // object blue (40,90,220) faded
-  EXPECT_NE(r.out.find("0.2 0 0.85 220 50 40 3\n"), std::string::npos) << r.out;
+  // The role colours are engine/role_colours.h's (the viewer's).
+  EXPECT_NE(r.out.find("0.1 0 0.1 161 186 158 6\n"), std::string::npos) << r.out;  // unit green (89,161,79) faded
+  EXPECT_NE(r.out.find("2 0 0 157 172 188 7\n"), std::string::npos) << r.out;      // object blue (78,121,167) faded
+  EXPECT_NE(r.out.find("0.2 0 0.85 89 161 79 3\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("comment retired and tentative nodes (not in query answers) faded toward grey\n"), std::string::npos);
   // SVG (and PNG) are rendered from that DOT.
   if (fsg::test::run_shell("command -v dot").exit_code == 0) {

@@ -175,10 +175,24 @@ std::unique_ptr<StoreBackend> SqliteBackend::open_checked(const std::string& pat
       int version;
       bool fresh;
     };
-    const auto read_state = [&] {
-      State st{s.db.query_int64("PRAGMA application_id"), static_cast<int>(s.db.query_int64("PRAGMA user_version")),
-               false};
-      st.fresh = st.app_id == 0 && st.version == 0 && !has_user_tables(s.db);
+    // The three reads are one snapshot: read one by one, another process's
+    // creation could commit between them, and a file would look like tables
+    // without fsg's application_id (`fsg import r.fsg & fsg import r.fsg`).
+    const auto read_snapshot = [&](bool in_transaction) {
+      if (!in_transaction) s.db.exec("BEGIN");
+      try {
+        State st{s.db.query_int64("PRAGMA application_id"), static_cast<int>(s.db.query_int64("PRAGMA user_version")),
+                 false};
+        st.fresh = st.app_id == 0 && st.version == 0 && !has_user_tables(s.db);
+        if (!in_transaction) s.db.exec("COMMIT");
+        return st;
+      } catch (...) {
+        if (!in_transaction) s.db.exec("ROLLBACK");
+        throw;
+      }
+    };
+    const auto read_state = [&](bool in_transaction) {
+      const State st = read_snapshot(in_transaction);
       if (st.fresh && s.read_only)
         throw StoreError(K::NotFsg, "'" + path + "' is an empty SQLite database, not an fsg database (create one with `fsg init " +
                                         path + "`)");
@@ -191,7 +205,7 @@ std::unique_ptr<StoreBackend> SqliteBackend::open_checked(const std::string& pat
                                         std::to_string(schema::latest_version()) + "); upgrade fsg to open it");
       return st;
     };
-    int version = read_state().version;
+    int version = read_state(false).version;
     if (version < schema::latest_version() && s.read_only)
       throw StoreError(K::ReadOnly, "database '" + path + "' has schema version " + std::to_string(version) +
                                         ", older than this fsg's " + std::to_string(schema::latest_version()) +
@@ -218,7 +232,7 @@ std::unique_ptr<StoreBackend> SqliteBackend::open_checked(const std::string& pat
       // process creating or migrating the same file (`fsg init r.fsg & fsg init
       // r.fsg`) has either finished, and there is nothing left to do, or waits.
       sql::Transaction tx(s.db);
-      version = read_state().version;
+      version = read_state(true).version;
       schema::migrate_in_transaction(s.db, version, schema::latest_version());
       tx.commit();
       version = schema::latest_version();

@@ -268,7 +268,7 @@ def test_existing_scene_names_the_python_arguments(tmp_path):
     path = tmp_path / "twice.fsg"
     cli("ingest", path, SEQUENCE)
     assert cli_error("ingest", path, SEQUENCE) == (
-        "ingest: scene 'kitchen-s3' already exists (choose another --scene, or --resume an interrupted ingest)")
+        "scene 'kitchen-s3' already exists (choose another --scene, or --resume an interrupted ingest)")
     db = fsg.open(str(path), readonly=False)
     with pytest.raises(fsg.InputError) as info:
         fsg.IngestSession(db, INTRINSICS, scene="kitchen-s3", source=str(SEQUENCE))
@@ -280,7 +280,7 @@ def test_existing_scene_names_the_python_arguments(tmp_path):
     with pytest.raises(fsg.InputError) as info:
         fsg.IngestSession(db, INTRINSICS, scene="kitchen-s3", source=str(SEQUENCE), resume=True)
     assert str(info.value) == "IngestSession(resume=True): cannot resume scene 'kitchen-s3': its ingest already finished"
-    assert "resume: the ingest of scene 'kitchen-s3' already finished" in cli_error(
+    assert "cannot resume scene 'kitchen-s3': its ingest already finished" in cli_error(
         "ingest", path, SEQUENCE, "--resume")
 
 

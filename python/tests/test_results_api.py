@@ -76,6 +76,7 @@ def instances(db, tmp_path):
         "Graph": graph, "NodeIterator": db.nodes(), "NodeFrame": row.approach, "Database": db,
         "Intrinsics": fsg.Intrinsics(**INTRINSICS), "IngestSession": session, "StepEdge": step.edge,
         "PathStep": step, "Row": row, "Result": result,
+        "LabelSuggestion": db.query("handel").suggestions[0],
     }
 
 

@@ -3,6 +3,7 @@
 // (server time / SQLite time; docs/storage.md, "PostgreSQL: measured"). Both
 // must give the same answers, else the run fails (exit 1).
 #include "bench/store/bench_store_backends.h"
+#include "bench/store/store_workload.h"
 
 #include "storage/store.h"
 
@@ -19,32 +20,6 @@
 namespace fsg::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// As bench_store's nodes: scattered through a 100 m x 100 m x 3 m building, 5-60 cm.
-Node random_node(std::mt19937_64& rng, SceneId scene, std::int64_t i) {
-  std::uniform_real_distribution<double> xy(0.0, 100.0), z(0.0, 3.0), size(0.05, 0.6);
-  Node n;
-  n.scene_id = scene;
-  n.label = i % 3 == 0 ? "cabinet" : i % 3 == 1 ? "drawer" : "handle";
-  n.role = static_cast<Role>(i % 3);
-  const Eigen::Vector3d lo(xy(rng), xy(rng), z(rng));
-  n.box = {lo, lo + Eigen::Vector3d(size(rng), size(rng), size(rng))};
-  n.centroid = n.box.center();
-  return n;
-}
-
-PointCloud random_points(std::mt19937_64& rng, const Box3& b, int count) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  PointCloud pc;
-  for (int i = 0; i < count; ++i) {
-    const Eigen::Vector3d p = b.min + (b.max - b.min).cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
-    pc.xyz.push_back(p.cast<float>());
-    pc.rgb.push_back({static_cast<std::uint8_t>(i), 128, 64});
-  }
-  return pc;
-}
 
 struct Inserted {
   double seconds{0};

@@ -1,5 +1,5 @@
-// `fsg query DB "QUERY" [--scene S | --all-scenes] [--format F] [--limit N] [--tentative] [--frame scene|world]
-// [--width N]`:
+// `fsg query DB "QUERY" [--scene S | --all-scenes] [--format F] [--limit N] [--tentative] [--min-p P]
+// [--frame scene|world] [--width N]`:
 // one FSGQL statement.
 #include "cli/command.h"
 #include "io/printable.h"
@@ -13,7 +13,7 @@ namespace fsg::cli {
 
 Command query_command() {
   CommandSpec spec{"query",
-                   "DB \"QUERY\" [--scene S] [--format F | --json] [--limit N] [--tentative] [--frame scene|world] [--width N] [--all-scenes]",
+                   "DB \"QUERY\" [--scene S] [--format F | --json] [--limit N] [--tentative] [--min-p P] [--frame scene|world] [--width N] [--all-scenes]",
                    "Run one query (docs/query-language.md) against DB and print the rows: an\n"
                    "aligned table, or box, markdown, csv, tsv or json with --format. A malformed\n"
                    "query, or a scene that is not in DB, exits with 1 and a message on stderr.\n"
@@ -24,6 +24,7 @@ Command query_command() {
                     {"json", "", "same as --format json: {\"rows\": [...], \"note\": ...}"},
                     {"limit", "N", "print at most N rows (0: none, only the count)"},
                     {"tentative", "", "let tentative nodes (unlikely to exist) answer too"},
+                    {"min-p", "P", "edge cut: follow edges that are confirmed or have posterior >= P (default 0.5)"},
                     {"frame", "F", "scene (default: gravity-aligned) or world (the sequence's frame) for rows' geometry"},
                     {"all-scenes", "", "run the query in every scene of DB (as `in all scenes`); rows name their scene"},
                     {"width", "N", "fit table and box output to N columns (0: full width; default: the terminal's)"}},
@@ -58,6 +59,9 @@ Command query_command() {
             }
             options.limit = limit;
             options.include_tentative = a.has("tentative");
+            options.min_p = a.double_or("min-p", options.min_p);
+            if (!(options.min_p >= 0.0 && options.min_p <= 1.0))
+              throw UsageError("fsg query: --min-p must be in [0, 1], got '" + *a.value("min-p") + "'");
             if (world) options.frame = ql::GeometryFrame::World;
             const ql::Result r = conn.execute(a.positional(1), options);
             if (!r.ok()) {

@@ -37,6 +37,7 @@ const std::vector<MetaCommand>& meta_commands() {
       {".read", "FILE", "run the statements and meta commands in FILE"},
       {".bail", "on|off", "stop a script or .read at the first error (exit code 1)"},
       {".timer", "on|off", "print each statement's time (on standard error)"},
+      {".min-p", "[P]", "edge cut: follow edges confirmed or with posterior >= P (default 0.5); alone: the current one"},
       {".quit", "", "leave (also .exit, or Ctrl-D)"},
       {".exit", "", ""},
   };
@@ -147,7 +148,9 @@ Completion ReplSession::completions(const std::string& before) {
 
 void ReplSession::run(const std::string& statement) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ql::Result r = conn_.execute(statement);
+  ql::QueryOptions options;
+  options.min_p = min_p_;
+  const ql::Result r = conn_.execute(statement, options);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!r.ok()) throw CommandError(r.error() + scene_choice_hint(r.error(), ".use SCENE"));
   require_known_scene(r, conn_);  // as in `fsg query`
@@ -248,6 +251,22 @@ ReplSession::Next ReplSession::meta(const std::string& line) {
     if (!v) throw CommandError(cmd + " on|off");
     (cmd == ".headers" ? headers_ : cmd == ".bail" ? bail_ : timer_) = *v;
     confirm(cmd.substr(1) + " " + arg);
+  } else if (cmd == ".min-p") {
+    if (arg.empty()) {
+      out() << "min-p " << min_p_ << "\n";
+    } else {
+      double p = -1;
+      try {
+        std::size_t used = 0;
+        p = std::stod(arg, &used);
+        if (used != arg.size()) p = -1;
+      } catch (const std::exception&) {
+        p = -1;
+      }
+      if (!(p >= 0.0 && p <= 1.0)) throw CommandError(".min-p P: a probability in [0, 1], not '" + arg + "'");
+      min_p_ = p;
+      confirm("min-p " + arg);
+    }
   } else if (cmd == ".output") {
     if (arg.empty() || arg == "stdout") {
       output_.reset();

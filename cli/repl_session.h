@@ -63,6 +63,7 @@ class ReplSession {
   bool headers_{true};
   bool timer_{false};
   bool bail_{false};
+  double min_p_{0.5};  // .min-p: QueryOptions::min_p of every statement
   std::size_t errors_{0};
   int read_depth_{0};
   std::vector<std::string> reading_;  // the .read files being run, outermost first

@@ -45,6 +45,26 @@ std::string readable_path(const ql::Row& row) {
   return out;
 }
 
+namespace {
+
+// The other parents or chains of a row ("alternatives" of the query JSON), rounded.
+json alternatives_json(const ql::Row& row) {
+  json out = json::array();
+  for (const ql::Alternative& a : row.alternatives) {
+    ql::Row path_row;
+    path_row.path = a.path;
+    out.push_back({{"kind", a.kind},
+                   {"probability", round4(a.probability)},
+                   {"id", a.id},
+                   {"label", a.label},
+                   {"path", readable_path(path_row)},
+                   {"reason", a.reason}});
+  }
+  return out;
+}
+
+}  // namespace
+
 json answer_json(const ql::Result& r, std::optional<std::size_t> limit) {
   json rows = json::array();
   for (const ql::Row& row : r.rows()) {
@@ -62,6 +82,7 @@ json answer_json(const ql::Result& r, std::optional<std::size_t> limit) {
                     {"label", row.label},
                     {"role", row.role},
                     {"confidence", round4(row.confidence)},
+                    {"probability", round4(row.probability)},
                     {"existence", row.existence ? json(round4(*row.existence)) : json(nullptr)},
                     {"tentative", row.tentative},
                     {"centroid", vec(row.centroid)},
@@ -70,8 +91,19 @@ json answer_json(const ql::Result& r, std::optional<std::size_t> limit) {
                     {"approach", {{"front", vec(row.approach.front)}, {"source", row.approach.source}}},
                     {"relation", relation},
                     {"path", row.path.empty() ? row.label + " #" + std::to_string(row.id) : readable_path(row)},
-                    {"path_ids", ids.empty() ? json::array({row.id}) : ids}});
+                    {"path_ids", ids.empty() ? json::array({row.id}) : ids},
+                    {"reason", row.reason.empty() ? json(nullptr) : json(row.reason)},
+                    {"alternatives", alternatives_json(row)}});
   }
+  // A short answer's chains just below the cut: what a planner asks about next.
+  json misses = json::array();
+  for (const ql::Row& m : r.near_misses())
+    misses.push_back({{"id", m.id},
+                      {"label", m.label},
+                      {"probability", round4(m.probability)},
+                      {"centroid", vec(m.centroid)},
+                      {"path", readable_path(m)},
+                      {"reason", m.reason}});
   const bool counted = r.kind() == ql::StatementKind::Count;
   json out = {{"scene", r.scene()},
               {"kind", kind_name(r.kind())},
@@ -80,7 +112,8 @@ json answer_json(const ql::Result& r, std::optional<std::size_t> limit) {
               {"returned", r.rows().size()},
               // Cut by the limit (a count has no rows to cut).
               {"truncated", !counted && limit && r.rows().size() == *limit && r.total_rows() > *limit},
-              {"rows", std::move(rows)}};
+              {"rows", std::move(rows)},
+              {"near_misses", std::move(misses)}};
   if (!r.note().empty()) out["note"] = r.note();
   if (!r.text().empty()) out["text"] = r.text();
   return out;

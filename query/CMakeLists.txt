@@ -11,6 +11,7 @@ add_library(fsg_query_core STATIC
   scene_data.cpp
   scene_data_load.cpp
   positions.cpp
+  position_uncertainty.cpp
   spatial.cpp
   edge_rule.cpp
   binder.cpp

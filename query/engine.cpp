@@ -65,9 +65,12 @@ void Engine::finish_rows(std::vector<Row>& rows, SceneContext& ctx, const QueryO
 Result Engine::finish(Result r, SceneContext& ctx, const QueryOptions& options) {
   std::vector<Row> rows = r.rows();
   finish_rows(rows, ctx, options);
+  std::vector<Row> misses = r.near_misses();
+  finish_rows(misses, ctx, options);
   Result out(r.kind(), r.scene(), std::move(rows), r.total_rows(), r.note(), r.text());
   out.set_frame(options.frame, ctx.data.scene.world_to_scene);
   out.set_suggestions(r.suggestions());
+  out.set_near_misses(std::move(misses));
   return out;
 }
 
@@ -119,6 +122,11 @@ std::optional<NodeFrame> Engine::approach_of(std::int64_t id) {
 
 Result Engine::run(const std::string& text, const QueryOptions& options) {
   interrupted_.store(false, std::memory_order_relaxed);  // an interrupt stops the statement running when it comes
+  if (!(options.min_p >= 0.0 && options.min_p <= 1.0)) {
+    std::ostringstream got;
+    got << options.min_p;
+    throw QueryError(QueryError::Kind::Semantic, "min_p must be a probability in [0, 1], got " + got.str());
+  }
   const ast::Statement st = parse_statement(text);
   const ast::StatementKind kind = st.kind == ast::StatementKind::Explain ? st.explained : st.kind;
   if (st.all_scenes || (options.all_scenes && !st.scene)) return run_all_scenes(st, text, options);
@@ -147,6 +155,7 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
   SceneContext& ctx = context(*scene);
   ctx.include_tentative = options.include_tentative;
   ctx.tentative_hint = options.tentative_hint;
+  ctx.min_p = options.min_p;
   if (st.kind == ast::StatementKind::Show) return finish(show(st, ctx), ctx, options);
   if (st.kind == ast::StatementKind::Path) return finish(path(st, ctx), ctx, options);
 
@@ -165,6 +174,7 @@ Result Engine::run(const std::string& text, const QueryOptions& options) {
   }
   Result r(public_kind(st.kind), scene->name, std::move(a.ex.rows), total, note, a.plan);
   r.set_suggestions(std::move(suggestions));
+  r.set_near_misses(std::move(a.ex.near_misses));
   return finish(std::move(r), ctx, options);
 }
 
@@ -214,6 +224,7 @@ Result Engine::run_all_scenes(const ast::Statement& st, const std::string& text,
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     SceneContext& ctx = context(scenes[i]);
     ctx.include_tentative = options.include_tentative;
+    ctx.min_p = options.min_p;
     contexts.push_back(&ctx);
     SceneAnswer a = answer_in(st, text, ctx, options);
     plan += a.plan;
@@ -364,6 +375,7 @@ Result Engine::path(const ast::Statement& st, SceneContext& ctx) {
   for (std::size_t i = 0; i < chain.size(); ++i) {
     Row r = make_row(s, chain[i]);
     r.confidence = c;
+    r.probability = c * s.nodes[chain[i]].existence.value_or(1.0);
     r.path = steps;
     rows.push_back(std::move(r));
     if (i < edges.size()) c *= edges[i]->posterior;

@@ -1,12 +1,15 @@
 #include "query/executor.h"
 
 #include "query/errors.h"
+#include "query/position_uncertainty.h"
 #include "query/spatial.h"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iomanip>
 #include <queue>
+#include <set>
 #include <sstream>
 #include <unordered_set>
 
@@ -23,8 +26,9 @@ constexpr double kNearestTie = 1e-3;  // nearest/farthest: gaps within 1 mm are 
 // only for the rows printed.
 struct Hop {
   Index node;
-  double weight;
+  double weight;       // product of the edge posteriors on the way
   std::uint32_t edge;  // direct links: the edge; transitive ones: unused
+  double prob;         // weight x the existence of the nodes strictly between (transitive links)
 };
 
 // The nodes one origin reaches through a transitive link, sorted, each with
@@ -43,6 +47,7 @@ struct Pair {
   double weight;
   std::uint32_t edge;     // direct links
   std::uint32_t closure;  // transitive links: index into the link's closures
+  double prob;            // weight x the existence of intermediate nodes
 };
 
 constexpr std::uint32_t kNoClosure = 0xffffffffu;
@@ -60,11 +65,34 @@ void sort_unique(std::vector<Index>& v) {
   v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
+std::string fixed(double v, int digits) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits) << v;
+  return o.str();
+}
+
+// Strict: the statement as asked. Positions: the same, with each selector's
+// pick widened by the candidates that could take its place under position
+// uncertainty (alternatives). Relaxed: edges down to kNearMissPosteriorFloor
+// and tentative nodes (near-misses).
+enum class RunMode { Strict, Positions, Relaxed };
+
+// A selector pick that could have gone to another candidate: for term `term`
+// among the children of `parent` (or the scene, has_parent false).
+struct TermFlip {
+  int term{0};
+  bool has_parent{false};
+  Index parent{0};
+  PositionFlip flip;
+  std::string selector;  // "[top]"
+};
+
 class Run {
  public:
   Run(const Store& store, SceneContext& ctx, const BoundChain& chain, int depth, std::vector<std::string>& trace,
-      QueryBudget& budget)
+      QueryBudget& budget, RunMode mode = RunMode::Strict)
       : store_(store), ctx_(ctx), s_(ctx.data), chain_(chain), depth_(depth), trace_(trace), budget_(budget),
+        mode_(mode),
         n_(static_cast<int>(chain.terms.size())), terms_(chain.terms.size()), sets_(chain.terms.size()),
         pairs_(chain.terms.size() > 0 ? chain.terms.size() - 1 : 0), closures_(pairs_.size()),
         group_cache_(pairs_.size()) {
@@ -108,30 +136,41 @@ class Run {
   std::vector<Index> answers() const { return sets_[static_cast<std::size_t>(chain_.answer)]; }
 
   // Ranked rows (then ordered by `order`, ties kept in rank order); the first
-  // `with_paths` of them carry their path.
-  std::vector<Row> rows(std::size_t with_paths, const std::vector<ast::OrderKey>& order = {}) {
+  // `with_paths` of them carry their path. Rows whose node is in `skip` are
+  // left out (near-misses and alternatives: not the answers already given).
+  // Strict rows with a path get their reasons and parent alternatives; other
+  // modes' rows get the reason they missed (what_missed).
+  std::vector<Row> rows(std::size_t with_paths, const std::vector<ast::OrderKey>& order = {},
+                        const std::unordered_set<std::int64_t>* skip = nullptr) {
     const int a = chain_.answer;
     const std::size_t A = static_cast<std::size_t>(a);
-    // Best path products to the left (F, including the answer's own label
-    // score) and to the right (B) of the answer term.
-    std::vector<std::unordered_map<Index, std::pair<double, const Pair*>>> F(sets_.size()), B(sets_.size());
-    for (Index x : sets_[0]) F[0][x] = {label_score(0, x), nullptr};
+    // Most probable paths to the left (F, including the answer's own label
+    // score and existence) and to the right (B) of the answer term; each slot
+    // keeps that path's probability and confidence (no existence).
+    struct Slot {
+      double prob{0}, conf{0};
+      const Pair* pair{nullptr};
+    };
+    std::vector<std::unordered_map<Index, Slot>> F(sets_.size()), B(sets_.size());
+    for (Index x : sets_[0]) F[0][x] = {label_score(0, x) * existence(x), label_score(0, x), nullptr};
     for (int i = 0; i < a; ++i)
       for (const Pair& p : pairs_[static_cast<std::size_t>(i)]) {
         auto l = F[static_cast<std::size_t>(i)].find(p.left);
         if (l == F[static_cast<std::size_t>(i)].end()) continue;
-        const double v = l->second.first * p.weight * label_score(i + 1, p.right);
+        const double ls = label_score(i + 1, p.right);
+        const double v = l->second.prob * p.prob * ls * existence(p.right);
         auto& slot = F[static_cast<std::size_t>(i + 1)][p.right];
-        if (!slot.second || v > slot.first) slot = {v, &p};
+        if (!slot.pair || v > slot.prob) slot = {v, l->second.conf * p.weight * ls, &p};
       }
-    for (Index x : sets_.back()) B.back()[x] = {1.0, nullptr};
+    for (Index x : sets_.back()) B.back()[x] = {1.0, 1.0, nullptr};
     for (int i = n_ - 2; i >= a; --i)
       for (const Pair& p : pairs_[static_cast<std::size_t>(i)]) {
         auto r = B[static_cast<std::size_t>(i + 1)].find(p.right);
         if (r == B[static_cast<std::size_t>(i + 1)].end()) continue;
-        const double v = r->second.first * p.weight * label_score(i + 1, p.right);
+        const double ls = label_score(i + 1, p.right);
+        const double v = r->second.prob * p.prob * ls * existence(p.right);
         auto& slot = B[static_cast<std::size_t>(i)][p.left];
-        if (!slot.second || v > slot.first) slot = {v, &p};
+        if (!slot.pair || v > slot.prob) slot = {v, r->second.conf * p.weight * ls, &p};
       }
     bool view_dependent = false;
     for (int i = 0; i < n_; ++i)
@@ -141,12 +180,15 @@ class Run {
       auto f = F[A].find(x);
       auto b = B[A].find(x);
       if (f == F[A].end() || b == B[A].end()) continue;
+      if (skip && skip->count(s_.nodes[x].id)) continue;
       Row row = make_row(s_, x);
-      row.confidence = f->second.first * b->second.first;
+      row.confidence = f->second.conf * b->second.conf;
+      row.probability = f->second.prob * b->second.prob;
       row.view_dependent = view_dependent;
       out.push_back(std::move(row));
     }
     std::sort(out.begin(), out.end(), [](const Row& l, const Row& r) {
+      if (l.probability != r.probability) return l.probability > r.probability;
       return l.confidence != r.confidence ? l.confidence > r.confidence : l.id < r.id;
     });
     if (!order.empty()) order_rows(out, order);
@@ -159,14 +201,14 @@ class Run {
       std::vector<const Pair*> left_pairs, right_pairs;
       Index cur = x;
       for (int i = a; i > 0; --i) {
-        const Pair* p = F[static_cast<std::size_t>(i)].at(cur).second;
+        const Pair* p = F[static_cast<std::size_t>(i)].at(cur).pair;
         left_pairs.push_back(p);
         cur = p->left;
       }
       std::reverse(left_pairs.begin(), left_pairs.end());
       cur = x;
       for (int i = a; i + 1 < n_; ++i) {
-        const Pair* p = B[static_cast<std::size_t>(i)].at(cur).second;
+        const Pair* p = B[static_cast<std::size_t>(i)].at(cur).pair;
         right_pairs.push_back(p);
         cur = p->right;
       }
@@ -174,6 +216,7 @@ class Run {
       all.insert(all.end(), right_pairs.begin(), right_pairs.end());
       const Index first = all.empty() ? x : all.front()->left;
       row.path.push_back(step(first, 0));
+      std::vector<PathEdge> path_edges;  // each edge of the path, with its link
       for (std::size_t k = 0; k < all.size(); ++k) {
         const Pair& p = *all[k];
         std::vector<Index> nodes;  // `all` holds one pair per link, in link order
@@ -186,12 +229,48 @@ class Run {
           prev.edge_kind = to_string(e.kind);
           prev.arrow = e.child_id == s_.nodes[prev_index(row)].id ? "<-" : "->";
           prev.relation = e.relation;
+          path_edges.push_back({row.path.size() - 1, edges[j], static_cast<int>(k)});
           row.path.push_back(step(nodes[j], j + 1 == nodes.size() ? static_cast<int>(k) + 1 : -1));
         }
       }
       budget_.hold(row.path.size() * sizeof(PathStep));
+      if (mode_ == RunMode::Strict)
+        annotate(row, path_edges);
+      else
+        row.reason = what_missed(row, path_edges);
     }
     return out;
+  }
+
+  // The picks of this run's selectors that could have gone to another
+  // candidate (Strict), or the candidates added to picks (Positions).
+  const std::vector<TermFlip>& flips() const { return flips_; }
+
+  // Does `row` (a Positions row) pass through a candidate that flip `f` added?
+  static bool passes_through(const Row& row, const TermFlip& f, const SceneData& s, int parent_term) {
+    bool at_other = false, at_parent = !f.has_parent;
+    for (const PathStep& st : row.path) {
+      if (st.term == f.term && st.id == s.nodes[f.flip.other].id) at_other = true;
+      if (f.has_parent && st.term == parent_term && st.id == s.nodes[f.parent].id) at_parent = true;
+    }
+    return at_other && at_parent;
+  }
+  static bool picks(const Row& row, const TermFlip& f, const SceneData& s, int parent_term) {
+    bool at_chosen = false, at_parent = !f.has_parent;
+    for (const PathStep& st : row.path) {
+      if (st.term == f.term && st.id == s.nodes[f.flip.chosen].id) at_chosen = true;
+      if (f.has_parent && st.term == parent_term && st.id == s.nodes[f.parent].id) at_parent = true;
+    }
+    return at_chosen && at_parent;
+  }
+  int parent_term_of(int t) const { return term(t).parent_term; }
+
+  // The position reason of a flip, for people.
+  std::string flip_text(const TermFlip& f) const {
+    return "position: " + node_text(f.flip.other) + " may be " + f.selector +
+           " instead of " + node_text(f.flip.chosen) + " (" + fixed(100 * f.flip.gap, 1) + " cm apart along " +
+           f.flip.axis + ", uncertainty " + fixed(100 * f.flip.sigma, 1) + " cm; P(swap) " + fixed(f.flip.p_swap, 2) +
+           ")";
   }
 
   // `order by`: a stable sort of the ranked rows by each key in turn. Directions
@@ -280,6 +359,176 @@ class Run {
 
   Index prev_index(const Row& row) const { return s_.by_id.at(row.path.back().id); }
 
+  // One edge of a row's path: the step it leaves from, the edge, its link.
+  struct PathEdge {
+    std::size_t step;
+    std::uint32_t edge;
+    int link;
+  };
+
+  // P(exists) of a node: 1 where the store has none (imported graphs).
+  double existence(Index x) const { return s_.nodes[x].existence.value_or(1.0); }
+
+  std::string node_text(Index x) const { return s_.nodes[x].label + " #" + std::to_string(s_.nodes[x].id); }
+
+  // Does the statement as asked follow this edge on link l?
+  bool passes(const Edge& e, const ast::EdgeFilter& f) const {
+    return mode_ == RunMode::Relaxed ? edge_passes_relaxed(e, f) : edge_passes(e, f, ctx_.min_p);
+  }
+
+  // "knob #20 <-0.31 drawer #10": one edge of a path.
+  std::string edge_text(const Row& row, const PathEdge& pe) const {
+    const PathStep& a = row.path[pe.step];
+    const PathStep& b = row.path[pe.step + 1];
+    return a.label + " #" + std::to_string(a.id) + " " + a.arrow + fixed(s_.edges[pe.edge].posterior, 2) + " " +
+           b.label + " #" + std::to_string(b.id);
+  }
+
+  // Would the statement as asked let this node answer term t (tentative)?
+  bool strict_admits(int t, Index x) const {
+    return !s_.nodes[x].tentative || ctx_.include_tentative || admits_tentative_strictly(term(t));
+  }
+
+  // The candidate-parent distribution of a child (the store's, read once per scene).
+  const std::vector<Candidate>& candidates_of(NodeId child) {
+    if (!ctx_.candidates) {
+      ctx_.candidates.emplace();
+      for (Candidate& c : store_.scene_candidates(s_.scene.id)) (*ctx_.candidates)[c.child_id].push_back(c);
+    }
+    static const std::vector<Candidate> none;
+    auto it = ctx_.candidates->find(child);
+    return it == ctx_.candidates->end() ? none : it->second;
+  }
+
+  // The covariance of a node's centroid (cached per scene).
+  const Eigen::Matrix3d& covariance(Index x) {
+    auto it = ctx_.centroid_cov.find(x);
+    if (it != ctx_.centroid_cov.end()) return it->second;
+    const Node& n = s_.nodes[x];
+    std::optional<PointCloud> pc;
+    if (n.point_count > 0 && n.observation_count > 0) pc = store_.geometry(n.id);
+    spend(pc ? static_cast<double>(pc->xyz.size()) : 1.0);
+    return ctx_.centroid_cov.emplace(x, centroid_covariance(n, pc ? &*pc : nullptr)).first->second;
+  }
+
+  // Applies term ci's selectors to `group` in frame f (children of `parent`,
+  // or the scene's candidates), recording the picks that could have gone to
+  // another candidate (Strict) or widening each pick by them (Positions).
+  std::vector<Index> select(int ci, const OrdinalFrame& f, std::vector<Index> group, bool has_parent, Index parent) {
+    for (const ast::Selector& sel : term(ci).source->selectors) {
+      std::vector<Index> picked = apply_selector(s_, f, group, sel);
+      if (mode_ != RunMode::Relaxed) {
+        const auto cov = [this](Index x) -> const Eigen::Matrix3d& { return covariance(x); };
+        for (const PositionFlip& pf : selector_flips(s_, f, group, picked, sel, cov)) {
+          spend(static_cast<double>(group.size()));
+          flips_.push_back({ci, has_parent, parent, pf, sel.text});
+          if (mode_ == RunMode::Positions) picked.push_back(pf.other);
+        }
+        sort_unique(picked);
+      }
+      group = std::move(picked);
+    }
+    return group;
+  }
+
+  // Why a reasoned row is uncertain, and its parent alternatives (Strict rows
+  // with a path): runner-up parents within kRunnerUpMargin, label matches
+  // near the threshold, tentative nodes, position picks (flips_).
+  void annotate(Row& row, const std::vector<PathEdge>& path_edges) {
+    std::vector<std::string> reasons;
+    for (const PathEdge& pe : path_edges) {
+      const Edge& e = s_.edges[pe.edge];
+      // The other parents the child could have: its stored distribution (the
+      // null parent included) and its other parent edges of the same kind.
+      std::vector<std::pair<double, NodeId>> others;
+      bool edge_in_distribution = false;
+      for (const Candidate& c : candidates_of(e.child_id)) {
+        if (c.parent_id == e.parent_id) {
+          edge_in_distribution = true;
+          continue;
+        }
+        others.emplace_back(c.probability, c.parent_id);
+      }
+      // Stage 4 moves a unit's edge from its object to a carrier: the object
+      // is then the distribution's entry with the edge's posterior.
+      if (!edge_in_distribution) {
+        auto same = std::find_if(others.begin(), others.end(),
+                                 [&](const auto& o) { return std::abs(o.first - e.posterior) < 1e-9; });
+        if (same != others.end()) others.erase(same);
+      }
+      for (std::uint32_t k : s_.parent_edges[s_.by_id.at(e.child_id)]) {
+        const Edge& o = s_.edges[k];
+        if (k == pe.edge || o.kind != e.kind || o.parent_id == e.parent_id) continue;
+        // Two confirmed parents are both true (a switch for two lights), not rivals.
+        if (o.status == EdgeStatus::Confirmed && e.status == EdgeStatus::Confirmed) continue;
+        if (std::none_of(others.begin(), others.end(), [&](const auto& x) { return x.second == o.parent_id; }))
+          others.emplace_back(o.posterior, o.parent_id);
+      }
+      const auto best = std::max_element(others.begin(), others.end());
+      if (best == others.end() || e.posterior - best->first > kRunnerUpMargin) continue;
+      const Index child = s_.by_id.at(e.child_id);
+      const Node* parent = best->second == kNoNode ? nullptr : s_.find(best->second);
+      const std::string parent_text = parent ? parent->label + " #" + std::to_string(parent->id) : "no parent";
+      const std::string why = "runner-up parent of " + node_text(child) + ": " + parent_text + " (" +
+                              fixed(best->first, 2) + " vs " + fixed(e.posterior, 2) + ")";
+      reasons.push_back(why);
+      Alternative alt;
+      alt.kind = "parent";
+      alt.probability = best->first;
+      alt.id = parent ? parent->id : 0;
+      alt.label = parent ? parent->label : "(no parent)";
+      PathStep c = step(child, -1);
+      c.posterior = best->first, c.edge_kind = to_string(e.kind), c.arrow = "<-";
+      alt.path.push_back(c);
+      PathStep ps;
+      ps.id = alt.id, ps.label = alt.label, ps.role = parent ? to_string(parent->role) : "";
+      if (parent) ps.external_id = parent->external_id;
+      alt.path.push_back(ps);
+      alt.reason = why;
+      row.alternatives.push_back(std::move(alt));
+    }
+    for (const PathStep& st : row.path) {
+      if (st.term < 0) continue;
+      const Index x = s_.by_id.at(st.id);
+      const BoundTerm& t = term(st.term);
+      const double ls = label_score(st.term, x);
+      if (t.source->pattern.kind == ast::PatternKind::Similar && ls < kLabelNearThreshold)
+        reasons.push_back("label match near its threshold: '" + s_.nodes[x].label + "' for '" + t.source->pattern.text +
+                          "' scores " + fixed(ls, 2) + " (threshold 0.75)");
+      if (s_.nodes[x].tentative)
+        reasons.push_back("tentative node on the chain: " + node_text(x) + " (exists " +
+                          fixed(existence(x), 2) + ")");
+    }
+    for (const TermFlip& f : flips_)
+      if (picks(row, f, s_, parent_term_of(f.term))) reasons.push_back(flip_text(f));
+    for (const std::string& r : reasons) row.reason += (row.reason.empty() ? "" : "; ") + r;
+  }
+
+  // Why a Relaxed or Positions row is not an answer: the edges below the cut,
+  // the tentative nodes the statement left out.
+  std::string what_missed(const Row& row, const std::vector<PathEdge>& path_edges) const {
+    std::map<std::string, std::vector<std::string>> below;  // cut -> edges
+    for (const PathEdge& pe : path_edges) {
+      const ast::EdgeFilter& f = chain_.source->links[static_cast<std::size_t>(pe.link)].filter;
+      if (!edge_passes(s_.edges[pe.edge], f, ctx_.min_p)) below[edge_cut_text(f, ctx_.min_p)].push_back(edge_text(row, pe));
+    }
+    std::vector<std::string> parts;
+    for (const auto& [cut, edges] : below) {
+      std::string t = std::to_string(edges.size()) + (edges.size() == 1 ? " edge" : " edges") + " below " + cut + ": ";
+      for (std::size_t k = 0; k < edges.size(); ++k) t += (k ? ", " : "") + edges[k];
+      parts.push_back(t);
+    }
+    for (const PathStep& st : row.path) {
+      if (st.term < 0) continue;
+      const Index x = s_.by_id.at(st.id);
+      if (!strict_admits(st.term, x))
+        parts.push_back("tentative: " + node_text(x) + " (exists " + fixed(existence(x), 2) + ")");
+    }
+    std::string out;
+    for (const std::string& p : parts) out += (out.empty() ? "" : "; ") + p;
+    return out;
+  }
+
   PathStep step(Index x, int term_index) const {
     const Node& n = s_.nodes[x];
     PathStep st;
@@ -322,7 +571,10 @@ class Run {
   // Tentative nodes match a term only when the statement asks for them or
   // the term filters on existence.
   bool admits_tentative(const BoundTerm& t) const {
-    if (ctx_.include_tentative) return true;
+    if (mode_ == RunMode::Relaxed) return true;
+    return ctx_.include_tentative || admits_tentative_strictly(t);
+  }
+  bool admits_tentative_strictly(const BoundTerm& t) const {
     for (const ast::AttrFilter& f : t.source->attrs)
       if (f.attr == ast::Attr::Existence) return true;
     return false;
@@ -617,7 +869,8 @@ class Run {
     if (!t.source->selectors.empty() && t.parent_link < 0) {
       const OrdinalFrame f = reference_frame(s_);
       const std::size_t before = kept.size();
-      for (const ast::Selector& sel : t.source->selectors) kept = apply_selector(s_, f, std::move(kept), sel);
+      sort_unique(kept);
+      kept = select(i, f, std::move(kept), false, 0);
       log("positions of " + describe_term(i) + " in the scene's reference view (right = " + vec(f.right) + "): " +
           std::to_string(before) + " -> " + std::to_string(kept.size()));
     }
@@ -660,15 +913,17 @@ class Run {
       for (std::uint32_t e : next_edges(x)) {
         spend(1);
         const Edge& edge = s_.edges[e];
-        if (edge_passes(edge, filter)) out.push_back({other(edge), edge.posterior, e});
+        if (passes(edge, filter)) out.push_back({other(edge), edge.posterior, e, edge.posterior});
       }
       return out;
     }
-    // Best-first over products of posteriors (each <= 1), so the first time a
-    // node is popped its path is the most probable one.
+    // Best-first over products of posteriors and of the existence of the
+    // nodes passed through (each <= 1), so the first time a node is popped
+    // its path is the most probable one.
     if (stamp_.size() != s_.nodes.size()) {
       stamp_.assign(s_.nodes.size(), 0);
       best_.assign(s_.nodes.size(), 0.0);
+      conf_.assign(s_.nodes.size(), 0.0);
       pred_.assign(s_.nodes.size(), 0);
       pred_edge_.assign(s_.nodes.size(), 0);
       done_.assign(s_.nodes.size(), 0);
@@ -686,22 +941,25 @@ class Run {
     std::priority_queue<Item> q;
     touch(x);
     best_[x] = 1.0;
+    conf_[x] = 1.0;
     q.push({1.0, x});
     while (!q.empty()) {
       const Item it = q.top();
       q.pop();
       if (done_[it.n]) continue;
       done_[it.n] = 1;
-      if (it.n != x) out.push_back({it.n, it.w, pred_edge_[it.n]});
+      if (it.n != x) out.push_back({it.n, conf_[it.n], pred_edge_[it.n], it.w});
+      const double through = it.n == x ? 1.0 : existence(it.n);
       for (std::uint32_t e : next_edges(it.n)) {
         spend(1);
         const Edge& edge = s_.edges[e];
-        if (!edge_passes(edge, filter)) continue;
+        if (!passes(edge, filter)) continue;
         const Index o = other(edge);
-        const double wt = it.w * edge.posterior;
+        const double wt = it.w * edge.posterior * through;
         touch(o);
         if (done_[o] || best_[o] >= wt) continue;
         best_[o] = wt;
+        conf_[o] = conf_[it.n] * edge.posterior;
         pred_[o] = it.n;
         pred_edge_[o] = e;
         q.push({wt, o});
@@ -765,8 +1023,8 @@ class Run {
       for (const Hop& h : hops(l, /*from_left=*/!child_is_left, parent))
         if (accept(ci, h.node)) group.push_back(h.node);
       sort_unique(group);
-      const OrdinalFrame& f = node_frame(ctx_, parent);
-      for (const ast::Selector& sel : term(ci).source->selectors) group = apply_selector(s_, f, std::move(group), sel);
+      const OrdinalFrame f = node_frame(ctx_, parent);
+      group = select(ci, f, std::move(group), true, parent);
       it = cache.emplace(parent, std::move(group)).first;
     }
     return std::binary_search(it->second.begin(), it->second.end(), child);
@@ -796,7 +1054,7 @@ class Run {
         if (!accept(to, h.node)) continue;
         const Index left = from_left ? x : h.node, right = from_left ? h.node : x;
         if (!ordinal_ok(l, left, right)) continue;
-        pairs.push_back({left, right, h.weight, h.edge, ci});
+        pairs.push_back({left, right, h.weight, h.edge, ci, h.prob});
         budget_.hold(sizeof(Pair));
         reached.push_back(h.node);
         used = true;
@@ -863,6 +1121,7 @@ class Run {
   int depth_;
   std::vector<std::string>& trace_;
   QueryBudget& budget_;
+  RunMode mode_;
   int n_;
   Eigen::Vector3d up_;
   SeedChoice seed_;
@@ -874,7 +1133,7 @@ class Run {
   // Scratch for best-first walks, one slot per node, reused by every origin
   // (a stamp marks which walk wrote a slot): no per-origin hash maps.
   std::vector<std::uint32_t> stamp_;
-  std::vector<double> best_;
+  std::vector<double> best_, conf_;
   std::vector<Index> pred_;
   std::vector<std::uint32_t> pred_edge_;
   std::vector<char> done_;
@@ -882,6 +1141,7 @@ class Run {
   std::map<const BoundPredicate*, AtomState> atoms_;
   std::vector<std::string> reference_notes_;
   std::vector<std::pair<std::size_t, std::string>> zero_steps_;
+  std::vector<TermFlip> flips_;
 };
 
 }  // namespace
@@ -922,6 +1182,7 @@ Row make_row(const SceneData& s, Index x) {
   r.box_half_extents = 0.5 * n.box.extent();
   r.score = n.score;
   r.confidence = 1.0;
+  r.probability = n.existence.value_or(1.0);
   r.existence = n.existence;
   r.tentative = n.tentative;
   return r;
@@ -967,9 +1228,55 @@ ExecutionResult execute_chain(const Store& store, SceneContext& ctx, const Bound
   if (!order.empty()) {
     std::string keys;
     for (const ast::OrderKey& k : order) keys += (keys.empty() ? "" : ", ") + k.text;
-    out.trace.push_back("order by " + keys + " (then confidence, id)");
+    out.trace.push_back("order by " + keys + " (then probability, id)");
   }
   if (out.rows.empty()) out.note = run.empty_note();
+  std::unordered_set<std::int64_t> given;  // answer nodes already shown (rows, alternatives)
+  for (const Row& r : out.rows) given.insert(r.id);
+  std::vector<std::string> scratch;  // the extra runs' own steps stay out of `explain`
+  // Alternatives by position: the chains through the candidates a selector
+  // could have picked, attached to the rows whose pick they could replace.
+  if (!run.flips().empty() && with_paths > 0) {
+    Run wide(store, ctx, chain, 0, scratch, budget, RunMode::Positions);
+    wide.execute();
+    for (Row& alt : wide.rows(SIZE_MAX, {}, &given)) {
+      for (const TermFlip& f : run.flips()) {
+        if (!Run::passes_through(alt, f, ctx.data, run.parent_term_of(f.term))) continue;
+        for (std::size_t k = 0; k < out.rows.size() && k < with_paths; ++k) {
+          Row& row = out.rows[k];
+          if (!Run::picks(row, f, ctx.data, run.parent_term_of(f.term))) continue;
+          Alternative a;
+          a.kind = "position";
+          a.probability = alt.probability;
+          a.id = alt.id;
+          a.label = alt.label;
+          a.path = alt.path;
+          a.reason = run.flip_text(f);
+          row.alternatives.push_back(std::move(a));
+        }
+      }
+    }
+    for (Row& row : out.rows)
+      std::stable_sort(row.alternatives.begin(), row.alternatives.end(),
+                       [](const Alternative& l, const Alternative& r) { return l.probability > r.probability; });
+  }
+  for (std::size_t k = 0; k < out.rows.size() && k < with_paths; ++k)
+    if (out.rows[k].uncertain())
+      out.trace.push_back("uncertain: " + out.rows[k].label + " #" + std::to_string(out.rows[k].id) + ": " +
+                          out.rows[k].reason);
+  // Near-misses: a short answer's chains just below the cut.
+  if (out.rows.size() < kShortAnswer) {
+    Run relaxed(store, ctx, chain, 0, scratch, budget, RunMode::Relaxed);
+    relaxed.execute();
+    std::vector<Row> misses = relaxed.rows(kNearMissMax, {}, &given);
+    if (misses.size() > kNearMissMax) misses.resize(kNearMissMax);
+    for (Row& m : misses) {
+      if (m.reason.empty()) m.reason = "picked only when the weaker links and tentative nodes count";
+      out.trace.push_back("near miss: " + m.label + " #" + std::to_string(m.id) + " p=" + fixed(m.probability, 3) +
+                          ": " + m.reason);
+    }
+    out.near_misses = std::move(misses);
+  }
   return out;
 }
 

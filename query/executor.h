@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -24,16 +25,31 @@ struct SceneContext {
   SceneData data;
   bool include_tentative{false};  // this statement's QueryOptions::include_tentative
   std::string tentative_hint{"--tentative"};  // and its QueryOptions::tentative_hint
+  double min_p{0.5};              // and its QueryOptions::min_p (the default rule's edge cut)
   LabelScoreCache labels;
   std::unordered_map<Index, OrdinalFrame> frames;      // parent frames (ordinals, left/right of)
   std::unordered_map<Index, OrdinalFrame> approaches;  // approach frames of rows (query/approach.h)
+  std::unordered_map<Index, Eigen::Matrix3d> centroid_cov;  // position uncertainty (query/position_uncertainty.h)
+  // Each child's candidate-parent distribution (read from the store on first use).
+  std::optional<std::unordered_map<NodeId, std::vector<Candidate>>> candidates;
 };
 
 struct ExecutionResult {
   std::vector<Row> rows;         // ranked: confidence (high first), then id; or in the statement's order
   std::vector<std::string> trace;  // explain lines
   std::string note;              // why the result is empty ("" otherwise)
+  // An empty or short answer: the chains just below the cut, best first
+  // (each Row::reason says what missed); at most kNearMissMax.
+  std::vector<Row> near_misses;
 };
+
+// Near-misses are looked for when an answer has fewer than kShortAnswer rows.
+constexpr std::size_t kShortAnswer = 3;
+constexpr std::size_t kNearMissMax = 3;
+// A runner-up parent within this much posterior of the path's edge makes the row uncertain.
+constexpr double kRunnerUpMargin = 0.2;
+// A label-match score below this (the match threshold is 0.75) makes the row uncertain.
+constexpr double kLabelNearThreshold = 0.8;
 
 // The ceilings of one statement (QueryLimits), shared by its sub-queries.
 // Each throws QueryError of kind Limit naming the ceiling it hit.

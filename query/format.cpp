@@ -115,10 +115,14 @@ const std::vector<Column>& result_columns() {
       {"conf", true, [](const Row& r) { return fixed(r.confidence); }, nullptr, nullptr, 2},
       {"exist", true, [](const Row& r) { return r.existence ? fixed(*r.existence) : std::string("-"); },
        some_row_has_existence, nullptr, 2},
+      // The answer probability; the table shows it when it can differ from conf (some node has a P(exists)).
+      {"p", true, [](const Row& r) { return fixed(r.probability); }, some_row_has_existence, nullptr, 2},
       {"view_dependent", false, [](const Row& r) { return std::string(r.view_dependent ? "true" : "false"); }},
       {"tentative", false, [](const Row& r) { return std::string(r.tentative ? "true" : "false"); }},
       {"approach_front", false, [](const Row& r) { return vec_cell(r.approach.front); }},
       {"approach_source", false, [](const Row& r) { return r.approach.source; }},
+      // Why the row's decision is not clear ("" when it is); the table marks such rows "(uncertain)".
+      {"reason", false, [](const Row& r) { return r.reason; }},
       // Full ids for programs; labels and store ids for people ("knob #16 <-0.80 ... control panel #15").
       {"path", true, [](const Row& r) { return trimmed(path_text(r, false, true)); }, nullptr,
        [](const Row& r) { return readable_path(r.path); }, 2, nullptr,
@@ -127,9 +131,17 @@ const std::vector<Column>& result_columns() {
   return all;
 }
 
+// "near miss: knob #20 p=0.279: 1 edge below p >= 0.5: knob #20 <-0.31 drawer #10", one line each.
+std::string near_miss_lines(const Result& r) {
+  std::string out;
+  for (const Row& m : r.near_misses())
+    out += "near miss: " + m.label + " #" + std::to_string(m.id) + " p=" + fixed(m.probability) + ": " + m.reason + "\n";
+  return out;
+}
+
 std::string footer(const Result& r) {
   return "(" + std::to_string(r.total_rows()) + (r.total_rows() == 1 ? " row" : " rows") + ")\n" +
-         (r.note().empty() ? "" : "note: " + r.note() + "\n");
+         (r.note().empty() ? "" : "note: " + r.note() + "\n") + near_miss_lines(r);
 }
 
 }  // namespace
@@ -158,6 +170,12 @@ TextTable result_table(const Result& r, bool all_fields) {
       if (v->back().empty()) continue;
       if (!all_fields && row.view_dependent) v->back() += "  (reference view)";
       if (!all_fields && row.tentative) v->back() += "  (tentative)";
+      if (!all_fields && row.uncertain())
+        v->back() += "  (uncertain" +
+                     (row.alternatives.empty() ? std::string()
+                                               : ", " + std::to_string(row.alternatives.size()) +
+                                                     (row.alternatives.size() == 1 ? " alternative" : " alternatives")) +
+                     ")";
     }
     t.rows.push_back(std::move(cells));
     t.compact.push_back(std::move(compact));
@@ -170,7 +188,8 @@ std::string format_result(const Result& r, OutputMode mode, bool headers, std::s
   if (!r.ok()) return "error: " + r.error() + "\n";
   if (machine_readable(mode)) return render_table(result_table(r, true), mode, headers);
   if (r.kind() == StatementKind::Count && mode == OutputMode::Table) {
-    return std::to_string(r.count()) + "\n" + (!r.note().empty() && r.count() == 0 ? "note: " + r.note() + "\n" : "");
+    return std::to_string(r.count()) + "\n" + (!r.note().empty() && r.count() == 0 ? "note: " + r.note() + "\n" : "") +
+           near_miss_lines(r);
   }
   std::string out = r.text();
   if (r.kind() == StatementKind::Show) return out + (r.note().empty() ? "" : "note: " + r.note() + "\n");
@@ -180,25 +199,32 @@ std::string format_result(const Result& r, OutputMode mode, bool headers, std::s
 }
 
 
-nlohmann::json result_json(const Result& r) {
-  nlohmann::json j;
-  if (!r.ok()) {
-    j["error"] = r.error();
-    return j;
+namespace {
+
+nlohmann::json path_json(const std::vector<PathStep>& steps) {
+  nlohmann::json path = nlohmann::json::array();
+  for (const PathStep& s : steps) {
+    nlohmann::json step = {{"id", s.id}, {"external_id", s.external_id}, {"label", s.label}, {"role", s.role},
+                           {"term", s.term}};
+    if (s.posterior)
+      step["edge"] = {{"posterior", *s.posterior}, {"kind", s.edge_kind}, {"arrow", s.arrow}, {"relation", s.relation}};
+    path.push_back(step);
   }
-  j["scene"] = r.all_scenes() ? nlohmann::json(nullptr) : nlohmann::json(r.scene());
-  j["all_scenes"] = r.all_scenes();
-  j["kind"] = kind_name(r.kind());
-  j["rows"] = nlohmann::json::array();
-  for (const Row& row : r.rows()) {
-    nlohmann::json path = nlohmann::json::array();
-    for (const PathStep& s : row.path) {
-      nlohmann::json step = {{"id", s.id}, {"external_id", s.external_id}, {"label", s.label}, {"role", s.role},
-                             {"term", s.term}};
-      if (s.posterior)
-        step["edge"] = {{"posterior", *s.posterior}, {"kind", s.edge_kind}, {"arrow", s.arrow}, {"relation", s.relation}};
-      path.push_back(step);
-    }
+  return path;
+}
+
+nlohmann::json text_or_null(const std::string& s) { return s.empty() ? nlohmann::json(nullptr) : nlohmann::json(s); }
+
+nlohmann::json row_json(const Result& r, const Row& row) {
+    const nlohmann::json path = path_json(row.path);
+    nlohmann::json alternatives = nlohmann::json::array();
+    for (const Alternative& a : row.alternatives)
+      alternatives.push_back({{"kind", a.kind},
+                              {"probability", a.probability},
+                              {"id", a.id},
+                              {"label", a.label},
+                              {"path", path_json(a.path)},
+                              {"reason", a.reason}});
     nlohmann::json jr = {{"scene", row.scene},
                          {"scene_id", row.scene_id},
                          {"id", row.id},
@@ -210,11 +236,14 @@ nlohmann::json result_json(const Result& r) {
                          {"box_max", vec(row.box_max)},
                          {"score", row.score},
                          {"confidence", row.confidence},
+                         {"probability", row.probability},
                          {"view_dependent", row.view_dependent},
                          {"existence", row.existence ? nlohmann::json(*row.existence) : nlohmann::json(nullptr)},
                          {"tentative", row.tentative},
                          {"approach", frame_json(row.approach)},
-                         {"path", path}};
+                         {"path", path},
+                         {"reason", text_or_null(row.reason)},
+                         {"alternatives", alternatives}};
     // In the world frame the box is no longer axis-aligned: the exact one too.
     if (r.frame() == GeometryFrame::World) {
       const Eigen::Quaterniond& q = row.box_rotation;
@@ -222,8 +251,25 @@ nlohmann::json result_json(const Result& r) {
                             {"half_extents", vec(row.box_half_extents)},
                             {"rotation_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
     }
-    j["rows"].push_back(std::move(jr));
+    return jr;
+}
+
+}  // namespace
+
+nlohmann::json result_json(const Result& r) {
+  nlohmann::json j;
+  if (!r.ok()) {
+    j["error"] = r.error();
+    return j;
   }
+  j["scene"] = r.all_scenes() ? nlohmann::json(nullptr) : nlohmann::json(r.scene());
+  j["all_scenes"] = r.all_scenes();
+  j["kind"] = kind_name(r.kind());
+  j["rows"] = nlohmann::json::array();
+  for (const Row& row : r.rows()) j["rows"].push_back(row_json(r, row));
+  // A short answer's chains just below the cut, each with its "reason".
+  j["near_misses"] = nlohmann::json::array();
+  for (const Row& m : r.near_misses()) j["near_misses"].push_back(row_json(r, m));
   j["frame"] = r.frame() == GeometryFrame::World ? "world" : "scene";
   j["count"] = r.total_rows();
   j["note"] = r.note().empty() ? nlohmann::json(nullptr) : nlohmann::json(r.note());
@@ -248,14 +294,19 @@ std::string format_compact(const Result& r) {
     for (const Row& row : r.rows()) {
       if (r.all_scenes()) o << row.scene << ": ";
       o << node_name(row.id, row.external_id, true) << " " << row.label << " [" << row.role << "] conf=" << fixed(row.confidence);
+      if (fixed(row.probability) != fixed(row.confidence)) o << " p=" << fixed(row.probability);
       if (row.view_dependent) o << " view";
       if (row.tentative) o << " tentative";
       if (row.path.size() > 1) o << " path: " << path_text(row, true, false);
       o << "\n";
+      if (row.uncertain()) o << "  uncertain: " << row.reason << "\n";
+      for (const Alternative& a : row.alternatives)
+        o << "  alternative (" << a.kind << ") p=" << fixed(a.probability) << ": " << readable_path(a.path) << "\n";
     }
     if (r.rows().empty()) o << "(no rows)\n";
   }
   if (!r.note().empty()) o << "note: " << r.note() << "\n";
+  o << near_miss_lines(r);
   return o.str();
 }
 

@@ -22,6 +22,19 @@ Eigen::Vector3d fallback_front(const Eigen::Vector3d& up) {
   return f.normalized();
 }
 
+// Centroids as the selectors read them: the stored ones, or some moved
+// (position uncertainty: what a selector picks once centroids move).
+struct Positions {
+  const SceneData& s;
+  const CentroidOverride* moved;
+  Eigen::Vector3d operator()(Index i) const {
+    if (moved)
+      for (const auto& [k, c] : *moved)
+        if (k == i) return c;
+    return s.nodes[i].centroid;
+  }
+};
+
 // Tie groups along a coordinate: sorted by `key` ascending; consecutive
 // values within kTieDistance share a rank.
 std::vector<std::vector<Index>> tie_groups(std::vector<std::pair<double, Index>> keyed) {
@@ -53,20 +66,20 @@ std::vector<Index> pick_middle(const std::vector<std::vector<Index>>& groups) {
 
 // Signed coordinate that increases toward `side`'s opposite, so ascending
 // order starts at `side` (top first, left first, ...).
-double side_key(const Node& n, const OrdinalFrame& f, ast::Side side) {
+double side_key(const Eigen::Vector3d& c, const OrdinalFrame& f, ast::Side side) {
   switch (side) {
-    case ast::Side::Top: return -n.centroid.dot(f.up);
-    case ast::Side::Bottom: return n.centroid.dot(f.up);
-    case ast::Side::Left: return n.centroid.dot(f.right);
-    case ast::Side::Right: return -n.centroid.dot(f.right);
+    case ast::Side::Top: return -c.dot(f.up);
+    case ast::Side::Bottom: return c.dot(f.up);
+    case ast::Side::Left: return c.dot(f.right);
+    case ast::Side::Right: return -c.dot(f.right);
   }
   return 0;
 }
 
-std::vector<std::vector<Index>> along(const SceneData& s, const OrdinalFrame& f, const std::vector<Index>& c,
+std::vector<std::vector<Index>> along(const Positions& pos, const OrdinalFrame& f, const std::vector<Index>& c,
                                       ast::Side side) {
   std::vector<std::pair<double, Index>> keyed;
-  for (Index i : c) keyed.emplace_back(side_key(s.nodes[i], f, side), i);
+  for (Index i : c) keyed.emplace_back(side_key(pos(i), f, side), i);
   return tie_groups(std::move(keyed));
 }
 
@@ -75,14 +88,15 @@ std::vector<std::vector<Index>> along(const SceneData& s, const OrdinalFrame& f,
 // at a gap between consecutive centroids that exceeds both
 // max(kGroupGapMin, kGroupExtentShare x the median extent on the axis) and
 // kGroupLargestShare x the largest gap.
-std::vector<std::vector<Index>> groups_along(const SceneData& s, const OrdinalFrame& f, const std::vector<Index>& c,
+std::vector<std::vector<Index>> groups_along(const Positions& pos, const OrdinalFrame& f, const std::vector<Index>& c,
                                              bool columns) {
+  const SceneData& s = pos.s;
   if (c.empty()) return {};
   const Eigen::Vector3d axis = columns ? f.right : Eigen::Vector3d(-f.up);  // rows: top first
   std::vector<std::pair<double, Index>> keyed;
   std::vector<double> extents;
   for (Index i : c) {
-    keyed.emplace_back(s.nodes[i].centroid.dot(axis), i);
+    keyed.emplace_back(pos(i).dot(axis), i);
     const auto [lo, hi] = box_interval(s.nodes[i].box, axis);
     extents.push_back(hi - lo);
   }
@@ -171,8 +185,9 @@ OrdinalFrame parent_frame(const SceneData& scene, Index parent, const std::vecto
   return reference_frame(scene);
 }
 
-std::vector<Index> apply_selector(const SceneData& s, const OrdinalFrame& f, std::vector<Index> c,
-                                  const ast::Selector& sel) {
+std::vector<Index> apply_selector(const SceneData& scene, const OrdinalFrame& f, std::vector<Index> c,
+                                  const ast::Selector& sel, const CentroidOverride* moved) {
+  const Positions s{scene, moved};
   std::vector<Index> out;
   using K = ast::Selector::Kind;
   switch (sel.kind) {
@@ -183,7 +198,7 @@ std::vector<Index> apply_selector(const SceneData& s, const OrdinalFrame& f, std
       // The axis the candidates spread most along.
       double lo_r = INFINITY, hi_r = -INFINITY, lo_u = INFINITY, hi_u = -INFINITY;
       for (Index i : c) {
-        const double r = s.nodes[i].centroid.dot(f.right), u = s.nodes[i].centroid.dot(f.up);
+        const double r = s(i).dot(f.right), u = s(i).dot(f.up);
         lo_r = std::min(lo_r, r), hi_r = std::max(hi_r, r), lo_u = std::min(lo_u, u), hi_u = std::max(hi_u, u);
       }
       out = pick_middle(along(s, f, c, hi_r - lo_r >= hi_u - lo_u ? ast::Side::Left : ast::Side::Top));

@@ -42,9 +42,13 @@ OrdinalFrame parent_frame(const SceneData& scene, Index parent, const std::vecto
 // The frame of the scene's reference view (for terms with no parent in the query).
 OrdinalFrame reference_frame(const SceneData& scene);
 
-// Applies one selector to `candidates` (order of the result: by id).
+// Centroids to read instead of the stored ones (a few nodes, moved).
+using CentroidOverride = std::vector<std::pair<Index, Eigen::Vector3d>>;
+
+// Applies one selector to `candidates` (order of the result: by id), reading
+// the centroids of `moved` from it instead of the scene.
 std::vector<Index> apply_selector(const SceneData& scene, const OrdinalFrame& frame, std::vector<Index> candidates,
-                                  const ast::Selector& selector);
+                                  const ast::Selector& selector, const CentroidOverride* moved = nullptr);
 
 // Interval of a box projected onto a unit axis.
 std::pair<double, double> box_interval(const Box3& box, const Eigen::Vector3d& axis);

@@ -8,6 +8,7 @@ fsg_test(test_query
   query/test_planner.cpp
   query/test_approach.cpp
   query/test_result_format.cpp
+  query/test_answer_probability.cpp
 )
 target_link_libraries(test_query PRIVATE fsg_query_core)
 

@@ -3,6 +3,7 @@
 
 #include "query/format.h"
 
+#include <cstdlib>
 #include <regex>
 
 namespace fsg::web {
@@ -37,6 +38,14 @@ nlohmann::json api_query(Reader& reader, const Params& params, const ql::QueryLi
   if (auto s = params.find("scene"); s != params.end() && !s->second.empty()) options.scene = s->second;
   if (params.count("limit")) options.limit = count_param(params, "limit", 0, 1'000'000);  // absent: every row
   options.include_tentative = flag_param(params, "tentative");
+  // The edge cut (`fsg query --min-p`): the page's "min p" control.
+  if (auto m = params.find("min_p"); m != params.end() && !m->second.empty()) {
+    char* end = nullptr;
+    const double p = std::strtod(m->second.c_str(), &end);
+    if (end != m->second.c_str() + m->second.size() || !(p >= 0.0 && p <= 1.0))
+      throw ApiError(400, "min_p must be a probability in [0, 1], got '" + m->second + "'");
+    options.min_p = p;
+  }
   // An empty answer's note names the page's own control, not the CLI's flag.
   options.tentative_hint = "the \"include tentative\" box";
   const ql::Result r = reader.queries.execute(q->second, options);

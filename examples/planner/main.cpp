@@ -42,13 +42,27 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::cout << "query: " << query << "\n";
+  // The chains just below the cut, when the answer is empty or short: what a
+  // planner would look at next (or ask for with a lower QueryOptions::min_p).
+  auto print_near_misses = [&r] {
+    for (const fsg::ql::Row& m : r.near_misses())
+      std::cout << "near miss " << m.label << " #" << m.id << "  probability " << std::fixed << std::setprecision(3)
+                << m.probability << ": " << m.reason << "\n";
+  };
   if (r.rows().empty()) {
     std::cout << "no grasp target: " << r.note() << "\n";
+    print_near_misses();
     return 0;
   }
   for (const fsg::ql::Row& row : r.rows()) {
     std::cout << "grasp " << row.label << " #" << row.id << (row.external_id.empty() ? "" : " (" + row.external_id + ")")
-              << "  confidence " << std::setprecision(3) << row.confidence << "\n";
+              << "  confidence " << std::setprecision(3) << row.confidence << "  probability " << row.probability
+              << "\n";
+    // Not a clear decision: why, and what else it could be.
+    if (row.uncertain()) std::cout << "  uncertain: " << row.reason << "\n";
+    for (const fsg::ql::Alternative& a : row.alternatives)
+      std::cout << "  alternative (" << a.kind << ") " << a.label << " #" << a.id << "  probability " << std::fixed
+                << std::setprecision(3) << a.probability << "\n";
     print_vec("centroid", row.centroid);
     print_vec("box min", row.box_min);
     print_vec("box max", row.box_max);
@@ -63,5 +77,6 @@ int main(int argc, char** argv) {
       std::cout << "\n";
     }
   }
+  print_near_misses();
   return 0;
 }

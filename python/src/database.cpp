@@ -169,8 +169,10 @@ void register_database(pyb::module_& m) {
       .def(
           "query",
           [](Database& db, const std::string& text, const pyb::object& scene, std::optional<std::size_t> limit,
-             bool tentative, bool all_scenes) {
+             bool tentative, bool all_scenes, double min_p) {
             ql::QueryOptions o;
+            if (!(min_p >= 0.0 && min_p <= 1.0)) throw InputError("query: min_p must be in [0, 1]");
+            o.min_p = min_p;
             o.scene = scene_arg(scene);
             if (all_scenes && o.scene) throw InputError("query: scene and all_scenes=True contradict each other");
             o.limit = limit;  // None: every row; 0: none
@@ -180,12 +182,14 @@ void register_database(pyb::module_& m) {
             return std::make_shared<ql::Result>(db.run_query(text, o));
           },
           arg("text"), arg("scene") = pyb::none(), arg("limit") = pyb::none(), arg("tentative") = false,
-          arg("all_scenes") = false,
+          arg("all_scenes") = false, arg("min_p") = 0.5,
           "Runs one FSGQL statement (find, count, explain, show, path; docs/query-language.md) and returns a "
           "Result whose rows have the fields of `fsg query --json`. scene: name or id, used when the "
           "statement has no `in scene`. limit: at most this many rows (Result.count keeps the total). "
           "tentative: also answer nodes whose existence is still below threshold (`fsg query --tentative`). "
           "all_scenes: run it in every scene of the database (as `in all scenes`; each Row.scene names its own). "
+          "min_p: the edge cut (`fsg query --min-p`): links follow edges confirmed or with posterior >= min_p; "
+          "Result.near_misses lists a short answer's chains below it. "
           "Raises QueryError (with the caret text) or DatabaseError. The GIL is released while it runs.")
       .def(
           "node_counts",

@@ -131,6 +131,22 @@ void register_results(pyb::module_& m) {
         return "<fsg.LabelSuggestion '" + s.term + "' -> [" + l + "]>";
       });
 
+  pyb::class_<ql::Alternative>(m, "Alternative",
+                               "Another way a row's answer could have gone (docs/query-language.md, "
+                               "\"Probability, alternatives and near-misses\").")
+      .def_readonly("kind", &ql::Alternative::kind,
+                    "'parent': a path edge's child may belong to another parent (path: child and runner-up); "
+                    "'position': a selector may pick another candidate (path: the whole chain through it).")
+      .def_readonly("probability", &ql::Alternative::probability,
+                    "'parent': the runner-up's posterior; 'position': the chain's answer probability.")
+      .def_readonly("id", &ql::Alternative::id, "The alternative's node (the runner-up parent; 0: no parent).")
+      .def_readonly("label", &ql::Alternative::label)
+      .def_readonly("path", &ql::Alternative::path, "list of PathStep.")
+      .def_readonly("reason", &ql::Alternative::reason)
+      .def("__repr__", [](const ql::Alternative& a) {
+        return "<fsg.Alternative " + a.kind + " #" + std::to_string(a.id) + " p=" + std::to_string(a.probability) + ">";
+      });
+
   pyb::class_<Row>(m, "Row", "One answer: a node with its geometry, path and confidence.")
       .def_readonly("scene", &Row::scene, "The scene the node is in (rows of `in all scenes` come from several).")
       .def_readonly("scene_id", &Row::scene_id, "That scene's id.")
@@ -145,6 +161,13 @@ void register_results(pyb::module_& m) {
       .def_readonly("box_max", &Row::box_max, "(3,) float64, in the result's frame.")
       .def_readonly("score", &Row::score, "The node's detection score.")
       .def_readonly("confidence", &Row::confidence, "Product of the path's edge posteriors x the label-match scores.")
+      .def_readonly("probability", &Row::probability,
+                    "The answer probability: confidence x P(exists) of every node on the path (1 where the store "
+                    "has none). Rows rank by it.")
+      .def_property_readonly("reason", [](const Row& r) { return text_or_none(r.reason); },
+                             "Why the decision is not clear (runner-up parent, position, label, tentative node), "
+                             "None when it is; for a near miss: what missed the cut.")
+      .def_readonly("alternatives", &Row::alternatives, "list of Alternative (other parents or chains).")
       .def_readonly("existence", &Row::existence,
                     "P(the node exists) from ingest's existence belief; None for imported graphs.")
       .def_readonly("tentative", &Row::tentative,
@@ -155,9 +178,9 @@ void register_results(pyb::module_& m) {
       .def_readonly("path", &Row::path, "list of PathStep, left to right.")
       .def("to_dict", &row_dict,
            "The row as plain Python values: exactly its object in `fsg query --json` (id, external_id, "
-           "label, role, centroid, box_min, box_max, score, confidence, view_dependent, existence, "
+           "label, role, centroid, box_min, box_max, score, confidence, probability, view_dependent, existence, "
            "tentative, approach {front, right, up, source}, path [{id, external_id, label, role, term, "
-           "edge {posterior, kind, arrow, relation}}]); json.dumps takes it.")
+           "edge {posterior, kind, arrow, relation}}], reason, alternatives); json.dumps takes it.")
       .def("__repr__", &row_repr);
 
   pyb::class_<Result, std::shared_ptr<Result>>(m, "Result",
@@ -186,6 +209,16 @@ void register_results(pyb::module_& m) {
           "suggestions", [](const Result& r) { return r.suggestions(); },
           "For an empty answer: a LabelSuggestion (term 'handel', labels ['handle']) for each term whose label "
           "matched no node, with the nearest labels (closest first, at most 3); [] otherwise.")
+      .def_property_readonly(
+          "near_misses",
+          [](const pyb::object& self) {
+            pyb::list out;
+            for (const Row& row : self.cast<const Result&>().near_misses())
+              out.append(pyb::cast(&row, pyb::return_value_policy::reference_internal, self));
+            return out;
+          },
+          "For an empty or short answer (fewer than 3 rows): the chains just below the cut, best first, at "
+          "most 3, as Row with .reason ('1 edge below p >= 0.5: knob #20 <-0.31 drawer #10'); [] otherwise.")
       .def_property_readonly("kind", [](const Result& r) { return kind_name(r.kind()); },
                              "'find', 'count', 'explain', 'show' or 'path'.")
       .def_property_readonly("count", [](const Result& r) { return r.total_rows(); },

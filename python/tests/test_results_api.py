@@ -187,3 +187,23 @@ def test_an_empty_answers_note_names_the_tentative_argument(db, cli_ingested_db)
     assert note is not None and "tentative nodes were left out" in note, note
     assert "ask for them with tentative=True or a filter" in note and "--tentative" not in note
     assert "ask for them with --tentative or a filter" in cli_json(cli_ingested_db, query)["note"]
+
+
+# ---- probability, near-misses, min_p (issue 21) ------------------------------------------------
+
+def test_near_misses_and_min_p_match_the_cli(kitchen_graph_db):
+    with fsg.open(str(kitchen_graph_db)) as k:
+        query = "handle <-[p >= 0.9] drawer"  # every handle edge of the kitchen is 0.85
+        r = k.query(query)
+        assert len(r) == 0
+        assert [m.id for m in r.near_misses] == [3, 5, 7]
+        assert r.near_misses[0].reason == "1 edge below p >= 0.9: handle #3 <-0.85 drawer #2"
+        assert r.to_dict()["near_misses"] == cli_json(kitchen_graph_db, query)["near_misses"]
+        # min_p moves the default rule's posterior cut; the kitchen's edges are all confirmed, and
+        # a confirmed edge passes whatever the cut.
+        assert len(k.query("handle <- drawer", min_p=0.95)) == len(k.query("handle <- drawer")) == 6
+        row = k.query("handle <- drawer")[0]
+        assert row.probability == pytest.approx(row.confidence)  # an imported graph: no P(exists)
+        assert row.reason is None and row.alternatives == []
+        with pytest.raises(fsg.InputError, match="min_p must be in"):
+            k.query("handle", min_p=2.0)

@@ -64,7 +64,12 @@ TEST_F(McpTest, QueryRowsCarryConfidenceRelationAndAReadablePath) {
     "box_min":[0.22,1.35,0.46],"centroid":[0.3,1.365,0.47],"confidence":0.7225,"existence":null,"external_id":"cab-1-h01",
     "id":5,"label":"handle","role":"unit","tentative":false,"relation":"pull to open or close",
     "path":"handle #5 <-0.85 \"pull to open or close\" drawer #4 <-0.85 \"pull to open or close a drawer\" cabinet #1",
-    "path_ids":[5,4,1]}]})j"));
+    "path_ids":[5,4,1],"probability":0.7225,"reason":null,"alternatives":[]}],"near_misses":[]})j"));
+  // A short answer's chains below the cut come along, each with its reason.
+  const json nm = structured(call("query", {{"query", "drawer <-[p >= 0.9] cabinet"}}));
+  ASSERT_EQ(nm["near_misses"].size(), 3u);
+  EXPECT_EQ(nm["near_misses"][0]["reason"], "1 edge below p >= 0.9: drawer #4 <-0.85 cabinet #1");
+  EXPECT_EQ(nm["near_misses"][0]["probability"], 0.85);
   // A remote edge says so; `find TERM of` answers with a term that is not the leftmost.
   const json s = structured(call("query", {{"query", "switch <- \"ceiling light\""}}));
   EXPECT_EQ(s["rows"][0]["path"], "light switch #38 <-[remote]0.90 \"control, turn on or turn off\" ceiling light #37");

@@ -106,7 +106,7 @@ TEST(QueryCli, ReplRunsScriptsFromStdin) {
             "id  external_id     label  role  centroid           conf   path\n"
             "32  kettle-1-lid-k  knob   unit  0.300,0.900,0.985  0.750  knob #32 <-0.75 \"lift to open\" lid #31\n"
             "(1 row)\n"
-            "{\n  \"all_scenes\": false,\n  \"count\": 2,\n  \"frame\": \"scene\",\n  \"kind\": \"count\",\n  \"note\": null,\n"
+            "{\n  \"all_scenes\": false,\n  \"count\": 2,\n  \"frame\": \"scene\",\n  \"kind\": \"count\",\n  \"near_misses\": [],\n  \"note\": null,\n"
             "  \"rows\": [],\n  \"scene\": \"demo_kitchen\",\n  \"suggestions\": []\n}\n");
   EXPECT_EQ(r.err,
             "error at line 8, column 6: unknown predicate 'nera' (did you mean 'near'?)\n"

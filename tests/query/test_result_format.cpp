@@ -156,8 +156,8 @@ TEST(AllScenes, RowsNameTheirSceneInTextJsonAndCsv) {
   r = run_fsg("query " + q(db) + " 'knob <- \"control panel\"' --all-scenes --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
-            "scene,scene_id,id,external_id,label,role,centroid,box_min,box_max,score,conf,exist,view_dependent,tentative,"
-            "approach_front,approach_source,path");
+            "scene,scene_id,id,external_id,label,role,centroid,box_min,box_max,score,conf,exist,p,view_dependent,tentative,"
+            "approach_front,approach_source,reason,path");
   EXPECT_EQ(r.out.substr(r.out.find('\n') + 1, 18), "demo_kitchen,1,16,");
 
   r = run_fsg("query " + q(db) + " 'knob <- \"control panel\"' --all-scenes --limit 1");

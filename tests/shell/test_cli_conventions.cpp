@@ -178,9 +178,9 @@ TEST(CliConventions, FormatOnReadCommands) {
   auto r = run_fsg("query " + q(db) + " 'knob[2 from right] <- \"control panel\"' --format tsv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out,
-            "id\texternal_id\tlabel\trole\tcentroid\tbox_min\tbox_max\tscore\tconf\texist\tview_dependent\ttentative\tapproach_front\tapproach_source\tpath\n"
-            "19\toven-1-k3\tknob\tunit\t1.800,1.365,0.830\t1.780,1.350,0.810\t1.820,1.380,0.850\t0.900\t0.800\t-\tfalse\tfalse\t"
-            "0.000,-1.000,0.000\tface of its parent control panel #15\t"
+            "id\texternal_id\tlabel\trole\tcentroid\tbox_min\tbox_max\tscore\tconf\texist\tp\tview_dependent\ttentative\tapproach_front\tapproach_source\treason\tpath\n"
+            "19\toven-1-k3\tknob\tunit\t1.800,1.365,0.830\t1.780,1.350,0.810\t1.820,1.380,0.850\t0.900\t0.800\t-\t0.800\tfalse\tfalse\t"
+            "0.000,-1.000,0.000\tface of its parent control panel #15\t\t"
             "oven-1-k3 <-0.80 \"rotate to adjust the setting\" oven-1-panel\n");
   // The table's centroid is one whitespace-free field: `cut`/`awk` can take it.
   r = run_fsg("query " + q(db) + " 'knob[2 from right] <- \"control panel\"'");
@@ -193,7 +193,7 @@ TEST(CliConventions, FormatOnReadCommands) {
   EXPECT_EQ(f[4], "1.800,1.365,0.830") << r.out;
   // A note never goes into CSV.
   r = run_fsg("query " + q(db) + " unicorn --format csv");
-  EXPECT_EQ(r.out, "id,external_id,label,role,centroid,box_min,box_max,score,conf,exist,view_dependent,tentative,approach_front,approach_source,path\n");
+  EXPECT_EQ(r.out, "id,external_id,label,role,centroid,box_min,box_max,score,conf,exist,p,view_dependent,tentative,approach_front,approach_source,reason,path\n");
   EXPECT_EQ(r.err, "note: term 'unicorn' matched no node in scene 'demo_kitchen'\n");
   r = run_fsg("scenes " + q(db) + " --format csv");
   EXPECT_EQ(r.out, "id,name,nodes,active,tentative,retired,edges,source\n"

@@ -27,11 +27,11 @@ TEST(ReplScript, SeveralStatementsOnOneLineAndModes) {
   EXPECT_EQ(r.out,
             "2\n"
             "1\n"
-            "id,external_id,label,role,centroid,box_min,box_max,score,conf,exist,view_dependent,tentative,approach_front,approach_source,path\n"
+            "id,external_id,label,role,centroid,box_min,box_max,score,conf,exist,p,view_dependent,tentative,approach_front,approach_source,reason,path\n"
             "32,kettle-1-lid-k,knob,unit,\"0.300,0.900,0.985\",\"0.280,0.880,0.970\",\"0.320,0.920,1.000\",0.900,"
-            "0.750,-,false,false,\"0.000,-1.000,0.000\",reference view,\"kettle-1-lid-k <-0.75 \"\"lift to open\"\" kettle-1-lid\"\n"
+            "0.750,-,0.750,false,false,\"0.000,-1.000,0.000\",reference view,,\"kettle-1-lid-k <-0.75 \"\"lift to open\"\" kettle-1-lid\"\n"
             "32,kettle-1-lid-k,knob,unit,\"0.300,0.900,0.985\",\"0.280,0.880,0.970\",\"0.320,0.920,1.000\",0.900,"
-            "0.750,-,false,false,\"0.000,-1.000,0.000\",reference view,\"kettle-1-lid-k <-0.75 \"\"lift to open\"\" kettle-1-lid\"\n"
+            "0.750,-,0.750,false,false,\"0.000,-1.000,0.000\",reference view,,\"kettle-1-lid-k <-0.75 \"\"lift to open\"\" kettle-1-lid\"\n"
             "count\n"
             "2\n"
             "| id  | external_id | label        | role | centroid           | conf  | path                                                                             |\n"
@@ -87,12 +87,12 @@ TEST(ReplScript, OutputOnceAndRead) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(fsg::test::read_text(all), "1\ncount\n1\n");  // .once took the csv rows
   EXPECT_EQ(fsg::test::read_text(one),
-            "id,external_id,label,role,centroid,box_min,box_max,score,conf,exist,view_dependent,tentative,approach_front,approach_source,path\n"
+            "id,external_id,label,role,centroid,box_min,box_max,score,conf,exist,p,view_dependent,tentative,approach_front,approach_source,reason,path\n"
             "32,kettle-1-lid-k,knob,unit,\"0.300,0.900,0.985\",\"0.280,0.880,0.970\",\"0.320,0.920,1.000\",0.900,"
-            "0.750,-,false,false,\"0.000,-1.000,0.000\",reference view,\"kettle-1-lid-k <-0.75 \"\"lift to open\"\" kettle-1-lid\"\n");
+            "0.750,-,0.750,false,false,\"0.000,-1.000,0.000\",reference view,,\"kettle-1-lid-k <-0.75 \"\"lift to open\"\" kettle-1-lid\"\n");
   // .read runs in the session's mode (csv here) and keeps what it sets (json).
   EXPECT_EQ(r.out, "count\n1\n{\n  \"all_scenes\": false,\n  \"count\": 2,\n  \"frame\": \"scene\",\n  \"kind\": \"count\",\n"
-                   "  \"note\": null,\n  \"rows\": [],\n  \"scene\": \"demo_kitchen\",\n  \"suggestions\": []\n}\n");
+                   "  \"near_misses\": [],\n  \"note\": null,\n  \"rows\": [],\n  \"scene\": \"demo_kitchen\",\n  \"suggestions\": []\n}\n");
 }
 
 TEST(ReplScript, ReadAndOutputErrorsNameTheFile) {

@@ -58,6 +58,22 @@ struct NodeFrame {
 // stored: +z up), or the world frame of the sequence it was ingested from.
 enum class GeometryFrame { Scene, World };
 
+// Another way a row's answer could have gone (docs/query-language.md,
+// "Probability, alternatives and near-misses").
+struct Alternative {
+  // "parent": the child of one path edge may belong to another parent (or to
+  // none): `path` is that child and the runner-up, `probability` its posterior.
+  // "position": a selector's pick may be another candidate once centroids
+  // move within their measured uncertainty: `path` is the whole chain through
+  // that candidate, `probability` its answer probability.
+  std::string kind;
+  double probability{0.0};
+  std::int64_t id{0};  // the alternative's answer node ("parent": the runner-up parent, 0 for none)
+  std::string label;
+  std::vector<PathStep> path;
+  std::string reason;  // "runner-up parent of knob #20: drawer #11 (0.35 vs 0.45)"
+};
+
 struct Row {
   std::string scene;         // the scene the node is in (rows of `in all scenes` come from several)
   std::int64_t scene_id{0};
@@ -76,6 +92,9 @@ struct Row {
   Eigen::Quaterniond box_rotation{Eigen::Quaterniond::Identity()};
   double score{0.0};       // the node's detection score
   double confidence{0.0};  // product of the path's edge posteriors x the label-match scores
+  // The answer probability: confidence x the existence of every node on the
+  // path (1 where the store has none, e.g. imported graphs). Rows rank by it.
+  double probability{0.0};
   bool view_dependent{false};  // an ordinal was taken in the scene's reference view
   NodeFrame approach;      // how to come at the node (a grasp approaches along -approach.front)
   // P(exists) of the node (ingested scenes; empty when the store has none,
@@ -85,6 +104,11 @@ struct Row {
   std::optional<double> existence;
   bool tentative{false};
   std::vector<PathStep> path;
+  // When the decision is not clear: why ("; "-separated reasons, "" when it
+  // is), and the other chains or parents it could have been.
+  std::string reason;
+  std::vector<Alternative> alternatives;
+  bool uncertain() const { return !reason.empty(); }
 };
 
 enum class StatementKind { Find, Count, Explain, Show, Path };
@@ -114,6 +138,11 @@ class FSG_QUERY_API Result {
   // For an empty answer: each term whose label matched no node, with the
   // nearest labels (empty otherwise).
   const std::vector<LabelSuggestion>& suggestions() const { return suggestions_; }
+  // For an empty or short answer (fewer than 3 rows): the chains just below
+  // the cut (an edge below min_p, a tentative node), best first, at most 3,
+  // each Row's `reason` saying what missed ("1 edge below p >= 0.5: knob #20
+  // <-0.31 drawer #10"). Their nodes are not among rows().
+  const std::vector<Row>& near_misses() const { return near_misses_; }
   // The scene's rotation from its sequence's world frame to the scene frame
   // (identity for scenes stored in their own frame).
   const Eigen::Quaterniond& world_to_scene() const { return world_to_scene_; }
@@ -129,6 +158,7 @@ class FSG_QUERY_API Result {
   }
   void set_all_scenes(bool all) { all_scenes_ = all; }
   void set_suggestions(std::vector<LabelSuggestion> s) { suggestions_ = std::move(s); }
+  void set_near_misses(std::vector<Row> r) { near_misses_ = std::move(r); }
 
  private:
   StatementKind kind_{StatementKind::Find};
@@ -139,6 +169,7 @@ class FSG_QUERY_API Result {
   std::size_t total_{0};
   bool all_scenes_{false};
   std::vector<LabelSuggestion> suggestions_;
+  std::vector<Row> near_misses_;
 };
 
 // Ceilings of one statement: reaching one ends it with an error naming it
@@ -160,6 +191,10 @@ struct QueryOptions {
   // Run the statement in every scene of the database (as `in all scenes`),
   // unless the statement names its scene.
   bool all_scenes{false};
+  // The edge cut: a link without an explicit `[p ...]` filter follows part and
+  // remote edges that are confirmed or whose posterior is at least this (the
+  // default edge rule). In [0, 1]; `fsg query --min-p`, the REPL's `.min-p`.
+  double min_p{0.5};
   QueryLimits limits;
 };
 

@@ -32,6 +32,7 @@ export const api = {
   graph: (sceneId) => get(`/api/scenes/${encodeURIComponent(sceneId)}/graph`),
   points: (sceneId, max) => get(`/api/scenes/${encodeURIComponent(sceneId)}/points?max=${max}`),
   node: (id) => get(`/api/nodes/${encodeURIComponent(id)}`),
-  query: (q, sceneId, limit, tentative = false) =>
-    get(`/api/query?q=${encodeURIComponent(q)}&scene=${sceneRef(sceneId)}&limit=${limit}${tentative ? '&tentative=1' : ''}`),
+  query: (q, sceneId, limit, tentative = false, minP = null) =>
+    get(`/api/query?q=${encodeURIComponent(q)}&scene=${sceneRef(sceneId)}&limit=${limit}${tentative ? '&tentative=1' : ''}` +
+        (minP === null ? '' : `&min_p=${encodeURIComponent(minP)}`)),
 };

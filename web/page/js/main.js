@@ -113,7 +113,7 @@ async function runQuery(text, fromUser = false) {
   state.query = text;
   if (fromUser && state.selected !== null) await select(null);
   try {
-    const result = await api.query(text, state.sceneId, MAX_ROWS, $('query-tentative').checked);
+    const result = await api.query(text, state.sceneId, MAX_ROWS, $('query-tentative').checked, $('query-min-p').value);
     clearQueryError();
     const scene = state.scenes.find((s) => s.name === result.scene);
     if (scene && scene.id !== state.sceneId) {  // `in scene "..."` named another scene
@@ -189,6 +189,10 @@ function wire() {
   $('query-clear').addEventListener('click', clearQuery);
   // "include tentative": the current query again, with or without tentative nodes.
   $('query-tentative').addEventListener('change', () => {
+    if (state.query) act(() => runQuery(state.query, true));
+  });
+  // "min p": the current query again with the new edge cut.
+  $('query-min-p').addEventListener('change', () => {
     if (state.query) act(() => runQuery(state.query, true));
   });
   // Another scene: the old answers and the selected node belong to the old one.

@@ -69,9 +69,20 @@ export function renderRows(result, edgesByKey, onPick) {
     label.textContent = `${row.label} #${row.id}`;
     const prob = document.createElement('span');
     prob.className = 'row-prob';
-    prob.textContent = `p = ${Number(row.confidence).toFixed(3)}`;
+    prob.textContent = `p = ${Number(row.probability ?? row.confidence).toFixed(3)}`;
     head.append(label, prob);
+    // Not a clear decision: a marker, the reason, and the alternatives.
+    if (row.reason) {
+      const mark = document.createElement('span');
+      mark.className = 'row-uncertain';
+      mark.textContent = '?';
+      mark.title = row.reason;
+      head.append(mark);
+    }
     li.append(head);
+    if (row.reason) li.append(noteLine('row-reason', `uncertain: ${row.reason}`));
+    for (const alt of row.alternatives || [])
+      li.append(noteLine('row-alternative', `alternative (${alt.kind}) p = ${Number(alt.probability).toFixed(3)}: ${chainText(alt)}`));
     const relation = relationText(row, edgesByKey);
     if (relation) {
       const r = document.createElement('div');
@@ -88,6 +99,24 @@ export function renderRows(result, edgesByKey, onPick) {
     li.addEventListener('click', () => onPick(row.id));
     list.append(li);
   }
+  // An empty or short answer: the chains just below the cut, with why they missed.
+  for (const miss of (result && result.near_misses) || []) {
+    const li = document.createElement('li');
+    li.className = 'near-miss';
+    li.dataset.nodeId = miss.id;
+    li.append(noteLine('row-head', `near miss: ${miss.label} #${miss.id}  p = ${Number(miss.probability).toFixed(3)}`));
+    li.append(noteLine('row-reason', miss.reason));
+    if ((miss.path || []).length > 1) li.append(noteLine('row-chain', chainText(miss)));
+    li.addEventListener('click', () => onPick(miss.id));
+    list.append(li);
+  }
+}
+
+function noteLine(className, text) {
+  const d = document.createElement('div');
+  d.className = className;
+  d.textContent = text;
+  return d;
 }
 
 // body: the 400 reply of /api/query ({error, message, line, column, length}).

@@ -14,7 +14,8 @@
 // 11. (issue 24) role colours are the DOT export's (served by /api/config); text
 //     labels follow the query and their toggle; the selected answer is drawn apart
 //     and a new query clears it and its frusta; the candidate chart says what it
-//     is over and shows the carrier decision; "include tentative" beside Run.
+//     is over and shows the carrier decision; "include tentative" beside Run;
+//     near misses and the "min p" field (issue 21).
 // Usage: node viewer.test.mjs --fsg BIN --source DIR --out DIR [--chromium PATH]
 // Exits 77 (ctest: skipped) when chromium is absent.
 import { spawn, execFileSync } from 'node:child_process';
@@ -429,6 +430,24 @@ try {
   check(cliNote.includes('ask for them with --tentative') &&
     note === cliNote.replace('--tentative', 'the "include tentative" box'),
     `an empty answer's note names the box, not the CLI flag ("${note}")`);
+
+  // ---- 11g. near misses and "min p" (issue 21): the CLI's near_misses and --min-p ----
+  const ONE_TENTATIVE = `#${tentativeNodes[0].id}`;  // left out as asked; its own near miss
+  await runTyped(ONE_TENTATIVE);
+  const cliMisses = JSON.parse(fsg('query', db, ONE_TENTATIVE, '--json')).near_misses.map((r) => r.id);
+  const shownMisses = await page.$$eval('#rows li.near-miss', (l) => l.map((e) => Number(e.dataset.nodeId)));
+  check(sameList(cliMisses, [tentativeNodes[0].id]) && sameList(shownMisses, cliMisses),
+    `the near miss of ${ONE_TENTATIVE} (tentative) is listed as the CLI's (${shownMisses.length})`);
+  const LOWQ = 'handle <<- *';
+  const cliLow = JSON.parse(fsg('query', db, LOWQ, '--json', '--min-p', '0.1')).rows.map((r) => r.id);
+  await runTyped(LOWQ);
+  const runsM = await page.evaluate(() => window.fsgViewer.state.queryRuns);
+  await page.$eval('#query-min-p', (e) => { e.value = '0.1'; e.dispatchEvent(new Event('change')); });
+  await page.waitForFunction((k) => window.fsgViewer.state.queryRuns > k && window.fsgViewer.state.busy === 0, {}, runsM);
+  const lowShown = await page.evaluate(() => window.fsgViewer.state.highlighted);
+  check(sameList(lowShown, cliLow), `"min p" 0.1 re-runs ${LOWQ} as --min-p 0.1 does (${lowShown.length} answers)`);
+  await page.$eval('#query-min-p', (e) => { e.value = '0.5'; e.dispatchEvent(new Event('change')); });
+  await page.waitForFunction(() => window.fsgViewer.state.busy === 0);
 
   // ---- 9. a malformed query: the CLI's caret error, inline ----
   const cliError = fsgFailure('query', db, MALFORMED);

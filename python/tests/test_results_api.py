@@ -77,6 +77,8 @@ def instances(db, tmp_path):
         "Intrinsics": fsg.Intrinsics(**INTRINSICS), "IngestSession": session, "StepEdge": step.edge,
         "PathStep": step, "Row": row, "Result": result,
         "LabelSuggestion": db.query("handel").suggestions[0],
+        # The bundled sequence's graph has a child with a runner-up parent within the margin.
+        "Alternative": next(a for r in db.query("* <- *") for a in r.alternatives),
     }
 
 

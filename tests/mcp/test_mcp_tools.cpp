@@ -251,13 +251,13 @@ TEST_F(McpTest, TentativeNodesAnswerWhenAskedAndTheFrameIsNamed) {
   }
   EXPECT_EQ(structured(call("query", {{"query", "count knob"}}))["count"], 5);
   EXPECT_EQ(structured(call("query", {{"query", "count knob"}, {"tentative", true}}))["count"], 6);
-  // Rows rank by probability: the tentative knob's 0.8 x P(exists) 0.2 = 0.16 comes last.
+  // Rows rank by probability: the tentative knob (label 1 x P(exists) 0.2) comes after the others (1).
   const json t = structured(call("query", {{"query", "knob"}, {"tentative", true}}));
   ASSERT_EQ(t["rows"].size(), 6u);
   EXPECT_EQ(t["rows"][5]["id"], 16);
   EXPECT_EQ(t["rows"][5]["tentative"], true);
   EXPECT_EQ(t["rows"][5]["existence"], 0.2);
-  EXPECT_EQ(t["rows"][5]["probability"], 0.16);
+  EXPECT_EQ(t["rows"][5]["probability"], 0.2);
   EXPECT_EQ(structured(call("query", {{"query", "knob"}, {"frame", "world"}}))["frame"], "world");
   EXPECT_EQ(structured(call("describe_scene"))["labels"][15],
             json::parse(R"j({"label":"knob","role":"unit","nodes":5,"tentative":1})j"));

@@ -47,6 +47,7 @@ TEST_PACKAGES=(
   python3 sqlite3                # the docs test (tests/docs/run_doc_blocks.py) and its SQL examples
   graphviz                       # optional at run time (fsg export --format svg|png); tested
   postgresql-15 postgresql-contrib  # the throwaway test server (scripts/pg-test-cluster.sh); contrib: cube
+  postgresql-15-postgis-3        # bench_store --pg-index postgis: PostGIS measured against cube (docs/storage.md)
 )
 # What scripts/test.sh --full adds: the sanitizer build and the fuzz targets.
 FULL_PACKAGES=(

@@ -28,6 +28,7 @@ add_library(fsg_storage STATIC
   postgres/pg_nodes.cpp
   postgres/pg_records.cpp
   postgres/pg_spatial.cpp
+  postgres/pg_spatial_index.cpp
   interchange/graph_json.cpp
   interchange/exporters.cpp
   interchange/dot_export.cpp

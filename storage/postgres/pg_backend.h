@@ -101,6 +101,7 @@ class PgBackend final : public StoreBackend {
   std::string display_;
   int version_{0};
   bool read_only_{false};
+  bool postgis_{false};  // the PostGIS index layout (pg_spatial_index.h), not cube's
   std::vector<bool> nested_own_;  // per open nested unit: did it BEGIN (true) or SAVEPOINT?
 };
 

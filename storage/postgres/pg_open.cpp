@@ -4,6 +4,7 @@
 #include "storage/postgres/pg_backend.h"
 #include "storage/postgres/pg_connection.h"
 #include "storage/postgres/pg_schema.h"
+#include "storage/postgres/pg_spatial_index.h"
 
 namespace fsg {
 namespace {
@@ -138,6 +139,7 @@ std::unique_ptr<StoreBackend> PgBackend::open(const std::string& address, const 
       version = pg_schema::latest_version();
     }
     s->version_ = version;
+    s->postgis_ = pg_spatial_index::detect(db) == pg_spatial_index::Layout::Postgis;
   });
   return s;
 }

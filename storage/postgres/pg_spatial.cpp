@@ -1,6 +1,7 @@
 // Spatial look-ups, bulk insert and statistics on the server.
 //
-// Look-ups: GiST indexes on cube values (led by scene_id) find candidates; the
+// Look-ups: GiST indexes on cube values (or PostGIS geometries:
+// pg_spatial_index.h; led by scene_id) find candidates; the
 // answer is decided in C++ on the stored doubles exactly as the SQLite
 // backend decides it (boxes_overlap; distances as CentroidIndex computes them,
 // sorted by distance then id), so both backends return the same ids in the
@@ -99,10 +100,14 @@ std::vector<NodeId> PgBackend::nodes_overlapping(SceneId scene, const Box3& box)
     p.add(scene);
     for (int k = 0; k < 3; ++k) p.add(box.min[k]);
     for (int k = 0; k < 3; ++k) p.add(box.max[k]);
+    // PostGIS's n-D boxes are float32 rounded outwards: a superset, decided below.
     const pg::Result r = db_->query(
-        "SELECT id, min_x, min_y, min_z, max_x, max_y, max_z FROM nodes WHERE scene_id + 0 = $1 AND box && "
-        "cube(ARRAY[$1::float8, $2::float8, $3::float8, $4::float8], ARRAY[$1::float8, $5::float8, $6::float8, "
-        "$7::float8]) ORDER BY id",
+        postgis_ ? "SELECT id, min_x, min_y, min_z, max_x, max_y, max_z FROM nodes WHERE scene_id + 0 = $1 AND "
+                   "box_nd &&& ST_MakeLine(ST_MakePoint($2::float8, $3::float8, $4::float8, $1::float8), "
+                   "ST_MakePoint($5::float8, $6::float8, $7::float8, $1::float8)) ORDER BY id"
+                 : "SELECT id, min_x, min_y, min_z, max_x, max_y, max_z FROM nodes WHERE scene_id + 0 = $1 AND box && "
+                   "cube(ARRAY[$1::float8, $2::float8, $3::float8, $4::float8], ARRAY[$1::float8, $5::float8, "
+                   "$6::float8, $7::float8]) ORDER BY id",
         p);
     std::vector<NodeId> out;
     for (int i = 0; i < r.rows(); ++i) {
@@ -120,8 +125,13 @@ std::vector<Neighbor> PgBackend::within_exact(SceneId scene, const Eigen::Vector
   Params q = point_params(scene, p);
   q.add(reach);
   const pg::Result r = db_->query(
-      "SELECT id, cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 AND centroid && "
-      "cube_enlarge(cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]), $5::float8, 4)",
+      postgis_ ? "SELECT id, cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 AND centroid_nd &&& ST_MakeLine("
+                 "ST_MakePoint($2::float8 - $5::float8, $3::float8 - $5::float8, $4::float8 - $5::float8, "
+                 "$1::float8 * 1e9::float8), ST_MakePoint($2::float8 + $5::float8, $3::float8 + $5::float8, "
+                 "$4::float8 + $5::float8, $1::float8 * 1e9::float8))"
+               : "SELECT id, cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 AND centroid && "
+                 "cube_enlarge(cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]), "
+                 "$5::float8, 4)",
       q);
   std::vector<Neighbor> out;
   for (int i = 0; i < r.rows(); ++i) {
@@ -157,9 +167,13 @@ std::vector<Neighbor> PgBackend::nearest_nodes(SceneId scene, const Eigen::Vecto
     // ties at the k-th distance are decided by id as on SQLite.
     Params q = point_params(scene, p);
     q.add(static_cast<std::int64_t>(std::min<std::size_t>(k, std::numeric_limits<std::int64_t>::max())));
+    // (PostGIS's <<->> orders by float32 boxes: any k rows bound the k-th distance all the same.)
     const pg::Result r = db_->query(
-        "SELECT cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 "
-        "ORDER BY centroid <-> cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]) LIMIT $5",
+        postgis_ ? "SELECT cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 ORDER BY centroid_nd <<->> "
+                   "ST_MakePoint($2::float8, $3::float8, $4::float8, $1::float8 * 1e9::float8) LIMIT $5"
+                 : "SELECT cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 "
+                   "ORDER BY centroid <-> cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]) "
+                   "LIMIT $5",
         q);
     if (r.rows() == 0) return {};
     double kth = 0.0;

@@ -7,9 +7,10 @@
 // on disk. Exits 1 when an index answer differs from the brute force (a
 // benchmark of a wrong answer measures nothing).
 //
-//   bench_store [--max N] [--points P] [--queries Q] [--dir DIR] [--check-gate] [--server ADDRESS]
+//   bench_store [--max N] [--points P] [--queries Q] [--dir DIR] [--check-gate] [--server ADDRESS
+//               [--pg-index cube|postgis|both] [--sqlite side|no] [--min N]]
 // N runs over 10^3, 10^4, ... up to --max (default 10^6). --server then runs
-// the SQLite file against a PostgreSQL database (bench_store_backends.cpp).
+// the SQLite file against a PostgreSQL database (bench_store_backends.h).
 #include "bench/store/bench_store_backends.h"
 #include "bench/store/store_workload.h"
 #include "storage/store.h"
@@ -97,6 +98,8 @@ int main(int argc, char** argv) {
   }
   for (int i = 1; i < argc; ++i)
     if (!std::strcmp(argv[i], "--check-gate")) check_gate = true;
+  if (!server.empty() && bench::skip_sqlite_figures(argc, argv))
+    return bench::compare_backends(server, max_n, points, queries, dir, argc, argv);
   std::printf("bench_store: %d points per node, %d queries per look-up; brute = scan of all nodes in memory\n",
               points, queries);
   for (std::int64_t n = 1000; n <= max_n; n *= 10) {
@@ -211,6 +214,6 @@ int main(int argc, char** argv) {
         return 1;
       }
   }
-  if (!server.empty()) return bench::compare_backends(server, max_n, points, queries, dir);
+  if (!server.empty()) return bench::compare_backends(server, max_n, points, queries, dir, argc, argv);
   return 0;
 }

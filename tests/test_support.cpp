@@ -82,7 +82,7 @@ void write_old_database(const std::string& path, int version, const std::vector<
 std::string quoted(const std::string& text) { return "'" + text + "'"; }
 
 std::string import_kitchen(const TempDir& dir) {
-  const std::string db = dir.path("k.fsg");
+  const std::string db = store_address(dir, "k.fsg");  // or a database on the test server
   const CommandResult r = run_fsg("import " + quoted(db) + " " + quoted(source_path("examples/kitchen-graph.json")));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return db;

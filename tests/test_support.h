@@ -81,7 +81,7 @@ std::string with_replaced(std::string text, const std::string& from, const std::
 
 // 'text' for a shell command line (no quote inside, as for temp paths).
 std::string quoted(const std::string& text);
-// A database in `dir` (k.fsg) holding the bundled hand-made kitchen
+// A database in `dir` (k.fsg, or store_address's server database) holding the bundled hand-made kitchen
 // (examples/kitchen-graph.json: scene demo_kitchen, 38 nodes); fails the test otherwise.
 std::string import_kitchen(const TempDir& dir);
 
@@ -100,7 +100,9 @@ std::string new_pg_database(const std::string& role = "fsg_admin");
 std::string pg_address_as(const std::string& address, const std::string& role);
 // Runs SQL on the server as fsg_admin in the database of `address`; fails the test on an error.
 void pg_admin_sql(const std::string& address, const std::string& sql);
-// Where a test's store lives: `dir`/`name` on SQLite, a new database on the server.
+// Where a test's store lives: `dir`/`name` on SQLite, a new database on the
+// server (the same one again for the same `dir` and `name`, as a file path is).
+// A suite run on the server when none is there skips all its tests, saying why.
 std::string store_address(const TempDir& dir, const std::string& name);
 
 // Skips the current test, visibly, when the server is needed and unavailable.

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <mutex>
 
 namespace fsg::test {
@@ -104,7 +105,30 @@ void pg_admin_sql(const std::string& addr, const std::string& sql) {
 }
 
 std::string store_address(const TempDir& dir, const std::string& name) {
-  return testing_postgres() ? new_pg_database() : dir.path(name);
+  if (!testing_postgres()) return dir.path(name);
+  // One database per folder and name, as one file per path.
+  static std::mutex mutex;
+  static std::map<std::string, std::string> databases;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::string& db = databases[dir.path(name)];
+  if (db.empty()) db = new_pg_database();
+  return db;
 }
+
+namespace {
+
+// A suite run on the server (FSG_TEST_BACKEND=postgres) with no server skips
+// every test, saying why, instead of failing on its first store.
+class SkipWithoutServer : public ::testing::Environment {
+ public:
+  void SetUp() override {
+    if (testing_postgres() && !pg_unavailable_reason().empty())
+      GTEST_SKIP() << "no PostgreSQL test server (" << pg_unavailable_reason() << "); skipping";
+  }
+};
+[[maybe_unused]] ::testing::Environment* const skip_without_server =
+    ::testing::AddGlobalTestEnvironment(new SkipWithoutServer);
+
+}  // namespace
 
 }  // namespace fsg::test

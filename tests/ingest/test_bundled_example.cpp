@@ -12,14 +12,14 @@ namespace {
 
 TEST(BundledExample, IngestGivesOneNodePerThingAndAnswersTheDemoQueries) {
   test::TempDir dir;
-  const std::string db = dir.path("demo.fsg");
+  const std::string db = test::store_address(dir, "demo.fsg");
   const std::string seq = test::source_path("examples/kitchen-sequence");
-  const std::string ingested = test::fsg_out("ingest " + db + " " + seq + " --scene kitchen_sim --quiet");
+  const std::string ingested = test::fsg_out("ingest " + test::quoted(db) + " " + seq + " --scene kitchen_sim --quiet");
   EXPECT_NE(ingested.find("ingested scene 'kitchen_sim'"), std::string::npos) << ingested;
 
   // The measured numbers (docs/ingest.md, "Quality"): the engine is
   // deterministic, so any change to them is a change of the method.
-  const auto j = nlohmann::json::parse(test::fsg_out("eval " + db + " --gt " + seq + "/gt.json --json"));
+  const auto j = nlohmann::json::parse(test::fsg_out("eval " + test::quoted(db) + " --gt " + seq + "/gt.json --json"));
   // Every object, carrier and unit is found (51 of 51) ...
   EXPECT_EQ(j["nodes"]["overall"]["total"], 51);
   EXPECT_EQ(j["nodes"]["overall"]["hits"], 51);
@@ -41,14 +41,14 @@ TEST(BundledExample, IngestGivesOneNodePerThingAndAnswersTheDemoQueries) {
   // The demo's queries (scripts/demo.sh): one answer per handle, as in the
   // ground truth (3 drawer handles, 3 door handles, 5 oven knobs).
   auto count = [&](const std::string& q) {
-    return std::atoi(test::fsg_out("query " + db + " --scene kitchen_sim 'count " + q + "'").c_str());
+    return std::atoi(test::fsg_out("query " + test::quoted(db) + " --scene kitchen_sim 'count " + q + "'").c_str());
   };
   EXPECT_EQ(count("handle <- drawer <- cabinet"), 3);
   EXPECT_EQ(count("handle <- door <- cabinet"), 3);
   EXPECT_EQ(count("knob <- \"control panel\" <- oven"), 5);
-  const std::string top = test::fsg_out("query " + db + " --scene kitchen_sim 'handle <- drawer[top] <- cabinet'");
+  const std::string top = test::fsg_out("query " + test::quoted(db) + " --scene kitchen_sim 'handle <- drawer[top] <- cabinet'");
   EXPECT_NE(top.find("(1 row)"), std::string::npos) << top;
-  const auto caps = nlohmann::json::parse(test::fsg_out("query " + db + " --scene kitchen_sim --json 'cap <- bottle'"));
+  const auto caps = nlohmann::json::parse(test::fsg_out("query " + test::quoted(db) + " --scene kitchen_sim --json 'cap <- bottle'"));
   EXPECT_EQ(caps["rows"].size(), 2u) << caps.dump();  // of 3: one cap's edge is the missed triplet
 }
 

@@ -71,10 +71,10 @@ TEST(Ingest, CliBuildsTheGroundTruthGraphAndEchoesItsConfig) {
   TempDir dir;
   const auto K = test::box_camera(160, 120);
   test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), K, 8);
-  const auto r = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") + " --quiet");
+  const auto r = test::run_fsg("ingest " + test::quoted(test::store_address(dir, "g.fsg")) + " " + dir.path("seq") + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("ingested scene 'kitchen': 7 nodes (7 active, 0 tentative, 0 retired), 5 edges, 8 frames"), std::string::npos) << r.out;
-  Store store = Store::open(dir.path("g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
+  Store store = Store::open(test::store_address(dir, "g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
   const Scene s = store.get_scene("kitchen");
   EXPECT_NE(s.config_json.find("\"fsg-engine-config\""), std::string::npos);
   EXPECT_NE(s.config_json.find("\"fsg-interactability\""), std::string::npos);
@@ -100,12 +100,12 @@ TEST(Ingest, CliBuildsTheGroundTruthGraphAndEchoesItsConfig) {
   ASSERT_EQ(cands.size(), 2u);  // the bottle and the null parent
   EXPECT_FALSE(store.candidate_history(labels.at("cap")[0]->id).empty());
   // The finished ingest cannot be resumed, and the scene name is taken.
-  auto again = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") + " --quiet");
+  auto again = test::run_fsg("ingest " + test::quoted(test::store_address(dir, "g.fsg")) + " " + dir.path("seq") + " --quiet");
   EXPECT_EQ(again.exit_code, 1);
   // One prefix: the library's message carries no "ingest: " of its own (issue 24).
   EXPECT_EQ(again.err, "fsg ingest: scene 'kitchen' already exists (choose another --scene, or --resume an interrupted "
                        "ingest)\n");
-  again = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") + " --quiet --resume");
+  again = test::run_fsg("ingest " + test::quoted(test::store_address(dir, "g.fsg")) + " " + dir.path("seq") + " --quiet --resume");
   EXPECT_EQ(again.exit_code, 1);
   EXPECT_NE(again.err.find("cannot resume scene 'kitchen': its ingest already finished"), std::string::npos) << again.err;
 }
@@ -113,11 +113,11 @@ TEST(Ingest, CliBuildsTheGroundTruthGraphAndEchoesItsConfig) {
 TEST(Ingest, StrideAndAblationAreRecorded) {
   TempDir dir;
   test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), test::box_camera(160, 120), 8);
-  const auto r = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") +
+  const auto r = test::run_fsg("ingest " + test::quoted(test::store_address(dir, "g.fsg")) + " " + dir.path("seq") +
                                " --quiet --stride 3 --scene k3 --ablation no-go-count");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("ingested scene 'k3': 7 nodes (7 active, 0 tentative, 0 retired), 5 edges, 3 frames"), std::string::npos) << r.out;  // 0, 3, 6
-  Store store = Store::open(dir.path("g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
+  Store store = Store::open(test::store_address(dir, "g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
   const Scene s = store.get_scene("k3");
   EXPECT_NE(s.config_json.find("\"ablation\": \"no-go-count\""), std::string::npos);
   std::set<FrameIndex> frames;
@@ -127,25 +127,25 @@ TEST(Ingest, StrideAndAblationAreRecorded) {
 
 TEST(Ingest, CliRejectsBadOptions) {
   TempDir dir;
-  auto r = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("nowhere") + " --stride 0");
+  auto r = test::run_fsg("ingest " + test::quoted(test::store_address(dir, "g.fsg")) + " " + dir.path("nowhere") + " --stride 0");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--stride must be at least 1"), std::string::npos);
-  r = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("nowhere") + " --ablation fancy");
+  r = test::run_fsg("ingest " + test::quoted(test::store_address(dir, "g.fsg")) + " " + dir.path("nowhere") + " --ablation fancy");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown ablation 'fancy'"), std::string::npos);
-  r = test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("nowhere"));
+  r = test::run_fsg("ingest " + test::quoted(test::store_address(dir, "g.fsg")) + " " + dir.path("nowhere"));
   EXPECT_EQ(r.exit_code, 1);
   test::write_text(dir.path("bad.json"), R"({"association": {"tau": 1}})");
   TempDir seq;
   test::write_box_sequence(seq.path("s"), "k", test::small_kitchen(), test::box_camera(160, 120), 2);
-  r = test::run_fsg("ingest " + dir.path("g2.fsg") + " " + seq.path("s") + " --config " + dir.path("bad.json"));
+  r = test::run_fsg("ingest " + test::quoted(test::store_address(dir, "g2.fsg")) + " " + seq.path("s") + " --config " + dir.path("bad.json"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "fsg ingest: " + dir.path("bad.json") + ": association.tau: unknown setting\n");
 }
 
 TEST(Ingest, OnlineApiTheStoreIsQueryableBetweenFrames) {
   TempDir dir;
-  Store store = Store::open(dir.path("g.fsg"), OpenOptions{OpenOptions::Mode::Create});
+  Store store = Store::open(test::store_address(dir, "g.fsg"), OpenOptions{OpenOptions::Mode::Create});
   const auto K = test::box_camera(160, 120);
   SequenceInfo info;
   info.intrinsics = K;
@@ -157,7 +157,7 @@ TEST(Ingest, OnlineApiTheStoreIsQueryableBetweenFrames) {
   for (const Frame& f : test::box_frames(test::small_kitchen(), K, 5)) {
     session.feed(f);
     // Another connection sees every committed frame.
-    Store reader = Store::open(dir.path("g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
+    Store reader = Store::open(test::store_address(dir, "g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
     EXPECT_EQ(reader.nodes(session.scene_id()).size(), session.mapper().node_count());
     EXPECT_EQ(reader.ingest_state(session.scene_id())->last_committed_frame, f.index);
     EXPECT_EQ(reader.scene_observations(session.scene_id()).size(), 7u * static_cast<std::size_t>(f.index + 1));
@@ -198,10 +198,10 @@ TEST(Ingest, ResumeAfterAnInterruptedSessionGivesTheSameGraph) {
   IngestRunOptions o;
   o.sequence = dir.path("seq");
   o.batch_frames = 3;
-  Store full = Store::open(dir.path("full.fsg"), OpenOptions{OpenOptions::Mode::Create});
+  Store full = Store::open(test::store_address(dir, "full.fsg"), OpenOptions{OpenOptions::Mode::Create});
   run_ingest(full, o);
   // An interrupted run: 7 frames fed, 6 committed (two batches), never finished.
-  Store cut = Store::open(dir.path("cut.fsg"), OpenOptions{OpenOptions::Mode::Create});
+  Store cut = Store::open(test::store_address(dir, "cut.fsg"), OpenOptions{OpenOptions::Mode::Create});
   {
     IngestRunOptions first = o;
     first.max_frames = 7;
@@ -240,7 +240,7 @@ TEST(Ingest, PrefetchedFramesGiveTheSameGraphAsReadingOnTheIngestThread) {
   o.sequence = dir.path("seq");
   o.batch_frames = 3;
   o.prefetch_frames = 0;
-  Store serial = Store::open(dir.path("serial.fsg"), OpenOptions{OpenOptions::Mode::Create});
+  Store serial = Store::open(test::store_address(dir, "serial.fsg"), OpenOptions{OpenOptions::Mode::Create});
   const IngestSummary a = run_ingest(serial, o);
   for (const auto [depth, threads] : {std::pair<std::size_t, std::size_t>{1, 1}, {3, 1}, {1, 2}, {4, 2}, {2, 3}}) {
     IngestRunOptions p = o;
@@ -256,7 +256,7 @@ TEST(Ingest, PrefetchedFramesGiveTheSameGraphAsReadingOnTheIngestThread) {
   }
   // An interrupted run (7 frames fed, 6 committed), resumed with prefetch:
   // only frames 6..15 are read, and the graph is the serial run's.
-  Store cut = Store::open(dir.path("cut.fsg"), OpenOptions{OpenOptions::Mode::Create});
+  Store cut = Store::open(test::store_address(dir, "cut.fsg"), OpenOptions{OpenOptions::Mode::Create});
   {
     auto reader = SequenceReader::open(o.sequence);
     IngestOptions io;
@@ -280,10 +280,10 @@ TEST(Ingest, SigkillMidIngestWithMergesInFlightThenResumeGivesTheSameGraph) {
   const auto K = test::box_camera(320, 240);
   const int frames = 48;
   test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), K, frames, cut_the_top_drawer);
-  const auto ok = test::run_fsg("ingest " + dir.path("full.fsg") + " " + dir.path("seq") + " --quiet --batch 2");
+  const auto ok = test::run_fsg("ingest " + test::quoted(test::store_address(dir, "full.fsg")) + " " + dir.path("seq") + " --quiet --batch 2");
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   {
-    Store full = Store::open(dir.path("full.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
+    Store full = Store::open(test::store_address(dir, "full.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
     const auto merges = full.merges(1);
     ASSERT_GE(merges.size(), 4u);  // slices of several episodes
     EXPECT_LT(merges.front().frame, 10);
@@ -291,7 +291,7 @@ TEST(Ingest, SigkillMidIngestWithMergesInFlightThenResumeGivesTheSameGraph) {
     for (const NodeMerge& m : merges) EXPECT_EQ(full.get_node(m.old_id).status, NodeStatus::Retired);
   }
 
-  const std::string db = dir.path("killed.fsg"), seq = dir.path("seq");
+  const std::string db = test::store_address(dir, "killed.fsg"), seq = dir.path("seq");
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -325,10 +325,10 @@ TEST(Ingest, SigkillMidIngestWithMergesInFlightThenResumeGivesTheSameGraph) {
     EXPECT_EQ(s.check_integrity(), "ok");
     EXPECT_FALSE(s.merges(1).empty()) << "killed at frame " << st->last_committed_frame << " before any merge";
   }
-  const auto r = test::run_fsg("ingest " + db + " " + seq + " --quiet --batch 2 --resume");
+  const auto r = test::run_fsg("ingest " + test::quoted(db) + " " + seq + " --quiet --batch 2 --resume");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("(resumed)"), std::string::npos);
-  Store a = Store::open(dir.path("full.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
+  Store a = Store::open(test::store_address(dir, "full.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
   Store b = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
   expect_same(flatten(a, 1), flatten(b, 1));
 }
@@ -344,11 +344,11 @@ TEST(Ingest, ShowSaysWhereAMergedNodeWent) {
   TempDir dir;
   const auto K = test::box_camera(160, 120);
   test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), K, 12, cut_the_top_drawer);
-  ASSERT_EQ(test::run_fsg("ingest " + dir.path("g.fsg") + " " + dir.path("seq") + " --quiet").exit_code, 0);
+  ASSERT_EQ(test::run_fsg("ingest " + test::quoted(test::store_address(dir, "g.fsg")) + " " + dir.path("seq") + " --quiet").exit_code, 0);
   NodeId old_id = kNoNode, survivor = kNoNode;
   FrameIndex frame = kNoFrame;
   {
-    Store s = Store::open(dir.path("g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
+    Store s = Store::open(test::store_address(dir, "g.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
     const auto merges = s.merges(1);
     ASSERT_FALSE(merges.empty());
     old_id = merges.front().old_id;
@@ -358,19 +358,19 @@ TEST(Ingest, ShowSaysWhereAMergedNodeWent) {
     EXPECT_TRUE(s.observations(old_id).empty());
     EXPECT_EQ(s.observations(survivor).size(), 12u);  // every frame, the slices' included
   }
-  const auto r = test::run_fsg("show " + dir.path("g.fsg") + " " + std::to_string(old_id));
+  const auto r = test::run_fsg("show " + test::quoted(test::store_address(dir, "g.fsg")) + " " + std::to_string(old_id));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("status    retired"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("merged    into #" + std::to_string(merges_first_survivor(dir.path("g.fsg"), old_id)) +
+  EXPECT_NE(r.out.find("merged    into #" + std::to_string(merges_first_survivor(test::store_address(dir, "g.fsg"), old_id)) +
                        " drawer (carrier) after frame " + std::to_string(frame)),
             std::string::npos)
       << r.out;
-  const auto j = nlohmann::json::parse(test::fsg_out("show " + dir.path("g.fsg") + " " + std::to_string(old_id) + " --json"));
+  const auto j = nlohmann::json::parse(test::fsg_out("show " + test::quoted(test::store_address(dir, "g.fsg")) + " " + std::to_string(old_id) + " --json"));
   EXPECT_EQ(j["status"], "retired");
   EXPECT_EQ(j["merged_into"]["frame"], frame);
   EXPECT_EQ(j["merged_into"]["now"], survivor);
   // The survivor itself went nowhere.
-  const auto k = nlohmann::json::parse(test::fsg_out("show " + dir.path("g.fsg") + " " + std::to_string(survivor) + " --json"));
+  const auto k = nlohmann::json::parse(test::fsg_out("show " + test::quoted(test::store_address(dir, "g.fsg")) + " " + std::to_string(survivor) + " --json"));
   EXPECT_TRUE(k["merged_into"].is_null());
   EXPECT_GT(k["existence"].get<double>(), 0.99);
   EXPECT_EQ(k["tentative"], false);
@@ -380,7 +380,7 @@ TEST(Ingest, ResumeRefusesAnotherSequenceOrConfig) {
   TempDir dir;
   const auto K = test::box_camera(160, 120);
   test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), K, 4);
-  Store store = Store::open(dir.path("g.fsg"), OpenOptions{OpenOptions::Mode::Create});
+  Store store = Store::open(test::store_address(dir, "g.fsg"), OpenOptions{OpenOptions::Mode::Create});
   {
     auto reader = SequenceReader::open(dir.path("seq"));
     IngestOptions io;

@@ -16,17 +16,17 @@ namespace {
 
 TEST(RemoteEdges, TheRemoteControlOperatesTheTelevision) {
   test::TempDir dir;
-  const std::string seq = dir.path("bedroom"), db = dir.path("b.fsg");
+  const std::string seq = dir.path("bedroom"), db = test::store_address(dir, "b.fsg");
   test::fsg_out("synth " + seq + " --scene bedroom --seed 1 --frames 20 --width 320 --height 240 --profile v1");
-  test::fsg_out("ingest " + db + " " + seq + " --quiet");
-  const auto j = nlohmann::json::parse(test::fsg_out("query " + db + " --json 'remote <-[remote] television'"));
+  test::fsg_out("ingest " + test::quoted(db) + " " + seq + " --quiet");
+  const auto j = nlohmann::json::parse(test::fsg_out("query " + test::quoted(db) + " --json 'remote <-[remote] television'"));
   ASSERT_EQ(j["rows"].size(), 1u) << j.dump();
   EXPECT_EQ(j["rows"][0]["label"], "remote control");
   // The edge is stored as a remote edge with the map's relation, not as a part edge.
-  const auto part = nlohmann::json::parse(test::fsg_out("query " + db + " --json 'remote <-[part] television'"));
+  const auto part = nlohmann::json::parse(test::fsg_out("query " + test::quoted(db) + " --json 'remote <-[part] television'"));
   EXPECT_EQ(part["rows"].size(), 0u) << part.dump();
   int remote_edges = 0;
-  const auto graph = nlohmann::json::parse(test::fsg_out("export " + db + " --format json"));
+  const auto graph = nlohmann::json::parse(test::fsg_out("export " + test::quoted(db) + " --format json"));
   for (const auto& e : graph["scenes"][0]["edges"])
     if (e["kind"] == "remote") {
       ++remote_edges;
@@ -55,10 +55,10 @@ TEST(RemoteEdges, ResumeKeepsTheRemoteEvidence) {
   IngestRunOptions o;
   o.sequence = seq;
   o.batch_frames = 5;
-  Store full = Store::open(dir.path("full.fsg"), OpenOptions{OpenOptions::Mode::Create});
+  Store full = Store::open(test::store_address(dir, "full.fsg"), OpenOptions{OpenOptions::Mode::Create});
   run_ingest(full, o);
   // Interrupted after 13 frames (10 committed), then resumed.
-  Store cut = Store::open(dir.path("cut.fsg"), OpenOptions{OpenOptions::Mode::Create});
+  Store cut = Store::open(test::store_address(dir, "cut.fsg"), OpenOptions{OpenOptions::Mode::Create});
   {
     auto reader = SequenceReader::open(seq, ReadOptions{});
     IngestOptions io;

@@ -53,7 +53,7 @@ fsg::SceneGraph knob_scene(const std::vector<Eigen::Vector3f>& points) {
 }
 
 fsg::ql::NodeFrame approach_of(const fsg::SceneGraph& g, const fsg::test::TempDir& tmp, const std::string& name) {
-  const std::string db = tmp.path(name + ".fsg");
+  const std::string db = fsg::test::store_address(tmp, name + ".fsg");
   {
     fsg::Store s = fsg::Store::open(db, fsg::OpenOptions{fsg::OpenOptions::Mode::Create});
     s.write_scene_graph(g);
@@ -128,7 +128,7 @@ TEST(QueryApproach, NodesWithoutEvidenceBorrowTheirParentsFrontElseFaceTheViewer
     return e;
   };
   g.edges = {edge(2, 1), edge(3, 1), edge(4, 2), edge(8, 2), edge(6, 7), edge(7, 6)};  // 6 and 7: a cycle
-  const std::string db = tmp.path("b.fsg");
+  const std::string db = fsg::test::store_address(tmp, "b.fsg");
   {
     fsg::Store s = fsg::Store::open(db, fsg::OpenOptions{fsg::OpenOptions::Mode::Create});
     s.write_scene_graph(g);
@@ -173,7 +173,7 @@ TEST(QueryApproach, RowsInTheWorldFrameOfTheSequence) {
     e.child_id = c, e.parent_id = 1;
     g.edges.push_back(e);
   }
-  const std::string db = tmp.path("t.fsg");
+  const std::string db = fsg::test::store_address(tmp, "t.fsg");
   {
     fsg::Store s = fsg::Store::open(db, fsg::OpenOptions{fsg::OpenOptions::Mode::Create});
     s.write_scene_graph(g);

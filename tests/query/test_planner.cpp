@@ -27,7 +27,7 @@ std::string build(const fsg::test::TempDir& tmp, bool floor) {
   }
   for (int i = 0; i < 200; ++i) add("chair", {0.5 * i, 5.0, 0}, {0.5 * i + 0.4, 5.4, 1.0});
   if (floor) add("floor", {-1, -1, -0.1}, {101, 101, 0});
-  const std::string db = tmp.path(floor ? "floor.fsg" : "plain.fsg");
+  const std::string db = fsg::test::store_address(tmp, floor ? "floor.fsg" : "plain.fsg");
   fsg::OpenOptions o;
   o.mode = fsg::OpenOptions::Mode::Create;
   fsg::Store::open(db, o).write_scene_graph(g);

@@ -45,7 +45,7 @@ std::unique_ptr<Built> dresser(bool east, double second_top_z = 0.8) {
   box(id, "bed", fsg::Role::Object, 0.0, -2.0, 0.0, 1.0, 0.0, 0.5);  // pulls the scene centroid south (or west)
   fsg::OpenOptions o;
   o.mode = fsg::OpenOptions::Mode::Create;
-  fsg::Store store = fsg::Store::open(b->tmp.path("p.fsg"), o);
+  fsg::Store store = fsg::Store::open(fsg::test::store_address(b->tmp, "p.fsg"), o);
   store.write_scene_graph(g);
   b->data = SceneData::load(store, *store.find_scene("s"));
   return b;

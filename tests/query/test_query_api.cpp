@@ -83,7 +83,7 @@ namespace {
 // A cabinet with two drawers, each with a handle; the right drawer and its
 // handle are tentative (an ingest found them unlikely to exist).
 std::string tentative_db(const fsg::test::TempDir& tmp) {
-  const std::string json = tmp.path("t.json"), db = tmp.path("t.fsg");
+  const std::string json = tmp.path("t.json"), db = fsg::test::store_address(tmp, "t.fsg");
   fsg::test::write_text(json, R"({"format": "fsg-graph", "version": 1, "scenes": [{"name": "t", "nodes": [
     {"id": 1, "role": "object", "label": "cabinet", "box_min": [0, 0, 0], "box_max": [1, 0.5, 0.8], "existence": 1},
     {"id": 2, "role": "carrier", "label": "drawer", "box_min": [0, -0.02, 0.4], "box_max": [0.5, 0, 0.8], "existence": 0.99},

@@ -120,7 +120,7 @@ TEST(QueryCli, TentativeFlagAndExistenceColumn) {
   // column, the default answer leaves the tentative node out, --tentative
   // lets it in, marked.
   fsg::test::TempDir tmp;
-  const std::string json = tmp.path("t.json"), db = tmp.path("t.fsg");
+  const std::string json = tmp.path("t.json"), db = fsg::test::store_address(tmp, "t.fsg");
   fsg::test::write_text(json, R"({"format": "fsg-graph", "version": 1, "scenes": [{"name": "t", "nodes": [
     {"id": 1, "role": "object", "label": "kettle", "box_min": [0, 0, 0], "box_max": [0.2, 0.2, 0.3], "existence": 0.9},
     {"id": 2, "role": "object", "label": "kettle", "box_min": [1, 0, 0], "box_max": [1.2, 0.2, 0.3],

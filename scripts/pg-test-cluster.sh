@@ -9,6 +9,7 @@
 # not start: the tests then skip, naming it). The server listens on a Unix
 # socket in its folder, never on TCP; every role logs in with a password
 # (scram-sha-256, from a pgpass file): no `trust`.
+# Extensions in template1: cube, and PostGIS when it is installed.
 # Roles: fsg_admin (superuser, owns the test databases), fsg_writer and
 # fsg_reader (the group roles of scripts/pg-roles.sql), fsg_robot (a writer)
 # and fsg_planner (a reader).
@@ -96,6 +97,13 @@ SQL
     then
       as_owner "$bindir/pg_ctl" -D "$dir/data" -m immediate stop > /dev/null 2>&1 || true
       unavailable "setting up roles failed: $(tail -n 3 "$dir/setup.log" | tr '\n' ' ')"
+    fi
+    # PostGIS where installed (postgresql-15-postgis-3): new databases then get its spatial index, as
+    # `fsg init` gives it where an administrator created the extension (docs/storage.md).
+    if [ -f "$("$bindir/pg_config" --sharedir 2>/dev/null || echo /usr/share/postgresql/15)/extension/postgis.control" ]; then
+      "$bindir/psql" -X -q -v ON_ERROR_STOP=1 "postgresql://fsg_admin@/template1?host=$dir/socket" \
+        -c "CREATE EXTENSION postgis" >> "$dir/setup.log" 2>&1 ||
+        echo "pg-test-cluster: CREATE EXTENSION postgis failed; the tests use cube ($(tail -n 1 "$dir/setup.log"))" >&2
     fi
     cat > "$state/env" <<ENV
 export FSG_PG_DIR='$dir'

@@ -1,8 +1,9 @@
 // The PostgreSQL backend: the same store on a server, reached by a libpq
 // address (postgresql://...). Same schema versions and migrations as the
 // SQLite file (pg_schema.cpp), one transaction per Store::Transaction, the
-// same answers: spatial look-ups use the cube extension with GiST indexes as
-// a prefilter and decide on the stored doubles as the SQLite backend does.
+// same answers: spatial look-ups use the cube extension with GiST indexes (or,
+// for the benchmark, PostGIS: pg_spatial_index.h) as a prefilter and decide on
+// the stored doubles as the SQLite backend does.
 // docs/storage.md, "PostgreSQL".
 #pragma once
 

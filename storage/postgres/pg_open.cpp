@@ -97,7 +97,11 @@ std::unique_ptr<StoreBackend> PgBackend::open(const std::string& address, const 
       const bool has_meta = !db.exec("SELECT to_regclass('fsg_meta')").is_null(0, 0);
       if (!has_meta) {
         const std::int64_t tables =
-            db.exec("SELECT count(*) FROM pg_tables WHERE schemaname = current_schema()").int64(0, 0);
+            // Tables of extensions (PostGIS's spatial_ref_sys) are not another application's.
+            db.exec("SELECT count(*) FROM pg_class c JOIN pg_namespace s ON s.oid = c.relnamespace "
+                    "WHERE s.nspname = current_schema() AND c.relkind IN ('r', 'p') AND NOT EXISTS (SELECT 1 FROM "
+                    "pg_depend d WHERE d.classid = 'pg_class'::regclass AND d.objid = c.oid AND d.deptype = 'e')")
+                .int64(0, 0);
         if (tables > 0)
           throw StoreError(K::NotFsg, "'" + display + "' is a PostgreSQL database but not an fsg database (schema '" +
                                           db.exec("SELECT current_schema()").text(0, 0) +
@@ -134,7 +138,10 @@ std::unique_ptr<StoreBackend> PgBackend::open(const std::string& address, const 
       PgTransaction tx(*s, false);
       db.exec("SELECT pg_advisory_xact_lock(" + std::to_string(pg_schema::kMigrationLock) + ")");
       version = read_version();
+      const bool created = version == 0;
       pg_schema::migrate_in_transaction(db, version, pg_schema::latest_version());
+      // A new database's spatial index: PostGIS where an administrator installed it (measured faster).
+      if (created) pg_spatial_index::convert_in_transaction(db, pg_spatial_index::for_new_database(db));
       tx.commit();
       version = pg_schema::latest_version();
     }

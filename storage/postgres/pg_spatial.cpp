@@ -162,24 +162,36 @@ std::vector<Neighbor> PgBackend::nodes_within(SceneId scene, const Eigen::Vector
 std::vector<Neighbor> PgBackend::nearest_nodes(SceneId scene, const Eigen::Vector3d& p, std::size_t k) const {
   if (k == 0 || !p.allFinite()) return {};
   return guarded([&]() -> std::vector<Neighbor> {
-    // The GiST index's k nearest by the server's distance; every node at most
-    // as far as the k-th of them (exactly, on our distance) then competes, so
-    // ties at the k-th distance are decided by id as on SQLite.
+    // One statement: the GiST index's k nearest by the server's distance
+    // bound the k-th distance (any k rows do: PostGIS's <<->> orders by
+    // float32 boxes); every centroid at most that far (a little farther: the
+    // server's sqrt may differ from ours in the last bit) comes back, and the
+    // answer is decided here on our distance, sorted by (distance, id), so
+    // ties at the k-th distance go by id as on SQLite.
     Params q = point_params(scene, p);
     q.add(static_cast<std::int64_t>(std::min<std::size_t>(k, std::numeric_limits<std::int64_t>::max())));
-    // (PostGIS's <<->> orders by float32 boxes: any k rows bound the k-th distance all the same.)
-    const pg::Result r = db_->query(
-        postgis_ ? "SELECT cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 ORDER BY centroid_nd <<->> "
-                   "ST_MakePoint($2::float8, $3::float8, $4::float8, $1::float8 * 1e9::float8) LIMIT $5"
-                 : "SELECT cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 "
-                   "ORDER BY centroid <-> cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]) "
-                   "LIMIT $5",
-        q);
-    if (r.rows() == 0) return {};
-    double kth = 0.0;
+    constexpr const char* kReach =
+        "SELECT max(sqrt(($2::float8 - cx) * ($2::float8 - cx) + ($3::float8 - cy) * ($3::float8 - cy) + "
+        "($4::float8 - cz) * ($4::float8 - cz))) * (1 + 1e-9) + 1e-300 AS r FROM ";
+    const std::string sql =
+        postgis_ ? std::string("SELECT id, cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 AND centroid_nd &&& (SELECT "
+                               "ST_MakeLine(ST_MakePoint($2::float8 - r, $3::float8 - r, $4::float8 - r, "
+                               "$1::float8 * 1e9::float8), ST_MakePoint($2::float8 + r, $3::float8 + r, $4::float8 + "
+                               "r, $1::float8 * 1e9::float8)) FROM (") +
+                       kReach +
+                       "(SELECT cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 ORDER BY centroid_nd <<->> "
+                       "ST_MakePoint($2::float8, $3::float8, $4::float8, $1::float8 * 1e9::float8) LIMIT $5) k) m)"
+                 : std::string("SELECT id, cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 AND centroid && "
+                               "cube_enlarge(cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, "
+                               "$4::float8]), (") +
+                       kReach +
+                       "(SELECT cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 ORDER BY centroid <-> "
+                       "cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]) LIMIT $5) k), 4)";
+    const pg::Result r = db_->query(sql, q);
+    std::vector<Neighbor> out;
     for (int i = 0; i < r.rows(); ++i)
-      kth = std::max(kth, (Eigen::Vector3d(r.real(i, 0), r.real(i, 1), r.real(i, 2)) - p).norm());
-    std::vector<Neighbor> out = within_exact(scene, p, kth);
+      out.push_back({r.int64(i, 0), (Eigen::Vector3d(r.real(i, 1), r.real(i, 2), r.real(i, 3)) - p).norm()});
+    std::sort(out.begin(), out.end(), by_distance_then_id);
     if (out.size() > k) out.resize(k);
     return out;
   });

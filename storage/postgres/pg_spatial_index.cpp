@@ -43,6 +43,21 @@ bool has_column(pg::Connection& db, const char* name) {
 
 Layout detect(pg::Connection& db) { return has_column(db, "box_nd") ? Layout::Postgis : Layout::Cube; }
 
+Layout for_new_database(pg::Connection& db) {
+  return db.exec("SELECT count(*) FROM pg_extension WHERE extname = 'postgis'").int64(0, 0) > 0 ? Layout::Postgis
+                                                                                                 : Layout::Cube;
+}
+
+void convert_in_transaction(pg::Connection& db, Layout layout) {
+  if (layout == Layout::Postgis && !has_column(db, "box_nd")) {
+    db.exec(kPostgis);
+    db.exec("ALTER TABLE nodes DROP COLUMN IF EXISTS box, DROP COLUMN IF EXISTS centroid");
+  } else if (layout == Layout::Cube && !has_column(db, "box")) {
+    db.exec(kCube);
+    db.exec("ALTER TABLE nodes DROP COLUMN IF EXISTS box_nd, DROP COLUMN IF EXISTS centroid_nd");
+  }
+}
+
 void convert(const std::string& address, Layout layout) {
   const std::string display = pg::redact_address(address);
   try {
@@ -50,13 +65,7 @@ void convert(const std::string& address, Layout layout) {
     db.exec("BEGIN");
     if (db.exec("SELECT to_regclass('nodes')").is_null(0, 0))
       throw StoreError(StoreError::Kind::NotFsg, "'" + display + "' has no fsg nodes table (create it with `fsg init`)");
-    if (layout == Layout::Postgis && !has_column(db, "box_nd")) {
-      db.exec(kPostgis);
-      db.exec("ALTER TABLE nodes DROP COLUMN IF EXISTS box, DROP COLUMN IF EXISTS centroid");
-    } else if (layout == Layout::Cube && !has_column(db, "box")) {
-      db.exec(kCube);
-      db.exec("ALTER TABLE nodes DROP COLUMN IF EXISTS box_nd, DROP COLUMN IF EXISTS centroid_nd");
-    }
+    convert_in_transaction(db, layout);
     db.exec("COMMIT");
   } catch (const pg::Error& e) {
     throw StoreError(StoreError::Kind::Io, std::string("spatial index of '") + display + "': " + e.what());

@@ -3,6 +3,7 @@
 #include "storage/interchange/graph_json.h"
 #include "storage/postgres/pg_connection.h"
 #include "storage/postgres/pg_schema.h"
+#include "storage/postgres/pg_spatial_index.h"
 #include "storage/store.h"
 #include "tests/test_support.h"
 
@@ -162,11 +163,34 @@ TEST(PgStore, RedactionKeepsEverythingButThePassword) {
 
 // The same random scene in a file and on the server: every look-up gives the
 // same ids in the same order with the same distances, ties included.
-TEST(PgStore, SpatialLookUpsAnswerExactlyAsTheSqliteFileDoes) {
-  FSG_REQUIRE_PG();
+namespace {
+
+using Layout = pg_spatial_index::Layout;
+
+bool postgis_available(const std::string& address) {
+  pg::Connection c(address, "test");
+  return c.exec("SELECT count(*) FROM pg_available_extensions WHERE name = 'postgis'").int64(0, 0) > 0;
+}
+
+Layout layout_of(const std::string& address) {
+  pg::Connection c(address, "test");
+  return pg_spatial_index::detect(c);
+}
+
+// A new fsg database on the server with the spatial index in `layout`.
+std::string database_with(Layout layout) {
+  const std::string db = test::new_pg_database();
+  Store::open(db, OpenOptions{OpenOptions::Mode::Create});
+  pg_spatial_index::convert(db, layout);
+  EXPECT_EQ(layout_of(db), layout);
+  return db;
+}
+
+// Both index layouts answer as the file does: ids, order and distances, ties included.
+void expect_spatial_lookups_as_sqlite(Layout layout) {
   TempDir tmp;
   Store lite = Store::open(tmp.path("s.fsg"), OpenOptions{OpenOptions::Mode::Create});
-  Store pgs = Store::open(test::new_pg_database(), OpenOptions{OpenOptions::Mode::Create});
+  Store pgs = Store::open(database_with(layout), OpenOptions{OpenOptions::Mode::Create});
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0, 10);
   std::vector<Node> bulk;
@@ -198,6 +222,38 @@ TEST(PgStore, SpatialLookUpsAnswerExactlyAsTheSqliteFileDoes) {
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(lite.nodes_within(1, {1, 2, 3}, inf), pgs.nodes_within(1, {1, 2, 3}, inf));
   EXPECT_EQ(pgs.nodes_within(1, {1, 2, 3}, inf).size(), 600u);
+  EXPECT_TRUE(pgs.nodes_overlapping(2, Box3{{0, 0, 0}, {10, 10, 60}}).empty());  // no such scene
+  EXPECT_TRUE(pgs.nearest_nodes(2, {0, 0, 0}, 3).empty());
+}
+
+}  // namespace
+
+TEST(PgStore, SpatialLookUpsAnswerExactlyAsTheSqliteFileDoesOnCube) {
+  FSG_REQUIRE_PG();
+  expect_spatial_lookups_as_sqlite(Layout::Cube);
+}
+
+TEST(PgStore, SpatialLookUpsAnswerExactlyAsTheSqliteFileDoesOnPostgis) {
+  FSG_REQUIRE_PG();
+  if (!postgis_available(test::new_pg_database())) GTEST_SKIP() << "PostGIS is not installed on the test server (postgresql-15-postgis-3)";
+  expect_spatial_lookups_as_sqlite(Layout::Postgis);
+}
+
+// fsg init picks PostGIS where an administrator created the extension, cube elsewhere.
+TEST(PgStore, ANewDatabaseGetsPostgisWhereTheExtensionIsElseCube) {
+  FSG_REQUIRE_PG();
+  const std::string plain = test::new_pg_database();
+  test::pg_admin_sql(plain, "DROP EXTENSION IF EXISTS postgis");
+  Store::open(plain, OpenOptions{OpenOptions::Mode::Create});
+  EXPECT_EQ(layout_of(plain), Layout::Cube);
+  if (!postgis_available(plain)) GTEST_SKIP() << "PostGIS is not installed on the test server (postgresql-15-postgis-3)";
+  const std::string with = test::new_pg_database();
+  test::pg_admin_sql(with, "CREATE EXTENSION IF NOT EXISTS postgis");
+  Store::open(with, OpenOptions{OpenOptions::Mode::Create});
+  EXPECT_EQ(layout_of(with), Layout::Postgis);
+  // Opening again keeps it; the cube columns are gone.
+  Store again = Store::open(with, OpenOptions{OpenOptions::Mode::Create});
+  EXPECT_EQ(layout_of(with), Layout::Postgis);
 }
 
 // The bundled kitchen written into both: the fsg-graph JSON of each is the same text.

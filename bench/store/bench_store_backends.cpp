@@ -218,7 +218,8 @@ int compare_backends(const std::string& server, std::int64_t max_n, int points, 
         if (auto old = init.find_scene(name)) init.delete_scene(old->id);
       }
       pg_spatial_index::convert(server, layout);
-      // Leftovers of earlier runs would hide this one's size.
+      // Leftovers of earlier runs would hide this one's size. (This leaves the
+      // table's statistics saying "empty": add_nodes' ANALYZE then matters.)
       server_sql(server, "VACUUM FULL nodes");
       server_sql(server, "VACUUM FULL node_geometry");
       const std::int64_t before = node_bytes(server);

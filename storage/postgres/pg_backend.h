@@ -98,6 +98,7 @@ class PgBackend final : public StoreBackend {
   using IngestState = Store::IngestState;
   PgBackend(std::unique_ptr<pg::Connection> db, std::string display);
   std::vector<Neighbor> within_exact(SceneId scene, const Eigen::Vector3d& p, double radius) const;
+  void refresh_statistics_after_bulk(std::size_t inserted) const;
   std::unique_ptr<pg::Connection> db_;
   std::string display_;
   int version_{0};

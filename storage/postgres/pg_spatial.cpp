@@ -197,6 +197,20 @@ std::vector<Neighbor> PgBackend::nearest_nodes(SceneId scene, const Eigen::Vecto
   });
 }
 
+// When the planner's statistics call `nodes` (nearly) empty, e.g. after a
+// VACUUM of a table whose rows were all deleted, it may check each foreign key
+// of the geometry rows that follow through the (scene_id, id) index instead of
+// the primary key: a scan of the whole index per row, quadratic in the batch
+// (measured: one batch of 10^5 stalled for 15 minutes). ANALYZE inside the
+// transaction counts its own new rows and replans. Only the table's owner may
+// ANALYZE (a writer's bulk insert leaves it to autovacuum).
+void PgBackend::refresh_statistics_after_bulk(std::size_t inserted) const {
+  if (inserted < 1000) return;
+  const pg::Result r =
+      db_->exec("SELECT reltuples, pg_has_role(relowner, 'USAGE') FROM pg_class WHERE oid = 'nodes'::regclass");
+  if (r.real(0, 0) < static_cast<double>(inserted) && r.text(0, 1) == "t") db_->exec("ANALYZE nodes");
+}
+
 std::vector<NodeId> PgBackend::add_nodes(const std::vector<Node>& nodes, const std::vector<PointCloud>& points) {
   if (!points.empty() && points.size() != nodes.size())
     throw StoreError(K::Invalid, "add_nodes: " + std::to_string(points.size()) + " point clouds for " +
@@ -230,6 +244,7 @@ std::vector<NodeId> PgBackend::add_nodes(const std::vector<Node>& nodes, const s
         }
       }
       db_->copy_in(std::string("COPY nodes(") + kBulkColumns + ") FROM STDIN", rows);
+      refresh_statistics_after_bulk(nodes.size());
       if (!geometry.empty()) db_->copy_in("COPY node_geometry(node_id, point_count, points) FROM STDIN", geometry);
       nested_commit("add_nodes");
     } catch (...) {

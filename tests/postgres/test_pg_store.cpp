@@ -337,3 +337,51 @@ TEST(PgStore, AWriterBlockedPastItsTimeoutIsBusy) {
   tx.commit();
   EXPECT_EQ(b.get_node(n.id).label, "mug");
 }
+
+// Statistics that call the nodes table empty (a VACUUM after every row was
+// deleted) made the foreign-key checks of a bulk insert's geometry scan the
+// (scene_id, id) index per row; the owner's add_nodes analyzes the table first.
+TEST(PgStore, ABulkInsertIntoATableTheStatisticsCallEmptyAnalyzesItFirst) {
+  FSG_REQUIRE_PG();
+  const std::string db = test::new_pg_database();
+  const auto reltuples = [&] {
+    pg::Connection c(db, "test");
+    return c.exec("SELECT reltuples FROM pg_class WHERE oid = 'nodes'::regclass").real(0, 0);
+  };
+  Store s = Store::open(db, OpenOptions{OpenOptions::Mode::Create});
+  const SceneId scene = s.add_scene(Scene{0, "s", {0, 0, 1}, std::nullopt, "", ""});
+  const auto batch = [&](int n) {
+    std::vector<Node> nodes;
+    std::vector<PointCloud> clouds;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d lo(i * 0.01, 0, 0);
+      nodes.push_back(test::box_node(0, "n", Role::Object, lo, lo + Eigen::Vector3d(0.01, 0.01, 0.01)));
+      nodes.back().scene_id = scene;
+      PointCloud pc;
+      pc.xyz.push_back(lo.cast<float>());
+      pc.rgb.push_back({1, 2, 3});
+      clouds.push_back(pc);
+    }
+    return std::make_pair(nodes, clouds);
+  };
+  auto [few, few_points] = batch(10);
+  s.add_nodes(few, few_points);
+  s.delete_scene(scene);
+  test::pg_admin_sql(db, "VACUUM nodes");
+  EXPECT_EQ(reltuples(), 0.0);
+  const SceneId again = s.add_scene(Scene{0, "t", {0, 0, 1}, std::nullopt, "", ""});
+  auto [many, many_points] = batch(1500);
+  for (Node& n : many) n.scene_id = again;
+  {
+    Store::Transaction tx(s);
+    EXPECT_EQ(s.add_nodes(many, many_points).size(), 1500u);
+    tx.commit();
+  }
+  EXPECT_EQ(reltuples(), 1500.0);
+  EXPECT_EQ(s.nodes(again).size(), 1500u);
+  // Small batches (an ingest's) leave the statistics to autovacuum.
+  auto [more, more_points] = batch(10);
+  for (Node& n : more) n.scene_id = again;
+  s.add_nodes(more, more_points);
+  EXPECT_EQ(reltuples(), 1500.0);
+}

@@ -122,8 +122,9 @@ ENV
   stop)
     if [ -f "$state/env" ]; then
       . "$state/env"
-      as_owner "$bindir/pg_ctl" -D "$FSG_PG_DIR/data" -m fast -w -t 30 stop > /dev/null 2>&1 ||
-        as_owner "$bindir/pg_ctl" -D "$FSG_PG_DIR/data" -m immediate stop > /dev/null 2>&1 || true
+      # Immediate: the cluster is thrown away, so no shutdown checkpoint (which wrote out
+      # every test database's dirty pages and outlasted ctest's timeout on a loaded machine).
+      as_owner "$bindir/pg_ctl" -D "$FSG_PG_DIR/data" -m immediate -w -t 60 stop > /dev/null 2>&1 || true
       rm -rf "$FSG_PG_DIR"
       rm -f "$state/env"
     fi

@@ -7,7 +7,7 @@ set(FSG_PG_STATE ${CMAKE_BINARY_DIR}/pg-test-cluster)
 add_test(NAME pg_cluster_start COMMAND ${PROJECT_SOURCE_DIR}/scripts/pg-test-cluster.sh start ${FSG_PG_STATE})
 add_test(NAME pg_cluster_stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/pg-test-cluster.sh stop ${FSG_PG_STATE})
 set_tests_properties(pg_cluster_start PROPERTIES FIXTURES_SETUP pg_cluster TIMEOUT 120 LABELS postgres)
-set_tests_properties(pg_cluster_stop PROPERTIES FIXTURES_CLEANUP pg_cluster TIMEOUT 120 LABELS postgres)
+set_tests_properties(pg_cluster_stop PROPERTIES FIXTURES_CLEANUP pg_cluster TIMEOUT 300 LABELS postgres)
 
 set(FSG_PG_TEST_PROPERTIES FIXTURES_REQUIRED pg_cluster LABELS postgres TIMEOUT 300)
 # The same suites, on the server.

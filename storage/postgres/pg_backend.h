@@ -1,8 +1,9 @@
 // The PostgreSQL backend: the same store on a server, reached by a libpq
 // address (postgresql://...). Same schema versions and migrations as the
 // SQLite file (pg_schema.cpp), one transaction per Store::Transaction, the
-// same answers: spatial look-ups use the cube extension with GiST indexes as
-// a prefilter and decide on the stored doubles as the SQLite backend does.
+// same answers: spatial look-ups use the cube extension with GiST indexes (or,
+// for the benchmark, PostGIS: pg_spatial_index.h) as a prefilter and decide on
+// the stored doubles as the SQLite backend does.
 // docs/storage.md, "PostgreSQL".
 #pragma once
 
@@ -97,10 +98,12 @@ class PgBackend final : public StoreBackend {
   using IngestState = Store::IngestState;
   PgBackend(std::unique_ptr<pg::Connection> db, std::string display);
   std::vector<Neighbor> within_exact(SceneId scene, const Eigen::Vector3d& p, double radius) const;
+  void refresh_statistics_after_bulk(std::size_t inserted) const;
   std::unique_ptr<pg::Connection> db_;
   std::string display_;
   int version_{0};
   bool read_only_{false};
+  bool postgis_{false};  // the PostGIS index layout (pg_spatial_index.h), not cube's
   std::vector<bool> nested_own_;  // per open nested unit: did it BEGIN (true) or SAVEPOINT?
 };
 

@@ -1,6 +1,7 @@
 // Spatial look-ups, bulk insert and statistics on the server.
 //
-// Look-ups: GiST indexes on cube values (led by scene_id) find candidates; the
+// Look-ups: GiST indexes on cube values (or PostGIS geometries:
+// pg_spatial_index.h; led by scene_id) find candidates; the
 // answer is decided in C++ on the stored doubles exactly as the SQLite
 // backend decides it (boxes_overlap; distances as CentroidIndex computes them,
 // sorted by distance then id), so both backends return the same ids in the
@@ -99,10 +100,14 @@ std::vector<NodeId> PgBackend::nodes_overlapping(SceneId scene, const Box3& box)
     p.add(scene);
     for (int k = 0; k < 3; ++k) p.add(box.min[k]);
     for (int k = 0; k < 3; ++k) p.add(box.max[k]);
+    // PostGIS's n-D boxes are float32 rounded outwards: a superset, decided below.
     const pg::Result r = db_->query(
-        "SELECT id, min_x, min_y, min_z, max_x, max_y, max_z FROM nodes WHERE scene_id + 0 = $1 AND box && "
-        "cube(ARRAY[$1::float8, $2::float8, $3::float8, $4::float8], ARRAY[$1::float8, $5::float8, $6::float8, "
-        "$7::float8]) ORDER BY id",
+        postgis_ ? "SELECT id, min_x, min_y, min_z, max_x, max_y, max_z FROM nodes WHERE scene_id + 0 = $1 AND "
+                   "box_nd &&& ST_MakeLine(ST_MakePoint($2::float8, $3::float8, $4::float8, $1::float8), "
+                   "ST_MakePoint($5::float8, $6::float8, $7::float8, $1::float8)) ORDER BY id"
+                 : "SELECT id, min_x, min_y, min_z, max_x, max_y, max_z FROM nodes WHERE scene_id + 0 = $1 AND box && "
+                   "cube(ARRAY[$1::float8, $2::float8, $3::float8, $4::float8], ARRAY[$1::float8, $5::float8, "
+                   "$6::float8, $7::float8]) ORDER BY id",
         p);
     std::vector<NodeId> out;
     for (int i = 0; i < r.rows(); ++i) {
@@ -120,8 +125,13 @@ std::vector<Neighbor> PgBackend::within_exact(SceneId scene, const Eigen::Vector
   Params q = point_params(scene, p);
   q.add(reach);
   const pg::Result r = db_->query(
-      "SELECT id, cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 AND centroid && "
-      "cube_enlarge(cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]), $5::float8, 4)",
+      postgis_ ? "SELECT id, cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 AND centroid_nd &&& ST_MakeLine("
+                 "ST_MakePoint($2::float8 - $5::float8, $3::float8 - $5::float8, $4::float8 - $5::float8, "
+                 "$1::float8 * 1e9::float8), ST_MakePoint($2::float8 + $5::float8, $3::float8 + $5::float8, "
+                 "$4::float8 + $5::float8, $1::float8 * 1e9::float8))"
+               : "SELECT id, cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 AND centroid && "
+                 "cube_enlarge(cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]), "
+                 "$5::float8, 4)",
       q);
   std::vector<Neighbor> out;
   for (int i = 0; i < r.rows(); ++i) {
@@ -152,23 +162,53 @@ std::vector<Neighbor> PgBackend::nodes_within(SceneId scene, const Eigen::Vector
 std::vector<Neighbor> PgBackend::nearest_nodes(SceneId scene, const Eigen::Vector3d& p, std::size_t k) const {
   if (k == 0 || !p.allFinite()) return {};
   return guarded([&]() -> std::vector<Neighbor> {
-    // The GiST index's k nearest by the server's distance; every node at most
-    // as far as the k-th of them (exactly, on our distance) then competes, so
-    // ties at the k-th distance are decided by id as on SQLite.
+    // One statement: the GiST index's k nearest by the server's distance
+    // bound the k-th distance (any k rows do: PostGIS's <<->> orders by
+    // float32 boxes); every centroid at most that far (a little farther: the
+    // server's sqrt may differ from ours in the last bit) comes back, and the
+    // answer is decided here on our distance, sorted by (distance, id), so
+    // ties at the k-th distance go by id as on SQLite.
     Params q = point_params(scene, p);
     q.add(static_cast<std::int64_t>(std::min<std::size_t>(k, std::numeric_limits<std::int64_t>::max())));
-    const pg::Result r = db_->query(
-        "SELECT cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 "
-        "ORDER BY centroid <-> cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]) LIMIT $5",
-        q);
-    if (r.rows() == 0) return {};
-    double kth = 0.0;
+    constexpr const char* kReach =
+        "SELECT max(sqrt(($2::float8 - cx) * ($2::float8 - cx) + ($3::float8 - cy) * ($3::float8 - cy) + "
+        "($4::float8 - cz) * ($4::float8 - cz))) * (1 + 1e-9) + 1e-300 AS r FROM ";
+    const std::string sql =
+        postgis_ ? std::string("SELECT id, cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 AND centroid_nd &&& (SELECT "
+                               "ST_MakeLine(ST_MakePoint($2::float8 - r, $3::float8 - r, $4::float8 - r, "
+                               "$1::float8 * 1e9::float8), ST_MakePoint($2::float8 + r, $3::float8 + r, $4::float8 + "
+                               "r, $1::float8 * 1e9::float8)) FROM (") +
+                       kReach +
+                       "(SELECT cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 ORDER BY centroid_nd <<->> "
+                       "ST_MakePoint($2::float8, $3::float8, $4::float8, $1::float8 * 1e9::float8) LIMIT $5) k) m)"
+                 : std::string("SELECT id, cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 AND centroid && "
+                               "cube_enlarge(cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, "
+                               "$4::float8]), (") +
+                       kReach +
+                       "(SELECT cx, cy, cz FROM nodes WHERE scene_id + 0 = $1 ORDER BY centroid <-> "
+                       "cube(ARRAY[$1::float8 * 1e9::float8, $2::float8, $3::float8, $4::float8]) LIMIT $5) k), 4)";
+    const pg::Result r = db_->query(sql, q);
+    std::vector<Neighbor> out;
     for (int i = 0; i < r.rows(); ++i)
-      kth = std::max(kth, (Eigen::Vector3d(r.real(i, 0), r.real(i, 1), r.real(i, 2)) - p).norm());
-    std::vector<Neighbor> out = within_exact(scene, p, kth);
+      out.push_back({r.int64(i, 0), (Eigen::Vector3d(r.real(i, 1), r.real(i, 2), r.real(i, 3)) - p).norm()});
+    std::sort(out.begin(), out.end(), by_distance_then_id);
     if (out.size() > k) out.resize(k);
     return out;
   });
+}
+
+// When the planner's statistics call `nodes` (nearly) empty, e.g. after a
+// VACUUM of a table whose rows were all deleted, it may check each foreign key
+// of the geometry rows that follow through the (scene_id, id) index instead of
+// the primary key: a scan of the whole index per row, quadratic in the batch
+// (measured: one batch of 10^5 stalled for 15 minutes). ANALYZE inside the
+// transaction counts its own new rows and replans. Only the table's owner may
+// ANALYZE (a writer's bulk insert leaves it to autovacuum).
+void PgBackend::refresh_statistics_after_bulk(std::size_t inserted) const {
+  if (inserted < 1000) return;
+  const pg::Result r =
+      db_->exec("SELECT reltuples, pg_has_role(relowner, 'USAGE') FROM pg_class WHERE oid = 'nodes'::regclass");
+  if (r.real(0, 0) < static_cast<double>(inserted) && r.text(0, 1) == "t") db_->exec("ANALYZE nodes");
 }
 
 std::vector<NodeId> PgBackend::add_nodes(const std::vector<Node>& nodes, const std::vector<PointCloud>& points) {
@@ -204,6 +244,7 @@ std::vector<NodeId> PgBackend::add_nodes(const std::vector<Node>& nodes, const s
         }
       }
       db_->copy_in(std::string("COPY nodes(") + kBulkColumns + ") FROM STDIN", rows);
+      refresh_statistics_after_bulk(nodes.size());
       if (!geometry.empty()) db_->copy_in("COPY node_geometry(node_id, point_count, points) FROM STDIN", geometry);
       nested_commit("add_nodes");
     } catch (...) {

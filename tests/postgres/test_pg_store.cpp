@@ -3,6 +3,7 @@
 #include "storage/interchange/graph_json.h"
 #include "storage/postgres/pg_connection.h"
 #include "storage/postgres/pg_schema.h"
+#include "storage/postgres/pg_spatial_index.h"
 #include "storage/store.h"
 #include "tests/test_support.h"
 
@@ -162,11 +163,34 @@ TEST(PgStore, RedactionKeepsEverythingButThePassword) {
 
 // The same random scene in a file and on the server: every look-up gives the
 // same ids in the same order with the same distances, ties included.
-TEST(PgStore, SpatialLookUpsAnswerExactlyAsTheSqliteFileDoes) {
-  FSG_REQUIRE_PG();
+namespace {
+
+using Layout = pg_spatial_index::Layout;
+
+bool postgis_available(const std::string& address) {
+  pg::Connection c(address, "test");
+  return c.exec("SELECT count(*) FROM pg_available_extensions WHERE name = 'postgis'").int64(0, 0) > 0;
+}
+
+Layout layout_of(const std::string& address) {
+  pg::Connection c(address, "test");
+  return pg_spatial_index::detect(c);
+}
+
+// A new fsg database on the server with the spatial index in `layout`.
+std::string database_with(Layout layout) {
+  const std::string db = test::new_pg_database();
+  Store::open(db, OpenOptions{OpenOptions::Mode::Create});
+  pg_spatial_index::convert(db, layout);
+  EXPECT_EQ(layout_of(db), layout);
+  return db;
+}
+
+// Both index layouts answer as the file does: ids, order and distances, ties included.
+void expect_spatial_lookups_as_sqlite(Layout layout) {
   TempDir tmp;
   Store lite = Store::open(tmp.path("s.fsg"), OpenOptions{OpenOptions::Mode::Create});
-  Store pgs = Store::open(test::new_pg_database(), OpenOptions{OpenOptions::Mode::Create});
+  Store pgs = Store::open(database_with(layout), OpenOptions{OpenOptions::Mode::Create});
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0, 10);
   std::vector<Node> bulk;
@@ -198,6 +222,38 @@ TEST(PgStore, SpatialLookUpsAnswerExactlyAsTheSqliteFileDoes) {
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(lite.nodes_within(1, {1, 2, 3}, inf), pgs.nodes_within(1, {1, 2, 3}, inf));
   EXPECT_EQ(pgs.nodes_within(1, {1, 2, 3}, inf).size(), 600u);
+  EXPECT_TRUE(pgs.nodes_overlapping(2, Box3{{0, 0, 0}, {10, 10, 60}}).empty());  // no such scene
+  EXPECT_TRUE(pgs.nearest_nodes(2, {0, 0, 0}, 3).empty());
+}
+
+}  // namespace
+
+TEST(PgStore, SpatialLookUpsAnswerExactlyAsTheSqliteFileDoesOnCube) {
+  FSG_REQUIRE_PG();
+  expect_spatial_lookups_as_sqlite(Layout::Cube);
+}
+
+TEST(PgStore, SpatialLookUpsAnswerExactlyAsTheSqliteFileDoesOnPostgis) {
+  FSG_REQUIRE_PG();
+  if (!postgis_available(test::new_pg_database())) GTEST_SKIP() << "PostGIS is not installed on the test server (postgresql-15-postgis-3)";
+  expect_spatial_lookups_as_sqlite(Layout::Postgis);
+}
+
+// fsg init picks PostGIS where an administrator created the extension, cube elsewhere.
+TEST(PgStore, ANewDatabaseGetsPostgisWhereTheExtensionIsElseCube) {
+  FSG_REQUIRE_PG();
+  const std::string plain = test::new_pg_database();
+  test::pg_admin_sql(plain, "DROP EXTENSION IF EXISTS postgis");
+  Store::open(plain, OpenOptions{OpenOptions::Mode::Create});
+  EXPECT_EQ(layout_of(plain), Layout::Cube);
+  if (!postgis_available(plain)) GTEST_SKIP() << "PostGIS is not installed on the test server (postgresql-15-postgis-3)";
+  const std::string with = test::new_pg_database();
+  test::pg_admin_sql(with, "CREATE EXTENSION IF NOT EXISTS postgis");
+  Store::open(with, OpenOptions{OpenOptions::Mode::Create});
+  EXPECT_EQ(layout_of(with), Layout::Postgis);
+  // Opening again keeps it; the cube columns are gone.
+  Store again = Store::open(with, OpenOptions{OpenOptions::Mode::Create});
+  EXPECT_EQ(layout_of(with), Layout::Postgis);
 }
 
 // The bundled kitchen written into both: the fsg-graph JSON of each is the same text.
@@ -280,4 +336,52 @@ TEST(PgStore, AWriterBlockedPastItsTimeoutIsBusy) {
   }
   tx.commit();
   EXPECT_EQ(b.get_node(n.id).label, "mug");
+}
+
+// Statistics that call the nodes table empty (a VACUUM after every row was
+// deleted) made the foreign-key checks of a bulk insert's geometry scan the
+// (scene_id, id) index per row; the owner's add_nodes analyzes the table first.
+TEST(PgStore, ABulkInsertIntoATableTheStatisticsCallEmptyAnalyzesItFirst) {
+  FSG_REQUIRE_PG();
+  const std::string db = test::new_pg_database();
+  const auto reltuples = [&] {
+    pg::Connection c(db, "test");
+    return c.exec("SELECT reltuples FROM pg_class WHERE oid = 'nodes'::regclass").real(0, 0);
+  };
+  Store s = Store::open(db, OpenOptions{OpenOptions::Mode::Create});
+  const SceneId scene = s.add_scene(Scene{0, "s", {0, 0, 1}, std::nullopt, "", ""});
+  const auto batch = [&](int n) {
+    std::vector<Node> nodes;
+    std::vector<PointCloud> clouds;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d lo(i * 0.01, 0, 0);
+      nodes.push_back(test::box_node(0, "n", Role::Object, lo, lo + Eigen::Vector3d(0.01, 0.01, 0.01)));
+      nodes.back().scene_id = scene;
+      PointCloud pc;
+      pc.xyz.push_back(lo.cast<float>());
+      pc.rgb.push_back({1, 2, 3});
+      clouds.push_back(pc);
+    }
+    return std::make_pair(nodes, clouds);
+  };
+  auto [few, few_points] = batch(10);
+  s.add_nodes(few, few_points);
+  s.delete_scene(scene);
+  test::pg_admin_sql(db, "VACUUM nodes");
+  EXPECT_EQ(reltuples(), 0.0);
+  const SceneId again = s.add_scene(Scene{0, "t", {0, 0, 1}, std::nullopt, "", ""});
+  auto [many, many_points] = batch(1500);
+  for (Node& n : many) n.scene_id = again;
+  {
+    Store::Transaction tx(s);
+    EXPECT_EQ(s.add_nodes(many, many_points).size(), 1500u);
+    tx.commit();
+  }
+  EXPECT_EQ(reltuples(), 1500.0);
+  EXPECT_EQ(s.nodes(again).size(), 1500u);
+  // Small batches (an ingest's) leave the statistics to autovacuum.
+  auto [more, more_points] = batch(10);
+  for (Node& n : more) n.scene_id = again;
+  s.add_nodes(more, more_points);
+  EXPECT_EQ(reltuples(), 1500.0);
 }

@@ -238,8 +238,19 @@ void SqliteBackend::merge_node(const NodeMerge& m) {
         st.bind(1, m.survivor_id).bind(2, m.old_id);
         st.run();
       };
-      // Its sightings and its history now belong to the survivor (the two
-      // were never seen in one frame, so no observation collides).
+      // Its sightings and its history now belong to the survivor. A frame
+      // that saw both (a wrong association reconciliation undid) keeps one
+      // sighting: the union of the two 2D boxes (the pixels of both
+      // detections) and the better score; camera and viewing direction are
+      // the survivor's (same frame, same camera).
+      run("UPDATE observations SET "
+          "x0 = min(x0, (SELECT o.x0 FROM observations o WHERE o.node_id = ?2 AND o.frame = observations.frame)), "
+          "y0 = min(y0, (SELECT o.y0 FROM observations o WHERE o.node_id = ?2 AND o.frame = observations.frame)), "
+          "x1 = max(x1, (SELECT o.x1 FROM observations o WHERE o.node_id = ?2 AND o.frame = observations.frame)), "
+          "y1 = max(y1, (SELECT o.y1 FROM observations o WHERE o.node_id = ?2 AND o.frame = observations.frame)), "
+          "score = max(score, (SELECT o.score FROM observations o WHERE o.node_id = ?2 AND o.frame = observations.frame)) "
+          "WHERE node_id = ?1 AND frame IN (SELECT frame FROM observations WHERE node_id = ?2)");
+      run("DELETE FROM observations WHERE node_id = ?2 AND frame IN (SELECT frame FROM observations WHERE node_id = ?1)");
       run("UPDATE observations SET node_id = ? WHERE node_id = ?");
       run("UPDATE candidate_history SET child_id = ? WHERE child_id = ?");
       // Earlier merges into it now lead on to the survivor as well; their rows stay.

@@ -145,6 +145,48 @@ TEST_F(StoreCrud, MergeProvenanceSaysWhereAMergedNodeWent) {
   EXPECT_EQ(store->get_node(h).status, NodeStatus::Active);
 }
 
+TEST_F(StoreCrud, MergeOfTwoNodesSeenInOneFrameKeepsOneSightingPerFrame) {
+  // Reconciliation may merge two nodes that both took a detection of frame 7
+  // (a wrong association: a door taken by a second cabinet node). The
+  // survivor keeps one sighting of frame 7: the union of the two boxes and
+  // the better score, its own camera; the other frames move over as they are.
+  const NodeId a = add("cabinet", Role::Object, 0), b = add("cabinet", Role::Object, 0.1);
+  Observation o;
+  o.node_id = a;
+  o.frame = 7;
+  o.box2d = {10, 20, 100, 80};
+  o.score = 0.6;
+  o.camera_position = {1, 2, 3};
+  o.view_direction = {0, 0, 1};
+  store->add_observation(o);
+  o.frame = 8;
+  store->add_observation(o);
+  o.node_id = b;
+  o.frame = 7;
+  o.box2d = {40, 10, 90, 120};
+  o.score = 0.9;
+  o.camera_position = {1, 2, 3};
+  o.view_direction = {0, 1, 0};
+  store->add_observation(o);
+  o.frame = 9;
+  o.score = 0.5;
+  store->add_observation(o);
+  store->merge_node({b, a, 9});
+  const std::vector<Observation> obs = store->observations(a);
+  ASSERT_EQ(obs.size(), 3u);
+  EXPECT_EQ(obs[0].frame, 7);
+  EXPECT_EQ(obs[0].box2d, Eigen::Vector4d(10, 10, 100, 120));
+  EXPECT_DOUBLE_EQ(obs[0].score, 0.9);
+  EXPECT_EQ(obs[0].view_direction, Eigen::Vector3d(0, 0, 1));  // the survivor's
+  EXPECT_EQ(obs[1].frame, 8);
+  EXPECT_EQ(obs[1].box2d, Eigen::Vector4d(10, 20, 100, 80));
+  EXPECT_EQ(obs[2].frame, 9);
+  EXPECT_EQ(obs[2].box2d, Eigen::Vector4d(40, 10, 90, 120));
+  EXPECT_DOUBLE_EQ(obs[2].score, 0.5);
+  EXPECT_TRUE(store->observations(b).empty());
+  EXPECT_EQ(store->get_node(b).status, NodeStatus::Retired);
+}
+
 TEST_F(StoreCrud, RejectsInvalidNodes) {
   Node n;
   n.scene_id = scene;

@@ -176,6 +176,15 @@ void PgBackend::merge_node(const NodeMerge& m) {
     nested_begin("merge_node");
     try {
       const Params both = Params().add(m.survivor_id).add(m.old_id);
+      // A frame that saw both keeps one sighting, as in the SQLite backend
+      // (store_nodes.cpp): the union of the boxes, the better score.
+      db_->query("UPDATE observations s SET x0 = LEAST(s.x0, o.x0), y0 = LEAST(s.y0, o.y0), "
+                 "x1 = GREATEST(s.x1, o.x1), y1 = GREATEST(s.y1, o.y1), score = GREATEST(s.score, o.score) "
+                 "FROM observations o WHERE s.node_id = $1 AND o.node_id = $2 AND o.frame = s.frame",
+                 both);
+      db_->query("DELETE FROM observations o WHERE o.node_id = $2 AND EXISTS "
+                 "(SELECT 1 FROM observations s WHERE s.node_id = $1 AND s.frame = o.frame)",
+                 both);
       db_->query("UPDATE observations SET node_id = $1 WHERE node_id = $2", both);
       db_->query("UPDATE candidate_history SET child_id = $1 WHERE child_id = $2", both);
       const Params old_id = Params().add(m.old_id);

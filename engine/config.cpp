@@ -119,6 +119,8 @@ void visit(Config& c, F&& f) {
   f("reconcile", "fragments", c.reconcile.fragments);
   f("reconcile", "fragment_gap", c.reconcile.fragment_gap);
   f("reconcile", "fragment_gap_share", c.reconcile.fragment_gap_share);
+  f("reconcile", "nested_share", c.reconcile.nested_share);
+  f("reconcile", "nested_min_size_ratio", c.reconcile.nested_min_size_ratio);
 }
 
 template <class T>

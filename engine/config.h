@@ -180,6 +180,17 @@ struct ReconcileConfig {
   bool fragments{false};
   double fragment_gap{0.03};           // m
   double fragment_gap_share{0.15};
+  // A frame in which one node's detection box lies at least this share
+  // inside the other's (nested: a door, or a stray detection, taken by a
+  // second node of the cabinet around it) does not make two nodes covisible;
+  // such pairs merge only on the mutual point test, with compatible top
+  // labels and similar sizes (docs/method.md, "Reconciliation"). 0 = every
+  // shared frame counts (the reference's rule).
+  double nested_share{0.7};
+  // The nested pair's smaller box diagonal over the larger's: below this the
+  // inner one is a thing on or in the other (a mug on the table), never a
+  // fragment of it.
+  double nested_min_size_ratio{0.5};
 };
 
 struct HierarchyConfig {

@@ -96,6 +96,8 @@ void InteractabilityMap::rebuild_keys() {
   }
   for (const auto& [k, v] : carriers_) unit_keys_.insert(v.units.begin(), v.units.end());
   // A remote is a unit; what it operates is an object.
+  part_word_keys_.clear();
+  for (const auto& [k, v] : part_words_) part_word_keys_.insert(k);
   remote_keys_.clear();
   for (const auto& [k, v] : remotes_) {
     remote_keys_.insert(k);
@@ -114,8 +116,8 @@ InteractabilityMap InteractabilityMap::from_json(const std::string& text, const 
     InteractabilityMap m;
     root.for_each_member([&](const std::string& key, const io::Value& section) {
       if (key == "format" || key == "version") return;
-      if (key != "objects" && key != "carriers" && key != "units" && key != "remotes")
-        section.fail("unknown section (expected objects, carriers, units or remotes)");
+      if (key != "objects" && key != "carriers" && key != "units" && key != "remotes" && key != "part_words")
+        section.fail("unknown section (expected objects, carriers, units, remotes or part_words)");
       if (!section.is_object()) section.fail("must be an object");
       section.for_each_member([&](const std::string& label, const io::Value& e) {
         const std::string name = normalise_label(label);
@@ -133,6 +135,12 @@ InteractabilityMap InteractabilityMap::from_json(const std::string& text, const 
           if (auto v = e.get("units")) c.units = read_names(*v);
           c.relation = relation_of(e);
           m.carriers_[name] = c;
+        } else if (key == "part_words") {
+          known_keys(e, {"names"});
+          const io::Value names = e.at("names");
+          std::set<std::string> parts = read_names(names);
+          if (parts.empty()) names.fail("must name at least one part type");
+          m.part_words_[name] = std::move(parts);
         } else if (key == "remotes") {
           known_keys(e, {"targets", "relation"});
           RemoteEntry r;
@@ -164,6 +172,7 @@ void InteractabilityMap::extend(const InteractabilityMap& other) {
   for (const auto& [k, v] : other.carriers_) carriers_[k] = v;
   for (const auto& [k, v] : other.units_) units_[k] = v;
   for (const auto& [k, v] : other.remotes_) remotes_[k] = v;
+  for (const auto& [k, v] : other.part_words_) part_words_[k] = v;
   rebuild_keys();
 }
 
@@ -191,22 +200,40 @@ bool InteractabilityMap::knows_object(const std::string& object_label) const {
   return !lookup(object_label, object_keys_).empty();
 }
 
+std::set<std::string> InteractabilityMap::parts_named(const std::string& label) const {
+  // Only a label the map does not describe otherwise: "control panel" is a
+  // carrier of its own, not the part word "panel".
+  if (!lookup(label, object_keys_).empty() || !lookup(label, carrier_keys_).empty() ||
+      !lookup(label, unit_keys_).empty())
+    return {};
+  const std::string n = normalise_label(label);
+  const std::string w = part_word_keys_.count(n) ? n : part_word_keys_.count(singular(n)) ? singular(n) : "";
+  return w.empty() ? std::set<std::string>{} : part_words_.at(w);
+}
+
+bool InteractabilityMap::listed_part(const std::string& fine_label, const std::set<std::string>& listed) const {
+  if (!lookup(fine_label, listed).empty()) return true;
+  for (const std::string& t : parts_named(fine_label))
+    if (!lookup(t, listed).empty()) return true;
+  return false;
+}
+
 bool InteractabilityMap::carrier_feasible(const std::string& object_label, const std::string& fine_label) const {
   const std::string o = lookup(object_label, object_keys_);
   const auto it = objects_.find(o);  // remote targets are objects without an entry
-  return it != objects_.end() && !lookup(fine_label, it->second.carriers).empty();
+  return it != objects_.end() && listed_part(fine_label, it->second.carriers);
 }
 
 bool InteractabilityMap::unit_feasible(const std::string& object_label, const std::string& fine_label) const {
   const std::string o = lookup(object_label, object_keys_);
   const auto it = objects_.find(o);
   if (it == objects_.end()) return false;
-  if (!lookup(fine_label, it->second.units).empty()) return true;
+  if (listed_part(fine_label, it->second.units)) return true;
   // A unit of one of the object's carriers is a unit of the object too (a
   // kettle's lid has a knob: kettle <- knob is a candidate, stage 4 moves it).
   for (const std::string& c : it->second.carriers) {
     const auto ct = carriers_.find(c);
-    if (ct != carriers_.end() && !lookup(fine_label, ct->second.units).empty()) return true;
+    if (ct != carriers_.end() && listed_part(fine_label, ct->second.units)) return true;
   }
   return false;
 }
@@ -262,6 +289,10 @@ std::string InteractabilityMap::to_json() const {
   for (const auto& [k, v] : units_) j["units"][k] = {{"relation", v}};
   j["remotes"] = json::object();
   for (const auto& [k, v] : remotes_) j["remotes"][k] = {{"targets", v.targets}, {"relation", v.relation}};
+  if (!part_words_.empty()) {
+    j["part_words"] = json::object();
+    for (const auto& [k, v] : part_words_) j["part_words"][k] = {{"names", v}};
+  }
   return j.dump(2);
 }
 

@@ -47,6 +47,12 @@ class InteractabilityMap {
   // ("light switch" -> "ceiling light", "tv remote" -> "television")?
   bool remote_allows(const std::string& object_label, const std::string& unit_label) const;
   std::string remote_relation(const std::string& unit_label) const;
+  // Part words (section `part_words`): a generic word a front end uses for a
+  // part without naming its type ("panel" for a door or a control panel,
+  // "hardware" for a handle or a knob). The part types it may name; empty
+  // for other labels. Feasibility (carrier_feasible, unit_feasible) counts a
+  // part word as each type it names.
+  std::set<std::string> parts_named(const std::string& label) const;
 
   // Canonical key of a label in this map: lower case, single spaces, tried as
   // is, without a plural "s", then by ever shorter word suffixes
@@ -75,7 +81,10 @@ class InteractabilityMap {
     std::string relation;
   };
   std::map<std::string, RemoteEntry> remotes_;  // remote unit -> targets
-  std::set<std::string> object_keys_, carrier_keys_, unit_keys_, remote_keys_;
+  std::map<std::string, std::set<std::string>> part_words_;  // generic word -> part types it may name
+  std::set<std::string> object_keys_, carrier_keys_, unit_keys_, remote_keys_, part_word_keys_;
+  // `fine_label`, or a part type it names, is in `listed`.
+  bool listed_part(const std::string& fine_label, const std::set<std::string>& listed) const;
   void rebuild_keys();
 };
 

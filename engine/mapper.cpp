@@ -191,6 +191,7 @@ FrameReport Mapper::process(const Frame& frame) {
         const NodeId id = cols[static_cast<std::size_t>(match[r])];
         MapNode& v = nodes_[static_cast<std::size_t>(id - 1)];
         fuse(v, labels[i], dets[i].score, lifted[i], frame.index, config_.fusion);
+        v.frame_boxes[frame.index] = dets[i].box;
         relabel(v);
         node_of[i] = id;
         touch(id);
@@ -203,6 +204,7 @@ FrameReport Mapper::process(const Frame& frame) {
       const std::size_t i = rows[r];
       const NodeId id = static_cast<NodeId>(nodes_.size()) + 1;
       nodes_.push_back(make_node(id, role, labels[i], dets[i].score, lifted[i], frame.index, config_.fusion));
+      nodes_.back().frame_boxes[frame.index] = dets[i].box;
       relabel(nodes_.back());
       node_of[i] = id;
       touch(id);

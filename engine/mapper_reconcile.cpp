@@ -77,7 +77,7 @@ int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
 bool Mapper::fragments_of_one_thing(const MapNode& a, const MapNode& b, const MergeEvidence& e,
                                     const std::map<NodeId, std::set<NodeId>>& best_of) const {
   const ReconcileConfig& rc = config_.reconcile;
-  if (!e.same_role || e.covisible || e.label < rc.min_label_similarity || a.role == Role::Unit) return false;
+  if (!e.same_role || e.covisible || e.nested || e.label < rc.min_label_similarity || a.role == Role::Unit) return false;
   const auto ca = best_of.find(a.id), cb = best_of.find(b.id);
   if (ca == best_of.end() || cb == best_of.end()) return false;
   bool shared = false;

@@ -34,6 +34,9 @@ struct MapNode {
   FrameIndex first_frame{kNoFrame};
   FrameIndex last_frame{kNoFrame};
   std::vector<FrameIndex> frames;  // frames it was matched in, increasing
+  // Per frame it was matched in, its detection's 2D box (x0 y0 x1 y1); after
+  // a merge of two nodes seen in one frame, the union of their boxes.
+  std::map<FrameIndex, Eigen::Vector4d> frame_boxes;
   ExistenceEvidence existence;     // per frame: detected (+) or should have been seen (-)
   double existence_sum{0.0};       // the sum of `existence` (kept by set_existence and absorb)
   NodeId merged_into{kNoNode};     // reconciliation moved it into this node
@@ -66,7 +69,8 @@ std::string choose_label(const std::map<std::string, double>& votes,
 
 // Reconciliation: moves everything `other` holds into `survivor` — points
 // (re-voxelised at the survivor's voxel, then capped), label votes and score
-// sums (added), observation counts and frames (united), the histogram
+// sums (added), observation counts and frames (united; a frame's 2D boxes
+// by their union), the histogram
 // (weighted by observations), existence evidence (merge_evidence) — and
 // marks `other` merged into it (its points are released).
 void absorb(MapNode& survivor, MapNode& other, const FusionConfig& config);

@@ -64,6 +64,38 @@ bool share_a_frame(const std::vector<FrameIndex>& a, const std::vector<FrameInde
   return false;
 }
 
+double nested_fraction(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
+  const double area_a = std::max(0.0, a[2] - a[0]) * std::max(0.0, a[3] - a[1]);
+  const double area_b = std::max(0.0, b[2] - b[0]) * std::max(0.0, b[3] - b[1]);
+  const double smaller = std::min(area_a, area_b);
+  if (!(smaller > 0)) return 0.0;
+  const double iw = std::min(a[2], b[2]) - std::max(a[0], b[0]);
+  const double ih = std::min(a[3], b[3]) - std::max(a[1], b[1]);
+  return iw > 0 && ih > 0 ? iw * ih / smaller : 0.0;
+}
+
+SharedFrames shared_frames(const MapNode& a, const MapNode& b, double nested_share) {
+  SharedFrames out = SharedFrames::None;
+  std::size_t i = 0, j = 0;
+  while (i < a.frames.size() && j < b.frames.size()) {
+    if (a.frames[i] < b.frames[j]) {
+      ++i;
+    } else if (b.frames[j] < a.frames[i]) {
+      ++j;
+    } else {
+      const FrameIndex f = a.frames[i];
+      const auto ba = a.frame_boxes.find(f), bb = b.frame_boxes.find(f);
+      if (!(nested_share > 0) || ba == a.frame_boxes.end() || bb == b.frame_boxes.end() ||
+          !(nested_fraction(ba->second, bb->second) >= nested_share))
+        return SharedFrames::Apart;
+      out = SharedFrames::Nested;
+      ++i;
+      ++j;
+    }
+  }
+  return out;
+}
+
 Box3 quantile_box(const std::vector<Eigen::Vector3f>& points, double q, int max_points) {
   Box3 box;
   if (points.empty()) return box;
@@ -113,10 +145,23 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
   // A carrier and a unit may be one part the front end named both ways (a
   // jar's lid seen as "lid" and as "cover"); objects stay objects.
   const bool cross = !e.same_role && c.cross_role && a.role != Role::Object && b.role != Role::Object;
-  e.covisible = share_a_frame(a.frames, b.frames);
+  const SharedFrames shared = shared_frames(a, b, c.nested_share);
+  e.covisible = shared == SharedFrames::Apart;
+  e.nested = shared == SharedFrames::Nested;
   if ((!e.same_role && !cross) || e.covisible) return e;
   e.label = label_compatibility(a, b, J, c.label_vote_share);
   if (e.label < c.min_label_similarity) return e;
+  // Seen nested in one frame: one node may have taken a detection of the
+  // thing around it (a door taken by a second node of its cabinet run), or
+  // the two are a small thing on a large one (a mug on the table, its
+  // points on the table's). Only a pair that is one thing passes: their
+  // own labels agree (not just some votes), their sizes are alike, and the
+  // points agree both ways (the mutual test below, never containment).
+  if (e.nested) {
+    if (!(a.label == b.label || J(a.label, b.label) >= c.min_label_similarity)) return e;
+    const double da = a.box.diagonal(), db = b.box.diagonal();
+    if (!(std::min(da, db) >= c.nested_min_size_ratio * std::max(da, db))) return e;
+  }
   // The smaller node is the one whose fused cloud covers less surface. The
   // point count alone says that only at equal voxels: a node whose cloud
   // outgrew fusion.max_points was re-voxelised coarser, and a whole table at
@@ -140,9 +185,10 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
   e.containment = point_overlap(small.points, large.points, c.overlap_radius, c.max_points);
   e.reverse = point_overlap(large.points, small.points, c.overlap_radius, c.max_points);
   const bool mutual = e.containment >= c.min_mutual_overlap && e.reverse >= c.min_mutual_overlap;
-  e.merge = cross ? mutual && e.growth <= c.max_growth
-                  : (e.containment >= c.min_containment && e.growth <= c.max_growth) ||
-                        (mutual && e.growth <= c.max_mutual_growth);
+  e.merge = cross    ? mutual && e.growth <= c.max_growth
+            : e.nested ? mutual && e.growth <= c.max_mutual_growth
+                       : (e.containment >= c.min_containment && e.growth <= c.max_growth) ||
+                             (mutual && e.growth <= c.max_mutual_growth);
   return e;
 }
 

@@ -22,6 +22,17 @@ double point_overlap(const std::vector<Eigen::Vector3f>& a, const std::vector<Ei
 // Two sorted frame lists share a frame.
 bool share_a_frame(const std::vector<FrameIndex>& a, const std::vector<FrameIndex>& b);
 
+// The frames two nodes were both matched in: none; all nested (in each, the
+// smaller of their two detection boxes lies at least `nested_share` of its
+// area inside the other: one thing's detection inside the other's, a wrong
+// association rather than two things side by side); or some apart (a frame
+// whose boxes are not nested, or not known). nested_share <= 0: every shared
+// frame is apart.
+enum class SharedFrames { None, Nested, Apart };
+SharedFrames shared_frames(const MapNode& a, const MapNode& b, double nested_share);
+// Share of the smaller box's area inside the larger (x0 y0 x1 y1); 0 for empty boxes.
+double nested_fraction(const Eigen::Vector4d& a, const Eigen::Vector4d& b);
+
 // The box of the points between the per-axis quantiles q and 1 - q, from at
 // most max_points evenly sampled points (q <= 0: the full box of all points).
 Box3 quantile_box(const std::vector<Eigen::Vector3f>& points, double q, int max_points);
@@ -34,7 +45,8 @@ double label_compatibility(const MapNode& a, const MapNode& b,
 
 struct MergeEvidence {
   bool same_role{false};     // else only a carrier and a unit with reconcile.cross_role
-  bool covisible{false};     // matched to two detections of one frame: two things, never merged
+  bool covisible{false};     // matched to two detections of one frame side by side: two things, never merged
+  bool nested{false};        // seen in one frame only nested (SharedFrames::Nested): mutual test only
   double label{0.0};         // label_compatibility
   double containment{0.0};   // share of the smaller node's points near the larger's
   double reverse{0.0};       // share of the larger node's points near the smaller's

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 
 namespace fsg {
 namespace {
@@ -70,6 +71,52 @@ TEST(PartsInsideObjects, AnObjectRoleDoorInsideACabinetIsTheCabinetsDoor) {
   // The stage-1 edge then exists: cabinet <- door.
   const auto edges = edge_candidates(f, roles, InteractabilityMap::default_map(), c);
   EXPECT_TRUE(std::any_of(edges.begin(), edges.end(), [](const EdgeCandidate2D& e) { return e.object == 0 && e.fine == 1; }));
+}
+
+TEST(PartsInsideObjects, APartWordInsideAnObjectIsThePartItNames) {
+  // A front end names a cabinet's door "panel" and its handle "hardware"
+  // (generic words, the map's part_words): inside a cabinet's detection they
+  // are its carrier and its unit, so neither starts an object node inside
+  // the cabinet (RedKitchen, realistic profile, seed 4: a "panel" object
+  // grew into a second cabinet node). Inside a bottle (no door, no handle)
+  // a "panel" stays an object; "compartment" names a drawer only.
+  const InteractabilityMap& m = InteractabilityMap::default_map();
+  EXPECT_EQ(m.parts_named("panel"), (std::set<std::string>{"control panel", "door"}));
+  EXPECT_EQ(m.parts_named("Panels"), (std::set<std::string>{"control panel", "door"}));
+  EXPECT_TRUE(m.parts_named("control panel").empty());  // a carrier of its own
+  EXPECT_TRUE(m.parts_named("door").empty());
+  EXPECT_TRUE(m.carrier_feasible("cabinet", "panel"));
+  EXPECT_FALSE(m.carrier_feasible("bottle", "panel"));
+  EXPECT_TRUE(m.unit_feasible("cabinet", "hardware"));
+  EXPECT_FALSE(m.carrier_feasible("cabinet", "hardware"));
+  EXPECT_TRUE(m.allows("cabinet", "panel", Role::Carrier));
+  Frame f;
+  f.detections = {det("cab", "cabinet", 0.9, block(0, 0, 20, 20)),
+                  det("p", "panel", 0.8, block(2, 2, 8, 16)),
+                  det("hw", "hardware", 0.8, block(12, 4, 2, 2)),
+                  det("bot", "bottle", 0.9, block(60, 0, 20, 20)),
+                  det("p2", "panel", 0.9, block(62, 2, 4, 4)),
+                  det("c", "compartment", 0.9, block(64, 10, 4, 4)),  // inside the bottle: no drawer of it
+                  det("pic", "picture", 0.9, block(14, 12, 4, 4))};   // inside the cabinet, but no part word
+  const std::vector<Role> given(f.detections.size(), Role::Object);
+  const EdgeCandidateConfig c;
+  const auto roles = parts_inside_objects(f, given, m, c);
+  EXPECT_EQ(roles, (std::vector<Role>{Role::Object, Role::Carrier, Role::Unit, Role::Object, Role::Object,
+                                      Role::Object, Role::Object}));
+  const auto edges = edge_candidates(f, roles, m, c);
+  EXPECT_TRUE(std::any_of(edges.begin(), edges.end(), [](const EdgeCandidate2D& e) { return e.object == 0 && e.fine == 1; }));
+  // A sequence's map may add part words; they survive the JSON round trip.
+  InteractabilityMap x = m;
+  x.extend(InteractabilityMap::from_json(R"({"part_words": {"front": {"names": ["door", "drawer"]}}})", "seq/map.json"));
+  const InteractabilityMap back = InteractabilityMap::from_json(x.to_json(), "round trip");
+  EXPECT_TRUE(back.carrier_feasible("dresser", "front"));
+  EXPECT_TRUE(back.carrier_feasible("cabinet", "panel"));
+  try {
+    InteractabilityMap::from_json(R"({"part_words": {"bit": {"names": []}}})", "seq/map.json");
+    FAIL() << "accepted a part word naming nothing";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "seq/map.json: part_words.bit.names: must name at least one part type");
+  }
 }
 
 TEST(EdgeCandidates, GatesOnMapScoreAndContainment) {

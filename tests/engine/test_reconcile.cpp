@@ -112,6 +112,91 @@ TEST(Reconcile, NodesMatchedInOneFrameAreTwoThingsAndNeverMerge) {
   EXPECT_FALSE(share_a_frame({1, 3, 7}, {2, 6, 8}));
 }
 
+TEST(Reconcile, AFrameThatSawOneNodesDetectionInsideTheOthersIsNotCovisibility) {
+  // Two nodes of one cabinet run (RedKitchen, realistic profile, seed 4): in
+  // frame 6 one took a door detection lying inside the other's run
+  // detection, a wrong association, not two things side by side.
+  ReconcileConfig c;
+  c.max_points = 100000;
+  c.overlap_radius = 0.005;  // exact column counts
+  MapNode a = node(1, Role::Object, "cabinet", sheet(0, 1.0, 0, 0.6), {2, 6});
+  MapNode b = node(2, Role::Object, "cabinet", sheet(0.1, 1.1, 0, 0.6), {6, 9});
+  a.frame_boxes = {{2, {0, 0, 600, 400}}, {6, {100, 50, 500, 350}}};
+  b.frame_boxes = {{6, {150, 100, 400, 350}}, {9, {0, 0, 600, 400}}};  // frame 6: wholly inside a's
+  EXPECT_DOUBLE_EQ(nested_fraction(a.frame_boxes[6], b.frame_boxes[6]), 1.0);
+  EXPECT_EQ(shared_frames(a, b, 0.7), SharedFrames::Nested);
+  MergeEvidence e = merge_evidence(a, b, same_label, c);
+  EXPECT_FALSE(e.covisible);
+  EXPECT_TRUE(e.nested);
+  EXPECT_NEAR(e.containment, 91.0 / 101.0, 1e-12);  // x 0.1..1.0 of b lies on a
+  EXPECT_NEAR(e.reverse, 91.0 / 101.0, 1e-12);
+  EXPECT_TRUE(e.merge);
+  // 0.75 of b's box inside a's still counts as nested; 0.6 does not.
+  b.frame_boxes[6] = {400, 100, 600, 300};  // x 400..500 of 400..600 inside: 0.5 of it
+  EXPECT_DOUBLE_EQ(nested_fraction(a.frame_boxes[6], b.frame_boxes[6]), 0.5);
+  EXPECT_EQ(shared_frames(a, b, 0.7), SharedFrames::Apart);
+  EXPECT_TRUE(merge_evidence(a, b, same_label, c).covisible);
+  EXPECT_FALSE(merge_evidence(a, b, same_label, c).merge);
+  b.frame_boxes[6] = {350, 100, 550, 300};  // 150 of 200 columns inside: 0.75
+  EXPECT_DOUBLE_EQ(nested_fraction(a.frame_boxes[6], b.frame_boxes[6]), 0.75);
+  EXPECT_TRUE(merge_evidence(a, b, same_label, c).merge);
+  b.frame_boxes[6] = {370, 100, 570, 300};  // 0.65
+  EXPECT_FALSE(merge_evidence(a, b, same_label, c).merge);
+  // nested_share 0: every shared frame counts (the reference's rule).
+  b.frame_boxes[6] = {150, 100, 400, 350};
+  c.nested_share = 0;
+  EXPECT_TRUE(merge_evidence(a, b, same_label, c).covisible);
+  c.nested_share = 0.7;
+  // A shared frame without a box (not known) counts as apart.
+  b.frame_boxes.erase(6);
+  EXPECT_EQ(shared_frames(a, b, 0.7), SharedFrames::Apart);
+  EXPECT_EQ(shared_frames(a, node(3, Role::Object, "cabinet", {}, {3, 4}), 0.7), SharedFrames::None);
+}
+
+TEST(Reconcile, ANestedPairMergesOnlyWhenItIsOneThing) {
+  ReconcileConfig c;
+  c.max_points = 100000;
+  c.overlap_radius = 0.015;
+  // A slice inside the whole that was seen nested with it: containment alone
+  // (which merges it when the two were never seen together) is not enough;
+  // a mug on a table has its points on the table's too.
+  MapNode whole = node(1, Role::Object, "cabinet", sheet(0, 0.59, 0, 0.29), {0, 6});
+  MapNode slice = node(2, Role::Object, "cabinet", sheet(0.40, 0.59, 0, 0.29), {6, 7});
+  whole.frame_boxes = {{0, {0, 0, 100, 100}}, {6, {0, 0, 100, 100}}};
+  slice.frame_boxes = {{6, {60, 0, 100, 100}}, {7, {0, 0, 100, 100}}};
+  MergeEvidence e = merge_evidence(whole, slice, same_label, c);
+  EXPECT_TRUE(e.nested);
+  EXPECT_NEAR(e.containment, 1.0, 1e-12);
+  EXPECT_NEAR(e.reverse, 21.0 / 60.0, 1e-12);
+  EXPECT_FALSE(e.merge);
+  slice.frames = {7};
+  slice.frame_boxes.erase(6);
+  EXPECT_TRUE(merge_evidence(whole, slice, same_label, c).merge);  // never seen together: containment suffices
+  // Top labels: votes that share a label are not enough for a nested pair.
+  const auto J = [](const std::string& x, const std::string& y) { return x == y ? 1.0 : 0.0; };
+  MapNode mug = node(3, Role::Object, "mug", sheet(0, 0.59, 0, 0.29), {6, 8});
+  mug.label_votes = {{"mug", 3.0}, {"cabinet", 1.0}};
+  mug.frame_boxes = {{6, {10, 10, 90, 90}}, {8, {0, 0, 100, 100}}};
+  whole.frame_boxes[6] = {0, 0, 100, 100};
+  e = merge_evidence(whole, mug, J, c);
+  EXPECT_TRUE(e.nested);
+  EXPECT_EQ(e.label, 1.0);  // "cabinet" holds a quarter of the mug's votes
+  EXPECT_FALSE(e.merge);    // but its own label is "mug"
+  mug.label = "cabinet";
+  EXPECT_TRUE(merge_evidence(whole, mug, J, c).merge);
+  // Sizes: a node whose box is under half the other's diagonal is a thing
+  // on or in it, even where the points agree (here: 10 points bled 3 m off).
+  MapNode bled = node(4, Role::Object, "cabinet", sheet(0, 0.59, 0, 0.29), {6, 9});
+  for (int i = 0; i < 10; ++i) bled.points.emplace_back(3.0f + 0.01f * float(i), 0.0f, 0.0f);
+  for (const auto& p : bled.points) bled.box.extend(p.cast<double>());
+  bled.frame_boxes = {{6, {10, 10, 90, 90}}, {9, {0, 0, 100, 100}}};
+  e = merge_evidence(whole, bled, same_label, c);
+  EXPECT_TRUE(e.nested);
+  EXPECT_FALSE(e.merge);
+  c.nested_min_size_ratio = 0.1;
+  EXPECT_TRUE(merge_evidence(whole, bled, same_label, c).merge);
+}
+
 TEST(Reconcile, QuantileBoxesLeaveOutAFewBledPoints) {
   // The table top 0..1 m x 0..0.3 m (3131 points at 1 cm), and a second view
   // of its left half whose mask bled onto a chair under the table: 10 points
@@ -265,7 +350,12 @@ TEST(Reconcile, AbsorbMovesPointsVotesCountsFramesHistogramAndExistence) {
   o.existence = {{3, 2.5}, {4, -1.5}, {5, 2.5}};
   o.first_frame = 3;
   o.last_frame = 5;
+  s.frame_boxes = {{1, {0, 0, 10, 10}}, {3, {5, 5, 20, 12}}};
+  o.frame_boxes = {{3, {2, 8, 15, 30}}, {5, {1, 2, 3, 4}}};
   absorb(s, o, fc);
+  // A frame that saw both keeps the union of their boxes.
+  EXPECT_EQ(s.frame_boxes, (std::map<FrameIndex, Eigen::Vector4d>{
+                               {1, {0, 0, 10, 10}}, {3, {2, 5, 20, 30}}, {5, {1, 2, 3, 4}}}));
   // (0.013, 0, 0) falls in the voxel of (0.012, 0, 0) (10..15 mm): 3 points, not 4.
   ASSERT_EQ(s.points.size(), 3u);
   EXPECT_EQ(s.points[2], Eigen::Vector3f(0.021f, 0, 0));

@@ -274,11 +274,12 @@ TEST(Mapper, ReconciliationMergesTheSliceIntoItsDrawerAndMovesItsEvidence) {
   EXPECT_EQ(d.merges, m.merges());
 }
 
-TEST(Mapper, TwoDetectionsOfOneFrameAreNeverMerged) {
+TEST(Mapper, TwoDetectionsOfOneFrameSideBySideAreNeverMergedOneReportedTwiceIs) {
   // In frames 0 and 1 the front end reports the top drawer twice (the same
-  // mask): two nodes, matched in the same frames, are two things to the
-  // engine however alike. Only one is detected afterwards, so the other ends
-  // tentative instead.
+  // mask). The two nodes were matched in the same frames, but only with
+  // nested boxes (identical here): one thing reported twice, not two
+  // things, so reconciliation merges them (reconcile.nested_share). The
+  // top and the bottom drawer, seen side by side in every frame, stay two.
   const auto scene = kitchen();
   std::vector<Frame> frames = sequence(scene, 8);
   for (std::size_t t = 0; t < 2; ++t) {
@@ -288,18 +289,44 @@ TEST(Mapper, TwoDetectionsOfOneFrameAreNeverMerged) {
     copy.id = "d1-again";
     frames[t].detections.push_back(copy);
   }
+  const auto top_drawers = [](const Mapper& m, bool alive_only) {
+    std::vector<const MapNode*> out;
+    for (NodeId id = 1; id <= static_cast<NodeId>(m.id_count()); ++id)
+      if (m.node(id)->label == "drawer" && m.node(id)->centroid.z() > 0.4 && (m.node(id)->alive() || !alive_only))
+        out.push_back(m.node(id));
+    return out;
+  };
   Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
   for (const Frame& f : frames) m.process(f);
-  EXPECT_EQ(m.reconcile_all(), 0);
-  EXPECT_TRUE(m.merges().empty());
-  std::vector<const MapNode*> drawers;
+  m.reconcile_all();
+  ASSERT_EQ(top_drawers(m, false).size(), 2u);
+  ASSERT_EQ(top_drawers(m, true).size(), 1u);
+  const MapNode& top = *top_drawers(m, true)[0];
+  ASSERT_EQ(m.merges().size(), 1u);
+  EXPECT_EQ(m.merges()[0].survivor_id, top.id);
+  EXPECT_FALSE(m.tentative(top.id));
+  // Frames 0 and 1 keep one box each, the (identical) union.
+  EXPECT_EQ(top.frame_boxes.size(), top.frames.size());
+  // The bottom drawer was matched beside it in every frame: covisible.
+  const MapNode* bottom = nullptr;
   for (NodeId id = 1; id <= static_cast<NodeId>(m.id_count()); ++id)
-    if (m.node(id)->label == "drawer" && m.node(id)->centroid.z() > 0.4) drawers.push_back(m.node(id));
-  ASSERT_EQ(drawers.size(), 2u);
-  const auto e = merge_evidence(*drawers[0], *drawers[1], token_label_similarity, EngineConfig{}.reconcile);
+    if (m.node(id)->alive() && m.node(id)->label == "drawer" && m.node(id)->centroid.z() <= 0.4) bottom = m.node(id);
+  ASSERT_NE(bottom, nullptr);
+  const auto e = merge_evidence(top, *bottom, token_label_similarity, EngineConfig{}.reconcile);
   EXPECT_TRUE(e.covisible);
   EXPECT_FALSE(e.merge);
-  EXPECT_NE(m.tentative(drawers[0]->id), m.tentative(drawers[1]->id));
+  // With every shared frame counted (nested_share 0, the reference's rule)
+  // the copy stays a node of its own, and ends tentative.
+  EngineConfig strict;
+  strict.reconcile.nested_share = 0;
+  Mapper r(strict, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) r.process(f);
+  EXPECT_EQ(r.reconcile_all(), 0);
+  EXPECT_TRUE(r.merges().empty());
+  const auto two = top_drawers(r, true);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_TRUE(merge_evidence(*two[0], *two[1], token_label_similarity, strict.reconcile).covisible);
+  EXPECT_NE(r.tentative(two[0]->id), r.tentative(two[1]->id));
 }
 
 TEST(Mapper, ADetectionOfTwoKnownDrawersAsOneIsLeftOut) {
@@ -397,7 +424,8 @@ TEST(Mapper, SnapshotResumesToTheSameGraph) {
     return pc;
   });
   EXPECT_EQ(lean.save_state(), bytes);
-  EXPECT_LT(first.save_state(false).size(), bytes.size() / 4);
+  // (Each node's detection box per frame, 40 bytes a sighting, is in both.)
+  EXPECT_LT(first.save_state(false).size(), bytes.size() / 3);
   // Corrupt snapshots are refused, not read past their end.
   auto cut = bytes;
   cut.resize(cut.size() / 2);

@@ -23,15 +23,16 @@ TEST(BundledExample, IngestGivesOneNodePerThingAndAnswersTheDemoQueries) {
   // Every object, carrier and unit is found (51 of 51) ...
   EXPECT_EQ(j["nodes"]["overall"]["total"], 51);
   EXPECT_EQ(j["nodes"]["overall"]["hits"], 51);
-  // ... with 3 false nodes among the 54 that are not tentative (precision
-  // 94.4%; 4 tentative nodes left out, all of them false; a door the front
+  // ... with 2 false nodes among the 53 that are not tentative (precision
+  // 96.2%; 4 tentative nodes left out, all of them false; a door the front
   // end called an object inside its cabinet is the cabinet's carrier and
-  // starts no fifth) ...
-  EXPECT_EQ(j["diagnostics"]["predicted_nodes"], 54);
-  EXPECT_EQ(j["diagnostics"]["false_nodes"], 3);
+  // starts no fifth; a duplicate seen nested with its original in one frame
+  // is merged into it, reconcile.nested_share, no third) ...
+  EXPECT_EQ(j["diagnostics"]["predicted_nodes"], 53);
+  EXPECT_EQ(j["diagnostics"]["false_nodes"], 2);
   EXPECT_EQ(j["diagnostics"]["tentative_nodes"], 4);
-  EXPECT_NEAR(j["headline"]["node_precision_percent"].get<double>(), 100.0 * 51 / 54, 1e-9);
-  EXPECT_EQ(j["with_tentative"]["diagnostics"]["false_nodes"], 7);
+  EXPECT_NEAR(j["headline"]["node_precision_percent"].get<double>(), 100.0 * 51 / 53, 1e-9);
+  EXPECT_EQ(j["with_tentative"]["diagnostics"]["false_nodes"], 6);
   // ... and 38 of the 39 triplets, both by the paper's protocol and with each
   // ground-truth node matched to one predicted node.
   EXPECT_EQ(j["triplets"]["overall"]["total"], 39);

@@ -121,6 +121,7 @@ void visit(Config& c, F&& f) {
   f("reconcile", "fragment_gap_share", c.reconcile.fragment_gap_share);
   f("reconcile", "nested_share", c.reconcile.nested_share);
   f("reconcile", "nested_min_size_ratio", c.reconcile.nested_min_size_ratio);
+  f("reconcile", "nested_min_label_similarity", c.reconcile.nested_min_label_similarity);
 }
 
 template <class T>

@@ -183,10 +183,13 @@ struct ReconcileConfig {
   // A frame in which one node's detection box lies at least this share
   // inside the other's (nested: a door, or a stray detection, taken by a
   // second node of the cabinet around it) does not make two nodes covisible;
-  // such pairs merge only on the mutual point test, with compatible top
-  // labels and similar sizes (docs/method.md, "Reconciliation"). 0 = every
-  // shared frame counts (the reference's rule).
+  // such pairs merge on the point tests only with agreeing top labels and
+  // similar sizes (docs/method.md, "Reconciliation"). 0 = every shared frame
+  // counts (the reference's rule).
   double nested_share{0.7};
+  // J between a nested pair's own top labels: "table" / "desk" 0.76 pass,
+  // "mug" / "table" 0.505 (WordNet) does not.
+  double nested_min_label_similarity{0.7};
   // The nested pair's smaller box diagonal over the larger's: below this the
   // inner one is a thing on or in the other (a mug on the table), never a
   // fragment of it.

@@ -154,11 +154,11 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
   // Seen nested in one frame: one node may have taken a detection of the
   // thing around it (a door taken by a second node of its cabinet run), or
   // the two are a small thing on a large one (a mug on the table, its
-  // points on the table's). Only a pair that is one thing passes: their
-  // own labels agree (not just some votes), their sizes are alike, and the
-  // points agree both ways (the mutual test below, never containment).
+  // points on the table's). Only a pair that may be one thing goes on to
+  // the point tests: their own labels agree closely (not just some votes)
+  // and their sizes are alike (a mug is far smaller than its table).
   if (e.nested) {
-    if (!(a.label == b.label || J(a.label, b.label) >= c.min_label_similarity)) return e;
+    if (!(a.label == b.label || J(a.label, b.label) >= c.nested_min_label_similarity)) return e;
     const double da = a.box.diagonal(), db = b.box.diagonal();
     if (!(std::min(da, db) >= c.nested_min_size_ratio * std::max(da, db))) return e;
   }
@@ -185,10 +185,9 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
   e.containment = point_overlap(small.points, large.points, c.overlap_radius, c.max_points);
   e.reverse = point_overlap(large.points, small.points, c.overlap_radius, c.max_points);
   const bool mutual = e.containment >= c.min_mutual_overlap && e.reverse >= c.min_mutual_overlap;
-  e.merge = cross    ? mutual && e.growth <= c.max_growth
-            : e.nested ? mutual && e.growth <= c.max_mutual_growth
-                       : (e.containment >= c.min_containment && e.growth <= c.max_growth) ||
-                             (mutual && e.growth <= c.max_mutual_growth);
+  e.merge = cross ? mutual && e.growth <= c.max_growth
+                  : (e.containment >= c.min_containment && e.growth <= c.max_growth) ||
+                        (mutual && e.growth <= c.max_mutual_growth);
   return e;
 }
 

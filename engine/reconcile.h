@@ -46,7 +46,7 @@ double label_compatibility(const MapNode& a, const MapNode& b,
 struct MergeEvidence {
   bool same_role{false};     // else only a carrier and a unit with reconcile.cross_role
   bool covisible{false};     // matched to two detections of one frame side by side: two things, never merged
-  bool nested{false};        // seen in one frame only nested (SharedFrames::Nested): mutual test only
+  bool nested{false};        // seen in one frame only nested (SharedFrames::Nested): labels and sizes must agree
   double label{0.0};         // label_compatibility
   double containment{0.0};   // share of the smaller node's points near the larger's
   double reverse{0.0};       // share of the larger node's points near the smaller's

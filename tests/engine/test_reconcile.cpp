@@ -157,9 +157,8 @@ TEST(Reconcile, ANestedPairMergesOnlyWhenItIsOneThing) {
   ReconcileConfig c;
   c.max_points = 100000;
   c.overlap_radius = 0.015;
-  // A slice inside the whole that was seen nested with it: containment alone
-  // (which merges it when the two were never seen together) is not enough;
-  // a mug on a table has its points on the table's too.
+  // A slice of the whole seen nested with it merges on containment, as a
+  // pair never seen together does (diagonals 0.347 and 0.657 m: alike) ...
   MapNode whole = node(1, Role::Object, "cabinet", sheet(0, 0.59, 0, 0.29), {0, 6});
   MapNode slice = node(2, Role::Object, "cabinet", sheet(0.40, 0.59, 0, 0.29), {6, 7});
   whole.frame_boxes = {{0, {0, 0, 100, 100}}, {6, {0, 0, 100, 100}}};
@@ -168,12 +167,22 @@ TEST(Reconcile, ANestedPairMergesOnlyWhenItIsOneThing) {
   EXPECT_TRUE(e.nested);
   EXPECT_NEAR(e.containment, 1.0, 1e-12);
   EXPECT_NEAR(e.reverse, 21.0 / 60.0, 1e-12);
+  EXPECT_TRUE(e.merge);
+  // ... but a smaller one (diagonal 0.322 m, under half the whole's) is a
+  // thing on or in it, though its points lie on the whole's (a mug on a
+  // table); never seen together, containment merges it.
+  MapNode part = node(5, Role::Object, "cabinet", sheet(0.45, 0.59, 0, 0.29), {6, 7});
+  part.frame_boxes = slice.frame_boxes;
+  e = merge_evidence(whole, part, same_label, c);
+  EXPECT_TRUE(e.nested);
+  EXPECT_EQ(e.containment, 0.0);  // not even looked at
   EXPECT_FALSE(e.merge);
-  slice.frames = {7};
-  slice.frame_boxes.erase(6);
-  EXPECT_TRUE(merge_evidence(whole, slice, same_label, c).merge);  // never seen together: containment suffices
-  // Top labels: votes that share a label are not enough for a nested pair.
-  const auto J = [](const std::string& x, const std::string& y) { return x == y ? 1.0 : 0.0; };
+  part.frames = {7};
+  part.frame_boxes.erase(6);
+  EXPECT_TRUE(merge_evidence(whole, part, same_label, c).merge);
+  // Top labels: votes that share a label are not enough for a nested pair,
+  // and its labels must agree closely (J >= nested_min_label_similarity).
+  const auto J = [](const std::string& x, const std::string& y) { return x == y ? 1.0 : 0.6; };
   MapNode mug = node(3, Role::Object, "mug", sheet(0, 0.59, 0, 0.29), {6, 8});
   mug.label_votes = {{"mug", 3.0}, {"cabinet", 1.0}};
   mug.frame_boxes = {{6, {10, 10, 90, 90}}, {8, {0, 0, 100, 100}}};
@@ -181,7 +190,10 @@ TEST(Reconcile, ANestedPairMergesOnlyWhenItIsOneThing) {
   e = merge_evidence(whole, mug, J, c);
   EXPECT_TRUE(e.nested);
   EXPECT_EQ(e.label, 1.0);  // "cabinet" holds a quarter of the mug's votes
-  EXPECT_FALSE(e.merge);    // but its own label is "mug"
+  EXPECT_FALSE(e.merge);    // but its own label is "mug", J 0.6
+  c.nested_min_label_similarity = 0.5;
+  EXPECT_TRUE(merge_evidence(whole, mug, J, c).merge);
+  c.nested_min_label_similarity = 0.7;
   mug.label = "cabinet";
   EXPECT_TRUE(merge_evidence(whole, mug, J, c).merge);
   // Sizes: a node whose box is under half the other's diagonal is a thing

@@ -187,9 +187,11 @@ struct ReconcileConfig {
   // similar sizes (docs/method.md, "Reconciliation"). 0 = every shared frame
   // counts (the reference's rule).
   double nested_share{0.7};
-  // J between a nested pair's own top labels: "table" / "desk" 0.76 pass,
-  // "mug" / "table" 0.505 (WordNet) does not.
-  double nested_min_label_similarity{0.7};
+  // J between a nested pair's own top labels (WordNet): "desk" / "dining
+  // table" 0.64 and "cup" / "mug" 0.62 pass, "mug" / "table" 0.505 does not
+  // (a judgement between them; RedKitchen seed 2's table stayed two nodes,
+  // "desk" and "dining table", at 0.7).
+  double nested_min_label_similarity{0.6};
   // The nested pair's smaller box diagonal over the larger's: below this the
   // inner one is a thing on or in the other (a mug on the table), never a
   // fragment of it.

@@ -182,7 +182,7 @@ TEST(Reconcile, ANestedPairMergesOnlyWhenItIsOneThing) {
   EXPECT_TRUE(merge_evidence(whole, part, same_label, c).merge);
   // Top labels: votes that share a label are not enough for a nested pair,
   // and its labels must agree closely (J >= nested_min_label_similarity).
-  const auto J = [](const std::string& x, const std::string& y) { return x == y ? 1.0 : 0.6; };
+  const auto J = [](const std::string& x, const std::string& y) { return x == y ? 1.0 : 0.55; };
   MapNode mug = node(3, Role::Object, "mug", sheet(0, 0.59, 0, 0.29), {6, 8});
   mug.label_votes = {{"mug", 3.0}, {"cabinet", 1.0}};
   mug.frame_boxes = {{6, {10, 10, 90, 90}}, {8, {0, 0, 100, 100}}};
@@ -190,10 +190,10 @@ TEST(Reconcile, ANestedPairMergesOnlyWhenItIsOneThing) {
   e = merge_evidence(whole, mug, J, c);
   EXPECT_TRUE(e.nested);
   EXPECT_EQ(e.label, 1.0);  // "cabinet" holds a quarter of the mug's votes
-  EXPECT_FALSE(e.merge);    // but its own label is "mug", J 0.6
+  EXPECT_FALSE(e.merge);    // but its own label is "mug", J 0.55 < 0.6
   c.nested_min_label_similarity = 0.5;
   EXPECT_TRUE(merge_evidence(whole, mug, J, c).merge);
-  c.nested_min_label_similarity = 0.7;
+  c.nested_min_label_similarity = 0.6;
   mug.label = "cabinet";
   EXPECT_TRUE(merge_evidence(whole, mug, J, c).merge);
   // Sizes: a node whose box is under half the other's diagonal is a thing

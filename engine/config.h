@@ -180,6 +180,22 @@ struct ReconcileConfig {
   bool fragments{false};
   double fragment_gap{0.03};           // m
   double fragment_gap_share{0.15};
+  // A frame in which one node's detection box lies at least this share
+  // inside the other's (nested: a door, or a stray detection, taken by a
+  // second node of the cabinet around it) does not make two nodes covisible;
+  // such pairs merge on the point tests only with agreeing top labels and
+  // similar sizes (docs/method.md, "Reconciliation"). 0 = every shared frame
+  // counts (the reference's rule).
+  double nested_share{0.7};
+  // J between a nested pair's own top labels (WordNet): "desk" / "dining
+  // table" 0.64 and "cup" / "mug" 0.62 pass, "mug" / "table" 0.505 does not
+  // (a judgement between them; RedKitchen seed 2's table stayed two nodes,
+  // "desk" and "dining table", at 0.7).
+  double nested_min_label_similarity{0.6};
+  // The nested pair's smaller box diagonal over the larger's: below this the
+  // inner one is a thing on or in the other (a mug on the table), never a
+  // fragment of it.
+  double nested_min_size_ratio{0.5};
 };
 
 struct HierarchyConfig {

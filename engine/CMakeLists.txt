@@ -5,12 +5,18 @@
 file(READ ${PROJECT_SOURCE_DIR}/data/interactability.json FSG_INTERACTABILITY_JSON)
 configure_file(default_interactability.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_interactability.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/interactability.json)
+# So is the default calibration map (data/calibration.json, scripts/fit-calibration.sh).
+file(READ ${PROJECT_SOURCE_DIR}/data/calibration.json FSG_CALIBRATION_JSON)
+configure_file(default_calibration.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_calibration.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/calibration.json)
 
 add_library(fsg_engine STATIC
   graph.cpp
   candidate_text.cpp
   pose_check.cpp
   config.cpp
+  calibration.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/default_calibration.cpp
   interactability.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_interactability.cpp
   lifting.cpp

@@ -136,7 +136,72 @@ void read_value(const io::Value& v, T& out) {
   }
 }
 
+json curve_json(const CalibrationCurve& c) { return {{"x", c.x}, {"y", c.y}}; }
+
+json calibration_json(const CalibrationConfig& c) {
+  json j = {{"version", c.version}, {"name", c.name}};
+  if (!c.existence.identity()) j["existence"] = curve_json(c.existence);
+  if (!c.edges.identity()) j["edges"] = curve_json(c.edges);
+  return j;
+}
+
+CalibrationCurve read_curve(const io::Value& v) {
+  v.object();
+  CalibrationCurve c;
+  v.for_each_member([&](const std::string& key, const io::Value& list) {
+    if (key != "x" && key != "y") list.fail("unknown setting (a curve has \"x\" and \"y\")");
+    std::vector<double>& out = key == "x" ? c.x : c.y;
+    list.array();
+    for (std::size_t i = 0; i < list.size(); ++i) out.push_back(list[i].number());
+  });
+  try {
+    c.check();
+  } catch (const std::invalid_argument& e) {
+    v.fail(e.what());
+  }
+  return c;
+}
+
+// The "calibration" section: the whole map (a partial one would mix two
+// fits), its version first so that a map of another format is refused
+// before anything of it is read.
+CalibrationConfig read_calibration(const io::Value& v) {
+  if (!v.is_object()) v.fail("expected an object {\"version\": " + std::to_string(kCalibrationVersion) +
+                             ", \"name\": ..., \"existence\": {\"x\": [...], \"y\": [...]}, \"edges\": {...}}");
+  const io::Value version = v.at("version");
+  const std::int64_t n = version.integer();
+  if (n != kCalibrationVersion)
+    version.fail("calibration version " + std::to_string(n) + " is not supported: this build reads version " +
+                 std::to_string(kCalibrationVersion) + " (refit with scripts/fit-calibration.sh)");
+  CalibrationConfig c;
+  c.version = kCalibrationVersion;
+  c.name = v.at("name").nonempty_text();
+  v.for_each_member([&](const std::string& key, const io::Value& value) {
+    if (key == "version" || key == "name") return;
+    if (key == "existence") c.existence = read_curve(value);
+    else if (key == "edges") c.edges = read_curve(value);
+    else value.fail("unknown setting");
+  });
+  return c;
+}
+
 }  // namespace
+
+extern const char* const kDefaultCalibrationJson;
+
+const CalibrationConfig& default_calibration() {
+  static const CalibrationConfig c = [] {
+    try {
+      const io::Document doc = io::Document::parse(kDefaultCalibrationJson, "data/calibration.json");
+      return read_calibration(doc.root());
+    } catch (const io::InputError& e) {
+      throw std::logic_error(std::string("the compiled-in calibration is invalid: ") + e.what());
+    }
+  }();
+  return c;
+}
+
+std::string calibration_to_json(const CalibrationConfig& c) { return calibration_json(c).dump(2); }
 
 std::string EngineConfig::to_json() const {
   json j;
@@ -149,6 +214,7 @@ std::string EngineConfig::to_json() const {
                                                                                                       : "always";
   EngineConfig copy = *this;
   visit(copy, [&](const char* section, const char* key, auto& value) { j[section][key] = value; });
+  j["calibration"] = calibration_json(calibration);
   return j.dump(2);
 }
 
@@ -166,6 +232,10 @@ EngineConfig EngineConfig::from_json(const std::string& text, const std::string&
         } catch (const std::invalid_argument& e) {
           section.fail(e.what());
         }
+        return;
+      }
+      if (k == "calibration") {
+        c.calibration = read_calibration(section);
         return;
       }
       if (!section.is_object()) section.fail("expected an object of settings");

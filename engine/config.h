@@ -3,6 +3,8 @@
 // settings it used into the store (Scene::config_json).
 #pragma once
 
+#include "engine/calibration.h"
+
 #include <string>
 
 namespace fsg {
@@ -133,7 +135,9 @@ struct ExistenceConfig {
   double min_area_pixels{12.0};
   int max_points{200};                 // node points sampled for the visibility test
   // Nodes with P(exists) below this are tentative: stored, but left out of
-  // query answers unless asked for, and no parent of established nodes.
+  // query answers unless asked for, and no parent of established nodes. The
+  // test is on the model's own posterior, before the calibration map (so the
+  // map, fitted on that posterior, changes no decision of the method).
   double tentative_below{0.5};
 };
 
@@ -208,6 +212,9 @@ struct EngineConfig {
   HierarchyConfig hierarchy;
   ExistenceConfig existence;
   ReconcileConfig reconcile;
+  // The map applied to P(exists) and candidate z as they leave the engine
+  // (engine/calibration.h; JSON section "calibration", versioned).
+  CalibrationConfig calibration{default_calibration()};
 
   // Full JSON (every key). from_json accepts a partial object over the
   // defaults and rejects unknown keys, naming them ("association.sigmaa").
@@ -215,5 +222,9 @@ struct EngineConfig {
   // Errors are std::invalid_argument "SOURCE: section.key: problem".
   static EngineConfig from_json(const std::string& text, const std::string& source = "config");
 };
+
+// The "calibration" section alone (data/calibration.json is one), as
+// EngineConfig::to_json writes it.
+std::string calibration_to_json(const CalibrationConfig& c);
 
 }  // namespace fsg

@@ -64,12 +64,14 @@ NodeId Mapper::current(NodeId id) const {
 
 double Mapper::existence(NodeId id) const {
   const MapNode* v = node(id);
-  return v ? existence_probability(v->existence_sum, config_.existence) : 0.0;
+  // What the store and the evaluation see: the model's posterior through the calibration map.
+  return v ? config_.calibration.existence.apply(existence_probability(v->existence_sum, config_.existence)) : 0.0;
 }
 
 bool Mapper::tentative(NodeId id) const {
   const MapNode* v = node(id);
-  return !v || !v->alive() || existence(id) < config_.existence.tentative_below;
+  // The model's own posterior, uncalibrated: the map changes no decision (engine/config.h).
+  return !v || !v->alive() || existence_probability(v->existence_sum, config_.existence) < config_.existence.tentative_below;
 }
 
 void Mapper::relabel(MapNode& v) const {
@@ -505,6 +507,7 @@ std::vector<Candidate> Mapper::candidates(NodeId child) const {
     if (!std::isfinite(c.log_z)) continue;  // observed but not yet solved
     out.push_back({child, c.parent, c.z, c.log_odds, c.observations, c.decision()});
   }
+  calibrate_candidates(out, config_.calibration.edges);  // as stored; decisions use the solver's z
   return out;
 }
 

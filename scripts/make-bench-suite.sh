@@ -12,6 +12,9 @@
 # is left out, with a message, without it. FSG_SYNTH_SET=K=V,... is passed
 # to every `fsg synth` as --set (scripts/bench-mode-costs.sh uses it), and
 # FSG_SUITE_NO_REDKITCHEN=1 leaves RedKitchen out.
+# --profile heldout: the calibration fit's suite (scripts/fit-calibration.sh):
+# the realistic front end on seeds and layouts in neither the v1 nor the hard
+# suite (procedural seeds 21-25, layouts 11-20 of FSG_SHARED_DIR), no RedKitchen.
 # Same binary, same suite: byte-identical sequences. About a minute on 2 cores
 # (the hard suite: a few minutes).
 set -euo pipefail
@@ -23,13 +26,13 @@ if [ "${1:-}" = "--clean" ]; then
 elif [ "${1:-}" = "--profile" ]; then
   profile=${2:-}
   shift 2 || true
-  if [ "$profile" != v1 ] && [ "$profile" != realistic ]; then
-    echo "$0: --profile must be v1 or realistic, not '$profile'" >&2
+  if [ "$profile" != v1 ] && [ "$profile" != realistic ] && [ "$profile" != heldout ]; then
+    echo "$0: --profile must be v1, realistic or heldout, not '$profile'" >&2
     exit 2
   fi
 fi
 if [ $# -lt 1 ]; then
-  echo "usage: $0 [--clean | --profile v1|realistic] OUT_DIR [FSG_BINARY]" >&2
+  echo "usage: $0 [--clean | --profile v1|realistic|heldout] OUT_DIR [FSG_BINARY]" >&2
   exit 2
 fi
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -66,6 +69,23 @@ tabletop 12 30
 "
   noise="--profile realistic"
 fi
+if [ "$profile" = heldout ]; then
+  # Seeds of neither the v1 (1-3) nor the hard suite (11-13): calibration only.
+  suite="
+kitchen 21 40
+kitchen 22 40
+kitchen 23 40
+kitchen 24 40
+kitchen 25 40
+bedroom 21 40
+bedroom 22 40
+bedroom 23 40
+tabletop 21 30
+tabletop 22 30
+tabletop 23 30
+"
+  noise="--profile realistic"
+fi
 if [ $clean = 1 ]; then
   suite="
 kitchen 1 20
@@ -84,11 +104,14 @@ echo "$suite" | while read -r kind seed frames; do
   "$fsg" synth "$dir" --scene "$kind" --seed "$seed" --frames "$frames" --width 320 --height 240 $noise ${set_opt[@]+"${set_opt[@]}"}
   "$fsg" validate "$dir" >/dev/null
 done
-if [ "$profile" = realistic ]; then
+if [ "$profile" = realistic ] || [ "$profile" = heldout ]; then
   graphs="$shared/data/scenefun3d-graphs"
   if [ -d "$graphs" ]; then
-    # The first 10 SceneFun3D scenes (by id), detector seed 1, 40 frames.
-    for g in $(ls "$graphs" | grep -E '^[0-9]+\.json$' | sort | head -10); do
+    # The first 10 SceneFun3D scenes (by id), detector seed 1, 40 frames
+    # (heldout: the next 10).
+    layouts=$(ls "$graphs" | grep -E '^[0-9]+\.json$' | sort | head -10)
+    if [ "$profile" = heldout ]; then layouts=$(ls "$graphs" | grep -E '^[0-9]+\.json$' | sort | sed -n 11,20p); fi
+    for g in $layouts; do
       dir="$out/layout-${g%.json}"
       rm -rf "$dir"
       "$fsg" synth "$dir" --from-graph "$graphs/$g" --seed 1 --frames 40 --width 320 --height 240 $noise ${set_opt[@]+"${set_opt[@]}"} >/dev/null
@@ -98,7 +121,9 @@ if [ "$profile" = realistic ]; then
     echo "$0: no $graphs: the real layouts are left out" >&2
   fi
   rk="$shared/data/redkitchen"
-  if [ -n "${FSG_SUITE_NO_REDKITCHEN:-}" ]; then
+  if [ "$profile" = heldout ]; then
+    :  # RedKitchen is one room: the hard suite's
+  elif [ -n "${FSG_SUITE_NO_REDKITCHEN:-}" ]; then
     echo "$0: FSG_SUITE_NO_REDKITCHEN is set: RedKitchen is left out" >&2
   elif [ -d "$rk" ]; then
     # RedKitchen, run-level annotation, detector seeds 1-10, every frame.

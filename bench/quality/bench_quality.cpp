@@ -11,6 +11,10 @@
 // similarity). --config FILE: engine settings (JSON, as `fsg ingest --config`)
 // under every variant. --misses lists, per variant, the ground-truth edges whose
 // matched child does not hang under the match of its parent.
+// --fit-calibration FILE NAME: the full method only, with no calibration map,
+// over every suite given; the isotonic map of its P(exists) and candidate z
+// pooled over them is written to FILE as a "calibration" section named NAME
+// (scripts/fit-calibration.sh runs it on the held-out suite).
 #include "engine/eval/calibration.h"
 #include "engine/eval/evaluation.h"
 #include "engine/labels/label_similarity.h"
@@ -178,6 +182,33 @@ std::string ece(const std::vector<eval::CalibrationSample>& samples) {
   return b;
 }
 
+std::vector<CalibrationPoint> points(const std::vector<eval::CalibrationSample>& samples) {
+  std::vector<CalibrationPoint> out;
+  for (const eval::CalibrationSample& s : samples) out.push_back({s.probability, s.outcome});
+  return out;
+}
+
+// The fitted map, with the pool's reliability before and after it (in-sample).
+void write_fit(const std::string& file, const std::string& name, const eval::CalibrationSamples& pool) {
+  CalibrationConfig c;
+  c.name = name;
+  c.existence = fit_isotonic(points(pool.existence));
+  c.edges = fit_isotonic(points(pool.edges));
+  const auto through = [](std::vector<eval::CalibrationSample> v, const CalibrationCurve& curve) {
+    for (eval::CalibrationSample& s : v) s.probability = curve.apply(s.probability);
+    return v;
+  };
+  std::printf("\nfitted calibration '%s' on %zu P(exists) and %zu z samples: ECE %s/%s before, %s/%s after "
+              "(in-sample; z mapped per entry)\n",
+              name.c_str(), pool.existence.size(), pool.edges.size(), ece(pool.existence).c_str(),
+              ece(pool.edges).c_str(), ece(through(pool.existence, c.existence)).c_str(),
+              ece(through(pool.edges, c.edges)).c_str());
+  std::ofstream out(file);
+  out << calibration_to_json(c) << "\n";
+  if (!out) throw std::runtime_error(file + ": cannot write the fitted calibration");
+  std::printf("written to %s (%zu + %zu knots)\n", file.c_str(), c.existence.x.size(), c.edges.x.size());
+}
+
 std::string pct(const eval::Recall& r) {
   char b[16];
   if (r.total == 0) return "-";
@@ -191,17 +222,22 @@ int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
     std::fprintf(stderr,
                  "usage: bench_quality SUITE_DIR... [--config FILE] [--misses] [--reliability] [--variant NAME]...\n"
+                 "       [--fit-calibration FILE NAME]\n"
                  "(make SUITE_DIR with scripts/make-bench-suite.sh [--profile realistic])\n");
     return 2;
   }
   bool misses = false, reliability = false;
-  std::string config_file;
+  std::string config_file, fit_file, fit_name;
   std::vector<std::string> only, suites;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--misses") == 0) misses = true;
     else if (std::strcmp(argv[i], "--reliability") == 0) reliability = true;
     else if (std::strcmp(argv[i], "--variant") == 0 && i + 1 < argc) only.push_back(argv[++i]);
     else if (std::strcmp(argv[i], "--config") == 0 && i + 1 < argc) config_file = argv[++i];
+    else if (std::strcmp(argv[i], "--fit-calibration") == 0 && i + 2 < argc) {
+      fit_file = argv[++i];
+      fit_name = argv[++i];
+    }
     else if (argv[i][0] != '-') suites.push_back(argv[i]);
     else {
       std::fprintf(stderr, "bench_quality: unknown argument '%s'\n", argv[i]);
@@ -217,6 +253,11 @@ int main(int argc, char** argv) {
     if (!config_file.empty()) {
       base = read_engine_config(config_file);
       std::printf("engine settings under every variant: %s\n", config_file.c_str());
+    }
+    eval::CalibrationSamples fit_pool;  // --fit-calibration: raw samples of every suite
+    if (!fit_file.empty()) {
+      base.calibration = CalibrationConfig{};  // the identity: fit the model's own probabilities
+      only = {"full"};
     }
     const fs::path tmp = fs::temp_directory_path() / ("fsg-bench-quality-" + std::to_string(::getpid()));
     fs::create_directories(tmp);
@@ -271,6 +312,7 @@ int main(int argc, char** argv) {
         with_tentative.add(t);
         eval::append(calibration, eval::calibration_samples(predicted, s.truth, t));
       }
+      if (!fit_file.empty()) eval::append(fit_pool, calibration);
       const double fps = double(frames) / seconds;
       if (v.name == "full") full_fps = fps;
       char speed[64];
@@ -292,6 +334,7 @@ int main(int argc, char** argv) {
     }
     }
     fs::remove_all(tmp);
+    if (!fit_file.empty()) write_fit(fit_file, fit_name, fit_pool);
     std::printf("\nprec.: node precision, 1 - false / predicted nodes; matched: %% of GT edges whose matched child hangs\n"
                 "under the matched parent (a duplicate never helps), micro-averaged over the sequences;\n"
                 "prec.min/md, match.min/md: the minimum and median over the sequences (each has its own seed);\n"

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Refits the calibration map of the stored probabilities (docs/evaluation.md,
+# "Calibration map") after a change of the method:
+#   scripts/fit-calibration.sh [WORK_DIR]
+# 1. makes the held-out suite (scripts/make-bench-suite.sh --profile heldout:
+#    seeds and layouts in neither the v1 nor the hard suite) in WORK_DIR
+#    (default: a temporary folder);
+# 2. ingests it with the full method and no calibration, and fits the
+#    isotonic map of P(exists) and candidate z against its ground truth
+#    (bench_quality --fit-calibration);
+# 3. writes it to data/calibration.json, the compiled-in default, named with
+#    the commit and the suite. Rebuild, then measure the hard and v1 suites
+#    (bench_quality ... --reliability) and update docs/evaluation.md.
+# FSG_BUILD_DIR (default build) holds fsg and bench_quality. A few minutes on 2 cores.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$root/${FSG_BUILD_DIR:-build}"
+for tool in "$build/cli/fsg" "$build/bench/bench_quality"; do
+  if [ ! -x "$tool" ]; then
+    echo "$0: no $tool (build the fsg and bench_quality targets first)" >&2
+    exit 2
+  fi
+done
+work=${1:-}
+if [ -z "$work" ]; then
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+fi
+"$root/scripts/make-bench-suite.sh" --profile heldout "$work/heldout" "$build/cli/fsg"
+commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
+name="sim-heldout fit at $commit: realistic front end, procedural seeds 21-25, layouts 11-20"
+"$build/bench/bench_quality" "$work/heldout" --fit-calibration "$root/data/calibration.json" "$name"
+echo "now rebuild (data/calibration.json is compiled in) and measure: see docs/evaluation.md, \"Calibration map\""

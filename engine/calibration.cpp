@@ -53,31 +53,34 @@ CalibrationCurve fit_isotonic(std::vector<CalibrationPoint> samples, std::size_t
   std::sort(samples.begin(), samples.end(),
             [](const CalibrationPoint& a, const CalibrationPoint& b) { return a.probability < b.probability; });
   struct Block {
-    double sum_p, hits, n;
+    double lo, hi, hits, n;
     double fraction() const { return hits / n; }
   };
   std::vector<Block> blocks;
   for (std::size_t i = 0; i < samples.size();) {
-    Block b{0, 0, 0};
     const double p = samples[i].probability;
+    Block b{p, p, 0, 0};
     for (; i < samples.size() && samples[i].probability == p; ++i) {
-      b.sum_p += p;
       b.hits += samples[i].outcome ? 1 : 0;
       b.n += 1;
     }
     blocks.push_back(b);
-    // Pool while the order is violated (or tied: one knot per distinct fraction).
+    // Pool while the order is violated (or tied: one level per distinct fraction).
     while (blocks.size() > 1 && blocks.back().fraction() <= blocks[blocks.size() - 2].fraction()) {
       const Block last = blocks.back();
       blocks.pop_back();
-      blocks.back().sum_p += last.sum_p;
+      blocks.back().hi = last.hi;
       blocks.back().hits += last.hits;
       blocks.back().n += last.n;
     }
   }
   for (const Block& b : blocks) {
-    curve.x.push_back(b.sum_p / b.n);
+    curve.x.push_back(b.lo);
     curve.y.push_back(b.fraction());
+    if (b.hi > b.lo) {
+      curve.x.push_back(b.hi);
+      curve.y.push_back(b.fraction());
+    }
   }
   return curve;
 }

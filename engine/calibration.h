@@ -3,7 +3,8 @@
 // candidate-parent z to the frequency with which such claims came true on
 // the simulator's held-out seeds. Fitted by isotonic regression (pool
 // adjacent violators) and applied as the piecewise-linear curve through the
-// pooled blocks' (mean probability, observed fraction); fitted with
+// pooled blocks' ends (each block's probabilities to its observed fraction,
+// linear across the gaps between blocks); fitted with
 // `scripts/fit-calibration.sh`, shipped as data/calibration.json, compiled
 // in as the default and written with the rest of the engine config.
 #pragma once
@@ -56,9 +57,11 @@ struct CalibrationPoint {
 // Isotonic regression of the outcomes on the probabilities (clamped into
 // [0, 1]; non-finite ones are skipped): samples sorted by probability, equal
 // probabilities pooled, then adjacent blocks pooled while a block's observed
-// fraction is not above the one before it. One knot per block at (mean
-// probability, observed fraction). Fewer than `min_samples` samples: the
-// identity (too little to fit).
+// fraction is not above the one before it (pool adjacent violators). Each
+// block's probabilities map to its observed fraction: knots at the block's
+// lowest and highest probability, so the curve is the fit's step function on
+// the samples and linear only in the gaps between blocks. Fewer than
+// `min_samples` samples: the identity (too little to fit).
 CalibrationCurve fit_isotonic(std::vector<CalibrationPoint> samples, std::size_t min_samples = 20);
 
 // One child's candidate-parent distribution through the edge curve: each z

@@ -13,17 +13,17 @@ namespace fsg {
 namespace {
 
 TEST(CalibrationMap, IsotonicFitByHand) {
-  // Sorted: 0.1 F | 0.2 T | 0.3 F pools with 0.2 into (0.25, 0.5) | 0.4 T |
-  // 0.5 T ties 0.4's fraction 1 and pools into (0.45, 1).
+  // Sorted: 0.1 F | 0.2 T | 0.3 F pools with 0.2 into [0.2, 0.3] at 0.5 |
+  // 0.4 T | 0.5 T ties 0.4's fraction 1 and pools into [0.4, 0.5] at 1.
   const CalibrationCurve c = fit_isotonic({{0.3, false}, {0.1, false}, {0.5, true}, {0.2, true}, {0.4, true}}, 1);
-  ASSERT_EQ(c.x.size(), 3u);
-  EXPECT_DOUBLE_EQ(c.x[0], 0.1);
-  EXPECT_DOUBLE_EQ(c.x[1], 0.25);
-  EXPECT_DOUBLE_EQ(c.x[2], 0.45);
-  EXPECT_EQ(c.y, (std::vector<double>{0.0, 0.5, 1.0}));
+  // One level per block, knots at its ends.
+  EXPECT_EQ(c.x, (std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5}));
+  EXPECT_EQ(c.y, (std::vector<double>{0.0, 0.5, 0.5, 1.0, 1.0}));
   EXPECT_DOUBLE_EQ(c.apply(0.05), 0.0);   // constant before the first knot
-  EXPECT_DOUBLE_EQ(c.apply(0.175), 0.25); // linear between knots
+  EXPECT_DOUBLE_EQ(c.apply(0.15), 0.25);  // linear across a gap between blocks
+  EXPECT_DOUBLE_EQ(c.apply(0.25), 0.5);   // flat inside a block
   EXPECT_DOUBLE_EQ(c.apply(0.35), 0.75);
+  EXPECT_DOUBLE_EQ(c.apply(0.45), 1.0);
   EXPECT_DOUBLE_EQ(c.apply(0.9), 1.0);    // ... and after the last
   // Equal probabilities are one block; out-of-range ones are clamped, NaN skipped.
   const CalibrationCurve tied = fit_isotonic({{0.5, true}, {0.5, false}, {0.5, true}, {std::nan(""), true}}, 1);

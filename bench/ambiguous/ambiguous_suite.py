@@ -1,0 +1,244 @@
+#!/usr/bin/env python3
+"""The ambiguous suite of issue 21 (docs/planning.md, "The ambiguous suite").
+
+Each case (cases.json) is a simulated scene (`fsg synth`, kind and seed) seen
+only through a camera trajectory that leaves one question undecided: views of
+one GT node ("focus") from a grazing angle, from far, or briefly. Per case:
+
+  1. render the trajectory (`fsg synth` writes the scene; its own frames are
+     dropped and the case's views are rendered with `fsg synth view`);
+  2. ingest it; `fsg look` must call the answer undecided (else the case is
+     "not ambiguous" and counts as a miss for both arms);
+  3. policy arm: render `look`'s proposed view (--frames/--sweep of the case
+     file: one view = one short sweep around the proposed pose), ingest the
+     extended sequence as a new scene, ask again: decided (look's verdict)
+     and right (every answer row is matched by `fsg eval` to one of the
+     case's expected ground-truth nodes, and all of them are answered);
+  4. random arm, same run: the same with `look --random SEED`'s pose (a
+     feasible pose at the best pose's distance).
+
+    bench/ambiguous/ambiguous_suite.py FSG_BINARY WORK_DIR [--case NAME]... [--json OUT]
+
+Prints one line per case and both rates; --json writes every step's result.
+Every child process has a timeout.
+"""
+import argparse
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TIMEOUT = 300  # seconds per child process
+
+
+def run(cmd, expect_ok=True):
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=TIMEOUT)
+    if expect_ok and p.returncode != 0:
+        raise RuntimeError("%s: exit %d: %s" % (" ".join(cmd), p.returncode, p.stderr.strip()))
+    return p
+
+
+def gt_nodes(seq):
+    with open(os.path.join(seq, "gt.json")) as f:
+        scene = json.load(f)["scenes"][0]
+    return {n["external_id"]: n for n in scene["nodes"]}, scene["nodes"]
+
+
+def centre(n):
+    return [(a + b) / 2 for a, b in zip(n["box_min"], n["box_max"])]
+
+
+def case_views(case, seq):
+    """The case's trajectory as (from, at, frames, sweep) around its focus node.
+
+    angle: degrees from the focus's front (the case's horizontal "front"
+    direction; 0 = head on, 90 = edge on), counter-clockwise seen from above; distance: metres, horizontal; height: camera height above the focus
+    centre (metres)."""
+    by_ext, _ = gt_nodes(seq)
+    c = centre(by_ext[case["focus"]])
+    fx, fy = case["front"]
+    norm = math.hypot(fx, fy) or 1.0
+    fx, fy = fx / norm, fy / norm
+    out = []
+    for v in case["views"]:
+        a = math.radians(v["angle"])
+        dx, dy = math.cos(a) * fx - math.sin(a) * fy, math.sin(a) * fx + math.cos(a) * fy
+        d = v["distance"]
+        pos = [c[0] + d * dx, c[1] + d * dy, c[2] + v.get("height", 0.3)]
+        at = [c[0] + v.get("at_offset", [0, 0, 0])[0], c[1] + v.get("at_offset", [0, 0, 0])[1],
+              c[2] + v.get("at_offset", [0, 0, 0])[2]]
+        out.append((pos, at, v.get("frames", 1), v.get("sweep", 20)))
+    return out
+
+
+def xyz(v):
+    return "%.4f,%.4f,%.4f" % tuple(v)
+
+
+def render(fsg, seq, pos, at, frames, sweep):
+    cmd = [fsg, "synth", "view", seq, "--from", xyz(pos), "--at", xyz(at)]
+    if frames > 1:
+        cmd += ["--frames", str(frames), "--sweep", str(sweep)]
+    run(cmd)
+
+
+def make_sequence(fsg, case, seq):
+    """The scene of `fsg synth`, with only the case's views as frames."""
+    if os.path.exists(seq):
+        shutil.rmtree(seq)
+    run([fsg, "synth", seq, "--scene", case["scene"], "--seed", str(case["seed"]), "--frames", "1",
+         "--profile", case.get("profile", "realistic")])
+    manifest_path = os.path.join(seq, "manifest.json")
+    with open(manifest_path) as f:
+        manifest = json.load(f)
+    for frame in manifest["frames"]:
+        for key in ("rgb", "depth", "detections"):
+            if key in frame:
+                os.remove(os.path.join(seq, frame[key]))
+    manifest["frames"] = []
+    with open(manifest_path, "w") as f:
+        json.dump(manifest, f)
+    for pos, at, frames, sweep in case_views(case, seq):
+        render(fsg, seq, pos, at, frames, sweep)
+
+
+def ingest(fsg, db, seq, scene):
+    run([fsg, "ingest", db, seq, "--scene", scene, "--quiet"])
+
+
+def look(fsg, db, query, scene, bar, random_seed=None):
+    cmd = [fsg, "look", db, query, "--scene", scene, "--decided", str(bar), "--json"]
+    if random_seed is not None:
+        cmd += ["--random", str(random_seed)]
+    return json.loads(run(cmd).stdout)
+
+
+def answer(fsg, db, query, scene):
+    return json.loads(run([fsg, "query", db, query, "--scene", scene, "--json"]).stdout)
+
+
+def matched_truth(fsg, db, seq, scene):
+    """Stored node id -> ground-truth external id, by `fsg eval`'s node match."""
+    report = json.loads(run([fsg, "eval", db, "--gt", os.path.join(seq, "gt.json"), "--scene", scene, "--json"]).stdout)
+    _, nodes = gt_nodes(seq)
+    ext = {n["id"]: n["external_id"] for n in nodes}
+    matches = report.get("with_tentative", report).get("node_matches", report["node_matches"])
+    return {m["predicted"]: ext.get(m["ground_truth"]) for m in matches}
+
+
+def is_right(rows, truth, expected):
+    got = [truth.get(r["id"]) for r in rows]
+    return bool(got) and all(g in expected for g in got) and set(got) == set(expected)
+
+
+def true_answer_among_alternatives(first_answer, truth, expected):
+    """Issue 21, Done-when 2: "the first answer is marked uncertain with the true
+    answer among its alternatives or near-misses". The uncertainty mark is
+    `look`'s verdict (undecided), checked in run_case. This check needs the
+    rows' `alternatives` and the result's `near_misses` (query library,
+    another change of issue 21): the lead adds it here after merging both.
+    Returns None (not checked) until then."""
+    del first_answer, truth, expected
+    return None
+
+
+def arm(fsg, case, work, base_seq, db, first_look, random_seed):
+    """One arm: render the proposed (or random) view, ingest, ask again."""
+    name = "policy" if random_seed is None else "random"
+    seq = os.path.join(work, case["name"] + "-" + name)
+    if os.path.exists(seq):
+        shutil.rmtree(seq)
+    shutil.copytree(base_seq, seq)
+    proposal = first_look if random_seed is None else look(fsg, db, case["query"], "first", case["bar"], random_seed)
+    out = {"view": proposal.get("view")}
+    if not proposal.get("view"):
+        out.update(decided=False, right=False, reason=proposal.get("reason", ""))
+        return out
+    v = proposal["view"]
+    render(fsg, seq, v["position"], v["look_at"], case["look_frames"], case["look_sweep"])
+    ingest(fsg, db, seq, name)
+    after = look(fsg, db, case["query"], name, case["bar"])
+    rows = answer(fsg, db, case["query"], name).get("rows", [])
+    truth = matched_truth(fsg, db, seq, name)
+    out.update(decided=bool(after["decided"]), answer=[truth.get(r["id"]) for r in rows],
+               right=bool(after["decided"]) and is_right(rows, truth, case["expected"]),
+               targets_after=after.get("targets", []))
+    return out
+
+
+def run_case(fsg, case, work):
+    case_dir = os.path.join(work, case["name"])
+    os.makedirs(case_dir, exist_ok=True)
+    seq = os.path.join(case_dir, "seq")
+    make_sequence(fsg, case, seq)
+    db = os.path.join(case_dir, "case.fsg")
+    for suffix in ("", "-wal", "-shm"):
+        if os.path.exists(db + suffix):
+            os.remove(db + suffix)
+    ingest(fsg, db, seq, "first")
+    first = look(fsg, db, case["query"], "first", case["bar"])
+    first_rows = answer(fsg, db, case["query"], "first").get("rows", [])
+    result = {"name": case["name"], "query": case["query"], "expected": case["expected"],
+              "first": {"decided": bool(first["decided"]), "rows": first["rows"], "targets": first["targets"],
+                        "used_tentative": first["used_tentative"], "reason": first["reason"]}}
+    truth = matched_truth(fsg, db, seq, "first")
+    result["first"]["answer"] = [truth.get(r["id"]) for r in first_rows]
+    result["first"]["true_among_alternatives"] = true_answer_among_alternatives(first_rows, truth, case["expected"])
+    result["ambiguous"] = not first["decided"] and bool(first["targets"])
+    if not result["ambiguous"]:
+        result["policy"] = result["random"] = {"decided": False, "right": False, "reason": "first answer not undecided"}
+        return result
+    result["policy"] = arm(fsg, case, work, seq, db, first, None)
+    result["random"] = arm(fsg, case, work, seq, db, first, case.get("random_seed", 1))
+    return result
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("fsg")
+    ap.add_argument("work")
+    ap.add_argument("--case", action="append", default=[])
+    ap.add_argument("--cases", default=os.path.join(HERE, "cases.json"))
+    ap.add_argument("--json", default="")
+    a = ap.parse_args()
+    with open(a.cases) as f:
+        spec = json.load(f)
+    defaults = spec.get("defaults", {})
+    cases = [dict(defaults, **c) for c in spec["cases"]]
+    if a.case:
+        unknown = set(a.case) - {c["name"] for c in cases}
+        if unknown:
+            sys.exit("ambiguous_suite: no case named %s in %s" % (", ".join(sorted(unknown)), a.cases))
+        cases = [c for c in cases if c["name"] in a.case]
+    os.makedirs(a.work, exist_ok=True)
+    results = []
+    for case in cases:
+        try:
+            r = run_case(a.fsg, case, a.work)
+        except (RuntimeError, subprocess.TimeoutExpired, KeyError, ValueError) as e:
+            r = {"name": case["name"], "error": str(e), "ambiguous": False,
+                 "policy": {"decided": False, "right": False}, "random": {"decided": False, "right": False}}
+        results.append(r)
+        def mark(x):
+            return ("decided" if x.get("decided") else "undecided") + (", right" if x.get("right") else "")
+        print("%-24s first: %-10s look: %-18s random: %s%s" % (
+            case["name"], "undecided" if r.get("ambiguous") else "NOT undecided", mark(r["policy"]),
+            mark(r["random"]), ("  error: " + r["error"]) if "error" in r else ""), flush=True)
+    n = len(results)
+    policy = sum(1 for r in results if r["policy"].get("right"))
+    rand = sum(1 for r in results if r["random"].get("right"))
+    ambiguous = sum(1 for r in results if r.get("ambiguous"))
+    print("cases: %d, first answer undecided: %d; decided and right after one view: look %d/%d, random %d/%d"
+          % (n, ambiguous, policy, n, rand, n))
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({"cases": results, "look_right": policy, "random_right": rand, "undecided_first": ambiguous,
+                       "total": n}, f, indent=2)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -28,6 +28,6 @@ if [ -z "$work" ]; then
 fi
 "$root/scripts/make-bench-suite.sh" --profile heldout "$work/heldout" "$build/cli/fsg"
 commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
-name="sim-heldout fit at $commit: realistic front end, procedural seeds 21-25, layouts 11-20"
+name="sim-heldout fit at $commit: procedural seeds 21-25 (realistic and v1 front ends), layouts 11-20 (realistic)"
 "$build/bench/bench_quality" "$work/heldout" --fit-calibration "$root/data/calibration.json" "$name"
 echo "now rebuild (data/calibration.json is compiled in) and measure: see docs/evaluation.md, \"Calibration map\""

@@ -13,8 +13,9 @@
 # to every `fsg synth` as --set (scripts/bench-mode-costs.sh uses it), and
 # FSG_SUITE_NO_REDKITCHEN=1 leaves RedKitchen out.
 # --profile heldout: the calibration fit's suite (scripts/fit-calibration.sh):
-# the realistic front end on seeds and layouts in neither the v1 nor the hard
-# suite (procedural seeds 21-25, layouts 11-20 of FSG_SHARED_DIR), no RedKitchen.
+# seeds and layouts in neither the v1 nor the hard suite: procedural seeds
+# 21-25 under the realistic and the v1 front end, layouts 11-20 of
+# FSG_SHARED_DIR under the realistic one; no RedKitchen.
 # Same binary, same suite: byte-identical sequences. About a minute on 2 cores
 # (the hard suite: a few minutes).
 set -euo pipefail
@@ -103,6 +104,13 @@ echo "$suite" | while read -r kind seed frames; do
   # shellcheck disable=SC2086  # $noise is one option or none
   "$fsg" synth "$dir" --scene "$kind" --seed "$seed" --frames "$frames" --width 320 --height 240 $noise ${set_opt[@]+"${set_opt[@]}"}
   "$fsg" validate "$dir" >/dev/null
+  if [ "$profile" = heldout ]; then
+    # ... and with the v1 front end, so that one map serves both front ends.
+    dir="$out/$kind-s$seed-v1"
+    rm -rf "$dir"
+    "$fsg" synth "$dir" --scene "$kind" --seed "$seed" --frames "$frames" --width 320 --height 240 --profile v1 ${set_opt[@]+"${set_opt[@]}"}
+    "$fsg" validate "$dir" >/dev/null
+  fi
 done
 if [ "$profile" = realistic ] || [ "$profile" = heldout ]; then
   graphs="$shared/data/scenefun3d-graphs"

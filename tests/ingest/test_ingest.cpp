@@ -372,7 +372,8 @@ TEST(Ingest, ShowSaysWhereAMergedNodeWent) {
   // The survivor itself went nowhere.
   const auto k = nlohmann::json::parse(test::fsg_out("show " + dir.path("g.fsg") + " " + std::to_string(survivor) + " --json"));
   EXPECT_TRUE(k["merged_into"].is_null());
-  EXPECT_GT(k["existence"].get<double>(), 0.99);
+  // Seen in every frame: raw P(exists) above 0.99, stored through the calibration map.
+  EXPECT_GE(k["existence"].get<double>(), default_calibration().existence.apply(0.99));
   EXPECT_EQ(k["tentative"], false);
 }
 

@@ -26,6 +26,7 @@ add_library(fsg_cli STATIC
   cmd_eval.cpp
   cmd_view.cpp
   cmd_look.cpp
+  look_output.cpp
   cmd_mcp.cpp
   cmd_push_pull.cpp
 )

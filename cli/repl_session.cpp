@@ -2,6 +2,7 @@
 #include "io/printable.h"
 
 #include "cli/common.h"
+#include "cli/look_output.h"
 #include "cli/output_file.h"
 #include "cli/scene_summary.h"
 #include "query/errors.h"
@@ -30,6 +31,7 @@ const std::vector<MetaCommand>& meta_commands() {
       {".use", "SCENE", "query this scene (name or id) when a statement names none"},
       {".schema", "[SCENE]", "what a scene holds: counts, labels by role, links between labels"},
       {".labels", "[SCENE]", "each label with its role and node count"},
+      {".look", "QUERY", "the nodes of QUERY's answer the map is unsure about and where to look (as fsg look)"},
       {".mode", "MODE", "output: table, box, markdown, csv, tsv or json"},
       {".headers", "on|off", "column names in table, box, markdown, csv and tsv output"},
       {".output", "[FILE]", "results to FILE (truncated); without FILE back to standard output"},
@@ -238,6 +240,21 @@ ReplSession::Next ReplSession::meta(const std::string& line) {
     const std::string wanted = scene_for_introspection(arg);
     const ql::OutputMode m = mode_ == ql::OutputMode::Json ? ql::OutputMode::Table : mode_;
     out() << ql::render_table(label_table(store(), resolve_scene(store(), wanted)), m, headers_);
+  } else if (cmd == ".look") {
+    if (arg.empty()) throw CommandError(".look QUERY (see docs/planning.md)");
+    ql::QueryOptions options;
+    if (!conn_.current_scene().empty()) options.scene = conn_.current_scene();
+    const LookSettings settings;  // the defaults of `fsg look`
+    LookAnswer answer;
+    try {
+      answer = look(db_path_, arg, options, settings);
+    } catch (const LookError& e) {
+      throw CommandError(e.what());
+    }
+    std::ostream& o = out();
+    o << (mode_ == ql::OutputMode::Json ? look_answer_json(answer).dump(2) + "\n"
+                                        : look_answer_text(answer, settings.decided_probability));
+    o.flush();
   } else if (cmd == ".mode") {
     const auto m = ql::parse_output_mode(arg);
     if (!m) throw CommandError(".mode " + ql::output_mode_list() + (arg.empty() ? "" : ", not '" + arg + "'"));

@@ -143,5 +143,22 @@ TEST(LookCli, JsonAndTextAndErrors) {
   EXPECT_EQ(test::run_fsg("look " + test::quoted(db) + " knob --decided 2").exit_code, 2);
 }
 
+// The REPL's `.look`: the same answer and text as `fsg look`, in the current
+// scene, JSON under `.mode json`, a clear error for a malformed query.
+TEST(LookRepl, SameAnswerAsTheCli) {
+  test::TempDir dir;
+  const std::string db = kitchen(dir);
+  const std::string cli = test::fsg_out("look " + test::quoted(db) + " 'knob <- drawer'");
+  const auto r = test::run_fsg("repl " + test::quoted(db), ".use k\n.look knob <- drawer\n.mode json\n.look knob <- drawer\n");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.out.substr(0, cli.size()), cli);
+  const auto j = nlohmann::json::parse(r.out.substr(cli.size()));
+  EXPECT_EQ(j["decided"], false);
+  EXPECT_EQ(j["targets"][0]["id"], 20);
+  const auto bad = test::run_fsg("repl " + test::quoted(db), ".look knob <-\n.look\n");
+  EXPECT_NE(bad.err.find("^"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find(".look QUERY (see docs/planning.md)"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace fsg

@@ -40,7 +40,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(src/ingest.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 target_link_libraries(fsg_python PRIVATE
-  fsg_query_core fsg_storage fsg_pipeline fsg_ingest fsg_io nlohmann_json::nlohmann_json fsg_warnings)
+  fsg_query_core fsg_storage fsg_pipeline fsg_planning fsg_ingest fsg_io nlohmann_json::nlohmann_json fsg_warnings)
 
 # Type stubs beside the module, so editors complete from the build tree too.
 add_custom_command(TARGET fsg_python POST_BUILD

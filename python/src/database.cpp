@@ -1,4 +1,5 @@
 #include "python/src/database.h"
+#include "planning/look.h"
 #include "storage/node_counts.h"
 #include "storage/scene_ref.h"
 
@@ -16,6 +17,45 @@
 #include <thread>
 
 namespace fsg::py {
+
+namespace {
+// The answer as `fsg look --json` writes it (cli/look_output.cpp), as Python objects.
+pybind11::dict look_dict(const LookAnswer& a) {
+  namespace pyb = pybind11;
+  const auto vec = [](const Eigen::Vector3d& v) { return pyb::make_tuple(v.x(), v.y(), v.z()); };
+  pyb::list targets;
+  for (const LookTarget& t : a.targets) {
+    pyb::dict d;
+    d["id"] = t.id;
+    d["label"] = t.label;
+    d["why"] = t.why;
+    targets.append(d);
+  }
+  pyb::dict out;
+  out["scene"] = a.scene;
+  out["decided"] = a.decided();
+  out["rows"] = a.rows;
+  out["undecided_rows"] = a.undecided_rows;
+  out["used_tentative"] = a.used_tentative;
+  out["targets"] = targets;
+  out["view"] = pyb::none();
+  if (a.view) {
+    pyb::dict v;
+    v["frame"] = "scene";
+    v["position"] = vec(a.view->position);
+    v["look_at"] = vec(a.view->look_at);
+    v["distance"] = a.view->distance;
+    v["score"] = a.view->score;
+    v["front_alignment"] = a.view->front_alignment;
+    v["novelty"] = a.view->novelty;
+    v["visible_fraction"] = a.view->visible_fraction;
+    out["view"] = v;
+  }
+  out["reason"] = a.reason;
+  return out;
+}
+}  // namespace
+
 namespace {
 
 namespace pyb = pybind11;
@@ -187,6 +227,34 @@ void register_database(pyb::module_& m) {
           "tentative: also answer nodes whose existence is still below threshold (`fsg query --tentative`). "
           "all_scenes: run it in every scene of the database (as `in all scenes`; each Row.scene names its own). "
           "Raises QueryError (with the caret text) or DatabaseError. The GIL is released while it runs.")
+      .def(
+          "look",
+          [](Database& db, const std::string& text, const pyb::object& scene, double decided,
+             std::optional<std::uint32_t> random) {
+            if (!(decided > 0.0 && decided <= 1.0)) throw InputError("look: decided must be in (0, 1]");
+            ql::QueryOptions o;
+            o.scene = scene_arg(scene);
+            LookSettings settings;
+            settings.decided_probability = decided;
+            settings.random_seed = random;
+            LookAnswer a;
+            {
+              pyb::gil_scoped_release unlocked;
+              try {
+                a = look(db.path(), text, o, settings);
+              } catch (const LookError& e) {
+                throw InputError(e.what());
+              }
+            }
+            return look_dict(a);
+          },
+          arg("text"), arg("scene") = pyb::none(), arg("decided") = 0.9, arg("random") = pyb::none(),
+          "`fsg look`: the nodes of the query's answer the map is unsure about (an edge or a node below "
+          "`decided`) and a camera pose (scene frame, +z up) from which to see them well; random=SEED: a "
+          "random feasible pose at the best one's distance (the baseline). A dict with the keys of "
+          "`fsg look --json`: decided, rows, undecided_rows, used_tentative, targets [{id, label, why}], "
+          "view {frame, position, look_at, distance, score, front_alignment, novelty, visible_fraction} or "
+          "None, reason (docs/planning.md). Raises InputError for a query, scene or database it refuses.")
       .def(
           "node_counts",
           [](Database& db, const pyb::object& scene) {

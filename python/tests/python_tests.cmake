@@ -10,7 +10,7 @@ set(FSG_PYTEST_ENV
   "FSG_BUILD_DIR=${CMAKE_BINARY_DIR}"
   "FSG_PYTHON_INSTALL_DIR=${FSG_PYTHON_INSTALL_DIR}")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python)
-foreach(suite query_parity ingest errors arrays examples stubs install results_api networkx)
+foreach(suite query_parity ingest errors arrays examples stubs install results_api networkx look)
   add_test(NAME Python.${suite}
     COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
             ${PROJECT_SOURCE_DIR}/python/tests/test_${suite}.py

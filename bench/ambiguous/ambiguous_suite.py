@@ -17,7 +17,7 @@ one GT node ("focus") from a grazing angle, from far, or briefly. Per case:
   4. random arm, same run: the same with `look --random SEED`'s pose (a
      feasible pose at the best pose's distance).
 
-    bench/ambiguous/ambiguous_suite.py FSG_BINARY WORK_DIR [--case NAME]... [--json OUT]
+    bench/ambiguous/ambiguous_suite.py FSG_BINARY WORK_DIR [--case NAME]... [--json OUT] [--check]
 
 Prints one line per case and both rates; --json writes every step's result.
 Every child process has a timeout.
@@ -203,6 +203,9 @@ def main():
     ap.add_argument("--case", action="append", default=[])
     ap.add_argument("--cases", default=os.path.join(HERE, "cases.json"))
     ap.add_argument("--json", default="")
+    ap.add_argument("--check", action="store_true",
+                    help="exit 1 unless every case ran the whole loop: no error, the first answer undecided, "
+                         "and in both arms a view proposed, rendered, ingested and asked again")
     a = ap.parse_args()
     with open(a.cases) as f:
         spec = json.load(f)
@@ -237,6 +240,13 @@ def main():
         with open(a.json, "w") as f:
             json.dump({"cases": results, "look_right": policy, "random_right": rand, "undecided_first": ambiguous,
                        "total": n}, f, indent=2)
+    if a.check:
+        broken = [r["name"] for r in results
+                  if "error" in r or not r.get("ambiguous")
+                  or any("targets_after" not in r[arm_name] for arm_name in ("policy", "random"))]
+        if broken:
+            print("check failed: the loop did not run through for " + ", ".join(broken))
+            return 1
     return 0
 
 

@@ -1,6 +1,7 @@
 # Engine: pure algorithms, each formula pinned with hand-computed numbers.
 fsg_test(test_engine_formulas
   engine/test_config.cpp
+  engine/test_calibration_map.cpp
   engine/test_lifting.cpp
   engine/test_edge_candidates.cpp
   engine/test_association.cpp

@@ -219,7 +219,10 @@ TEST_F(WebEndpoints, NodeDetailHasCandidatesHistoryAndObservations) {
     }
     sum += cands[i].probability;
   }
-  EXPECT_NEAR(sum, 1.0, 1e-9);  // a distribution over the candidates
+  // Calibrated z (docs/evaluation.md, "Calibration map"): each the chance that this
+  // candidate is the true parent, so they sum to at most 1 (the rest: none of them).
+  EXPECT_LE(sum, 1.0 + 1e-9);
+  EXPECT_GT(sum, 0.5);
   const auto history = store_.candidate_history(id);
   ASSERT_FALSE(history.empty());
   EXPECT_EQ(d["history"].size(), history.size());

@@ -80,7 +80,7 @@ const std::vector<std::string>& candidate_legend() {
 std::string candidate_section(const std::vector<Candidate>& candidates,
                               const std::vector<Edge>& parent_edges, const CandidateTextLookup& lookup,
                               const std::string& indent) {
-  std::string out = indent + "candidate objects (stage 3: which object it is part of; z sums to 1 over them):";
+  std::string out = indent + "candidate objects (stage 3: which object it is part of; calibrated z, summing to at most 1):";
   if (candidates.empty()) return out + " (none stored)\n";
   out += "\n";
   // Most probable first, as a reader scans it; the chosen one marked.

@@ -31,7 +31,7 @@ const Edge* main_parent_edge(const std::vector<Edge>& parent_edges);
 const Candidate* chosen_candidate(const std::vector<Candidate>& candidates);
 
 // The section, each line starting with `indent`:
-//   candidate objects (stage 3: which object it is part of; z sums to 1 over them):
+//   candidate objects (stage 3: which object it is part of; calibrated z, summing to at most 1):
 //     #3 oven (object)  z=0.911  L=2.462  decision=2.369   seen in 7 frames  chosen
 //     (no object)       z=0.089  L=0.000  decision=-2.421  seen in 0 frames
 //   carrier decision (stage 4): #13 oven control panel (carrier), a carrier of the chosen object, is its parent

@@ -176,7 +176,7 @@ TEST_F(McpTest, ShowNodeByIdOrExternalId) {
             "  parents:\n"
             "    <- #4 (cab-1-d01) drawer [carrier]  part, p=0.850, confirmed  \"pull to open or close\"\n"
             "  children: (none)\n"
-            "  candidate objects (stage 3: which object it is part of; z sums to 1 over them): (none stored)\n"
+            "  candidate objects (stage 3: which object it is part of; calibrated z, summing to at most 1): (none stored)\n"
             "  observations: 0\n");
   EXPECT_EQ(text_of(call("show_node", {{"node", "#5"}})), shown);
   EXPECT_EQ(text_of(call("show_node", {{"node", "5"}, {"scene", "demo_kitchen"}})), shown);

@@ -61,7 +61,7 @@ TEST(ShowCandidates, FsgShowSaysWhatTheDistributionIsOverBesideTheCarrierDecisio
   auto r = run_fsg("show " + q(db) + " 3");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(after(r.out, "candidate objects"),
-            "candidate objects (stage 3: which object it is part of; z sums to 1 over them):\n"
+            "candidate objects (stage 3: which object it is part of; calibrated z, summing to at most 1):\n"
             "  #1 oven (object)  z=0.900  L=2.000  decision=1.895   seen in 7 frames  chosen\n"
             "  (no object)       z=0.100  L=0.000  decision=-2.303  seen in 0 frames\n"
             "carrier decision (stage 4): #2 control panel (carrier), a carrier of the chosen object, is its parent\n" +
@@ -73,7 +73,7 @@ TEST(ShowCandidates, FsgShowSaysWhatTheDistributionIsOverBesideTheCarrierDecisio
             std::string::npos)
       << r.out;
   r = run_fsg("show " + q(db) + " 5");
-  EXPECT_NE(r.out.find("candidate objects (stage 3: which object it is part of; z sums to 1 over them): (none stored)\n"
+  EXPECT_NE(r.out.find("candidate objects (stage 3: which object it is part of; calibrated z, summing to at most 1): (none stored)\n"
                        "observations: 0\n"),
             std::string::npos)
       << r.out;
@@ -89,7 +89,7 @@ TEST(ShowCandidates, TheReplPrintsTheSameSection) {
   const auto r = run_fsg("repl " + q(db), "show #3\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::string indented;
-  for (const std::string& line : {std::string("candidate objects (stage 3: which object it is part of; z sums to 1 over them):\n"),
+  for (const std::string& line : {std::string("candidate objects (stage 3: which object it is part of; calibrated z, summing to at most 1):\n"),
                                   std::string("  #1 oven (object)  z=0.900  L=2.000  decision=1.895   seen in 7 frames  chosen\n"),
                                   std::string("  (no object)       z=0.100  L=0.000  decision=-2.303  seen in 0 frames\n"),
                                   std::string("carrier decision (stage 4): #2 control panel (carrier), a carrier of the chosen object, is its parent\n")})

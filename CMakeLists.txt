@@ -45,6 +45,14 @@ endif()
 # headers (Eigen, nlohmann/json, OpenCV, ANTLR) are parsed once per batch
 # instead of once per file.
 option(FSG_UNITY_BUILD "Compile the targets of FSG_UNITY_TARGETS in unity batches (faster cold builds)" ON)
+# Line tables only (-g1) in RelWithDebInfo: backtraces, sanitizer reports and
+# perf keep file:line, but not local variables. Full -g costs 20-30% more
+# compile time per file (Eigen- and gtest-heavy files measured) and objects
+# 5x the size, which every link then reads; OFF gives gdb its variables back.
+option(FSG_LINE_TABLES_ONLY "RelWithDebInfo with line tables only (-g1): cheaper compiles and links" ON)
+if(FSG_LINE_TABLES_ONLY)
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)  # after the -g of CMAKE_CXX_FLAGS_RELWITHDEBINFO: wins
+endif()
 # A faster linker than GNU ld when the toolchain has one (lld, else gold):
 # linking the many test executables with their debug information is a large
 # share of a build on two cores.

@@ -27,6 +27,10 @@ function(fsg_test name)
   endif()
   # ASan and UBSan slow the sanitized suites down about threefold.
   if(FSG_SANITIZE)
+    # The test bodies themselves at -O0 (a third less compile time each, and
+    # the sanitizers miss nothing there); the code under test stays at the
+    # build's -O1.
+    target_compile_options(${name} PRIVATE -O0)
     set(timeout 900)
   else()
     set(timeout 300)

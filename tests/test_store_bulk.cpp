@@ -167,3 +167,38 @@ TEST_F(StoreBulk, InsideTheCallersTransactionItCommitsAndRollsBackWithIt) {
 }
 
 }  // namespace
+
+// The stored blob is the documented layout (storage/internal/point_codec.h),
+// byte for byte, whichever way it is encoded (the bulk insert copies a point
+// list's memory on a little-endian host): a coloured and an uncoloured node.
+TEST_F(StoreBulk, PointBlobsHaveTheDocumentedByteLayout) {
+  if (test::testing_postgres()) GTEST_SKIP() << "the SQLite file's blob; the server's layout is its own test";
+  Node a = test::box_node(0, "cup", Role::Object, {0, 0, 0}, {1, 1, 1});
+  Node b = test::box_node(0, "lid", Role::Object, {2, 0, 0}, {3, 1, 1});
+  a.scene_id = b.scene_id = scene;
+  PointCloud coloured, plain;
+  coloured.xyz = {{1.0f, 2.0f, 3.0f}, {-0.5f, 0.0f, 0.25f}};
+  coloured.rgb = {{1, 2, 3}, {250, 0, 7}};
+  plain.xyz = {{1.5f, -2.0f, 4.0f}};
+  const std::vector<NodeId> ids = store->add_nodes({a, b}, {coloured, plain});
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open_v2(tmp.path("bulk.fsg").c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  auto hex_of = [&](NodeId id) {
+    sqlite3_stmt* st = nullptr;
+    sqlite3_prepare_v2(db, "SELECT hex(points) FROM node_geometry WHERE node_id = ?", -1, &st, nullptr);
+    sqlite3_bind_int64(st, 1, id);
+    std::string h = sqlite3_step(st) == SQLITE_ROW ? reinterpret_cast<const char*>(sqlite3_column_text(st, 0)) : "";
+    sqlite3_finalize(st);
+    return h;
+  };
+  // "FSGP", version 1, flags (1: coloured), 2 reserved, u32 count, float32 x y z
+  // per point (little-endian), then RGB per point.
+  EXPECT_EQ(hex_of(ids[0]),
+            "46534750" "01" "01" "0000" "02000000"
+            "0000803F" "00000040" "00004040" "000000BF" "00000000" "0000803E"
+            "010203" "FA0007");
+  EXPECT_EQ(hex_of(ids[1]), "46534750" "01" "00" "0000" "01000000" "0000C03F" "000000C0" "00008040");
+  sqlite3_close(db);
+  EXPECT_EQ(store->geometry(ids[0])->rgb, coloured.rgb);
+  EXPECT_EQ(store->geometry(ids[1])->xyz, plain.xyz);
+}

@@ -15,6 +15,7 @@
 #include "storage/store.h"
 
 #include <sqlite3.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -31,11 +32,23 @@ using namespace fsg::bench;
 
 namespace {
 
+// CPU seconds of this process (user + system). On a loaded machine a
+// single-threaded insert's wall time is mostly waiting for a core; its CPU
+// time is what the store and raw SQLite each cost.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+struct Cost {
+  double wall{0}, cpu{0};
+};
 
 // ../shared/bench/sqlite_raw_insert.sql with N rows (its only change): node-
 // shaped rows (label, role, score, centroid, box, a 480-byte blob), a unique
 // and a label index, an R*Tree row each, one transaction, WAL.
-double raw_sqlite_insert_seconds(const std::string& path, std::int64_t n) {
+Cost raw_sqlite_insert_cost(const std::string& path, std::int64_t n) {
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
   const std::string script =
       "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA cache_size=-65536;"
@@ -53,15 +66,16 @@ double raw_sqlite_insert_seconds(const std::string& path, std::int64_t n) {
       "INSERT INTO rt SELECT id, minx, maxx, miny, maxy, minz, maxz FROM nodes;"
       "COMMIT;";
   sqlite3* db = nullptr;
+  const double c0 = cpu_seconds();
   const auto t0 = Clock::now();
   if (sqlite3_open(path.c_str(), &db) != SQLITE_OK || sqlite3_exec(db, script.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK) {
     std::fprintf(stderr, "bench_store: raw SQLite insert failed: %s\n", db ? sqlite3_errmsg(db) : "open");
     std::exit(1);
   }
   sqlite3_close(db);  // the last connection: checkpoints, as the store's close does
-  const double secs = seconds_since(t0);
+  const Cost cost{seconds_since(t0), cpu_seconds() - c0};
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
-  return secs;
+  return cost;
 }
 
 bool by_distance(const Neighbor& a, const Neighbor& b) {
@@ -107,7 +121,7 @@ int main(int argc, char** argv) {
     o.mode = OpenOptions::Mode::Create;
     std::vector<Node> nodes;
     nodes.reserve(static_cast<std::size_t>(n));
-    double insert_s = 0;
+    double insert_s = 0, insert_cpu = 0;
     SceneId scene = 0;
     {
       std::optional<Store> opened = Store::open(path, o);
@@ -124,9 +138,11 @@ int main(int argc, char** argv) {
           batch.push_back(random_node(rng, scene, i));
           if (points > 0) clouds.push_back(random_points(rng, batch.back().box, points));
         }
+        const double c0 = cpu_seconds();
         const auto t0 = Clock::now();
         const std::vector<NodeId> ids = store.add_nodes(batch, clouds);
         insert_s += seconds_since(t0);
+        insert_cpu += cpu_seconds() - c0;
         for (std::size_t k = 0; k < batch.size(); ++k) {
           batch[k].id = ids[k];
           nodes.push_back(std::move(batch[k]));
@@ -134,18 +150,21 @@ int main(int argc, char** argv) {
       }
       // Commit and close (the checkpoint: the file size is then the real
       // size) are timed, as the anchor's COMMIT and close are.
+      const double c0 = cpu_seconds();
       const auto t0 = Clock::now();
       tx.commit();
       opened.reset();
       insert_s += seconds_since(t0);
+      insert_cpu += cpu_seconds() - c0;
     }
     std::sort(nodes.begin(), nodes.end(), [](const Node& a, const Node& b) { return a.id < b.id; });
     const auto bytes = std::filesystem::file_size(path);
-    const double raw_s = raw_sqlite_insert_seconds(dir + "/bench_store_raw_" + std::to_string(n) + ".db", n);
+    const Cost raw = raw_sqlite_insert_cost(dir + "/bench_store_raw_" + std::to_string(n) + ".db", n);
     std::printf("N=%lld: insert %.2f s (%.0f nodes/s), %.0f bytes/node on disk (%.1f MB); raw SQLite, same shape, "
-                "same run: %.2f s (%.0f nodes/s): store at %.0f%% of raw SQLite\n",
-                static_cast<long long>(n), insert_s, n / insert_s, double(bytes) / n, bytes / 1e6, raw_s, n / raw_s,
-                100.0 * raw_s / insert_s);
+                "same run: %.2f s (%.0f nodes/s): store at %.0f%% of raw SQLite; CPU store %.2f s, raw %.2f s: "
+                "%.0f%%\n",
+                static_cast<long long>(n), insert_s, n / insert_s, double(bytes) / n, bytes / 1e6, raw.wall,
+                n / raw.wall, 100.0 * raw.wall / insert_s, insert_cpu, raw.cpu, 100.0 * raw.cpu / insert_cpu);
 
     Store store = Store::open(path);
     std::uniform_real_distribution<double> xy(0.0, 100.0), z(0.0, 3.0);

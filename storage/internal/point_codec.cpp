@@ -1,5 +1,6 @@
 #include "storage/internal/point_codec.h"
 
+#include <array>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,10 @@ namespace {
 constexpr std::uint8_t kMagic[4] = {'F', 'S', 'G', 'P'};
 constexpr std::size_t kHeaderBytes = 12;
 static_assert(sizeof(float) == 4, "float32 expected");
+// Whether a point list's memory is the blob's layout already.
+constexpr bool kLittleEndianPacked =
+    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && sizeof(Eigen::Vector3f) == 12 &&
+    sizeof(std::array<std::uint8_t, 3>) == 3;
 
 std::uint8_t* put_u32(std::uint8_t* p, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
@@ -40,6 +45,16 @@ void encode_into(const PointCloud& cloud, std::vector<std::uint8_t>& out) {
   p[5] = coloured ? 1 : 0;
   p[6] = p[7] = 0;
   p = put_u32(p + 8, static_cast<std::uint32_t>(cloud.xyz.size()));
+  // The stored layout is the in-memory one on a little-endian host (packed
+  // float32 triples, packed RGB triples): one copy each, the bulk insert's
+  // largest cost of its own. Elsewhere byte by byte.
+  if (kLittleEndianPacked) {
+    if (cloud.xyz.empty()) return;  // memcpy from an empty vector's null data is undefined
+    std::memcpy(p, cloud.xyz.data(), cloud.xyz.size() * 12);
+    p += cloud.xyz.size() * 12;
+    if (coloured) std::memcpy(p, cloud.rgb.data(), cloud.rgb.size() * 3);
+    return;
+  }
   for (const Eigen::Vector3f& v : cloud.xyz)
     for (int k = 0; k < 3; ++k) {
       std::uint32_t bits;

@@ -83,17 +83,6 @@ find_package(JPEG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
-# Debian ships OpenCV's module packages without OpenCVConfig.cmake (that comes
-# with the big libopencv-dev meta package), so locate the three modules we use.
-find_path(FSG_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-foreach(mod core imgproc imgcodecs)
-  find_library(FSG_OPENCV_${mod}_LIB opencv_${mod} REQUIRED)
-endforeach()
-add_library(fsg_opencv INTERFACE)
-target_include_directories(fsg_opencv SYSTEM INTERFACE ${FSG_OPENCV_INCLUDE_DIR})
-target_link_libraries(fsg_opencv INTERFACE
-  ${FSG_OPENCV_core_LIB} ${FSG_OPENCV_imgproc_LIB} ${FSG_OPENCV_imgcodecs_LIB})
-
 # Project-wide warnings; third-party headers come in as SYSTEM includes.
 add_library(fsg_warnings INTERFACE)
 target_compile_options(fsg_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -11,7 +11,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  // Only our decoders: other formats go to OpenCV, which is not ours to fuzz.
+  // Only our decoders: other formats are refused before any decoding.
   if (fsg::sniff_codec(bytes) == fsg::ImageCodec::Other) return 0;
   auto check = [](const auto& img) {
     if (img.width <= 0 || img.height <= 0 ||

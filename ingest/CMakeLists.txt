@@ -1,8 +1,10 @@
 # fsg_ingest: readers and writers of input sequences (files -> engine/frame.h).
-# OpenCV (image codecs) is a private dependency: no cv:: type in any header.
+# Images are PNG and JPEG through libpng and libjpeg (no OpenCV: its codecs
+# made every process load about 140 shared libraries).
 add_library(fsg_ingest STATIC
   sequence/image_io.cpp
   sequence/image_decode.cpp
+  sequence/image_encode.cpp
   sequence/mask_rle.cpp
   sequence/safe_path.cpp
   sequence/detections_json.cpp
@@ -18,7 +20,7 @@ add_library(fsg::ingest ALIAS fsg_ingest)
 target_include_directories(fsg_ingest PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(fsg_ingest
   PUBLIC fsg_engine
-  PRIVATE fsg_io fsg_opencv PNG::PNG JPEG::JPEG nlohmann_json::nlohmann_json fsg_warnings)
+  PRIVATE fsg_io PNG::PNG JPEG::JPEG nlohmann_json::nlohmann_json fsg_warnings)
 
 # Other ingest parts bring their own CMakeLists (the simulator, the pipeline).
 foreach(part sim pipeline)

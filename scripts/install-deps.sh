@@ -29,7 +29,6 @@ RUN_PACKAGES=(
   libantlr4-runtime-dev          # query grammar runtime (4.9)
   nlohmann-json3-dev             # interchange and sequence files
   libgtest-dev                   # tests (configured in every build)
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev  # images, masks
   libzip-dev                     # NumPy .npz archives (io/npy.cpp: the reference pipeline's outputs)
   libpng-dev libjpeg-dev         # PNG / JPEG decoding with errors captured (ingest/sequence/image_decode.cpp)
   wordnet-base                   # label semantics (WordNet 3.0 dictionary files)

@@ -15,4 +15,4 @@ fsg_test(test_hardening
   sequence/sequence_fixture.cpp
   ingest/box_sequence.cpp
   engine/box_scene.cpp)
-target_link_libraries(test_hardening PRIVATE fsg_ingest fsg_io fsg_query_core fsg_opencv)
+target_link_libraries(test_hardening PRIVATE fsg_ingest fsg_io fsg_query_core)

@@ -1,13 +1,13 @@
 #include "ingest/sequence/image_io.h"
 #include "ingest/sequence/safe_path.h"
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-
 #include "ingest/sequence/image_decode.h"
+#include "ingest/sequence/image_encode.h"
 #include "io/file.h"
 #include "io/json_reader.h"
 
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -19,33 +19,6 @@ std::string describe(int bits, int channels) {
   return std::to_string(bits) + "-bit with " + std::to_string(channels) + " channel(s)";
 }
 
-// Formats other than PNG and JPEG (BMP, TIFF, ...): OpenCV, as before.
-DecodedImage decode_other(std::string_view bytes, ImageSize expect) {
-  cv::Mat m;
-  try {
-    const cv::Mat buf(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
-    m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    m.release();
-  }
-  if (m.empty()) throw std::runtime_error("cannot be read as an image");
-  if (expect.width > 0 && (m.cols != expect.width || m.rows != expect.height))
-    throw std::runtime_error("is " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + ", expected " +
-                             std::to_string(expect.width) + "x" + std::to_string(expect.height));
-  DecodedImage d;
-  d.width = m.cols;
-  d.height = m.rows;
-  d.channels = m.channels();
-  d.bit_depth = m.depth() == CV_8U ? 8 : m.depth() == CV_16U ? 16 : static_cast<int>(m.elemSize1() * 8);
-  d.row_bytes = m.cols * m.elemSize();
-  d.data.resize(d.row_bytes * static_cast<std::size_t>(m.rows));
-  for (int y = 0; y < m.rows; ++y) std::memcpy(d.data.data() + d.row_bytes * y, m.ptr(y), d.row_bytes);
-  // OpenCV gives BGR(A); the other decoders RGB(A).
-  if (d.bit_depth == 8 && d.channels >= 3)
-    for (std::size_t k = 0; k + 2 < d.data.size(); k += static_cast<std::size_t>(d.channels)) std::swap(d.data[k], d.data[k + 2]);
-  return d;
-}
-
 DecodedImage decode(std::string_view bytes, ImageSize expect, ImageFileInfo* info) {
   if (bytes.empty()) throw std::runtime_error("cannot be read as an image (the file is empty)");
   const ExpectedSize e{expect.width, expect.height};
@@ -53,7 +26,9 @@ DecodedImage decode(std::string_view bytes, ImageSize expect, ImageFileInfo* inf
   switch (sniff_codec(bytes)) {
     case ImageCodec::Png: d = decode_png(bytes, e); break;
     case ImageCodec::Jpeg: d = decode_jpeg(bytes, e); break;
-    case ImageCodec::Other: d = decode_other(bytes, expect); break;
+    // Frames are PNG or JPEG (docs/sequence-format.md); other formats are
+    // not read (OpenCV's codecs, which read them, are no longer linked).
+    case ImageCodec::Other: throw std::runtime_error("cannot be read as an image");
   }
   if (info) *info = {d.width, d.height, d.channels, d.bit_depth};
   return d;
@@ -132,48 +107,54 @@ Image<std::uint8_t> read_u8_file(const std::string& path, ImageSize expect, Imag
 
 namespace {
 
-// Fixed parameters (PNG: compression level 3): the same pixels always give the same bytes.
-void save(const std::string& path, const cv::Mat& m, const std::vector<int>& params = {cv::IMWRITE_PNG_COMPRESSION, 3}) {
-  bool ok = false;
+void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  const int write_errno = errno;
+  if (std::fclose(f) != 0 || !written)
+    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(written ? errno : write_errno));
+}
+
+void save_png(const std::string& path, const RawImage& raw) {
+  std::vector<std::uint8_t> bytes;
   try {
-    ok = cv::imwrite(path, m, params);
-  } catch (const cv::Exception& e) {
+    bytes = encode_png(raw);
+  } catch (const std::runtime_error& e) {
     throw std::runtime_error("cannot write '" + path + "': " + e.what());
   }
-  if (!ok) throw std::runtime_error("cannot write '" + path + "'");
+  write_bytes(path, bytes);
 }
 
 }  // namespace
 
+// Deterministic: the same pixels always give the same bytes (image_encode.h).
 void write_rgb_png(const std::string& path, const RgbImage& img) {
-  cv::Mat m(img.height, img.width, CV_8UC3);
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      const Rgb& c = img.at(x, y);
-      m.at<cv::Vec3b>(y, x) = cv::Vec3b(c[2], c[1], c[0]);
-    }
-  save(path, m);
+  static_assert(sizeof(Rgb) == 3, "Rgb is three packed bytes");
+  save_png(path, RawImage{img.width, img.height, 3, 8, reinterpret_cast<const std::uint8_t*>(img.pixels.data()),
+                          static_cast<std::size_t>(img.width) * 3});
 }
 
 void write_rgb_jpeg(const std::string& path, const RgbImage& img, int quality) {
   if (quality < 1 || quality > 100) throw std::runtime_error("JPEG quality " + std::to_string(quality) + " is not 1-100");
-  cv::Mat m(img.height, img.width, CV_8UC3);
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      const Rgb& c = img.at(x, y);
-      m.at<cv::Vec3b>(y, x) = cv::Vec3b(c[2], c[1], c[0]);
-    }
-  save(path, m, {cv::IMWRITE_JPEG_QUALITY, quality});
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes = encode_jpeg(RawImage{img.width, img.height, 3, 8, reinterpret_cast<const std::uint8_t*>(img.pixels.data()),
+                                 static_cast<std::size_t>(img.width) * 3},
+                        quality);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot write '" + path + "': " + e.what());
+  }
+  write_bytes(path, bytes);
 }
 
 void write_u16_png(const std::string& path, const Image<std::uint16_t>& img) {
-  cv::Mat m(img.height, img.width, CV_16UC1, const_cast<std::uint16_t*>(img.pixels.data()));
-  save(path, m);
+  save_png(path, RawImage{img.width, img.height, 1, 16, reinterpret_cast<const std::uint8_t*>(img.pixels.data()),
+                          static_cast<std::size_t>(img.width) * 2});
 }
 
 void write_u8_png(const std::string& path, const Image<std::uint8_t>& img) {
-  cv::Mat m(img.height, img.width, CV_8UC1, const_cast<std::uint8_t*>(img.pixels.data()));
-  save(path, m);
+  save_png(path, RawImage{img.width, img.height, 1, 8, img.pixels.data(), static_cast<std::size_t>(img.width)});
 }
 
 }  // namespace fsg

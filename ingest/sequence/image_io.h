@@ -1,6 +1,6 @@
-// Image files <-> engine/frame.h images. PNG and JPEG are decoded by
-// image_decode.cpp (libpng / libjpeg, errors captured, nothing printed); other
-// formats OpenCV reads go through OpenCV, which stays inside image_io.cpp.
+// Image files <-> engine/frame.h images: PNG and JPEG, decoded by
+// image_decode.cpp and encoded by image_encode.cpp (libpng / libjpeg, errors
+// captured, nothing printed); other formats are refused.
 #pragma once
 
 #include "engine/frame.h"
@@ -41,7 +41,7 @@ Image<std::uint8_t> decode_u8(std::string_view bytes, ImageSize expect = {}, Ima
 void write_rgb_png(const std::string& path, const RgbImage& img);
 void write_u16_png(const std::string& path, const Image<std::uint16_t>& img);
 void write_u8_png(const std::string& path, const Image<std::uint8_t>& img);
-// Baseline JPEG at IJG quality 1-100 (libjpeg through OpenCV; deterministic).
+// Baseline JPEG at IJG quality 1-100 (libjpeg's defaults; deterministic).
 void write_rgb_jpeg(const std::string& path, const RgbImage& img, int quality);
 
 }  // namespace fsg

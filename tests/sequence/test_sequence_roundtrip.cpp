@@ -121,5 +121,40 @@ TEST(SequenceRoundTrip, DepthToRawRoundsAndMarksInvalid) {
   EXPECT_EQ(raw.pixels, (std::vector<std::uint16_t>{0, 1234, 0, 0}));
 }
 
+// The PNG writers (libpng, image_encode.cpp) give back exactly the pixels
+// written, 16-bit extremes included; a file that is neither PNG nor JPEG
+// (here a BMP header) is refused; a write that cannot happen names the path.
+TEST(SequenceRoundTrip, PngWritersKeepEveryPixelAndOtherFormatsAreRefused) {
+  TempDir tmp;
+  Image<std::uint16_t> depth(3, 2);
+  depth.pixels = {0, 1, 255, 256, 65534, 65535};
+  write_u16_png(tmp.path("d.png"), depth);
+  EXPECT_EQ(read_u16_file(tmp.path("d.png")).pixels, depth.pixels);
+  Image<std::uint8_t> mask(2, 2);
+  mask.pixels = {0, 255, 7, 128};
+  write_u8_png(tmp.path("m.png"), mask);
+  EXPECT_EQ(read_u8_file(tmp.path("m.png")).pixels, mask.pixels);
+  RgbImage rgb(2, 1);
+  rgb.pixels = {Rgb{1, 2, 3}, Rgb{250, 0, 7}};
+  write_rgb_png(tmp.path("c.png"), rgb);
+  const RgbImage back = read_rgb_file(tmp.path("c.png"));
+  ASSERT_EQ(back.pixels.size(), 2u);
+  EXPECT_EQ(back.at(0, 0), (Rgb{1, 2, 3}));
+  EXPECT_EQ(back.at(1, 0), (Rgb{250, 0, 7}));
+  try {
+    decode_rgb(std::string("BM\x3e\0\0\0\0\0\0\0\x36\0\0\0", 14));
+    ADD_FAILURE() << "a BMP was decoded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "cannot be read as an image");
+  }
+  try {
+    write_u16_png(tmp.path("no/such/dir/d.png"), depth);
+    ADD_FAILURE() << "wrote into a missing folder";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write '" + tmp.path("no/such/dir/d.png") + "': No such file or directory");
+  }
+  EXPECT_THROW(write_u8_png(tmp.path("empty.png"), Image<std::uint8_t>(0, 0)), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace fsg::test

@@ -45,6 +45,14 @@ endif()
 # headers (Eigen, nlohmann/json, OpenCV, ANTLR) are parsed once per batch
 # instead of once per file.
 option(FSG_UNITY_BUILD "Compile the targets of FSG_UNITY_TARGETS in unity batches (faster cold builds)" ON)
+# Line tables only (-g1) in RelWithDebInfo: backtraces, sanitizer reports and
+# perf keep file:line, but not local variables. Full -g costs 20-30% more
+# compile time per file (Eigen- and gtest-heavy files measured) and objects
+# 5x the size, which every link then reads; OFF gives gdb its variables back.
+option(FSG_LINE_TABLES_ONLY "RelWithDebInfo with line tables only (-g1): cheaper compiles and links" ON)
+if(FSG_LINE_TABLES_ONLY)
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)  # after the -g of CMAKE_CXX_FLAGS_RELWITHDEBINFO: wins
+endif()
 # A faster linker than GNU ld when the toolchain has one (lld, else gold):
 # linking the many test executables with their debug information is a large
 # share of a build on two cores.
@@ -74,17 +82,6 @@ find_package(JPEG REQUIRED)
 # libzip-config.cmake names the zipcmp/zipmerge tools, which libzip-dev lacks.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
-
-# Debian ships OpenCV's module packages without OpenCVConfig.cmake (that comes
-# with the big libopencv-dev meta package), so locate the three modules we use.
-find_path(FSG_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-foreach(mod core imgproc imgcodecs)
-  find_library(FSG_OPENCV_${mod}_LIB opencv_${mod} REQUIRED)
-endforeach()
-add_library(fsg_opencv INTERFACE)
-target_include_directories(fsg_opencv SYSTEM INTERFACE ${FSG_OPENCV_INCLUDE_DIR})
-target_link_libraries(fsg_opencv INTERFACE
-  ${FSG_OPENCV_core_LIB} ${FSG_OPENCV_imgproc_LIB} ${FSG_OPENCV_imgcodecs_LIB})
 
 # Project-wide warnings; third-party headers come in as SYSTEM includes.
 add_library(fsg_warnings INTERFACE)

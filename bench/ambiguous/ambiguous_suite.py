@@ -137,12 +137,18 @@ def is_right(rows, truth, expected):
 def true_answer_among_alternatives(first_answer, truth, expected):
     """Issue 21, Done-when 2: "the first answer is marked uncertain with the true
     answer among its alternatives or near-misses". The uncertainty mark is
-    `look`'s verdict (undecided), checked in run_case. This check needs the
-    rows' `alternatives` and the result's `near_misses` (query library,
-    another change of issue 21): the lead adds it here after merging both.
-    Returns None (not checked) until then."""
-    del first_answer, truth, expected
-    return None
+    `look`'s verdict (undecided), checked in run_case. `first_answer` is the
+    whole `fsg query --json` result: True when every expected ground-truth node
+    is answered by a row that carries a reason (an uncertain row), or named by
+    an alternative of a row or by a near-miss of the result."""
+    offered = set()
+    for row in first_answer.get("rows", []):
+        if row.get("reason"):
+            offered.add(row["id"])
+        offered.update(alt["id"] for alt in row.get("alternatives", []))
+    offered.update(miss["id"] for miss in first_answer.get("near_misses", []))
+    named = {truth.get(node_id) for node_id in offered}
+    return all(e in named for e in expected)
 
 
 def arm(fsg, case, work, base_seq, db, first_look, random_seed):
@@ -180,13 +186,14 @@ def run_case(fsg, case, work):
             os.remove(db + suffix)
     ingest(fsg, db, seq, "first")
     first = look(fsg, db, case["query"], "first", case["bar"])
-    first_rows = answer(fsg, db, case["query"], "first").get("rows", [])
+    first_answer = answer(fsg, db, case["query"], "first")
+    first_rows = first_answer.get("rows", [])
     result = {"name": case["name"], "query": case["query"], "expected": case["expected"],
               "first": {"decided": bool(first["decided"]), "rows": first["rows"], "targets": first["targets"],
                         "used_tentative": first["used_tentative"], "reason": first["reason"]}}
     truth = matched_truth(fsg, db, seq, "first")
     result["first"]["answer"] = [truth.get(r["id"]) for r in first_rows]
-    result["first"]["true_among_alternatives"] = true_answer_among_alternatives(first_rows, truth, case["expected"])
+    result["first"]["true_among_alternatives"] = true_answer_among_alternatives(first_answer, truth, case["expected"])
     result["ambiguous"] = not first["decided"] and bool(first["targets"])
     if not result["ambiguous"]:
         result["policy"] = result["random"] = {"decided": False, "right": False, "reason": "first answer not undecided"}
@@ -234,11 +241,13 @@ def main():
     policy = sum(1 for r in results if r["policy"].get("right"))
     rand = sum(1 for r in results if r["random"].get("right"))
     ambiguous = sum(1 for r in results if r.get("ambiguous"))
-    print("cases: %d, first answer undecided: %d; decided and right after one view: look %d/%d, random %d/%d"
-          % (n, ambiguous, policy, n, rand, n))
+    offered = sum(1 for r in results if r.get("ambiguous") and r.get("first", {}).get("true_among_alternatives"))
+    print("cases: %d, first answer undecided: %d (true answer among its uncertain rows, alternatives or near-misses: %d);"
+          " decided and right after one view: look %d/%d, random %d/%d" % (n, ambiguous, offered, policy, n, rand, n))
     if a.json:
         with open(a.json, "w") as f:
             json.dump({"cases": results, "look_right": policy, "random_right": rand, "undecided_first": ambiguous,
+                       "true_among_alternatives": offered,
                        "total": n}, f, indent=2)
     if a.check:
         broken = [r["name"] for r in results

@@ -72,7 +72,7 @@ const std::vector<std::string>& candidate_legend() {
   static const std::vector<std::string> lines = {
       "z: the posterior probability that the node is part of that object (stage 3, frame by frame)",
       "L: its 2D evidence, the sum of logit(2D edge score) over the frames the pair was seen in",
-      "decision: L + log z; the highest is the chosen object. p (parents, children): the edge's posterior",
+      "decision: L + log of the model's own z (before calibration); the highest is the chosen object. p (parents, children): the edge's posterior",
   };
   return lines;
 }

@@ -102,7 +102,7 @@ void register_model(pyb::module_& m) {
       .def_readonly("relation", &Edge::relation, "Free text, e.g. 'pull to open or close a drawer'.")
       .def_readonly("posterior", &Edge::posterior, "z of the chosen parent.")
       .def_readonly("log_odds", &Edge::log_odds, "Accumulated evidence L.")
-      .def_readonly("decision", &Edge::decision, "Lambda = L + log z.")
+      .def_readonly("decision", &Edge::decision, "Lambda = L + log z, with the model's own z before calibration.")
       .def_property_readonly("status", [](const Edge& e) { return to_string(e.status); },
                              "'provisional' or 'confirmed'.")
       .def("__repr__", [](const Edge& e) {

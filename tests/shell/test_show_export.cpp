@@ -51,7 +51,7 @@ std::string after(const std::string& text, const std::string& from) {
 const std::string kLegend =
     "  z: the posterior probability that the node is part of that object (stage 3, frame by frame)\n"
     "  L: its 2D evidence, the sum of logit(2D edge score) over the frames the pair was seen in\n"
-    "  decision: L + log z; the highest is the chosen object. p (parents, children): the edge's posterior\n";
+    "  decision: L + log of the model's own z (before calibration); the highest is the chosen object. p (parents, children): the edge's posterior\n";
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include "cli/common.h"
 #include "engine/labels/label_embeddings.h"
 #include "engine/labels/label_similarity.h"
+#include "io/number_text.h"
 #include "storage/interchange/hhofg_map.h"
 
 #include <cstdio>
@@ -16,11 +17,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", x);
-  return buf;
-}
+std::string fmt(double x) { return io::fixed(x, 3); }
 
 // The measure the flags ask for: --embeddings FILE, --no-wordnet, else the
 // process-wide one (which honours FSG_WORDNET_DIR / FSG_LABEL_EMBEDDINGS).

@@ -1,6 +1,7 @@
 #include "cli/look_output.h"
 
 #include "cli/common.h"
+#include "io/number_text.h"
 #include "io/printable.h"
 
 #include <cstdio>
@@ -15,11 +16,7 @@ std::string vec_text(const Eigen::Vector3d& v) {
   return b;
 }
 
-std::string metres(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f m", v);
-  return b;
-}
+std::string metres(double v) { return io::fixed(v, 2) + " m"; }
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 #include "engine/calibration.h"
 
 #include "engine/graph.h"
+#include "io/number_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,11 +11,7 @@
 namespace fsg {
 
 namespace {
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+std::string num(double v) { return io::general(v, 6); }
 }  // namespace
 
 double CalibrationCurve::apply(double p) const {

@@ -1,5 +1,6 @@
 #include "planning/look.h"
 
+#include "io/number_text.h"
 #include "storage/store.h"
 
 #include <algorithm>
@@ -10,11 +11,7 @@
 namespace fsg {
 namespace {
 
-std::string fixed2(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", v);
-  return b;
-}
+std::string fixed2(double v) { return io::fixed(v, 2); }
 
 // The nodes of the answer's rows that are below the bar, in row order, each once.
 class UndecidedNodes {

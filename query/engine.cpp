@@ -1,5 +1,6 @@
 #include "query/engine.h"
 
+#include "io/number_text.h"
 #include "query/approach.h"
 #include "query/binder.h"
 #include "query/errors.h"
@@ -15,11 +16,7 @@
 namespace fsg::ql {
 namespace {
 
-std::string fmt(double v, int prec = 3) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(prec) << v;
-  return o.str();
-}
+std::string fmt(double v, int prec = 3) { return io::fixed(v, prec); }
 std::string fmt(const Eigen::Vector3d& v) { return fmt(v.x()) + " " + fmt(v.y()) + " " + fmt(v.z()); }
 
 std::string node_text(const Node& n) {

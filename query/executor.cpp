@@ -1,5 +1,6 @@
 #include "query/executor.h"
 
+#include "io/number_text.h"
 #include "query/errors.h"
 #include "query/position_uncertainty.h"
 #include "query/spatial.h"
@@ -65,11 +66,7 @@ void sort_unique(std::vector<Index>& v) {
   v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(digits) << v;
-  return o.str();
-}
+std::string fixed(double v, int digits) { return io::fixed(v, digits); }
 
 // Strict: the statement as asked. Positions: the same, with each selector's
 // pick widened by the candidates that could take its place under position

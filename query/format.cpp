@@ -1,5 +1,7 @@
 #include "query/format.h"
 
+#include "io/number_text.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -9,11 +11,7 @@
 namespace fsg::ql {
 namespace {
 
-std::string fixed(double v, int p = 3) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(p) << (v == 0 ? 0.0 : v);  // no "-0.000"
-  return o.str();
-}
+std::string fixed(double v, int p = 3) { return io::fixed(v == 0 ? 0.0 : v, p); }  // no "-0.000"
 
 // The edge from a path step to the next: arrow, kind, posterior and, when
 // asked, the relation text ("<-0.85 "pull to open" ", "<-[remote]0.90 ").

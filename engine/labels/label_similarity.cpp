@@ -7,6 +7,7 @@
 #include "engine/labels/wordnet.h"
 #include "engine/labels/wordnet_isa.h"
 #include "engine/labels/wordnet_relatedness.h"
+#include "io/number_text.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -22,11 +23,7 @@ namespace {
 
 using namespace label_constants;
 
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", x);
-  return buf;
-}
+std::string fmt(double x) { return io::fixed(x, 3); }
 
 std::string join_words(const std::vector<std::string>& w) {
   std::string out;

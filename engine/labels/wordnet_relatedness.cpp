@@ -3,6 +3,7 @@
 #include "engine/labels/label_similarity.h"
 #include "engine/labels/label_text.h"
 #include "engine/labels/wordnet.h"
+#include "io/number_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,11 +12,7 @@
 namespace fsg {
 namespace {
 
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", x);
-  return buf;
-}
+std::string fmt(double x) { return io::fixed(x, 3); }
 
 std::vector<std::string> lemma_words(const std::string& lemma) {
   std::string spaced = lemma;

@@ -2,6 +2,8 @@
 // "0.912000" and full 17-digit doubles would drown the fields that matter).
 #pragma once
 
+#include "io/number_text.h"
+
 #include <Eigen/Core>
 
 #include <cstdio>
@@ -17,11 +19,7 @@ inline std::string number(double x) {
 }
 
 // Fixed decimals, for probabilities and log-odds: 0.912, -1.20.
-inline std::string fixed(double x, int decimals) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*f", decimals, x);
-  return text;
-}
+inline std::string fixed(double x, int decimals) { return io::fixed(x, decimals); }
 
 // (0.00, -1.00, 0.00)
 inline std::string vec3(const Eigen::Vector3d& v) {

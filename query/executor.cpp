@@ -243,22 +243,23 @@ class Run {
   // candidate (Strict), or the candidates added to picks (Positions).
   const std::vector<TermFlip>& flips() const { return flips_; }
 
-  // Does `row` (a Positions row) pass through a candidate that flip `f` added?
-  static bool passes_through(const Row& row, const TermFlip& f, const SceneData& s, int parent_term) {
-    bool at_other = false, at_parent = !f.has_parent;
+  // Does `row` pass through candidate `node` (a scene node index) at flip
+  // `f`'s term, under the flip's parent when it has one?
+  static bool passes(const Row& row, const TermFlip& f, Index node, const SceneData& s, int parent_term) {
+    bool at_node = false, at_parent = !f.has_parent;
     for (const PathStep& st : row.path) {
-      if (st.term == f.term && st.id == s.nodes[f.flip.other].id) at_other = true;
+      if (st.term == f.term && st.id == s.nodes[node].id) at_node = true;
       if (f.has_parent && st.term == parent_term && st.id == s.nodes[f.parent].id) at_parent = true;
     }
-    return at_other && at_parent;
+    return at_node && at_parent;
   }
+  // A Positions row through the candidate flip `f` added.
+  static bool passes_through(const Row& row, const TermFlip& f, const SceneData& s, int parent_term) {
+    return passes(row, f, f.flip.other, s, parent_term);
+  }
+  // A row through the candidate the selector chose.
   static bool picks(const Row& row, const TermFlip& f, const SceneData& s, int parent_term) {
-    bool at_chosen = false, at_parent = !f.has_parent;
-    for (const PathStep& st : row.path) {
-      if (st.term == f.term && st.id == s.nodes[f.flip.chosen].id) at_chosen = true;
-      if (f.has_parent && st.term == parent_term && st.id == s.nodes[f.parent].id) at_parent = true;
-    }
-    return at_chosen && at_parent;
+    return passes(row, f, f.flip.chosen, s, parent_term);
   }
   int parent_term_of(int t) const { return term(t).parent_term; }
 

@@ -88,7 +88,9 @@ def test_candidates_and_history_equal_the_export(db, exported):
         assert len(got) == len(expected)
         assert sorted((c.parent_id or 0, c.probability) for c in got) == \
             sorted((c["parent"] or 0, c["probability"]) for c in expected)
-        assert abs(sum(c.probability for c in got) - 1.0) < 1e-9
+        # Calibrated z (docs/evaluation.md): the rest is the chance that the
+        # true parent is none of the stored candidates.
+        assert 0.0 < sum(c.probability for c in got) <= 1.0 + 1e-9
     some_child = next(iter(candidates))
     history = db.node(some_child).history
     expected_history = [h for h in exported["candidate_history"] if h["child"] == some_child]

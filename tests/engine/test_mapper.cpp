@@ -181,6 +181,7 @@ TEST(Mapper, NodesTheFramesShowButTheDetectorMissesBecomeTentative) {
     ds.erase(std::remove_if(ds.begin(), ds.end(), [](const Detection& d) { return d.label == "bottle"; }), ds.end());
   }
   EngineConfig c;
+  c.calibration = CalibrationConfig{};  // the model's own P(exists) (the identity map)
   Mapper m(c, InteractabilityMap::default_map(), camera());
   for (const Frame& f : frames) m.process(f);
   const SceneGraph g = m.graph(false, true);

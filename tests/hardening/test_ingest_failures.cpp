@@ -57,7 +57,7 @@ TEST_F(IngestFailure, ABrokenInteractabilityMapFailsValidateAndIngestBeforeAnyWr
   EXPECT_EQ(v.out, seq() + "/map.json: remotes.clicker: missing \"targets\"\n");
   write_text(seq() + "/map.json", R"({"gadgets": {}})");
   v = run_fsg("validate " + q(seq()));
-  EXPECT_EQ(v.out, seq() + "/map.json: gadgets: unknown section (expected objects, carriers, units or remotes)\n");
+  EXPECT_EQ(v.out, seq() + "/map.json: gadgets: unknown section (expected objects, carriers, units, remotes or part_words)\n");
   EXPECT_FALSE(fs::exists(db()));
 }
 

@@ -60,7 +60,13 @@ void png_read_bytes(png_structp png, png_bytep out, png_size_t n) {
 bool png_steps(PngState& s, DecodedImage& out, ExpectedSize expect) {
   if (setjmp(png_jmpbuf(s.png))) return false;
   png_set_read_fn(s.png, &s, png_read_bytes);
-  // Ancillary chunks (iCCP, zTXt, ...) may not make libpng allocate without bound.
+  // Ancillary chunks (iCCP, zTXt, ...) may not make libpng allocate without
+  // bound; none changes the pixels as decoded here (no gamma or colour
+  // management), so all of them are skipped unread (num_chunks < 0: every
+  // known chunk but IHDR, PLTE, tRNS, IDAT and IEND, and every unknown one).
+  // A 74-byte PNG whose zTXt chunk libpng inflated took over 10 s per read
+  // under AddressSanitizer (fuzz_image).
+  png_set_keep_unknown_chunks(s.png, PNG_HANDLE_CHUNK_NEVER, nullptr, -1);
   png_set_chunk_malloc_max(s.png, 8u << 20);
   png_set_user_limits(s.png, 1u << 20, 1u << 20);
   png_read_info(s.png, s.info);

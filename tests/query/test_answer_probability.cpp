@@ -244,8 +244,12 @@ TEST(NearMisses, SeedSevenKitchenNamesTheTrueTopDrawer) {
   const fsg::ql::Result r = ask(db, "drawer[top] <- cabinet near kettle");
   std::vector<fsg::ql::Row> seen = r.rows();
   seen.insert(seen.end(), r.near_misses().begin(), r.near_misses().end());
+  // The cabinet's drawers are 25 cm apart in height, so a node within 10 cm
+  // of the truth is the top drawer. The fused centroid of a drawer seen in
+  // part lies a few cm off the true one: 6 cm along the front in the clang
+  // sanitizer build, whose simulated frames differ from gcc's in the last bits.
   bool named = false;
-  for (const fsg::ql::Row& x : seen) named = named || (x.centroid - truth).norm() < 0.05;
+  for (const fsg::ql::Row& x : seen) named = named || (x.centroid - truth).norm() < 0.10;
   EXPECT_TRUE(named) << "the true top drawer is neither an answer nor a near miss";
 }
 

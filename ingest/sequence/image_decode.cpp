@@ -1,5 +1,7 @@
 #include "ingest/sequence/image_decode.h"
 
+#include "ingest/sequence/jpeg_error.h"
+
 #include <png.h>
 // jpeglib.h needs size_t and FILE declared first.
 #include <cstdio>
@@ -95,22 +97,11 @@ bool png_steps(PngState& s, DecodedImage& out, ExpectedSize expect) {
 
 // ---- JPEG ---------------------------------------------------------------------
 
-struct JpegError {
-  jpeg_error_mgr mgr;  // first member: libjpeg hands us a pointer to it
-  std::jmp_buf jump;
-  char message[JMSG_LENGTH_MAX];
-};
-
-void jpeg_on_error(j_common_ptr c) {
-  auto* e = reinterpret_cast<JpegError*>(c->err);
-  (*c->err->format_message)(c, e->message);
-  std::longjmp(e->jump, 1);
-}
 void jpeg_on_message(j_common_ptr) {}  // warnings ("Corrupt JPEG data: ...") are never printed
 
 struct JpegState {
   jpeg_decompress_struct cinfo{};
-  JpegError err{};
+  jpeg_detail::JpegError err{};
   bool created{false};
   std::string refusal;
   ~JpegState() {
@@ -120,7 +111,7 @@ struct JpegState {
 
 bool jpeg_steps(JpegState& s, std::string_view bytes, DecodedImage& out, ExpectedSize expect) {
   s.cinfo.err = jpeg_std_error(&s.err.mgr);
-  s.err.mgr.error_exit = jpeg_on_error;
+  s.err.mgr.error_exit = jpeg_detail::error_exit;
   s.err.mgr.output_message = jpeg_on_message;
   if (setjmp(s.err.jump)) return false;
   jpeg_create_decompress(&s.cinfo);
@@ -180,7 +171,7 @@ int jpeg_quality(std::string_view bytes) {
                                49, 64, 78, 87, 103, 121, 120, 101, 72, 92, 95, 98, 112, 100, 103, 99};
   JpegState s;
   s.cinfo.err = jpeg_std_error(&s.err.mgr);
-  s.err.mgr.error_exit = jpeg_on_error;
+  s.err.mgr.error_exit = jpeg_detail::error_exit;
   s.err.mgr.output_message = jpeg_on_message;
   if (setjmp(s.err.jump)) return 0;
   jpeg_create_decompress(&s.cinfo);

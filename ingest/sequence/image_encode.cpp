@@ -1,5 +1,7 @@
 #include "ingest/sequence/image_encode.h"
 
+#include "ingest/sequence/jpeg_error.h"
+
 #include <png.h>
 // jpeglib.h needs size_t and FILE declared first.
 #include <cstdio>
@@ -73,22 +75,11 @@ bool png_encode_steps(PngWriter& w, const RawImage& img) {
 
 // ---- JPEG ---------------------------------------------------------------------
 
-struct JpegEncodeError {
-  jpeg_error_mgr mgr;
-  std::jmp_buf jump;
-  char message[JMSG_LENGTH_MAX];
-};
-
-void jpeg_encode_error(j_common_ptr c) {
-  auto* e = reinterpret_cast<JpegEncodeError*>(c->err);
-  (*c->err->format_message)(c, e->message);
-  std::longjmp(e->jump, 1);
-}
 void jpeg_encode_message(j_common_ptr, int) {}  // warnings and traces: never printed
 
 struct JpegWriter {
   jpeg_compress_struct c{};
-  JpegEncodeError err{};
+  jpeg_detail::JpegError err{};
   unsigned char* buffer{nullptr};
   unsigned long size{0};
   bool created{false};
@@ -101,7 +92,7 @@ struct JpegWriter {
 // Only trivially destructible locals here (see JpegWriter).
 bool jpeg_encode_steps(JpegWriter& w, const RawImage& img, int quality) {
   w.c.err = jpeg_std_error(&w.err.mgr);
-  w.err.mgr.error_exit = jpeg_encode_error;
+  w.err.mgr.error_exit = jpeg_detail::error_exit;
   w.err.mgr.emit_message = jpeg_encode_message;
   if (setjmp(w.err.jump)) return false;
   jpeg_create_compress(&w.c);

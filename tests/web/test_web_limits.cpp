@@ -131,23 +131,27 @@ int half_sent_request(int port) {
 TEST(WebLimits, HalfSentRequestsDoNotStallOtherClients) {
   web::ViewerOptions o = RunningViewer::options_for(example_db());
   o.threads = 4;
+  o.read_timeout_ms = 250;
   RunningViewer viewer(o);
-  // Twice as many stalled connections as threads: before the read timeout
-  // each held a thread 5 s, so a normal request waited 10 s.
+  // Twice as many stalled connections as threads: with a 0.25 s read timeout
+  // a normal request waits about 1.4 s here (0.9 s + 2 x 0.25 s); without the
+  // timeout each stalled one held a thread httplib's default 5 s and a normal
+  // request waited over 10 s. The 5 s bound leaves a loaded CI machine room
+  // (with a 1 s timeout and a 3 s bound CI once measured 3.9 s).
   std::vector<int> stalled;
   for (int i = 0; i < 8; ++i) stalled.push_back(half_sent_request(viewer.port()));
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // all accepted and waiting
   const auto t0 = Clock::now();
   httplib::Client client("127.0.0.1", viewer.port());
   client.set_connection_timeout(5, 0);
-  client.set_read_timeout(5, 0);
+  client.set_read_timeout(15, 0);
   const auto res = client.Get("/api/version");
   const double waited = seconds_since(t0);
   for (int fd : stalled)
     if (fd >= 0) ::close(fd);
-  ASSERT_TRUE(res) << "no reply within 5 s";
+  ASSERT_TRUE(res) << "no reply within 15 s";
   EXPECT_EQ(res->status, 200);
-  EXPECT_LT(waited, 3.0) << "a normal request waited " << waited << " s behind 8 half-sent ones";
+  EXPECT_LT(waited, 5.0) << "a normal request waited " << waited << " s behind 8 half-sent ones";
 }
 
 }  // namespace

@@ -119,8 +119,10 @@ if(FSG_FUZZ)
 endif()
 
 # The targets whose sources are known to compile as one unit per batch (no
-# clashing file-local names); add a target here once it builds that way.
-set(FSG_UNITY_TARGETS fsg_io fsg_grammar fsg_engine fsg_ingest)
+# clashing file-local names); add a target here once it builds that way. Every
+# library is in it: the cold builds of CI (the main build and the sanitizer
+# build, both from an empty compiler cache) spend most of their time in them.
+set(FSG_UNITY_TARGETS fsg_io fsg_grammar fsg_engine fsg_ingest fsg_storage fsg_query_core fsg_cli fsg_web fsg_mcp fsg_eval fsg_labels fsg_views fsg_pipeline fsg_sim)
 if(FSG_UNITY_BUILD)
   foreach(t ${FSG_UNITY_TARGETS})
     if(TARGET ${t})

@@ -23,7 +23,6 @@ namespace {
 
 using namespace label_constants;
 
-std::string fmt(double x) { return io::fixed(x, 3); }
 
 std::string join_words(const std::vector<std::string>& w) {
   std::string out;
@@ -141,11 +140,11 @@ struct LabelSimilarity::Impl {
     } else {
       const double d = labels::trigram_dice(p.head, q.head);
       head = {kFallbackScale * d, "lexical fallback",
-              "trigram dice of heads '" + p.head + "' and '" + q.head + "' " + fmt(d) + " x " + fmt(kFallbackScale) +
+              "trigram dice of heads '" + p.head + "' and '" + q.head + "' " + io::fixed(d, 3) + " x " + io::fixed(kFallbackScale, 3) +
                   (wn ? " (not in WordNet)" : "")};
     }
     if (cap < 1.0) {
-      head.detail += "; x " + fmt(cap) + " for modifiers: " + mods_text;
+      head.detail += "; x " + io::fixed(cap, 3) + " for modifiers: " + mods_text;
       head.score *= cap;
     }
     return head;
@@ -175,8 +174,8 @@ struct LabelSimilarity::Impl {
         // Vectors know no direction: the same concept when close enough.
         const bool close = *c >= kMatchThreshold;
         return {close, 0.0, {}, "embedding",
-                "cosine of '" + t.text + "' and '" + l.text + "' " + fmt(*c) + (close ? " >= " : " < ") +
-                    fmt(kMatchThreshold) + " (embeddings are not directional)"};
+                "cosine of '" + t.text + "' and '" + l.text + "' " + io::fixed(*c, 3) + (close ? " >= " : " < ") +
+                    io::fixed(kMatchThreshold, 3) + " (embeddings are not directional)"};
       }
       // The head nouns decide: "door handle" is a handle narrowed by "door",
       // although WordNet's doorhandle (= doorknob) is a kind of knob.

@@ -12,7 +12,6 @@
 namespace fsg {
 namespace {
 
-std::string fmt(double x) { return io::fixed(x, 3); }
 
 std::vector<std::string> lemma_words(const std::string& lemma) {
   std::string spaced = lemma;
@@ -92,7 +91,7 @@ ConceptScore concept_similarity(const WordNetNouns& wn, const std::string& a, co
       const double w = wi * std::pow(kSenseDecay, static_cast<double>(j));
       if (w <= best.score) break;
       if (sa[i] == sb[j]) {
-        best = {w, "synonyms: both name " + wn.synset_name(sa[i]) + " (sense weight " + fmt(w) + ")"};
+        best = {w, "synonyms: both name " + wn.synset_name(sa[i]) + " (sense weight " + io::fixed(w, 3) + ")"};
         continue;
       }
       std::uint32_t lcs = 0;
@@ -100,7 +99,7 @@ ConceptScore concept_similarity(const WordNetNouns& wn, const std::string& a, co
       const double s = kWordNetScale * wup * w;
       if (s > best.score)
         best = {s, wn.synset_name(sa[i]) + " ~ " + wn.synset_name(sb[j]) + " via " + wn.synset_name(lcs) +
-                       ": wu-palmer " + fmt(wup) + " x " + fmt(kWordNetScale) + " x sense weight " + fmt(w)};
+                       ": wu-palmer " + io::fixed(wup, 3) + " x " + io::fixed(kWordNetScale, 3) + " x sense weight " + io::fixed(w, 3)};
     }
   }
   // Definition links: "cupboard: a small room or cabinet used for storage".
@@ -110,7 +109,7 @@ ConceptScore concept_similarity(const WordNetNouns& wn, const std::string& a, co
       if (s <= best.score) break;
       if (genus_names(definition_genus(wn, senses[i]), other))
         best = {s, "definition: " + wn.synset_name(senses[i]) + " is defined as a kind of '" + other + "' x sense weight " +
-                       fmt(s / kDefinition)};
+                       io::fixed(s / kDefinition, 3)};
     }
   };
   definition(sa, b);

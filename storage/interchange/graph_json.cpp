@@ -365,7 +365,7 @@ SceneGraph read_scene(const Value& j) {
   return g;
 }
 
-std::vector<SceneGraph> read_document(const std::string& text, const std::string& source) {
+std::vector<SceneGraph> read_graph_document(const std::string& text, const std::string& source) {
   const io::Document doc = io::Document::parse(text, source);
   const Value root = doc.root();
   root.object();
@@ -411,7 +411,7 @@ std::string write_graph_json(const std::vector<SceneGraph>& graphs, bool with_ge
 
 std::vector<SceneGraph> read_graph_json(const std::string& text, const std::string& source) {
   try {
-    return read_document(text, source);
+    return read_graph_document(text, source);
   } catch (const io::InputError& e) {
     throw FormatError(e.what());
   }

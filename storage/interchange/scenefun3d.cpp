@@ -36,7 +36,7 @@ bool is_remote_relation(const std::string& child_label, const std::string& relat
 
 namespace {
 
-SceneGraph read_document(const std::string& text, const std::string& source) {
+SceneGraph read_scenefun3d_document(const std::string& text, const std::string& source) {
   const io::Document doc = io::Document::parse(text, source);
   const io::Value root = doc.root();
   root.object();
@@ -114,7 +114,7 @@ SceneGraph read_document(const std::string& text, const std::string& source) {
 
 SceneGraph read_scenefun3d_text(const std::string& text, const std::string& source) {
   try {
-    return read_document(text, source);
+    return read_scenefun3d_document(text, source);
   } catch (const io::InputError& e) {
     throw FormatError(e.what());
   }

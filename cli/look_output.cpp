@@ -1,6 +1,5 @@
 #include "cli/look_output.h"
 
-#include "cli/common.h"
 #include "io/number_text.h"
 #include "io/printable.h"
 
@@ -19,29 +18,6 @@ std::string vec_text(const Eigen::Vector3d& v) {
 std::string metres(double v) { return io::fixed(v, 2) + " m"; }
 
 }  // namespace
-
-nlohmann::json look_answer_json(const LookAnswer& a) {
-  nlohmann::json targets = nlohmann::json::array();
-  for (const LookTarget& t : a.targets) targets.push_back({{"id", t.id}, {"label", t.label}, {"why", t.why}});
-  nlohmann::json j = {{"scene", a.scene},
-                      {"decided", a.decided()},
-                      {"rows", a.rows},
-                      {"undecided_rows", a.undecided_rows},
-                      {"used_tentative", a.used_tentative},
-                      {"targets", targets},
-                      {"view", nullptr},
-                      {"reason", a.reason}};
-  if (a.view)
-    j["view"] = {{"frame", "scene"},
-                 {"position", vec_json(a.view->position)},
-                 {"look_at", vec_json(a.view->look_at)},
-                 {"distance", a.view->distance},
-                 {"score", a.view->score},
-                 {"front_alignment", a.view->front_alignment},
-                 {"novelty", a.view->novelty},
-                 {"visible_fraction", a.view->visible_fraction}};
-  return j;
-}
 
 std::string look_answer_text(const LookAnswer& a, double bar) {
   std::ostringstream out;

@@ -1,16 +1,15 @@
 // What `fsg look` and the REPL's `.look` print (docs/planning.md): one
-// rendering of a LookAnswer, text or JSON.
+// rendering of a LookAnswer, text here, JSON in planning/look_json.h (shared
+// with the viewer's /api/look).
 #pragma once
 
 #include "planning/look.h"
-
-#include <nlohmann/json.hpp>
+#include "planning/look_json.h"
 
 #include <string>
 
 namespace fsg::cli {
 
-nlohmann::json look_answer_json(const LookAnswer& a);
 // `bar`: the decided probability the answer was judged with.
 std::string look_answer_text(const LookAnswer& a, double bar);
 

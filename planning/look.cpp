@@ -86,7 +86,24 @@ LookAnswer look(const std::string& database, const std::string& query, const ql:
   const ql::Database db = ql::Database::open(database);
   if (!db.ok()) throw LookError(db.error());
   ql::Connection conn = db.connect();
-  if (options.scene && !conn.use_scene(*options.scene)) throw LookError("no scene '" + *options.scene + "' in " + database);
+  const Store store = Store::open(database, OpenOptions{OpenOptions::Mode::ReadOnly});
+  return look(conn, store, query, options, settings);
+}
+
+LookAnswer look(ql::Connection& conn, const Store& store, const std::string& query, const ql::QueryOptions& options,
+                const LookSettings& settings) {
+  const std::string& database = store.path();
+  // The query library answers an unknown scene with no rows and a note; look
+  // would then say "nothing to look at", which hides the mistake.
+  if (options.scene) {
+    std::optional<Scene> named;
+    try {
+      named = store.find_scene_by_name_or_id(*options.scene);
+    } catch (const StoreError& e) {  // a number that is one scene's name and another's id: names both
+      throw LookError(e.what());
+    }
+    if (!named) throw LookError("no scene '" + *options.scene + "' in " + database);
+  }
   ql::Result r = conn.execute(query, options);
   if (!r.ok()) throw LookError(r.error());
   if (r.kind() != ql::StatementKind::Find)
@@ -105,7 +122,6 @@ LookAnswer look(const std::string& database, const std::string& query, const ql:
     answer.reason = "the query answers nothing, even with tentative nodes: nothing to look at";
     return answer;
   }
-  const Store store = Store::open(database, OpenOptions{OpenOptions::Mode::ReadOnly});
   UndecidedNodes undecided(store, settings.decided_probability);
   for (const ql::Row& row : r.rows()) answer.undecided_rows += undecided.add_row(row) ? 1 : 0;
   answer.targets = undecided.targets();

@@ -15,6 +15,8 @@
 
 namespace fsg {
 
+class Store;
+
 class LookError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -50,6 +52,12 @@ struct LookAnswer {
 // Throws LookError for a database, scene or query the query library refuses
 // (its message, caret included).
 LookAnswer look(const std::string& database, const std::string& query, const ql::QueryOptions& options,
+                const LookSettings& settings = {});
+// The same over handles the caller already holds on one database (the viewer's
+// pooled read-only readers): `conn` runs the query (options.limits bound it),
+// `store` gives nodes, observations and geometry. An options.scene that names
+// no scene throws LookError, as above.
+LookAnswer look(ql::Connection& conn, const Store& store, const std::string& query, const ql::QueryOptions& options,
                 const LookSettings& settings = {});
 
 }  // namespace fsg

@@ -1,6 +1,7 @@
 # The viewer (`fsg view`, web/): server tests over HTTP, and the real-browser test.
-fsg_test(test_web web/viewer_fixture.cpp web/test_web_endpoints.cpp web/test_web_sessions.cpp web/test_web_limits.cpp)
-target_link_libraries(test_web PRIVATE fsg_web PkgConfig::FSG_HTTPLIB)
+fsg_test(test_web web/viewer_fixture.cpp web/test_web_endpoints.cpp web/test_web_sessions.cpp web/test_web_limits.cpp
+  web/test_web_look.cpp)
+target_link_libraries(test_web PRIVATE fsg_web fsg_planning PkgConfig::FSG_HTTPLIB)
 target_compile_definitions(test_web PRIVATE
   FSG_WEB_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/web-example"
   FSG_THREE_DIR="${FSG_THREE_DIR}"

@@ -17,11 +17,13 @@ add_library(fsg_web STATIC
   api_scenes.cpp
   api_node.cpp
   api_query.cpp
+  api_look.cpp
+  query_params.cpp
 )
 target_include_directories(fsg_web PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsg_web
   PUBLIC fsg_storage fsg_query_core nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::FSG_HTTPLIB Threads::Threads fsg_io fsg_warnings)
+  PRIVATE fsg_planning PkgConfig::FSG_HTTPLIB Threads::Threads fsg_io fsg_warnings)
 
 # ---- the page: copied into the build tree with the layout it is installed in ----
 # <prefix>/bin/fsg finds it at <prefix>/share/fsg/web; build/cli/fsg at build/share/fsg/web.

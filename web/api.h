@@ -26,10 +26,13 @@ nlohmann::json api_node(Reader& reader, const std::string& node_id);
 // `limits`: the ceilings the server gives each query (its memory share).
 nlohmann::json api_query(Reader& reader, const Params& params, const ql::QueryLimits& limits = {});
 
+// GET /api/look?q=FSGQL[&scene=S][&decided=P][&tentative=1][&min_p=P]: the
+// undecided nodes of the answer and a camera pose to decide them (`fsg look
+// --json`, planning/look.h), plus decided_probability and version. A query the
+// library refuses is a 400 with line, column and caret, like api_query.
+nlohmann::json api_look(Reader& reader, const Params& params, const ql::QueryLimits& limits = {});
+
 // Scene ref (name or id) -> the scene, or 404 naming the scenes there are.
 Scene find_scene_or_404(const Store& store, const std::string& name_or_id);
-
-// Longest query text the viewer runs (a query box holds one statement).
-constexpr std::size_t kMaxQueryLength = 4000;
 
 }  // namespace fsg::web

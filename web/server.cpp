@@ -74,7 +74,7 @@ int store_error_status(const StoreError& e) {
 
 const char* kEndpoints =
     "GET /api/config, /api/version, /api/scenes, /api/scenes/{id}/graph, /api/scenes/{id}/points?max=N, "
-    "/api/nodes/{id}, /api/query?q=FSGQL[&scene=S][&limit=N]";
+    "/api/nodes/{id}, /api/query?q=FSGQL[&scene=S][&limit=N], /api/look?q=FSGQL[&scene=S][&decided=P]";
 
 }  // namespace
 
@@ -166,6 +166,21 @@ struct ViewerServer::Impl {
     };
   }
 
+  // One of the server's query slots for the request's duration, or a 503
+  // after query_wait_ms.
+  QuerySlots::Slot query_slot() {
+    QuerySlots::Slot slot = queries.acquire(std::chrono::milliseconds(options.query_wait_ms));
+    if (!slot)
+      throw ApiError(503, "the viewer is busy: " + std::to_string(options.query_slots) +
+                              " queries are running; try again");
+    return slot;
+  }
+  ql::QueryLimits query_limits() const {
+    ql::QueryLimits limits;
+    limits.memory_mb = queries.memory_mb_per_query();
+    return limits;
+  }
+
   void routes() {
     http.new_task_queue = [n = options.threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
     // Idle keep-alive connections hold a thread; browsers open several.
@@ -221,13 +236,14 @@ struct ViewerServer::Impl {
     http.Get(R"(/api/nodes/([^/]*))",
              api([](Reader& r, const httplib::Request& q) { return api_node(r, q.matches[1].str()); }));
     http.Get("/api/query", api([this](Reader& r, const httplib::Request& q) {
-      const QuerySlots::Slot slot = queries.acquire(std::chrono::milliseconds(options.query_wait_ms));
-      if (!slot)
-        throw ApiError(503, "the viewer is busy: " + std::to_string(options.query_slots) +
-                                " queries are running; try again");
-      ql::QueryLimits limits;
-      limits.memory_mb = queries.memory_mb_per_query();
-      return api_query(r, params_of(q), limits);
+      const QuerySlots::Slot slot = query_slot();
+      return api_query(r, params_of(q), query_limits());
+    }));
+    // look runs the query (twice when the answer is empty) and plans a view:
+    // one query slot and one query's memory share, like /api/query.
+    http.Get("/api/look", api([this](Reader& r, const httplib::Request& q) {
+      const QuerySlots::Slot slot = query_slot();
+      return api_look(r, params_of(q), query_limits());
     }));
     http.Get(R"(/api/.*)", [](const httplib::Request& req, httplib::Response& res) {
       send_error(res, 404, "no endpoint GET " + req.path + "; endpoints: " + kEndpoints);

@@ -19,7 +19,7 @@
 namespace fsg::py {
 
 namespace {
-// The answer as `fsg look --json` writes it (cli/look_output.cpp), as Python objects.
+// The answer as `fsg look --json` writes it (planning/look_json.cpp), as Python objects.
 pybind11::dict look_dict(const LookAnswer& a) {
   namespace pyb = pybind11;
   const auto vec = [](const Eigen::Vector3d& v) { return pyb::make_tuple(v.x(), v.y(), v.z()); };

@@ -112,6 +112,53 @@ TEST(WebLimits, AQueryThatFindsNoFreeSlotIsABusyReply) {
   EXPECT_EQ(other.load(), 0);
 }
 
+// /api/look runs its query under the same ceilings as /api/query: one query's
+// share of the memory budget ...
+TEST(WebLimits, LookSharesTheQueriesMemoryBudget) {
+  TempDir tmp;
+  web::ViewerOptions o = RunningViewer::options_for(chain_db(tmp));
+  o.query_slots = 2;
+  o.query_memory_mb = 2;  // 1 MiB each
+  RunningViewer viewer(o);
+  const Reply r = viewer.get("/api/look?q=" + url_encode("* <<- *"));
+  EXPECT_EQ(r.status, 400) << r.body;
+  EXPECT_EQ(r.json()["error"], "query stopped at its memory limit of 1 MiB of intermediate results (narrow a term)");
+}
+
+// ... and one of its slots: while a heavy query holds the only slot, a look
+// waits query_wait_ms for it and is then a busy reply (and the other way round
+// when the look happened to take the slot first).
+TEST(WebLimits, ALookThatFindsNoFreeSlotIsABusyReply) {
+  TempDir tmp;
+  web::ViewerOptions o = RunningViewer::options_for(chain_db(tmp));
+  o.query_slots = 1;
+  o.query_wait_ms = 0;
+  RunningViewer viewer(o);
+  const std::string busy = "the viewer is busy: 1 queries are running; try again";
+  bool overlapped = false;
+  for (int attempt = 0; attempt < 5 && !overlapped; ++attempt) {
+    std::atomic<bool> heavy_done{false};
+    Reply heavy;
+    std::thread t([&] {
+      heavy = viewer.get("/api/query?q=" + url_encode("count * <<- *"));
+      heavy_done = true;
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const Reply look = viewer.get("/api/look?q=" + url_encode("#5"));
+    // Both ran at once when the look's reply came before the heavy one's.
+    overlapped = !heavy_done;
+    t.join();
+    if (!overlapped) continue;  // the heavy query was already over: try again
+    const bool look_refused = look.status == 503;
+    EXPECT_NE(look_refused, heavy.status == 503) << "exactly one of the two gets the slot: " << look.body << " / "
+                                                 << heavy.body;
+    const Reply& refused = look_refused ? look : heavy;
+    EXPECT_EQ(refused.json()["error"], busy);
+    EXPECT_EQ((look_refused ? heavy : look).status, 200);
+  }
+  EXPECT_TRUE(overlapped) << "`count * <<- *` on 2,000 chained nodes never outlasted a look by 100 ms";
+}
+
 // A connection that sends half a request line and then nothing.
 int half_sent_request(int port) {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);

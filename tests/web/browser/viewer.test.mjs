@@ -15,7 +15,12 @@
 //     labels follow the query and their toggle; the selected answer is drawn apart
 //     and a new query clears it and its frusta; the candidate chart says what it
 //     is over and shows the carrier decision; "include tentative" beside Run;
-//     near misses and the "min p" field (issue 21).
+//     near misses and the "min p" field (issue 21);
+// 12. (issue 21) Look, by its button and by Shift+Enter: the panel lists the
+//     CLI's `fsg look --json` targets, they are drawn in the look colour, the
+//     proposed pose is a frustum of its own with a line to its look-at point; a
+//     decided answer (and one without a feasible pose) says so; the next query
+//     clears it.
 // Usage: node viewer.test.mjs --fsg BIN --source DIR --out DIR [--chromium PATH]
 // Exits 77 (ctest: skipped) when chromium is absent.
 import { spawn, execFileSync } from 'node:child_process';
@@ -61,7 +66,7 @@ try {
 
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fsg-viewer-test-'));
 const db = path.join(tmp, 'kitchen.fsg');
-const fsg = (...args) => execFileSync(fsgBin, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+const fsg = (...args) => execFileSync(fsgBin, args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'], timeout: 120000 });
 const fsgFailure = (...args) => {
   try {
     fsg(...args);
@@ -115,7 +120,7 @@ try {
   page.on('pageerror', (e) => pageErrors.push(e.message));
   // The refused query's 400 is expected (the browser logs every 4xx fetch).
   page.on('console', (m) => {
-    if (m.type() === 'error' && !(m.text().includes('status of 400') && (m.location().url || '').includes('/api/query?')))
+    if (m.type() === 'error' && !(m.text().includes('status of 400') && /\/api\/(query|look)\?/.test(m.location().url || '')))
       pageErrors.push(`${m.text()} (${m.location().url})`);
   });
   await page.goto(url);
@@ -448,6 +453,97 @@ try {
   check(sameList(lowShown, cliLow), `"min p" 0.1 re-runs ${LOWQ} as --min-p 0.1 does (${lowShown.length} answers)`);
   await page.$eval('#query-min-p', (e) => { e.value = '0.5'; e.dispatchEvent(new Event('change')); });
   await page.waitForFunction(() => window.fsgViewer.state.busy === 0);
+
+  // ---- 12. Look (issue 21, item 5): `fsg look --json` for the query box, drawn ----
+  const LOOK_COLOUR = 0xff4d4d;
+  const lookCli = (q) => JSON.parse(fsg('look', db, q, '--json'));
+  const runLookUi = async (text, shortcut) => {
+    const n = await page.evaluate(() => window.fsgViewer.state.lookRuns);
+    await page.click('#query-input', { clickCount: 3 });
+    await page.type('#query-input', text);
+    if (shortcut) {
+      await page.keyboard.down('Shift');
+      await page.keyboard.press('Enter');
+      await page.keyboard.up('Shift');
+    } else {
+      await page.click('#query-look');
+    }
+    await page.waitForFunction((k) => window.fsgViewer.state.lookRuns > k && window.fsgViewer.state.busy === 0, {}, n);
+  };
+  const lookShown = () => page.evaluate((colour) => {
+    const v = window.fsgViewer.view;
+    const group = v.scene.getObjectByName('proposed-view');
+    const lines = group.children[0];
+    const pos = lines ? lines.geometry.getAttribute('position') : null;
+    const panel = document.getElementById('proposals-panel');
+    return { state: panel.dataset.state ?? null, hidden: panel.classList.contains('hidden'), text: panel.textContent,
+      listed: [...document.querySelectorAll('#look-targets li')].map((li) => Number(li.dataset.nodeId)),
+      frusta: v.proposal.count(), points: pos ? pos.count : 0, colour: lines ? lines.material.color.getHex() : null,
+      apex: pos ? [pos.getX(0), pos.getY(0), pos.getZ(0)] : null,
+      end: pos ? [pos.getX(pos.count - 1), pos.getY(pos.count - 1), pos.getZ(pos.count - 1)] : null,
+      observing: v.frusta.count(), query: window.fsgViewer.state.query,
+      coloured: [...v.nodes.values()].filter((e) => e.box.material.color.getHex() === colour).map((e) => e.node.id) };
+  }, LOOK_COLOUR);
+  const near = (a, b) => a && b && a.every((x, i) => Math.abs(x - b[i]) < 1e-4);
+  // An undecided answer with a view (Shift+Enter): the CLI's targets, listed and
+  // drawn, and its pose: a frustum (16 segment ends) and the line to the look-at point.
+  const UNDECIDED = 'knob';
+  const undecidedCli = lookCli(UNDECIDED);
+  check(undecidedCli.decided === false && undecidedCli.view !== null,
+    `fsg look says "${UNDECIDED}" is undecided and proposes a view (${undecidedCli.targets.length} targets)`);
+  await runLookUi(UNDECIDED, true);
+  const u = await lookShown();
+  const cliTargets = undecidedCli.targets.map((t) => t.id);
+  check(u.state === 'undecided' && !u.hidden && u.query === UNDECIDED && JSON.stringify(u.listed) === JSON.stringify(cliTargets),
+    `Shift+Enter runs Look: the panel lists the CLI's targets in its order (${u.listed.join(', ')})`);
+  check(undecidedCli.targets.every((t) => u.text.includes(`${t.label} #${t.id}`) && u.text.includes(t.why)),
+    'each target is listed with its reason and probability (the CLI\'s "why")');
+  check(sameList(u.coloured, cliTargets), `the undecided nodes are drawn in the look colour (${u.coloured.length})`);
+  check(u.frusta === 1 && u.points === 18 && u.colour === LOOK_COLOUR && near(u.apex, undecidedCli.view.position) &&
+    near(u.end, undecidedCli.view.look_at) && u.observing === 0,
+    `the proposed pose is one frustum in its own colour at ${JSON.stringify(u.apex.map((x) => +x.toFixed(3)))} ` +
+    'with a line to its look-at point, apart from the observing cameras');
+  check(u.text.includes(`view from (${undecidedCli.view.position.map((x) => x.toFixed(3)).join(', ')})`),
+    'the panel gives the pose as the CLI does');
+  const lookShot = path.join(outDir, 'viewer-look.png');
+  await page.screenshot({ path: lookShot });
+  check(fs.statSync(lookShot).size > 10000, `screenshot of the Look answer saved: ${lookShot}`);
+  // Clicking a listed target selects it (white), the rest stay in the look colour.
+  await page.click(`#look-targets li[data-node-id="${cliTargets[0]}"]`);
+  await page.waitForFunction((id) => window.fsgViewer.state.selected === id && window.fsgViewer.state.busy === 0, {}, cliTargets[0]);
+  const afterPick = await lookShown();
+  check(afterPick.frusta === 1 && afterPick.observing > 0 && !afterPick.coloured.includes(cliTargets[0]),
+    'clicking a target selects it and shows its observing cameras beside the proposal');
+  // A decided answer (the button): said so, nothing drawn.
+  const DECIDED = 'cabinet';
+  const decidedCli = lookCli(DECIDED);
+  await runLookUi(DECIDED, false);
+  const d = await lookShown();
+  check(decidedCli.decided === true && d.state === 'decided' && d.text.includes(decidedCli.reason) && d.frusta === 0 &&
+    d.coloured.length === 0 && d.listed.length === 0, `Look on "${DECIDED}" says it is decided ("${decidedCli.reason}")`);
+  // An undecided answer without a feasible pose, where the example has one: says why.
+  const noView = ['handle', 'drawer', 'handle <- drawer'].find((q) => { const a = lookCli(q); return !a.decided && a.rows > 0 && !a.view; });
+  if (noView) {
+    const noViewCli = lookCli(noView);
+    await runLookUi(noView, false);
+    const nv = await lookShown();
+    check(nv.state === 'no-view' && nv.text.includes(noViewCli.reason) && nv.frusta === 0 &&
+      JSON.stringify(nv.listed) === JSON.stringify(noViewCli.targets.map((t) => t.id)),
+      `Look on "${noView}" lists its targets and says no pose is feasible ("${noViewCli.reason}")`);
+  } else {
+    console.log('note: every undecided answer tried has a feasible view here; the no-view message is tested by WebLookBuilt.NoFeasiblePoseSaysWhy');
+  }
+  // A refused query: the caret error under the box, as for Run.
+  await runLookUi('knob <- drawer[', false);
+  const refused = await page.evaluate(() => !document.getElementById('query-error').classList.contains('hidden') &&
+    document.getElementById('query-error').textContent.includes('^'));
+  check(refused && (await lookShown()).hidden, 'Look on a malformed query shows the caret error and no answer');
+  // The next query clears it.
+  await runLookUi(UNDECIDED, false);
+  check((await lookShown()).frusta === 1, 'Look again draws the proposal');
+  await runTyped(DECIDED);
+  const cleared2 = await lookShown();
+  check(cleared2.hidden && cleared2.frusta === 0 && cleared2.coloured.length === 0, 'the next query clears the Look answer and its frustum');
 
   // ---- 9. a malformed query: the CLI's caret error, inline ----
   const cliError = fsgFailure('query', db, MALFORMED);

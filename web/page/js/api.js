@@ -35,4 +35,8 @@ export const api = {
   query: (q, sceneId, limit, tentative = false, minP = null) =>
     get(`/api/query?q=${encodeURIComponent(q)}&scene=${sceneRef(sceneId)}&limit=${limit}${tentative ? '&tentative=1' : ''}` +
         (minP === null ? '' : `&min_p=${encodeURIComponent(minP)}`)),
+  // `fsg look --json` for the query, with the query box's tentative and min p.
+  look: (q, sceneId, tentative = false, minP = null) =>
+    get(`/api/look?q=${encodeURIComponent(q)}&scene=${sceneRef(sceneId)}${tentative ? '&tentative=1' : ''}` +
+        (minP === null ? '' : `&min_p=${encodeURIComponent(minP)}`)),
 };

@@ -9,6 +9,8 @@ export const CHAIN_COLOUR = 0x00c8e6;
 export const DIM_COLOUR = 0x555a63;
 export const BACKGROUND = 0x1b1d22;
 export const CAMERA_COLOUR = 0xe377c2;
+// "Look": the nodes an answer is unsure about and the camera pose proposed for them.
+export const LOOK_COLOUR = 0xff4d4d;
 // Chart series (candidate parents), in order of decreasing posterior.
 export const SERIES = ['#ffd400', '#00c8e6', '#e377c2', '#bcbd22', '#ff7f0e', '#9467bd', '#8c564b', '#17becf'];
 

@@ -1,6 +1,6 @@
-// Camera frusta in the 3D view. Today: the cameras that observed the selected
-// node (from its observations). The same layer is where camera proposals of a
-// later "look next" feature go: FrustaLayer.show() takes any list of poses.
+// Camera frusta in the 3D view: the cameras that observed the selected node
+// (from its observations), and, in a layer of its own, the pose "Look" proposes
+// (/api/look), drawn larger in its own colour with a line to its look-at point.
 import * as THREE from '../vendor/three/build/three.module.js';
 import { CAMERA_COLOUR } from './colors.js';
 
@@ -25,19 +25,23 @@ export function frustumLines(position, direction, up, { depth = 0.12, fovDeg = 5
 }
 
 export class FrustaLayer {
-  constructor(scene) {
+  constructor(scene, name = 'frusta') {
     this.group = new THREE.Group();
-    this.group.name = 'frusta';
+    this.group.name = name;
     scene.add(this.group);
   }
 
-  // poses: [{position: [x,y,z], direction: [x,y,z]}]; up: the scene's up vector.
-  show(poses, up, colour = CAMERA_COLOUR) {
+  // poses: [{position: [x,y,z], direction: [x,y,z], lookAt: [x,y,z] (optional: a
+  // line from the position to it)}]; up: the scene's up vector; depth: metres.
+  show(poses, up, colour = CAMERA_COLOUR, depth = 0.12) {
     this.clear();
     if (poses.length === 0) return;
     const points = [];
-    for (const p of poses)
-      points.push(...frustumLines(new THREE.Vector3(...p.position), new THREE.Vector3(...p.direction), up));
+    for (const p of poses) {
+      const position = new THREE.Vector3(...p.position);
+      points.push(...frustumLines(position, new THREE.Vector3(...p.direction), up, { depth }));
+      if (p.lookAt) points.push(position, new THREE.Vector3(...p.lookAt));
+    }
     const geometry = new THREE.BufferGeometry().setFromPoints(points);
     const lines = new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color: colour }));
     lines.userData.count = poses.length;

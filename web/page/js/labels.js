@@ -15,7 +15,7 @@ export class LabelLayer {
     this.visible = true;
   }
 
-  // entries: [{node, kind: 'answer' | 'chain' | 'selected' | 'plain'}]
+  // entries: [{node, kind: 'answer' | 'chain' | 'look' | 'selected' | 'plain'}]
   set(entries) {
     const keep = new Set();
     for (const { node, kind } of entries) {

@@ -1,9 +1,11 @@
 // The viewer page: loads the scene, keeps it current while an ingest commits
-// (polling /api/version), runs queries and shows node details.
+// (polling /api/version), runs queries, asks where to look next ("Look") and
+// shows node details.
 // window.fsgViewer exposes the state for the browser test (tests/web/browser).
 import { api, ApiError } from './api.js';
 import { applyRoleColours } from './colors.js';
 import { clearDetail, renderDetail } from './detail_panel.js';
+import { renderLook } from './look_panel.js';
 import { clearQueryError, highlightOf, renderRows, showQueryError } from './query_panel.js';
 import { edgeKey, SceneView } from './scene_view.js';
 
@@ -20,6 +22,8 @@ const state = {
   query: '',
   result: null,
   highlighted: [],   // answer node ids of the current query
+  look: null,        // /api/look's answer for the current query, while shown
+  lookRuns: 0,
   selected: null,
   refreshes: [],     // one entry per refresh: {version, nodes, edges, frame}
   queryRuns: 0,
@@ -84,6 +88,7 @@ async function refresh() {
   view.setGraph(graph);
   view.setPoints(points);
   if (state.query) await runQuery(state.query);
+  if (state.look && !state.look.message) await runLook(state.query);  // where to look may have changed too
   if (state.selected !== null) await select(state.selected);
   state.refreshes.push({ version: graph.version, nodes: graph.nodes.length, edges: graph.edges.length,
     frame: graph.last_committed_frame });
@@ -108,9 +113,11 @@ async function poll() {
 }
 
 // fromUser: the user ran it (rather than a refresh re-running it after a commit).
-// A new query drops the old selection and its frusta: they belonged to the last answer.
+// A new query drops the old selection, its frusta and the Look answer: they
+// belonged to the last answer.
 async function runQuery(text, fromUser = false) {
   state.query = text;
+  if (fromUser) clearLook();
   if (fromUser && state.selected !== null) await select(null);
   try {
     const result = await api.query(text, state.sceneId, MAX_ROWS, $('query-tentative').checked, $('query-min-p').value);
@@ -136,7 +143,41 @@ async function runQuery(text, fromUser = false) {
   view.setHighlight(h);
 }
 
+// "Look" (Shift+Enter): `fsg look` for the query box's text. The query runs
+// first when it is not the one shown, so the rows and the Look answer agree.
+async function runLook(text, fromUser = false) {
+  try {
+    if (!text.trim()) {
+      showLook({ message: 'Type a query first: Look says which nodes of its answer are undecided and where to look.' });
+      return;
+    }
+    if (fromUser && (text !== state.query || !state.result)) await runQuery(text, true);
+    if (!state.result) return;  // refused: the query box shows why
+    let look = null;
+    try {
+      look = await api.look(text, state.sceneId, $('query-tentative').checked, $('query-min-p').value);
+    } catch (e) {
+      if (!(e instanceof ApiError) || e.status !== 400) throw e;
+      showQueryError(e.body, fromUser);  // e.g. a count, which has no nodes to look at
+    }
+    showLook(look);
+  } finally {
+    state.lookRuns++;
+  }
+}
+
+function showLook(look) {
+  state.look = look;
+  renderLook(look, (id) => act(() => select(id)));
+  view.setLook(look && look.targets ? look : null);
+}
+
+function clearLook() {
+  if (state.look) showLook(null);
+}
+
 function clearQuery() {
+  clearLook();
   state.query = '';
   state.result = null;
   state.highlighted = [];
@@ -187,6 +228,13 @@ function wire() {
     else clearQuery();
   });
   $('query-clear').addEventListener('click', clearQuery);
+  // Look: the button, or Shift+Enter in the query box (Enter runs the query).
+  $('query-look').addEventListener('click', () => act(() => runLook($('query-input').value, true)));
+  $('query-input').addEventListener('keydown', (ev) => {
+    if (ev.key !== 'Enter' || !ev.shiftKey) return;
+    ev.preventDefault();  // not the form's submit
+    act(() => runLook($('query-input').value, true));
+  });
   // "include tentative": the current query again, with or without tentative nodes.
   $('query-tentative').addEventListener('change', () => {
     if (state.query) act(() => runQuery(state.query, true));
@@ -198,7 +246,7 @@ function wire() {
   // Another scene: the old answers and the selected node belong to the old one.
   $('scene-select').addEventListener('change', (ev) => {
     state.sceneId = Number(ev.target.value);
-    clearQuery();
+    clearQuery();  // and its Look answer
     act(async () => {
       await select(null);
       await refresh();
@@ -238,6 +286,7 @@ window.fsgViewer = {
   state,
   get view() { return view; },
   runQuery: (text) => serial(() => runQuery(text, true)),
+  look: (text) => serial(() => runLook(text, true)),
   select: (id) => serial(() => select(id)),
   screenPosition: (id) => view.screenPosition(id),
   ready: start().then(() => true, (e) => { state.lastError = String(e.message || e); return false; }),

@@ -3,7 +3,7 @@
 // orbit/pan/zoom around the scene with the scene's up vector up.
 import * as THREE from '../vendor/three/build/three.module.js';
 import { OrbitControls } from '../vendor/three/examples/jsm/controls/OrbitControls.js';
-import { ANSWER_COLOUR, BACKGROUND, CHAIN_COLOUR, DIM_COLOUR, SELECTED_COLOUR, roleColour } from './colors.js';
+import { ANSWER_COLOUR, BACKGROUND, CHAIN_COLOUR, DIM_COLOUR, LOOK_COLOUR, SELECTED_COLOUR, roleColour } from './colors.js';
 import { FrustaLayer } from './frusta.js';
 import { LabelLayer } from './labels.js';
 import { isUnconfirmed } from './node_status.js';
@@ -12,6 +12,7 @@ const Y = new THREE.Vector3(0, 1, 0);
 const REMOTE_COLOUR = 0xd78ad7;
 const EDGE_COLOUR = 0xdddddd;
 const UNCONFIRMED_OPACITY = 0.25;
+const PROPOSAL_DEPTH = 0.3;  // metres: the proposed view's frustum, larger than an observing camera's
 
 export function edgeKey(child, parent) {
   return `${child}>${parent}`;
@@ -39,6 +40,8 @@ export class SceneView {
     }
     this.groups.pick.visible = false;  // raycast targets only
     this.frusta = new FrustaLayer(this.scene);
+    this.proposal = new FrustaLayer(this.scene, 'proposed-view');  // "Look": the pose it proposes
+    this.look = new Set();   // "Look": the nodes the answer is unsure about
     this.labels = new LabelLayer(canvas.parentElement);
     this.selected = null;    // the selected node's id: drawn apart from the other answers
     this.up = new THREE.Vector3(0, 0, 1);
@@ -182,6 +185,16 @@ export class SceneView {
     this.applyStyles();
   }
 
+  // look: /api/look's answer (its targets and proposed view), or null to clear.
+  setLook(look) {
+    this.look = new Set(look ? look.targets.map((t) => t.id) : []);
+    const v = look && look.view;
+    const poses = v ? [{ position: v.position, lookAt: v.look_at,
+      direction: v.look_at.map((c, i) => c - v.position[i]) }] : [];
+    this.proposal.show(poses, this.up, LOOK_COLOUR, PROPOSAL_DEPTH);
+    this.applyStyles();
+  }
+
   setSelected(id) {
     this.selected = id;
     this.applyStyles();
@@ -193,7 +206,7 @@ export class SceneView {
   }
 
   setLayerVisible(name, visible) {
-    if (name === 'cameras') this.frusta.group.visible = visible;
+    if (name === 'cameras') this.frusta.group.visible = visible;  // observing cameras; the proposal stays
     else if (name === 'labels') this.labels.setVisible(visible);
     else this.groups[name].visible = visible;
     this.render();
@@ -207,15 +220,16 @@ export class SceneView {
   // Colours and opacities from roles, the highlight and the unconfirmed toggle.
   applyStyles() {
     const h = this.highlight;
-    const active = h.answers.size > 0;
+    const active = h.answers.size > 0 || this.look.size > 0;
     for (const [id, e] of this.nodes) {
       const unconfirmed = isUnconfirmed(e.node);
       const shown = this.isShown(id);
       const selected = id === this.selected;
-      const colour = selected ? SELECTED_COLOUR : h.answers.has(id) ? ANSWER_COLOUR
+      const looked = this.look.has(id);
+      const colour = selected ? SELECTED_COLOUR : looked ? LOOK_COLOUR : h.answers.has(id) ? ANSWER_COLOUR
         : h.chain.has(id) ? CHAIN_COLOUR : roleColour(e.node.role);
       const faded = unconfirmed ? UNCONFIRMED_OPACITY : 1;
-      const dimmed = active && !selected && !h.answers.has(id) && !h.chain.has(id);
+      const dimmed = active && !selected && !looked && !h.answers.has(id) && !h.chain.has(id);
       e.box.visible = shown;
       e.pick.userData.shown = shown;
       // Outside a query's answers and chains, boxes go grey and points keep
@@ -228,7 +242,7 @@ export class SceneView {
         const rgb = this.options.trueColour && e.points.geometry.getAttribute('color');
         m.vertexColors = rgb && !h.answers.has(id) ? THREE.VertexColors : THREE.NoColors;
         m.color.setHex(m.vertexColors === THREE.VertexColors ? 0xffffff : colour);
-        m.size = selected ? 5 : h.answers.has(id) ? 4 : 2;
+        m.size = selected ? 5 : looked || h.answers.has(id) ? 4 : 2;
         m.opacity = faded * (dimmed ? 0.35 : 1);
         m.needsUpdate = true;
       }
@@ -244,9 +258,9 @@ export class SceneView {
     this.render();
   }
 
-  // The nodes that get a text label: with a query, its answers and their chains;
-  // without one, the objects and carriers (units would bury them); the selected
-  // node always. Only nodes that are drawn.
+  // The nodes that get a text label: with a query, its answers and their chains
+  // (and Look's undecided nodes); without one, the objects and carriers (units
+  // would bury them); the selected node always. Only nodes that are drawn.
   labelled() {
     const h = this.highlight;
     const out = [];
@@ -254,9 +268,10 @@ export class SceneView {
       if (!this.isShown(id)) continue;
       let kind = null;
       if (id === this.selected) kind = 'selected';
+      else if (this.look.has(id)) kind = 'look';
       else if (h.answers.has(id)) kind = 'answer';
       else if (h.chain.has(id)) kind = 'chain';
-      else if (h.answers.size === 0 && e.node.role !== 'unit' && !isUnconfirmed(e.node)) kind = 'plain';
+      else if (h.answers.size === 0 && this.look.size === 0 && e.node.role !== 'unit' && !isUnconfirmed(e.node)) kind = 'plain';
       if (kind) out.push({ node: e.node, kind });
     }
     return out;

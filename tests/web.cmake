@@ -11,7 +11,7 @@ target_compile_definitions(test_web PRIVATE
 add_dependencies(test_web fsg_web_page)
 # /api/look on the PostgreSQL backend: the built-store tests again on the test
 # server (tests/store_backends.cmake's cluster fixture; they skip without it).
-gtest_discover_tests(test_web TEST_PREFIX "pg." TEST_FILTER "WebLookBuilt.*" DISCOVERY_TIMEOUT 120
+gtest_discover_tests(test_web TEST_PREFIX "pg." TEST_FILTER "WebLookBuilt.*:LookOverHandles.*" DISCOVERY_TIMEOUT 120
   PROPERTIES ENVIRONMENT FSG_TEST_BACKEND=postgres ${FSG_PG_TEST_PROPERTIES})
 
 # Headless Debian chromium driven by puppeteer-core (tests/web/browser, npm ci by

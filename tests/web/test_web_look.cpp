@@ -93,6 +93,31 @@ std::string look_path(const std::string& query, const std::string& more = "") {
   return "/api/look?q=" + url_encode(query) + more;
 }
 
+// ---- the library call the endpoint makes: look over handles the caller holds ----
+
+TEST(LookOverHandles, AnswersAsThePathCallDoesAndRefusesAnUnknownScene) {
+  FSG_REQUIRE_BACKEND();
+  TempDir dir;
+  const std::string db = built_store(dir);
+  const ql::Database qdb = ql::Database::open(db);
+  ql::Connection conn = qdb.connect();
+  const Store store = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
+  ql::QueryOptions in_k;
+  in_k.scene = "k";
+  EXPECT_EQ(look_answer_json(look(conn, store, "knob <- drawer", in_k)),
+            look_answer_json(look(db, "knob <- drawer", in_k)));
+  ql::QueryOptions nowhere;
+  nowhere.scene = "nowhere";
+  for (int overload = 0; overload < 2; ++overload) {
+    try {
+      overload == 0 ? look(conn, store, "knob", nowhere) : look(db, "knob", nowhere);
+      ADD_FAILURE() << "an unknown scene was taken";
+    } catch (const LookError& e) {
+      EXPECT_EQ(std::string(e.what()), "no scene 'nowhere' in " + store.path());
+    }
+  }
+}
+
 // ---- the bundled example: the CLI's answer, decided and undecided ----
 
 TEST(WebLook, OnTheExampleItAnswersExactlyWhatFsgLookJsonPrints) {

@@ -1,6 +1,7 @@
 # The viewer (`fsg view`, web/): server tests over HTTP, and the real-browser test.
-fsg_test(test_web web/viewer_fixture.cpp web/test_web_endpoints.cpp web/test_web_sessions.cpp web/test_web_limits.cpp)
-target_link_libraries(test_web PRIVATE fsg_web PkgConfig::FSG_HTTPLIB)
+fsg_test(test_web web/viewer_fixture.cpp web/test_web_endpoints.cpp web/test_web_sessions.cpp web/test_web_limits.cpp
+  web/test_web_look.cpp)
+target_link_libraries(test_web PRIVATE fsg_web fsg_planning PkgConfig::FSG_HTTPLIB)
 target_compile_definitions(test_web PRIVATE
   FSG_WEB_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/web-example"
   FSG_THREE_DIR="${FSG_THREE_DIR}"
@@ -8,6 +9,10 @@ target_compile_definitions(test_web PRIVATE
   FSG_BUILD_DIR="${PROJECT_BINARY_DIR}"
   FSG_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(test_web fsg_web_page)
+# /api/look on the PostgreSQL backend: the built-store tests again on the test
+# server (tests/store_backends.cmake's cluster fixture; they skip without it).
+gtest_discover_tests(test_web TEST_PREFIX "pg." TEST_FILTER "WebLookBuilt.*:LookOverHandles.*" DISCOVERY_TIMEOUT 120
+  PROPERTIES ENVIRONMENT FSG_TEST_BACKEND=postgres ${FSG_PG_TEST_PROPERTIES})
 
 # Headless Debian chromium driven by puppeteer-core (tests/web/browser, npm ci by
 # scripts/install-deps.sh). Skips (exit 77) when chromium is absent. Also writes

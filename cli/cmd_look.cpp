@@ -20,14 +20,14 @@ Command look_command() {
                    "for the detector. An empty answer is retried with tentative nodes. See\n"
                    "docs/planning.md.",
                    {{"scene", "S", "scene (name or id) when the query has no `in scene`"},
-                    {"decided", "P", "an edge or node at p >= P is decided (default 0.9)"},
+                    {"decided", "P", "an edge or node at p >= P is decided (default 0.85, docs/planning.md)"},
                     {"random", "SEED", "a random feasible pose at the best one's distance (the baseline)"},
                     {"json", "", "print a JSON object"}},
                    2,
                    2};
   return {spec, [](const Args& a) {
             LookSettings settings;
-            settings.decided_probability = a.double_or("decided", 0.9);
+            settings.decided_probability = a.double_or("decided", kDefaultDecidedProbability);
             if (!(settings.decided_probability > 0.0 && settings.decided_probability <= 1.0))
               throw UsageError("fsg look: --decided must be in (0, 1]");
             if (a.value("random")) {

@@ -39,7 +39,8 @@ nlohmann::json look_answer_json(const LookAnswer& a) {
                  {"score", a.view->score},
                  {"front_alignment", a.view->front_alignment},
                  {"novelty", a.view->novelty},
-                 {"visible_fraction", a.view->visible_fraction}};
+                 {"visible_fraction", a.view->visible_fraction},
+                 {"in_view", a.view->in_view}};
   return j;
 }
 

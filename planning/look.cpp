@@ -61,15 +61,42 @@ class UndecidedNodes {
   std::map<std::int64_t, std::size_t> index_;
 };
 
+// The part parent (carrier, then object) of a node in the stored graph: the
+// parent the answer's chain follows.
+const Node* part_parent(const SceneGraph& g, NodeId child) {
+  for (const Edge& e : g.edges)
+    if (e.child_id == child && e.kind == EdgeKind::Part) return g.find_node(e.parent_id);
+  return nullptr;
+}
+
 ViewPlannerInput planner_input(const SceneGraph& g, const std::vector<LookTarget>& targets, ql::Connection& conn) {
   ViewPlannerInput in;
+  std::vector<std::vector<ViewObstacle>> context(2);
+  const auto add_context = [&](std::size_t level, const Node* n) {
+    if (!n || std::any_of(targets.begin(), targets.end(), [&](const LookTarget& t) { return t.id == n->id; })) return;
+    for (const std::vector<ViewObstacle>& l : context)
+      if (std::any_of(l.begin(), l.end(), [&](const ViewObstacle& o) { return o.id == n->id; })) return;
+    context[level].push_back({n->id, n->box});
+  };
   for (const LookTarget& t : targets) {
     const Node* n = g.find_node(t.id);
     if (!n) continue;
+    // The front to face: the carrier's (a drawer's face normal from
+    // thousands of points) where the target has one, else its own; the
+    // query library's frame falls back to cameras or a parent.
+    const Node* carrier = part_parent(g, n->id);
     ViewTarget vt{n->id, n->box, Eigen::Vector3d::Zero()};
-    if (const std::optional<ql::NodeFrame> f = conn.frame(n->id)) vt.front = f->front;
+    std::optional<ql::NodeFrame> f = carrier ? conn.frame(carrier->id) : std::nullopt;
+    if (!f || f->source != "face normal") {
+      if (const std::optional<ql::NodeFrame> own = conn.frame(n->id)) f = own;
+    }
+    if (f) vt.front = f->front;
     in.targets.push_back(vt);
+    add_context(0, carrier);
+    if (carrier) add_context(1, part_parent(g, carrier->id));
   }
+  for (std::vector<ViewObstacle>& l : context)
+    if (!l.empty()) in.context.push_back(std::move(l));
   for (const Node& n : g.nodes)
     if (n.status == NodeStatus::Active) in.obstacles.push_back({n.id, n.box});
   for (const Observation& o : g.observations)

@@ -20,10 +20,19 @@ class LookError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The default decision bar of `look` (CLI, REPL, Python, the ambiguous
+// suite). Stored probabilities are calibrated (docs/evaluation.md), so 0.85
+// means "right at least 85 times in 100". It sits between the calibrated
+// levels of a node seen in a few frames (P(exists) 0.825 from raw 0.72-0.86:
+// undecided) and one seen well (0.898 from raw 0.877-0.995: decided); 0.9
+// would sit 0.002 above the second and leave every well-seen node of a chain
+// undecided (docs/planning.md, "What is undecided").
+inline constexpr double kDefaultDecidedProbability = 0.85;
+
 struct LookSettings {
   // A row is decided when every edge on its path has posterior >= this and
   // every node on it P(exists) >= this (nodes without P(exists) count as sure).
-  double decided_probability{0.9};
+  double decided_probability{kDefaultDecidedProbability};
   ViewPlannerSettings views;
   // Set: propose a feasible pose drawn at random (this seed) from those at the
   // best pose's distance instead of the best: the baseline the policy must beat.

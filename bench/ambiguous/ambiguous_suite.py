@@ -109,8 +109,11 @@ def ingest(fsg, db, seq, scene):
     run([fsg, "ingest", db, seq, "--scene", scene, "--quiet"])
 
 
-def look(fsg, db, query, scene, bar, random_seed=None):
-    cmd = [fsg, "look", db, query, "--scene", scene, "--decided", str(bar), "--json"]
+def look(fsg, db, query, scene, bar=None, random_seed=None):
+    """`fsg look --json`; bar None: look's own default decision bar (docs/planning.md)."""
+    cmd = [fsg, "look", db, query, "--scene", scene, "--json"]
+    if bar is not None:
+        cmd += ["--decided", str(bar)]
     if random_seed is not None:
         cmd += ["--random", str(random_seed)]
     return json.loads(run(cmd).stdout)
@@ -158,7 +161,7 @@ def arm(fsg, case, work, base_seq, db, first_look, random_seed):
     if os.path.exists(seq):
         shutil.rmtree(seq)
     shutil.copytree(base_seq, seq)
-    proposal = first_look if random_seed is None else look(fsg, db, case["query"], "first", case["bar"], random_seed)
+    proposal = first_look if random_seed is None else look(fsg, db, case["query"], "first", case.get("bar"), random_seed)
     out = {"view": proposal.get("view")}
     if not proposal.get("view"):
         out.update(decided=False, right=False, reason=proposal.get("reason", ""))
@@ -166,7 +169,7 @@ def arm(fsg, case, work, base_seq, db, first_look, random_seed):
     v = proposal["view"]
     render(fsg, seq, v["position"], v["look_at"], case["look_frames"], case["look_sweep"])
     ingest(fsg, db, seq, name)
-    after = look(fsg, db, case["query"], name, case["bar"])
+    after = look(fsg, db, case["query"], name, case.get("bar"))
     rows = answer(fsg, db, case["query"], name).get("rows", [])
     truth = matched_truth(fsg, db, seq, name)
     out.update(decided=bool(after["decided"]), answer=[truth.get(r["id"]) for r in rows],
@@ -185,7 +188,7 @@ def run_case(fsg, case, work):
         if os.path.exists(db + suffix):
             os.remove(db + suffix)
     ingest(fsg, db, seq, "first")
-    first = look(fsg, db, case["query"], "first", case["bar"])
+    first = look(fsg, db, case["query"], "first", case.get("bar"))
     first_answer = answer(fsg, db, case["query"], "first")
     first_rows = first_answer.get("rows", [])
     result = {"name": case["name"], "query": case["query"], "expected": case["expected"],

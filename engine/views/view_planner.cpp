@@ -31,6 +31,14 @@ Eigen::Vector3d horizontal_unit(const Eigen::Vector3d& v) {
   return n > 1e-9 ? Eigen::Vector3d(h / n) : Eigen::Vector3d::Zero();
 }
 
+// The share of `b`'s volume inside `a` (a flat box: of its area on its flat axis, by growing it 1 mm).
+double share_inside(const Box3& b, const Box3& a) {
+  const Box3 bb = grown(b, 0.0005);
+  const Eigen::Vector3d lo = bb.min.cwiseMax(a.min), hi = bb.max.cwiseMin(a.max);
+  if ((hi.array() <= lo.array()).any()) return 0.0;
+  return (hi - lo).prod() / bb.extent().prod();
+}
+
 }  // namespace
 
 bool segment_hits_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Box3& box) {
@@ -52,75 +60,104 @@ bool segment_hits_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const 
 }
 
 std::pair<double, double> view_distance_range(const Box3& targets, const ViewPlannerSettings& s) {
+  return view_distance_range(targets, targets, s);
+}
+
+std::pair<double, double> view_distance_range(const Box3& targets, const Box3& in_view, const ViewPlannerSettings& s) {
   const double tan_half = std::min(s.image_width, s.image_height) / 2.0 / s.focal_px;
-  const double radius = 0.5 * targets.diagonal();
+  const double radius = 0.5 * in_view.diagonal();
   const double near_fit = radius / (tan_half * s.max_fov_share);
   const double far_resolved = s.focal_px * targets.extent().maxCoeff() / s.min_target_pixels;
   return {std::max(near_fit, s.min_distance), std::min(far_resolved, s.max_distance)};
 }
 
-ViewPlan plan_views(const ViewPlannerInput& in, const ViewPlannerSettings& s) {
-  ViewPlan plan;
+bool box_hides_point(const Eigen::Vector3d& camera, const Eigen::Vector3d& point, const Box3& box) {
+  return !box.contains(point) && segment_hits_box(camera, point, box);
+}
+
+namespace {
+
+struct Prepared {
   Box3 target_box;
-  Eigen::Vector3d front_sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d front{Eigen::Vector3d::Zero()};
   std::vector<Eigen::Vector3d> points, centres;
-  for (const ViewTarget& t : in.targets) {
-    if (t.box.is_empty()) continue;
-    target_box.extend(t.box);
-    front_sum += horizontal_unit(t.front);
-    const std::vector<Eigen::Vector3d> p = sample_points(t.box);
-    points.insert(points.end(), p.begin(), p.end());
-    centres.push_back(t.box.center());
-  }
-  if (target_box.is_empty()) {
-    plan.reason = "no target with a box to look at";
-    return plan;
-  }
-  const Eigen::Vector3d front = horizontal_unit(front_sum);
-  const auto [near, far] = view_distance_range(target_box, s);
+};
+
+std::string rejection_text(const ViewRejections& r) {
+  return "of " + std::to_string(r.sampled) + " sampled poses " + std::to_string(r.height) + " are outside the allowed heights, " +
+         std::to_string(r.inside) + " inside stored geometry, " + std::to_string(r.behind) + " behind or edge-on to the targets' front, " +
+         std::to_string(r.occluded) + " occluded";
+}
+
+// The candidates around `view_box`'s centre with `kept` context nodes in the image.
+ViewPlan sample_views(const ViewPlannerInput& in, const ViewPlannerSettings& s, const Prepared& t, const Box3& view_box,
+                      const std::vector<NodeId>& kept) {
+  ViewPlan plan;
+  const auto [near, far] = view_distance_range(t.target_box, view_box, s);
   if (near > far) {
     plan.reason = "no distance both fits the targets in view (from " + std::to_string(near) +
                   " m) and resolves them (up to " + std::to_string(far) + " m)";
     return plan;
   }
   // What blocks the camera, and what may hide the targets: not the targets,
-  // nor a box around a target's centre (its drawer, its cabinet).
+  // nor a box around a target's centre (its drawer, its cabinet), nor the
+  // context kept in view (what the targets are mounted on).
   std::vector<Box3> blocking, occluding;
-  double floor = target_box.min.z();
-  for (const ViewTarget& t : in.targets)
-    if (!t.box.is_empty()) blocking.push_back(grown(t.box, s.clearance));
+  double floor = t.target_box.min.z();
+  for (const ViewTarget& vt : in.targets)
+    if (!vt.box.is_empty()) blocking.push_back(grown(vt.box, s.clearance));
   for (const ViewObstacle& o : in.obstacles) {
     if (o.box.is_empty()) continue;
     floor = std::min(floor, o.box.min.z());
+    // A box mostly inside a target is a fragment or duplicate of it (a second
+    // detection of the same knob): it can hide nothing of the target.
+    if (std::any_of(in.targets.begin(), in.targets.end(),
+                    [&](const ViewTarget& vt) { return share_inside(o.box, vt.box) >= s.fragment_share; }))
+      continue;
     blocking.push_back(grown(o.box, s.clearance));
-    const bool is_target = std::any_of(in.targets.begin(), in.targets.end(), [&](const ViewTarget& t) { return t.id == o.id; });
-    const bool holds_target = std::any_of(centres.begin(), centres.end(), [&](const Eigen::Vector3d& c) { return o.box.contains(c); });
-    if (!is_target && !holds_target) occluding.push_back(o.box);
+    const bool is_target = std::any_of(in.targets.begin(), in.targets.end(), [&](const ViewTarget& vt) { return vt.id == o.id; });
+    const bool holds_target = std::any_of(t.centres.begin(), t.centres.end(), [&](const Eigen::Vector3d& c) { return o.box.contains(c); });
+    const bool is_context = std::find(kept.begin(), kept.end(), o.id) != kept.end();
+    if (!is_target && !holds_target && !is_context) occluding.push_back(o.box);
   }
-  const Eigen::Vector3d look_at = target_box.center();
+  const Eigen::Vector3d look_at = view_box.center();
   const int steps = std::max(1, s.distance_steps);
   for (int di = 0; di < steps; ++di) {
     const double d = steps == 1 ? near : near + (far - near) * di / (steps - 1);
     for (const double el_deg : s.elevations_deg) {
       const double el = el_deg * kPi / 180.0;
       for (int ai = 0; ai < std::max(1, s.azimuth_steps); ++ai) {
+        ++plan.rejected.sampled;
         const double az = 2.0 * kPi * ai / std::max(1, s.azimuth_steps);
         const Eigen::Vector3d out(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
         const Eigen::Vector3d p = look_at + d * out;
         const double height = p.z() - floor;
-        if (height < s.min_height || height > s.max_height) continue;
-        if (std::any_of(blocking.begin(), blocking.end(), [&](const Box3& b) { return b.contains(p); })) continue;
+        if (height < s.min_height || height > s.max_height) {
+          ++plan.rejected.height;
+          continue;
+        }
+        if (std::any_of(blocking.begin(), blocking.end(), [&](const Box3& b) { return b.contains(p); })) {
+          ++plan.rejected.inside;
+          continue;
+        }
         ProposedView v;
         v.position = p;
         v.look_at = look_at;
         v.distance = d;
-        v.front_alignment = front.isZero() ? 1.0 : horizontal_unit(out).dot(front);
-        if (v.front_alignment <= 0.0) continue;  // never from behind or edge-on
+        v.in_view = kept;
+        v.front_alignment = t.front.isZero() ? 1.0 : horizontal_unit(out).dot(t.front);
+        if (v.front_alignment <= 0.0) {  // never from behind or edge-on
+          ++plan.rejected.behind;
+          continue;
+        }
         std::size_t clear = 0;
-        for (const Eigen::Vector3d& q : points)
-          clear += std::none_of(occluding.begin(), occluding.end(), [&](const Box3& b) { return segment_hits_box(p, q, b); });
-        v.visible_fraction = static_cast<double>(clear) / static_cast<double>(points.size());
-        if (v.visible_fraction < s.min_visible_fraction) continue;
+        for (const Eigen::Vector3d& q : t.points)
+          clear += std::none_of(occluding.begin(), occluding.end(), [&](const Box3& b) { return box_hides_point(p, q, b); });
+        v.visible_fraction = static_cast<double>(clear) / static_cast<double>(t.points.size());
+        if (v.visible_fraction < s.min_visible_fraction) {
+          ++plan.rejected.occluded;
+          continue;
+        }
         double nearest_seen = -1.0;
         for (const Eigen::Vector3d& seen : in.seen_from) nearest_seen = std::max(nearest_seen, (-out).dot(seen.normalized()));
         v.novelty = in.seen_from.empty() ? 1.0 : std::clamp(1.0 - nearest_seen, 0.0, 1.0);
@@ -134,10 +171,46 @@ ViewPlan plan_views(const ViewPlannerInput& in, const ViewPlannerSettings& s) {
     if (a.score != b.score) return a.score > b.score;
     return a.distance < b.distance;
   });
-  if (plan.feasible.empty())
-    plan.reason = "every sampled pose is inside stored geometry, outside the allowed heights, behind the targets or occluded";
+  if (plan.feasible.empty()) plan.reason = "no feasible pose: " + rejection_text(plan.rejected);
   else plan.best = plan.feasible.front();
   return plan;
+}
+
+}  // namespace
+
+ViewPlan plan_views(const ViewPlannerInput& in, const ViewPlannerSettings& s) {
+  Prepared t;
+  Eigen::Vector3d front_sum = Eigen::Vector3d::Zero();
+  for (const ViewTarget& vt : in.targets) {
+    if (vt.box.is_empty()) continue;
+    t.target_box.extend(vt.box);
+    front_sum += horizontal_unit(vt.front);
+    const std::vector<Eigen::Vector3d> p = sample_points(vt.box);
+    t.points.insert(t.points.end(), p.begin(), p.end());
+    t.centres.push_back(vt.box.center());
+  }
+  if (t.target_box.is_empty()) {
+    ViewPlan plan;
+    plan.reason = "no target with a box to look at";
+    return plan;
+  }
+  t.front = horizontal_unit(front_sum);
+  // With all the context in the image if some distance allows it and a pose
+  // is feasible, else with one level less (the object dropped, then the
+  // carrier): the targets alone are the last resort.
+  for (std::size_t levels = in.context.size() + 1; levels-- > 0;) {
+    Box3 view_box = t.target_box;
+    std::vector<NodeId> kept;
+    for (std::size_t l = 0; l < levels; ++l)
+      for (const ViewObstacle& c : in.context[l])
+        if (!c.box.is_empty()) {
+          view_box.extend(c.box);
+          kept.push_back(c.id);
+        }
+    ViewPlan plan = sample_views(in, s, t, view_box, kept);
+    if (plan.best || levels == 0) return plan;
+  }
+  return {};  // unreachable: the loop returns at levels 0
 }
 
 }  // namespace fsg

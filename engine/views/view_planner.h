@@ -30,10 +30,15 @@ struct ViewPlannerSettings {
   double min_height{0.3}, max_height{2.0};
   // Sampling of candidate directions around the targets.
   int azimuth_steps{36};
-  std::vector<double> elevations_deg{-20, 0, 20, 40};  // camera above (+) or below the targets
-  int distance_steps{3};
+  // Camera above (+) or below the targets; 60 degrees is an arm's camera
+  // looking down at a table's objects over their neighbours.
+  std::vector<double> elevations_deg{-20, 0, 20, 40, 60};
+  int distance_steps{5};
   // A view must see at least this share of the targets' sample points unoccluded.
   double min_visible_fraction{0.75};
+  // A stored box with at least this share of its volume inside a target is a
+  // fragment or duplicate of it: it neither blocks the camera nor occludes.
+  double fragment_share{0.5};
   // Score weights (docs/method.md): facing the front, new direction, unoccluded share.
   double weight_front{0.45}, weight_novelty{0.35}, weight_visible{0.2};
 };
@@ -53,6 +58,13 @@ struct ViewObstacle {
 
 struct ViewPlannerInput {
   std::vector<ViewTarget> targets;
+  // What must stay in the image with the targets, nearest first: the chain's
+  // carrier (the drawer around a knob), then its object (the cabinet). A
+  // part's edge to its carrier is scored where both are detected in one
+  // frame, so a view that crops the carrier adds nothing to the edge in doubt.
+  // Kept as many as a distance allows that also resolves the targets
+  // (docs/planning.md, "Where to look").
+  std::vector<std::vector<ViewObstacle>> context;
   // Stored geometry the camera may not enter and that may hide the targets.
   // The targets themselves and boxes containing a target's centre (its
   // carrier, its object) block the camera but do not occlude.
@@ -69,12 +81,19 @@ struct ProposedView {
   double front_alignment{0};   // cos of the angle between the view and the targets' front (1: head on)
   double novelty{0};           // 1 - cos of the angle to the nearest direction already seen (0..2, clamped to 1)
   double visible_fraction{0};  // share of the targets' sample points not occluded
+  std::vector<NodeId> in_view;  // the context nodes the view keeps in the image with the targets
+};
+
+// Why sampled poses were refused (each pose counted under its first failing test).
+struct ViewRejections {
+  std::size_t sampled{0}, height{0}, inside{0}, behind{0}, occluded{0};
 };
 
 struct ViewPlan {
   std::optional<ProposedView> best;
   std::vector<ProposedView> feasible;  // every feasible candidate, best first
   std::string reason;                  // why there is none, when best is empty
+  ViewRejections rejected;
 };
 
 ViewPlan plan_views(const ViewPlannerInput& input, const ViewPlannerSettings& settings = {});
@@ -82,8 +101,17 @@ ViewPlan plan_views(const ViewPlannerInput& input, const ViewPlannerSettings& se
 // The distances [near, far] at which the targets fit the field of view and
 // are resolved; near > far when no distance does both.
 std::pair<double, double> view_distance_range(const Box3& targets, const ViewPlannerSettings& settings);
+// The same with `in_view` (the targets and their context) to fit the field
+// of view around its centre and `targets` to be resolved.
+std::pair<double, double> view_distance_range(const Box3& targets, const Box3& in_view, const ViewPlannerSettings& settings);
 
 // Whether the segment a -> b crosses the box (slab test, closed box).
 bool segment_hits_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Box3& box);
+
+// Whether `box` stands between the camera and a target's sample point. A box
+// holding the point itself overlaps the target (a neighbouring drawer's box
+// reaching over the knob's lower edge): boxes cannot tell which is in front,
+// so it does not count.
+bool box_hides_point(const Eigen::Vector3d& camera, const Eigen::Vector3d& point, const Box3& box);
 
 }  // namespace fsg

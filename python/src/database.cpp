@@ -49,6 +49,9 @@ pybind11::dict look_dict(const LookAnswer& a) {
     v["front_alignment"] = a.view->front_alignment;
     v["novelty"] = a.view->novelty;
     v["visible_fraction"] = a.view->visible_fraction;
+    pyb::list in_view;
+    for (const NodeId id : a.view->in_view) in_view.append(id);
+    v["in_view"] = in_view;
     out["view"] = v;
   }
   out["reason"] = a.reason;
@@ -252,12 +255,12 @@ void register_database(pyb::module_& m) {
             }
             return look_dict(a);
           },
-          arg("text"), arg("scene") = pyb::none(), arg("decided") = 0.9, arg("random") = pyb::none(),
+          arg("text"), arg("scene") = pyb::none(), arg("decided") = kDefaultDecidedProbability, arg("random") = pyb::none(),
           "`fsg look`: the nodes of the query's answer the map is unsure about (an edge or a node below "
           "`decided`) and a camera pose (scene frame, +z up) from which to see them well; random=SEED: a "
           "random feasible pose at the best one's distance (the baseline). A dict with the keys of "
           "`fsg look --json`: decided, rows, undecided_rows, used_tentative, targets [{id, label, why}], "
-          "view {frame, position, look_at, distance, score, front_alignment, novelty, visible_fraction} or "
+          "view {frame, position, look_at, distance, score, front_alignment, novelty, visible_fraction, in_view} or "
           "None, reason (docs/planning.md). Raises InputError for a query, scene or database it refuses.")
       .def(
           "node_counts",

@@ -31,7 +31,9 @@ Observation seen(NodeId node, FrameIndex frame, Eigen::Vector3d camera, Eigen::V
 
 // A cabinet (front facing -y) whose knob hangs under its top drawer at p = 0.31,
 // seen only from the far left; a second drawer at p = 0.95 with a sure knob.
-std::string kitchen(const test::TempDir& dir) {
+// drawer_face: the top drawer also has 50 stored points in the plane y = -0.01
+// and was seen once from straight ahead, so its face normal says -y.
+std::string kitchen(const test::TempDir& dir, bool drawer_face = false) {
   SceneGraph g;
   g.scene.name = "k";
   g.nodes = {test::box_node(3, "cabinet", Role::Object, {0, 0, 0}, {1, 0.6, 0.9}),
@@ -43,6 +45,14 @@ std::string kitchen(const test::TempDir& dir) {
   g.edges = {part(10, 3, 0.97), part(11, 3, 0.97), part(20, 10, 0.31), part(21, 11, 0.95)};
   const Eigen::Vector3d left(-1.5, -0.3, 0.7);
   g.observations = {seen(20, 0, left, {0.5, -0.035, 0.7}), seen(20, 1, left + Eigen::Vector3d(0, -0.1, 0), {0.5, -0.035, 0.7})};
+  if (drawer_face) {
+    PointCloud face;
+    for (int i = 0; i < 10; ++i)
+      for (int k = 0; k < 5; ++k) face.xyz.emplace_back(0.05f + 0.09f * i, -0.01f, 0.57f + 0.06f * k);
+    g.nodes[1].point_count = static_cast<std::int64_t>(face.xyz.size());
+    g.geometry.push_back({10, face});
+    g.observations.push_back(seen(10, 0, {0.5, -1.8, 0.9}, {0.5, -0.01, 0.7}));
+  }
   const std::string db = dir.path("k.fsg");
   Store store = Store::open(db, OpenOptions{OpenOptions::Mode::Create});
   store.write_scene_graph(g);
@@ -66,7 +76,26 @@ TEST(Look, NamesTheUndecidedEdgeAndProposesAFrontViewFromANewSide) {
   // Its front comes from the cameras that saw it (no points stored), so the
   // front pulls the view toward them and novelty away: > 37 degrees off both sightings.
   EXPECT_GT(a.view->novelty, 0.2);
-  EXPECT_NEAR((a.view->look_at - Eigen::Vector3d(0.5, -0.035, 0.7)).norm(), 0.0, 1e-12);
+  // Its drawer stays in the image: the view looks at the centre of knob and
+  // drawer (0.96 x 0.05 x 0.30 m) from where their sphere (radius 0.5035 m)
+  // fills 80% of the half field of view: 0.5035 / (240/525 x 0.8) = 1.377 m.
+  // The cabinet would need 2.04 m, where the 6 cm knob spans under 20 px (up to 1.575 m).
+  EXPECT_NEAR((a.view->look_at - Eigen::Vector3d(0.5, -0.025, 0.7)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(a.view->distance, 0.5 * std::sqrt(0.96 * 0.96 + 0.05 * 0.05 + 0.3 * 0.3) / (240.0 / 525.0 * 0.8), 1e-9);
+  EXPECT_EQ(a.view->in_view, std::vector<NodeId>{10});
+}
+
+// The front to face is the carrier's where its stored points give a face
+// normal: the drawer's points lie in the plane y = -0.01 and were seen from
+// -y, so the view is scored against -y, not the knob's own camera side (-x).
+TEST(Look, FacesTheCarriersFrontWhereItsPointsGiveOne) {
+  test::TempDir dir;
+  const LookAnswer a = look(kitchen(dir, true), "knob <- drawer", {});
+  ASSERT_TRUE(a.view);
+  const Eigen::Vector3d out = a.view->position - a.view->look_at;
+  const Eigen::Vector3d horizontal = Eigen::Vector3d(out.x(), out.y(), 0).normalized();
+  EXPECT_NEAR(a.view->front_alignment, horizontal.dot(Eigen::Vector3d(0, -1, 0)), 1e-9);
+  EXPECT_GT(a.view->front_alignment, 0.0);
 }
 
 TEST(Look, ABarOrATentativeNodeDecidesWhatIsUndecided) {
@@ -131,12 +160,14 @@ TEST(LookCli, JsonAndTextAndErrors) {
   EXPECT_EQ(j["view"]["position"].size(), 3u);
   const std::string text = test::fsg_out("look " + test::quoted(db) + " 'knob <- drawer'");
   // Golden (docs/planning.md shows it): the knob has no stored points, so its front is the
-  // side its cameras saw it from, and the view rises 40 degrees for a new direction.
+  // side its cameras saw it from, and the view rises 60 degrees for a new direction, its
+  // drawer in the image (the default bar: 0.85).
   EXPECT_EQ(text,
-            "undecided: 1 of 2 row(s) (an edge or a node below p = 0.90)\n"
+            "undecided: 1 of 2 row(s) (an edge or a node below p = 0.85)\n"
             "  look at knob #20: edge <-0.31 drawer #10\n"
-            "view from (-0.245, -0.166, 1.335) at (0.500, -0.035, 0.700), 0.99 m (scene frame, +z up)\n"
-            "facing the front 1.00, new direction 0.23, unoccluded 100%\n");
+            "view from (-0.178, -0.145, 1.892) at (0.500, -0.025, 0.700), 1.38 m (scene frame, +z up)\n"
+            "facing the front 1.00, new direction 0.50, unoccluded 100%\n");
+  EXPECT_EQ(j["view"]["in_view"], nlohmann::json::array({10}));
   const auto bad = test::run_fsg("look " + test::quoted(db) + " 'knob <-'");
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find("^"), std::string::npos) << bad.err;

@@ -1,5 +1,5 @@
 # Answers a robot acts on: undecided nodes and where to look (planning/).
-fsg_test(test_planning planning/test_look.cpp)
+fsg_test(test_planning planning/test_look.cpp planning/test_view_policy.cpp)
 target_link_libraries(test_planning PRIVATE fsg_planning)
 
 # The ambiguous suite's closed loop (bench/ambiguous/ambiguous_suite.py) on one

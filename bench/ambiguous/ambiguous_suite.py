@@ -244,13 +244,22 @@ def main():
     policy = sum(1 for r in results if r["policy"].get("right"))
     rand = sum(1 for r in results if r["random"].get("right"))
     ambiguous = sum(1 for r in results if r.get("ambiguous"))
-    offered = sum(1 for r in results if r.get("ambiguous") and r.get("first", {}).get("true_among_alternatives"))
+    def offers(r):
+        return r.get("ambiguous") and r.get("first", {}).get("true_among_alternatives")
+    offered = sum(1 for r in results if offers(r))
+    # The rate is over the cases that meet its definition: the first
+    # answer undecided with the true answer among its uncertain rows,
+    # alternatives or near-misses.
+    policy_offered = sum(1 for r in results if offers(r) and r["policy"].get("right"))
+    rand_offered = sum(1 for r in results if offers(r) and r["random"].get("right"))
     print("cases: %d, first answer undecided: %d (true answer among its uncertain rows, alternatives or near-misses: %d);"
-          " decided and right after one view: look %d/%d, random %d/%d" % (n, ambiguous, offered, policy, n, rand, n))
+          " decided and right after one view: look %d/%d, random %d/%d; of the %d with the true answer offered:"
+          " look %d, random %d" % (n, ambiguous, offered, policy, n, rand, n, offered, policy_offered, rand_offered))
     if a.json:
         with open(a.json, "w") as f:
             json.dump({"cases": results, "look_right": policy, "random_right": rand, "undecided_first": ambiguous,
-                       "true_among_alternatives": offered,
+                       "true_among_alternatives": offered, "look_right_offered": policy_offered,
+                       "random_right_offered": rand_offered,
                        "total": n}, f, indent=2)
     if a.check:
         broken = [r["name"] for r in results

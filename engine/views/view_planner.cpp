@@ -100,8 +100,7 @@ ViewPlan sample_views(const ViewPlannerInput& in, const ViewPlannerSettings& s, 
     return plan;
   }
   // What blocks the camera, and what may hide the targets: not the targets,
-  // nor a box around a target's centre (its drawer, its cabinet), nor the
-  // context kept in view (what the targets are mounted on).
+  // nor a box around a target's centre (its drawer, its cabinet).
   std::vector<Box3> blocking, occluding;
   double floor = t.target_box.min.z();
   for (const ViewTarget& vt : in.targets)
@@ -117,8 +116,7 @@ ViewPlan sample_views(const ViewPlannerInput& in, const ViewPlannerSettings& s, 
     blocking.push_back(grown(o.box, s.clearance));
     const bool is_target = std::any_of(in.targets.begin(), in.targets.end(), [&](const ViewTarget& vt) { return vt.id == o.id; });
     const bool holds_target = std::any_of(t.centres.begin(), t.centres.end(), [&](const Eigen::Vector3d& c) { return o.box.contains(c); });
-    const bool is_context = std::find(kept.begin(), kept.end(), o.id) != kept.end();
-    if (!is_target && !holds_target && !is_context) occluding.push_back(o.box);
+    if (!is_target && !holds_target) occluding.push_back(o.box);
   }
   const Eigen::Vector3d look_at = view_box.center();
   const int steps = std::max(1, s.distance_steps);

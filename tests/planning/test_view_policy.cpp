@@ -1,0 +1,228 @@
+// The look policy's decisions (engine/views/view_planner.*, docs/planning.md,
+// "Where to look") on geometry built here: the chain's carrier and object
+// kept in the image at the chosen distance, fragments and overlapping
+// neighbours that cannot hide a target, and why each refused pose was refused.
+#include "engine/views/view_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace fsg {
+namespace {
+
+Box3 box(Eigen::Vector3d lo, Eigen::Vector3d hi) { return Box3::from_min_max(lo, hi); }
+
+constexpr double kTanHalf = 240.0 / 525.0;  // the smaller half field of view of a 640 x 480, f = 525 px camera
+
+// The distance at which a box's bounding sphere fills 80% of the smaller half field of view.
+double fit_distance(const Box3& b) { return 0.5 * b.diagonal() / (kTanHalf * 0.8); }
+
+bool corners_in_view(const ProposedView& v, const Box3& b) {
+  const Eigen::Vector3d axis = (v.look_at - v.position).normalized();
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner((c & 1) ? b.max.x() : b.min.x(), (c & 2) ? b.max.y() : b.min.y(),
+                                 (c & 4) ? b.max.z() : b.min.z());
+    if (std::acos(std::clamp(axis.dot((corner - v.position).normalized()), -1.0, 1.0)) >= std::atan(kTanHalf))
+      return false;
+  }
+  return true;
+}
+
+// A cabinet against a wall (+y), front facing -y; its top drawer and a knob of
+// `knob_width` m on the drawer's front.
+struct Cabinet {
+  explicit Cabinet(double knob_width)
+      : knob{20, box({0.5 - knob_width / 2, -0.05, 0.68}, {0.5 + knob_width / 2, -0.02, 0.72}), {0, -1, 0}} {}
+  ViewTarget knob;
+  ViewObstacle cabinet{3, box({0, 0, 0}, {1, 0.6, 0.9})};
+  ViewObstacle drawer{10, box({0.02, -0.02, 0.55}, {0.98, 0.0, 0.85})};
+  ViewObstacle wall{1, box({-2, 0.6, 0}, {3, 0.7, 2.5})};
+  ViewPlannerInput input() const {
+    ViewPlannerInput in;
+    in.targets = {knob};
+    in.obstacles = {cabinet, drawer, wall, {20, knob.box}};
+    in.context = {{drawer}, {cabinet}};
+    return in;
+  }
+};
+
+TEST(ViewPolicy, KeepsTheCarrierAndObjectInViewWhereADistanceResolvesTheKnob) {
+  // A 10 cm knob spans 20 px up to 525 x 0.10 / 20 = 2.625 m; knob, drawer and
+  // cabinet (1 x 0.65 x 0.9 m) fit the image from 2.043 m: all three kept.
+  Cabinet big(0.10);
+  ViewPlan plan = plan_views(big.input());
+  ASSERT_TRUE(plan.best) << plan.reason;
+  Box3 all = big.knob.box;
+  all.extend(big.drawer.box);
+  all.extend(big.cabinet.box);
+  EXPECT_NEAR(fit_distance(all), 2.0428, 1e-4);
+  EXPECT_DOUBLE_EQ(plan.best->distance, fit_distance(all));  // the nearest such distance wins ties
+  EXPECT_EQ(plan.best->look_at, all.center());
+  EXPECT_EQ(plan.best->in_view, (std::vector<NodeId>{10, 3}));
+  for (const ProposedView& v : plan.feasible) {
+    ASSERT_TRUE(corners_in_view(v, big.cabinet.box)) << v.position.transpose();
+    ASSERT_TRUE(corners_in_view(v, big.drawer.box)) << v.position.transpose();
+    ASSERT_TRUE(corners_in_view(v, big.knob.box)) << v.position.transpose();
+    ASSERT_GE(v.distance, fit_distance(all) - 1e-12);
+    ASSERT_LE(v.distance, 525.0 * 0.10 / 20 + 1e-12);
+  }
+
+  // A 6 cm knob is resolved only up to 1.575 m: the cabinet is dropped, the
+  // drawer kept (knob and drawer fit from 1.377 m).
+  Cabinet mid(0.06);
+  plan = plan_views(mid.input());
+  ASSERT_TRUE(plan.best) << plan.reason;
+  Box3 knob_and_drawer = mid.knob.box;
+  knob_and_drawer.extend(mid.drawer.box);
+  EXPECT_NEAR(fit_distance(knob_and_drawer), 1.3768, 1e-4);
+  EXPECT_DOUBLE_EQ(plan.best->distance, fit_distance(knob_and_drawer));
+  EXPECT_EQ(plan.best->in_view, std::vector<NodeId>{10});
+  for (const ProposedView& v : plan.feasible) ASSERT_TRUE(corners_in_view(v, mid.drawer.box)) << v.position.transpose();
+
+  // A 3 cm knob (up to 0.7875 m) alone: the sensor's nearest 0.4 m, looking at the knob.
+  Cabinet small(0.03);
+  plan = plan_views(small.input());
+  ASSERT_TRUE(plan.best) << plan.reason;
+  EXPECT_DOUBLE_EQ(plan.best->distance, 0.4);
+  EXPECT_TRUE(plan.best->in_view.empty());
+  EXPECT_EQ(plan.best->look_at, small.knob.box.center());
+}
+
+TEST(ViewPolicy, FallsBackToLessContextWhenNoPoseKeepsItAll) {
+  // The cabinet in an alcove: walls 1.1 m in front and 0.5 m to either side.
+  // Every pose 2.04 m or more from the centre of knob, drawer and cabinet is
+  // in a wall (level to 40 degrees up: over 1.5 m out) or above 2 m (60
+  // degrees); from 1.377 m, 60 degrees up, knob and drawer are seen.
+  Cabinet big(0.10);
+  ViewPlannerInput in = big.input();
+  in.obstacles.push_back({40, box({-3, -3, 0}, {4, -1.1, 2.5})});
+  in.obstacles.push_back({41, box({-3, -3, 0}, {-0.5, 0.6, 2.5})});
+  in.obstacles.push_back({42, box({1.5, -3, 0}, {4, 0.6, 2.5})});
+  const ViewPlan plan = plan_views(in);
+  ASSERT_TRUE(plan.best) << plan.reason;
+  EXPECT_EQ(plan.best->in_view, std::vector<NodeId>{10});
+  Box3 knob_and_drawer = big.knob.box;
+  knob_and_drawer.extend(big.drawer.box);
+  EXPECT_DOUBLE_EQ(plan.best->distance, fit_distance(knob_and_drawer));
+  EXPECT_NEAR(plan.best->position.z() - plan.best->look_at.z(), fit_distance(knob_and_drawer) * std::sin(M_PI / 3), 1e-9);
+}
+
+TEST(ViewPolicy, NeverInsideGeometryNorLookingAwayInRandomRoomsWithCarriers) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const ViewPlannerSettings s;
+  int planned = 0, with_carrier = 0;
+  for (int room = 0; room < 20; ++room) {
+    ViewPlannerInput in;
+    for (int i = 0; i < 20; ++i) {
+      const Eigen::Vector3d lo(4 * u(rng), 4 * u(rng), 1.2 * u(rng));
+      const Eigen::Vector3d size(0.1 + 0.6 * u(rng), 0.1 + 0.6 * u(rng), 0.1 + 0.8 * u(rng));
+      in.obstacles.push_back({100 + i, box(lo, lo + size)});
+    }
+    // A 0.5 x 0.02 x 0.3 m carrier facing -y with an 8 cm unit on its front.
+    const Eigen::Vector3d lo(4 * u(rng), 4 * u(rng), 0.3 + u(rng));
+    const ViewObstacle carrier{2, box(lo, lo + Eigen::Vector3d(0.5, 0.02, 0.3))};
+    const Eigen::Vector3d c = carrier.box.center();
+    const ViewTarget t{1, box(c + Eigen::Vector3d(-0.04, -0.04, -0.02), c + Eigen::Vector3d(0.04, -0.01, 0.02)), {0, -1, 0}};
+    in.targets = {t};
+    in.obstacles.push_back({1, t.box});
+    in.obstacles.push_back(carrier);
+    in.context = {{carrier}};
+    const ViewPlan plan = plan_views(in, s);
+    if (!plan.best) {
+      EXPECT_EQ(plan.reason.rfind("no feasible pose: of ", 0), 0u) << plan.reason;
+      continue;
+    }
+    ++planned;
+    for (const ProposedView& v : plan.feasible) {
+      for (const ViewObstacle& o : in.obstacles)
+        ASSERT_FALSE(Box3::from_min_max(o.box.min.array() - s.clearance, o.box.max.array() + s.clearance).contains(v.position))
+            << "room " << room << ": inside obstacle " << o.id;
+      ASSERT_TRUE(corners_in_view(v, t.box)) << "room " << room << ": the target outside the field of view";
+      // Looking at it, not away: the target's centre within 10 degrees of the view axis here
+      // (the look-at is the centre of the unit and its carrier, 4-5 cm apart, >= 0.4 m away).
+      const Eigen::Vector3d axis = (v.look_at - v.position).normalized();
+      ASSERT_GT(axis.dot((t.box.center() - v.position).normalized()), std::cos(10.0 * M_PI / 180)) << "room " << room;
+      ASSERT_GT(v.front_alignment, 0.0);
+      ASSERT_GT(Eigen::Vector3d(v.position - v.look_at).dot(Eigen::Vector3d(0, -1, 0)), 0.0);  // never from behind
+      if (!v.in_view.empty()) ASSERT_TRUE(corners_in_view(v, carrier.box)) << "room " << room << ": the carrier cut";
+    }
+    with_carrier += plan.best->in_view == std::vector<NodeId>{2};
+  }
+  EXPECT_GE(planned, 10);
+  EXPECT_GE(with_carrier, planned / 2);  // the 8 cm unit is resolved at the carrier's 0.83 m
+}
+
+// A second detection of the knob, a slab over the left half of its front, is
+// a fragment of it (all its volume inside the knob): it hides nothing. Were it
+// an occluder it would cut the lines of sight to 3 of the 9 sample points
+// from the front (visible 0.67 < 0.75): no head-on view.
+TEST(ViewPolicy, AFragmentOfTheTargetDoesNotHideIt) {
+  Cabinet k(0.10);
+  ViewPlannerInput in = k.input();
+  in.context.clear();
+  const ViewObstacle fragment{21, box({0.45, -0.05, 0.68}, {0.505, -0.045, 0.72})};
+  in.obstacles.push_back(fragment);
+  const ViewPlan plan = plan_views(in);
+  ASSERT_TRUE(plan.best) << plan.reason;
+  EXPECT_NEAR(plan.best->front_alignment, 1.0, 1e-9);
+  EXPECT_DOUBLE_EQ(plan.best->visible_fraction, 1.0);
+  // The same slab reaching 3 cm beyond the knob's side is less than half inside: an occluder.
+  in.obstacles.back().box = box({0.40, -0.06, 0.68}, {0.505, -0.045, 0.72});
+  const ViewPlan cut = plan_views(in);
+  for (const ProposedView& v : cut.feasible) EXPECT_FALSE(v.front_alignment > 0.999 && v.visible_fraction == 1.0);
+}
+
+TEST(ViewPolicy, ABoxHoldingASamplePointDoesNotHideIt) {
+  const Box3 b = box({0, 0, 0}, {1, 1, 1});
+  EXPECT_TRUE(box_hides_point({-1, 0.5, 0.5}, {2, 0.5, 0.5}, b));    // in between
+  EXPECT_FALSE(box_hides_point({-1, 0.5, 0.5}, {0.5, 0.5, 0.5}, b));  // the point inside the box
+  EXPECT_FALSE(box_hides_point({-1, 2.0, 0.5}, {2, 2.0, 0.5}, b));    // beside
+  // The neighbouring (bottom) drawer's box reaches 2 cm over the knob's lower
+  // edge: the knob's lower sample points lie inside it, and every front view
+  // would otherwise see only 4 of 9 points (0.44 < 0.75).
+  Cabinet k(0.10);
+  ViewPlannerInput in = k.input();
+  in.context.clear();
+  in.obstacles.push_back({11, box({0.02, -0.06, 0.15}, {0.98, 0.0, 0.70})});
+  const ViewPlan plan = plan_views(in);
+  ASSERT_TRUE(plan.best) << plan.reason;
+  EXPECT_GT(plan.best->front_alignment, 0.9);
+}
+
+TEST(ViewPolicy, SaysWhichTestRefusedEachPose) {
+  // Four poses, level, 0.4 m away: +x and -x edge-on, +y behind, -y head on but behind a kettle.
+  ViewPlannerSettings s;
+  s.azimuth_steps = 4;
+  s.elevations_deg = {0};
+  s.distance_steps = 1;
+  // The knob alone before a wall (which sets the floor at 0), no cabinet around it.
+  Cabinet k(0.10);
+  ViewPlannerInput in;
+  in.targets = {k.knob};
+  in.obstacles = {k.wall, {20, k.knob.box}, {7, box({0.3, -0.26, 0.6}, {0.7, -0.22, 0.8})}};
+  ViewPlan plan = plan_views(in, s);
+  EXPECT_FALSE(plan.best);
+  EXPECT_EQ(plan.reason,
+            "no feasible pose: of 4 sampled poses 0 are outside the allowed heights, 0 inside stored geometry, "
+            "3 behind or edge-on to the targets' front, 1 occluded");
+  EXPECT_EQ(plan.rejected.sampled, 4u);
+  EXPECT_EQ(plan.rejected.behind, 3u);
+  EXPECT_EQ(plan.rejected.occluded, 1u);
+  // The kettle further out: the head-on pose (0.435 m in front) is inside it, grown by 0.15 m.
+  in.obstacles.back().box = box({0.3, -0.5, 0.6}, {0.7, -0.3, 0.8});
+  plan = plan_views(in, s);
+  EXPECT_EQ(plan.rejected.inside, 1u);
+  EXPECT_EQ(plan.rejected.occluded, 0u);
+  // Cameras must be 1-2 m above the floor (the wall's foot): the knob's 0.70 m is too low.
+  s.min_height = 1.0;
+  plan = plan_views(in, s);
+  EXPECT_EQ(plan.rejected.height, 4u);
+  EXPECT_NE(plan.reason.find("of 4 sampled poses 4 are outside the allowed heights"), std::string::npos) << plan.reason;
+}
+
+}  // namespace
+}  // namespace fsg

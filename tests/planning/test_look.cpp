@@ -85,6 +85,26 @@ TEST(Look, NamesTheUndecidedEdgeAndProposesAFrontViewFromANewSide) {
   EXPECT_EQ(a.view->in_view, std::vector<NodeId>{10});
 }
 
+// A drawer in doubt is a target, not context: with the knob and its drawer
+// both looked at, the cabinet is what stays in the image with them (knob,
+// drawer and cabinet fit from 0.7471 / (240/525 x 0.8) = 2.043 m; the
+// 0.96 m targets are resolved to the sensor's 3 m).
+TEST(Look, ATargetIsNotItsOwnContext) {
+  test::TempDir dir;
+  const std::string db = kitchen(dir);
+  {
+    Store store = Store::open(db);
+    store.set_existence(10, 0.5, false);
+  }
+  const LookAnswer a = look(db, "knob <- drawer", {});
+  ASSERT_EQ(a.targets.size(), 2u);
+  EXPECT_EQ(a.targets[0].id, 20);
+  EXPECT_EQ(a.targets[1].id, 10);
+  ASSERT_TRUE(a.view) << a.reason;
+  EXPECT_EQ(a.view->in_view, std::vector<NodeId>{3});
+  EXPECT_NEAR(a.view->distance, 0.5 * std::sqrt(1.0 + 0.65 * 0.65 + 0.81) / (240.0 / 525.0 * 0.8), 1e-9);
+}
+
 // The front to face is the carrier's where its stored points give a face
 // normal: the drawer's points lie in the plane y = -0.01 and were seen from
 // -y, so the view is scored against -y, not the knob's own camera side (-x).

@@ -11,7 +11,7 @@ namespace fsg {
 
 // {scene, decided, rows, undecided_rows, used_tentative, targets [{id, label, why}],
 //  view {frame, position, look_at, distance, score, front_alignment, novelty,
-//  visible_fraction} or null, reason}
+//  visible_fraction, in_view [ids]} or null, reason}
 nlohmann::json look_answer_json(const LookAnswer& a);
 
 }  // namespace fsg

@@ -109,8 +109,11 @@ def ingest(fsg, db, seq, scene):
     run([fsg, "ingest", db, seq, "--scene", scene, "--quiet"])
 
 
-def look(fsg, db, query, scene, bar, random_seed=None):
-    cmd = [fsg, "look", db, query, "--scene", scene, "--decided", str(bar), "--json"]
+def look(fsg, db, query, scene, bar=None, random_seed=None):
+    """`fsg look --json`; bar None: look's own default decision bar (docs/planning.md)."""
+    cmd = [fsg, "look", db, query, "--scene", scene, "--json"]
+    if bar is not None:
+        cmd += ["--decided", str(bar)]
     if random_seed is not None:
         cmd += ["--random", str(random_seed)]
     return json.loads(run(cmd).stdout)
@@ -158,7 +161,7 @@ def arm(fsg, case, work, base_seq, db, first_look, random_seed):
     if os.path.exists(seq):
         shutil.rmtree(seq)
     shutil.copytree(base_seq, seq)
-    proposal = first_look if random_seed is None else look(fsg, db, case["query"], "first", case["bar"], random_seed)
+    proposal = first_look if random_seed is None else look(fsg, db, case["query"], "first", case.get("bar"), random_seed)
     out = {"view": proposal.get("view")}
     if not proposal.get("view"):
         out.update(decided=False, right=False, reason=proposal.get("reason", ""))
@@ -166,7 +169,7 @@ def arm(fsg, case, work, base_seq, db, first_look, random_seed):
     v = proposal["view"]
     render(fsg, seq, v["position"], v["look_at"], case["look_frames"], case["look_sweep"])
     ingest(fsg, db, seq, name)
-    after = look(fsg, db, case["query"], name, case["bar"])
+    after = look(fsg, db, case["query"], name, case.get("bar"))
     rows = answer(fsg, db, case["query"], name).get("rows", [])
     truth = matched_truth(fsg, db, seq, name)
     out.update(decided=bool(after["decided"]), answer=[truth.get(r["id"]) for r in rows],
@@ -185,7 +188,7 @@ def run_case(fsg, case, work):
         if os.path.exists(db + suffix):
             os.remove(db + suffix)
     ingest(fsg, db, seq, "first")
-    first = look(fsg, db, case["query"], "first", case["bar"])
+    first = look(fsg, db, case["query"], "first", case.get("bar"))
     first_answer = answer(fsg, db, case["query"], "first")
     first_rows = first_answer.get("rows", [])
     result = {"name": case["name"], "query": case["query"], "expected": case["expected"],
@@ -241,13 +244,22 @@ def main():
     policy = sum(1 for r in results if r["policy"].get("right"))
     rand = sum(1 for r in results if r["random"].get("right"))
     ambiguous = sum(1 for r in results if r.get("ambiguous"))
-    offered = sum(1 for r in results if r.get("ambiguous") and r.get("first", {}).get("true_among_alternatives"))
+    def offers(r):
+        return r.get("ambiguous") and r.get("first", {}).get("true_among_alternatives")
+    offered = sum(1 for r in results if offers(r))
+    # The issue's rate is over the cases that meet its definition: the first
+    # answer undecided with the true answer among its uncertain rows,
+    # alternatives or near-misses.
+    policy_offered = sum(1 for r in results if offers(r) and r["policy"].get("right"))
+    rand_offered = sum(1 for r in results if offers(r) and r["random"].get("right"))
     print("cases: %d, first answer undecided: %d (true answer among its uncertain rows, alternatives or near-misses: %d);"
-          " decided and right after one view: look %d/%d, random %d/%d" % (n, ambiguous, offered, policy, n, rand, n))
+          " decided and right after one view: look %d/%d, random %d/%d; of the %d with the true answer offered:"
+          " look %d, random %d" % (n, ambiguous, offered, policy, n, rand, n, offered, policy_offered, rand_offered))
     if a.json:
         with open(a.json, "w") as f:
             json.dump({"cases": results, "look_right": policy, "random_right": rand, "undecided_first": ambiguous,
-                       "true_among_alternatives": offered,
+                       "true_among_alternatives": offered, "look_right_offered": policy_offered,
+                       "random_right_offered": rand_offered,
                        "total": n}, f, indent=2)
     if a.check:
         broken = [r["name"] for r in results

@@ -8,7 +8,7 @@
 // benchmark of a wrong answer measures nothing).
 //
 //   bench_store [--max N] [--points P] [--queries Q] [--dir DIR] [--check-gate] [--server ADDRESS
-//               [--pg-index cube|postgis|both] [--sqlite side|no] [--min N]]
+//               [--pg-index cube|postgis|both] [--sqlite side|no] [--min N] [--teardown delete|keep]]
 // N runs over 10^3, 10^4, ... up to --max (default 10^6). --server then runs
 // the SQLite file against a PostgreSQL database (bench_store_backends.h).
 #include "bench/store/bench_store_backends.h"

@@ -177,6 +177,12 @@ int compare_backends(const std::string& server, std::int64_t max_n, int points, 
     return 1;
   }
   const bool with_sqlite = !sqlite || !std::strcmp(sqlite, "side");
+  const char* teardown = arg(argc, argv, "--teardown");
+  if (teardown && std::strcmp(teardown, "delete") && std::strcmp(teardown, "keep")) {
+    std::fprintf(stderr, "bench_store: --teardown takes delete or keep, not '%s'\n", teardown);
+    return 1;
+  }
+  const bool delete_scenes = !teardown || !std::strcmp(teardown, "delete");
   const char* min_arg = arg(argc, argv, "--min");
   const std::int64_t min_n = min_arg ? std::atoll(min_arg) : 100000;
   if (min_n < 1 || queries < 1) {
@@ -233,7 +239,9 @@ int compare_backends(const std::string& server, std::int64_t max_n, int points, 
       runs.push_back(std::move(run));
       std::printf("  (N=%lld %s: database %.1f MB)\n", static_cast<long long>(n), runs.back().name.c_str(),
                   server_sql(server, "SELECT pg_database_size(current_database())") / 1e6);
-      pgs.delete_scene(pi.scene);
+      // The scene's rows go with it (a cascade over nine foreign keys per node: 12 minutes at
+      // 3*10^6), unless --teardown keep leaves them for the caller to drop the database.
+      if (delete_scenes) pgs.delete_scene(pi.scene);
     }
     std::printf("N=%lld: bulk insert", static_cast<long long>(n));
     for (std::size_t i = 0; i < runs.size(); ++i) {

@@ -14,6 +14,9 @@ namespace fsg::bench {
 //                                  SQLite run would double the time (default: both)
 // (Every option takes a value, as bench_store reads its arguments in pairs.)
 //   --min N                        the first N (default 10^5), then x10 up to --max
+//   --teardown delete|keep         delete: each server scene is deleted after its look-ups (default);
+//                                  keep: left in place, for a throwaway database the caller then drops
+//                                  (deleting a 3*10^6-node scene cascades for ~12 minutes)
 // True when --sqlite says to skip bench_store's own SQLite figures.
 bool skip_sqlite_figures(int argc, char** argv);
 

@@ -35,6 +35,7 @@ gtest_discover_tests(test_ingest TEST_PREFIX "pg."
 
 # What only a server has: roles, many writers and readers, push and pull.
 add_executable(test_postgres postgres/test_pg_store.cpp postgres/test_pg_roles.cpp postgres/test_pg_concurrency.cpp
-  postgres/test_pg_push_pull.cpp postgres/test_pg_queries.cpp postgres/pg_graphs.cpp ingest/box_sequence.cpp engine/box_scene.cpp)
+  postgres/test_pg_push_pull.cpp postgres/test_pg_queries.cpp postgres/pg_graphs.cpp ingest/box_sequence.cpp ingest/stopped_ingest.cpp
+  engine/box_scene.cpp)
 target_link_libraries(test_postgres PRIVATE fsg_test_support fsg_pipeline fsg_query_core GTest::gtest GTest::gtest_main fsg_warnings)
 gtest_discover_tests(test_postgres DISCOVERY_TIMEOUT 120 PROPERTIES ${FSG_PG_TEST_PROPERTIES})

@@ -3,6 +3,7 @@
 #include "ingest/pipeline/ingest_session.h"
 #include "ingest/sequence/sequence_reader.h"
 #include "tests/ingest/box_sequence.h"
+#include "tests/ingest/stopped_ingest.h"
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
@@ -275,59 +276,60 @@ TEST(Ingest, PrefetchedFramesGiveTheSameGraphAsReadingOnTheIngestThread) {
   expect_same(flatten(full, 1), flatten(cut, 1));
 }
 
+// A SIGKILLed ingest process with a merge made and not yet committed: the
+// batches before it are intact, the merge is not stored, and `--resume`
+// gives the lone run's graph. The writer stops at a frame it reports itself
+// (tests/ingest/stopped_ingest.h): killing after polling the database for a
+// committed frame raced the ingest, which could run on to its end first.
 TEST(Ingest, SigkillMidIngestWithMergesInFlightThenResumeGivesTheSameGraph) {
   TempDir dir;
   const auto K = test::box_camera(320, 240);
   const int frames = 48;
+  const std::size_t batch = 2;
   test::write_box_sequence(dir.path("seq"), "kitchen", test::small_kitchen(), K, frames, cut_the_top_drawer);
   const auto ok = test::run_fsg("ingest " + test::quoted(test::store_address(dir, "full.fsg")) + " " + dir.path("seq") + " --quiet --batch 2");
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  std::vector<NodeMerge> all_merges;
   {
     Store full = Store::open(test::store_address(dir, "full.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
-    const auto merges = full.merges(1);
-    ASSERT_GE(merges.size(), 4u);  // slices of several episodes
-    EXPECT_LT(merges.front().frame, 10);
-    EXPECT_GT(merges.back().frame, 30);
-    for (const NodeMerge& m : merges) EXPECT_EQ(full.get_node(m.old_id).status, NodeStatus::Retired);
+    all_merges = full.merges(1);
+    ASSERT_GE(all_merges.size(), 4u);  // slices of several episodes
+    EXPECT_LT(all_merges.front().frame, 10);
+    EXPECT_GT(all_merges.back().frame, 30);
+    for (const NodeMerge& m : all_merges) EXPECT_EQ(full.get_node(m.old_id).status, NodeStatus::Retired);
   }
+  // Stop right after a frame that merged and opened a batch (its merge made
+  // in memory, not committed), after the first merge's batch was committed.
+  FrameIndex stop = kNoFrame;
+  for (const NodeMerge& m : all_merges)
+    if (m.frame > all_merges.front().frame + 1 && m.frame % FrameIndex(batch) == 0 && m.frame < frames - 2) {
+      stop = m.frame;
+      break;
+    }
+  ASSERT_NE(stop, kNoFrame) << "no merge opens a batch in this sequence";
+  std::vector<NodeMerge> committed;
+  for (const NodeMerge& m : all_merges)
+    if (m.frame < stop) committed.push_back(m);
 
   const std::string db = test::store_address(dir, "killed.fsg"), seq = dir.path("seq");
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int devnull = open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    execl(FSG_BINARY, FSG_BINARY, "ingest", db.c_str(), seq.c_str(), "--quiet", "--batch", "2", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Kill as soon as a batch after the first merge (frame 9) is committed.
-  FrameIndex seen = kNoFrame;
-  for (int i = 0; i < 20000 && seen < 11; ++i) {
-    std::this_thread::sleep_for(std::chrono::microseconds(500));
-    try {
-      Store s = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
-      if (const auto st = s.ingest_state(1)) seen = st->last_committed_frame;
-    } catch (const StoreError&) {
-      // not created yet, or busy: poll again
-    }
-  }
+  const pid_t pid = test::start_ingest_stopped_after(db, seq, batch, stop);
+  ASSERT_GT(pid, 0);
   kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the ingest finished before it could be killed";
+  const int status = test::wait_for_child(pid, 60, "the stopped ingest");
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
   {
     Store s = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
     const auto st = s.ingest_state(1);
     ASSERT_TRUE(st);
-    EXPECT_LT(st->last_committed_frame, frames - 1);
+    EXPECT_EQ(st->last_committed_frame, stop - 1);  // every batch before the stop, none after
     EXPECT_FALSE(st->engine_state.empty());
     EXPECT_EQ(s.check_integrity(), "ok");
-    EXPECT_FALSE(s.merges(1).empty()) << "killed at frame " << st->last_committed_frame << " before any merge";
+    EXPECT_EQ(s.merges(1), committed) << "killed after frame " << stop;  // the stop's merge was in flight: lost
   }
   const auto r = test::run_fsg("ingest " + test::quoted(db) + " " + seq + " --quiet --batch 2 --resume");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("(resumed)"), std::string::npos);
+  EXPECT_NE(r.out.find(std::to_string(frames - stop) + " frames (resumed)"), std::string::npos) << r.out;
   Store a = Store::open(test::store_address(dir, "full.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
   Store b = Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly});
   expect_same(flatten(a, 1), flatten(b, 1));

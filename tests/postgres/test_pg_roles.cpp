@@ -3,6 +3,7 @@
 // role gets in without its password.
 #include "storage/interchange/graph_json.h"
 #include "storage/store.h"
+#include "tests/ingest/box_sequence.h"
 #include "tests/postgres/pg_graphs.h"
 #include "tests/test_support.h"
 
@@ -115,11 +116,22 @@ TEST(PgRoles, TheReaderIsRefusedOnEveryWritePath) {
   EXPECT_EQ(check.get_node(a).label, "table");
   EXPECT_EQ(check.edges(s).size(), 1u);
   EXPECT_EQ(check.edges(s)[0].id, edge);
-  // The CLI says the same, and exits 1.
-  const test::CommandResult cli = test::run_fsg("import " + test::quoted(test::pg_address_as(db, "fsg_planner")) + " " +
-                                                test::quoted(test::source_path("examples/kitchen-graph.json")));
-  EXPECT_NE(cli.exit_code, 0);
-  EXPECT_NE(cli.err.find("may not write here"), std::string::npos) << cli.err;
+  // The commands that write (import, ingest, push) say the same, and exit 1.
+  test::TempDir tmp;
+  test::write_box_sequence(tmp.path("seq"), "kitchen", test::small_kitchen(), test::box_camera(160, 120), 4);
+  ASSERT_EQ(test::run_fsg("import " + tmp.path("robot.fsg") + " " +
+                          test::quoted(test::source_path("examples/kitchen-graph.json")))
+                .exit_code,
+            0);
+  const std::string planner = test::quoted(test::pg_address_as(db, "fsg_planner"));
+  for (const std::string& command :
+       {"import " + planner + " " + test::quoted(test::source_path("examples/kitchen-graph.json")),
+        "ingest " + planner + " " + tmp.path("seq") + " --quiet", "push " + tmp.path("robot.fsg") + " " + planner}) {
+    const test::CommandResult cli = test::run_fsg(command);
+    EXPECT_EQ(cli.exit_code, 1) << command << ": " << cli.err;
+    EXPECT_NE(cli.err.find("may not write here"), std::string::npos) << command << ": " << cli.err;
+  }
+  EXPECT_EQ(Store::open(db).scenes().size(), 1u);
 }
 
 TEST(PgRoles, NoRoleGetsInWithoutItsPassword) {

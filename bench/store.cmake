@@ -8,3 +8,12 @@ if(FSG_BUILD_TESTS)
   add_test(NAME BenchStoreFailsWhenAnswersDiffer
            COMMAND sh -c "$<TARGET_FILE:bench_store> --max 1000 --points 2 --queries 20 --check-gate; test $? -eq 1")
 endif()
+if(FSG_BUILD_TESTS)
+  # Both backends in one run on the test cluster (the fixture and state folder
+  # of tests/store_backends.cmake); skipped without a server.
+  add_test(NAME PgBenchStoreBothBackendsGiveTheSameAnswers
+           COMMAND sh ${PROJECT_SOURCE_DIR}/tests/postgres/bench_store_on_server.sh ${CMAKE_BINARY_DIR}/pg-test-cluster
+                   $<TARGET_FILE:bench_store>)
+  set_tests_properties(PgBenchStoreBothBackendsGiveTheSameAnswers PROPERTIES
+                       FIXTURES_REQUIRED pg_cluster LABELS postgres TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()

@@ -4,10 +4,21 @@
 #include "cli/command.h"
 #include "cli/common.h"
 
+#include <algorithm>
 #include <iostream>
 
 namespace fsg::cli {
 namespace {
+
+// Whether the copy's nodes have the ids of the graph's.
+bool ids_kept(const SceneGraph& g, const std::vector<Node>& copy) {
+  std::vector<NodeId> a, b;
+  for (const Node& n : g.nodes) a.push_back(n.id);
+  for (const Node& n : copy) b.push_back(n.id);
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return a == b;
+}
 
 // Copies the scenes of `from` (all, or the one `ref` names) into `to`, in one
 // transaction: every scene or none. Node ids are kept where free in `to`, so
@@ -37,8 +48,18 @@ int copy_scenes(const std::string& verb, const std::string& from_path, const std
     const SceneGraph g = from.read_scene_graph(s.id, true);
     const SceneId id = to.write_scene_graph(g);
     if (auto st = from.ingest_state(s.id)) {
-      st->scene_id = id;
-      to.save_ingest_state(*st);
+      // An unfinished ingest's snapshot names the scene's nodes by their ids:
+      // renumbered (the receiver's other scenes hold them), a --resume there
+      // would write onto other nodes, so that record stays behind.
+      if (st->engine_state.empty() || ids_kept(g, to.nodes(id))) {
+        st->scene_id = id;
+        to.save_ingest_state(*st);
+      } else {
+        std::cerr << "warning: scene '" << s.name << "': its node ids are taken in '" << to.path()
+                  << "', so they were renumbered and its unfinished ingest cannot go on there (finish it with "
+                     "`fsg ingest --resume` in '"
+                  << from.path() << "', then copy it again with --replace)\n";
+      }
     }
     std::cout << verb << " scene '" << s.name << "': " << g.nodes.size() << " nodes, " << g.edges.size()
               << " edges\n";

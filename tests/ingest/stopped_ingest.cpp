@@ -12,6 +12,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <exception>
+
 namespace fsg::test {
 
 pid_t start_ingest_stopped_after(const std::string& db, const std::string& seq, std::size_t batch,
@@ -53,6 +55,10 @@ pid_t start_ingest_stopped_after(const std::string& db, const std::string& seq, 
             for (;;) pause();  // killed here
           },
           [](const std::string&) {});
+    } catch (const std::exception& e) {
+      const std::string why = std::string("E") + e.what();  // for the parent's failure message
+      (void)!write(fds[1], why.data(), why.size());
+      code = 3;
     } catch (...) {
       code = 3;
     }
@@ -62,6 +68,11 @@ pid_t start_ingest_stopped_after(const std::string& db, const std::string& seq, 
   pollfd ready{fds[0], POLLIN, 0};
   char c = 0;
   const bool stopped = ::poll(&ready, 1, timeout_seconds * 1000) > 0 && read(fds[0], &c, 1) == 1 && c == 'M';
+  std::string error;  // what the child failed with, if it did (it has ended: the pipe is at its end)
+  if (c == 'E') {
+    char buf[512];
+    for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) error.append(buf, static_cast<std::size_t>(n));
+  }
   close(fds[0]);
   if (stopped) return pid;
   ::kill(pid, SIGKILL);
@@ -69,7 +80,8 @@ pid_t start_ingest_stopped_after(const std::string& db, const std::string& seq, 
   ADD_FAILURE() << "the ingest did not stop after frame " << stop_after << " within " << timeout_seconds << " s ("
                 << (status >= 0 && WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status)) +
                                                            " (3: it failed, 4: it finished)"
-                                                     : std::string("killed")) << ")";
+                                                     : std::string("killed"))
+                << ")" << (error.empty() ? "" : ": " + error);
   return -1;
 }
 

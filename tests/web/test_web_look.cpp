@@ -81,7 +81,7 @@ Reply expect_status(const RunningViewer& viewer, const std::string& path, int st
 }
 
 // The endpoint's body without the two fields it adds to `fsg look --json`.
-nlohmann::json as_cli(nlohmann::json j, double bar = 0.9) {
+nlohmann::json as_cli(nlohmann::json j, double bar = kDefaultDecidedProbability) {
   EXPECT_EQ(j.value("decided_probability", -1.0), bar) << j.dump();
   EXPECT_TRUE(j.contains("version") && j["version"].is_string()) << j.dump();
   j.erase("decided_probability");
@@ -134,7 +134,7 @@ TEST(WebLook, OnTheExampleItAnswersExactlyWhatFsgLookJsonPrints) {
     if (expected["decided"] == true) {
       EXPECT_TRUE(served["targets"].empty());
       EXPECT_TRUE(served["view"].is_null());
-      EXPECT_EQ(served["reason"], "decided: every edge and node of the answer is at p >= 0.90");
+      EXPECT_EQ(served["reason"], "decided: every edge and node of the answer is at p >= 0.85");
     } else {
       // The page draws this pose: a position and a look-at point in the scene frame.
       ASSERT_FALSE(served["targets"].empty()) << served.dump();
@@ -163,7 +163,8 @@ class WebLookBuilt : public ::testing::Test {
     viewer_ = std::make_unique<RunningViewer>(db_);
   }
   // The library's own answer (what `fsg look --json` prints), for comparison.
-  nlohmann::json library(const std::string& q, const std::string& scene, double bar = 0.9) const {
+  nlohmann::json library(const std::string& q, const std::string& scene,
+                         double bar = kDefaultDecidedProbability) const {
     ql::QueryOptions o;
     o.scene = scene;
     LookSettings s;
@@ -191,10 +192,13 @@ TEST_F(WebLookBuilt, AnUndecidedEdgeNamesItsChildAndAProposedView) {
   EXPECT_EQ(j["targets"], nlohmann::json::parse(R"([{"id": 20, "label": "knob", "why": "edge <-0.31 drawer #10"}])"));
   ASSERT_TRUE(j["view"].is_object()) << j.dump();
   EXPECT_EQ(j["view"]["frame"], "scene");
-  // Looking at the knob's box centre, from in front of the cabinet (front -y).
+  // The knob's drawer is kept in view with it (docs/planning.md): looking at
+  // the centre of the two boxes together, y -0.05..0.0, from in front of the
+  // cabinet (front -y).
+  EXPECT_EQ(j["view"]["in_view"], nlohmann::json::parse("[10]"));
   const std::vector<double> at = j["view"]["look_at"], from = j["view"]["position"];
   EXPECT_NEAR(at[0], 0.5, 1e-9);
-  EXPECT_NEAR(at[1], -0.035, 1e-9);
+  EXPECT_NEAR(at[1], -0.025, 1e-9);
   EXPECT_NEAR(at[2], 0.7, 1e-9);
   EXPECT_LT(from[1], -0.05);
   EXPECT_GT(j["view"]["distance"].get<double>(), 0.0);

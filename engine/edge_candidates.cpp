@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <vector>
 
 namespace fsg {
 
@@ -15,17 +16,29 @@ double camc(const Mask& fine, const Mask& object, int dilation) {
   // Dilate the object mask only over the fine mask's window (plus nothing
   // else is needed): separable max filter, rows then columns.
   const int W = fine.width, H = fine.height;
-  // Row pass over the window widened by r rows above and below.
+  // Row pass over the window widened by r rows above and below: a window
+  // pixel is set when the object has a pixel within r columns of it on that
+  // row, found from the row's running count of object pixels (one pass per
+  // row instead of 2r+1 look-ups per pixel).
   const int H2 = H + 2 * r;
-  std::vector<std::uint8_t> rows(static_cast<std::size_t>(W) * H2, 0);
-  for (int j = 0; j < H2; ++j) {
+  thread_local std::vector<std::uint8_t> rows;
+  thread_local std::vector<int> count;  // count[k]: object pixels among the row's first k columns
+  rows.assign(static_cast<std::size_t>(W) * H2, 0);
+  count.resize(static_cast<std::size_t>(W) + 2 * r + 1);
+  const int cx0 = std::max(fine.x0 - r, object.x0), cx1 = std::min(fine.x0 + W + r, object.x0 + object.width);
+  for (int j = 0; j < H2 && cx0 < cx1; ++j) {
     const int y = fine.y0 - r + j;
-    for (int i = 0; i < W; ++i) {
-      const int x = fine.x0 + i;
-      std::uint8_t v = 0;
-      for (int dx = -r; dx <= r && !v; ++dx) v = object.contains(x + dx, y) ? 1 : 0;
-      rows[static_cast<std::size_t>(j) * W + i] = v;
+    if (y < object.y0 || y >= object.y0 + object.height) continue;
+    const std::uint8_t* orow = object.bits.data() + static_cast<std::size_t>(y - object.y0) * object.width;
+    int n = 0;
+    count[0] = 0;
+    for (int k = 0; k < W + 2 * r; ++k) {
+      const int x = fine.x0 - r + k;
+      n += x >= cx0 && x < cx1 && orow[x - object.x0] != 0;
+      count[static_cast<std::size_t>(k) + 1] = n;
     }
+    std::uint8_t* out = rows.data() + static_cast<std::size_t>(j) * W;
+    for (int i = 0; i < W; ++i) out[i] = count[static_cast<std::size_t>(i) + 2 * r + 1] != count[static_cast<std::size_t>(i)];
   }
   std::size_t inside = 0;
   for (int j = 0; j < H; ++j) {

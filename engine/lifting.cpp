@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <utility>
+#include <vector>
 
 namespace fsg {
 
@@ -51,13 +55,70 @@ std::vector<float> hsv_histogram(const std::vector<Rgb>& colors, int bins) {
   return hist;
 }
 
+namespace {
+
+// The floats' bit patterns mapped so that unsigned order is the floats' order.
+std::uint32_t order_key(float f) {
+  std::uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+}
+
+float from_order_key(std::uint32_t k) {
+  const std::uint32_t u = (k & 0x80000000u) ? (k ^ 0x80000000u) : ~k;
+  float f;
+  std::memcpy(&f, &u, sizeof f);
+  return f;
+}
+
+// The k-th smallest of the points' coordinate `axis` (0-based), the value
+// std::nth_element puts at k, by radix selection on the order keys (11, 11,
+// then 10 bits): a few linear passes instead of nth_element's data-dependent
+// branches. Returns false, leaving the answer to nth_element, where it could
+// differ: a NaN among the values (no order), or a zero answer (+0 and -0
+// compare equal, and which of them nth_element leaves at k depends on the
+// order of the values).
+bool radix_select(const std::vector<Eigen::Vector3f>& points, int axis, std::size_t k, float& out) {
+  thread_local std::vector<std::uint32_t> keys;
+  keys.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const float f = points[i][axis];
+    if (std::isnan(f)) return false;
+    keys[i] = order_key(f);
+  }
+  std::size_t m = keys.size();
+  std::uint32_t hist[2048];
+  for (const auto& [shift, bits] : {std::pair<int, int>{21, 11}, {10, 11}, {0, 10}}) {
+    const std::uint32_t digit_mask = (1u << bits) - 1;
+    std::fill(hist, hist + (1u << bits), 0u);
+    for (std::size_t i = 0; i < m; ++i) ++hist[(keys[i] >> shift) & digit_mask];
+    std::uint32_t digit = 0;
+    while (k >= hist[digit]) k -= hist[digit++];
+    if (hist[digit] == m) continue;  // every candidate has this digit
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < m; ++i)
+      if (((keys[i] >> shift) & digit_mask) == digit) keys[kept++] = keys[i];
+    m = kept;
+  }
+  out = from_order_key(keys[0]);  // all candidates left are the same key
+  return out != 0.0f;
+}
+
+}  // namespace
+
 Eigen::Vector3d median_point(const std::vector<Eigen::Vector3f>& points) {
   if (points.empty()) return Eigen::Vector3d::Zero();
   Eigen::Vector3d m;
-  std::vector<float> axis(points.size());
+  const std::size_t mid = (points.size() - 1) / 2;
+  std::vector<float> axis;
   for (int a = 0; a < 3; ++a) {
+    float value;
+    if (points.size() >= 64 && radix_select(points, a, mid, value)) {
+      m[a] = value;
+      continue;
+    }
+    axis.resize(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) axis[i] = points[i][a];
-    const std::size_t mid = (points.size() - 1) / 2;
     std::nth_element(axis.begin(), axis.begin() + static_cast<std::ptrdiff_t>(mid), axis.end());
     m[a] = axis[mid];
   }

@@ -21,7 +21,7 @@ void add_points(MapNode& n, const std::vector<Eigen::Vector3f>& points, const st
   const bool colour = !colors.empty() && (n.points.empty() || !n.colors.empty());
   if (!colour) n.colors.clear();
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!n.voxel_keys.insert(voxel_key(points[i], n.voxel)).second) continue;
+    if (!n.voxel_keys.insert(voxel_key(points[i], n.voxel))) continue;
     n.points.push_back(points[i]);
     if (colour) n.colors.push_back(colors[i]);
   }
@@ -36,7 +36,7 @@ void cap_points(MapNode& n, const FusionConfig& c) {
     cols.swap(n.colors);
     n.voxel_keys.clear();
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      if (!n.voxel_keys.insert(voxel_key(pts[i], n.voxel)).second) continue;
+      if (!n.voxel_keys.insert(voxel_key(pts[i], n.voxel))) continue;
       n.points.push_back(pts[i]);
       if (!cols.empty()) n.colors.push_back(cols[i]);
     }
@@ -47,6 +47,18 @@ void refresh_geometry(MapNode& n) {
   n.centroid = median_point(n.points);
   n.box = Box3{};
   for (const auto& p : n.points) n.box.extend(p.cast<double>());
+  n.geometry_current = true;
+}
+
+// After points were only appended from index `first` on (no re-voxelisation):
+// the same centroid and box as refresh_geometry, without recomputing what the
+// unchanged points give (the box extended over the new points in the same
+// order is the box of all of them; no new point leaves the median as it was).
+void refresh_after_append(MapNode& n, std::size_t first) {
+  if (!n.geometry_current) return refresh_geometry(n);
+  if (first == n.points.size()) return;
+  n.centroid = median_point(n.points);
+  for (std::size_t i = first; i < n.points.size(); ++i) n.box.extend(n.points[i].cast<double>());
 }
 
 void pick_label(MapNode& n) {
@@ -118,9 +130,12 @@ MapNode make_node(NodeId id, Role role, const std::string& label, double score, 
 
 void fuse(MapNode& n, const std::string& label, double score, const LiftedMask& lifted, FrameIndex frame,
           const FusionConfig& config) {
+  const std::size_t before = n.points.size();
+  const double voxel = n.voxel;
   add_points(n, lifted.points, lifted.colors);
   cap_points(n, config);
-  refresh_geometry(n);
+  if (n.voxel == voxel) refresh_after_append(n, before);
+  else refresh_geometry(n);
   if (!lifted.histogram.empty()) {
     if (n.histogram.empty()) {
       n.histogram = lifted.histogram;
@@ -187,7 +202,7 @@ void absorb(MapNode& s, MapNode& o, const FusionConfig& config) {
   o.points.shrink_to_fit();
   o.colors.clear();
   o.colors.shrink_to_fit();
-  o.voxel_keys.clear();
+  o.voxel_keys.release();
 }
 
 }  // namespace fsg

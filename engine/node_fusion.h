@@ -9,11 +9,11 @@
 #include "engine/existence.h"
 #include "engine/frame.h"
 #include "engine/lifting.h"
+#include "engine/voxel_key_set.h"
 
 #include <functional>
 #include <map>
 #include <string>
-#include <unordered_set>
 #include <vector>
 
 namespace fsg {
@@ -46,7 +46,11 @@ struct MapNode {
   // Rebuilds the voxel index after loading points (resume).
   void reindex();
 
-  std::unordered_set<std::uint64_t> voxel_keys;
+  VoxelKeySet voxel_keys;
+  // centroid and box are those of `points` as they are (set by fusion and
+  // absorb; false after loading a state, whose stored box and centroid the
+  // next fusion recomputes from the points).
+  bool geometry_current{false};
 };
 
 // Sets the existence evidence of one frame (replacing that frame's), keeping existence_sum.

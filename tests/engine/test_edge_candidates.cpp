@@ -33,6 +33,53 @@ TEST(Camc, SmallMaskWithFiveByFiveDilation) {
   EXPECT_DOUBLE_EQ(camc(Mask{}, object, 5), 0.0);
 }
 
+// The definition, pixel by pixel: a fine pixel counts when an object pixel
+// lies within r = dilation / 2 of it in x and in y.
+double camc_by_definition(const Mask& fine, const Mask& object, int dilation) {
+  const int r = std::max(0, dilation / 2);
+  std::size_t n = 0, inside = 0;
+  for (int y = fine.y0; y < fine.y0 + fine.height; ++y)
+    for (int x = fine.x0; x < fine.x0 + fine.width; ++x) {
+      if (!fine.contains(x, y)) continue;
+      ++n;
+      bool hit = false;
+      for (int dy = -r; dy <= r && !hit; ++dy)
+        for (int dx = -r; dx <= r && !hit; ++dx) hit = object.contains(x + dx, y + dy);
+      inside += hit;
+    }
+  return n ? double(inside) / double(n) : 0.0;
+}
+
+Mask random_mask(std::uint32_t& seed, int max_side) {
+  const auto next = [&seed](int m) {
+    seed = seed * 1664525u + 1013904223u;
+    return static_cast<int>((seed >> 8) % static_cast<std::uint32_t>(m));
+  };
+  Mask m;
+  m.x0 = next(30);
+  m.y0 = next(30);
+  m.width = 1 + next(max_side);
+  m.height = 1 + next(max_side);
+  m.bits.resize(static_cast<std::size_t>(m.width) * m.height);
+  const int density = 1 + next(9);  // 10% to 90% of the pixels set
+  for (auto& b : m.bits) b = next(10) < density ? 1 : 0;
+  return m;
+}
+
+TEST(Camc, EqualsTheDefinitionOnRandomMasks) {
+  std::uint32_t seed = 7;
+  int partial = 0;
+  for (int t = 0; t < 3000; ++t) {
+    const Mask fine = random_mask(seed, 25), object = random_mask(seed, 40);
+    for (int dilation : {1, 3, 5, 8}) {
+      const double g = camc(fine, object, dilation);
+      ASSERT_EQ(g, camc_by_definition(fine, object, dilation)) << "trial " << t << ", dilation " << dilation;
+      partial += g > 0 && g < 1;
+    }
+  }
+  EXPECT_GT(partial, 1000);  // the trials exercise partial containment, not only 0 and 1
+}
+
 Detection det(const std::string& id, const std::string& label, double score, const Mask& m) {
   Detection d;
   d.id = id;

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <random>
+#include <set>
 
 namespace fsg {
 namespace {
@@ -52,6 +55,51 @@ TEST(NodeFusion, CapDoublesTheVoxel) {
   const MapNode n = make_node(1, Role::Object, "box", 1, cloud(face(0, 0.1, 0, 0.1, 0)), 0, c);  // 121 points
   EXPECT_LE(n.points.size(), 50u);
   EXPECT_DOUBLE_EQ(n.voxel, 0.02);
+}
+
+TEST(NodeFusion, VoxelKeySetInsertsEachKeyOnce) {
+  VoxelKeySet set;
+  std::set<std::uint64_t> reference;
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 20000; ++i) {
+    const std::uint64_t k = i % 3 == 0 ? rng() % 512 : rng() >> 1;  // repeats among the small keys; 63-bit keys
+    ASSERT_EQ(set.insert(k), reference.insert(k).second) << "key " << k;
+  }
+  for (std::uint64_t k : {std::uint64_t{0}, (std::uint64_t{1} << 63) - 1}) {  // the smallest and largest keys
+    ASSERT_EQ(set.insert(k), reference.insert(k).second);
+    EXPECT_FALSE(set.insert(k));
+  }
+  EXPECT_EQ(set.size(), reference.size());
+  set.clear();
+  EXPECT_EQ(set.size(), 0u);
+  EXPECT_TRUE(set.insert(42));
+  set.release();
+  EXPECT_TRUE(set.insert(42));
+}
+
+// Fusion updates the centroid and box after appended points without a full
+// pass; they must equal the full recomputation (a node rebuilt from its
+// points) after every step, also across a cap's re-voxelisation.
+TEST(NodeFusion, IncrementalGeometryEqualsTheFullRecomputation) {
+  FusionConfig c;
+  c.voxel_size = 0.01;
+  c.max_points = 900;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.f, 0.4f);
+  MapNode n;
+  for (int frame = 0; frame < 30; ++frame) {
+    std::vector<Eigen::Vector3f> pts(frame % 5 == 4 ? 0 : 150);  // some frames add nothing new
+    for (auto& p : pts) p = Eigen::Vector3f(u(rng), u(rng) * 0.5f, u(rng) + 1.f);
+    if (frame % 5 == 4 && !n.points.empty()) pts.assign(n.points.begin(), n.points.begin() + 10);
+    if (frame == 0) n = make_node(1, Role::Object, "box", 1, cloud(pts), frame, c);
+    else fuse(n, "box", 1, cloud(pts), frame, c);
+    Box3 box;
+    for (const auto& p : n.points) box.extend(p.cast<double>());
+    ASSERT_EQ(n.centroid, median_point(n.points)) << "frame " << frame;
+    ASSERT_EQ(n.box.min, box.min) << "frame " << frame;
+    ASSERT_EQ(n.box.max, box.max) << "frame " << frame;
+  }
+  EXPECT_GT(n.voxel, c.voxel_size);  // the cap re-voxelised on the way
 }
 
 TEST(Hierarchy, ScoreFormula) {

@@ -3,6 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+
 namespace fsg {
 namespace {
 
@@ -130,6 +137,46 @@ TEST(Lifting, ASurfaceSeenAtAGrazingAngleIsOneLayer) {
   EXPECT_EQ(lift_mask(test::block(0, 0, 10, 10), f, K, paper).points.size(), 10u);
   for (int x = 0; x < 10; ++x) f.depth.at(x, 9) = 4.0f;  // the last row: a wall far behind
   EXPECT_EQ(lift_mask(test::block(0, 0, 10, 10), f, K, LiftingConfig{}).points.size(), 90u);
+}
+
+// median_point by selection per axis on a copy, as it was defined.
+Eigen::Vector3d median_by_nth_element(const std::vector<Eigen::Vector3f>& pts) {
+  Eigen::Vector3d m;
+  std::vector<float> axis(pts.size());
+  const std::size_t mid = (pts.size() - 1) / 2;
+  for (int a = 0; a < 3; ++a) {
+    for (std::size_t i = 0; i < pts.size(); ++i) axis[i] = pts[i][a];
+    std::nth_element(axis.begin(), axis.begin() + static_cast<std::ptrdiff_t>(mid), axis.end());
+    m[a] = axis[mid];
+  }
+  return m;
+}
+
+// Bit for bit: the sign of a zero and NaN's payload included.
+void expect_same_bits(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const std::string& what) {
+  for (int k = 0; k < 3; ++k) {
+    std::uint64_t x, y;
+    std::memcpy(&x, &a[k], sizeof x);
+    std::memcpy(&y, &b[k], sizeof y);
+    EXPECT_EQ(x, y) << what << ", axis " << k << ": " << a[k] << " against " << b[k];
+  }
+}
+
+TEST(Lifting, MedianPointIsTheNthElementOfEachAxis) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> wide(-50.f, 50.f), narrow(1.25f, 1.2502f);
+  std::uniform_int_distribution<int> few(-3, 3);
+  for (std::size_t n : {1u, 2u, 63u, 64u, 65u, 400u, 1001u, 8000u}) {
+    std::vector<Eigen::Vector3f> pts(n);
+    for (auto& p : pts) p = Eigen::Vector3f(wide(rng), narrow(rng), float(few(rng)) * 0.5f);  // z: many ties
+    expect_same_bits(median_point(pts), median_by_nth_element(pts), "n = " + std::to_string(n));
+  }
+  // Negative values, a zero median with both signs of zero present, and a NaN.
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 101; ++i) pts.emplace_back(-1.f - 0.01f * float(i), i % 2 ? 0.0f : -0.0f, float(i));
+  pts[7].z() = std::numeric_limits<float>::quiet_NaN();
+  expect_same_bits(median_point(pts), median_by_nth_element(pts), "signed zeros and a NaN");
+  EXPECT_FLOAT_EQ(float(median_point(pts).x()), -1.5f);
 }
 
 }  // namespace

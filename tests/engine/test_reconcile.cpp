@@ -54,6 +54,41 @@ TEST(Reconcile, PointOverlapCountsPointsWithinTheRadius) {
   EXPECT_NEAR(point_overlap(right, whole, 0.005, 600), 20.0 / 40.0, 0.05);
 }
 
+// Every sampled point of a against every point of b.
+double point_overlap_by_definition(const std::vector<Eigen::Vector3f>& a, const std::vector<Eigen::Vector3f>& b,
+                                   double radius, int max_points) {
+  const std::size_t step = std::max<std::size_t>(1, a.size() / static_cast<std::size_t>(max_points));
+  const float r2 = static_cast<float>(radius * radius);
+  std::size_t tested = 0, near = 0;
+  for (std::size_t i = 0; i < a.size(); i += step) {
+    ++tested;
+    bool found = false;
+    for (const auto& q : b) found = found || (a[i] - q).squaredNorm() <= r2;
+    near += found;
+  }
+  return double(near) / double(tested);
+}
+
+TEST(Reconcile, PointOverlapEqualsTheDefinitionOnRandomClouds) {
+  std::mt19937 rng(17);
+  int partial = 0;
+  for (int t = 0; t < 200; ++t) {
+    std::uniform_real_distribution<float> u(-0.3f, 0.3f);  // both signs: cells on either side of 0
+    const auto cloud = [&](std::size_t n, float shift) {
+      std::vector<Eigen::Vector3f> out(n);
+      for (auto& p : out) p = Eigen::Vector3f(u(rng) + shift, u(rng), u(rng) * 0.2f);
+      return out;
+    };
+    const auto a = cloud(50 + t * 3, 0.0f), b = cloud(300 + t * 5, 0.2f);
+    for (double radius : {0.01, 0.03}) {
+      const double got = point_overlap(a, b, radius, 400);
+      ASSERT_EQ(got, point_overlap_by_definition(a, b, radius, 400)) << "trial " << t << ", radius " << radius;
+      partial += got > 0 && got < 1;
+    }
+  }
+  EXPECT_GT(partial, 100);
+}
+
 TEST(Reconcile, ASliceInsideTheWholeMergesAndTheRuleNamesItsEvidence) {
   ReconcileConfig c;
   c.growth_quantile = 0;

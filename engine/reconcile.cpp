@@ -28,21 +28,34 @@ double surface_estimate(const MapNode& n) { return double(n.points.size()) * n.v
 double point_overlap(const std::vector<Eigen::Vector3f>& a, const std::vector<Eigen::Vector3f>& b, double radius,
                      int max_points) {
   if (a.empty() || b.empty() || !(radius > 0)) return 0.0;
-  // b's points by grid cell (radius wide), sorted by cell: a sorted array
-  // instead of a hash map of vectors (one allocation per cell; this was
-  // reconciliation's hot spot). A point within the radius lies in one of the
-  // 27 cells around a's; the 3 of them along z are adjacent in the order.
+  // b's points by grid cell (radius wide) in a flat table: the cells hashed
+  // into buckets, the points stored bucket by bucket (a counting sort), each
+  // with its cell so a look-up takes exactly that cell's points. No hash map
+  // of vectors (an allocation per cell: this was reconciliation's hot spot).
+  // A point within the radius lies in one of the 27 cells around a's.
   struct Entry {
     GridCell cell;
     std::size_t index;
   };
-  const auto before = [](const GridCell& p, const GridCell& q) {
-    return p.x != q.x ? p.x < q.x : p.y != q.y ? p.y < q.y : p.z < q.z;
-  };
-  thread_local std::vector<Entry> grid;
-  grid.resize(b.size());
-  for (std::size_t j = 0; j < b.size(); ++j) grid[j] = {cell_of(b[j], radius), j};
-  std::sort(grid.begin(), grid.end(), [&](const Entry& p, const Entry& q) { return before(p.cell, q.cell); });
+  std::size_t buckets = 64;
+  while (buckets < 2 * b.size()) buckets *= 2;
+  const GridCellHash hash;
+  thread_local std::vector<std::size_t> start;  // bucket h's entries: [start[h], start[h + 1])
+  thread_local std::vector<Entry> entries;
+  thread_local std::vector<GridCell> cells;
+  start.assign(buckets + 1, 0);
+  cells.resize(b.size());
+  for (std::size_t j = 0; j < b.size(); ++j) {
+    cells[j] = cell_of(b[j], radius);
+    ++start[(hash(cells[j]) & (buckets - 1)) + 1];
+  }
+  for (std::size_t h = 0; h < buckets; ++h) start[h + 1] += start[h];
+  entries.resize(b.size());
+  {
+    thread_local std::vector<std::size_t> fill;
+    fill.assign(start.begin(), start.end() - 1);
+    for (std::size_t j = 0; j < b.size(); ++j) entries[fill[hash(cells[j]) & (buckets - 1)]++] = {cells[j], j};
+  }
   const std::size_t step = std::max<std::size_t>(1, a.size() / static_cast<std::size_t>(std::max(1, max_points)));
   const float r2 = static_cast<float>(radius * radius);
   std::size_t tested = 0, near = 0;
@@ -51,13 +64,13 @@ double point_overlap(const std::vector<Eigen::Vector3f>& a, const std::vector<Ei
     const GridCell k = cell_of(a[i], radius);
     bool found = false;
     for (int dx = -1; dx <= 1 && !found; ++dx)
-      for (int dy = -1; dy <= 1 && !found; ++dy) {
-        const GridCell lo{k.x + dx, k.y + dy, k.z - 1}, hi{k.x + dx, k.y + dy, k.z + 1};
-        auto it = std::lower_bound(grid.begin(), grid.end(), lo,
-                                   [&](const Entry& e, const GridCell& c) { return before(e.cell, c); });
-        for (; it != grid.end() && !before(hi, it->cell) && !found; ++it)
-          found = (a[i] - b[it->index]).squaredNorm() <= r2;
-      }
+      for (int dy = -1; dy <= 1 && !found; ++dy)
+        for (int dz = -1; dz <= 1 && !found; ++dz) {
+          const GridCell c{k.x + dx, k.y + dy, k.z + dz};
+          const std::size_t h = hash(c) & (buckets - 1);
+          for (std::size_t e = start[h]; e < start[h + 1] && !found; ++e)
+            found = entries[e].cell == c && (a[i] - b[entries[e].index]).squaredNorm() <= r2;
+        }
     near += found;
   }
   return double(near) / double(tested);

@@ -12,6 +12,7 @@
 #include "io/json_reader.h"
 
 #include <algorithm>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -53,6 +54,14 @@ IngestSummary run_ingest(Store& store, const IngestRunOptions& o,
                          const std::function<void(const std::string&)>& warn) {
   const auto t0 = Clock::now();
   if (o.stride == 0) throw std::runtime_error("the stride must be at least 1");
+#ifdef FSG_HAVE_LABELS
+  // The engine's first label comparison loads WordNet (about 0.1 s): load it
+  // on another thread while the sequence is opened and the first frames are
+  // read, off the engine's path. The same instance either way (a function-
+  // local static: the engine waits for it if it gets there first); the
+  // future's destructor waits for the load on every way out.
+  const std::future<void> labels_loaded = std::async(std::launch::async, [] { LabelSimilarity::shared(); });
+#endif
   ReadOptions ro;
   ro.skip_bad_frames = o.skip_bad_frames;
   ro.detections_folder = o.detections_folder;

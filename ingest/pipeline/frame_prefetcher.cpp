@@ -53,6 +53,9 @@ FramePrefetcher::Item FramePrefetcher::next() {
   Item item;
   {
     std::unique_lock<std::mutex> lock(mu_);
+    // After the error item, even a frame a worker finished before it saw the
+    // error (a later position claimed first) is not handed out.
+    if (error_taken_) throw std::logic_error("FramePrefetcher::next: called after the item with the error");
     if (taken_ >= indices_.size()) throw std::logic_error("FramePrefetcher::next: every frame was taken");
     // Every position before the first failed one was claimed before it, so
     // the one waited for here is always filled.
@@ -61,6 +64,7 @@ FramePrefetcher::Item FramePrefetcher::next() {
     item = std::move(*done_[taken_]);
     done_[taken_].reset();
     ++taken_;
+    error_taken_ = item.error != nullptr;
   }
   space_.notify_all();
   return item;

@@ -57,6 +57,7 @@ class FramePrefetcher {
   std::size_t claimed_{0};                 // positions handed to a worker
   std::size_t taken_{0};                   // positions handed to the consumer
   bool failed_{false};                     // a read failed: claim nothing more
+  bool error_taken_{false};                // the consumer has taken the failed item
   bool stop_{false};
   std::vector<std::thread> workers_;
 };

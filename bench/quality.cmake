@@ -2,7 +2,7 @@
 # benchmark suite, scored with fsg_eval.
 if(TARGET fsg_pipeline AND TARGET fsg_eval)
   fsg_bench(bench_quality quality/bench_quality.cpp)
-  target_link_libraries(bench_quality PRIVATE fsg_pipeline fsg_eval fsg_labels fsg_storage)
+  target_link_libraries(bench_quality PRIVATE fsg_pipeline fsg_eval fsg_answer_eval fsg_labels fsg_storage)
   if(FSG_BUILD_TESTS)
     # The per-sequence min/median columns agree with single-sequence runs.
     add_test(NAME BenchQualityPrintsPerSequenceSpread

@@ -32,7 +32,7 @@ add_library(fsg_cli STATIC
 )
 target_link_libraries(fsg_cli
   PUBLIC fsg_storage fsg_labels nlohmann_json::nlohmann_json
-  PRIVATE fsg_io fsg_ingest fsg_warnings fsg_sim fsg_pipeline fsg_eval fsg_web fsg_planning fsg_mcp)
+  PRIVATE fsg_io fsg_ingest fsg_warnings fsg_sim fsg_pipeline fsg_eval fsg_answer_eval fsg_web fsg_planning fsg_mcp)
 
 add_executable(fsg main.cpp)
 target_link_libraries(fsg PRIVATE fsg_cli fsg_warnings)

@@ -5,6 +5,8 @@
 #include "engine/eval/calibration.h"
 #include "engine/eval/evaluation.h"
 #include "engine/labels/label_similarity.h"
+#include "fsg/query.h"
+#include "query/eval/answer_samples.h"
 #include "storage/interchange/graph_json.h"
 #include "storage/scene_frame.h"
 
@@ -106,8 +108,9 @@ Command eval_command() {
                    "(objects, carriers, units, tabletop, overall) and triplet recall (hierarchical,\n"
                    "tabletop, overall). Tentative nodes are left out, as queries leave them out; the\n"
                    "view with them is printed too. Calibration: the expected calibration error of the\n"
-                   "stored P(exists) and candidate-parent probabilities against the ground truth\n"
-                   "(--reliability: the reliability diagrams). See docs/evaluation.md.",
+                   "stored P(exists) and candidate-parent probabilities, and of the answer probability\n"
+                   "of the rows of queries formed from the ground truth's labels, against the ground\n"
+                   "truth (--reliability: the reliability diagrams). See docs/evaluation.md.",
                    {{"gt", "FILE", "ground truth (fsg-graph JSON, e.g. a synthetic sequence's gt.json)", 0, true},
                     {"scene", "NAME|ID", "the stored scene (default: the only one)"},
                     {"json", "", "print a JSON object instead of the table (rates in percent)"},
@@ -134,6 +137,13 @@ Command eval_command() {
             const eval::CalibrationSamples samples = eval::calibration_samples(predicted, truth, all);
             const eval::Reliability existence = eval::reliability(samples.existence);
             const eval::Reliability edges = eval::reliability(samples.edges);
+            // Answer probabilities: the query library's own rows, on the same store.
+            const ql::Database db = ql::Database::open(a.positional(0));
+            if (!db.ok()) throw StoreError(StoreError::Kind::Io, db.error());
+            ql::Connection connection = db.connect();
+            const eval::AnswerSamples answer = eval::answer_samples(connection, scene.name, truth, all);
+            for (const std::string& e : answer.errors) std::cerr << "warning: answer query " << e << "\n";
+            const eval::Reliability answers = eval::reliability(answer.rows);
             if (a.has("json")) {
               nlohmann::json j = report_json(r);
               j["scene"] = scene.name;
@@ -141,7 +151,16 @@ Command eval_command() {
               j["label_similarity"] = r.label_similarity;
               j["relation_similarity"] = r.relation_similarity;
               j["with_tentative"] = report_json(all);
-              j["calibration"] = {{"existence", reliability_json(existence)}, {"edges", reliability_json(edges)}};
+              nlohmann::json answers_json = reliability_json(answers);
+              answers_json["queries"] = answer.queries;
+              for (const auto& [shape, rows] : answer.by_shape) {
+                nlohmann::json one = reliability_json(eval::reliability(rows));
+                one.erase("bins");
+                answers_json["by_shape"][shape] = one;
+              }
+              j["calibration"] = {{"existence", reliability_json(existence)},
+                                  {"edges", reliability_json(edges)},
+                                  {"answers", answers_json}};
               print_json(j);
               return kExitOk;
             }
@@ -173,11 +192,19 @@ Command eval_command() {
                       << "  P(exists)              ECE " << ece_text(existence) << " over " << existence.samples
                       << " nodes (real: matched one-to-one)\n"
                       << "  candidate parents (z)  ECE " << ece_text(edges) << " over " << edges.samples
-                      << " entries of matched nodes (true: the part's object)\n";
+                      << " entries of matched nodes (true: the part's object)\n"
+                      << "  answer probability     ECE " << ece_text(answers) << " over " << answers.samples
+                      << " rows of " << answer.queries << " ground-truth-label queries (right: the chain matched)\n";
+            for (const auto& [shape, rows] : answer.by_shape) {
+              const eval::Reliability one = eval::reliability(rows);
+              std::cout << "    " << shape << std::string(shape.size() < 19 ? 19 - shape.size() : 1, ' ') << "ECE "
+                        << ece_text(one) << " over " << one.samples << " rows\n";
+            }
             if (a.has("reliability"))
               std::cout << "reliability of P(exists)\n"
                         << eval::reliability_table(existence) << "reliability of candidate parents (z)\n"
-                        << eval::reliability_table(edges);
+                        << eval::reliability_table(edges) << "reliability of answer probabilities\n"
+                        << eval::reliability_table(answers);
             return kExitOk;
           }};
 }

@@ -56,3 +56,6 @@ install(FILES fsgQueryConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fsgQueryConfigVer
 file(RELATIVE_PATH FSG_PC_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 configure_file(fsg-query.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fsg-query.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fsg-query.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# The calibration of answer probabilities against ground truth (fsg eval, bench_quality).
+add_subdirectory(eval)

@@ -18,6 +18,8 @@
 #include "engine/eval/calibration.h"
 #include "engine/eval/evaluation.h"
 #include "engine/labels/label_similarity.h"
+#include "fsg/query.h"
+#include "query/eval/answer_samples.h"
 #include "ingest/pipeline/ingest_run.h"
 #include "storage/interchange/graph_json.h"
 
@@ -266,15 +268,15 @@ int main(int argc, char** argv) {
     const std::vector<Sequence> suite = load_suite(suite_dir);
     warm_page_cache(suite);
     std::printf("\nbench_quality: %zu sequences from %s; labels: %s\n", suite.size(), suite_dir.c_str(), labels.name().c_str());
-    std::printf("\n%-14s | %5s %7s | %11s %12s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5s %5s %4s | %11s | %s\n",
+    std::printf("\n%-14s | %5s %7s | %11s %12s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5s %5s %4s | %17s | %s\n",
                 "method", "prec.", "matched", "prec.min/md", "match.min/md", "O", "C", "U", "tabletop", "overall", "hier.",
-                "tabletop", "overall", "paper", "false", "w.par", "tent", "ECE ex/edge", "ingest frames/s (vs full)");
+                "tabletop", "overall", "paper", "false", "w.par", "tent", "ECE ex/edge/ans", "ingest frames/s (vs full)");
     std::printf("---------------+---------------+--------------------------+-------------------------------------------+"
-                "--------------------------------+-----------------+-------------+--------------------\n");
+                "--------------------------------+-----------------+-------------------+--------------------\n");
     double full_fps = 0;
     const auto line = [](const std::string& name, const Scores& s, const std::string& calibration, const std::string& speed) {
       const eval::EvalReport& t = s.total;
-      std::printf("%-14s | %5.1f %7s | %11s %12s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5zu %4.0f%% %4zu | %11s | %s\n",
+      std::printf("%-14s | %5.1f %7s | %11s %12s | %6s %6s %6s %8s %7s | %6s %8s %7s %5s | %5zu %4.0f%% %4zu | %17s | %s\n",
                   name.c_str(), t.node_precision(), pct(t.matched_triplets).c_str(), s.precision.text().c_str(),
                   s.matched.text().c_str(), pct(t.objects).c_str(), pct(t.carriers).c_str(), pct(t.units).c_str(),
                   pct(t.tabletop_nodes).c_str(), pct(t.nodes_overall).c_str(), pct(t.hierarchical).c_str(),
@@ -290,6 +292,7 @@ int main(int argc, char** argv) {
       Store store = Store::open(db.string(), OpenOptions{OpenOptions::Mode::Create});
       Scores headline, with_tentative;
       eval::CalibrationSamples calibration;
+      eval::AnswerSamples answers;
       std::size_t frames = 0;
       double seconds = 0;
       if (misses) std::printf("  %s misses:\n", v.name.c_str());
@@ -311,13 +314,21 @@ int main(int argc, char** argv) {
         const eval::EvalReport t = eval::evaluate(predicted, s.truth, labels, settings);
         with_tentative.add(t);
         eval::append(calibration, eval::calibration_samples(predicted, s.truth, t));
+        // Answer probabilities: queries from the ground truth's labels, through the query library.
+        const ql::Database qdb = ql::Database::open(db.string());
+        if (!qdb.ok()) throw std::runtime_error(qdb.error());
+        ql::Connection connection = qdb.connect();
+        eval::append(answers, eval::answer_samples(connection, s.name, s.truth, t));
       }
+      for (const std::string& e : answers.errors) std::fprintf(stderr, "bench_quality: answer query %s\n", e.c_str());
+
       if (!fit_file.empty()) eval::append(fit_pool, calibration);
       const double fps = double(frames) / seconds;
       if (v.name == "full") full_fps = fps;
       char speed[64];
       std::snprintf(speed, sizeof speed, "%6.1f (%.2fx)", fps, full_fps > 0 ? fps / full_fps : 1.0);
-      const std::string ece_text = ece(calibration.existence) + "/" + ece(calibration.edges);
+      const std::string ece_text =
+          ece(calibration.existence) + "/" + ece(calibration.edges) + "/" + ece(answers.rows);
       line(v.name, headline, ece_text, speed);
       if (v.name == "full") {  // the only row printed with tentative nodes
         line("  +tentative", with_tentative, "", "");
@@ -330,6 +341,13 @@ int main(int argc, char** argv) {
         std::printf("  %s: reliability of P(exists)\n%s  %s: reliability of candidate parents (z)\n%s", v.name.c_str(),
                     eval::reliability_table(eval::reliability(calibration.existence)).c_str(), v.name.c_str(),
                     eval::reliability_table(eval::reliability(calibration.edges)).c_str());
+      if (reliability) {
+        std::printf("  %s: reliability of answer probabilities (%zu rows of %zu queries)\n%s", v.name.c_str(),
+                    answers.rows.size(), answers.queries, eval::reliability_table(eval::reliability(answers.rows)).c_str());
+        for (const auto& [shape, rows] : answers.by_shape)
+          std::printf("  %s: answers %-12s ECE %s over %zu rows\n", v.name.c_str(), shape.c_str(), ece(rows).c_str(),
+                      rows.size());
+      }
       std::fflush(stdout);
     }
     }
@@ -342,7 +360,8 @@ int main(int argc, char** argv) {
                 "paper: the paper's overall triplet recall on FunGraph3D for that variant (real data).\n"
                 "false: predicted nodes matched to no ground-truth node; w.par: matched units under the wrong parent;\n"
                 "tent: tentative nodes, left out of the predictions as queries leave them out (+tentative: kept).\n"
-                "ECE ex/edge: expected calibration error of the stored P(exists) and candidate-parent z, tentative\n"
+                "ECE ex/edge/ans: expected calibration error of the stored P(exists), candidate-parent z and the answer\n"
+                "probability of the rows of queries formed from the ground truth's labels, tentative\n"
                 "nodes included (docs/evaluation.md, \"Calibration\"; --reliability prints the diagrams).\n"
                 "Ingest frames/s: whole `fsg ingest` (PNG decoding, engine, store) at the suite's 320x240.\n");
   } catch (const std::exception& e) {

@@ -13,3 +13,7 @@ fsg_test(test_query
 target_link_libraries(test_query PRIVATE fsg_query_core)
 
 # The planner example end to end: tests/embedding.cmake; the fuzz targets: tests/fuzz.cmake.
+
+# Calibration of answer probabilities (query/eval): samples and reliability by hand.
+fsg_test(test_answer_calibration query/test_answer_calibration.cpp)
+target_link_libraries(test_answer_calibration PRIVATE fsg_answer_eval fsg_labels)

@@ -1,7 +1,8 @@
 // Calibration of the probabilities the engine stores (docs/evaluation.md,
 // "Calibration map"): a monotone map from the model's P(exists) and
-// candidate-parent z to the frequency with which such claims came true on
-// the simulator's held-out seeds. Fitted by isotonic regression (pool
+// candidate-parent z, and from the query library's answer probability of a
+// chain (the product of those factors), to the frequency with which such
+// claims came true on the simulator's held-out seeds. Fitted by isotonic regression (pool
 // adjacent violators) and applied as the piecewise-linear curve through the
 // pooled blocks' ends (each block's probabilities to its observed fraction,
 // linear across the gaps between blocks); fitted with
@@ -19,8 +20,10 @@ struct Candidate;
 
 // The format of the config's "calibration" section this build reads; a
 // section with another version is refused (a map fitted for another model
-// of the probabilities must not be applied silently).
-constexpr int kCalibrationVersion = 1;
+// of the probabilities must not be applied silently). Version 2 added the
+// answer map; a version-1 file has none and was fitted before it, so it is
+// refused too (refit: scripts/fit-calibration.sh).
+constexpr int kCalibrationVersion = 2;
 
 // A non-decreasing curve through knots (x strictly increasing in [0, 1], y
 // non-decreasing in [0, 1]): linear between knots, constant beyond the first
@@ -41,13 +44,27 @@ struct CalibrationConfig {
   std::string name{"none"};
   CalibrationCurve existence;  // applied to P(exists)
   CalibrationCurve edges;      // applied to each candidate parent's z
+  // Applied by the query library to the answer probability of a row whose
+  // chain has two or more terms (docs/query-language.md, "Probability,
+  // alternatives and near-misses"): the product of calibrated factors is not
+  // itself calibrated (docs/evaluation.md, "Answer probabilities").
+  CalibrationCurve answers;
   bool operator==(const CalibrationConfig& o) const {
-    return version == o.version && name == o.name && existence == o.existence && edges == o.edges;
+    return version == o.version && name == o.name && existence == o.existence && edges == o.edges &&
+           answers == o.answers;
   }
 };
 
 // The compiled-in default (data/calibration.json).
 const CalibrationConfig& default_calibration();
+
+// The answer map of a stored scene's engine config (Scene::config_json, as an
+// ingest wrote it): the identity when there is no config (imported graphs),
+// no calibration section, or one of another version (a scene ingested before
+// answer maps existed keeps its probabilities as they were). Throws
+// std::invalid_argument naming what is wrong for a config that is not JSON or
+// a version-2 section that is invalid.
+CalibrationCurve stored_answer_calibration(const std::string& config_json);
 
 struct CalibrationPoint {
   double probability{0.0};

@@ -145,6 +145,7 @@ json calibration_json(const CalibrationConfig& c) {
   json j = {{"version", c.version}, {"name", c.name}};
   if (!c.existence.identity()) j["existence"] = curve_json(c.existence);
   if (!c.edges.identity()) j["edges"] = curve_json(c.edges);
+  if (!c.answers.identity()) j["answers"] = curve_json(c.answers);
   return j;
 }
 
@@ -170,7 +171,7 @@ CalibrationCurve read_curve(const io::Value& v) {
 // before anything of it is read.
 CalibrationConfig read_calibration(const io::Value& v) {
   if (!v.is_object()) v.fail("expected an object {\"version\": " + std::to_string(kCalibrationVersion) +
-                             ", \"name\": ..., \"existence\": {\"x\": [...], \"y\": [...]}, \"edges\": {...}}");
+                             ", \"name\": ..., \"existence\": {\"x\": [...], \"y\": [...]}, \"edges\": {...}, \"answers\": {...}}");
   const io::Value version = v.at("version");
   const std::int64_t n = version.integer();
   if (n != kCalibrationVersion)
@@ -183,6 +184,7 @@ CalibrationConfig read_calibration(const io::Value& v) {
     if (key == "version" || key == "name") return;
     if (key == "existence") c.existence = read_curve(value);
     else if (key == "edges") c.edges = read_curve(value);
+    else if (key == "answers") c.answers = read_curve(value);
     else value.fail("unknown setting");
   });
   return c;
@@ -205,6 +207,20 @@ const CalibrationConfig& default_calibration() {
 }
 
 std::string calibration_to_json(const CalibrationConfig& c) { return calibration_json(c).dump(2); }
+
+CalibrationCurve stored_answer_calibration(const std::string& config_json) {
+  if (config_json.empty()) return {};
+  try {
+    const io::Document doc = io::Document::parse(config_json, "the scene's engine config");
+    const std::optional<io::Value> section = doc.root().object().get("calibration");
+    if (!section || !section->is_object()) return {};
+    const std::optional<io::Value> version = section->get("version");
+    if (!version || !version->is_integer() || version->integer() != kCalibrationVersion) return {};
+    return read_calibration(*section).answers;
+  } catch (const io::InputError& e) {
+    throw std::invalid_argument(e.what());
+  }
+}
 
 std::string EngineConfig::to_json() const {
   json j;

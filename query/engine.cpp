@@ -95,6 +95,12 @@ SceneContext& Engine::context(const Scene& scene) {
   if (!slot) {
     slot = std::make_unique<SceneContext>();
     slot->data = SceneData::load(store_, scene);
+    try {
+      slot->answer_calibration = stored_answer_calibration(scene.config_json);
+    } catch (const std::invalid_argument& e) {
+      contexts_.erase(scene.id);
+      throw StoreError(StoreError::Kind::Corrupt, "scene '" + scene.name + "': " + e.what());
+    }
   }
   return *slot;
 }

@@ -188,6 +188,11 @@ class Run {
       if (l.probability != r.probability) return l.probability > r.probability;
       return l.confidence != r.confidence ? l.confidence > r.confidence : l.id < r.id;
     });
+    // Ranked by the product, then mapped (monotone: the order stands; rows the
+    // map ties keep the product's order). A single term's probability is its
+    // node's calibrated P(exists) x label score: no map.
+    if (n_ >= 2)
+      for (Row& row : out) row.probability = ctx_.answer_calibration.apply(row.probability);
     if (!order.empty()) order_rows(out, order);
     // Paths only for the rows that will be shown: one per answer node of a
     // deep `<<-` would otherwise cost (answers x depth) steps.

@@ -3,6 +3,7 @@
 // plus a trace (for `explain`) of what each step looked at and kept.
 #pragma once
 
+#include "engine/calibration.h"
 #include "fsg/query.h"
 #include "query/binder.h"
 #include "query/edge_rule.h"
@@ -30,6 +31,10 @@ struct SceneContext {
   std::unordered_map<Index, OrdinalFrame> frames;      // parent frames (ordinals, left/right of)
   std::unordered_map<Index, OrdinalFrame> approaches;  // approach frames of rows (query/approach.h)
   std::unordered_map<Index, Eigen::Matrix3d> centroid_cov;  // position uncertainty (query/position_uncertainty.h)
+  // The scene's answer map (engine/calibration.h, CalibrationConfig::answers,
+  // from the config its ingest stored): applied to the answer probability of
+  // rows of chains of two or more terms; the identity for imported graphs.
+  CalibrationCurve answer_calibration;
   // Each child's candidate-parent distribution (read from the store on first use).
   std::optional<std::unordered_map<NodeId, std::vector<Candidate>>> candidates;
 };

@@ -11,10 +11,13 @@
 // similarity). --config FILE: engine settings (JSON, as `fsg ingest --config`)
 // under every variant. --misses lists, per variant, the ground-truth edges whose
 // matched child does not hang under the match of its parent.
-// --fit-calibration FILE NAME: the full method only, with no calibration map,
-// over every suite given; the isotonic map of its P(exists) and candidate z
-// pooled over them is written to FILE as a "calibration" section named NAME
-// (scripts/fit-calibration.sh runs it on the held-out suite).
+// --fit-calibration FILE NAME: the full method only, in two passes over every
+// suite given: with no calibration map, fitting the isotonic map of its
+// P(exists) and candidate z pooled over them; then under that map, fitting
+// the isotonic map of the answer probabilities of the rows of queries formed
+// from the ground truth (a product of the mapped factors). Written to FILE as
+// a "calibration" section named NAME (scripts/fit-calibration.sh runs it on
+// the held-out suite).
 #include "engine/eval/calibration.h"
 #include "engine/eval/evaluation.h"
 #include "engine/labels/label_similarity.h"
@@ -190,25 +193,42 @@ std::vector<CalibrationPoint> points(const std::vector<eval::CalibrationSample>&
   return out;
 }
 
-// The fitted map, with the pool's reliability before and after it (in-sample).
-void write_fit(const std::string& file, const std::string& name, const eval::CalibrationSamples& pool) {
+std::vector<eval::CalibrationSample> through(std::vector<eval::CalibrationSample> v, const CalibrationCurve& curve) {
+  for (eval::CalibrationSample& s : v) s.probability = curve.apply(s.probability);
+  return v;
+}
+
+// The map of P(exists) and z fitted on the model's own numbers (pass 1), with
+// the pool's reliability before and after it (in-sample).
+CalibrationConfig fit_factors(const std::string& name, const eval::CalibrationSamples& pool) {
   CalibrationConfig c;
   c.name = name;
   c.existence = fit_isotonic(points(pool.existence));
   c.edges = fit_isotonic(points(pool.edges));
-  const auto through = [](std::vector<eval::CalibrationSample> v, const CalibrationCurve& curve) {
-    for (eval::CalibrationSample& s : v) s.probability = curve.apply(s.probability);
-    return v;
-  };
-  std::printf("\nfitted calibration '%s' on %zu P(exists) and %zu z samples: ECE %s/%s before, %s/%s after "
+  std::printf("\nfitted P(exists) and z on %zu and %zu samples: ECE %s/%s before, %s/%s after "
               "(in-sample; z mapped per entry)\n",
-              name.c_str(), pool.existence.size(), pool.edges.size(), ece(pool.existence).c_str(),
-              ece(pool.edges).c_str(), ece(through(pool.existence, c.existence)).c_str(),
-              ece(through(pool.edges, c.edges)).c_str());
+              pool.existence.size(), pool.edges.size(), ece(pool.existence).c_str(), ece(pool.edges).c_str(),
+              ece(through(pool.existence, c.existence)).c_str(), ece(through(pool.edges, c.edges)).c_str());
+  return c;
+}
+
+// The answer map fitted on the rows' probabilities under the factors' map (pass 2).
+CalibrationConfig fit_answers(CalibrationConfig c, const eval::AnswerSamples& answers) {
+  // Rows of chains only: a single term's probability is not mapped (the query
+  // library maps chains of two or more terms); every sample here is one.
+  c.answers = fit_isotonic(points(answers.rows));
+  std::printf("fitted the answer map on %zu rows of %zu queries: ECE %s before, %s after (in-sample)\n",
+              answers.rows.size(), answers.queries, ece(answers.rows).c_str(),
+              ece(through(answers.rows, c.answers)).c_str());
+  return c;
+}
+
+void write_fit(const std::string& file, const CalibrationConfig& c) {
   std::ofstream out(file);
   out << calibration_to_json(c) << "\n";
   if (!out) throw std::runtime_error(file + ": cannot write the fitted calibration");
-  std::printf("written to %s (%zu + %zu knots)\n", file.c_str(), c.existence.x.size(), c.edges.x.size());
+  std::printf("written '%s' to %s (%zu + %zu + %zu knots)\n", c.name.c_str(), file.c_str(), c.existence.x.size(),
+              c.edges.x.size(), c.answers.x.size());
 }
 
 std::string pct(const eval::Recall& r) {
@@ -256,14 +276,13 @@ int main(int argc, char** argv) {
       base = read_engine_config(config_file);
       std::printf("engine settings under every variant: %s\n", config_file.c_str());
     }
-    eval::CalibrationSamples fit_pool;  // --fit-calibration: raw samples of every suite
-    if (!fit_file.empty()) {
-      base.calibration = CalibrationConfig{};  // the identity: fit the model's own probabilities
-      only = {"full"};
-    }
     const fs::path tmp = fs::temp_directory_path() / ("fsg-bench-quality-" + std::to_string(::getpid()));
     fs::create_directories(tmp);
     const LabelSimilarity& labels = LabelSimilarity::shared();
+    // Every suite under every variant asked for; the full variant's samples
+    // pooled into `pool` / `answer_pool` when given (--fit-calibration).
+    const auto run_suites = [&](const EngineConfig& config, eval::CalibrationSamples* pool,
+                                eval::AnswerSamples* answer_pool) {
     for (const std::string& suite_dir : suites) {
     const std::vector<Sequence> suite = load_suite(suite_dir);
     warm_page_cache(suite);
@@ -283,7 +302,7 @@ int main(int argc, char** argv) {
                   pct(t.tabletop_triplets).c_str(), pct(t.triplets_overall).c_str(), paper_triplets(name).c_str(),
                   t.false_nodes, 100 * t.wrong_parent_rate(), t.tentative_nodes, calibration.c_str(), speed.c_str());
     };
-    for (const Variant& v : variants(base)) {
+    for (const Variant& v : variants(config)) {
       if (!only.empty() && std::find(only.begin(), only.end(), v.name) == only.end()) continue;
       const fs::path db = tmp / "quality.db";
       fs::remove(db);
@@ -322,7 +341,8 @@ int main(int argc, char** argv) {
       }
       for (const std::string& e : answers.errors) std::fprintf(stderr, "bench_quality: answer query %s\n", e.c_str());
 
-      if (!fit_file.empty()) eval::append(fit_pool, calibration);
+      if (pool) eval::append(*pool, calibration);
+      if (answer_pool) eval::append(*answer_pool, answers);
       const double fps = double(frames) / seconds;
       if (v.name == "full") full_fps = fps;
       char speed[64];
@@ -351,8 +371,25 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
     }
+    };
+    if (fit_file.empty()) {
+      run_suites(base, nullptr, nullptr);
+    } else {
+      // Pass 1: the model's own P(exists) and z (the identity map), fitted.
+      // Pass 2: the suites again under that map, for the answer map: the
+      // answer probability is a product of the mapped factors.
+      only = {"full"};
+      base.calibration = CalibrationConfig{};
+      eval::CalibrationSamples pool;
+      std::printf("\npass 1 of 2: P(exists) and candidate z under the identity map\n");
+      run_suites(base, &pool, nullptr);
+      base.calibration = fit_factors(fit_name, pool);
+      eval::AnswerSamples answers;
+      std::printf("\npass 2 of 2: answer probabilities under the fitted P(exists) and z map\n");
+      run_suites(base, nullptr, &answers);
+      write_fit(fit_file, fit_answers(base.calibration, answers));
+    }
     fs::remove_all(tmp);
-    if (!fit_file.empty()) write_fit(fit_file, fit_name, fit_pool);
     std::printf("\nprec.: node precision, 1 - false / predicted nodes; matched: %% of GT edges whose matched child hangs\n"
                 "under the matched parent (a duplicate never helps), micro-averaged over the sequences;\n"
                 "prec.min/md, match.min/md: the minimum and median over the sequences (each has its own seed);\n"

@@ -59,7 +59,7 @@ struct CalibrationConfig {
 const CalibrationConfig& default_calibration();
 
 // The answer map of a stored scene's engine config (Scene::config_json, as an
-// ingest wrote it): the identity when there is no config (imported graphs),
+// ingest wrote it: {"engine": {..., "calibration": {...}}, ...}): the identity when there is no config (imported graphs),
 // no calibration section, or one of another version (a scene ingested before
 // answer maps existed keeps its probabilities as they were). Throws
 // std::invalid_argument naming what is wrong for a config that is not JSON or

@@ -174,6 +174,10 @@ CalibrationConfig read_calibration(const io::Value& v) {
                              ", \"name\": ..., \"existence\": {\"x\": [...], \"y\": [...]}, \"edges\": {...}, \"answers\": {...}}");
   const io::Value version = v.at("version");
   const std::int64_t n = version.integer();
+  if (n < kCalibrationVersion && n >= 1)
+    version.fail("calibration version " + std::to_string(n) + " is older than this build's " +
+                 std::to_string(kCalibrationVersion) +
+                 ": it has no answer map and was fitted for older probabilities (refit with scripts/fit-calibration.sh)");
   if (n != kCalibrationVersion)
     version.fail("calibration version " + std::to_string(n) + " is not supported: this build reads version " +
                  std::to_string(kCalibrationVersion) + " (refit with scripts/fit-calibration.sh)");
@@ -212,7 +216,10 @@ CalibrationCurve stored_answer_calibration(const std::string& config_json) {
   if (config_json.empty()) return {};
   try {
     const io::Document doc = io::Document::parse(config_json, "the scene's engine config");
-    const std::optional<io::Value> section = doc.root().object().get("calibration");
+    // As an ingest stores it: {"engine": {..., "calibration": {...}}, "interactability": ...}.
+    const std::optional<io::Value> engine = doc.root().object().get("engine");
+    if (!engine || !engine->is_object()) return {};
+    const std::optional<io::Value> section = engine->get("calibration");
     if (!section || !section->is_object()) return {};
     const std::optional<io::Value> version = section->get("version");
     if (!version || !version->is_integer() || version->integer() != kCalibrationVersion) return {};

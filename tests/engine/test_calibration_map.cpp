@@ -70,7 +70,7 @@ TEST(CalibrationMap, IdentityWhenAbsent) {
   EXPECT_EQ(cs[0].probability, 0.7);
   EXPECT_EQ(cs[1].probability, 0.3);
   // A config naming no curve is the identity too.
-  const EngineConfig c = EngineConfig::from_json(R"({"calibration": {"version": 1, "name": "none"}})");
+  const EngineConfig c = EngineConfig::from_json(R"({"calibration": {"version": 2, "name": "none"}})");
   EXPECT_TRUE(c.calibration.existence.identity());
   EXPECT_TRUE(c.calibration.edges.identity());
 }
@@ -96,6 +96,7 @@ TEST(CalibrationMap, ConfigSectionRoundTrips) {
   c.calibration.name = "test fit";
   c.calibration.existence = {{0.1, 0.5, 0.99}, {0.05, 0.2, 0.9}};
   c.calibration.edges = {{0.0, 1.0}, {0.0, 0.9}};
+  c.calibration.answers = {{0.2, 0.6}, {0.3, 0.8}};
   const EngineConfig back = EngineConfig::from_json(c.to_json());
   EXPECT_EQ(back.calibration, c.calibration);
   EXPECT_EQ(back.to_json(), c.to_json());
@@ -112,20 +113,56 @@ std::string refusal(const std::string& json) {
 }
 
 TEST(CalibrationMap, VersionMismatchAndBadCurvesRefusedByName) {
-  EXPECT_EQ(refusal(R"({"calibration": {"version": 2, "name": "future"}})"),
-            "config: calibration.version: calibration version 2 is not supported: this build reads version 1 "
+  EXPECT_EQ(refusal(R"({"calibration": {"version": 3, "name": "future"}})"),
+            "config: calibration.version: calibration version 3 is not supported: this build reads version 2 "
             "(refit with scripts/fit-calibration.sh)");
+  // A version-1 map (data/calibration.json before the answer map) is refused, not half-applied.
+  EXPECT_EQ(refusal(R"({"calibration": {"version": 1, "name": "sim-heldout fit at 06d4431",
+                                        "existence": {"x": [0, 1], "y": [0, 1]}}})"),
+            "config: calibration.version: calibration version 1 is older than this build's 2: it has no answer map "
+            "and was fitted for older probabilities (refit with scripts/fit-calibration.sh)");
+  EXPECT_EQ(refusal(R"({"calibration": {"version": 2, "name": "x", "answers": {"x": [0.2, 0.1], "y": [0, 1]}}})"),
+            "config: calibration.answers: x[1] 0.1 is not above x[0] 0.2");
   EXPECT_EQ(refusal(R"({"calibration": {"name": "x"}})"), "config: calibration: missing \"version\"");
-  EXPECT_EQ(refusal(R"({"calibration": {"version": 1, "name": "x", "existence": {"x": [0.4, 0.3], "y": [0, 1]}}})"),
+  EXPECT_EQ(refusal(R"({"calibration": {"version": 2, "name": "x", "existence": {"x": [0.4, 0.3], "y": [0, 1]}}})"),
             "config: calibration.existence: x[1] 0.3 is not above x[0] 0.4");
-  EXPECT_EQ(refusal(R"({"calibration": {"version": 1, "name": "x", "edges": {"x": [0.1, 0.3], "y": [0.5, 0.2]}}})"),
+  EXPECT_EQ(refusal(R"({"calibration": {"version": 2, "name": "x", "edges": {"x": [0.1, 0.3], "y": [0.5, 0.2]}}})"),
             "config: calibration.edges: y[1] 0.2 is below y[0] 0.5 (the map must not reverse an order)");
-  EXPECT_EQ(refusal(R"({"calibration": {"version": 1, "name": "x", "edges": {"x": [0.1], "y": []}}})"),
+  EXPECT_EQ(refusal(R"({"calibration": {"version": 2, "name": "x", "edges": {"x": [0.1], "y": []}}})"),
             "config: calibration.edges: 1 x but 0 y values");
-  EXPECT_EQ(refusal(R"({"calibration": {"version": 1, "name": "x", "edges": {"x": [1.5], "y": [0.2]}}})"),
+  EXPECT_EQ(refusal(R"({"calibration": {"version": 2, "name": "x", "edges": {"x": [1.5], "y": [0.2]}}})"),
             "config: calibration.edges: x[0] 1.5 is outside [0, 1]");
-  EXPECT_EQ(refusal(R"({"calibration": {"version": 1, "name": "x", "slope": 2}})"),
+  EXPECT_EQ(refusal(R"({"calibration": {"version": 2, "name": "x", "slope": 2}})"),
             "config: calibration.slope: unknown setting");
+}
+
+TEST(CalibrationMap, AStoredScenesAnswerMapIsReadFromItsIngestConfig) {
+  EXPECT_TRUE(stored_answer_calibration("").identity());  // an imported graph
+  EXPECT_TRUE(stored_answer_calibration(R"({"interactability": {}})").identity());
+  // A scene ingested before answer maps existed keeps its products as they were.
+  EXPECT_TRUE(stored_answer_calibration(
+                  R"({"engine": {"calibration": {"version": 1, "name": "old", "existence": {"x": [0], "y": [0.5]}}}})")
+                  .identity());
+  const CalibrationCurve c = stored_answer_calibration(
+      R"({"engine": {"format": "fsg-engine-config", "calibration": {"version": 2, "name": "fit",
+          "answers": {"x": [0.1, 0.9], "y": [0.3, 0.95]}}}, "interactability": {}})");
+  EXPECT_EQ(c, (CalibrationCurve{{0.1, 0.9}, {0.3, 0.95}}));
+  EXPECT_DOUBLE_EQ(c.apply(0.5), 0.625);
+  // What an ingest writes round-trips through it.
+  EngineConfig e;
+  e.calibration.answers = {{0.0, 1.0}, {0.0, 0.5}};
+  EXPECT_EQ(stored_answer_calibration("{\"engine\": " + e.to_json() + "}"), e.calibration.answers);
+  const auto error = [](const std::string& text) {
+    try {
+      stored_answer_calibration(text);
+    } catch (const std::invalid_argument& ex) {
+      return std::string(ex.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(error("{not json").find("the scene's engine config"), std::string::npos) << error("{not json");
+  EXPECT_EQ(error(R"({"engine": {"calibration": {"version": 2, "name": "x", "answers": {"x": [0.5], "y": [2]}}}})"),
+            "the scene's engine config: engine.calibration.answers: y[0] 2 is outside [0, 1]");
 }
 
 TEST(CalibrationMap, CompiledInDefaultIsValid) {
@@ -133,6 +170,8 @@ TEST(CalibrationMap, CompiledInDefaultIsValid) {
   EXPECT_EQ(d.version, kCalibrationVersion);
   EXPECT_NO_THROW(d.existence.check());
   EXPECT_NO_THROW(d.edges.check());
+  EXPECT_NO_THROW(d.answers.check());
+  EXPECT_FALSE(d.answers.identity());  // scripts/fit-calibration.sh fits all three
   EXPECT_EQ(EngineConfig{}.calibration, d);
 }
 

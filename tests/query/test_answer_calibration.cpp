@@ -167,5 +167,59 @@ TEST(AnswerCalibration, SamplesAndReliabilityOfACraftedSceneByHand) {
   EXPECT_EQ(c.execute("\"handle\" <- \"drawer\" <- \"cabinet\"", o).rows().size(), 3u);
 }
 
+// The query library applies the scene's answer map (the config its ingest
+// stored) to rows of chains, not to a single term's rows.
+TEST(AnswerMap, TheStoredMapAppliesToChainRowsOnly) {
+  test::TempDir tmp;
+  const std::string db = tmp.path("mapped.fsg");
+  SceneGraph g = predicted_graph();
+  g.scene.config_json =
+      R"({"engine": {"calibration": {"version": 2, "name": "halve", "answers": {"x": [0, 1], "y": [0, 0.5]}}}})";
+  {
+    Store s = Store::open(db, OpenOptions{OpenOptions::Mode::Create});
+    s.write_scene_graph(g);
+  }
+  const ql::Database d = ql::Database::open(db);
+  ql::Connection c = d.connect();
+  ql::QueryOptions o;
+  o.include_tentative = true;
+  o.min_p = 0.0;
+  const ql::Result chain = c.execute("\"handle\" <- \"drawer\" <- \"cabinet\"", o);
+  ASSERT_TRUE(chain.ok()) << chain.error();
+  ASSERT_EQ(chain.rows().size(), 4u);
+  // The product's order stands, each probability halved; confidence is not a probability: unchanged.
+  EXPECT_EQ(chain.rows()[0].id, 16);
+  EXPECT_NEAR(chain.rows()[0].probability, 0.5 * 0.9 * 0.85 * 0.7 * 1.0 * 0.9, 1e-12);
+  EXPECT_NEAR(chain.rows()[0].confidence, 0.9 * 0.85, 1e-12);
+  EXPECT_EQ(chain.rows()[3].id, 15);
+  EXPECT_NEAR(chain.rows()[3].probability, 0.5 * 0.5 * 0.85 * 0.2 * 1.0 * 0.9, 1e-12);
+  // A single term: its node's P(exists) (already calibrated by the ingest) x label score.
+  const ql::Result one = c.execute("cabinet", o);
+  ASSERT_EQ(one.rows().size(), 1u);
+  EXPECT_DOUBLE_EQ(one.rows()[0].probability, 0.9);
+  // Near misses are chains too: mapped. (The cut at 0.95 leaves drawer 12's 0.95 edge only.)
+  const ql::Result strict = c.execute("drawer <-[p >= 0.9] cabinet", o);
+  ASSERT_EQ(strict.rows().size(), 1u);
+  EXPECT_NEAR(strict.rows()[0].probability, 0.5 * 0.95 * 0.8 * 0.9, 1e-12);
+  ASSERT_EQ(strict.near_misses().size(), 1u);
+  EXPECT_NEAR(strict.near_misses()[0].probability, 0.5 * 0.85 * 1.0 * 0.9, 1e-12);
+}
+
+TEST(AnswerMap, ABrokenStoredMapIsAnErrorNamingTheScene) {
+  test::TempDir tmp;
+  const std::string db = tmp.path("broken.fsg");
+  SceneGraph g = predicted_graph();
+  g.scene.config_json = R"({"engine": {"calibration": {"version": 2, "name": "x", "answers": {"x": [0.5, 0.4], "y": [0, 1]}}}})";
+  {
+    Store s = Store::open(db, OpenOptions{OpenOptions::Mode::Create});
+    s.write_scene_graph(g);
+  }
+  const ql::Database d = ql::Database::open(db);
+  ql::Connection c = d.connect();
+  const ql::Result r = c.execute("handle <- drawer");
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "scene 'pred': the scene's engine config: engine.calibration.answers: x[1] 0.4 is not above x[0] 0.5");
+}
+
 }  // namespace
 }  // namespace fsg::eval

@@ -49,6 +49,7 @@ void visit(Config& c, F&& f) {
   f("candidates", "fallback_score", c.candidates.fallback_score);
   f("candidates", "allow_unknown_objects", c.candidates.allow_unknown_objects);
   f("candidates", "parts_inside_objects", c.candidates.parts_inside_objects);
+  f("candidates", "fill_holes", c.candidates.fill_holes);
   f("association", "w_iou", c.association.w_iou);
   f("association", "w_geo", c.association.w_geo);
   f("association", "w_app", c.association.w_app);

@@ -45,6 +45,13 @@ struct EdgeCandidateConfig {
   // An object-role detection inside an object whose type lists its label as
   // a part takes the part's role (parts_inside_objects, docs/method.md "Roles").
   bool parts_inside_objects{true};
+  // G_camc counts the container's holes as inside it: |M_f ∩ silhouette(M_o)|
+  // / |M_f|, the silhouette being dilate(M_o) with its holes filled. A
+  // segmenter returns a part and its whole separately (SAM's part/whole
+  // ambiguity), so a dresser's mask has a hole where its handle is and the
+  // paper's test (0.45 in the frame diagnosed, layout 421013 of the hard
+  // suite) drops the pair the front end scored 0.75. docs/method.md, "Stage 1".
+  bool fill_holes{true};
 };
 
 struct AssociationConfig {

@@ -39,10 +39,78 @@ double camc(const Mask& fine, const Mask& object, int dilation) {
   return double(inside) / double(nf);
 }
 
+Mask silhouette(const Mask& container, int dilation) {
+  const int r = std::max(0, dilation / 2);
+  Mask out;
+  if (container.width <= 0 || container.height <= 0) return out;
+  out.x0 = container.x0 - r;
+  out.y0 = container.y0 - r;
+  out.width = container.width + 2 * r;
+  out.height = container.height + 2 * r;
+  const int W = out.width, H = out.height;
+  const auto at = [W](int x, int y) { return static_cast<std::size_t>(y) * W + x; };
+  // Dilation, separable: rows then columns, over the grown window.
+  std::vector<std::uint8_t> rows(static_cast<std::size_t>(W) * H, 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      std::uint8_t v = 0;
+      for (int dx = -r; dx <= r && !v; ++dx) v = container.contains(out.x0 + x + dx, out.y0 + y) ? 1 : 0;
+      rows[at(x, y)] = v;
+    }
+  out.bits.assign(static_cast<std::size_t>(W) * H, 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      std::uint8_t v = 0;
+      for (int dy = -r; dy <= r && !v; ++dy) v = y + dy >= 0 && y + dy < H ? rows[at(x, y + dy)] : 0;
+      out.bits[at(x, y)] = v;
+    }
+  // Holes: pixels outside the dilated mask that the window's border cannot
+  // reach through pixels outside it (4-connected). Everything else is inside.
+  std::vector<std::uint8_t> outside(out.bits.size(), 0);
+  std::vector<std::pair<int, int>> stack;
+  const auto seed = [&](int x, int y) {
+    if (!out.bits[at(x, y)] && !outside[at(x, y)]) {
+      outside[at(x, y)] = 1;
+      stack.emplace_back(x, y);
+    }
+  };
+  for (int x = 0; x < W; ++x) {
+    seed(x, 0);
+    seed(x, H - 1);
+  }
+  for (int y = 0; y < H; ++y) {
+    seed(0, y);
+    seed(W - 1, y);
+  }
+  while (!stack.empty()) {
+    const auto [x, y] = stack.back();
+    stack.pop_back();
+    if (x > 0) seed(x - 1, y);
+    if (x + 1 < W) seed(x + 1, y);
+    if (y > 0) seed(x, y - 1);
+    if (y + 1 < H) seed(x, y + 1);
+  }
+  for (std::size_t i = 0; i < out.bits.size(); ++i) out.bits[i] = outside[i] ? 0 : 1;
+  return out;
+}
+
+Containment::Containment(const Frame& frame, const EdgeCandidateConfig& config)
+    : frame_(frame), dilation_(config.dilation), fill_holes_(config.fill_holes),
+      silhouettes_(frame.detections.size()) {}
+
+double Containment::operator()(std::size_t fine, std::size_t container) {
+  const auto& dets = frame_.detections;
+  if (!fill_holes_) return camc(dets[fine].mask, dets[container].mask, dilation_);
+  auto& s = silhouettes_[container];
+  if (!s) s = std::make_unique<Mask>(silhouette(dets[container].mask, dilation_));
+  return camc(dets[fine].mask, *s, 1);  // the silhouette is dilated already
+}
+
 std::vector<Role> parts_inside_objects(const Frame& frame, std::vector<Role> roles, const InteractabilityMap& map,
                                        const EdgeCandidateConfig& config) {
   const auto& dets = frame.detections;
   const std::vector<Role> given = roles;  // containers are judged by the roles before this rule
+  Containment inside(frame, config);
   for (std::size_t f = 0; f < dets.size(); ++f) {
     if (given[f] != Role::Object) continue;
     const bool carrier = map.may_take(dets[f].label, Role::Carrier), unit = map.may_take(dets[f].label, Role::Unit);
@@ -53,7 +121,7 @@ std::vector<Role> parts_inside_objects(const Frame& frame, std::vector<Role> rol
                         : unit && map.unit_feasible(dets[o].label, dets[f].label)    ? Role::Unit
                                                                                      : Role::Object;
       if (part == Role::Object || !(std::min(dets[o].score, dets[f].score) > config.tau_det)) continue;
-      if (!(camc(dets[f].mask, dets[o].mask, config.dilation) > config.tau_geo)) continue;
+      if (!(inside(f, o) > config.tau_geo)) continue;
       roles[f] = part;
       break;
     }
@@ -67,6 +135,7 @@ std::vector<EdgeCandidate2D> edge_candidates(const Frame& frame, const std::vect
   const auto& dets = frame.detections;
   std::map<std::pair<std::string, std::string>, double> scores;  // (parent id, child id)
   for (const EdgeScore& e : frame.edge_scores) scores[{e.parent_id, e.child_id}] = e.score;
+  Containment inside(frame, config);
   for (std::size_t o = 0; o < dets.size(); ++o) {
     if (roles[o] != Role::Object) continue;
     const bool known = map.knows_object(dets[o].label);
@@ -77,7 +146,8 @@ std::vector<EdgeCandidate2D> edge_candidates(const Frame& frame, const std::vect
       const bool allowed = known ? map.allows(dets[o].label, dets[f].label, roles[f]) : config.allow_unknown_objects;
       const bool remote = roles[f] == Role::Unit && map.remote_allows(dets[o].label, dets[f].label);
       if (!allowed && !remote) continue;
-      const double g = camc(dets[f].mask, dets[o].mask, config.dilation);
+      // Remote pairs need no containment (and no silhouette).
+      const double g = allowed ? inside(f, o) : 0.0;
       const auto it = scores.find({dets[o].id, dets[f].id});
       EdgeCandidate2D c;
       c.object = o;

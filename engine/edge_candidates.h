@@ -5,6 +5,7 @@
 // no score and the fallback is on, s_2D = clip(G_camc * prior) with prior 1
 // for pairs the map lists (0.5 for objects the map does not know), marked
 // `fallback` (the reference skips such pairs).
+// With candidates.fill_holes, M_o's holes count as inside it (silhouette()).
 // Remote pairs (kind Remote: a unit the map says operates the object from
 // afar, "light switch" -> "ceiling light") skip the containment test, which
 // means nothing for them, and need the front end's score (no fallback).
@@ -14,6 +15,7 @@
 #include "engine/frame.h"
 #include "engine/interactability.h"
 
+#include <memory>
 #include <vector>
 
 namespace fsg {
@@ -21,6 +23,30 @@ namespace fsg {
 // |M_f ∩ dilate(M_o)| / |M_f| with a square structuring element of side
 // `dilation` pixels (odd; 5 = the reference's 5x5). 0 for an empty M_f.
 double camc(const Mask& fine, const Mask& object, int dilation);
+
+// The container's silhouette: its mask dilated by the square structuring
+// element of side `dilation` (odd) and with its holes filled (every pixel of
+// the dilated window not 4-connected to the window's border through pixels
+// outside the dilated mask). A segmenter that returns the part and the whole
+// separately (SAM's part/whole ambiguity; the realistic front end's
+// `unit_holes`) leaves a hole where a drawer's knob or a dresser's handle
+// is; the knob still lies inside what the whole covers in the image.
+Mask silhouette(const Mask& container, int dilation);
+
+// G_camc of each pair of a frame's detections (docs/method.md, "Stage 1"):
+// |M_f ∩ dilate(M_c)| / |M_f|, or with `fill_holes` |M_f ∩ silhouette(M_c)| /
+// |M_f|. Each container's silhouette is made once per frame, when first asked.
+class Containment {
+ public:
+  Containment(const Frame& frame, const EdgeCandidateConfig& config);
+  double operator()(std::size_t fine, std::size_t container);
+
+ private:
+  const Frame& frame_;
+  int dilation_;
+  bool fill_holes_;
+  std::vector<std::unique_ptr<Mask>> silhouettes_;
+};
 
 struct EdgeCandidate2D {
   std::size_t object{0};  // index into frame.detections

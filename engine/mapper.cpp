@@ -282,6 +282,7 @@ FrameReport Mapper::process(const Frame& frame) {
   }
   // Carrier <- unit containment in 2D: support for stage 4, and the per-frame
   // decision of the 2D-Hierarchy ablation.
+  Containment inside(frame, config_.candidates);
   for (std::size_t u = 0; u < n; ++u) {
     if (roles[u] != Role::Unit || node_of[u] == kNoNode) continue;
     double best = -1;
@@ -290,7 +291,7 @@ FrameReport Mapper::process(const Frame& frame) {
       if (roles[c] != Role::Carrier || node_of[c] == kNoNode) continue;
       if (!(map_.carrier_unit_prior(labels[c], labels[u]) > 0)) continue;
       if (!(std::min(dets[c].score, dets[u].score) > config_.candidates.tau_det)) continue;
-      const double g = camc(dets[u].mask, dets[c].mask, config_.candidates.dilation);
+      const double g = inside(u, c);
       if (!(g > config_.candidates.tau_geo)) continue;
       support_[{node_of[c], node_of[u]}] += 1;
       if (g > best) {

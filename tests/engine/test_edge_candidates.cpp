@@ -33,6 +33,45 @@ TEST(Camc, SmallMaskWithFiveByFiveDilation) {
   EXPECT_DOUBLE_EQ(camc(Mask{}, object, 5), 0.0);
 }
 
+// A w x h block with the rectangle (hx, hy, hw, hh), in the block's own
+// coordinates, cleared.
+Mask block_with_hole(int x0, int y0, int w, int h, int hx, int hy, int hw, int hh) {
+  Mask m = block(x0, y0, w, h);
+  for (int y = hy; y < hy + hh; ++y)
+    for (int x = hx; x < hx + hw; ++x) m.bits[static_cast<std::size_t>(y) * w + x] = 0;
+  return m;
+}
+
+TEST(Camc, AContainersHolesCountAsInsideItsSilhouette) {
+  // A segmenter that returns the part and the whole separately leaves a
+  // hole in the cabinet's mask where its handle is: the 5x5 dilation
+  // reaches 2 px into a 10 x 10 hole, 64 of its 100 pixels.
+  const Mask cabinet = block_with_hole(0, 0, 30, 30, 10, 10, 10, 10);
+  const Mask handle = block(10, 10, 10, 10);
+  EXPECT_DOUBLE_EQ(camc(handle, cabinet, 5), 0.64);
+  const Mask s = silhouette(cabinet, 5);
+  EXPECT_EQ(s.x0, -2);
+  EXPECT_EQ(s.y0, -2);
+  EXPECT_EQ(s.width, 34);
+  EXPECT_EQ(s.height, 34);
+  EXPECT_EQ(s.area(), 34u * 34u);  // the dilated square (a square element), its hole filled
+  EXPECT_DOUBLE_EQ(camc(handle, s, 1), 1.0);
+  // A notch open to the outside is no hole: a handle poking out of the
+  // cabinet's side keeps the paper's number.
+  const Mask notched = block_with_hole(0, 0, 30, 30, 20, 10, 10, 10);
+  const Mask edge_handle = block(20, 10, 14, 10);
+  EXPECT_DOUBLE_EQ(camc(edge_handle, silhouette(notched, 5), 1), camc(edge_handle, notched, 5));
+  EXPECT_LT(camc(edge_handle, silhouette(notched, 5), 1), 0.5);
+  // ... but a channel narrower than the dilation closes: the hole is filled
+  // (the unit's mask bled 2 px across the cabinet's outline).
+  Mask channel = cabinet;
+  for (int x = 20; x < 30; ++x)
+    for (int y = 14; y < 16; ++y) channel.bits[static_cast<std::size_t>(y) * 30 + x] = 0;
+  EXPECT_DOUBLE_EQ(camc(handle, silhouette(channel, 5), 1), 1.0);
+  // Empty masks stay empty.
+  EXPECT_EQ(silhouette(Mask{}, 5).area(), 0u);
+}
+
 Detection det(const std::string& id, const std::string& label, double score, const Mask& m) {
   Detection d;
   d.id = id;
@@ -247,6 +286,43 @@ TEST(Interactability, SequenceMapExtendsTheDefault) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "seq/map.json: objects.zorble.units: must be an array of labels");
   }
+}
+
+TEST(EdgeCandidates, AUnitInItsObjectsMaskHoleIsAPairWithFillHoles) {
+  // Hard suite, layout 421013, frame 20: the nightstand's mask leaves out
+  // its handle's pixels (G = 0.45 under the paper's dilation) and the front
+  // end scored the pair 0.75. A door in such a hole is the cabinet's door
+  // (parts_inside_objects uses the same test).
+  Frame f;
+  f.detections = {det("ns", "nightstand", 0.8, block_with_hole(0, 0, 30, 30, 10, 10, 10, 10)),
+                  det("h", "handle", 0.9, block(10, 10, 10, 10)),
+                  det("cab", "cabinet", 0.8, block_with_hole(40, 0, 30, 30, 10, 10, 10, 10)),
+                  det("d", "door", 0.9, block(50, 10, 10, 10))};
+  f.edge_scores = {{"ns", "h", 0.75}};
+  const std::vector<Role> given = {Role::Object, Role::Unit, Role::Object, Role::Object};
+  const InteractabilityMap& m = InteractabilityMap::default_map();
+  EdgeCandidateConfig c;
+  ASSERT_TRUE(c.fill_holes);  // the default
+  const auto roles = parts_inside_objects(f, given, m, c);
+  EXPECT_EQ(roles[3], Role::Carrier);
+  const auto out = edge_candidates(f, roles, m, c);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].object, 0u);
+  EXPECT_EQ(out[0].fine, 1u);
+  EXPECT_DOUBLE_EQ(out[0].g_camc, 1.0);
+  EXPECT_DOUBLE_EQ(out[0].s2d, 0.75);
+  EXPECT_EQ(out[1].object, 2u);
+  EXPECT_EQ(out[1].fine, 3u);
+  EXPECT_TRUE(out[1].fallback);
+  // The paper's test: neither pair, and the door stays an object.
+  c.fill_holes = false;
+  EXPECT_EQ(parts_inside_objects(f, given, m, c)[3], Role::Object);
+  EXPECT_TRUE(edge_candidates(f, given, m, c).empty());
+  // The setting round-trips through the config JSON.
+  EngineConfig e;
+  e.candidates.fill_holes = false;
+  EXPECT_FALSE(EngineConfig::from_json(e.to_json()).candidates.fill_holes);
+  EXPECT_TRUE(EngineConfig::from_json("{}").candidates.fill_holes);
 }
 
 }  // namespace

@@ -117,6 +117,7 @@ void visit(Config& c, F&& f) {
   f("reconcile", "max_points", c.reconcile.max_points);
   f("reconcile", "grid_cell", c.reconcile.grid_cell);
   f("reconcile", "growth_quantile", c.reconcile.growth_quantile);
+  f("reconcile", "stray_quantile", c.reconcile.stray_quantile);
   f("reconcile", "fragments", c.reconcile.fragments);
   f("reconcile", "fragment_gap", c.reconcile.fragment_gap);
   f("reconcile", "fragment_gap_share", c.reconcile.fragment_gap_share);

@@ -182,6 +182,11 @@ struct ReconcileConfig {
   // Off by default: at 0.01 the v1 suite lost 0.8 matched triplets and the
   // hard suite gained 0.2 (docs/ingest.md, "Issue 19, item 4").
   double growth_quantile{0.0};
+  // With growth_quantile 0: the smaller node's box in the growth test is the
+  // box of its points between these per-axis quantiles (its stray points,
+  // a mask bled onto a chair under the table, do not grow the union); the
+  // larger node's box stays its full box. 0 = off. docs/method.md.
+  double stray_quantile{0.01};
   // Complementary fragments of one thing seen piecewise (the reference's
   // consolidation rule b, docs/method.md): never covisible, compatible labels,
   // a shared child that took each as its best parent in some frame, and box

@@ -181,6 +181,17 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
   Box3 u = large_box;
   u.extend(quantiles ? quantile_box(small.points, c.growth_quantile, sample) : small.box);
   e.growth = volume_or_floor(u) / volume_or_floor(large_box);
+  // Stray points of the smaller node: a partial view whose mask bled onto a
+  // chair under the table keeps nearly all its points on the table, yet a
+  // few of them make its box reach 0.7 m down. Its box between the per-axis
+  // stray_quantile tails says where the view is; the larger node's box, the
+  // reference, stays as measured. (Only when the full boxes fail: the
+  // quantile box lies inside the full one, so it can only lower the growth.)
+  if (!quantiles && c.stray_quantile > 0 && e.growth > std::min(c.max_growth, c.max_mutual_growth)) {
+    Box3 v = large_box;
+    v.extend(quantile_box(small.points, c.stray_quantile, sample));
+    e.growth = volume_or_floor(v) / volume_or_floor(large_box);
+  }
   if (e.growth > std::max(c.max_growth, c.max_mutual_growth)) return e;
   e.containment = point_overlap(small.points, large.points, c.overlap_radius, c.max_points);
   e.reverse = point_overlap(large.points, small.points, c.overlap_radius, c.max_points);

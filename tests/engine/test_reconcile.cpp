@@ -239,9 +239,27 @@ TEST(Reconcile, QuantileBoxesLeaveOutAFewBledPoints) {
   EXPECT_TRUE(e.merge);
   // With the full boxes the union is 3 times the table's: refused.
   c.growth_quantile = 0;
+  c.stray_quantile = 0;
   const MergeEvidence f = merge_evidence(table, half, same_label, c);
   EXPECT_NEAR(f.growth, 0.9 / 0.3, 1e-6);
   EXPECT_FALSE(f.merge);
+  // The default: only the smaller node's stray points are left out (its 1%
+  // quantile box, the half top), the table's full box is the reference.
+  c.stray_quantile = ReconcileConfig{}.stray_quantile;
+  EXPECT_EQ(c.stray_quantile, 0.01);
+  const MergeEvidence g = merge_evidence(table, half, same_label, c);
+  EXPECT_NEAR(g.growth, 1.0, 1e-6);
+  EXPECT_TRUE(g.merge);
+  // Either way round (the smaller node is the one covering less surface).
+  EXPECT_TRUE(merge_evidence(half, table, same_label, c).merge);
+  // A view that is mostly elsewhere is no stray: 40% of its points 0.6 m
+  // below stay in its quantile box, and the growth test refuses it.
+  std::vector<Eigen::Vector3f> bled = sheet(0, 0.5, 0, 0.3);
+  const std::size_t n_top = bled.size();
+  for (std::size_t i = 0; i < n_top * 2 / 3; ++i) bled.emplace_back(0.1f + 0.0005f * float(i % 600), 0.0f, -0.6f);
+  const MergeEvidence h = merge_evidence(table, node(3, Role::Object, "table", bled, {6}), same_label, c);
+  EXPECT_GT(h.growth, 2.0);
+  EXPECT_FALSE(h.merge);
   EXPECT_TRUE(quantile_box({}, 0.01, 10).is_empty());
 }
 
@@ -279,6 +297,7 @@ std::vector<Eigen::Vector3f> with_points_beyond(std::vector<Eigen::Vector3f> on,
 TEST(Reconcile, ContainmentMergesOnlyWithinMaxGrowth) {
   ReconcileConfig c;
   c.growth_quantile = 0;  // the full boxes: the line beyond is 15% of the points
+  c.stray_quantile = 0;   // (its 1% tails would end it at x = 1.75: still refused)
   c.overlap_radius = 0.005;
   c.max_points = 100000;
   const MapNode large = node(1, Role::Carrier, "drawer", sheet(0, 1.0, 0, 0.2), {0, 1});

@@ -243,10 +243,11 @@ TEST(Reconcile, QuantileBoxesLeaveOutAFewBledPoints) {
   const MergeEvidence f = merge_evidence(table, half, same_label, c);
   EXPECT_NEAR(f.growth, 0.9 / 0.3, 1e-6);
   EXPECT_FALSE(f.merge);
-  // The default: only the smaller node's stray points are left out (its 1%
-  // quantile box, the half top), the table's full box is the reference.
-  c.stray_quantile = ReconcileConfig{}.stray_quantile;
-  EXPECT_EQ(c.stray_quantile, 0.01);
+  // stray_quantile (off by default): only the smaller node's stray points
+  // are left out (its 1% quantile box, the half top), the table's full box
+  // is the reference.
+  EXPECT_EQ(ReconcileConfig{}.stray_quantile, 0.0);
+  c.stray_quantile = 0.01;
   const MergeEvidence g = merge_evidence(table, half, same_label, c);
   EXPECT_NEAR(g.growth, 1.0, 1e-6);
   EXPECT_TRUE(g.merge);

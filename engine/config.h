@@ -187,9 +187,10 @@ struct ReconcileConfig {
   // a mask bled onto a chair under the table, do not grow the union); the
   // larger node's box stays its full box. 0 = off, the default: at 0.01
   // RedKitchen's table was one node in 10 of 10 seeds (6 without), but the
-  // cabinet runs lost 3 seed-counts and 2 handles (a false-positive kettle
-  // merged into a run imported a sighting that made it covisible with the
-  // run's other node); docs/ingest.md, "Issue 19, item 4, third round".
+  // cabinet runs lost 3 seed-counts and 2 handles (a changed merge order
+  // let a run's node absorb a false-positive kettle whose sighting made it
+  // covisible with the run's other node); docs/ingest.md, "Issue 19, item
+  // 4, third round".
   double stray_quantile{0.0};
   // Complementary fragments of one thing seen piecewise (the reference's
   // consolidation rule b, docs/method.md): never covisible, compatible labels,

@@ -49,6 +49,7 @@ void visit(Config& c, F&& f) {
   f("candidates", "fallback_score", c.candidates.fallback_score);
   f("candidates", "allow_unknown_objects", c.candidates.allow_unknown_objects);
   f("candidates", "parts_inside_objects", c.candidates.parts_inside_objects);
+  f("candidates", "fill_holes", c.candidates.fill_holes);
   f("association", "w_iou", c.association.w_iou);
   f("association", "w_geo", c.association.w_geo);
   f("association", "w_app", c.association.w_app);
@@ -116,6 +117,7 @@ void visit(Config& c, F&& f) {
   f("reconcile", "max_points", c.reconcile.max_points);
   f("reconcile", "grid_cell", c.reconcile.grid_cell);
   f("reconcile", "growth_quantile", c.reconcile.growth_quantile);
+  f("reconcile", "stray_quantile", c.reconcile.stray_quantile);
   f("reconcile", "fragments", c.reconcile.fragments);
   f("reconcile", "fragment_gap", c.reconcile.fragment_gap);
   f("reconcile", "fragment_gap_share", c.reconcile.fragment_gap_share);

@@ -45,6 +45,13 @@ struct EdgeCandidateConfig {
   // An object-role detection inside an object whose type lists its label as
   // a part takes the part's role (parts_inside_objects, docs/method.md "Roles").
   bool parts_inside_objects{true};
+  // G_camc counts the container's holes as inside it: |M_f ∩ silhouette(M_o)|
+  // / |M_f|, the silhouette being dilate(M_o) with its holes filled. A
+  // segmenter returns a part and its whole separately (SAM's part/whole
+  // ambiguity), so a dresser's mask has a hole where its handle is and the
+  // paper's test (0.45 in the frame diagnosed, layout 421013 of the hard
+  // suite) drops the pair the front end scored 0.75. docs/method.md, "Stage 1".
+  bool fill_holes{true};
 };
 
 struct AssociationConfig {
@@ -175,6 +182,16 @@ struct ReconcileConfig {
   // Off by default: at 0.01 the v1 suite lost 0.8 matched triplets and the
   // hard suite gained 0.2 (docs/ingest.md, "Issue 19, item 4").
   double growth_quantile{0.0};
+  // With growth_quantile 0: the smaller node's box in the growth test is the
+  // box of its points between these per-axis quantiles (its stray points,
+  // a mask bled onto a chair under the table, do not grow the union); the
+  // larger node's box stays its full box. 0 = off, the default: at 0.01
+  // RedKitchen's table was one node in 10 of 10 seeds (6 without), but the
+  // cabinet runs lost 3 seed-counts and 2 handles (a changed merge order
+  // let a run's node absorb a false-positive kettle whose sighting made it
+  // covisible with the run's other node); docs/ingest.md, "Issue 19, item
+  // 4, third round".
+  double stray_quantile{0.0};
   // Complementary fragments of one thing seen piecewise (the reference's
   // consolidation rule b, docs/method.md): never covisible, compatible labels,
   // a shared child that took each as its best parent in some frame, and box

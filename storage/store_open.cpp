@@ -58,16 +58,25 @@ void check_file_header_once(const std::string& path, bool read_only) {
 // The header is read without SQLite's locks: another process checkpointing
 // its write-ahead log into the file (a writer closing) writes page 1, with the
 // new page count, before the pages after it, so for a moment the file looks
-// truncated. With a -wal beside it, look again for up to half a second before
-// calling it truncated.
+// truncated, and the writer may delete its -wal right after. So a "truncated"
+// verdict is believed only once the file has stood still: the same size on
+// two reads 25 ms apart with no -wal beside it. While it is still moving (or a
+// -wal is there) it is read again, for up to 5 s: a loaded machine (a test
+// suite on 2 cores) can stretch a checkpoint well past the old half second.
 void check_file_header(const std::string& path, bool read_only) {
-  for (int attempt = 0;; ++attempt) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  std::uintmax_t last_size = static_cast<std::uintmax_t>(-1);
+  for (;;) {
     try {
       check_file_header_once(path, read_only);
       return;
     } catch (const StoreError& e) {
+      if (e.kind() != K::Corrupt) throw;
       std::error_code ec;
-      if (e.kind() != K::Corrupt || attempt >= 20 || !fs::exists(path + "-wal", ec)) throw;
+      const std::uintmax_t size = fs::file_size(path, ec);
+      const bool moving = fs::exists(path + "-wal", ec) || size != last_size;
+      if (!moving || std::chrono::steady_clock::now() > deadline) throw;
+      last_size = size;
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
     }
   }

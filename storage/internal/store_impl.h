@@ -114,6 +114,7 @@ auto guarded(const Store::Impl& impl, F&& f) -> decltype(f()) {
     if (primary == 19 /* SQLITE_CONSTRAINT */) kind = K::Invalid;
     std::string msg = e.what();
     if (kind == K::Corrupt) msg += " (the file is corrupted; restore it from a backup)";
+    if (kind == K::Busy) msg += " (another process held its write lock longer than this one waits; try again)";
     throw StoreError(kind, msg);
   } catch (const std::bad_alloc&) {
     throw;

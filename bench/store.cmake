@@ -7,6 +7,11 @@ if(FSG_BUILD_TESTS)
   add_test(NAME BenchStoreAnswersAgree COMMAND bench_store --max 1000 --points 2 --queries 20)
   add_test(NAME BenchStoreFailsWhenAnswersDiffer
            COMMAND sh -c "$<TARGET_FILE:bench_store> --max 1000 --points 2 --queries 20 --check-gate; test $? -eq 1")
+  # A misspelt flag is refused (exit 2, naming it) instead of starting a run
+  # of many minutes with the defaults.
+  add_test(NAME BenchStoreRefusesAnUnknownArgument
+           COMMAND sh -c "out=$($<TARGET_FILE:bench_store> --maxx 1000 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q \"unknown argument '--maxx'\"")
+  set_tests_properties(BenchStoreRefusesAnUnknownArgument PROPERTIES TIMEOUT 30)
 endif()
 if(FSG_BUILD_TESTS)
   # Both backends in one run on the test cluster (the fixture and state folder

@@ -103,6 +103,26 @@ int main(int argc, char** argv) {
   std::string dir = std::filesystem::temp_directory_path().string();
   bool check_gate = false;  // --check-gate: add a false brute-force hit, so the run must fail
   std::string server;       // --server: also both backends side by side
+  // Every argument is checked first: a misspelt flag (or --help) must not
+  // start a run of many minutes with the defaults.
+  const char* usage =
+      "usage: bench_store [--max N] [--points P] [--queries Q] [--dir DIR] [--check-gate] [--server ADDRESS\n"
+      "                   [--pg-index cube|postgis|both] [--sqlite side|no] [--min N] [--teardown delete|keep]]\n";
+  for (int i = 1; i < argc; ++i) {
+    static const char* const with_value[] = {"--max",    "--points", "--queries", "--dir",
+                                             "--server", "--pg-index", "--sqlite", "--min", "--teardown"};
+    const bool takes_value = std::any_of(std::begin(with_value), std::end(with_value),
+                                         [&](const char* f) { return !std::strcmp(argv[i], f); });
+    if (takes_value && i + 1 < argc) {
+      ++i;
+      continue;
+    }
+    if (!std::strcmp(argv[i], "--check-gate")) continue;
+    const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
+    if (!help) std::fprintf(stderr, "bench_store: %s '%s'\n", takes_value ? "no value after" : "unknown argument", argv[i]);
+    std::fputs(usage, help ? stdout : stderr);
+    return help ? 0 : 2;
+  }
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--max")) max_n = std::atoll(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--points")) points = std::atoi(argv[i + 1]);

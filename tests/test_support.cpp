@@ -55,6 +55,26 @@ Node box_node(NodeId id, const std::string& label, Role role, const Eigen::Vecto
   return n;
 }
 
+Edge part_edge(NodeId child, NodeId parent, double posterior, EdgeStatus status) {
+  Edge e;
+  e.child_id = child;
+  e.parent_id = parent;
+  e.posterior = posterior;
+  e.relation = "turn";
+  e.status = status;
+  return e;
+}
+
+Observation sighting(NodeId node, FrameIndex frame, const Eigen::Vector3d& camera, const Eigen::Vector3d& target) {
+  Observation o;
+  o.node_id = node;
+  o.frame = frame;
+  o.score = 0.9;
+  o.camera_position = camera;
+  o.view_direction = (target - camera).normalized();
+  return o;
+}
+
 std::string graph_json_error(const std::string& text, const std::string& source) {
   try {
     read_graph_json(text, source);

@@ -72,6 +72,11 @@ void write_old_database(const std::string& path, int version, const std::vector<
 
 // A node with this axis-aligned box (centroid at its centre), no external id.
 Node box_node(NodeId id, const std::string& label, Role role, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+// A part-of edge child -> parent at `posterior` (relation "turn"): the look
+// tests' cabinets.
+Edge part_edge(NodeId child, NodeId parent, double posterior, EdgeStatus status = EdgeStatus::Confirmed);
+// A sighting of `node` in `frame` (score 0.9) from `camera` towards `target`.
+Observation sighting(NodeId node, FrameIndex frame, const Eigen::Vector3d& camera, const Eigen::Vector3d& target);
 
 // The FormatError message of reading `text` as fsg-graph JSON named `source`
 // ("(parsed)" when it reads).

@@ -10,25 +10,6 @@
 namespace fsg {
 namespace {
 
-Edge part(NodeId child, NodeId parent, double posterior) {
-  Edge e;
-  e.child_id = child;
-  e.parent_id = parent;
-  e.posterior = posterior;
-  e.relation = "turn";
-  return e;
-}
-
-Observation seen(NodeId node, FrameIndex frame, Eigen::Vector3d camera, Eigen::Vector3d target) {
-  Observation o;
-  o.node_id = node;
-  o.frame = frame;
-  o.score = 0.9;
-  o.camera_position = camera;
-  o.view_direction = (target - camera).normalized();
-  return o;
-}
-
 // A cabinet (front facing -y) whose knob hangs under its top drawer at p = 0.31,
 // seen only from the far left; a second drawer at p = 0.95 with a sure knob.
 // drawer_face: the top drawer also has 50 stored points in the plane y = -0.01
@@ -42,16 +23,18 @@ std::string kitchen(const test::TempDir& dir, bool drawer_face = false) {
              test::box_node(20, "knob", Role::Unit, {0.47, -0.05, 0.68}, {0.53, -0.02, 0.72}),
              test::box_node(21, "knob", Role::Unit, {0.47, -0.05, 0.28}, {0.53, -0.02, 0.32})};
   for (Node& n : g.nodes) n.existence = 0.99;
-  g.edges = {part(10, 3, 0.97), part(11, 3, 0.97), part(20, 10, 0.31), part(21, 11, 0.95)};
+  g.edges = {test::part_edge(10, 3, 0.97), test::part_edge(11, 3, 0.97), test::part_edge(20, 10, 0.31),
+             test::part_edge(21, 11, 0.95)};
   const Eigen::Vector3d left(-1.5, -0.3, 0.7);
-  g.observations = {seen(20, 0, left, {0.5, -0.035, 0.7}), seen(20, 1, left + Eigen::Vector3d(0, -0.1, 0), {0.5, -0.035, 0.7})};
+  g.observations = {test::sighting(20, 0, left, {0.5, -0.035, 0.7}),
+                    test::sighting(20, 1, left + Eigen::Vector3d(0, -0.1, 0), {0.5, -0.035, 0.7})};
   if (drawer_face) {
     PointCloud face;
     for (int i = 0; i < 10; ++i)
       for (int k = 0; k < 5; ++k) face.xyz.emplace_back(0.05f + 0.09f * i, -0.01f, 0.57f + 0.06f * k);
     g.nodes[1].point_count = static_cast<std::int64_t>(face.xyz.size());
     g.geometry.push_back({10, face});
-    g.observations.push_back(seen(10, 0, {0.5, -1.8, 0.9}, {0.5, -0.01, 0.7}));
+    g.observations.push_back(test::sighting(10, 0, {0.5, -1.8, 0.9}, {0.5, -0.01, 0.7}));
   }
   const std::string db = dir.path("k.fsg");
   Store store = Store::open(db, OpenOptions{OpenOptions::Mode::Create});

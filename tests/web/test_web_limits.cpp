@@ -104,7 +104,9 @@ TEST(WebLimits, AQueryThatFindsNoFreeSlotIsABusyReply) {
     clients.emplace_back([&] {
       const Reply r = viewer.get("/api/query?q=" + url_encode("count * <<- *"));
       (r.status == 200 ? ok : r.status == 503 ? busy : other)++;
-      if (r.status == 503) EXPECT_EQ(r.json()["error"], "the viewer is busy: 1 queries are running; try again");
+      if (r.status == 503) {
+        EXPECT_EQ(r.json()["error"], "the viewer is busy: 1 queries are running; try again");
+      }
     });
   for (std::thread& t : clients) t.join();
   EXPECT_GE(ok.load(), 1);

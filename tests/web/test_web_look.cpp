@@ -19,26 +19,6 @@
 namespace fsg::test {
 namespace {
 
-Edge part(NodeId child, NodeId parent, double posterior, EdgeStatus status = EdgeStatus::Confirmed) {
-  Edge e;
-  e.child_id = child;
-  e.parent_id = parent;
-  e.posterior = posterior;
-  e.relation = "turn";
-  e.status = status;
-  return e;
-}
-
-Observation seen(NodeId node, FrameIndex frame, const Eigen::Vector3d& camera, const Eigen::Vector3d& target) {
-  Observation o;
-  o.node_id = node;
-  o.frame = frame;
-  o.score = 0.9;
-  o.camera_position = camera;
-  o.view_direction = (target - camera).normalized();
-  return o;
-}
-
 // A cabinet (front facing -y) whose top drawer's knob #20 hangs there at
 // p = 0.31, seen twice from the far left; the bottom drawer's knob #21 at 0.95
 // (the store of tests/planning/test_look.cpp), and a provisional knob #22 on
@@ -57,11 +37,12 @@ SceneGraph cabinet_scene(const std::string& name, NodeId offset, bool sealed) {
              box_node(offset + 22, "knob", Role::Unit, {0.80, -0.05, 0.28}, {0.86, -0.02, 0.32})};
   if (sealed) g.nodes.push_back(box_node(offset + 1, "room", Role::Object, {-6, -6, -1}, {7, 7, 5}));
   for (Node& n : g.nodes) n.existence = 0.99;
-  g.edges = {part(offset + 10, offset + 3, 0.97), part(offset + 11, offset + 3, 0.97),
-             part(offset + 20, offset + 10, 0.31), part(offset + 21, offset + 11, 0.95),
-             part(offset + 22, offset + 11, 0.45, EdgeStatus::Provisional)};
+  g.edges = {part_edge(offset + 10, offset + 3, 0.97), part_edge(offset + 11, offset + 3, 0.97),
+             part_edge(offset + 20, offset + 10, 0.31), part_edge(offset + 21, offset + 11, 0.95),
+             part_edge(offset + 22, offset + 11, 0.45, EdgeStatus::Provisional)};
   const Eigen::Vector3d left(-1.5, -0.3, 0.7), knob(0.5, -0.035, 0.7);
-  g.observations = {seen(offset + 20, 0, left, knob), seen(offset + 20, 1, left + Eigen::Vector3d(0, -0.1, 0), knob)};
+  g.observations = {sighting(offset + 20, 0, left, knob),
+                    sighting(offset + 20, 1, left + Eigen::Vector3d(0, -0.1, 0), knob)};
   return g;
 }
 

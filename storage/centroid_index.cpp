@@ -7,7 +7,10 @@
 #include <limits>
 
 namespace fsg {
-namespace {
+// A named namespace, not an anonymous one: Impl (a member of a class with
+// external linkage) holds these, and gcc warns (-Wsubobject-linkage) when the
+// unity build makes this file a non-main file of its unit.
+namespace centroid_index_detail {
 
 struct CentroidCloud {
   std::vector<Eigen::Vector3d> points;
@@ -19,6 +22,12 @@ struct CentroidCloud {
 
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CentroidCloud>,
                                                  CentroidCloud, 3, std::size_t>;
+
+}  // namespace centroid_index_detail
+
+namespace {
+using centroid_index_detail::CentroidCloud;
+using centroid_index_detail::Tree;
 
 bool by_distance_then_id(const Neighbor& a, const Neighbor& b) {
   return a.distance < b.distance || (a.distance == b.distance && a.id < b.id);

@@ -70,7 +70,9 @@ TEST_F(StoreBulk, StoresEveryNodeAndItsPointsUnderTheIdsItReturns) {
   const std::vector<Node> nodes = row(1200, true);
   const std::vector<PointCloud> points = clouds(nodes);
   const std::string index_before = index_sql(), trigger_before = trigger_sql();
-  if (!test::testing_postgres()) ASSERT_FALSE(trigger_before.empty());  // the server has no trigger
+  if (!test::testing_postgres()) {
+    ASSERT_FALSE(trigger_before.empty());  // the server has no trigger
+  }
   const std::vector<NodeId> ids = store->add_nodes(nodes, points);
   ASSERT_EQ(ids.size(), nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {

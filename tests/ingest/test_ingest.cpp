@@ -243,7 +243,7 @@ TEST(Ingest, PrefetchedFramesGiveTheSameGraphAsReadingOnTheIngestThread) {
   o.prefetch_frames = 0;
   Store serial = Store::open(test::store_address(dir, "serial.fsg"), OpenOptions{OpenOptions::Mode::Create});
   const IngestSummary a = run_ingest(serial, o);
-  for (const auto [depth, threads] : {std::pair<std::size_t, std::size_t>{1, 1}, {3, 1}, {1, 2}, {4, 2}, {2, 3}}) {
+  for (const auto& [depth, threads] : {std::pair<std::size_t, std::size_t>{1, 1}, {3, 1}, {1, 2}, {4, 2}, {2, 3}}) {
     IngestRunOptions p = o;
     p.prefetch_frames = depth;
     p.prefetch_threads = threads;

@@ -148,7 +148,9 @@ TEST(ViewPolicy, NeverInsideGeometryNorLookingAwayInRandomRoomsWithCarriers) {
       ASSERT_GT(axis.dot((t.box.center() - v.position).normalized()), std::cos(10.0 * M_PI / 180)) << "room " << room;
       ASSERT_GT(v.front_alignment, 0.0);
       ASSERT_GT(Eigen::Vector3d(v.position - v.look_at).dot(Eigen::Vector3d(0, -1, 0)), 0.0);  // never from behind
-      if (!v.in_view.empty()) ASSERT_TRUE(corners_in_view(v, carrier.box)) << "room " << room << ": the carrier cut";
+      if (!v.in_view.empty()) {
+        ASSERT_TRUE(corners_in_view(v, carrier.box)) << "room " << room << ": the carrier cut";
+      }
     }
     with_carrier += plan.best->in_view == std::vector<NodeId>{2};
   }

@@ -79,7 +79,13 @@ TEST(PgRoles, TheReaderIsRefusedOnEveryWritePath) {
       {"update_node", [&] { r.update_node(moved); }},
       {"set_existence", [&] { r.set_existence(a, 0.5, false); }},
       {"merge_node", [&] { r.merge_node({b, a, 3}); }},
-      {"add_edge", [&] { r.add_edge(Edge{0, s, a, b}); }},
+      {"add_edge", [&] {
+         Edge e2;
+         e2.scene_id = s;
+         e2.child_id = a;
+         e2.parent_id = b;
+         r.add_edge(e2);
+       }},
       {"update_edge", [&] { r.update_edge(e); }},
       {"delete_edges_of_child", [&] { r.delete_edges_of_child(b); }},
       {"set_candidates", [&] { r.set_candidates(b, {{b, a, 1.0, 1.0, 1, 1.0}}); }},

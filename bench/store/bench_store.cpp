@@ -17,6 +17,7 @@
 
 #include <sqlite3.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -97,10 +98,13 @@ void report(const char* what, std::int64_t n, int queries, const Timing& t) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   std::int64_t max_n = 1000000;
   int points = 32, queries = 200;
   std::string dir = std::filesystem::temp_directory_path().string();
+  // Each run's files carry its process id: two runs at once (ctest -j2 runs
+  // the benchmark's two gate tests together) must not share a database.
+  const std::string run_tag = std::to_string(::getpid()) + "_";
   bool check_gate = false;  // --check-gate: add a false brute-force hit, so the run must fail
   std::string server;       // --server: also both backends side by side
   // Every argument is checked first: a misspelt flag (or --help) must not
@@ -137,7 +141,7 @@ int main(int argc, char** argv) {
   std::printf("bench_store: %d points per node, %d queries per look-up; brute = scan of all nodes in memory\n",
               points, queries);
   for (std::int64_t n = 1000; n <= max_n; n *= 10) {
-    const std::string path = dir + "/bench_store_" + std::to_string(n) + ".fsg";
+    const std::string path = dir + "/bench_store_" + run_tag + std::to_string(n) + ".fsg";
     for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
     std::mt19937_64 rng(12345);
     OpenOptions o;
@@ -182,7 +186,7 @@ int main(int argc, char** argv) {
     }
     std::sort(nodes.begin(), nodes.end(), [](const Node& a, const Node& b) { return a.id < b.id; });
     const auto bytes = std::filesystem::file_size(path);
-    const Cost raw = raw_sqlite_insert_cost(dir + "/bench_store_raw_" + std::to_string(n) + ".db", n);
+    const Cost raw = raw_sqlite_insert_cost(dir + "/bench_store_raw_" + run_tag + std::to_string(n) + ".db", n);
     std::printf("N=%lld: insert %.2f s (%.0f nodes/s), %.0f bytes/node on disk (%.1f MB); raw SQLite, same shape, "
                 "same run: %.2f s (%.0f nodes/s): store at %.0f%% of raw SQLite; CPU store %.2f s, raw %.2f s: "
                 "%.0f%%\n",
@@ -255,4 +259,13 @@ int main(int argc, char** argv) {
   }
   if (!server.empty()) return bench::compare_backends(server, max_n, points, queries, dir, argc, argv);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_store: %s\n", e.what());
+    return 1;
+  }
 }

@@ -88,6 +88,7 @@ void visit(Config& c, F&& f) {
   f("hierarchy", "min_score", c.hierarchy.min_score);
   f("hierarchy", "max_points", c.hierarchy.max_points);
   f("hierarchy", "orphan_units", c.hierarchy.orphan_units);
+  f("hierarchy", "supported_carriers", c.hierarchy.supported_carriers);
   f("existence", "prior", c.existence.prior);
   f("existence", "false_positive_rate", c.existence.false_positive_rate);
   f("existence", "miss_base", c.existence.miss_base);

@@ -233,6 +233,10 @@ struct HierarchyConfig {
   // A unit with no candidate parent takes, by the same score and min_score,
   // a carrier its mask lay inside in 2D (docs/method.md, stage 4).
   bool orphan_units{true};
+  // A unit also weighs, by the same score and min_score, the carriers whose
+  // mask held it in 2D although stage 3 chose another object for them (a
+  // fragment or synonym node of the unit's object; docs/method.md, stage 4).
+  bool supported_carriers{true};
 };
 
 struct EngineConfig {

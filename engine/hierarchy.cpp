@@ -1,5 +1,6 @@
 #include "engine/hierarchy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -60,7 +61,8 @@ std::optional<HierarchyChoice> best_carrier(const MapNode& u, const std::vector<
 std::vector<HierarchyChoice> shape_hierarchy(const std::vector<HierarchyInput>& fine,
                                              const std::map<NodeId, const MapNode*>& objects,
                                              const std::map<std::pair<NodeId, NodeId>, std::int64_t>& support,
-                                             const InteractabilityMap& map, const HierarchyConfig& config) {
+                                             const InteractabilityMap& map, const HierarchyConfig& config,
+                                             const std::map<NodeId, const MapNode*>& pool) {
   std::vector<HierarchyChoice> out;
   // Group children by their object.
   std::map<NodeId, std::vector<const MapNode*>> carriers, units;
@@ -74,11 +76,25 @@ std::vector<HierarchyChoice> shape_hierarchy(const std::vector<HierarchyInput>& 
     else if (f.node->role == Role::Unit && (!known || map.unit_feasible(olabel, f.node->label)))
       units[f.parent].push_back(f.node);
   }
+  // unit -> the carriers of the pool whose 2D mask held it in some frame.
+  std::map<NodeId, std::vector<const MapNode*>> held;
+  if (config.supported_carriers)
+    for (const auto& [pair, count] : support) {
+      const auto it = pool.find(pair.first);
+      if (count > 0 && it != pool.end() && it->second) held[pair.second].push_back(it->second);
+    }
+  static const std::vector<const MapNode*> none;
   for (const auto& [o, us] : units) {
     const auto cit = carriers.find(o);
-    if (cit == carriers.end()) continue;
-    for (const MapNode* u : us)
-      if (auto best = best_carrier(*u, cit->second, support, map, config)) out.push_back(*best);
+    const std::vector<const MapNode*>& own = cit != carriers.end() ? cit->second : none;
+    for (const MapNode* u : us) {
+      std::vector<const MapNode*> options = own;
+      const auto hit = held.find(u->id);
+      if (hit != held.end())
+        for (const MapNode* c : hit->second)
+          if (std::find(options.begin(), options.end(), c) == options.end()) options.push_back(c);
+      if (auto best = best_carrier(*u, options, support, map, config)) out.push_back(*best);
+    }
   }
   return out;
 }

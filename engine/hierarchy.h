@@ -37,10 +37,15 @@ double nearest_point_distance(const std::vector<Eigen::Vector3f>& a, const std::
 double hierarchy_score(double prior, double distance, double support, const HierarchyConfig& c);
 
 // `objects` resolves object ids to nodes; `support` counts (carrier, unit) 2D containments.
+// With config.supported_carriers, a unit also weighs the carriers of `pool`
+// (those that may take units: alive, not tentative) whose mask held it in 2D
+// in some frame, whatever object stage 3 chose for them: the unit's door
+// hung under a fragment or synonym of the unit's object is still its door.
 std::vector<HierarchyChoice> shape_hierarchy(const std::vector<HierarchyInput>& fine,
                                              const std::map<NodeId, const MapNode*>& objects,
                                              const std::map<std::pair<NodeId, NodeId>, std::int64_t>& support,
-                                             const InteractabilityMap& map, const HierarchyConfig& config);
+                                             const InteractabilityMap& map, const HierarchyConfig& config,
+                                             const std::map<NodeId, const MapNode*>& pool = {});
 
 // Units with no candidate parent (never detected with an object in one
 // frame) whose mask lay inside a carrier's in some frame: each takes the

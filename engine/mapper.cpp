@@ -432,7 +432,11 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
       out[it->second].relation = map_.relation(node(u)->label, Role::Carrier);
     }
   } else {
-    for (const auto& ch : shape_hierarchy(fine, objects, support_, map_, config_.hierarchy)) {
+    std::map<NodeId, const MapNode*> pool;  // carriers that may take units (as for orphans)
+    if (config_.hierarchy.supported_carriers)
+      for (const MapNode& v : nodes_)
+        if (v.alive() && v.role == Role::Carrier && !tentative(v.id)) pool[v.id] = &v;
+    for (const auto& ch : shape_hierarchy(fine, objects, support_, map_, config_.hierarchy, pool)) {
       Edge& e = out[edge_of.at(ch.unit)];
       e.parent_id = ch.carrier;
       e.relation = map_.relation(node(ch.unit)->label, Role::Carrier);

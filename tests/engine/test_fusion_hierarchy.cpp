@@ -180,6 +180,45 @@ TEST(Hierarchy, AUnitWithoutCandidateParentsTakesACarrierItLayInside) {
   EXPECT_EQ(carriers_for_orphans({&h_top}, carriers, support, map, HierarchyConfig{}).size(), 1u);
 }
 
+TEST(Hierarchy, AUnitTakesTheCarrierThatHeldItUnderAnotherObjectNode) {
+  // One cabinet stored as two object nodes (a fragment, or two synonyms):
+  // stage 3 chose #1 for the drawer and #10 for its handle. The handle lay
+  // inside the drawer's mask in 3 of its 4 frames, so with
+  // supported_carriers it takes the drawer (0.30 + 0.30 exp(-1) + 0.40 *
+  // 3/4 = 0.71), as if both hung under one object; without it, stage 4 only
+  // looks under #10, which has no carrier, and the handle stays there.
+  FusionConfig fc;
+  fc.voxel_size = 0.001;
+  const MapNode cabinet = make_node(1, Role::Object, "cabinet", 0.9, cloud(face(0, 0.8, 0, 0.8, 0.01, 0.02)), 0, fc);
+  const MapNode fragment = make_node(10, Role::Object, "base cabinet", 0.9, cloud(face(0, 0.4, 0, 0.8, 0.01, 0.02)), 0, fc);
+  const MapNode drawer = make_node(2, Role::Carrier, "drawer", 0.9, cloud(face(0.05, 0.75, 0.45, 0.75, 0.0)), 0, fc);
+  const MapNode other = make_node(3, Role::Carrier, "drawer", 0.9, cloud(face(0.05, 0.75, 0.05, 0.35, 0.0)), 0, fc);
+  MapNode handle = make_node(4, Role::Unit, "handle", 0.9, cloud(face(0.3, 0.5, 0.58, 0.62, -0.03)), 0, fc);
+  for (int i = 0; i < 3; ++i) fuse(handle, "handle", 0.9, cloud({}), i + 1, fc);  // 4 observations
+  const std::vector<HierarchyInput> fine = {{&drawer, 1}, {&other, 1}, {&handle, 10}};
+  const std::map<NodeId, const MapNode*> objects = {{1, &cabinet}, {10, &fragment}};
+  std::map<std::pair<NodeId, NodeId>, std::int64_t> support = {{{2, 4}, 3}};
+  const std::map<NodeId, const MapNode*> pool = {{2, &drawer}, {3, &other}};
+  const auto& map = InteractabilityMap::default_map();
+  auto choices = shape_hierarchy(fine, objects, support, map, HierarchyConfig{}, pool);
+  ASSERT_EQ(choices.size(), 1u);
+  EXPECT_EQ(choices[0].unit, 4);
+  EXPECT_EQ(choices[0].carrier, 2);
+  EXPECT_NEAR(choices[0].score, 0.3 + 0.3 * std::exp(-1.0) + 0.4 * 0.75, 1e-6);
+  HierarchyConfig off;
+  off.supported_carriers = false;
+  EXPECT_TRUE(shape_hierarchy(fine, objects, support, map, off, pool).empty());
+  // A carrier of another object that never held it in 2D is no option: the
+  // bottom drawer, 3 cm off a handle placed beside it, gives nothing.
+  const MapNode low = make_node(5, Role::Unit, "handle", 0.9, cloud(face(0.3, 0.5, 0.18, 0.22, -0.03)), 0, fc);
+  EXPECT_TRUE(shape_hierarchy({{&drawer, 1}, {&other, 1}, {&low, 10}}, objects, support, map, HierarchyConfig{}, pool).empty());
+  // Nor is a held carrier outside the pool (tentative), nor one whose score
+  // stays below min_score (support in 2 of 4 frames: 0.61).
+  EXPECT_TRUE(shape_hierarchy(fine, objects, support, map, HierarchyConfig{}, {{3, &other}}).empty());
+  support[{2, 4}] = 2;
+  EXPECT_TRUE(shape_hierarchy(fine, objects, support, map, HierarchyConfig{}, pool).empty());
+}
+
 }  // namespace
 }  // namespace fsg
 

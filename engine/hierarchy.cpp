@@ -52,7 +52,9 @@ std::optional<HierarchyChoice> best_carrier(const MapNode& u, const std::vector<
       best.distance = d;
     }
   }
-  if (best.carrier == kNoNode || !(best.score >= config.min_score)) return std::nullopt;
+  // min_score is met at equality (docs/method.md: half the frames inside an
+  // undescribed carrier type reach 0.65 exactly), up to the rounding of the sum.
+  if (best.carrier == kNoNode || !(best.score >= config.min_score - 1e-9)) return std::nullopt;
   return best;
 }
 

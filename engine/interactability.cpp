@@ -248,8 +248,16 @@ double InteractabilityMap::carrier_unit_prior(const std::string& carrier_label, 
   std::set<std::string> described;
   for (const auto& [k, v] : carriers_) described.insert(k);
   const std::string c = lookup(carrier_label, described);
-  if (c.empty()) return 0.5;  // a carrier type the map does not describe
-  return lookup(unit_label, carriers_.at(c).units).empty() ? 0.0 : 1.0;
+  if (!c.empty()) return lookup(unit_label, carriers_.at(c).units).empty() ? 0.0 : 1.0;
+  // A part word ("cover" for a lid) is each described carrier type it names,
+  // as feasibility counts it: 1 when one of them lists the unit.
+  bool named = false;
+  for (const std::string& t : parts_named(carrier_label)) {
+    if (!carriers_.count(t)) continue;
+    named = true;
+    if (!lookup(unit_label, carriers_.at(t).units).empty()) return 1.0;
+  }
+  return named ? 0.0 : 0.5;  // 0.5: a carrier type the map does not describe
 }
 
 std::string InteractabilityMap::relation(const std::string& child_label, Role parent_role) const {

@@ -40,6 +40,7 @@ class InteractabilityMap {
   bool unit_feasible(const std::string& object_label, const std::string& fine_label) const;
   // C_prior(c, u): 1 when the carrier type lists the unit type, 0 when the map
   // describes the carrier type without it, 0.5 when the map does not describe the carrier type.
+  // A part word counts as the described carrier types it names (1 when one lists the unit).
   double carrier_unit_prior(const std::string& carrier_label, const std::string& unit_label) const;
   // Relation phrase for the edge parent <- child ("" when the map has none).
   std::string relation(const std::string& child_label, Role parent_role) const;

@@ -292,6 +292,11 @@ TEST(Interactability, RolesAndLookups) {
   EXPECT_DOUBLE_EQ(m.carrier_unit_prior("drawer", "handle"), 1.0);
   EXPECT_DOUBLE_EQ(m.carrier_unit_prior("drawer", "cap"), 0.0);
   EXPECT_DOUBLE_EQ(m.carrier_unit_prior("hatch", "handle"), 0.5);  // carrier type not described
+  // A part word is the carrier types it names: "cover" names a lid (and a
+  // cap, a unit), and a lid lists knobs, not dials.
+  EXPECT_DOUBLE_EQ(m.carrier_unit_prior("cover", "round knob"), 1.0);
+  EXPECT_DOUBLE_EQ(m.carrier_unit_prior("cover", "dial"), 0.0);
+  EXPECT_DOUBLE_EQ(m.carrier_unit_prior("panel", "dial"), 1.0);  // a control panel's
   EXPECT_EQ(m.relation("handle", Role::Carrier), "pull to open or close");
 }
 

@@ -180,6 +180,35 @@ TEST(Hierarchy, AUnitWithoutCandidateParentsTakesACarrierItLayInside) {
   EXPECT_EQ(carriers_for_orphans({&h_top}, carriers, support, map, HierarchyConfig{}).size(), 1u);
 }
 
+TEST(Hierarchy, MinScoreIsMetAtEqualityAndAPartWordCarrierIsWhatItNames) {
+  // A knob on a lid, touching it, inside its mask in 3 of 6 frames, of an
+  // object the map does not know (so any carrier type is feasible for it).
+  // A carrier type the map does not describe ("hatch", C_prior 0.5) scores
+  // 0.15 + 0.30 + 0.40 * 0.5 = 0.65, the documented minimum (docs/method.md:
+  // half the frames for an undescribed type), which the floating-point sum
+  // misses by an ulp: met at equality. "cover" is a part word naming a lid,
+  // which lists knobs: C_prior 1, 0.80.
+  FusionConfig fc;
+  fc.voxel_size = 0.001;
+  const MapNode kettle = make_node(1, Role::Object, "samovar", 0.9, cloud(face(0, 0.2, 0, 0.25, 0.01, 0.02)), 0, fc);
+  ASSERT_FALSE(InteractabilityMap::default_map().knows_object("samovar"));
+  MapNode knob = make_node(3, Role::Unit, "round knob", 0.9, cloud(face(0.09, 0.11, 0.25, 0.27, 0.0)), 0, fc);
+  for (int i = 0; i < 5; ++i) fuse(knob, "round knob", 0.9, cloud({}), i + 1, fc);  // 6 observations
+  const std::map<NodeId, const MapNode*> objects = {{1, &kettle}};
+  const std::map<std::pair<NodeId, NodeId>, std::int64_t> support = {{{2, 3}, 3}};
+  const auto& map = InteractabilityMap::default_map();
+  for (const char* label : {"hatch", "cover"}) {
+    const MapNode lid = make_node(2, Role::Carrier, label, 0.9, cloud(face(0.0, 0.2, 0.24, 0.25, 0.0)), 0, fc);
+    const auto choices = shape_hierarchy({{&lid, 1}, {&knob, 1}}, objects, support, map, HierarchyConfig{});
+    ASSERT_EQ(choices.size(), 1u) << label;
+    EXPECT_EQ(choices[0].carrier, 2);
+    EXPECT_NEAR(choices[0].score, std::string(label) == "cover" ? 0.8 : 0.65, 1e-9) << label;
+  }
+  // One frame fewer inside the undescribed type (0.58): the knob stays on the object.
+  const MapNode hatch = make_node(2, Role::Carrier, "hatch", 0.9, cloud(face(0.0, 0.2, 0.24, 0.25, 0.0)), 0, fc);
+  EXPECT_TRUE(shape_hierarchy({{&hatch, 1}, {&knob, 1}}, objects, {{{2, 3}, 2}}, map, HierarchyConfig{}).empty());
+}
+
 TEST(Hierarchy, AUnitTakesTheCarrierThatHeldItUnderAnotherObjectNode) {
   // One cabinet stored as two object nodes (a fragment, or two synonyms):
   // stage 3 chose #1 for the drawer and #10 for its handle. The handle lay

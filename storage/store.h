@@ -200,8 +200,11 @@ class Store {
   StoreStats stats(std::optional<SceneId> scene = std::nullopt) const;
   // Full integrity check (PRAGMA integrity_check); returns "ok" or the problems.
   std::string check_integrity() const;
-  // Changes whenever ANOTHER connection commits (PRAGMA data_version); a cheap
-  // test for a snapshot going stale (store_data_version.cpp).
+  // Changes whenever ANOTHER connection commits; a cheap test for a snapshot
+  // going stale. A file: PRAGMA data_version, a number of this connection's
+  // own (store_data_version.cpp). A server: a counter in the database that
+  // every committed write moves on, this connection's too, and the same for
+  // every connection (storage/postgres/pg_open.cpp).
   std::int64_t data_version() const;
 
   struct Impl;  // the SQLite backend's state; defined in storage/internal/store_impl.h

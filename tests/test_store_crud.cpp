@@ -295,6 +295,81 @@ TEST_F(StoreCrud, UncommittedTransactionRollsBack) {
   EXPECT_EQ(store->nodes(scene).size(), 1u);
 }
 
+// Store::data_version(), what readers that keep snapshots (the viewer, the
+// Python module, the MCP server) poll: another connection's commit changes
+// it; reads, a rolled-back transaction and a failed write do not. On the
+// server it is a counter in the database (migration 5): one more per
+// committed write transaction, the same for every connection, and deaf to
+// other databases' writes (a snapshot's xmax, before, moved with them too).
+TEST_F(StoreCrud, DataVersionMovesOnAnotherConnectionsCommitAndNothingElse) {
+  Store reader = Store::open(test::store_address(tmp, "crud.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly});
+  const std::int64_t v0 = reader.data_version();
+  for (int i = 0; i < 3; ++i) {
+    (void)reader.nodes(scene);
+    (void)reader.scenes();
+    (void)reader.stats();
+    (void)reader.read_scene_graph(scene, true);
+    (void)store->nodes(scene);
+  }
+  EXPECT_EQ(reader.data_version(), v0) << "reads moved it";
+
+  add("cabinet", Role::Object, 0);  // a write of its own (no explicit transaction)
+  const std::int64_t v1 = reader.data_version();
+  EXPECT_NE(v1, v0);
+  EXPECT_EQ(reader.data_version(), v1);
+  {
+    Store::Transaction tx(*store);
+    add("ghost", Role::Object, 5);
+    add("ghost", Role::Object, 6);
+    // rolled back
+  }
+  EXPECT_EQ(reader.data_version(), v1) << "a rolled-back transaction moved it";
+  Node bad;
+  bad.scene_id = scene + 1000;  // no such scene: the foreign key refuses it
+  bad.label = "stray";
+  bad.box = {{0, 0, 0}, {1, 1, 1}};
+  bad.centroid = bad.box.center();
+  EXPECT_THROW(store->add_node(bad), StoreError);
+  EXPECT_EQ(reader.data_version(), v1) << "a failed write moved it";
+  {
+    Store::Transaction tx(*store);
+    add("drawer", Role::Carrier, 1);
+    add("knob", Role::Unit, 2);
+    tx.commit();
+  }
+  const std::int64_t v2 = reader.data_version();
+  EXPECT_NE(v2, v1);
+  {
+    // The transaction's first writes are in a savepoint that rolls back (the
+    // graph names node 7 twice, after its scene and first node went in); its
+    // later write still counts once the transaction commits.
+    Store::Transaction tx(*store);
+    SceneGraph twice;
+    twice.scene.name = "twice";
+    twice.scene.up = {0, 0, 1};
+    twice.nodes = {test::box_node(7, "a", Role::Object, {0, 0, 0}, {1, 1, 1}),
+                   test::box_node(7, "b", Role::Object, {2, 0, 0}, {3, 1, 1})};
+    EXPECT_THROW(store->write_scene_graph(twice), StoreError);
+    add("handle", Role::Unit, 3);
+    tx.commit();
+  }
+  EXPECT_FALSE(store->find_scene("twice"));
+  const std::int64_t v3 = reader.data_version();
+  EXPECT_NE(v3, v2) << "a commit after a rolled-back savepoint did not move it";
+  if (test::testing_postgres()) {
+    // Exactly one step per committed transaction, whatever it wrote; every connection reads the same.
+    EXPECT_EQ(v1, v0 + 1);
+    EXPECT_EQ(v2, v1 + 1);
+    EXPECT_EQ(v3, v2 + 1);
+    EXPECT_EQ(store->data_version(), v3);
+    EXPECT_EQ(Store::open(test::store_address(tmp, "crud.fsg")).data_version(), v3);
+    // Another database on the same server takes a write: this one's version stays.
+    Store other = Store::open(test::new_pg_database(), OpenOptions{OpenOptions::Mode::Create});
+    other.add_scene(Scene{0, "elsewhere", {0, 0, 1}, std::nullopt, "", ""});
+    EXPECT_EQ(reader.data_version(), v3) << "another database's write moved it";
+  }
+}
+
 TEST_F(StoreCrud, DeletingASceneCascadesAndCleansTheRtree) {
   const NodeId a = add("cabinet", Role::Object, 0), b = add("knob", Role::Unit, 0.05);
   Edge e;

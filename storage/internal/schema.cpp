@@ -147,6 +147,11 @@ CREATE TABLE node_merges(
 CREATE INDEX node_merges_by_survivor ON node_merges(survivor_id);
 CREATE INDEX node_merges_by_scene ON node_merges(scene_id);
 )sql"},
+      {5, "the data version counter (nothing to add here)", R"sql(
+-- The server's version 5 adds a counter that every committed write moves on
+-- (storage/postgres/pg_schema.cpp); a file has it built in: PRAGMA
+-- data_version. Kept as a version so that both backends number alike.
+)sql"},
   };
   return list;
 }

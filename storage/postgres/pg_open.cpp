@@ -214,9 +214,11 @@ std::string PgBackend::check_integrity() const {
 }
 
 std::int64_t PgBackend::data_version() const {
-  // The snapshot's xmax moves on whenever a transaction that wrote anything
-  // ends: a cheap, conservative "something may have changed".
-  return guarded([&] { return db_->exec("SELECT pg_snapshot_xmax(pg_current_snapshot())::text::bigint").int64(0, 0); });
+  // Migration 5's counter: one more for every committed write transaction on
+  // this database, by any connection, and the same for every reader (the
+  // viewer's readers compare it across connections). A snapshot's xmax moved
+  // with any transaction id the cluster handed out, other databases' too.
+  return guarded([&] { return db_->exec("SELECT version FROM fsg_data_version").int64(0, 0); });
 }
 
 }  // namespace fsg

@@ -147,6 +147,54 @@ CREATE TABLE node_merges(
 CREATE INDEX node_merges_by_survivor ON node_merges(survivor_id);
 CREATE INDEX node_merges_by_scene ON node_merges(scene_id, frame, seq);
 )sql"},
+      // Store::data_version() (pg_open.cpp): a counter that every committed
+      // write transaction moves on by one, whoever wrote (another process,
+      // another connection, psql), and nothing else moves. SQLite has it built
+      // in (PRAGMA data_version). The first write statement of a transaction
+      // queues one deferred trigger, which bumps the counter at COMMIT: the
+      // counter's row lock is held only while committing, so writers of
+      // different scenes wait on each other for a commit's length at most, never
+      // for a whole batch (a bump per statement would hold it from the first
+      // write on, and lock_timeout would fail the others). A rolled-back
+      // transaction, or savepoint, takes its bump with it. Every later table a
+      // migration adds needs the same statement trigger.
+      {5, "the data version counter, moved on by every committed write", R"sql(
+CREATE TABLE fsg_data_version(
+  only_row boolean PRIMARY KEY DEFAULT true CHECK (only_row),
+  version  bigint NOT NULL
+);
+INSERT INTO fsg_data_version VALUES (true, 0);
+-- One row per write transaction until its COMMIT: what the deferred bump hangs on.
+CREATE TABLE fsg_data_version_pending(txid bigint PRIMARY KEY);
+
+CREATE FUNCTION fsg_note_write() RETURNS trigger LANGUAGE plpgsql AS $$
+BEGIN
+  -- A transaction-local setting: reset at the transaction's end, and with a savepoint rolled back.
+  IF current_setting('fsg.wrote', true) IS DISTINCT FROM 'on' THEN
+    PERFORM set_config('fsg.wrote', 'on', true);
+    INSERT INTO fsg_data_version_pending VALUES (txid_current());
+  END IF;
+  RETURN NULL;
+END $$;
+CREATE FUNCTION fsg_bump_data_version() RETURNS trigger LANGUAGE plpgsql AS $$
+BEGIN
+  UPDATE fsg_data_version SET version = version + 1;
+  DELETE FROM fsg_data_version_pending WHERE txid = NEW.txid;
+  RETURN NULL;
+END $$;
+CREATE CONSTRAINT TRIGGER fsg_bump_at_commit AFTER INSERT ON fsg_data_version_pending
+  DEFERRABLE INITIALLY DEFERRED FOR EACH ROW EXECUTE FUNCTION fsg_bump_data_version();
+
+CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON scenes FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
+CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON nodes FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
+CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON edges FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
+CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON candidates FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
+CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON candidate_history FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
+CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON node_geometry FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
+CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON observations FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
+CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON ingest_runs FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
+CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON node_merges FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
+)sql"},
   };
   return list;
 }

@@ -9,9 +9,10 @@ target_compile_definitions(test_web PRIVATE
   FSG_BUILD_DIR="${PROJECT_BINARY_DIR}"
   FSG_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(test_web fsg_web_page)
-# /api/look on the PostgreSQL backend: the built-store tests again on the test
-# server (tests/store_backends.cmake's cluster fixture; they skip without it).
-gtest_discover_tests(test_web TEST_PREFIX "pg." TEST_FILTER "WebLookBuilt.*:LookOverHandles.*" DISCOVERY_TIMEOUT 120
+# /api/look and /api/version on the PostgreSQL backend: the built-store tests
+# again on the test server (tests/store_backends.cmake's cluster fixture; they
+# skip without it).
+gtest_discover_tests(test_web TEST_PREFIX "pg." TEST_FILTER "WebLookBuilt.*:LookOverHandles.*:WebVersion.*" DISCOVERY_TIMEOUT 120
   PROPERTIES ENVIRONMENT FSG_TEST_BACKEND=postgres ${FSG_PG_TEST_PROPERTIES})
 
 # Headless Debian chromium driven by puppeteer-core (tests/web/browser, npm ci by

@@ -16,7 +16,8 @@ std::string file_version(const std::string& path) {
 
 }  // namespace
 
-std::string database_version(const std::string& db_path) {
+std::string database_version(const std::string& db_path, const Store& store) {
+  if (Store::is_server_address(db_path)) return "pg:" + std::to_string(store.data_version());
   return file_version(db_path) + "/" + file_version(db_path + "-wal");
 }
 
@@ -37,7 +38,9 @@ std::unique_ptr<Reader> ReaderPool::open_reader() const {
   }();
   const ql::Database db = ql::Database::open(path_);
   if (!db.ok()) throw std::runtime_error(db.error());
-  const std::string version = database_version(path_);
+  // Before the query snapshot is taken: a commit in between shows as a newer
+  // version at the next request, never as a snapshot older than its version.
+  const std::string version = database_version(path_, store);
   return std::make_unique<Reader>(Reader{std::move(store), db.connect(), version});
 }
 
@@ -51,7 +54,7 @@ ReaderPool::Lease ReaderPool::acquire() {
     }
   }
   if (!reader) reader = open_reader();
-  const std::string now = database_version(path_);
+  const std::string now = database_version(path_, reader->store);
   if (now != reader->version) {
     reader->queries.refresh();
     reader->version = now;

@@ -15,10 +15,15 @@
 
 namespace fsg::web {
 
-// A token that changes whenever a commit reaches the database file or its WAL:
-// the modification times (ns) and sizes of DB and DB-wal. Costs two stat calls;
-// a change without new data only makes the page fetch again.
-std::string database_version(const std::string& db_path);
+// A token that changes whenever a commit reaches the database, the same for
+// every reader of the pool (the page may ask any of them). A file: the
+// modification times (ns) and sizes of DB and DB-wal, two stat calls (PRAGMA
+// data_version is a number of each connection's own, so readers would
+// disagree); a change without new data only makes the page fetch again. A
+// server (`db_path` a postgresql:// address): "pg:" and its data version
+// counter, read through `store`, which every committed write moves on and
+// nothing else does (Store::data_version(), one query).
+std::string database_version(const std::string& db_path, const Store& store);
 
 struct Reader {
   Store store;

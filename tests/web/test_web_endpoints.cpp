@@ -18,13 +18,13 @@
 namespace fsg::test {
 namespace {
 
-std::string web_version() { return web::database_version(example_db()); }
-
 Store open_read_only(const std::string& db) {
   OpenOptions o;
   o.mode = OpenOptions::Mode::ReadOnly;
   return Store::open(db, o);
 }
+
+std::string web_version() { return web::database_version(example_db(), open_read_only(example_db())); }
 
 class WebEndpoints : public ::testing::Test {
  protected:

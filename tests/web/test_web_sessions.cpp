@@ -153,6 +153,65 @@ TEST(WebSessions, ADamagedDatabaseGivesErrorsNotACrash) {
   EXPECT_EQ(viewer.get("/").status, 200);
 }
 
+// The version the page polls to refresh (/api/version), on the backend under
+// test (FSG_TEST_BACKEND=postgres, the pg. twin: a database on the test
+// server, where it was constant and the page never refreshed): any number of
+// reads through every endpoint leave it, a commit by another connection and
+// one by another process change it, and a rolled-back transaction does not;
+// after a change the answers are the new commit's.
+TEST(WebVersion, ChangesWithEveryCommitOfAnotherWriterAndNeverWithReads) {
+  FSG_REQUIRE_BACKEND();
+  TempDir tmp;
+  const std::string db = store_address(tmp, "live.fsg");
+  Store writer = Store::open(db, OpenOptions{OpenOptions::Mode::Create});
+  const SceneId scene = writer.add_scene(Scene{0, "k", {0, 0, 1}, std::nullopt, "", ""});
+  const auto add = [&](const std::string& label, double x) {
+    Node n = box_node(0, label, Role::Object, {x, 0, 0}, {x + 0.5, 0.5, 0.5});
+    n.scene_id = scene;
+    return writer.add_node(n);
+  };
+  const NodeId cabinet = add("cabinet", 0);
+  RunningViewer viewer(db);
+  const auto version = [&] {
+    const Reply r = viewer.get("/api/version");
+    EXPECT_EQ(r.status, 200) << r.body;
+    return r.json().value("version", std::string("(none)"));
+  };
+  const auto count = [&](const std::string& q) {
+    return viewer.get("/api/query?q=" + url_encode(q) + "&scene=k").json().value("count", -1);
+  };
+  const std::string v0 = version();
+  if (testing_postgres()) {
+    EXPECT_EQ(v0.rfind("pg:", 0), 0u) << v0;
+  }
+  for (int round = 0; round < 2; ++round)
+    for (const std::string& p : session_paths(scene, cabinet)) (void)viewer.get(p);
+  EXPECT_EQ(version(), v0) << "reads changed the version";
+  EXPECT_EQ(viewer.get("/api/config").json().value("version", ""), v0);
+  EXPECT_EQ(count("count knob"), 0);
+
+  add("knob", 1);  // another connection commits
+  const std::string v1 = version();
+  EXPECT_NE(v1, v0);
+  EXPECT_EQ(version(), v1);
+  EXPECT_EQ(count("count knob"), 1) << "the query snapshot did not follow the commit";
+  {
+    Store::Transaction tx(writer);
+    add("knob", 2);
+    // rolled back
+  }
+  EXPECT_EQ(version(), v1) << "a rolled-back transaction changed the version";
+  EXPECT_EQ(count("count knob"), 1);
+
+  // Another process: `fsg import` of a second scene.
+  const CommandResult imported = run_fsg("import " + quoted(db) + " " + quoted(source_path("examples/kitchen-graph.json")));
+  ASSERT_EQ(imported.exit_code, 0) << imported.err;
+  const std::string v2 = version();
+  EXPECT_NE(v2, v1);
+  EXPECT_EQ(viewer.get("/api/scenes").json()["scenes"].size(), 2u);
+  EXPECT_EQ(viewer.get("/api/scenes/" + std::to_string(scene) + "/graph").json().value("version", ""), v2);
+}
+
 TEST(WebSessions, AnswersStayConsistentWhileAnIngestCommits) {
   TempDir tmp;
   const std::string db = tmp.path("live.fsg");

@@ -20,7 +20,8 @@
 //     CLI's `fsg look --json` targets, they are drawn in the look colour, the
 //     proposed pose is a frustum of its own with a line to its look-at point; a
 //     decided answer (and one without a feasible pose) says so; the next query
-//     clears it.
+//     clears it; "Go to view" puts the camera at the proposed pose (its position,
+//     looking at its look-at point, the scene's up up) and "Back" where it was.
 // Usage: node viewer.test.mjs --fsg BIN --source DIR --out DIR [--chromium PATH]
 // Exits 77 (ctest: skipped) when chromium is absent.
 import { spawn, execFileSync } from 'node:child_process';
@@ -508,6 +509,33 @@ try {
   const lookShot = path.join(outDir, 'viewer-look.png');
   await page.screenshot({ path: lookShot });
   check(fs.statSync(lookShot).size > 10000, `screenshot of the Look answer saved: ${lookShot}`);
+  // "Go to view": the camera at the proposed pose, looking at its look-at point,
+  // the scene's up kept up; "Back": where it was, to the float.
+  const cameraNow = () => page.evaluate(() => {
+    const v = window.fsgViewer.view;
+    const c = v.camera;
+    const direction = c.getWorldDirection(c.position.clone());
+    const button = document.getElementById('look-go');
+    return { position: c.position.toArray(), target: v.controls.target.toArray(), direction: direction.toArray(),
+      up: c.up.toArray(), sceneUp: window.fsgViewer.state.graph.scene.up, button: button ? button.textContent : null };
+  });
+  const unit = (a) => { const n = Math.hypot(...a); return a.map((x) => x / n); };
+  const before = await cameraNow();
+  check(before.button === 'Go to view' && !near(before.position, undecidedCli.view.position),
+    `the panel offers "Go to view"; the camera is elsewhere (${before.position.map((x) => x.toFixed(2))})`);
+  await page.click('#look-go');
+  await page.waitForFunction(() => document.getElementById('look-go').textContent === 'Back');
+  const atPose = await cameraNow();
+  const wanted = unit(undecidedCli.view.look_at.map((x, i) => x - undecidedCli.view.position[i]));
+  check(near(atPose.position, undecidedCli.view.position) && near(atPose.target, undecidedCli.view.look_at) &&
+    near(atPose.direction, wanted) && near(atPose.up, unit(atPose.sceneUp)),
+    `"Go to view" puts the camera at the CLI's pose ${JSON.stringify(atPose.position.map((x) => +x.toFixed(3)))}, ` +
+    `looking at its look-at point, the scene's up up`);
+  await page.click('#look-go');
+  await page.waitForFunction(() => document.getElementById('look-go').textContent === 'Go to view');
+  const back = await cameraNow();
+  check(near(back.position, before.position) && near(back.target, before.target),
+    '"Back" returns the camera to where it was');
   // Clicking a listed target selects it (white), the rest stay in the look colour.
   await page.click(`#look-targets li[data-node-id="${cliTargets[0]}"]`);
   await page.waitForFunction((id) => window.fsgViewer.state.selected === id && window.fsgViewer.state.busy === 0, {}, cliTargets[0]);

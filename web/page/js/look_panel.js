@@ -2,7 +2,8 @@
 // docs/planning.md): the nodes the answer is unsure about with why (the edge
 // posterior or P(exists) below the bar), the proposed camera pose, or why
 // there is nothing to look at. The 3D view draws the same answer
-// (SceneView.setLook): the nodes and the pose's frustum in the look colour.
+// (SceneView.setLook): the nodes and the pose's frustum in the look colour;
+// "Go to view" puts its camera there, and "Back" where it was.
 
 const xyz = (v) => `(${v.map((c) => Number(c).toFixed(3)).join(', ')})`;
 
@@ -21,8 +22,32 @@ export function lookState(look) {
   return look.view ? 'undecided' : 'no-view';
 }
 
-// look: /api/look's body, or null to hide the panel; onPick(id) selects a node.
-export function renderLook(look, onPick) {
+// The "Go to view" button: moves the 3D view's camera to the proposed pose,
+// then reads "Back" and returns it to where it was. camera: {atPose(),
+// go(view), back()} (main.js, over SceneView.goToPose / leavePose).
+function poseButton(view, camera) {
+  const button = line('button', '', '');
+  button.type = 'button';
+  button.id = 'look-go';
+  const label = () => {
+    const at = camera.atPose();
+    button.textContent = at ? 'Back' : 'Go to view';
+    button.title = at ? 'the camera back to where it was before "Go to view"'
+      : 'the 3D view\'s camera to the proposed pose: from its position towards its look-at point, the scene\'s up kept up';
+    button.dataset.atPose = String(at);
+  };
+  button.addEventListener('click', () => {
+    if (camera.atPose()) camera.back();
+    else camera.go(view);
+    label();
+  });
+  label();
+  return button;
+}
+
+// look: /api/look's body, or null to hide the panel; onPick(id) selects a node;
+// camera: the "Go to view" hooks (poseButton).
+export function renderLook(look, onPick, camera) {
   const panel = document.getElementById('proposals-panel');
   panel.replaceChildren();
   panel.classList.toggle('hidden', !look);
@@ -67,4 +92,5 @@ export function renderLook(look, onPick) {
   panel.append(line('p', 'note',
     `facing the front ${Number(v.front_alignment).toFixed(2)}, new direction ${Number(v.novelty).toFixed(2)}, ` +
     `unoccluded ${Math.round(100 * v.visible_fraction)}%`));
+  if (camera) panel.append(poseButton(v, camera));
 }

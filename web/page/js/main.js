@@ -166,9 +166,17 @@ async function runLook(text, fromUser = false) {
   }
 }
 
+// "Go to view" and "Back" in the Look panel: the 3D view's camera.
+const lookCamera = {
+  atPose: () => view.atPose(),
+  go: (pose) => view.goToPose(pose),
+  back: () => view.leavePose(),
+};
+
 function showLook(look) {
   state.look = look;
-  renderLook(look, (id) => act(() => select(id)));
+  if (!look || !look.view) view.forgetPose();  // no pose to be at any more; the camera stays
+  renderLook(look, (id) => act(() => select(id)), lookCamera);
   view.setLook(look && look.targets ? look : null);
 }
 

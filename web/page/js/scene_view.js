@@ -44,6 +44,7 @@ export class SceneView {
     this.look = new Set();   // "Look": the nodes the answer is unsure about
     this.labels = new LabelLayer(canvas.parentElement);
     this.selected = null;    // the selected node's id: drawn apart from the other answers
+    this.beforePose = null;  // "Go to view": where the camera was, while it is at the proposed pose
     this.up = new THREE.Vector3(0, 0, 1);
     this.nodes = new Map();  // id -> {node, box, pick, points}
     this.edges = [];         // [{edge, object}]
@@ -110,7 +111,10 @@ export class SceneView {
     this.bounds = bounds;
     this.setEdges(graph.edges);
     // Until the user moves the camera, it keeps the whole (growing) map in view.
-    if (newScene) this.userMoved = false;
+    if (newScene) {
+      this.userMoved = false;
+      this.beforePose = null;  // a pose of the old scene
+    }
     if (!this.userMoved) this.fit(graph.cameras);
     this.applyStyles();
   }
@@ -193,6 +197,53 @@ export class SceneView {
       direction: v.look_at.map((c, i) => c - v.position[i]) }] : [];
     this.proposal.show(poses, this.up, LOOK_COLOUR, PROPOSAL_DEPTH);
     this.applyStyles();
+  }
+
+  // "Go to view": the camera to a proposed pose (/api/look's view: position
+  // and look-at point, scene frame), the scene's up kept up; the orbit then
+  // turns about the look-at point. The first call remembers where the camera
+  // was, for leavePose().
+  goToPose(pose) {
+    if (!this.beforePose)
+      this.beforePose = { position: this.camera.position.clone(), target: this.controls.target.clone(),
+        near: this.camera.near, far: this.camera.far, userMoved: this.userMoved };
+    const position = new THREE.Vector3(...pose.position), target = new THREE.Vector3(...pose.look_at);
+    const distance = Math.max(1e-3, position.distanceTo(target));
+    // The pose's own depth range: the looked-at nodes are `distance` away, the room a few times that.
+    this.camera.near = Math.min(this.camera.near, distance / 20);
+    this.camera.far = Math.max(this.camera.far, distance * 20);
+    this.camera.updateProjectionMatrix();
+    this.camera.up.copy(this.up);
+    this.camera.position.copy(position);
+    this.controls.target.copy(target);
+    this.userMoved = true;  // a refresh after a commit keeps the camera at the pose
+    this.controls.update();
+    this.render();
+  }
+
+  atPose() {
+    return !!this.beforePose;
+  }
+
+  // Back to where the camera was before goToPose (false: it was not at a pose).
+  leavePose() {
+    const b = this.beforePose;
+    if (!b) return false;
+    this.beforePose = null;
+    this.camera.near = b.near;
+    this.camera.far = b.far;
+    this.camera.updateProjectionMatrix();
+    this.camera.position.copy(b.position);
+    this.controls.target.copy(b.target);
+    this.userMoved = b.userMoved;
+    this.controls.update();
+    this.render();
+    return true;
+  }
+
+  // The Look answer is gone: the camera stays where it is, with nothing to go back to.
+  forgetPose() {
+    this.beforePose = null;
   }
 
   setSelected(id) {

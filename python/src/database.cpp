@@ -1,11 +1,13 @@
 #include "python/src/database.h"
 #include "planning/look.h"
+#include "planning/look_json.h"
 #include "storage/node_counts.h"
 #include "storage/scene_ref.h"
 
 #include "python/src/errors.h"
 #include "python/src/model.h"
 #include "python/src/repr_text.h"
+#include "python/src/results.h"
 #include "query/executor.h"
 #include "storage/interchange/graph_json.h"
 
@@ -19,42 +21,15 @@
 namespace fsg::py {
 
 namespace {
-// The answer as `fsg look --json` writes it (planning/look_json.cpp), as Python objects.
-pybind11::dict look_dict(const LookAnswer& a) {
-  namespace pyb = pybind11;
-  const auto vec = [](const Eigen::Vector3d& v) { return pyb::make_tuple(v.x(), v.y(), v.z()); };
-  pyb::list targets;
-  for (const LookTarget& t : a.targets) {
-    pyb::dict d;
-    d["id"] = t.id;
-    d["label"] = t.label;
-    d["why"] = t.why;
-    targets.append(d);
-  }
-  pyb::dict out;
-  out["scene"] = a.scene;
-  out["decided"] = a.decided();
-  out["rows"] = a.rows;
-  out["undecided_rows"] = a.undecided_rows;
-  out["used_tentative"] = a.used_tentative;
-  out["targets"] = targets;
-  out["view"] = pyb::none();
-  if (a.view) {
-    pyb::dict v;
-    v["frame"] = "scene";
-    v["position"] = vec(a.view->position);
-    v["look_at"] = vec(a.view->look_at);
-    v["distance"] = a.view->distance;
-    v["score"] = a.view->score;
-    v["front_alignment"] = a.view->front_alignment;
-    v["novelty"] = a.view->novelty;
-    v["visible_fraction"] = a.view->visible_fraction;
-    pyb::list in_view;
-    for (const NodeId id : a.view->in_view) in_view.append(id);
-    v["in_view"] = in_view;
-    out["view"] = v;
-  }
-  out["reason"] = a.reason;
+// The answer as `fsg look --json` writes it, from the one definition of its
+// keys (planning/look_json.cpp), as Python objects. The view's position and
+// look-at point become (x, y, z) tuples, as Database.look has always given
+// them (docs/python.md), where JSON has lists; in_view stays a list of ids.
+pybind11::object look_dict(const LookAnswer& a) {
+  pybind11::object out = python_of(look_answer_json(a));
+  pybind11::object view = out["view"];
+  if (!view.is_none())
+    for (const char* key : {"position", "look_at"}) view[key] = pybind11::tuple(pybind11::object(view[key]));
   return out;
 }
 }  // namespace

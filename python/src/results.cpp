@@ -59,10 +59,6 @@ pyb::array_t<double> stack(const Result& r, Get get) {
   return a;
 }
 
-// A JSON document as Python values, through the json module: the keys and
-// numbers are exactly those of `fsg query --json` (its doubles round-trip).
-pyb::object python_of(const nlohmann::json& j) { return pyb::module_::import("json").attr("loads")(j.dump()); }
-
 // result[i], with Python's negative indices; result[a:b:c] is a list of rows.
 pyb::object item(const pyb::object& self, const pyb::object& index) {
   const Result& r = self.cast<const Result&>();
@@ -89,6 +85,8 @@ std::string row_repr(const Row& row) {
 }
 
 }  // namespace
+
+pyb::object python_of(const nlohmann::json& j) { return pyb::module_::import("json").attr("loads")(j.dump()); }
 
 // One row as its object in `fsg query --json`. Python's results are always in
 // the scene frame (Database.query never asks for the world frame), where the

@@ -12,9 +12,14 @@
 
 #include "fsg/query.h"
 
+#include <nlohmann/json_fwd.hpp>
 #include <pybind11/pybind11.h>
 
 namespace fsg::py {
+
+// A JSON document as Python values, through the json module: the keys and
+// numbers exactly those of the CLI's --json (its doubles round-trip).
+pybind11::object python_of(const nlohmann::json& j);
 
 // Row.to_dict(): the row's object in `fsg query --json`, as Python values.
 pybind11::object row_dict(const ql::Row& row);

@@ -33,6 +33,17 @@ def test_look_names_undecided_targets_and_a_pose(cli_ingested_db):
         assert len(a["view"]["position"]) == 3 and len(a["view"]["look_at"]) == 3
 
 
+def test_look_gives_the_pose_as_tuples(cli_ingested_db):
+    """The view's position and look-at point are (x, y, z) tuples, the CLI's lists' numbers."""
+    db = fsg.open(str(cli_ingested_db), readonly=True)
+    want = json.loads(cli("look", cli_ingested_db, "knob", "--json").stdout)
+    got = db.look("knob")
+    assert want["view"] is not None and got["view"] is not None
+    for key in ("position", "look_at"):
+        assert type(got["view"][key]) is tuple and list(got["view"][key]) == want["view"][key], key
+    assert type(got["view"]["in_view"]) is list and type(got["targets"]) is list
+
+
 def test_look_refusals(cli_ingested_db):
     db = fsg.open(str(cli_ingested_db), readonly=True)
     with pytest.raises(fsg.InputError, match=r"\^"):

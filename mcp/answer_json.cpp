@@ -1,7 +1,8 @@
 #include "mcp/answer_json.h"
 
+#include "query/format.h"
+
 #include <cmath>
-#include <cstdio>
 
 namespace fsg::mcp {
 namespace {
@@ -26,38 +27,15 @@ const char* kind_name(ql::StatementKind k) {
   }
 }
 
-std::string fixed2(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
-
-}  // namespace
-
-std::string readable_path(const ql::Row& row) {
-  std::string out;
-  for (const ql::PathStep& s : row.path) {
-    out += s.label + " #" + std::to_string(s.id);
-    if (!s.posterior) continue;
-    out += " " + s.arrow + (s.edge_kind == "remote" ? "[remote]" : "") + fixed2(*s.posterior) + " ";
-    if (!s.relation.empty()) out += "\"" + s.relation + "\" ";
-  }
-  return out;
-}
-
-namespace {
-
 // The other parents or chains of a row ("alternatives" of the query JSON), rounded.
 json alternatives_json(const ql::Row& row) {
   json out = json::array();
   for (const ql::Alternative& a : row.alternatives) {
-    ql::Row path_row;
-    path_row.path = a.path;
     out.push_back({{"kind", a.kind},
                    {"probability", round4(a.probability)},
                    {"id", a.id},
                    {"label", a.label},
-                   {"path", readable_path(path_row)},
+                   {"path", ql::readable_path(a.path)},
                    {"reason", a.reason}});
   }
   return out;
@@ -90,7 +68,7 @@ json answer_json(const ql::Result& r, std::optional<std::size_t> limit) {
                     {"box_max", vec(row.box_max)},
                     {"approach", {{"front", vec(row.approach.front)}, {"source", row.approach.source}}},
                     {"relation", relation},
-                    {"path", row.path.empty() ? row.label + " #" + std::to_string(row.id) : readable_path(row)},
+                    {"path", row.path.empty() ? row.label + " #" + std::to_string(row.id) : ql::readable_path(row.path)},
                     {"path_ids", ids.empty() ? json::array({row.id}) : ids},
                     {"reason", row.reason.empty() ? json(nullptr) : json(row.reason)},
                     {"alternatives", alternatives_json(row)}});
@@ -102,7 +80,7 @@ json answer_json(const ql::Result& r, std::optional<std::size_t> limit) {
                       {"label", m.label},
                       {"probability", round4(m.probability)},
                       {"centroid", vec(m.centroid)},
-                      {"path", readable_path(m)},
+                      {"path", ql::readable_path(m.path)},
                       {"reason", m.reason}});
   const bool counted = r.kind() == ql::StatementKind::Count;
   json out = {{"scene", r.scene()},

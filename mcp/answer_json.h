@@ -12,11 +12,9 @@
 
 namespace fsg::mcp {
 
-// "handle #5 <-0.85 "pull to open or close" drawer #4 <-0.85 cabinet #1":
-// each node as label and store id, each edge as arrow, kind when remote,
-// posterior (2 decimals, as the CLI's table) and relation text.
-std::string readable_path(const ql::Row& row);
-
+// Each row's and alternative's path is the CLI table's (ql::readable_path,
+// query/format.h): "handle #5 <-0.85 "pull to open or close" drawer #4 <-0.85
+// cabinet #1".
 // {"scene", "kind", "frame", "count" (rows before the limit, or the count),
 // "returned", "truncated" (the `limit` the query ran with left rows out), "rows": [{id, external_id, label, role,
 // confidence, existence, tentative, centroid, box_min, box_max, approach:

@@ -16,47 +16,13 @@ using fsg::test::TempDir;
 
 namespace {
 
-constexpr int kBatch = 100;
-
-Node node_for(SceneId scene, int i) {
-  Node n;
-  n.scene_id = scene;
-  n.label = "node " + std::to_string(i);
-  n.external_id = "e" + std::to_string(i);
-  n.box = {{0.01 * i, 0, 0}, {0.01 * i + 0.005, 0.01, 0.01}};
-  n.centroid = n.box.center();
-  return n;
-}
+constexpr int kBatch = test::kWriterBatch;
 
 SceneId make_scene(const std::string& path) {
   OpenOptions o;
   o.mode = OpenOptions::Mode::Create;
   Store s = Store::open(path, o);
   return s.add_scene(Scene{0, "s", {0, 0, 1}, std::nullopt, "", ""});
-}
-
-// Child: commits batches forever, reporting each commit on `fd`; after the
-// third, it starts a batch, reports "mid-transaction" and stalls inside it.
-[[noreturn]] void writer_child(const std::string& path, SceneId scene, int fd) {
-  try {
-    Store s = Store::open(path);
-    for (int batch = 0;; ++batch) {
-      Store::Transaction tx(s);
-      for (int i = 0; i < kBatch; ++i) {
-        s.add_node(node_for(scene, batch * kBatch + i));
-        if (batch == 3 && i == kBatch / 2) {
-          const char m = 'M';
-          (void)!write(fd, &m, 1);
-          for (;;) pause();  // killed here, mid-transaction
-        }
-      }
-      tx.commit();
-      const char c = 'C';
-      (void)!write(fd, &c, 1);
-    }
-  } catch (...) {
-    _exit(3);
-  }
 }
 
 }  // namespace
@@ -71,7 +37,7 @@ TEST(Concurrency, WriterKilledMidTransactionLeavesLastCommitIntact) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     close(pipefd[0]);
-    writer_child(path, scene, pipefd[1]);
+    test::run_stalling_writer(path, scene, pipefd[1]);  // commits 3 batches, stalls inside the 4th
   }
   close(pipefd[1]);
   int commits = 0;
@@ -95,7 +61,7 @@ TEST(Concurrency, WriterKilledMidTransactionLeavesLastCommitIntact) {
   // The R*Tree agrees with the table (the trigger ran in the same transactions).
   EXPECT_EQ(s.nodes_overlapping(scene, {{-1, -1, -1}, {100, 1, 1}}).size(), nodes.size());
   // And the store is writable again.
-  s.add_node(node_for(scene, 9999));
+  s.add_node(test::writer_node(scene, 9999));
   EXPECT_EQ(s.nodes(scene).size(), nodes.size() + 1);
 }
 
@@ -111,7 +77,7 @@ TEST(Concurrency, OneWriterAndOneReaderProcessBothSucceedUnderWal) {
       Store s = Store::open(path);
       for (int b = 0; b < kBatches; ++b) {
         Store::Transaction tx(s);
-        for (int i = 0; i < kBatch; ++i) s.add_node(node_for(scene, b * kBatch + i));
+        for (int i = 0; i < kBatch; ++i) s.add_node(test::writer_node(scene, b * kBatch + i));
         tx.commit();
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
       }

@@ -3,6 +3,7 @@
 #include "storage/interchange/graph_json.h"
 #include "storage/internal/schema.h"
 #include "storage/internal/sqlite.h"
+#include "storage/store.h"
 
 #include <gtest/gtest.h>
 
@@ -73,6 +74,48 @@ Observation sighting(NodeId node, FrameIndex frame, const Eigen::Vector3d& camer
   o.camera_position = camera;
   o.view_direction = (target - camera).normalized();
   return o;
+}
+
+Node writer_node(SceneId scene, int i) {
+  Node n = box_node(kNoNode, "node " + std::to_string(i), Role::Object, {0.01 * i, 0, 0}, {0.01 * i + 0.005, 0.01, 0.01});
+  n.scene_id = scene;
+  n.external_id = "e" + std::to_string(i);
+  return n;
+}
+
+void run_stalling_writer(const std::string& db, SceneId scene, int fd) {
+  try {
+    Store s = Store::open(db);
+    for (int batch = 0;; ++batch) {
+      Store::Transaction tx(s);
+      for (int i = 0; i < kWriterBatch; ++i) {
+        s.add_node(writer_node(scene, batch * kWriterBatch + i));
+        if (batch == 3 && i == kWriterBatch / 2) {
+          const char m = 'M';
+          (void)!write(fd, &m, 1);
+          for (;;) pause();  // killed here, mid-transaction
+        }
+      }
+      tx.commit();
+      const char c = 'C';
+      (void)!write(fd, &c, 1);
+    }
+  } catch (...) {
+    _exit(3);
+  }
+}
+
+std::vector<Box3> random_room_boxes(std::mt19937& rng, int count) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Box3> out;
+  for (int i = 0; i < count; ++i) {
+    // The tests' own expressions, as they were: the order in which a compiler
+    // evaluates the arguments decides which draw lands where.
+    const Eigen::Vector3d lo(4 * u(rng), 4 * u(rng), 1.2 * u(rng));
+    const Eigen::Vector3d size(0.1 + 0.6 * u(rng), 0.1 + 0.6 * u(rng), 0.1 + 0.8 * u(rng));
+    out.push_back(Box3::from_min_max(lo, lo + size));
+  }
+  return out;
 }
 
 std::string graph_json_error(const std::string& text, const std::string& source) {

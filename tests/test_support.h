@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,20 @@ Node box_node(NodeId id, const std::string& label, Role role, const Eigen::Vecto
 Edge part_edge(NodeId child, NodeId parent, double posterior, EdgeStatus status = EdgeStatus::Confirmed);
 // A sighting of `node` in `frame` (score 0.9) from `camera` towards `target`.
 Observation sighting(NodeId node, FrameIndex frame, const Eigen::Vector3d& camera, const Eigen::Vector3d& target);
+
+// ---- a writer process killed inside a transaction (test_concurrency, test_postgres) ----
+constexpr int kWriterBatch = 100;  // nodes per batch of run_stalling_writer
+// Node `i` of that writer: label "node i", external id "ei", a 5 x 10 x 10 mm box at x = 0.01 i.
+Node writer_node(SceneId scene, int i);
+// In a forked child: opens `db` and commits batches of kWriterBatch writer
+// nodes, writing 'C' on `fd` after each commit; inside the fourth batch (after
+// half its nodes) it writes 'M' and stalls until killed. Exits 3 on an error.
+[[noreturn]] void run_stalling_writer(const std::string& db, SceneId scene, int fd);
+
+// ---- random rooms for the view planner (test_views, test_planning) ----
+// `count` random boxes of a 4 x 4 m room: corners in [0, 4) x [0, 4) x [0, 1.2),
+// sides 0.1-0.7 x 0.1-0.7 x 0.1-0.9 m, six draws of U(0, 1) from `rng` each.
+std::vector<Box3> random_room_boxes(std::mt19937& rng, int count);
 
 // The FormatError message of reading `text` as fsg-graph JSON named `source`
 // ("(parsed)" when it reads).

@@ -2,6 +2,7 @@
 // a cabinet against a wall, an occluder, random rooms (never a pose inside
 // stored geometry, always the targets in view), and the no-view cases.
 #include "engine/views/view_planner.h"
+#include "tests/test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -108,11 +109,8 @@ TEST(ViewPlanner, RandomRoomsNeverInsideGeometryAndAlwaysInView) {
   int planned = 0;
   for (int room = 0; room < 20; ++room) {
     ViewPlannerInput in;
-    for (int i = 0; i < 25; ++i) {
-      const Eigen::Vector3d lo(4 * u(rng), 4 * u(rng), 1.2 * u(rng));
-      const Eigen::Vector3d size(0.1 + 0.6 * u(rng), 0.1 + 0.6 * u(rng), 0.1 + 0.8 * u(rng));
-      in.obstacles.push_back({100 + i, box(lo, lo + size)});
-    }
+    const std::vector<Box3> furniture = test::random_room_boxes(rng, 25);
+    for (int i = 0; i < 25; ++i) in.obstacles.push_back({100 + i, furniture[static_cast<std::size_t>(i)]});
     const Eigen::Vector3d lo(4 * u(rng), 4 * u(rng), 0.3 + u(rng));
     const ViewTarget t{1, box(lo, lo + Eigen::Vector3d(0.05, 0.08, 0.04)), Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, 0)};
     in.targets = {t};

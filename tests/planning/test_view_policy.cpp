@@ -3,6 +3,7 @@
 // kept in the image at the chosen distance, fragments and overlapping
 // neighbours that cannot hide a target, and why each refused pose was refused.
 #include "engine/views/view_planner.h"
+#include "tests/test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -117,11 +118,8 @@ TEST(ViewPolicy, NeverInsideGeometryNorLookingAwayInRandomRoomsWithCarriers) {
   int planned = 0, with_carrier = 0;
   for (int room = 0; room < 20; ++room) {
     ViewPlannerInput in;
-    for (int i = 0; i < 20; ++i) {
-      const Eigen::Vector3d lo(4 * u(rng), 4 * u(rng), 1.2 * u(rng));
-      const Eigen::Vector3d size(0.1 + 0.6 * u(rng), 0.1 + 0.6 * u(rng), 0.1 + 0.8 * u(rng));
-      in.obstacles.push_back({100 + i, box(lo, lo + size)});
-    }
+    const std::vector<Box3> furniture = test::random_room_boxes(rng, 20);
+    for (int i = 0; i < 20; ++i) in.obstacles.push_back({100 + i, furniture[static_cast<std::size_t>(i)]});
     // A 0.5 x 0.02 x 0.3 m carrier facing -y with an 8 cm unit on its front.
     const Eigen::Vector3d lo(4 * u(rng), 4 * u(rng), 0.3 + u(rng));
     const ViewObstacle carrier{2, box(lo, lo + Eigen::Vector3d(0.5, 0.02, 0.3))};

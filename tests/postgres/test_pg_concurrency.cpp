@@ -18,39 +18,8 @@ using fsg::test::TempDir;
 
 namespace {
 
-constexpr int kBatch = 100;
+constexpr int kBatch = test::kWriterBatch;
 constexpr int kReaders = 20;
-
-Node node_for(SceneId scene, int i) {
-  Node n = test::box_node(0, "node " + std::to_string(i), Role::Object, {0.01 * i, 0, 0}, {0.01 * i + 0.005, 0.01, 0.01});
-  n.scene_id = scene;
-  n.external_id = "e" + std::to_string(i);
-  return n;
-}
-
-// Commits batches of kBatch nodes, reporting each on `fd`; inside the fourth
-// it reports 'M' and stalls until killed.
-[[noreturn]] void writer_child(const std::string& db, SceneId scene, int fd) {
-  try {
-    Store s = Store::open(db);
-    for (int batch = 0;; ++batch) {
-      Store::Transaction tx(s);
-      for (int i = 0; i < kBatch; ++i) {
-        s.add_node(node_for(scene, batch * kBatch + i));
-        if (batch == 3 && i == kBatch / 2) {
-          const char m = 'M';
-          (void)!write(fd, &m, 1);
-          for (;;) pause();
-        }
-      }
-      tx.commit();
-      const char c = 'C';
-      (void)!write(fd, &c, 1);
-    }
-  } catch (...) {
-    _exit(3);
-  }
-}
 
 // Reads the scene over and over until `dir`/stop exists: exit 0 when every
 // read saw whole batches (nodes and whole-graph reads alike), 1 on a partial
@@ -136,7 +105,7 @@ TEST(PgConcurrency, AKilledWriterLeavesItsLastBatchAndTwentyReadersSeeOnlyWholeB
   if (writer == 0) {
     close(pipefd[0]);
     close(reports[0]);
-    writer_child(robot, scene, pipefd[1]);
+    test::run_stalling_writer(robot, scene, pipefd[1]);  // commits 3 batches, stalls inside the 4th
   }
   close(pipefd[1]);
   int commits = 0;
@@ -170,7 +139,7 @@ TEST(PgConcurrency, AKilledWriterLeavesItsLastBatchAndTwentyReadersSeeOnlyWholeB
   EXPECT_EQ(s.check_integrity(), "ok");
   // And the store takes writes again.
   Store w = Store::open(robot);
-  EXPECT_GT(w.add_node(node_for(scene, 9999)), 0);
+  EXPECT_GT(w.add_node(test::writer_node(scene, 9999)), 0);
 }
 
 TEST(PgConcurrency, FourIngestsAtOnceGiveTheGraphsOfLoneRuns) {

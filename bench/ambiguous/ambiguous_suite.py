@@ -15,11 +15,16 @@ one GT node ("focus") from a grazing angle, from far, or briefly. Per case:
      and right (every answer row is matched by `fsg eval` to one of the
      case's expected ground-truth nodes, and all of them are answered);
   4. random arm, same run: the same with `look --random SEED`'s pose (a
-     feasible pose at the best pose's distance).
+     feasible pose at the best pose's distance), once per seed: seeds
+     random_seed .. random_seed + random_seeds - 1 (cases.json; 3 by default,
+     --random-seeds N overrides), each in its own sequence copy and scene.
 
-    bench/ambiguous/ambiguous_suite.py FSG_BINARY WORK_DIR [--case NAME]... [--json OUT] [--check]
+    bench/ambiguous/ambiguous_suite.py FSG_BINARY WORK_DIR [--case NAME]... [--random-seeds N] [--json OUT] [--check]
 
-Prints one line per case and both rates; --json writes every step's result.
+Prints one line per case and both rates: the look arm's over cases, the
+random arm's over case-seeds (one random view per seed per case: one seed
+against one look is too small a sample to tell the arms apart by one case);
+--json writes every step's result.
 Every child process has a timeout.
 """
 import argparse
@@ -155,14 +160,19 @@ def true_answer_among_alternatives(first_answer, truth, expected):
 
 
 def arm(fsg, case, work, base_seq, db, first_look, random_seed):
-    """One arm: render the proposed (or random) view, ingest, ask again."""
-    name = "policy" if random_seed is None else "random"
+    """One arm: render the proposed (or random) view, ingest, ask again.
+
+    random_seed None: the policy arm (look's proposal); else the random arm
+    with `look --random SEED`, in its own sequence copy and scene."""
+    name = "policy" if random_seed is None else "random-%d" % random_seed
     seq = os.path.join(work, case["name"] + "-" + name)
     if os.path.exists(seq):
         shutil.rmtree(seq)
     shutil.copytree(base_seq, seq)
     proposal = first_look if random_seed is None else look(fsg, db, case["query"], "first", case.get("bar"), random_seed)
     out = {"view": proposal.get("view")}
+    if random_seed is not None:
+        out["seed"] = random_seed
     if not proposal.get("view"):
         out.update(decided=False, right=False, reason=proposal.get("reason", ""))
         return out
@@ -176,6 +186,12 @@ def arm(fsg, case, work, base_seq, db, first_look, random_seed):
                right=bool(after["decided"]) and is_right(rows, truth, case["expected"]),
                targets_after=after.get("targets", []))
     return out
+
+
+def random_seeds(case):
+    """The random arm's seeds: random_seeds consecutive seeds from random_seed."""
+    first = int(case.get("random_seed", 1))
+    return list(range(first, first + int(case.get("random_seeds", 1))))
 
 
 def run_case(fsg, case, work):
@@ -199,10 +215,12 @@ def run_case(fsg, case, work):
     result["first"]["true_among_alternatives"] = true_answer_among_alternatives(first_answer, truth, case["expected"])
     result["ambiguous"] = not first["decided"] and bool(first["targets"])
     if not result["ambiguous"]:
-        result["policy"] = result["random"] = {"decided": False, "right": False, "reason": "first answer not undecided"}
+        miss = {"decided": False, "right": False, "reason": "first answer not undecided"}
+        result["policy"] = dict(miss)
+        result["random"] = [dict(miss, seed=s) for s in random_seeds(case)]
         return result
     result["policy"] = arm(fsg, case, work, seq, db, first, None)
-    result["random"] = arm(fsg, case, work, seq, db, first, case.get("random_seed", 1))
+    result["random"] = [arm(fsg, case, work, seq, db, first, s) for s in random_seeds(case)]
     return result
 
 
@@ -213,14 +231,22 @@ def main():
     ap.add_argument("--case", action="append", default=[])
     ap.add_argument("--cases", default=os.path.join(HERE, "cases.json"))
     ap.add_argument("--json", default="")
+    ap.add_argument("--random-seeds", type=int, default=None,
+                    help="random views per case (seeds random_seed, random_seed+1, ...); "
+                         "default: cases.json's random_seeds")
     ap.add_argument("--check", action="store_true",
                     help="exit 1 unless every case ran the whole loop: no error, the first answer undecided, "
-                         "and in both arms a view proposed, rendered, ingested and asked again")
+                         "and in both arms (every random seed) a view proposed, rendered, ingested and asked again")
     a = ap.parse_args()
+    if a.random_seeds is not None and a.random_seeds < 1:
+        sys.exit("ambiguous_suite: --random-seeds must be at least 1 (got %d)" % a.random_seeds)
     with open(a.cases) as f:
         spec = json.load(f)
     defaults = spec.get("defaults", {})
     cases = [dict(defaults, **c) for c in spec["cases"]]
+    if a.random_seeds is not None:
+        for c in cases:
+            c["random_seeds"] = a.random_seeds
     if a.case:
         unknown = set(a.case) - {c["name"] for c in cases}
         if unknown:
@@ -233,16 +259,22 @@ def main():
             r = run_case(a.fsg, case, a.work)
         except (RuntimeError, subprocess.TimeoutExpired, KeyError, ValueError) as e:
             r = {"name": case["name"], "error": str(e), "ambiguous": False,
-                 "policy": {"decided": False, "right": False}, "random": {"decided": False, "right": False}}
+                 "policy": {"decided": False, "right": False},
+                 "random": [{"decided": False, "right": False, "seed": s} for s in random_seeds(case)]}
         results.append(r)
         def mark(x):
             return ("decided" if x.get("decided") else "undecided") + (", right" if x.get("right") else "")
-        print("%-24s first: %-10s look: %-18s random: %s%s" % (
+        rand_right = sum(1 for x in r["random"] if x.get("right"))
+        rand_decided = sum(1 for x in r["random"] if x.get("decided"))
+        print("%-26s first: %-13s look: %-17s random: %d/%d right (%d decided)%s" % (
             case["name"], "undecided" if r.get("ambiguous") else "NOT undecided", mark(r["policy"]),
-            mark(r["random"]), ("  error: " + r["error"]) if "error" in r else ""), flush=True)
+            rand_right, len(r["random"]), rand_decided, ("  error: " + r["error"]) if "error" in r else ""),
+            flush=True)
     n = len(results)
     policy = sum(1 for r in results if r["policy"].get("right"))
-    rand = sum(1 for r in results if r["random"].get("right"))
+    # The random arm's rate is over case-seeds: one random view per seed per case.
+    rand_views = sum(len(r["random"]) for r in results)
+    rand = sum(1 for r in results for x in r["random"] if x.get("right"))
     ambiguous = sum(1 for r in results if r.get("ambiguous"))
     def offers(r):
         return r.get("ambiguous") and r.get("first", {}).get("true_among_alternatives")
@@ -251,20 +283,24 @@ def main():
     # answer undecided with the true answer among its uncertain rows,
     # alternatives or near-misses.
     policy_offered = sum(1 for r in results if offers(r) and r["policy"].get("right"))
-    rand_offered = sum(1 for r in results if offers(r) and r["random"].get("right"))
+    rand_views_offered = sum(len(r["random"]) for r in results if offers(r))
+    rand_offered = sum(1 for r in results if offers(r) for x in r["random"] if x.get("right"))
     print("cases: %d, first answer undecided: %d (true answer among its uncertain rows, alternatives or near-misses: %d);"
-          " decided and right after one view: look %d/%d, random %d/%d; of the %d with the true answer offered:"
-          " look %d, random %d" % (n, ambiguous, offered, policy, n, rand, n, offered, policy_offered, rand_offered))
+          " decided and right after one view: look %d/%d (%.0f%%), random %d/%d case-seeds (%.0f%%);"
+          " of the %d with the true answer offered: look %d/%d, random %d/%d" % (
+              n, ambiguous, offered, policy, n, 100.0 * policy / max(n, 1), rand, rand_views,
+              100.0 * rand / max(rand_views, 1), offered, policy_offered, offered, rand_offered, rand_views_offered))
     if a.json:
         with open(a.json, "w") as f:
-            json.dump({"cases": results, "look_right": policy, "random_right": rand, "undecided_first": ambiguous,
-                       "true_among_alternatives": offered, "look_right_offered": policy_offered,
-                       "random_right_offered": rand_offered,
-                       "total": n}, f, indent=2)
+            json.dump({"cases": results, "look_right": policy, "random_right": rand, "random_views": rand_views,
+                       "undecided_first": ambiguous, "true_among_alternatives": offered,
+                       "look_right_offered": policy_offered, "random_right_offered": rand_offered,
+                       "random_views_offered": rand_views_offered, "total": n}, f, indent=2)
     if a.check:
         broken = [r["name"] for r in results
                   if "error" in r or not r.get("ambiguous")
-                  or any("targets_after" not in r[arm_name] for arm_name in ("policy", "random"))]
+                  or "targets_after" not in r["policy"]
+                  or not r["random"] or any("targets_after" not in x for x in r["random"])]
         if broken:
             print("check failed: the loop did not run through for " + ", ".join(broken))
             return 1

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -228,6 +229,12 @@ struct CandidateSnapshot {
 };
 
 // A whole scene in memory: what import reads, export writes, and ingest builds.
+// A node's label votes: each label a detection matched to it carried, with
+// the sum of those detections' scores (the ingest's score-weighted votes,
+// engine/node_fusion.h; the node's label is the top one). Empty: only the
+// label is known (imported graphs, scenes stored before schema version 5).
+using LabelVotes = std::map<std::string, double>;
+
 struct SceneGraph {
   Scene scene;
   std::vector<Node> nodes;
@@ -236,6 +243,7 @@ struct SceneGraph {
   std::vector<CandidateSnapshot> candidate_history;
   std::vector<std::pair<NodeId, PointCloud>> geometry;  // optional per node
   std::vector<Observation> observations;
+  std::vector<std::pair<NodeId, LabelVotes>> label_votes;  // per node that has some
 
   const Node* find_node(NodeId id) const;
 };

@@ -65,6 +65,30 @@ bool ancestors_supply(const SceneData& scene, Index x, const std::vector<std::st
   return true;
 }
 
+// A node the term's label does not match, matched by its label votes: the
+// share of its votes held by labels that match the pattern (with no modifier
+// left for the graph to supply), each weighted by its match score. Below
+// kMinVoteShare of the votes the node is not a match: a label a detector
+// said once in a while is noise, not the map's doubt.
+std::optional<BoundTerm::VoteMatch> match_by_votes(const LabelVotes& votes, const std::string& pattern,
+                                                   const LabelMatcher& matcher, LabelScoreCache& cache) {
+  double total = 0.0;
+  for (const auto& [label, v] : votes) total += v;
+  if (!(total > 0)) return std::nullopt;
+  BoundTerm::VoteMatch m;
+  double best = 0.0;
+  for (const auto& [label, v] : votes) {
+    const TermMatch& t = cache.vote_match(matcher, pattern, label);
+    if (t.score <= 0 || !t.chain_modifiers.empty()) continue;
+    const double share = v / total;
+    m.score += share * t.score;
+    m.share += share;
+    if (share > best) best = share, m.label = label;
+  }
+  if (m.share < kMinVoteShare) return std::nullopt;
+  return m;
+}
+
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
@@ -85,12 +109,26 @@ const std::vector<TermMatch>& LabelScoreCache::matches(const SceneData& scene, c
   return cache_.emplace(std::move(key), std::move(s)).first->second;
 }
 
+const TermMatch& LabelScoreCache::vote_match(const LabelMatcher& matcher, const std::string& pattern,
+                                             const std::string& label) {
+  auto key = std::make_pair(pattern, label);
+  auto it = votes_.find(key);
+  if (it != votes_.end()) return it->second;
+  return votes_.emplace(std::move(key), matcher.match(pattern, label)).first->second;
+}
+
 double BoundTerm::label_score(const SceneData& scene, Index x) const {
   if (label_scores.empty()) return 1.0;
   const double s = label_scores[scene.label_of[x]];
-  if (s > 0 || node_scores.empty()) return s;
-  const auto it = node_scores.find(x);
-  return it == node_scores.end() ? 0.0 : it->second;
+  if (s > 0) return s;
+  if (const auto it = node_scores.find(x); it != node_scores.end()) return it->second;
+  if (const VoteMatch* v = vote_match(x)) return v->score;
+  return 0.0;
+}
+
+const BoundTerm::VoteMatch* BoundTerm::vote_match(Index x) const {
+  const auto it = vote_scores.find(x);
+  return it == vote_scores.end() ? nullptr : &it->second;
 }
 
 std::vector<Index> BoundTerm::label_candidates(const SceneData& scene) const {
@@ -98,6 +136,7 @@ std::vector<Index> BoundTerm::label_candidates(const SceneData& scene) const {
   for (std::size_t l = 0; l < scene.labels.size(); ++l)
     if (label_scores[l] > 0) out.insert(out.end(), scene.label_nodes[l].begin(), scene.label_nodes[l].end());
   for (const auto& [x, score] : node_scores) out.push_back(x);
+  for (const auto& [x, vote] : vote_scores) out.push_back(x);
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -145,7 +184,12 @@ BoundChain bind_chain(const ast::Chain& chain, const ast::Term* answer, const Sc
           for (Index x : scene.label_nodes[l])
             if (ancestors_supply(scene, x, m[l].chain_modifiers, matcher, cache)) bt.node_scores.emplace(x, m[l].score);
         }
-        bt.label_matches += bt.node_scores.size();
+        if (t.pattern.kind == ast::PatternKind::Similar)
+          for (const auto& [x, votes] : scene.label_votes) {
+            if (bt.label_scores[scene.label_of[x]] > 0 || bt.node_scores.count(x)) continue;
+            if (auto v = match_by_votes(votes, t.pattern.text, matcher, cache)) bt.vote_scores.emplace(x, std::move(*v));
+          }
+        bt.label_matches += bt.node_scores.size() + bt.vote_scores.size();
         break;
       }
     }

@@ -19,6 +19,11 @@ namespace fsg::ql {
 
 struct BoundChain;
 
+// The least share of a node's label votes that labels matching a term must
+// hold for the votes to match it (binder.cpp, match_by_votes): the engine's
+// own bar for a label the map can reason about (FusionConfig::known_label_share).
+constexpr double kMinVoteShare = 0.25;
+
 struct BoundPredicate {
   const ast::Predicate* source{nullptr};
   ast::SpatialOp op{ast::SpatialOp::Near};
@@ -41,6 +46,16 @@ struct BoundTerm {
   // Nodes whose label matched on condition (modifiers the label lacks) and
   // whose ancestors supply them: node -> score. Their labels score 0 above.
   std::unordered_map<Index, double> node_scores;
+  // Similar patterns only: nodes whose label does not match (neither above)
+  // but whose label votes do (SceneData::label_votes): node -> the vote
+  // match, its score the share of the node's votes held by matching labels,
+  // each weighted by its match score (docs/query-language.md, "label score").
+  struct VoteMatch {
+    double score{0.0};
+    std::string label;   // the matching voted label with the largest share
+    double share{0.0};   // the share of the node's votes all matching labels hold
+  };
+  std::unordered_map<Index, VoteMatch> vote_scores;
   std::size_t label_matches{0};         // nodes whose label matched (the label-index estimate)
   std::optional<Index> node;            // NodeRef: the node it names
   bool node_missing{false};             // NodeRef naming no node of the scene
@@ -50,7 +65,9 @@ struct BoundTerm {
 
   // The label-match score of node x (1 for `*` and `#ref`, 0: no match).
   double label_score(const SceneData& scene, Index x) const;
-  // Every node whose label matches (label index plus node_scores), sorted.
+  // The vote match of node x, or null when its label (or modifiers) matched or no vote did.
+  const VoteMatch* vote_match(Index x) const;
+  // Every node whose label matches (label index, node_scores, vote_scores), sorted.
   std::vector<Index> label_candidates(const SceneData& scene) const;
 };
 
@@ -65,9 +82,12 @@ struct BoundChain {
 class LabelScoreCache {
  public:
   const std::vector<TermMatch>& matches(const SceneData& scene, const LabelMatcher& matcher, const ast::Pattern& p);
+  // The match of a Similar pattern with one voted label (any label, not only the scene's).
+  const TermMatch& vote_match(const LabelMatcher& matcher, const std::string& pattern, const std::string& label);
 
  private:
   std::map<std::pair<int, std::string>, std::vector<TermMatch>> cache_;
+  std::map<std::pair<std::string, std::string>, TermMatch> votes_;
 };
 
 // Binds a chain (its answer is its leftmost term unless `answer` names another).

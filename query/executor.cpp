@@ -495,7 +495,11 @@ class Run {
       const Index x = s_.by_id.at(st.id);
       const BoundTerm& t = term(st.term);
       const double ls = label_score(st.term, x);
-      if (t.source->pattern.kind == ast::PatternKind::Similar && ls < kLabelNearThreshold)
+      if (const BoundTerm::VoteMatch* v = t.vote_match(x))
+        reasons.push_back("label from votes: " + node_text(x) + " was also seen as '" + v->label + "' (" +
+                          fixed(100.0 * v->share, 0) + "% of its label votes match '" + t.source->pattern.text +
+                          "'; label score " + fixed(ls, 2) + ")");
+      else if (t.source->pattern.kind == ast::PatternKind::Similar && ls < kLabelNearThreshold)
         reasons.push_back("label match near its threshold: '" + s_.nodes[x].label + "' for '" + t.source->pattern.text +
                           "' scores " + fixed(ls, 2) + " (threshold 0.75)");
       if (s_.nodes[x].tentative)

@@ -7,7 +7,8 @@
 namespace fsg::ql {
 
 SceneData SceneData::build(const Scene& scene, std::vector<Node> nodes, std::vector<Edge> edges,
-                           const std::vector<Observation>& observations) {
+                           const std::vector<Observation>& observations,
+                           const std::vector<std::pair<NodeId, LabelVotes>>& label_votes) {
   SceneData d;
   d.scene = scene;
   d.nodes = std::move(nodes);
@@ -48,6 +49,10 @@ SceneData SceneData::build(const Scene& scene, std::vector<Node> nodes, std::vec
   for (const Observation& o : observations) {
     auto it = d.by_id.find(o.node_id);
     if (it != d.by_id.end()) d.cameras[it->second].push_back(o.camera_position);
+  }
+  for (const auto& [id, votes] : label_votes) {
+    auto it = d.by_id.find(id);
+    if (it != d.by_id.end() && !votes.empty()) d.label_votes[it->second] = votes;
   }
   return d;
 }

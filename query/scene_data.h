@@ -30,6 +30,9 @@ struct SceneData {
   std::vector<std::vector<Index>> label_nodes;           // per distinct label
   std::vector<std::uint32_t> label_of;                   // per node: its label's index
   std::vector<double> best_parent_posterior;             // per node: max posterior of its parent edges (0: none)
+  // Per node that has them: its label votes (the store's, schema version 5),
+  // read by the label score of a term its label does not match (binder.h).
+  std::unordered_map<Index, LabelVotes> label_votes;
   double max_box_radius{0.0};  // the largest box_radius (query/spatial.h) of a node
   double median_half_diagonal{0.0};
   Box3 bounds;                                            // union of the node boxes
@@ -44,7 +47,8 @@ struct SceneData {
   static SceneData load(const Store& store, const Scene& scene);  // scene_data_load.cpp
   // The same from parts already in memory (tests, the fuzzer).
   static SceneData build(const Scene& scene, std::vector<Node> nodes, std::vector<Edge> edges,
-                         const std::vector<Observation>& observations);
+                         const std::vector<Observation>& observations,
+                         const std::vector<std::pair<NodeId, LabelVotes>>& label_votes = {});
   const Node* find(NodeId id) const;
   Index index_of(NodeId id) const { return by_id.at(id); }
 };

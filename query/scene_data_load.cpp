@@ -5,7 +5,8 @@
 namespace fsg::ql {
 
 SceneData SceneData::load(const Store& store, const Scene& scene) {
-  return build(scene, store.nodes(scene.id), store.edges(scene.id), store.scene_observations(scene.id));
+  return build(scene, store.nodes(scene.id), store.edges(scene.id), store.scene_observations(scene.id),
+               store.scene_label_votes(scene.id));
 }
 
 }  // namespace fsg::ql

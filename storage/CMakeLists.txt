@@ -18,6 +18,7 @@ add_library(fsg_storage STATIC
   internal/bulk_order.cpp
   store_edges.cpp
   store_geometry.cpp
+  store_label_votes.cpp
   store_spatial.cpp
   store_graph.cpp
   store_data_version.cpp
@@ -27,6 +28,7 @@ add_library(fsg_storage STATIC
   postgres/pg_rows.cpp
   postgres/pg_nodes.cpp
   postgres/pg_records.cpp
+  postgres/pg_label_votes.cpp
   postgres/pg_spatial.cpp
   postgres/pg_spatial_index.cpp
   interchange/graph_json.cpp

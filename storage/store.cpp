@@ -84,6 +84,10 @@ std::vector<CandidateSnapshot> Store::scene_candidate_history(SceneId scene) con
 
 void Store::set_geometry(NodeId node, const PointCloud& points) { backend_->set_geometry(node, points); }
 std::optional<PointCloud> Store::geometry(NodeId node) const { return backend_->geometry(node); }
+void Store::set_label_votes(NodeId node, const LabelVotes& votes) { backend_->set_label_votes(node, votes); }
+std::vector<std::pair<NodeId, LabelVotes>> Store::scene_label_votes(SceneId scene) const {
+  return backend_->scene_label_votes(scene);
+}
 void Store::add_observation(const Observation& obs) { backend_->add_observation(obs); }
 std::vector<Observation> Store::observations(NodeId node) const { return backend_->observations(node); }
 std::vector<Observation> Store::scene_observations(SceneId scene) const { return backend_->scene_observations(scene); }

@@ -166,6 +166,12 @@ class Store {
   void set_geometry(NodeId node, const PointCloud& points);
   std::optional<PointCloud> geometry(NodeId node) const;
   void add_observation(const Observation& obs);  // replaces one of the same node and frame
+  // A node's label votes (engine/graph.h LabelVotes), replacing its previous
+  // ones (empty: removes them). Each label non-empty, each vote finite and
+  // positive, else StoreError Invalid. Schema version 5; docs/storage.md.
+  void set_label_votes(NodeId node, const LabelVotes& votes);
+  // Every node of the scene that has votes, by node id.
+  std::vector<std::pair<NodeId, LabelVotes>> scene_label_votes(SceneId scene) const;
   std::vector<Observation> observations(NodeId node) const;
   std::vector<Observation> scene_observations(SceneId scene) const;
 

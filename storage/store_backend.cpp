@@ -108,6 +108,7 @@ SceneId StoreBackend::write_scene_graph(const SceneGraph& g) {
       }
       add_candidate_history(history);
       for (const auto& [node, cloud] : g.geometry) set_geometry(remap(ids, node, "geometry"), cloud);
+      for (const auto& [node, votes] : g.label_votes) set_label_votes(remap(ids, node, "label votes"), votes);
       for (const Observation& o : g.observations) {
         Observation copy = o;
         copy.node_id = remap(ids, o.node_id, "an observation");
@@ -135,6 +136,7 @@ SceneGraph StoreBackend::read_scene_graph(SceneId scene, bool with_geometry) con
     g.candidates = scene_candidates(scene);
     g.candidate_history = scene_candidate_history(scene);
     g.observations = scene_observations(scene);
+    g.label_votes = scene_label_votes(scene);
     if (with_geometry)
       for (const Node& n : g.nodes)
         if (auto cloud = geometry(n.id)) g.geometry.emplace_back(n.id, std::move(*cloud));

@@ -53,7 +53,7 @@ add_dependencies(fsg_test_support fsg)
 
 # Foundation: model, store, interchange, CLI.
 fsg_test(test_graph_model test_graph_model.cpp)
-fsg_test(test_store test_store_schema.cpp test_store_crud.cpp test_store_bulk.cpp)
+fsg_test(test_store test_store_schema.cpp test_store_crud.cpp test_store_bulk.cpp test_store_label_votes.cpp)
 fsg_test(test_spatial test_spatial.cpp)
 fsg_test(test_interchange test_interchange.cpp test_scenefun3d.cpp)
 fsg_test(test_concurrency test_concurrency.cpp)

@@ -59,7 +59,7 @@ TEST(StoreSchema, CreatesAtLatestVersionWithWalAndApplicationId) {
   {
     Store s = create(path);
     EXPECT_EQ(s.schema_version(), Store::code_schema_version());
-    EXPECT_EQ(Store::code_schema_version(), 4);
+    EXPECT_EQ(Store::code_schema_version(), 5);
   }
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
@@ -85,10 +85,10 @@ TEST(StoreSchema, MigratesVersionOneDatabaseKeepingItsData) {
   EXPECT_EQ(user_version(path), 1);
   // Read-only cannot migrate and says which command does.
   EXPECT_EQ(open_error(path, OpenOptions::Mode::ReadOnly),
-            "database '" + path + "' has schema version 1, older than this fsg's 4; read commands never write: "
+            "database '" + path + "' has schema version 1, older than this fsg's 5; read commands never write: "
             "migrate it with `fsg init " + path + "`");
   Store s = Store::open(path);
-  EXPECT_EQ(s.schema_version(), 4);
+  EXPECT_EQ(s.schema_version(), 5);
   const Scene scene = s.get_scene("old");
   const auto nodes = s.nodes(scene.id);
   ASSERT_EQ(nodes.size(), 1u);
@@ -110,7 +110,7 @@ TEST(StoreSchema, RefusesNewerSchemaVersion) {
   { create(path); }
   raw_exec(path, "PRAGMA user_version = 99");
   EXPECT_EQ(open_error(path), "database '" + path +
-                                  "' has schema version 99, newer than this fsg supports (4); upgrade fsg to open it");
+                                  "' has schema version 99, newer than this fsg supports (5); upgrade fsg to open it");
 }
 
 TEST(StoreSchema, MigratesVersionTwoDatabaseToExistenceAndMergeProvenance) {
@@ -128,7 +128,7 @@ TEST(StoreSchema, MigratesVersionTwoDatabaseToExistenceAndMergeProvenance) {
                             "INSERT INTO observations VALUES (2, 9, 0, 0, 10, 10, 0.7, 0, 0, 0, 0, 1, 0)"});
   EXPECT_EQ(user_version(path), 2);
   Store s = Store::open(path);
-  EXPECT_EQ(s.schema_version(), 4);
+  EXPECT_EQ(s.schema_version(), 5);
   const auto nodes = s.nodes(s.get_scene("kitchen").id);
   ASSERT_EQ(nodes.size(), 2u);
   for (const Node& n : nodes) {
@@ -216,4 +216,35 @@ TEST(StoreSchema, CorruptedPagesAreReportedAsCorruption) {
     EXPECT_EQ(e.kind(), StoreError::Kind::Corrupt) << e.what();
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
   }
+}
+
+TEST(StoreSchema, MigratesVersionFourDatabaseToLabelVotesKeepingItsData) {
+  // A v4 store (before label votes) with an ingested node: after migrating it
+  // keeps its row and existence, has no votes (only its label is known), and
+  // votes can be written and read back.
+  TempDir tmp;
+  const std::string path = tmp.path("v4.fsg");
+  test::write_old_database(
+      path, 4,
+      {"INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('kitchen', 0, 0, 1)",
+       "INSERT INTO nodes(scene_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, max_y, max_z, "
+       "observation_count, existence) VALUES (1, 0, 'stove', 0.8, 1, 1, 1, 0, 0, 0, 2, 2, 2, 6, 0.75)"});
+  EXPECT_EQ(user_version(path), 4);
+  EXPECT_EQ(open_error(path, OpenOptions::Mode::ReadOnly),
+            "database '" + path + "' has schema version 4, older than this fsg's 5; read commands never write: "
+            "migrate it with `fsg init " + path + "`");
+  Store s = Store::open(path);
+  EXPECT_EQ(s.schema_version(), 5);
+  EXPECT_EQ(user_version(path), 5);
+  const SceneId scene = s.get_scene("kitchen").id;
+  const auto nodes = s.nodes(scene);
+  ASSERT_EQ(nodes.size(), 1u);
+  EXPECT_EQ(nodes[0].label, "stove");
+  EXPECT_EQ(nodes[0].observation_count, 6);
+  EXPECT_EQ(*nodes[0].existence, 0.75);
+  EXPECT_TRUE(s.scene_label_votes(scene).empty());
+  s.set_label_votes(nodes[0].id, {{"oven", 2.0}, {"stove", 3.0}});
+  EXPECT_EQ(s.scene_label_votes(scene),
+            (std::vector<std::pair<NodeId, LabelVotes>>{{nodes[0].id, {{"oven", 2.0}, {"stove", 3.0}}}}));
+  EXPECT_EQ(s.check_integrity(), "ok");
 }

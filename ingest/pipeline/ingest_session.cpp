@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace fsg {
@@ -200,6 +201,13 @@ void IngestSession::commit() {
     pc.xyz = v->points;
     pc.rgb.assign(v->colors.begin(), v->colors.end());
     store_.set_geometry(ids_[id], pc);
+    // The score-weighted label votes, so a query can match a label the node
+    // was also seen as (docs/query-language.md, "label score"); a vote of
+    // detections that all scored 0 carries no weight and is left out.
+    LabelVotes votes;
+    for (const auto& [label, weight] : v->label_votes)
+      if (std::isfinite(weight) && weight > 0) votes.emplace(label, weight);
+    store_.set_label_votes(ids_[id], votes);
   }
   for (NodeId id : d.existence) {
     if (d.nodes.count(id)) continue;

@@ -70,9 +70,16 @@ json scene_json(const SceneGraph& g, bool with_geometry, GeometryFrame frame, co
   std::map<NodeId, const PointCloud*> clouds;
   if (with_geometry)
     for (const auto& [id, cloud] : g.geometry) clouds[id] = &cloud;
+  std::map<NodeId, const LabelVotes*> votes;
+  for (const auto& [id, v] : g.label_votes) votes[id] = &v;
   json nodes = json::array();
   for (const Node& n : g.nodes) {
     json jn = node_json(n);
+    if (auto v = votes.find(n.id); v != votes.end() && !v->second->empty()) {
+      json jv = json::object();
+      for (const auto& [label, weight] : *v->second) jv[label] = weight;
+      jn["label_votes"] = std::move(jv);
+    }
     auto it = clouds.find(n.id);
     if (it != clouds.end()) {
       json xyz = json::array(), rgb = json::array();
@@ -220,6 +227,18 @@ PointCloud read_points(const Value& j) {
   return c;
 }
 
+// {"label": weight, ...}: each label non-empty, each weight finite and above 0.
+LabelVotes read_label_votes(const Value& j) {
+  LabelVotes votes;
+  j.for_each_member([&](const std::string& label, const Value& v) {
+    if (label.empty()) j.fail("a label vote has an empty label");
+    const double weight = v.number();
+    if (weight <= 0) v.fail("a label vote must be above 0 (got " + io::format_number(weight) + ")");
+    votes[label] = weight;
+  });
+  return votes;
+}
+
 ReferenceView read_reference_view(const Value& v) {
   ReferenceView view;
   const Value kind = v.at("kind");
@@ -271,6 +290,10 @@ SceneGraph read_scene(const Value& j) {
       nj.at("external_id").fail("duplicate external id '" + n.external_id + "' (also nodes[" +
                                 std::to_string(external_ids[n.external_id]) + "])");
     if (auto pts = nj.get("points")) g.geometry.emplace_back(n.id, read_points(*pts));
+    if (auto v = nj.get("label_votes")) {
+      LabelVotes votes = read_label_votes(*v);
+      if (!votes.empty()) g.label_votes.emplace_back(n.id, std::move(votes));
+    }
     g.nodes.push_back(std::move(n));
   }
   auto known = [&](const Value& v, bool nullable) -> NodeId {

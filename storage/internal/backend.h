@@ -71,6 +71,9 @@ class StoreBackend {
   virtual void add_observation(const Observation& obs) = 0;
   virtual std::vector<Observation> observations(NodeId node) const = 0;
   virtual std::vector<Observation> scene_observations(SceneId scene) const = 0;
+  // Label votes (storage/store_label_votes.cpp, postgres/pg_label_votes.cpp).
+  virtual void set_label_votes(NodeId node, const LabelVotes& votes) = 0;
+  virtual std::vector<std::pair<NodeId, LabelVotes>> scene_label_votes(SceneId scene) const = 0;
 
   virtual std::vector<NodeId> nodes_overlapping(SceneId scene, const Box3& box) const = 0;
   virtual std::vector<Neighbor> nodes_within(SceneId scene, const Eigen::Vector3d& p, double radius) const = 0;

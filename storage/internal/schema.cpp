@@ -147,6 +147,17 @@ CREATE TABLE node_merges(
 CREATE INDEX node_merges_by_survivor ON node_merges(survivor_id);
 CREATE INDEX node_merges_by_scene ON node_merges(scene_id);
 )sql"},
+      {5, "label votes per node", R"sql(
+-- The score-weighted labels of the detections matched to a node (its label is
+-- the top one); nodes without rows have only their label (imported graphs,
+-- scenes stored before this migration).
+CREATE TABLE node_label_votes(
+  node_id INTEGER NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  label   TEXT NOT NULL CHECK (label <> ''),
+  votes   REAL NOT NULL CHECK (votes > 0),
+  PRIMARY KEY (node_id, label)
+) WITHOUT ROWID;
+)sql"},
   };
   return list;
 }

@@ -75,6 +75,8 @@ class SqliteBackend final : public StoreBackend {
   void add_observation(const Observation& obs) override;
   std::vector<Observation> observations(NodeId node) const override;
   std::vector<Observation> scene_observations(SceneId scene) const override;
+  void set_label_votes(NodeId node, const LabelVotes& votes) override;
+  std::vector<std::pair<NodeId, LabelVotes>> scene_label_votes(SceneId scene) const override;
   std::vector<NodeId> nodes_overlapping(SceneId scene, const Box3& box) const override;
   std::vector<Neighbor> nodes_within(SceneId scene, const Eigen::Vector3d& p, double radius) const override;
   std::vector<Neighbor> nearest_nodes(SceneId scene, const Eigen::Vector3d& p, std::size_t k) const override;
@@ -131,6 +133,8 @@ void validate_node(const Node& n);
 void validate_scene(const Scene& s);
 // Refuses a non-finite number of an edge, candidate or history row (StoreError Invalid).
 void require_finite(double v, const char* what, NodeId child);
+// Refuses an empty label or a vote that is not finite and positive (StoreError Invalid).
+void validate_label_votes(NodeId node, const LabelVotes& votes);
 void bind_node_fields(sql::Statement& st, const Node& n, bool copy_text);
 extern const char* const kInsertNodeSql;
 

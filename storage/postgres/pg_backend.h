@@ -59,6 +59,8 @@ class PgBackend final : public StoreBackend {
   std::vector<CandidateSnapshot> scene_candidate_history(SceneId scene) const override;
   void set_geometry(NodeId node, const PointCloud& points) override;
   std::optional<PointCloud> geometry(NodeId node) const override;
+  void set_label_votes(NodeId node, const LabelVotes& votes) override;
+  std::vector<std::pair<NodeId, LabelVotes>> scene_label_votes(SceneId scene) const override;
   void add_observation(const Observation& obs) override;
   std::vector<Observation> observations(NodeId node) const override;
   std::vector<Observation> scene_observations(SceneId scene) const override;

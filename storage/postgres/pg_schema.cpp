@@ -147,6 +147,14 @@ CREATE TABLE node_merges(
 CREATE INDEX node_merges_by_survivor ON node_merges(survivor_id);
 CREATE INDEX node_merges_by_scene ON node_merges(scene_id, frame, seq);
 )sql"},
+      {5, "label votes per node", R"sql(
+CREATE TABLE node_label_votes(
+  node_id bigint NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  label   text NOT NULL CHECK (label <> ''),
+  votes   float8 NOT NULL CHECK (votes > 0),
+  PRIMARY KEY (node_id, label)
+);
+)sql"},
   };
   return list;
 }

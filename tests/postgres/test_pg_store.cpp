@@ -67,6 +67,33 @@ TEST(PgStore, AnEmptyDatabaseGetsTheSchemaAndReopensReadOnly) {
   }
 }
 
+TEST(PgStore, AVersionFourStoreMigratesToLabelVotesKeepingItsNodes) {
+  FSG_REQUIRE_PG();
+  const std::string db = test::new_pg_database();
+  {
+    // A version-4 store (before label votes) with an ingested node.
+    pg::Connection c(db, db);
+    c.exec("BEGIN");
+    pg_schema::migrate_in_transaction(c, 0, 4);
+    c.exec("INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('kitchen', 0, 0, 1)");
+    c.exec("INSERT INTO nodes(scene_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, max_y, max_z, "
+           "observation_count, existence) SELECT id, 0, 'stove', 0.8, 1, 1, 1, 0, 0, 0, 2, 2, 2, 6, 0.75 FROM scenes");
+    c.exec("COMMIT");
+  }
+  Store s = Store::open(db, OpenOptions{OpenOptions::Mode::ReadWrite});
+  EXPECT_EQ(s.schema_version(), 5);
+  const SceneId scene = s.get_scene("kitchen").id;
+  const auto nodes = s.nodes(scene);
+  ASSERT_EQ(nodes.size(), 1u);
+  EXPECT_EQ(nodes[0].label, "stove");
+  EXPECT_EQ(nodes[0].observation_count, 6);
+  EXPECT_EQ(*nodes[0].existence, 0.75);
+  EXPECT_TRUE(s.scene_label_votes(scene).empty());
+  s.set_label_votes(nodes[0].id, {{"oven", 2.0}, {"stove", 3.0}});
+  EXPECT_EQ(s.scene_label_votes(scene),
+            (std::vector<std::pair<NodeId, LabelVotes>>{{nodes[0].id, {{"oven", 2.0}, {"stove", 3.0}}}}));
+}
+
 TEST(PgStore, OlderSchemasMigrateNewerAndForeignOnesAreRefused) {
   FSG_REQUIRE_PG();
   const std::string old_db = test::new_pg_database();
@@ -80,20 +107,20 @@ TEST(PgStore, OlderSchemasMigrateNewerAndForeignOnesAreRefused) {
   }
   const StoreError ro = open_error(old_db, OpenOptions::Mode::ReadOnly);
   EXPECT_EQ(ro.kind(), K::ReadOnly);
-  EXPECT_NE(std::string(ro.what()).find("has schema version 2, older than this fsg's 4; read commands never write: "
+  EXPECT_NE(std::string(ro.what()).find("has schema version 2, older than this fsg's 5; read commands never write: "
                                         "migrate it with `fsg init "),
             std::string::npos)
       << ro.what();
   {
     Store s = Store::open(old_db, OpenOptions{OpenOptions::Mode::ReadWrite});
-    EXPECT_EQ(s.schema_version(), 4);
+    EXPECT_EQ(s.schema_version(), 5);
     const Scene old = s.get_scene("old");
     EXPECT_EQ(old.world_to_scene.w(), 1.0);  // migration 3's default
   }
   test::pg_admin_sql(old_db, "UPDATE fsg_meta SET schema_version = 99");
   const StoreError too_new = open_error(old_db, OpenOptions::Mode::ReadWrite);
   EXPECT_EQ(too_new.kind(), K::TooNew);
-  EXPECT_NE(std::string(too_new.what()).find("has schema version 99, newer than this fsg supports (4)"), std::string::npos);
+  EXPECT_NE(std::string(too_new.what()).find("has schema version 99, newer than this fsg supports (5)"), std::string::npos);
 
   const std::string foreign = test::new_pg_database();
   test::pg_admin_sql(foreign, "CREATE TABLE invoices(id int)");

@@ -254,3 +254,63 @@ TEST(NearMisses, SeedSevenKitchenNamesTheTrueTopDrawer) {
 }
 
 }  // namespace
+
+// The oven-knob-row case of the ambiguous suite, by hand: an oven (exists
+// 0.9) whose detections said "stove" 3.0 and "oven" 2.0 (score-weighted), so
+// its label is "stove"; its control panel (edge 0.8) holds a knob (edge 0.9).
+// A cabinet was called "oven" once in ten (below the 25% bar).
+fsg::SceneGraph stove_scene(bool with_votes) {
+  fsg::SceneGraph g;
+  g.scene.name = "stove";
+  g.nodes = {node(1, "stove", fsg::Role::Object, {0, 0, 0}, {0.6, 0.6, 0.9}, 0.9),
+             node(2, "control panel", fsg::Role::Carrier, {0.05, -0.02, 0.75}, {0.55, 0.02, 0.85}),
+             node(3, "knob", fsg::Role::Unit, {0.1, -0.05, 0.78}, {0.14, -0.02, 0.82}),
+             node(4, "cabinet", fsg::Role::Object, {1, 0, 0}, {1.6, 0.6, 0.9})};
+  g.edges = {edge(2, 1, 0.8, fsg::EdgeStatus::Confirmed), edge(3, 2, 0.9, fsg::EdgeStatus::Confirmed)};
+  if (with_votes) g.label_votes = {{1, {{"oven", 2.0}, {"stove", 3.0}}}, {4, {{"cabinet", 9.0}, {"oven", 1.0}}}};
+  return g;
+}
+
+TEST(AnswerProbability, LabelVotesMatchATermTheTopLabelMisses) {
+  fsg::test::TempDir tmp;
+  // Without votes (a scene stored before them): "oven" matches nothing.
+  const fsg::ql::Result before = ask(write_db(tmp, stove_scene(false), "old"), "knob <- \"control panel\" <- oven");
+  EXPECT_TRUE(before.rows().empty());
+  EXPECT_EQ(before.note(), "term 'oven' matched no node in scene 'stove'");
+  const std::string db = write_db(tmp, stove_scene(true), "votes");
+  const fsg::ql::Result r = ask(db, "knob <- \"control panel\" <- oven");
+  ASSERT_EQ(r.rows().size(), 1u);
+  const fsg::ql::Row& row = r.rows()[0];
+  EXPECT_EQ(row.id, 3);
+  // Label score of the oven term: 2 / (2 + 3) of the votes, "oven" matching
+  // itself at 1: 0.4. Confidence 0.9 x 0.8 x 0.4; probability adds the
+  // oven's P(exists) 0.9 (the others have none: 1).
+  EXPECT_DOUBLE_EQ(row.confidence, 0.9 * 0.8 * 0.4);
+  EXPECT_DOUBLE_EQ(row.probability, 0.9 * 0.8 * 0.4 * 0.9);
+  EXPECT_EQ(row.reason, "label from votes: stove #1 was also seen as 'oven' (40% of its label votes match 'oven'; "
+                        "label score 0.40)");
+  // One term: P(exists) x label score; the cabinet's 10% is not a match.
+  const fsg::ql::Result oven = ask(db, "oven");
+  ASSERT_EQ(oven.rows().size(), 1u);
+  EXPECT_EQ(oven.rows()[0].id, 1);
+  EXPECT_DOUBLE_EQ(oven.rows()[0].probability, 0.9 * 0.4);
+  // The top label's own match is as before (score 1, no reason), and the
+  // exact form names labels, not votes.
+  const fsg::ql::Result stove = ask(db, "stove");
+  ASSERT_EQ(stove.rows().size(), 1u);
+  EXPECT_DOUBLE_EQ(stove.rows()[0].probability, 0.9);
+  EXPECT_EQ(stove.rows()[0].reason, "");
+  EXPECT_TRUE(ask(db, "=\"oven\"").rows().empty());
+}
+
+TEST(AnswerProbability, LabelVotesBelowAQuarterAreNoMatch) {
+  fsg::test::TempDir tmp;
+  fsg::SceneGraph g = stove_scene(true);
+  // 1 / (1 + 3.2) = 0.238 < 0.25: no match; 1 / (1 + 3) = 0.25: a match.
+  g.label_votes = {{1, {{"oven", 1.0}, {"stove", 3.2}}}};
+  EXPECT_TRUE(ask(write_db(tmp, g, "below"), "oven").rows().empty());
+  g.label_votes = {{1, {{"oven", 1.0}, {"stove", 3.0}}}};
+  const fsg::ql::Result at = ask(write_db(tmp, g, "at"), "oven");
+  ASSERT_EQ(at.rows().size(), 1u);
+  EXPECT_DOUBLE_EQ(at.rows()[0].probability, 0.9 * 0.25);
+}

@@ -32,6 +32,7 @@ struct Flat {
   std::vector<Observation> observations;
   std::vector<std::pair<NodeId, PointCloud>> geometry;
   std::vector<NodeMerge> merges;
+  std::vector<std::pair<NodeId, LabelVotes>> label_votes;
 };
 
 Flat flatten(const Store& store, SceneId scene) {
@@ -47,6 +48,7 @@ Flat flatten(const Store& store, SceneId scene) {
   f.observations = g.observations;
   f.geometry = g.geometry;
   f.merges = store.merges(scene);
+  f.label_votes = g.label_votes;
   return f;
 }
 
@@ -58,6 +60,7 @@ void expect_same(const Flat& a, const Flat& b) {
   EXPECT_EQ(a.observations, b.observations);
   EXPECT_EQ(a.geometry, b.geometry);
   EXPECT_EQ(a.merges, b.merges);
+  EXPECT_EQ(a.label_votes, b.label_votes);
   EXPECT_FALSE(a.nodes.empty());
   EXPECT_FALSE(a.edges.empty());
 }
@@ -100,6 +103,16 @@ TEST(Ingest, CliBuildsTheGroundTruthGraphAndEchoesItsConfig) {
   const auto cands = store.candidates(labels.at("cap")[0]->id);
   ASSERT_EQ(cands.size(), 2u);  // the bottle and the null parent
   EXPECT_FALSE(store.candidate_history(labels.at("cap")[0]->id).empty());
+  // Every node's label votes are stored: one label each here (the boxes'
+  // detections carry one), holding the sum of its detections' scores.
+  std::map<NodeId, LabelVotes> votes;
+  for (auto& [id, v] : store.scene_label_votes(s.id)) votes[id] = v;
+  ASSERT_EQ(votes.size(), nodes.size());
+  for (const Node& n : nodes) {
+    ASSERT_EQ(votes[n.id].size(), 1u) << n.label;
+    EXPECT_EQ(votes[n.id].begin()->first, n.label);
+    EXPECT_NEAR(votes[n.id].begin()->second, n.score * double(n.observation_count), 1e-9) << n.label;
+  }
   // The finished ingest cannot be resumed, and the scene name is taken.
   auto again = test::run_fsg("ingest " + test::quoted(test::store_address(dir, "g.fsg")) + " " + dir.path("seq") + " --quiet");
   EXPECT_EQ(again.exit_code, 1);

@@ -217,3 +217,34 @@ TEST(StoreSchema, CorruptedPagesAreReportedAsCorruption) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
   }
 }
+
+TEST(StoreSchema, MigratesVersionFourDatabaseToLabelVotesKeepingItsData) {
+  // A v4 store (before label votes) with an ingested node: after migrating it
+  // keeps its row and existence, has no votes (only its label is known), and
+  // votes can be written and read back.
+  TempDir tmp;
+  const std::string path = tmp.path("v4.fsg");
+  test::write_old_database(
+      path, 4,
+      {"INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('kitchen', 0, 0, 1)",
+       "INSERT INTO nodes(scene_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, max_y, max_z, "
+       "observation_count, existence) VALUES (1, 0, 'stove', 0.8, 1, 1, 1, 0, 0, 0, 2, 2, 2, 6, 0.75)"});
+  EXPECT_EQ(user_version(path), 4);
+  EXPECT_EQ(open_error(path, OpenOptions::Mode::ReadOnly),
+            "database '" + path + "' has schema version 4, older than this fsg's 5; read commands never write: "
+            "migrate it with `fsg init " + path + "`");
+  Store s = Store::open(path);
+  EXPECT_EQ(s.schema_version(), 5);
+  EXPECT_EQ(user_version(path), 5);
+  const SceneId scene = s.get_scene("kitchen").id;
+  const auto nodes = s.nodes(scene);
+  ASSERT_EQ(nodes.size(), 1u);
+  EXPECT_EQ(nodes[0].label, "stove");
+  EXPECT_EQ(nodes[0].observation_count, 6);
+  EXPECT_EQ(*nodes[0].existence, 0.75);
+  EXPECT_TRUE(s.scene_label_votes(scene).empty());
+  s.set_label_votes(nodes[0].id, {{"oven", 2.0}, {"stove", 3.0}});
+  EXPECT_EQ(s.scene_label_votes(scene),
+            (std::vector<std::pair<NodeId, LabelVotes>>{{nodes[0].id, {{"oven", 2.0}, {"stove", 3.0}}}}));
+  EXPECT_EQ(s.check_integrity(), "ok");
+}

@@ -195,6 +195,15 @@ CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON ob
 CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON ingest_runs FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
 CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON node_merges FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
 )sql"},
+      {6, "label votes per node", R"sql(
+CREATE TABLE node_label_votes(
+  node_id bigint NOT NULL REFERENCES nodes(id) ON DELETE CASCADE,
+  label   text NOT NULL CHECK (label <> ''),
+  votes   float8 NOT NULL CHECK (votes > 0),
+  PRIMARY KEY (node_id, label)
+);
+CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON node_label_votes FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
+)sql"},
   };
   return list;
 }

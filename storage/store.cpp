@@ -4,6 +4,20 @@
 #include "storage/postgres/pg_backend.h"
 
 namespace fsg {
+namespace {
+
+// A point list the blob cannot hold is refused before any write, naming the
+// node (`what`), on either backend.
+void check_points(const PointCloud& points, const std::string& what) {
+  if (!points.rgb.empty() && points.rgb.size() != points.xyz.size())
+    throw StoreError(StoreError::Kind::Invalid, "points of " + what + ": " + std::to_string(points.xyz.size()) +
+                                                    " points but " + std::to_string(points.rgb.size()) +
+                                                    " colours (give one colour per point, or none)");
+  if (points.xyz.size() > 0xffffffffu)
+    throw StoreError(StoreError::Kind::Invalid, "points of " + what + ": more than 2^32 - 1 points");
+}
+
+}  // namespace
 
 bool Store::is_server_address(const std::string& path) {
   return path.rfind("postgresql://", 0) == 0 || path.rfind("postgres://", 0) == 0;
@@ -44,6 +58,8 @@ Scene Store::get_scene(const std::string& name) const { return backend_->get_sce
 
 NodeId Store::add_node(const Node& node) { return backend_->add_node(node); }
 std::vector<NodeId> Store::add_nodes(const std::vector<Node>& nodes, const std::vector<PointCloud>& points) {
+  for (std::size_t i = 0; i < points.size() && i < nodes.size(); ++i)
+    check_points(points[i], "node " + std::to_string(i) + " of the batch ('" + nodes[i].label + "')");
   return backend_->add_nodes(nodes, points);
 }
 void Store::update_node(const Node& node) { backend_->update_node(node); }
@@ -82,7 +98,10 @@ std::vector<CandidateSnapshot> Store::scene_candidate_history(SceneId scene) con
   return backend_->scene_candidate_history(scene);
 }
 
-void Store::set_geometry(NodeId node, const PointCloud& points) { backend_->set_geometry(node, points); }
+void Store::set_geometry(NodeId node, const PointCloud& points) {
+  check_points(points, "node " + std::to_string(node));
+  backend_->set_geometry(node, points);
+}
 std::optional<PointCloud> Store::geometry(NodeId node) const { return backend_->geometry(node); }
 void Store::add_observation(const Observation& obs) { backend_->add_observation(obs); }
 std::vector<Observation> Store::observations(NodeId node) const { return backend_->observations(node); }

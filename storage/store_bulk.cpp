@@ -1,6 +1,8 @@
 // Bulk insert of nodes with their points (Store::add_nodes): what makes it
 // run at SQLite's own speed (docs/storage.md, "Bulk insert"):
-//  - two statements prepared once per call and rebound per row, text and
+//  - one row per node with its points in it (schema version 5: no second
+//    table, no second statement and foreign-key check per node);
+//  - 32 rows per INSERT statement, prepared once per call and rebound per row, text and
 //    blobs bound without SQLite's copy, every blob encoded into one buffer;
 //  - one transaction (or a savepoint in the caller's) for the whole batch;
 //  - rows in Morton order of their box centres: the ids follow space, so the
@@ -32,6 +34,10 @@ using K = StoreError::Kind;
 // From this many rows on, the per-row index and trigger work is deferred to
 // one pass after the rows (below it, the schema changes cost more than they save).
 constexpr std::size_t kBulkRows = 1000;
+
+// Rows per INSERT statement: 32 x 25 parameters stay under 999, the smallest
+// limit an SQLite build may have (SQLITE_MAX_VARIABLE_NUMBER).
+constexpr std::size_t kRowsPerInsert = 32;
 
 // Drops the named index or trigger and returns the statement that creates it
 // again ("" when there is none). Inside the batch's transaction: no other
@@ -73,23 +79,44 @@ std::vector<NodeId> SqliteBackend::add_nodes(const std::vector<Node>& nodes, con
           first_id == 1 && large ? drop_schema_object(db, "index", "nodes_by_external_id") : std::string();
       const std::string box_trigger = large ? drop_schema_object(db, "trigger", "nodes_box_insert") : std::string();
       {
-        sql::Statement ins = db.prepare(kInsertNodeSql);
-        sql::Statement geo = db.prepare("INSERT INTO node_geometry(node_id, point_count, points) VALUES (?,?,?)");
-        std::vector<std::uint8_t> blob;
+        // One row per node, its points in it (schema version 5), kRowsPerInsert
+        // rows per statement: a statement's step opens and closes a cursor on
+        // the table, each index and the scenes table (the foreign key), and
+        // raw SQLite's INSERT ... SELECT does that once for all its rows.
         const std::vector<std::size_t> order = bulk::spatial_order(nodes);
-        for (std::size_t k = 0; k < order.size(); ++k) {
-          const std::size_t i = order[k];
-          const NodeId id = first_id + static_cast<std::int64_t>(k);
-          bind_node_fields(ins, nodes[i], false);
-          ins.bind(23, id);
-          ins.run();
-          ids[i] = id;
-          if (!points.empty() && !points[i].xyz.empty()) {
-            point_codec::encode_into(points[i], blob);
-            geo.bind(1, id).bind(2, static_cast<std::int64_t>(points[i].xyz.size()));
-            geo.bind_blob_static(3, blob.data(), blob.size());
-            geo.run();
+        const std::size_t full = order.size() / kRowsPerInsert * kRowsPerInsert;
+        std::optional<sql::Statement> many, tail;
+        if (full > 0) many.emplace(db.prepare(insert_nodes_with_geometry_sql(kRowsPerInsert)));
+        if (full < order.size()) tail.emplace(db.prepare(insert_nodes_with_geometry_sql(order.size() - full)));
+        // Every row's blob stays bound (without a copy) until its statement has run.
+        std::vector<std::uint8_t> blobs;
+        std::vector<std::size_t> ends;
+        for (std::size_t start = 0; start < order.size(); start += kRowsPerInsert) {
+          sql::Statement& ins = start < full ? *many : *tail;
+          const std::size_t rows = std::min(kRowsPerInsert, order.size() - start);
+          blobs.clear();
+          ends.clear();
+          for (std::size_t r = 0; r < rows; ++r) {
+            const std::size_t i = order[start + r];
+            if (!points.empty() && !points[i].xyz.empty()) point_codec::append_to(points[i], blobs);
+            ends.push_back(blobs.size());
           }
+          for (std::size_t r = 0; r < rows; ++r) {
+            const std::size_t k = start + r, i = order[k];
+            const int base = static_cast<int>(r) * kNodeWithGeometryParams;
+            const NodeId id = first_id + static_cast<std::int64_t>(k);
+            bind_node_fields(ins, nodes[i], false, base);
+            ins.bind(base + 23, id);
+            const std::size_t begin = r ? ends[r - 1] : 0;
+            if (ends[r] > begin) {
+              ins.bind_blob_static(base + 24, blobs.data() + begin, ends[r] - begin);
+              ins.bind(base + 25, static_cast<std::int64_t>(points[i].xyz.size()));
+            } else {
+              ins.bind_null(base + 24).bind(base + 25, std::int64_t{0});
+            }
+            ids[i] = id;
+          }
+          ins.run();
         }
       }
       if (!box_trigger.empty()) {

@@ -21,20 +21,24 @@ constexpr const char* kObservationColumns =
 
 }  // namespace
 
+// The points live in the node's row (schema version 5): setting them is an
+// update of that row, so a node that is not there is refused by name here
+// (before, the foreign key of node_geometry refused it).
 void SqliteBackend::set_geometry(NodeId node, const PointCloud& points) {
   guarded(*impl_, [&] {
     const std::vector<std::uint8_t> blob = point_codec::encode(points);
-    sql::Statement st = impl_->db.cached(
-        "INSERT INTO node_geometry(node_id, point_count, points) VALUES (?,?,?) "
-        "ON CONFLICT(node_id) DO UPDATE SET point_count = excluded.point_count, points = excluded.points");
-    st.bind(1, node).bind(2, static_cast<std::int64_t>(points.xyz.size())).bind_blob(3, blob.data(), blob.size());
+    sql::Statement st = impl_->db.cached("UPDATE nodes SET geometry_points = ?, geometry = ? WHERE id = ?");
+    st.bind(1, static_cast<std::int64_t>(points.xyz.size())).bind_blob(2, blob.data(), blob.size()).bind(3, node);
     st.run();
+    if (impl_->db.changes() == 0)
+      throw StoreError(StoreError::Kind::NotFound, "cannot set the points of node " + std::to_string(node) +
+                                                       ": no node with that id in '" + path() + "'");
   });
 }
 
 std::optional<PointCloud> SqliteBackend::geometry(NodeId node) const {
   return guarded(*impl_, [&]() -> std::optional<PointCloud> {
-    sql::Statement st = impl_->db.cached("SELECT points FROM node_geometry WHERE node_id = ?");
+    sql::Statement st = impl_->db.cached("SELECT geometry FROM nodes WHERE id = ? AND geometry IS NOT NULL");
     st.bind(1, node);
     if (!st.step()) return std::nullopt;
     try {

@@ -63,8 +63,7 @@ StoreStats SqliteBackend::stats(std::optional<SceneId> only) const {
       s.observations =
           count("SELECT count(*) FROM observations o JOIN nodes n ON n.id = o.node_id WHERE n.scene_id = ?");
       s.points = count(
-          "SELECT ifnull(sum(g.point_count), 0) FROM node_geometry g JOIN nodes n ON n.id = g.node_id "
-          "WHERE n.scene_id = ?");
+          "SELECT ifnull(sum(geometry_points), 0) FROM nodes WHERE scene_id = ?");
       out.scenes.push_back(s);
     }
     return out;

@@ -26,38 +26,57 @@ void validate_scene(const Scene& s) {
     throw StoreError(K::Invalid, "scene '" + s.name + "' has a world-to-scene rotation that is not a unit quaternion");
 }
 
-void bind_node_fields(sql::Statement& st, const Node& n, bool copy_text) {
-  st.bind(1, n.scene_id).bind(3, static_cast<int>(n.role));
+void bind_node_fields(sql::Statement& st, const Node& n, bool copy_text, int base) {
+  st.bind(base + 1, n.scene_id).bind(base + 3, static_cast<int>(n.role));
   if (copy_text)
-    st.bind(2, n.external_id).bind(4, n.label);
+    st.bind(base + 2, n.external_id).bind(base + 4, n.label);
   else
-    st.bind_static(2, n.external_id).bind_static(4, n.label);
-  st.bind(5, n.score);
-  for (int k = 0; k < 3; ++k) st.bind(6 + k, n.centroid[k]);
-  for (int k = 0; k < 3; ++k) st.bind(9 + k, n.box.min[k]);
-  for (int k = 0; k < 3; ++k) st.bind(12 + k, n.box.max[k]);
+    st.bind_static(base + 2, n.external_id).bind_static(base + 4, n.label);
+  st.bind(base + 5, n.score);
+  for (int k = 0; k < 3; ++k) st.bind(base + 6 + k, n.centroid[k]);
+  for (int k = 0; k < 3; ++k) st.bind(base + 9 + k, n.box.min[k]);
+  for (int k = 0; k < 3; ++k) st.bind(base + 12 + k, n.box.max[k]);
   if (n.oriented_box) {
     const OrientedBox& b = *n.oriented_box;
     const double v[10] = {b.center.x(),       b.center.y(),       b.center.z(),   b.half_extents.x(),
                           b.half_extents.y(), b.half_extents.z(), b.rotation.w(), b.rotation.x(),
                           b.rotation.y(),     b.rotation.z()};
-    st.bind_blob(15, v, sizeof v);
+    st.bind_blob(base + 15, v, sizeof v);
   } else {
-    st.bind_null(15);
+    st.bind_null(base + 15);
   }
-  st.bind(16, n.point_count).bind(17, n.observation_count).bind(18, n.first_frame).bind(19, n.last_frame);
-  st.bind(20, static_cast<int>(n.status));
+  st.bind(base + 16, n.point_count).bind(base + 17, n.observation_count).bind(base + 18, n.first_frame);
+  st.bind(base + 19, n.last_frame).bind(base + 20, static_cast<int>(n.status));
   if (n.existence)
-    st.bind(21, *n.existence);
+    st.bind(base + 21, *n.existence);
   else
-    st.bind_null(21);
-  st.bind(22, n.tentative ? 1 : 0);
+    st.bind_null(base + 21);
+  st.bind(base + 22, n.tentative ? 1 : 0);
 }
 
-const char* const kInsertNodeSql =
+namespace {
+
+constexpr const char* kInsertNodeColumns =
     "INSERT INTO nodes(scene_id, external_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, "
     "max_x, max_y, max_z, obb, point_count, observation_count, first_frame, last_frame, status, existence, "
-    "tentative, id) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)";
+    "tentative, id";
+
+std::string placeholders(int n) {
+  std::string s = "(";
+  for (int i = 0; i < n; ++i) s += i ? ",?" : "?";
+  return s + ")";
+}
+
+}  // namespace
+
+const std::string kInsertNodeSql = std::string(kInsertNodeColumns) + ") VALUES " + placeholders(23);
+
+std::string insert_nodes_with_geometry_sql(std::size_t rows) {
+  std::string sql = std::string(kInsertNodeColumns) + ", geometry, geometry_points) VALUES ";
+  const std::string row = placeholders(kNodeWithGeometryParams);
+  for (std::size_t i = 0; i < rows; ++i) (sql += i ? "," : "") += row;
+  return sql;
+}
 
 namespace {
 
@@ -257,8 +276,9 @@ void SqliteBackend::merge_node(const NodeMerge& m) {
       auto drop = [&](const char* sql) { impl_->db.cached(sql).bind(1, m.old_id).run(); };
       drop("DELETE FROM edges WHERE child_id = ?1 OR parent_id = ?1");
       drop("DELETE FROM candidates WHERE child_id = ?1 OR parent_id = ?1");
-      drop("DELETE FROM node_geometry WHERE node_id = ?");
-      sql::Statement up = impl_->db.cached("UPDATE nodes SET status = 1, point_count = 0, tentative = 0 WHERE id = ?");
+      sql::Statement up = impl_->db.cached(
+          "UPDATE nodes SET status = 1, point_count = 0, tentative = 0, geometry = NULL, geometry_points = 0 "
+          "WHERE id = ?");
       up.bind(1, m.old_id).run();
       sql::Statement ins =
           impl_->db.cached("INSERT INTO node_merges(old_id, survivor_id, scene_id, frame) VALUES (?,?,?,?)");

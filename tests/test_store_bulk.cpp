@@ -187,7 +187,7 @@ TEST_F(StoreBulk, PointBlobsHaveTheDocumentedByteLayout) {
   ASSERT_EQ(sqlite3_open_v2(tmp.path("bulk.fsg").c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
   auto hex_of = [&](NodeId id) {
     sqlite3_stmt* st = nullptr;
-    sqlite3_prepare_v2(db, "SELECT hex(points) FROM node_geometry WHERE node_id = ?", -1, &st, nullptr);
+    sqlite3_prepare_v2(db, "SELECT hex(geometry) FROM nodes WHERE id = ?", -1, &st, nullptr);
     sqlite3_bind_int64(st, 1, id);
     std::string h = sqlite3_step(st) == SQLITE_ROW ? reinterpret_cast<const char*>(sqlite3_column_text(st, 0)) : "";
     sqlite3_finalize(st);

@@ -1,5 +1,6 @@
 // Reading and writing every kind of record; transactions; validation. On
 // both backends (FSG_TEST_BACKEND=postgres: the pg.test_store entries).
+#include "storage/internal/sqlite.h"
 #include "storage/store.h"
 #include "tests/test_support.h"
 
@@ -278,6 +279,86 @@ TEST_F(StoreCrud, GeometryAndObservationsRoundTrip) {
   ASSERT_EQ(st.scenes.size(), 1u);
   EXPECT_EQ(st.scenes[0].points, 100);
   EXPECT_EQ(st.scenes[0].observations, 1);
+}
+
+// The points are replaced, not added to; an uncoloured cloud comes back
+// without colours; a node without points has none.
+TEST_F(StoreCrud, GeometryIsReplacedAndANodeWithoutPointsHasNone) {
+  const NodeId a = add("kettle", Role::Object, 0), b = add("cup", Role::Object, 1);
+  PointCloud first, second;
+  first.xyz = {{1, 2, 3}, {4, 5, 6}};
+  first.rgb = {{1, 2, 3}, {4, 5, 6}};
+  second.xyz = {{-1.5f, 0.25f, 7}};
+  store->set_geometry(a, first);
+  store->set_geometry(a, second);
+  EXPECT_EQ(*store->geometry(a), second);
+  EXPECT_TRUE(store->geometry(a)->rgb.empty());
+  EXPECT_FALSE(store->geometry(b));
+  EXPECT_FALSE(store->geometry(a + b + 100));
+  EXPECT_EQ(store->stats(scene).scenes[0].points, 1);
+}
+
+TEST_F(StoreCrud, SettingThePointsOfAMissingNodeNamesIt) {
+  const NodeId a = add("kettle", Role::Object, 0);
+  try {
+    store->set_geometry(a + 41, PointCloud{{Eigen::Vector3f(1, 0, 0)}, {}});
+    FAIL() << "set";
+  } catch (const StoreError& e) {
+    EXPECT_EQ(e.kind(), StoreError::Kind::NotFound) << e.what();
+    EXPECT_EQ(std::string(e.what()), "cannot set the points of node " + std::to_string(a + 41) +
+                                         ": no node with that id in '" + store->path() + "'");
+  }
+}
+
+// A point list with a colour count that is neither 0 nor its point count is
+// refused before any write, naming the node; add_nodes writes none of the batch.
+TEST_F(StoreCrud, PointsWithTheWrongColourCountAreRefusedNamingTheNode) {
+  const NodeId a = add("kettle", Role::Object, 0);
+  PointCloud bad;
+  bad.xyz = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}};
+  bad.rgb = {{1, 2, 3}};
+  try {
+    store->set_geometry(a, bad);
+    FAIL() << "set";
+  } catch (const StoreError& e) {
+    EXPECT_EQ(e.kind(), StoreError::Kind::Invalid);
+    EXPECT_EQ(std::string(e.what()), "points of node " + std::to_string(a) +
+                                         ": 3 points but 1 colours (give one colour per point, or none)");
+  }
+  EXPECT_FALSE(store->geometry(a));
+  Node n = store->get_node(a);
+  n.label = "lid";
+  try {
+    store->add_nodes({n, n}, {PointCloud{}, bad});
+    FAIL() << "add_nodes";
+  } catch (const StoreError& e) {
+    EXPECT_EQ(e.kind(), StoreError::Kind::Invalid);
+    EXPECT_EQ(std::string(e.what()),
+              "points of node 1 of the batch ('lid'): 3 points but 1 colours (give one colour per point, or none)");
+  }
+  EXPECT_EQ(store->nodes(scene).size(), 1u);
+}
+
+// A damaged points blob in the file: reading the node's points says which
+// node and what is wrong (Corrupt); the node rows still read.
+TEST_F(StoreCrud, ADamagedPointBlobIsReportedNamingTheNode) {
+  FSG_SQLITE_ONLY();
+  const NodeId a = add("kettle", Role::Object, 0);
+  store->set_geometry(a, PointCloud{{Eigen::Vector3f(1, 0, 0)}, {}});
+  {
+    sql::Database raw(store->path(), sql::Database::Mode::ReadWrite);
+    raw.exec("UPDATE nodes SET geometry = x'4653475001000000' WHERE id = " + std::to_string(a));
+  }
+  try {
+    store->geometry(a);
+    FAIL() << "read";
+  } catch (const StoreError& e) {
+    EXPECT_EQ(e.kind(), StoreError::Kind::Corrupt);
+    EXPECT_EQ(std::string(e.what()),
+              "database '" + store->path() + "': points of node " + std::to_string(a) +
+                  ": point blob has no FSGP header");
+  }
+  EXPECT_EQ(store->nodes(scene).size(), 1u);
 }
 
 TEST_F(StoreCrud, UncommittedTransactionRollsBack) {

@@ -1,4 +1,5 @@
 // Opening, creating, migrating and refusing databases.
+#include "storage/internal/point_codec.h"
 #include "storage/internal/schema.h"
 #include "storage/store.h"
 #include "tests/test_support.h"
@@ -59,7 +60,7 @@ TEST(StoreSchema, CreatesAtLatestVersionWithWalAndApplicationId) {
   {
     Store s = create(path);
     EXPECT_EQ(s.schema_version(), Store::code_schema_version());
-    EXPECT_EQ(Store::code_schema_version(), 4);
+    EXPECT_EQ(Store::code_schema_version(), 5);
   }
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
@@ -85,10 +86,10 @@ TEST(StoreSchema, MigratesVersionOneDatabaseKeepingItsData) {
   EXPECT_EQ(user_version(path), 1);
   // Read-only cannot migrate and says which command does.
   EXPECT_EQ(open_error(path, OpenOptions::Mode::ReadOnly),
-            "database '" + path + "' has schema version 1, older than this fsg's 4; read commands never write: "
+            "database '" + path + "' has schema version 1, older than this fsg's 5; read commands never write: "
             "migrate it with `fsg init " + path + "`");
   Store s = Store::open(path);
-  EXPECT_EQ(s.schema_version(), 4);
+  EXPECT_EQ(s.schema_version(), 5);
   const Scene scene = s.get_scene("old");
   const auto nodes = s.nodes(scene.id);
   ASSERT_EQ(nodes.size(), 1u);
@@ -110,7 +111,7 @@ TEST(StoreSchema, RefusesNewerSchemaVersion) {
   { create(path); }
   raw_exec(path, "PRAGMA user_version = 99");
   EXPECT_EQ(open_error(path), "database '" + path +
-                                  "' has schema version 99, newer than this fsg supports (4); upgrade fsg to open it");
+                                  "' has schema version 99, newer than this fsg supports (5); upgrade fsg to open it");
 }
 
 TEST(StoreSchema, MigratesVersionTwoDatabaseToExistenceAndMergeProvenance) {
@@ -128,7 +129,7 @@ TEST(StoreSchema, MigratesVersionTwoDatabaseToExistenceAndMergeProvenance) {
                             "INSERT INTO observations VALUES (2, 9, 0, 0, 10, 10, 0.7, 0, 0, 0, 0, 1, 0)"});
   EXPECT_EQ(user_version(path), 2);
   Store s = Store::open(path);
-  EXPECT_EQ(s.schema_version(), 4);
+  EXPECT_EQ(s.schema_version(), 5);
   const auto nodes = s.nodes(s.get_scene("kitchen").id);
   ASSERT_EQ(nodes.size(), 2u);
   for (const Node& n : nodes) {
@@ -216,4 +217,120 @@ TEST(StoreSchema, CorruptedPagesAreReportedAsCorruption) {
     EXPECT_EQ(e.kind(), StoreError::Kind::Corrupt) << e.what();
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
   }
+}
+
+namespace {
+
+std::string hex(const std::vector<std::uint8_t>& bytes) {
+  static const char* digits = "0123456789ABCDEF";
+  std::string s;
+  for (std::uint8_t b : bytes) (s += digits[b >> 4]) += digits[b & 15];
+  return s;
+}
+
+// "id|points|hex" per node of a file, in id order, read with plain SQL.
+std::vector<std::string> stored_points(const std::string& path) {
+  sql::Database db(path, sql::Database::Mode::ReadOnly);
+  sql::Statement st = db.prepare(
+      "SELECT id, geometry_points, CASE WHEN geometry IS NULL THEN 'NULL' ELSE hex(geometry) END FROM nodes "
+      "ORDER BY id");
+  std::vector<std::string> out;
+  while (st.step())
+    out.push_back(std::to_string(st.column_int64(0)) + "|" + std::to_string(st.column_int64(1)) + "|" +
+                  st.column_text(2));
+  return out;
+}
+
+}  // namespace
+
+// A version-4 file (points in node_geometry, written with that version's DDL)
+// migrates to 5: every node's blob moves into its row byte for byte, the old
+// table is gone, and geometry and spatial look-ups answer as on a store
+// written at version 5 from the same nodes and points.
+TEST(StoreSchema, MigratesVersionFourPointsIntoTheNodeRows) {
+  TempDir tmp;
+  const std::string old_path = tmp.path("v4.fsg"), new_path = tmp.path("v5.fsg");
+  PointCloud coloured, plain, big;
+  coloured.xyz = {{1.0f, 2.0f, 3.0f}, {-0.5f, 0.0f, 0.25f}};
+  coloured.rgb = {{1, 2, 3}, {250, 0, 7}};
+  plain.xyz = {{1.5f, -2.0f, 4.0f}};
+  for (int i = 0; i < 600; ++i) big.xyz.emplace_back(0.01f * i, 0.5f, 1.0f / (i + 1));  // over a page: overflow
+  big.rgb.assign(big.xyz.size(), {9, 8, 7});
+  const std::vector<std::pair<int, PointCloud>> clouds = {{1, coloured}, {2, plain}, {4, big}};
+  std::vector<std::string> statements = {"INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('old', 0, 0, 1)"};
+  std::vector<Node> nodes;
+  for (int i = 1; i <= 4; ++i) {
+    Node n = sample_node(1, i);
+    n.point_count = 10 * i;  // the engine's fused count: not the stored points' count
+    nodes.push_back(n);
+    statements.push_back(
+        "INSERT INTO nodes(id, scene_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, max_y, max_z, "
+        "point_count) VALUES (" + std::to_string(i) + ", 1, 2, '" + n.label + "', 0, " +
+        std::to_string(n.centroid.x()) + ", " + std::to_string(n.centroid.y()) + ", " + std::to_string(n.centroid.z()) + ", " +
+        std::to_string(n.box.min.x()) + ", 0, 0, " + std::to_string(n.box.max.x()) + ", 0.05, 0.05, " +
+        std::to_string(10 * i) + ")");
+  }
+  for (const auto& [id, pc] : clouds)
+    statements.push_back("INSERT INTO node_geometry VALUES (" + std::to_string(id) + ", " +
+                         std::to_string(pc.xyz.size()) + ", x'" + hex(point_codec::encode(pc)) + "')");
+  test::write_old_database(old_path, 4, statements);
+  std::vector<std::string> before;
+  {
+    sql::Database db(old_path, sql::Database::Mode::ReadOnly);
+    sql::Statement st = db.prepare(
+        "SELECT n.id, ifnull(g.point_count, 0), CASE WHEN g.points IS NULL THEN 'NULL' ELSE hex(g.points) END "
+        "FROM nodes n LEFT JOIN node_geometry g ON g.node_id = n.id ORDER BY n.id");
+    while (st.step())
+      before.push_back(std::to_string(st.column_int64(0)) + "|" + std::to_string(st.column_int64(1)) + "|" +
+                       st.column_text(2));
+  }
+  ASSERT_EQ(before.size(), 4u);
+  EXPECT_EQ(before[2], "3|0|NULL");
+  EXPECT_EQ(open_error(old_path, OpenOptions::Mode::ReadOnly),
+            "database '" + old_path + "' has schema version 4, older than this fsg's 5; read commands never write: "
+            "migrate it with `fsg init " + old_path + "`");
+
+  Store migrated = Store::open(old_path);
+  EXPECT_EQ(migrated.schema_version(), 5);
+  EXPECT_EQ(user_version(old_path), 5);
+  EXPECT_EQ(stored_points(old_path), before);  // byte for byte, counts too
+  EXPECT_EQ(sql::Database(old_path, sql::Database::Mode::ReadOnly)
+                .query_int64("SELECT count(*) FROM sqlite_master WHERE name = 'node_geometry'"),
+            0);
+  // The same nodes and points written at version 5.
+  Store fresh = create(new_path);
+  const SceneId scene = fresh.add_scene(Scene{0, "old", {0, 0, 1}, std::nullopt, "", ""});
+  for (Node& n : nodes) n.scene_id = scene;
+  const std::vector<NodeId> ids = fresh.add_nodes(nodes);
+  for (const auto& [id, pc] : clouds) fresh.set_geometry(ids[id - 1], pc);
+  EXPECT_EQ(stored_points(new_path), before);
+  const SceneId old_scene = migrated.get_scene("old").id;
+  for (int i = 1; i <= 4; ++i) {
+    const auto a = migrated.geometry(i), b = fresh.geometry(ids[i - 1]);
+    ASSERT_EQ(a.has_value(), b.has_value()) << i;
+    if (a) EXPECT_EQ(*a, *b) << i;
+    EXPECT_EQ(migrated.get_node(i).point_count, 10 * i);
+  }
+  EXPECT_EQ(*migrated.geometry(4), big);
+  EXPECT_FALSE(migrated.geometry(3));
+  EXPECT_EQ(migrated.stats(old_scene).scenes[0].points, 603);
+  EXPECT_EQ(fresh.stats(scene).scenes[0].points, 603);
+  const Box3 probe{{0.17, 0, 0}, {0.32, 0.05, 0.05}};
+  EXPECT_EQ(migrated.nodes_overlapping(old_scene, probe), (std::vector<NodeId>{2, 3}));
+  EXPECT_EQ(fresh.nodes_overlapping(scene, probe), (std::vector<NodeId>{ids[1], ids[2]}));
+  const auto near_old = migrated.nearest_nodes(old_scene, {0.0, 0.0, 0.0}, 2);
+  const auto near_new = fresh.nearest_nodes(scene, {0.0, 0.0, 0.0}, 2);
+  ASSERT_EQ(near_old.size(), 2u);
+  ASSERT_EQ(near_new.size(), 2u);
+  EXPECT_EQ(near_old[0].id, 1);
+  EXPECT_EQ(near_old[1].id, 2);
+  EXPECT_EQ(near_new[0].id, ids[0]);
+  EXPECT_NEAR(near_old[1].distance, near_new[1].distance, 1e-9);
+  // Writing points after the migration goes to the row, and a merge drops them.
+  migrated.set_geometry(3, plain);
+  EXPECT_EQ(*migrated.geometry(3), plain);
+  EXPECT_EQ(migrated.stats(old_scene).scenes[0].points, 604);
+  migrated.merge_node({3, 2, 5});
+  EXPECT_FALSE(migrated.geometry(3));
+  EXPECT_EQ(migrated.stats(old_scene).scenes[0].points, 603);
 }

@@ -149,8 +149,8 @@ def test_iteration_reads_no_geometry_until_asked(tmp_path, cli_ingested_db):
     path = tmp_path / "broken.fsg"
     shutil.copy(cli_ingested_db, path)
     con = sqlite3.connect(path)
-    broken = con.execute("SELECT node_id FROM node_geometry ORDER BY node_id LIMIT 1").fetchone()[0]
-    con.execute("UPDATE node_geometry SET points = x'0102' WHERE node_id = ?", (broken,))
+    broken = con.execute("SELECT id FROM nodes WHERE geometry IS NOT NULL ORDER BY id LIMIT 1").fetchone()[0]
+    con.execute("UPDATE nodes SET geometry = x'0102' WHERE id = ?", (broken,))
     con.commit()
     con.close()
     with fsg.open(str(path)) as db:

@@ -33,13 +33,19 @@ std::vector<std::uint8_t> encode(const PointCloud& cloud) {
 }
 
 void encode_into(const PointCloud& cloud, std::vector<std::uint8_t>& out) {
+  out.clear();
+  append_to(cloud, out);
+}
+
+void append_to(const PointCloud& cloud, std::vector<std::uint8_t>& out) {
   if (!cloud.rgb.empty() && cloud.rgb.size() != cloud.xyz.size())
     throw std::invalid_argument("point cloud has " + std::to_string(cloud.xyz.size()) + " points but " +
                                 std::to_string(cloud.rgb.size()) + " colours");
   if (cloud.xyz.size() > 0xffffffffu) throw std::invalid_argument("point cloud too large");
   const bool coloured = !cloud.rgb.empty();
-  out.resize(kHeaderBytes + cloud.xyz.size() * (coloured ? 15 : 12));
-  std::uint8_t* p = out.data();
+  const std::size_t at = out.size();
+  out.resize(at + kHeaderBytes + cloud.xyz.size() * (coloured ? 15 : 12));
+  std::uint8_t* p = out.data() + at;
   std::memcpy(p, kMagic, 4);
   p[4] = 1;
   p[5] = coloured ? 1 : 0;

@@ -15,6 +15,8 @@ std::vector<std::uint8_t> encode(const PointCloud& cloud);
 // The same bytes into `out` (cleared first), reusing its capacity: bulk
 // inserts encode every node's points into one buffer, allocating once.
 void encode_into(const PointCloud& cloud, std::vector<std::uint8_t>& out);
+// The same bytes appended to `out`: a multi-row insert's blobs side by side.
+void append_to(const PointCloud& cloud, std::vector<std::uint8_t>& out);
 // Throws std::runtime_error when the blob is malformed (hostile databases).
 PointCloud decode(const std::vector<std::uint8_t>& blob);
 

@@ -147,6 +147,20 @@ CREATE TABLE node_merges(
 CREATE INDEX node_merges_by_survivor ON node_merges(survivor_id);
 CREATE INDEX node_merges_by_scene ON node_merges(scene_id);
 )sql"},
+      {5, "the points in the node row (node_geometry folded into nodes)", R"sql(
+-- A bulk insert then writes one row per node, as raw SQLite's shape does,
+-- instead of a second row in a second B-tree behind a second foreign-key
+-- check (docs/storage.md, "Bulk insert"). `geometry`: the point_codec blob,
+-- NULL when the node has none; `geometry_points`: its point count (not
+-- point_count, the fused points the engine counted), before the blob so that
+-- reading it never walks the blob's overflow pages.
+ALTER TABLE nodes ADD COLUMN geometry_points INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE nodes ADD COLUMN geometry BLOB;
+UPDATE nodes SET geometry = (SELECT g.points FROM node_geometry g WHERE g.node_id = nodes.id),
+                 geometry_points = (SELECT g.point_count FROM node_geometry g WHERE g.node_id = nodes.id)
+  WHERE id IN (SELECT node_id FROM node_geometry);
+DROP TABLE node_geometry;
+)sql"},
   };
   return list;
 }

@@ -131,8 +131,14 @@ void validate_node(const Node& n);
 void validate_scene(const Scene& s);
 // Refuses a non-finite number of an edge, candidate or history row (StoreError Invalid).
 void require_finite(double v, const char* what, NodeId child);
-void bind_node_fields(sql::Statement& st, const Node& n, bool copy_text);
-extern const char* const kInsertNodeSql;
+// `base` is added to every index (the row's offset in a multi-row insert).
+void bind_node_fields(sql::Statement& st, const Node& n, bool copy_text, int base = 0);
+extern const std::string kInsertNodeSql;
+// kInsertNodeSql with the node's points, for `rows` rows at once: the row's
+// parameters 1-23 as kInsertNodeSql's, 24 the point_codec blob (or NULL), 25
+// its point count, row r's at r * kNodeWithGeometryParams.
+constexpr int kNodeWithGeometryParams = 25;
+std::string insert_nodes_with_geometry_sql(std::size_t rows);
 
 // Row <-> struct helpers (store_rows.cpp).
 Node read_node_row(const sql::Statement& st);  // columns in kNodeColumns order

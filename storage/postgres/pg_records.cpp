@@ -174,9 +174,16 @@ void PgBackend::set_geometry(NodeId node, const PointCloud& points) {
     const std::vector<std::uint8_t> blob = point_codec::encode(points);
     Params p;
     p.add(node).add(static_cast<std::int64_t>(points.xyz.size())).add_blob(blob.data(), blob.size());
-    db_->query("INSERT INTO node_geometry(node_id, point_count, points) VALUES ($1,$2,$3) "
-               "ON CONFLICT (node_id) DO UPDATE SET point_count = excluded.point_count, points = excluded.points",
-               p);
+    // Only for a node that is there, so that a missing one is named as the
+    // SQLite file names it (where the points are an update of the node's row).
+    const pg::Result r = db_->query(
+        "INSERT INTO node_geometry(node_id, point_count, points) SELECT $1::bigint, $2::bigint, $3::bytea WHERE EXISTS "
+        "(SELECT 1 FROM nodes WHERE id = $1::bigint) "
+        "ON CONFLICT (node_id) DO UPDATE SET point_count = excluded.point_count, points = excluded.points",
+        p);
+    if (r.affected() == 0)
+      throw StoreError(K::NotFound, "cannot set the points of node " + std::to_string(node) +
+                                        ": no node with that id in '" + path() + "'");
   });
 }
 

@@ -147,6 +147,13 @@ CREATE TABLE node_merges(
 CREATE INDEX node_merges_by_survivor ON node_merges(survivor_id);
 CREATE INDEX node_merges_by_scene ON node_merges(scene_id, frame, seq);
 )sql"},
+      {5, "the points in the node row (SQLite's migration 5; the server keeps node_geometry)", R"sql(
+-- Nothing changes on the server: its bulk insert COPYs the nodes and their
+-- points as two streams, so a second table costs it no second statement per
+-- node, and keeping the points out of the node rows keeps the rows that
+-- queries scan small. The version stays in step with the SQLite file's.
+SELECT 1;
+)sql"},
   };
   return list;
 }

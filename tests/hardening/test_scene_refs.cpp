@@ -101,12 +101,12 @@ TEST_F(SceneRefs, ShowTakesANodeAsQueriesWriteIt) {
 TEST_F(SceneRefs, AFailedStatementIsNamedInTheProjectsWords) {
   {  // a table gone from the file: every statement on it fails
     sql::Database raw(db(), sql::Database::Mode::ReadWrite);
-    raw.exec("PRAGMA foreign_keys = OFF; DROP TABLE node_geometry;");
+    raw.exec("PRAGMA foreign_keys = OFF; DROP TABLE observations;");
   }
   const auto r = run_fsg("stats " + q(db()));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err.find("SELECT"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("reading the node_geometry table"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("reading the observations table"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -308,7 +308,9 @@ TEST(StoreSchema, MigratesVersionFourPointsIntoTheNodeRows) {
   for (int i = 1; i <= 4; ++i) {
     const auto a = migrated.geometry(i), b = fresh.geometry(ids[i - 1]);
     ASSERT_EQ(a.has_value(), b.has_value()) << i;
-    if (a) EXPECT_EQ(*a, *b) << i;
+    if (a) {
+      EXPECT_EQ(*a, *b) << i;
+    }
     EXPECT_EQ(migrated.get_node(i).point_count, 10 * i);
   }
   EXPECT_EQ(*migrated.geometry(4), big);

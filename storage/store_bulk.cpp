@@ -9,13 +9,11 @@
 //    R*Tree grows along space and touches few pages per insert, and the nodes
 //    table is appended in id order;
 //  - for a large batch the nodes_box_insert trigger is dropped and the R*Tree
-//    filled in one pass after the rows (from the nodes in memory, 32 rows per
-//    statement), as raw SQLite's bulk load does: its
+//    filled in one pass after the rows, as raw SQLite's bulk load does: its
 //    pages then stay in the page cache instead of being pushed out (and
 //    spilled to the WAL again and again) by the rows written between them;
-//  - into an empty store, when the batch has external ids, the external-id
-//    index is dropped and built once after the rows (a sort instead of a
-//    B-tree insert per row).
+//  - into an empty store, the external-id index is dropped and built once
+//    after the rows (a sort instead of a B-tree insert per row).
 #include "storage/internal/bulk_order.h"
 #include "storage/internal/point_codec.h"
 #include "storage/internal/store_impl.h"
@@ -54,37 +52,6 @@ std::string drop_schema_object(sql::Database& db, const char* type, const char* 
   return create;
 }
 
-// "INSERT INTO node_boxes VALUES (...), ..." for `rows` rows of 8 values.
-std::string insert_boxes_sql(std::size_t rows) {
-  std::string sql = "INSERT INTO node_boxes(id, min_x, max_x, min_y, max_y, min_z, max_z, scene_id) VALUES ";
-  for (std::size_t i = 0; i < rows; ++i) sql += i ? ",(?,?,?,?,?,?,?,?)" : "(?,?,?,?,?,?,?,?)";
-  return sql;
-}
-
-// The R*Tree rows of the new nodes (ids first_id + k for order[k]), in id
-// order, kRowsPerInsert per statement.
-void fill_boxes(sql::Database& db, const std::vector<Node>& nodes, const std::vector<std::size_t>& order,
-                std::int64_t first_id) {
-  const std::size_t full = order.size() / kRowsPerInsert * kRowsPerInsert;
-  std::optional<sql::Statement> many, tail;
-  if (full > 0) many.emplace(db.prepare(insert_boxes_sql(kRowsPerInsert)));
-  if (full < order.size()) tail.emplace(db.prepare(insert_boxes_sql(order.size() - full)));
-  for (std::size_t start = 0; start < order.size(); start += kRowsPerInsert) {
-    sql::Statement& ins = start < full ? *many : *tail;
-    const std::size_t rows = std::min(kRowsPerInsert, order.size() - start);
-    for (std::size_t r = 0; r < rows; ++r) {
-      const Node& n = nodes[order[start + r]];
-      const int base = static_cast<int>(r) * 8;
-      ins.bind(base + 1, first_id + static_cast<std::int64_t>(start + r));
-      ins.bind(base + 2, n.box.min.x()).bind(base + 3, n.box.max.x());
-      ins.bind(base + 4, n.box.min.y()).bind(base + 5, n.box.max.y());
-      ins.bind(base + 6, n.box.min.z()).bind(base + 7, n.box.max.z());
-      ins.bind(base + 8, n.scene_id);
-    }
-    ins.run();
-  }
-}
-
 }  // namespace
 
 std::vector<NodeId> SqliteBackend::add_nodes(const std::vector<Node>& nodes, const std::vector<PointCloud>& points) {
@@ -108,21 +75,15 @@ std::vector<NodeId> SqliteBackend::add_nodes(const std::vector<Node>& nodes, con
       const std::int64_t first_id = db.query_int64("SELECT ifnull(max(id), 0) + 1 FROM nodes");
       const bool large = nodes.size() >= kBulkRows;
       // Their CREATE statements, while they are dropped.
-      // Only when the batch has external ids: the index is partial (external_id
-      // <> ''), so rows without one cost it nothing, and building it again
-      // scans the whole table, points and all.
-      const bool any_external_id =
-          std::any_of(nodes.begin(), nodes.end(), [](const Node& n) { return !n.external_id.empty(); });
-      const std::string external_index = first_id == 1 && large && any_external_id
-                                             ? drop_schema_object(db, "index", "nodes_by_external_id")
-                                             : std::string();
+      const std::string external_index =
+          first_id == 1 && large ? drop_schema_object(db, "index", "nodes_by_external_id") : std::string();
       const std::string box_trigger = large ? drop_schema_object(db, "trigger", "nodes_box_insert") : std::string();
-      const std::vector<std::size_t> order = bulk::spatial_order(nodes);
       {
         // One row per node, its points in it (schema version 5), kRowsPerInsert
         // rows per statement: a statement's step opens and closes a cursor on
         // the table, each index and the scenes table (the foreign key), and
         // raw SQLite's INSERT ... SELECT does that once for all its rows.
+        const std::vector<std::size_t> order = bulk::spatial_order(nodes);
         const std::size_t full = order.size() / kRowsPerInsert * kRowsPerInsert;
         std::optional<sql::Statement> many, tail;
         if (full > 0) many.emplace(db.prepare(insert_nodes_with_geometry_sql(kRowsPerInsert)));
@@ -159,10 +120,12 @@ std::vector<NodeId> SqliteBackend::add_nodes(const std::vector<Node>& nodes, con
         }
       }
       if (!box_trigger.empty()) {
-        // The R*Tree rows the trigger would have written, in id (= Morton)
-        // order, from the nodes in memory: reading them back from the table
-        // would scan every new row's points too.
-        fill_boxes(db, nodes, order, first_id);
+        // The R*Tree rows the trigger would have written, in one pass over
+        // the new rows in id (= Morton) order.
+        sql::Statement fill = db.prepare(
+            "INSERT INTO node_boxes SELECT id, min_x, max_x, min_y, max_y, min_z, max_z, scene_id FROM nodes "
+            "WHERE id >= ? ORDER BY id");
+        fill.bind(1, first_id).run();
         db.exec(box_trigger);
       }
       if (!external_index.empty()) db.exec(external_index);

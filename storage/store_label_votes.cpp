@@ -1,4 +1,4 @@
-// Per-node label votes (schema version 5): the score-weighted labels of the
+// Per-node label votes (schema version 6): the score-weighted labels of the
 // detections matched to a node, so a query can see that the map is unsure
 // between two names (docs/query-language.md, "label score"). The PostgreSQL
 // twin: storage/postgres/pg_label_votes.cpp.

@@ -1,4 +1,4 @@
-// Label votes per node (schema version 5, docs/storage.md): written, replaced
+// Label votes per node (schema version 6, docs/storage.md): written, replaced
 // and read back; refused when malformed; carried by write_scene_graph /
 // read_scene_graph (push and pull) and by the fsg-graph JSON (export and
 // import). On both backends (FSG_TEST_BACKEND=postgres: the pg.test_store entries).

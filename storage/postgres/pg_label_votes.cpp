@@ -1,4 +1,4 @@
-// Per-node label votes on the server (schema version 5; the SQLite twin and
+// Per-node label votes on the server (schema version 6; the SQLite twin and
 // the meaning: storage/store_label_votes.cpp).
 #include "storage/internal/store_impl.h"
 #include "storage/postgres/pg_backend.h"

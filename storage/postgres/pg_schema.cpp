@@ -147,6 +147,10 @@ CREATE TABLE node_merges(
 CREATE INDEX node_merges_by_survivor ON node_merges(survivor_id);
 CREATE INDEX node_merges_by_scene ON node_merges(scene_id, frame, seq);
 )sql"},
+      // Version 5 differs by backend: the file moved its points into the node
+      // rows (bulk-insert speed); the server, whose COPY streams make a second
+      // table free, keeps node_geometry and gets the data version counter the
+      // file has built in. Both are at 5 after it, as the numbering requires.
       // Store::data_version() (pg_open.cpp): a counter that every committed
       // write transaction moves on by one, whoever wrote (another process,
       // another connection, psql), and nothing else moves. SQLite has it built

@@ -107,6 +107,7 @@ void visit(Config& c, F&& f) {
   f("reconcile", "cross_role", c.reconcile.cross_role);
   f("reconcile", "every_frames", c.reconcile.every_frames);
   f("reconcile", "overlap_radius", c.reconcile.overlap_radius);
+  f("reconcile", "overlap_voxels", c.reconcile.overlap_voxels);
   f("reconcile", "min_containment", c.reconcile.min_containment);
   f("reconcile", "max_growth", c.reconcile.max_growth);
   f("reconcile", "min_mutual_overlap", c.reconcile.min_mutual_overlap);
@@ -122,6 +123,7 @@ void visit(Config& c, F&& f) {
   f("reconcile", "fragment_gap", c.reconcile.fragment_gap);
   f("reconcile", "fragment_gap_share", c.reconcile.fragment_gap_share);
   f("reconcile", "nested_share", c.reconcile.nested_share);
+  f("reconcile", "count_absorbed_sightings", c.reconcile.count_absorbed_sightings);
   f("reconcile", "nested_min_size_ratio", c.reconcile.nested_min_size_ratio);
   f("reconcile", "nested_min_label_similarity", c.reconcile.nested_min_label_similarity);
 }

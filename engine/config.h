@@ -168,6 +168,12 @@ struct ReconcileConfig {
   bool cross_role{true};
   int every_frames{5};
   double overlap_radius{0.02};         // m: about the depth noise at 2-3 m (docs/simulator.md)
+  // The point tests' radius is at least this many voxels of the coarser of
+  // the two clouds: a cloud that outgrew fusion.max_points was thinned to a
+  // coarser voxel (a whole cabinet run at 40 mm), and at a radius under its
+  // spacing half of a view lying on its surface finds no point near
+  // (docs/method.md, "Reconciliation"). 0 = overlap_radius alone.
+  double overlap_voxels{1.0};
   double min_containment{0.6};
   double max_growth{1.5};
   double min_mutual_overlap{0.5};
@@ -208,6 +214,12 @@ struct ReconcileConfig {
   // similar sizes (docs/method.md, "Reconciliation"). 0 = every shared frame
   // counts (the reference's rule).
   double nested_share{0.7};
+  // A frame in which one of the two nodes has no detection of its own, only
+  // ones it took over from nodes it absorbed, is not a shared sighting: a
+  // merge does not make the survivor covisible with what the absorbed node
+  // was seen beside (docs/method.md, "Reconciliation"). true = it does (the
+  // reference's rule: the survivor takes the observation history).
+  bool count_absorbed_sightings{false};
   // J between a nested pair's own top labels (WordNet): "desk" / "dining
   // table" 0.64 and "cup" / "mug" 0.62 pass, "mug" / "table" 0.505 does not
   // (a judgement between them; RedKitchen seed 2's table stayed two nodes,

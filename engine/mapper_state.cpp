@@ -9,7 +9,7 @@ namespace fsg {
 
 namespace {
 constexpr std::uint32_t kStateMagic = 0x46534745;  // "FSGE"
-constexpr std::uint32_t kStateVersion = 4;  // 2: top-1 counts, remote posteriors; 3: existence, merges; 4: frame boxes
+constexpr std::uint32_t kStateVersion = 5;  // 2: top-1 counts, remote posteriors; 3: existence, merges; 4: frame boxes; 5: absorbed boxes
 
 void write_posteriors(StateWriter& w, const std::map<NodeId, EdgePosterior>& posteriors) {
   w.u64(posteriors.size());
@@ -86,10 +86,12 @@ std::vector<std::uint8_t> Mapper::save_state(bool with_points) const {
     w.i64(v.last_frame);
     w.u64(v.frames.size());
     for (FrameIndex f : v.frames) w.i64(f);
-    w.u64(v.frame_boxes.size());
-    for (const auto& [f, b] : v.frame_boxes) {
-      w.i64(f);
-      for (int k = 0; k < 4; ++k) w.f64(b[k]);
+    for (const auto* boxes : {&v.frame_boxes, &v.absorbed_boxes}) {
+      w.u64(boxes->size());
+      for (const auto& [f, b] : *boxes) {
+        w.i64(f);
+        for (int k = 0; k < 4; ++k) w.f64(b[k]);
+      }
     }
     w.u64(v.existence.size());
     for (const auto& [f, e] : v.existence) {
@@ -176,11 +178,13 @@ void Mapper::load_state(const std::vector<std::uint8_t>& bytes, const std::funct
     const std::uint64_t nf = r.count(8);
     v.frames.resize(nf);
     for (FrameIndex& f : v.frames) f = r.i64();
-    const std::uint64_t nb = r.count(40);
-    for (std::uint64_t k = 0; k < nb; ++k) {
-      const FrameIndex f = r.i64();
-      Eigen::Vector4d& b = v.frame_boxes[f];
-      for (int a = 0; a < 4; ++a) b[a] = r.f64();
+    for (auto* boxes : {&v.frame_boxes, &v.absorbed_boxes}) {
+      const std::uint64_t nb = r.count(40);
+      for (std::uint64_t k = 0; k < nb; ++k) {
+        const FrameIndex f = r.i64();
+        Eigen::Vector4d& b = (*boxes)[f];
+        for (int a = 0; a < 4; ++a) b[a] = r.f64();
+      }
     }
     const std::uint64_t ne = r.count(16);
     for (std::uint64_t k = 0; k < ne; ++k) {

@@ -188,12 +188,13 @@ void absorb(MapNode& s, MapNode& o, const FusionConfig& config) {
   std::vector<FrameIndex> frames;
   std::set_union(s.frames.begin(), s.frames.end(), o.frames.begin(), o.frames.end(), std::back_inserter(frames));
   s.frames = std::move(frames);
-  for (const auto& [f, b] : o.frame_boxes) {
-    auto [it, fresh] = s.frame_boxes.emplace(f, b);
-    if (fresh) continue;
-    Eigen::Vector4d& u = it->second;
-    u = Eigen::Vector4d(std::min(u[0], b[0]), std::min(u[1], b[1]), std::max(u[2], b[2]), std::max(u[3], b[3]));
-  }
+  for (const auto* boxes : {&o.frame_boxes, &o.absorbed_boxes})
+    for (const auto& [f, b] : *boxes) {
+      auto [it, fresh] = s.absorbed_boxes.emplace(f, b);
+      if (fresh) continue;
+      Eigen::Vector4d& u = it->second;
+      u = Eigen::Vector4d(std::min(u[0], b[0]), std::min(u[1], b[1]), std::max(u[2], b[2]), std::max(u[3], b[3]));
+    }
   merge_evidence(s.existence, o.existence);
   s.existence_sum = 0;
   for (const auto& [frame, w] : s.existence) s.existence_sum += w;

@@ -96,7 +96,32 @@ double nested_fraction(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
   return iw > 0 && ih > 0 ? iw * ih / smaller : 0.0;
 }
 
-SharedFrames shared_frames(const MapNode& a, const MapNode& b, double nested_share) {
+namespace {
+
+// A node's 2D box in a frame it was matched in (directly or through a node it
+// absorbed): its own detection's; else, with count_absorbed, the absorbed
+// ones' union.
+enum class Sighting { Own, AbsorbedOnly, Unknown };
+Sighting box_in_frame(const MapNode& n, FrameIndex f, bool count_absorbed, Eigen::Vector4d& box) {
+  const auto own = n.frame_boxes.find(f);
+  const auto taken = n.absorbed_boxes.find(f);
+  if (own != n.frame_boxes.end()) {
+    box = own->second;
+    if (count_absorbed && taken != n.absorbed_boxes.end()) {
+      const Eigen::Vector4d& t = taken->second;
+      box = Eigen::Vector4d(std::min(box[0], t[0]), std::min(box[1], t[1]), std::max(box[2], t[2]),
+                            std::max(box[3], t[3]));
+    }
+    return Sighting::Own;
+  }
+  if (taken == n.absorbed_boxes.end()) return Sighting::Unknown;
+  box = taken->second;
+  return count_absorbed ? Sighting::Own : Sighting::AbsorbedOnly;
+}
+
+}  // namespace
+
+SharedFrames shared_frames(const MapNode& a, const MapNode& b, double nested_share, bool count_absorbed) {
   SharedFrames out = SharedFrames::None;
   std::size_t i = 0, j = 0;
   while (i < a.frames.size() && j < b.frames.size()) {
@@ -106,13 +131,21 @@ SharedFrames shared_frames(const MapNode& a, const MapNode& b, double nested_sha
       ++j;
     } else {
       const FrameIndex f = a.frames[i];
-      const auto ba = a.frame_boxes.find(f), bb = b.frame_boxes.find(f);
-      if (!(nested_share > 0) || ba == a.frame_boxes.end() || bb == b.frame_boxes.end() ||
-          !(nested_fraction(ba->second, bb->second) >= nested_share))
-        return SharedFrames::Apart;
-      out = SharedFrames::Nested;
       ++i;
       ++j;
+      Eigen::Vector4d ba, bb;
+      const Sighting sa = box_in_frame(a, f, count_absorbed, ba);
+      const Sighting sb = box_in_frame(b, f, count_absorbed, bb);
+      // Only a detection it was matched to is a sighting of a node: a node
+      // that took in a false positive seen beside the other's detection in
+      // that frame did not see itself there (RedKitchen seed 4: a "kettle"
+      // on cabinet run 2, absorbed by one of the run's nodes, kept it apart
+      // from the other for good).
+      if (sa == Sighting::AbsorbedOnly || sb == Sighting::AbsorbedOnly) continue;
+      if (!(nested_share > 0) || sa == Sighting::Unknown || sb == Sighting::Unknown ||
+          !(nested_fraction(ba, bb) >= nested_share))
+        return SharedFrames::Apart;
+      out = SharedFrames::Nested;
     }
   }
   return out;
@@ -167,7 +200,7 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
   // A carrier and a unit may be one part the front end named both ways (a
   // jar's lid seen as "lid" and as "cover"); objects stay objects.
   const bool cross = !e.same_role && c.cross_role && a.role != Role::Object && b.role != Role::Object;
-  const SharedFrames shared = shared_frames(a, b, c.nested_share);
+  const SharedFrames shared = shared_frames(a, b, c.nested_share, c.count_absorbed_sightings);
   e.covisible = shared == SharedFrames::Apart;
   e.nested = shared == SharedFrames::Nested;
   if ((!e.same_role && !cross) || e.covisible) return e;
@@ -215,8 +248,11 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
     e.growth = volume_or_floor(v) / volume_or_floor(large_box);
   }
   if (e.growth > std::max(c.max_growth, c.max_mutual_growth)) return e;
-  e.containment = point_overlap(small.points, large.points, c.overlap_radius, c.max_points);
-  e.reverse = point_overlap(large.points, small.points, c.overlap_radius, c.max_points);
+  // A thinned cloud keeps one point per voxel: a point lying on its surface
+  // can be a voxel or more from the nearest one kept.
+  const double radius = std::max(c.overlap_radius, c.overlap_voxels * std::max(small.voxel, large.voxel));
+  e.containment = point_overlap(small.points, large.points, radius, c.max_points);
+  e.reverse = point_overlap(large.points, small.points, radius, c.max_points);
   const bool mutual = e.containment >= c.min_mutual_overlap && e.reverse >= c.min_mutual_overlap;
   e.merge = cross ? mutual && e.growth <= c.max_growth
                   : (e.containment >= c.min_containment && e.growth <= c.max_growth) ||

@@ -27,9 +27,12 @@ bool share_a_frame(const std::vector<FrameIndex>& a, const std::vector<FrameInde
 // area inside the other: one thing's detection inside the other's, a wrong
 // association rather than two things side by side); or some apart (a frame
 // whose boxes are not nested, or not known). nested_share <= 0: every shared
-// frame is apart.
+// frame is apart. A node's box in a frame is its own detection's; a frame in
+// which one of them has only boxes taken over from nodes it absorbed
+// (MapNode::absorbed_boxes) is not a shared sighting, unless
+// `count_absorbed` (then a frame's box is the union of its own and absorbed).
 enum class SharedFrames { None, Nested, Apart };
-SharedFrames shared_frames(const MapNode& a, const MapNode& b, double nested_share);
+SharedFrames shared_frames(const MapNode& a, const MapNode& b, double nested_share, bool count_absorbed = false);
 // Share of the smaller box's area inside the larger (x0 y0 x1 y1); 0 for empty boxes.
 double nested_fraction(const Eigen::Vector4d& a, const Eigen::Vector4d& b);
 

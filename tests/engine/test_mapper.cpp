@@ -306,8 +306,16 @@ TEST(Mapper, TwoDetectionsOfOneFrameSideBySideAreNeverMergedOneReportedTwiceIs) 
   ASSERT_EQ(m.merges().size(), 1u);
   EXPECT_EQ(m.merges()[0].survivor_id, top.id);
   EXPECT_FALSE(m.tentative(top.id));
-  // Frames 0 and 1 keep one box each, the (identical) union.
-  EXPECT_EQ(top.frame_boxes.size(), top.frames.size());
+  // Each frame keeps a box: its own detection's, or only the copy's (taken
+  // over by the merge: not a sighting of the survivor for covisibility).
+  for (FrameIndex f : top.frames) EXPECT_TRUE(top.frame_boxes.count(f) || top.absorbed_boxes.count(f)) << f;
+  // The copy's node was matched in frames 0 and 1 (beside the survivor) and
+  // alone in frame 3.
+  EXPECT_EQ(top.frame_boxes.size() + 1, top.frames.size());
+  std::vector<FrameIndex> copy_frames;
+  for (const auto& [f, b] : top.absorbed_boxes) copy_frames.push_back(f);
+  EXPECT_EQ(copy_frames, (std::vector<FrameIndex>{0, 1, 3}));
+  EXPECT_EQ(top.frame_boxes.count(3), 0u);
   // The bottom drawer was matched beside it in every frame: covisible.
   const MapNode* bottom = nullptr;
   for (NodeId id = 1; id <= static_cast<NodeId>(m.id_count()); ++id)

@@ -42,6 +42,13 @@ MapNode node(NodeId id, Role role, const std::string& label, std::vector<Eigen::
 
 double same_label(const std::string& a, const std::string& b) { return a == b ? 1.0 : 0.0; }
 
+// The node's voxel and voxel index as fusion at `fc` leaves them (absorb
+// re-voxelises at the coarser of two voxels).
+void reindex_at(MapNode& n, const FusionConfig& fc) {
+  n.voxel = fc.voxel_size;
+  n.reindex();
+}
+
 TEST(Reconcile, PointOverlapCountsPointsWithinTheRadius) {
   const auto whole = sheet(0, 0.59, 0, 0.29);  // 60 x 30 points
   const auto right = sheet(0.40, 0.79, 0, 0.29);  // 40 x 30, the left 20 columns on `whole`
@@ -186,6 +193,94 @@ TEST(Reconcile, AFrameThatSawOneNodesDetectionInsideTheOthersIsNotCovisibility) 
   b.frame_boxes.erase(6);
   EXPECT_EQ(shared_frames(a, b, 0.7), SharedFrames::Apart);
   EXPECT_EQ(shared_frames(a, node(3, Role::Object, "cabinet", {}, {3, 4}), 0.7), SharedFrames::None);
+}
+
+TEST(Reconcile, ADetectionTakenInByAMergeIsNotASightingOfTheSurvivor) {
+  // RedKitchen (realistic profile, seed 4, reconcile.stray_quantile 0.01):
+  // cabinet run 2 as two nodes, `run` (frames 0-4) and `other` (frames 5-9),
+  // never matched in one frame. A false-positive "cabinet" detection on the
+  // run's left end in frame 7, beside other's detection there, started a
+  // node that `run` absorbed on its points. Counted as run's sighting, frame
+  // 7 made the two covisible and the run stayed two nodes for good.
+  ReconcileConfig c;
+  c.max_points = 100000;
+  c.overlap_radius = 0.005;  // exact column counts
+  FusionConfig fc;  // 5 mm voxels: each 1 cm sheet point its own
+  MapNode run = node(1, Role::Object, "cabinet", sheet(0, 1.0, 0, 0.6), {0, 1, 2, 3, 4});
+  for (FrameIndex f = 0; f < 5; ++f) run.frame_boxes[f] = {0, 0, 600, 400};
+  MapNode other = node(2, Role::Object, "cabinet", sheet(0.2, 1.2, 0, 0.6), {5, 6, 7, 8, 9});
+  for (FrameIndex f = 5; f < 10; ++f) other.frame_boxes[f] = {100, 0, 640, 400};
+  MapNode stray = node(3, Role::Object, "cabinet", sheet(0, 0.1, 0.2, 0.3), {7});
+  stray.frame_boxes[7] = {0, 150, 90, 250};  // beside other's box: 0 of it inside
+  ASSERT_EQ(nested_fraction(stray.frame_boxes[7], other.frame_boxes[7]), 0.0);
+  // The stray detection lies on the run: a slice inside the whole, merged.
+  ASSERT_TRUE(merge_evidence(run, stray, same_label, c).merge);
+  for (MapNode* n : {&run, &other, &stray}) reindex_at(*n, fc);
+  absorb(run, stray, fc);
+  EXPECT_EQ(run.frames, (std::vector<FrameIndex>{0, 1, 2, 3, 4, 7}));
+  EXPECT_EQ(run.frame_boxes.count(7), 0u);
+  ASSERT_EQ(run.absorbed_boxes.count(7), 1u);
+  // Frame 7 shows other's detection and, of run, only the absorbed one: not
+  // a shared sighting. The two merge on their points (x 0.2..1.0 of other's
+  // 1.2 m on the run's: 81 of 101 columns) and the growth (1.2 / 1.0 m).
+  EXPECT_EQ(shared_frames(run, other, c.nested_share), SharedFrames::None);
+  MergeEvidence e = merge_evidence(run, other, same_label, c);
+  EXPECT_FALSE(e.covisible);
+  EXPECT_FALSE(e.nested);
+  EXPECT_NEAR(e.containment, 81.0 / 101.0, 1e-12);
+  EXPECT_NEAR(e.growth, 1.2, 1e-6);
+  EXPECT_TRUE(e.merge);
+  // The reference's rule (the survivor takes the absorbed node's history):
+  // covisible, two things.
+  c.count_absorbed_sightings = true;
+  EXPECT_EQ(shared_frames(run, other, c.nested_share, true), SharedFrames::Apart);
+  e = merge_evidence(run, other, same_label, c);
+  EXPECT_TRUE(e.covisible);
+  EXPECT_FALSE(e.merge);
+  c.count_absorbed_sightings = false;
+  // Its own detection in frame 7 beside other's is a sighting: covisible.
+  run.frame_boxes[7] = {0, 100, 120, 300};
+  EXPECT_EQ(shared_frames(run, other, c.nested_share), SharedFrames::Apart);
+  EXPECT_FALSE(merge_evidence(run, other, same_label, c).merge);
+  // ... and when its own box lies inside other's, nested: the absorbed box
+  // beside does not widen it (with count_absorbed the union, x 0..320, has
+  // 220 of its 320 columns inside other's, 0.69: apart).
+  run.frame_boxes[7] = {200, 100, 320, 300};
+  EXPECT_EQ(shared_frames(run, other, c.nested_share), SharedFrames::Nested);
+  EXPECT_EQ(shared_frames(run, other, c.nested_share, true), SharedFrames::Apart);
+}
+
+TEST(Reconcile, ThePointTestsRadiusIsAtLeastTheCoarserCloudsVoxel) {
+  // RedKitchen (realistic profile, seeds 5 and 7): cabinet run 2 as two
+  // nodes never seen together, the smaller's box inside the larger's, but
+  // only 0.49 / 0.52 of the smaller's points within 2 cm of the larger's:
+  // the larger had outgrown fusion.max_points and was thinned to 40 mm
+  // voxels, one point per 4 cm.
+  ReconcileConfig c;
+  c.max_points = 100000;
+  c.overlap_radius = 0.015;  // under the 2 cm diagonal of a 4 cm grid's cell: no exact ties
+  MapNode run = node(1, Role::Object, "cabinet", sheet(0, 1.2, 0, 0.6, 0.04), {0, 1});
+  run.voxel = 0.04;
+  // A 40 x 40 cm view on the run's surface at 1 cm: its columns and rows lie
+  // 0, 1, 2 and 1 cm from the run's (10 of each).
+  MapNode view = node(2, Role::Object, "cabinet", sheet(0.30, 0.69, 0.10, 0.49), {2});
+  view.voxel = 0.01;
+  ASSERT_EQ(view.points.size(), 1600u);
+  // Within 1.5 cm of a run point: offsets (0|1|1 cm, 0|1|1 cm), 9 of 16.
+  c.overlap_voxels = 0;
+  MergeEvidence e = merge_evidence(run, view, same_label, c);
+  EXPECT_NEAR(e.containment, 9.0 / 16.0, 1e-12);
+  EXPECT_DOUBLE_EQ(e.growth, 1.0);
+  EXPECT_FALSE(e.merge);  // 0.5625 < min_containment 0.6
+  // At one voxel of the coarser cloud (4 cm) every view point finds one.
+  c.overlap_voxels = 1;
+  e = merge_evidence(run, view, same_label, c);
+  EXPECT_DOUBLE_EQ(e.containment, 1.0);
+  EXPECT_TRUE(e.merge);
+  // The coarser voxel, not the finer: at the view's 1 cm the radius stays 1.5 cm.
+  run.voxel = 0.01;
+  view.voxel = 0.005;  // (the run still the larger by surface: 496 x 1 cm^2 against 1600 x 0.25 cm^2)
+  EXPECT_NEAR(merge_evidence(run, view, same_label, c).containment, 9.0 / 16.0, 1e-12);
 }
 
 TEST(Reconcile, ANestedPairMergesOnlyWhenItIsOneThing) {
@@ -419,10 +514,13 @@ TEST(Reconcile, AbsorbMovesPointsVotesCountsFramesHistogramAndExistence) {
   o.last_frame = 5;
   s.frame_boxes = {{1, {0, 0, 10, 10}}, {3, {5, 5, 20, 12}}};
   o.frame_boxes = {{3, {2, 8, 15, 30}}, {5, {1, 2, 3, 4}}};
+  o.absorbed_boxes = {{3, {0, 9, 16, 31}}, {4, {7, 7, 8, 8}}};
   absorb(s, o, fc);
-  // A frame that saw both keeps the union of their boxes.
-  EXPECT_EQ(s.frame_boxes, (std::map<FrameIndex, Eigen::Vector4d>{
-                               {1, {0, 0, 10, 10}}, {3, {2, 5, 20, 30}}, {5, {1, 2, 3, 4}}}));
+  // The survivor's own boxes stay its own; o's, own and absorbed, are
+  // absorbed ones, a frame with several keeping their union.
+  EXPECT_EQ(s.frame_boxes, (std::map<FrameIndex, Eigen::Vector4d>{{1, {0, 0, 10, 10}}, {3, {5, 5, 20, 12}}}));
+  EXPECT_EQ(s.absorbed_boxes, (std::map<FrameIndex, Eigen::Vector4d>{
+                                  {3, {0, 8, 16, 31}}, {4, {7, 7, 8, 8}}, {5, {1, 2, 3, 4}}}));
   // (0.013, 0, 0) falls in the voxel of (0.012, 0, 0) (10..15 mm): 3 points, not 4.
   ASSERT_EQ(s.points.size(), 3u);
   EXPECT_EQ(s.points[2], Eigen::Vector3f(0.021f, 0, 0));

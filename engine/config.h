@@ -191,13 +191,12 @@ struct ReconcileConfig {
   // With growth_quantile 0: the smaller node's box in the growth test is the
   // box of its points between these per-axis quantiles (its stray points,
   // a mask bled onto a chair under the table, do not grow the union); the
-  // larger node's box stays its full box. 0 = off, the default: at 0.01
-  // RedKitchen's table was one node in 10 of 10 seeds (6 without), but the
-  // cabinet runs lost 3 seed-counts and 2 handles (a changed merge order
-  // let a run's node absorb a false-positive kettle whose sighting made it
-  // covisible with the run's other node); docs/ingest.md, "Issue 19, item
-  // 4, third round".
-  double stray_quantile{0.0};
+  // larger node's box stays its full box. 0 = off. On at 0.01 since the
+  // merge stopped counting absorbed detections as sightings and the point
+  // radius follows the coarser voxel: RedKitchen's table one node in 10 of
+  // 10 seeds (6 without), the cabinet runs unchanged at 10 of 10
+  // (docs/ingest.md, "RedKitchen: absorbed sightings and coarse voxels").
+  double stray_quantile{0.01};
   // Complementary fragments of one thing seen piecewise (the reference's
   // consolidation rule b, docs/method.md): never covisible, compatible labels,
   // a shared child that took each as its best parent in some frame, and box
@@ -214,11 +213,16 @@ struct ReconcileConfig {
   // similar sizes (docs/method.md, "Reconciliation"). 0 = every shared frame
   // counts (the reference's rule).
   double nested_share{0.7};
-  // A frame in which one of the two nodes has no detection of its own, only
-  // ones it took over from nodes it absorbed, is not a shared sighting: a
-  // merge does not make the survivor covisible with what the absorbed node
-  // was seen beside (docs/method.md, "Reconciliation"). true = it does (the
-  // reference's rule: the survivor takes the observation history).
+  // A merged node whose top label's J with the survivor's is below this was
+  // not a view of it (a false-positive "kettle" on a cabinet run, taken in on
+  // its points): its detections are not the survivor's sightings, and a
+  // frame in which the survivor has no other detection does not make it
+  // covisible with what that one was seen beside (docs/method.md,
+  // "Reconciliation"). At or above it ("base cabinet" into "cabinet") they
+  // are: v1 kitchen-s1's two adjacent cabinets were kept apart only by such
+  // a view's frame. count_absorbed_sightings = true: every absorbed
+  // detection counts (the reference's rule: the survivor takes the history).
+  double sighting_min_label_similarity{0.6};
   bool count_absorbed_sightings{false};
   // J between a nested pair's own top labels (WordNet): "desk" / "dining
   // table" 0.64 and "cup" / "mug" 0.62 pass, "mug" / "table" 0.505 does not

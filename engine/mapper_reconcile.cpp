@@ -92,7 +92,9 @@ bool Mapper::fragments_of_one_thing(const MapNode& a, const MapNode& b, const Me
 void Mapper::merge_nodes(NodeId keep, NodeId gone, FrameIndex frame) {
   MapNode& k = nodes_[static_cast<std::size_t>(keep - 1)];
   MapNode& g = nodes_[static_cast<std::size_t>(gone - 1)];
-  absorb(k, g, config_.fusion);
+  const bool sightings = views_of_one_thing(
+      k, g, [this](const std::string& a, const std::string& b) { return similarity(a, b); }, config_.reconcile);
+  absorb(k, g, config_.fusion, sightings);
   relabel(k);
   hash_.erase(gone);
   hash_.set(keep, k.box);

@@ -158,7 +158,7 @@ void fuse(MapNode& n, const std::string& label, double score, const LiftedMask& 
   if (n.frames.empty() || n.frames.back() < frame) n.frames.push_back(frame);
 }
 
-void absorb(MapNode& s, MapNode& o, const FusionConfig& config) {
+void absorb(MapNode& s, MapNode& o, const FusionConfig& config, bool sightings) {
   // The coarser voxel of the two, so the survivor's cloud stays within its cap.
   if (o.voxel > s.voxel) {
     s.voxel = o.voxel;
@@ -188,9 +188,11 @@ void absorb(MapNode& s, MapNode& o, const FusionConfig& config) {
   std::vector<FrameIndex> frames;
   std::set_union(s.frames.begin(), s.frames.end(), o.frames.begin(), o.frames.end(), std::back_inserter(frames));
   s.frames = std::move(frames);
-  for (const auto* boxes : {&o.frame_boxes, &o.absorbed_boxes})
-    for (const auto& [f, b] : *boxes) {
-      auto [it, fresh] = s.absorbed_boxes.emplace(f, b);
+  const std::pair<const std::map<FrameIndex, Eigen::Vector4d>*, std::map<FrameIndex, Eigen::Vector4d>*> moves[] = {
+      {&o.frame_boxes, sightings ? &s.frame_boxes : &s.absorbed_boxes}, {&o.absorbed_boxes, &s.absorbed_boxes}};
+  for (const auto& [from, to] : moves)
+    for (const auto& [f, b] : *from) {
+      auto [it, fresh] = to->emplace(f, b);
       if (fresh) continue;
       Eigen::Vector4d& u = it->second;
       u = Eigen::Vector4d(std::min(u[0], b[0]), std::min(u[1], b[1]), std::max(u[2], b[2]), std::max(u[3], b[3]));

@@ -34,13 +34,13 @@ struct MapNode {
   FrameIndex first_frame{kNoFrame};
   FrameIndex last_frame{kNoFrame};
   std::vector<FrameIndex> frames;  // frames it was matched in, increasing
-  // Per frame it was matched in, its own detection's 2D box (x0 y0 x1 y1).
+  // Per frame it was matched in, its own detection's 2D box (x0 y0 x1 y1),
+  // with (their union) those of the nodes it absorbed that were views of it.
   std::map<FrameIndex, Eigen::Vector4d> frame_boxes;
   // Per frame, the union of the 2D boxes of the detections it took over from
-  // the nodes it absorbed (theirs, own and absorbed). Kept apart from its
-  // own: an absorbed detection (a false positive taken in on its points) is
-  // not a sighting of this node for the covisibility test
-  // (reconcile.count_absorbed_sightings; docs/method.md, "Reconciliation").
+  // absorbed nodes named as something else (a false-positive "kettle" taken
+  // in on its points): not sightings of this node for the covisibility test
+  // (reconcile.sighting_min_label_similarity; docs/method.md, "Reconciliation").
   std::map<FrameIndex, Eigen::Vector4d> absorbed_boxes;
   ExistenceEvidence existence;     // per frame: detected (+) or should have been seen (-)
   double existence_sum{0.0};       // the sum of `existence` (kept by set_existence and absorb)
@@ -81,9 +81,10 @@ std::string choose_label(const std::map<std::string, double>& votes,
 // sums (added), observation counts and frames (united; a frame's 2D boxes
 // by their union, below), the histogram
 // (weighted by observations), existence evidence (merge_evidence) — and
-// marks `other` merged into it (its points are released). `other`'s 2D
-// boxes, own and absorbed, join the survivor's absorbed_boxes (per frame,
-// their union); the survivor's own frame_boxes stay as they were.
-void absorb(MapNode& survivor, MapNode& other, const FusionConfig& config);
+// marks `other` merged into it (its points are released). 2D boxes, per
+// frame by their union: `other`'s own join the survivor's own when
+// `sightings` (a view of the same thing), else its absorbed_boxes; `other`'s
+// absorbed ones join its absorbed_boxes.
+void absorb(MapNode& survivor, MapNode& other, const FusionConfig& config, bool sightings = false);
 
 }  // namespace fsg

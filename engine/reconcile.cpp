@@ -260,6 +260,13 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
   return e;
 }
 
+bool views_of_one_thing(const MapNode& survivor, const MapNode& other,
+                        const std::function<double(const std::string&, const std::string&)>& J,
+                        const ReconcileConfig& c) {
+  if (c.count_absorbed_sightings || survivor.label == other.label) return true;
+  return J(survivor.label, other.label) >= c.sighting_min_label_similarity;
+}
+
 void order_merge_candidates(std::vector<MergeCandidate>& pairs) {
   std::sort(pairs.begin(), pairs.end(), [](const MergeCandidate& x, const MergeCandidate& y) {
     return x.strength != y.strength ? x.strength > y.strength : std::tie(x.a, x.b) < std::tie(y.a, y.b);

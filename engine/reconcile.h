@@ -63,6 +63,16 @@ MergeEvidence merge_evidence(const MapNode& a, const MapNode& b,
                              const std::function<double(const std::string&, const std::string&)>& J,
                              const ReconcileConfig& c);
 
+// Whether the detections of `other`, merged into `survivor`, are sightings of
+// it for the covisibility test (MapNode::frame_boxes, else absorbed_boxes):
+// a node named as the survivor is (J of the top labels >=
+// sighting_min_label_similarity) was a view of it; one named as something
+// else (a false-positive "kettle" on a cabinet run) was not. Always with
+// count_absorbed_sightings.
+bool views_of_one_thing(const MapNode& survivor, const MapNode& other,
+                        const std::function<double(const std::string&, const std::string&)>& J,
+                        const ReconcileConfig& c);
+
 // A pair that passed merge_evidence in a reconciliation round (a < b);
 // strength = containment + reverse.
 struct MergeCandidate {

@@ -306,16 +306,11 @@ TEST(Mapper, TwoDetectionsOfOneFrameSideBySideAreNeverMergedOneReportedTwiceIs) 
   ASSERT_EQ(m.merges().size(), 1u);
   EXPECT_EQ(m.merges()[0].survivor_id, top.id);
   EXPECT_FALSE(m.tentative(top.id));
-  // Each frame keeps a box: its own detection's, or only the copy's (taken
-  // over by the merge: not a sighting of the survivor for covisibility).
-  for (FrameIndex f : top.frames) EXPECT_TRUE(top.frame_boxes.count(f) || top.absorbed_boxes.count(f)) << f;
-  // The copy's node was matched in frames 0 and 1 (beside the survivor) and
-  // alone in frame 3.
-  EXPECT_EQ(top.frame_boxes.size() + 1, top.frames.size());
-  std::vector<FrameIndex> copy_frames;
-  for (const auto& [f, b] : top.absorbed_boxes) copy_frames.push_back(f);
-  EXPECT_EQ(copy_frames, (std::vector<FrameIndex>{0, 1, 3}));
-  EXPECT_EQ(top.frame_boxes.count(3), 0u);
+  // The copy, a "drawer" as the survivor is, was a view of it: its boxes are
+  // the survivor's sightings (frames 0 and 1 keep one box each, the
+  // identical union; frame 3 the copy's alone), none kept apart as absorbed.
+  EXPECT_EQ(top.frame_boxes.size(), top.frames.size());
+  EXPECT_TRUE(top.absorbed_boxes.empty());
   // The bottom drawer was matched beside it in every frame: covisible.
   const MapNode* bottom = nullptr;
   for (NodeId id = 1; id <= static_cast<NodeId>(m.id_count()); ++id)

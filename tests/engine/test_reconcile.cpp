@@ -198,10 +198,11 @@ TEST(Reconcile, AFrameThatSawOneNodesDetectionInsideTheOthersIsNotCovisibility) 
 TEST(Reconcile, ADetectionTakenInByAMergeIsNotASightingOfTheSurvivor) {
   // RedKitchen (realistic profile, seed 4, reconcile.stray_quantile 0.01):
   // cabinet run 2 as two nodes, `run` (frames 0-4) and `other` (frames 5-9),
-  // never matched in one frame. A false-positive "cabinet" detection on the
+  // never matched in one frame. A false-positive "kettle" detection on the
   // run's left end in frame 7, beside other's detection there, started a
-  // node that `run` absorbed on its points. Counted as run's sighting, frame
-  // 7 made the two covisible and the run stayed two nodes for good.
+  // node that `run` absorbed on its points (its votes held "cabinet" too).
+  // Counted as run's sighting, frame 7 made the two covisible and the run
+  // stayed two nodes for good.
   ReconcileConfig c;
   c.max_points = 100000;
   c.overlap_radius = 0.005;  // exact column counts
@@ -210,13 +211,38 @@ TEST(Reconcile, ADetectionTakenInByAMergeIsNotASightingOfTheSurvivor) {
   for (FrameIndex f = 0; f < 5; ++f) run.frame_boxes[f] = {0, 0, 600, 400};
   MapNode other = node(2, Role::Object, "cabinet", sheet(0.2, 1.2, 0, 0.6), {5, 6, 7, 8, 9});
   for (FrameIndex f = 5; f < 10; ++f) other.frame_boxes[f] = {100, 0, 640, 400};
-  MapNode stray = node(3, Role::Object, "cabinet", sheet(0, 0.1, 0.2, 0.3), {7});
+  MapNode stray = node(3, Role::Object, "kettle", sheet(0, 0.1, 0.2, 0.3), {7});
+  stray.label_votes["cabinet"] = 0.5;
   stray.frame_boxes[7] = {0, 150, 90, 250};  // beside other's box: 0 of it inside
   ASSERT_EQ(nested_fraction(stray.frame_boxes[7], other.frame_boxes[7]), 0.0);
   // The stray detection lies on the run: a slice inside the whole, merged.
   ASSERT_TRUE(merge_evidence(run, stray, same_label, c).merge);
+  // Its own label is not the run's (J 0.455 for WordNet's "kettle" and
+  // "kitchen cabinet"): not a view of it. "base cabinet" would be (J 0.9 >= 0.6).
+  const auto J = [](const std::string& a, const std::string& b) {
+    return a == "base cabinet" || b == "base cabinet" ? 0.9 : 0.455;
+  };
+  EXPECT_FALSE(views_of_one_thing(run, stray, J, c));
+  MapNode base = stray;
+  base.label = "base cabinet";
+  EXPECT_TRUE(views_of_one_thing(run, base, J, c));
+  base.label = "kettle";
+  c.sighting_min_label_similarity = 0.45;
+  EXPECT_TRUE(views_of_one_thing(run, base, J, c));
+  c.sighting_min_label_similarity = 0.6;
+  c.count_absorbed_sightings = true;
+  EXPECT_TRUE(views_of_one_thing(run, base, J, c));
+  c.count_absorbed_sightings = false;
+  // Absorbed as a view, its frame-7 box would be run's own sighting: covisible.
+  {
+    MapNode r = run, o = other;
+    for (MapNode* n : {&r, &o, &base}) reindex_at(*n, fc);
+    absorb(r, base, fc, /*sightings=*/true);
+    EXPECT_EQ(r.frame_boxes.count(7), 1u);
+    EXPECT_TRUE(merge_evidence(r, o, same_label, c).covisible);
+  }
   for (MapNode* n : {&run, &other, &stray}) reindex_at(*n, fc);
-  absorb(run, stray, fc);
+  absorb(run, stray, fc, views_of_one_thing(run, stray, J, c));
   EXPECT_EQ(run.frames, (std::vector<FrameIndex>{0, 1, 2, 3, 4, 7}));
   EXPECT_EQ(run.frame_boxes.count(7), 0u);
   ASSERT_EQ(run.absorbed_boxes.count(7), 1u);
@@ -373,10 +399,10 @@ TEST(Reconcile, QuantileBoxesLeaveOutAFewBledPoints) {
   const MergeEvidence f = merge_evidence(table, half, same_label, c);
   EXPECT_NEAR(f.growth, 0.9 / 0.3, 1e-6);
   EXPECT_FALSE(f.merge);
-  // stray_quantile (off by default): only the smaller node's stray points
+  // stray_quantile (0.01 by default): only the smaller node's stray points
   // are left out (its 1% quantile box, the half top), the table's full box
   // is the reference.
-  EXPECT_EQ(ReconcileConfig{}.stray_quantile, 0.0);
+  EXPECT_EQ(ReconcileConfig{}.stray_quantile, 0.01);
   c.stray_quantile = 0.01;
   const MergeEvidence g = merge_evidence(table, half, same_label, c);
   EXPECT_NEAR(g.growth, 1.0, 1e-6);

@@ -24,6 +24,7 @@ def inside(p, n, pad):
 
 fsg, seqs = sys.argv[1], sys.argv[2:]
 one_node_seeds = {}
+per_seed = {}  # per target, the node count of each sequence; "handles": handles answered right
 handle_ok = handle_total = 0
 for seq in seqs:
     gt = json.load(open(os.path.join(seq, "gt.json")))
@@ -42,8 +43,10 @@ for seq in seqs:
             n = sum(1 for r in rows(label) if inside(r["centroid"], nodes[ext], 0.05))
             one_node_seeds.setdefault(ext, 0)
             one_node_seeds[ext] += n == 1
+            per_seed.setdefault(ext, []).append(n)
             line.append(f"{ext}: {n} node(s)")
         hrows = rows("handle <- door <- cabinet")
+        ok_before = handle_ok
         doors = [e for e in nodes if e.startswith("door-") and "/" not in e]
         for h in [e for e in nodes if e.endswith("/handle")]:
             hc = centre(nodes[h])
@@ -52,7 +55,9 @@ for seq in seqs:
             ok = len(on) == 1 and min(doors, key=lambda d: dist(centre(nodes[d]), centroid_of(on[0]["path"][1]["id"]))) == own
             handle_total += 1
             handle_ok += ok
+        per_seed.setdefault("handles", []).append(handle_ok - ok_before)
         line.append(f"handles answered once under their own door: {handle_ok} of {handle_total} so far")
         print(os.path.basename(seq.rstrip('/')) + ": " + "; ".join(line), flush=True)
 print("one node in", ", ".join(f"{k}: {v} of {len(seqs)} seeds" for k, v in one_node_seeds.items()))
 print(f"handles answered exactly once under their own door: {handle_ok} of {handle_total} handle-seeds")
+print("per sequence, in the order given:", "; ".join(f"{k} {' '.join(map(str, v))}" for k, v in per_seed.items()))

@@ -5,7 +5,8 @@ and count (a) how many non-tentative nodes answer `cabinet` and `table` inside e
 cabinet run and the table (one node each is the target), (b) for each annotated handle, how
 many rows of `handle <- door <- cabinet` lie on it (within 6 cm of its centre) and whether the
 door on the row is the annotated handle's own door (the nearest annotated door to the row's
-door). Boxes are compared in the scene frame (gt.json is in it).
+door). Boxes are compared in the scene frame (gt.json is in it). The last line gives the
+per-sequence counts, in the order the sequences were given.
   scripts/redkitchen-run-targets.py FSG_BINARY SEQ_DIR...   (FSG_INGEST_CONFIG=FILE: engine settings)
 """
 import json, os, subprocess, sys, tempfile

@@ -306,8 +306,11 @@ TEST(Mapper, TwoDetectionsOfOneFrameSideBySideAreNeverMergedOneReportedTwiceIs) 
   ASSERT_EQ(m.merges().size(), 1u);
   EXPECT_EQ(m.merges()[0].survivor_id, top.id);
   EXPECT_FALSE(m.tentative(top.id));
-  // Frames 0 and 1 keep one box each, the (identical) union.
+  // The copy, a "drawer" as the survivor is, was a view of it: its boxes are
+  // the survivor's sightings (frames 0 and 1 keep one box each, the
+  // identical union; frame 3 the copy's alone), none kept apart as absorbed.
   EXPECT_EQ(top.frame_boxes.size(), top.frames.size());
+  EXPECT_TRUE(top.absorbed_boxes.empty());
   // The bottom drawer was matched beside it in every frame: covisible.
   const MapNode* bottom = nullptr;
   for (NodeId id = 1; id <= static_cast<NodeId>(m.id_count()); ++id)

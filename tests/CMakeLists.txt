@@ -1,6 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The test scripts (docs, planning) need only the standard library: Debian's
+# /usr/bin/python3, the interpreter the Python module is built for, unless
+# -DPython3_EXECUTABLE=... says otherwise. A pyenv python first on PATH goes
+# through a shim: 0.6 s more per start, 8 s more per configure (find_package
+# runs it several times), the scratch configure of FuzzAbsenceIsASkippedTest too.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the test scripts")
+endif()
+
 # The executables the sanitizer build (scripts/sanitize-build.sh) builds and
 # runs, labelled `sanitized`: every suite that feeds untrusted input to a
 # reader, the store, the query engine or the CLI, the engine's numeric code

@@ -7,7 +7,9 @@ set -eu
 src=$1
 out=$2
 rm -rf "$out"
-cmake -S "$src" -B "$out" -DFSG_CLANGXX=/bin/false -DFSG_BUILD_BENCH=OFF >/dev/null
+# No Python module and no benchmarks: neither has a fuzz or sanitizer test,
+# and finding Python's development files is a third of a configure.
+cmake -S "$src" -B "$out" -DFSG_CLANGXX=/bin/false -DFSG_BUILD_BENCH=OFF -DFSG_BUILD_PYTHON=OFF >/dev/null
 log=$(ctest --test-dir "$out" -R '^(Fuzz\.|Sanitize)' -V 2>&1) || { echo "$log"; exit 1; }
 echo "$log"
 for t in Fuzz.query Fuzz.graph_json Fuzz.scenefun3d Fuzz.detections Fuzz.manifest Fuzz.image Fuzz.npz Fuzz.mcp SanitizerBuild SanitizedSuite; do

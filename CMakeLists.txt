@@ -122,7 +122,7 @@ endif()
 # clashing file-local names); add a target here once it builds that way. Every
 # library is in it: the cold builds of CI (the main build and the sanitizer
 # build, both from an empty compiler cache) spend most of their time in them.
-set(FSG_UNITY_TARGETS fsg_io fsg_grammar fsg_engine fsg_ingest fsg_storage fsg_query_core fsg_cli fsg_web fsg_mcp fsg_eval fsg_labels fsg_views fsg_pipeline fsg_sim)
+set(FSG_UNITY_TARGETS fsg_io fsg_grammar fsg_engine fsg_ingest fsg_storage fsg_query_core fsg_cli fsg_web fsg_mcp fsg_eval fsg_labels fsg_views fsg_pipeline fsg_sim fsg_python)
 if(FSG_UNITY_BUILD)
   foreach(t ${FSG_UNITY_TARGETS})
     if(TARGET ${t})

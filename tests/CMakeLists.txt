@@ -75,6 +75,36 @@ foreach(area ${FSG_TEST_AREAS})
   include(${area})
 endforeach()
 
+# The test executables compile as unity builds too (FSG_UNITY_BUILD): each
+# test file includes gtest, nlohmann/json, Eigen and the store's headers, so
+# batches of 8 parse them once per batch instead of once per file
+# (docs/benchmarks.md, "Build time"). A file whose file-local helpers clash
+# with another file's of the same executable (an anonymous `q`, `slurp` or
+# `files_in`, a `using` of another `box_node`) compiles on its own:
+# FSG_TEST_UNITY_SKIP. Executables added to this folder later are unity
+# builds too; a new clash shows up as a redefinition or ambiguity error in a
+# Unity/unity_N_cxx.cxx unit, and the file then goes on this list.
+set(FSG_TEST_UNITY_SKIP
+  hardening/test_read_only_open.cpp hardening/test_ingest_failures.cpp hardening/test_output_files.cpp
+  hardening/test_database_paths.cpp hardening/test_sequence_values.cpp hardening/test_scene_refs.cpp
+  hhofg/test_hhofg_map.cpp hhofg/test_npy.cpp
+  query/test_approach.cpp query/test_result_format.cpp query/test_query_api.cpp
+  shell/test_cli_conventions.cpp shell/test_export_pictures.cpp shell/test_show_export.cpp)
+if(FSG_UNITY_BUILD)
+  get_property(fsg_test_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t ${fsg_test_targets})
+    get_target_property(type ${t} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      set_target_properties(${t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+      # gcc takes a gtest fixture in an anonymous namespace of an #included
+      # file for one in a header (-Wsubobject-linkage); in the unity unit it
+      # is still local to its file.
+      target_compile_options(${t} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
+    endif()
+  endforeach()
+  set_source_files_properties(${FSG_TEST_UNITY_SKIP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
+
 # The long tests start first. ctest -j runs the costliest tests first, by the
 # times of the last run (Testing/Temporary/CTestCostData.txt); a fresh clone
 # has none, so it ran them in registration order, and the Python suites, the

@@ -276,6 +276,9 @@ void SqliteBackend::merge_node(const NodeMerge& m) {
       auto drop = [&](const char* sql) { impl_->db.cached(sql).bind(1, m.old_id).run(); };
       drop("DELETE FROM edges WHERE child_id = ?1 OR parent_id = ?1");
       drop("DELETE FROM candidates WHERE child_id = ?1 OR parent_id = ?1");
+      // Its votes are in the survivor's now; dropped like its points, so that a
+      // retired node is the same whichever batch its merge fell in (--resume).
+      drop("DELETE FROM node_label_votes WHERE node_id = ?1");
       sql::Statement up = impl_->db.cached(
           "UPDATE nodes SET status = 1, point_count = 0, tentative = 0, geometry = NULL, geometry_points = 0 "
           "WHERE id = ?");

@@ -68,6 +68,20 @@ TEST_F(LabelVotesStore, SetReplacesAndSceneReadsThemByNode) {
   EXPECT_TRUE(store->scene_label_votes(scene).empty());
 }
 
+// A node merged away loses its votes, as it loses its points: the survivor's
+// include them, and a retired node is then the same whichever batch its merge
+// fell in (Python's resume test compared a resumed ingest's export with an
+// uninterrupted one's and found a merged node's votes on one side only).
+TEST_F(LabelVotesStore, AMergedAwayNodeLosesItsVotesAndTheSurvivorKeepsItsOwn) {
+  const SceneId scene = store->write_scene_graph(oven_scene("k"));
+  const NodeId oven = store->find_node_by_external_id(scene, "stove")->id;
+  const NodeId knob = store->find_node_by_external_id(scene, "knob")->id;
+  store->set_label_votes(knob, {{"knob", 0.5}});
+  store->merge_node({knob, oven, 3});
+  using Votes = std::vector<std::pair<NodeId, LabelVotes>>;
+  EXPECT_EQ(store->scene_label_votes(scene), (Votes{{oven, {{"oven", 1.25}, {"stove", 2.5}}}}));
+}
+
 TEST_F(LabelVotesStore, MalformedVotesAreRefusedNamingTheNodeAndLabel) {
   const SceneId scene = store->write_scene_graph(oven_scene("k"));
   const NodeId oven = store->find_node_by_external_id(scene, "stove")->id;

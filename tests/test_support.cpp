@@ -136,6 +136,19 @@ std::string with_replaced(std::string text, const std::string& from, const std::
   return text.replace(at, from.size(), to);
 }
 
+void expect_migrated_stove_node_takes_votes(Store& s) {
+  const SceneId scene = s.get_scene("kitchen").id;
+  const auto nodes = s.nodes(scene);
+  ASSERT_EQ(nodes.size(), 1u);
+  EXPECT_EQ(nodes[0].label, "stove");
+  EXPECT_EQ(nodes[0].observation_count, 6);
+  EXPECT_EQ(*nodes[0].existence, 0.75);
+  EXPECT_TRUE(s.scene_label_votes(scene).empty());
+  s.set_label_votes(nodes[0].id, {{"oven", 2.0}, {"stove", 3.0}});
+  EXPECT_EQ(s.scene_label_votes(scene),
+            (std::vector<std::pair<NodeId, LabelVotes>>{{nodes[0].id, {{"oven", 2.0}, {"stove", 3.0}}}}));
+}
+
 void write_old_database(const std::string& path, int version, const std::vector<std::string>& statements) {
   sql::Database db(path, sql::Database::Mode::ReadWriteCreate);
   schema::migrate(db, 0, version);

@@ -10,6 +10,10 @@
 #include <string>
 #include <vector>
 
+namespace fsg {
+class Store;
+}
+
 namespace fsg::test {
 
 // A fresh folder under the system temp dir, removed on destruction.
@@ -70,6 +74,11 @@ std::string fsg_out(const std::string& args);
 // `version`), holding what `statements` insert: the input of migration and
 // read-only-refusal tests.
 void write_old_database(const std::string& path, int version, const std::vector<std::string>& statements);
+
+// The label-votes migration tests' check, the same on both backends: the
+// version-4 store's one 'stove' node (6 observations, existence 0.75) kept its
+// row, has no votes after migrating, and takes votes that read back.
+void expect_migrated_stove_node_takes_votes(Store& s);
 
 // A node with this axis-aligned box (centroid at its centre), no external id.
 Node box_node(NodeId id, const std::string& label, Role role, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);

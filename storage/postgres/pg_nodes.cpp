@@ -191,6 +191,7 @@ void PgBackend::merge_node(const NodeMerge& m) {
       db_->query("DELETE FROM edges WHERE child_id = $1 OR parent_id = $1", old_id);
       db_->query("DELETE FROM candidates WHERE child_id = $1 OR parent_id = $1", old_id);
       db_->query("DELETE FROM node_geometry WHERE node_id = $1", old_id);
+      db_->query("DELETE FROM node_label_votes WHERE node_id = $1", old_id);  // as its points: the survivor has them
       db_->query("UPDATE nodes SET status = 1, point_count = 0, tentative = 0 WHERE id = $1", old_id);
       db_->query("INSERT INTO node_merges(old_id, survivor_id, scene_id, frame) VALUES ($1,$2,$3,$4)",
                  Params().add(m.old_id).add(m.survivor_id).add(old_node.scene_id).add(m.frame));

@@ -32,6 +32,7 @@ std::string ranked_graph_json(const Store& store, SceneId scene) {
   for (CandidateSnapshot& h : g.candidate_history) h.child_id = r(h.child_id), h.parent_id = r(h.parent_id);
   for (Observation& o : g.observations) o.node_id = r(o.node_id);
   for (auto& [node, cloud] : g.geometry) node = r(node);
+  for (auto& [node, votes] : g.label_votes) node = r(node);
   std::string out = write_graph_json({g}, true);
   for (const NodeMerge& m : store.merges(scene))
     out += "\nmerge " + std::to_string(r(m.old_id)) + " -> " + std::to_string(r(m.survivor_id)) + " after frame " +

@@ -82,16 +82,7 @@ TEST(PgStore, AVersionFourStoreMigratesToLabelVotesKeepingItsNodes) {
   }
   Store s = Store::open(db, OpenOptions{OpenOptions::Mode::ReadWrite});
   EXPECT_EQ(s.schema_version(), 6);
-  const SceneId scene = s.get_scene("kitchen").id;
-  const auto nodes = s.nodes(scene);
-  ASSERT_EQ(nodes.size(), 1u);
-  EXPECT_EQ(nodes[0].label, "stove");
-  EXPECT_EQ(nodes[0].observation_count, 6);
-  EXPECT_EQ(*nodes[0].existence, 0.75);
-  EXPECT_TRUE(s.scene_label_votes(scene).empty());
-  s.set_label_votes(nodes[0].id, {{"oven", 2.0}, {"stove", 3.0}});
-  EXPECT_EQ(s.scene_label_votes(scene),
-            (std::vector<std::pair<NodeId, LabelVotes>>{{nodes[0].id, {{"oven", 2.0}, {"stove", 3.0}}}}));
+  test::expect_migrated_stove_node_takes_votes(s);
 }
 
 TEST(PgStore, OlderSchemasMigrateNewerAndForeignOnesAreRefused) {

@@ -158,6 +158,10 @@ void fuse(MapNode& n, const std::string& label, double score, const LiftedMask& 
   if (n.frames.empty() || n.frames.back() < frame) n.frames.push_back(frame);
 }
 
+Eigen::Vector4d box2d_union(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
+  return Eigen::Vector4d(std::min(a[0], b[0]), std::min(a[1], b[1]), std::max(a[2], b[2]), std::max(a[3], b[3]));
+}
+
 void absorb(MapNode& s, MapNode& o, const FusionConfig& config, bool sightings) {
   // The coarser voxel of the two, so the survivor's cloud stays within its cap.
   if (o.voxel > s.voxel) {
@@ -188,15 +192,15 @@ void absorb(MapNode& s, MapNode& o, const FusionConfig& config, bool sightings) 
   std::vector<FrameIndex> frames;
   std::set_union(s.frames.begin(), s.frames.end(), o.frames.begin(), o.frames.end(), std::back_inserter(frames));
   s.frames = std::move(frames);
-  const std::pair<const std::map<FrameIndex, Eigen::Vector4d>*, std::map<FrameIndex, Eigen::Vector4d>*> moves[] = {
-      {&o.frame_boxes, sightings ? &s.frame_boxes : &s.absorbed_boxes}, {&o.absorbed_boxes, &s.absorbed_boxes}};
-  for (const auto& [from, to] : moves)
-    for (const auto& [f, b] : *from) {
-      auto [it, fresh] = to->emplace(f, b);
-      if (fresh) continue;
-      Eigen::Vector4d& u = it->second;
-      u = Eigen::Vector4d(std::min(u[0], b[0]), std::min(u[1], b[1]), std::max(u[2], b[2]), std::max(u[3], b[3]));
+  // Per frame, the union of the two nodes' boxes.
+  const auto unite = [](std::map<FrameIndex, Eigen::Vector4d>& to, const std::map<FrameIndex, Eigen::Vector4d>& from) {
+    for (const auto& [f, b] : from) {
+      auto [it, fresh] = to.emplace(f, b);
+      if (!fresh) it->second = box2d_union(it->second, b);
     }
+  };
+  unite(sightings ? s.frame_boxes : s.absorbed_boxes, o.frame_boxes);
+  unite(s.absorbed_boxes, o.absorbed_boxes);
   merge_evidence(s.existence, o.existence);
   s.existence_sum = 0;
   for (const auto& [frame, w] : s.existence) s.existence_sum += w;

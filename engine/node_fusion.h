@@ -76,6 +76,9 @@ void fuse(MapNode& node, const std::string& label, double score, const LiftedMas
 std::string choose_label(const std::map<std::string, double>& votes,
                          const std::function<std::string(const std::string&)>& key, double known_share);
 
+// The smallest 2D box (x0 y0 x1 y1) holding both.
+Eigen::Vector4d box2d_union(const Eigen::Vector4d& a, const Eigen::Vector4d& b);
+
 // Reconciliation: moves everything `other` holds into `survivor` — points
 // (re-voxelised at the survivor's voxel, then capped), label votes and score
 // sums (added), observation counts and frames (united; a frame's 2D boxes

@@ -107,11 +107,7 @@ Sighting box_in_frame(const MapNode& n, FrameIndex f, bool count_absorbed, Eigen
   const auto taken = n.absorbed_boxes.find(f);
   if (own != n.frame_boxes.end()) {
     box = own->second;
-    if (count_absorbed && taken != n.absorbed_boxes.end()) {
-      const Eigen::Vector4d& t = taken->second;
-      box = Eigen::Vector4d(std::min(box[0], t[0]), std::min(box[1], t[1]), std::max(box[2], t[2]),
-                            std::max(box[3], t[3]));
-    }
+    if (count_absorbed && taken != n.absorbed_boxes.end()) box = box2d_union(box, taken->second);
     return Sighting::Own;
   }
   if (taken == n.absorbed_boxes.end()) return Sighting::Unknown;

@@ -180,3 +180,24 @@ TEST(Exporters, PlyHasOneVertexPerPointOrBoxCorner) {
   for (std::size_t p = ply.find("end_header\n") + 11; p < ply.size(); p = ply.find('\n', p) + 1) ++lines;
   EXPECT_EQ(lines, 26u);
 }
+
+// The comparison the round-trip tests use for whole exports and files: its
+// failure message must name where the texts part and stay small however large
+// they are (a plain EXPECT_EQ printed and diffed two multi-MB exports whole).
+TEST(SameText, NamesTheFirstDifferenceAndStaysSmall) {
+  EXPECT_TRUE(fsg::test::same_text("a\nb\n", "a\nb\n"));
+  std::string expected(4'000'000, 'x');
+  expected[2'000'000] = '\n';
+  std::string actual = expected;
+  actual[3'000'000] = 'y';
+  const ::testing::AssertionResult r = fsg::test::same_text(actual, expected);
+  ASSERT_FALSE(r);
+  const std::string message = r.message();
+  EXPECT_NE(message.find("first difference at byte 3000000, line 2"), std::string::npos) << message.substr(0, 300);
+  EXPECT_NE(message.find("4000000 bytes against 4000000 expected"), std::string::npos) << message.substr(0, 300);
+  EXPECT_LT(message.size(), 400u);
+  // A prefix: the difference is where the shorter one ends.
+  const std::string shorter = fsg::test::same_text("abc", "abcdef").message();
+  EXPECT_NE(shorter.find("3 bytes against 6 expected; first difference at byte 3, line 1"), std::string::npos) << shorter;
+  EXPECT_NE(shorter.find("actual:   ...abc\n  expected: ...abcdef"), std::string::npos) << shorter;
+}

@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <fstream>
@@ -169,6 +170,27 @@ std::string read_text(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+::testing::AssertionResult same_text(const std::string& actual, const std::string& expected) {
+  if (actual == expected) return ::testing::AssertionSuccess();
+  const auto a = std::mismatch(actual.begin(), actual.end(), expected.begin(), expected.end()).first;
+  const std::size_t at = static_cast<std::size_t>(a - actual.begin());
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(actual.begin(), a, '\n'));
+  const std::size_t line_break = at == 0 ? std::string::npos : actual.rfind('\n', at - 1);
+  const std::size_t line_start = line_break == std::string::npos ? 0 : line_break + 1;
+  const std::size_t from = std::max(line_start, at >= 60 ? at - 60 : 0);
+  const auto excerpt = [from](const std::string& s) {
+    if (from >= s.size()) return std::string("(ends here)");
+    std::string cut = s.substr(from, 120);
+    for (char& c : cut)
+      if (static_cast<unsigned char>(c) < 0x20 && c != '\n') c = '?';
+    return cut;
+  };
+  return ::testing::AssertionFailure() << "texts differ: " << actual.size() << " bytes against " << expected.size()
+                                       << " expected; first difference at byte " << at << ", line " << line
+                                       << "\n  actual:   ..." << excerpt(actual) << "\n  expected: ..."
+                                       << excerpt(expected);
 }
 
 void write_text(const std::string& path, const std::string& text) {

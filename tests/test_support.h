@@ -148,4 +148,11 @@ std::string store_address(const TempDir& dir, const std::string& name);
 std::string read_text(const std::string& path);
 void write_text(const std::string& path, const std::string& text);
 
+// EXPECT_TRUE(test::same_text(actual, expected)): equality of two texts or
+// files' bytes whose failure message stays small: the sizes, the first
+// differing line's number and byte offset, and at most 120 bytes of each side
+// there. A plain EXPECT_EQ prints both whole and gtest diffs them, which for
+// a multi-MB graph export once grew a test past 16 GB and got it killed.
+::testing::AssertionResult same_text(const std::string& actual, const std::string& expected);
+
 }  // namespace fsg::test

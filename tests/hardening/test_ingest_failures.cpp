@@ -92,10 +92,10 @@ TEST_F(IngestFailure, ACorruptedDatabaseIsRefusedBeforeAnythingIsWritten) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("database '" + db() + "' is corrupted"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("nothing was written"), std::string::npos) << r.err;
-  EXPECT_EQ(read_text(db()), raw);
+  EXPECT_TRUE(test::same_text(read_text(db()), raw));
   const auto imp = run_fsg("import " + q(db()) + " " + q(source_path("examples/kitchen-graph.json")) + " --replace");
   EXPECT_EQ(imp.exit_code, 1);
-  EXPECT_EQ(read_text(db()), raw);
+  EXPECT_TRUE(test::same_text(read_text(db()), raw));
 }
 
 // An error of the store (here: the file size limit reached by the first

@@ -68,7 +68,7 @@ TEST(ReadOnlyOpen, AnOlderSchemaIsNotMigratedAndTheMessageNamesTheCommandThatDoe
                          "; read commands never write: migrate it with `fsg init " + db + "`"),
               std::string::npos)
         << cmd << "\n" << r.err;
-    EXPECT_EQ(test::read_text(db), before) << cmd;
+    EXPECT_TRUE(test::same_text(test::read_text(db), before)) << cmd;
   }
   const auto init = run_fsg("init " + q(db));
   ASSERT_EQ(init.exit_code, 0) << init.err;
@@ -119,7 +119,7 @@ TEST_F(ReadOnlyFolder, EveryReadCommandWorks) {
   }
   const auto q1 = test::run_fsg_as(as_user_, "query " + q(db()) + " 'count handle <- drawer' --json");
   EXPECT_NE(q1.out.find("\"count\": 6"), std::string::npos) << q1.out << q1.err;
-  EXPECT_EQ(test::read_text(db()), before);
+  EXPECT_TRUE(test::same_text(test::read_text(db()), before));
   EXPECT_EQ(files_in(dir()), (std::vector<std::string>{"gt.json", "k.fsg"}));
 }
 

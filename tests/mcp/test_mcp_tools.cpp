@@ -225,7 +225,7 @@ TEST_F(McpTest, NothingIsWritten) {
   call("explain", {{"query", "knob"}});
   call("show_node", {{"node", 5}});
   session.reset();
-  EXPECT_EQ(read_text(db), before);
+  EXPECT_TRUE(fsg::test::same_text(read_text(db), before));
   // Like every reader, SQLite leaves an empty WAL beside a database in WAL mode: nothing in it.
   if (std::filesystem::exists(db + "-wal")) {
     EXPECT_EQ(std::filesystem::file_size(db + "-wal"), 0u);

@@ -163,8 +163,8 @@ TEST(PgConcurrency, FourIngestsAtOnceGiveTheGraphsOfLoneRuns) {
     const auto r = test::run_fsg("ingest " + tmp.path("lone.fsg") + " " + tmp.path("seq0") +
                                  " --quiet --batch 2 --scene robot0");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(test::ranked_graph_json(Store::open(tmp.path("lone.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly}), 1),
-              lone[0]);
+    EXPECT_TRUE(test::same_text(test::ranked_graph_json(Store::open(tmp.path("lone.fsg"), OpenOptions{OpenOptions::Mode::ReadOnly}), 1),
+              lone[0]));
   }
   const std::string db = test::pg_database_with_roles();
   const std::string robot = test::pg_address_as(db, "fsg_robot");
@@ -180,7 +180,7 @@ TEST(PgConcurrency, FourIngestsAtOnceGiveTheGraphsOfLoneRuns) {
   ASSERT_EQ(s.scenes().size(), static_cast<std::size_t>(robots));
   for (int i = 0; i < robots; ++i) {
     const Scene sc = s.get_scene("robot" + std::to_string(i));
-    EXPECT_EQ(test::ranked_graph_json(s, sc.id), lone[i]) << "robot" << i;
+    EXPECT_TRUE(test::same_text(test::ranked_graph_json(s, sc.id), lone[i])) << "robot" << i;
   }
   EXPECT_EQ(s.check_integrity(), "ok");
 }
@@ -211,6 +211,6 @@ TEST(PgConcurrency, AnIngestKilledMidRunResumesToTheGraphOfALoneRun) {
   const auto r = test::run_fsg("ingest " + test::quoted(db) + " " + seq + " --quiet --batch 2 --resume");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find(std::to_string(frames - stop) + " frames (resumed)"), std::string::npos) << r.out;
-  EXPECT_EQ(test::ranked_graph_json(Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly}), 1),
-            test::ranked_graph_json(Store::open(full, OpenOptions{OpenOptions::Mode::ReadOnly}), 1));
+  EXPECT_TRUE(test::same_text(test::ranked_graph_json(Store::open(db, OpenOptions{OpenOptions::Mode::ReadOnly}), 1),
+            test::ranked_graph_json(Store::open(full, OpenOptions{OpenOptions::Mode::ReadOnly}), 1)));
 }

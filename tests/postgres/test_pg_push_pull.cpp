@@ -87,7 +87,7 @@ TEST(PgPushPull, AnInterruptedIngestResumesOnTheServerOnlyWhereItsNodesKeptTheir
   const auto resumed = test::run_fsg("ingest " + test::quoted(server) + " " + seq + " --quiet --batch 2 --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_NE(resumed.out.find(std::to_string(frames - stop) + " frames (resumed)"), std::string::npos) << resumed.out;
-  EXPECT_EQ(test::ranked_graph_json(Store::open(server, ro), 1), test::ranked_graph_json(Store::open(lone, ro), 1));
+  EXPECT_TRUE(test::same_text(test::ranked_graph_json(Store::open(server, ro), 1), test::ranked_graph_json(Store::open(lone, ro), 1)));
 
   const std::string taken = test::new_pg_database();  // the example's node ids start at 1, as the robot's do
   ASSERT_EQ(test::run_fsg("import " + test::quoted(taken) + " " +
@@ -107,6 +107,6 @@ TEST(PgPushPull, AnInterruptedIngestResumesOnTheServerOnlyWhereItsNodesKeptTheir
       << refused.err;
   EXPECT_EQ(exported(taken, "demo_kitchen"), other);
   // The copy itself is whole: the same graph as the robot's, ids aside.
-  EXPECT_EQ(test::ranked_graph_json(Store::open(taken, ro), Store::open(taken, ro).get_scene("kitchen").id),
-            test::ranked_graph_json(Store::open(file, ro), 1));
+  EXPECT_TRUE(test::same_text(test::ranked_graph_json(Store::open(taken, ro), Store::open(taken, ro).get_scene("kitchen").id),
+            test::ranked_graph_json(Store::open(file, ro), 1)));
 }

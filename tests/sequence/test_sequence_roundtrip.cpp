@@ -61,7 +61,7 @@ TEST(SequenceRoundTrip, WriterIsDeterministic) {
   write_tiny_sequence(tmp.path("a"));
   write_tiny_sequence(tmp.path("b"));
   for (const char* f : {"manifest.json", "rgb/f1.png", "depth/f1.png", "detections/f1.json"})
-    EXPECT_EQ(read_text(tmp.path(std::string("a/") + f)), read_text(tmp.path(std::string("b/") + f))) << f;
+    EXPECT_TRUE(test::same_text(read_text(tmp.path(std::string("a/") + f)), read_text(tmp.path(std::string("b/") + f)))) << f;
 }
 
 // JPEG colour (what `fsg synth project` writes for a JPEG source): the

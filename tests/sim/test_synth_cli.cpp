@@ -28,7 +28,7 @@ TEST(SynthCli, SameSeedGivesByteIdenticalOutput) {
   const auto files = files_of(tmp.path("a"));
   ASSERT_EQ(files, files_of(tmp.path("b")));
   EXPECT_EQ(files.size(), 3u * 3u + 3u);  // rgb, depth, detections per frame; manifest, gt, sim
-  for (const std::string& f : files) EXPECT_EQ(read_text(tmp.path("a/" + f)), read_text(tmp.path("b/" + f))) << f;
+  for (const std::string& f : files) EXPECT_TRUE(test::same_text(read_text(tmp.path("a/" + f)), read_text(tmp.path("b/" + f)))) << f;
   EXPECT_NE(read_text(tmp.path("a/rgb/000001.png")), read_text(tmp.path("c/rgb/000001.png")));
 }
 

@@ -43,7 +43,7 @@ TEST(SynthView, AnAppendedFrameIsTheFrameSynthWouldHaveWritten) {
   EXPECT_EQ(manifest(b)["frames"].size(), 4u);
   EXPECT_EQ(manifest(b)["frames"].back()["id"], "000003");
   for (const char* f : {"rgb/000003.png", "depth/000003.png", "detections/000003.json"})
-    EXPECT_EQ(read_text(b + "/" + f), read_text(a + "/" + f)) << f;
+    EXPECT_TRUE(test::same_text(read_text(b + "/" + f), read_text(a + "/" + f))) << f;
   EXPECT_EQ(run_fsg("validate " + quoted(b)).exit_code, 0);
 }
 

@@ -28,9 +28,14 @@ std::string look_answer_text(const LookAnswer& a, double bar) {
   }
   if (a.used_tentative)
     out << "no row without tentative nodes; with them: " << a.rows << " row(s)\n";
-  std::snprintf(line, sizeof line, "undecided: %zu of %zu row(s) (an edge or a node below p = %.2f)\n",
+  std::snprintf(line, sizeof line, "undecided: %zu of %zu row(s) (an edge, a node or a label match below p = %.2f)\n",
                 a.undecided_rows, a.rows, bar);
   out << line;
+  if (a.tentative_rows > 0) {
+    std::snprintf(line, sizeof line, "  and %zu row(s) more were a tentative node real (P(exists) above %.2f)\n",
+                  a.tentative_rows, 1.0 - bar);
+    out << line;
+  }
   for (const LookTarget& t : a.targets)
     out << "  look at " << io::printable(t.label) << " #" << t.id << ": " << io::printable(t.why) << "\n";
   if (!a.view) {

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <random>
+#include <set>
 
 namespace fsg {
 namespace {
@@ -24,6 +25,7 @@ class UndecidedNodes {
     for (std::size_t i = 0; i < row.path.size(); ++i) {
       const ql::PathStep& step = row.path[i];
       undecided |= check_existence(step.id, step.label);
+      undecided |= check_label(step);
       if (!step.posterior || *step.posterior >= bar_ || i + 1 >= row.path.size()) continue;
       // The child of the edge is the node whose parent is in doubt.
       const ql::PathStep& next = row.path[i + 1];
@@ -36,6 +38,19 @@ class UndecidedNodes {
     if (row.path.empty()) undecided |= check_existence(row.id, row.label);
     return undecided;
   }
+  // A row that answers only with tentative nodes let in: its tentative nodes
+  // with P(exists) above 1 - bar are doubts on the answer (were one to exist,
+  // the answer would have this row too, or instead); returns whether it had any.
+  bool add_tentative_row(const ql::Row& row) {
+    bool doubt = false;
+    for (const ql::PathStep& step : row.path) {
+      const std::optional<Node> n = store_.find_node(step.id);
+      if (!n || !n->tentative || !n->existence || *n->existence <= 1.0 - bar_) continue;
+      add(step.id, step.label, "tentative, P(exists) " + fixed2(*n->existence) + ", would answer");
+      doubt = true;
+    }
+    return doubt;
+  }
   const std::vector<LookTarget>& targets() const { return targets_; }
 
  private:
@@ -44,6 +59,17 @@ class UndecidedNodes {
     if (!n || !n->existence) return false;
     if (!n->tentative && *n->existence >= bar_) return false;
     add(id, label, (n->tentative ? "tentative, P(exists) " : "P(exists) ") + fixed2(*n->existence));
+    return true;
+  }
+  // A node matched by its label votes below the bar is a label the map is
+  // unsure of ("stove" seen half the time as "oven": 0.50): the answer may be
+  // another thing, and a view that sees the node again adds votes. A match by
+  // the node's own label is not judged: its score is the label library's for
+  // two words (is-a 0.8, same head 0.9), the same from every view, so no view
+  // could settle it (the query library marks one near its threshold).
+  bool check_label(const ql::PathStep& step) {
+    if (step.term < 0 || !step.label_from_votes || step.label_score >= bar_) return false;
+    add(step.id, step.label, "label from votes " + fixed2(step.label_score));
     return true;
   }
   void add(std::int64_t id, const std::string& label, const std::string& why) {
@@ -151,9 +177,22 @@ LookAnswer look(ql::Connection& conn, const Store& store, const std::string& que
   }
   UndecidedNodes undecided(store, settings.decided_probability);
   for (const ql::Row& row : r.rows()) answer.undecided_rows += undecided.add_row(row) ? 1 : 0;
+  if (!answer.used_tentative && !options.include_tentative) {
+    // What the answer would be were its tentative nodes real: a row it would
+    // gain (a node added, a selector's pick moved to a tentative node) is a
+    // doubt when that node exists with P > 1 - bar.
+    ql::QueryOptions with_tentative = options;
+    with_tentative.include_tentative = true;
+    const ql::Result all = conn.execute(query, with_tentative);
+    if (!all.ok()) throw LookError(all.error());
+    std::set<std::int64_t> answered;
+    for (const ql::Row& row : r.rows()) answered.insert(row.id);
+    for (const ql::Row& row : all.rows())
+      if (!answered.count(row.id)) answer.tentative_rows += undecided.add_tentative_row(row) ? 1 : 0;
+  }
   answer.targets = undecided.targets();
   if (answer.targets.empty()) {
-    answer.reason = "decided: every edge and node of the answer is at p >= " + fixed2(settings.decided_probability);
+    answer.reason = "decided: every edge, node and label match of the answer is at p >= " + fixed2(settings.decided_probability);
     return answer;
   }
   const std::optional<Scene> scene = store.find_scene_by_name_or_id(r.scene());

@@ -32,8 +32,10 @@ class LookError : public std::runtime_error {
 inline constexpr double kDefaultDecidedProbability = 0.85;
 
 struct LookSettings {
-  // A row is decided when every edge on its path has posterior >= this and
-  // every node on it P(exists) >= this (nodes without P(exists) count as sure).
+  // A row is decided when every edge on its path has posterior >= this, every
+  // node on it P(exists) >= this (nodes without P(exists) count as sure) and
+  // every term's label score >= this; the answer is decided when every row is
+  // and no tentative node with P(exists) > 1 - this would change it.
   double decided_probability{kDefaultDecidedProbability};
   ViewPlannerSettings views;
   // Set: propose a feasible pose drawn at random (this seed) from those at the
@@ -51,11 +53,15 @@ struct LookAnswer {
   std::string scene;
   std::size_t rows{0};            // rows of the answer (tentative nodes included when it had none without)
   std::size_t undecided_rows{0};
+  // Rows the answer would gain (a node it would add, or a selector's pick it
+  // would change) if a tentative node existed whose P(exists) is above
+  // 1 - the bar: the answer as given is then right less often than the bar.
+  std::size_t tentative_rows{0};
   bool used_tentative{false};     // the answer was empty, so tentative nodes were let in
   std::vector<LookTarget> targets;
   std::optional<ProposedView> view;
   std::string reason;             // why there is no view (or nothing to decide)
-  bool decided() const { return rows > 0 && undecided_rows == 0 && !used_tentative; }
+  bool decided() const { return rows > 0 && undecided_rows == 0 && tentative_rows == 0 && !used_tentative; }
 };
 
 // Throws LookError for a database, scene or query the query library refuses

@@ -14,6 +14,7 @@ nlohmann::json look_answer_json(const LookAnswer& a) {
                       {"decided", a.decided()},
                       {"rows", a.rows},
                       {"undecided_rows", a.undecided_rows},
+                      {"tentative_rows", a.tentative_rows},
                       {"used_tentative", a.used_tentative},
                       {"targets", targets},
                       {"view", nullptr},

@@ -541,6 +541,10 @@ class Run {
     PathStep st;
     st.id = n.id, st.external_id = n.external_id, st.label = n.label, st.role = to_string(n.role);
     st.term = term_index;
+    if (term_index >= 0) {
+      st.label_score = label_score(term_index, x);
+      st.label_from_votes = term(term_index).vote_match(x) != nullptr;
+    }
     return st;
   }
 

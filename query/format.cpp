@@ -203,7 +203,7 @@ nlohmann::json path_json(const std::vector<PathStep>& steps) {
   nlohmann::json path = nlohmann::json::array();
   for (const PathStep& s : steps) {
     nlohmann::json step = {{"id", s.id}, {"external_id", s.external_id}, {"label", s.label}, {"role", s.role},
-                           {"term", s.term}};
+                           {"term", s.term}, {"label_score", s.label_score}, {"label_from_votes", s.label_from_votes}};
     if (s.posterior)
       step["edge"] = {{"posterior", *s.posterior}, {"kind", s.edge_kind}, {"arrow", s.arrow}, {"relation", s.relation}};
     path.push_back(step);

@@ -234,7 +234,7 @@ void register_database(pyb::module_& m) {
           "`fsg look`: the nodes of the query's answer the map is unsure about (an edge or a node below "
           "`decided`) and a camera pose (scene frame, +z up) from which to see them well; random=SEED: a "
           "random feasible pose at the best one's distance (the baseline). A dict with the keys of "
-          "`fsg look --json`: decided, rows, undecided_rows, used_tentative, targets [{id, label, why}], "
+          "`fsg look --json`: decided, rows, undecided_rows, tentative_rows, used_tentative, targets [{id, label, why}], "
           "view {frame, position, look_at, distance, score, front_alignment, novelty, visible_fraction, in_view} or "
           "None, reason (docs/planning.md). Raises InputError for a query, scene or database it refuses.")
       .def(

@@ -110,6 +110,11 @@ void register_results(pyb::module_& m) {
       .def_readonly("label", &PathStep::label)
       .def_readonly("role", &PathStep::role, "'object', 'carrier' or 'unit'.")
       .def_readonly("term", &PathStep::term, "Index of the query term it matched; -1: an intermediate node of `<<-`.")
+      .def_readonly("label_score", &PathStep::label_score,
+                    "The term's label-match score of this node (1: an identical label, *, #ref, or no term), a "
+                    "factor of the row's probability.")
+      .def_readonly("label_from_votes", &PathStep::label_from_votes,
+                    "True when the node matched its term by its label votes, not its label.")
       .def_property_readonly(
           "edge",
           [](const PathStep& s) -> std::optional<StepEdge> {

@@ -14,7 +14,8 @@ namespace {
 // seen only from the far left; a second drawer at p = 0.95 with a sure knob.
 // drawer_face: the top drawer also has 50 stored points in the plane y = -0.01
 // and was seen once from straight ahead, so its face normal says -y.
-std::string kitchen(const test::TempDir& dir, bool drawer_face = false) {
+// cabinet_votes: the cabinet's stored label votes (its label stays "cabinet").
+std::string kitchen(const test::TempDir& dir, bool drawer_face = false, const LabelVotes& cabinet_votes = {}) {
   SceneGraph g;
   g.scene.name = "k";
   g.nodes = {test::box_node(3, "cabinet", Role::Object, {0, 0, 0}, {1, 0.6, 0.9}),
@@ -36,6 +37,7 @@ std::string kitchen(const test::TempDir& dir, bool drawer_face = false) {
     g.geometry.push_back({10, face});
     g.observations.push_back(test::sighting(10, 0, {0.5, -1.8, 0.9}, {0.5, -0.01, 0.7}));
   }
+  if (!cabinet_votes.empty()) g.label_votes = {{3, cabinet_votes}};
   const std::string db = dir.path("k.fsg");
   Store store = Store::open(db, OpenOptions{OpenOptions::Mode::Create});
   store.write_scene_graph(g);
@@ -110,7 +112,7 @@ TEST(Look, ABarOrATentativeNodeDecidesWhatIsUndecided) {
   EXPECT_TRUE(sure.decided());
   EXPECT_TRUE(sure.targets.empty());
   EXPECT_FALSE(sure.view);
-  EXPECT_EQ(sure.reason, "decided: every edge and node of the answer is at p >= 0.30");
+  EXPECT_EQ(sure.reason, "decided: every edge, node and label match of the answer is at p >= 0.30");
 
   {
     Store store = Store::open(db);
@@ -125,6 +127,89 @@ TEST(Look, ABarOrATentativeNodeDecidesWhatIsUndecided) {
   EXPECT_FALSE(b.decided());
   ASSERT_EQ(b.targets.size(), 1u);
   EXPECT_EQ(b.targets[0].why, "tentative, P(exists) 0.20");
+}
+
+// A node matched by its label votes is a label the map is unsure of: the
+// cabinet seen 3.0 as "cabinet" and 2.0 as "oven" answers `oven` at label
+// score 0.40, below the bar, so every row through it is undecided, with the
+// cabinet as the target; at 9.0 of 10.0 votes (0.90) the label is decided and
+// only the knob's edge is not. The bar applies to the label score as to the
+// edges: at 0.3 the same 0.40 passes.
+TEST(Look, ALabelMatchedByVotesBelowTheBarIsUndecided) {
+  test::TempDir dir;
+  {
+    const std::string db = kitchen(dir, false, {{"cabinet", 3.0}, {"oven", 2.0}});
+    const LookAnswer a = look(db, "knob <- drawer <- oven", {});
+    EXPECT_EQ(a.rows, 2u);
+    EXPECT_EQ(a.undecided_rows, 2u);
+    ASSERT_EQ(a.targets.size(), 2u);
+    // The sure knob's row ranks first (its edge 0.95 against 0.31): its only
+    // doubt is the cabinet's label; the other row's is the knob's edge.
+    EXPECT_EQ(a.targets[0].id, 3);
+    EXPECT_EQ(a.targets[0].why, "label from votes 0.40");
+    EXPECT_EQ(a.targets[1].id, 20);
+    EXPECT_EQ(a.targets[1].why, "edge <-0.31 drawer #10");
+    LookSettings lenient;
+    lenient.decided_probability = 0.3;
+    EXPECT_TRUE(look(db, "knob <- drawer <- oven", {}, lenient).decided());
+    // Its own label matches at 1: decided as before.
+    EXPECT_TRUE(look(db, "knob <- drawer <- cabinet", {}, lenient).decided());
+  }
+  {
+    // Its own label matched at the label library's is-a score (furniture:
+    // 0.80, below the bar) is not a doubt: only the knob's edge is.
+    test::TempDir own;
+    const LookAnswer f = look(kitchen(own), "knob <- drawer <- furniture", {});
+    EXPECT_EQ(f.rows, 2u);
+    EXPECT_EQ(f.undecided_rows, 1u);
+    ASSERT_EQ(f.targets.size(), 1u);
+    EXPECT_EQ(f.targets[0].id, 20);
+  }
+  test::TempDir other;
+  const std::string db = kitchen(other, false, {{"cabinet", 1.0}, {"oven", 9.0}});
+  const LookAnswer a = look(db, "knob <- drawer <- oven", {});
+  EXPECT_EQ(a.undecided_rows, 1u);
+  ASSERT_EQ(a.targets.size(), 1u);
+  EXPECT_EQ(a.targets[0].id, 20);
+}
+
+// An answer that would change were a tentative node real is right less often
+// than the bar says when that node's P(exists) is above 1 - bar: at bar 0.3
+// the knob row is decided, but a tentative second knob at 0.71 would add a
+// row (0.71 > 0.70): undecided, that knob the target. At 0.70 it is not.
+TEST(Look, ATentativeNodeThatWouldAnswerAboveOneMinusTheBarIsADoubt) {
+  test::TempDir dir;
+  const std::string db = kitchen(dir);
+  LookSettings lenient;
+  lenient.decided_probability = 0.3;
+  {
+    Store store = Store::open(db);
+    store.set_existence(21, 0.71, true);
+  }
+  const LookAnswer a = look(db, "knob <- drawer", {}, lenient);
+  EXPECT_EQ(a.rows, 1u);
+  EXPECT_EQ(a.undecided_rows, 0u);
+  EXPECT_EQ(a.tentative_rows, 1u);
+  EXPECT_FALSE(a.used_tentative);
+  EXPECT_FALSE(a.decided());
+  ASSERT_EQ(a.targets.size(), 1u);
+  EXPECT_EQ(a.targets[0].id, 21);
+  EXPECT_EQ(a.targets[0].why, "tentative, P(exists) 0.71, would answer");
+  EXPECT_TRUE(a.view);
+  // Asked with tentative nodes in, the knob is a row of the answer, judged as one.
+  ql::QueryOptions with_tentative;
+  with_tentative.include_tentative = true;
+  const LookAnswer all = look(db, "knob <- drawer", with_tentative, lenient);
+  EXPECT_EQ(all.rows, 2u);
+  EXPECT_EQ(all.tentative_rows, 0u);
+  EXPECT_EQ(all.undecided_rows, 1u);  // the tentative knob's own row
+  {
+    Store store = Store::open(db);
+    store.set_existence(21, 0.70, true);
+  }
+  const LookAnswer b = look(db, "knob <- drawer", {}, lenient);
+  EXPECT_EQ(b.tentative_rows, 0u);
+  EXPECT_TRUE(b.decided());
 }
 
 TEST(Look, RandomBaselineKeepsTheDistanceAndIsSeeded) {
@@ -166,11 +251,23 @@ TEST(LookCli, JsonAndTextAndErrors) {
   // side its cameras saw it from, and the view rises 60 degrees for a new direction, its
   // drawer in the image (the default bar: 0.85).
   EXPECT_EQ(text,
-            "undecided: 1 of 2 row(s) (an edge or a node below p = 0.85)\n"
+            "undecided: 1 of 2 row(s) (an edge, a node or a label match below p = 0.85)\n"
             "  look at knob #20: edge <-0.31 drawer #10\n"
             "view from (-0.178, -0.145, 1.892) at (0.500, -0.025, 0.700), 1.38 m (scene frame, +z up)\n"
             "facing the front 1.00, new direction 0.50, unoccluded 100%\n");
   EXPECT_EQ(j["view"]["in_view"], nlohmann::json::array({10}));
+  EXPECT_EQ(j["tentative_rows"], 0);
+  {
+    Store store = Store::open(db);
+    store.set_existence(21, 0.2, true);
+  }
+  // The tentative second knob (0.20 > 1 - 0.85) would add a row: said, and a target.
+  const auto t = nlohmann::json::parse(test::fsg_out("look " + test::quoted(db) + " 'knob <- drawer' --json"));
+  EXPECT_EQ(t["tentative_rows"], 1);
+  EXPECT_EQ(test::fsg_out("look " + test::quoted(db) + " 'knob <- drawer'").substr(0, 188),
+            "undecided: 1 of 1 row(s) (an edge, a node or a label match below p = 0.85)\n"
+            "  and 1 row(s) more were a tentative node real (P(exists) above 0.15)\n"
+            "  look at knob #20: edge <-0.31 drawer #10\n");
   const auto bad = test::run_fsg("look " + test::quoted(db) + " 'knob <-'");
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find("^"), std::string::npos) << bad.err;

@@ -289,6 +289,15 @@ TEST(AnswerProbability, LabelVotesMatchATermTheTopLabelMisses) {
   EXPECT_DOUBLE_EQ(row.probability, 0.9 * 0.8 * 0.4 * 0.9);
   EXPECT_EQ(row.reason, "label from votes: stove #1 was also seen as 'oven' (40% of its label votes match 'oven'; "
                         "label score 0.40)");
+  // The path carries each term's label score: the knob and the panel match
+  // their labels (1), the oven term the stove by its votes (0.4).
+  ASSERT_EQ(row.path.size(), 3u);
+  EXPECT_DOUBLE_EQ(row.path[0].label_score, 1.0);
+  EXPECT_FALSE(row.path[0].label_from_votes);
+  EXPECT_DOUBLE_EQ(row.path[1].label_score, 1.0);
+  EXPECT_DOUBLE_EQ(row.path[2].label_score, 0.4);
+  EXPECT_TRUE(row.path[2].label_from_votes);
+  EXPECT_EQ(row.path[2].id, 1);
   // One term: P(exists) x label score; the cabinet's 10% is not a match.
   const fsg::ql::Result oven = ask(db, "oven");
   ASSERT_EQ(oven.rows().size(), 1u);
@@ -300,6 +309,9 @@ TEST(AnswerProbability, LabelVotesMatchATermTheTopLabelMisses) {
   ASSERT_EQ(stove.rows().size(), 1u);
   EXPECT_DOUBLE_EQ(stove.rows()[0].probability, 0.9);
   EXPECT_EQ(stove.rows()[0].reason, "");
+  ASSERT_EQ(stove.rows()[0].path.size(), 1u);
+  EXPECT_DOUBLE_EQ(stove.rows()[0].path[0].label_score, 1.0);
+  EXPECT_FALSE(stove.rows()[0].path[0].label_from_votes);
   EXPECT_TRUE(ask(db, "=\"oven\"").rows().empty());
 }
 

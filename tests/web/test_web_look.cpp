@@ -115,7 +115,7 @@ TEST(WebLook, OnTheExampleItAnswersExactlyWhatFsgLookJsonPrints) {
     if (expected["decided"] == true) {
       EXPECT_TRUE(served["targets"].empty());
       EXPECT_TRUE(served["view"].is_null());
-      EXPECT_EQ(served["reason"], "decided: every edge and node of the answer is at p >= 0.85");
+      EXPECT_EQ(served["reason"], "decided: every edge, node and label match of the answer is at p >= 0.85");
     } else {
       // The page draws this pose: a position and a look-at point in the scene frame.
       ASSERT_FALSE(served["targets"].empty()) << served.dump();
@@ -194,7 +194,7 @@ TEST_F(WebLookBuilt, TheDecidedBarDecidesWhatIsUndecided) {
   EXPECT_EQ(low["undecided_rows"], 0);
   EXPECT_TRUE(low["targets"].empty());
   EXPECT_TRUE(low["view"].is_null());
-  EXPECT_EQ(low["reason"], "decided: every edge and node of the answer is at p >= 0.30");
+  EXPECT_EQ(low["reason"], "decided: every edge, node and label match of the answer is at p >= 0.30");
   // At 1 even the 0.95 edge and the 0.99 nodes are in doubt: both rows.
   const nlohmann::json high =
       as_cli(expect_status(*viewer_, look_path("knob <- drawer", "&scene=k&decided=1"), 200).json(), 1.0);

@@ -35,6 +35,13 @@ struct PathStep {
   std::string label;
   std::string role;       // "object", "carrier", "unit"
   int term{-1};           // index of the query term this node matched; -1: an intermediate node of `<<-`
+  // How well the node matched its term: the term's label score (1 for an
+  // identical label, `*`, `#ref` and `="..."`; 1 for an intermediate node of
+  // `<<-`, which matches no term), a factor of the row's probability; and
+  // whether it came from the node's label votes (its label did not match:
+  // the map is unsure which thing the node is; docs/query-language.md).
+  double label_score{1.0};
+  bool label_from_votes{false};
   // The edge from this step to the next one (absent on the last step).
   std::optional<double> posterior;
   std::string edge_kind;  // "part" or "remote"

@@ -71,7 +71,10 @@ export function renderLook(look, onPick, camera) {
     panel.append(line('p', 'note', `no row without tentative nodes; with them: ${look.rows} row(s)`));
   const bar = Number(look.decided_probability).toFixed(2);
   panel.append(line('p', 'look-summary',
-    `undecided: ${look.undecided_rows} of ${look.rows} row(s) (an edge or a node below p = ${bar})`));
+    `undecided: ${look.undecided_rows} of ${look.rows} row(s) (an edge, a node or a label match below p = ${bar})`));
+  if (look.tentative_rows > 0)
+    panel.append(line('p', 'note',
+      `and ${look.tentative_rows} row(s) more were a tentative node real (P(exists) above ${(1 - Number(look.decided_probability)).toFixed(2)})`));
   const list = document.createElement('ol');
   list.id = 'look-targets';
   for (const t of look.targets) {

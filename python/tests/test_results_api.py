@@ -51,6 +51,15 @@ def test_slices_and_negative_indices_are_lists_of_rows(db):
         result[1.0]
 
 
+def test_path_steps_carry_the_label_score_of_the_json(db):
+    # Each step's label score and whether it came from votes, as `fsg query --json` has them.
+    query = "handle <- door"
+    rows = db.query(query)
+    expected = [[(s["label_score"], s["label_from_votes"]) for s in r["path"]] for r in cli_json(db.path, query)["rows"]]
+    assert [[(s.label_score, s.label_from_votes) for s in r.path] for r in rows] == expected
+    assert expected and all(len(p) == 2 for p in expected)
+
+
 def test_sliced_rows_keep_their_result_alive(db):
     rows = db.query(CHAIN)[0:3]
     expected = [(r["id"], r["label"]) for r in cli_json(db.path, CHAIN)["rows"][0:3]]

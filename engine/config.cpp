@@ -75,6 +75,7 @@ void visit(Config& c, F&& f) {
   f("fusion", "max_points", c.fusion.max_points);
   f("fusion", "histogram_keep", c.fusion.histogram_keep);
   f("fusion", "known_label_share", c.fusion.known_label_share);
+  f("fusion", "label_pool_similarity", c.fusion.label_pool_similarity);
   f("edges", "lambda_h", c.edges.lambda_h);
   f("edges", "lambda_t", c.edges.lambda_t);
   f("edges", "kl_floor", c.edges.kl_floor);

@@ -101,6 +101,11 @@ struct FusionConfig {
   // and a label the map describes wins when it holds this share of the
   // votes (docs/method.md, "Stage 2").
   double known_label_share{0.25};
+  // One thing's names pooled: labels whose J exceeds this (the evaluation's
+  // node-hit threshold) lend each other their votes; the label is the most
+  // voted name around the best-supported one (0 = off: each label, or map
+  // entry, on its own votes; docs/method.md, "Stage 2").
+  double label_pool_similarity{0.75};
 };
 
 struct EdgeConfig {

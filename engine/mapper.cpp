@@ -78,7 +78,8 @@ void Mapper::relabel(MapNode& v) const {
   const Role role = v.role;
   v.label = choose_label(
       v.label_votes, [this, role](const std::string& l) { return map_.key_of(l, role); },
-      config_.fusion.known_label_share);
+      config_.fusion.known_label_share, [this](const std::string& a, const std::string& b) { return similarity(a, b); },
+      config_.fusion.label_pool_similarity);
 }
 
 void Mapper::touch(NodeId id) {

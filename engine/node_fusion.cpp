@@ -73,34 +73,94 @@ void pick_label(MapNode& n) {
 }  // namespace
 
 std::string choose_label(const std::map<std::string, double>& votes,
-                         const std::function<std::string(const std::string&)>& key, double known_share) {
+                         const std::function<std::string(const std::string&)>& key, double known_share,
+                         const std::function<double(const std::string&, const std::string&)>& J,
+                         double pool_similarity) {
   struct Group {
     double total{0};
     std::string best;
     double best_votes{-1};
     bool known{false};
+    std::vector<std::string> labels;
   };
-  std::map<std::string, Group> groups;  // by key (unknown labels: "?" + label)
+  std::map<std::string, Group> by_key;  // by key (unknown labels: "?" + label)
   double total = 0;
   for (const auto& [l, v] : votes) {  // alphabetical: the first of tied labels stays best
     const std::string k = key ? key(l) : std::string();
-    Group& g = groups[k.empty() ? "?" + l : k];
+    Group& g = by_key[k.empty() ? "?" + l : k];
     g.known = !k.empty();
     g.total += v;
+    g.labels.push_back(l);
     if (v > g.best_votes) {
       g.best_votes = v;
       g.best = l;
     }
     total += v;
   }
-  const Group* best = nullptr;
-  const Group* best_known = nullptr;
-  for (const auto& [k, g] : groups) {
-    if (!best || g.total > best->total) best = &g;
-    if (g.known && (!best_known || g.total > best_known->total)) best_known = &g;
+  std::vector<Group> groups;
+  groups.reserve(by_key.size());
+  for (auto& [k, g] : by_key) groups.push_back(std::move(g));
+  const std::size_t n = groups.size();
+  if (n == 0) return std::string();
+
+  // Which groups name one thing: some label of each within pool_similarity.
+  std::vector<std::vector<char>> link(n, std::vector<char>(n, 0));
+  if (J && pool_similarity > 0)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
+        for (const auto& x : groups[i].labels) {
+          for (const auto& y : groups[j].labels)
+            if (J(x, y) > pool_similarity) link[i][j] = link[j][i] = 1;
+          if (link[i][j]) break;
+        }
+  // A generic name (a hypernym: "furniture" near both "cabinet" and
+  // "dresser", which are not near each other) links to nobody: it would chain
+  // different things. Without it every link's ends share all their
+  // neighbours, so the linked groups fall into cliques: clusters.
+  std::vector<char> generic(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t a = 0; a < n && !generic[i]; ++a)
+      for (std::size_t b = a + 1; b < n; ++b)
+        if (link[i][a] && link[i][b] && !link[a][b]) {
+          generic[i] = 1;
+          break;
+        }
+  std::vector<std::size_t> cluster(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    cluster[i] = i;
+    if (generic[i]) continue;
+    for (std::size_t j = 0; j < i; ++j)
+      if (link[i][j] && !generic[j]) {
+        cluster[i] = cluster[j];
+        break;
+      }
   }
-  if (best_known && best_known->total >= known_share * total) return best_known->best;
-  return best ? best->best : std::string();
+  // Per cluster: total votes, the best group, the best known group.
+  struct Cluster {
+    double total{0};
+    const Group* best{nullptr};
+    const Group* best_known{nullptr};
+  };
+  std::vector<Cluster> clusters(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Cluster& c = clusters[cluster[i]];
+    const Group& g = groups[i];
+    c.total += g.total;
+    if (!c.best || g.total > c.best->total) c.best = &g;
+    if (g.known && (!c.best_known || g.total > c.best_known->total)) c.best_known = &g;
+  }
+  // A cluster whose best known group holds known_share of all votes may be
+  // chosen for it (a label the map can reason about), else the largest.
+  const Cluster* chosen = nullptr;
+  const Cluster* chosen_known = nullptr;
+  for (const auto& c : clusters) {
+    if (!c.best) continue;
+    if (!chosen || c.total > chosen->total) chosen = &c;
+    if (c.best_known && c.best_known->total >= known_share * total &&
+        (!chosen_known || c.total > chosen_known->total))
+      chosen_known = &c;
+  }
+  return chosen_known ? chosen_known->best_known->best : chosen->best->best;
 }
 
 void set_existence(MapNode& n, FrameIndex frame, double evidence) {

@@ -73,8 +73,21 @@ void fuse(MapNode& node, const std::string& label, double score, const LiftedMas
 // not empty wins when it holds at least `known_share` of all votes (a label
 // the map can reason about), else the best group; within the group, the most
 // voted label (ties: alphabetical). Without `key` every label is its own group.
+//
+// With `J` and `pool_similarity` > 0, one thing's names are pooled first
+// (docs/method.md, "Stage 2": the label): groups with labels whose J exceeds
+// `pool_similarity` (the evaluation's node-hit threshold, 0.75: names it takes
+// for one thing) form a cluster, except a generic name (a group near two
+// groups that are not near each other: "furniture" near "cabinet" and
+// "dresser"), which stays alone. The rule above then chooses among clusters
+// (a cluster counts as known through its best known group), and takes the
+// chosen cluster's best known group, else its most voted one. So "dresser"
+// 2.45 and "drawer chest" 1.34 (J 0.765) outweigh a confusion "nightstand"
+// 3.64 (J 0.52 to both): the label is "dresser".
 std::string choose_label(const std::map<std::string, double>& votes,
-                         const std::function<std::string(const std::string&)>& key, double known_share);
+                         const std::function<std::string(const std::string&)>& key, double known_share,
+                         const std::function<double(const std::string&, const std::string&)>& J = {},
+                         double pool_similarity = 0.0);
 
 // The smallest 2D box (x0 y0 x1 y1) holding both.
 Eigen::Vector4d box2d_union(const Eigen::Vector4d& a, const Eigen::Vector4d& b);

@@ -271,5 +271,58 @@ TEST(NodeFusion, LabelVotesOfOneMapEntryArePooledAndAKnownLabelWins) {
   EXPECT_EQ(map.key_of("cover", Role::Carrier), "");
 }
 
+// One thing's names pooled by J (fusion.label_pool_similarity): the numbers
+// are WordNet's (fsg label sim), written out so the test needs no WordNet.
+TEST(NodeFusion, NamesOfOneThingArePooledAndAGenericNameChainsNothing) {
+  const std::map<std::pair<std::string, std::string>, double> table = {
+      {{"dresser", "drawer chest"}, 0.765}, {{"dresser", "nightstand"}, 0.515},
+      {{"drawer chest", "nightstand"}, 0.427}, {{"bed", "double bed"}, 0.9},
+      {{"bed", "sofa"}, 0.64},                {{"double bed", "sofa"}, 0.61},
+      {{"cabinet", "furniture"}, 0.8},        {{"dresser", "furniture"}, 0.8},
+      {{"cabinet", "dresser"}, 0.711},        {{"bedside table", "furniture"}, 0.72},
+      {{"control panel", "panel"}, 0.9},      {{"oven control panel", "panel"}, 0.9},
+      {{"a", "b"}, 0.75}};
+  const auto J = [&](const std::string& a, const std::string& b) {
+    if (a == b) return 1.0;
+    auto it = table.find({a, b});
+    if (it == table.end()) it = table.find({b, a});
+    return it == table.end() ? 0.3 : it->second;
+  };
+  const InteractabilityMap& map = InteractabilityMap::default_map();
+  const auto object_key = [&](const std::string& l) { return map.key_of(l, Role::Object); };
+  // bedroom-s12's dresser-2 (docs/ingest.md, "One node per thing however the
+  // front end names it"): a confusion held over a label block has the most
+  // votes, its two names together more.
+  const std::map<std::string, double> dresser = {{"nightstand", 3.64}, {"dresser", 2.45}, {"drawer chest", 1.34}};
+  EXPECT_EQ(choose_label(dresser, object_key, 0.25), "nightstand");  // not pooled: the top vote
+  EXPECT_EQ(choose_label(dresser, object_key, 0.25, J, 0.0), "nightstand");  // 0 = off
+  EXPECT_EQ(choose_label(dresser, object_key, 0.25, J, 0.75), "dresser");
+  EXPECT_EQ(choose_label(dresser, {}, 0.25, J, 0.75), "dresser");
+  EXPECT_EQ(choose_label(dresser, object_key, 0.25, J, 0.77), "nightstand");  // 0.765 is not above it
+  // Only J strictly above the threshold pools.
+  EXPECT_EQ(choose_label({{"a", 1.0}, {"b", 0.6}, {"c", 1.2}}, {}, 0.25, J, 0.75), "c");
+  EXPECT_EQ(choose_label({{"a", 1.0}, {"b", 0.6}, {"c", 1.2}}, {}, 0.25, J, 0.7), "a");
+  // The cluster's most voted name, not its centre: a bed seen as "sofa".
+  EXPECT_EQ(choose_label({{"sofa", 5.73}, {"bed", 5.4}, {"double bed", 5.21}}, {}, 0.25, J, 0.75), "bed");
+  // A generic name near two things that are not near each other links to
+  // neither: "furniture" (4.76) would otherwise take "cabinet" (1.68) past
+  // "nightstand" (4.92).
+  const std::map<std::string, double> nightstand = {
+      {"nightstand", 4.92}, {"furniture", 4.76}, {"cabinet", 1.68}, {"bedside table", 1.61}, {"dresser", 0.67}};
+  EXPECT_EQ(choose_label(nightstand, {}, 0.25, J, 0.75), "nightstand");
+  EXPECT_EQ(choose_label(nightstand, object_key, 0.25, J, 0.75), "nightstand");
+  // With one neighbour it is not generic and pools; a known group in the
+  // cluster still needs known_share of all votes by its own (1.56 of 9.74 is not).
+  const std::map<std::string, double> furniture = {{"bedside table", 3.31}, {"cabinet", 1.56}, {"furniture", 4.87}};
+  EXPECT_EQ(choose_label(furniture, object_key, 0.25, J, 0.75), "furniture");
+  EXPECT_EQ(choose_label(furniture, object_key, 0.15, J, 0.75), "cabinet");
+  // The map's pooling and known rule as before, inside a cluster.
+  const auto carrier_key = [&](const std::string& l) { return map.key_of(l, Role::Carrier); };
+  EXPECT_EQ(choose_label({{"panel", 1.2}, {"control panel", 0.9}, {"oven control panel", 1.0}}, carrier_key, 0.25, J,
+                         0.75),
+            "oven control panel");
+  EXPECT_EQ(choose_label({}, carrier_key, 0.25, J, 0.75), "");
+}
+
 }  // namespace
 }  // namespace fsg

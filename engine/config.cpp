@@ -76,6 +76,7 @@ void visit(Config& c, F&& f) {
   f("fusion", "histogram_keep", c.fusion.histogram_keep);
   f("fusion", "known_label_share", c.fusion.known_label_share);
   f("fusion", "label_pool_similarity", c.fusion.label_pool_similarity);
+  f("fusion", "part_words_lend_votes", c.fusion.part_words_lend_votes);
   f("edges", "lambda_h", c.edges.lambda_h);
   f("edges", "lambda_t", c.edges.lambda_t);
   f("edges", "kl_floor", c.edges.kl_floor);

@@ -106,6 +106,9 @@ struct FusionConfig {
   // voted name around the best-supported one (0 = off: each label, or map
   // entry, on its own votes; docs/method.md, "Stage 2").
   double label_pool_similarity{0.75};
+  // A part word's votes ("hardware", "compartment": the map's part_words) go
+  // to the most voted label of a type it names (docs/method.md, "Stage 2").
+  bool part_words_lend_votes{true};
 };
 
 struct EdgeConfig {

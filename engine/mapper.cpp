@@ -79,7 +79,11 @@ void Mapper::relabel(MapNode& v) const {
   v.label = choose_label(
       v.label_votes, [this, role](const std::string& l) { return map_.key_of(l, role); },
       config_.fusion.known_label_share, [this](const std::string& a, const std::string& b) { return similarity(a, b); },
-      config_.fusion.label_pool_similarity);
+      config_.fusion.label_pool_similarity,
+      config_.fusion.part_words_lend_votes
+          ? std::function<std::set<std::string>(const std::string&)>(
+                [this](const std::string& l) { return map_.parts_named(l); })
+          : std::function<std::set<std::string>(const std::string&)>());
 }
 
 void Mapper::touch(NodeId id) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <set>
 
 namespace fsg {
 
@@ -75,7 +76,8 @@ void pick_label(MapNode& n) {
 std::string choose_label(const std::map<std::string, double>& votes,
                          const std::function<std::string(const std::string&)>& key, double known_share,
                          const std::function<double(const std::string&, const std::string&)>& J,
-                         double pool_similarity) {
+                         double pool_similarity,
+                         const std::function<std::set<std::string>(const std::string&)>& part_word_names) {
   struct Group {
     double total{0};
     std::string best;
@@ -97,6 +99,25 @@ std::string choose_label(const std::map<std::string, double>& votes,
     }
     total += v;
   }
+  // A part word ("hardware": a handle or a knob) names no type: its votes go
+  // to the most voted group of a type it names, when there is one.
+  if (part_word_names)
+    for (auto it = by_key.begin(); it != by_key.end();) {
+      Group& g = it->second;
+      Group* target = nullptr;
+      if (!g.known && g.labels.size() == 1)
+        for (const std::string& type : part_word_names(g.labels.front())) {
+          const auto t = by_key.find(type);
+          if (t != by_key.end() && t->second.known && (!target || t->second.total > target->total))
+            target = &t->second;
+        }
+      if (!target) {
+        ++it;
+        continue;
+      }
+      target->total += g.total;
+      it = by_key.erase(it);
+    }
   std::vector<Group> groups;
   groups.reserve(by_key.size());
   for (auto& [k, g] : by_key) groups.push_back(std::move(g));

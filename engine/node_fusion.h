@@ -13,6 +13,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -84,10 +85,14 @@ void fuse(MapNode& node, const std::string& label, double score, const LiftedMas
 // chosen cluster's best known group, else its most voted one. So "dresser"
 // 2.45 and "drawer chest" 1.34 (J 0.765) outweigh a confusion "nightstand"
 // 3.64 (J 0.52 to both): the label is "dresser".
+// With `part_word_names` (the map's part words: "hardware" names a handle or
+// a knob), a part word's votes go first to the most voted group of a type it
+// names, when the node has one: "hardware" 8.56 and "knob" 1.61 make "knob".
 std::string choose_label(const std::map<std::string, double>& votes,
                          const std::function<std::string(const std::string&)>& key, double known_share,
                          const std::function<double(const std::string&, const std::string&)>& J = {},
-                         double pool_similarity = 0.0);
+                         double pool_similarity = 0.0,
+                         const std::function<std::set<std::string>(const std::string&)>& part_word_names = {});
 
 // The smallest 2D box (x0 y0 x1 y1) holding both.
 Eigen::Vector4d box2d_union(const Eigen::Vector4d& a, const Eigen::Vector4d& b);

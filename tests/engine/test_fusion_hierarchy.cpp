@@ -324,5 +324,26 @@ TEST(NodeFusion, NamesOfOneThingArePooledAndAGenericNameChainsNothing) {
   EXPECT_EQ(choose_label({}, carrier_key, 0.25, J, 0.75), "");
 }
 
+// fusion.part_words_lend_votes: a part word names no type, so its votes go to
+// the most voted label of a type it names (layout-421254: a knob stored as
+// "hardware", docs/ingest.md, "One node per thing however the front end names it").
+TEST(NodeFusion, APartWordsVotesGoToTheTypeItNames) {
+  const InteractabilityMap& map = InteractabilityMap::default_map();
+  const auto unit_key = [&](const std::string& l) { return map.key_of(l, Role::Unit); };
+  const auto carrier_key = [&](const std::string& l) { return map.key_of(l, Role::Carrier); };
+  const auto named = [&](const std::string& l) { return map.parts_named(l); };
+  const std::map<std::string, double> knob = {{"hardware", 8.56}, {"knob", 1.61}, {"handle", 0.76}};
+  EXPECT_EQ(choose_label(knob, unit_key, 0.25, {}, 0.0), "hardware");
+  EXPECT_EQ(choose_label(knob, unit_key, 0.25, {}, 0.0, named), "knob");  // the more voted of the two it names
+  EXPECT_EQ(choose_label({{"hardware", 2.97}, {"round knob", 0.77}}, unit_key, 0.25, {}, 0.0, named), "round knob");
+  EXPECT_EQ(choose_label({{"hardware", 2.37}}, unit_key, 0.25, {}, 0.0, named), "hardware");  // nothing named
+  // "button" is not a type "hardware" names: the known rule as before.
+  EXPECT_EQ(choose_label({{"hardware", 4.0}, {"button", 0.9}}, unit_key, 0.25, {}, 0.0, named), "hardware");
+  EXPECT_EQ(choose_label({{"compartment", 3.0}, {"cabinet drawer", 0.5}}, carrier_key, 0.25, {}, 0.0, named),
+            "cabinet drawer");
+  EXPECT_EQ(choose_label({{"compartment", 3.0}, {"door", 0.9}}, carrier_key, 0.25, {}, 0.0, named), "compartment");
+  EXPECT_EQ(map.parts_named("hardware"), (std::set<std::string>{"handle", "knob"}));
+}
+
 }  // namespace
 }  // namespace fsg

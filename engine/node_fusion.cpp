@@ -78,6 +78,7 @@ std::string choose_label(const std::map<std::string, double>& votes,
                          const std::function<double(const std::string&, const std::string&)>& J,
                          double pool_similarity,
                          const std::function<std::set<std::string>(const std::string&)>& part_word_names) {
+  if (votes.size() == 1) return votes.begin()->first;  // every rule below gives it (most nodes, most frames)
   struct Group {
     double total{0};
     std::string best;

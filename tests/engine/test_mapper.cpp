@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 namespace fsg {
 namespace {
@@ -124,6 +125,35 @@ TEST(Mapper, AnObjectRoleDoorInsideItsCabinetIsTheCabinetsCarrier) {
     } else {
       EXPECT_EQ(object_doors, 1) << "without the rule the object-role detections start an object door";
     }
+  }
+}
+
+// fusion.label_pool_similarity reaches the node's label: the cabinet is
+// called "nightstand" in 4 of 10 frames (a confusion), "dresser" in 3 and
+// "drawer chest" in 3 (two names of one thing, J 0.8 here): one node, named
+// "dresser" with the pooling, "nightstand" without it.
+TEST(Mapper, TheNamesOfOneThingOutvoteAConfusionTogether) {
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 10);
+  for (std::size_t t = 0; t < frames.size(); ++t)
+    for (Detection& d : frames[t].detections)
+      if (d.label == "cabinet") d.label = t < 4 ? "nightstand" : t < 7 ? "dresser" : "drawer chest";
+  const auto J = [](const std::string& a, const std::string& b) {
+    if (a == b) return 1.0;
+    const std::set<std::string> pair = {a, b};
+    if (pair == std::set<std::string>{"dresser", "drawer chest"}) return 0.8;
+    const std::set<std::string> names = {"nightstand", "dresser", "drawer chest"};
+    return names.count(a) && names.count(b) ? 0.7 : token_label_similarity(a, b);
+  };
+  for (const double pool : {0.75, 0.0}) {
+    EngineConfig config;
+    config.fusion.label_pool_similarity = pool;
+    Mapper m(config, InteractabilityMap::default_map(), camera(), J);
+    for (const Frame& f : frames) m.process(f);
+    std::vector<std::string> objects;
+    for (const Node& n : m.graph(false, true).nodes)
+      if (n.role == Role::Object && n.status == NodeStatus::Active && n.label != "bottle") objects.push_back(n.label);
+    EXPECT_EQ(objects, std::vector<std::string>{pool > 0 ? "dresser" : "nightstand"}) << "pool " << pool;
   }
 }
 

@@ -126,15 +126,32 @@ std::string choose_label(const std::map<std::string, double>& votes,
   if (n == 0) return std::string();
 
   // Which groups name one thing: some label of each within pool_similarity.
+  // Only the kMaxPooledGroups most voted groups take part (a node a front end
+  // named in many ways costs at most that many squared J tests per fusion;
+  // the hard suite's nodes have at most 7 labels).
+  constexpr std::size_t kMaxPooledGroups = 16;
+  std::vector<char> pooled(n, 1);
+  if (n > kMaxPooledGroups) {
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return groups[a].total > groups[b].total; });
+    for (std::size_t r = kMaxPooledGroups; r < n; ++r) pooled[order[r]] = 0;
+  }
   std::vector<std::vector<char>> link(n, std::vector<char>(n, 0));
   if (J && pool_similarity > 0)
     for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t j = i + 1; j < n && pooled[i]; ++j) {
+        if (!pooled[j]) continue;
         for (const auto& x : groups[i].labels) {
           for (const auto& y : groups[j].labels)
-            if (J(x, y) > pool_similarity) link[i][j] = link[j][i] = 1;
+            if (J(x, y) > pool_similarity) {
+              link[i][j] = link[j][i] = 1;
+              break;
+            }
           if (link[i][j]) break;
         }
+      }
   // A generic name (a hypernym: "furniture" near both "cabinet" and
   // "dresser", which are not near each other) links to nobody: it would chain
   // different things. Without it every link's ends share all their

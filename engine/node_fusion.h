@@ -84,7 +84,8 @@ void fuse(MapNode& node, const std::string& label, double score, const LiftedMas
 // (a cluster counts as known through its best known group), and takes the
 // chosen cluster's best known group, else its most voted one. So "dresser"
 // 2.45 and "drawer chest" 1.34 (J 0.765) outweigh a confusion "nightstand"
-// 3.64 (J 0.52 to both): the label is "dresser".
+// 3.64 (J 0.52 to both): the label is "dresser". Only the 16 most voted
+// groups are pooled (a bound on the J tests per fusion).
 // With `part_word_names` (the map's part words: "hardware" names a handle or
 // a knob), a part word's votes go first to the most voted group of a type it
 // names, when the node has one: "hardware" 8.56 and "knob" 1.61 make "knob".

@@ -324,6 +324,21 @@ TEST(NodeFusion, NamesOfOneThingArePooledAndAGenericNameChainsNothing) {
   EXPECT_EQ(choose_label({}, carrier_key, 0.25, J, 0.75), "");
 }
 
+// A node named in many ways: only the 16 most voted groups are pooled (the
+// cost of a fusion stays bounded); two synonyms beyond them stay apart.
+TEST(NodeFusion, OnlyTheSixteenMostVotedNamesArePooled) {
+  const auto J = [](const std::string& a, const std::string& b) {
+    if (a == b) return 1.0;
+    return std::set<std::string>{a, b} == std::set<std::string>{"x synonym", "y synonym"} ? 0.9 : 0.1;
+  };
+  std::map<std::string, double> votes = {{"x synonym", 0.9}, {"y synonym", 0.9}};  // pooled 1.8
+  for (int i = 0; i < 14; ++i) votes["name" + std::to_string(i)] = 1.0 + 0.01 * i;  // name13 the top vote, 1.13
+  EXPECT_EQ(choose_label(votes, {}, 0.25, J, 0.75), "x synonym");                  // 16 groups: all pooled
+  votes["name14"] = 1.14;
+  votes["name15"] = 1.15;  // 18 groups: the two synonyms are the 17th and 18th
+  EXPECT_EQ(choose_label(votes, {}, 0.25, J, 0.75), "name15");
+}
+
 // fusion.part_words_lend_votes: a part word names no type, so its votes go to
 // the most voted label of a type it names (layout-421254: a knob stored as
 // "hardware", docs/ingest.md, "One node per thing however the front end names it").

@@ -101,6 +101,14 @@ struct FusionConfig {
   // and a label the map describes wins when it holds this share of the
   // votes (docs/method.md, "Stage 2").
   double known_label_share{0.25};
+  // One thing's names pooled: labels whose J exceeds this (the evaluation's
+  // node-hit threshold) lend each other their votes; the label is the most
+  // voted name around the best-supported one (0 = off: each label, or map
+  // entry, on its own votes; docs/method.md, "Stage 2").
+  double label_pool_similarity{0.75};
+  // A part word's votes ("hardware", "compartment": the map's part_words) go
+  // to the most voted label of a type it names (docs/method.md, "Stage 2").
+  bool part_words_lend_votes{true};
 };
 
 struct EdgeConfig {

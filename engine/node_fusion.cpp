@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <set>
 
 namespace fsg {
 
@@ -73,34 +74,132 @@ void pick_label(MapNode& n) {
 }  // namespace
 
 std::string choose_label(const std::map<std::string, double>& votes,
-                         const std::function<std::string(const std::string&)>& key, double known_share) {
+                         const std::function<std::string(const std::string&)>& key, double known_share,
+                         const std::function<double(const std::string&, const std::string&)>& J,
+                         double pool_similarity,
+                         const std::function<std::set<std::string>(const std::string&)>& part_word_names) {
+  if (votes.size() == 1) return votes.begin()->first;  // every rule below gives it (most nodes, most frames)
   struct Group {
     double total{0};
     std::string best;
     double best_votes{-1};
     bool known{false};
+    std::vector<std::string> labels;
   };
-  std::map<std::string, Group> groups;  // by key (unknown labels: "?" + label)
+  std::map<std::string, Group> by_key;  // by key (unknown labels: "?" + label)
   double total = 0;
   for (const auto& [l, v] : votes) {  // alphabetical: the first of tied labels stays best
     const std::string k = key ? key(l) : std::string();
-    Group& g = groups[k.empty() ? "?" + l : k];
+    Group& g = by_key[k.empty() ? "?" + l : k];
     g.known = !k.empty();
     g.total += v;
+    g.labels.push_back(l);
     if (v > g.best_votes) {
       g.best_votes = v;
       g.best = l;
     }
     total += v;
   }
-  const Group* best = nullptr;
-  const Group* best_known = nullptr;
-  for (const auto& [k, g] : groups) {
-    if (!best || g.total > best->total) best = &g;
-    if (g.known && (!best_known || g.total > best_known->total)) best_known = &g;
+  // A part word ("hardware": a handle or a knob) names no type: its votes go
+  // to the most voted group of a type it names, when there is one.
+  if (part_word_names)
+    for (auto it = by_key.begin(); it != by_key.end();) {
+      Group& g = it->second;
+      Group* target = nullptr;
+      if (!g.known && g.labels.size() == 1)
+        for (const std::string& type : part_word_names(g.labels.front())) {
+          const auto t = by_key.find(type);
+          if (t != by_key.end() && t->second.known && (!target || t->second.total > target->total))
+            target = &t->second;
+        }
+      if (!target) {
+        ++it;
+        continue;
+      }
+      target->total += g.total;
+      it = by_key.erase(it);
+    }
+  std::vector<Group> groups;
+  groups.reserve(by_key.size());
+  for (auto& [k, g] : by_key) groups.push_back(std::move(g));
+  const std::size_t n = groups.size();
+  if (n == 0) return std::string();
+
+  // Which groups name one thing: some label of each within pool_similarity.
+  // Only the kMaxPooledGroups most voted groups take part (a node a front end
+  // named in many ways costs at most that many squared J tests per fusion;
+  // the hard suite's nodes have at most 7 labels).
+  constexpr std::size_t kMaxPooledGroups = 16;
+  std::vector<char> pooled(n, 1);
+  if (n > kMaxPooledGroups) {
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return groups[a].total > groups[b].total; });
+    for (std::size_t r = kMaxPooledGroups; r < n; ++r) pooled[order[r]] = 0;
   }
-  if (best_known && best_known->total >= known_share * total) return best_known->best;
-  return best ? best->best : std::string();
+  std::vector<std::vector<char>> link(n, std::vector<char>(n, 0));
+  if (J && pool_similarity > 0)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n && pooled[i]; ++j) {
+        if (!pooled[j]) continue;
+        for (const auto& x : groups[i].labels) {
+          for (const auto& y : groups[j].labels)
+            if (J(x, y) > pool_similarity) {
+              link[i][j] = link[j][i] = 1;
+              break;
+            }
+          if (link[i][j]) break;
+        }
+      }
+  // A generic name (a hypernym: "furniture" near both "cabinet" and
+  // "dresser", which are not near each other) links to nobody: it would chain
+  // different things. Without it every link's ends share all their
+  // neighbours, so the linked groups fall into cliques: clusters.
+  std::vector<char> generic(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t a = 0; a < n && !generic[i]; ++a)
+      for (std::size_t b = a + 1; b < n; ++b)
+        if (link[i][a] && link[i][b] && !link[a][b]) {
+          generic[i] = 1;
+          break;
+        }
+  std::vector<std::size_t> cluster(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    cluster[i] = i;
+    if (generic[i]) continue;
+    for (std::size_t j = 0; j < i; ++j)
+      if (link[i][j] && !generic[j]) {
+        cluster[i] = cluster[j];
+        break;
+      }
+  }
+  // Per cluster: total votes, the best group, the best known group.
+  struct Cluster {
+    double total{0};
+    const Group* best{nullptr};
+    const Group* best_known{nullptr};
+  };
+  std::vector<Cluster> clusters(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Cluster& c = clusters[cluster[i]];
+    const Group& g = groups[i];
+    c.total += g.total;
+    if (!c.best || g.total > c.best->total) c.best = &g;
+    if (g.known && (!c.best_known || g.total > c.best_known->total)) c.best_known = &g;
+  }
+  // A cluster whose best known group holds known_share of all votes may be
+  // chosen for it (a label the map can reason about), else the largest.
+  const Cluster* chosen = nullptr;
+  const Cluster* chosen_known = nullptr;
+  for (const auto& c : clusters) {
+    if (!c.best) continue;
+    if (!chosen || c.total > chosen->total) chosen = &c;
+    if (c.best_known && c.best_known->total >= known_share * total &&
+        (!chosen_known || c.total > chosen_known->total))
+      chosen_known = &c;
+  }
+  return chosen_known ? chosen_known->best_known->best : chosen->best->best;
 }
 
 void set_existence(MapNode& n, FrameIndex frame, double evidence) {

@@ -32,6 +32,7 @@ add_library(fsg_engine STATIC
   state_codec.cpp
   mapper.cpp
   mapper_reconcile.cpp
+  mapper_split.cpp
   mapper_state.cpp
 )
 add_library(fsg::engine ALIAS fsg_engine)

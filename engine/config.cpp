@@ -71,6 +71,9 @@ void visit(Config& c, F&& f) {
   f("association", "merged_cover", c.association.merged_cover);
   f("association", "merged_min_share", c.association.merged_min_share);
   f("association", "merged_max_overlap", c.association.merged_max_overlap);
+  f("association", "split_merged", c.association.split_merged);
+  f("association", "split_margin", c.association.split_margin);
+  f("association", "merged_seen_not_missed", c.association.merged_seen_not_missed);
   f("fusion", "voxel_size", c.fusion.voxel_size);
   f("fusion", "max_points", c.fusion.max_points);
   f("fusion", "histogram_keep", c.fusion.histogram_keep);

@@ -89,6 +89,20 @@ struct AssociationConfig {
   double merged_cover{0.7};
   double merged_min_share{0.2};
   double merged_max_overlap{0.3};
+  // A carrier node whose projection (before this frame) holds two detections
+  // of its role side by side (box IoU <= merged_max_overlap, each at least
+  // merged_cover inside the projection and at least merged_min_share of it),
+  // one matched to it and the other to another node, spanned two siblings
+  // (born or grown from a merged mask): its points nearer the other
+  // detection's lifted box than its own, and within split_margin of it, move
+  // to the other node.
+  // docs/method.md, "Stage 2".
+  bool split_merged{true};
+  double split_margin{0.05};      // m
+  // A node covered by a detection the guard left out was seen by the
+  // detector (inside the merged mask): that frame counts no miss for its
+  // existence (neither a detection: nothing was fused).
+  bool merged_seen_not_missed{true};
   // Assoc-OpenFG ablation: S = w * IoU3D + (1 - w) * J, gate S >= tau_ass.
   double openfg_iou_weight{0.5};
 };

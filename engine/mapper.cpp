@@ -127,6 +127,7 @@ FrameReport Mapper::process(const Frame& frame) {
     return it->second;
   };
   std::vector<NodeId> node_of(n, kNoNode);
+  std::set<NodeId> in_merged;  // nodes a left-out merged detection covered: seen, though not fused
   const bool openfg = config_.ablation == Ablation::AssocOpenFG;
   const AssociationConfig& ac = config_.association;
   // Every gate passes only nodes whose box comes within tau_d <= max(tau_d_max,
@@ -182,7 +183,8 @@ FrameReport Mapper::process(const Frame& frame) {
       }
     }
     const auto match = max_weight_matching(static_cast<int>(rows.size()), static_cast<int>(cols.size()), pairs);
-    const std::vector<char> merged = merged_detections(frame, rows, match, cols, lifted, role, view_of);
+    const std::vector<char> merged =
+        merged_detections(frame, rows, match, cols, lifted, role, view_of, role == Role::Carrier ? &in_merged : nullptr);
     for (std::size_t r = 0; r < rows.size(); ++r) {
       const std::size_t i = rows[r];
       if (merged[r]) {
@@ -212,6 +214,11 @@ FrameReport Mapper::process(const Frame& frame) {
       touch(id);
       ++report.created;
     }
+    if (ac.split_merged && !openfg && role == Role::Carrier)
+      report.split_nodes += split_merged_nodes(frame, rows, match, cols, merged, node_of, lifted, [&](NodeId id) {
+        const auto it = views.find(id);  // computed before this frame's fusion, or not at all
+        return it == views.end() ? nullptr : &it->second;
+      });
   }
   const Eigen::Vector3d cam = frame.camera_to_world.topRightCorner<3, 1>();
   const double image_area = double(K_.width) * double(K_.height);
@@ -245,6 +252,9 @@ FrameReport Mapper::process(const Frame& frame) {
   sparse.projection_max_points = std::min(ac.projection_max_points, ec.max_points);
   for (MapNode& v : nodes_) {
     if (!v.alive() || detected.count(v.id) || !box_may_be_in_view(v.box, w2c, K_)) continue;
+    // Inside a merged mask left out of association the detector did see it:
+    // no miss (association.merged_seen_not_missed).
+    if (ac.merged_seen_not_missed && in_merged.count(v.id)) continue;
     const auto cached = views.find(v.id);
     const NodeView view =
         cached != views.end() ? cached->second : view_node(v.points, frame, w2c, K_, sparse, v.voxel);
@@ -321,11 +331,12 @@ FrameReport Mapper::process(const Frame& frame) {
 // one would add a node that is neither. It is left out of association.
 // "Covers" a node: at least merged_cover of the node's projected box lies
 // inside the detection's box, and that box is at least merged_min_share of
-// the detection's.
+// the detection's. The two nodes that make a detection two things go into `seen`.
 std::vector<char> Mapper::merged_detections(const Frame& frame, const std::vector<std::size_t>& rows,
                                             const std::vector<int>& match, const std::vector<NodeId>& cols,
                                             const std::vector<LiftedMask>& lifted, Role role,
-                                            const std::function<const NodeView&(const MapNode&)>& view_of) const {
+                                            const std::function<const NodeView&(const MapNode&)>& view_of,
+                                            std::set<NodeId>* seen) const {
   const AssociationConfig& ac = config_.association;
   std::vector<char> out(rows.size(), 0);
   if (!ac.merged_guard || config_.ablation == Ablation::AssocOpenFG) return out;
@@ -360,8 +371,10 @@ std::vector<char> Mapper::merged_detections(const Frame& frame, const std::vecto
     for (std::size_t a = 0; a < covered.size() && !out[r]; ++a)
       for (std::size_t b = a + 1; b < covered.size() && !out[r]; ++b)
         if (box_iou(covered[a].second, covered[b].second) <= ac.merged_max_overlap &&
-            share_a_frame(covered[a].first->frames, covered[b].first->frames))
+            share_a_frame(covered[a].first->frames, covered[b].first->frames)) {
           out[r] = 1;
+          if (seen) seen->insert({covered[a].first->id, covered[b].first->id});
+        }
   }
   return out;
 }

@@ -42,6 +42,7 @@ struct FrameReport {
   int fallback_scores{0};
   int merged{0};        // nodes merged into others by reconciliation after this frame
   int merged_detections{0};  // detections of two known nodes as one, left out (association.merged_guard)
+  int split_nodes{0};        // carrier nodes that spanned two siblings, split (association.split_merged)
 };
 
 // What changed since the last take_delta(): the driver's unit of writing.
@@ -121,10 +122,18 @@ class Mapper {
   bool fragments_of_one_thing(const MapNode& a, const MapNode& b, const MergeEvidence& e,
                               const std::map<NodeId, std::set<NodeId>>& best_of) const;
   void snapshot_history(NodeId child, FrameIndex frame);
+  // association.split_merged for one role's rows of this frame (after their
+  // fusion and births); `before` gives a node's view computed before this
+  // frame's fusion (null when none was). Returns the number of splits.
+  int split_merged_nodes(const Frame& frame, const std::vector<std::size_t>& rows, const std::vector<int>& match,
+                         const std::vector<NodeId>& cols, const std::vector<char>& merged,
+                         const std::vector<NodeId>& node_of, const std::vector<LiftedMask>& lifted,
+                         const std::function<const NodeView*(NodeId)>& before);
   std::vector<char> merged_detections(const Frame& frame, const std::vector<std::size_t>& rows,
                                       const std::vector<int>& match, const std::vector<NodeId>& cols,
                                       const std::vector<LiftedMask>& lifted, Role role,
-                                      const std::function<const NodeView&(const MapNode&)>& view_of) const;
+                                      const std::function<const NodeView&(const MapNode&)>& view_of,
+                                      std::set<NodeId>* seen = nullptr) const;
 
   EngineConfig config_;
   InteractabilityMap map_;

@@ -212,4 +212,25 @@ void absorb(MapNode& s, MapNode& o, const FusionConfig& config, bool sightings) 
   o.voxel_keys.release();
 }
 
+std::size_t split_points(MapNode& from, MapNode& to, const std::function<bool(const Eigen::Vector3f&)>& moves,
+                         const FusionConfig& config) {
+  std::vector<Eigen::Vector3f> keep, go;
+  std::vector<Rgb> keep_rgb, go_rgb;
+  const bool colour = from.colors.size() == from.points.size() && !from.colors.empty();
+  for (std::size_t i = 0; i < from.points.size(); ++i) {
+    const bool m = moves(from.points[i]);
+    (m ? go : keep).push_back(from.points[i]);
+    if (colour) (m ? go_rgb : keep_rgb).push_back(from.colors[i]);
+  }
+  if (go.empty()) return 0;
+  from.points = std::move(keep);
+  from.colors = std::move(keep_rgb);
+  from.reindex();
+  refresh_geometry(from);
+  add_points(to, go, go_rgb);
+  cap_points(to, config);
+  refresh_geometry(to);
+  return go.size();
+}
+
 }  // namespace fsg

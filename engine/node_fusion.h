@@ -90,4 +90,12 @@ Eigen::Vector4d box2d_union(const Eigen::Vector4d& a, const Eigen::Vector4d& b);
 // absorbed ones join its absorbed_boxes.
 void absorb(MapNode& survivor, MapNode& other, const FusionConfig& config, bool sightings = false);
 
+// Moves the points of `from` for which `moves` holds (with their colours)
+// into `to` (voxel-fused at to's voxel, then capped) and refreshes both
+// nodes' centroid and box; nothing else changes (a node split in two by a
+// frame that saw its halves apart: association.split_merged). Returns the
+// number of points taken from `from`.
+std::size_t split_points(MapNode& from, MapNode& to, const std::function<bool(const Eigen::Vector3f&)>& moves,
+                         const FusionConfig& config);
+
 }  // namespace fsg

@@ -333,6 +333,31 @@ TEST(Mapper, TwoDetectionsOfOneFrameSideBySideAreNeverMergedOneReportedTwiceIs) 
   EXPECT_NE(r.tentative(two[0]->id), r.tentative(two[1]->id));
 }
 
+// The front end reports the two drawers (d1, d2) of a frame as one
+// detection, their masks united (a segmenter merging adjacent siblings).
+void merge_the_drawers(Frame& frame) {
+  auto& ds = frame.detections;
+  const auto top = std::find_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d1"; });
+  const auto bottom = std::find_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d2"; });
+  ASSERT_TRUE(top != ds.end() && bottom != ds.end());
+  Detection both = *top;
+  both.id = "d1+d2";
+  both.box = top->box.cwiseMin(bottom->box);
+  both.box.tail<2>() = top->box.tail<2>().cwiseMax(bottom->box.tail<2>());
+  Mask m;
+  m.x0 = static_cast<int>(both.box[0]);
+  m.y0 = static_cast<int>(both.box[1]);
+  m.width = static_cast<int>(both.box[2]) - m.x0;
+  m.height = static_cast<int>(both.box[3]) - m.y0;
+  m.bits.assign(static_cast<std::size_t>(m.width) * m.height, 0);
+  for (int y = m.y0; y < m.y0 + m.height; ++y)
+    for (int x = m.x0; x < m.x0 + m.width; ++x)
+      m.bits[static_cast<std::size_t>(y - m.y0) * m.width + (x - m.x0)] = top->mask.contains(x, y) || bottom->mask.contains(x, y);
+  both.mask = m;
+  ds.erase(std::remove_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d1" || d.id == "d2"; }), ds.end());
+  ds.push_back(both);
+}
+
 TEST(Mapper, ADetectionOfTwoKnownDrawersAsOneIsLeftOut) {
   // Frames 4 and 5 report the two drawers as one detection (their masks
   // united, as a front end that merges adjacent siblings does). Both drawers
@@ -340,28 +365,7 @@ TEST(Mapper, ADetectionOfTwoKnownDrawersAsOneIsLeftOut) {
   // as one: it is neither fused (no drawer grows over the other) nor started.
   const auto scene = kitchen();
   std::vector<Frame> frames = sequence(scene, 8);
-  for (std::size_t t = 4; t < 6; ++t) {
-    auto& ds = frames[t].detections;
-    const auto top = std::find_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d1"; });
-    const auto bottom = std::find_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d2"; });
-    ASSERT_TRUE(top != ds.end() && bottom != ds.end());
-    Detection both = *top;
-    both.id = "d1+d2";
-    both.box = top->box.cwiseMin(bottom->box);
-    both.box.tail<2>() = top->box.tail<2>().cwiseMax(bottom->box.tail<2>());
-    Mask m;
-    m.x0 = static_cast<int>(both.box[0]);
-    m.y0 = static_cast<int>(both.box[1]);
-    m.width = static_cast<int>(both.box[2]) - m.x0;
-    m.height = static_cast<int>(both.box[3]) - m.y0;
-    m.bits.assign(static_cast<std::size_t>(m.width) * m.height, 0);
-    for (int y = m.y0; y < m.y0 + m.height; ++y)
-      for (int x = m.x0; x < m.x0 + m.width; ++x)
-        m.bits[static_cast<std::size_t>(y - m.y0) * m.width + (x - m.x0)] = top->mask.contains(x, y) || bottom->mask.contains(x, y);
-    both.mask = m;
-    ds.erase(std::remove_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d1" || d.id == "d2"; }), ds.end());
-    ds.push_back(both);
-  }
+  for (std::size_t t = 4; t < 6; ++t) merge_the_drawers(frames[t]);
   Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
   int left_out = 0;
   for (const Frame& f : frames) left_out += m.process(f).merged_detections;
@@ -373,12 +377,85 @@ TEST(Mapper, ADetectionOfTwoKnownDrawersAsOneIsLeftOut) {
     ASSERT_TRUE(drawer);
     EXPECT_EQ(drawer->observations, 6);
     EXPECT_LT(drawer->box.max.z() - drawer->box.min.z(), 0.35);  // one drawer's height, not both
+    // The detector saw both inside the merged mask: frames 4 and 5 are no
+    // misses for their existence (association.merged_seen_not_missed).
+    EXPECT_EQ(drawer->existence.count(4), 0u);
+    EXPECT_EQ(drawer->existence.count(5), 0u);
+    EXPECT_GT(drawer->existence.at(3), 0.0);
   }
-  // Without the guard the united detection fuses into one drawer, which then spans both.
+  // Counted as misses, the frames lower each drawer's existence evidence.
+  EngineConfig missed;
+  missed.association.merged_seen_not_missed = false;
+  Mapper x(missed, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) x.process(f);
+  const auto xids = match_gt(x, scene);
+  for (int d : {1, 2}) {
+    const MapNode* drawer = x.node(xids[static_cast<std::size_t>(d)]);
+    ASSERT_TRUE(drawer);
+    ASSERT_EQ(drawer->existence.count(4), 1u);
+    EXPECT_LT(drawer->existence.at(4), 0.0);
+    EXPECT_LT(drawer->existence_sum, m.node(ids[static_cast<std::size_t>(d)])->existence_sum);
+  }
+  // Without the guard the united detection fuses into one drawer, which then
+  // spans both until frame 6 sees them apart and splits it
+  // (association.split_merged); without that too it spans both for good.
+  const auto tallest_drawer = [&](bool split) {
+    EngineConfig off;
+    off.association.merged_guard = false;
+    off.association.split_merged = split;
+    Mapper u(off, InteractabilityMap::default_map(), camera());
+    int splits = 0;
+    for (const Frame& f : frames) {
+      const FrameReport r = u.process(f);
+      EXPECT_EQ(r.merged_detections, 0);
+      splits += r.split_nodes;
+    }
+    EXPECT_EQ(splits, split ? 1 : 0);
+    double tallest = 0;
+    for (NodeId id = 1; id <= static_cast<NodeId>(u.id_count()); ++id)
+      if (u.node(id)->alive() && u.node(id)->label == "drawer")
+        tallest = std::max(tallest, u.node(id)->box.max.z() - u.node(id)->box.min.z());
+    return tallest;
+  };
+  EXPECT_LT(tallest_drawer(true), 0.35);
+  EXPECT_GT(tallest_drawer(false), 0.6);
+}
+
+TEST(Mapper, ADrawerBornFromAMergedMaskIsSplitWhenTheDrawersAreSeenApart) {
+  // Frames 0-4 report the two drawers as one detection: the drawer node it
+  // starts spans both (nothing could tell them apart yet), and both handles
+  // lie inside its mask. From frame 5 on they are detected apart: the upper
+  // one is matched to the spanning node, the lower one starts a node inside
+  // that node's projection. That frame splits the spanning node: the lower
+  // drawer's points and the lower handle's 2D support (5 merged frames)
+  // move to the new node, so each drawer is one drawer high and each handle
+  // ends under its own drawer.
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 0; t < 5; ++t) merge_the_drawers(frames[t]);
+  Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  int splits = 0;
+  for (const Frame& f : frames) splits += m.process(f).split_nodes;
+  m.reconcile_all();
+  EXPECT_EQ(splits, 1);
+  const auto ids = match_gt(m, scene);
+  std::map<NodeId, NodeId> parent;
+  for (const Edge& e : m.edges(true)) parent[e.child_id] = e.parent_id;
+  for (int d : {1, 2}) {
+    const MapNode* drawer = m.node(ids[static_cast<std::size_t>(d)]);
+    ASSERT_TRUE(drawer) << "drawer " << d;
+    EXPECT_LT(drawer->box.max.z() - drawer->box.min.z(), 0.35) << "drawer " << d;  // one drawer's height
+  }
+  EXPECT_NE(ids[1], ids[2]);
+  EXPECT_EQ(parent[ids[3]], ids[1]);
+  EXPECT_EQ(parent[ids[4]], ids[2]);
+  // Without the split the first node keeps spanning both drawers and takes
+  // the lower handle (5 merged frames against 3 of its own drawer).
   EngineConfig off;
-  off.association.merged_guard = false;
+  off.association.split_merged = false;
   Mapper u(off, InteractabilityMap::default_map(), camera());
-  for (const Frame& f : frames) EXPECT_EQ(u.process(f).merged_detections, 0);
+  for (const Frame& f : frames) EXPECT_EQ(u.process(f).split_nodes, 0);
+  u.reconcile_all();
   double tallest = 0;
   for (NodeId id = 1; id <= static_cast<NodeId>(u.id_count()); ++id)
     if (u.node(id)->alive() && u.node(id)->label == "drawer")

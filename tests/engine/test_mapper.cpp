@@ -461,6 +461,9 @@ TEST(Mapper, ADrawerBornFromAMergedMaskIsSplitWhenTheDrawersAreSeenApart) {
     if (u.node(id)->alive() && u.node(id)->label == "drawer")
       tallest = std::max(tallest, u.node(id)->box.max.z() - u.node(id)->box.min.z());
   EXPECT_GT(tallest, 0.6);
+  // Seen apart from the first frame on, no node ever holds both: no split.
+  Mapper clean(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : sequence(scene, 8)) EXPECT_EQ(clean.process(f).split_nodes, 0);
 }
 
 TEST(Mapper, AblationsRunOnTheSameEngine) {

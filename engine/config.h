@@ -99,9 +99,9 @@ struct AssociationConfig {
   // docs/method.md, "Stage 2".
   bool split_merged{true};
   double split_margin{0.05};      // m
-  // A node covered by a detection the guard left out was seen by the
-  // detector (inside the merged mask): that frame counts no miss for its
-  // existence (neither a detection: nothing was fused).
+  // The two carrier nodes that make a detection the guard left out two
+  // things were seen by the detector (inside the merged mask): that frame
+  // counts no miss for their existence (nor a detection: nothing was fused).
   bool merged_seen_not_missed{true};
   // Assoc-OpenFG ablation: S = w * IoU3D + (1 - w) * J, gate S >= tau_ass.
   double openfg_iou_weight{0.5};

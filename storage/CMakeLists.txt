@@ -16,6 +16,7 @@ add_library(fsg_storage STATIC
   node_counts.cpp
   store_bulk.cpp
   internal/bulk_order.cpp
+  internal/bulk_rows.cpp
   store_edges.cpp
   store_geometry.cpp
   store_label_votes.cpp

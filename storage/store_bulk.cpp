@@ -2,8 +2,9 @@
 // run at SQLite's own speed (docs/storage.md, "Bulk insert"):
 //  - one row per node with its points in it (schema version 5: no second
 //    table, no second statement and foreign-key check per node);
-//  - 32 rows per INSERT statement, prepared once per call and rebound per row, text and
-//    blobs bound without SQLite's copy, every blob encoded into one buffer;
+//  - one INSERT ... SELECT for the whole batch, its rows read from the
+//    caller's memory (fsg_bulk_rows, storage/internal/bulk_rows.h): no
+//    per-row binding, and one statement journal for the batch;
 //  - one transaction (or a savepoint in the caller's) for the whole batch;
 //  - rows in Morton order of their box centres: the ids follow space, so the
 //    R*Tree grows along space and touches few pages per insert, and the nodes
@@ -15,15 +16,15 @@
 //  - into an empty store, the external-id index is dropped and built once
 //    after the rows (a sort instead of a B-tree insert per row).
 #include "storage/internal/bulk_order.h"
-#include "storage/internal/point_codec.h"
+#include "storage/internal/bulk_rows.h"
 #include "storage/internal/store_impl.h"
 
 #include <sqlite3.h>
 
 #include <algorithm>
 #include <cstdint>
-#include <limits>
 #include <optional>
+#include <set>
 #include <utility>
 
 namespace fsg {
@@ -34,10 +35,6 @@ using K = StoreError::Kind;
 // From this many rows on, the per-row index and trigger work is deferred to
 // one pass after the rows (below it, the schema changes cost more than they save).
 constexpr std::size_t kBulkRows = 1000;
-
-// Rows per INSERT statement: 32 x 25 parameters stay under 999, the smallest
-// limit an SQLite build may have (SQLITE_MAX_VARIABLE_NUMBER).
-constexpr std::size_t kRowsPerInsert = 32;
 
 // Drops the named index or trigger and returns the statement that creates it
 // again ("" when there is none). Inside the batch's transaction: no other
@@ -50,6 +47,21 @@ std::string drop_schema_object(sql::Database& db, const char* type, const char* 
   q.reset();
   if (!create.empty()) db.exec(std::string("DROP ") + type + " " + name);
   return create;
+}
+
+// A node naming a scene that does not exist is refused before any write,
+// naming the node (the foreign key would refuse the whole statement too, but
+// only as "FOREIGN KEY constraint failed"). One look-up per scene in the batch.
+void refuse_missing_scenes(sql::Database& db, const std::vector<Node>& nodes) {
+  std::set<SceneId> present;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const SceneId scene = nodes[i].scene_id;
+    if (present.count(scene)) continue;
+    if (!db.cached("SELECT 1 FROM scenes WHERE id = ?").bind(1, scene).step())
+      throw StoreError(K::Invalid, "add_nodes: node " + std::to_string(i + 1) + " of the batch ('" + nodes[i].label +
+                                       "') names scene " + std::to_string(scene) + ", which does not exist");
+    present.insert(scene);
+  }
 }
 
 }  // namespace
@@ -72,6 +84,7 @@ std::vector<NodeId> SqliteBackend::add_nodes(const std::vector<Node>& nodes, con
     else
       db.exec("SAVEPOINT add_nodes");
     try {
+      refuse_missing_scenes(db, nodes);
       const std::int64_t first_id = db.query_int64("SELECT ifnull(max(id), 0) + 1 FROM nodes");
       const bool large = nodes.size() >= kBulkRows;
       // Their CREATE statements, while they are dropped.
@@ -79,45 +92,16 @@ std::vector<NodeId> SqliteBackend::add_nodes(const std::vector<Node>& nodes, con
           first_id == 1 && large ? drop_schema_object(db, "index", "nodes_by_external_id") : std::string();
       const std::string box_trigger = large ? drop_schema_object(db, "trigger", "nodes_box_insert") : std::string();
       {
-        // One row per node, its points in it (schema version 5), kRowsPerInsert
-        // rows per statement: a statement's step opens and closes a cursor on
-        // the table, each index and the scenes table (the foreign key), and
-        // raw SQLite's INSERT ... SELECT does that once for all its rows.
+        // The whole batch in one statement, its rows read from memory through
+        // fsg_bulk_rows (storage/internal/bulk_rows.h): one statement journal
+        // for the batch instead of one per few rows, each copying the pages
+        // those rows changed.
         const std::vector<std::size_t> order = bulk::spatial_order(nodes);
-        const std::size_t full = order.size() / kRowsPerInsert * kRowsPerInsert;
-        std::optional<sql::Statement> many, tail;
-        if (full > 0) many.emplace(db.prepare(insert_nodes_with_geometry_sql(kRowsPerInsert)));
-        if (full < order.size()) tail.emplace(db.prepare(insert_nodes_with_geometry_sql(order.size() - full)));
-        // Every row's blob stays bound (without a copy) until its statement has run.
-        std::vector<std::uint8_t> blobs;
-        std::vector<std::size_t> ends;
-        for (std::size_t start = 0; start < order.size(); start += kRowsPerInsert) {
-          sql::Statement& ins = start < full ? *many : *tail;
-          const std::size_t rows = std::min(kRowsPerInsert, order.size() - start);
-          blobs.clear();
-          ends.clear();
-          for (std::size_t r = 0; r < rows; ++r) {
-            const std::size_t i = order[start + r];
-            if (!points.empty() && !points[i].xyz.empty()) point_codec::append_to(points[i], blobs);
-            ends.push_back(blobs.size());
-          }
-          for (std::size_t r = 0; r < rows; ++r) {
-            const std::size_t k = start + r, i = order[k];
-            const int base = static_cast<int>(r) * kNodeWithGeometryParams;
-            const NodeId id = first_id + static_cast<std::int64_t>(k);
-            bind_node_fields(ins, nodes[i], false, base);
-            ins.bind(base + 23, id);
-            const std::size_t begin = r ? ends[r - 1] : 0;
-            if (ends[r] > begin) {
-              ins.bind_blob_static(base + 24, blobs.data() + begin, ends[r] - begin);
-              ins.bind(base + 25, static_cast<std::int64_t>(points[i].xyz.size()));
-            } else {
-              ins.bind_null(base + 24).bind(base + 25, std::int64_t{0});
-            }
-            ids[i] = id;
-          }
-          ins.run();
-        }
+        if (!impl_->bulk_rows) impl_->bulk_rows = bulk_rows::register_module(db.handle());
+        const bulk_rows::Batch batch{&nodes, &points, &order, first_id};
+        const bulk_rows::Showing showing(*impl_->bulk_rows, batch);
+        db.prepare(insert_nodes_from_bulk_rows_sql()).run();
+        for (std::size_t k = 0; k < order.size(); ++k) ids[order[k]] = first_id + static_cast<std::int64_t>(k);
       }
       if (!box_trigger.empty()) {
         // The R*Tree rows the trigger would have written, in one pass over

@@ -26,32 +26,28 @@ void validate_scene(const Scene& s) {
     throw StoreError(K::Invalid, "scene '" + s.name + "' has a world-to-scene rotation that is not a unit quaternion");
 }
 
-void bind_node_fields(sql::Statement& st, const Node& n, bool copy_text, int base) {
-  st.bind(base + 1, n.scene_id).bind(base + 3, static_cast<int>(n.role));
-  if (copy_text)
-    st.bind(base + 2, n.external_id).bind(base + 4, n.label);
-  else
-    st.bind_static(base + 2, n.external_id).bind_static(base + 4, n.label);
-  st.bind(base + 5, n.score);
-  for (int k = 0; k < 3; ++k) st.bind(base + 6 + k, n.centroid[k]);
-  for (int k = 0; k < 3; ++k) st.bind(base + 9 + k, n.box.min[k]);
-  for (int k = 0; k < 3; ++k) st.bind(base + 12 + k, n.box.max[k]);
+void bind_node_fields(sql::Statement& st, const Node& n) {
+  st.bind(1, n.scene_id).bind(2, n.external_id).bind(3, static_cast<int>(n.role)).bind(4, n.label);
+  st.bind(5, n.score);
+  for (int k = 0; k < 3; ++k) st.bind(6 + k, n.centroid[k]);
+  for (int k = 0; k < 3; ++k) st.bind(9 + k, n.box.min[k]);
+  for (int k = 0; k < 3; ++k) st.bind(12 + k, n.box.max[k]);
   if (n.oriented_box) {
     const OrientedBox& b = *n.oriented_box;
     const double v[10] = {b.center.x(),       b.center.y(),       b.center.z(),   b.half_extents.x(),
                           b.half_extents.y(), b.half_extents.z(), b.rotation.w(), b.rotation.x(),
                           b.rotation.y(),     b.rotation.z()};
-    st.bind_blob(base + 15, v, sizeof v);
+    st.bind_blob(15, v, sizeof v);
   } else {
-    st.bind_null(base + 15);
+    st.bind_null(15);
   }
-  st.bind(base + 16, n.point_count).bind(base + 17, n.observation_count).bind(base + 18, n.first_frame);
-  st.bind(base + 19, n.last_frame).bind(base + 20, static_cast<int>(n.status));
+  st.bind(16, n.point_count).bind(17, n.observation_count).bind(18, n.first_frame);
+  st.bind(19, n.last_frame).bind(20, static_cast<int>(n.status));
   if (n.existence)
-    st.bind(base + 21, *n.existence);
+    st.bind(21, *n.existence);
   else
-    st.bind_null(base + 21);
-  st.bind(base + 22, n.tentative ? 1 : 0);
+    st.bind_null(21);
+  st.bind(22, n.tentative ? 1 : 0);
 }
 
 namespace {
@@ -71,11 +67,10 @@ std::string placeholders(int n) {
 
 const std::string kInsertNodeSql = std::string(kInsertNodeColumns) + ") VALUES " + placeholders(23);
 
-std::string insert_nodes_with_geometry_sql(std::size_t rows) {
-  std::string sql = std::string(kInsertNodeColumns) + ", geometry, geometry_points) VALUES ";
-  const std::string row = placeholders(kNodeWithGeometryParams);
-  for (std::size_t i = 0; i < rows; ++i) (sql += i ? "," : "") += row;
-  return sql;
+std::string insert_nodes_from_bulk_rows_sql() {
+  const std::string columns = std::string(kInsertNodeColumns).substr(std::strlen("INSERT INTO nodes(")) +
+                              ", geometry, geometry_points";
+  return std::string(kInsertNodeColumns) + ", geometry, geometry_points) SELECT " + columns + " FROM fsg_bulk_rows";
 }
 
 namespace {
@@ -180,7 +175,7 @@ NodeId SqliteBackend::add_node(const Node& node) {
     bool keep_id = node.id > 0 &&
                    impl_->db.cached("SELECT 1 FROM nodes WHERE id = ?").bind(1, node.id).step() == false;
     sql::Statement st = impl_->db.cached(kInsertNodeSql);
-    bind_node_fields(st, node, true);
+    bind_node_fields(st, node);
     if (keep_id)
       st.bind(23, node.id);
     else
@@ -198,7 +193,7 @@ void SqliteBackend::update_node(const Node& node) {
         "UPDATE nodes SET scene_id=?, external_id=?, role=?, label=?, score=?, cx=?, cy=?, cz=?, min_x=?, "
         "min_y=?, min_z=?, max_x=?, max_y=?, max_z=?, obb=?, point_count=?, observation_count=?, "
         "first_frame=?, last_frame=?, status=?, existence=?, tentative=? WHERE id=?");
-    bind_node_fields(st, node, true);
+    bind_node_fields(st, node);
     st.bind(23, node.id);
     st.run();
     if (impl_->db.changes() == 0) throw StoreError(K::NotFound, "no node with id " + std::to_string(node.id));

@@ -67,7 +67,23 @@ class StoreBulk : public ::testing::Test {
 };
 
 TEST_F(StoreBulk, StoresEveryNodeAndItsPointsUnderTheIdsItReturns) {
-  const std::vector<Node> nodes = row(1200, true);
+  std::vector<Node> nodes = row(1200, true);
+  // Every column of the row its own value somewhere (the batch is read from
+  // memory column by column: a swapped column must show).
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    Node& n = nodes[i];
+    n.point_count = 100 + static_cast<std::int64_t>(i);
+    n.observation_count = 2 * static_cast<std::int64_t>(i);
+    n.first_frame = static_cast<FrameIndex>(i);
+    n.last_frame = static_cast<FrameIndex>(i) + 5;
+    n.centroid = n.box.center() + Eigen::Vector3d(0.01, 0.02, 0.03);
+    if (i % 2) n.existence = 0.125 + 0.0005 * static_cast<double>(i);
+    n.tentative = i % 6 == 1;
+    if (i % 3 == 0)
+      n.oriented_box = OrientedBox{n.centroid, {0.25, 0.5, 0.125},
+                                   Eigen::Quaterniond(Eigen::AngleAxisd(0.001 * static_cast<double>(i),
+                                                                        Eigen::Vector3d::UnitZ()))};
+  }
   const std::vector<PointCloud> points = clouds(nodes);
   const std::string index_before = index_sql(), trigger_before = trigger_sql();
   if (!test::testing_postgres()) {
@@ -106,6 +122,10 @@ TEST_F(StoreBulk, StoresEveryNodeAndItsPointsUnderTheIdsItReturns) {
   const Box3 everything{{-1, -1, -1}, {1300, 2, 2}};
   EXPECT_EQ(store->nodes_overlapping(scene, everything).size(), 1200u);
   EXPECT_EQ(trigger_sql(), trigger_before);
+  // The rows came through fsg_bulk_rows, which is on the connection only, never in the file.
+  if (!test::testing_postgres()) {
+    EXPECT_EQ(schema_sql("fsg_bulk_rows"), "");
+  }
   // A later bulk insert appends after the last id (a small one: through the
   // trigger) and its rows are in the R*Tree too; so are a second large one's.
   const std::vector<NodeId> more = store->add_nodes(row(3, false));
@@ -141,12 +161,51 @@ TEST_F(StoreBulk, ADuplicateExternalIdOrAMismatchedPointListWritesNothing) {
   const std::string index_before = index_sql();
   std::vector<Node> orphan = row(1100, true);
   orphan[1099].scene_id = 99;
-  EXPECT_THROW(store->add_nodes(orphan), StoreError);
+  try {
+    store->add_nodes(orphan);
+    FAIL() << "a node of a scene that does not exist was accepted";
+  } catch (const StoreError& e) {
+    EXPECT_EQ(e.kind(), StoreError::Kind::Invalid);
+    if (!test::testing_postgres()) {  // the server's own foreign-key message there
+      EXPECT_STREQ(e.what(), "add_nodes: node 1100 of the batch ('n1099') names scene 99, which does not exist");
+    }
+  }
   EXPECT_TRUE(store->nodes(scene).empty());
   EXPECT_EQ(index_sql(), index_before);
   if (!test::testing_postgres()) {
     EXPECT_FALSE(index_before.empty());
     EXPECT_FALSE(trigger_sql().empty());  // the dropped trigger came back with the rollback
+  }
+}
+
+// The whole batch is one statement: a row the database refuses half-way (a
+// role its CHECK does not allow, at node 700 of 1100) leaves none of the
+// batch's rows, in the R*Tree neither, while the caller's transaction keeps
+// what it wrote before and can go on.
+TEST_F(StoreBulk, ARowRefusedHalfWayUndoesItsWholeBatchAndNothingElse) {
+  const Box3 everything{{-1, -1, -1}, {1300, 2, 2}};
+  {
+    Store::Transaction tx(*store);
+    store->add_nodes(row(4, false));
+    std::vector<Node> bad = row(1100, false);
+    bad[700].role = static_cast<Role>(7);
+    try {
+      store->add_nodes(bad);
+      FAIL() << "a node with role 7 was accepted";
+    } catch (const StoreError& e) {
+      EXPECT_EQ(e.kind(), StoreError::Kind::Invalid);
+    }
+    EXPECT_EQ(store->nodes(scene).size(), 4u);
+    EXPECT_EQ(store->nodes_overlapping(scene, everything).size(), 4u);
+    const std::vector<NodeId> next = store->add_nodes(row(1000, false));
+    EXPECT_EQ(*std::min_element(next.begin(), next.end()), 5);
+    EXPECT_EQ(*std::max_element(next.begin(), next.end()), 1004);
+    tx.commit();
+  }
+  EXPECT_EQ(store->nodes(scene).size(), 1004u);
+  EXPECT_EQ(store->nodes_overlapping(scene, everything).size(), 1004u);
+  if (!test::testing_postgres()) {
+    EXPECT_FALSE(trigger_sql().empty());
   }
 }
 

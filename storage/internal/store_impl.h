@@ -3,6 +3,7 @@
 
 #include "storage/centroid_index.h"
 #include "storage/internal/backend.h"
+#include "storage/internal/bulk_rows.h"
 #include "storage/internal/sqlite.h"
 #include "storage/store.h"
 
@@ -17,6 +18,9 @@ struct Store::Impl {
   sql::Database db;
   int version{0};
   bool read_only{false};
+  // fsg_bulk_rows' slot on this connection, once add_nodes registered it
+  // (owned by the connection: storage/internal/bulk_rows.h).
+  bulk_rows::Slot* bulk_rows{nullptr};
 
   // k-d trees per scene, rebuilt when the scene changes: own writes bump
   // `local_writes`; other connections' commits change PRAGMA data_version.
@@ -127,22 +131,19 @@ auto guarded(const Store::Impl& impl, F&& f) -> decltype(f()) {
 
 // Node rows (store_nodes.cpp): the checks every written node passes (throws
 // StoreError Invalid); binding parameters 1-22 of kInsertNodeSql (23 is the
-// id) or of the update; copy_text false binds label and external id without
-// SQLite's copy (the node must outlive the step).
+// id) or of the update.
 void validate_node(const Node& n);
 void validate_scene(const Scene& s);
 // Refuses a non-finite number of an edge, candidate or history row (StoreError Invalid).
 void require_finite(double v, const char* what, NodeId child);
 // Refuses an empty label or a vote that is not finite and positive (StoreError Invalid).
 void validate_label_votes(NodeId node, const LabelVotes& votes);
-// `base` is added to every index (the row's offset in a multi-row insert).
-void bind_node_fields(sql::Statement& st, const Node& n, bool copy_text, int base = 0);
+void bind_node_fields(sql::Statement& st, const Node& n);
 extern const std::string kInsertNodeSql;
-// kInsertNodeSql with the node's points, for `rows` rows at once: the row's
-// parameters 1-23 as kInsertNodeSql's, 24 the point_codec blob (or NULL), 25
-// its point count, row r's at r * kNodeWithGeometryParams.
-constexpr int kNodeWithGeometryParams = 25;
-std::string insert_nodes_with_geometry_sql(std::size_t rows);
+// The insert of a whole add_nodes batch with its points, from the
+// connection's fsg_bulk_rows (storage/internal/bulk_rows.h): the same columns
+// as kInsertNodeSql's, then geometry and geometry_points.
+std::string insert_nodes_from_bulk_rows_sql();
 
 // Row <-> struct helpers (store_rows.cpp).
 Node read_node_row(const sql::Statement& st);  // columns in kNodeColumns order

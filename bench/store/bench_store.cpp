@@ -15,7 +15,9 @@
 #include "bench/store/store_workload.h"
 #include "storage/store.h"
 
+#include <spawn.h>
 #include <sqlite3.h>
+#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -80,6 +82,39 @@ Cost raw_sqlite_insert_cost(const std::string& path, std::int64_t n) {
   return cost;
 }
 
+// The same anchor in a process of its own (this program, --raw-anchor-child
+// N), as the anchor's README times it (`sqlite3 raw.db < ...`): in this
+// process it runs after the store's insert and reuses the memory the store's
+// batch and page cache freed, where a process of its own grows its page cache
+// from fresh pages. The child times the insert itself (its start is not
+// counted) and prints "WALL CPU". Wall -1 when it could not run.
+Cost raw_sqlite_insert_cost_in_child(const std::string& dir, std::int64_t n) {
+  int out[2];
+  if (pipe(out) != 0) return {-1, -1};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&actions, out[0]);
+  const std::string count = std::to_string(n);
+  const char* args[] = {"bench_store", "--raw-anchor-child", count.c_str(), "--dir", dir.c_str(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, const_cast<char* const*>(args), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(out[1]);
+  Cost cost{-1, -1};
+  if (rc == 0) {
+    std::string text;
+    char buf[256];
+    for (ssize_t got; (got = read(out[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(got));
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && std::sscanf(text.c_str(), "%lf %lf", &cost.wall, &cost.cpu) != 2)
+      cost = {-1, -1};
+  }
+  close(out[0]);
+  return cost;
+}
+
 bool by_distance(const Neighbor& a, const Neighbor& b) {
   return a.distance < b.distance || (a.distance == b.distance && a.id < b.id);
 }
@@ -113,8 +148,8 @@ int run(int argc, char** argv) {
       "usage: bench_store [--max N] [--points P] [--queries Q] [--dir DIR] [--check-gate] [--server ADDRESS\n"
       "                   [--pg-index cube|postgis|both] [--sqlite side|no] [--min N] [--teardown delete|keep]]\n";
   for (int i = 1; i < argc; ++i) {
-    static const char* const with_value[] = {"--max",    "--points", "--queries", "--dir",
-                                             "--server", "--pg-index", "--sqlite", "--min", "--teardown"};
+    static const char* const with_value[] = {"--max",    "--points", "--queries", "--dir",     "--server",
+                                             "--pg-index", "--sqlite", "--min",    "--teardown", "--raw-anchor-child"};
     const bool takes_value = std::any_of(std::begin(with_value), std::end(with_value),
                                          [&](const char* f) { return !std::strcmp(argv[i], f); });
     if (takes_value && i + 1 < argc) {
@@ -136,6 +171,12 @@ int run(int argc, char** argv) {
   }
   for (int i = 1; i < argc; ++i)
     if (!std::strcmp(argv[i], "--check-gate")) check_gate = true;
+  for (int i = 1; i + 1 < argc; i += 2)
+    if (!std::strcmp(argv[i], "--raw-anchor-child")) {  // the anchor alone (raw_sqlite_insert_cost_in_child)
+      const Cost c = raw_sqlite_insert_cost(dir + "/bench_store_raw_" + run_tag + "child.db", std::atoll(argv[i + 1]));
+      std::printf("%.6f %.6f\n", c.wall, c.cpu);
+      return 0;
+    }
   if (!server.empty() && bench::skip_sqlite_figures(argc, argv))
     return bench::compare_backends(server, max_n, points, queries, dir, argc, argv);
   std::printf("bench_store: %d points per node, %d queries per look-up; brute = scan of all nodes in memory\n",
@@ -192,6 +233,12 @@ int run(int argc, char** argv) {
                 "%.0f%%\n",
                 static_cast<long long>(n), insert_s, n / insert_s, double(bytes) / n, bytes / 1e6, raw.wall,
                 n / raw.wall, 100.0 * raw.wall / insert_s, insert_cpu, raw.cpu, 100.0 * raw.cpu / insert_cpu);
+    const Cost own = raw_sqlite_insert_cost_in_child(dir, n);
+    if (own.wall > 0)
+      std::printf("  raw SQLite in a process of its own: %.2f s (%.0f nodes/s): store at %.0f%%; CPU raw %.2f s: %.0f%%\n",
+                  own.wall, n / own.wall, 100.0 * own.wall / insert_s, own.cpu, 100.0 * own.cpu / insert_cpu);
+    else
+      std::printf("  raw SQLite in a process of its own: could not run\n");
 
     Store store = Store::open(path);
     std::uniform_real_distribution<double> xy(0.0, 100.0), z(0.0, 3.0);

@@ -1,13 +1,13 @@
 #include "storage/internal/bulk_rows.h"
 
 #include "storage/internal/point_codec.h"
+#include "storage/internal/sqlite.h"
 
 #include <sqlite3.h>
 
 #include <cstring>
 #include <exception>
 #include <new>
-#include <stdexcept>
 #include <string>
 
 namespace fsg::bulk_rows {
@@ -25,6 +25,8 @@ constexpr const char* kDeclaration =
     "max_z, obb, point_count, observation_count, first_frame, last_frame, status, existence, tentative, id, "
     "geometry, geometry_points)";
 
+std::size_t rows_of(const Batch* b) { return b && b->order ? b->order->size() : 0; }
+
 // SQLite sees the bases; ours are the derived types (static_cast back).
 struct Table : sqlite3_vtab {
   Slot* slot{nullptr};
@@ -33,10 +35,19 @@ struct Table : sqlite3_vtab {
 struct Cursor : sqlite3_vtab_cursor {
   const Batch* batch{nullptr};
   std::size_t row{0};
+  // The current row's node and points (none: null), looked up once per row
+  // rather than once per column.
+  const Node* node{nullptr};
+  const PointCloud* points{nullptr};
   std::vector<std::uint8_t> blob;  // the current row's points, encoded
+  void seek(std::size_t k) {
+    row = k;
+    if (k >= rows_of(batch)) return;
+    const std::size_t i = (*batch->order)[k];
+    node = &(*batch->nodes)[i];
+    points = batch->points->empty() ? nullptr : &(*batch->points)[i];
+  }
 };
-
-std::size_t rows_of(const Batch* b) { return b && b->order ? b->order->size() : 0; }
 
 int vt_connect(sqlite3* db, void* aux, int, const char* const*, sqlite3_vtab** out, char**) {
   const int rc = sqlite3_declare_vtab(db, kDeclaration);
@@ -75,12 +86,13 @@ int vt_close(sqlite3_vtab_cursor* c) {
 }
 
 int vt_filter(sqlite3_vtab_cursor* c, int, const char*, int, sqlite3_value**) {
-  static_cast<Cursor*>(c)->row = 0;
+  static_cast<Cursor*>(c)->seek(0);
   return SQLITE_OK;
 }
 
 int vt_next(sqlite3_vtab_cursor* c) {
-  ++static_cast<Cursor*>(c)->row;
+  Cursor* k = static_cast<Cursor*>(c);
+  k->seek(k->row + 1);
   return SQLITE_OK;
 }
 
@@ -102,8 +114,7 @@ void result_text(sqlite3_context* ctx, const std::string& s) {
 // The values bind_node_fields binds for an INSERT of the node (store_nodes.cpp).
 int vt_column(sqlite3_vtab_cursor* c, sqlite3_context* ctx, int col) {
   Cursor& k = *static_cast<Cursor*>(c);
-  const std::size_t i = (*k.batch->order)[k.row];
-  const Node& n = (*k.batch->nodes)[i];
+  const Node& n = *k.node;
   switch (col) {
     case kSceneId: sqlite3_result_int64(ctx, n.scene_id); break;
     case kExternalId: result_text(ctx, n.external_id); break;
@@ -138,7 +149,7 @@ int vt_column(sqlite3_vtab_cursor* c, sqlite3_context* ctx, int col) {
     case kTentative: sqlite3_result_int(ctx, n.tentative ? 1 : 0); break;
     case kId: sqlite3_result_int64(ctx, k.batch->first_id + static_cast<std::int64_t>(k.row)); break;
     case kGeometry: {
-      const PointCloud* pc = k.batch->points->empty() ? nullptr : &(*k.batch->points)[i];
+      const PointCloud* pc = k.points;
       if (!pc || pc->xyz.empty()) {
         sqlite3_result_null(ctx);
         break;
@@ -152,11 +163,9 @@ int vt_column(sqlite3_vtab_cursor* c, sqlite3_context* ctx, int col) {
       sqlite3_result_blob(ctx, k.blob.data(), static_cast<int>(k.blob.size()), SQLITE_TRANSIENT);
       break;
     }
-    case kGeometryPoints: {
-      const bool none = k.batch->points->empty();
-      sqlite3_result_int64(ctx, none ? 0 : static_cast<sqlite3_int64>((*k.batch->points)[i].xyz.size()));
+    case kGeometryPoints:
+      sqlite3_result_int64(ctx, k.points ? static_cast<sqlite3_int64>(k.points->xyz.size()) : 0);
       break;
-    }
     default: sqlite3_result_null(ctx);
   }
   return SQLITE_OK;
@@ -190,8 +199,7 @@ Slot* register_module(sqlite3* db) {
   Slot* slot = new Slot;
   // On failure SQLite calls free_slot itself.
   const int rc = sqlite3_create_module_v2(db, "fsg_bulk_rows", &module, slot, free_slot);
-  if (rc != SQLITE_OK)
-    throw std::runtime_error(std::string("registering fsg_bulk_rows: ") + sqlite3_errstr(rc));
+  if (rc != SQLITE_OK) throw sql::Error(rc, std::string("registering fsg_bulk_rows: ") + sqlite3_errstr(rc));
   return slot;
 }
 

@@ -44,7 +44,7 @@ struct Slot {
 };
 
 // Registers fsg_bulk_rows on `db` and returns its slot, owned by the
-// connection (freed when it closes). Throws std::runtime_error on failure.
+// connection (freed when it closes). Throws sql::Error on failure.
 Slot* register_module(sqlite3* db);
 
 // Shows `batch` in `slot` for its lifetime (the statement that reads it runs

@@ -11,6 +11,8 @@
 //               [--pg-index cube|postgis|both] [--sqlite side|no] [--min N] [--teardown delete|keep]]
 // N runs over 10^3, 10^4, ... up to --max (default 10^6). --server then runs
 // the SQLite file against a PostgreSQL database (bench_store_backends.h).
+// --raw-anchor-child N (with --dir) is the benchmark's own child: the raw
+// anchor alone in a fresh process, printing its wall and CPU seconds.
 #include "bench/store/bench_store_backends.h"
 #include "bench/store/store_workload.h"
 #include "storage/store.h"

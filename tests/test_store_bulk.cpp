@@ -198,8 +198,11 @@ TEST_F(StoreBulk, ARowRefusedHalfWayUndoesItsWholeBatchAndNothingElse) {
     EXPECT_EQ(store->nodes(scene).size(), 4u);
     EXPECT_EQ(store->nodes_overlapping(scene, everything).size(), 4u);
     const std::vector<NodeId> next = store->add_nodes(row(1000, false));
-    EXPECT_EQ(*std::min_element(next.begin(), next.end()), 5);
-    EXPECT_EQ(*std::max_element(next.begin(), next.end()), 1004);
+    const NodeId lowest = *std::min_element(next.begin(), next.end());
+    EXPECT_EQ(*std::max_element(next.begin(), next.end()) - lowest, 999);
+    if (!test::testing_postgres()) {  // the server's id sequence does not roll back
+      EXPECT_EQ(lowest, 5);
+    }
     tx.commit();
   }
   EXPECT_EQ(store->nodes(scene).size(), 1004u);

@@ -110,8 +110,9 @@ Cost raw_sqlite_insert_cost_in_child(const std::string& dir, std::int64_t n) {
     for (ssize_t got; (got = read(out[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(got));
     int status = 0;
     waitpid(pid, &status, 0);
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && std::sscanf(text.c_str(), "%lf %lf", &cost.wall, &cost.cpu) != 2)
-      cost = {-1, -1};
+    Cost got;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && std::sscanf(text.c_str(), "%lf %lf", &got.wall, &got.cpu) == 2)
+      cost = got;
   }
   close(out[0]);
   return cost;

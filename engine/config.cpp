@@ -103,6 +103,13 @@ void visit(Config& c, F&& f) {
   f("existence", "min_visible_fraction", c.existence.min_visible_fraction);
   f("existence", "min_area_pixels", c.existence.min_area_pixels);
   f("existence", "max_points", c.existence.max_points);
+  f("existence", "score_evidence", c.existence.score_evidence);
+  f("existence", "true_score_mean", c.existence.true_score_mean);
+  f("existence", "true_score_sigma", c.existence.true_score_sigma);
+  f("existence", "false_score_mean", c.existence.false_score_mean);
+  f("existence", "false_score_sigma", c.existence.false_score_sigma);
+  f("existence", "score_evidence_min", c.existence.score_evidence_min);
+  f("existence", "score_evidence_max", c.existence.score_evidence_max);
   f("existence", "tentative_below", c.existence.tentative_below);
   f("reconcile", "enabled", c.reconcile.enabled);
   f("reconcile", "cross_role", c.reconcile.cross_role);
@@ -296,6 +303,11 @@ EngineConfig EngineConfig::from_json(const std::string& text, const std::string&
           }
         });
         if (!found) value.fail("unknown setting");
+        // The score model's spreads divide (a zero sigma would give NaN evidence).
+        if ((where == "existence.true_score_sigma" || where == "existence.false_score_sigma") && !(value.number() > 0))
+          value.fail("must be > 0 (a standard deviation of detection scores)");
+        if (where == "existence.score_evidence_min" && !(value.number() <= 0)) value.fail("must be <= 0");
+        if (where == "existence.score_evidence_max" && !(value.number() >= 0)) value.fail("must be >= 0");
       });
     });
     return c;

@@ -141,6 +141,23 @@ struct ExistenceConfig {
   // detector's smallest mask).
   double min_area_pixels{12.0};
   int max_points{200};                 // node points sampled for the visibility test
+  // The detection's score as evidence (docs/method.md, "Node existence"): a
+  // detector scores what is there higher than its false positives, so a
+  // detected frame also adds log(N(s; true_score_mean, true_score_sigma) /
+  // N(s; false_score_mean, false_score_sigma)), clamped to [score_evidence_min,
+  // score_evidence_max]: -3, one frame's score never says more against a node
+  // than a detection says for it; +1, a high score is shared by a thing and
+  // its duplicates (a second node fed the thing's detections), so it may not
+  // outweigh the frames that showed a node without detecting it (docs/method.md). Defaults:
+  // the simulator's documented detector (docs/simulator.md: score_mean,
+  // score_sigma, fp_score_mean, fp_score_sigma). false = the score is ignored.
+  bool score_evidence{true};
+  double true_score_mean{0.8};
+  double true_score_sigma{0.1};
+  double false_score_mean{0.45};
+  double false_score_sigma{0.15};
+  double score_evidence_min{-3.0};
+  double score_evidence_max{1.0};
   // Nodes with P(exists) below this are tentative: stored, but left out of
   // query answers unless asked for, and no parent of established nodes. The
   // test is on the model's own posterior, before the calibration map (so the

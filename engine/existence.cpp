@@ -21,6 +21,17 @@ double miss_evidence(double p_miss, const ExistenceConfig& c) {
   return std::log(p_miss / (1.0 - c.false_positive_rate));
 }
 
+double score_evidence(double score, const ExistenceConfig& c) {
+  if (!c.score_evidence || !std::isfinite(score)) return 0.0;
+  // log N(s; m, sigma) up to the common 1/sqrt(2 pi).
+  const auto log_normal = [score](double mean, double sigma) {
+    const double z = (score - mean) / sigma;
+    return -0.5 * z * z - std::log(sigma);
+  };
+  const double llr = log_normal(c.true_score_mean, c.true_score_sigma) - log_normal(c.false_score_mean, c.false_score_sigma);
+  return std::clamp(llr, c.score_evidence_min, c.score_evidence_max);
+}
+
 bool should_have_seen(const NodeView& view, const ExistenceConfig& c) {
   return view.confirmed > 0 && view.visible_fraction() >= c.min_visible_fraction &&
          view.confirmed_area >= c.min_area_pixels;

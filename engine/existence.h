@@ -6,6 +6,10 @@
 // that view and its false-positive rate f:
 //   detected:            + log((1 - p) / f)
 //   should have, did not: + log(p / (1 - f))
+// and a detection with score s also
+//   + log(N(s; true mean, sigma) / N(s; false mean, sigma)), clamped to [min, max]
+// (existence.score_evidence: the detector scores real things higher than its
+// false positives).
 // L = logit(prior) + the sum over frames; P(exists) = 1 / (1 + exp(-L)).
 #pragma once
 
@@ -23,6 +27,9 @@ namespace fsg {
 double miss_probability(double area, double depth, double hidden, double image_area, const ExistenceConfig& c);
 double detection_evidence(double p_miss, const ExistenceConfig& c);
 double miss_evidence(double p_miss, const ExistenceConfig& c);
+// The log-likelihood ratio of a detection's score, real vs false positive
+// (0 with score_evidence off).
+double score_evidence(double score, const ExistenceConfig& c);
 
 // The frame should have shown the node (NodeView of its points).
 bool should_have_seen(const NodeView& view, const ExistenceConfig& c);

@@ -231,10 +231,13 @@ FrameReport Mapper::process(const Frame& frame) {
     o.view_direction = d.norm() > 0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
     delta_.observations.push_back(o);
     // Existence: this frame detected the node (the mask's size and depth set
-    // how likely the detector was to see it).
+    // how likely the detector was to see it; its score how likely it is a
+    // false positive).
     const double area = double(lifted[i].sampled_pixels) * lifted[i].stride * lifted[i].stride;
     const double depth = (w2c.topLeftCorner<3, 3>() * lifted[i].centroid + w2c.topRightCorner<3, 1>()).z();
-    set_existence(v, frame.index, detection_evidence(miss_probability(area, depth, 0.0, image_area, ec), ec));
+    set_existence(v, frame.index,
+                  detection_evidence(miss_probability(area, depth, 0.0, image_area, ec), ec) +
+                      score_evidence(dets[i].score, ec));
     detected.insert(v.id);
     delta_.existence.insert(v.id);
   }

@@ -54,6 +54,15 @@ TEST(EngineConfig, RejectsUnknownAndMistypedSettingsByName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "config: lifting.min_points: 2.5 is not an integer");
   }
+  try {
+    EngineConfig::from_json(R"({"existence": {"false_score_sigma": 0}})");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "config: existence.false_score_sigma: must be > 0 (a standard deviation of detection scores)");
+  }
+  EXPECT_THROW(EngineConfig::from_json(R"({"existence": {"score_evidence_max": -1}})"), std::invalid_argument);
+  EXPECT_THROW(EngineConfig::from_json(R"({"existence": {"score_evidence_min": 0.5}})"), std::invalid_argument);
+  EXPECT_FALSE(EngineConfig::from_json(R"({"existence": {"score_evidence": false}})").existence.score_evidence);
   EXPECT_THROW(EngineConfig::from_json("{"), std::invalid_argument);
   EXPECT_THROW(EngineConfig::from_json(R"({"ablation": "fancy"})"), std::invalid_argument);
 }

@@ -208,6 +208,35 @@ TEST(Mapper, NodesTheFramesShowButTheDetectorMissesBecomeTentative) {
   for (const Node& n : all.graph(false, true).nodes) EXPECT_FALSE(n.tentative) << n.label;
 }
 
+TEST(Mapper, ANodeDetectedOnlyAtFalsePositiveScoresStaysTentative) {
+  // The bottle is detected in every frame, but always at 0.4, the score of
+  // the detector's false positives (existence.score_evidence): each frame's
+  // detection (+2.9) is cancelled by its score (-3), so it stays near the
+  // prior; the others, detected at 0.9, are certain. With the score ignored
+  // the bottle is certain too.
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (Frame& f : frames)
+    for (Detection& d : f.detections)
+      if (d.label == "bottle") d.score = 0.4;
+  EngineConfig c;
+  c.calibration = CalibrationConfig{};  // the model's own P(exists)
+  for (const bool use_score : {true, false}) {
+    c.existence.score_evidence = use_score;
+    Mapper m(c, InteractabilityMap::default_map(), camera());
+    for (const Frame& f : frames) m.process(f);
+    const SceneGraph g = m.graph(false, true);
+    ASSERT_EQ(g.nodes.size(), scene.size());
+    for (const Node& n : g.nodes) {
+      ASSERT_TRUE(n.existence) << n.label;
+      const bool low = use_score && n.label == "bottle";
+      EXPECT_EQ(n.tentative, low) << n.label << " P(exists) " << *n.existence << " score evidence " << use_score;
+      if (low) EXPECT_LT(*n.existence, 0.2) << n.label;
+      else EXPECT_GT(*n.existence, 0.999) << n.label;
+    }
+  }
+}
+
 // The top drawer (detection d1) seen as its right 55% in frames 4-7, as if
 // something in front cut its mask: no gate takes that slice for the drawer
 // (its centroid is 16 cm from the drawer's), so a duplicate starts.
@@ -330,7 +359,21 @@ TEST(Mapper, TwoDetectionsOfOneFrameSideBySideAreNeverMergedOneReportedTwiceIs) 
   const auto two = top_drawers(r, true);
   ASSERT_EQ(two.size(), 2u);
   EXPECT_TRUE(merge_evidence(*two[0], *two[1], token_label_similarity, strict.reconcile).covisible);
-  EXPECT_NE(r.tentative(two[0]->id), r.tentative(two[1]->id));
+  // Association then hands the drawer's detection to one node or the other
+  // from frame to frame (each takes 4 or 6 of the 8). On frame counts alone
+  // (existence.score_evidence off) the one with fewer ends tentative; with
+  // the scores (0.9, a real detection's each time) both are kept: the
+  // existence model says a real thing is there, not that it is there once
+  // (that is the nested rule's job, above).
+  EXPECT_FALSE(r.tentative(two[0]->id));
+  EXPECT_FALSE(r.tentative(two[1]->id));
+  strict.existence.score_evidence = false;
+  Mapper counts(strict, InteractabilityMap::default_map(), camera());
+  for (const Frame& f : frames) counts.process(f);
+  counts.reconcile_all();
+  const auto two_by_counts = top_drawers(counts, true);
+  ASSERT_EQ(two_by_counts.size(), 2u);
+  EXPECT_NE(counts.tentative(two_by_counts[0]->id), counts.tentative(two_by_counts[1]->id));
 }
 
 TEST(Mapper, ADetectionOfTwoKnownDrawersAsOneIsLeftOut) {

@@ -697,5 +697,33 @@ TEST(Existence, PosteriorFromTheFramesThatShouldHaveShownTheNode) {
   EXPECT_FALSE(should_have_seen(v, c));
 }
 
+TEST(Existence, TheScoreIsEvidenceRealVsFalsePositive) {
+  ExistenceConfig c;  // real N(0.8, 0.1), false positive N(0.45, 0.15), clamped to [-3, 1]
+  const auto llr = [](double s) {
+    return (-0.5 * std::pow((s - 0.8) / 0.1, 2) - std::log(0.1)) - (-0.5 * std::pow((s - 0.45) / 0.15, 2) - std::log(0.15));
+  };
+  EXPECT_NEAR(score_evidence(0.64, c), llr(0.64), 1e-12);  // where the two densities cross
+  EXPECT_NEAR(score_evidence(0.64, c), -0.07, 0.01);
+  EXPECT_NEAR(score_evidence(0.65, c), 0.17, 0.01);
+  EXPECT_NEAR(score_evidence(0.55, c), llr(0.55), 1e-12);
+  EXPECT_NEAR(score_evidence(0.55, c), -2.50, 0.01);
+  EXPECT_NEAR(score_evidence(0.45, c), -3.0, 1e-12);  // -5.72, clamped at score_evidence_min
+  EXPECT_NEAR(score_evidence(0.75, c), 1.0, 1e-12);   // 2.28, clamped at score_evidence_max
+  EXPECT_NEAR(score_evidence(1.0, c), 1.0, 1e-12);    // 5.13
+  EXPECT_EQ(score_evidence(std::nan(""), c), 0.0);
+  c.score_evidence_min = -10;
+  c.score_evidence_max = 10;
+  EXPECT_NEAR(score_evidence(0.45, c), llr(0.45), 1e-12);
+  EXPECT_NEAR(score_evidence(0.75, c), 2.28, 0.01);
+  c.score_evidence = false;
+  EXPECT_EQ(score_evidence(0.45, c), 0.0);
+  // One detection of a large mask at 0.37 (a typical false positive) leaves
+  // the node tentative (P 0.10); at 0.8 it is kept (P 0.85, 0.68 without the score).
+  ExistenceConfig d;
+  EXPECT_NEAR(existence_probability(detection_evidence(0.04, d) + score_evidence(0.37, d), d), 0.096, 0.001);
+  EXPECT_NEAR(existence_probability(detection_evidence(0.04, d) + score_evidence(0.8, d), d), 0.853, 0.001);
+  EXPECT_NEAR(existence_probability(detection_evidence(0.04, d), d), 0.681, 0.001);
+}
+
 }  // namespace
 }  // namespace fsg

@@ -20,24 +20,28 @@ TEST(BundledExample, IngestGivesOneNodePerThingAndAnswersTheDemoQueries) {
   // The measured numbers (docs/ingest.md, "Quality"): the engine is
   // deterministic, so any change to them is a change of the method.
   const auto j = nlohmann::json::parse(test::fsg_out("eval " + test::quoted(db) + " --gt " + seq + "/gt.json --json"));
-  // Every object, carrier and unit is found (51 of 51) ...
+  // Every object, carrier and unit but one is found (50 of 51) ...
   EXPECT_EQ(j["nodes"]["overall"]["total"], 51);
-  EXPECT_EQ(j["nodes"]["overall"]["hits"], 51);
-  // ... with 2 false nodes among the 53 that are not tentative (precision
-  // 96.2%; 4 tentative nodes left out, all of them false; a door the front
-  // end called an object inside its cabinet is the cabinet's carrier and
-  // starts no fifth; a duplicate seen nested with its original in one frame
-  // is merged into it, reconcile.nested_share, no third) ...
-  EXPECT_EQ(j["diagnostics"]["predicted_nodes"], 53);
-  EXPECT_EQ(j["diagnostics"]["false_nodes"], 2);
-  EXPECT_EQ(j["diagnostics"]["tentative_nodes"], 4);
-  EXPECT_NEAR(j["headline"]["node_precision_percent"].get<double>(), 100.0 * 51 / 53, 1e-9);
+  EXPECT_EQ(j["nodes"]["overall"]["hits"], 50);
+  // ... with no false node among the 50 that are not tentative (precision
+  // 100%; 7 tentative nodes left out: 6 false, and the kettle lid's knob,
+  // detected once at a score of 0.56, the false positives' side of the score
+  // model, existence.score_evidence; a door the front end called an object
+  // inside its cabinet is the cabinet's carrier and starts no fifth; a
+  // duplicate seen nested with its original in one frame is merged into it,
+  // reconcile.nested_share, no third) ...
+  EXPECT_EQ(j["diagnostics"]["predicted_nodes"], 50);
+  EXPECT_EQ(j["diagnostics"]["false_nodes"], 0);
+  EXPECT_EQ(j["diagnostics"]["tentative_nodes"], 7);
+  EXPECT_NEAR(j["headline"]["node_precision_percent"].get<double>(), 100.0, 1e-9);
   EXPECT_EQ(j["with_tentative"]["diagnostics"]["false_nodes"], 6);
-  // ... and 38 of the 39 triplets, both by the paper's protocol and with each
-  // ground-truth node matched to one predicted node.
+  EXPECT_EQ(j["with_tentative"]["nodes"]["overall"]["hits"], 51);
+  // ... and 37 of the 39 triplets (the knob's is the second miss), both by
+  // the paper's protocol and with each ground-truth node matched to one
+  // predicted node.
   EXPECT_EQ(j["triplets"]["overall"]["total"], 39);
-  EXPECT_EQ(j["triplets"]["overall"]["hits"], 38);
-  EXPECT_EQ(j["diagnostics"]["matched_triplets"]["hits"], 38);
+  EXPECT_EQ(j["triplets"]["overall"]["hits"], 37);
+  EXPECT_EQ(j["diagnostics"]["matched_triplets"]["hits"], 37);
 
   // The demo's queries (scripts/demo.sh): one answer per handle, as in the
   // ground truth (3 drawer handles, 3 door handles, 5 oven knobs).

@@ -162,7 +162,7 @@ TEST(ExportHiddenNodes, RetiredNodesOfAnIngestSayWhereTheyWent) {
   ASSERT_EQ(run_fsg("ingest " + q(db) + " " + q(fsg::test::source_path("examples/kitchen-sequence")) + " --quiet").exit_code, 0);
   auto r = run_fsg("export " + q(db) + " --format dot -o " + q(tmp.path("k.dot")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.err, "exported scene 'kitchen-s3' (53 nodes; left out: 4 tentative, 25 retired (--tentative, --retired draw "
+  EXPECT_EQ(r.err, "exported scene 'kitchen-s3' (50 nodes; left out: 7 tentative, 25 retired (--tentative, --retired draw "
                    "them)) to " + tmp.path("k.dot") + "\n");
   r = run_fsg("export " + q(db) + " --format dot --retired");
   // Fridge #68 was merged into #71 (the chain `fsg show 68` prints, followed to its end).

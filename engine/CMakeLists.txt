@@ -25,6 +25,7 @@ add_library(fsg_engine STATIC
   visibility.cpp
   existence.cpp
   reconcile.cpp
+  fragment_absorption.cpp
   simplex_solver.cpp
   edge_posterior.cpp
   node_fusion.cpp

@@ -131,6 +131,8 @@ void visit(Config& c, F&& f) {
   f("reconcile", "fragment_gap", c.reconcile.fragment_gap);
   f("reconcile", "fragment_gap_share", c.reconcile.fragment_gap_share);
   f("reconcile", "nested_share", c.reconcile.nested_share);
+  f("reconcile", "inside_share", c.reconcile.inside_share);
+  f("reconcile", "inside_min_label_similarity", c.reconcile.inside_min_label_similarity);
   f("reconcile", "count_absorbed_sightings", c.reconcile.count_absorbed_sightings);
   f("reconcile", "sighting_min_label_similarity", c.reconcile.sighting_min_label_similarity);
   f("reconcile", "nested_min_size_ratio", c.reconcile.nested_min_size_ratio);

@@ -223,6 +223,15 @@ struct ReconcileConfig {
   bool fragments{false};
   double fragment_gap{0.03};           // m
   double fragment_gap_share{0.15};
+  // Fragments inside a larger node (engine/fragment_absorption.h): objects or
+  // carriers of one role never seen in one frame, own top labels alike (J >=
+  // inside_min_label_similarity: same head noun), the smaller box at least
+  // inside_share inside the larger one grown by overlap_radius. 0 = off, the
+  // default: at 0.9 the hard suite's precision rose 90.3 -> 91.2 but matched
+  // triplets fell 69.4 -> 68.9, a real drawer absorbed by a node of two
+  // drawers seen as one (docs/ingest.md, "Node precision: the false nodes").
+  double inside_share{0.0};
+  double inside_min_label_similarity{0.9};
   // A frame in which one node's detection box lies at least this share
   // inside the other's (nested: a door, or a stray detection, taken by a
   // second node of the cabinet around it) does not make two nodes covisible;

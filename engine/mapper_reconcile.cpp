@@ -1,5 +1,6 @@
 // Mapper: duplicate reconciliation (docs/method.md, "Reconciliation").
 #include "engine/mapper.h"
+#include "engine/fragment_absorption.h"
 #include "engine/stopwatch.h"
 
 #include <algorithm>
@@ -47,6 +48,8 @@ int Mapper::reconcile(const std::set<NodeId>& todo_in, FrameIndex frame) {
         const MergeEvidence e = merge_evidence(*node(key.first), *node(key.second), J, rc);
         if (e.merge) passing.push_back({e.containment + e.reverse, key.first, key.second});
         else if (rc.fragments && fragments_of_one_thing(*node(key.first), *node(key.second), e, best_of))
+          passing.push_back({0.0, key.first, key.second});
+        else if (fragment_inside(*node(key.first), *node(key.second), e, J, rc))
           passing.push_back({0.0, key.first, key.second});
       }
     }

@@ -3,6 +3,7 @@
 // and the existence posterior's formulas.
 #include "engine/edge_posterior.h"
 #include "engine/existence.h"
+#include "engine/fragment_absorption.h"
 #include "engine/reconcile.h"
 #include "engine/simplex_solver.h"
 
@@ -660,6 +661,53 @@ TEST(Reconcile, SpatialHashFindsWhatABruteForceScanFinds) {
       if (boxes_overlap(b, grown)) brute.push_back(id);
     EXPECT_EQ(hash.near(query, 0.02), brute) << "query " << q;
   }
+}
+
+TEST(FragmentAbsorption, ANodeInsideALargerOneOfItsLabelNeverSeenWithItIsAFragment) {
+  // A TV seen from the front and the back (sheets at y = 0 and y = 0.3), and
+  // a second "television" node of an inner surface at y = 0.15 from other
+  // frames: its points are 15 cm from the TV's, so the point tests fail, but
+  // its box lies inside the TV's.
+  std::vector<Eigen::Vector3f> tv = sheet(0, 0.8, 0, 0.5, 0.02);
+  for (Eigen::Vector3f p : sheet(0, 0.8, 0, 0.5, 0.02)) tv.emplace_back(p.x(), 0.3f, p.z());
+  std::vector<Eigen::Vector3f> inner = sheet(0.1, 0.7, 0, 0.08);
+  for (auto& p : inner) p.y() = 0.15f;
+  const MapNode large = node(1, Role::Object, "television", tv, {10, 11, 12});
+  const MapNode piece = node(2, Role::Object, "television", inner, {3, 24});
+  ReconcileConfig c;
+  const MergeEvidence e = merge_evidence(large, piece, same_label, c);
+  EXPECT_FALSE(e.merge);
+  EXPECT_LT(e.containment, 0.01);
+  EXPECT_FALSE(fragment_inside(large, piece, e, same_label, c));  // off by default
+  c.inside_share = 0.9;
+  EXPECT_TRUE(fragment_inside(large, piece, e, same_label, c));
+  EXPECT_TRUE(fragment_inside(piece, large, merge_evidence(piece, large, same_label, c), same_label, c));
+  // The share: the piece's box (0.6 x 1 mm floor x 0.08) inside the TV's
+  // grown by 2 cm; moved 0.4 m to the right, 0.3 of its 0.6 m lie outside.
+  EXPECT_DOUBLE_EQ(box_share_inside(piece.box, large.box, 0.02), 1.0);
+  std::vector<Eigen::Vector3f> out = inner;
+  for (auto& p : out) p.x() += 0.4f;
+  const MapNode half_out = node(3, Role::Object, "television", out, {3});
+  EXPECT_NEAR(box_share_inside(half_out.box, large.box, 0.02), (0.82 - 0.5) / 0.6, 1e-6);
+  EXPECT_FALSE(fragment_inside(large, half_out, merge_evidence(large, half_out, same_label, c), same_label, c));
+  // Seen in one frame with the TV: two things.
+  const MapNode seen_with = node(4, Role::Object, "television", inner, {3, 11});
+  const MergeEvidence covisible = merge_evidence(large, seen_with, same_label, c);
+  EXPECT_TRUE(covisible.covisible);
+  EXPECT_FALSE(fragment_inside(large, seen_with, covisible, same_label, c));
+  // Another label: "monitor" (J 0.5 < 0.9) stays; a label J calls alike (0.95) goes.
+  const MapNode monitor = node(5, Role::Object, "monitor", inner, {3});
+  const auto half = [](const std::string& a, const std::string& b) { return a == b ? 1.0 : 0.5; };
+  const auto close = [](const std::string& a, const std::string& b) { return a == b ? 1.0 : 0.95; };
+  EXPECT_FALSE(fragment_inside(large, monitor, merge_evidence(large, monitor, half, c), half, c));
+  EXPECT_TRUE(fragment_inside(large, monitor, merge_evidence(large, monitor, close, c), close, c));
+  // Units (small parts side by side) never; another role never.
+  MapNode unit_large = large, unit_piece = piece;
+  unit_large.role = unit_piece.role = Role::Unit;
+  EXPECT_FALSE(fragment_inside(unit_large, unit_piece, merge_evidence(unit_large, unit_piece, same_label, c), same_label, c));
+  MapNode carrier_piece = piece;
+  carrier_piece.role = Role::Carrier;
+  EXPECT_FALSE(fragment_inside(large, carrier_piece, merge_evidence(large, carrier_piece, same_label, c), same_label, c));
 }
 
 TEST(Existence, MissProbabilityIsTheDetectorsModel) {

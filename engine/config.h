@@ -228,8 +228,8 @@ struct ReconcileConfig {
   // inside_min_label_similarity: same head noun), the smaller box at least
   // inside_share inside the larger one grown by overlap_radius. 0 = off, the
   // default: at 0.9 the hard suite's precision rose 90.3 -> 91.2 but matched
-  // triplets fell 69.4 -> 68.9, a real drawer absorbed by a node of two
-  // drawers seen as one (docs/ingest.md, "Node precision: the false nodes").
+  // triplets fell 69.4 -> 68.9, a real drawer absorbed by a drawer node
+  // spanning its whole stack (docs/ingest.md, "Node precision: the false nodes").
   double inside_share{0.0};
   double inside_min_label_similarity{0.9};
   // A frame in which one node's detection box lies at least this share

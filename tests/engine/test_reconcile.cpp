@@ -3,6 +3,7 @@
 // and the existence posterior's formulas.
 #include "engine/edge_posterior.h"
 #include "engine/existence.h"
+#include "engine/fragment_absorption.h"
 #include "engine/reconcile.h"
 #include "engine/simplex_solver.h"
 
@@ -662,6 +663,53 @@ TEST(Reconcile, SpatialHashFindsWhatABruteForceScanFinds) {
   }
 }
 
+TEST(FragmentAbsorption, ANodeInsideALargerOneOfItsLabelNeverSeenWithItIsAFragment) {
+  // A TV seen from the front and the back (sheets at y = 0 and y = 0.3), and
+  // a second "television" node of an inner surface at y = 0.15 from other
+  // frames: its points are 15 cm from the TV's, so the point tests fail, but
+  // its box lies inside the TV's.
+  std::vector<Eigen::Vector3f> tv = sheet(0, 0.8, 0, 0.5, 0.02);
+  for (Eigen::Vector3f p : sheet(0, 0.8, 0, 0.5, 0.02)) tv.emplace_back(p.x(), 0.3f, p.z());
+  std::vector<Eigen::Vector3f> inner = sheet(0.1, 0.7, 0, 0.08);
+  for (auto& p : inner) p.y() = 0.15f;
+  const MapNode large = node(1, Role::Object, "television", tv, {10, 11, 12});
+  const MapNode piece = node(2, Role::Object, "television", inner, {3, 24});
+  ReconcileConfig c;
+  const MergeEvidence e = merge_evidence(large, piece, same_label, c);
+  EXPECT_FALSE(e.merge);
+  EXPECT_LT(e.containment, 0.01);
+  EXPECT_FALSE(fragment_inside(large, piece, e, same_label, c));  // off by default
+  c.inside_share = 0.9;
+  EXPECT_TRUE(fragment_inside(large, piece, e, same_label, c));
+  EXPECT_TRUE(fragment_inside(piece, large, merge_evidence(piece, large, same_label, c), same_label, c));
+  // The share: the piece's box (0.6 x 1 mm floor x 0.08) inside the TV's
+  // grown by 2 cm; moved 0.4 m to the right, 0.3 of its 0.6 m lie outside.
+  EXPECT_DOUBLE_EQ(box_share_inside(piece.box, large.box, 0.02), 1.0);
+  std::vector<Eigen::Vector3f> out = inner;
+  for (auto& p : out) p.x() += 0.4f;
+  const MapNode half_out = node(3, Role::Object, "television", out, {3});
+  EXPECT_NEAR(box_share_inside(half_out.box, large.box, 0.02), (0.82 - 0.5) / 0.6, 1e-6);
+  EXPECT_FALSE(fragment_inside(large, half_out, merge_evidence(large, half_out, same_label, c), same_label, c));
+  // Seen in one frame with the TV: two things.
+  const MapNode seen_with = node(4, Role::Object, "television", inner, {3, 11});
+  const MergeEvidence covisible = merge_evidence(large, seen_with, same_label, c);
+  EXPECT_TRUE(covisible.covisible);
+  EXPECT_FALSE(fragment_inside(large, seen_with, covisible, same_label, c));
+  // Another label: "monitor" (J 0.5 < 0.9) stays; a label J calls alike (0.95) goes.
+  const MapNode monitor = node(5, Role::Object, "monitor", inner, {3});
+  const auto half = [](const std::string& a, const std::string& b) { return a == b ? 1.0 : 0.5; };
+  const auto close = [](const std::string& a, const std::string& b) { return a == b ? 1.0 : 0.95; };
+  EXPECT_FALSE(fragment_inside(large, monitor, merge_evidence(large, monitor, half, c), half, c));
+  EXPECT_TRUE(fragment_inside(large, monitor, merge_evidence(large, monitor, close, c), close, c));
+  // Units (small parts side by side) never; another role never.
+  MapNode unit_large = large, unit_piece = piece;
+  unit_large.role = unit_piece.role = Role::Unit;
+  EXPECT_FALSE(fragment_inside(unit_large, unit_piece, merge_evidence(unit_large, unit_piece, same_label, c), same_label, c));
+  MapNode carrier_piece = piece;
+  carrier_piece.role = Role::Carrier;
+  EXPECT_FALSE(fragment_inside(large, carrier_piece, merge_evidence(large, carrier_piece, same_label, c), same_label, c));
+}
+
 TEST(Existence, MissProbabilityIsTheDetectorsModel) {
   const ExistenceConfig c;  // base 0.04, small 0.5 exp(-a / (0.0015 A)), far 0.3 ramp(2.5, 5), occluded 0.3
   const double A = 320.0 * 240.0;
@@ -695,6 +743,34 @@ TEST(Existence, PosteriorFromTheFramesThatShouldHaveShownTheNode) {
   v.confirmed = 60;
   v.confirmed_area = 11;  // below 12 pixels
   EXPECT_FALSE(should_have_seen(v, c));
+}
+
+TEST(Existence, TheScoreIsEvidenceRealVsFalsePositive) {
+  ExistenceConfig c;  // real N(0.8, 0.1), false positive N(0.45, 0.15), clamped to [-3, 1]
+  const auto llr = [](double s) {
+    return (-0.5 * std::pow((s - 0.8) / 0.1, 2) - std::log(0.1)) - (-0.5 * std::pow((s - 0.45) / 0.15, 2) - std::log(0.15));
+  };
+  EXPECT_NEAR(score_evidence(0.64, c), llr(0.64), 1e-12);  // where the two densities cross
+  EXPECT_NEAR(score_evidence(0.64, c), -0.07, 0.01);
+  EXPECT_NEAR(score_evidence(0.65, c), 0.17, 0.01);
+  EXPECT_NEAR(score_evidence(0.55, c), llr(0.55), 1e-12);
+  EXPECT_NEAR(score_evidence(0.55, c), -2.50, 0.01);
+  EXPECT_NEAR(score_evidence(0.45, c), -3.0, 1e-12);  // -5.72, clamped at score_evidence_min
+  EXPECT_NEAR(score_evidence(0.75, c), 1.0, 1e-12);   // 2.28, clamped at score_evidence_max
+  EXPECT_NEAR(score_evidence(1.0, c), 1.0, 1e-12);    // 5.13
+  EXPECT_EQ(score_evidence(std::nan(""), c), 0.0);
+  c.score_evidence_min = -10;
+  c.score_evidence_max = 10;
+  EXPECT_NEAR(score_evidence(0.45, c), llr(0.45), 1e-12);
+  EXPECT_NEAR(score_evidence(0.75, c), 2.28, 0.01);
+  c.score_evidence = false;
+  EXPECT_EQ(score_evidence(0.45, c), 0.0);
+  // One detection of a large mask at 0.37 (a typical false positive) leaves
+  // the node tentative (P 0.10); at 0.8 it is kept (P 0.85, 0.68 without the score).
+  ExistenceConfig d;
+  EXPECT_NEAR(existence_probability(detection_evidence(0.04, d) + score_evidence(0.37, d), d), 0.096, 0.001);
+  EXPECT_NEAR(existence_probability(detection_evidence(0.04, d) + score_evidence(0.8, d), d), 0.853, 0.001);
+  EXPECT_NEAR(existence_probability(detection_evidence(0.04, d), d), 0.681, 0.001);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 # belongs to `nobody` (runuser); as anyone else, to that user.
 #   scripts/pg-test-cluster.sh start STATE_DIR   initdb in a fresh folder under $TMPDIR, start it
 #   scripts/pg-test-cluster.sh env STATE_DIR     print the shell exports the tests read
-#   scripts/pg-test-cluster.sh stop STATE_DIR    stop it and remove its folder
+#   scripts/pg-test-cluster.sh stop STATE_DIR    stop it and remove its folder (in the background)
 # STATE_DIR keeps only `env` (and `unavailable` with the reason when it could
 # not start: the tests then skip, naming it). The server listens on a Unix
 # socket in its folder, never on TCP; every role logs in with a password
@@ -125,8 +125,22 @@ ENV
       # Immediate: the cluster is thrown away, so no shutdown checkpoint (which wrote out
       # every test database's dirty pages and outlasted ctest's timeout on a loaded machine).
       as_owner "$bindir/pg_ctl" -D "$FSG_PG_DIR/data" -m immediate -w -t 60 stop > /dev/null 2>&1 || true
-      rm -rf "$FSG_PG_DIR"
       rm -f "$state/env"
+      # The folder holds every test database (1-2 GB after the fast mode): removing
+      # it took 96-123 s on a loaded disk, the last test of the run and a serial
+      # tail. The server is down (pg_ctl -w waited for it); the folder is renamed
+      # at once, so nothing can use it, and removed in the background, detached
+      # from ctest's pipes so ctest does not wait for it.
+      if [ -d "$FSG_PG_DIR" ] && ! as_owner "$bindir/pg_ctl" -D "$FSG_PG_DIR/data" status > /dev/null 2>&1; then
+        trash="$FSG_PG_DIR.removing"
+        if mv "$FSG_PG_DIR" "$trash" 2>/dev/null; then
+          setsid rm -rf "$trash" < /dev/null > /dev/null 2>&1 &
+        else
+          rm -rf "$FSG_PG_DIR"
+        fi
+      else
+        rm -rf "$FSG_PG_DIR"
+      fi
     fi
     rm -f "$state/unavailable"
     ;;

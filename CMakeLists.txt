@@ -53,6 +53,14 @@ option(FSG_LINE_TABLES_ONLY "RelWithDebInfo with line tables only (-g1): cheaper
 if(FSG_LINE_TABLES_ONLY)
   add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)  # after the -g of CMAKE_CXX_FLAGS_RELWITHDEBINFO: wins
 endif()
+# The test executables' own code at -O1 without debug information in
+# optimised builds (tests/CMakeLists.txt): a third less compile CPU for the
+# largest part of `scripts/test.sh`'s cold build; the libraries under test
+# keep the build type's flags. OFF compiles the tests like everything else.
+option(FSG_CHEAP_TEST_CODE "Compile the test code (tests/) at -O1 -g0 in optimised builds" ON)
+# One precompiled header (tests/test_pch.h: gtest, nlohmann/json, Eigen) for
+# every test executable (tests/CMakeLists.txt), outside the sanitizer build.
+option(FSG_TEST_PCH "Precompile the headers every test file parses" ON)
 # A faster linker than GNU ld when the toolchain has one (lld, else gold):
 # linking the many test executables with their debug information is a large
 # share of a build on two cores.

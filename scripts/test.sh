@@ -12,7 +12,9 @@ cd "$(dirname "$0")/.."
 full=0
 if [ "${1:-}" = --full ]; then full=1; shift; fi
 if [ $full -eq 1 ]; then scripts/install-deps.sh --full; else scripts/install-deps.sh --test; fi
-scripts/build.sh
+# The fast mode builds what its tests run (`all`: not the four benchmarks no
+# test runs); --full builds everything.
+if [ $full -eq 1 ]; then scripts/build.sh; else scripts/build.sh all; fi
 if [ ! -d ../shared/data ]; then
   echo "NOTE: ../shared/data is not beside this checkout: tests that read the real"
   echo "      SceneFun3D / RedKitchen data will be reported as skipped."

@@ -105,6 +105,76 @@ if(FSG_UNITY_BUILD)
   set_source_files_properties(${FSG_TEST_UNITY_SKIP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 
+# The test code itself compiles cheaper than the code it tests
+# (FSG_CHEAP_TEST_CODE, top-level CMakeLists.txt): -O1 without debug
+# information for the files of tests/ (every executable here and the test
+# support library) in optimised builds, a third less CPU per unit (a test_sim
+# unity unit: 33 s at -O2 -g1, 23 s at -O1 -g0; docs/benchmarks.md). The
+# libraries under test keep the build's flags, so what runs is the product's
+# code as built. gtest names a failure's file and line from __FILE__/__LINE__,
+# not from debug information. The sanitizer build has its own (-O0, above).
+if(FSG_CHEAP_TEST_CODE AND NOT FSG_SANITIZE)
+  get_property(fsg_test_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t ${fsg_test_targets})
+    get_target_property(type ${t} TYPE)
+    if(type STREQUAL "EXECUTABLE" OR type STREQUAL "STATIC_LIBRARY")
+      # After CMAKE_CXX_FLAGS_<CONFIG>'s -O2 -g and the -g1 of FSG_LINE_TABLES_ONLY: these win.
+      set(optimised $<OR:$<CONFIG:RelWithDebInfo>,$<CONFIG:Release>>)
+      target_compile_options(${t} PRIVATE $<${optimised}:-O1> $<${optimised}:-g0>)
+    endif()
+  endforeach()
+endif()
+
+# One precompiled header for every test executable (FSG_TEST_PCH, top-level
+# CMakeLists.txt): tests/test_pch.h, built once by fsg_test_pch with the test
+# executables' flags and reused by each (REUSE_FROM), so a unity unit or a
+# file compiled alone no longer parses gtest, nlohmann/json and Eigen itself
+# (about 5 s of CPU less per unit; docs/benchmarks.md). ccache caches a
+# compile that uses a precompiled header only with the `pch_defines` and
+# `time_macros` sloppiness: when ccache is the launcher, these targets' own
+# launcher adds them to the configured sloppiness, so builds that do not go
+# through scripts/build.sh hit the cache too. Not in the sanitizer build
+# (clang; its test bodies at -O0), which stays as it was.
+if(FSG_TEST_PCH AND NOT FSG_SANITIZE)
+  # An executable (an empty gtest program), not a library: its objects are
+  # position-independent executables' (-fPIE), as the test executables' are,
+  # which gcc requires of a precompiled header's user.
+  add_executable(fsg_test_pch test_pch.cpp)
+  target_link_libraries(fsg_test_pch PRIVATE fsg_test_support GTest::gtest GTest::gtest_main fsg_warnings)
+  if(FSG_UNITY_BUILD)
+    target_compile_options(fsg_test_pch PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
+  endif()
+  if(FSG_CHEAP_TEST_CODE)
+    set(optimised $<OR:$<CONFIG:RelWithDebInfo>,$<CONFIG:Release>>)
+    target_compile_options(fsg_test_pch PRIVATE $<${optimised}:-O1> $<${optimised}:-g0>)
+  endif()
+  target_precompile_headers(fsg_test_pch PRIVATE test_pch.h)
+  set(pch_launcher "")
+  list(GET CMAKE_CXX_COMPILER_LAUNCHER 0 launcher0)
+  if(launcher0 MATCHES "(^|/)ccache$")
+    execute_process(COMMAND ${launcher0} -k sloppiness OUTPUT_VARIABLE sloppiness
+                    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      set(sloppiness "")
+    endif()
+    string(REPLACE " " "" sloppiness "${sloppiness}")
+    set(pch_launcher ${CMAKE_COMMAND} -E env "CCACHE_SLOPPINESS=${sloppiness},pch_defines,time_macros"
+        ${CMAKE_CXX_COMPILER_LAUNCHER})
+    set_target_properties(fsg_test_pch PROPERTIES CXX_COMPILER_LAUNCHER "${pch_launcher}")
+  endif()
+  get_property(fsg_test_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t ${fsg_test_targets})
+    get_target_property(type ${t} TYPE)
+    get_target_property(libs ${t} LINK_LIBRARIES)
+    if(type STREQUAL "EXECUTABLE" AND "fsg_test_support" IN_LIST libs AND NOT t STREQUAL "fsg_test_pch")
+      target_precompile_headers(${t} REUSE_FROM fsg_test_pch)
+      if(pch_launcher)
+        set_target_properties(${t} PROPERTIES CXX_COMPILER_LAUNCHER "${pch_launcher}")
+      endif()
+    endif()
+  endforeach()
+endif()
+
 # The long tests start first. ctest -j runs the costliest tests first, by the
 # times of the last run (Testing/Temporary/CTestCostData.txt); a fresh clone
 # has none, so it ran them in registration order, and the Python suites, the

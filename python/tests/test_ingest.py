@@ -107,7 +107,9 @@ def test_query_from_another_thread_while_feed_runs(tmp_path):
     assert returned.is_set() and not failure, failure
     assert during == 0  # nothing was committed while the query ran
     after = db.query("count *").count  # the commit is seen by the next query (data_version changed)
-    assert after > 0 and after == len([n for n in db.nodes() if n.status == "active"])
+    # A query leaves tentative nodes out (a node seen once at a false
+    # positive's score is one since the score counts as existence evidence).
+    assert after > 0 and after == len([n for n in db.nodes() if n.status == "active" and not n.tentative])
 
 
 def test_queries_follow_the_commits_of_a_feeding_thread(tmp_path, cli_ingested_db):

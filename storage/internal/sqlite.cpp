@@ -209,14 +209,6 @@ Statement& Statement::bind_blob(int index, const void* data, std::size_t bytes) 
   FSG_BIND_CHECK(sqlite3_bind_blob64(stmt_, index, bytes ? data : "", bytes, SQLITE_TRANSIENT));
   return *this;
 }
-Statement& Statement::bind_static(int index, std::string_view v) {
-  FSG_BIND_CHECK(sqlite3_bind_text64(stmt_, index, v.data(), v.size(), SQLITE_STATIC, SQLITE_UTF8));
-  return *this;
-}
-Statement& Statement::bind_blob_static(int index, const void* data, std::size_t bytes) {
-  FSG_BIND_CHECK(sqlite3_bind_blob64(stmt_, index, bytes ? data : "", bytes, SQLITE_STATIC));
-  return *this;
-}
 Statement& Statement::bind_null(int index) {
   FSG_BIND_CHECK(sqlite3_bind_null(stmt_, index));
   return *this;

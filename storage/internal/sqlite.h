@@ -52,10 +52,6 @@ class Statement {
   Statement& bind(int index, const char* v) { return bind(index, std::string_view(v)); }
   Statement& bind(int index, const std::string& v) { return bind(index, std::string_view(v)); }
   Statement& bind_blob(int index, const void* data, std::size_t bytes);
-  // Without SQLite's copy: the bytes must stay unchanged until the statement
-  // is stepped and rebound or reset (bulk inserts, one row after another).
-  Statement& bind_static(int index, std::string_view text);
-  Statement& bind_blob_static(int index, const void* data, std::size_t bytes);
   Statement& bind_null(int index);
 
   // Runs one step; true when a row is available.

@@ -1,4 +1,5 @@
 // Scenes and nodes.
+#include "storage/internal/obb_codec.h"
 #include "storage/internal/store_impl.h"
 
 #include <cmath>
@@ -33,11 +34,8 @@ void bind_node_fields(sql::Statement& st, const Node& n) {
   for (int k = 0; k < 3; ++k) st.bind(9 + k, n.box.min[k]);
   for (int k = 0; k < 3; ++k) st.bind(12 + k, n.box.max[k]);
   if (n.oriented_box) {
-    const OrientedBox& b = *n.oriented_box;
-    const double v[10] = {b.center.x(),       b.center.y(),       b.center.z(),   b.half_extents.x(),
-                          b.half_extents.y(), b.half_extents.z(), b.rotation.w(), b.rotation.x(),
-                          b.rotation.y(),     b.rotation.z()};
-    st.bind_blob(15, v, sizeof v);
+    const std::array<double, 10> v = obb_codec::encode(*n.oriented_box);
+    st.bind_blob(15, v.data(), obb_codec::kBytes);
   } else {
     st.bind_null(15);
   }

@@ -1,4 +1,5 @@
 // Row <-> struct conversions shared by the store_*.cpp files.
+#include "storage/internal/obb_codec.h"
 #include "storage/internal/store_impl.h"
 
 #include <nlohmann/json.hpp>
@@ -15,14 +16,7 @@ Role role_from_int(std::int64_t v) {
 
 std::optional<OrientedBox> decode_obb(const std::vector<std::uint8_t>& blob) {
   if (blob.empty()) return std::nullopt;
-  if (blob.size() != 10 * sizeof(double)) throw std::runtime_error("oriented box blob has the wrong size");
-  double v[10];
-  std::memcpy(v, blob.data(), sizeof v);
-  OrientedBox b;
-  b.center = {v[0], v[1], v[2]};
-  b.half_extents = {v[3], v[4], v[5]};
-  b.rotation = Eigen::Quaterniond(v[6], v[7], v[8], v[9]);  // w x y z
-  return b;
+  return obb_codec::decode(blob.data(), blob.size());
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "storage/internal/bulk_rows.h"
 
+#include "storage/internal/obb_codec.h"
 #include "storage/internal/point_codec.h"
 #include "storage/internal/sqlite.h"
 
@@ -126,11 +127,8 @@ int vt_column(sqlite3_vtab_cursor* c, sqlite3_context* ctx, int col) {
     case kMaxX: case kMaxY: case kMaxZ: sqlite3_result_double(ctx, n.box.max[col - kMaxX]); break;
     case kObb:
       if (n.oriented_box) {
-        const OrientedBox& b = *n.oriented_box;
-        const double v[10] = {b.center.x(),       b.center.y(),       b.center.z(),   b.half_extents.x(),
-                              b.half_extents.y(), b.half_extents.z(), b.rotation.w(), b.rotation.x(),
-                              b.rotation.y(),     b.rotation.z()};
-        sqlite3_result_blob(ctx, v, sizeof v, SQLITE_TRANSIENT);
+        const std::array<double, 10> v = obb_codec::encode(*n.oriented_box);
+        sqlite3_result_blob(ctx, v.data(), static_cast<int>(obb_codec::kBytes), SQLITE_TRANSIENT);
       } else {
         sqlite3_result_null(ctx);
       }

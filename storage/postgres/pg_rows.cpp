@@ -1,5 +1,6 @@
 #include "storage/postgres/pg_rows.h"
 
+#include "storage/internal/obb_codec.h"
 #include "storage/internal/store_impl.h"
 
 #include <cstring>
@@ -56,14 +57,7 @@ Node node(const pg::Result& r, int i) {
   n.box.max = {r.real(i, 12), r.real(i, 13), r.real(i, 14)};
   if (!r.is_null(i, 15)) {
     const std::vector<std::uint8_t> blob = r.blob(i, 15);
-    if (blob.size() != 10 * sizeof(double)) throw std::runtime_error("oriented box blob has the wrong size");
-    double v[10];
-    std::memcpy(v, blob.data(), sizeof v);
-    OrientedBox b;
-    b.center = {v[0], v[1], v[2]};
-    b.half_extents = {v[3], v[4], v[5]};
-    b.rotation = Eigen::Quaterniond(v[6], v[7], v[8], v[9]);  // w x y z
-    n.oriented_box = b;
+    n.oriented_box = obb_codec::decode(blob.data(), blob.size());
   }
   n.point_count = r.int64(i, 16);
   n.observation_count = r.int64(i, 17);
@@ -81,11 +75,8 @@ void bind_node(pg::Params& p, const Node& n) {
   for (int k = 0; k < 3; ++k) p.add(n.box.min[k]);
   for (int k = 0; k < 3; ++k) p.add(n.box.max[k]);
   if (n.oriented_box) {
-    const OrientedBox& b = *n.oriented_box;
-    const double v[10] = {b.center.x(),       b.center.y(),       b.center.z(),   b.half_extents.x(),
-                          b.half_extents.y(), b.half_extents.z(), b.rotation.w(), b.rotation.x(),
-                          b.rotation.y(),     b.rotation.z()};
-    p.add_blob(v, sizeof v);
+    const std::array<double, 10> v = obb_codec::encode(*n.oriented_box);
+    p.add_blob(v.data(), obb_codec::kBytes);
   } else {
     p.add_null();
   }

@@ -7,6 +7,7 @@
 // sorted by distance then id), so both backends return the same ids in the
 // same order, ties included.
 #include "storage/internal/bulk_order.h"
+#include "storage/internal/obb_codec.h"
 #include "storage/internal/point_codec.h"
 #include "storage/internal/store_impl.h"
 #include "storage/postgres/pg_backend.h"
@@ -58,11 +59,8 @@ void append_node_row(std::string& out, NodeId id, const Node& n) {
   reals(n.box.max);
   out += '\t';
   if (n.oriented_box) {
-    const OrientedBox& b = *n.oriented_box;
-    const double v[10] = {b.center.x(),       b.center.y(),       b.center.z(),   b.half_extents.x(),
-                          b.half_extents.y(), b.half_extents.z(), b.rotation.w(), b.rotation.x(),
-                          b.rotation.y(),     b.rotation.z()};
-    pg::append_copy_blob(out, reinterpret_cast<const std::uint8_t*>(v), sizeof v);
+    const std::array<double, 10> v = obb_codec::encode(*n.oriented_box);
+    pg::append_copy_blob(out, reinterpret_cast<const std::uint8_t*>(v.data()), obb_codec::kBytes);
   } else {
     out += "\\N";
   }

@@ -30,6 +30,12 @@ std::string open_error(const std::string& path, OpenOptions::Mode mode = OpenOpt
   return "(opened)";
 }
 
+// What a read-only open of a file at an older schema version says, word for word.
+std::string older_schema_refusal(const std::string& path, int version) {
+  return "database '" + path + "' has schema version " + std::to_string(version) +
+         ", older than this fsg's 6; read commands never write: migrate it with `fsg init " + path + "`";
+}
+
 std::int64_t user_version(const std::string& path) {
   return sql::Database(path, sql::Database::Mode::ReadOnly).query_int64("PRAGMA user_version");
 }
@@ -85,9 +91,7 @@ TEST(StoreSchema, MigratesVersionOneDatabaseKeepingItsData) {
                             "max_y, max_z) VALUES (1, 0, 'cabinet', 0.5, 1, 1, 1, 0, 0, 0, 2, 2, 2)"});
   EXPECT_EQ(user_version(path), 1);
   // Read-only cannot migrate and says which command does.
-  EXPECT_EQ(open_error(path, OpenOptions::Mode::ReadOnly),
-            "database '" + path + "' has schema version 1, older than this fsg's 6; read commands never write: "
-            "migrate it with `fsg init " + path + "`");
+  EXPECT_EQ(open_error(path, OpenOptions::Mode::ReadOnly), older_schema_refusal(path, 1));
   Store s = Store::open(path);
   EXPECT_EQ(s.schema_version(), 6);
   const Scene scene = s.get_scene("old");
@@ -231,9 +235,7 @@ TEST(StoreSchema, MigratesVersionFourDatabaseToLabelVotesKeepingItsData) {
        "INSERT INTO nodes(scene_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, max_y, max_z, "
        "observation_count, existence) VALUES (1, 0, 'stove', 0.8, 1, 1, 1, 0, 0, 0, 2, 2, 2, 6, 0.75)"});
   EXPECT_EQ(user_version(path), 4);
-  EXPECT_EQ(open_error(path, OpenOptions::Mode::ReadOnly),
-            "database '" + path + "' has schema version 4, older than this fsg's 6; read commands never write: "
-            "migrate it with `fsg init " + path + "`");
+  EXPECT_EQ(open_error(path, OpenOptions::Mode::ReadOnly), older_schema_refusal(path, 4));
   Store s = Store::open(path);
   EXPECT_EQ(s.schema_version(), 6);
   EXPECT_EQ(user_version(path), 6);
@@ -308,9 +310,7 @@ TEST(StoreSchema, MigratesVersionFourPointsIntoTheNodeRows) {
   }
   ASSERT_EQ(before.size(), 4u);
   EXPECT_EQ(before[2], "3|0|NULL");
-  EXPECT_EQ(open_error(old_path, OpenOptions::Mode::ReadOnly),
-            "database '" + old_path + "' has schema version 4, older than this fsg's 6; read commands never write: "
-            "migrate it with `fsg init " + old_path + "`");
+  EXPECT_EQ(open_error(old_path, OpenOptions::Mode::ReadOnly), older_schema_refusal(old_path, 4));
 
   Store migrated = Store::open(old_path);
   EXPECT_EQ(migrated.schema_version(), 6);

@@ -108,6 +108,7 @@ void visit(Config& c, F&& f) {
   f("existence", "min_visible_fraction", c.existence.min_visible_fraction);
   f("existence", "min_area_pixels", c.existence.min_area_pixels);
   f("existence", "max_points", c.existence.max_points);
+  f("existence", "area_from_detections", c.existence.area_from_detections);
   f("existence", "score_evidence", c.existence.score_evidence);
   f("existence", "true_score_mean", c.existence.true_score_mean);
   f("existence", "true_score_sigma", c.existence.true_score_sigma);

@@ -163,6 +163,12 @@ struct ExistenceConfig {
   // detector's smallest mask).
   double min_area_pixels{12.0};
   int max_points{200};                 // node points sampled for the visibility test
+  // A frame that did not detect the node expects at most the pixels its own
+  // masks showed, scaled to the view's depth (the median over its detected
+  // frames of mask area x depth^2, / depth^2; engine/existence.h,
+  // expected_area), instead of the projection of a cloud that holds what the
+  // masks bled onto. false = the projection alone (before 2026-12-18).
+  bool area_from_detections{true};
   // The detection's score as evidence (docs/method.md, "Node existence"): a
   // detector scores what is there higher than its false positives, so a
   // detected frame also adds log(N(s; true_score_mean, true_score_sigma) /

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace fsg {
 
@@ -33,8 +34,25 @@ double score_evidence(double score, const ExistenceConfig& c) {
 }
 
 bool should_have_seen(const NodeView& view, const ExistenceConfig& c) {
-  return view.confirmed > 0 && view.visible_fraction() >= c.min_visible_fraction &&
-         view.confirmed_area >= c.min_area_pixels;
+  return should_have_seen(view, view.confirmed_area, c);
+}
+
+bool should_have_seen(const NodeView& view, double area, const ExistenceConfig& c) {
+  return view.confirmed > 0 && view.visible_fraction() >= c.min_visible_fraction && area >= c.min_area_pixels;
+}
+
+double expected_area(const NodeView& view, const std::map<FrameIndex, double>& mask_sizes, const ExistenceConfig& c) {
+  const double z = view.confirmed_depth;
+  if (!c.area_from_detections || mask_sizes.empty() || !(z > 0)) return view.confirmed_area;
+  std::vector<double> sizes;
+  sizes.reserve(mask_sizes.size());
+  for (const auto& [frame, s] : mask_sizes) {
+    (void)frame;
+    sizes.push_back(s);
+  }
+  const std::size_t mid = (sizes.size() - 1) / 2;  // the lower median
+  std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(mid), sizes.end());
+  return std::min(view.confirmed_area, sizes[mid] / (z * z));
 }
 
 double existence_probability(double evidence_sum, const ExistenceConfig& c) {

@@ -31,8 +31,21 @@ double miss_evidence(double p_miss, const ExistenceConfig& c);
 // (0 with score_evidence off).
 double score_evidence(double score, const ExistenceConfig& c);
 
-// The frame should have shown the node (NodeView of its points).
+// The frame should have shown the node (NodeView of its points): the view's
+// share, and `area` (its confirmed area, or expected_area's) over the
+// detector's smallest mask.
 bool should_have_seen(const NodeView& view, const ExistenceConfig& c);
+bool should_have_seen(const NodeView& view, double area, const ExistenceConfig& c);
+
+// The pixels a frame that did not detect the node should have shown: the
+// view's confirmed area, with existence.area_from_detections at most what the
+// node's own masks say at the view's depth, the median of `mask_sizes`
+// (area x depth^2 per detected frame) / depth^2. A node's fused cloud holds
+// what its masks bled onto (a knob's mask 4 px onto its drawer), so its
+// projection can cover several times the pixels a detector shows of it; the
+// masks' size is the front end's own measure. Without sizes (a node split off
+// another) or a depth, the view's area.
+double expected_area(const NodeView& view, const std::map<FrameIndex, double>& mask_sizes, const ExistenceConfig& c);
 
 // Per-frame evidence of one node: frame -> log-likelihood ratio.
 using ExistenceEvidence = std::map<FrameIndex, double>;

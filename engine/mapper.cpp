@@ -250,6 +250,7 @@ FrameReport Mapper::process(const Frame& frame) {
     set_existence(v, frame.index,
                   detection_evidence(miss_probability(area, depth, 0.0, image_area, ec), ec) +
                       score_evidence(dets[i].score, ec));
+    v.mask_sizes[frame.index] = area * depth * depth;
     detected.insert(v.id);
     delta_.existence.insert(v.id);
   }
@@ -266,8 +267,9 @@ FrameReport Mapper::process(const Frame& frame) {
     const auto cached = views.find(v.id);
     const NodeView view =
         cached != views.end() ? cached->second : view_node(v.points, frame, w2c, K_, sparse, v.voxel);
-    if (!should_have_seen(view, ec)) continue;
-    const double p = miss_probability(view.confirmed_area, view.confirmed_depth, 1.0 - view.visible_fraction(),
+    const double area = expected_area(view, v.mask_sizes, ec);
+    if (!should_have_seen(view, area, ec)) continue;
+    const double p = miss_probability(area, view.confirmed_depth, 1.0 - view.visible_fraction(),
                                       image_area, ec);
     set_existence(v, frame.index, miss_evidence(p, ec));
     delta_.existence.insert(v.id);

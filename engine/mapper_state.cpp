@@ -9,7 +9,7 @@ namespace fsg {
 
 namespace {
 constexpr std::uint32_t kStateMagic = 0x46534745;  // "FSGE"
-constexpr std::uint32_t kStateVersion = 5;  // 2: top-1 counts, remote posteriors; 3: existence, merges; 4: frame boxes; 5: absorbed boxes
+constexpr std::uint32_t kStateVersion = 6;  // 2: top-1 counts, remote posteriors; 3: existence, merges; 4: frame boxes; 5: absorbed boxes; 6: mask sizes
 
 void write_posteriors(StateWriter& w, const std::map<NodeId, EdgePosterior>& posteriors) {
   w.u64(posteriors.size());
@@ -97,6 +97,11 @@ std::vector<std::uint8_t> Mapper::save_state(bool with_points) const {
     for (const auto& [f, e] : v.existence) {
       w.i64(f);
       w.f64(e);
+    }
+    w.u64(v.mask_sizes.size());
+    for (const auto& [f, s] : v.mask_sizes) {
+      w.i64(f);
+      w.f64(s);
     }
     w.i64(v.merged_into);
   }
@@ -190,6 +195,11 @@ void Mapper::load_state(const std::vector<std::uint8_t>& bytes, const std::funct
     for (std::uint64_t k = 0; k < ne; ++k) {
       const FrameIndex f = r.i64();
       set_existence(v, f, r.f64());
+    }
+    const std::uint64_t ns = r.count(16);
+    for (std::uint64_t k = 0; k < ns; ++k) {
+      const FrameIndex f = r.i64();
+      v.mask_sizes[f] = r.f64();
     }
     v.merged_into = r.i64();
     if (v.merged_into < 0 || v.merged_into > static_cast<NodeId>(nn) || v.merged_into == v.id)

@@ -301,6 +301,10 @@ void absorb(MapNode& s, MapNode& o, const FusionConfig& config, bool sightings) 
   unite(sightings ? s.frame_boxes : s.absorbed_boxes, o.frame_boxes);
   unite(s.absorbed_boxes, o.absorbed_boxes);
   merge_evidence(s.existence, o.existence);
+  for (const auto& [f, a] : o.mask_sizes) {
+    auto [it, fresh] = s.mask_sizes.emplace(f, a);
+    if (!fresh) it->second = std::max(it->second, a);
+  }
   s.existence_sum = 0;
   for (const auto& [frame, w] : s.existence) s.existence_sum += w;
   o.merged_into = s.id;

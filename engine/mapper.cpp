@@ -250,7 +250,8 @@ FrameReport Mapper::process(const Frame& frame) {
     set_existence(v, frame.index,
                   detection_evidence(miss_probability(area, depth, 0.0, image_area, ec), ec) +
                       score_evidence(dets[i].score, ec));
-    v.mask_sizes[frame.index] = area * depth * depth;
+    // A mask cut by the image border shows part of the thing: no measure of its size.
+    if (!touches_border(dets[i].box, K_, ac.border_margin)) v.mask_sizes[frame.index] = area * depth * depth;
     detected.insert(v.id);
     delta_.existence.insert(v.id);
   }

@@ -44,10 +44,10 @@ struct MapNode {
   // (reconcile.sighting_min_label_similarity; docs/method.md, "Reconciliation").
   std::map<FrameIndex, Eigen::Vector4d> absorbed_boxes;
   ExistenceEvidence existence;     // per frame: detected (+) or should have been seen (-)
-  // Per frame it was detected in, its detection's mask area times the squared
-  // depth (pixels m^2: the apparent size, up to the viewing angle, at 1 m),
-  // with those of the nodes it absorbed: what the front end's masks say the
-  // thing's size is (existence.area_from_detections).
+  // Per frame it was detected in by a mask clear of the image border, that
+  // mask's area times the squared depth (pixels m^2: the apparent size, up to
+  // the viewing angle, at 1 m), with those of the nodes it absorbed: what the
+  // front end's masks say the thing's size is (existence.area_from_detections).
   std::map<FrameIndex, double> mask_sizes;
   double existence_sum{0.0};       // the sum of `existence` (kept by set_existence and absorb)
   NodeId merged_into{kNoNode};     // reconciliation moved it into this node

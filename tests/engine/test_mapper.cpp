@@ -1,3 +1,4 @@
+#include "engine/association.h"
 #include "engine/mapper.h"
 #include "tests/engine/box_scene.h"
 
@@ -5,6 +6,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <set>
 
 namespace fsg {
@@ -566,6 +568,13 @@ TEST(Mapper, SnapshotResumesToTheSameGraph) {
   Mapper resumed(EngineConfig{}, InteractabilityMap::default_map(), camera());
   resumed.load_state(bytes);
   EXPECT_EQ(resumed.save_state(), bytes);
+  // Each node's mask sizes (existence.area_from_detections) come back.
+  std::size_t sizes = 0;
+  for (NodeId id = 1; id <= static_cast<NodeId>(first.id_count()); ++id) {
+    EXPECT_EQ(resumed.node(id)->mask_sizes, first.node(id)->mask_sizes) << "node " << id;
+    sizes += first.node(id)->mask_sizes.size();
+  }
+  EXPECT_GT(sizes, 0u);
   for (int t = 4; t < 8; ++t) resumed.process(frames[static_cast<std::size_t>(t)]);
   EXPECT_EQ(resumed.save_state(), full.save_state());
   const SceneGraph a = full.graph(true, true), b = resumed.graph(true, true);
@@ -683,6 +692,116 @@ TEST(Mapper, FragmentsOfALargeObjectSeenPiecewiseBecomeOneNode) {
   for (const Frame& f : apart) far.process(f);
   far.reconcile_all();
   EXPECT_EQ(alive_with_label(far, "cabinet"), 2);
+}
+
+// Grows a detection's mask by r pixels on every side (within the image), as a
+// segmenter's mask bleeds onto what lies behind the thing; the box grows too.
+void bleed(Detection& d, int r, int width, int height) {
+  const Mask& m = d.mask;
+  Mask g;
+  g.x0 = std::max(0, m.x0 - r);
+  g.y0 = std::max(0, m.y0 - r);
+  g.width = std::min(width, m.x0 + m.width + r) - g.x0;
+  g.height = std::min(height, m.y0 + m.height + r) - g.y0;
+  g.bits.assign(static_cast<std::size_t>(g.width) * g.height, 0);
+  for (int y = g.y0; y < g.y0 + g.height; ++y)
+    for (int x = g.x0; x < g.x0 + g.width; ++x)
+      for (int dy = -r; dy <= r && !g.bits[static_cast<std::size_t>(y - g.y0) * g.width + (x - g.x0)]; ++dy)
+        for (int dx = -r; dx <= r; ++dx)
+          if (m.contains(x + dx, y + dy)) {
+            g.bits[static_cast<std::size_t>(y - g.y0) * g.width + (x - g.x0)] = 1;
+            break;
+          }
+  d.mask = std::move(g);
+  d.box = Eigen::Vector4d(d.mask.x0, d.mask.y0, d.mask.x0 + d.mask.width - 1, d.mask.y0 + d.mask.height - 1);
+}
+
+TEST(Mapper, AUnitWhoseMaskBledIsNotExpectedAtItsBledSize) {
+  // The top handle (d3) is detected in frames 0-2 and missed in 3-6, though
+  // every frame shows it. In frame 0 its mask bled 6 px onto the drawer behind
+  // it (3 cm behind: one depth layer), so its cloud covers the drawer around
+  // it. Projected, that cloud is several times the handle's masks: each miss
+  // then says the detector failed on a large thing. With
+  // existence.area_from_detections a miss expects the median of the handle's
+  // own masks (scaled by depth), so the misses weigh less. (Reconciliation
+  // every frame: the bled frame's node and the next frame's are one from
+  // frame 1 on.)
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  frames.pop_back();
+  for (Detection& d : frames[0].detections)
+    if (d.id == "d3") bleed(d, 6, camera().width, camera().height);
+  for (std::size_t t = 3; t < frames.size(); ++t) {
+    auto& ds = frames[t].detections;
+    ds.erase(std::remove_if(ds.begin(), ds.end(), [](const Detection& d) { return d.id == "d3"; }), ds.end());
+  }
+  EngineConfig c;
+  c.calibration = CalibrationConfig{};  // the model's own P(exists)
+  c.reconcile.every_frames = 1;
+  std::map<bool, const MapNode*> handle;
+  std::map<bool, std::unique_ptr<Mapper>> mappers;
+  for (const bool rule : {true, false}) {
+    c.existence.area_from_detections = rule;
+    mappers[rule] = std::make_unique<Mapper>(c, InteractabilityMap::default_map(), camera());
+    for (const Frame& f : frames) mappers[rule]->process(f);
+    EXPECT_EQ(alive_with_label(*mappers[rule], "handle"), 2);  // one node per handle
+    const std::vector<NodeId> ids = match_gt(*mappers[rule], scene);
+    ASSERT_NE(ids[3], kNoNode);
+    handle[rule] = mappers[rule]->node(ids[3]);
+    EXPECT_EQ(handle[rule]->frames, (std::vector<FrameIndex>{0, 1, 2}));
+    EXPECT_EQ(handle[rule]->mask_sizes.size(), 3u);
+  }
+  // The bled mask (frame 0) is 9.5 times the other two at the same scale:
+  // mask area x depth^2 828.4 against 87.5 px m^2.
+  const std::map<FrameIndex, double>& sizes = handle[true]->mask_sizes;
+  EXPECT_NEAR(sizes.at(0), 828.41, 0.01);
+  EXPECT_NEAR(sizes.at(1), 87.48, 0.01);
+  EXPECT_NEAR(sizes.at(2), 87.48, 0.01);
+  // Detected frames are the same either way; each miss (frames 3-6) expects
+  // the masks' median, 87.5 / z^2 px, instead of the bled cloud's projection:
+  // p_miss 0.142 instead of 0.084.
+  for (FrameIndex t = 0; t < 3; ++t) EXPECT_EQ(handle[true]->existence.at(t), handle[false]->existence.at(t));
+  for (FrameIndex t = 3; t < 7; ++t) {
+    EXPECT_NEAR(handle[true]->existence.at(t), -1.9045, 0.001) << "frame " << t;
+    EXPECT_NEAR(handle[false]->existence.at(t), -2.4245, 0.001) << "frame " << t;
+  }
+  // Three detections and four misses: kept (P 0.86) with the rule, tentative
+  // (P 0.44) without it.
+  EXPECT_NEAR(handle[true]->existence_sum, 4.0397, 0.001);
+  EXPECT_NEAR(handle[false]->existence_sum, 1.9595, 0.001);
+  EXPECT_FALSE(mappers[true]->tentative(handle[true]->id));
+  EXPECT_TRUE(mappers[false]->tentative(handle[false]->id));
+  EXPECT_NEAR(mappers[true]->existence(handle[true]->id), 0.863, 0.001);
+  EXPECT_NEAR(mappers[false]->existence(handle[false]->id), 0.441, 0.001);
+}
+
+TEST(Mapper, AMaskCutByTheImageBorderIsNoMeasureOfTheThingsSize) {
+  // existence.area_from_detections keeps a node's mask sizes only from
+  // detections clear of the image border: a cut mask shows part of the thing.
+  const auto scene = kitchen();
+  Mapper m(EngineConfig{}, InteractabilityMap::default_map(), camera());
+  for (int t = 0; t < 8; ++t)  // close up (0.7 m): the cabinet runs off the image
+    m.process(test::render(scene, camera(), test::camera_looking_along_y(Eigen::Vector3d(0.2 + 0.1 * t, -0.7, 0.45)), t));
+  const EngineConfig c;
+  std::size_t cut = 0, clear = 0;
+  for (NodeId id = 1; id <= static_cast<NodeId>(m.id_count()); ++id) {
+    const MapNode& v = *m.node(id);
+    std::set<FrameIndex> expected;
+    for (const auto& [f, box] : v.frame_boxes) {
+      if (touches_border(box, camera(), c.association.border_margin)) ++cut;
+      else expected.insert(f);
+    }
+    std::set<FrameIndex> got;
+    for (const auto& [f, a] : v.mask_sizes) {
+      got.insert(f);
+      EXPECT_GT(a, 0.0) << v.label << " frame " << f;
+    }
+    EXPECT_EQ(got, expected) << v.label;
+    clear += expected.size();
+  }
+  // The sequence has both kinds.
+  EXPECT_EQ(cut, 32u);
+  EXPECT_EQ(clear, 18u);
 }
 
 }  // namespace

@@ -745,6 +745,46 @@ TEST(Existence, PosteriorFromTheFramesThatShouldHaveShownTheNode) {
   EXPECT_FALSE(should_have_seen(v, c));
 }
 
+TEST(Existence, AFrameExpectsAtMostThePixelsTheNodesOwnMasksShowed) {
+  ExistenceConfig c;  // area_from_detections on
+  NodeView v;
+  v.sampled = 100;
+  v.confirmed = 90;
+  v.confirmed_area = 130;   // the fused cloud's projection, bled points included
+  v.confirmed_depth = 1.3;
+  // Mask area x depth^2 of three detected frames: 20 px at 1.2 m, 106 px (a
+  // bled mask) at 1.1 m, 19 px at 1.0 m; the median is 28.8 (20 x 1.44), so
+  // at 1.3 m the detector shows 28.8 / 1.69 = 17.04 px.
+  const std::map<FrameIndex, double> sizes{{0, 20 * 1.44}, {1, 106 * 1.21}, {2, 19.0}};
+  EXPECT_NEAR(expected_area(v, sizes, c), 28.8 / 1.69, 1e-9);
+  // Of an even count, the lower median (19 of 18.6, 19, 28.8, 128.3).
+  std::map<FrameIndex, double> four = sizes;
+  four[3] = 11 * 1.69;
+  EXPECT_NEAR(expected_area(v, four, c), 19.0 / 1.69, 1e-9);
+  // Never more than the projection (a node seen piecewise, now whole in view).
+  v.confirmed_area = 10;
+  EXPECT_EQ(expected_area(v, sizes, c), 10.0);
+  v.confirmed_area = 130;
+  // No sizes (a node split off another), no depth, or the rule off: the projection.
+  EXPECT_EQ(expected_area(v, {}, c), 130.0);
+  NodeView no_depth = v;
+  no_depth.confirmed_depth = 0;
+  EXPECT_EQ(expected_area(no_depth, sizes, c), 130.0);
+  ExistenceConfig off;
+  off.area_from_detections = false;
+  EXPECT_EQ(expected_area(v, sizes, off), 130.0);
+  // The miss it makes (a tenth hidden: + 0.03): p_miss 0.04 + 0.5 exp(-17.04 /
+  // 115.2) + 0.03 = 0.501 instead of 0.04 + 0.5 exp(-130 / 115.2) + 0.03 =
+  // 0.232, evidence log(p / 0.95) -0.639 instead of -1.411.
+  const double A = 320.0 * 240.0;
+  EXPECT_NEAR(miss_evidence(miss_probability(expected_area(v, sizes, c), 1.3, 0.1, A, c), c), -0.639, 0.001);
+  EXPECT_NEAR(miss_evidence(miss_probability(130, 1.3, 0.1, A, c), c), -1.411, 0.001);
+  // Below the detector's smallest mask the frame says nothing.
+  const std::map<FrameIndex, double> tiny{{0, 10 * 1.69}};
+  EXPECT_TRUE(should_have_seen(v, c));
+  EXPECT_FALSE(should_have_seen(v, expected_area(v, tiny, c), c));  // 10 px < 12
+}
+
 TEST(Existence, TheScoreIsEvidenceRealVsFalsePositive) {
   ExistenceConfig c;  // real N(0.8, 0.1), false positive N(0.45, 0.15), clamped to [-3, 1]
   const auto llr = [](double s) {

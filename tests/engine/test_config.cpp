@@ -63,6 +63,9 @@ TEST(EngineConfig, RejectsUnknownAndMistypedSettingsByName) {
   EXPECT_THROW(EngineConfig::from_json(R"({"existence": {"score_evidence_max": -1}})"), std::invalid_argument);
   EXPECT_THROW(EngineConfig::from_json(R"({"existence": {"score_evidence_min": 0.5}})"), std::invalid_argument);
   EXPECT_FALSE(EngineConfig::from_json(R"({"existence": {"score_evidence": false}})").existence.score_evidence);
+  EXPECT_TRUE(EngineConfig{}.existence.area_from_detections);
+  EXPECT_FALSE(EngineConfig::from_json(R"({"existence": {"area_from_detections": false}})").existence.area_from_detections);
+  EXPECT_THROW(EngineConfig::from_json(R"({"existence": {"area_from_detections": 1}})"), std::invalid_argument);
   EXPECT_THROW(EngineConfig::from_json("{"), std::invalid_argument);
   EXPECT_THROW(EngineConfig::from_json(R"({"ablation": "fancy"})"), std::invalid_argument);
 }

@@ -14,9 +14,9 @@ namespace fsg {
 
 namespace {
 
-std::string_view line_at(const std::string& text, std::size_t pos) {
+std::string_view line_at(std::string_view text, std::size_t pos) {
   const std::size_t end = text.find('\n', pos);
-  return std::string_view(text).substr(pos, (end == std::string::npos ? text.size() : end) - pos);
+  return text.substr(pos, (end == std::string_view::npos ? text.size() : end) - pos);
 }
 
 std::string_view first_field(std::string_view line) { return line.substr(0, line.find(' ')); }
@@ -42,22 +42,28 @@ bool parse_number(std::string_view s, T& out, int base = 10) {
 }
 
 // Lines of a wndb file that are entries (the license header lines start with a space).
-std::vector<std::uint32_t> entry_line_starts(const std::string& text) {
+std::vector<std::uint32_t> entry_line_starts(std::string_view text) {
   std::vector<std::uint32_t> starts;
   std::size_t pos = 0;
   while (pos < text.size()) {
     const std::size_t nl = text.find('\n', pos);
     if (text[pos] != ' ' && text[pos] != '\n') starts.push_back(static_cast<std::uint32_t>(pos));
-    if (nl == std::string::npos) break;
+    if (nl == std::string_view::npos) break;
     pos = nl + 1;
   }
   return starts;
 }
 
+// The three texts a WordNetNouns built from strings owns.
+struct OwnedTexts {
+  std::string index, data, exc;
+};
+
 }  // namespace
 
 struct WordNetNouns::State {
-  std::string index, data, exc;
+  std::shared_ptr<const void> owner;  // keeps the texts below alive
+  std::string_view index, data, exc;
   std::vector<std::uint32_t> index_lines;  // sorted by lemma
   std::vector<std::uint32_t> exc_lines;    // sorted by inflected form
   mutable std::mutex mu;
@@ -156,13 +162,32 @@ struct WordNetNouns::State {
 
 WordNetNouns::WordNetNouns(std::string index_noun, std::string data_noun, std::string noun_exc)
     : s_(std::make_unique<State>()) {
-  s_->index = std::move(index_noun);
-  s_->data = std::move(data_noun);
-  s_->exc = std::move(noun_exc);
+  auto owned = std::make_shared<OwnedTexts>();
+  owned->index = std::move(index_noun);
+  owned->data = std::move(data_noun);
+  owned->exc = std::move(noun_exc);
+  s_->index = owned->index;
+  s_->data = owned->data;
+  s_->exc = owned->exc;
+  s_->owner = std::move(owned);
+  index_texts();
+}
+
+WordNetNouns::WordNetNouns(std::string_view index_noun, std::string_view data_noun, std::string_view noun_exc,
+                           std::shared_ptr<const void> owner)
+    : s_(std::make_unique<State>()) {
+  s_->owner = std::move(owner);
+  s_->index = index_noun;
+  s_->data = data_noun;
+  s_->exc = noun_exc;
+  index_texts();
+}
+
+void WordNetNouns::index_texts() {
   s_->index_lines = entry_line_starts(s_->index);
   s_->exc_lines = entry_line_starts(s_->exc);
   if (s_->index_lines.empty()) throw std::runtime_error("index.noun: no entries");
-  const auto by_lemma = [](const std::string* text) {
+  const auto by_lemma = [](const std::string_view* text) {
     return [text](std::uint32_t a, std::uint32_t b) {
       return first_field(line_at(*text, a)) < first_field(line_at(*text, b));
     };
@@ -178,7 +203,7 @@ WordNetNouns::WordNetNouns(std::string index_noun, std::string data_noun, std::s
   if (first.size() < 6 || first[1] != "n")
     throw std::runtime_error("index.noun: line at byte " + std::to_string(s_->index_lines.front()) +
                              " is not a noun index entry");
-  const auto data_lines = entry_line_starts(std::string(s_->data.substr(0, std::min<std::size_t>(s_->data.size(), 65536))));
+  const auto data_lines = entry_line_starts(s_->data.substr(0, std::min<std::size_t>(s_->data.size(), 65536)));
   if (data_lines.empty()) throw std::runtime_error("data.noun: no synsets");
   s_->parse_synset(data_lines.front());  // throws "data.noun: ..." when it is not WordNet
 }

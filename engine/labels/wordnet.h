@@ -1,11 +1,13 @@
 // The WordNet 3.0 noun hierarchy, parsed from the text of index.noun,
 // data.noun and noun.exc (the Princeton "wndb" format). Pure: the files are
-// read by wordnet_loader.h; this class only parses strings.
+// read (mapped) by label_files.h; this class only parses text.
 //
 // Load is cheap on purpose: the constructor only records where each
 // index.noun line starts (the file is sorted, so lookups binary-search it) and
-// keeps data.noun as one string whose byte offsets are the synset ids. A synset
-// is parsed on first use and cached. Thread-safe.
+// keeps data.noun as one text whose byte offsets are the synset ids. A synset
+// is parsed on first use and cached, so the 15 MB of data.noun are never read
+// whole: mapped from the file, only the pages of the synsets used are touched.
+// Thread-safe.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +32,10 @@ class WordNetNouns {
   // Throws std::runtime_error naming the file and line when the text is not
   // WordNet (no index entries, or the first synset of data.noun does not parse).
   WordNetNouns(std::string index_noun, std::string data_noun, std::string noun_exc);
+  // The same over text someone else holds (a mapped file): the three views
+  // must stay valid as long as `owner` lives, which this object keeps.
+  WordNetNouns(std::string_view index_noun, std::string_view data_noun, std::string_view noun_exc,
+               std::shared_ptr<const void> owner);
   ~WordNetNouns();
   WordNetNouns(const WordNetNouns&) = delete;
   WordNetNouns& operator=(const WordNetNouns&) = delete;
@@ -70,6 +76,7 @@ class WordNetNouns {
 
  private:
   struct State;
+  void index_texts();  // both constructors: line starts, sorting, the first-entry checks
   std::unique_ptr<State> s_;
 };
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -237,6 +238,85 @@ TEST(WordNetReal, LoadsAndAgreesWithTheFiles) {
   EXPECT_EQ(wn->base_form("drawers"), "drawer");
   EXPECT_EQ(wn->base_form("drawer"), "");
   EXPECT_EQ(wn->morphy("remote_controls"), "remote_control");
+}
+
+// load_wordnet maps the files instead of reading them into strings: every
+// answer must be the one the same text read into strings gives. Every 10th
+// lemma's senses, morphy and base form (across the whole file: the first and
+// last pages of the mapping included); every 100th lemma's synsets in full,
+// their depths and the Wu-Palmer score to the previous one.
+TEST(WordNetReal, MappedFilesAnswerAsTheTextReadIntoStrings) {
+  const std::string dir = default_wordnet_dir();
+  std::shared_ptr<const WordNetNouns> mapped;
+  try {
+    mapped = load_wordnet(dir);
+  } catch (const std::exception& e) {
+    GTEST_SKIP() << "WordNet not installed: " << e.what();
+  }
+  const std::string index = test::read_text(dir + "/index.noun");
+  const WordNetNouns read(index, test::read_text(dir + "/data.noun"), test::read_text(dir + "/noun.exc"));
+  ASSERT_EQ(mapped->lemma_count(), read.lemma_count());
+  std::istringstream lines(index);
+  std::string line;
+  std::size_t lemmas = 0, synsets = 0;
+  std::uint32_t previous = 0;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] == ' ') continue;  // the licence header
+    const std::size_t nth = lemmas++;
+    if (nth % 10 != 0 && nth != 117797) continue;
+    const std::string lemma = line.substr(0, line.find(' '));
+    const std::string plural = lemma + "s";
+    ASSERT_EQ(mapped->senses(lemma), read.senses(lemma)) << lemma;
+    ASSERT_EQ(mapped->morphy(plural), read.morphy(plural)) << plural;
+    ASSERT_EQ(mapped->base_form(lemma), read.base_form(lemma)) << lemma;
+    if (nth % 100 != 0) continue;
+    for (const std::uint32_t off : read.senses(lemma)) {
+      const auto& a = mapped->synset(off);
+      const auto& b = read.synset(off);
+      ASSERT_EQ(a.lexfile, b.lexfile);
+      ASSERT_EQ(a.words, b.words);
+      ASSERT_EQ(a.hypernyms, b.hypernyms);
+      ASSERT_EQ(a.gloss, b.gloss);
+      ASSERT_EQ(mapped->depth(off), read.depth(off));
+      ASSERT_EQ(mapped->synset_name(off), read.synset_name(off));
+      if (previous != 0) ASSERT_EQ(mapped->wu_palmer(previous, off), read.wu_palmer(previous, off));
+      previous = off;
+      ++synsets;
+    }
+  }
+  EXPECT_EQ(lemmas, 117798u);
+  EXPECT_GT(synsets, 1000u);
+}
+
+// What the mapping could get wrong at the edges: a directory where a file
+// should be, an empty file, and the object outliving the loader's handles.
+TEST(WordNetMini, LoaderRefusesADirectoryAndAnEmptyDataFile) {
+  MiniWordNet m(kMini);
+  test::TempDir dir;
+  test::write_text(dir.path("index.noun"), m.index);
+  std::filesystem::create_directory(dir.path("data.noun"));
+  try {
+    load_wordnet(dir.dir().string());
+    FAIL() << "a directory named data.noun was loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot read " + dir.path("data.noun"));
+  }
+  std::filesystem::remove(dir.path("data.noun"));
+  test::write_text(dir.path("data.noun"), "");
+  try {
+    load_wordnet(dir.dir().string());
+    FAIL() << "an empty data.noun was loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), dir.dir().string() + "/data.noun: no synsets");
+  }
+  test::write_text(dir.path("data.noun"), m.data);
+  test::write_text(dir.path("noun.exc"), "");  // empty: mapped as no text, rules only
+  auto wn = load_wordnet(dir.dir().string());
+  for (const char* f : {"index.noun", "data.noun", "noun.exc"})
+    std::filesystem::remove(dir.path(f));  // the mapping outlives the files' names
+  EXPECT_EQ(wn->morphy("knobs"), "knob");
+  EXPECT_EQ(wn->morphy("mice"), "");
+  EXPECT_EQ(wn->synset(m.offset["cupboard"]).gloss, kMini[8].gloss);
 }
 
 TEST(WordNetReal, MissingDirectoryNamesTheFile) {

@@ -94,6 +94,9 @@ void visit(Config& c, F&& f) {
   f("hierarchy", "max_points", c.hierarchy.max_points);
   f("hierarchy", "orphan_units", c.hierarchy.orphan_units);
   f("hierarchy", "supported_carriers", c.hierarchy.supported_carriers);
+  f("hierarchy", "contained_orphans", c.hierarchy.contained_orphans);
+  f("hierarchy", "container_margin", c.hierarchy.container_margin);
+  f("hierarchy", "container_share", c.hierarchy.container_share);
   f("existence", "prior", c.existence.prior);
   f("existence", "false_positive_rate", c.existence.false_positive_rate);
   f("existence", "miss_base", c.existence.miss_base);
@@ -315,6 +318,9 @@ EngineConfig EngineConfig::from_json(const std::string& text, const std::string&
           value.fail("must be > 0 (a standard deviation of detection scores)");
         if (where == "existence.score_evidence_min" && !(value.number() <= 0)) value.fail("must be <= 0");
         if (where == "existence.score_evidence_max" && !(value.number() >= 0)) value.fail("must be >= 0");
+        if (where == "hierarchy.container_margin" && !(value.number() >= 0)) value.fail("must be >= 0 (metres)");
+        if (where == "hierarchy.container_share" && !(value.number() > 0 && value.number() <= 1))
+          value.fail("must be in (0, 1] (a share of the part's points)");
       });
     });
     return c;

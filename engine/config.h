@@ -301,6 +301,14 @@ struct HierarchyConfig {
   // mask held it in 2D although stage 3 chose another object for them (a
   // fragment or synonym node of the unit's object; docs/method.md, stage 4).
   bool supported_carriers{true};
+  // A carrier or unit left with no part edge by stages 3-4 (never seen in one
+  // frame with a part of its object that passed stage 1) takes the smallest
+  // alive, not tentative object that may hold it (the map's role feasibility)
+  // and holds at least container_share of its points inside its box grown by
+  // container_margin (docs/method.md, stage 4, "parts with no parent").
+  bool contained_orphans{true};
+  double container_margin{0.05};  // m: a handle stands proud of its front by a few cm
+  double container_share{0.9};
 };
 
 struct EngineConfig {

@@ -119,4 +119,45 @@ std::vector<HierarchyChoice> carriers_for_orphans(const std::vector<const MapNod
   return out;
 }
 
+double share_inside(const std::vector<Eigen::Vector3f>& points, const Box3& box, double margin, int max_points) {
+  if (points.empty() || box.is_empty()) return 0.0;
+  const Eigen::Vector3d lo = box.min.array() - margin, hi = box.max.array() + margin;
+  const std::size_t step = std::max<std::size_t>(1, points.size() / std::max(1, max_points));
+  std::size_t in = 0, n = 0;
+  for (std::size_t i = 0; i < points.size(); i += step, ++n) {
+    const Eigen::Vector3d p = points[i].cast<double>();
+    in += (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+  }
+  return double(in) / double(n);
+}
+
+std::vector<ContainerChoice> containers_for_orphans(const std::vector<const MapNode*>& orphans,
+                                                    const std::map<NodeId, const MapNode*>& objects,
+                                                    const InteractabilityMap& map, const HierarchyConfig& config) {
+  std::vector<ContainerChoice> out;
+  for (const MapNode* f : orphans) {
+    if (!f || (f->role != Role::Carrier && f->role != Role::Unit)) continue;
+    ContainerChoice best;
+    best.child = f->id;
+    double best_volume = std::numeric_limits<double>::infinity();
+    for (const auto& [id, o] : objects) {
+      if (!o || id == f->id) continue;
+      if (map.knows_object(o->label) && !(f->role == Role::Carrier ? map.carrier_feasible(o->label, f->label)
+                                                                    : map.unit_feasible(o->label, f->label)))
+        continue;
+      if (box_gap(o->box, f->box) > config.container_margin) continue;  // cheap bound before the points
+      const double share = share_inside(f->points, o->box, config.container_margin, config.max_points);
+      if (!(share >= config.container_share)) continue;
+      const double volume = o->box.volume();
+      if (volume < best_volume || (volume == best_volume && share > best.share)) {
+        best_volume = volume;
+        best.object = id;
+        best.share = share;
+      }
+    }
+    if (best.object != kNoNode) out.push_back(best);
+  }
+  return out;
+}
+
 }  // namespace fsg

@@ -56,6 +56,25 @@ std::vector<HierarchyChoice> carriers_for_orphans(const std::vector<const MapNod
                                                   const std::map<std::pair<NodeId, NodeId>, std::int64_t>& support,
                                                   const InteractabilityMap& map, const HierarchyConfig& config);
 
+// A part's object by containment (hierarchy.contained_orphans): a carrier or
+// unit that stages 3-4 left with no part edge takes, among `objects` (those
+// that may take parts: alive, not tentative) whose type may hold it (the map's
+// role feasibility; any part for a type the map does not know), the one whose
+// box grown by container_margin holds at least container_share of its points
+// (sampled to max_points); the smallest such box (then the larger share, then
+// the lower id). A part never seen in one frame with its object, or whose mask
+// the paper's G_camc test refused in every frame that saw both, still lies
+// inside the object in 3D.
+struct ContainerChoice {
+  NodeId child{kNoNode};
+  NodeId object{kNoNode};
+  double share{0.0};  // of the child's sampled points inside the grown box
+};
+double share_inside(const std::vector<Eigen::Vector3f>& points, const Box3& box, double margin, int max_points);
+std::vector<ContainerChoice> containers_for_orphans(const std::vector<const MapNode*>& orphans,
+                                                    const std::map<NodeId, const MapNode*>& objects,
+                                                    const InteractabilityMap& map, const HierarchyConfig& config);
+
 // C_prior used by shaping (InteractabilityMap::carrier_unit_prior).
 double shaping_prior(const InteractabilityMap& map, const std::string& carrier, const std::string& unit);
 

@@ -464,6 +464,7 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
       e.decision = ch.score;
     }
     if (config_.hierarchy.orphan_units) append_orphan_edges(out, edge_of);
+    if (config_.hierarchy.contained_orphans) append_contained_edges(out);
   }
   times_.hierarchy += seconds_since(t0);
   append_remote_edges(out);
@@ -492,6 +493,34 @@ void Mapper::append_orphan_edges(std::vector<Edge>& out, const std::map<NodeId, 
     e.posterior = ch.score;
     e.log_odds = 0.0;
     e.decision = ch.score;
+    e.status = EdgeStatus::Provisional;
+    out.push_back(e);
+  }
+}
+
+// A carrier or unit that no stage gave a part edge (its object never passed
+// stage 1 with it in one frame) takes the object that holds it in 3D, if any.
+// Like an orphan unit's edge it has no distribution: provisional, L = 0, its
+// posterior and decision the share of its points inside the object's box.
+void Mapper::append_contained_edges(std::vector<Edge>& out) const {
+  std::set<NodeId> has_parent;
+  for (const Edge& e : out) has_parent.insert(e.child_id);
+  std::vector<const MapNode*> orphans;
+  std::map<NodeId, const MapNode*> objects;
+  for (const MapNode& v : nodes_) {
+    if (!v.alive()) continue;
+    if ((v.role == Role::Carrier || v.role == Role::Unit) && !has_parent.count(v.id)) orphans.push_back(&v);
+    if (v.role == Role::Object && !tentative(v.id)) objects[v.id] = &v;
+  }
+  for (const auto& ch : containers_for_orphans(orphans, objects, map_, config_.hierarchy)) {
+    Edge e;
+    e.child_id = ch.child;
+    e.parent_id = ch.object;
+    e.kind = EdgeKind::Part;
+    e.relation = map_.relation(node(ch.child)->label, Role::Object);
+    e.posterior = ch.share;
+    e.log_odds = 0.0;
+    e.decision = ch.share;
     e.status = EdgeStatus::Provisional;
     out.push_back(e);
   }

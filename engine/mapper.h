@@ -113,6 +113,8 @@ class Mapper {
   void append_remote_edges(std::vector<Edge>& out) const;  // after the part edges
   // Stage 4 for units with no candidate parent (hierarchy.orphan_units).
   void append_orphan_edges(std::vector<Edge>& out, const std::map<NodeId, std::size_t>& edge_of) const;
+  // Stage 4 for parts still without a part edge: the object holding them (hierarchy.contained_orphans).
+  void append_contained_edges(std::vector<Edge>& out) const;
   // Real parents a decision may pick: established ones, else any alive one.
   std::optional<EdgeDecision> decide(const EdgePosterior& p) const;
   void relabel(MapNode& v) const;  // choose_label with the map's keys

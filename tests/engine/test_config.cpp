@@ -63,6 +63,15 @@ TEST(EngineConfig, RejectsUnknownAndMistypedSettingsByName) {
   EXPECT_THROW(EngineConfig::from_json(R"({"existence": {"score_evidence_max": -1}})"), std::invalid_argument);
   EXPECT_THROW(EngineConfig::from_json(R"({"existence": {"score_evidence_min": 0.5}})"), std::invalid_argument);
   EXPECT_FALSE(EngineConfig::from_json(R"({"existence": {"score_evidence": false}})").existence.score_evidence);
+  try {
+    EngineConfig::from_json(R"({"hierarchy": {"container_share": 0}})");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "config: hierarchy.container_share: must be in (0, 1] (a share of the part's points)");
+  }
+  EXPECT_THROW(EngineConfig::from_json(R"({"hierarchy": {"container_share": 1.5}})"), std::invalid_argument);
+  EXPECT_THROW(EngineConfig::from_json(R"({"hierarchy": {"container_margin": -0.01}})"), std::invalid_argument);
+  EXPECT_EQ(EngineConfig::from_json(R"({"hierarchy": {"container_margin": 0}})").hierarchy.container_margin, 0.0);
   EXPECT_THROW(EngineConfig::from_json("{"), std::invalid_argument);
   EXPECT_THROW(EngineConfig::from_json(R"({"ablation": "fancy"})"), std::invalid_argument);
 }

@@ -254,6 +254,57 @@ TEST(Hierarchy, AUnitTakesTheCarrierThatHeldItUnderAnotherObjectNode) {
 namespace fsg {
 namespace {
 
+TEST(Hierarchy, APartWithNoParentTakesTheSmallestObjectHoldingIt) {
+  // A nightstand (0.6 x 0.4 x 0.6 m, front face at y = 0) inside a radiator
+  // (the map lists knobs and valves for it, no handles), both inside a
+  // room-size "armoire" the map does not know. No stage gave these parts an edge.
+  FusionConfig fc;
+  fc.voxel_size = 0.001;
+  std::vector<Eigen::Vector3f> box_pts = face(0, 0.6, 0, 0.6, 0.0, 0.02);
+  for (const auto& p : face(0, 0.6, 0, 0.6, 0.4, 0.02)) box_pts.push_back(p);
+  const MapNode nightstand = make_node(1, Role::Object, "nightstand", 0.9, cloud(box_pts), 0, fc);
+  std::vector<Eigen::Vector3f> big = face(-1, 2, -0.1, 2, -0.5, 0.1);
+  for (const auto& p : face(-1, 2, -0.1, 2, 1.0, 0.1)) big.push_back(p);
+  const MapNode armoire = make_node(2, Role::Object, "armoire", 0.9, cloud(big), 0, fc);
+  std::vector<Eigen::Vector3f> mid = face(-0.5, 1, -0.1, 1, -0.3, 0.05);
+  for (const auto& p : face(-0.5, 1, -0.1, 1, 0.5, 0.05)) mid.push_back(p);
+  const MapNode radiator = make_node(3, Role::Object, "radiator", 0.9, cloud(mid), 0, fc);
+  ASSERT_FALSE(InteractabilityMap::default_map().knows_object("armoire"));
+  // Standing 3 cm proud of the front (inside the 5 cm margin): share 1.
+  const MapNode handle = make_node(10, Role::Unit, "handle", 0.9, cloud(face(0.2, 0.4, 0.5, 0.54, -0.03)), 0, fc);
+  // 8 cm proud: outside the nightstand's grown box, inside the armoire's.
+  const MapNode knob = make_node(11, Role::Unit, "knob", 0.9, cloud(face(0.2, 0.22, 0.2, 0.22, -0.08)), 0, fc);
+  // x from 0.5 to 0.7: 16 of its 21 columns lie within x <= 0.65 (0.76 < 0.9).
+  const MapNode over = make_node(12, Role::Unit, "handle", 0.9, cloud(face(0.5, 0.7, 0.3, 0.3, -0.01)), 0, fc);
+  // A carrier takes the smallest object whose type lists it (any for the armoire).
+  const MapNode door = make_node(13, Role::Carrier, "door", 0.9, cloud(face(0.0, 0.3, 0.05, 0.55, -0.01)), 0, fc);
+  const std::map<NodeId, const MapNode*> objects = {{1, &nightstand}, {2, &armoire}, {3, &radiator}};
+  const auto& map = InteractabilityMap::default_map();
+  HierarchyConfig hc;
+  const auto choices = containers_for_orphans({&handle, &knob, &over, &door}, objects, map, hc);
+  std::map<NodeId, ContainerChoice> by_child;
+  for (const auto& ch : choices) by_child[ch.child] = ch;
+  ASSERT_EQ(by_child.size(), 4u);
+  EXPECT_EQ(by_child[10].object, 1);
+  EXPECT_EQ(by_child[10].share, 1.0);
+  EXPECT_EQ(by_child[11].object, 3) << "the smallest box holding it of a type that lists knobs";
+  EXPECT_EQ(by_child[12].object, 2) << "the radiator is never a handle's object: the map lists none";
+  EXPECT_EQ(by_child[13].object, 1);
+  EXPECT_NEAR(share_inside(over.points, nightstand.box, 0.05, 800), 16.0 / 21.0, 1e-9);
+  // Without the armoire: the overhanging handle has no object.
+  const auto two = containers_for_orphans({&handle, &knob, &over}, {{1, &nightstand}, {3, &radiator}}, map, hc);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].child, 10);
+  EXPECT_EQ(two[1].child, 11);
+  // A share of 0.75 lets the overhanging handle in.
+  hc.container_share = 0.75;
+  EXPECT_EQ(containers_for_orphans({&over}, {{1, &nightstand}, {3, &radiator}}, map, hc).at(0).object, 1);
+  // A 10 cm margin puts the knob in the nightstand's box, the smaller one.
+  hc.container_share = 0.9;
+  hc.container_margin = 0.1;
+  EXPECT_EQ(containers_for_orphans({&knob}, {{1, &nightstand}, {3, &radiator}}, map, hc).at(0).object, 1);
+}
+
 TEST(NodeFusion, LabelVotesOfOneMapEntryArePooledAndAKnownLabelWins) {
   const InteractabilityMap& map = InteractabilityMap::default_map();
   const auto key = [&](const std::string& l) { return map.key_of(l, Role::Carrier); };

@@ -177,6 +177,7 @@ TEST(Mapper, AHandleSeenOnlyWithoutItsCabinetHangsUnderTheDrawerItLayInside) {
   for (const bool rule : {true, false}) {
     EngineConfig c;
     c.hierarchy.orphan_units = rule;
+    c.hierarchy.contained_orphans = false;  // this test is about 2D support alone
     Mapper m(c, InteractabilityMap::default_map(), camera());
     for (const Frame& f : frames) m.process(f);
     const auto ids = match_gt(m, scene);
@@ -197,6 +198,51 @@ TEST(Mapper, AHandleSeenOnlyWithoutItsCabinetHangsUnderTheDrawerItLayInside) {
     const auto unshaped = m.edges(false);
     EXPECT_TRUE(std::none_of(unshaped.begin(), unshaped.end(), [&](const Edge& e) { return e.child_id == ids[3]; }))
         << "stage 4 only: the unshaped graph has no edge for it";
+  }
+}
+
+TEST(Mapper, AHandleSeenWithNeitherItsCabinetNorItsDrawerHangsUnderTheCabinetHoldingIt) {
+  // The top handle is detected only in frames 4-7, which detect neither the
+  // cabinet nor the top drawer: stage 3 has no object to pair it with and
+  // stage 4 no carrier that held it in 2D. Its points lie inside the
+  // cabinet's box (grown by hierarchy.container_margin): with
+  // hierarchy.contained_orphans it hangs under the cabinet, a provisional
+  // edge (L = 0) whose posterior is the share of its points inside (1).
+  const auto scene = kitchen();
+  std::vector<Frame> frames = sequence(scene, 8);
+  for (std::size_t t = 0; t < frames.size(); ++t) {
+    auto& ds = frames[t].detections;
+    const bool late = t >= 4;
+    ds.erase(std::remove_if(ds.begin(), ds.end(),
+                            [&](const Detection& d) {
+                              const bool top = d.box[1] < 50;
+                              if (d.label == "handle" && top) return !late;
+                              return late && (d.label == "cabinet" || (d.label == "drawer" && top));
+                            }),
+             ds.end());
+  }
+  for (const bool rule : {true, false}) {
+    EngineConfig c;
+    c.hierarchy.contained_orphans = rule;
+    Mapper m(c, InteractabilityMap::default_map(), camera());
+    for (const Frame& f : frames) m.process(f);
+    const auto ids = match_gt(m, scene);
+    ASSERT_NE(ids[3], kNoNode) << "the top handle's node";
+    ASSERT_NE(ids[0], kNoNode) << "the cabinet's node";
+    ASSERT_FALSE(m.tentative(ids[0]));
+    EXPECT_TRUE(m.candidates(ids[3]).empty()) << "no object was seen with the handle";
+    const auto edges = m.edges(true);
+    const auto it = std::find_if(edges.begin(), edges.end(), [&](const Edge& e) { return e.child_id == ids[3]; });
+    if (!rule) {
+      EXPECT_EQ(it, edges.end()) << "no 2D support either: without the rule no edge";
+      continue;
+    }
+    ASSERT_NE(it, edges.end());
+    EXPECT_EQ(it->parent_id, ids[0]);
+    EXPECT_EQ(it->kind, EdgeKind::Part);
+    EXPECT_EQ(it->status, EdgeStatus::Provisional);
+    EXPECT_EQ(it->log_odds, 0.0);
+    EXPECT_EQ(it->posterior, 1.0);
   }
 }
 

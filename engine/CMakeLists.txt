@@ -28,6 +28,7 @@ add_library(fsg_engine STATIC
   fragment_absorption.cpp
   simplex_solver.cpp
   edge_posterior.cpp
+  edge_remote_targets.cpp
   node_fusion.cpp
   hierarchy.cpp
   state_codec.cpp

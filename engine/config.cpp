@@ -85,6 +85,7 @@ void visit(Config& c, F&& f) {
   f("edges", "kl_floor", c.edges.kl_floor);
   f("edges", "null_parent", c.edges.null_parent);
   f("edges", "provisional_margin", c.edges.provisional_margin);
+  f("edges", "sole_remote_target", c.edges.sole_remote_target);
   f("hierarchy", "w_prior", c.hierarchy.w_prior);
   f("hierarchy", "w_near", c.hierarchy.w_near);
   f("hierarchy", "w_support", c.hierarchy.w_support);

@@ -132,6 +132,11 @@ struct EdgeConfig {
   double kl_floor{1e-6};          // z_prev floor of a new candidate under the KL variant
   bool null_parent{true};         // keep a null parent with L = 0 (ref)
   double provisional_margin{0.05};
+  // A remote unit with no remote edge from stage 3 (never in a frame with a
+  // target) operates the scene's only object of a type the map lets it
+  // operate, if there is exactly one (engine/edge_remote_targets.h;
+  // docs/method.md, stage 3). Off: the paper (remote edges from 2D pairs only).
+  bool sole_remote_target{true};
 };
 
 // Node existence (a project extension; docs/method.md, "Node existence").

@@ -2,6 +2,7 @@
 
 #include "engine/association.h"
 #include "engine/edge_candidates.h"
+#include "engine/edge_remote_targets.h"
 #include "engine/hierarchy.h"
 #include "engine/lifting.h"
 #include "engine/stopwatch.h"
@@ -539,6 +540,35 @@ void Mapper::append_remote_edges(std::vector<Edge>& out) const {
     e.log_odds = d->log_odds;
     e.decision = d->decision;
     e.status = d->provisional ? EdgeStatus::Provisional : EdgeStatus::Confirmed;
+    out.push_back(e);
+  }
+  if (config_.edges.sole_remote_target) append_sole_target_edges(out);
+}
+
+// A remote unit no frame showed with a target: the scene's only object it may
+// operate (engine/edge_remote_targets.h). No evidence either way from 2D: a
+// provisional edge, L = 0, posterior 0.5.
+void Mapper::append_sole_target_edges(std::vector<Edge>& out) const {
+  std::set<NodeId> has_remote;
+  for (const Edge& e : out)
+    if (e.kind == EdgeKind::Remote) has_remote.insert(e.child_id);
+  std::vector<const MapNode*> units;
+  std::map<NodeId, const MapNode*> objects;
+  for (const MapNode& v : nodes_) {
+    if (!v.alive()) continue;
+    if (v.role == Role::Unit && !has_remote.count(v.id)) units.push_back(&v);
+    if (v.role == Role::Object && !tentative(v.id)) objects[v.id] = &v;
+  }
+  for (const auto& t : sole_remote_targets(units, objects, map_)) {
+    Edge e;
+    e.child_id = t.unit;
+    e.parent_id = t.target;
+    e.kind = EdgeKind::Remote;
+    e.relation = map_.remote_relation(node(t.unit)->label);
+    e.posterior = 0.5;
+    e.log_odds = 0.0;
+    e.decision = 0.0;
+    e.status = EdgeStatus::Provisional;
     out.push_back(e);
   }
 }

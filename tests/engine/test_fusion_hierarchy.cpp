@@ -1,3 +1,4 @@
+#include "engine/edge_remote_targets.h"
 #include "engine/hierarchy.h"
 #include "engine/node_fusion.h"
 
@@ -303,6 +304,35 @@ TEST(Hierarchy, APartWithNoParentTakesTheSmallestObjectHoldingIt) {
   hc.container_share = 0.9;
   hc.container_margin = 0.1;
   EXPECT_EQ(containers_for_orphans({&knob}, {{1, &nightstand}, {3, &radiator}}, map, hc).at(0).object, 1);
+}
+
+TEST(EdgeRemoteTargets, ARemoteOperatesTheSceneOnlyObjectItMayOperate) {
+  // The map lets a remote operate televisions and fans, a switch lights.
+  FusionConfig fc;
+  const auto at = [&](NodeId id, Role role, const char* label, double x) {
+    return make_node(id, role, label, 0.9, cloud(face(x, x + 0.1, 0, 0.1, 0.0)), 0, fc);
+  };
+  const MapNode tv = at(1, Role::Object, "television", 0), bed = at(2, Role::Object, "bed", 1);
+  const MapNode lamp = at(3, Role::Object, "lamp", 2), light = at(4, Role::Object, "ceiling light", 3);
+  const MapNode remote = at(10, Role::Unit, "tv remote", 4), sw = at(11, Role::Unit, "light switch", 5);
+  const MapNode knob = at(12, Role::Unit, "knob", 6);
+  const auto& map = InteractabilityMap::default_map();
+  const std::vector<const MapNode*> units = {&remote, &sw, &knob};
+  // One television: the remote's target. Two lights: the switch gets none.
+  // A knob is no remote.
+  auto t = sole_remote_targets(units, {{1, &tv}, {2, &bed}, {3, &lamp}, {4, &light}}, map);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].unit, 10);
+  EXPECT_EQ(t[0].target, 1);
+  // Without the ceiling light the lamp is the switch's only target.
+  t = sole_remote_targets(units, {{1, &tv}, {2, &bed}, {3, &lamp}}, map);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[1].unit, 11);
+  EXPECT_EQ(t[1].target, 3);
+  // A fan besides the television: two things the remote may operate, none chosen.
+  const MapNode fan = at(5, Role::Object, "fan", 7);
+  EXPECT_TRUE(sole_remote_targets({&remote}, {{1, &tv}, {5, &fan}}, map).empty());
+  EXPECT_TRUE(sole_remote_targets({&remote}, {{2, &bed}}, map).empty());
 }
 
 TEST(NodeFusion, LabelVotesOfOneMapEntryArePooledAndAKnownLabelWins) {

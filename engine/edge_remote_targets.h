@@ -5,7 +5,10 @@
 // the map holds exactly one alive, not tentative object of a type the unit may
 // operate, that object is its target: a room with one television is the room
 // of that television's remote. With two or more (the lamps a switch could
-// light) nothing tells them apart without a pair, and no edge is made.
+// light) nothing tells them apart without a pair, and no edge is made. Target
+// nodes that lie at least kNestedTargetShare of the smaller box's volume inside
+// the most observed one count as that one thing (a duplicate node of a TV's
+// lower edge); the most observed node is the target.
 #pragma once
 
 #include "engine/interactability.h"
@@ -15,6 +18,8 @@
 #include <vector>
 
 namespace fsg {
+
+constexpr double kNestedTargetShare = 0.5;
 
 struct SoleTarget {
   NodeId unit{kNoNode};

@@ -333,6 +333,26 @@ TEST(EdgeRemoteTargets, ARemoteOperatesTheSceneOnlyObjectItMayOperate) {
   const MapNode fan = at(5, Role::Object, "fan", 7);
   EXPECT_TRUE(sole_remote_targets({&remote}, {{1, &tv}, {5, &fan}}, map).empty());
   EXPECT_TRUE(sole_remote_targets({&remote}, {{2, &bed}}, map).empty());
+  // A second, less observed node of the television's lower edge, inside its
+  // box (x 0 or 0.5 to 0.1 wider, within the TV's 0 to 1): one thing, the
+  // target the more observed node. At x 0.97 only 0.3 of its box lies
+  // inside the TV's (< kNestedTargetShare 0.5): two things, no target.
+  MapNode tv_main = make_node(6, Role::Object, "television", 0.9,
+                              cloud(face(0, 1, 0, 0.6, 0.0, 0.02)), 0, fc);
+  for (const auto& p : face(0, 1, 0, 0.6, 0.1, 0.02)) tv_main.points.push_back(p);
+  tv_main.box.extend(Eigen::Vector3d(1, 0.1, 0.6));
+  fuse(tv_main, "television", 0.9, cloud({}), 1, fc);  // 2 observations
+  for (const double x : {0.0, 0.5, 0.97}) {
+    MapNode edge = make_node(7, Role::Object, "tv", 0.9, cloud(face(x, x + 0.1, 0, 0.05, 0.0)), 0, fc);
+    edge.box.extend(Eigen::Vector3d(x + 0.1, 0.1, 0.05));
+    const auto r = sole_remote_targets({&remote}, {{6, &tv_main}, {7, &edge}}, map);
+    if (x > 0.9) {
+      EXPECT_TRUE(r.empty()) << "most of the second node's box outside the first: two things";
+    } else {
+      ASSERT_EQ(r.size(), 1u) << x;
+      EXPECT_EQ(r[0].target, 6) << x;
+    }
+  }
 }
 
 TEST(NodeFusion, LabelVotesOfOneMapEntryArePooledAndAKnownLabelWins) {

@@ -98,6 +98,7 @@ void visit(Config& c, F&& f) {
   f("hierarchy", "contained_orphans", c.hierarchy.contained_orphans);
   f("hierarchy", "container_margin", c.hierarchy.container_margin);
   f("hierarchy", "container_share", c.hierarchy.container_share);
+  f("hierarchy", "holding_parent", c.hierarchy.holding_parent);
   f("existence", "prior", c.existence.prior);
   f("existence", "false_positive_rate", c.existence.false_positive_rate);
   f("existence", "miss_base", c.existence.miss_base);

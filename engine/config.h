@@ -314,6 +314,12 @@ struct HierarchyConfig {
   bool contained_orphans{true};
   double container_margin{0.05};  // m: a handle stands proud of its front by a few cm
   double container_share{0.9};
+  // A carrier's or unit's object must hold it: when the box of the object
+  // stage 3 chose (grown by container_margin) holds less than container_share
+  // of its points, it takes the best-ranked of its other candidates with
+  // L > 0 that does, if any (a drawer under the neighbouring cabinet's node;
+  // docs/method.md, stage 4).
+  bool holding_parent{true};
 };
 
 struct EngineConfig {

@@ -131,6 +131,28 @@ double share_inside(const std::vector<Eigen::Vector3f>& points, const Box3& box,
   return double(in) / double(n);
 }
 
+bool holds(const MapNode& object, const MapNode& child, const HierarchyConfig& config) {
+  return box_gap(object.box, child.box) <= config.container_margin &&  // cheap bound before the points
+         share_inside(child.points, object.box, config.container_margin, config.max_points) >= config.container_share;
+}
+
+const CandidateState* holding_candidate(const MapNode& child, const MapNode& chosen,
+                                        const std::vector<CandidateState>& candidates,
+                                        const std::function<const MapNode*(NodeId)>& eligible, bool by_count,
+                                        const HierarchyConfig& config) {
+  if (holds(chosen, child, config)) return nullptr;
+  const CandidateState* best = nullptr;
+  for (const auto& c : candidates) {
+    if (c.parent == kNoNode || c.parent == chosen.id || !(c.log_odds > 0)) continue;
+    const MapNode* o = eligible(c.parent);
+    if (!o || !holds(*o, child, config)) continue;
+    const bool better = !best || (by_count ? c.top1 > best->top1 || (c.top1 == best->top1 && c.log_odds > best->log_odds)
+                                           : c.decision() > best->decision());
+    if (better) best = &c;
+  }
+  return best;
+}
+
 std::vector<ContainerChoice> containers_for_orphans(const std::vector<const MapNode*>& orphans,
                                                     const std::map<NodeId, const MapNode*>& objects,
                                                     const InteractabilityMap& map, const HierarchyConfig& config) {

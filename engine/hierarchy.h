@@ -9,9 +9,11 @@
 #pragma once
 
 #include "engine/config.h"
+#include "engine/edge_posterior.h"
 #include "engine/interactability.h"
 #include "engine/node_fusion.h"
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <vector>
@@ -74,6 +76,22 @@ double share_inside(const std::vector<Eigen::Vector3f>& points, const Box3& box,
 std::vector<ContainerChoice> containers_for_orphans(const std::vector<const MapNode*>& orphans,
                                                     const std::map<NodeId, const MapNode*>& objects,
                                                     const InteractabilityMap& map, const HierarchyConfig& config);
+
+// Does `object`'s box grown by container_margin hold container_share of
+// `child`'s points (sampled to max_points)? Stage 4's test of a part's object
+// (hierarchy.contained_orphans, hierarchy.holding_parent).
+bool holds(const MapNode& object, const MapNode& child, const HierarchyConfig& config);
+
+// hierarchy.holding_parent: a part lies within its object. When the object
+// stage 3 chose (`chosen`) does not hold `child`, the best of its other
+// candidates with L > 0 whose node `eligible` gives (alive, not tentative:
+// nullptr otherwise) and that holds it, ranked by Λ, or with `by_count` (the
+// No-GO-Count ablation) by the top-1 count, then L; nullptr when the chosen
+// object holds the child or no other candidate does.
+const CandidateState* holding_candidate(const MapNode& child, const MapNode& chosen,
+                                        const std::vector<CandidateState>& candidates,
+                                        const std::function<const MapNode*(NodeId)>& eligible, bool by_count,
+                                        const HierarchyConfig& config);
 
 // C_prior used by shaping (InteractabilityMap::carrier_unit_prior).
 double shaping_prior(const InteractabilityMap& map, const std::string& carrier, const std::string& unit);

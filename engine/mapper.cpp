@@ -422,10 +422,12 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
   std::map<NodeId, std::size_t> edge_of;
   std::vector<HierarchyInput> fine;
   std::map<NodeId, const MapNode*> objects;
+  const bool holding = shaped && config_.hierarchy.holding_parent && config_.ablation != Ablation::Hierarchy2D;
   for (const auto& [f, p] : posteriors_) {
-    const auto d = decide(p);
+    auto d = decide(p);
     if (!d) continue;
     const MapNode* child = node(f);
+    if (holding) holding_parent(*child, p, *d);
     Edge e;
     e.child_id = f;
     e.parent_id = d->parent;
@@ -470,6 +472,22 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
   times_.hierarchy += seconds_since(t0);
   append_remote_edges(out);
   return out;
+}
+
+// Stage 4 (hierarchy.holding_parent; hierarchy.h): the chosen object must
+// hold the child, else a candidate that does takes its place, provisional.
+void Mapper::holding_parent(const MapNode& child, const EdgePosterior& p, EdgeDecision& d) const {
+  const MapNode* chosen = node(d.parent);
+  if (!chosen) return;
+  const CandidateState* best = holding_candidate(
+      child, *chosen, p.candidates(), [this](NodeId id) { return tentative(id) ? nullptr : node(id); },
+      config_.ablation == Ablation::NoGoCount, config_.hierarchy);
+  if (!best) return;
+  d.parent = best->parent;
+  d.log_odds = best->log_odds;
+  d.z = best->z;
+  d.decision = best->decision();
+  d.provisional = true;
 }
 
 // A unit detected only in frames without its object has no candidate parent

@@ -112,6 +112,7 @@ class Mapper {
   double similarity(const std::string& a, const std::string& b) const;
   void append_remote_edges(std::vector<Edge>& out) const;  // after the part edges
   void append_sole_target_edges(std::vector<Edge>& out) const;  // edges.sole_remote_target
+  void holding_parent(const MapNode& child, const EdgePosterior& p, EdgeDecision& d) const;  // hierarchy.holding_parent
   // Stage 4 for units with no candidate parent (hierarchy.orphan_units).
   void append_orphan_edges(std::vector<Edge>& out, const std::map<NodeId, std::size_t>& edge_of) const;
   // Stage 4 for parts still without a part edge: the object holding them (hierarchy.contained_orphans).

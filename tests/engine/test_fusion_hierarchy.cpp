@@ -306,6 +306,56 @@ TEST(Hierarchy, APartWithNoParentTakesTheSmallestObjectHoldingIt) {
   EXPECT_EQ(containers_for_orphans({&knob}, {{1, &nightstand}, {3, &radiator}}, map, hc).at(0).object, 1);
 }
 
+TEST(Hierarchy, APartsObjectMustHoldItElseACandidateThatDoesTakesItsPlace) {
+  // Two cabinets side by side, x 0-0.6 (#1) and 0.6-1.4 (#2), the drawer of
+  // the first at x 0.055-0.555. Stage 3 chose #2 (one frame at s_2D 0.99, L
+  // 4.6, against two frames for #1, L 3.26): #2's box grown by 5 cm reaches
+  // x 0.55, so it holds only the drawer's rightmost column (1 of 51 < 0.9):
+  // #1, which holds all of it, takes its place. #3, a third candidate that
+  // holds it too but with L <= 0 (the front end said no), is never taken.
+  FusionConfig fc;
+  fc.voxel_size = 0.001;
+  const auto cabinet = [&](NodeId id, double x0, double x1) {
+    std::vector<Eigen::Vector3f> pts = face(x0, x1, 0, 0.8, 0.0, 0.02);
+    for (const auto& p : face(x0, x1, 0, 0.8, 0.5, 0.02)) pts.push_back(p);
+    return make_node(id, Role::Object, "cabinet", 0.9, cloud(pts), 0, fc);
+  };
+  const MapNode left = cabinet(1, 0, 0.6), right = cabinet(2, 0.6, 1.4), wide = cabinet(3, -0.2, 1.4);
+  const MapNode drawer = make_node(10, Role::Carrier, "drawer", 0.9, cloud(face(0.055, 0.555, 0.5, 0.7, -0.01)), 0, fc);
+  std::vector<CandidateState> cands(3);
+  cands[0].parent = 2;
+  cands[0].log_odds = 4.6;
+  cands[0].observations = cands[0].top1 = 1;
+  cands[0].log_z = std::log(0.529);
+  cands[1].parent = 1;
+  cands[1].log_odds = 3.26;
+  cands[1].observations = cands[1].top1 = 2;
+  cands[1].log_z = std::log(0.4);
+  cands[2].parent = 3;
+  cands[2].log_odds = -1.0;
+  cands[2].log_z = std::log(0.01);
+  const std::map<NodeId, const MapNode*> nodes = {{1, &left}, {2, &right}, {3, &wide}};
+  const auto eligible = [&](NodeId id) { return nodes.at(id); };
+  HierarchyConfig hc;
+  EXPECT_NEAR(share_inside(drawer.points, right.box, hc.container_margin, hc.max_points), 1.0 / 51.0, 1e-9);
+  EXPECT_FALSE(holds(right, drawer, hc));
+  EXPECT_TRUE(holds(wide, drawer, hc));
+  const CandidateState* c = holding_candidate(drawer, right, cands, eligible, false, hc);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->parent, 1);
+  // The chosen object holds it: nothing changes.
+  EXPECT_EQ(holding_candidate(drawer, left, cands, eligible, false, hc), nullptr);
+  // #1 tentative (not eligible): no other candidate with L > 0 holds it.
+  EXPECT_EQ(holding_candidate(drawer, right, cands, [&](NodeId id) { return id == 1 ? nullptr : nodes.at(id); },
+                              false, hc),
+            nullptr);
+  // #3 with L > 0 and the larger Λ: it is taken; by the top-1 count (No-GO-Count), #1 (2 > 0).
+  cands[2].log_odds = 6.0;
+  cands[2].log_z = std::log(0.05);
+  EXPECT_EQ(holding_candidate(drawer, right, cands, eligible, false, hc)->parent, 3);
+  EXPECT_EQ(holding_candidate(drawer, right, cands, eligible, true, hc)->parent, 1);
+}
+
 TEST(EdgeRemoteTargets, ARemoteOperatesTheSceneOnlyObjectItMayOperate) {
   // The map lets a remote operate televisions and fans, a switch lights.
   FusionConfig fc;

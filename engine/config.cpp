@@ -85,6 +85,7 @@ void visit(Config& c, F&& f) {
   f("edges", "kl_floor", c.edges.kl_floor);
   f("edges", "null_parent", c.edges.null_parent);
   f("edges", "provisional_margin", c.edges.provisional_margin);
+  f("edges", "sole_remote_target", c.edges.sole_remote_target);
   f("hierarchy", "w_prior", c.hierarchy.w_prior);
   f("hierarchy", "w_near", c.hierarchy.w_near);
   f("hierarchy", "w_support", c.hierarchy.w_support);
@@ -94,6 +95,10 @@ void visit(Config& c, F&& f) {
   f("hierarchy", "max_points", c.hierarchy.max_points);
   f("hierarchy", "orphan_units", c.hierarchy.orphan_units);
   f("hierarchy", "supported_carriers", c.hierarchy.supported_carriers);
+  f("hierarchy", "contained_orphans", c.hierarchy.contained_orphans);
+  f("hierarchy", "container_margin", c.hierarchy.container_margin);
+  f("hierarchy", "container_share", c.hierarchy.container_share);
+  f("hierarchy", "holding_parent", c.hierarchy.holding_parent);
   f("existence", "prior", c.existence.prior);
   f("existence", "false_positive_rate", c.existence.false_positive_rate);
   f("existence", "miss_base", c.existence.miss_base);
@@ -316,6 +321,9 @@ EngineConfig EngineConfig::from_json(const std::string& text, const std::string&
           value.fail("must be > 0 (a standard deviation of detection scores)");
         if (where == "existence.score_evidence_min" && !(value.number() <= 0)) value.fail("must be <= 0");
         if (where == "existence.score_evidence_max" && !(value.number() >= 0)) value.fail("must be >= 0");
+        if (where == "hierarchy.container_margin" && !(value.number() >= 0)) value.fail("must be >= 0 (metres)");
+        if (where == "hierarchy.container_share" && !(value.number() > 0 && value.number() <= 1))
+          value.fail("must be in (0, 1] (a share of the part's points)");
       });
     });
     return c;

@@ -132,6 +132,11 @@ struct EdgeConfig {
   double kl_floor{1e-6};          // z_prev floor of a new candidate under the KL variant
   bool null_parent{true};         // keep a null parent with L = 0 (ref)
   double provisional_margin{0.05};
+  // A remote unit with no remote edge from stage 3 (never in a frame with a
+  // target) operates the scene's only object of a type the map lets it
+  // operate, if there is exactly one (engine/edge_remote_targets.h;
+  // docs/method.md, stage 3). Off: the paper (remote edges from 2D pairs only).
+  bool sole_remote_target{true};
 };
 
 // Node existence (a project extension; docs/method.md, "Node existence").
@@ -307,6 +312,20 @@ struct HierarchyConfig {
   // mask held it in 2D although stage 3 chose another object for them (a
   // fragment or synonym node of the unit's object; docs/method.md, stage 4).
   bool supported_carriers{true};
+  // A carrier or unit left with no part edge by stages 3-4 (never seen in one
+  // frame with a part of its object that passed stage 1) takes the smallest
+  // alive, not tentative object that may hold it (the map's role feasibility)
+  // and holds at least container_share of its points inside its box grown by
+  // container_margin (docs/method.md, stage 4, "parts with no parent").
+  bool contained_orphans{true};
+  double container_margin{0.05};  // m: a handle stands proud of its front by a few cm
+  double container_share{0.9};
+  // A carrier's or unit's object must hold it: when the box of the object
+  // stage 3 chose (grown by container_margin) holds less than container_share
+  // of its points, it takes the best-ranked of its other candidates with
+  // L > 0 that does, if any (a drawer under the neighbouring cabinet's node;
+  // docs/method.md, stage 4).
+  bool holding_parent{true};
 };
 
 struct EngineConfig {

@@ -2,6 +2,7 @@
 
 #include "engine/association.h"
 #include "engine/edge_candidates.h"
+#include "engine/edge_remote_targets.h"
 #include "engine/hierarchy.h"
 #include "engine/lifting.h"
 #include "engine/stopwatch.h"
@@ -424,10 +425,12 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
   std::map<NodeId, std::size_t> edge_of;
   std::vector<HierarchyInput> fine;
   std::map<NodeId, const MapNode*> objects;
+  const bool holding = shaped && config_.hierarchy.holding_parent && config_.ablation != Ablation::Hierarchy2D;
   for (const auto& [f, p] : posteriors_) {
-    const auto d = decide(p);
+    auto d = decide(p);
     if (!d) continue;
     const MapNode* child = node(f);
+    if (holding) holding_parent(*child, p, *d);
     Edge e;
     e.child_id = f;
     e.parent_id = d->parent;
@@ -467,10 +470,27 @@ std::vector<Edge> Mapper::edges(bool shaped) const {
       e.decision = ch.score;
     }
     if (config_.hierarchy.orphan_units) append_orphan_edges(out, edge_of);
+    if (config_.hierarchy.contained_orphans) append_contained_edges(out);
   }
   times_.hierarchy += seconds_since(t0);
   append_remote_edges(out);
   return out;
+}
+
+// Stage 4 (hierarchy.holding_parent; hierarchy.h): the chosen object must
+// hold the child, else a candidate that does takes its place, provisional.
+void Mapper::holding_parent(const MapNode& child, const EdgePosterior& p, EdgeDecision& d) const {
+  const MapNode* chosen = node(d.parent);
+  if (!chosen) return;
+  const CandidateState* best = holding_candidate(
+      child, *chosen, p.candidates(), [this](NodeId id) { return tentative(id) ? nullptr : node(id); },
+      config_.ablation == Ablation::NoGoCount, config_.hierarchy);
+  if (!best) return;
+  d.parent = best->parent;
+  d.log_odds = best->log_odds;
+  d.z = best->z;
+  d.decision = best->decision();
+  d.provisional = true;
 }
 
 // A unit detected only in frames without its object has no candidate parent
@@ -500,6 +520,34 @@ void Mapper::append_orphan_edges(std::vector<Edge>& out, const std::map<NodeId, 
   }
 }
 
+// A carrier or unit that no stage gave a part edge (its object never passed
+// stage 1 with it in one frame) takes the object that holds it in 3D, if any.
+// Like an orphan unit's edge it has no distribution: provisional, L = 0, its
+// posterior and decision the share of its points inside the object's box.
+void Mapper::append_contained_edges(std::vector<Edge>& out) const {
+  std::set<NodeId> has_parent;
+  for (const Edge& e : out) has_parent.insert(e.child_id);
+  std::vector<const MapNode*> orphans;
+  std::map<NodeId, const MapNode*> objects;
+  for (const MapNode& v : nodes_) {
+    if (!v.alive()) continue;
+    if ((v.role == Role::Carrier || v.role == Role::Unit) && !has_parent.count(v.id)) orphans.push_back(&v);
+    if (v.role == Role::Object && !tentative(v.id)) objects[v.id] = &v;
+  }
+  for (const auto& ch : containers_for_orphans(orphans, objects, map_, config_.hierarchy)) {
+    Edge e;
+    e.child_id = ch.child;
+    e.parent_id = ch.object;
+    e.kind = EdgeKind::Part;
+    e.relation = map_.relation(node(ch.child)->label, Role::Object);
+    e.posterior = ch.share;
+    e.log_odds = 0.0;
+    e.decision = ch.share;
+    e.status = EdgeStatus::Provisional;
+    out.push_back(e);
+  }
+}
+
 void Mapper::append_remote_edges(std::vector<Edge>& out) const {
   for (const auto& [f, p] : remote_posteriors_) {
     const auto d = decide(p);
@@ -513,6 +561,35 @@ void Mapper::append_remote_edges(std::vector<Edge>& out) const {
     e.log_odds = d->log_odds;
     e.decision = d->decision;
     e.status = d->provisional ? EdgeStatus::Provisional : EdgeStatus::Confirmed;
+    out.push_back(e);
+  }
+  if (config_.edges.sole_remote_target) append_sole_target_edges(out);
+}
+
+// A remote unit no frame showed with a target: the scene's only object it may
+// operate (engine/edge_remote_targets.h). No evidence either way from 2D: a
+// provisional edge, L = 0, posterior 0.5.
+void Mapper::append_sole_target_edges(std::vector<Edge>& out) const {
+  std::set<NodeId> has_remote;
+  for (const Edge& e : out)
+    if (e.kind == EdgeKind::Remote) has_remote.insert(e.child_id);
+  std::vector<const MapNode*> units;
+  std::map<NodeId, const MapNode*> objects;
+  for (const MapNode& v : nodes_) {
+    if (!v.alive()) continue;
+    if (v.role == Role::Unit && !has_remote.count(v.id)) units.push_back(&v);
+    if (v.role == Role::Object && !tentative(v.id)) objects[v.id] = &v;
+  }
+  for (const auto& t : sole_remote_targets(units, objects, map_)) {
+    Edge e;
+    e.child_id = t.unit;
+    e.parent_id = t.target;
+    e.kind = EdgeKind::Remote;
+    e.relation = map_.remote_relation(node(t.unit)->label);
+    e.posterior = 0.5;
+    e.log_odds = 0.0;
+    e.decision = 0.0;
+    e.status = EdgeStatus::Provisional;
     out.push_back(e);
   }
 }

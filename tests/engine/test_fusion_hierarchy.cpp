@@ -1,3 +1,4 @@
+#include "engine/edge_remote_targets.h"
 #include "engine/hierarchy.h"
 #include "engine/node_fusion.h"
 
@@ -253,6 +254,156 @@ TEST(Hierarchy, AUnitTakesTheCarrierThatHeldItUnderAnotherObjectNode) {
 
 namespace fsg {
 namespace {
+
+TEST(Hierarchy, APartWithNoParentTakesTheSmallestObjectHoldingIt) {
+  // A nightstand (0.6 x 0.4 x 0.6 m, front face at y = 0) inside a radiator
+  // (the map lists knobs and valves for it, no handles), both inside a
+  // room-size "armoire" the map does not know. No stage gave these parts an edge.
+  FusionConfig fc;
+  fc.voxel_size = 0.001;
+  std::vector<Eigen::Vector3f> box_pts = face(0, 0.6, 0, 0.6, 0.0, 0.02);
+  for (const auto& p : face(0, 0.6, 0, 0.6, 0.4, 0.02)) box_pts.push_back(p);
+  const MapNode nightstand = make_node(1, Role::Object, "nightstand", 0.9, cloud(box_pts), 0, fc);
+  std::vector<Eigen::Vector3f> big = face(-1, 2, -0.1, 2, -0.5, 0.1);
+  for (const auto& p : face(-1, 2, -0.1, 2, 1.0, 0.1)) big.push_back(p);
+  const MapNode armoire = make_node(2, Role::Object, "armoire", 0.9, cloud(big), 0, fc);
+  std::vector<Eigen::Vector3f> mid = face(-0.5, 1, -0.1, 1, -0.3, 0.05);
+  for (const auto& p : face(-0.5, 1, -0.1, 1, 0.5, 0.05)) mid.push_back(p);
+  const MapNode radiator = make_node(3, Role::Object, "radiator", 0.9, cloud(mid), 0, fc);
+  ASSERT_FALSE(InteractabilityMap::default_map().knows_object("armoire"));
+  // Standing 3 cm proud of the front (inside the 5 cm margin): share 1.
+  const MapNode handle = make_node(10, Role::Unit, "handle", 0.9, cloud(face(0.2, 0.4, 0.5, 0.54, -0.03)), 0, fc);
+  // 8 cm proud: outside the nightstand's grown box, inside the armoire's.
+  const MapNode knob = make_node(11, Role::Unit, "knob", 0.9, cloud(face(0.2, 0.22, 0.2, 0.22, -0.08)), 0, fc);
+  // x from 0.5 to 0.7: 16 of its 21 columns lie within x <= 0.65 (0.76 < 0.9).
+  const MapNode over = make_node(12, Role::Unit, "handle", 0.9, cloud(face(0.5, 0.7, 0.3, 0.3, -0.01)), 0, fc);
+  // A carrier takes the smallest object whose type lists it (any for the armoire).
+  const MapNode door = make_node(13, Role::Carrier, "door", 0.9, cloud(face(0.0, 0.3, 0.05, 0.55, -0.01)), 0, fc);
+  const std::map<NodeId, const MapNode*> objects = {{1, &nightstand}, {2, &armoire}, {3, &radiator}};
+  const auto& map = InteractabilityMap::default_map();
+  HierarchyConfig hc;
+  const auto choices = containers_for_orphans({&handle, &knob, &over, &door}, objects, map, hc);
+  std::map<NodeId, ContainerChoice> by_child;
+  for (const auto& ch : choices) by_child[ch.child] = ch;
+  ASSERT_EQ(by_child.size(), 4u);
+  EXPECT_EQ(by_child[10].object, 1);
+  EXPECT_EQ(by_child[10].share, 1.0);
+  EXPECT_EQ(by_child[11].object, 3) << "the smallest box holding it of a type that lists knobs";
+  EXPECT_EQ(by_child[12].object, 2) << "the radiator is never a handle's object: the map lists none";
+  EXPECT_EQ(by_child[13].object, 1);
+  EXPECT_NEAR(share_inside(over.points, nightstand.box, 0.05, 800), 16.0 / 21.0, 1e-9);
+  // Without the armoire: the overhanging handle has no object.
+  const auto two = containers_for_orphans({&handle, &knob, &over}, {{1, &nightstand}, {3, &radiator}}, map, hc);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].child, 10);
+  EXPECT_EQ(two[1].child, 11);
+  // A share of 0.75 lets the overhanging handle in.
+  hc.container_share = 0.75;
+  EXPECT_EQ(containers_for_orphans({&over}, {{1, &nightstand}, {3, &radiator}}, map, hc).at(0).object, 1);
+  // A 10 cm margin puts the knob in the nightstand's box, the smaller one.
+  hc.container_share = 0.9;
+  hc.container_margin = 0.1;
+  EXPECT_EQ(containers_for_orphans({&knob}, {{1, &nightstand}, {3, &radiator}}, map, hc).at(0).object, 1);
+}
+
+TEST(Hierarchy, APartsObjectMustHoldItElseACandidateThatDoesTakesItsPlace) {
+  // Two cabinets side by side, x 0-0.6 (#1) and 0.6-1.4 (#2), the drawer of
+  // the first at x 0.055-0.555. Stage 3 chose #2 (one frame at s_2D 0.99, L
+  // 4.6, against two frames for #1, L 3.26): #2's box grown by 5 cm reaches
+  // x 0.55, so it holds only the drawer's rightmost column (1 of 51 < 0.9):
+  // #1, which holds all of it, takes its place. #3, a third candidate that
+  // holds it too but with L <= 0 (the front end said no), is never taken.
+  FusionConfig fc;
+  fc.voxel_size = 0.001;
+  const auto cabinet = [&](NodeId id, double x0, double x1) {
+    std::vector<Eigen::Vector3f> pts = face(x0, x1, 0, 0.8, 0.0, 0.02);
+    for (const auto& p : face(x0, x1, 0, 0.8, 0.5, 0.02)) pts.push_back(p);
+    return make_node(id, Role::Object, "cabinet", 0.9, cloud(pts), 0, fc);
+  };
+  const MapNode left = cabinet(1, 0, 0.6), right = cabinet(2, 0.6, 1.4), wide = cabinet(3, -0.2, 1.4);
+  const MapNode drawer = make_node(10, Role::Carrier, "drawer", 0.9, cloud(face(0.055, 0.555, 0.5, 0.7, -0.01)), 0, fc);
+  std::vector<CandidateState> cands(3);
+  cands[0].parent = 2;
+  cands[0].log_odds = 4.6;
+  cands[0].observations = cands[0].top1 = 1;
+  cands[0].log_z = std::log(0.529);
+  cands[1].parent = 1;
+  cands[1].log_odds = 3.26;
+  cands[1].observations = cands[1].top1 = 2;
+  cands[1].log_z = std::log(0.4);
+  cands[2].parent = 3;
+  cands[2].log_odds = -1.0;
+  cands[2].log_z = std::log(0.01);
+  const std::map<NodeId, const MapNode*> nodes = {{1, &left}, {2, &right}, {3, &wide}};
+  const auto eligible = [&](NodeId id) { return nodes.at(id); };
+  HierarchyConfig hc;
+  EXPECT_NEAR(share_inside(drawer.points, right.box, hc.container_margin, hc.max_points), 1.0 / 51.0, 1e-9);
+  EXPECT_FALSE(holds(right, drawer, hc));
+  EXPECT_TRUE(holds(wide, drawer, hc));
+  const CandidateState* c = holding_candidate(drawer, right, cands, eligible, false, hc);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->parent, 1);
+  // The chosen object holds it: nothing changes.
+  EXPECT_EQ(holding_candidate(drawer, left, cands, eligible, false, hc), nullptr);
+  // #1 tentative (not eligible): no other candidate with L > 0 holds it.
+  EXPECT_EQ(holding_candidate(drawer, right, cands, [&](NodeId id) { return id == 1 ? nullptr : nodes.at(id); },
+                              false, hc),
+            nullptr);
+  // #3 with L > 0 and the larger Λ: it is taken; by the top-1 count (No-GO-Count), #1 (2 > 0).
+  cands[2].log_odds = 6.0;
+  cands[2].log_z = std::log(0.05);
+  EXPECT_EQ(holding_candidate(drawer, right, cands, eligible, false, hc)->parent, 3);
+  EXPECT_EQ(holding_candidate(drawer, right, cands, eligible, true, hc)->parent, 1);
+}
+
+TEST(EdgeRemoteTargets, ARemoteOperatesTheSceneOnlyObjectItMayOperate) {
+  // The map lets a remote operate televisions and fans, a switch lights.
+  FusionConfig fc;
+  const auto at = [&](NodeId id, Role role, const char* label, double x) {
+    return make_node(id, role, label, 0.9, cloud(face(x, x + 0.1, 0, 0.1, 0.0)), 0, fc);
+  };
+  const MapNode tv = at(1, Role::Object, "television", 0), bed = at(2, Role::Object, "bed", 1);
+  const MapNode lamp = at(3, Role::Object, "lamp", 2), light = at(4, Role::Object, "ceiling light", 3);
+  const MapNode remote = at(10, Role::Unit, "tv remote", 4), sw = at(11, Role::Unit, "light switch", 5);
+  const MapNode knob = at(12, Role::Unit, "knob", 6);
+  const auto& map = InteractabilityMap::default_map();
+  const std::vector<const MapNode*> units = {&remote, &sw, &knob};
+  // One television: the remote's target. Two lights: the switch gets none.
+  // A knob is no remote.
+  auto t = sole_remote_targets(units, {{1, &tv}, {2, &bed}, {3, &lamp}, {4, &light}}, map);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].unit, 10);
+  EXPECT_EQ(t[0].target, 1);
+  // Without the ceiling light the lamp is the switch's only target.
+  t = sole_remote_targets(units, {{1, &tv}, {2, &bed}, {3, &lamp}}, map);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[1].unit, 11);
+  EXPECT_EQ(t[1].target, 3);
+  // A fan besides the television: two things the remote may operate, none chosen.
+  const MapNode fan = at(5, Role::Object, "fan", 7);
+  EXPECT_TRUE(sole_remote_targets({&remote}, {{1, &tv}, {5, &fan}}, map).empty());
+  EXPECT_TRUE(sole_remote_targets({&remote}, {{2, &bed}}, map).empty());
+  // A second, less observed node of the television's lower edge, inside its
+  // box (x 0 or 0.5 to 0.1 wider, within the TV's 0 to 1): one thing, the
+  // target the more observed node. At x 0.97 only 0.3 of its box lies
+  // inside the TV's (< kNestedTargetShare 0.5): two things, no target.
+  MapNode tv_main = make_node(6, Role::Object, "television", 0.9,
+                              cloud(face(0, 1, 0, 0.6, 0.0, 0.02)), 0, fc);
+  for (const auto& p : face(0, 1, 0, 0.6, 0.1, 0.02)) tv_main.points.push_back(p);
+  tv_main.box.extend(Eigen::Vector3d(1, 0.1, 0.6));
+  fuse(tv_main, "television", 0.9, cloud({}), 1, fc);  // 2 observations
+  for (const double x : {0.0, 0.5, 0.97}) {
+    MapNode edge = make_node(7, Role::Object, "tv", 0.9, cloud(face(x, x + 0.1, 0, 0.05, 0.0)), 0, fc);
+    edge.box.extend(Eigen::Vector3d(x + 0.1, 0.1, 0.05));
+    const auto r = sole_remote_targets({&remote}, {{6, &tv_main}, {7, &edge}}, map);
+    if (x > 0.9) {
+      EXPECT_TRUE(r.empty()) << "most of the second node's box outside the first: two things";
+    } else {
+      ASSERT_EQ(r.size(), 1u) << x;
+      EXPECT_EQ(r[0].target, 6) << x;
+    }
+  }
+}
 
 TEST(NodeFusion, LabelVotesOfOneMapEntryArePooledAndAKnownLabelWins) {
   const InteractabilityMap& map = InteractabilityMap::default_map();

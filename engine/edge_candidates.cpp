@@ -60,50 +60,77 @@ Mask silhouette(const Mask& container, int dilation) {
   out.y0 = container.y0 - r;
   out.width = container.width + 2 * r;
   out.height = container.height + 2 * r;
-  const int W = out.width, H = out.height;
-  const auto at = [W](int x, int y) { return static_cast<std::size_t>(y) * W + x; };
-  // Dilation, separable: rows then columns, over the grown window.
-  std::vector<std::uint8_t> rows(static_cast<std::size_t>(W) * H, 0);
-  for (int y = 0; y < H; ++y)
+  const int W = out.width, H = out.height, cw = container.width, ch = container.height;
+  // Dilation, separable: rows then columns, each from running counts (a
+  // pixel is set when its row (column) window of 2r+1 holds a set pixel),
+  // one pass per row and per column instead of 2r+1 look-ups per pixel.
+  // Row pass: window row y + r is container row y, window column x covers
+  // container columns x - 2r .. x.
+  thread_local std::vector<std::uint8_t> rows;
+  thread_local std::vector<int> count;
+  rows.assign(static_cast<std::size_t>(W) * H, 0);
+  count.assign(static_cast<std::size_t>(cw) + 1, 0);
+  for (int y = 0; y < ch; ++y) {
+    const std::uint8_t* crow = container.bits.data() + static_cast<std::size_t>(y) * cw;
+    for (int x = 0; x < cw; ++x) count[static_cast<std::size_t>(x) + 1] = count[static_cast<std::size_t>(x)] + (crow[x] != 0);
+    std::uint8_t* row = rows.data() + static_cast<std::size_t>(y + r) * W;
     for (int x = 0; x < W; ++x) {
-      std::uint8_t v = 0;
-      for (int dx = -r; dx <= r && !v; ++dx) v = container.contains(out.x0 + x + dx, out.y0 + y) ? 1 : 0;
-      rows[at(x, y)] = v;
+      const int lo = std::max(0, x - 2 * r), hi = std::min(cw, x + 1);  // container columns [lo, hi)
+      row[x] = lo < hi && count[static_cast<std::size_t>(hi)] != count[static_cast<std::size_t>(lo)];
     }
+  }
+  // Column pass: col[x] counts the set pixels of rows y - r .. y + r.
   out.bits.assign(static_cast<std::size_t>(W) * H, 0);
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      std::uint8_t v = 0;
-      for (int dy = -r; dy <= r && !v; ++dy) v = y + dy >= 0 && y + dy < H ? rows[at(x, y + dy)] : 0;
-      out.bits[at(x, y)] = v;
-    }
-  // Holes: pixels outside the dilated mask that the window's border cannot
-  // reach through pixels outside it (4-connected). Everything else is inside.
-  std::vector<std::uint8_t> outside(out.bits.size(), 0);
-  std::vector<std::pair<int, int>> stack;
-  const auto seed = [&](int x, int y) {
-    if (!out.bits[at(x, y)] && !outside[at(x, y)]) {
-      outside[at(x, y)] = 1;
-      stack.emplace_back(x, y);
-    }
-  };
-  for (int x = 0; x < W; ++x) {
-    seed(x, 0);
-    seed(x, H - 1);
+  std::vector<int>& col = count;
+  col.assign(static_cast<std::size_t>(W), 0);
+  for (int y = 0; y < std::min(r, H); ++y) {
+    const std::uint8_t* row = rows.data() + static_cast<std::size_t>(y) * W;
+    for (int x = 0; x < W; ++x) col[static_cast<std::size_t>(x)] += row[x];
   }
   for (int y = 0; y < H; ++y) {
-    seed(0, y);
-    seed(W - 1, y);
+    if (y + r < H) {
+      const std::uint8_t* add = rows.data() + static_cast<std::size_t>(y + r) * W;
+      for (int x = 0; x < W; ++x) col[static_cast<std::size_t>(x)] += add[x];
+    }
+    if (y - r - 1 >= 0) {
+      const std::uint8_t* drop = rows.data() + static_cast<std::size_t>(y - r - 1) * W;
+      for (int x = 0; x < W; ++x) col[static_cast<std::size_t>(x)] -= drop[x];
+    }
+    std::uint8_t* o = out.bits.data() + static_cast<std::size_t>(y) * W;
+    for (int x = 0; x < W; ++x) o[x] = col[static_cast<std::size_t>(x)] != 0;
+  }
+  // Holes: pixels outside the dilated mask that the window's border cannot
+  // reach through pixels outside it (4-connected). Everything else is inside.
+  // Marked in place: 0 not yet reached, 1 dilated mask, 2 reached from the
+  // border; the set reached does not depend on the order of the fill.
+  std::uint8_t* b = out.bits.data();
+  const std::size_t w = static_cast<std::size_t>(W), n = out.bits.size();
+  thread_local std::vector<std::size_t> stack;
+  stack.clear();
+  const auto seed = [&](std::size_t i) {
+    if (b[i] == 0) {
+      b[i] = 2;
+      stack.push_back(i);
+    }
+  };
+  for (std::size_t x = 0; x < w; ++x) {
+    seed(x);
+    seed(n - w + x);
+  }
+  for (std::size_t i = 0; i < n; i += w) {
+    seed(i);
+    seed(i + w - 1);
   }
   while (!stack.empty()) {
-    const auto [x, y] = stack.back();
+    const std::size_t i = stack.back();
     stack.pop_back();
-    if (x > 0) seed(x - 1, y);
-    if (x + 1 < W) seed(x + 1, y);
-    if (y > 0) seed(x, y - 1);
-    if (y + 1 < H) seed(x, y + 1);
+    const std::size_t x = i % w;
+    if (x > 0) seed(i - 1);
+    if (x + 1 < w) seed(i + 1);
+    if (i >= w) seed(i - w);
+    if (i + w < n) seed(i + w);
   }
-  for (std::size_t i = 0; i < out.bits.size(); ++i) out.bits[i] = outside[i] ? 0 : 1;
+  for (std::size_t i = 0; i < out.bits.size(); ++i) b[i] = b[i] != 2;
   return out;
 }
 
@@ -114,8 +141,17 @@ Containment::Containment(const Frame& frame, const EdgeCandidateConfig& config)
 double Containment::operator()(std::size_t fine, std::size_t container) {
   const auto& dets = frame_.detections;
   if (!fill_holes_) return camc(dets[fine].mask, dets[container].mask, dilation_);
+  // camc against the silhouette is 0 for an M_f whose window misses the
+  // silhouette's (the container's grown by r) and for an empty container:
+  // no need to make it.
+  const Mask& f = dets[fine].mask;
+  const Mask& c = dets[container].mask;
+  const int r = std::max(0, dilation_ / 2);
+  if (c.width <= 0 || c.height <= 0 || f.x0 + f.width <= c.x0 - r || c.x0 + c.width + r <= f.x0 ||
+      f.y0 + f.height <= c.y0 - r || c.y0 + c.height + r <= f.y0)
+    return 0.0;
   auto& s = silhouettes_[container];
-  if (!s) s = std::make_unique<Mask>(silhouette(dets[container].mask, dilation_));
+  if (!s) s = std::make_unique<Mask>(silhouette(c, dilation_));
   return camc(dets[fine].mask, *s, 1);  // the silhouette is dilated already
 }
 

@@ -119,6 +119,122 @@ TEST(Camc, AContainersHolesCountAsInsideItsSilhouette) {
   EXPECT_EQ(silhouette(Mask{}, 5).area(), 0u);
 }
 
+// The silhouette by its definition, pixel by pixel: the window grown by r,
+// a pixel set when a container pixel lies within r of it in x and in y, then
+// every pixel that the window's border cannot reach through unset pixels
+// (4-connected, a breadth-first fill) set too.
+Mask dilate_by_definition(const Mask& container, int dilation) {
+  const int r = std::max(0, dilation / 2);
+  Mask out;
+  if (container.width <= 0 || container.height <= 0) return out;
+  out.x0 = container.x0 - r;
+  out.y0 = container.y0 - r;
+  out.width = container.width + 2 * r;
+  out.height = container.height + 2 * r;
+  const int W = out.width, H = out.height;
+  out.bits.assign(static_cast<std::size_t>(W) * H, 0);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      bool hit = false;
+      for (int dy = -r; dy <= r && !hit; ++dy)
+        for (int dx = -r; dx <= r && !hit; ++dx) hit = container.contains(out.x0 + x + dx, out.y0 + y + dy);
+      out.bits[static_cast<std::size_t>(y) * W + x] = hit;
+    }
+  return out;
+}
+
+Mask silhouette_by_definition(const Mask& container, int dilation) {
+  Mask out = dilate_by_definition(container, dilation);
+  const int W = out.width, H = out.height;
+  std::vector<char> reached(out.bits.size(), 0);
+  std::vector<std::pair<int, int>> queue;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      if ((x == 0 || y == 0 || x == W - 1 || y == H - 1) && !out.bits[static_cast<std::size_t>(y) * W + x]) {
+        reached[static_cast<std::size_t>(y) * W + x] = 1;
+        queue.emplace_back(x, y);
+      }
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const auto [x, y] = queue[q];
+    const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
+    for (int k = 0; k < 4; ++k) {
+      if (nx[k] < 0 || ny[k] < 0 || nx[k] >= W || ny[k] >= H) continue;
+      const std::size_t i = static_cast<std::size_t>(ny[k]) * W + nx[k];
+      if (out.bits[i] || reached[i]) continue;
+      reached[i] = 1;
+      queue.emplace_back(nx[k], ny[k]);
+    }
+  }
+  for (std::size_t i = 0; i < out.bits.size(); ++i) out.bits[i] = reached[i] ? 0 : 1;
+  return out;
+}
+
+// Rings, frames and nested blocks: random rectangles set and cleared in
+// turn, so that the masks have holes, holes with islands, and channels.
+Mask random_rings(std::uint32_t& seed, int max_side) {
+  const auto next = [&seed](int m) {
+    seed = seed * 1664525u + 1013904223u;
+    return static_cast<int>((seed >> 8) % static_cast<std::uint32_t>(m));
+  };
+  Mask m;
+  m.x0 = next(30) - 10;
+  m.y0 = next(30) - 10;
+  m.width = 1 + next(max_side);
+  m.height = 1 + next(max_side);
+  m.bits.assign(static_cast<std::size_t>(m.width) * m.height, 0);
+  const int n = 1 + next(6);
+  for (int k = 0; k < n; ++k) {
+    const int x0 = next(m.width), y0 = next(m.height);
+    const int x1 = x0 + 1 + next(m.width - x0), y1 = y0 + 1 + next(m.height - y0);
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) m.bits[static_cast<std::size_t>(y) * m.width + x] = k % 2 == 0;
+  }
+  return m;
+}
+
+TEST(Camc, SilhouetteEqualsTheDefinitionOnRandomMasks) {
+  std::uint32_t seed = 11;
+  int filled = 0;  // trials where filling holes set pixels the dilation left unset
+  for (int t = 0; t < 500; ++t) {
+    const Mask noise = random_mask(seed, 40), rings = random_rings(seed, 60);
+    for (const Mask* m : {&noise, &rings})
+      for (int dilation : {1, 2, 3, 5, 8}) {
+        const Mask s = silhouette(*m, dilation), d = silhouette_by_definition(*m, dilation);
+        ASSERT_TRUE(s == d) << "trial " << t << ", dilation " << dilation;
+        filled += s.area() > dilate_by_definition(*m, dilation).area();
+      }
+  }
+  EXPECT_GT(filled, 200);  // the trials exercise hole filling, not only the dilation
+}
+
+// Containment skips making a silhouette the fine mask's window misses; the
+// answer is the same as against the silhouette made anyway.
+TEST(Camc, ContainmentEqualsCamcAgainstTheSilhouette) {
+  std::uint32_t seed = 5;
+  Frame frame;
+  for (int k = 0; k < 60; ++k) {
+    Detection d;
+    d.mask = k % 2 ? random_rings(seed, 50) : random_mask(seed, 30);
+    d.mask.x0 += (k % 5) * 25;
+    frame.detections.push_back(d);
+  }
+  frame.detections.emplace_back();  // an empty mask
+  EdgeCandidateConfig config;
+  config.dilation = 5;
+  config.fill_holes = true;
+  Containment inside(frame, config);
+  int apart = 0, partial = 0;
+  for (std::size_t f = 0; f < frame.detections.size(); ++f)
+    for (std::size_t c = 0; c < frame.detections.size(); ++c) {
+      const double want = camc(frame.detections[f].mask, silhouette(frame.detections[c].mask, 5), 1);
+      ASSERT_EQ(inside(f, c), want) << f << " in " << c;
+      apart += want == 0.0;
+      partial += want > 0.0 && want < 1.0;
+    }
+  EXPECT_GT(apart, 100);
+  EXPECT_GT(partial, 100);
+}
+
 Detection det(const std::string& id, const std::string& label, double score, const Mask& m) {
   Detection d;
   d.id = id;

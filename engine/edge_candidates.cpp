@@ -102,33 +102,39 @@ Mask silhouette(const Mask& container, int dilation) {
   // Holes: pixels outside the dilated mask that the window's border cannot
   // reach through pixels outside it (4-connected). Everything else is inside.
   // Marked in place: 0 not yet reached, 1 dilated mask, 2 reached from the
-  // border; the set reached does not depend on the order of the fill.
+  // border. A scanline fill: each seed fills its row's run of unreached
+  // pixels, and seeds each unreached run of the rows above and below that
+  // the filled run touches; the set reached does not depend on the order.
   std::uint8_t* b = out.bits.data();
   const std::size_t w = static_cast<std::size_t>(W), n = out.bits.size();
   thread_local std::vector<std::size_t> stack;
   stack.clear();
-  const auto seed = [&](std::size_t i) {
-    if (b[i] == 0) {
-      b[i] = 2;
-      stack.push_back(i);
-    }
-  };
   for (std::size_t x = 0; x < w; ++x) {
-    seed(x);
-    seed(n - w + x);
+    stack.push_back(x);
+    stack.push_back(n - w + x);
   }
-  for (std::size_t i = 0; i < n; i += w) {
-    seed(i);
-    seed(i + w - 1);
+  for (std::size_t i = w; i + w < n; i += w) {
+    stack.push_back(i);
+    stack.push_back(i + w - 1);
   }
   while (!stack.empty()) {
     const std::size_t i = stack.back();
     stack.pop_back();
-    const std::size_t x = i % w;
-    if (x > 0) seed(i - 1);
-    if (x + 1 < w) seed(i + 1);
-    if (i >= w) seed(i - w);
-    if (i + w < n) seed(i + w);
+    if (b[i] != 0) continue;
+    const std::size_t row = i - i % w;
+    std::size_t lo = i, hi = i;  // the run [lo, hi] of unreached pixels through i
+    while (lo > row && b[lo - 1] == 0) --lo;
+    while (hi + 1 < row + w && b[hi + 1] == 0) ++hi;
+    std::fill(b + lo, b + hi + 1, std::uint8_t{2});
+    const auto seed_runs = [&](std::size_t from) {  // the unreached runs of [from, from + hi - lo]
+      bool in_run = false;
+      for (std::size_t k = from; k <= from + (hi - lo); ++k) {
+        if (b[k] == 0 && !in_run) stack.push_back(k);
+        in_run = b[k] == 0;
+      }
+    };
+    if (row > 0) seed_runs(lo - w);
+    if (row + w < n) seed_runs(lo + w);
   }
   for (std::size_t i = 0; i < out.bits.size(); ++i) b[i] = b[i] != 2;
   return out;

@@ -56,8 +56,21 @@ void png_flush(png_structp) {}
 bool png_encode_steps(PngWriter& w, const RawImage& img) {
   if (setjmp(png_jmpbuf(w.png))) return false;
   png_set_write_fn(w.png, &w, png_append, png_flush);
-  png_set_compression_level(w.png, 3);
-  png_set_compression_strategy(w.png, Z_RLE);
+  if (img.bit_depth == 16) {
+    // Depth: every row filtered against the row above (Up) and zlib's
+    // default strategy at level 4. On the 100 RedKitchen depth frames that
+    // `fsg synth project` writes, libpng's adaptive choice (mostly Paeth) at
+    // level 3 with Z_RLE took 9.35 MB and ~3.7 ms of CPU per frame to read
+    // back; this takes 8.81 MB and ~2.1 ms (Paeth's unfiltering is the dear
+    // part), for the same time to write; rendered depth stays within 4% of
+    // its size. docs/benchmarks.md, "Ingest profile (issue 23, ingest25)".
+    png_set_filter(w.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+    png_set_compression_level(w.png, 4);
+    png_set_compression_strategy(w.png, Z_DEFAULT_STRATEGY);
+  } else {
+    png_set_compression_level(w.png, 3);
+    png_set_compression_strategy(w.png, Z_RLE);
+  }
   png_set_IHDR(w.png, w.info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height),
                img.bit_depth, img.channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);

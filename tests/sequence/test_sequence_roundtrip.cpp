@@ -7,6 +7,11 @@
 #include "tests/test_support.h"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
 
 namespace fsg::test {
 namespace {
@@ -119,6 +124,40 @@ TEST(SequenceRoundTrip, DepthToRawRoundsAndMarksInvalid) {
   d.pixels = {0.0f, 1.2344f, -1.0f, 70.0f};
   const auto raw = depth_to_raw(d, 1000.0);
   EXPECT_EQ(raw.pixels, (std::vector<std::uint16_t>{0, 1234, 0, 0}));
+}
+
+// Depth is written with every row filtered against the row above (PNG
+// filter type 2, Up), which libpng reads back about twice as fast as the
+// adaptive choice (mostly Paeth) on real depth (image_encode.cpp); the pixels
+// come back exactly, noise and holes included.
+TEST(SequenceRoundTrip, DepthPngRowsAreUpFilteredAndKeepEveryPixel) {
+  TempDir tmp;
+  Image<std::uint16_t> depth(64, 48);
+  std::uint32_t seed = 3;
+  for (std::size_t i = 0; i < depth.pixels.size(); ++i) {
+    seed = seed * 1664525u + 1013904223u;
+    const auto x = static_cast<std::uint16_t>(800 + (i % 64) * 9 + (i / 64) * 4 + (seed >> 28));  // a slanted, noisy wall
+    depth.pixels[i] = (seed >> 8) % 17 == 0 ? 0 : x;                                               // with holes
+  }
+  write_u16_png(tmp.path("d.png"), depth);
+  EXPECT_EQ(read_u16_file(tmp.path("d.png")).pixels, depth.pixels);
+  std::ifstream in(tmp.path("d.png"), std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string idat;  // the IDAT chunks' bytes, joined
+  for (std::size_t at = 8; at + 12 <= file.size();) {
+    const auto byte = [&](std::size_t k) { return static_cast<std::uint32_t>(static_cast<unsigned char>(file[at + k])); };
+    const std::uint32_t n = byte(0) << 24 | byte(1) << 16 | byte(2) << 8 | byte(3);
+    if (file.compare(at + 4, 4, "IDAT") == 0) idat += file.substr(at + 8, n);
+    at += 12 + n;
+  }
+  const std::size_t row = 1 + 64 * 2;  // the filter byte, then 64 big-endian samples
+  std::string raw(row * 48, '\0');
+  uLongf raw_size = static_cast<uLongf>(raw.size());
+  ASSERT_EQ(uncompress(reinterpret_cast<Bytef*>(&raw[0]), &raw_size, reinterpret_cast<const Bytef*>(idat.data()),
+                       static_cast<uLong>(idat.size())),
+            Z_OK);
+  ASSERT_EQ(raw_size, row * 48);
+  for (std::size_t y = 0; y < 48; ++y) EXPECT_EQ(raw[y * row], 2) << "row " << y;
 }
 
 // The PNG writers (libpng, image_encode.cpp) give back exactly the pixels

@@ -161,9 +161,19 @@ class Parser {
           counts.fail(e.what());
         }
       } else if (counts.is_array()) {
-        rle.counts.reserve(counts.size());
-        for (std::size_t k = 0; k < counts.size(); ++k)
-          rle.counts.push_back(static_cast<std::uint32_t>(counts[k].integer(0, 0xffffffffLL)));
+        // Read straight from the parsed array: counts[k] would build the
+        // element's JSON path for its messages, a string per run length
+        // (a tenth of the reading threads' time on RedKitchen). Anything
+        // but a 32-bit unsigned run goes through counts[k] for its message.
+        const nlohmann::json& runs = counts.raw();
+        rle.counts.reserve(runs.size());
+        for (std::size_t k = 0; k < runs.size(); ++k) {
+          const nlohmann::json& run = runs[k];
+          if (run.is_number_unsigned() && run.get<std::uint64_t>() <= 0xffffffffULL)
+            rle.counts.push_back(static_cast<std::uint32_t>(run.get<std::uint64_t>()));
+          else
+            rle.counts.push_back(static_cast<std::uint32_t>(counts[k].integer(0, 0xffffffffLL)));
+        }
       } else {
         counts.fail("expected a list of run lengths or a compressed COCO string");
       }

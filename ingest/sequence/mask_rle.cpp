@@ -27,20 +27,28 @@ CocoRle encode_rle(const Mask& mask, int image_width, int image_height) {
 
 namespace {
 
-// Calls f(x, y) for every set pixel of the full-image mask.
+// Calls f(x, y0, y1) for every run of set pixels of the full-image mask,
+// cut at the columns' ends: the pixels (x, y0) .. (x, y1 - 1). One call per
+// piece of a run instead of one per pixel (a division and a modulo each).
 template <class F>
-void for_each_set(const CocoRle& rle, F f) {
+void for_each_column_run(const CocoRle& rle, F f) {
   const std::uint64_t total = static_cast<std::uint64_t>(rle.width) * rle.height;
   std::uint64_t sum = 0;
   for (auto c : rle.counts) sum += c;
   if (sum != total)
     throw std::invalid_argument("RLE counts sum to " + std::to_string(sum) + ", expected height * width = " +
                                 std::to_string(total));
+  if (total == 0) return;
+  const std::uint64_t h = static_cast<std::uint64_t>(rle.height);
   std::uint64_t pos = 0;
   for (std::size_t i = 0; i < rle.counts.size(); ++i) {
     const std::uint64_t end = pos + rle.counts[i];
     if (i % 2 == 1) {
-      for (std::uint64_t p = pos; p < end; ++p) f(static_cast<int>(p / rle.height), static_cast<int>(p % rle.height));
+      for (std::uint64_t p = pos; p < end;) {
+        const std::uint64_t y = p % h, n = std::min(end - p, h - y);
+        f(static_cast<int>(p / h), static_cast<int>(y), static_cast<int>(y + n));
+        p += n;
+      }
     }
     pos = end;
   }
@@ -55,8 +63,9 @@ Mask decode_rle(const CocoRle& rle, int x0, int y0, int w, int h) {
   m.width = std::max(0, std::min(x0 + w, rle.width) - m.x0);
   m.height = std::max(0, std::min(y0 + h, rle.height) - m.y0);
   m.bits.assign(static_cast<std::size_t>(m.width) * m.height, 0);
-  for_each_set(rle, [&](int x, int y) {
-    if (x >= m.x0 && y >= m.y0 && x < m.x0 + m.width && y < m.y0 + m.height)
+  for_each_column_run(rle, [&](int x, int ya, int yb) {
+    if (x < m.x0 || x >= m.x0 + m.width) return;
+    for (int y = std::max(ya, m.y0); y < std::min(yb, m.y0 + m.height); ++y)
       m.bits[static_cast<std::size_t>(y - m.y0) * m.width + (x - m.x0)] = 1;
   });
   return m;
@@ -64,7 +73,11 @@ Mask decode_rle(const CocoRle& rle, int x0, int y0, int w, int h) {
 
 std::size_t rle_pixels_outside(const CocoRle& rle, int x0, int y0, int w, int h) {
   std::size_t n = 0;
-  for_each_set(rle, [&](int x, int y) { n += !(x >= x0 && y >= y0 && x < x0 + w && y < y0 + h); });
+  for_each_column_run(rle, [&](int x, int ya, int yb) {
+    const bool column_inside = x >= x0 && x < x0 + w;
+    const int inside = column_inside ? std::max(0, std::min(yb, y0 + h) - std::max(ya, y0)) : 0;
+    n += static_cast<std::size_t>(yb - ya - inside);
+  });
   return n;
 }
 

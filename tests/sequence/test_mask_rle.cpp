@@ -19,6 +19,47 @@ TEST(MaskRle, EncodesColumnMajorStartingWithZeros) {
   EXPECT_EQ(rle_pixels_outside(rle, 1, 0, 2, 1), 2u);  // (1,1) and (2,1) are below a 1-row window
 }
 
+// decode_rle and rle_pixels_outside walk the runs column piece by column
+// piece; here against the pixel-by-pixel reading of the counts, on random
+// masks and windows (runs across several columns, windows partly outside the
+// image, empty windows).
+TEST(MaskRle, DecodeAndPixelsOutsideEqualThePixelByPixelDefinition) {
+  std::uint32_t seed = 9;
+  const auto next = [&seed](int m) {
+    seed = seed * 1664525u + 1013904223u;
+    return static_cast<int>((seed >> 8) % static_cast<std::uint32_t>(m));
+  };
+  int outside_seen = 0;
+  for (int t = 0; t < 400; ++t) {
+    CocoRle rle{1 + next(20), 1 + next(20), {}};
+    const std::uint32_t total = static_cast<std::uint32_t>(rle.width * rle.height);
+    for (std::uint32_t left = total; left > 0;) {
+      const std::uint32_t run = std::min<std::uint32_t>(left, static_cast<std::uint32_t>(next(3 * rle.height)));
+      rle.counts.push_back(run);
+      left -= run;
+    }
+    std::vector<std::uint8_t> full(total, 0);  // column-major, as the counts
+    std::uint32_t pos = 0;
+    for (std::size_t i = 0; i < rle.counts.size(); ++i, pos += rle.counts[i - 1])
+      for (std::uint32_t p = pos; p < pos + rle.counts[i]; ++p) full[p] = i % 2;
+    const int x0 = next(rle.width + 4) - 2, y0 = next(rle.height + 4) - 2, w = next(rle.width + 2), h = next(rle.height + 2);
+    const Mask m = decode_rle(rle, x0, y0, w, h);
+    std::size_t outside = 0;
+    for (int x = 0; x < rle.width; ++x)
+      for (int y = 0; y < rle.height; ++y) {
+        const bool set = full[static_cast<std::size_t>(x) * rle.height + y] != 0;
+        const bool in_window = x >= x0 && y >= y0 && x < x0 + w && y < y0 + h;
+        outside += set && !in_window;
+        ASSERT_EQ(m.contains(x, y), set && in_window) << "trial " << t << " at " << x << ", " << y;
+      }
+    EXPECT_EQ(m.x0, std::max(0, x0));
+    EXPECT_EQ(m.width, std::max(0, std::min(x0 + w, rle.width) - m.x0));
+    ASSERT_EQ(rle_pixels_outside(rle, x0, y0, w, h), outside) << "trial " << t;
+    outside_seen += outside > 0;
+  }
+  EXPECT_GT(outside_seen, 100);
+}
+
 TEST(MaskRle, MaskStartingWithSetPixelHasZeroFirstRun) {
   Mask m{0, 0, 2, 1, {1, 1}};
   EXPECT_EQ(encode_rle(m, 2, 1).counts, (std::vector<std::uint32_t>{0, 2}));

@@ -110,6 +110,19 @@ TEST_F(BadInput, MaskOutsideItsBox) {
   EXPECT_EQ(only_problem(), detection_problem("detections[1].mask: 1 mask pixels lie outside the box"));
 }
 
+// Run lengths are read straight from the parsed array (detections_json.cpp);
+// a run that is not a 32-bit unsigned integer still names its element.
+TEST_F(BadInput, RunLengthsThatAreNot32BitUnsignedIntegers) {
+  edit_detections([](json& d) { d["detections"][1]["mask"]["counts"][1] = -3; });
+  EXPECT_EQ(only_problem(), detection_problem("detections[1].mask.counts[1]: -3 is outside [0, 4294967295]"));
+  edit_detections([](json& d) { d["detections"][1]["mask"]["counts"][1] = 4294967296ULL; });
+  EXPECT_EQ(only_problem(), detection_problem("detections[1].mask.counts[1]: 4294967296 is outside [0, 4294967295]"));
+  edit_detections([](json& d) { d["detections"][1]["mask"]["counts"][1] = 2.5; });
+  EXPECT_EQ(only_problem(), detection_problem("detections[1].mask.counts[1]: 2.5 is not an integer"));
+  edit_detections([](json& d) { d["detections"][1]["mask"]["counts"][0] = "7"; });
+  EXPECT_EQ(only_problem(), detection_problem("detections[1].mask.counts[0]: expected an integer"));
+}
+
 TEST_F(BadInput, ScoresOutsideTheUnitInterval) {
   edit_detections([](json& d) { d["detections"][1]["score"] = 1.5; });
   EXPECT_EQ(only_problem(), detection_problem("detections[1].score: 1.5 is outside (0, 1]"));

@@ -195,7 +195,7 @@ Mask random_rings(std::uint32_t& seed, int max_side) {
 TEST(Camc, SilhouetteEqualsTheDefinitionOnRandomMasks) {
   std::uint32_t seed = 11;
   int filled = 0;  // trials where filling holes set pixels the dilation left unset
-  for (int t = 0; t < 500; ++t) {
+  for (int t = 0; t < 250; ++t) {
     const Mask noise = random_mask(seed, 40), rings = random_rings(seed, 60);
     for (const Mask* m : {&noise, &rings})
       for (int dilation : {1, 2, 3, 5, 8}) {

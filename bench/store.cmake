@@ -12,6 +12,8 @@ if(FSG_BUILD_TESTS)
   add_test(NAME BenchStoreRefusesAnUnknownArgument
            COMMAND sh -c "out=$($<TARGET_FILE:bench_store> --maxx 1000 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q \"unknown argument '--maxx'\"")
   set_tests_properties(BenchStoreRefusesAnUnknownArgument PROPERTIES TIMEOUT 30)
+  # Each run starts children of its own (the two inserts): a bound on all.
+  set_tests_properties(BenchStoreAnswersAgree BenchStoreFailsWhenAnswersDiffer PROPERTIES TIMEOUT 120)
 endif()
 if(FSG_BUILD_TESTS)
   # Both backends in one run on the test cluster (the fixture and state folder

@@ -11,14 +11,18 @@
 //               [--pg-index cube|postgis|both] [--sqlite side|no] [--min N] [--teardown delete|keep]]
 // N runs over 10^3, 10^4, ... up to --max (default 10^6). --server then runs
 // the SQLite file against a PostgreSQL database (bench_store_backends.h).
-// --raw-anchor-child N (with --dir) is the benchmark's own child: the raw
-// anchor alone in a fresh process, printing its wall and CPU seconds.
+// The two inserts each run in a fresh process of their own, children of the
+// benchmark (so both grow their page cache from untouched memory):
+// --store-insert-child N --file PATH [--points P] is the store's insert,
+// --raw-anchor-child N --dir DIR the raw anchor; each prints its wall and CPU
+// seconds and page faults (the store's child also the scene and the new ids).
 #include "bench/store/bench_store_backends.h"
 #include "bench/store/store_workload.h"
 #include "storage/store.h"
 
 #include <spawn.h>
 #include <sqlite3.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -30,6 +34,8 @@
 #include <filesystem>
 #include <optional>
 #include <random>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -47,8 +53,17 @@ double cpu_seconds() {
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
+// Page faults of this process so far (minor: memory touched for the first
+// time; on this virtual machine each costs microseconds).
+long page_faults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt + u.ru_majflt;
+}
+
 struct Cost {
   double wall{0}, cpu{0};
+  long faults{0};
 };
 
 // ../shared/bench/sqlite_raw_insert.sql with N rows (its only change): node-
@@ -72,6 +87,7 @@ Cost raw_sqlite_insert_cost(const std::string& path, std::int64_t n) {
       "INSERT INTO rt SELECT id, minx, maxx, miny, maxy, minz, maxz FROM nodes;"
       "COMMIT;";
   sqlite3* db = nullptr;
+  const long f0 = page_faults();
   const double c0 = cpu_seconds();
   const auto t0 = Clock::now();
   if (sqlite3_open(path.c_str(), &db) != SQLITE_OK || sqlite3_exec(db, script.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK) {
@@ -79,43 +95,131 @@ Cost raw_sqlite_insert_cost(const std::string& path, std::int64_t n) {
     std::exit(1);
   }
   sqlite3_close(db);  // the last connection: checkpoints, as the store's close does
-  const Cost cost{seconds_since(t0), cpu_seconds() - c0};
+  const Cost cost{seconds_since(t0), cpu_seconds() - c0, page_faults() - f0};
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
   return cost;
 }
 
-// The same anchor in a process of its own (this program, --raw-anchor-child
-// N), as the anchor's README times it (`sqlite3 raw.db < ...`): in this
-// process it runs after the store's insert and reuses the memory the store's
-// batch and page cache freed, where a process of its own grows its page cache
-// from fresh pages. The child times the insert itself (its start is not
-// counted) and prints "WALL CPU". Wall -1 when it could not run.
-Cost raw_sqlite_insert_cost_in_child(const std::string& dir, std::int64_t n) {
+// Runs this program again with `args` (a child of the benchmark: the store's
+// insert or the raw anchor, each in a fresh process) and returns what it
+// printed, or nothing when it could not run or failed.
+std::optional<std::string> run_self(const std::vector<std::string>& args) {
   int out[2];
-  if (pipe(out) != 0) return {-1, -1};
+  if (pipe(out) != 0) return std::nullopt;
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
   posix_spawn_file_actions_addclose(&actions, out[0]);
-  const std::string count = std::to_string(n);
-  const char* args[] = {"bench_store", "--raw-anchor-child", count.c_str(), "--dir", dir.c_str(), nullptr};
+  std::vector<char*> argv{const_cast<char*>("bench_store")};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, const_cast<char* const*>(args), environ);
+  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   close(out[1]);
-  Cost cost{-1, -1};
+  std::optional<std::string> result;
   if (rc == 0) {
     std::string text;
-    char buf[256];
+    char buf[1 << 16];
     for (ssize_t got; (got = read(out[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(got));
     int status = 0;
     waitpid(pid, &status, 0);
-    Cost got;
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && std::sscanf(text.c_str(), "%lf %lf", &got.wall, &got.cpu) == 2)
-      cost = got;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) result = std::move(text);
   }
   close(out[0]);
-  return cost;
+  return result;
+}
+
+// The raw anchor in a process of its own (this program, --raw-anchor-child
+// N), as the anchor's README times it (`sqlite3 raw.db < ...`). The child
+// times the insert itself (its start is not counted) and prints "WALL CPU
+// FAULTS". Wall -1 when it could not run.
+Cost raw_sqlite_insert_cost_in_child(const std::string& dir, std::int64_t n) {
+  const std::optional<std::string> text = run_self({"--raw-anchor-child", std::to_string(n), "--dir", dir});
+  Cost got;
+  if (!text || std::sscanf(text->c_str(), "%lf %lf %ld", &got.wall, &got.cpu, &got.faults) != 3) return {-1, -1, 0};
+  return got;
+}
+
+// The store's side of the comparison, in a process of its own as the anchor
+// is (--store-insert-child): both sides then grow their 64 MiB page cache
+// from memory the process has never touched. In the benchmark's own process
+// the side that runs second reuses the memory the first one freed and takes
+// about 17 500 fewer page faults at 10^5 (about 0.2-0.9 s of CPU on this
+// virtual machine: docs/benchmarks.md, 2026-12-18 store25).
+struct StoreInsert {
+  Cost cost;
+  SceneId scene{0};
+  std::vector<NodeId> ids;  // in the order the rows were made
+};
+
+constexpr std::int64_t kBatch = 100000;  // nodes per add_nodes call
+
+// The child: makes N nodes (and their points) from the benchmark's seed and
+// inserts them through Store::add_nodes, in batches of 10^5 inside one
+// transaction, into a new store at `path`. The rows are made before the clock
+// runs (the raw anchor makes its own inside SQLite, at a cost far below the
+// insert's). Prints "WALL CPU FAULTS SCENE", then the new ids one per line.
+int store_insert_child(const std::string& path, std::int64_t n, int points) {
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
+  std::mt19937_64 rng(12345);
+  OpenOptions o;
+  o.mode = OpenOptions::Mode::Create;
+  Cost cost;
+  std::vector<NodeId> all_ids;
+  all_ids.reserve(static_cast<std::size_t>(n));
+  std::optional<Store> opened = Store::open(path, o);
+  Store& store = *opened;
+  const SceneId scene = store.add_scene(Scene{0, "bench", {0, 0, 1}, std::nullopt, "", ""});
+  const auto timed = [&](auto&& f) {
+    const long f0 = page_faults();
+    const double c0 = cpu_seconds();
+    const auto t0 = Clock::now();
+    f();
+    cost.wall += seconds_since(t0);
+    cost.cpu += cpu_seconds() - c0;
+    cost.faults += page_faults() - f0;
+  };
+  {
+    Store::Transaction tx(store);
+    for (std::int64_t b = 0; b < n; b += kBatch) {
+      std::vector<Node> batch;
+      std::vector<PointCloud> clouds;
+      for (std::int64_t i = b; i < std::min(n, b + kBatch); ++i) {
+        batch.push_back(random_node(rng, scene, i));
+        if (points > 0) clouds.push_back(random_points(rng, batch.back().box, points));
+      }
+      timed([&] {
+        const std::vector<NodeId> ids = store.add_nodes(batch, clouds);
+        all_ids.insert(all_ids.end(), ids.begin(), ids.end());
+      });
+    }
+    // Commit and close (the checkpoint: the file size is then the real size)
+    // are timed, as the anchor's COMMIT and close are.
+    timed([&] {
+      tx.commit();
+      opened.reset();
+    });
+  }
+  std::string out = std::to_string(cost.wall) + " " + std::to_string(cost.cpu) + " " + std::to_string(cost.faults) +
+                    " " + std::to_string(scene) + "\n";
+  for (const NodeId id : all_ids) out += std::to_string(id) + "\n";
+  std::fwrite(out.data(), 1, out.size(), stdout);
+  return 0;
+}
+
+// Runs store_insert_child in a process of its own and reads what it printed.
+StoreInsert store_insert_in_child(const std::string& path, std::int64_t n, int points) {
+  const std::optional<std::string> text =
+      run_self({"--store-insert-child", std::to_string(n), "--file", path, "--points", std::to_string(points)});
+  if (!text) throw std::runtime_error("the store's insert of " + std::to_string(n) + " nodes (a child process) failed");
+  StoreInsert got;
+  std::istringstream in(*text);
+  in >> got.cost.wall >> got.cost.cpu >> got.cost.faults >> got.scene;
+  got.ids.resize(static_cast<std::size_t>(n));
+  for (NodeId& id : got.ids) in >> id;
+  if (!in) throw std::runtime_error("the store's insert of " + std::to_string(n) + " nodes printed no ids");
+  return got;
 }
 
 bool by_distance(const Neighbor& a, const Neighbor& b) {
@@ -152,7 +256,8 @@ int run(int argc, char** argv) {
       "                   [--pg-index cube|postgis|both] [--sqlite side|no] [--min N] [--teardown delete|keep]]\n";
   for (int i = 1; i < argc; ++i) {
     static const char* const with_value[] = {"--max",    "--points", "--queries", "--dir",     "--server",
-                                             "--pg-index", "--sqlite", "--min",    "--teardown", "--raw-anchor-child"};
+                                             "--pg-index", "--sqlite", "--min",    "--teardown", "--raw-anchor-child",
+                                             "--store-insert-child", "--file"};
     const bool takes_value = std::any_of(std::begin(with_value), std::end(with_value),
                                          [&](const char* f) { return !std::strcmp(argv[i], f); });
     if (takes_value && i + 1 < argc) {
@@ -177,8 +282,19 @@ int run(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2)
     if (!std::strcmp(argv[i], "--raw-anchor-child")) {  // the anchor alone (raw_sqlite_insert_cost_in_child)
       const Cost c = raw_sqlite_insert_cost(dir + "/bench_store_raw_" + run_tag + "child.db", std::atoll(argv[i + 1]));
-      std::printf("%.6f %.6f\n", c.wall, c.cpu);
+      std::printf("%.6f %.6f %ld\n", c.wall, c.cpu, c.faults);
       return 0;
+    }
+  for (int i = 1; i + 1 < argc; i += 2)
+    if (!std::strcmp(argv[i], "--store-insert-child")) {  // the store's insert alone (store_insert_in_child)
+      const char* file = nullptr;
+      for (int j = 1; j + 1 < argc; j += 2)
+        if (!std::strcmp(argv[j], "--file")) file = argv[j + 1];
+      if (!file) {
+        std::fputs("bench_store: --store-insert-child needs --file\n", stderr);
+        return 2;
+      }
+      return store_insert_child(file, std::atoll(argv[i + 1]), points);
     }
   if (!server.empty() && bench::skip_sqlite_figures(argc, argv))
     return bench::compare_backends(server, max_n, points, queries, dir, argc, argv);
@@ -187,61 +303,32 @@ int run(int argc, char** argv) {
   for (std::int64_t n = 1000; n <= max_n; n *= 10) {
     const std::string path = dir + "/bench_store_" + run_tag + std::to_string(n) + ".fsg";
     for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
-    std::mt19937_64 rng(12345);
-    OpenOptions o;
-    o.mode = OpenOptions::Mode::Create;
-    std::vector<Node> nodes;
-    nodes.reserve(static_cast<std::size_t>(n));
-    double insert_s = 0, insert_cpu = 0;
-    SceneId scene = 0;
-    {
-      std::optional<Store> opened = Store::open(path, o);
-      Store& store = *opened;
-      scene = store.add_scene(Scene{0, "bench", {0, 0, 1}, std::nullopt, "", ""});
-      // The rows are made before the clock runs (the raw anchor makes its own
-      // inside SQLite, at a cost far below the insert's).
-      constexpr std::int64_t kBatch = 100000;
-      Store::Transaction tx(store);
-      for (std::int64_t b = 0; b < n; b += kBatch) {
-        std::vector<Node> batch;
-        std::vector<PointCloud> clouds;
-        for (std::int64_t i = b; i < std::min(n, b + kBatch); ++i) {
-          batch.push_back(random_node(rng, scene, i));
-          if (points > 0) clouds.push_back(random_points(rng, batch.back().box, points));
-        }
-        const double c0 = cpu_seconds();
-        const auto t0 = Clock::now();
-        const std::vector<NodeId> ids = store.add_nodes(batch, clouds);
-        insert_s += seconds_since(t0);
-        insert_cpu += cpu_seconds() - c0;
-        for (std::size_t k = 0; k < batch.size(); ++k) {
-          batch[k].id = ids[k];
-          nodes.push_back(std::move(batch[k]));
-        }
-      }
-      // Commit and close (the checkpoint: the file size is then the real
-      // size) are timed, as the anchor's COMMIT and close are.
-      const double c0 = cpu_seconds();
-      const auto t0 = Clock::now();
-      tx.commit();
-      opened.reset();
-      insert_s += seconds_since(t0);
-      insert_cpu += cpu_seconds() - c0;
-    }
-    std::sort(nodes.begin(), nodes.end(), [](const Node& a, const Node& b) { return a.id < b.id; });
+    // Both sides in processes of their own (store_insert_in_child): the
+    // store's insert, then the raw anchor.
+    const StoreInsert inserted = store_insert_in_child(path, n, points);
+    const Cost& ins = inserted.cost;
+    const SceneId scene = inserted.scene;
     const auto bytes = std::filesystem::file_size(path);
-    const Cost raw = raw_sqlite_insert_cost(dir + "/bench_store_raw_" + run_tag + std::to_string(n) + ".db", n);
+    const Cost raw = raw_sqlite_insert_cost_in_child(dir, n);
+    if (raw.wall < 0) throw std::runtime_error("raw SQLite's insert of " + std::to_string(n) + " rows (a child process) failed");
     std::printf("N=%lld: insert %.2f s (%.0f nodes/s), %.0f bytes/node on disk (%.1f MB); raw SQLite, same shape, "
                 "same run: %.2f s (%.0f nodes/s): store at %.0f%% of raw SQLite; CPU store %.2f s, raw %.2f s: "
                 "%.0f%%\n",
-                static_cast<long long>(n), insert_s, n / insert_s, double(bytes) / n, bytes / 1e6, raw.wall,
-                n / raw.wall, 100.0 * raw.wall / insert_s, insert_cpu, raw.cpu, 100.0 * raw.cpu / insert_cpu);
-    const Cost own = raw_sqlite_insert_cost_in_child(dir, n);
-    if (own.wall > 0)
-      std::printf("  raw SQLite in a process of its own: %.2f s (%.0f nodes/s): store at %.0f%%; CPU raw %.2f s: %.0f%%\n",
-                  own.wall, n / own.wall, 100.0 * own.wall / insert_s, own.cpu, 100.0 * own.cpu / insert_cpu);
-    else
-      std::printf("  raw SQLite in a process of its own: could not run\n");
+                static_cast<long long>(n), ins.wall, n / ins.wall, double(bytes) / n, bytes / 1e6, raw.wall,
+                n / raw.wall, 100.0 * raw.wall / ins.wall, ins.cpu, raw.cpu, 100.0 * raw.cpu / ins.cpu);
+    std::printf("  each in a process of its own; page faults: store %ld, raw %ld\n", ins.faults, raw.faults);
+
+    // The same nodes again, from the same seed (the child made them so), with
+    // the ids the store gave them, for the brute force.
+    std::mt19937_64 rng(12345);
+    std::vector<Node> nodes;
+    nodes.reserve(static_cast<std::size_t>(n));
+    for (std::int64_t i = 0; i < n; ++i) {
+      nodes.push_back(random_node(rng, scene, i));
+      nodes.back().id = inserted.ids[static_cast<std::size_t>(i)];
+      if (points > 0) random_points(rng, nodes.back().box, points);  // the rng's draws, as in the child
+    }
+    std::sort(nodes.begin(), nodes.end(), [](const Node& a, const Node& b) { return a.id < b.id; });
 
     Store store = Store::open(path);
     std::uniform_real_distribution<double> xy(0.0, 100.0), z(0.0, 3.0);

@@ -12,7 +12,10 @@
 //  - for a large batch the nodes_box_insert trigger is dropped and the R*Tree
 //    filled in one pass after the rows, as raw SQLite's bulk load does: its
 //    pages then stay in the page cache instead of being pushed out (and
-//    spilled to the WAL again and again) by the rows written between them;
+//    spilled to the WAL again and again) by the rows written between them.
+//    The pass reads the boxes from the batch in memory (fsg_bulk_rows again),
+//    not from the rows just written, whose first pages a 10^5 batch has
+//    already pushed out of the cache;
 //  - into an empty store, the external-id index is dropped and built once
 //    after the rows (a sort instead of a B-tree insert per row).
 #include "storage/internal/bulk_order.h"
@@ -102,15 +105,15 @@ std::vector<NodeId> SqliteBackend::add_nodes(const std::vector<Node>& nodes, con
         const bulk_rows::Showing showing(*impl_->bulk_rows, batch);
         db.prepare(insert_nodes_from_bulk_rows_sql()).run();
         for (std::size_t k = 0; k < order.size(); ++k) ids[order[k]] = first_id + static_cast<std::int64_t>(k);
-      }
-      if (!box_trigger.empty()) {
-        // The R*Tree rows the trigger would have written, in one pass over
-        // the new rows in id (= Morton) order.
-        sql::Statement fill = db.prepare(
-            "INSERT INTO node_boxes SELECT id, min_x, max_x, min_y, max_y, min_z, max_z, scene_id FROM nodes "
-            "WHERE id >= ? ORDER BY id");
-        fill.bind(1, first_id).run();
-        db.exec(box_trigger);
+        if (!box_trigger.empty()) {
+          // The R*Tree rows the trigger would have written, in one pass in id
+          // (= Morton) order, from the same batch in memory: the same values
+          // the rows hold, without reading back pages the rows pushed out of
+          // the page cache (a 10^5 batch is larger than the cache).
+          db.prepare("INSERT INTO node_boxes SELECT id, min_x, max_x, min_y, max_y, min_z, max_z, scene_id "
+                     "FROM fsg_bulk_rows").run();
+          db.exec(box_trigger);
+        }
       }
       if (!external_index.empty()) db.exec(external_index);
       if (own)

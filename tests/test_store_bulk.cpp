@@ -266,3 +266,60 @@ TEST_F(StoreBulk, PointBlobsHaveTheDocumentedByteLayout) {
   EXPECT_EQ(store->geometry(ids[0])->rgb, coloured.rgb);
   EXPECT_EQ(store->geometry(ids[1])->xyz, plain.xyz);
 }
+
+// A large batch's R*Tree rows are written from the batch in memory in one
+// pass, not by the insert trigger: each node's R*Tree row (joined on its id)
+// is the very row the trigger writes for the same node in a small batch, box
+// for box and scene for scene (the R*Tree's float32 bounds rounded the same
+// way): a swapped or shifted column, or a row under another node's id, shows.
+TEST_F(StoreBulk, ALargeBatchFillsTheRTreeWithTheRowsTheTriggerWrites) {
+  if (test::testing_postgres()) GTEST_SKIP() << "the SQLite file's R*Tree; the server keeps its index as rows go in";
+  std::vector<Node> nodes = row(1500, false);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {  // every bound its own value, none exact in float32
+    Node& n = nodes[i];
+    const double d = 0.001 * static_cast<double>(i);
+    n.box = Box3{{n.box.min.x() + 0.1, 0.3 + d, 0.7 + 2 * d}, {n.box.max.x() + 0.2, 1.1 + 3 * d, 1.3 + 4 * d}};
+    n.centroid = n.box.center();
+  }
+  store->add_nodes(nodes);  // one batch of 1500: the R*Tree filled after the rows
+  TempDir other_dir;
+  {
+    Store other = Store::open(other_dir.path("small.fsg"), OpenOptions{OpenOptions::Mode::Create});
+    ASSERT_EQ(other.add_scene(Scene{0, "kitchen", {0, 0, 1}, std::nullopt, "", ""}), scene);
+    for (std::size_t b = 0; b < nodes.size(); b += 500)  // below 1000 a batch: through the trigger
+      other.add_nodes(std::vector<Node>(nodes.begin() + static_cast<std::ptrdiff_t>(b),
+                                        nodes.begin() + static_cast<std::ptrdiff_t>(b + 500)));
+  }
+  // Per node (in the order of its box), its stored box and its R*Tree row.
+  auto rtree_rows = [](const std::string& path) {
+    sqlite3* db = nullptr;
+    sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+    sqlite3_stmt* st = nullptr;
+    sqlite3_prepare_v2(db,
+                       "SELECT n.min_x, n.max_x, n.min_y, n.max_y, n.min_z, n.max_z, b.min_x, b.max_x, b.min_y, "
+                       "b.max_y, b.min_z, b.max_z, b.scene_id FROM node_boxes b JOIN nodes n ON n.id = b.id "
+                       "ORDER BY n.min_x, n.min_y",
+                       -1, &st, nullptr);
+    std::vector<std::vector<double>> rows;
+    while (sqlite3_step(st) == SQLITE_ROW) {
+      std::vector<double> r;
+      for (int c = 0; c < 13; ++c) r.push_back(sqlite3_column_double(st, c));
+      rows.push_back(r);
+    }
+    sqlite3_finalize(st);
+    sqlite3_close(db);
+    return rows;
+  };
+  const auto large = rtree_rows(tmp.path("bulk.fsg")), small = rtree_rows(other_dir.path("small.fsg"));
+  ASSERT_EQ(large.size(), 1500u);
+  EXPECT_EQ(large, small);
+  for (const std::vector<double>& r : large) {
+    for (int c = 0; c < 6; c += 2) {  // float32 bounds, rounded outwards, within a float's step
+      EXPECT_LE(r[6 + c], r[c]);
+      EXPECT_GE(r[7 + c], r[1 + c]);
+      EXPECT_NEAR(r[6 + c], r[c], 1e-6 * std::max(1.0, std::abs(r[c])));
+      EXPECT_NEAR(r[7 + c], r[1 + c], 1e-6 * std::max(1.0, std::abs(r[1 + c])));
+    }
+    EXPECT_EQ(r[12], static_cast<double>(scene));
+  }
+}

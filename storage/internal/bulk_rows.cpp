@@ -158,7 +158,10 @@ int vt_column(sqlite3_vtab_cursor* c, sqlite3_context* ctx, int col) {
         sqlite3_result_error(ctx, e.what(), -1);
         break;
       }
-      sqlite3_result_blob(ctx, k.blob.data(), static_cast<int>(k.blob.size()), SQLITE_TRANSIENT);
+      // Not copied: SQLite reads the value into the row it writes before it
+      // asks for the next row's (or for this column again, which re-encodes
+      // the same bytes into the same buffer), and the cursor owns the buffer.
+      sqlite3_result_blob(ctx, k.blob.data(), static_cast<int>(k.blob.size()), SQLITE_STATIC);
       break;
     }
     case kGeometryPoints:

@@ -40,7 +40,7 @@ TEST(Cli, ImportStatsShowExportOnTheBundledExample) {
   r = run_fsg("stats " + q(db) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json st = json::parse(r.out);
-  EXPECT_EQ(st["schema_version"], 6);
+  EXPECT_EQ(st["schema_version"], 7);
   EXPECT_EQ(st["total"]["nodes"]["objects"], 8);
   EXPECT_EQ(st["total"]["nodes"]["carriers"], 11);
   EXPECT_EQ(st["total"]["nodes"]["units"], 19);

@@ -124,7 +124,7 @@ TEST(SceneFrame, StoreKeepsTheRotationAndOldScenesGetTheIdentity) {
   test::write_old_database(path, 2,
                            {"INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('legacy', 0.0089, -0.9044, -0.4265)"});
   Store s = Store::open(path);
-  EXPECT_EQ(s.schema_version(), 6);
+  EXPECT_EQ(s.schema_version(), 7);
   const Scene legacy = s.get_scene("legacy");
   EXPECT_EQ(legacy.world_to_scene.coeffs(), Eigen::Quaterniond::Identity().coeffs());
   EXPECT_EQ(legacy.up, Eigen::Vector3d(0.0089, -0.9044, -0.4265));  // kept as it was

@@ -33,7 +33,7 @@ std::string open_error(const std::string& path, OpenOptions::Mode mode = OpenOpt
 // What a read-only open of a file at an older schema version says, word for word.
 std::string older_schema_refusal(const std::string& path, int version) {
   return "database '" + path + "' has schema version " + std::to_string(version) +
-         ", older than this fsg's 6; read commands never write: migrate it with `fsg init " + path + "`";
+         ", older than this fsg's 7; read commands never write: migrate it with `fsg init " + path + "`";
 }
 
 std::int64_t user_version(const std::string& path) {
@@ -66,7 +66,7 @@ TEST(StoreSchema, CreatesAtLatestVersionWithWalAndApplicationId) {
   {
     Store s = create(path);
     EXPECT_EQ(s.schema_version(), Store::code_schema_version());
-    EXPECT_EQ(Store::code_schema_version(), 6);
+    EXPECT_EQ(Store::code_schema_version(), 7);
   }
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
@@ -93,7 +93,7 @@ TEST(StoreSchema, MigratesVersionOneDatabaseKeepingItsData) {
   // Read-only cannot migrate and says which command does.
   EXPECT_EQ(open_error(path, OpenOptions::Mode::ReadOnly), older_schema_refusal(path, 1));
   Store s = Store::open(path);
-  EXPECT_EQ(s.schema_version(), 6);
+  EXPECT_EQ(s.schema_version(), 7);
   const Scene scene = s.get_scene("old");
   const auto nodes = s.nodes(scene.id);
   ASSERT_EQ(nodes.size(), 1u);
@@ -115,7 +115,7 @@ TEST(StoreSchema, RefusesNewerSchemaVersion) {
   { create(path); }
   raw_exec(path, "PRAGMA user_version = 99");
   EXPECT_EQ(open_error(path), "database '" + path +
-                                  "' has schema version 99, newer than this fsg supports (6); upgrade fsg to open it");
+                                  "' has schema version 99, newer than this fsg supports (7); upgrade fsg to open it");
 }
 
 TEST(StoreSchema, MigratesVersionTwoDatabaseToExistenceAndMergeProvenance) {
@@ -133,7 +133,7 @@ TEST(StoreSchema, MigratesVersionTwoDatabaseToExistenceAndMergeProvenance) {
                             "INSERT INTO observations VALUES (2, 9, 0, 0, 10, 10, 0.7, 0, 0, 0, 0, 1, 0)"});
   EXPECT_EQ(user_version(path), 2);
   Store s = Store::open(path);
-  EXPECT_EQ(s.schema_version(), 6);
+  EXPECT_EQ(s.schema_version(), 7);
   const auto nodes = s.nodes(s.get_scene("kitchen").id);
   ASSERT_EQ(nodes.size(), 2u);
   for (const Node& n : nodes) {
@@ -237,8 +237,8 @@ TEST(StoreSchema, MigratesVersionFourDatabaseToLabelVotesKeepingItsData) {
   EXPECT_EQ(user_version(path), 4);
   EXPECT_EQ(open_error(path, OpenOptions::Mode::ReadOnly), older_schema_refusal(path, 4));
   Store s = Store::open(path);
-  EXPECT_EQ(s.schema_version(), 6);
-  EXPECT_EQ(user_version(path), 6);
+  EXPECT_EQ(s.schema_version(), 7);
+  EXPECT_EQ(user_version(path), 7);
   test::expect_migrated_stove_node_takes_votes(s);
   EXPECT_EQ(s.check_integrity(), "ok");
 }
@@ -313,8 +313,8 @@ TEST(StoreSchema, MigratesVersionFourPointsIntoTheNodeRows) {
   EXPECT_EQ(open_error(old_path, OpenOptions::Mode::ReadOnly), older_schema_refusal(old_path, 4));
 
   Store migrated = Store::open(old_path);
-  EXPECT_EQ(migrated.schema_version(), 6);
-  EXPECT_EQ(user_version(old_path), 6);
+  EXPECT_EQ(migrated.schema_version(), 7);
+  EXPECT_EQ(user_version(old_path), 7);
   EXPECT_EQ(stored_points(old_path), before);  // byte for byte, counts too
   EXPECT_EQ(sql::Database(old_path, sql::Database::Mode::ReadOnly)
                 .query_int64("SELECT count(*) FROM sqlite_master WHERE name = 'node_geometry'"),
@@ -357,4 +357,67 @@ TEST(StoreSchema, MigratesVersionFourPointsIntoTheNodeRows) {
   migrated.merge_node({3, 2, 5});
   EXPECT_FALSE(migrated.geometry(3));
   EXPECT_EQ(migrated.stats(old_scene).scenes[0].points, 603);
+}
+
+// Migration 7: the node role check as three comparisons instead of an IN list
+// (which SQLite evaluates through a temporary B-tree built, filled and cleared
+// for every inserted row). A version-6 file keeps its rows, still refuses a
+// role outside 0-2 and accepts 0-2, and the connection that migrated it
+// compiles an insert without that B-tree (the schema it read again).
+TEST(StoreSchema, MigratesVersionSixRoleCheckToComparisonsThatRefuseTheSameRoles) {
+  TempDir tmp;
+  const std::string path = tmp.path("v6.fsg");
+  const std::string insert =
+      "INSERT INTO nodes(scene_id, role, label, score, cx, cy, cz, min_x, min_y, min_z, max_x, max_y, max_z) "
+      "VALUES (1, ROLE, 'cabinet', 0.5, 1, 1, 1, 0, 0, 0, 2, 2, 2)";
+  const auto with_role = [&](const std::string& role) {
+    std::string s = insert;
+    return s.replace(s.find("ROLE"), 4, role);
+  };
+  test::write_old_database(path, 6, {"INSERT INTO scenes(name, up_x, up_y, up_z) VALUES ('old', 0, 0, 1)", with_role("1")});
+  const auto nodes_sql = [&] {
+    sql::Database db(path, sql::Database::Mode::ReadOnly);
+    sql::Statement st = db.prepare("SELECT sql FROM sqlite_master WHERE type = 'table' AND name = 'nodes'");
+    return st.step() ? st.column_text(0) : std::string();
+  };
+  ASSERT_NE(nodes_sql().find("CHECK (role IN (0, 1, 2))"), std::string::npos);
+  {
+    sql::Database db(path, sql::Database::Mode::ReadWrite);
+    // This connection's plan for an insert: the temporary B-tree, then none.
+    const auto temporary_btrees = [&] {
+      sql::Statement plan = db.prepare("EXPLAIN " + with_role("2"));
+      int n = 0;
+      while (plan.step()) n += plan.column_text(1) == "OpenEphemeral";
+      return n;
+    };
+    EXPECT_EQ(temporary_btrees(), 1);
+    schema::migrate(db, 6, 7);
+    EXPECT_EQ(db.query_int64("PRAGMA user_version"), 7);
+    EXPECT_EQ(temporary_btrees(), 0);
+    db.exec(with_role("2"));
+    EXPECT_EQ(db.query_int64("SELECT count(*) FROM nodes"), 2);
+  }
+  const std::string text = nodes_sql();
+  EXPECT_EQ(text.find("role IN"), std::string::npos) << text;
+  EXPECT_NE(text.find("NOT NULL CHECK (role = 0 OR role = 1 OR role = 2),"), std::string::npos) << text;
+  EXPECT_NE(text.find("NOT NULL DEFAULT 0 CHECK (status IN (0, 1))"), std::string::npos) << text;
+  // A new connection: the same roles refused and accepted as before.
+  Store s = Store::open(path);
+  EXPECT_EQ(s.schema_version(), 7);
+  EXPECT_EQ(s.check_integrity(), "ok");
+  for (const char* role : {"3", "-1", "1.5", "'unit'"}) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    EXPECT_EQ(sqlite3_exec(db, with_role(role).c_str(), nullptr, nullptr, nullptr), SQLITE_CONSTRAINT) << role;
+    EXPECT_NE(std::string(sqlite3_errmsg(db)).find("CHECK constraint failed: role = 0 OR role = 1 OR role = 2"),
+              std::string::npos)
+        << role << ": " << sqlite3_errmsg(db);
+    sqlite3_close(db);
+  }
+  raw_exec(path, with_role("0") + "; " + with_role("'2'"));
+  const auto nodes = s.nodes(s.get_scene("old").id);
+  ASSERT_EQ(nodes.size(), 4u);
+  EXPECT_EQ(nodes[0].role, Role::Carrier);
+  EXPECT_EQ(nodes[1].role, Role::Unit);
+  EXPECT_EQ(nodes[3].role, Role::Unit);
 }

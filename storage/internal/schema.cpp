@@ -10,6 +10,12 @@ struct Migration {
   int version;
   const char* description;
   const char* sql;
+  // The migration rewrites the text of a table's definition in sqlite_master
+  // (under PRAGMA writable_schema), SQLite's documented way to change a CHECK
+  // constraint that every stored row satisfies either way: the schema cookie
+  // is then moved on, so that every connection, this one too, reads the new
+  // text before its next statement.
+  bool edits_schema_text{false};
 };
 
 // Append only: never edit a migration that has shipped; add a new one.
@@ -174,6 +180,19 @@ CREATE TABLE node_label_votes(
   PRIMARY KEY (node_id, label)
 ) WITHOUT ROWID;
 )sql"},
+      {7, "the node role check as three comparisons", R"sql(
+-- `role IN (0, 1, 2)` and `role = 0 OR role = 1 OR role = 2` pass the same
+-- rows, but SQLite codes a CHECK's IN list of more than two values as a
+-- temporary B-tree that it builds, fills and clears again for every row
+-- inserted (no once-only build inside a constraint): at 10^5 nodes 100 001
+-- table clears, about 6% of a bulk insert's instructions (docs/storage.md,
+-- "Bulk insert"). A CHECK cannot be altered in place; the table's stored text
+-- is rewritten instead, as SQLite's ALTER TABLE documentation describes for
+-- a constraint every row already satisfies.
+PRAGMA writable_schema = ON;
+UPDATE sqlite_master SET sql = replace(sql, 'CHECK (role IN (0, 1, 2))', 'CHECK (role = 0 OR role = 1 OR role = 2)')
+  WHERE type = 'table' AND name = 'nodes';
+)sql", true},
   };
   return list;
 }
@@ -196,6 +215,11 @@ void migrate_in_transaction(sql::Database& db, int from, int to) {
     if (m.version <= from || m.version > to) continue;
     try {
       db.exec(m.sql);
+      if (m.edits_schema_text) {
+        const std::int64_t cookie = db.query_int64("PRAGMA schema_version");
+        db.exec("PRAGMA schema_version = " + std::to_string(cookie + 1));
+        db.exec("PRAGMA writable_schema = RESET");  // off, and this connection reads the schema again
+      }
     } catch (const sql::Error& e) {
       throw sql::Error(e.code(), "migration " + std::to_string(m.version) + " (" + m.description +
                                      ") failed: " + e.what());

@@ -208,6 +208,13 @@ CREATE TABLE node_label_votes(
 );
 CREATE TRIGGER fsg_note_write AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON node_label_votes FOR EACH STATEMENT EXECUTE FUNCTION fsg_note_write();
 )sql"},
+      // The file's version 7 rewrites its role check, which SQLite evaluates
+      // through a temporary B-tree per row; the server's `role IN (0, 1, 2)`
+      // costs nothing of the kind and stays. Nothing changes; the number keeps
+      // both backends on one numbering.
+      {7, "none (the file's version 7 rewrites its node role check)", R"sql(
+SELECT 1;
+)sql"},
   };
   return list;
 }

@@ -81,7 +81,7 @@ TEST(PgStore, AVersionFourStoreMigratesToLabelVotesKeepingItsNodes) {
     c.exec("COMMIT");
   }
   Store s = Store::open(db, OpenOptions{OpenOptions::Mode::ReadWrite});
-  EXPECT_EQ(s.schema_version(), 6);
+  EXPECT_EQ(s.schema_version(), 7);
   test::expect_migrated_stove_node_takes_votes(s);
 }
 
@@ -98,20 +98,20 @@ TEST(PgStore, OlderSchemasMigrateNewerAndForeignOnesAreRefused) {
   }
   const StoreError ro = open_error(old_db, OpenOptions::Mode::ReadOnly);
   EXPECT_EQ(ro.kind(), K::ReadOnly);
-  EXPECT_NE(std::string(ro.what()).find("has schema version 2, older than this fsg's 6; read commands never write: "
+  EXPECT_NE(std::string(ro.what()).find("has schema version 2, older than this fsg's 7; read commands never write: "
                                         "migrate it with `fsg init "),
             std::string::npos)
       << ro.what();
   {
     Store s = Store::open(old_db, OpenOptions{OpenOptions::Mode::ReadWrite});
-    EXPECT_EQ(s.schema_version(), 6);
+    EXPECT_EQ(s.schema_version(), 7);
     const Scene old = s.get_scene("old");
     EXPECT_EQ(old.world_to_scene.w(), 1.0);  // migration 3's default
   }
   test::pg_admin_sql(old_db, "UPDATE fsg_meta SET schema_version = 99");
   const StoreError too_new = open_error(old_db, OpenOptions::Mode::ReadWrite);
   EXPECT_EQ(too_new.kind(), K::TooNew);
-  EXPECT_NE(std::string(too_new.what()).find("has schema version 99, newer than this fsg supports (6)"),
+  EXPECT_NE(std::string(too_new.what()).find("has schema version 99, newer than this fsg supports (7)"),
             std::string::npos);
 
   const std::string foreign = test::new_pg_database();

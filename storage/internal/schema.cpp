@@ -218,7 +218,10 @@ void migrate_in_transaction(sql::Database& db, int from, int to) {
       if (m.edits_schema_text) {
         const std::int64_t cookie = db.query_int64("PRAGMA schema_version");
         db.exec("PRAGMA schema_version = " + std::to_string(cookie + 1));
-        db.exec("PRAGMA writable_schema = RESET");  // off, and this connection reads the schema again
+        // Off, and this connection reads the schema again (an SQLite without
+        // RESET takes it as OFF: the connection then checks the old, equivalent
+        // text until it is reopened; every other connection sees the cookie move).
+        db.exec("PRAGMA writable_schema = RESET");
       }
     } catch (const sql::Error& e) {
       throw sql::Error(e.code(), "migration " + std::to_string(m.version) + " (" + m.description +

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace fsg {
 
@@ -25,6 +26,21 @@ std::set<std::string> words(const std::string& label) {
     out.insert(w);
   }
   return out;
+}
+
+// An edge a rule made with no candidate distribution behind it: provisional,
+// L = 0 (the orphan, contained and sole-target rules below).
+Edge rule_edge(NodeId child, NodeId parent, EdgeKind kind, std::string relation, double posterior, double decision) {
+  Edge e;
+  e.child_id = child;
+  e.parent_id = parent;
+  e.kind = kind;
+  e.relation = std::move(relation);
+  e.posterior = posterior;
+  e.log_odds = 0.0;
+  e.decision = decision;
+  e.status = EdgeStatus::Provisional;
+  return e;
 }
 
 }  // namespace
@@ -507,16 +523,8 @@ void Mapper::append_orphan_edges(std::vector<Edge>& out, const std::map<NodeId, 
     if (v.role == Role::Carrier && !tentative(v.id)) carriers[v.id] = &v;
   }
   for (const auto& ch : carriers_for_orphans(orphans, carriers, support_, map_, config_.hierarchy)) {
-    Edge e;
-    e.child_id = ch.unit;
-    e.parent_id = ch.carrier;
-    e.kind = EdgeKind::Part;
-    e.relation = map_.relation(node(ch.unit)->label, Role::Carrier);
-    e.posterior = ch.score;
-    e.log_odds = 0.0;
-    e.decision = ch.score;
-    e.status = EdgeStatus::Provisional;
-    out.push_back(e);
+    out.push_back(rule_edge(ch.unit, ch.carrier, EdgeKind::Part, map_.relation(node(ch.unit)->label, Role::Carrier),
+                            ch.score, ch.score));
   }
 }
 
@@ -535,16 +543,8 @@ void Mapper::append_contained_edges(std::vector<Edge>& out) const {
     if (v.role == Role::Object && !tentative(v.id)) objects[v.id] = &v;
   }
   for (const auto& ch : containers_for_orphans(orphans, objects, map_, config_.hierarchy)) {
-    Edge e;
-    e.child_id = ch.child;
-    e.parent_id = ch.object;
-    e.kind = EdgeKind::Part;
-    e.relation = map_.relation(node(ch.child)->label, Role::Object);
-    e.posterior = ch.share;
-    e.log_odds = 0.0;
-    e.decision = ch.share;
-    e.status = EdgeStatus::Provisional;
-    out.push_back(e);
+    out.push_back(rule_edge(ch.child, ch.object, EdgeKind::Part, map_.relation(node(ch.child)->label, Role::Object),
+                            ch.share, ch.share));
   }
 }
 
@@ -581,16 +581,7 @@ void Mapper::append_sole_target_edges(std::vector<Edge>& out) const {
     if (v.role == Role::Object && !tentative(v.id)) objects[v.id] = &v;
   }
   for (const auto& t : sole_remote_targets(units, objects, map_)) {
-    Edge e;
-    e.child_id = t.unit;
-    e.parent_id = t.target;
-    e.kind = EdgeKind::Remote;
-    e.relation = map_.remote_relation(node(t.unit)->label);
-    e.posterior = 0.5;
-    e.log_odds = 0.0;
-    e.decision = 0.0;
-    e.status = EdgeStatus::Provisional;
-    out.push_back(e);
+    out.push_back(rule_edge(t.unit, t.target, EdgeKind::Remote, map_.remote_relation(node(t.unit)->label), 0.5, 0.0));
   }
 }
 

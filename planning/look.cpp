@@ -95,8 +95,47 @@ const Node* part_parent(const SceneGraph& g, NodeId child) {
   return nullptr;
 }
 
-ViewPlannerInput planner_input(const SceneGraph& g, const std::vector<LookTarget>& targets, ql::Connection& conn) {
+// The focal length (px) of the camera that made the scene's observations.
+// The store keeps no intrinsics, but its 2D boxes are clipped to the image,
+// and large things (cabinets, tables, walls' neighbours) touch its border in
+// nearly every frame: the largest right edge among the observations is the
+// image width. The planner's field of view (settings) then gives the focal
+// length. 0 when no observation has a box. A width underestimated (no box
+// reached the border) gives a focal too short, so sizes too large: the
+// resolution bound errs toward the fused box, never below the truth.
+double observed_focal(const SceneGraph& g, const ViewPlannerSettings& s) {
+  double width = 0;
+  for (const Observation& o : g.observations) width = std::max(width, o.box2d[2]);
+  return width > 0 ? width * s.focal_px / s.image_width : 0.0;
+}
+
+// A target's own size from its detections: each observation's 2D box
+// (largest side, pixels) back-projected at the range from its camera to the
+// node, the median over the observations; 0 when none has a box. A mask
+// bled onto the carrier widens the fused box for good (the union of every
+// frame's points), but only the frames it bled in widen a 2D box, so the
+// median is the unit's (docs/planning.md, "Where to look").
+double observed_size(const SceneGraph& g, const Node& n, double focal) {
+  if (!(focal > 0)) return 0.0;
+  std::vector<double> sizes;
+  for (const Observation& o : g.observations) {
+    if (o.node_id != n.id) continue;
+    const double side = std::max(o.box2d[2] - o.box2d[0], o.box2d[3] - o.box2d[1]);
+    const double range = (n.centroid - o.camera_position).norm();
+    if (side > 0 && range > 0) sizes.push_back(side * range / focal);
+  }
+  if (sizes.empty()) return 0.0;
+  const std::size_t mid = sizes.size() / 2;
+  std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(mid), sizes.end());
+  if (sizes.size() % 2) return sizes[mid];
+  const double upper = sizes[mid];
+  return 0.5 * (upper + *std::max_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(mid)));
+}
+
+ViewPlannerInput planner_input(const SceneGraph& g, const std::vector<LookTarget>& targets, ql::Connection& conn,
+                               const ViewPlannerSettings& settings) {
   ViewPlannerInput in;
+  const double focal = observed_focal(g, settings);
   std::vector<std::vector<ViewObstacle>> context(2);
   const auto add_context = [&](std::size_t level, const Node* n) {
     if (!n || std::any_of(targets.begin(), targets.end(), [&](const LookTarget& t) { return t.id == n->id; })) return;
@@ -111,7 +150,7 @@ ViewPlannerInput planner_input(const SceneGraph& g, const std::vector<LookTarget
     // thousands of points) where the target has one, else its own; the
     // query library's frame falls back to cameras or a parent.
     const Node* carrier = part_parent(g, n->id);
-    ViewTarget vt{n->id, n->box, Eigen::Vector3d::Zero()};
+    ViewTarget vt{n->id, n->box, Eigen::Vector3d::Zero(), observed_size(g, *n, focal)};
     std::optional<ql::NodeFrame> f = carrier ? conn.frame(carrier->id) : std::nullopt;
     if (!f || f->source != "face normal") {
       if (const std::optional<ql::NodeFrame> own = conn.frame(n->id)) f = own;
@@ -124,7 +163,14 @@ ViewPlannerInput planner_input(const SceneGraph& g, const std::vector<LookTarget
   for (std::vector<ViewObstacle>& l : context)
     if (!l.empty()) in.context.push_back(std::move(l));
   for (const Node& n : g.nodes)
-    if (n.status == NodeStatus::Active) in.obstacles.push_back({n.id, n.box});
+    if (n.status == NodeStatus::Active) {
+      in.obstacles.push_back({n.id, n.box});
+      in.mapped_extent.extend(n.box);
+    }
+  // The cameras stood in free space, so the mapped extent holds them too
+  // (an observation without a view direction has no camera: imported graphs).
+  for (const Observation& o : g.observations)
+    if (!o.view_direction.isZero()) in.mapped_extent.extend(o.camera_position);
   for (const Observation& o : g.observations)
     if (std::any_of(in.targets.begin(), in.targets.end(), [&](const ViewTarget& t) { return t.id == o.node_id; }) &&
         !o.view_direction.isZero())
@@ -198,7 +244,7 @@ LookAnswer look(ql::Connection& conn, const Store& store, const std::string& que
   const std::optional<Scene> scene = store.find_scene_by_name_or_id(r.scene());
   if (!scene) throw LookError("scene '" + r.scene() + "' vanished from " + database);
   const SceneGraph graph = store.read_scene_graph(scene->id, false);
-  ViewPlannerInput input = planner_input(graph, answer.targets, conn);
+  ViewPlannerInput input = planner_input(graph, answer.targets, conn, settings.views);
   ViewPlan plan = plan_views(input, settings.views);
   if (!plan.best && input.targets.size() > 1) {
     // The targets may not fit one view together: look at the first (the most doubtful row's) alone.

@@ -64,11 +64,20 @@ std::pair<double, double> view_distance_range(const Box3& targets, const ViewPla
 }
 
 std::pair<double, double> view_distance_range(const Box3& targets, const Box3& in_view, const ViewPlannerSettings& s) {
+  return view_distance_range(targets.extent().maxCoeff(), in_view, s);
+}
+
+std::pair<double, double> view_distance_range(double resolved_size, const Box3& in_view, const ViewPlannerSettings& s) {
   const double tan_half = std::min(s.image_width, s.image_height) / 2.0 / s.focal_px;
   const double radius = 0.5 * in_view.diagonal();
   const double near_fit = radius / (tan_half * s.max_fov_share);
-  const double far_resolved = s.focal_px * targets.extent().maxCoeff() / s.min_target_pixels;
+  const double far_resolved = s.focal_px * resolved_size / s.min_target_pixels;
   return {std::max(near_fit, s.min_distance), std::min(far_resolved, s.max_distance)};
+}
+
+double resolution_size(const ViewTarget& t) {
+  const double box = t.box.is_empty() ? 0.0 : t.box.extent().maxCoeff();
+  return t.size > 0 ? std::min(t.size, box) : box;
 }
 
 bool box_hides_point(const Eigen::Vector3d& camera, const Eigen::Vector3d& point, const Box3& box) {
@@ -79,13 +88,15 @@ namespace {
 
 struct Prepared {
   Box3 target_box;
+  // Every target must be resolved: the smallest target's resolution size.
+  double resolved_size{0};
   Eigen::Vector3d front{Eigen::Vector3d::Zero()};
   std::vector<Eigen::Vector3d> points, centres;
 };
 
 std::string rejection_text(const ViewRejections& r) {
   return "of " + std::to_string(r.sampled) + " sampled poses " + std::to_string(r.height) + " are outside the allowed heights, " +
-         std::to_string(r.inside) + " inside stored geometry, " + std::to_string(r.behind) + " behind or edge-on to the targets' front, " +
+         std::to_string(r.unmapped) + " outside the mapped extent, " + std::to_string(r.inside) + " inside stored geometry, " + std::to_string(r.behind) + " behind or edge-on to the targets' front, " +
          std::to_string(r.occluded) + " occluded";
 }
 
@@ -93,7 +104,7 @@ std::string rejection_text(const ViewRejections& r) {
 ViewPlan sample_views(const ViewPlannerInput& in, const ViewPlannerSettings& s, const Prepared& t, const Box3& view_box,
                       const std::vector<NodeId>& kept) {
   ViewPlan plan;
-  const auto [near, far] = view_distance_range(t.target_box, view_box, s);
+  const auto [near, far] = view_distance_range(t.resolved_size, view_box, s);
   if (near > far) {
     plan.reason = "no distance both fits the targets in view (from " + std::to_string(near) +
                   " m) and resolves them (up to " + std::to_string(far) + " m)";
@@ -132,6 +143,13 @@ ViewPlan sample_views(const ViewPlannerInput& in, const ViewPlannerSettings& s, 
         const double height = p.z() - floor;
         if (height < s.min_height || height > s.max_height) {
           ++plan.rejected.height;
+          continue;
+        }
+        // Beyond what the map knows a pose may be behind a wall (walls are not stored).
+        if (!in.mapped_extent.is_empty() &&
+            (p.x() < in.mapped_extent.min.x() || p.x() > in.mapped_extent.max.x() ||
+             p.y() < in.mapped_extent.min.y() || p.y() > in.mapped_extent.max.y())) {
+          ++plan.rejected.unmapped;
           continue;
         }
         if (std::any_of(blocking.begin(), blocking.end(), [&](const Box3& b) { return b.contains(p); })) {
@@ -181,6 +199,8 @@ ViewPlan plan_views(const ViewPlannerInput& in, const ViewPlannerSettings& s) {
   Eigen::Vector3d front_sum = Eigen::Vector3d::Zero();
   for (const ViewTarget& vt : in.targets) {
     if (vt.box.is_empty()) continue;
+    const double size = resolution_size(vt);
+    t.resolved_size = t.target_box.is_empty() ? size : std::min(t.resolved_size, size);
     t.target_box.extend(vt.box);
     front_sum += horizontal_unit(vt.front);
     const std::vector<Eigen::Vector3d> p = sample_points(vt.box);

@@ -49,6 +49,11 @@ struct ViewTarget {
   // The horizontal direction the target's front faces (zero: unknown, then
   // no side is preferred).
   Eigen::Vector3d front{Eigen::Vector3d::Zero()};
+  // The target's own size (m) for the resolution bound, where something
+  // better than its fused box knows it (look: its detections' 2D boxes
+  // back-projected at their range, the median over its observations); the
+  // bound takes the smaller of this and the box's largest side. 0: the box's.
+  double size{0};
 };
 
 struct ViewObstacle {
@@ -71,6 +76,10 @@ struct ViewPlannerInput {
   std::vector<ViewObstacle> obstacles;
   // Directions (unit, camera -> target) the targets were already seen from.
   std::vector<Eigen::Vector3d> seen_from;
+  // Where a camera may stand, horizontally: the extent of what the map knows
+  // (look: its stored boxes and the cameras that made them). Walls are not
+  // stored, so beyond it a pose may be behind one. Empty: no bound.
+  Box3 mapped_extent;
 };
 
 struct ProposedView {
@@ -86,7 +95,7 @@ struct ProposedView {
 
 // Why sampled poses were refused (each pose counted under its first failing test).
 struct ViewRejections {
-  std::size_t sampled{0}, height{0}, inside{0}, behind{0}, occluded{0};
+  std::size_t sampled{0}, height{0}, unmapped{0}, inside{0}, behind{0}, occluded{0};
 };
 
 struct ViewPlan {
@@ -104,6 +113,13 @@ std::pair<double, double> view_distance_range(const Box3& targets, const ViewPla
 // The same with `in_view` (the targets and their context) to fit the field
 // of view around its centre and `targets` to be resolved.
 std::pair<double, double> view_distance_range(const Box3& targets, const Box3& in_view, const ViewPlannerSettings& settings);
+// The same with the size to resolve given: `resolved_size` (m) must span
+// settings.min_target_pixels (plan_views passes the smallest target's size).
+std::pair<double, double> view_distance_range(double resolved_size, const Box3& in_view, const ViewPlannerSettings& settings);
+
+// The size the resolution bound uses for one target: the smaller of its
+// `size` (when > 0) and its box's largest side.
+double resolution_size(const ViewTarget& target);
 
 // Whether the segment a -> b crosses the box (slab test, closed box).
 bool segment_hits_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Box3& box);

@@ -15,7 +15,7 @@ namespace {
 // drawer_face: the top drawer also has 50 stored points in the plane y = -0.01
 // and was seen once from straight ahead, so its face normal says -y.
 // cabinet_votes: the cabinet's stored label votes (its label stays "cabinet").
-std::string kitchen(const test::TempDir& dir, bool drawer_face = false, const LabelVotes& cabinet_votes = {}) {
+SceneGraph kitchen_graph(bool drawer_face = false, const LabelVotes& cabinet_votes = {}) {
   SceneGraph g;
   g.scene.name = "k";
   g.nodes = {test::box_node(3, "cabinet", Role::Object, {0, 0, 0}, {1, 0.6, 0.9}),
@@ -38,10 +38,18 @@ std::string kitchen(const test::TempDir& dir, bool drawer_face = false, const La
     g.observations.push_back(test::sighting(10, 0, {0.5, -1.8, 0.9}, {0.5, -0.01, 0.7}));
   }
   if (!cabinet_votes.empty()) g.label_votes = {{3, cabinet_votes}};
+  return g;
+}
+
+std::string write(const test::TempDir& dir, const SceneGraph& g) {
   const std::string db = dir.path("k.fsg");
   Store store = Store::open(db, OpenOptions{OpenOptions::Mode::Create});
   store.write_scene_graph(g);
   return db;
+}
+
+std::string kitchen(const test::TempDir& dir, bool drawer_face = false, const LabelVotes& cabinet_votes = {}) {
+  return write(dir, kitchen_graph(drawer_face, cabinet_votes));
 }
 
 TEST(Look, NamesTheUndecidedEdgeAndProposesAFrontViewFromANewSide) {
@@ -70,10 +78,86 @@ TEST(Look, NamesTheUndecidedEdgeAndProposesAFrontViewFromANewSide) {
   EXPECT_EQ(a.view->in_view, std::vector<NodeId>{10});
 }
 
+// The cameras bound where a camera may stand: walls are not stored, so a
+// pose beyond the stored boxes and the cameras that made them may be behind
+// one. The drawer's face says -y, and every camera stood at y >= -0.5 (the
+// knob's two at x -1.5, the drawer's at (0.5, -0.5, 0.9)): the head-on view
+// from 1.377 m (y -1.4) is beyond that, so the view stays within y -0.5 ..
+// 0.6 and x -1.5 .. 1, turned off the front (at 60 degrees up, 0.69 m out
+// horizontally, at least 46 degrees off it: front alignment <= 0.475 / 0.69).
+TEST(Look, StaysWithinTheStoredBoxesAndTheCamerasThatMadeThem) {
+  SceneGraph g = kitchen_graph(true);
+  ASSERT_EQ(g.observations.back().node_id, 10);
+  g.observations.back() = test::sighting(10, 0, {0.5, -0.5, 0.9}, {0.5, -0.01, 0.7});
+  test::TempDir dir;
+  const LookAnswer a = look(write(dir, g), "knob <- drawer", {});
+  ASSERT_TRUE(a.view) << a.reason;
+  EXPECT_GE(a.view->position.y(), -0.5);
+  EXPECT_LE(a.view->position.y(), 0.6);
+  EXPECT_GE(a.view->position.x(), -1.5);
+  EXPECT_LE(a.view->position.x(), 1.0);
+  EXPECT_LT(a.view->position.y(), -0.05);  // still in front of the cabinet
+  EXPECT_GT(a.view->front_alignment, 0.0);
+  EXPECT_LE(a.view->front_alignment, 0.475 / (a.view->distance * 0.5) + 1e-9);
+}
+
+// The knob's fused box is 18 cm wide (a bled mask's carrier points), but its
+// three detections' 2D boxes say 7 cm: 9, 9.2 and 25 px (one bled) wide, at
+// ranges 2.0175, 2.0330 and 2.0068 m from their cameras, with the focal
+// length of a 320 px wide image (a cabinet's box reaching x = 320: 320 x
+// 525 / 640 = 262.5 px): 0.0692, 0.0713 and 0.1911 m, median 0.0713. The
+// knob is then resolved (20 px) up to 525 x 0.0713 / 20 = 1.870 m: the
+// drawer stays in view (from 1.377 m), the cabinet (2.043 m) does not. By the
+// box's 18 cm, up to the sensor's 3 m, the cabinet would stay in view too.
+TEST(Look, ResolvesAUnitByItsDetectionsNotItsBloatedBox) {
+  // The kitchen with the knob's box 18 cm wide and its sightings' 2D boxes
+  // (width, height in px; 0 x 0: none), and a sighting of the cabinet whose
+  // box reaches the image's right border.
+  const auto bled_kitchen = [](const std::vector<std::pair<double, double>>& boxes) {
+    SceneGraph g = kitchen_graph();
+    for (Node& n : g.nodes)
+      if (n.id == 20) n.box = Box3::from_min_max({0.41, -0.05, 0.68}, {0.59, -0.02, 0.72});
+    g.observations.clear();
+    const std::vector<Eigen::Vector3d> cameras{{-1.5, -0.3, 0.7}, {-1.5, -0.4, 0.7}, {-1.5, -0.2, 0.7}};
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      Observation o = test::sighting(20, static_cast<FrameIndex>(i), cameras[i], {0.5, -0.035, 0.7});
+      o.box2d = {100, 100, 100 + boxes[i].first, 100 + boxes[i].second};
+      g.observations.push_back(o);
+    }
+    Observation cabinet = test::sighting(3, 0, {0.5, -0.4, 1.2}, {0.5, 0.3, 0.45});
+    cabinet.box2d = {0, 20, 320, 240};
+    g.observations.push_back(cabinet);
+    return g;
+  };
+  test::TempDir dir;
+  const std::string db = write(dir, bled_kitchen({{9, 4}, {9.2, 5}, {25, 6}}));
+  const LookAnswer a = look(db, "knob <- drawer", {});
+  ASSERT_TRUE(a.view) << a.reason;
+  EXPECT_EQ(a.view->in_view, std::vector<NodeId>{10});
+  EXPECT_NEAR(a.view->distance, 0.5 * std::sqrt(0.96 * 0.96 + 0.05 * 0.05 + 0.3 * 0.3) / (240.0 / 525.0 * 0.8), 1e-9);
+  // The median is the second sighting's 9.2 px at 2.0330 m: a bound that
+  // resolves it only to 1.37 m (< 1.377) drops the drawer, to 1.38 m keeps it.
+  const double median = 9.2 * std::sqrt(4 + 0.365 * 0.365) / 262.5;
+  LookSettings fine;
+  fine.views.min_target_pixels = 525 * median / 1.37;
+  ASSERT_TRUE(look(db, "knob <- drawer", {}, fine).view);
+  EXPECT_TRUE(look(db, "knob <- drawer", {}, fine).view->in_view.empty());
+  fine.views.min_target_pixels = 525 * median / 1.38;
+  EXPECT_EQ(look(db, "knob <- drawer", {}, fine).view->in_view, std::vector<NodeId>{10});
+  // Without 2D boxes the fused box rules: knob, drawer and cabinet in view.
+  test::TempDir bare;
+  const LookAnswer b = look(write(bare, bled_kitchen({{0, 0}, {0, 0}, {0, 0}})), "knob <- drawer", {});
+  ASSERT_TRUE(b.view) << b.reason;
+  EXPECT_EQ(b.view->in_view, (std::vector<NodeId>{10, 3}));
+}
+
 // A drawer in doubt is a target, not context: with the knob and its drawer
-// both looked at, the cabinet is what stays in the image with them (knob,
-// drawer and cabinet fit from 0.7471 / (240/525 x 0.8) = 2.043 m; the
-// 0.96 m targets are resolved to the sensor's 3 m).
+// both looked at, the cabinet is what may stay in the image with them (knob,
+// drawer and cabinet fit from 0.7471 / (240/525 x 0.8) = 2.043 m) where the
+// camera resolves every target there: at 10 px for a side (the 6 cm knob up
+// to 3.15 m, the sensor's 3 m). At the default 20 px the knob is resolved
+// only up to 1.575 m, so the cabinet is dropped and knob and drawer are seen
+// alone from 1.377 m: nothing is listed as kept (the drawer is no context).
 TEST(Look, ATargetIsNotItsOwnContext) {
   test::TempDir dir;
   const std::string db = kitchen(dir);
@@ -86,8 +170,15 @@ TEST(Look, ATargetIsNotItsOwnContext) {
   EXPECT_EQ(a.targets[0].id, 20);
   EXPECT_EQ(a.targets[1].id, 10);
   ASSERT_TRUE(a.view) << a.reason;
-  EXPECT_EQ(a.view->in_view, std::vector<NodeId>{3});
-  EXPECT_NEAR(a.view->distance, 0.5 * std::sqrt(1.0 + 0.65 * 0.65 + 0.81) / (240.0 / 525.0 * 0.8), 1e-9);
+  EXPECT_TRUE(a.view->in_view.empty());
+  EXPECT_NEAR(a.view->distance, 0.5 * std::sqrt(0.96 * 0.96 + 0.05 * 0.05 + 0.3 * 0.3) / (240.0 / 525.0 * 0.8), 1e-9);
+  LookSettings coarse;
+  coarse.views.min_target_pixels = 10;
+  const LookAnswer c = look(db, "knob <- drawer", {}, coarse);
+  ASSERT_EQ(c.targets.size(), 2u);
+  ASSERT_TRUE(c.view) << c.reason;
+  EXPECT_EQ(c.view->in_view, std::vector<NodeId>{3});
+  EXPECT_NEAR(c.view->distance, 0.5 * std::sqrt(1.0 + 0.65 * 0.65 + 0.81) / (240.0 / 525.0 * 0.8), 1e-9);
 }
 
 // The front to face is the carrier's where its stored points give a face
@@ -134,12 +225,22 @@ TEST(Look, ABarOrATentativeNodeDecidesWhatIsUndecided) {
 // score 0.40, below the bar, so every row through it is undecided, with the
 // cabinet as the target; at 9.0 of 10.0 votes (0.90) the label is decided and
 // only the knob's edge is not. The bar applies to the label score as to the
-// edges: at 0.3 the same 0.40 passes.
+// edges: at 0.3 the same 0.40 passes. (Both targets in one view needs the 1 m
+// cabinet in the image, from 2.04 m, where the 6 cm knob spans 15 px: a
+// 10 px camera bound keeps both; at the default 20 px look falls back to
+// the first target, the cabinet, alone.)
 TEST(Look, ALabelMatchedByVotesBelowTheBarIsUndecided) {
   test::TempDir dir;
   {
     const std::string db = kitchen(dir, false, {{"cabinet", 3.0}, {"oven", 2.0}});
-    const LookAnswer a = look(db, "knob <- drawer <- oven", {});
+    const LookAnswer first = look(db, "knob <- drawer <- oven", {});
+    EXPECT_EQ(first.undecided_rows, 2u);
+    ASSERT_EQ(first.targets.size(), 1u);
+    EXPECT_EQ(first.targets[0].id, 3);
+    ASSERT_TRUE(first.view) << first.reason;
+    LookSettings coarse;
+    coarse.views.min_target_pixels = 10;
+    const LookAnswer a = look(db, "knob <- drawer <- oven", {}, coarse);
     EXPECT_EQ(a.rows, 2u);
     EXPECT_EQ(a.undecided_rows, 2u);
     ASSERT_EQ(a.targets.size(), 2u);

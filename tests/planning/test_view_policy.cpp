@@ -207,8 +207,8 @@ TEST(ViewPolicy, SaysWhichTestRefusedEachPose) {
   ViewPlan plan = plan_views(in, s);
   EXPECT_FALSE(plan.best);
   EXPECT_EQ(plan.reason,
-            "no feasible pose: of 4 sampled poses 0 are outside the allowed heights, 0 inside stored geometry, "
-            "3 behind or edge-on to the targets' front, 1 occluded");
+            "no feasible pose: of 4 sampled poses 0 are outside the allowed heights, 0 outside the mapped extent, "
+            "0 inside stored geometry, 3 behind or edge-on to the targets' front, 1 occluded");
   EXPECT_EQ(plan.rejected.sampled, 4u);
   EXPECT_EQ(plan.rejected.behind, 3u);
   EXPECT_EQ(plan.rejected.occluded, 1u);
@@ -222,6 +222,104 @@ TEST(ViewPolicy, SaysWhichTestRefusedEachPose) {
   plan = plan_views(in, s);
   EXPECT_EQ(plan.rejected.height, 4u);
   EXPECT_NE(plan.reason.find("of 4 sampled poses 4 are outside the allowed heights"), std::string::npos) << plan.reason;
+  // A mapped extent that ends 0.3 m in front of the knob (the cameras never
+  // stood further out): the head-on pose, 0.435 m out, is beyond it, and so
+  // is nothing else (the side poses lie within x -2..3, the rear one within
+  // the wall's y); counted before the boxes are.
+  s.min_height = 0.3;
+  in.mapped_extent = box({-2, -0.335, 0}, {3, 0.7, 2.5});
+  plan = plan_views(in, s);
+  EXPECT_EQ(plan.rejected.unmapped, 1u);
+  EXPECT_EQ(plan.rejected.inside, 0u);
+  EXPECT_EQ(plan.rejected.behind, 3u);
+  EXPECT_NE(plan.reason.find("1 outside the mapped extent, 0 inside stored geometry"), std::string::npos) << plan.reason;
+  // 0.1 m further out it holds the pose again (which is then inside the kettle).
+  in.mapped_extent.min.y() = -0.436;
+  plan = plan_views(in, s);
+  EXPECT_EQ(plan.rejected.unmapped, 0u);
+  EXPECT_EQ(plan.rejected.inside, 1u);
+}
+
+// Walls are not stored: a room's free space ends where what the map knows
+// ends. Unbounded, the best view of knob, drawer and cabinet stands head on
+// 2.04 m out (y -1.77); with the mapped extent ending at y = -1, no feasible
+// pose stands beyond it: at 40 degrees up the 1.565 m horizontal reach from
+// the centre (y 0.275) leaves y >= -1 only 36 degrees or more off the front
+// (cos <= 1.275 / 1.565), so the best view is turned (front alignment 0.81),
+// the cabinet still in view.
+TEST(ViewPolicy, NeverBeyondTheMappedExtent) {
+  Cabinet big(0.10);
+  ViewPlannerInput in = big.input();
+  const ViewPlan free = plan_views(in);
+  ASSERT_TRUE(free.best) << free.reason;
+  EXPECT_NEAR(free.best->front_alignment, 1.0, 1e-9);
+  EXPECT_LT(free.best->position.y(), -1.7);
+  EXPECT_EQ(free.rejected.unmapped, 0u);
+  in.mapped_extent = box({-2, -1.0, 0}, {3, 0.7, 2.5});
+  const ViewPlan plan = plan_views(in);
+  ASSERT_TRUE(plan.best) << plan.reason;
+  for (const ProposedView& v : plan.feasible) {
+    ASSERT_GE(v.position.y(), -1.0) << v.position.transpose();
+    ASSERT_GE(v.position.x(), -2.0) << v.position.transpose();
+    ASSERT_LE(v.position.x(), 3.0) << v.position.transpose();
+  }
+  EXPECT_GT(plan.rejected.unmapped, 0u);
+  EXPECT_EQ(plan.best->in_view, (std::vector<NodeId>{10, 3}));
+  EXPECT_LE(plan.best->front_alignment, 1.275 / 1.565 + 1e-9);
+  EXPECT_GT(plan.best->front_alignment, 0.7);
+}
+
+// The resolution bound takes the target's own size where look knows one (its
+// detections' 2D boxes back-projected) and the box's where that is larger
+// than the box: a knob whose fused box is 18 cm wide (a bled mask's carrier
+// points) but whose detections say 4 cm is resolved only up to 525 x 0.04 /
+// 20 = 1.05 m, so the drawer (1.377 m) cannot stay in view; by its box alone
+// it could, and the cabinet too (up to 3 m: 2.043 m).
+TEST(ViewPolicy, ResolvesTheTargetByItsOwnSizeNotItsBloatedBox) {
+  Cabinet k(0.18);
+  ViewPlannerInput in = k.input();
+  ViewPlan plan = plan_views(in);
+  ASSERT_TRUE(plan.best) << plan.reason;
+  EXPECT_EQ(plan.best->in_view, (std::vector<NodeId>{10, 3}));
+  in.targets[0].size = 0.04;
+  EXPECT_DOUBLE_EQ(resolution_size(in.targets[0]), 0.04);
+  const auto [near, far] = view_distance_range(0.04, in.targets[0].box, ViewPlannerSettings{});
+  EXPECT_DOUBLE_EQ(far, 1.05);
+  EXPECT_DOUBLE_EQ(near, std::max(0.4, fit_distance(in.targets[0].box)));
+  plan = plan_views(in);
+  ASSERT_TRUE(plan.best) << plan.reason;
+  EXPECT_TRUE(plan.best->in_view.empty());
+  EXPECT_EQ(plan.best->look_at, k.knob.box.center());
+  for (const ProposedView& v : plan.feasible) ASSERT_LE(v.distance, 1.05 + 1e-12);
+  // A size larger than the box does not loosen the bound: the box's 18 cm rules.
+  in.targets[0].size = 0.5;
+  EXPECT_DOUBLE_EQ(resolution_size(in.targets[0]), 0.18);
+  plan = plan_views(in);
+  ASSERT_TRUE(plan.best) << plan.reason;
+  EXPECT_EQ(plan.best->in_view, (std::vector<NodeId>{10, 3}));
+}
+
+// Every target must be resolved, not their union: two targets, a 10 cm knob
+// and a 3 cm one 40 cm apart, are resolved up to the 3 cm knob's 0.7875 m
+// (their union's 0.23 m side would allow up to 3 m and keep the drawer at
+// 1.377 m), from the sensor's nearest 0.4 m (the two fit from 0.37 m).
+TEST(ViewPolicy, EveryTargetIsResolvedByTheSmallestOne) {
+  Cabinet k(0.10);
+  ViewPlannerInput in = k.input();
+  const ViewTarget small{21, box({0.285, -0.05, 0.685}, {0.315, -0.02, 0.715}), {0, -1, 0}};
+  in.targets.push_back(small);
+  in.obstacles.push_back({21, small.box});
+  const ViewPlan plan = plan_views(in);
+  ASSERT_TRUE(plan.best) << plan.reason;
+  EXPECT_TRUE(plan.best->in_view.empty());
+  Box3 both = k.knob.box;
+  both.extend(small.box);
+  EXPECT_DOUBLE_EQ(plan.best->distance, std::max(0.4, fit_distance(both)));  // the sensor's nearest
+  for (const ProposedView& v : plan.feasible) {
+    ASSERT_LE(v.distance, 525.0 * 0.03 / 20 + 1e-12);
+    ASSERT_TRUE(corners_in_view(v, small.box)) << v.position.transpose();
+    ASSERT_TRUE(corners_in_view(v, k.knob.box)) << v.position.transpose();
+  }
 }
 
 }  // namespace

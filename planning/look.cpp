@@ -111,10 +111,13 @@ double observed_focal(const SceneGraph& g, const ViewPlannerSettings& s) {
 
 // A target's own size from its detections: each observation's 2D box
 // (largest side, pixels) back-projected at the range from its camera to the
-// node, the median over the observations; 0 when none has a box. A mask
-// bled onto the carrier widens the fused box for good (the union of every
-// frame's points), but only the frames it bled in widen a 2D box, so the
-// median is the unit's (docs/planning.md, "Where to look").
+// node; the lower quartile over the observations; 0 when none has a box. A
+// mask bled onto the carrier widens the fused box for good (the union of
+// every frame's points), but only the frames it bled in widen a 2D box; and a
+// small unit seen from far is a few pixels, which dilation, a ragged boundary
+// and bleeding (up to 4 px a side in the simulator) double: its least widened
+// sightings are its size. The lower quartile, not the minimum, so one cut or
+// eroded sighting of five does not set it (docs/planning.md, "Where to look").
 double observed_size(const SceneGraph& g, const Node& n, double focal) {
   if (!(focal > 0)) return 0.0;
   std::vector<double> sizes;
@@ -125,11 +128,9 @@ double observed_size(const SceneGraph& g, const Node& n, double focal) {
     if (side > 0 && range > 0) sizes.push_back(side * range / focal);
   }
   if (sizes.empty()) return 0.0;
-  const std::size_t mid = sizes.size() / 2;
-  std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(mid), sizes.end());
-  if (sizes.size() % 2) return sizes[mid];
-  const double upper = sizes[mid];
-  return 0.5 * (upper + *std::max_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(mid)));
+  const auto quartile = sizes.begin() + static_cast<std::ptrdiff_t>((sizes.size() - 1) / 4);
+  std::nth_element(sizes.begin(), quartile, sizes.end());
+  return *quartile;
 }
 
 ViewPlannerInput planner_input(const SceneGraph& g, const std::vector<LookTarget>& targets, ql::Connection& conn,

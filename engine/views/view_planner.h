@@ -51,8 +51,9 @@ struct ViewTarget {
   Eigen::Vector3d front{Eigen::Vector3d::Zero()};
   // The target's own size (m) for the resolution bound, where something
   // better than its fused box knows it (look: its detections' 2D boxes
-  // back-projected at their range, the median over its observations); the
-  // bound takes the smaller of this and the box's largest side. 0: the box's.
+  // back-projected at their range, the lower quartile over its
+  // observations); the bound takes the smaller of this and the box's largest
+  // side. 0: the box's.
   double size{0};
 };
 

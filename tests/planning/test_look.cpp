@@ -105,10 +105,11 @@ TEST(Look, StaysWithinTheStoredBoxesAndTheCamerasThatMadeThem) {
 // three detections' 2D boxes say 7 cm: 9, 9.2 and 25 px (one bled) wide, at
 // ranges 2.0175, 2.0330 and 2.0068 m from their cameras, with the focal
 // length of a 320 px wide image (a cabinet's box reaching x = 320: 320 x
-// 525 / 640 = 262.5 px): 0.0692, 0.0713 and 0.1911 m, median 0.0713. The
-// knob is then resolved (20 px) up to 525 x 0.0713 / 20 = 1.870 m: the
-// drawer stays in view (from 1.377 m), the cabinet (2.043 m) does not. By the
-// box's 18 cm, up to the sensor's 3 m, the cabinet would stay in view too.
+// 525 / 640 = 262.5 px): 0.0692, 0.0713 and 0.1911 m, lower quartile (of 3:
+// the smallest) 0.0692. The knob is then resolved (20 px) up to 525 x 0.0692
+// / 20 = 1.816 m: the drawer stays in view (from 1.377 m), the cabinet
+// (2.043 m) does not. By the box's 18 cm, up to the sensor's 3 m, the
+// cabinet would stay in view too.
 TEST(Look, ResolvesAUnitByItsDetectionsNotItsBloatedBox) {
   // The kitchen with the knob's box 18 cm wide and its sightings' 2D boxes
   // (width, height in px; 0 x 0: none), and a sighting of the cabinet whose
@@ -135,14 +136,14 @@ TEST(Look, ResolvesAUnitByItsDetectionsNotItsBloatedBox) {
   ASSERT_TRUE(a.view) << a.reason;
   EXPECT_EQ(a.view->in_view, std::vector<NodeId>{10});
   EXPECT_NEAR(a.view->distance, 0.5 * std::sqrt(0.96 * 0.96 + 0.05 * 0.05 + 0.3 * 0.3) / (240.0 / 525.0 * 0.8), 1e-9);
-  // The median is the second sighting's 9.2 px at 2.0330 m: a bound that
+  // The quartile is the first sighting's 9 px at 2.0175 m: a bound that
   // resolves it only to 1.37 m (< 1.377) drops the drawer, to 1.38 m keeps it.
-  const double median = 9.2 * std::sqrt(4 + 0.365 * 0.365) / 262.5;
+  const double quartile = 9 * std::sqrt(4 + 0.265 * 0.265) / 262.5;
   LookSettings fine;
-  fine.views.min_target_pixels = 525 * median / 1.37;
+  fine.views.min_target_pixels = 525 * quartile / 1.37;
   ASSERT_TRUE(look(db, "knob <- drawer", {}, fine).view);
   EXPECT_TRUE(look(db, "knob <- drawer", {}, fine).view->in_view.empty());
-  fine.views.min_target_pixels = 525 * median / 1.38;
+  fine.views.min_target_pixels = 525 * quartile / 1.38;
   EXPECT_EQ(look(db, "knob <- drawer", {}, fine).view->in_view, std::vector<NodeId>{10});
   // Without 2D boxes the fused box rules: knob, drawer and cabinet in view.
   test::TempDir bare;

@@ -102,7 +102,7 @@ const Node* part_parent(const SceneGraph& g, NodeId child) {
 // image width. The planner's field of view (settings) then gives the focal
 // length. 0 when no observation has a box. A width underestimated (no box
 // reached the border) gives a focal too short, so sizes too large: the
-// resolution bound errs toward the fused box, never below the truth.
+// resolution bound then errs toward the fused box's.
 double observed_focal(const SceneGraph& g, const ViewPlannerSettings& s) {
   double width = 0;
   for (const Observation& o : g.observations) width = std::max(width, o.box2d[2]);

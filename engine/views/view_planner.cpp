@@ -96,8 +96,8 @@ struct Prepared {
 
 std::string rejection_text(const ViewRejections& r) {
   return "of " + std::to_string(r.sampled) + " sampled poses " + std::to_string(r.height) + " are outside the allowed heights, " +
-         std::to_string(r.unmapped) + " outside the mapped extent, " + std::to_string(r.inside) + " inside stored geometry, " + std::to_string(r.behind) + " behind or edge-on to the targets' front, " +
-         std::to_string(r.occluded) + " occluded";
+         std::to_string(r.unmapped) + " outside the mapped extent, " + std::to_string(r.inside) + " inside stored geometry, " +
+         std::to_string(r.behind) + " behind or edge-on to the targets' front, " + std::to_string(r.occluded) + " occluded";
 }
 
 // The candidates around `view_box`'s centre with `kept` context nodes in the image.

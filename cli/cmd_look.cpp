@@ -1,10 +1,11 @@
-// `fsg look DB "QUERY" [--scene S] [--decided P] [--random SEED] [--json]`:
+// `fsg look DB "QUERY" [--scene S] [--decided P] [--random SEED] [--camera WxH[@F]] [--json]`:
 // the nodes an answer is unsure about and where to look to decide them
 // (docs/planning.md).
 #include "cli/command.h"
 #include "cli/common.h"
 #include "cli/look_output.h"
 #include "planning/look.h"
+#include "planning/look_camera.h"
 
 #include <cstdio>
 #include <iostream>
@@ -13,7 +14,7 @@ namespace fsg::cli {
 
 Command look_command() {
   CommandSpec spec{"look",
-                   "DB \"QUERY\" [--scene S] [--decided P] [--random SEED] [--json]",
+                   "DB \"QUERY\" [--scene S] [--decided P] [--random SEED] [--camera WxH[@F]] [--json]",
                    "Say which nodes of a query's answer the map is unsure about and propose a camera\n"
                    "pose (scene frame) from which to see them well: facing their front, from a\n"
                    "direction not yet observed, unoccluded, outside stored geometry, near enough\n"
@@ -22,6 +23,9 @@ Command look_command() {
                    {{"scene", "S", "scene (name or id) when the query has no `in scene`"},
                     {"decided", "P", "an edge or node at p >= P is decided (default 0.85, docs/planning.md)"},
                     {"random", "SEED", "a random feasible pose at the best one's distance (the baseline)"},
+                    {"camera", "WxH[@F]",
+                     "the camera that will take the view, in pixels (default 640x480@525; without @F the\n"
+                     "default field of view: F = 525 * W / 640)"},
                     {"json", "", "print a JSON object"}},
                    2,
                    2};
@@ -34,6 +38,13 @@ Command look_command() {
               const long long seed = a.int_or("random", 0);
               if (seed < 0 || seed > 0xffffffffLL) throw UsageError("fsg look: --random takes a seed in 0..4294967295");
               settings.random_seed = static_cast<std::uint32_t>(seed);
+            }
+            if (const auto camera = a.value("camera")) {
+              try {
+                set_look_camera(settings.views, *camera, "fsg look: --camera");
+              } catch (const LookError& e) {
+                throw UsageError(e.what());
+              }
             }
             require_database_file(a.positional(0));
             ql::QueryOptions options;

@@ -1,6 +1,7 @@
 #include "planning/look.h"
 
 #include "io/number_text.h"
+#include "planning/look_camera.h"
 #include "storage/store.h"
 
 #include <algorithm>
@@ -192,6 +193,8 @@ LookAnswer look(const std::string& database, const std::string& query, const ql:
 
 LookAnswer look(ql::Connection& conn, const Store& store, const std::string& query, const ql::QueryOptions& options,
                 const LookSettings& settings) {
+  if (const std::string problem = look_camera_problem(settings.views); !problem.empty())
+    throw LookError("look: the camera: " + problem);
   const std::string& database = store.path();
   // The query library answers an unknown scene with no rows and a note; look
   // would then say "nothing to look at", which hides the mistake.

@@ -19,6 +19,10 @@ one GT node ("focus") from a grazing angle, from far, or briefly. Per case:
      random_seed .. random_seed + random_seeds - 1 (cases.json; 3 by default,
      --random-seeds N overrides), each in its own sequence copy and scene.
 
+Every `fsg look` (both arms, and the verdicts) plans for the camera the
+sequence is rendered with (`--camera`, from its manifest's intrinsics), so
+the distance rule is the same for both arms and counts the frames' pixels.
+
     bench/ambiguous/ambiguous_suite.py FSG_BINARY WORK_DIR [--case NAME]... [--random-seeds N] [--json OUT] [--check]
 
 Prints one line per case and both rates: the look arm's over cases, the
@@ -114,9 +118,21 @@ def ingest(fsg, db, seq, scene):
     run([fsg, "ingest", db, seq, "--scene", scene, "--quiet"])
 
 
-def look(fsg, db, query, scene, bar=None, random_seed=None):
-    """`fsg look --json`; bar None: look's own default decision bar (docs/planning.md)."""
-    cmd = [fsg, "look", db, query, "--scene", scene, "--json"]
+def camera_of(seq):
+    """The camera the sequence's frames were rendered with, as `fsg look --camera`
+    takes it ("320x240@262.5"): its manifest's intrinsics (docs/sequence-format.md),
+    so that look plans for the images the proposed view will actually produce."""
+    with open(os.path.join(seq, "manifest.json")) as f:
+        k = json.load(f)["intrinsics"]
+    if k["fx"] != k["fy"]:
+        raise RuntimeError("%s: fx %r != fy %r: look plans for square pixels" % (seq, k["fx"], k["fy"]))
+    return "%dx%d@%r" % (k["width"], k["height"], float(k["fx"]))
+
+
+def look(fsg, db, query, scene, camera, bar=None, random_seed=None):
+    """`fsg look --json` planning for `camera` (camera_of), the same for both
+    arms; bar None: look's own default decision bar (docs/planning.md)."""
+    cmd = [fsg, "look", db, query, "--scene", scene, "--camera", camera, "--json"]
     if bar is not None:
         cmd += ["--decided", str(bar)]
     if random_seed is not None:
@@ -169,7 +185,9 @@ def arm(fsg, case, work, base_seq, db, first_look, random_seed):
     if os.path.exists(seq):
         shutil.rmtree(seq)
     shutil.copytree(base_seq, seq)
-    proposal = first_look if random_seed is None else look(fsg, db, case["query"], "first", case.get("bar"), random_seed)
+    camera = camera_of(seq)
+    proposal = first_look if random_seed is None else look(fsg, db, case["query"], "first", camera, case.get("bar"),
+                                                           random_seed)
     out = {"view": proposal.get("view")}
     if random_seed is not None:
         out["seed"] = random_seed
@@ -179,7 +197,7 @@ def arm(fsg, case, work, base_seq, db, first_look, random_seed):
     v = proposal["view"]
     render(fsg, seq, v["position"], v["look_at"], case["look_frames"], case["look_sweep"])
     ingest(fsg, db, seq, name)
-    after = look(fsg, db, case["query"], name, case.get("bar"))
+    after = look(fsg, db, case["query"], name, camera, case.get("bar"))
     rows = answer(fsg, db, case["query"], name).get("rows", [])
     truth = matched_truth(fsg, db, seq, name)
     out.update(decided=bool(after["decided"]), answer=[truth.get(r["id"]) for r in rows],
@@ -204,12 +222,14 @@ def run_case(fsg, case, work):
         if os.path.exists(db + suffix):
             os.remove(db + suffix)
     ingest(fsg, db, seq, "first")
-    first = look(fsg, db, case["query"], "first", case.get("bar"))
+    camera = camera_of(seq)
+    first = look(fsg, db, case["query"], "first", camera, case.get("bar"))
     first_answer = answer(fsg, db, case["query"], "first")
     first_rows = first_answer.get("rows", [])
     result = {"name": case["name"], "query": case["query"], "expected": case["expected"],
               "first": {"decided": bool(first["decided"]), "rows": first["rows"], "targets": first["targets"],
-                        "used_tentative": first["used_tentative"], "reason": first["reason"]}}
+                        "used_tentative": first["used_tentative"], "reason": first["reason"]},
+              "camera": camera}
     truth = matched_truth(fsg, db, seq, "first")
     result["first"]["answer"] = [truth.get(r["id"]) for r in first_rows]
     result["first"]["true_among_alternatives"] = true_answer_among_alternatives(first_answer, truth, case["expected"])

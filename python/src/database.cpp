@@ -1,5 +1,6 @@
 #include "python/src/database.h"
 #include "planning/look.h"
+#include "planning/look_camera.h"
 #include "planning/look_json.h"
 #include "storage/node_counts.h"
 #include "storage/scene_ref.h"
@@ -212,13 +213,20 @@ void register_database(pyb::module_& m) {
       .def(
           "look",
           [](Database& db, const std::string& text, const pyb::object& scene, double decided,
-             std::optional<std::uint32_t> random) {
+             std::optional<std::uint32_t> random, std::optional<std::string> camera) {
             if (!(decided > 0.0 && decided <= 1.0)) throw InputError("look: decided must be in (0, 1]");
             ql::QueryOptions o;
             o.scene = scene_arg(scene);
             LookSettings settings;
             settings.decided_probability = decided;
             settings.random_seed = random;
+            if (camera) {
+              try {
+                set_look_camera(settings.views, *camera, "look: camera");
+              } catch (const LookError& e) {
+                throw InputError(e.what());
+              }
+            }
             LookAnswer a;
             {
               pyb::gil_scoped_release unlocked;
@@ -231,9 +239,11 @@ void register_database(pyb::module_& m) {
             return look_dict(a);
           },
           arg("text"), arg("scene") = pyb::none(), arg("decided") = kDefaultDecidedProbability, arg("random") = pyb::none(),
+          arg("camera") = pyb::none(),
           "`fsg look`: the nodes of the query's answer the map is unsure about (an edge or a node below "
           "`decided`) and a camera pose (scene frame, +z up) from which to see them well; random=SEED: a "
-          "random feasible pose at the best one's distance (the baseline). A dict with the keys of "
+          "random feasible pose at the best one's distance (the baseline); camera='WxH' or 'WxH@FOCAL': the camera "
+          "that will take the view, in pixels (`fsg look --camera`; default 640x480@525). A dict with the keys of "
           "`fsg look --json`: decided, rows, undecided_rows, tentative_rows, used_tentative, targets [{id, label, why}], "
           "view {frame, position, look_at, distance, score, front_alignment, novelty, visible_fraction, in_view} or "
           "None, reason (docs/planning.md). Raises InputError for a query, scene or database it refuses.")

@@ -16,7 +16,9 @@ def plain(answer):
 @pytest.mark.parametrize("query", ["handle <- drawer", "knob <- drawer[top] <- cabinet", "handle"])
 def test_look_equals_the_cli(cli_ingested_db, query):
     db = fsg.open(str(cli_ingested_db), readonly=True)
-    for extra, kwargs in (([], {}), (["--random", "3"], {"random": 3}), (["--decided", "0.99"], {"decided": 0.99})):
+    for extra, kwargs in (([], {}), (["--random", "3"], {"random": 3}), (["--decided", "0.99"], {"decided": 0.99}),
+                          (["--camera", "320x240"], {"camera": "320x240"}),
+                          (["--camera", "320x240@262.5", "--random", "3"], {"camera": "320x240@262.5", "random": 3})):
         want = json.loads(cli("look", cli_ingested_db, query, "--json", *extra).stdout)
         got = plain(db.look(query, **kwargs))
         assert got == want, (query, extra)
@@ -50,3 +52,7 @@ def test_look_refusals(cli_ingested_db):
         db.look("handle <-")
     with pytest.raises(fsg.InputError, match=r"decided must be in \(0, 1\]"):
         db.look("handle", decided=0)
+    with pytest.raises(fsg.InputError, match=r"^look: camera: width 0 is not a whole number in \[1, 65536\] pixels \(in '0x240'\)$"):
+        db.look("handle", camera="0x240")
+    with pytest.raises(fsg.InputError, match=r"^look: camera: expected WxH or WxH@FOCAL"):
+        db.look("handle", camera="320")

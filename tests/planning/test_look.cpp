@@ -1,6 +1,7 @@
 // `look`: which nodes of an answer are undecided, and the view proposed for
 // them, on a store built here; and `fsg look`'s output and refusals.
 #include "planning/look.h"
+#include "planning/look_camera.h"
 #include "storage/store.h"
 #include "tests/test_support.h"
 
@@ -358,6 +359,32 @@ TEST(LookCli, JsonAndTextAndErrors) {
             "view from (-0.178, -0.145, 1.892) at (0.500, -0.025, 0.700), 1.38 m (scene frame, +z up)\n"
             "facing the front 1.00, new direction 0.50, unoccluded 100%\n");
   EXPECT_EQ(j["view"]["in_view"], nlohmann::json::array({10}));
+  // --camera: the camera that will take the view. The simulator's 320 x 240
+  // at 262.5 px resolves the knob's 20 px at half the distance: the same
+  // drawer cannot stay in view, so the view comes nearer, with the knob alone.
+  const auto half = nlohmann::json::parse(
+      test::fsg_out("look " + test::quoted(db) + " 'knob <- drawer' --camera 320x240@262.5 --json"));
+  EXPECT_EQ(half["view"]["in_view"], nlohmann::json::array());
+  EXPECT_LT(half["view"]["distance"].get<double>(), j["view"]["distance"].get<double>() / 2);
+  // Without @F the default field of view: the same view as 320x240@262.5.
+  EXPECT_EQ(nlohmann::json::parse(test::fsg_out("look " + test::quoted(db) + " 'knob <- drawer' --camera 320x240 --json")),
+            half);
+  // The default camera written out is the default.
+  EXPECT_EQ(nlohmann::json::parse(test::fsg_out("look " + test::quoted(db) + " 'knob <- drawer' --camera 640x480@525 --json")),
+            j);
+  for (const auto& [value, message] : std::vector<std::pair<std::string, std::string>>{
+           {"0x240", "width 0 is not a whole number in [1, 65536] pixels (in '0x240')"},
+           {"320x-240", "height -240 is not a whole number in [1, 65536] pixels (in '320x-240')"},
+           {"100000x240", "width 100000 is not a whole number in [1, 65536] pixels (in '100000x240')"},
+           {"320x240@0", "focal length 0 is outside [1, 10000000] pixels (in '320x240@0')"},
+           {"320x240@1e9", "focal length 1000000000 is outside [1, 10000000] pixels (in '320x240@1e9')"},
+           {"320x240@nan", "expected WxH or WxH@FOCAL in pixels (e.g. 320x240@262.5), got '320x240@nan'"},
+           {"320", "expected WxH or WxH@FOCAL in pixels (e.g. 320x240@262.5), got '320'"},
+           {"320x240@", "expected WxH or WxH@FOCAL in pixels (e.g. 320x240@262.5), got '320x240@'"}}) {
+    const auto r = test::run_fsg("look " + test::quoted(db) + " knob --camera " + test::quoted(value));
+    EXPECT_EQ(r.exit_code, 2) << value;
+    EXPECT_NE(r.err.find("fsg look: --camera: " + message), std::string::npos) << r.err;
+  }
   EXPECT_EQ(j["tentative_rows"], 0);
   {
     Store store = Store::open(db);
@@ -374,6 +401,28 @@ TEST(LookCli, JsonAndTextAndErrors) {
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find("^"), std::string::npos) << bad.err;
   EXPECT_EQ(test::run_fsg("look " + test::quoted(db) + " knob --decided 2").exit_code, 2);
+}
+
+// The C++ entry point refuses an absurd camera set in its settings, with the
+// same words as the CLI.
+TEST(Look, RefusesAnAbsurdCamera) {
+  test::TempDir dir;
+  const std::string db = kitchen(dir);
+  LookSettings settings;
+  settings.views.focal_px = -5;
+  try {
+    look(db, "knob <- drawer", ql::QueryOptions{}, settings);
+    FAIL() << "a negative focal length was accepted";
+  } catch (const LookError& e) {
+    EXPECT_STREQ(e.what(), "look: the camera: focal length -5 is outside [1, 10000000] pixels");
+  }
+  ViewPlannerSettings s;
+  set_look_camera(s, "320x240", "camera");
+  EXPECT_EQ(look_camera_text(s), "320x240@262.5");
+  set_look_camera(s, "1280x720@1000", "camera");
+  EXPECT_EQ(look_camera_text(s), "1280x720@1000");
+  EXPECT_THROW(set_look_camera(s, "1280x720@ 1000", "camera"), LookError);
+  EXPECT_EQ(look_camera_text(s), "1280x720@1000");  // unchanged by a refused value
 }
 
 // The REPL's `.look`: the same answer and text as `fsg look`, in the current

@@ -322,5 +322,47 @@ TEST(ViewPolicy, EveryTargetIsResolvedByTheSmallestOne) {
   }
 }
 
+
+// The camera that will take the view sets the pixels a unit must span: a
+// 320 x 240 camera at f = 262.5 px (the simulator's; the same field of view
+// as the default 640 x 480 at 525) resolves a 9 cm handle's 20 px up to
+// 1.18125 m, not 2.3625 m. Built so that the cabinet is exactly twice the
+// drawer in every dimension (dyadic numbers, so the doubling is exact): the
+// default camera keeps both in the image, from the cabinet's fit distance
+// 1.674 m; the half-resolution one cannot (the cabinet fits from 1.674 m,
+// the handle is resolved up to 1.181 m) and keeps the drawer alone, from
+// exactly half as far.
+TEST(ViewPolicy, AHalfResolutionCameraHalvesTheProposedDistance) {
+  const ViewTarget handle{20, box({0.455, -0.125, 0.6}, {0.545, -0.1, 0.65}), {0, -1, 0}};
+  const ViewObstacle drawer{10, box({0.25, -0.125, 0.5}, {0.75, 0.125, 0.75})};
+  const ViewObstacle cabinet{3, box({0, -0.25, 0.375}, {1, 0.25, 0.875})};
+  ViewPlannerInput in;
+  in.targets = {handle};
+  in.obstacles = {cabinet, drawer, {20, handle.box}};
+  in.context = {{drawer}, {cabinet}};
+  ViewPlannerSettings half;
+  half.image_width = 320;
+  half.image_height = 240;
+  half.focal_px = 262.5;
+  EXPECT_DOUBLE_EQ(view_distance_range(handle.box, ViewPlannerSettings{}).second, 2.3625);
+  EXPECT_DOUBLE_EQ(view_distance_range(handle.box, half).second, 1.18125);
+  const ViewPlan full_plan = plan_views(in);
+  ASSERT_TRUE(full_plan.best) << full_plan.reason;
+  EXPECT_EQ(full_plan.best->in_view, (std::vector<NodeId>{10, 3}));
+  EXPECT_DOUBLE_EQ(full_plan.best->distance, fit_distance(cabinet.box));
+  EXPECT_NEAR(full_plan.best->distance, 1.674456, 1e-6);
+  const ViewPlan half_plan = plan_views(in, half);
+  ASSERT_TRUE(half_plan.best) << half_plan.reason;
+  EXPECT_EQ(half_plan.best->in_view, (std::vector<NodeId>{10}));
+  EXPECT_DOUBLE_EQ(half_plan.best->distance, full_plan.best->distance / 2);
+  for (const ProposedView& v : half_plan.feasible) ASSERT_LE(v.distance, 1.18125 + 1e-12);
+  // The drawer and the cabinet share a centre: the same look-at point, and
+  // the same direction (the scores do not depend on the distance), half as far.
+  EXPECT_EQ(half_plan.best->look_at, full_plan.best->look_at);
+  EXPECT_TRUE((half_plan.best->position - half_plan.best->look_at)
+                  .isApprox((full_plan.best->position - full_plan.best->look_at) / 2, 1e-12))
+      << half_plan.best->position.transpose() << " vs " << full_plan.best->position.transpose();
+}
+
 }  // namespace
 }  // namespace fsg

@@ -23,9 +23,7 @@ Command look_command() {
                    {{"scene", "S", "scene (name or id) when the query has no `in scene`"},
                     {"decided", "P", "an edge or node at p >= P is decided (default 0.85, docs/planning.md)"},
                     {"random", "SEED", "a random feasible pose at the best one's distance (the baseline)"},
-                    {"camera", "WxH[@F]",
-                     "the camera that will take the view, in pixels (default 640x480@525; without @F the\n"
-                     "default field of view: F = 525 * W / 640)"},
+                    {"camera", "WxH[@F]", "the camera taking the view, px (default 640x480@525; no @F: F = 525 W / 640)"},
                     {"json", "", "print a JSON object"}},
                    2,
                    2};

@@ -15,7 +15,9 @@
 namespace fsg {
 
 struct ViewPlannerSettings {
-  // The camera: 640 x 480 with fx = fy = 525 px (Kinect-class RGB-D, 7-Scenes).
+  // The camera that will take the view. Default: 640 x 480 with fx = fy = 525 px
+  // (Kinect-class RGB-D, the bundled 7-Scenes data); `fsg look --camera` sets it
+  // (planning/look_camera.h checks it; fsg synth renders 320 x 240 at 262.5).
   double image_width{640}, image_height{480}, focal_px{525};
   // Depth sensor range: structured light returns nothing nearer than ~0.4 m.
   double min_distance{0.4}, max_distance{3.0};

@@ -101,10 +101,15 @@ std::string rejection_text(const ViewRejections& r) {
 }
 
 // The candidates around `view_box`'s centre with `kept` context nodes in the image.
+// `targets_alone`: the last resort, no context kept.
 ViewPlan sample_views(const ViewPlannerInput& in, const ViewPlannerSettings& s, const Prepared& t, const Box3& view_box,
-                      const std::vector<NodeId>& kept) {
+                      const std::vector<NodeId>& kept, bool targets_alone) {
   ViewPlan plan;
-  const auto [near, far] = view_distance_range(t.resolved_size, view_box, s);
+  auto [near, far] = view_distance_range(t.resolved_size, view_box, s);
+  // Targets so small that they span the pixels asked for only nearer than the
+  // sensor returns depth: the sensor's nearest distance is the best this
+  // camera can do, and a view from there resolves them better than none.
+  if (targets_alone && near > far && near == s.min_distance) far = near;
   if (near > far) {
     plan.reason = "no distance both fits the targets in view (from " + std::to_string(near) +
                   " m) and resolves them (up to " + std::to_string(far) + " m)";
@@ -225,7 +230,7 @@ ViewPlan plan_views(const ViewPlannerInput& in, const ViewPlannerSettings& s) {
           view_box.extend(c.box);
           kept.push_back(c.id);
         }
-    ViewPlan plan = sample_views(in, s, t, view_box, kept);
+    ViewPlan plan = sample_views(in, s, t, view_box, kept, levels == 0);
     if (plan.best || levels == 0) return plan;
   }
   return {};  // unreachable: the loop returns at levels 0

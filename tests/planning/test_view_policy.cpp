@@ -364,5 +364,34 @@ TEST(ViewPolicy, AHalfResolutionCameraHalvesTheProposedDistance) {
       << half_plan.best->position.transpose() << " vs " << full_plan.best->position.transpose();
 }
 
+// A 1.2 cm knob spans the 20 px asked for only up to 525 x 0.012 / 20 =
+// 0.315 m, nearer than the sensor's 0.4 m: with its drawer no distance
+// works, so the drawer is dropped and the knob alone is viewed from 0.4 m,
+// the nearest the sensor returns depth, never nearer.
+TEST(ViewPolicy, ATargetResolvedOnlyNearerThanTheSensorIsViewedFromTheSensorsNearest) {
+  const ViewTarget knob{20, box({0.494, -0.137, 0.619}, {0.506, -0.125, 0.631}), {0, -1, 0}};
+  const ViewObstacle drawer{10, box({0.25, -0.125, 0.5}, {0.75, 0.125, 0.75})};
+  ViewPlannerInput in;
+  in.targets = {knob};
+  in.obstacles = {drawer, {20, knob.box}};
+  in.context = {{drawer}};
+  EXPECT_NEAR(view_distance_range(knob.box, ViewPlannerSettings{}).second, 0.315, 1e-12);
+  const ViewPlan plan = plan_views(in);
+  ASSERT_TRUE(plan.best) << plan.reason;
+  EXPECT_TRUE(plan.best->in_view.empty());
+  EXPECT_DOUBLE_EQ(plan.best->distance, 0.4);
+  for (const ProposedView& v : plan.feasible) EXPECT_DOUBLE_EQ(v.distance, 0.4);
+  EXPECT_TRUE(plan.best->look_at.isApprox(knob.box.center(), 1e-12));
+  // Only a target that fits in view at the sensor's nearest gets it: a 3 m
+  // run needs 4.1 m to fit (DistanceRangeByHand), so a 1 cm size still
+  // leaves it without a view.
+  ViewPlannerInput run;
+  run.targets = {{30, box({0, 0, 0}, {3.0, 0.01, 0.01}), {0, -1, 0}}};
+  run.targets[0].size = 0.01;
+  const ViewPlan none = plan_views(run);
+  EXPECT_FALSE(none.best);
+  EXPECT_NE(none.reason.find("no distance both fits the targets in view"), std::string::npos) << none.reason;
+}
+
 }  // namespace
 }  // namespace fsg

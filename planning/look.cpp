@@ -1,6 +1,7 @@
 #include "planning/look.h"
 
 #include "io/number_text.h"
+#include "planning/look_camera.h"
 #include "storage/store.h"
 
 #include <algorithm>
@@ -95,8 +96,48 @@ const Node* part_parent(const SceneGraph& g, NodeId child) {
   return nullptr;
 }
 
-ViewPlannerInput planner_input(const SceneGraph& g, const std::vector<LookTarget>& targets, ql::Connection& conn) {
+// The focal length (px) of the camera that made the scene's observations.
+// The store keeps no intrinsics, but its 2D boxes are clipped to the image,
+// and large things (cabinets, tables, walls' neighbours) touch its border in
+// nearly every frame: the largest right edge among the observations is the
+// image width. The planner's field of view (settings) then gives the focal
+// length. 0 when no observation has a box. A width underestimated (no box
+// reached the border) gives a focal too short, so sizes too large: the
+// resolution bound then errs toward the fused box's.
+double observed_focal(const SceneGraph& g, const ViewPlannerSettings& s) {
+  double width = 0;
+  for (const Observation& o : g.observations) width = std::max(width, o.box2d[2]);
+  return width > 0 ? width * s.focal_px / s.image_width : 0.0;
+}
+
+// A target's own size from its detections: each observation's 2D box
+// (largest side, pixels) back-projected at the range from its camera to the
+// node; the lower quartile over the observations; 0 when none has a box. A
+// mask bled onto the carrier widens the fused box for good (the union of
+// every frame's points), but only the frames it bled in widen a 2D box; and a
+// small unit seen from far is a few pixels, which dilation, a ragged boundary
+// and bleeding (up to 4 px a side in the simulator) double: its least widened
+// sightings are its size. The lower quartile, not the minimum, so one cut or
+// eroded sighting of five does not set it (docs/planning.md, "Where to look").
+double observed_size(const SceneGraph& g, const Node& n, double focal) {
+  if (!(focal > 0)) return 0.0;
+  std::vector<double> sizes;
+  for (const Observation& o : g.observations) {
+    if (o.node_id != n.id) continue;
+    const double side = std::max(o.box2d[2] - o.box2d[0], o.box2d[3] - o.box2d[1]);
+    const double range = (n.centroid - o.camera_position).norm();
+    if (side > 0 && range > 0) sizes.push_back(side * range / focal);
+  }
+  if (sizes.empty()) return 0.0;
+  const auto quartile = sizes.begin() + static_cast<std::ptrdiff_t>((sizes.size() - 1) / 4);
+  std::nth_element(sizes.begin(), quartile, sizes.end());
+  return *quartile;
+}
+
+ViewPlannerInput planner_input(const SceneGraph& g, const std::vector<LookTarget>& targets, ql::Connection& conn,
+                               const ViewPlannerSettings& settings) {
   ViewPlannerInput in;
+  const double focal = observed_focal(g, settings);
   std::vector<std::vector<ViewObstacle>> context(2);
   const auto add_context = [&](std::size_t level, const Node* n) {
     if (!n || std::any_of(targets.begin(), targets.end(), [&](const LookTarget& t) { return t.id == n->id; })) return;
@@ -111,7 +152,7 @@ ViewPlannerInput planner_input(const SceneGraph& g, const std::vector<LookTarget
     // thousands of points) where the target has one, else its own; the
     // query library's frame falls back to cameras or a parent.
     const Node* carrier = part_parent(g, n->id);
-    ViewTarget vt{n->id, n->box, Eigen::Vector3d::Zero()};
+    ViewTarget vt{n->id, n->box, Eigen::Vector3d::Zero(), observed_size(g, *n, focal)};
     std::optional<ql::NodeFrame> f = carrier ? conn.frame(carrier->id) : std::nullopt;
     if (!f || f->source != "face normal") {
       if (const std::optional<ql::NodeFrame> own = conn.frame(n->id)) f = own;
@@ -124,7 +165,14 @@ ViewPlannerInput planner_input(const SceneGraph& g, const std::vector<LookTarget
   for (std::vector<ViewObstacle>& l : context)
     if (!l.empty()) in.context.push_back(std::move(l));
   for (const Node& n : g.nodes)
-    if (n.status == NodeStatus::Active) in.obstacles.push_back({n.id, n.box});
+    if (n.status == NodeStatus::Active) {
+      in.obstacles.push_back({n.id, n.box});
+      in.mapped_extent.extend(n.box);
+    }
+  // The cameras stood in free space, so the mapped extent holds them too
+  // (an observation without a view direction has no camera: imported graphs).
+  for (const Observation& o : g.observations)
+    if (!o.view_direction.isZero()) in.mapped_extent.extend(o.camera_position);
   for (const Observation& o : g.observations)
     if (std::any_of(in.targets.begin(), in.targets.end(), [&](const ViewTarget& t) { return t.id == o.node_id; }) &&
         !o.view_direction.isZero())
@@ -145,6 +193,8 @@ LookAnswer look(const std::string& database, const std::string& query, const ql:
 
 LookAnswer look(ql::Connection& conn, const Store& store, const std::string& query, const ql::QueryOptions& options,
                 const LookSettings& settings) {
+  if (const std::string problem = look_camera_problem(settings.views); !problem.empty())
+    throw LookError("look: the camera: " + problem);
   const std::string& database = store.path();
   // The query library answers an unknown scene with no rows and a note; look
   // would then say "nothing to look at", which hides the mistake.
@@ -198,7 +248,7 @@ LookAnswer look(ql::Connection& conn, const Store& store, const std::string& que
   const std::optional<Scene> scene = store.find_scene_by_name_or_id(r.scene());
   if (!scene) throw LookError("scene '" + r.scene() + "' vanished from " + database);
   const SceneGraph graph = store.read_scene_graph(scene->id, false);
-  ViewPlannerInput input = planner_input(graph, answer.targets, conn);
+  ViewPlannerInput input = planner_input(graph, answer.targets, conn, settings.views);
   ViewPlan plan = plan_views(input, settings.views);
   if (!plan.best && input.targets.size() > 1) {
     // The targets may not fit one view together: look at the first (the most doubtful row's) alone.

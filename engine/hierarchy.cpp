@@ -131,9 +131,20 @@ double share_inside(const std::vector<Eigen::Vector3f>& points, const Box3& box,
   return double(in) / double(n);
 }
 
+namespace {
+
+// The share of `child`'s sampled points inside `object`'s box grown by
+// container_margin; 0 when the boxes lie further apart than the margin (the
+// cheap bound before the points).
+double held_share(const MapNode& object, const MapNode& child, const HierarchyConfig& config) {
+  if (box_gap(object.box, child.box) > config.container_margin) return 0.0;
+  return share_inside(child.points, object.box, config.container_margin, config.max_points);
+}
+
+}  // namespace
+
 bool holds(const MapNode& object, const MapNode& child, const HierarchyConfig& config) {
-  return box_gap(object.box, child.box) <= config.container_margin &&  // cheap bound before the points
-         share_inside(child.points, object.box, config.container_margin, config.max_points) >= config.container_share;
+  return held_share(object, child, config) >= config.container_share;
 }
 
 const CandidateState* holding_candidate(const MapNode& child, const MapNode& chosen,
@@ -167,8 +178,7 @@ std::vector<ContainerChoice> containers_for_orphans(const std::vector<const MapN
       if (map.knows_object(o->label) && !(f->role == Role::Carrier ? map.carrier_feasible(o->label, f->label)
                                                                     : map.unit_feasible(o->label, f->label)))
         continue;
-      if (box_gap(o->box, f->box) > config.container_margin) continue;  // cheap bound before the points
-      const double share = share_inside(f->points, o->box, config.container_margin, config.max_points);
+      const double share = held_share(*o, *f, config);
       if (!(share >= config.container_share)) continue;
       const double volume = o->box.volume();
       if (volume < best_volume || (volume == best_volume && share > best.share)) {

@@ -185,10 +185,7 @@ int store_insert_child(const std::string& path, std::int64_t n, int points) {
     for (std::int64_t b = 0; b < n; b += kBatch) {
       std::vector<Node> batch;
       std::vector<PointCloud> clouds;
-      for (std::int64_t i = b; i < std::min(n, b + kBatch); ++i) {
-        batch.push_back(random_node(rng, scene, i));
-        if (points > 0) clouds.push_back(random_points(rng, batch.back().box, points));
-      }
+      random_batch(rng, scene, b, std::min(n, b + kBatch), points, batch, clouds);
       timed([&] {
         const std::vector<NodeId> ids = store.add_nodes(batch, clouds);
         all_ids.insert(all_ids.end(), ids.begin(), ids.end());

@@ -49,10 +49,7 @@ Inserted insert(Store& store, const std::string& name, std::int64_t n, int point
   for (std::int64_t b = 0; b < n; b += kBatch) {
     std::vector<Node> batch;
     std::vector<PointCloud> clouds;
-    for (std::int64_t i = b; i < std::min(n, b + kBatch); ++i) {
-      batch.push_back(random_node(rng, scene, i));
-      if (points > 0) clouds.push_back(random_points(rng, batch.back().box, points));
-    }
+    random_batch(rng, scene, b, std::min(n, b + kBatch), points, batch, clouds);
     const auto t0 = Clock::now();
     const std::vector<NodeId> ids = store.add_nodes(batch, clouds);
     secs += seconds_since(t0);

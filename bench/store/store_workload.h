@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 namespace fsg::bench {
 
@@ -38,6 +39,16 @@ inline PointCloud random_points(std::mt19937_64& rng, const Box3& b, int count) 
     pc.rgb.push_back({static_cast<std::uint8_t>(i), 128, 64});
   }
   return pc;
+}
+
+// Nodes first..end-1 into `nodes` and, with points > 0, a cloud for each into
+// `clouds`: drawn node then its points, the order both benchmarks' rows share.
+inline void random_batch(std::mt19937_64& rng, SceneId scene, std::int64_t first, std::int64_t end, int points,
+                         std::vector<Node>& nodes, std::vector<PointCloud>& clouds) {
+  for (std::int64_t i = first; i < end; ++i) {
+    nodes.push_back(random_node(rng, scene, i));
+    if (points > 0) clouds.push_back(random_points(rng, nodes.back().box, points));
+  }
 }
 
 }  // namespace fsg::bench
